@@ -1,0 +1,5 @@
+# Google Benchmark suite: speed is measured here, never in tests.
+find_package(benchmark REQUIRED)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(camstick_bench ${BENCH_SOURCES})
+target_link_libraries(camstick_bench PRIVATE camstick_experiments benchmark::benchmark_main)

@@ -1,0 +1,30 @@
+// camstick: one program for simulation, calibration, fusion and the paper's experiments.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/command.h"
+#include "core/errors.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"camstick: ground-truth poses of an underwater camera from an external tracker,\n"
+               "and the simulation testbed of that system (Winkel et al., PFG 2023)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(CAMSTICK_VERSION) + " (" CAMSTICK_GIT_COMMIT ")");
+  for (const auto& [name, setup] : camstick::cli::registered_commands()) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    // CLI11 uses 0 for --help; every other parse error is bad input.
+    return code == 0 ? 0 : 2;
+  } catch (const camstick::InputError& e) {
+    std::fprintf(stderr, "camstick: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "camstick: failure: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

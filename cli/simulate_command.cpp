@@ -1,0 +1,58 @@
+// camstick simulate SCENARIO --out DIR: writes the scenario's datasets.
+#include <fmt/format.h>
+
+#include "cli/command.h"
+#include "core/errors.h"
+#include "sim/simulator.h"
+
+namespace camstick::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string out;
+  int dataset = 0;
+  long long seed = -1;
+};
+
+void setup_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* sub = app.add_subcommand("simulate", "Simulate a scenario and write its dataset directories");
+  sub->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  sub->add_option("--out", args->out,
+                  "Output directory (one dataset: DIR itself; several: DIR/dataset_N)")
+      ->required();
+  sub->add_option("--dataset", args->dataset, "Only this dataset (1-based); default all")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", args->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
+  sub->callback([args] {
+    sim::Scenario scenario = sim::load_scenario(args->scenario);
+    if (args->seed >= 0) scenario.seed = static_cast<std::uint64_t>(args->seed);
+    if (args->dataset > scenario.dataset_count) {
+      throw InputError(fmt::format("--dataset {}: scenario {} has {} datasets", args->dataset,
+                                   args->scenario, scenario.dataset_count));
+    }
+    const int first = args->dataset > 0 ? args->dataset : 1;
+    const int last = args->dataset > 0 ? args->dataset : scenario.dataset_count;
+    for (int index = first; index <= last; ++index) {
+      const std::filesystem::path dir =
+          first == last ? std::filesystem::path(args->out)
+                        : std::filesystem::path(args->out) / fmt::format("dataset_{}", index);
+      const sim::SimulatedDataset dataset = sim::simulate(scenario, index);
+      sim::write_dataset(dataset, scenario, dir);
+      std::string dropped;
+      for (const auto& [reason, count] : dataset.not_delivered) dropped += fmt::format(" {}={}", reason, count);
+      fmt::print("dataset {} -> {}: {:.1f} s, {} + {} controller samples, {} images, {} target "
+                 "observations; not delivered:{}\n",
+                 index, dir.string(), dataset.duration_s, dataset.measured.controller_1.size(),
+                 dataset.measured.controller_2.size(), dataset.measured.images.size(),
+                 dataset.measured.target_in_camera.size(), dropped.empty() ? " none" : dropped);
+    }
+  });
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_COMMAND("simulate", setup_simulate);
+
+}  // namespace camstick::cli

@@ -1,0 +1,36 @@
+#pragma once
+/// TUM trajectory files: one pose per line, `t tx ty tz qx qy qz qw` (s, m, unit
+/// quaternion in TUM order), '#' starts a comment line. The reader is strict: a line
+/// with the wrong number of fields, a non-number, a NaN or infinity, a quaternion far
+/// from unit norm, or a timestamp not strictly after the previous one is an InputError
+/// naming the file and line. The writer prints enough digits to round-trip doubles.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/geometry/types.h"
+
+namespace camstick {
+
+/// A pose T_A_B with its timestamp t_s (s).
+struct StampedPose {
+  double t_s = 0.0;
+  Pose pose = Pose::Identity();
+};
+
+using Trajectory = std::vector<StampedPose>;
+
+namespace io {
+
+/// Parses TUM text; `source_name` is used in error messages ("FILE:LINE: ...").
+Trajectory parse_tum(const std::string& text, const std::string& source_name);
+/// Reads a TUM file (InputError if missing or malformed).
+Trajectory read_tum(const std::filesystem::path& path);
+/// Formats a trajectory as TUM text, with an optional '#' header comment.
+std::string format_tum(const Trajectory& trajectory, const std::string& header_comment = "");
+/// Writes a TUM file atomically; throws InputError if timestamps do not increase.
+void write_tum(const std::filesystem::path& path, const Trajectory& trajectory,
+               const std::string& header_comment = "");
+
+}  // namespace io
+}  // namespace camstick

@@ -1,0 +1,59 @@
+#pragma once
+/// The named experiments that `camstick reproduce` runs (the paper's E1..E6 and the
+/// ablations). Each registers itself with CAMSTICK_REGISTER_EXPERIMENT; reproduce runs
+/// them in id order and assembles paper_sim.md / paper_sim.json as DESIGN.md specifies:
+/// each experiment's JSON object holds "datasets" (one object per dataset, "id" from 1,
+/// keys in snake case with a unit suffix) and "paper" (the paper's values, same keys).
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace camstick::experiments {
+
+struct ReproduceOptions {
+  std::filesystem::path scenario_dir = "scenarios";  ///< where the default scenarios live
+  std::filesystem::path out_dir = "results";          ///< report, JSON, figures
+  std::optional<std::uint64_t> seed;  ///< overrides every scenario's seed when set
+  std::set<std::string> only;         ///< experiment ids to run; empty = all
+  /// Shortens every dataset to at most this many seconds (0 = as in the scenario); for
+  /// tests and quick looks, never for the committed results.
+  double max_duration_s = 0.0;
+  int max_datasets = 0;  ///< at most this many datasets per scenario (0 = all)
+  bool figures = true;   ///< write PNG figures (needs /usr/bin/python3 with matplotlib)
+  bool progress = true;  ///< progress lines on stderr
+};
+
+struct ExperimentResult {
+  std::string id;     ///< "E1"
+  std::string title;  ///< one line
+  nlohmann::json json;      ///< {"datasets": [...], "paper": {...}, ...}
+  std::string markdown;     ///< the experiment's section of paper_sim.md
+  std::vector<std::string> scenarios;  ///< scenario files used
+  std::vector<std::string> figures;    ///< PNG files written (relative to out_dir)
+};
+
+using ExperimentFunction = std::function<ExperimentResult(const ReproduceOptions&)>;
+
+struct ExperimentEntry {
+  std::string id;
+  std::string title;
+  ExperimentFunction run;
+};
+
+/// All registered experiments, by id.
+const std::map<std::string, ExperimentEntry>& registered_experiments();
+
+struct ExperimentRegistrar {
+  ExperimentRegistrar(const std::string& id, const std::string& title, ExperimentFunction run);
+};
+
+#define CAMSTICK_REGISTER_EXPERIMENT(id, title, function) \
+  static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##function(id, title, function)
+
+}  // namespace camstick::experiments

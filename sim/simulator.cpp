@@ -1,0 +1,227 @@
+#include "sim/simulator.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/geometry/se3.h"
+#include "core/io/atomic_file.h"
+#include "core/io/camera_yaml.h"
+#include "core/io/yaml_map.h"
+#include "sim/noise.h"
+#include "sim/random_streams.h"
+
+namespace camstick::sim {
+namespace {
+
+/// "Oracle vision": T_C_B is the truth with a Gaussian body-frame perturbation, for
+/// images in which the target is in view. The rendered pipeline replaces it by setting
+/// the vision profile to `rendered` (then T_C_B comes from `camstick detect`).
+struct OracleVision {
+  GaussianPoseNoise noise;
+  double min_range_m = 0.2, max_range_m = 2.0;
+  double visible_extent_m = 0.15;  ///< points at this distance along B's axes must project
+
+  explicit OracleVision(const Section& section) {
+    io::YamlMap m(section.params, section.file, section.prefix);
+    m.string("profile");
+    if (section.kind == "oracle") {
+      noise = read_gaussian_pose_noise(m);
+      min_range_m = m.number_or("min_range_m", 0.2, 0.0, 100.0);
+      max_range_m = m.number_or("max_range_m", 2.0, 0.0, 100.0);
+      visible_extent_m = m.number_or("visible_extent_m", 0.15, 0.0, 10.0);
+    }
+    m.finish();
+  }
+
+  /// The target is seen when the camera is inside the corner's open octant, within
+  /// range, and the corner and the far ends of its three edges project into the image.
+  bool in_view(const FisheyeCamera& camera, const Pose& T_C_B) const {
+    const Eigen::Vector3d p_B_C = T_C_B.inverse().translation();
+    if (!(p_B_C.minCoeff() > 0.0)) return false;
+    const double range = T_C_B.translation().norm();
+    if (range < min_range_m || range > max_range_m) return false;
+    for (int axis = -1; axis < 3; ++axis) {
+      Eigen::Vector3d p_B = Eigen::Vector3d::Zero();
+      if (axis >= 0) p_B[axis] = visible_extent_m;
+      if (!camera.project(T_C_B * p_B)) return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+SimulatedDataset simulate(const Scenario& scenario, int index) {
+  if (index < 1 || index > scenario.dataset_count) {
+    throw InputError(fmt::format("{}: dataset {} does not exist (expected 1..{})", scenario.file, index,
+                                 scenario.dataset_count));
+  }
+  SimulatedDataset out;
+  out.index = index;
+  out.seed = dataset_seed(scenario.seed, index);
+  out.duration_s = scenario.durations_s[index - 1];
+  out.T_H1_C = scenario.stick.T_S_H1.inverse() * scenario.stick.T_S_C;
+  out.T_H2_C = scenario.stick.T_S_H2.inverse() * scenario.stick.T_S_C;
+  out.T_W_B = scenario.T_W_B;
+  out.measured.camera = scenario.camera;
+  out.measured.tracking_hz = scenario.rates.tracking_hz;
+  out.measured.camera_hz = scenario.rates.camera_hz;
+
+  const auto motion = make_motion(scenario, out.seed);
+  auto noise_1 = make_tracker_noise(scenario);
+  auto noise_2 = make_tracker_noise(scenario);
+  NoiseStreams streams_1(out.seed, 1), streams_2(out.seed, 2);
+
+  // Tracking stamps k / rate, computed from k (not accumulated) so they are exact.
+  const long samples = static_cast<long>(std::floor(out.duration_s * scenario.rates.tracking_hz + 1e-9)) + 1;
+  for (long k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) / scenario.rates.tracking_hz;
+    const Pose T_W_S = motion->T_W_S(t);
+    const Pose T_W_H1 = T_W_S * scenario.stick.T_S_H1;
+    const Pose T_W_H2 = T_W_S * scenario.stick.T_S_H2;
+    out.truth_stick.push_back({t, T_W_S});
+    out.truth_controller_1.push_back({t, T_W_H1});
+    out.truth_controller_2.push_back({t, T_W_H2});
+    out.truth_camera.push_back({t, T_W_S * scenario.stick.T_S_C});
+    out.truth_camera_kinematics.push_back(kinematics(*motion, t, scenario.stick.T_S_C));
+    for (int device = 1; device <= 2; ++device) {
+      PoseSample truth{t, device, device == 1 ? T_W_H1 : T_W_H2, std::nullopt, true};
+      auto measured = device == 1 ? noise_1->measure(truth, streams_1) : noise_2->measure(truth, streams_2);
+      if (!measured) {
+        ++out.not_delivered[fmt::format("controller_{}_dropout", device)];
+      } else if (!measured->valid) {
+        ++out.not_delivered[fmt::format("controller_{}_invalid", device)];
+      } else {
+        (device == 1 ? out.measured.controller_1 : out.measured.controller_2).push_back({t, measured->T_W_H});
+      }
+    }
+  }
+
+  const OracleVision vision(scenario.vision);
+  std::mt19937_64 jitter = make_stream(out.seed, "camera.jitter", 0);
+  std::mt19937_64 vision_translation = make_stream(out.seed, "vision.translation", 0);
+  std::mt19937_64 vision_rotation = make_stream(out.seed, "vision.rotation", 0);
+  const double interval = 1.0 / scenario.rates.camera_hz;
+  // The first exposure half an interval in, so that every image has tracking around it.
+  for (long i = 0;; ++i) {
+    const double t_true = (static_cast<double>(i) + 0.5) * interval +
+                          scenario.rates.camera_jitter_s * standard_normal(jitter);
+    if (t_true > out.duration_s - 0.5 * interval) break;
+    const double t_stamp = t_true + scenario.rates.camera_time_offset_s;
+    if (!out.measured.images.empty() && !(t_stamp > out.measured.images.back().t_s)) {
+      ++out.not_delivered["image_stamp_not_increasing"];
+      continue;
+    }
+    const Pose T_W_C = motion->T_W_S(t_true) * scenario.stick.T_S_C;
+    const Pose T_C_B = T_W_C.inverse() * scenario.T_W_B;
+    out.measured.images.push_back({t_stamp, fmt::format("{:06d}.png", i)});
+    out.truth_camera_at_images.push_back({t_stamp, T_W_C});
+    out.truth_target_in_camera.push_back({t_stamp, T_C_B});
+    if (scenario.vision.kind != "oracle") continue;
+    if (!vision.in_view(scenario.camera, T_C_B)) {
+      ++out.not_delivered["target_not_in_view"];
+      continue;
+    }
+    out.measured.target_in_camera.push_back(
+        {t_stamp, perturb_pose(T_C_B, vision.noise, vision_translation, vision_rotation)});
+  }
+  return out;
+}
+
+namespace {
+
+std::string handeye_yaml(const Pose& T_H1_C, const Pose& T_H2_C) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "T_H1_C" << YAML::Value;
+  io::emit_pose(out, T_H1_C);
+  out << YAML::Key << "T_H2_C" << YAML::Value;
+  io::emit_pose(out, T_H2_C);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string kinematics_csv(const Trajectory& stamps, const std::vector<Kinematics>& kinematics) {
+  std::string out = "t_s,vx_W,vy_W,vz_W,ax_W,ay_W,az_W,wx_C,wy_C,wz_C,alphax_C,alphay_C,alphaz_C\n";
+  for (size_t i = 0; i < stamps.size(); ++i) {
+    const Kinematics& k = kinematics[i];
+    fmt::format_to(std::back_inserter(out), "{:.9f},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
+                   "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n",
+                   stamps[i].t_s, k.v_W.x(), k.v_W.y(), k.v_W.z(), k.a_W.x(), k.a_W.y(), k.a_W.z(),
+                   k.omega_F.x(), k.omega_F.y(), k.omega_F.z(), k.alpha_F.x(), k.alpha_F.y(),
+                   k.alpha_F.z());
+  }
+  return out;
+}
+
+std::string metadata_yaml(const SimulatedDataset& d, const Scenario& scenario) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "source" << YAML::Value << "simulation";
+  out << YAML::Key << "camstick_version" << YAML::Value << CAMSTICK_VERSION;
+  out << YAML::Key << "commit" << YAML::Value << CAMSTICK_GIT_COMMIT;
+  out << YAML::Key << "scenario_name" << YAML::Value << scenario.name;
+  out << YAML::Key << "scenario_file" << YAML::Value << scenario.file;
+  out << YAML::Key << "scenario_seed" << YAML::Value << scenario.seed;
+  out << YAML::Key << "dataset_index" << YAML::Value << d.index;
+  out << YAML::Key << "dataset_seed" << YAML::Value << d.seed;
+  out << YAML::Key << "duration_s" << YAML::Value << d.duration_s;
+  out << YAML::Key << "rates" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "tracking_hz" << YAML::Value << scenario.rates.tracking_hz;
+  out << YAML::Key << "camera_hz" << YAML::Value << scenario.rates.camera_hz;
+  out << YAML::EndMap;
+  out << YAML::Key << "camera" << YAML::Value;
+  io::emit_camera(out, scenario.camera);
+  out << YAML::Key << "stick" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "T_S_H1" << YAML::Value;
+  io::emit_pose(out, scenario.stick.T_S_H1);
+  out << YAML::Key << "T_S_H2" << YAML::Value;
+  io::emit_pose(out, scenario.stick.T_S_H2);
+  out << YAML::Key << "T_S_C" << YAML::Value;
+  io::emit_pose(out, scenario.stick.T_S_C);
+  out << YAML::EndMap;
+  out << YAML::Key << "tracker_noise_profile" << YAML::Value << scenario.tracker_noise.kind;
+  out << YAML::Key << "vision_profile" << YAML::Value << scenario.vision.kind;
+  out << YAML::Key << "not_delivered" << YAML::Value << YAML::BeginMap;
+  for (const auto& [reason, count] : d.not_delivered) out << YAML::Key << reason << YAML::Value << count;
+  out << YAML::EndMap;
+  out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << scenario.source_text;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace
+
+void write_dataset(const SimulatedDataset& d, const Scenario& scenario,
+                   const std::filesystem::path& dir) {
+  const std::string origin = fmt::format("camstick {} ({}), scenario {}, dataset {}, seed {}",
+                                         CAMSTICK_VERSION, CAMSTICK_GIT_COMMIT, scenario.name,
+                                         d.index, d.seed);
+  io::write_file_atomically(dir / "dataset.yaml", metadata_yaml(d, scenario));
+  io::write_tum(dir / "tracking/controller_1.tum", d.measured.controller_1, "measured T_W_H1; " + origin);
+  io::write_tum(dir / "tracking/controller_2.tum", d.measured.controller_2, "measured T_W_H2; " + origin);
+  io::write_tum(dir / "vision/target_in_camera.tum", d.measured.target_in_camera,
+                "measured T_C_B (" + scenario.vision.kind + " vision); " + origin);
+  io::write_file_atomically(dir / "images/images.csv", io::format_images_csv(d.measured.images));
+  io::write_tum(dir / "truth/controller_1.tum", d.truth_controller_1, "true T_W_H1; " + origin);
+  io::write_tum(dir / "truth/controller_2.tum", d.truth_controller_2, "true T_W_H2; " + origin);
+  io::write_tum(dir / "truth/camera.tum", d.truth_camera, "true T_W_C; " + origin);
+  io::write_tum(dir / "truth/camera_at_images.tum", d.truth_camera_at_images,
+                "true T_W_C at the image stamps' true exposure times; " + origin);
+  io::write_file_atomically(dir / "truth/camera_kinematics.csv",
+                            kinematics_csv(d.truth_camera, d.truth_camera_kinematics));
+  io::write_file_atomically(dir / "truth/handeye.yaml", handeye_yaml(d.T_H1_C, d.T_H2_C));
+  YAML::Emitter target;
+  target.SetDoublePrecision(17);
+  target << YAML::BeginMap << YAML::Key << "T_W_B" << YAML::Value;
+  io::emit_pose(target, d.T_W_B);
+  target << YAML::EndMap;
+  io::write_file_atomically(dir / "truth/target.yaml", std::string(target.c_str()) + "\n");
+}
+
+}  // namespace camstick::sim

@@ -1,0 +1,48 @@
+#pragma once
+/// The world generator: the stick moving along the scenario's motion, the two
+/// controllers measured through the tracker noise profile at the tracking rate, the
+/// image timestamps at the camera rate, and T_C_B ("oracle vision": the true target
+/// pose in the camera with the vision profile's noise) where the target is in view.
+/// It produces exactly what a driver produces (a time-ordered PoseStream, image stamps,
+/// target observations) plus the truth.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/io/dataset.h"
+#include "sim/motion.h"
+#include "sim/scenario.h"
+
+namespace camstick::sim {
+
+struct SimulatedDataset {
+  int index = 1;                    ///< 1-based dataset number within the scenario
+  std::uint64_t seed = 0;           ///< dataset seed (sim::dataset_seed)
+  double duration_s = 0.0;
+  /// What a driver would deliver: both controllers' measured samples in time order
+  /// (device 1 before device 2 at equal stamps), plus images and target observations.
+  Dataset measured;
+  /// Truth at the tracking stamps: T_W_S, T_W_H1, T_W_H2, T_W_C.
+  Trajectory truth_stick, truth_controller_1, truth_controller_2, truth_camera;
+  /// Truth at the true exposure times of the images: T_W_C and T_C_B.
+  Trajectory truth_camera_at_images, truth_target_in_camera;
+  /// Ground-truth camera kinematics at the tracking stamps.
+  std::vector<Kinematics> truth_camera_kinematics;
+  Pose T_H1_C = Pose::Identity(), T_H2_C = Pose::Identity(), T_W_B = Pose::Identity();
+  /// Samples or images the generator did not deliver, by reason (e.g. "dropout",
+  /// "target_not_in_view").
+  std::map<std::string, long> not_delivered;
+};
+
+/// Simulates dataset `index` (1-based) of the scenario.
+SimulatedDataset simulate(const Scenario& scenario, int index);
+
+/// Writes the dataset directory of DESIGN.md (every file atomically): dataset.yaml,
+/// tracking/, vision/, images/images.csv and truth/.
+void write_dataset(const SimulatedDataset& dataset, const Scenario& scenario,
+                   const std::filesystem::path& directory);
+
+}  // namespace camstick::sim
