@@ -1,0 +1,54 @@
+#include "experiments/common.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "core/io/atomic_file.h"
+
+namespace camstick::experiments {
+
+sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::string& file_name) {
+  sim::Scenario scenario = sim::load_scenario((options.scenario_dir / file_name).string());
+  if (options.seed) scenario.seed = *options.seed;
+  if (options.max_datasets > 0 && scenario.dataset_count > options.max_datasets) {
+    scenario.dataset_count = options.max_datasets;
+    scenario.durations_s.resize(options.max_datasets);
+  }
+  if (options.max_duration_s > 0.0) {
+    for (double& d : scenario.durations_s) d = std::min(d, options.max_duration_s);
+  }
+  return scenario;
+}
+
+void progress(const ReproduceOptions& options, const std::string& id, const std::string& message) {
+  if (options.progress) std::fprintf(stderr, "[%s] %s\n", id.c_str(), message.c_str());
+}
+
+std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }
+
+std::string plot_deviation_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
+                                     const std::string& title, const std::vector<TimeSeries>& series) {
+  const std::filesystem::path png = out_dir / png_name;
+  const std::filesystem::path csv = std::filesystem::path(png).replace_extension(".csv");
+  std::string text = "series,t_s,value\n";
+  for (size_t k = 0; k < series.size(); ++k) {
+    for (size_t i = 0; i < series[k].t_s.size(); ++i) {
+      fmt::format_to(std::back_inserter(text), "{},{:.6f},{:.9g}\n", k, series[k].t_s[i], series[k].values[i]);
+    }
+  }
+  io::write_file_atomically(csv, text);
+  std::string labels;
+  for (const TimeSeries& s : series) labels += " '" + s.label + "'";
+  const std::string command = fmt::format("'{}' '{}/experiments/plots/deviation_over_time.py' '{}' '{}' '{}'{}",
+                                          CAMSTICK_PYTHON, CAMSTICK_SOURCE_DIR, csv.string(), png.string(),
+                                          title, labels);
+  if (std::system(command.c_str()) != 0) {
+    throw std::runtime_error("figure " + png.string() + " failed: " + command);
+  }
+  return png_name;
+}
+
+}  // namespace camstick::experiments

@@ -1,0 +1,39 @@
+#pragma once
+/// Shared pieces of the experiments: loading a default scenario under the reproduce
+/// options, progress lines, number formatting for the Markdown tables, and the
+/// deviation-over-time figure of the paper (value over time with a 1-sigma band).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.h"
+#include "sim/scenario.h"
+
+namespace camstick::experiments {
+
+/// Loads options.scenario_dir / file_name and applies the options: seed override,
+/// max_duration_s (shortens every dataset) and max_datasets.
+sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::string& file_name);
+
+/// One progress line on stderr ("[E1] dataset 2/5 ..."), when options.progress.
+void progress(const ReproduceOptions& options, const std::string& id, const std::string& message);
+
+/// Fixed-point text of a number for the tables ("1.29").
+std::string fixed(double value, int decimals = 2);
+
+/// One curve of a deviation-over-time figure.
+struct TimeSeries {
+  std::string label;           ///< e.g. "distance deviation [mm]"
+  std::vector<double> t_s;     ///< time (s)
+  std::vector<double> values;  ///< deviation from the mean, in the unit of the label
+};
+
+/// Writes `out_dir/png_name` with one panel per series: the values over time, a gray
+/// 1-sigma band (sample std of the values) and a zero line, like the paper's figures.
+/// The data goes to `out_dir/<png stem>.csv` beside it; the plot is drawn by
+/// experiments/plots/deviation_over_time.py with /usr/bin/python3 (matplotlib). Throws
+/// std::runtime_error when the plot fails. Returns png_name.
+std::string plot_deviation_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
+                                     const std::string& title, const std::vector<TimeSeries>& series);
+
+}  // namespace camstick::experiments

@@ -1,0 +1,55 @@
+# The paper's simulated hand-eye calibration (Winkel et al. 2023, Sec. 4.2): the camera
+# keeps the three-marker target in view while the stick rotates about three axes;
+# controller and marker-pose noise both 1 mm and 0.1 deg per axis; 20 sets of 50 samples.
+#
+# Choices where the paper is silent (stated here and in the report):
+# - The calibration motion: the camera at 0.4-0.8 m from the target's corner, viewing
+#   direction swinging +-20 deg in azimuth and elevation about the corner's diagonal and
+#   rolling +-20 deg about the optical axis (so three rotation axes), periods 19-31 s.
+# - Rates, stick geometry and camera as in paper_square.yaml (see there).
+# - Five datasets of 140 s: 1077 images at 7.7 Hz, enough for 20 x 50 samples.
+name: paper_handeye
+description: Paper's simulated hand-eye calibration, tracker and vision noise 1 mm, 0.1 deg per axis.
+seed: 20230202
+datasets:
+  count: 5
+  durations_s: [140]
+rates:
+  tracking_hz: 250
+  camera_hz: 7.7
+stick:
+  T_S_H1: {t: [0.0, 0.263, 0.0], rpy_deg: [0.0, 0.0, 89.75]}
+  T_S_H2: {t: [0.0, -0.263, 0.0], rpy_deg: [0.0, 0.0, -89.75]}
+  T_S_C: {t: [0.0, 0.0, -0.9], rpy_deg: [-90.0, 0.0, -90.0]}
+motion:
+  type: handeye
+  look_at_B: [0.06, 0.06, 0.06]
+  view_direction_B: [1.0, 1.0, 0.8]
+  distance_range_m: [0.4, 0.8]
+  azimuth_amplitude_deg: 20.0
+  elevation_amplitude_deg: 20.0
+  roll_amplitude_deg: 20.0
+  periods_s: [19.0, 23.0, 29.0, 31.0]
+tracker_noise:
+  profile: paper
+  translation_sigma_m: 0.001
+  rotation_sigma_deg: 0.1
+vision:
+  profile: oracle
+  translation_sigma_m: 0.001
+  rotation_sigma_deg: 0.1
+# The target in a floor corner of the tank (2.2 m x 1 m, 0.8 m deep, floor at z = 0),
+# its axes along the corner's three edges, pointing into the tank.
+T_W_B: {t: [-1.1, -0.5, 0.0], rpy_deg: [0.0, 0.0, 0.0]}
+# Basler 1600x1200, 4.5 um pixels, 2.95 mm fisheye: f = 2.95 mm / 4.5 um = 655.6 px,
+# an equidistant model (OpenCV fisheye, distortion zero) giving about 143 deg / 106 deg
+# horizontal / vertical field of view, as the lens' data sheet states.
+camera:
+  width_px: 1600
+  height_px: 1200
+  fx_px: 655.6
+  fy_px: 655.6
+  cx_px: 799.5
+  cy_px: 599.5
+  distortion: [0.0, 0.0, 0.0, 0.0]
+  max_incidence_deg: 90.0
