@@ -35,12 +35,11 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
 # The commit is part of every result; a run is a function of scenario, seed and code.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CAMSTICK_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CAMSTICK_GIT_COMMIT)
-  set(CAMSTICK_GIT_COMMIT unknown)
-endif()
+add_custom_target(camstick_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUT=${CMAKE_BINARY_DIR}/generated/camstick_commit.h -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/camstick_commit.h
+  COMMENT "Recording the git commit")
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

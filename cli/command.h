@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <map>
 #include <string>
 
 namespace camstick::cli {
@@ -17,6 +18,11 @@ struct CommandRegistrar {
 
 /// Every registered setup, by subcommand name.
 const std::map<std::string, CommandSetup>& registered_commands();
+
+/// The command line of this run as "camstick ARGS..." (program path dropped, so that
+/// reports do not depend on where the binary lives); set once by main().
+const std::string& invoked_command_line();
+void set_invoked_command_line(int argc, char** argv);
 
 #define CAMSTICK_REGISTER_COMMAND(name, setup) \
   static const ::camstick::cli::CommandRegistrar camstick_command_##setup(name, setup)

@@ -6,12 +6,14 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
+#include "core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"camstick: ground-truth poses of an underwater camera from an external tracker,\n"
                "and the simulation testbed of that system (Winkel et al., PFG 2023)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(CAMSTICK_VERSION) + " (" CAMSTICK_GIT_COMMIT ")");
+  camstick::cli::set_invoked_command_line(argc, argv);
+  app.set_version_flag("--version", camstick::version() + " (" + camstick::git_commit() + ")");
   for (const auto& [name, setup] : camstick::cli::registered_commands()) setup(app);
   try {
     app.parse(argc, argv);

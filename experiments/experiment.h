@@ -27,6 +27,7 @@ struct ReproduceOptions {
   int max_datasets = 0;  ///< at most this many datasets per scenario (0 = all)
   bool figures = true;   ///< write PNG figures (needs /usr/bin/python3 with matplotlib)
   bool progress = true;  ///< progress lines on stderr
+  std::string command_line;  ///< the command that started the run, for the report
 };
 
 struct ExperimentResult {

@@ -10,6 +10,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/camera_yaml.h"
 #include "core/io/yaml_map.h"
+#include "core/version.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
 
@@ -163,8 +164,8 @@ std::string metadata_yaml(const SimulatedDataset& d, const Scenario& scenario) {
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
   out << YAML::Key << "source" << YAML::Value << "simulation";
-  out << YAML::Key << "camstick_version" << YAML::Value << CAMSTICK_VERSION;
-  out << YAML::Key << "commit" << YAML::Value << CAMSTICK_GIT_COMMIT;
+  out << YAML::Key << "camstick_version" << YAML::Value << version();
+  out << YAML::Key << "commit" << YAML::Value << git_commit();
   out << YAML::Key << "scenario_name" << YAML::Value << scenario.name;
   out << YAML::Key << "scenario_file" << YAML::Value << scenario.file;
   out << YAML::Key << "scenario_seed" << YAML::Value << scenario.seed;
@@ -200,7 +201,7 @@ std::string metadata_yaml(const SimulatedDataset& d, const Scenario& scenario) {
 void write_dataset(const SimulatedDataset& d, const Scenario& scenario,
                    const std::filesystem::path& dir) {
   const std::string origin = fmt::format("camstick {} ({}), scenario {}, dataset {}, seed {}",
-                                         CAMSTICK_VERSION, CAMSTICK_GIT_COMMIT, scenario.name,
+                                         version(), git_commit(), scenario.name,
                                          d.index, d.seed);
   io::write_file_atomically(dir / "dataset.yaml", metadata_yaml(d, scenario));
   io::write_tum(dir / "tracking/controller_1.tum", d.measured.controller_1, "measured T_W_H1; " + origin);

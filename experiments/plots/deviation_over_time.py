@@ -28,9 +28,13 @@ def main() -> None:
         n = len(v)
         mean = sum(v) / n if n else 0.0
         std = (sum((x - mean) ** 2 for x in v) / (n - 1)) ** 0.5 if n > 1 else 0.0
-        ax.axhspan(mean - std, mean + std, color="0.85", label=f"1-sigma ({std:.3g})")
-        ax.plot(t, v, linewidth=0.5, color="tab:blue")
-        ax.axhline(mean, color="k", linewidth=0.6)
+        # Dense series hide a band drawn behind them: the band goes on top, translucent,
+        # with its edges dashed.
+        ax.plot(t, v, linewidth=0.3, color="tab:blue", zorder=1)
+        ax.axhspan(mean - std, mean + std, color="0.5", alpha=0.45, zorder=2, label=f"1-sigma ({std:.3g})")
+        for edge in (mean - std, mean + std):
+            ax.axhline(edge, color="0.2", linewidth=0.6, linestyle="--", zorder=3)
+        ax.axhline(mean, color="k", linewidth=0.6, zorder=3)
         ax.set_ylabel(label)
         ax.legend(loc="upper right", fontsize=7)
         ax.grid(True, linewidth=0.3)
