@@ -49,6 +49,23 @@ class CubicBSpline {
   bool periodic_;
 };
 
+/// Knot interval (s) that makes the mean speed of the spline through `points` equal to
+/// `speed_m_s`: the rounded corners are shorter than the polygon, so the knot interval
+/// is set from the spline's own length (measured over one period at unit knot interval).
+double knot_interval_for_mean_speed(const std::vector<Eigen::Vector3d>& points, bool periodic, double speed_m_s) {
+  const CubicBSpline unit(points, 1.0, periodic);
+  const long knots = periodic ? static_cast<long>(points.size()) : 2 * static_cast<long>(points.size()) - 2;
+  const int steps_per_knot = 200;
+  double length = 0.0;
+  Eigen::Vector3d previous = unit(0.0);
+  for (long k = 1; k <= knots * steps_per_knot; ++k) {
+    const Eigen::Vector3d p = unit(static_cast<double>(k) / steps_per_knot);
+    length += (p - previous).norm();
+    previous = p;
+  }
+  return length / (static_cast<double>(knots) * speed_m_s);
+}
+
 /// Samples a polyline at (nearly) equal spacing <= `spacing_m`, keeping every vertex.
 std::vector<Eigen::Vector3d> resample_polyline(const std::vector<Eigen::Vector3d>& vertices,
                                                double spacing_m, bool closed, double& step_m) {
@@ -130,7 +147,8 @@ std::unique_ptr<Motion> make_square(io::YamlMap& m) {
       center + Eigen::Vector3d(h, h, 0), center + Eigen::Vector3d(-h, h, 0)};
   double step = 0.0;
   auto points = resample_polyline(corners, corner, true, step);
-  return std::make_unique<SplineMotion>("square", CubicBSpline(points, step / speed, true), attitude);
+  const double knot_interval = knot_interval_for_mean_speed(points, true, speed);
+  return std::make_unique<SplineMotion>("square", CubicBSpline(points, knot_interval, true), attitude);
 }
 
 std::unique_ptr<Motion> make_lawnmower(io::YamlMap& m) {
@@ -152,8 +170,8 @@ std::unique_ptr<Motion> make_lawnmower(io::YamlMap& m) {
   }
   double step = 0.0;
   auto points = resample_polyline(vertices, corner, false, step);
-  return std::make_unique<SplineMotion>("lawnmower", CubicBSpline(points, step / speed, false),
-                                        attitude);
+  const double knot_interval = knot_interval_for_mean_speed(points, false, speed);
+  return std::make_unique<SplineMotion>("lawnmower", CubicBSpline(points, knot_interval, false), attitude);
 }
 
 /// A smooth random scan: each axis is a sum of three sinusoids with seeded frequencies

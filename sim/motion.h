@@ -1,11 +1,13 @@
 #pragma once
 /// Motions of the stick: smooth (C2 or better) trajectories T_W_S(t) of the stick body
 /// frame S in the world W, built from the scenario's `motion:` section. Types:
-/// - `square`: the paper's evaluation square (edge ~1 m, rounded corners, constant
-///   speed on the edges, e.g. 56.8 mm/s), with sinusoidal rotations about all three axes;
+/// - `square`: the paper's evaluation square (edge ~1 m, rounded corners, a mean speed
+///   of e.g. 56.8 mm/s, constant on the edges), with sinusoidal rotations about all
+///   three axes;
 /// - `handeye`: the calibration motion: the camera keeps the target in view at 0.3-1 m
 ///   while rotating about three axes;
-/// - `lawnmower`: parallel lanes over the tank, as AUV surveys fly them;
+/// - `lawnmower`: parallel lanes over the tank, as AUV surveys fly them (mean speed
+///   given), back and forth;
 /// - `free_scan`: a smooth random 3D scan of the tank volume;
 /// - `static`: the stick at rest (for noise studies).
 /// Velocities and accelerations are ground truth too (kinematics()).

@@ -1,0 +1,86 @@
+#include "core/io/dataset.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/calibration_file.h"
+#include "core/io/tum.h"
+#include "tests/support/random_poses.h"
+#include "tests/support/temp_dir.h"
+
+namespace camstick {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ImagesCsv, RoundTripAndStrictness) {
+  const std::vector<ImageStamp> images = {{0.1, "000000.png"}, {0.23, "000001.png"}};
+  const auto back = io::parse_images_csv(io::format_images_csv(images), "images.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].file, "000001.png");
+  EXPECT_NEAR(back[1].t_s, 0.23, 1e-12);
+  EXPECT_THROW(io::parse_images_csv("t,file\n", "images.csv"), InputError);
+  try {
+    io::parse_images_csv("timestamp_s,file\n0.2,a.png\n0.1,b.png\n", "images.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("images.csv:3: timestamp 0.100000000 after 0.200000000"));
+  }
+}
+
+TEST(Dataset, PoseStreamMergesBothControllersInTimeOrder) {
+  Dataset d;
+  d.controller_1 = {{0.0, Pose::Identity()}, {0.2, Pose::Identity()}};
+  d.controller_2 = {{0.0, Pose::Identity()}, {0.1, Pose::Identity()}, {0.3, Pose::Identity()}};
+  const auto stream = d.pose_stream();
+  ASSERT_EQ(stream.size(), 5u);
+  const std::vector<std::pair<double, int>> expected = {{0.0, 1}, {0.0, 2}, {0.1, 2}, {0.2, 1}, {0.3, 2}};
+  for (size_t i = 0; i < stream.size(); ++i) {
+    EXPECT_EQ(stream[i].t_s, expected[i].first);
+    EXPECT_EQ(stream[i].device, expected[i].second);
+  }
+}
+
+TEST(Dataset, MissingTrackingFileIsNamed) {
+  testing::TempDir dir;
+  io::write_file_atomically(dir.path() / "dataset.yaml", "source: recording\n");
+  io::write_tum(dir.path() / "tracking/controller_1.tum", {{0.0, Pose::Identity()}});
+  try {
+    io::load_dataset(dir.path());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("tracking/controller_2.tum: cannot open"));
+  }
+  EXPECT_THROW(io::load_dataset(dir.path() / "nope"), InputError);
+}
+
+TEST(CalibrationFile, RoundTrip) {
+  testing::TempDir dir;
+  std::mt19937_64 rng(41);
+  CalibrationFile c;
+  c.T_H1_C = testing::random_pose(rng);
+  c.T_H2_C = testing::random_pose(rng);
+  c.T_W_B = testing::random_pose(rng);
+  Matrix6d cov = Matrix6d::Random();
+  c.covariance_H1_C = cov * cov.transpose();
+  c.samples_used = 1000;
+  c.samples_rejected = 7;
+  c.rejection_reasons = {{"small_rotation", 5}, {"tracking_gap", 2}};
+  c.method = "tsai+combination";
+  io::write_calibration(dir.path() / "handeye.yaml", c);
+  const CalibrationFile back = io::read_calibration(dir.path() / "handeye.yaml");
+  EXPECT_LT((back.T_H1_C.matrix() - c.T_H1_C.matrix()).norm(), 1e-14);
+  EXPECT_LT((back.T_H2_C.matrix() - c.T_H2_C.matrix()).norm(), 1e-14);
+  ASSERT_TRUE(back.T_W_B.has_value());
+  ASSERT_TRUE(back.covariance_H1_C.has_value());
+  EXPECT_LT((*back.covariance_H1_C - *c.covariance_H1_C).norm(), 1e-14);
+  EXPECT_FALSE(back.covariance_H2_C.has_value());
+  EXPECT_EQ(back.samples_used, 1000);
+  EXPECT_EQ(back.rejection_reasons, c.rejection_reasons);
+  EXPECT_EQ(back.method, c.method);
+}
+
+}  // namespace
+}  // namespace camstick

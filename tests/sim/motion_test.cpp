@@ -1,0 +1,104 @@
+#include "sim/motion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/geometry/so3.h"
+#include "tests/support/scenario_text.h"
+
+namespace camstick::sim {
+namespace {
+
+Scenario load(const std::string& file) {
+  return parse_scenario(testing::scenario_text(file), file);
+}
+
+TEST(Motion, SquareRunsAtThePapersSpeedOnItsEdges) {
+  const Scenario s = load("paper_square.yaml");
+  const auto motion = make_motion(s, 1);
+  // speed_m_s is the mean speed, as the paper's 56.8 mm/s is (measured by 100 Hz chords:
+  // their shortfall against the arc is below 1e-6 relative).
+  EXPECT_NEAR(mean_speed(*motion, 4.0 / 0.0568), 0.0568, 1e-4 * 0.0568);
+  // The corners are slower, so the straight edges run a little faster, at one constant
+  // speed (four collinear equally spaced control points): mid-edge equals quarter-edge.
+  const double lap_s = 4.0 / 0.0568;
+  const double v_mid = kinematics(*motion, lap_s / 8.0).v_W.norm();
+  EXPECT_GT(v_mid, 0.0568);
+  EXPECT_LT(v_mid, 1.05 * 0.0568);
+  EXPECT_NEAR(kinematics(*motion, lap_s / 8.0 * 0.8).v_W.norm(), v_mid, 1e-9);
+  // Edge about 1 m: the path spans [-0.5, 0.5] in x and y, up to the corner rounding.
+  double x_min = 1e9, x_max = -1e9;
+  for (double t = 0; t < 75; t += 0.05) {
+    const double x = motion->T_W_S(t).translation().x();
+    x_min = std::min(x_min, x);
+    x_max = std::max(x_max, x);
+  }
+  EXPECT_NEAR(x_max - x_min, 1.0, 0.05);
+}
+
+TEST(Motion, VelocityAndAccelerationAreContinuousAcrossKnots) {
+  for (const char* file : {"paper_square.yaml", "paper_handeye.yaml"}) {
+    const Scenario s = load(file);
+    const auto motion = make_motion(s, 1);
+    // The square's knots are every 0.1 m / 0.0568 m/s = 1.76 s; probe a dense grid so
+    // that knots are straddled. A C1-only path would jump by v^2/r ~ 0.03 m/s^2 at the
+    // corners; continuity here is at the level of the 5-point stencil's error (1e-5).
+    double max_jump = 0.0;
+    for (double t = 0.01; t < 30.0; t += 0.0137) {
+      const Kinematics a = kinematics(*motion, t - 1e-4), b = kinematics(*motion, t + 1e-4);
+      max_jump = std::max(max_jump, (a.a_W - b.a_W).norm());
+      EXPECT_LT((a.v_W - b.v_W).norm(), 1e-4) << file << " t=" << t;
+    }
+    EXPECT_LT(max_jump, 1e-3) << file;
+  }
+}
+
+TEST(Motion, KinematicsIntegrateToThePoses) {
+  const Scenario s = load("paper_square.yaml");
+  const auto motion = make_motion(s, 1);
+  const Pose T_S_C = s.stick.T_S_C;
+  // Trapezoidal integration over 1 ms of v and omega must reproduce the pose change to
+  // O(dt^3) ~ 1e-9 relative.
+  for (double t = 1.0; t < 60.0; t += 3.1) {
+    const double dt = 1e-3;
+    const Kinematics k0 = kinematics(*motion, t, T_S_C), k1 = kinematics(*motion, t + dt, T_S_C);
+    const Eigen::Vector3d dp = 0.5 * (k0.v_W + k1.v_W) * dt;
+    EXPECT_LT((k1.T_W_F.translation() - k0.T_W_F.translation() - dp).norm(), 1e-10);
+    const Eigen::Vector3d dphi = so3::log(k0.T_W_F.linear().transpose() * k1.T_W_F.linear());
+    EXPECT_LT((dphi - 0.5 * (k0.omega_F + k1.omega_F) * dt).norm(), 1e-9);
+    EXPECT_LT((k1.v_W - k0.v_W - 0.5 * (k0.a_W + k1.a_W) * dt).norm(), 1e-8);
+  }
+}
+
+TEST(Motion, SquareRotatesAboutAllThreeAxes) {
+  const Scenario s = load("paper_square.yaml");
+  const auto motion = make_motion(s, 1);
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (double t = 0; t < 120; t += 0.1) peak = peak.cwiseMax(kinematics(*motion, t).omega_F.cwiseAbs());
+  // Amplitudes 5, 5, 10 deg with periods 23, 29, 37 s: peak rates near 2 pi A / P.
+  EXPECT_GT(peak.minCoeff(), 0.5 * 2 * M_PI * (5.0 * M_PI / 180) / 37.0);
+}
+
+TEST(Motion, HandEyeMotionKeepsTheTargetAtRangeWhileRotatingAboutThreeAxes) {
+  const Scenario s = load("paper_handeye.yaml");
+  const auto motion = make_motion(s, 1);
+  const Eigen::Vector3d target_W = s.T_W_B * Eigen::Vector3d(0.06, 0.06, 0.06);
+  Eigen::Vector3d min_rotation = Eigen::Vector3d::Constant(1e9), max_rotation = -min_rotation;
+  const Eigen::Matrix3d R0 = (motion->T_W_S(0) * s.stick.T_S_C).linear();
+  for (double t = 0; t < 140; t += 0.13) {
+    const Pose T_W_C = motion->T_W_S(t) * s.stick.T_S_C;
+    const Eigen::Vector3d p_C = T_W_C.inverse() * target_W;
+    EXPECT_GE(p_C.norm(), 0.4 - 1e-9);
+    EXPECT_LE(p_C.norm(), 0.8 + 1e-9);
+    EXPECT_NEAR(p_C.normalized().z(), 1.0, 1e-9) << "the camera looks at the target";
+    const Eigen::Vector3d phi = so3::log(R0.transpose() * T_W_C.linear());
+    min_rotation = min_rotation.cwiseMin(phi);
+    max_rotation = max_rotation.cwiseMax(phi);
+  }
+  // +-20 deg of azimuth, elevation and roll: each camera axis sweeps more than 20 deg.
+  EXPECT_GT((max_rotation - min_rotation).minCoeff() * 180 / M_PI, 20.0);
+}
+
+}  // namespace
+}  // namespace camstick::sim

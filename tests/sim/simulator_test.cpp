@@ -1,0 +1,133 @@
+#include "sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/geometry/se3.h"
+#include "core/io/atomic_file.h"
+#include "core/io/dataset.h"
+#include "tests/support/scenario_text.h"
+#include "tests/support/temp_dir.h"
+
+namespace camstick::sim {
+namespace {
+
+Scenario short_scenario(const std::string& file, double duration_s) {
+  std::string text = testing::scenario_text(file);
+  Scenario s = parse_scenario(text, file);
+  for (double& d : s.durations_s) d = duration_s;
+  return s;
+}
+
+std::map<std::string, std::string> read_tree(const std::filesystem::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (entry.is_regular_file()) files[entry.path().lexically_relative(root).string()] = io::read_file(entry.path());
+  }
+  return files;
+}
+
+TEST(Simulator, SameSeedGivesAByteIdenticalDatasetDirectory) {
+  testing::TempDir dir;
+  const Scenario s = short_scenario("paper_handeye.yaml", 8.0);
+  write_dataset(simulate(s, 1), s, dir.path() / "a");
+  write_dataset(simulate(s, 1), s, dir.path() / "b");
+  const auto a = read_tree(dir.path() / "a"), b = read_tree(dir.path() / "b");
+  EXPECT_EQ(a.size(), 12u);  // dataset.yaml, 2 tracking, 1 vision, images.csv, 7 truth
+  EXPECT_TRUE(a == b) << "two runs with one seed differ";
+  Scenario other = s;
+  other.seed += 1;
+  write_dataset(simulate(other, 1), other, dir.path() / "c");
+  EXPECT_NE(read_tree(dir.path() / "c").at("tracking/controller_1.tum"), a.at("tracking/controller_1.tum"));
+}
+
+TEST(Simulator, WrittenDatasetLoadsBack) {
+  testing::TempDir dir;
+  const Scenario s = short_scenario("paper_handeye.yaml", 5.0);
+  const SimulatedDataset d = simulate(s, 1);
+  write_dataset(d, s, dir.path());
+  const Dataset back = io::load_dataset(dir.path());
+  EXPECT_EQ(back.controller_1.size(), d.measured.controller_1.size());
+  EXPECT_EQ(back.target_in_camera.size(), d.measured.target_in_camera.size());
+  EXPECT_EQ(back.images.size(), d.measured.images.size());
+  ASSERT_TRUE(back.truth && back.camera);
+  EXPECT_LT((back.truth->T_H1_C.matrix() - d.T_H1_C.matrix()).norm(), 1e-14);
+  EXPECT_EQ(back.camera->width_px, 1600);
+  EXPECT_EQ(back.tracking_hz, 250.0);
+}
+
+TEST(Simulator, PaperNoiseHasTheStatedSigmaPerAxisInTheBodyFrame) {
+  const Scenario s = short_scenario("paper_square.yaml", 40.0);  // 10001 samples per controller
+  const SimulatedDataset d = simulate(s, 1);
+  ASSERT_EQ(d.measured.controller_1.size(), d.truth_controller_1.size());
+  std::vector<Vector6d> errors;
+  for (size_t k = 0; k < d.truth_controller_1.size(); ++k) {
+    errors.push_back(se3::log(d.truth_controller_1[k].pose.inverse() * d.measured.controller_1[k].pose));
+  }
+  Vector6d mean = Vector6d::Zero(), var = Vector6d::Zero();
+  for (const auto& e : errors) mean += e;
+  mean /= errors.size();
+  for (const auto& e : errors) var += (e - mean).cwiseAbs2();
+  var /= errors.size() - 1;
+  const double n = errors.size();
+  // Standard error of a sample std is sigma / sqrt(2n) (1.1 % here); of a mean sigma/sqrt(n).
+  // log() of a 0.1 deg rotation differs from rho by O(phi rho), far below these.
+  for (int k = 0; k < 6; ++k) {
+    const double sigma = k < 3 ? 0.001 : 0.1 * M_PI / 180.0;
+    EXPECT_NEAR(std::sqrt(var[k]), sigma, 4.0 * sigma / std::sqrt(2.0 * n)) << "axis " << k;
+    EXPECT_NEAR(mean[k], 0.0, 4.0 * sigma / std::sqrt(n)) << "axis " << k;
+  }
+  // Independent streams: the two controllers' noise is uncorrelated.
+  double correlation = 0.0;
+  for (size_t k = 0; k < d.truth_controller_2.size(); ++k) {
+    const Vector6d e2 = se3::log(d.truth_controller_2[k].pose.inverse() * d.measured.controller_2[k].pose);
+    correlation += errors[k][0] * e2[0];
+  }
+  correlation /= n * 1e-6;
+  EXPECT_LT(std::abs(correlation), 4.0 / std::sqrt(n));
+}
+
+TEST(Simulator, TruthIsConsistentWithTheStickGeometry) {
+  const Scenario s = short_scenario("paper_square.yaml", 3.0);
+  const SimulatedDataset d = simulate(s, 1);
+  for (size_t k = 0; k < d.truth_camera.size(); k += 50) {
+    const Pose T_W_C_via_1 = d.truth_controller_1[k].pose * d.T_H1_C;
+    const Pose T_W_C_via_2 = d.truth_controller_2[k].pose * d.T_H2_C;
+    EXPECT_LT((T_W_C_via_1.matrix() - d.truth_camera[k].pose.matrix()).norm(), 1e-12);
+    EXPECT_LT((T_W_C_via_2.matrix() - d.truth_camera[k].pose.matrix()).norm(), 1e-12);
+  }
+  // Image stamps at 7.7 Hz inside the tracking span, with the truth at each.
+  EXPECT_EQ(d.measured.images.size(), d.truth_camera_at_images.size());
+  for (size_t i = 1; i < d.measured.images.size(); ++i) {
+    EXPECT_NEAR(d.measured.images[i].t_s - d.measured.images[i - 1].t_s, 1.0 / 7.7, 1e-12);
+  }
+}
+
+TEST(Simulator, NoNoiseProfileMeasuresTheTruth) {
+  Scenario s = parse_scenario(
+      testing::replaced(testing::scenario_text("paper_handeye.yaml"),
+                        "tracker_noise:\n  profile: paper\n  translation_sigma_m: 0.001\n  rotation_sigma_deg: 0.1",
+                        "tracker_noise:\n  profile: none"),
+      "none.yaml");
+  s.durations_s[0] = 2.0;
+  const SimulatedDataset d = simulate(s, 1);
+  for (size_t k = 0; k < d.truth_controller_2.size(); ++k) {
+    EXPECT_EQ(d.measured.controller_2[k].pose.matrix(), d.truth_controller_2[k].pose.matrix());
+  }
+}
+
+TEST(Simulator, ImageTimeOffsetShiftsTheStampsNotTheExposures) {
+  Scenario s = short_scenario("paper_handeye.yaml", 3.0);
+  const SimulatedDataset without = simulate(s, 1);
+  s.rates.camera_time_offset_s = 0.004;
+  const SimulatedDataset with = simulate(s, 1);
+  ASSERT_EQ(with.measured.images.size(), without.measured.images.size());
+  for (size_t i = 0; i < with.measured.images.size(); ++i) {
+    EXPECT_NEAR(with.measured.images[i].t_s - without.measured.images[i].t_s, 0.004, 1e-12);
+    EXPECT_EQ(with.truth_camera_at_images[i].pose.matrix(), without.truth_camera_at_images[i].pose.matrix());
+  }
+}
+
+}  // namespace
+}  // namespace camstick::sim

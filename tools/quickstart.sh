@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The README's quick start on a fresh Debian 12 machine:
+#   tools/quickstart.sh reproduce   install what is missing, build, run `camstick reproduce`
+#   tools/quickstart.sh test        install what is missing, build, run the whole test suite
+#   tools/quickstart.sh bench       install what is missing, build, run the benchmarks
+# Works as root and with sudo. Installs only the Debian packages that are missing.
+set -euo pipefail
+
+mode=${1:-reproduce}
+case "$mode" in reproduce|test|bench) ;; *)
+  echo "usage: $0 reproduce|test|bench" >&2; exit 2 ;;
+esac
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${CAMSTICK_BUILD_DIR:-$here/build}
+
+packages=(
+  build-essential cmake ninja-build git pkg-config ccache
+  libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libosmesa6-dev
+  libbullet-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
+  nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-geometry-msgs-dev
+  libgeometry-msgs-dev libsensor-msgs-dev catkin ros-core python3-rostopic
+  python3-rosbag python3-geometry-msgs python3-sensor-msgs python3-tf2-msgs
+  python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+  echo "quickstart: installing ${#missing[@]} missing Debian packages: ${missing[*]}"
+  "${sudo[@]}" apt-get update
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc)
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
+cmake --build "$build" -j "$jobs"
+
+cd "$here"
+case "$mode" in
+  reproduce) "$build/cli/camstick" reproduce --out results ;;
+  test) ctest --test-dir "$build" --output-on-failure -j "$jobs" ;;
+  bench) "$build/bench/camstick_bench" --benchmark_out=results/bench.json --benchmark_out_format=json ;;
+esac
