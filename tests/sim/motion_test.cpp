@@ -17,9 +17,9 @@ Scenario load(const std::string& file) {
 TEST(Motion, SquareRunsAtThePapersSpeedOnItsEdges) {
   const Scenario s = load("paper_square.yaml");
   const auto motion = make_motion(s, 1);
-  // speed_m_s is the mean speed, as the paper's 56.8 mm/s is (measured by 100 Hz chords:
-  // their shortfall against the arc is below 1e-6 relative).
-  EXPECT_NEAR(mean_speed(*motion, 4.0 / 0.0568), 0.0568, 1e-4 * 0.0568);
+  // speed_m_s is the mean speed, as the paper's 56.8 mm/s is. Over ten laps a partial
+  // lap moves the mean by at most (corner slow-down 2.6 %) / 10; allow 0.5 %.
+  EXPECT_NEAR(mean_speed(*motion, 10 * 4.0 / 0.0568), 0.0568, 0.005 * 0.0568);
   // The corners are slower, so the straight edges run a little faster, at one constant
   // speed (four collinear equally spaced control points): mid-edge equals quarter-edge.
   const double lap_s = 4.0 / 0.0568;
