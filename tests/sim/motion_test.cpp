@@ -102,3 +102,39 @@ TEST(Motion, HandEyeMotionKeepsTheTargetAtRangeWhileRotatingAboutThreeAxes) {
 
 }  // namespace
 }  // namespace camstick::sim
+
+namespace camstick::sim {
+namespace {
+
+TEST(Motion, UnderwaterSurveysStayInTheirBoxesAtTheirSpeed) {
+  {
+    const Scenario s = load("underwater_lawnmower.yaml");
+    const auto motion = make_motion(s, 1);
+    for (double t = 0; t < 400; t += 0.25) {
+      const Eigen::Vector3d p = motion->T_W_S(t).translation();
+      // A B-spline stays in the convex hull of its control points: the lanes' box.
+      EXPECT_GE(p.x(), -0.8 - 1e-9);
+      EXPECT_LE(p.x(), 0.8 + 1e-9);
+      EXPECT_GE(p.y(), -0.3 - 1e-9);
+      EXPECT_LE(p.y(), 0.3 + 1e-9);
+      EXPECT_NEAR(p.z(), 1.25, 1e-9);
+    }
+    // One full there-and-back takes 2 x (5 lanes x 1.6 m + 4 x 0.15 m) / 0.0568 m/s = 303 s.
+    EXPECT_NEAR(mean_speed(*motion, 2 * 8.6 / 0.0568), 0.0568, 0.005 * 0.0568);
+  }
+  {
+    const Scenario s = load("underwater_free_scan.yaml");
+    const auto a = make_motion(s, 1), b = make_motion(s, 2);
+    for (double t = 0; t < 260; t += 0.5) {
+      const Eigen::Vector3d p = a->T_W_S(t).translation() - Eigen::Vector3d(0, 0, 1.3);
+      EXPECT_LE(std::abs(p.x()), 0.6 + 1e-12);
+      EXPECT_LE(std::abs(p.y()), 0.25 + 1e-12);
+      EXPECT_LE(std::abs(p.z()), 0.12 + 1e-12);
+    }
+    // The scan is drawn from the dataset seed: two datasets move differently.
+    EXPECT_GT((a->T_W_S(50).translation() - b->T_W_S(50).translation()).norm(), 1e-3);
+  }
+}
+
+}  // namespace
+}  // namespace camstick::sim
