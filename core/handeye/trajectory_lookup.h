@@ -1,0 +1,24 @@
+#pragma once
+/// The pose of a tracking trajectory at an arbitrary time: the sample itself at an exact
+/// stamp, otherwise linear translation and slerp between the samples just before and
+/// just after (interpolate_decoupled), provided they are at most max_gap_s apart.
+#include "core/io/tum.h"
+
+namespace camstick::handeye {
+
+enum class LookupStatus {
+  kOk,
+  kMissing,    ///< t_s before the first or after the last sample
+  kGap,        ///< the neighbours are more than max_gap_s apart
+  kNonFinite,  ///< a neighbour has non-finite entries
+};
+
+struct Lookup {
+  LookupStatus status = LookupStatus::kMissing;
+  Pose T = Pose::Identity();  ///< valid when status == kOk (m)
+};
+
+/// Looks up `trajectory` (increasing stamps, s) at t_s (s).
+Lookup pose_at(const Trajectory& trajectory, double t_s, double max_gap_s);
+
+}  // namespace camstick::handeye
