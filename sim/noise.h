@@ -2,8 +2,11 @@
 /// Tracker noise profiles: a registry of models that turn a true controller pose into a
 /// measured one. `none` passes the truth; `paper` adds zero-mean Gaussian noise per axis
 /// as a body-frame perturbation T_meas = T_true * exp([rho; phi]) (default 1 mm and
-/// 0.1 deg). Later profiles (drift, outliers, dropouts, lighthouse model) are added to
-/// the registry in sim/noise_registry.cpp; each draws only from its own named streams.
+/// 0.1 deg); `drift` adds a body-frame random-walk bias (translation_walk_m_per_sqrt_s,
+/// rotation_walk_deg_per_sqrt_s); `outliers` adds jumps of fixed size (jump_translation_m,
+/// jump_rotation_deg) with a per-sample probability; `dropouts` withholds samples in
+/// exponentially distributed outages (mean_time_between_s, mean_duration_s). Profiles
+/// live in sim/noise_registry.cpp; each draws only from its own named streams.
 #include <functional>
 #include <map>
 #include <memory>
