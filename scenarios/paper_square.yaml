@@ -60,3 +60,43 @@ camera:
   cy_px: 599.5
   distortion: [0.0, 0.0, 0.0, 0.0]
   max_incidence_deg: 90.0
+# Fusion (core/fusion; read strictly by core/fusion/fusion_yaml.h). The paper states no
+# filter parameters: these are our choices, each with its reason.
+fusion:
+  # Noise assumed for a controller sample without its own covariance: the tracker model
+  # above (1 mm, 0.1 deg per axis), propagated to the camera through the lever arm.
+  controller_noise: {translation_sigma_m: 0.001, rotation_sigma_deg: 0.1}
+  # The motion at the first sample is unknown: 0.5 m/s, 30 deg/s and 1 m/s^2 are far above
+  # what the hand-held stick does, so the first second is not overconfident.
+  initial_sigma: {velocity_m_s: 0.5, angular_velocity_deg_s: 30.0, acceleration_m_s2: 1.0}
+  # No accepted sample for 0.1 s (25 tracking intervals): the output is flagged invalid.
+  timeout_s: 0.1
+  # Every sample gated for 0.25 s: the state, not the data, is wrong; restart from the data.
+  reinitialize_after_s: 0.25
+  # Both controllers share the tracking stamps; half a 250 Hz interval of tolerance.
+  average_max_skew_s: 0.002
+  paper_ukf:
+    # Wan and van der Merwe's values for Gaussian priors (robot_localization's defaults too).
+    alpha: 0.001
+    beta: 2.0
+    kappa: 0.0
+    # Q = diag(...) * dt, state order [p, q_xyz, v, angular velocity, a]: the template of
+    # ROS robot_localization's UKF (the common ROS UKF, whose 15-D state the paper's
+    # matches): x y z 0.05 0.05 0.06 m^2/s; roll pitch yaw 0.03 0.03 0.06 rad^2/s divided
+    # by 4, as the quaternion's vector part is half the angle; v 0.025 0.025 0.04; angular
+    # velocity 0.01 0.01 0.02; acceleration 0.01 0.01 0.015.
+    process_noise_per_s: [0.05, 0.05, 0.06, 0.0075, 0.0075, 0.015, 0.025, 0.025, 0.04,
+                          0.01, 0.01, 0.02, 0.01, 0.01, 0.015]
+  eskf:
+    # White jerk and white angular acceleration stand for the motion the model leaves out.
+    # Here the camera's rms jerk is about 7 mm/s^3 and its rms angular acceleration
+    # 3.8 mrad/s^2 per axis, changing within a fraction of a second at the corners, so
+    # sigma^2 x tau is of order 1e-5 to 1e-4. In that range we took the values for which
+    # the filter is consistent on dataset 1 (mean NEES 6, experiment E4); the error is
+    # flat within a few per cent over two decades around them (E4's sweep).
+    jerk_psd_m2_s5: 3.0e-5
+    angular_acceleration_psd_rad2_s3: 1.0e-5
+    # Keep 99.99 % of chi-square(6) (threshold 27.9): about one good sample in 10^4 is
+    # refused (3 a minute at 2 x 250 Hz), while a controller jump of 2 cm or 1 deg
+    # (squared Mahalanobis distance above 100) is always refused.
+    gate_probability: 0.9999

@@ -1,0 +1,59 @@
+#pragma once
+/// The interface every camera-pose filter implements (the paper's UKF, the error-state
+/// filter, the single-controller and average baselines), so that the streaming fusion,
+/// `camstick fuse`, the experiments and the benchmarks drive them the same way:
+///   predict(t) once per new stamp, update(z) for each camera measurement at that stamp,
+///   estimate(t) for the camera pose T_W_C at any t >= time_s() (predicted on a copy).
+/// Filters are value-like: clone() allocates once, assign() copies state without
+/// allocating (for the history of the streaming fusion). Times in s.
+#include <memory>
+#include <string>
+
+#include "core/fusion/camera_measurement.h"
+
+namespace camstick::fusion {
+
+/// The camera pose of a filter at one time, with the covariance of a body-frame
+/// perturbation [rho (m); phi (rad)]: T_W_C_true = T_W_C * exp(xi), xi ~ N(0, covariance).
+struct CameraEstimate {
+  double t_s = 0.0;
+  Pose T_W_C = Pose::Identity();
+  Matrix6d covariance = Matrix6d::Identity();
+  /// False when the output must not be used: no measurement yet, or none accepted for
+  /// longer than the timeout (see status).
+  bool valid = false;
+  enum class Status { kValid, kNotInitialized, kTimedOut, kBeyondHistory } status = Status::kNotInitialized;
+};
+
+const char* to_string(CameraEstimate::Status status);
+
+/// What update() did with a measurement.
+struct UpdateOutcome {
+  enum class Status { kInitialized, kAccepted, kGated, kNotUsed } status = Status::kAccepted;
+  double mahalanobis2 = 0.0;  ///< squared Mahalanobis distance of the innovation (6 dof)
+};
+
+class PoseFilter {
+ public:
+  virtual ~PoseFilter() = default;
+  /// Registry name ("paper-ukf", "eskf", ...).
+  virtual std::string name() const = 0;
+  virtual bool initialized() const = 0;
+  /// Time of the state (s); meaningless before initialisation.
+  virtual double time_s() const = 0;
+  /// Propagates the state to t_s >= time_s(); a no-op before initialisation.
+  virtual void predict(double t_s) = 0;
+  /// Uses a measurement stamped time_s() (the caller predicted to it), or initialises the
+  /// filter from it when not initialised.
+  virtual UpdateOutcome update(const CameraMeasurement& z) = 0;
+  /// The camera pose at t_s >= time_s(), without changing the state. `valid` and `status`
+  /// are left to the caller (the filter does not know the timeout); they say kValid.
+  virtual CameraEstimate estimate(double t_s) const = 0;
+  /// Back to the uninitialised state.
+  virtual void reset() = 0;
+  virtual std::unique_ptr<PoseFilter> clone() const = 0;
+  /// Copies the state of `other`, which must be of the same type; allocates nothing.
+  virtual void assign(const PoseFilter& other) = 0;
+};
+
+}  // namespace camstick::fusion

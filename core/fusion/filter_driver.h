@@ -1,0 +1,48 @@
+#pragma once
+/// Feeds controller samples into one PoseFilter with the checks a live filter needs,
+/// shared by the streaming fusion and the smoother: content and order checks (counted by
+/// reason), conversion to a camera measurement through the hand-eye transform, predict
+/// and update, outlier counting, and re-initialisation when every measurement for
+/// reinitialize_after_s was gated (then the state, not the data, is wrong).
+#include <optional>
+
+#include "core/fusion/camera_measurement.h"
+#include "core/fusion/filter.h"
+#include "core/fusion/options.h"
+#include "core/fusion/sample_check.h"
+
+namespace camstick::fusion {
+
+/// What happened to one pushed sample.
+struct PushResult {
+  std::optional<Rejection> rejection;  ///< set when the sample was refused
+  UpdateOutcome outcome;               ///< the filter's answer when it got the sample
+  bool reinitialized = false;          ///< the filter restarted from this sample
+  bool used() const { return !rejection && outcome.status != UpdateOutcome::Status::kNotUsed; }
+};
+
+class FilterDriver {
+ public:
+  /// The filter and model must outlive the driver.
+  FilterDriver(PoseFilter& filter, const CameraMeasurementModel& model, const FusionOptions& options);
+
+  PushResult push(const PoseSample& sample);
+  /// Predicts the filter to t_s (a query time) when t_s is later than its state; later
+  /// samples stamped before t_s are then out of order.
+  void advance(double t_s);
+
+  /// Stamp of the last measurement the filter used (s); -infinity before the first.
+  double last_accepted_s() const { return last_accepted_s_; }
+  const FusionCounters& counters() const { return counters_; }
+
+ private:
+  PoseFilter& filter_;
+  const CameraMeasurementModel& model_;
+  FusionOptions options_;
+  OrderCheck order_;
+  FusionCounters counters_;
+  double last_accepted_s_ = -1e300;
+  std::optional<double> first_gated_s_;  ///< first outlier since the last accepted sample
+};
+
+}  // namespace camstick::fusion

@@ -1,0 +1,33 @@
+#include "core/fusion/filter_registry.h"
+
+#include <fmt/format.h>
+
+#include "core/errors.h"
+#include "core/fusion/baselines.h"
+#include "core/fusion/eskf.h"
+#include "core/fusion/paper_ukf.h"
+
+namespace camstick::fusion {
+
+std::vector<std::string> filter_names() { return {"controller1", "controller2", "average", "paper-ukf", "eskf"}; }
+
+std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOptions& options) {
+  if (name == "paper-ukf") return std::make_unique<PaperUkf>(options);
+  if (name == "eskf") return std::make_unique<Eskf>(options);
+  if (name == "controller1") return std::make_unique<SingleControllerFilter>(1);
+  if (name == "controller2") return std::make_unique<SingleControllerFilter>(2);
+  if (name == "average") return std::make_unique<AverageFilter>(options);
+  throw InputError(fmt::format("unknown filter '{}' (expected one of: {})", name, fmt::join(filter_names(), ", ")));
+}
+
+const char* to_string(CameraEstimate::Status status) {
+  switch (status) {
+    case CameraEstimate::Status::kValid: return "valid";
+    case CameraEstimate::Status::kNotInitialized: return "not_initialized";
+    case CameraEstimate::Status::kTimedOut: return "timed_out";
+    case CameraEstimate::Status::kBeyondHistory: return "beyond_history";
+  }
+  return "unknown";
+}
+
+}  // namespace camstick::fusion

@@ -1,0 +1,66 @@
+#include "core/fusion/fusion_yaml.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/io/yaml_map.h"
+
+namespace camstick::fusion {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+FusionOptions read_fusion_options(const YAML::Node& node, const std::string& file, const std::string& prefix) {
+  FusionOptions o;
+  if (!node || node.IsNull()) return o;
+  if (!node.IsMap()) throw InputError(file + ": key '" + prefix + "' is not a mapping (expected the fusion options)");
+  io::YamlMap m(node, file, prefix);
+  if (m.has("controller_noise")) {
+    io::YamlMap c = m.map("controller_noise");
+    o.controller_noise.translation_sigma_m =
+        c.number_or("translation_sigma_m", o.controller_noise.translation_sigma_m, 1e-9, 1.0);
+    o.controller_noise.rotation_sigma_rad =
+        c.number_or("rotation_sigma_deg", o.controller_noise.rotation_sigma_rad / kDeg, 1e-9, 90.0) * kDeg;
+    c.finish();
+  }
+  if (m.has("initial_sigma")) {
+    io::YamlMap s = m.map("initial_sigma");
+    o.initial_sigma.velocity_m_s = s.number_or("velocity_m_s", o.initial_sigma.velocity_m_s, 1e-9, 100.0);
+    o.initial_sigma.angular_velocity_rad_s =
+        s.number_or("angular_velocity_deg_s", o.initial_sigma.angular_velocity_rad_s / kDeg, 1e-9, 1e5) * kDeg;
+    o.initial_sigma.acceleration_m_s2 =
+        s.number_or("acceleration_m_s2", o.initial_sigma.acceleration_m_s2, 1e-9, 1e4);
+    s.finish();
+  }
+  o.timeout_s = m.number_or("timeout_s", o.timeout_s, 1e-6, 1e6);
+  o.reinitialize_after_s = m.number_or("reinitialize_after_s", o.reinitialize_after_s, 1e-6, 1e6);
+  o.average_max_skew_s = m.number_or("average_max_skew_s", o.average_max_skew_s, 0.0, 10.0);
+  o.history_size = m.integer_or("history_size", o.history_size, 0, 1000000);
+  if (m.has("paper_ukf")) {
+    io::YamlMap u = m.map("paper_ukf");
+    o.paper_ukf.alpha = u.number_or("alpha", o.paper_ukf.alpha, 1e-9, 1.0);
+    o.paper_ukf.beta = u.number_or("beta", o.paper_ukf.beta, 0.0, kInf);
+    o.paper_ukf.kappa = u.number_or("kappa", o.paper_ukf.kappa, -14.999999, kInf);
+    if (u.has("process_noise_per_s")) {
+      const auto q = u.numbers("process_noise_per_s", 15, 0.0, kInf);
+      for (int i = 0; i < 15; ++i) o.paper_ukf.process_noise_per_s[i] = q[i];
+    }
+    u.finish();
+  }
+  if (m.has("eskf")) {
+    io::YamlMap e = m.map("eskf");
+    o.eskf.jerk_psd_m2_s5 = e.number_or("jerk_psd_m2_s5", o.eskf.jerk_psd_m2_s5, 1e-300, kInf);
+    o.eskf.angular_acceleration_psd_rad2_s3 =
+        e.number_or("angular_acceleration_psd_rad2_s3", o.eskf.angular_acceleration_psd_rad2_s3, 1e-300, kInf);
+    o.eskf.gate_probability = e.number_or("gate_probability", o.eskf.gate_probability, 1e-9, 1.0);
+    e.finish();
+  }
+  m.finish();
+  o.validate();
+  return o;
+}
+
+}  // namespace camstick::fusion

@@ -1,0 +1,37 @@
+#include "core/fusion/offline_fusion.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/errors.h"
+#include "core/fusion/filter_registry.h"
+#include "core/fusion/streaming_fusion.h"
+
+namespace camstick::fusion {
+
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
+               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options,
+               const std::string& filter_name) {
+  if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
+    throw InputError("fusion: query times must not decrease");
+  }
+  FusionOptions live = options;
+  live.history_size = 0;  // queries come in order here; no past states are needed
+  StreamingFusion fusion(make_filter(filter_name, live), T_H1_C, T_H2_C, live);
+  FusionRun run;
+  run.filter = filter_name;
+  run.estimates.reserve(query_times_s.size());
+  size_t q = 0;
+  const auto answer_queries_before = [&](double t_s) {
+    for (; q < query_times_s.size() && query_times_s[q] < t_s; ++q) run.estimates.push_back(fusion.estimate(query_times_s[q]));
+  };
+  for (const PoseSample& sample : stream) {
+    answer_queries_before(sample.t_s);
+    fusion.push(sample);
+  }
+  answer_queries_before(std::numeric_limits<double>::infinity());
+  run.counters = fusion.counters();
+  return run;
+}
+
+}  // namespace camstick::fusion

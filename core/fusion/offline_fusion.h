@@ -1,0 +1,19 @@
+#pragma once
+/// A recorded (or simulated) pose stream through a causal filter, answering queries at
+/// given times as a live run would: each query time t is answered once every sample
+/// stamped at or before t has been pushed (and before any later one), so the answer uses
+/// exactly the data up to t. The library call behind `camstick fuse` and the experiments.
+#include <string>
+#include <vector>
+
+#include "core/fusion/rts_smoother.h"
+
+namespace camstick::fusion {
+
+/// Runs filter `filter_name` (filter_registry.h) over `stream` (arrival order) and returns
+/// the camera pose at each of the non-decreasing `query_times_s` (InputError otherwise).
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
+               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options,
+               const std::string& filter_name);
+
+}  // namespace camstick::fusion

@@ -1,0 +1,74 @@
+#pragma once
+/// Options of the fusion core (core/fusion): the noise assumed for controller samples
+/// that carry no covariance, the fault handling (timeout, re-initialisation), and the
+/// parameters of each filter. Every field has a default and validate() names the field
+/// that breaks its rule. A scenario's `fusion:` section sets them (fusion_yaml.h).
+/// Units: SI (m, rad, s) inside; the YAML keys carry their unit in the name.
+#include <array>
+#include <string>
+
+namespace camstick::fusion {
+
+/// Per-axis standard deviations of a controller pose sample as a body-frame
+/// perturbation T_meas = T_true * exp([rho; phi]) (the tracker model of sim/noise.h).
+struct ControllerNoise {
+  double translation_sigma_m = 0.001;                  ///< per axis (m)
+  double rotation_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0;  ///< per axis (rad)
+};
+
+/// Standard deviations of the motion states at initialisation (the pose comes from the
+/// first measurement with its own covariance; the motion starts at zero).
+struct InitialSigma {
+  double velocity_m_s = 0.5;            ///< linear velocity (m/s), per axis
+  double angular_velocity_rad_s = 0.5;  ///< angular velocity (rad/s), per axis
+  double acceleration_m_s2 = 1.0;       ///< linear acceleration (m/s^2), per axis
+};
+
+/// The paper's 15-D UKF (paper_ukf.h): scaled unscented transform parameters of Wan and
+/// van der Merwe (lambda = alpha^2 (n + kappa) - n) and an additive process noise whose
+/// per-step covariance is diag(process_noise_per_s) * dt, in the state's units:
+/// [p (m^2), q_x q_y q_z (1), v (m^2/s^2), angular velocity (rad^2/s^2), a (m^2/s^4)],
+/// per second of prediction.
+struct PaperUkfOptions {
+  double alpha = 1e-3;
+  double beta = 2.0;
+  double kappa = 0.0;
+  std::array<double, 15> process_noise_per_s = {0.05,   0.05,   0.06,  0.0075, 0.0075, 0.015, 0.025, 0.025,
+                                                0.04,   0.01,   0.01,  0.02,   0.01,   0.01,  0.015};
+};
+
+/// The error-state Kalman filter on SO(3) (eskf.h): constant acceleration driven by
+/// white jerk, constant angular velocity driven by white angular acceleration, and
+/// chi-square gating of each camera-pose measurement (6 degrees of freedom).
+struct EskfOptions {
+  double jerk_psd_m2_s5 = 1e-4;                  ///< white-jerk power spectral density (m^2/s^5)
+  double angular_acceleration_psd_rad2_s3 = 1e-4;  ///< (rad^2/s^3)
+  /// Probability mass of chi-square(6) kept by the gate: a measurement whose squared
+  /// Mahalanobis innovation exceeds its quantile is rejected as an outlier. 1 disables.
+  double gate_probability = 0.9999;
+};
+
+struct FusionOptions {
+  ControllerNoise controller_noise;
+  InitialSigma initial_sigma;
+  /// An estimate more than this after the last accepted measurement is flagged invalid
+  /// (s); the filter keeps predicting, the output says it is no longer trustworthy.
+  double timeout_s = 0.1;
+  /// When every measurement for this long (s) was gated as an outlier, the filter is
+  /// re-initialised from the next one: its state, not all the measurements, is wrong
+  /// (e.g. the tracking system re-localised both controllers).
+  double reinitialize_after_s = 0.25;
+  /// The per-sample average baseline averages the latest sample of each controller when
+  /// their stamps differ by at most this (s); otherwise it uses the newest alone.
+  double average_max_skew_s = 0.002;
+  /// Number of past filter states kept so that estimates can be asked for times before
+  /// the newest sample (live use: an image arriving late). 0 keeps none.
+  long history_size = 0;
+  PaperUkfOptions paper_ukf;
+  EskfOptions eskf;
+
+  /// Throws InputError "fusion option 'FIELD' is VALUE (expected RULE)".
+  void validate() const;
+};
+
+}  // namespace camstick::fusion

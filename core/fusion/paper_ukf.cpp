@@ -1,0 +1,159 @@
+#include "core/fusion/paper_ukf.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/geometry/so3.h"
+
+namespace camstick::fusion {
+namespace {
+
+/// The unit quaternion with vector part v and real part sqrt(1 - |v|^2); a vector
+/// longer than 1 (possible after an update) is scaled back onto the unit sphere.
+Eigen::Quaterniond quaternion_of(const Eigen::Vector3d& v) {
+  const double n2 = v.squaredNorm();
+  if (n2 >= 1.0) {
+    const Eigen::Vector3d u = v / std::sqrt(n2);
+    return Eigen::Quaterniond(0.0, u.x(), u.y(), u.z());
+  }
+  return Eigen::Quaterniond(std::sqrt(1.0 - n2), v.x(), v.y(), v.z());
+}
+
+/// exp of a rotation vector as a quaternion, exact near zero.
+Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
+  const double theta = phi.norm();
+  if (theta < 1e-8) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
+  const double s = std::sin(0.5 * theta) / theta;
+  return Eigen::Quaterniond(std::cos(0.5 * theta), s * phi.x(), s * phi.y(), s * phi.z());
+}
+
+/// Recovers the real part: the vector part back inside the unit ball.
+void recover_real_part(Eigen::Ref<Eigen::Vector3d> v) {
+  const double n2 = v.squaredNorm();
+  if (n2 > 1.0) v /= std::sqrt(n2);
+}
+
+}  // namespace
+
+PaperUkf::PaperUkf(const FusionOptions& options) : options_(options) {
+  options_.validate();
+  const PaperUkfOptions& u = options_.paper_ukf;
+  const double lambda = u.alpha * u.alpha * (kN + u.kappa) - kN;
+  spread_ = kN + lambda;
+  wm_.setConstant(0.5 / spread_);
+  wc_.setConstant(0.5 / spread_);
+  wm_[0] = lambda / spread_;
+  wc_[0] = wm_[0] + (1.0 - u.alpha * u.alpha + u.beta);
+}
+
+PaperUkf::SigmaPoints PaperUkf::sigma_points(const Vector15& x, const Matrix15& P) const {
+  const Eigen::LLT<Matrix15> llt(spread_ * P);
+  if (llt.info() != Eigen::Success) {
+    throw std::runtime_error("paper-ukf: the state covariance is not positive definite (filter diverged)");
+  }
+  const Matrix15 L = llt.matrixL();
+  SigmaPoints X;
+  X.col(0) = x;
+  X.middleCols<kN>(1) = L.colwise() + x;
+  X.rightCols<kN>() = (-L).colwise() + x;
+  return X;
+}
+
+PaperUkf::Vector15 PaperUkf::motion(const Vector15& x, double dt) {
+  Vector15 y = x;
+  const auto p = x.segment<3>(0), v = x.segment<3>(6), av = x.segment<3>(9), a = x.segment<3>(12);
+  y.segment<3>(0) = p + v * dt + 0.5 * dt * dt * a;
+  y.segment<3>(6) = v + a * dt;
+  // av is in W, so the increment multiplies from the left: q_W_C' = exp(av dt) q_W_C.
+  Eigen::Quaterniond q = quaternion_exp(av * dt) * quaternion_of(x.segment<3>(3));
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  y.segment<3>(3) = q.vec();
+  return y;
+}
+
+Vector6d PaperUkf::measurement_vector(const Pose& T_W_C, Matrix6d* J_z_xi) {
+  Eigen::Quaterniond q(T_W_C.linear());
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  Vector6d z;
+  z << T_W_C.translation(), q.vec();
+  if (J_z_xi) {
+    // p' = p + R rho; q' = q (1, phi/2) has vector part v + (w I + hat(v)) phi / 2.
+    J_z_xi->setZero();
+    J_z_xi->topLeftCorner<3, 3>() = T_W_C.linear();
+    J_z_xi->bottomRightCorner<3, 3>() = 0.5 * (q.w() * Eigen::Matrix3d::Identity() + so3::hat(q.vec()));
+  }
+  return z;
+}
+
+void PaperUkf::predict(double t_s) {
+  if (!initialized_) return;
+  const double dt = t_s - t_s_;
+  if (!(dt > 0.0)) return;
+  SigmaPoints X = sigma_points(x_, P_);
+  for (int i = 0; i < kSigma; ++i) X.col(i) = motion(X.col(i), dt);
+  x_ = X * wm_;
+  const SigmaPoints D = X.colwise() - x_;
+  P_ = D * wc_.asDiagonal() * D.transpose();
+  P_.diagonal() += Eigen::Map<const Vector15>(options_.paper_ukf.process_noise_per_s.data()) * dt;
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  recover_real_part(x_.segment<3>(3));
+  t_s_ = t_s;
+}
+
+UpdateOutcome PaperUkf::update(const CameraMeasurement& z) {
+  Matrix6d J;
+  const Vector6d zv = measurement_vector(z.T_W_C, &J);
+  const Matrix6d Rz = J * z.covariance * J.transpose();
+  if (!initialized_) {
+    x_.setZero();
+    x_.head<6>() = zv;
+    P_.setZero();
+    P_.topLeftCorner<6, 6>() = Rz;
+    const InitialSigma& s = options_.initial_sigma;
+    P_.block<3, 3>(6, 6).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
+    P_.block<3, 3>(9, 9).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
+    P_.block<3, 3>(12, 12).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+    t_s_ = z.t_s;
+    initialized_ = true;
+    return {UpdateOutcome::Status::kInitialized, 0.0};
+  }
+  const SigmaPoints X = sigma_points(x_, P_);
+  const Eigen::Matrix<double, 6, kSigma> Z = X.topRows<6>();
+  const Vector6d z_mean = Z * wm_;
+  const Eigen::Matrix<double, 6, kSigma> DZ = Z.colwise() - z_mean;
+  const SigmaPoints DX = X.colwise() - x_;
+  const Matrix6d S = DZ * wc_.asDiagonal() * DZ.transpose() + Rz;
+  const Eigen::Matrix<double, kN, 6> Pxz = DX * wc_.asDiagonal() * DZ.transpose();
+  const Eigen::LLT<Matrix6d> llt(S);
+  const Vector6d innovation = zv - z_mean;
+  const Eigen::Matrix<double, kN, 6> K = llt.solve(Pxz.transpose()).transpose();
+  x_ += K * innovation;
+  P_ -= K * S * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  recover_real_part(x_.segment<3>(3));
+  return {UpdateOutcome::Status::kAccepted, innovation.dot(llt.solve(innovation))};
+}
+
+CameraEstimate PaperUkf::estimate(double t_s) const {
+  PaperUkf copy = *this;
+  copy.predict(t_s);
+  const Eigen::Quaterniond q = quaternion_of(copy.x_.segment<3>(3));
+  CameraEstimate e;
+  e.t_s = t_s;
+  e.T_W_C.linear() = q.toRotationMatrix();
+  e.T_W_C.translation() = copy.x_.head<3>();
+  // Back to body-frame [rho; phi]: rho = R^T dp, phi = 2 (w I + hat(v))^-1 dv.
+  Matrix6d J = Matrix6d::Zero();
+  J.topLeftCorner<3, 3>() = e.T_W_C.linear().transpose();
+  J.bottomRightCorner<3, 3>() = 2.0 * (q.w() * Eigen::Matrix3d::Identity() + so3::hat(q.vec())).inverse();
+  e.covariance = J * copy.P_.topLeftCorner<6, 6>() * J.transpose();
+  e.valid = true;
+  e.status = CameraEstimate::Status::kValid;
+  return e;
+}
+
+}  // namespace camstick::fusion

@@ -1,0 +1,126 @@
+#include "core/fusion/rts_smoother.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <limits>
+
+#include "core/errors.h"
+#include "core/fusion/eskf.h"
+#include "core/fusion/filter_driver.h"
+
+namespace camstick::fusion {
+namespace {
+
+struct Node {
+  double t_s = 0.0;
+  Eskf::State x;
+  Eskf::Matrix15 P;
+  bool segment_start = false;  ///< the filter was (re-)initialised here
+  bool measured = false;       ///< a measurement was accepted at this stamp
+};
+
+/// Records the filter after each event, one node per distinct stamp.
+class NodeRecorder {
+ public:
+  explicit NodeRecorder(std::vector<Node>& nodes) : nodes_(nodes) {}
+  void record(const Eskf& filter, bool measured, bool segment_start) {
+    if (!filter.initialized()) return;
+    if (!nodes_.empty() && nodes_.back().t_s == filter.time_s() && !segment_start) {
+      Node& n = nodes_.back();
+      n.x = filter.state();
+      n.P = filter.covariance();
+      n.measured = n.measured || measured;
+      return;
+    }
+    nodes_.push_back({filter.time_s(), filter.state(), filter.covariance(), segment_start, measured});
+  }
+
+ private:
+  std::vector<Node>& nodes_;
+};
+
+void smooth_backward(std::vector<Node>& nodes, const Eskf& model) {
+  for (size_t k = nodes.size() - 1; k-- > 0;) {
+    const Node& next = nodes[k + 1];
+    if (next.segment_start) continue;
+    Node& n = nodes[k];
+    const double dt = next.t_s - n.t_s;
+    const Eskf::Matrix15 F = Eskf::transition(n.x, dt);
+    const Eskf::Matrix15 FP = F * n.P;
+    const Eskf::Matrix15 P_pred = FP * F.transpose() + model.process_noise(dt);
+    // G = P F^T P_pred^-1, i.e. G^T = P_pred^-1 (F P).
+    const Eskf::Matrix15 G = Eigen::LLT<Eskf::Matrix15>(P_pred).solve(FP).transpose();
+    const Eskf::State x_pred = Eskf::propagate(n.x, dt);
+    // `next` already holds the smoothed successor.
+    n.x = Eskf::boxplus(n.x, G * Eskf::boxminus(next.x, x_pred));
+    n.P = n.P + G * (next.P - P_pred) * G.transpose();
+    n.P = 0.5 * (n.P + n.P.transpose()).eval();
+  }
+}
+
+}  // namespace
+
+FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
+                 const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
+  if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
+    throw InputError("smoother: query times must not decrease");
+  }
+  Eskf filter(options);
+  const CameraMeasurementModel model(T_H1_C, T_H2_C, options.controller_noise);
+  FilterDriver driver(filter, model, options);
+  std::vector<Node> nodes;
+  nodes.reserve(stream.size() + query_times_s.size());
+  NodeRecorder recorder(nodes);
+  // Node index answering each query (or none before the first measurement).
+  std::vector<long> query_node(query_times_s.size(), -1);
+  size_t q = 0;
+  const auto answer_queries_before = [&](double t_s) {
+    for (; q < query_times_s.size() && query_times_s[q] < t_s; ++q) {
+      if (!filter.initialized()) continue;
+      driver.advance(query_times_s[q]);
+      recorder.record(filter, false, false);
+      query_node[q] = static_cast<long>(nodes.size()) - 1;
+    }
+  };
+  for (const PoseSample& sample : stream) {
+    answer_queries_before(sample.t_s);
+    const PushResult r = driver.push(sample);
+    const bool used = r.used() || r.rejection == Rejection::kOutlier;
+    if (used) {
+      const bool segment_start = r.reinitialized || r.outcome.status == UpdateOutcome::Status::kInitialized;
+      recorder.record(filter, !r.rejection, segment_start);
+    }
+  }
+  answer_queries_before(std::numeric_limits<double>::infinity());
+  smooth_backward(nodes, filter);
+
+  // Nearest accepted measurement before and after each node, for validity.
+  const size_t n = nodes.size();
+  std::vector<double> before(n), after(n);
+  double last = -std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < n; ++k) before[k] = last = nodes[k].measured ? nodes[k].t_s : last;
+  last = std::numeric_limits<double>::infinity();
+  for (size_t k = n; k-- > 0;) after[k] = last = nodes[k].measured ? nodes[k].t_s : last;
+
+  FusionRun run;
+  run.filter = "rts-eskf";
+  run.counters = driver.counters();
+  run.estimates.reserve(query_times_s.size());
+  for (size_t i = 0; i < query_times_s.size(); ++i) {
+    CameraEstimate e;
+    e.t_s = query_times_s[i];
+    const long k = query_node[i];
+    if (k >= 0) {
+      e = Eskf::to_estimate(query_times_s[i], nodes[k].x, nodes[k].P);
+      const double gap = std::min(e.t_s - before[k], after[k] - e.t_s);
+      if (!(gap <= options.timeout_s)) {
+        e.valid = false;
+        e.status = CameraEstimate::Status::kTimedOut;
+      }
+    }
+    run.estimates.push_back(e);
+  }
+  return run;
+}
+
+}  // namespace camstick::fusion

@@ -1,0 +1,33 @@
+#pragma once
+/// Offline fixed-interval smoother: Rauch–Tung–Striebel over the error-state filter
+/// (eskf.h), for the ground truth of recorded datasets, where the future may be used.
+/// A forward pass runs the filter through the FilterDriver (same checks, gating and
+/// re-initialisation as live) and keeps its state and covariance at every sample stamp
+/// and every query time; the backward pass combines each with the smoothed successor:
+///   G = P_k F^T (F P_k F^T + Q)^-1,  x_k^s = x_k [+] G (x_{k+1}^s [-] f(x_k)),
+///   P_k^s = P_k + G (P_{k+1}^s - P_{k+1|k}) G^T.
+/// A re-initialisation starts an independent segment. An estimate is valid when an
+/// accepted measurement lies within timeout_s before or after it. Memory: about 2 KB
+/// per distinct stamp (70 MB for 140 s of two controllers at 250 Hz).
+#include <vector>
+
+#include "core/fusion/filter.h"
+#include "core/fusion/options.h"
+#include "core/fusion/sample_check.h"
+#include "core/stream/pose_sample.h"
+
+namespace camstick::fusion {
+
+struct FusionRun {
+  std::string filter;                     ///< name of the filter ("eskf", "rts-eskf", ...)
+  std::vector<CameraEstimate> estimates;  ///< one per query time, in order
+  FusionCounters counters;
+};
+
+/// Smooths `stream` (in arrival order; faults are counted like the live filter counts
+/// them) and returns the camera pose at each of the non-decreasing `query_times_s`
+/// (InputError otherwise). T_H1_C, T_H2_C: the hand-eye transforms (m).
+FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
+                 const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options);
+
+}  // namespace camstick::fusion

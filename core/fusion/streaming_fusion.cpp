@@ -1,0 +1,61 @@
+#include "core/fusion/streaming_fusion.h"
+
+namespace camstick::fusion {
+
+StreamingFusion::StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose& T_H1_C, const Pose& T_H2_C,
+                                 const FusionOptions& options)
+    : options_(options),
+      filter_(std::move(filter)),
+      model_(T_H1_C, T_H2_C, options.controller_noise),
+      driver_(*filter_, model_, options_) {
+  history_.resize(static_cast<size_t>(options_.history_size));
+  for (Snapshot& s : history_) s.filter = filter_->clone();
+}
+
+PushResult StreamingFusion::push(const PoseSample& sample) {
+  const PushResult result = driver_.push(sample);
+  if (!result.rejection || result.rejection == Rejection::kOutlier) remember();
+  return result;
+}
+
+void StreamingFusion::remember() {
+  if (history_.empty() || !filter_->initialized()) return;
+  // A second sample at the same stamp replaces the state kept for that stamp.
+  if (history_count_ > 0) {
+    Snapshot& newest = history_[(history_next_ + history_.size() - 1) % history_.size()];
+    if (newest.filter->time_s() == filter_->time_s()) {
+      newest.filter->assign(*filter_);
+      newest.last_accepted_s = driver_.last_accepted_s();
+      return;
+    }
+  }
+  Snapshot& slot = history_[history_next_];
+  slot.filter->assign(*filter_);
+  slot.last_accepted_s = driver_.last_accepted_s();
+  history_next_ = (history_next_ + 1) % history_.size();
+  if (history_count_ < history_.size()) ++history_count_;
+}
+
+CameraEstimate StreamingFusion::checked(CameraEstimate e, double last_accepted_s) const {
+  if (e.t_s - last_accepted_s > options_.timeout_s) {
+    e.valid = false;
+    e.status = CameraEstimate::Status::kTimedOut;
+  }
+  return e;
+}
+
+CameraEstimate StreamingFusion::estimate(double t_s) const {
+  CameraEstimate none;
+  none.t_s = t_s;
+  if (!filter_->initialized()) return none;
+  if (t_s >= filter_->time_s()) return checked(filter_->estimate(t_s), driver_.last_accepted_s());
+  // Newest kept state at or before t_s.
+  for (size_t k = 1; k <= history_count_; ++k) {
+    const Snapshot& s = history_[(history_next_ + history_.size() - k) % history_.size()];
+    if (s.filter->time_s() <= t_s) return checked(s.filter->estimate(t_s), s.last_accepted_s);
+  }
+  none.status = CameraEstimate::Status::kBeyondHistory;
+  return none;
+}
+
+}  // namespace camstick::fusion

@@ -1,0 +1,50 @@
+#pragma once
+/// The streaming fusion API that live drivers and recordings use alike: controller
+/// samples (PoseSample) are pushed one by one in time order; the camera pose T_W_C with
+/// its covariance can be asked for at any time, in particular at image stamps:
+/// - at or after the newest sample: the filter's prediction to that time;
+/// - before it (an image that arrives late): the prediction from the newest state at or
+///   before that time, kept in a history of options.history_size states;
+/// - flagged invalid (status says why) before the first sample, further than
+///   options.timeout_s from the last accepted measurement (the pose is then the bare
+///   prediction: never use it), or older than the history.
+/// Rejected samples are counted by reason (counters()).
+#include <memory>
+#include <vector>
+
+#include "core/fusion/filter_driver.h"
+
+namespace camstick::fusion {
+
+class StreamingFusion {
+ public:
+  /// X_1 = T_H1_C and X_2 = T_H2_C are the hand-eye transforms (m).
+  StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose& T_H1_C, const Pose& T_H2_C,
+                  const FusionOptions& options);
+  StreamingFusion(const StreamingFusion&) = delete;
+  StreamingFusion& operator=(const StreamingFusion&) = delete;
+
+  PushResult push(const PoseSample& sample);
+  /// The camera pose at t_s (s).
+  CameraEstimate estimate(double t_s) const;
+
+  const FusionCounters& counters() const { return driver_.counters(); }
+  const PoseFilter& filter() const { return *filter_; }
+
+ private:
+  struct Snapshot {
+    std::unique_ptr<PoseFilter> filter;
+    double last_accepted_s = 0.0;
+  };
+  void remember();
+  CameraEstimate checked(CameraEstimate e, double last_accepted_s) const;
+
+  FusionOptions options_;
+  std::unique_ptr<PoseFilter> filter_;
+  CameraMeasurementModel model_;
+  FilterDriver driver_;
+  std::vector<Snapshot> history_;  ///< ring buffer, allocated once
+  size_t history_next_ = 0, history_count_ = 0;
+};
+
+}  // namespace camstick::fusion

@@ -1,0 +1,56 @@
+#include "experiments/fusion_evaluation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/fusion/fusion_yaml.h"
+#include "core/geometry/pose_ops.h"
+
+namespace camstick::experiments {
+
+FusionErrors evaluate_run(const fusion::FusionRun& run, const Trajectory& truth) {
+  if (run.estimates.size() != truth.size()) throw std::invalid_argument("evaluate_run: one truth per query");
+  FusionErrors e;
+  e.filter = run.filter;
+  double sum_t = 0.0, sum_r = 0.0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const fusion::CameraEstimate& est = run.estimates[i];
+    if (!est.valid) {
+      ++e.invalid;
+      continue;
+    }
+    const PoseError err = pose_error(truth[i].pose, est.T_W_C);
+    e.t_s.push_back(est.t_s);
+    e.translation_m.push_back(err.translation_m);
+    e.rotation_rad.push_back(err.rotation_rad);
+    e.nees.push_back(fusion::pose_nees(est, truth[i].pose));
+    sum_t += err.translation_m;
+    sum_r += err.rotation_rad;
+  }
+  if (!e.t_s.empty()) {
+    e.translation_mean_m = sum_t / e.t_s.size();
+    e.rotation_mean_rad = sum_r / e.t_s.size();
+  }
+  return e;
+}
+
+double expected_gaussian_norm(const Eigen::Matrix3d& covariance) {
+  // x = L u with u standard normal; |x| = r |L s| with r ~ chi(3) independent of the
+  // direction s, uniform on the sphere; E r = 2 sqrt(2 / pi).
+  constexpr int kPoints = 4000;
+  const double golden_angle = M_PI * (3.0 - std::sqrt(5.0));
+  double sum = 0.0;
+  for (int i = 0; i < kPoints; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / kPoints;
+    const double r = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d s(r * std::cos(golden_angle * i), r * std::sin(golden_angle * i), z);
+    sum += std::sqrt(s.dot(covariance * s));
+  }
+  return 2.0 * std::sqrt(2.0 / M_PI) * sum / kPoints;
+}
+
+fusion::FusionOptions fusion_options(const sim::Scenario& scenario) {
+  return fusion::read_fusion_options(scenario.fusion, scenario.file, "fusion");
+}
+
+}  // namespace camstick::experiments

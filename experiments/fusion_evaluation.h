@@ -1,0 +1,38 @@
+#pragma once
+/// Shared by the fusion experiments (E4, E6): the errors of a fusion run against the
+/// simulated truth at its query times (translation m, rotation rad, NEES), and the
+/// `fusion:` section of a scenario read into the fusion options.
+#include <string>
+#include <vector>
+
+#include "core/fusion/consistency.h"
+#include "core/fusion/rts_smoother.h"
+#include "core/io/tum.h"
+#include "sim/scenario.h"
+
+namespace camstick::experiments {
+
+struct FusionErrors {
+  std::string filter;
+  std::vector<double> t_s;            ///< query times with a valid estimate (s)
+  std::vector<double> translation_m;  ///< |t_est - t_true| (m)
+  std::vector<double> rotation_rad;   ///< angle(R_true^T R_est) (rad)
+  std::vector<double> nees;           ///< pose NEES (dimensionless)
+  long invalid = 0;                   ///< estimates flagged invalid (not in the errors)
+  double translation_mean_m = 0.0;
+  double rotation_mean_rad = 0.0;
+};
+
+/// Errors of `run` against `truth` (truth[i] is the true T_W_C at query i; same length).
+FusionErrors evaluate_run(const fusion::FusionRun& run, const Trajectory& truth);
+
+/// E|x| for x ~ N(0, covariance) in 3-D: E|u| = 2 sqrt(2/pi) for the radius of a standard
+/// normal times the average over directions s of sqrt(s^T covariance s) (a 4000-point
+/// Fibonacci sphere; relative error below 1e-4). The closed-form mean error of a
+/// measurement with that covariance.
+double expected_gaussian_norm(const Eigen::Matrix3d& covariance);
+
+/// The scenario's `fusion:` section as options (defaults when absent).
+fusion::FusionOptions fusion_options(const sim::Scenario& scenario);
+
+}  // namespace camstick::experiments
