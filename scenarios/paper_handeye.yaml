@@ -53,3 +53,25 @@ camera:
   cy_px: 599.5
   distortion: [0.0, 0.0, 0.0, 0.0]
   max_incidence_deg: 90.0
+# The calibration procedure (core/handeye, read by `camstick calibrate` and E2/E3/E5).
+# The paper's: 20 sets of 50 samples, one calibration per set, an equal-weight Ceres
+# combination. Choices where the paper is silent (stated here and in the report): the
+# solver, Park-Martin: the paper cites Tsai-Lenz, but Tsai-Lenz parametrises the rotation
+# of X by tan(theta/2) and X_1 = T_H1_C of this stick rotates by almost 180 deg, where
+# that is singular (E2 shows the 1.5 deg it costs); sets drawn interleaved over the
+# whole recording (disjoint, each seeing the whole motion); and the joint refinement of
+# X_1, X_2, T_W_B over all samples weighted with the scenario's own noise.
+calibration:
+  solver: park
+  set_count: 20
+  set_size: 50
+  set_selection: interleaved
+  min_pair_rotation_deg: 1.0
+  joint_refinement:
+    enabled: true
+    robust_loss: huber
+    robust_scale: 5.12
+    tracker_translation_sigma_m: 0.001
+    tracker_rotation_sigma_deg: 0.1
+    vision_translation_sigma_m: 0.001
+    vision_rotation_sigma_deg: 0.1

@@ -94,8 +94,8 @@ Matrix12d whitening(const HandEyeSample& s, const Pose& X_1, const Pose& X_2, co
   const Matrix6d A_1 = se3::adjoint((X_1 * s.T_C_B).inverse());
   const Matrix6d A_2 = se3::adjoint((X_2 * s.T_C_B).inverse());
   Matrix12d Sigma;
-  Sigma.block<6, 6>(0, 0) = A_1 * Sigma_H * A_1.transpose() + Sigma_B;
-  Sigma.block<6, 6>(6, 6) = A_2 * Sigma_H * A_2.transpose() + Sigma_B;
+  Sigma.block<6, 6>(0, 0) = s.variance_scale_H1 * A_1 * Sigma_H * A_1.transpose() + Sigma_B;
+  Sigma.block<6, 6>(6, 6) = s.variance_scale_H2 * A_2 * Sigma_H * A_2.transpose() + Sigma_B;
   Sigma.block<6, 6>(0, 6) = Sigma_B;
   Sigma.block<6, 6>(6, 0) = Sigma_B;
   const Eigen::LLT<Matrix12d> llt(Sigma);

@@ -63,7 +63,8 @@ SampleSet build_samples(const Trajectory& controller_1, const Trajectory& contro
       ++out.rejected[rejection];
       continue;
     }
-    out.samples.push_back({observation.t_s, h1.T, h2.T, observation.pose});
+    const auto scale = [](double alpha) { return (1.0 - alpha) * (1.0 - alpha) + alpha * alpha; };
+    out.samples.push_back({observation.t_s, h1.T, h2.T, observation.pose, scale(h1.alpha), scale(h2.alpha)});
   }
   return out;
 }

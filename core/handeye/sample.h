@@ -19,6 +19,10 @@ struct HandEyeSample {
   Pose T_W_H1 = Pose::Identity();  ///< controller 1 in the world, interpolated (m)
   Pose T_W_H2 = Pose::Identity();  ///< controller 2 in the world, interpolated (m)
   Pose T_C_B = Pose::Identity();   ///< target in the camera, as measured (m)
+  /// Noise variance of each interpolated controller pose relative to one tracking
+  /// sample's, (1 - alpha)^2 + alpha^2 for independent noise on the neighbours (1 at a
+  /// tracking stamp); the joint refinement weights with it.
+  double variance_scale_H1 = 1.0, variance_scale_H2 = 1.0;
 };
 
 struct SampleOptions {

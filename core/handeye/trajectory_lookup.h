@@ -16,6 +16,10 @@ enum class LookupStatus {
 struct Lookup {
   LookupStatus status = LookupStatus::kMissing;
   Pose T = Pose::Identity();  ///< valid when status == kOk (m)
+  /// Interpolation weight of the later neighbour (0 at an exact stamp). With independent
+  /// noise on the two neighbours, the interpolated pose's noise variance is
+  /// (1 - alpha)^2 + alpha^2 times one sample's, to first order.
+  double alpha = 0.0;
 };
 
 /// Looks up `trajectory` (increasing stamps, s) at t_s (s).

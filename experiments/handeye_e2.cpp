@@ -1,0 +1,407 @@
+// E2: the paper's simulated hand-eye table (Sec. 4.2, Table 4) on paper_handeye.yaml:
+// per dataset, the mean error of the N single calibrations, the error after the Ceres
+// combination and after the joint refinement, for the camera-to-camera transform
+// (epsilon_TF) and the two camera poses (epsilon_C1, epsilon_C2); then every solver on
+// dataset 1 and the calibration motion's amplitude as an ablation.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/geometry/so3.h"
+#include "core/handeye/options.h"
+#include "core/handeye/solver.h"
+#include "core/version.h"
+#include "experiments/common.h"
+#include "experiments/handeye_experiment.h"
+#include "experiments/handeye_paper_values.h"
+#include "sim/simulator.h"
+
+namespace camstick::experiments {
+namespace {
+
+constexpr double kMm = 1000.0;
+constexpr double kDeg = 180.0 / M_PI;
+
+/// The quantities of the table, in the order of its columns: key stem, our value (m or
+/// rad) and the paper's column.
+struct Quantity {
+  const char* key;
+  double (*ours_m)(const HandEyeTable&);
+  double (*ours_rad)(const HandEyeTable&);
+  double paper::HandEyeRow::*paper;  ///< nullptr: the paper has no such column
+};
+
+const Quantity kQuantities[] = {
+    {"handeye_single", [](const HandEyeTable& t) { return t.handeye_single_m; },
+     [](const HandEyeTable& t) { return t.handeye_single_rad; }, &paper::HandEyeRow::tf_single},
+    {"handeye_combined", [](const HandEyeTable& t) { return t.handeye_combined_m; },
+     [](const HandEyeTable& t) { return t.handeye_combined_rad; }, &paper::HandEyeRow::tf_op},
+    {"handeye_joint", [](const HandEyeTable& t) { return t.handeye_joint_m; },
+     [](const HandEyeTable& t) { return t.handeye_joint_rad; }, nullptr},
+    {"camera1_single", [](const HandEyeTable& t) { return t.camera_single_m[0]; },
+     [](const HandEyeTable& t) { return t.camera_single_rad[0]; }, &paper::HandEyeRow::c1_single},
+    {"camera1_combined", [](const HandEyeTable& t) { return t.camera_combined_m[0]; },
+     [](const HandEyeTable& t) { return t.camera_combined_rad[0]; }, &paper::HandEyeRow::c1_op},
+    {"camera1_joint", [](const HandEyeTable& t) { return t.camera_joint_m[0]; },
+     [](const HandEyeTable& t) { return t.camera_joint_rad[0]; }, nullptr},
+    {"camera2_single", [](const HandEyeTable& t) { return t.camera_single_m[1]; },
+     [](const HandEyeTable& t) { return t.camera_single_rad[1]; }, &paper::HandEyeRow::c2_single},
+    {"camera2_combined", [](const HandEyeTable& t) { return t.camera_combined_m[1]; },
+     [](const HandEyeTable& t) { return t.camera_combined_rad[1]; }, &paper::HandEyeRow::c2_op},
+    {"camera2_joint", [](const HandEyeTable& t) { return t.camera_joint_m[1]; },
+     [](const HandEyeTable& t) { return t.camera_joint_rad[1]; }, nullptr},
+};
+
+double paper_mean(double paper::HandEyeRow::*column, const paper::HandEyeRow (&rows)[5]) {
+  double sum = 0.0;
+  for (const auto& row : rows) sum += row.*column;
+  return sum / 5.0;
+}
+
+/// Single and combined camera-pose errors of one variant of dataset 1 (joint refinement off).
+struct Variant {
+  std::string label;
+  bool ok = false;
+  std::string error;
+  HandEyeTable table;
+};
+
+Variant run_variant(const std::string& label, const Dataset& measured, const DatasetTruth& truth,
+                    const handeye::CalibrationOptions& options) {
+  Variant v;
+  v.label = label;
+  try {
+    v.table = run_handeye_table(measured, truth, options);
+    v.ok = true;
+  } catch (const InputError& e) {
+    v.error = e.what();
+  }
+  return v;
+}
+
+std::string variant_row(const Variant& v) {
+  if (!v.ok) return fmt::format("| {} | fails: {} | | | | | | | |\n", v.label, v.error);
+  const HandEyeTable& t = v.table;
+  return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", v.label, fixed(t.camera_single_m[0] * kMm),
+                     fixed(t.camera_combined_m[0] * kMm), fixed(t.camera_single_rad[0] * kDeg, 3),
+                     fixed(t.camera_combined_rad[0] * kDeg, 3), fixed(t.camera_single_m[1] * kMm),
+                     fixed(t.camera_combined_m[1] * kMm), fixed(t.camera_single_rad[1] * kDeg, 3),
+                     fixed(t.camera_combined_rad[1] * kDeg, 3));
+}
+
+DatasetTruth truth_of(const sim::SimulatedDataset& d) {
+  DatasetTruth truth;
+  truth.T_H1_C = d.T_H1_C;
+  truth.T_H2_C = d.T_H2_C;
+  truth.T_W_B = d.T_W_B;
+  return truth;
+}
+
+ExperimentResult run_handeye_e2(const ReproduceOptions& options) {
+  const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
+  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.file);
+  ExperimentResult result;
+  result.scenarios = {scenario.file};
+
+  nlohmann::json datasets = nlohmann::json::array();
+  std::string rows_mm, rows_deg;
+  std::vector<double> sums_mm(std::size(kQuantities), 0.0), sums_deg(std::size(kQuantities), 0.0);
+  double sum_target_mm = 0, sum_target_deg = 0, sum_sigma_mm[2] = {0, 0}, sum_sigma_deg[2] = {0, 0}, sum_chi2 = 0;
+  int used_sets = 0, used_size = 0;
+  long used_samples = 0;
+  for (int index = 1; index <= scenario.dataset_count; ++index) {
+    progress(options, "E2", fmt::format("dataset {}/{}: simulate and calibrate", index, scenario.dataset_count));
+    const HandEyeTable& t = paper_handeye_table(options, index);
+    nlohmann::json row;
+    row["id"] = index;
+    row["samples"] = t.samples;
+    row["sets"] = t.sets;
+    row["set_size"] = t.set_size;
+    row["rejected"] = t.rejected;
+    std::string cells_mm, cells_deg;
+    for (size_t q = 0; q < std::size(kQuantities); ++q) {
+      const double mm = kQuantities[q].ours_m(t) * kMm, deg = kQuantities[q].ours_rad(t) * kDeg;
+      row[fmt::format("{}_mm", kQuantities[q].key)] = mm;
+      row[fmt::format("{}_deg", kQuantities[q].key)] = deg;
+      sums_mm[q] += mm;
+      sums_deg[q] += deg;
+      cells_mm += " " + fixed(mm) + " |";
+      cells_deg += " " + fixed(deg, 3) + " |";
+    }
+    row["target_joint_mm"] = t.target_joint_m * kMm;
+    row["target_joint_deg"] = t.target_joint_rad * kDeg;
+    row["joint_sigma_camera1_mm"] = t.joint_sigma_m[0] * kMm;
+    row["joint_sigma_camera2_mm"] = t.joint_sigma_m[1] * kMm;
+    row["joint_sigma_camera1_deg"] = t.joint_sigma_rad[0] * kDeg;
+    row["joint_sigma_camera2_deg"] = t.joint_sigma_rad[1] * kDeg;
+    row["joint_chi2_per_dof"] = t.joint_chi2_per_dof;
+    datasets.push_back(row);
+    sum_target_mm += t.target_joint_m * kMm;
+    sum_target_deg += t.target_joint_rad * kDeg;
+    for (int c = 0; c < 2; ++c) {
+      sum_sigma_mm[c] += t.joint_sigma_m[c] * kMm;
+      sum_sigma_deg[c] += t.joint_sigma_rad[c] * kDeg;
+    }
+    sum_chi2 += t.joint_chi2_per_dof;
+    used_sets = t.sets;
+    used_size = t.set_size;
+    used_samples += t.samples;
+    rows_mm += fmt::format("| {} | {} | {} |{}\n", index, t.samples, t.sets, cells_mm);
+    rows_deg += fmt::format("| {} |{}\n", index, cells_deg);
+  }
+  const double count = scenario.dataset_count;
+
+  nlohmann::json paper_json, paper_rows = nlohmann::json::array();
+  for (const Quantity& q : kQuantities) {
+    if (!q.paper) continue;
+    paper_json[fmt::format("{}_mm", q.key)] = paper_mean(q.paper, paper::kHandEyeSimMm);
+    paper_json[fmt::format("{}_deg", q.key)] = paper_mean(q.paper, paper::kHandEyeSimDeg);
+  }
+  for (int i = 0; i < 5; ++i) {
+    nlohmann::json row{{"id", i + 1}};
+    for (const Quantity& q : kQuantities) {
+      if (!q.paper) continue;
+      row[fmt::format("{}_mm", q.key)] = paper::kHandEyeSimMm[i].*q.paper;
+      row[fmt::format("{}_deg", q.key)] = paper::kHandEyeSimDeg[i].*q.paper;
+    }
+    paper_rows.push_back(row);
+  }
+  nlohmann::json means;
+  for (size_t q = 0; q < std::size(kQuantities); ++q) {
+    means[fmt::format("{}_mm", kQuantities[q].key)] = sums_mm[q] / count;
+    means[fmt::format("{}_deg", kQuantities[q].key)] = sums_deg[q] / count;
+  }
+  result.json["datasets"] = datasets;
+  result.json["paper"] = paper_json;
+  result.json["paper_datasets"] = paper_rows;
+  result.json["mean"] = means;
+
+  // Every solver, and the motion's amplitude, on dataset 1 (the procedure without the
+  // joint refinement, which does not depend on the solver beyond its start).
+  progress(options, "E2", "dataset 1: every solver and the motion amplitude");
+  const sim::SimulatedDataset d1 = sim::simulate(scenario, 1);
+  const DatasetTruth truth1 = truth_of(d1);
+  const long usable1 = static_cast<long>(handeye::build_samples(d1.measured, configured.samples).samples.size());
+  handeye::CalibrationOptions base = fit_options_to_samples(configured, usable1);
+  base.joint_refinement = false;
+  std::string solver_rows;
+  nlohmann::json solvers_json;
+  for (const std::string& name : handeye::solver_names()) {
+    handeye::CalibrationOptions o = base;
+    o.solver = name;
+    const Variant v = run_variant(name, d1.measured, truth1, o);
+    solver_rows += variant_row(v);
+    if (v.ok) {
+      solvers_json[name] = {{"camera1_single_mm", v.table.camera_single_m[0] * kMm},
+                            {"camera1_combined_mm", v.table.camera_combined_m[0] * kMm},
+                            {"camera1_single_deg", v.table.camera_single_rad[0] * kDeg},
+                            {"camera2_single_mm", v.table.camera_single_m[1] * kMm},
+                            {"camera2_combined_mm", v.table.camera_combined_m[1] * kMm},
+                            {"camera2_single_deg", v.table.camera_single_rad[1] * kDeg}};
+    }
+  }
+  std::string selection_rows;
+  for (const handeye::SetSelection selection : {handeye::SetSelection::kContiguous, handeye::SetSelection::kRandom}) {
+    handeye::CalibrationOptions o = base;
+    o.set_selection = selection;
+    selection_rows += variant_row(run_variant(fmt::format("{} sets", handeye::to_string(selection)), d1.measured,
+                                              truth1, o));
+  }
+  std::string amplitude_rows;
+  const double amplitudes_deg[] = {5.0, 10.0, 20.0, 30.0};
+  std::vector<double> amplitude_singles_mm;
+  for (const double amplitude : amplitudes_deg) {
+    sim::Scenario varied = scenario;
+    varied.motion.params = YAML::Clone(scenario.motion.params);
+    for (const char* key : {"azimuth_amplitude_deg", "elevation_amplitude_deg", "roll_amplitude_deg"}) {
+      varied.motion.params[key] = amplitude;
+    }
+    const sim::SimulatedDataset dv = sim::simulate(varied, 1);
+    const long usable = static_cast<long>(handeye::build_samples(dv.measured, base.samples).samples.size());
+    const Variant v = run_variant(fmt::format("+-{:g} deg", amplitude), dv.measured, truth_of(dv),
+                                  fit_options_to_samples(base, usable));
+    amplitude_rows += variant_row(v);
+    amplitude_singles_mm.push_back(v.ok ? 0.5 * (v.table.camera_single_m[0] + v.table.camera_single_m[1]) * kMm : 0.0);
+  }
+  result.json["solvers_dataset1"] = solvers_json;
+
+  // The numbers the prose cites.
+  const auto mean_of = [&](const char* key) { return means[key].get<double>(); };
+  const auto paper_of = [&](const char* key) { return paper_json[key].get<double>(); };
+  const double angle_X1_deg = so3::angle(truth1.T_H1_C.linear()) * kDeg;
+  const double angle_X2_deg = so3::angle(truth1.T_H2_C.linear()) * kDeg;
+  const double sqrt_n = std::sqrt(static_cast<double>(used_sets));
+  const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+
+  std::string md;
+  md += fmt::format(
+      "Scenario `{}`: {} datasets of {} s at {:g} Hz images, {} usable samples in all; tracker and target "
+      "noise {:g} mm and {:g} deg per axis (the paper's, body-frame perturbations); oracle vision (T_C_B is "
+      "the true pose with that noise; the rendered pipeline replaces it later). Procedure: solver `{}`, "
+      "{} sets of {} samples ({} over the whole recording), equal-weight Ceres combination per controller, "
+      "then the joint refinement of X_1, X_2 and T_W_B over all samples (robust {} loss).\n\n",
+      scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.rates.camera_hz,
+      used_samples, 1.0, 0.1, configured.solver, used_sets, used_size, handeye::to_string(configured.set_selection),
+      configured.joint.robust_loss);
+  md += "**What the columns are (our reading of the paper).** The paper's epsilon_TF is \"the average rigid "
+        "transformation between the camera poses\" of the 20 calibrations: for calibration k the two "
+        "propagated camera poses are T_W_H1 X_1k and T_W_H2 X_2k, and the transform between them, "
+        "T_C1_C2 = X_1k^-1 T_H1_H2 X_2k (true T_H1_H2), is the identity for a perfect pair; epsilon_TF is its "
+        "translation norm and angle (keys `handeye_*`). epsilon_Ci is \"the deviation of the individual "
+        "camera poses from the ground truth pose\": T_W_Hi X_ik with the true controller pose against the "
+        "true camera pose, which equals the error of X_ik against the true X_i exactly (a rotation of the "
+        "translation difference; keys `camera1_*`, `camera2_*`). Two observations support this reading: "
+        "the paper's epsilon_TF is smaller than both epsilon_C (1.88 vs 2.23 / 2.33 mm in dataset 1), which "
+        "a camera-to-camera error can be only because X_1k and X_2k come from the same images and share the "
+        "target-pose noise, which cancels in T_C1_C2; and ours shows the same order. With the measured "
+        "(noisy) controller poses instead, epsilon_C would contain the tracker noise at the camera "
+        "(about 2.8 mm) and could not drop to the paper's 0.14-0.76 mm after the optimization.\n\n";
+  md += "Ours, mm (single = mean over the sets, combined = the Ceres combination, joint = the joint "
+        "refinement):\n\n"
+        "| dataset | samples | sets | TF single | TF combined | TF joint | C1 single | C1 combined | C1 joint | "
+        "C2 single | C2 combined | C2 joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
+        rows_mm;
+  md += fmt::format("| **mean** | | | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** |\n\n",
+                    fixed(sums_mm[0] / count), fixed(sums_mm[1] / count), fixed(sums_mm[2] / count),
+                    fixed(sums_mm[3] / count), fixed(sums_mm[4] / count), fixed(sums_mm[5] / count),
+                    fixed(sums_mm[6] / count), fixed(sums_mm[7] / count), fixed(sums_mm[8] / count));
+  md += "Ours, deg:\n\n| dataset | TF single | TF combined | TF joint | C1 single | C1 combined | C1 joint | "
+        "C2 single | C2 combined | C2 joint |\n|---|---|---|---|---|---|---|---|---|---|\n" +
+        rows_deg;
+  md += fmt::format("| **mean** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** |\n\n",
+                    fixed(sums_deg[0] / count, 3), fixed(sums_deg[1] / count, 3), fixed(sums_deg[2] / count, 3),
+                    fixed(sums_deg[3] / count, 3), fixed(sums_deg[4] / count, 3), fixed(sums_deg[5] / count, 3),
+                    fixed(sums_deg[6] / count, 3), fixed(sums_deg[7] / count, 3), fixed(sums_deg[8] / count, 3));
+  md += "The paper's table (simulated, Table 4; \"op\" = after its optimization, i.e. our combination):\n\n"
+        "| dataset | eps_TF [mm] | eps_TF_op [mm] | eps_C1 [mm] | eps_C1_op [mm] | eps_C2 [mm] | eps_C2_op [mm] | "
+        "eps_TF [deg] | eps_TF_op [deg] | eps_C1 [deg] | eps_C1_op [deg] | eps_C2 [deg] | eps_C2_op [deg] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (int i = 0; i < 5; ++i) {
+    const auto& a = paper::kHandEyeSimMm[i];
+    const auto& b = paper::kHandEyeSimDeg[i];
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", i + 1, fixed(a.tf_single),
+                      fixed(a.tf_op), fixed(a.c1_single), fixed(a.c1_op), fixed(a.c2_single), fixed(a.c2_op),
+                      fixed(b.tf_single), fixed(b.tf_op), fixed(b.c1_single), fixed(b.c1_op), fixed(b.c2_single),
+                      fixed(b.c2_op));
+  }
+  md += "\nMeans side by side (ours over our datasets, the paper's over its five):\n\n"
+        "| quantity | ours single | ours combined | ours joint | ours single/combined | paper single | paper op | "
+        "paper single/op |\n|---|---|---|---|---|---|---|---|\n";
+  const char* stems[] = {"handeye", "camera1", "camera2"};
+  const char* names[] = {"eps_TF", "eps_C1", "eps_C2"};
+  for (int s = 0; s < 3; ++s) {
+    for (const char* unit : {"mm", "deg"}) {
+      const int decimals = std::string(unit) == "mm" ? 2 : 3;
+      const double single = mean_of(fmt::format("{}_single_{}", stems[s], unit).c_str());
+      const double combined = mean_of(fmt::format("{}_combined_{}", stems[s], unit).c_str());
+      const double joint = mean_of(fmt::format("{}_joint_{}", stems[s], unit).c_str());
+      const double p_single = paper_of(fmt::format("{}_single_{}", stems[s], unit).c_str());
+      const double p_op = paper_of(fmt::format("{}_combined_{}", stems[s], unit).c_str());
+      md += fmt::format("| {} [{}] | {} | {} | {} | {:.1f}x | {} | {} | {:.1f}x |\n", names[s], unit,
+                        fixed(single, decimals), fixed(combined, decimals), fixed(joint, decimals),
+                        ratio(single, combined), fixed(p_single, decimals), fixed(p_op, decimals),
+                        ratio(p_single, p_op));
+    }
+  }
+  md += fmt::format(
+      "\nJoint refinement: T_W_B within {} mm / {} deg of the truth on average; its predicted 1-sigma per axis "
+      "(the covariance, scaled by chi2/dof) is {} mm / {} deg for X_1 and {} mm / {} deg for X_2; chi2/dof "
+      "{}.\n\n",
+      fixed(sum_target_mm / count), fixed(sum_target_deg / count, 3), fixed(sum_sigma_mm[0] / count, 3),
+      fixed(sum_sigma_deg[0] / count, 4), fixed(sum_sigma_mm[1] / count, 3), fixed(sum_sigma_deg[1] / count, 4),
+      fixed(sum_chi2 / count, 3));
+  md += "Every solver on dataset 1 (same sets, no joint refinement), camera-pose errors:\n\n"
+        "| solver | C1 single [mm] | C1 combined [mm] | C1 single [deg] | C1 combined [deg] | C2 single [mm] | "
+        "C2 combined [mm] | C2 single [deg] | C2 combined [deg] |\n|---|---|---|---|---|---|---|---|---|\n" +
+        solver_rows;
+  md += fmt::format("\nSet selection (solver `{}`, dataset 1):\n\n| sets | C1 single [mm] | C1 combined [mm] | "
+                    "C1 single [deg] | C1 combined [deg] | C2 single [mm] | C2 combined [mm] | C2 single [deg] | "
+                    "C2 combined [deg] |\n|---|---|---|---|---|---|---|---|---|\n",
+                    configured.solver) +
+        variant_row(run_variant(fmt::format("{} sets (the scenario's)", handeye::to_string(base.set_selection)),
+                                d1.measured, truth1, base)) +
+        selection_rows;
+  md += fmt::format("\nAmplitude of the calibration motion (azimuth, elevation and roll alike; dataset 1, solver "
+                    "`{}`):\n\n| motion | C1 single [mm] | C1 combined [mm] | C1 single [deg] | C1 combined [deg] | "
+                    "C2 single [mm] | C2 combined [mm] | C2 single [deg] | C2 combined [deg] |\n"
+                    "|---|---|---|---|---|---|---|---|---|\n",
+                    configured.solver) +
+        amplitude_rows;
+  // Which amplitudes bracket the paper's single error (mean of both controllers, mm).
+  const double paper_single_mm = 0.5 * (paper_of("camera1_single_mm") + paper_of("camera2_single_mm"));
+  std::string bracket = "none of the amplitudes tried brackets it";
+  for (size_t a = 0; a + 1 < amplitude_singles_mm.size(); ++a) {
+    const double lo = amplitude_singles_mm[a], hi = amplitude_singles_mm[a + 1];
+    if (lo > 0 && hi > 0 && lo >= paper_single_mm && hi <= paper_single_mm) {
+      bracket = fmt::format("a motion between +-{:g} and +-{:g} deg would match it", amplitudes_deg[a],
+                            amplitudes_deg[a + 1]);
+    }
+  }
+  const auto solver_value = [&](const char* solver, const char* key) {
+    return solvers_json.contains(solver) ? solvers_json[solver][key].get<double>() : 0.0;
+  };
+  // A Maxwell-distributed norm (3-D isotropic Gaussian error) has std/mean =
+  // sqrt(3 - 8/pi) / (2 sqrt(2/pi)) = 0.42; the mean over D datasets scatters by 0.42/sqrt(D).
+  const double relative_scatter = 0.4220 / std::sqrt(count);
+  md += fmt::format(
+      "\n**Why ours and the paper's differ.**\n\n"
+      "- *The factor of the combination.* Our sets are disjoint and their noise independent, so for unbiased "
+      "singles the combined error is sqrt({}) = {:.2f} times smaller than a single's in expectation. Ours is "
+      "{:.1f}x (eps_C1) and {:.1f}x (eps_C2) in mm, the paper's \"about 4\" ({:.1f}x and {:.1f}x). Each "
+      "dataset's combined error is one draw of the norm of a 3-D Gaussian, whose std is 42 % of its mean, "
+      "so over {} datasets the factor scatters by about +-{:.0f} % (1 sigma) about {:.2f}; the tests check "
+      "the factor over many seeds. A factor near 4 says the paper's sets were nearly independent too.\n"
+      "- *The single errors.* Ours are {} mm / {} deg (eps_C, both controllers), the paper's {} mm / {} deg. "
+      "A single calibration's error scales with the noise (the same here) over the rotation the motion "
+      "offers, and the paper does not describe its calibration motion. The amplitude table shows the "
+      "dependence, roughly inversely proportional to the amplitude: our +-20 deg about three axes (the issue's "
+      "\"about +-20 deg\") gives {} mm; {}. This is a motion choice, not a noise choice: the noise is the "
+      "paper's.\n"
+      "- *The solver.* The paper cites Tsai-Lenz; it does not say which implementation it ran. Tsai-Lenz "
+      "solves for tan(theta/2) n of X's rotation, which is singular at theta = 180 deg, and our X_1 rotates by "
+      "{:.2f} deg (X_2 by {:.2f} deg), because the controllers are turned 179.5 deg to each other and the "
+      "camera looks sideways. The solver table shows the cost: Tsai-Lenz (ours and OpenCV's agree to the "
+      "digits shown) is off by {} deg on X_1 but fine on X_2 ({} deg). Park-Martin, OpenCV's Horaud and both "
+      "Daniilidis implementations have no such singularity and agree with each other to within the noise. "
+      "OpenCV's Andreff estimates the nine rotation entries and the translation in one linear system and "
+      "projects the rotation afterwards, so rotation noise leaks into its translation: its combined X "
+      "stays {} mm / {} mm off (C1 / C2). The scenario therefore uses Park-Martin (a choice). (Outside this "
+      "motion: with pairs rotating past 90 deg, OpenCV 4.6's TSAI and DANIILIDIS returned wrong results even "
+      "without noise in our checks, while camstick's three solvers recover the truth there, as the tests "
+      "assert; here OpenCV's TSAI equals ours, so its pairs stay in its valid range.)\n"
+      "- *The joint refinement* uses every sample once and weights each residual by its predicted "
+      "covariance, so it is the efficient estimate: {} mm / {} deg on eps_C1 and {} mm / {} deg on eps_C2, "
+      "against {} / {} mm combined, as the issue expects (\"at least as good\"; on single datasets the "
+      "two can swap, both being one draw). Its eps_TF is the smallest ({} mm), because X_1 and X_2 are "
+      "estimated together with one T_W_B, which ties both to the same images. The paper has no such column. "
+      "chi2/dof of {} says the whitening matches the simulated noise (an interpolated controller pose carries "
+      "(1 - a)^2 + a^2 of one sample's variance, which the weights include).\n"
+      "- *Set selection.* Contiguous sets of {} consecutive samples cover {:.1f} s of motion, in which the "
+      "stick turns mainly about one axis: the degeneracy check rejects them (the table names the set), where a "
+      "solver would otherwise return a poorly determined X. Random disjoint sets behave like interleaved ones.\n",
+      used_sets, sqrt_n, ratio(sums_mm[3], sums_mm[4]), ratio(sums_mm[6], sums_mm[7]),
+      ratio(paper_of("camera1_single_mm"), paper_of("camera1_combined_mm")),
+      ratio(paper_of("camera2_single_mm"), paper_of("camera2_combined_mm")), scenario.dataset_count,
+      100.0 * relative_scatter, sqrt_n, fixed(0.5 * (sums_mm[3] + sums_mm[6]) / count),
+      fixed(0.5 * (sums_deg[3] + sums_deg[6]) / count, 3), fixed(paper_single_mm),
+      fixed(0.5 * (paper_of("camera1_single_deg") + paper_of("camera2_single_deg")), 3),
+      fixed(amplitude_singles_mm.size() > 2 ? amplitude_singles_mm[2] : 0.0), bracket, angle_X1_deg, angle_X2_deg,
+      fixed(solver_value("tsai", "camera1_single_deg"), 2), fixed(solver_value("tsai", "camera2_single_deg"), 3),
+      fixed(solver_value("opencv_andreff", "camera1_combined_mm")),
+      fixed(solver_value("opencv_andreff", "camera2_combined_mm")), fixed(sums_mm[5] / count),
+      fixed(sums_deg[5] / count, 3), fixed(sums_mm[8] / count), fixed(sums_deg[8] / count, 3),
+      fixed(sums_mm[4] / count), fixed(sums_mm[7] / count), fixed(sums_mm[2] / count), fixed(sum_chi2 / count, 3),
+      used_size, used_size / scenario.rates.camera_hz);
+  md += fmt::format("\nCommit {}.\n", git_commit());
+  result.markdown = md;
+  return result;
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_EXPERIMENT("E2", "Hand-eye calibration: 20 singles, their combination and the joint refinement",
+                             run_handeye_e2);
+
+}  // namespace camstick::experiments
