@@ -1,0 +1,115 @@
+// camstick fuse DATASET --calib handeye.yaml [--filter NAME] [--smooth] [--out DIR]
+// [--fusion FILE]: the fused camera trajectory (TUM) and the ground truth per image
+// (groundtruth_per_image.csv), with a summary of every rejected sample by reason.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "cli/command.h"
+#include "core/errors.h"
+#include "core/fusion/dataset_fusion.h"
+#include "core/fusion/filter_registry.h"
+#include "core/fusion/fusion_yaml.h"
+#include "core/geometry/pose_ops.h"
+#include "core/io/atomic_file.h"
+#include "core/io/calibration_file.h"
+#include "core/io/yaml_map.h"
+#include "core/io/tum.h"
+
+namespace camstick::cli {
+namespace {
+
+struct FuseArgs {
+  std::string dataset;
+  std::string calibration;
+  std::string filter = fusion::kBestFilter;
+  bool smooth = false;
+  std::string out;
+  std::string fusion_file;
+};
+
+/// The fusion options: --fusion FILE (its top-level `fusion:` mapping), else the
+/// `fusion:` section of the scenario a simulated dataset.yaml embeds, else the defaults.
+fusion::FusionOptions load_options(const FuseArgs& args, const Dataset& dataset, std::string& source) {
+  if (!args.fusion_file.empty()) {
+    const YAML::Node root = io::YamlMap::load_file(args.fusion_file).node();
+    if (!root["fusion"]) throw InputError(args.fusion_file + ": no 'fusion' mapping (expected fusion options)");
+    source = args.fusion_file;
+    return fusion::read_fusion_options(root["fusion"], args.fusion_file);
+  }
+  const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
+  if (metadata["scenario"]) {
+    const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
+    if (scenario["fusion"]) {
+      const std::string where = (dataset.directory / "dataset.yaml").string() + " (scenario)";
+      source = where;
+      return fusion::read_fusion_options(scenario["fusion"], where);
+    }
+  }
+  source = "built-in defaults";
+  return {};
+}
+
+std::string counts(const fusion::FusionCounters& c) {
+  std::string reasons;
+  for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format(" {}={}", reason, n);
+  return fmt::format("received {}, accepted {}, not used {}, rejected {} ({}), re-initialisations {}", c.received,
+                     c.accepted, c.not_used, c.total_rejected(), reasons.substr(1), c.reinitializations);
+}
+
+void run_fuse(const FuseArgs& args) {
+  const Dataset dataset = io::load_dataset(args.dataset);
+  const CalibrationFile calibration = io::read_calibration(args.calibration);
+  std::string source;
+  const fusion::FusionOptions options = load_options(args, dataset, source);
+  const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth);
+  const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
+  const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
+  io::write_tum(out / "camera.tum", trajectory,
+                fmt::format("fused T_W_C ({}), dataset {}, calibration {}", result.filter, args.dataset, args.calibration));
+  io::write_file_atomically(out / "groundtruth_per_image.csv",
+                            fusion::format_groundtruth_csv(dataset.images, result.at_images));
+  long valid_images = 0;
+  for (const fusion::CameraEstimate& e : result.at_images) valid_images += e.valid ? 1 : 0;
+  fmt::print("fuse: dataset {}, filter {}, calibration {}, options from {}\n", args.dataset, result.filter,
+             args.calibration, source);
+  fmt::print("samples: {}\n", counts(result.counters));
+  fmt::print("trajectory: {} of {} tracking stamps valid -> {}\n", trajectory.size(), result.at_tracking.size(),
+             (out / "camera.tum").string());
+  fmt::print("images: {} of {} valid -> {}\n", valid_images, dataset.images.size(),
+             (out / "groundtruth_per_image.csv").string());
+  // A simulated dataset knows the truth at the exposures: say how good the result is.
+  if (dataset.truth && dataset.truth->camera_at_images.size() == dataset.images.size() && valid_images > 0) {
+    double sum_t = 0.0, sum_r = 0.0;
+    for (size_t k = 0; k < dataset.images.size(); ++k) {
+      if (!result.at_images[k].valid) continue;
+      const PoseError e = pose_error(dataset.truth->camera_at_images[k].pose, result.at_images[k].T_W_C);
+      sum_t += e.translation_m;
+      sum_r += e.rotation_rad;
+    }
+    fmt::print("truth (simulated dataset): mean error at the images {:.3f} mm, {:.4f} deg\n", 1e3 * sum_t / valid_images,
+               180.0 / M_PI * sum_r / valid_images);
+  }
+}
+
+void setup_fuse(CLI::App& app) {
+  auto args = std::make_shared<FuseArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "fuse", "Fuse both controllers into the camera pose: fused trajectory (TUM) and ground truth per image (CSV)");
+  sub->add_option("dataset", args->dataset, "Dataset directory")->required();
+  sub->add_option("--calib", args->calibration,
+                  "Hand-eye calibration YAML (T_H1_C, T_H2_C; a simulated dataset's truth/handeye.yaml is the perfect one)")
+      ->required();
+  sub->add_option("--filter", args->filter,
+                  fmt::format("Filter: {} (default {})", fmt::join(fusion::filter_names(), ", "), fusion::kBestFilter));
+  sub->add_flag("--smooth", args->smooth, fmt::format("Offline RTS smoother over {} (uses the future)", fusion::kBestFilter));
+  sub->add_option("--out", args->out, "Output directory (default DATASET/fused)");
+  sub->add_option("--fusion", args->fusion_file,
+                  "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");
+  sub->callback([args] { run_fuse(*args); });
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_COMMAND("fuse", setup_fuse);
+
+}  // namespace camstick::cli
