@@ -53,6 +53,24 @@ camera:
   cy_px: 599.5
   distortion: [0.0, 0.0, 0.0, 0.0]
   max_incidence_deg: 90.0
+# The calibration target (the paper does not give its dictionary or sizes; a choice):
+# three 10 cm DICT_4X4_50 markers (ids 0, 1, 2), one centred on each 15 cm face plate of
+# the 3D corner, B's origin at the vertex (see core/vision/target_yaml.h).
+target:
+  dictionary: DICT_4X4_50
+  marker_size_m: 0.10
+  plate_size_m: 0.15
+  markers:
+    - {id: 0, face: xy, center_m: [0.075, 0.075]}
+    - {id: 1, face: yz, center_m: [0.075, 0.075]}
+    - {id: 2, face: zx, center_m: [0.075, 0.075]}
+# Rendered images (vision profile `rendered`, see paper_handeye_rendered.yaml): the paper
+# calibrates in air with the camera centred in its dome, in the empty tank under room
+# light (render/render_options.h).
+render:
+  supersampling: 3
+  water: {preset: air}
+  sun: {irradiance: [3.0, 3.0, 3.0]}
 # The calibration procedure (core/handeye, read by `camstick calibrate` and E2/E3/E5).
 # The paper's: 20 sets of 50 samples, one calibration per set, an equal-weight Ceres
 # combination. Choices where the paper is silent (stated here and in the report): the

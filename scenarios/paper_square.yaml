@@ -60,6 +60,24 @@ camera:
   cy_px: 599.5
   distortion: [0.0, 0.0, 0.0, 0.0]
   max_incidence_deg: 90.0
+# The calibration target (the paper does not give its dictionary or sizes; a choice):
+# three 10 cm DICT_4X4_50 markers (ids 0, 1, 2), one centred on each 15 cm face plate of
+# the 3D corner, B's origin at the vertex (see core/vision/target_yaml.h).
+target:
+  dictionary: DICT_4X4_50
+  marker_size_m: 0.10
+  plate_size_m: 0.15
+  markers:
+    - {id: 0, face: xy, center_m: [0.075, 0.075]}
+    - {id: 1, face: yz, center_m: [0.075, 0.075]}
+    - {id: 2, face: zx, center_m: [0.075, 0.075]}
+# Rendered images: the paper's dyed and scattering tank under its diffuse "sun" lamps,
+# with a textured seabed (render/render_options.h).
+render:
+  supersampling: 3
+  water: {preset: dyed_scattering}
+  sun: {irradiance: [4.0, 4.0, 4.0]}
+  seabed: {feature_size_m: 0.04, seed: 7}
 # Fusion (core/fusion; read strictly by core/fusion/fusion_yaml.h). The paper states no
 # filter parameters: these are our choices, each with its reason.
 fusion:

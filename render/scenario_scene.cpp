@@ -1,0 +1,25 @@
+#include "render/scenario_scene.h"
+
+#include "core/errors.h"
+#include "core/io/yaml_map.h"
+#include "core/vision/target_yaml.h"
+
+namespace camstick::render {
+
+vision::TargetModel scenario_target(const sim::Scenario& scenario) {
+  if (!scenario.target || scenario.target.IsNull()) {
+    throw InputError(scenario.file + ": no 'target:' section (expected the marker dictionary, sizes and "
+                                     "placements to render or detect the target)");
+  }
+  return vision::read_target(io::YamlMap(scenario.target, scenario.file, "target"));
+}
+
+RenderScene make_render_scene(const sim::Scenario& scenario) {
+  RenderScene scene;
+  scene.target = scenario_target(scenario);
+  scene.T_W_B = scenario.T_W_B;
+  scene.options = read_render_options(scenario.render, scenario.file);
+  return scene;
+}
+
+}  // namespace camstick::render
