@@ -1,0 +1,207 @@
+// E3: the paper's camera-pose analysis (Sec. 4.2, Table 5 and its simulated mean): the
+// transform between the camera poses propagated through controller 1 and controller 2,
+// TF_Cams = T_C1_C2, over each square dataset, with the calibration of the paper's
+// procedure (from the matching paper_handeye dataset), beside the jointly refined and
+// the true calibration and the closed-form floor of the tracker noise.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/geometry/se3.h"
+#include "core/handeye/camera_agreement.h"
+#include "core/handeye/options.h"
+#include "core/version.h"
+#include "experiments/common.h"
+#include "experiments/handeye_experiment.h"
+#include "experiments/handeye_paper_values.h"
+#include "sim/noise.h"
+#include "sim/simulator.h"
+
+namespace camstick::experiments {
+namespace {
+
+constexpr double kMm = 1000.0;
+constexpr double kDeg = 180.0 / M_PI;
+
+/// RMS of |t| and of the angle of T_C1_C2 for perfect X under body-frame tracker noise
+/// of per-axis sigmas: to first order T_C1_C2 = Exp(-Ad(X_1^-1) xi_1 + Ad(X_2^-1) xi_2).
+std::pair<double, double> predicted_rms(const Pose& X_1, const Pose& X_2, const sim::GaussianPoseNoise& noise) {
+  Vector6d variances;
+  variances << Eigen::Vector3d::Constant(noise.translation_sigma_m * noise.translation_sigma_m),
+      Eigen::Vector3d::Constant(noise.rotation_sigma_rad * noise.rotation_sigma_rad);
+  const Matrix6d Sigma = variances.asDiagonal();
+  const Matrix6d A_1 = se3::adjoint(X_1.inverse()), A_2 = se3::adjoint(X_2.inverse());
+  const Matrix6d C = A_1 * Sigma * A_1.transpose() + A_2 * Sigma * A_2.transpose();
+  return {std::sqrt(C.topLeftCorner<3, 3>().trace()), std::sqrt(C.bottomRightCorner<3, 3>().trace())};
+}
+
+ExperimentResult run_handeye_e3(const ReproduceOptions& options) {
+  const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
+  const sim::Scenario handeye = load_scenario_for(options, "paper_handeye.yaml");
+  const handeye::CalibrationOptions calibration_options =
+      handeye::read_calibration_options(handeye.calibration, handeye.file);
+  const double max_gap_s = calibration_options.samples.max_tracking_gap_s;
+  const auto noise = sim::make_tracker_noise(square)->gaussian();
+  ExperimentResult result;
+  result.scenarios = {square.file, handeye.file};
+
+  nlohmann::json datasets = nlohmann::json::array();
+  std::string rows;
+  double sum_mean_mm = 0, sum_mean_deg = 0, sum_truth_mm = 0, sum_truth_deg = 0, sum_joint_mm = 0, sum_joint_deg = 0;
+  double predicted_mm = 0, predicted_deg = 0, sum_truth_rms_mm = 0, sum_truth_rms_deg = 0;
+  for (int index = 1; index <= square.dataset_count; ++index) {
+    const int calibrated_on = (index - 1) % handeye.dataset_count + 1;
+    progress(options, "E3", fmt::format("dataset {}/{} (calibration of paper_handeye dataset {})", index,
+                                        square.dataset_count, calibrated_on));
+    const HandEyeTable& table = paper_handeye_table(options, calibrated_on);
+    const handeye::HandEyeCalibration& c = *table.calibration;
+    const sim::SimulatedDataset d = sim::simulate(square, index);
+    const auto& c1 = d.measured.controller_1;
+    const auto& c2 = d.measured.controller_2;
+    const handeye::CameraAgreement combined = handeye::camera_agreement(
+        c1, c2, c.controllers[0].combined.T, c.controllers[1].combined.T, max_gap_s);
+    const handeye::CameraAgreement truth = handeye::camera_agreement(c1, c2, d.T_H1_C, d.T_H2_C, max_gap_s);
+    std::optional<handeye::CameraAgreement> joint;
+    if (c.joint) joint = handeye::camera_agreement(c1, c2, c.joint->T_H1_C, c.joint->T_H2_C, max_gap_s);
+    if (noise) std::tie(predicted_mm, predicted_deg) = predicted_rms(d.T_H1_C, d.T_H2_C, *noise);
+
+    nlohmann::json row;
+    row["id"] = index;
+    row["calibrated_on_paper_handeye_dataset"] = calibrated_on;
+    row["stamps"] = combined.translation.count;
+    row["unmatched"] = combined.unmatched;
+    row["cams_mean_mm"] = combined.translation.mean * kMm;
+    row["cams_max_mm"] = combined.translation.max * kMm;
+    row["cams_max_dev_mm"] = combined.translation.max_deviation * kMm;
+    row["cams_std_mm"] = combined.translation.std * kMm;
+    row["cams_mean_deg"] = combined.rotation.mean * kDeg;
+    row["cams_max_deg"] = combined.rotation.max * kDeg;
+    row["cams_max_dev_deg"] = combined.rotation.max_deviation * kDeg;
+    row["cams_std_deg"] = combined.rotation.std * kDeg;
+    row["cams_truth_mean_mm"] = truth.translation.mean * kMm;
+    row["cams_truth_mean_deg"] = truth.rotation.mean * kDeg;
+    row["cams_truth_rms_mm"] = truth.translation.rmse * kMm;
+    row["cams_truth_rms_deg"] = truth.rotation.rmse * kDeg;
+    row["predicted_truth_rms_mm"] = predicted_mm * kMm;
+    row["predicted_truth_rms_deg"] = predicted_deg * kDeg;
+    if (joint) {
+      row["cams_joint_mean_mm"] = joint->translation.mean * kMm;
+      row["cams_joint_mean_deg"] = joint->rotation.mean * kDeg;
+      sum_joint_mm += joint->translation.mean * kMm;
+      sum_joint_deg += joint->rotation.mean * kDeg;
+    }
+    datasets.push_back(row);
+    sum_mean_mm += combined.translation.mean * kMm;
+    sum_mean_deg += combined.rotation.mean * kDeg;
+    sum_truth_mm += truth.translation.mean * kMm;
+    sum_truth_deg += truth.rotation.mean * kDeg;
+    sum_truth_rms_mm += truth.translation.rmse * kMm;
+    sum_truth_rms_deg += truth.rotation.rmse * kDeg;
+    rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index,
+                        calibrated_on, combined.translation.count, fixed(combined.translation.mean * kMm),
+                        fixed(combined.translation.max * kMm), fixed(combined.translation.max_deviation * kMm),
+                        fixed(combined.translation.std * kMm), fixed(combined.rotation.mean * kDeg, 3),
+                        fixed(combined.rotation.max * kDeg, 3), fixed(combined.rotation.max_deviation * kDeg, 3),
+                        fixed(combined.rotation.std * kDeg, 3),
+                        joint ? fixed(joint->translation.mean * kMm) : std::string("—"),
+                        joint ? fixed(joint->rotation.mean * kDeg, 3) : std::string("—"),
+                        fixed(truth.translation.mean * kMm), fixed(truth.rotation.mean * kDeg, 3));
+
+    if (index == 1 && options.figures) {
+      TimeSeries distance{"distance deviation [mm]", combined.t_s, {}};
+      TimeSeries angle{"rotation deviation [deg]", combined.t_s, {}};
+      for (size_t k = 0; k < combined.t_s.size(); ++k) {
+        distance.values.push_back((combined.translation_m[k] - combined.translation.mean) * kMm);
+        angle.values.push_back((combined.rotation_rad[k] - combined.rotation.mean) * kDeg);
+      }
+      result.figures.push_back(plot_deviation_over_time(
+          options.out_dir, "e3_cams_dataset1.png",
+          fmt::format("E3: camera via controller 1 vs 2, dataset 1 ({}, {})", square.name,
+                      git_commit()),
+          {distance, angle}));
+    }
+  }
+  const double count = square.dataset_count;
+  result.json["datasets"] = datasets;
+  result.json["paper"] = {{"cams_mean_mm", paper::kCamsSimMeanMm}, {"cams_mean_deg", paper::kCamsSimMeanDeg}};
+  nlohmann::json paper_real = nlohmann::json::array();
+  for (int i = 0; i < 5; ++i) {
+    paper_real.push_back({{"id", i + 1},
+                          {"cams_mean_mm", paper::kCamsRealMm[i].mean},
+                          {"cams_max_dev_mm", paper::kCamsRealMm[i].max},
+                          {"cams_std_mm", paper::kCamsRealMm[i].std},
+                          {"cams_mean_deg", paper::kCamsRealDeg[i].mean},
+                          {"cams_max_dev_deg", paper::kCamsRealDeg[i].max},
+                          {"cams_std_deg", paper::kCamsRealDeg[i].std}});
+  }
+  result.json["paper_real"] = paper_real;
+  result.json["mean"] = {{"cams_mean_mm", sum_mean_mm / count},       {"cams_mean_deg", sum_mean_deg / count},
+                         {"cams_joint_mean_mm", sum_joint_mm / count}, {"cams_joint_mean_deg", sum_joint_deg / count},
+                         {"cams_truth_mean_mm", sum_truth_mm / count}, {"cams_truth_mean_deg", sum_truth_deg / count}};
+
+  std::string md;
+  md += fmt::format(
+      "Scenario `{}` ({} datasets of {} s, tracking at {:g} Hz, tracker noise `{}`); each dataset uses the "
+      "calibration of the paper's procedure (`{}`, {} x {}, combination) from the paper_handeye dataset of "
+      "the same number (same stick; a different recording). TF_Cams = T_C1_C2 = (T_W_H1 X_1)^-1 (T_W_H2 X_2) "
+      "at every tracking stamp. `max` is the largest value, `max dev` the largest deviation from the mean "
+      "(what the paper's epsilon_max is in its tracking table, and must be here: its dataset 5 has "
+      "epsilon_max 7.01 mm below the mean of 8.05 mm).\n\n",
+      square.name, square.dataset_count, fmt::join(square.durations_s, "/"), square.rates.tracking_hz,
+      square.tracker_noise.kind, calibration_options.solver, calibration_options.set_count,
+      calibration_options.set_size);
+  md += "| dataset | calibrated on | stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | "
+        "max [deg] | max dev [deg] | std [deg] | mean, joint X [mm] | mean, joint X [deg] | mean, true X [mm] | "
+        "mean, true X [deg] |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
+        rows;
+  md += fmt::format("| **mean** | | | **{}** | | | | **{}** | | | | {} | {} | {} | {} |\n\n", fixed(sum_mean_mm / count),
+                    fixed(sum_mean_deg / count, 3), fixed(sum_joint_mm / count), fixed(sum_joint_deg / count, 3),
+                    fixed(sum_truth_mm / count), fixed(sum_truth_deg / count, 3));
+  md += fmt::format("Paper: simulated mean {} mm / {} deg; real system (Table 5), mean {} mm / {} deg:\n\n",
+                    fixed(paper::kCamsSimMeanMm), fixed(paper::kCamsSimMeanDeg), fixed(paper::kCamsRealMeanMm),
+                    fixed(paper::kCamsRealMeanDeg));
+  md += "| dataset | mean [mm] | eps_max [mm] | sigma [mm] | mean [deg] | eps_max [deg] | sigma [deg] |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (int i = 0; i < 5; ++i) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", i + 1, fixed(paper::kCamsRealMm[i].mean),
+                      fixed(paper::kCamsRealMm[i].max), fixed(paper::kCamsRealMm[i].std),
+                      fixed(paper::kCamsRealDeg[i].mean), fixed(paper::kCamsRealDeg[i].max),
+                      fixed(paper::kCamsRealDeg[i].std));
+  }
+  const double floor_share = sum_mean_mm > 0 ? sum_truth_mm / sum_mean_mm : 0.0;
+  md += fmt::format(
+      "\n**Why ours and the paper's differ.**\n\n"
+      "- *The floor is the tracker.* With the true X_1, X_2 the mean is {} mm / {} deg: the two controllers' "
+      "noise carried to the camera, to first order T_C1_C2 = Exp(-Ad(X_1^-1) xi_1 + Ad(X_2^-1) xi_2), whose "
+      "predicted RMS is {} mm / {} deg (measured {} mm / {} deg). The rotation noise of 0.1 deg per axis "
+      "moves a camera 0.9 m below the controllers by 1.6 mm per axis, which dominates the 1 mm of "
+      "translation noise: the leverage the paper names. Our calibration adds little: with the combined X "
+      "the mean is {} mm (the floor is {:.1f} % of it), with the jointly refined X {} mm: a calibration "
+      "error adds in quadrature to the floor.\n"
+      "- *Against the paper's simulated 3.53 mm / 0.21 deg.* Ours is {} mm / {} deg. The paper's "
+      "calibration errors (about 0.5 mm after its optimization, E2) would add only about 0.5^2 / (2 x 3.5) = "
+      "0.04 mm in quadrature, so they explain nothing; its mean is lower because its simulated tracker noise is smaller than the stated 1 mm / 0.1 deg "
+      "on both controllers (E1 finds the same for its tracking table: 1.29 mm where the stated noise gives "
+      "1.41 mm), or its stick's lever differs (the paper gives only \"about 0.9 m\" and the camera's "
+      "orientation is our choice).\n"
+      "- *Against the real system* ({} mm / {} deg): the paper names the reasons, drift and outliers of "
+      "the real tracker, which our `paper` noise profile does not have; the drift and outlier profiles of "
+      "sim/noise.h are the ablation for that.\n"
+      "- *Maxima* grow with the number of samples: ours are over {} stamps per dataset at {:g} Hz.\n",
+      fixed(sum_truth_mm / count), fixed(sum_truth_deg / count, 3), fixed(predicted_mm * kMm),
+      fixed(predicted_deg * kDeg, 3), fixed(sum_truth_rms_mm / count), fixed(sum_truth_rms_deg / count, 3),
+      fixed(sum_mean_mm / count), 100.0 * floor_share, fixed(sum_joint_mm / count), fixed(sum_mean_mm / count),
+      fixed(sum_mean_deg / count, 3), fixed(paper::kCamsRealMeanMm), fixed(paper::kCamsRealMeanDeg),
+      datasets.empty() ? 0L : datasets[0]["stamps"].get<long>(), square.rates.tracking_hz);
+  if (!result.figures.empty()) md += fmt::format("\n![E3 dataset 1]({})\n", result.figures.front());
+  md += fmt::format("\nCommit {}.\n", git_commit());
+  result.markdown = md;
+  return result;
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_EXPERIMENT("E3", "Camera poses through the two controllers: the transform between them",
+                             run_handeye_e3);
+
+}  // namespace camstick::experiments
