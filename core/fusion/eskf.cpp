@@ -39,6 +39,24 @@ Eskf::Matrix15 Eskf::transition(const State& x, double dt) {
   return F;
 }
 
+Eskf::Matrix15 Eskf::propagate_covariance(const State& x, const Matrix15& P, double dt) {
+  // F P F^T with F = I plus a few 3x3 blocks (transition()): the blocks applied to the
+  // rows, then to the columns, a seventh of the work of two dense 15x15 products.
+  const Eigen::Vector3d phi = x.omega_C * dt;
+  const Eigen::Matrix3d Rt = so3::exp(phi).transpose();
+  const Eigen::Matrix3d J = so3::right_jacobian(phi) * dt;
+  const double h = 0.5 * dt * dt;
+  Matrix15 A = P;
+  A.middleRows<3>(kP) += dt * P.middleRows<3>(kV) + h * P.middleRows<3>(kA);
+  A.middleRows<3>(kTheta) = Rt * P.middleRows<3>(kTheta) + J * P.middleRows<3>(kOmega);
+  A.middleRows<3>(kV) += dt * P.middleRows<3>(kA);
+  Matrix15 B = A;
+  B.middleCols<3>(kP) += dt * A.middleCols<3>(kV) + h * A.middleCols<3>(kA);
+  B.middleCols<3>(kTheta) = A.middleCols<3>(kTheta) * Rt.transpose() + A.middleCols<3>(kOmega) * J.transpose();
+  B.middleCols<3>(kV) += dt * A.middleCols<3>(kA);
+  return B;
+}
+
 Eskf::Matrix15 Eskf::process_noise(double dt) const {
   // Exact discretisation of white jerk (q_j) on [p, v, a] and of white angular
   // acceleration (q_a) on [theta, omega], per axis.
@@ -103,9 +121,8 @@ void Eskf::predict(double t_s) {
   if (!initialized_) return;
   const double dt = t_s - t_s_;
   if (!(dt > 0.0)) return;
-  const Matrix15 F = transition(x_, dt);
+  P_ = propagate_covariance(x_, P_, dt) + process_noise(dt);
   x_ = propagate(x_, dt);
-  P_ = F * P_ * F.transpose() + process_noise(dt);
   t_s_ = t_s;
 }
 
@@ -164,12 +181,7 @@ UpdateOutcome Eskf::update(const CameraMeasurement& z) {
 CameraEstimate Eskf::estimate(double t_s) const {
   const double dt = t_s - t_s_;
   if (!(dt > 0.0)) return to_estimate(t_s, x_, P_);
-  const Matrix15 F = transition(x_, dt);
-  // Only the pose block of the predicted covariance is needed.
-  const Eigen::Matrix<double, 6, 15> F_pose = F.topRows<6>();
-  Matrix15 P = Matrix15::Zero();
-  P.topLeftCorner<6, 6>() = F_pose * P_ * F_pose.transpose() + process_noise(dt).topLeftCorner<6, 6>();
-  return to_estimate(t_s, propagate(x_, dt), P);
+  return to_estimate(t_s, propagate(x_, dt), propagate_covariance(x_, P_, dt) + process_noise(dt));
 }
 
 }  // namespace camstick::fusion

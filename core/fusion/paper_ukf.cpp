@@ -21,12 +21,20 @@ Eigen::Quaterniond quaternion_of(const Eigen::Vector3d& v) {
   return Eigen::Quaterniond(std::sqrt(1.0 - n2), v.x(), v.y(), v.z());
 }
 
-/// exp of a rotation vector as a quaternion, exact near zero.
+/// exp of a rotation vector as a quaternion. Below 1e-2 rad (every step at tracking
+/// rates) the series to theta^6 is exact in double precision (next term < 1e-22).
 Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
-  const double theta = phi.norm();
-  if (theta < 1e-8) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
-  const double s = std::sin(0.5 * theta) / theta;
-  return Eigen::Quaterniond(std::cos(0.5 * theta), s * phi.x(), s * phi.y(), s * phi.z());
+  const double t2 = phi.squaredNorm();
+  double c, s;
+  if (t2 < 1e-4) {
+    c = 1.0 - t2 / 8.0 * (1.0 - t2 / 48.0 * (1.0 - t2 / 120.0));
+    s = 0.5 * (1.0 - t2 / 24.0 * (1.0 - t2 / 80.0 * (1.0 - t2 / 168.0)));
+  } else {
+    const double theta = std::sqrt(t2);
+    c = std::cos(0.5 * theta);
+    s = std::sin(0.5 * theta) / theta;
+  }
+  return Eigen::Quaterniond(c, s * phi.x(), s * phi.y(), s * phi.z());
 }
 
 /// Recovers the real part: the vector part back inside the unit ball.
@@ -95,9 +103,9 @@ void PaperUkf::predict(double t_s) {
   if (!(dt > 0.0)) return;
   SigmaPoints X = sigma_points(x_, P_);
   for (int i = 0; i < kSigma; ++i) X.col(i) = motion(X.col(i), dt);
-  x_ = X * wm_;
+  x_.noalias() = X * wm_;
   const SigmaPoints D = X.colwise() - x_;
-  P_ = D * wc_.asDiagonal() * D.transpose();
+  P_.noalias() = D * wc_.asDiagonal() * D.transpose();
   P_.diagonal() += Eigen::Map<const Vector15>(options_.paper_ukf.process_noise_per_s.data()) * dt;
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   recover_real_part(x_.segment<3>(3));
@@ -121,18 +129,17 @@ UpdateOutcome PaperUkf::update(const CameraMeasurement& z) {
     initialized_ = true;
     return {UpdateOutcome::Status::kInitialized, 0.0};
   }
-  const SigmaPoints X = sigma_points(x_, P_);
-  const Eigen::Matrix<double, 6, kSigma> Z = X.topRows<6>();
-  const Vector6d z_mean = Z * wm_;
-  const Eigen::Matrix<double, 6, kSigma> DZ = Z.colwise() - z_mean;
-  const SigmaPoints DX = X.colwise() - x_;
-  const Matrix6d S = DZ * wc_.asDiagonal() * DZ.transpose() + Rz;
-  const Eigen::Matrix<double, kN, 6> Pxz = DX * wc_.asDiagonal() * DZ.transpose();
+  // The measurement [p; q_xyz] is the first six state components, a linear function:
+  // its unscented transform is exact and equals the Kalman update (sigma-point mean
+  // x_top, covariance P_top, cross-covariance P[:, top]); the closed form is used
+  // (tests/core/fusion/paper_ukf_test.cpp checks it against the sigma points).
+  const Vector6d innovation = zv - x_.head<6>();
+  const Matrix6d S = P_.topLeftCorner<6, 6>() + Rz;
   const Eigen::LLT<Matrix6d> llt(S);
-  const Vector6d innovation = zv - z_mean;
-  const Eigen::Matrix<double, kN, 6> K = llt.solve(Pxz.transpose()).transpose();
+  const Eigen::Matrix<double, kN, 6> PHt = P_.leftCols<6>();
+  const Eigen::Matrix<double, kN, 6> K = llt.solve(PHt.transpose()).transpose();
   x_ += K * innovation;
-  P_ -= K * S * K.transpose();
+  P_ -= K * PHt.transpose();
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   recover_real_part(x_.segment<3>(3));
   return {UpdateOutcome::Status::kAccepted, innovation.dot(llt.solve(innovation))};

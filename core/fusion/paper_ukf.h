@@ -10,8 +10,9 @@
 /// a constant; additive process noise diag(process_noise_per_s) * dt. Each camera-pose
 /// measurement observes z = [p; q_xyz] (the measured quaternion taken with q_w >= 0);
 /// its covariance is the body-frame one mapped to these coordinates. 2n + 1 = 31 sigma
-/// points, redrawn for every prediction and every update; no outlier gating (the paper
-/// has none). The vector-part parametrisation is singular at q_w = 0 (rotations of 180
+/// points carry every prediction; the update's unscented transform of this linear
+/// measurement is exact and equals the Kalman update, which is computed in closed form.
+/// No outlier gating (the paper has none). The vector-part parametrisation is singular at q_w = 0 (rotations of 180
 /// deg from W): this filter is for orientations well inside that hemisphere, as in the
 /// paper's experiments.
 #include <Eigen/Core>

@@ -1,0 +1,93 @@
+// Speed of the fusion core: one step (predict to the next stamp plus the updates of both
+// controllers) per filter in ns, and the RTS smoother in samples per second. The input is
+// a simulated paper_square stream (20 s), replayed in a loop.
+#include <benchmark/benchmark.h>
+
+#include "core/fusion/camera_measurement.h"
+#include "core/fusion/filter_registry.h"
+#include "core/fusion/fusion_yaml.h"
+#include "core/fusion/rts_smoother.h"
+#include "sim/simulator.h"
+
+namespace camstick {
+namespace {
+
+struct Input {
+  sim::SimulatedDataset dataset;
+  fusion::FusionOptions options;
+  std::vector<fusion::CameraMeasurement> measurements;  ///< both controllers, time order
+};
+
+const Input& input() {
+  static const Input in = [] {
+    Input i;
+    sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+    scenario.durations_s[0] = 20.0;
+    i.dataset = sim::simulate(scenario, 1);
+    i.options = fusion::read_fusion_options(scenario.fusion, scenario.file);
+    const fusion::CameraMeasurementModel model(i.dataset.T_H1_C, i.dataset.T_H2_C, i.options.controller_noise);
+    for (const PoseSample& s : i.dataset.measured.pose_stream()) i.measurements.push_back(model.convert(s));
+    return i;
+  }();
+  return in;
+}
+
+/// One iteration = one tracking stamp: predict, then update with controller 1 and 2.
+void BM_FilterStep(benchmark::State& state, const std::string& name) {
+  const Input& in = input();
+  auto filter = fusion::make_filter(name, in.options);
+  const auto& z = in.measurements;
+  const size_t pairs = z.size() / 2;
+  size_t k = 0;
+  double t_offset = 0.0;  // replaying the stream again moves it forward in time
+  const double period = z[2 * (pairs - 1)].t_s + 0.004;
+  for (auto _ : state) {
+    fusion::CameraMeasurement z1 = z[2 * k], z2 = z[2 * k + 1];
+    z1.t_s += t_offset;
+    z2.t_s += t_offset;
+    filter->predict(z1.t_s);
+    benchmark::DoNotOptimize(filter->update(z1));
+    benchmark::DoNotOptimize(filter->update(z2));
+    if (++k == pairs) {
+      k = 0;
+      t_offset += period;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("items = tracking stamps (predict + 2 updates)");
+}
+BENCHMARK_CAPTURE(BM_FilterStep, paper_ukf, std::string("paper-ukf"));
+BENCHMARK_CAPTURE(BM_FilterStep, eskf, std::string("eskf"));
+BENCHMARK_CAPTURE(BM_FilterStep, average, std::string("average"));
+
+/// The estimate at an image stamp between two tracking stamps (prediction on a copy).
+void BM_EstimateAhead(benchmark::State& state, const std::string& name) {
+  const Input& in = input();
+  auto filter = fusion::make_filter(name, in.options);
+  for (size_t k = 0; k < 1000; ++k) {
+    filter->predict(in.measurements[k].t_s);
+    filter->update(in.measurements[k]);
+  }
+  const double t = filter->time_s() + 0.002;
+  for (auto _ : state) benchmark::DoNotOptimize(filter->estimate(t));
+}
+BENCHMARK_CAPTURE(BM_EstimateAhead, paper_ukf, std::string("paper-ukf"));
+BENCHMARK_CAPTURE(BM_EstimateAhead, eskf, std::string("eskf"));
+
+/// The whole smoother (forward pass with checks, backward pass) over 20 s of both
+/// controllers; items = controller samples.
+void BM_Smoother(benchmark::State& state) {
+  const Input& in = input();
+  const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
+  std::vector<double> stamps;
+  for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fusion::smooth(stream, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(stream.size()));
+  state.SetLabel("items = controller samples");
+}
+BENCHMARK(BM_Smoother)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace camstick
