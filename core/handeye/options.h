@@ -4,7 +4,7 @@
 /// InputError with file, line and key. All keys are optional (defaults of
 /// CalibrationOptions):
 ///   calibration:
-///     solver: tsai            # solver.h names
+///     solver: park            # solver.h names
 ///     set_count: 20           # N sets ...
 ///     set_size: 50            # ... of M samples
 ///     set_selection: interleaved   # interleaved | contiguous | random

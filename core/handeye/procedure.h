@@ -28,7 +28,9 @@ namespace camstick::handeye {
 enum class SetSelection { kInterleaved, kContiguous, kRandom };
 
 struct CalibrationOptions {
-  std::string solver = "tsai";  ///< see solver.h
+  /// See solver.h. Park-Martin by default: Tsai-Lenz's tan(theta/2) parametrisation is
+  /// singular when X rotates by 180 deg, which a camera turned against a controller does.
+  std::string solver = "park";
   int set_count = 20;           ///< N
   int set_size = 50;            ///< M
   SetSelection set_selection = SetSelection::kInterleaved;
