@@ -13,7 +13,7 @@
 ///       - {T_C_L: {t: [0.15, 0, 0], rpy_deg: [0, 0, 0]}, intensity: [r, g, b],
 ///          beam_half_angle_deg: 40}  # L's z-axis is the beam axis
 ///     seabed: {feature_size_m: 0.04, seed: 7}   # procedural floor texture; absent = plain
-///     sensor: {exposure: 1.0, noise_sigma: 0.0, blur_sigma_px: 0.0, encoding: srgb}
+///     sensor: {exposure: 1.0, noise_sigma: 0.0, blur_sigma_px: 0.0, encoding: linear}
 ///     tank: {size_m: [2.2, 1.0, 0.8], water_level_m: 0.8}
 ///     target_build_error: {yz: {t: [...], rpy_deg: [...]}}   # per face, in F (m, deg)
 /// Radiometric quantities are in arbitrary linear units: a white (albedo 0.85) surface
@@ -67,7 +67,7 @@ struct SensorOptions {
   double exposure = 1.0;      ///< radiance (linear units) that maps to full scale is 1/exposure
   double noise_sigma = 0.0;   ///< Gaussian noise std, fraction of full scale (linear)
   double blur_sigma_px = 0.0; ///< Gaussian blur of the image (px); 0 = none
-  std::string encoding = "srgb";  ///< "srgb" or "linear" 8-bit output
+  std::string encoding = "linear";  ///< "linear" (like the paper's RAW images) or "srgb" 8-bit output
 };
 
 struct TankOptions {

@@ -1,0 +1,81 @@
+// camstick detect DATASET: T_C_B from the dataset's images (ArUco target pipeline).
+#include <fmt/format.h>
+
+#include "cli/command.h"
+#include "core/errors.h"
+#include "core/io/dataset.h"
+#include "core/io/yaml_map.h"
+#include "core/vision/dataset_detection.h"
+#include "core/vision/target_yaml.h"
+#include "render/dataset_render.h"
+#include "render/render_options.h"
+#include "render/scenario_scene.h"
+
+namespace camstick::cli {
+namespace {
+
+struct DetectArgs {
+  std::string dataset;
+  std::string target;
+  std::string encoding;
+  bool refine_target = false;
+  int min_markers = 2;
+};
+
+void setup_detect(CLI::App& app) {
+  auto args = std::make_shared<DetectArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "detect", "Detect the three-marker target in a dataset's images and write vision/target_in_camera.tum, "
+                "its covariances and vision/detection.yaml");
+  sub->add_option("dataset", args->dataset, "Dataset directory")->required();
+  sub->add_option("--target", args->target,
+                  "Target YAML (core/vision/target_yaml.h); default: the target: section of the dataset's scenario");
+  sub->add_option("--encoding", args->encoding,
+                  "Pixel encoding, linear or srgb; default: the scenario's render.sensor.encoding, else linear")
+      ->check(CLI::IsMember({"linear", "srgb"}));
+  sub->add_flag("--refine-target", args->refine_target,
+                "Refine the markers' relative poses over the images first (writes vision/target_refined.yaml)");
+  sub->add_option("--min-markers", args->min_markers, "Fewer markers in an image: no pose (counted)")
+      ->check(CLI::PositiveNumber);
+  sub->callback([args] {
+    const std::filesystem::path dir(args->dataset);
+    const Dataset dataset = io::load_dataset(dir);
+    if (!dataset.camera) {
+      throw InputError((dir / "dataset.yaml").string() + ": no 'camera' key (expected the camera intrinsics)");
+    }
+    const bool simulated = io::YamlMap::parse(dataset.metadata_yaml, "dataset.yaml").node()["scenario"].IsDefined();
+    std::optional<sim::Scenario> scenario;
+    if (simulated) scenario = render::dataset_scenario(dir);
+    vision::TargetModel target;
+    if (!args->target.empty()) {
+      target = vision::read_target(io::YamlMap::load_file(args->target));
+    } else if (scenario) {
+      target = render::scenario_target(*scenario);
+    } else {
+      throw InputError(dir.string() + ": a recorded dataset needs --target FILE (expected the target description)");
+    }
+    std::string encoding = args->encoding;
+    if (encoding.empty()) {
+      encoding = scenario ? render::read_render_options(scenario->render, scenario->file).sensor.encoding : "linear";
+    }
+    vision::DatasetDetectionOptions options;
+    options.detection.edges.srgb_input = encoding == "srgb";
+    options.detection.board.min_markers = args->min_markers;
+    options.refine_target = args->refine_target;
+    const vision::DatasetDetectionReport report = vision::detect_dataset(dir, target, *dataset.camera, options);
+    std::string skipped;
+    for (const auto& [reason, count] : report.skipped) skipped += fmt::format(" {}={}", reason, count);
+    fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped:{}\n", args->dataset,
+               report.detected, report.images, report.corner_rms_px.median, skipped.empty() ? " none" : skipped);
+    if (report.refinement) {
+      fmt::print("target refined over {} images: corner RMS {:.3f} px -> {:.3f} px (vision/target_refined.yaml)\n",
+                 report.refinement->images_used, report.refinement->rms_px_before, report.refinement->rms_px_after);
+    }
+  });
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_COMMAND("detect", setup_detect);
+
+}  // namespace camstick::cli

@@ -1,0 +1,43 @@
+// camstick render DATASET: the images of a simulated dataset from its true camera poses.
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "cli/command.h"
+#include "render/dataset_render.h"
+
+namespace camstick::cli {
+namespace {
+
+struct RenderArgs {
+  std::string dataset;
+  long limit = 0;
+  bool quiet = false;
+};
+
+void setup_render(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "render", "Render a simulated dataset's images (images/*.png) from truth/camera_at_images.tum, as the "
+                "target: and render: sections of its scenario describe the scene");
+  sub->add_option("dataset", args->dataset, "Dataset directory (from camstick simulate)")->required();
+  sub->add_option("--limit", args->limit, "Render only the first N images")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--quiet", args->quiet, "No progress lines");
+  sub->callback([args] {
+    render::DatasetRenderOptions options;
+    options.limit = args->limit;
+    if (!args->quiet) {
+      options.progress = [](long done, long count) {
+        if (done % 100 == 0 || done == count) std::fprintf(stderr, "rendered %ld/%ld\n", done, count);
+      };
+    }
+    const render::DatasetRenderReport report = render::render_dataset(args->dataset, options);
+    fmt::print("{}: {} images rendered, target in view in {}\n", args->dataset, report.images, report.target_in_view);
+  });
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_COMMAND("render", setup_render);
+
+}  // namespace camstick::cli

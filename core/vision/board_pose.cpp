@@ -1,0 +1,212 @@
+#include "core/vision/board_pose.h"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <fmt/format.h>
+
+#include <opencv2/calib3d.hpp>
+
+#include "core/errors.h"
+#include "core/vision/fisheye_projection.h"
+
+namespace camstick::vision {
+
+void BoardPoseOptions::validate(const std::string& context) const {
+  if (min_markers < 1) throw InputError(fmt::format("{}: board.min_markers is {} (expected >= 1)", context, min_markers));
+  if (!(max_rms_px > 0.0)) throw InputError(fmt::format("{}: board.max_rms_px is {} (expected > 0)", context, max_rms_px));
+  if (!(corner_sigma_floor_px >= 0.0)) {
+    throw InputError(fmt::format("{}: board.corner_sigma_floor_px is {} (expected >= 0)", context, corner_sigma_floor_px));
+  }
+}
+
+namespace {
+
+struct Correspondence {
+  Eigen::Vector3d p_B;
+  Eigen::Vector2d uv;
+};
+
+/// Pixel residual of one corner under T_C_B = T0 * (exp(phi), rho); delta = [rho; phi].
+/// At delta = 0 this perturbation agrees with T0 * Exp(delta) to first order.
+struct CornerResidual {
+  const FisheyeCamera* camera;
+  Eigen::Matrix3d R0;
+  Eigen::Vector3d t0, p_B;
+  Eigen::Vector2d uv;
+
+  template <typename T>
+  bool operator()(const T* delta, T* residual) const {
+    const T p[3] = {T(p_B.x()), T(p_B.y()), T(p_B.z())};
+    T rotated[3];
+    ceres::AngleAxisRotatePoint(delta + 3, p, rotated);
+    T p_C[3];
+    for (int r = 0; r < 3; ++r) {
+      p_C[r] = T(t0[r]);
+      for (int c = 0; c < 3; ++c) p_C[r] += T(R0(r, c)) * (rotated[c] + delta[c]);
+    }
+    T projected[2];
+    if (!project_fisheye(*camera, p_C, projected)) return false;
+    residual[0] = projected[0] - T(uv.x());
+    residual[1] = projected[1] - T(uv.y());
+    return true;
+  }
+};
+
+Pose apply(const Pose& T0, const Vector6d& delta) {
+  Pose step = Pose::Identity();
+  const Eigen::Vector3d phi = delta.tail<3>();
+  if (phi.norm() > 0.0) step.linear() = Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
+  step.translation() = delta.head<3>();
+  return T0 * step;
+}
+
+std::optional<Pose> initial_pose(const std::vector<Correspondence>& points, const FisheyeCamera& camera,
+                                 const std::vector<int>& ids, const TargetModel& target) {
+  const cv::Matx33d K(camera.fx_px, 0, camera.cx_px, 0, camera.fy_px, camera.cy_px, 0, 0, 1);
+  const cv::Vec4d D(camera.distortion[0], camera.distortion[1], camera.distortion[2], camera.distortion[3]);
+  std::vector<cv::Point2d> distorted, normalised;
+  for (const Correspondence& c : points) distorted.emplace_back(c.uv.x(), c.uv.y());
+  cv::fisheye::undistortPoints(distorted, normalised, K, D);
+  cv::Vec3d rvec, tvec;
+  bool ok = false;
+  Pose T_M_B = Pose::Identity();
+  if (ids.size() == 1) {
+    // One marker: IPPE on its own square (ArUco's corner order), then into B.
+    const MarkerPlacement* marker = target.find(ids[0]);
+    std::vector<cv::Point3d> object;
+    for (const Eigen::Vector3d& p : marker_corners_M(target.marker_size_m)) object.emplace_back(p.x(), p.y(), p.z());
+    ok = cv::solvePnP(object, normalised, cv::Matx33d::eye(), cv::noArray(), rvec, tvec, false,
+                      cv::SOLVEPNP_IPPE_SQUARE);
+    T_M_B = marker->T_B_M.inverse();
+  } else {
+    std::vector<cv::Point3d> object;
+    for (const Correspondence& c : points) object.emplace_back(c.p_B.x(), c.p_B.y(), c.p_B.z());
+    ok = cv::solvePnP(object, normalised, cv::Matx33d::eye(), cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_SQPNP);
+  }
+  if (!ok) return std::nullopt;
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  Pose T = Pose::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R(r, c);
+    T.translation()[r] = tvec[r];
+  }
+  T = T * T_M_B;
+  if (!T.matrix().allFinite()) return std::nullopt;
+  return T;
+}
+
+void add_residuals(ceres::Problem& problem, const std::vector<Correspondence>& points, const FisheyeCamera& camera,
+                   const Pose& T0, double* delta) {
+  for (const Correspondence& c : points) {
+    auto* cost = new ceres::AutoDiffCostFunction<CornerResidual, 2, 6>(
+        new CornerResidual{&camera, T0.linear(), T0.translation(), c.p_B, c.uv});
+    problem.AddResidualBlock(cost, nullptr, delta);
+  }
+}
+
+}  // namespace
+
+double corner_rms_px(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                     const FisheyeCamera& camera, const Pose& T_C_B) {
+  double sum = 0.0;
+  int n = 0;
+  for (const MarkerObservation& o : observations) {
+    const MarkerPlacement* marker = target.find(o.id);
+    if (!marker) continue;
+    const auto corners = target.corners_B(*marker);
+    for (int k = 0; k < 4; ++k) {
+      const auto uv = camera.project_unbounded(T_C_B * corners[k]);
+      if (!uv) continue;
+      sum += (*uv - o.corners_px[k]).squaredNorm();
+      ++n;
+    }
+  }
+  return n > 0 ? std::sqrt(sum / n) : 0.0;
+}
+
+BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                                    const FisheyeCamera& camera, const BoardPoseOptions& options) {
+  BoardPoseResult result;
+  std::vector<Correspondence> points;
+  std::vector<int> ids;
+  for (const MarkerObservation& o : observations) {
+    const MarkerPlacement* marker = target.find(o.id);
+    if (!marker || std::find(ids.begin(), ids.end(), o.id) != ids.end()) continue;
+    ids.push_back(o.id);
+    const auto corners = target.corners_B(*marker);
+    for (int k = 0; k < 4; ++k) points.push_back({corners[k], o.corners_px[k]});
+  }
+  if (ids.empty()) {
+    result.rejection = "no_markers";
+    return result;
+  }
+  if (static_cast<int>(ids.size()) < options.min_markers) {
+    result.rejection = "too_few_markers";
+    return result;
+  }
+  const auto start = initial_pose(points, camera, ids, target);
+  if (!start) {
+    result.rejection = "pose_failed";
+    return result;
+  }
+  Pose T = *start;
+  // Two rounds: solve around the start, then re-centre so the Jacobian for the
+  // covariance is taken at the solution with delta = 0.
+  for (int round = 0; round < 2; ++round) {
+    Vector6d delta = Vector6d::Zero();
+    ceres::Problem problem;
+    add_residuals(problem, points, camera, T, delta.data());
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.max_num_iterations = 50;
+    solver.function_tolerance = 1e-14;
+    solver.parameter_tolerance = 1e-14;
+    solver.gradient_tolerance = 1e-16;
+    solver.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+    if (!summary.IsSolutionUsable()) {
+      result.rejection = "pose_failed";
+      return result;
+    }
+    T = apply(T, delta);
+  }
+  for (const Correspondence& c : points) {
+    if (!((T * c.p_B).z() > 0.0)) {
+      result.rejection = "pose_failed";
+      return result;
+    }
+  }
+  Vector6d zero = Vector6d::Zero();
+  ceres::Problem problem;
+  add_residuals(problem, points, camera, T, zero.data());
+  double cost = 0.0;
+  std::vector<double> residuals;
+  ceres::CRSMatrix crs;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &residuals, nullptr, &crs);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
+  }
+  const double n = static_cast<double>(residuals.size());
+  double ssr = 0.0;
+  for (double r : residuals) ssr += r * r;
+  const double rms = std::sqrt(ssr / (0.5 * n));  // per corner: sqrt(mean of dx^2 + dy^2)
+  if (rms > options.max_rms_px) {
+    result.rejection = "reprojection_error";
+    return result;
+  }
+  const double dof = std::max(n - 6.0, 1.0);
+  const double s2 = std::max(ssr / dof, options.corner_sigma_floor_px * options.corner_sigma_floor_px);
+  const Matrix6d information = J.transpose() * J;
+  BoardPose pose;
+  pose.T_C_B = T;
+  pose.covariance = s2 * information.ldlt().solve(Matrix6d::Identity());
+  pose.rms_px = rms;
+  pose.marker_ids = ids;
+  result.pose = pose;
+  return result;
+}
+
+}  // namespace camstick::vision

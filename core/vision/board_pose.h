@@ -1,0 +1,53 @@
+#pragma once
+/// The pose T_C_B of the three-marker target from one image: all detected markers of the
+/// target at once (never one marker at a time). The corners are undistorted through the
+/// fisheye model and a single PnP over all of them (SQPnP; IPPE for one marker) gives the
+/// start, which Gauss–Newton on the reprojection error in distorted pixels then refines.
+/// The covariance is that of the fit, s^2 (J^T J)^-1, with J the Jacobian of the pixel
+/// residuals with respect to the body-frame perturbation T_C_B * Exp([rho; phi]) (m, rad)
+/// and s^2 the residual variance (floored by options.corner_sigma_floor_px).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera/fisheye_camera.h"
+#include "core/geometry/types.h"
+#include "core/vision/marker_detector.h"
+#include "core/vision/target_model.h"
+
+namespace camstick::vision {
+
+struct BoardPoseOptions {
+  int min_markers = 2;        ///< fewer target markers in the image: frame skipped
+  double max_rms_px = 1.5;    ///< larger RMS reprojection error after the fit: frame skipped (px)
+  double corner_sigma_floor_px = 0.03;  ///< smallest corner noise the covariance assumes (px)
+  /// Throws InputError "<context>: board.<field> ..." for a value out of range.
+  void validate(const std::string& context) const;
+};
+
+struct BoardPose {
+  Pose T_C_B = Pose::Identity();
+  Matrix6d covariance = Matrix6d::Zero();  ///< of [rho (m); phi (rad)] in T_C_B * Exp(.)
+  double rms_px = 0.0;                     ///< RMS of the corner reprojection residuals (px)
+  std::vector<int> marker_ids;             ///< target markers used
+};
+
+/// A frame's outcome: the pose, or why there is none ("no_markers", "too_few_markers",
+/// "pose_failed", "reprojection_error").
+struct BoardPoseResult {
+  std::optional<BoardPose> pose;
+  std::string rejection;
+};
+
+/// The board pose from the markers detected in one image (markers not in the target are
+/// ignored).
+BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                                    const FisheyeCamera& camera, const BoardPoseOptions& options);
+
+/// RMS distance (px) between observed corners and the projection of the target's
+/// corners through T_C_B, over the target markers in `observations`.
+double corner_rms_px(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                     const FisheyeCamera& camera, const Pose& T_C_B);
+
+}  // namespace camstick::vision

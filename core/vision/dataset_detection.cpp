@@ -1,0 +1,130 @@
+#include "core/vision/dataset_detection.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/dataset.h"
+#include "core/io/tum.h"
+#include "core/vision/target_yaml.h"
+
+namespace camstick::vision {
+
+std::string format_covariance_csv(const std::vector<std::pair<double, Matrix6d>>& covariances) {
+  std::string out = "t_s";
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) out += fmt::format(",c{}{}", r, c);
+  }
+  out += "\n";
+  for (const auto& [t, C] : covariances) {
+    out += fmt::format("{:.9f}", t);
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < 6; ++c) out += fmt::format(",{:.9e}", C(r, c));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+namespace {
+
+std::string report_yaml(const DatasetDetectionReport& report, bool refined) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "images" << YAML::Value << report.images;
+  out << YAML::Key << "detected" << YAML::Value << report.detected;
+  out << YAML::Key << "skipped" << YAML::Value << YAML::BeginMap;
+  for (const auto& [reason, count] : report.skipped) out << YAML::Key << reason << YAML::Value << count;
+  out << YAML::EndMap;
+  out << YAML::Key << "corner_rms_px" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "mean" << YAML::Value << report.corner_rms_px.mean;
+  out << YAML::Key << "median" << YAML::Value << report.corner_rms_px.median;
+  out << YAML::Key << "max" << YAML::Value << report.corner_rms_px.max;
+  out << YAML::EndMap;
+  out << YAML::Key << "target" << YAML::Value << (refined ? "refined (vision/target_refined.yaml)" : "as given");
+  if (report.refinement) {
+    out << YAML::Key << "refinement" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "images_used" << YAML::Value << report.refinement->images_used;
+    out << YAML::Key << "rms_px_before" << YAML::Value << report.refinement->rms_px_before;
+    out << YAML::Key << "rms_px_after" << YAML::Value << report.refinement->rms_px_after;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace
+
+DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, const TargetModel& target,
+                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options) {
+  const auto csv = directory / "images" / "images.csv";
+  const std::vector<ImageStamp> stamps = io::parse_images_csv(io::read_file(csv), csv.string());
+  if (stamps.empty()) throw InputError(csv.string() + ": lists no images (expected at least one image to detect in)");
+  const TargetDetector detector(target, camera, options.detection);
+
+  DatasetDetectionReport report;
+  std::vector<FrameDetection> frames;
+  frames.reserve(stamps.size());
+  for (const ImageStamp& stamp : stamps) {
+    const auto path = directory / "images" / stamp.file;
+    if (!std::filesystem::exists(path)) {
+      throw InputError(fmt::format("{}: missing image listed in {} (run `camstick render` for simulated datasets)",
+                                   path.string(), csv.string()));
+    }
+    const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) throw InputError(path.string() + ": not a readable image (expected PNG or another OpenCV format)");
+    frames.push_back(detector.detect({gray.cols, gray.rows, gray.data, gray.step}, path.string()));
+  }
+  report.images = static_cast<long>(stamps.size());
+
+  TargetModel used = target;
+  if (options.refine_target) {
+    std::vector<RefinementImage> images;
+    for (const FrameDetection& f : frames) {
+      if (f.board.pose) images.push_back({f.markers, f.board.pose->T_C_B});
+    }
+    report.refinement = refine_target(images, target, camera, options.refinement);
+    used = report.refinement->target;
+    for (FrameDetection& f : frames) f.board = estimate_board_pose(f.markers, used, camera, options.detection.board);
+    io::write_file_atomically(
+        directory / "vision" / "target_refined.yaml",
+        format_target_yaml(used, fmt::format("target refined over {} images of {} (camstick detect --refine-target); "
+                                             "corner RMS {:.3f} px before, {:.3f} px after",
+                                             report.refinement->images_used, directory.string(),
+                                             report.refinement->rms_px_before, report.refinement->rms_px_after)));
+  }
+
+  Trajectory poses;
+  std::vector<std::pair<double, Matrix6d>> covariances;
+  std::vector<double> rms;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const FrameDetection& f = frames[i];
+    if (!f.board.pose) {
+      ++report.skipped[f.board.rejection];
+      continue;
+    }
+    poses.push_back({stamps[i].t_s, f.board.pose->T_C_B});
+    covariances.emplace_back(stamps[i].t_s, f.board.pose->covariance);
+    rms.push_back(f.board.pose->rms_px);
+  }
+  report.detected = static_cast<long>(poses.size());
+  report.corner_rms_px = compute_statistics(rms);
+  if (poses.empty()) {
+    std::string reasons;
+    for (const auto& [reason, count] : report.skipped) reasons += fmt::format(" {}={}", reason, count);
+    throw InputError(fmt::format("{}: the target was found in none of the {} images (skipped:{}; expected the target "
+                                 "in view of at least one image)",
+                                 directory.string(), report.images, reasons));
+  }
+  io::write_tum(directory / "vision" / "target_in_camera.tum", poses,
+                fmt::format("T_C_B from images (camstick detect, dictionary {}, {} of {} images)", used.dictionary,
+                            report.detected, report.images));
+  io::write_file_atomically(directory / "vision" / "target_in_camera_covariance.csv", format_covariance_csv(covariances));
+  io::write_file_atomically(directory / "vision" / "detection.yaml", report_yaml(report, options.refine_target));
+  return report;
+}
+
+}  // namespace camstick::vision

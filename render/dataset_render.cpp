@@ -1,0 +1,103 @@
+#include "render/dataset_render.h"
+
+#include <fmt/format.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/dataset.h"
+#include "core/io/tum.h"
+#include "core/io/yaml_map.h"
+#include "render/scenario_scene.h"
+#include "sim/random_streams.h"
+
+namespace camstick::render {
+
+sim::Scenario dataset_scenario(const std::filesystem::path& directory) {
+  const auto path = directory / "dataset.yaml";
+  const io::YamlMap metadata = io::YamlMap::parse(io::read_file(path), path.string());
+  const YAML::Node node = metadata.node()["scenario"];
+  if (!node || !node.IsScalar()) {
+    throw InputError(path.string() + ": no 'scenario' key (expected the scenario text of a simulated dataset)");
+  }
+  return sim::parse_scenario(node.Scalar(), path.string() + " (key 'scenario')");
+}
+
+long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C) {
+  long count = 0;
+  for (const Pose& T : T_W_C) {
+    const Pose T_C_B = T.inverse() * scene.T_W_B;
+    for (const vision::MarkerPlacement& marker : scene.target.markers) {
+      const Eigen::Vector3d p_M_C = (T_C_B * marker.T_B_M).inverse().translation();
+      if (!(p_M_C.z() > 0.0)) continue;  // seen from behind
+      bool all = true;
+      for (const Eigen::Vector3d& p_B : scene.target.corners_B(marker)) all = all && camera.project(T_C_B * p_B);
+      if (all) {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+std::string encode_png(const ImageView& view) {
+  const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
+  cv::Mat bgr;
+  cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", bgr, bytes)) throw std::runtime_error("PNG encoding failed");
+  return std::string(bytes.begin(), bytes.end());
+}
+
+DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options) {
+  const sim::Scenario scenario = dataset_scenario(directory);
+  const RenderScene scene = make_render_scene(scenario);
+  const Dataset dataset = io::load_dataset(directory);
+  if (!dataset.truth || dataset.truth->camera_at_images.empty()) {
+    throw InputError((directory / "truth" / "camera_at_images.tum").string() +
+                     ": missing or empty (expected the true camera poses of a simulated dataset)");
+  }
+  const Trajectory& truth = dataset.truth->camera_at_images;
+  if (truth.size() != dataset.images.size()) {
+    throw InputError(fmt::format("{}: {} images but {} true camera poses (expected one pose per image)",
+                                 directory.string(), dataset.images.size(), truth.size()));
+  }
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (std::abs(truth[i].t_s - dataset.images[i].t_s) > 1e-6) {
+      throw InputError(fmt::format("{}: image {} is stamped {:.6f} s but its true pose {:.6f} s (expected equal stamps)",
+                                   directory.string(), dataset.images[i].file, dataset.images[i].t_s, truth[i].t_s));
+    }
+  }
+  const FisheyeCamera camera = dataset.camera ? *dataset.camera : scenario.camera;
+  const long count = options.limit > 0 ? std::min<long>(options.limit, static_cast<long>(truth.size()))
+                                       : static_cast<long>(truth.size());
+  std::vector<Pose> poses;
+  for (long i = 0; i < count; ++i) poses.push_back(truth[static_cast<size_t>(i)].pose);
+  DatasetRenderReport report;
+  report.target_in_view = count_target_in_view(camera, scene, poses);
+  if (report.target_in_view == 0) {
+    throw InputError(fmt::format("{}: the target (T_W_B of scenario '{}') is in view in none of the {} images "
+                                 "(expected the camera to see at least one marker; check T_W_B and the motion)",
+                                 directory.string(), scenario.name, count));
+  }
+  std::uint64_t dataset_seed = 0;
+  {
+    const io::YamlMap metadata = io::YamlMap::parse(dataset.metadata_yaml, (directory / "dataset.yaml").string());
+    if (metadata.node()["dataset_seed"]) dataset_seed = metadata.node()["dataset_seed"].as<std::uint64_t>();
+  }
+  FisheyeRenderer renderer(camera, scene);
+  for (long i = 0; i < count; ++i) {
+    // One noise pattern per image, from the dataset seed and the image's index.
+    const auto seed = static_cast<std::uint32_t>(sim::stream_seed(dataset_seed, "render.noise", static_cast<int>(i)));
+    const ImageView view = renderer.render(poses[static_cast<size_t>(i)], seed);
+    io::write_file_atomically(directory / "images" / dataset.images[static_cast<size_t>(i)].file, encode_png(view));
+    ++report.images;
+    if (options.progress) options.progress(i + 1, count);
+  }
+  return report;
+}
+
+}  // namespace camstick::render

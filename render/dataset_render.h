@@ -1,0 +1,42 @@
+#pragma once
+/// `camstick render`: the images of a simulated dataset from its true camera poses. The
+/// scenario is recovered from dataset.yaml (its `scenario` key holds the scenario text),
+/// so its `target:` and `render:` sections decide what is drawn; images/images.csv gives
+/// the stamps and file names and truth/camera_at_images.tum the pose T_W_C of each.
+/// Each image is written atomically as an 8-bit BGR PNG (encoding as render.sensor says).
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "render/fisheye_renderer.h"
+#include "sim/scenario.h"
+
+namespace camstick::render {
+
+struct DatasetRenderOptions {
+  long limit = 0;  ///< render only the first `limit` images (0 = all)
+  /// Called after each image with (index, count); for progress lines.
+  std::function<void(long, long)> progress;
+};
+
+struct DatasetRenderReport {
+  long images = 0;          ///< images rendered
+  long target_in_view = 0;  ///< of them, with at least one marker fully in view
+};
+
+/// The scenario stored in a dataset's dataset.yaml (InputError when absent or malformed).
+sim::Scenario dataset_scenario(const std::filesystem::path& directory);
+
+/// Number of poses T_W_C from which at least one target marker is in view: all four
+/// corners inside the image, its printed side facing the camera.
+long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C);
+
+/// Renders the dataset's images. InputError when the dataset has no truth, its stamps
+/// and truth disagree, its scenario has no target, or the target is in view in none of
+/// the images.
+DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options = {});
+
+/// PNG bytes of a rendered view (BGRA buffer to BGR).
+std::string encode_png(const ImageView& view);
+
+}  // namespace camstick::render
