@@ -6,15 +6,10 @@
 
 #include "core/io/calibration_file.h"
 #include "tests/core/handeye/solver_test_support.h"
+#include "tests/support/temp_dir.h"
 
 namespace camstick::handeye::testing {
 namespace {
-
-std::filesystem::path temp_file(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "camstick_handeye_tests";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
 
 SampleSet noisy_samples() {
   SampleSet s;
@@ -32,7 +27,8 @@ TEST(CalibrationOutput, RoundTripsThroughTheCalibrationFile) {
   o.set_count = 4;
   o.set_size = 25;
   const HandEyeCalibration c = calibrate(samples.samples, o);
-  const auto path = temp_file("roundtrip.yaml");
+  const camstick::testing::TempDir dir;
+  const auto path = dir.path() / "handeye.yaml";
   write_handeye_file(path, c, samples, std::nullopt);
   const CalibrationFile file = io::read_calibration(path);
   EXPECT_TRUE(file.T_H1_C.isApprox(c.joint->T_H1_C, 1e-15));
