@@ -21,7 +21,7 @@ SampleSet noisy_samples() {
 
 // What camstick calibrate writes is what camstick fuse reads back: poses to 1e-15
 // (17 significant digits), covariances exactly as printed, counts and reasons.
-TEST(CalibrationOutput, RoundTripsThroughTheCalibrationFile) {
+TEST(HandEyeOutput, RoundTripsThroughTheCalibrationFile) {
   const SampleSet samples = noisy_samples();
   CalibrationOptions o;
   o.set_count = 4;
@@ -46,7 +46,7 @@ TEST(CalibrationOutput, RoundTripsThroughTheCalibrationFile) {
 }
 
 // Without the joint refinement only the set samples are used; the others are counted.
-TEST(CalibrationOutput, CountsSamplesOutsideTheSetsWithoutJointRefinement) {
+TEST(HandEyeOutput, CountsSamplesOutsideTheSetsWithoutJointRefinement) {
   const SampleSet samples = noisy_samples();
   CalibrationOptions o;
   o.set_count = 3;

@@ -13,7 +13,7 @@
 namespace camstick::handeye::testing {
 namespace {
 
-TEST(Combination, OfEqualPosesIsThatPose) {
+TEST(HandEyeCombination, OfEqualPosesIsThatPose) {
   const SyntheticTruth truth;
   const CombinedPose c = combine_poses({truth.X_1, truth.X_1, truth.X_1});
   EXPECT_LT(pose_error(truth.X_1, c.T).translation_m, 1e-12);
@@ -26,7 +26,7 @@ TEST(Combination, OfEqualPosesIsThatPose) {
 // (to Ceres' stopping tolerance, 1e-14 relative on the cost: below 1 nm here); the rotation minimises sum |2 vec(q_k^-1 q)|^2, which differs from the
 // geodesic mean (pose_ops mean) only at third order in the spread: 1e-3 rad of spread
 // gives about 1e-9 rad; 1e-8 is the bound.
-TEST(Combination, IsTheMeanOnSe3) {
+TEST(HandEyeCombination, IsTheMeanOnSe3) {
   std::mt19937_64 rng = sim::make_stream(7, "test.combination", 0);
   const SyntheticTruth truth;
   std::vector<Pose> poses;
@@ -41,7 +41,7 @@ TEST(Combination, IsTheMeanOnSe3) {
   EXPECT_EQ(c.count, 20);
 }
 
-TEST(Combination, NeedsAPose) {
+TEST(HandEyeCombination, NeedsAPose) {
   try {
     combine_poses({});
     FAIL() << "expected an InputError";
@@ -57,7 +57,7 @@ TEST(Combination, NeedsAPose) {
 // r / sqrt(S), where r = std / mean of an error norm: at most 0.76 (a 1-D half-normal;
 // 0.42 for an isotropic 3-D error). With S = 40, 3 r / sqrt(S) = 0.36, so the ratio of
 // the means must lie in sqrt(N) / (1 +- 0.36).
-TEST(Combination, ImprovesOnTheSinglesBySqrtN) {
+TEST(HandEyeCombination, ImprovesOnTheSinglesBySqrtN) {
   constexpr int kSeeds = 40, kSets = 10, kSize = 20;
   const SyntheticTruth truth;
   double single_t = 0, single_r = 0, combined_t = 0, combined_r = 0;

@@ -34,13 +34,13 @@ std::string solve_message(const SyntheticSpec& spec) {
   });
 }
 
-TEST(Degeneracy, TooFewSamples) {
+TEST(HandEyeDegeneracy, TooFewSamples) {
   SyntheticSpec spec;
   spec.samples = 2;
   EXPECT_THAT(solve_message(spec), HasSubstr("too few samples for a hand-eye calibration: 2 (expected at least 3)"));
 }
 
-TEST(Degeneracy, PureTranslationWithoutNoise) {
+TEST(HandEyeDegeneracy, PureTranslationWithoutNoise) {
   SyntheticSpec spec;
   spec.motion = Motion::kPureTranslation;
   EXPECT_THAT(solve_message(spec), HasSubstr("the motion is a pure translation: no two of the 50 samples differ by "
@@ -49,7 +49,7 @@ TEST(Degeneracy, PureTranslationWithoutNoise) {
 
 // With the paper's 0.1 deg per axis on both poses, a pair of a pure translation rotates
 // by about 0.1 * sqrt(2) * sqrt(3) = 0.25 deg, far below the 1 deg pair threshold.
-TEST(Degeneracy, PureTranslationWithNoise) {
+TEST(HandEyeDegeneracy, PureTranslationWithNoise) {
   SyntheticSpec spec = paper_noise_spec(3);
   spec.motion = Motion::kPureTranslation;
   EXPECT_THAT(solve_message(spec), HasSubstr("the motion is a pure translation"));
@@ -57,14 +57,14 @@ TEST(Degeneracy, PureTranslationWithNoise) {
 
 // +-1 deg per axis: pairs differ by at most 2 sqrt(3) = 3.5 deg (< 5 deg), yet many
 // exceed the 1 deg pair threshold, so it is "too little", not "none".
-TEST(Degeneracy, TooLittleRotation) {
+TEST(HandEyeDegeneracy, TooLittleRotation) {
   SyntheticSpec spec;
   spec.rotation_amplitude_deg = 1.0;
   EXPECT_THAT(solve_message(spec), HasSubstr("too little rotation: the largest rotation between two samples is"));
   EXPECT_THAT(solve_message(spec), HasSubstr("(expected at least 5 deg)"));
 }
 
-TEST(Degeneracy, RotationAboutOneAxis) {
+TEST(HandEyeDegeneracy, RotationAboutOneAxis) {
   SyntheticSpec spec;
   spec.motion = Motion::kOneAxis;
   EXPECT_THAT(solve_message(spec), HasSubstr("rotation about one axis only"));
@@ -72,13 +72,13 @@ TEST(Degeneracy, RotationAboutOneAxis) {
 }
 
 // With noise the axes scatter by about 0.25 deg / 20 deg = 0.7 deg (< 5 deg).
-TEST(Degeneracy, RotationAboutOneAxisWithNoise) {
+TEST(HandEyeDegeneracy, RotationAboutOneAxisWithNoise) {
   SyntheticSpec spec = paper_noise_spec(4);
   spec.motion = Motion::kOneAxis;
   EXPECT_THAT(solve_message(spec), HasSubstr("rotation about one axis only"));
 }
 
-TEST(Degeneracy, ThreeAxisMotionPassesWithItsSpread) {
+TEST(HandEyeDegeneracy, ThreeAxisMotionPassesWithItsSpread) {
   const auto samples = make_samples(SyntheticSpec{});
   const PairSet pairs = make_motion_pairs(controller_poses(samples, 1), target_poses(samples), MotionCheckOptions{});
   const MotionSummary s = check_motion(pairs, 50, MotionCheckOptions{});
@@ -87,7 +87,7 @@ TEST(Degeneracy, ThreeAxisMotionPassesWithItsSpread) {
   EXPECT_GT(s.axis_spread_rad, 30.0 * kDeg);
 }
 
-TEST(Degeneracy, NonFinitePoseIsAnInputError) {
+TEST(HandEyeDegeneracy, NonFinitePoseIsAnInputError) {
   auto samples = make_samples(SyntheticSpec{});
   samples[3].T_W_H1.matrix()(0, 3) = std::numeric_limits<double>::quiet_NaN();
   const std::string message = message_of<InputError>([&] {
@@ -96,7 +96,7 @@ TEST(Degeneracy, NonFinitePoseIsAnInputError) {
   EXPECT_THAT(message, HasSubstr("hand-eye sample 3: T_W_H has non-finite entries"));
 }
 
-TEST(Degeneracy, MismatchedInputsAreAnInputError) {
+TEST(HandEyeDegeneracy, MismatchedInputsAreAnInputError) {
   const auto samples = make_samples(SyntheticSpec{});
   auto targets = target_poses(samples);
   targets.pop_back();
@@ -105,14 +105,14 @@ TEST(Degeneracy, MismatchedInputsAreAnInputError) {
   EXPECT_THAT(message, HasSubstr("50 controller poses but 49 target poses"));
 }
 
-TEST(Degeneracy, UnknownSolverIsAnInputError) {
+TEST(HandEyeDegeneracy, UnknownSolverIsAnInputError) {
   const auto samples = make_samples(SyntheticSpec{});
   const std::string message = message_of<InputError>(
       [&] { solve_handeye(controller_poses(samples, 1), target_poses(samples), "horaud", MotionCheckOptions{}); });
   EXPECT_THAT(message, HasSubstr("hand-eye solver 'horaud' (expected one of: tsai, park, daniilidis"));
 }
 
-TEST(Degeneracy, ProcedureNamesTheDegenerateSet) {
+TEST(HandEyeDegeneracy, ProcedureNamesTheDegenerateSet) {
   SyntheticSpec spec;
   spec.samples = 40;
   spec.motion = Motion::kOneAxis;
@@ -124,7 +124,7 @@ TEST(Degeneracy, ProcedureNamesTheDegenerateSet) {
   EXPECT_THAT(message, HasSubstr("set 1 of 2, controller 1: rotation about one axis only"));
 }
 
-TEST(Degeneracy, ProcedureNeedsEnoughSamplesForItsSets) {
+TEST(HandEyeDegeneracy, ProcedureNeedsEnoughSamplesForItsSets) {
   CalibrationOptions options;
   const std::string message = message_of<InputError>([&] { calibrate(make_samples(SyntheticSpec{}), options); });
   EXPECT_THAT(message, HasSubstr("50 usable samples for 20 sets of 50 (expected at least 1000)"));
@@ -132,7 +132,7 @@ TEST(Degeneracy, ProcedureNeedsEnoughSamplesForItsSets) {
 
 // Rotation about one axis leaves the translation of X along that axis free (together
 // with T_W_B): the joint problem is singular and must say so, not return a number.
-TEST(Degeneracy, JointRefinementOfOneAxisMotionIsRankDeficient) {
+TEST(HandEyeDegeneracy, JointRefinementOfOneAxisMotionIsRankDeficient) {
   SyntheticSpec spec;
   spec.motion = Motion::kOneAxis;
   const SyntheticTruth truth;

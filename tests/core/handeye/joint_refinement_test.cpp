@@ -14,7 +14,7 @@ namespace {
 
 Vector6d body_error(const Pose& truth, const Pose& estimate) { return se3::log(truth.inverse() * estimate); }
 
-TEST(JointRefinement, RecoversTheTruthWithoutNoise) {
+TEST(HandEyeJointRefinement, RecoversTheTruthWithoutNoise) {
   const SyntheticTruth truth;
   const auto samples = make_samples(SyntheticSpec{}, truth);
   // Start 5 mm and about 1 deg away.
@@ -36,7 +36,7 @@ TEST(JointRefinement, RecoversTheTruthWithoutNoise) {
 // C is right (mean 18, variance 36). Over S = 30 seeds the mean lies within
 // 18 +- 3 sqrt(36 / 30) = 18 +- 3.3 (3 sigma); a covariance off by 30 % in scale would
 // move it by 5 or more.
-TEST(JointRefinement, CovarianceMatchesTheScatter) {
+TEST(HandEyeJointRefinement, CovarianceMatchesTheScatter) {
   constexpr int kSeeds = 30;
   const SyntheticTruth truth;
   double sum = 0.0;
@@ -54,7 +54,7 @@ TEST(JointRefinement, CovarianceMatchesTheScatter) {
 // with 12 n - 18 = 1182 degrees of freedom its std is sqrt(2 / 1182) = 0.04, so
 // 1 +- 0.2 holds with a wide margin, and doubling the stated sigmas (chi2/dof -> 1/4)
 // is far outside it.
-TEST(JointRefinement, Chi2PerDofIsOneForTheStatedNoise) {
+TEST(HandEyeJointRefinement, Chi2PerDofIsOneForTheStatedNoise) {
   const SyntheticTruth truth;
   const auto samples = make_samples(paper_noise_spec(11, 100), truth);
   EXPECT_NEAR(refine_jointly(samples, truth.X_1, truth.X_2, JointOptions{}).chi2_per_dof, 1.0, 0.2);
@@ -70,7 +70,7 @@ TEST(JointRefinement, Chi2PerDofIsOneForTheStatedNoise) {
 // averages N estimates of closed-form solvers that ignore the noise structure. Over 20
 // seeds the joint mean error must not exceed the combination's (the issue's "at least
 // as good"); the margin is wide (seen: two thirds of it), so no tolerance is needed.
-TEST(JointRefinement, IsAtLeastAsGoodAsTheCombination) {
+TEST(HandEyeJointRefinement, IsAtLeastAsGoodAsTheCombination) {
   const SyntheticTruth truth;
   double joint_t = 0, joint_r = 0, combined_t = 0, combined_r = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
@@ -93,7 +93,7 @@ TEST(JointRefinement, IsAtLeastAsGoodAsTheCombination) {
 // Gross outliers (a target pose 5 cm off) in 3 of 100 samples: the Huber loss caps
 // their pull, so the robust estimate is closer to the truth than the unweighted least
 // squares one, and every outlier is counted.
-TEST(JointRefinement, RobustLossLimitsOutliers) {
+TEST(HandEyeJointRefinement, RobustLossLimitsOutliers) {
   const SyntheticTruth truth;
   auto samples = make_samples(paper_noise_spec(5, 100), truth);
   for (int k : {10, 40, 70}) samples[static_cast<size_t>(k)].T_C_B.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
@@ -106,7 +106,7 @@ TEST(JointRefinement, RobustLossLimitsOutliers) {
   EXPECT_LT(pose_error(truth.T_W_B, robust.T_W_B).translation_m, pose_error(truth.T_W_B, squares.T_W_B).translation_m);
 }
 
-TEST(JointRefinement, ValidatesItsOptions) {
+TEST(HandEyeJointRefinement, ValidatesItsOptions) {
   JointOptions bad;
   bad.robust_loss = "tukey";
   const auto samples = make_samples(SyntheticSpec{});

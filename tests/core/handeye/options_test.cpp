@@ -26,7 +26,7 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-TEST(CalibrationOptions, ReadsEveryKey) {
+TEST(HandEyeOptions, ReadsEveryKey) {
   const CalibrationOptions o = parse(
       "calibration:\n  solver: daniilidis\n  set_count: 7\n  set_size: 30\n  set_selection: random\n"
       "  selection_seed: 42\n  max_tracking_gap_s: 0.05\n  pair_selection: consecutive\n  min_samples: 4\n"
@@ -55,7 +55,7 @@ TEST(CalibrationOptions, ReadsEveryKey) {
   EXPECT_EQ(o.joint.max_iterations, 7);
 }
 
-TEST(CalibrationOptions, AbsentSectionGivesTheDefaults) {
+TEST(HandEyeOptions, AbsentSectionGivesTheDefaults) {
   const CalibrationOptions o = read_calibration_options(YAML::Node(), "scenario.yaml");
   EXPECT_EQ(o.solver, "park");
   EXPECT_EQ(o.set_count, 20);
@@ -63,13 +63,13 @@ TEST(CalibrationOptions, AbsentSectionGivesTheDefaults) {
   EXPECT_TRUE(o.joint_refinement);
 }
 
-TEST(CalibrationOptions, RejectsAnUnknownKey) {
+TEST(HandEyeOptions, RejectsAnUnknownKey) {
   EXPECT_THAT(error_of("calibration:\n  set_cuont: 3\n"), HasSubstr("calibration.set_cuont"));
   EXPECT_THAT(error_of("calibration:\n  joint_refinement:\n    sigma: 3\n"),
               HasSubstr("calibration.joint_refinement.sigma"));
 }
 
-TEST(CalibrationOptions, RejectsBadValues) {
+TEST(HandEyeOptions, RejectsBadValues) {
   EXPECT_THAT(error_of("calibration:\n  solver: tsia\n"), HasSubstr("key 'calibration.solver' is 'tsia' (expected one of:"));
   EXPECT_THAT(error_of("calibration:\n  set_size: 2\n"), HasSubstr("key 'calibration.set_size' is 2"));
   EXPECT_THAT(error_of("calibration:\n  min_pair_rotation_deg: -1\n"),
@@ -80,7 +80,7 @@ TEST(CalibrationOptions, RejectsBadValues) {
   EXPECT_THAT(error_of("calibration: 3\n"), HasSubstr("key 'calibration' is not a mapping"));
 }
 
-TEST(CalibrationOptions, ComeFromTheDatasetsEmbeddedScenario) {
+TEST(HandEyeOptions, ComeFromTheDatasetsEmbeddedScenario) {
   Dataset d;
   d.directory = "/data/run1";
   d.metadata_yaml = "source: simulation\nscenario: |\n  name: x\n  calibration:\n    set_count: 3\n";

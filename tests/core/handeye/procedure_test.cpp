@@ -32,7 +32,7 @@ void expect_disjoint_sets(const std::vector<std::vector<int>>& sets, int count, 
   }
 }
 
-TEST(Procedure, InterleavedSetsSpanTheRecording) {
+TEST(HandEyeProcedure, InterleavedSetsSpanTheRecording) {
   const auto sets = select_sets(1077, sets_of(20, 50, SetSelection::kInterleaved));
   expect_disjoint_sets(sets, 20, 50, 1077);
   // Every set reaches from the first 3 % of the recording to its last 3 %.
@@ -42,7 +42,7 @@ TEST(Procedure, InterleavedSetsSpanTheRecording) {
   }
 }
 
-TEST(Procedure, ContiguousSetsAreBlocks) {
+TEST(HandEyeProcedure, ContiguousSetsAreBlocks) {
   const auto sets = select_sets(1000, sets_of(20, 50, SetSelection::kContiguous));
   expect_disjoint_sets(sets, 20, 50, 1000);
   for (size_t k = 0; k < sets.size(); ++k) {
@@ -51,7 +51,7 @@ TEST(Procedure, ContiguousSetsAreBlocks) {
   }
 }
 
-TEST(Procedure, RandomSetsFollowTheirSeed) {
+TEST(HandEyeProcedure, RandomSetsFollowTheirSeed) {
   CalibrationOptions o = sets_of(10, 30, SetSelection::kRandom);
   const auto a = select_sets(400, o);
   expect_disjoint_sets(a, 10, 30, 400);
@@ -60,7 +60,7 @@ TEST(Procedure, RandomSetsFollowTheirSeed) {
   EXPECT_NE(a, select_sets(400, o));
 }
 
-TEST(Procedure, RecoversTheTruthWithoutNoise) {
+TEST(HandEyeProcedure, RecoversTheTruthWithoutNoise) {
   const SyntheticTruth truth;
   const HandEyeCalibration c =
       calibrate(make_samples(SyntheticSpec{.samples = 100}, truth), sets_of(4, 25, SetSelection::kInterleaved));
@@ -74,7 +74,7 @@ TEST(Procedure, RecoversTheTruthWithoutNoise) {
   EXPECT_LT(pose_error(truth.T_W_B, c.joint->T_W_B).translation_m, 1e-9);
 }
 
-TEST(Procedure, WithoutJointTheCombinationIsTheResult) {
+TEST(HandEyeProcedure, WithoutJointTheCombinationIsTheResult) {
   CalibrationOptions o = sets_of(4, 25, SetSelection::kInterleaved);
   o.joint_refinement = false;
   const HandEyeCalibration c = calibrate(make_samples(paper_noise_spec(3, 100)), o);
@@ -84,7 +84,7 @@ TEST(Procedure, WithoutJointTheCombinationIsTheResult) {
 }
 
 // A run is a function of its input: the same samples give bit-identical results.
-TEST(Procedure, IsDeterministic) {
+TEST(HandEyeProcedure, IsDeterministic) {
   const auto samples = make_samples(paper_noise_spec(9, 100));
   const CalibrationOptions o = sets_of(4, 25, SetSelection::kRandom);
   const HandEyeCalibration a = calibrate(samples, o), b = calibrate(samples, o);

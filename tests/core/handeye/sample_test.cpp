@@ -39,7 +39,7 @@ Trajectory observations(const std::vector<double>& stamps) {
 // (a translated origin would swing on a lever, which interpolation only approximates).
 const Pose kOffset2 = se3::from_rt(so3::exp(Eigen::Vector3d(0.0, 0.0, 3.1)), Eigen::Vector3d::Zero());
 
-TEST(Samples, InterpolatesControllerPosesAtTheImageStamp) {
+TEST(HandEyeSamples, InterpolatesControllerPosesAtTheImageStamp) {
   const SampleSet set = build_samples(track(250, 0, 2), track(250, 0, 2, kOffset2),
                                       observations({0.0131, 0.5, 1.9999}), {}, SampleOptions{});
   ASSERT_EQ(set.samples.size(), 3u);
@@ -55,7 +55,7 @@ TEST(Samples, InterpolatesControllerPosesAtTheImageStamp) {
   EXPECT_EQ(set.rejected_count(), 0);
 }
 
-TEST(Samples, VarianceScaleOfTheInterpolation) {
+TEST(HandEyeSamples, VarianceScaleOfTheInterpolation) {
   // 0.5 s is a tracking stamp (scale 1); 0.002 s is halfway between 0 and 0.004 s
   // ((1/2)^2 + (1/2)^2 = 1/2); 0.001 s a quarter of the way (9/16 + 1/16 = 5/8).
   const SampleSet set = build_samples(track(250, 0, 1), track(250, 0, 1), observations({0.001, 0.002, 0.5}), {},
@@ -67,7 +67,7 @@ TEST(Samples, VarianceScaleOfTheInterpolation) {
   EXPECT_DOUBLE_EQ(set.samples[2].variance_scale_H2, 1.0);
 }
 
-TEST(Samples, ImagesWithoutTrackingAreCountedPerController) {
+TEST(HandEyeSamples, ImagesWithoutTrackingAreCountedPerController) {
   // Controller 1 tracked from 0.5 s, controller 2 until 1.5 s: the image at 0.2 s has no
   // controller-1 neighbour before it, the one at 1.8 s no controller-2 neighbour after it.
   const SampleSet set = build_samples(track(250, 0.5, 2), track(250, 0, 1.5), observations({0.2, 1.0, 1.8}), {},
@@ -77,7 +77,7 @@ TEST(Samples, ImagesWithoutTrackingAreCountedPerController) {
   EXPECT_EQ(set.rejected.at(reason::kNoTracking2), 1);
 }
 
-TEST(Samples, TrackingGapsAreCounted) {
+TEST(HandEyeSamples, TrackingGapsAreCounted) {
   Trajectory c1 = track(250, 0, 2);
   // Remove 0.9-1.1 s of controller 1: the image at 1.0 s has neighbours 0.2 s apart.
   std::erase_if(c1, [](const StampedPose& s) { return s.t_s > 0.9 && s.t_s < 1.1; });
@@ -89,7 +89,7 @@ TEST(Samples, TrackingGapsAreCounted) {
   EXPECT_EQ(build_samples(c1, track(250, 0, 2), observations({0.5, 1.0, 1.5}), {}, wide).samples.size(), 3u);
 }
 
-TEST(Samples, NonFinitePosesAreCounted) {
+TEST(HandEyeSamples, NonFinitePosesAreCounted) {
   Trajectory c2 = track(250, 0, 2);
   c2[125].pose.matrix()(1, 3) = std::numeric_limits<double>::quiet_NaN();  // t = 0.5 s
   Trajectory targets = observations({0.501, 1.0, 1.5});
@@ -100,7 +100,7 @@ TEST(Samples, NonFinitePosesAreCounted) {
   EXPECT_EQ(set.rejected.at(reason::kNonFinitePose), 2);
 }
 
-TEST(Samples, ImagesWithoutTargetAreCounted) {
+TEST(HandEyeSamples, ImagesWithoutTargetAreCounted) {
   const std::vector<ImageStamp> images = {{0.1, "a.png"}, {0.2, "b.png"}, {0.3, "c.png"}, {0.4, "d.png"}};
   const SampleSet set =
       build_samples(track(250, 0, 1), track(250, 0, 1), observations({0.2, 0.4}), images, SampleOptions{});
@@ -109,7 +109,7 @@ TEST(Samples, ImagesWithoutTargetAreCounted) {
   EXPECT_EQ(set.rejected_count(), 2);
 }
 
-TEST(Samples, ValidatesItsOptions) {
+TEST(HandEyeSamples, ValidatesItsOptions) {
   SampleOptions bad;
   bad.max_tracking_gap_s = 0.0;
   try {
