@@ -168,6 +168,10 @@ ExperimentResult run_handeye_e3(const ReproduceOptions& options) {
                       fixed(paper::kCamsRealDeg[i].mean), fixed(paper::kCamsRealDeg[i].max),
                       fixed(paper::kCamsRealDeg[i].std));
   }
+  // E1's paper value: the simulated distance std 1.29 mm against sqrt(2) x the stated sigma.
+  const double e1_ratio = noise && noise->translation_sigma_m > 0
+                              ? 1.29 / (std::sqrt(2.0) * noise->translation_sigma_m * kMm)
+                              : 1.0;
   const double floor_share = sum_mean_mm > 0 ? sum_truth_mm / sum_mean_mm : 0.0;
   md += fmt::format(
       "\n**Why ours and the paper's differ.**\n\n"
@@ -180,18 +184,20 @@ ExperimentResult run_handeye_e3(const ReproduceOptions& options) {
       "error adds in quadrature to the floor.\n"
       "- *Against the paper's simulated 3.53 mm / 0.21 deg.* Ours is {} mm / {} deg. The paper's "
       "calibration errors (about 0.5 mm after its optimization, E2) would add only about 0.5^2 / (2 x 3.5) = "
-      "0.04 mm in quadrature, so they explain nothing; its mean is lower because its simulated tracker noise is smaller than the stated 1 mm / 0.1 deg "
+      "0.04 mm in quadrature, so they explain nothing. Its mean is lower probably because its simulated tracker noise is smaller than the stated 1 mm / 0.1 deg "
       "on both controllers (E1 finds the same for its tracking table: 1.29 mm where the stated noise gives "
       "1.41 mm), or its stick's lever differs (the paper gives only \"about 0.9 m\" and the camera's "
-      "orientation is our choice).\n"
+      "orientation is our choice). Scaling our floor by E1's ratio of the paper's simulated std to the stated "
+      "noise's (1.29 / 1.41) gives {} mm, near the paper's 3.53 mm.\n"
       "- *Against the real system* ({} mm / {} deg): the paper names the reasons, drift and outliers of "
-      "the real tracker, which our `paper` noise profile does not have; the drift and outlier profiles of "
-      "sim/noise.h are the ablation for that.\n"
+      "the real tracker, which our `paper` noise profile does not have (the `drift` and `outliers` profiles "
+      "of sim/noise.h model them).\n"
       "- *Maxima* grow with the number of samples: ours are over {} stamps per dataset at {:g} Hz.\n",
       fixed(sum_truth_mm / count), fixed(sum_truth_deg / count, 3), fixed(predicted_mm * kMm),
       fixed(predicted_deg * kDeg, 3), fixed(sum_truth_rms_mm / count), fixed(sum_truth_rms_deg / count, 3),
       fixed(sum_mean_mm / count), 100.0 * floor_share, fixed(sum_joint_mm / count), fixed(sum_mean_mm / count),
-      fixed(sum_mean_deg / count, 3), fixed(paper::kCamsRealMeanMm), fixed(paper::kCamsRealMeanDeg),
+      fixed(sum_mean_deg / count, 3), fixed(sum_truth_mm / count * e1_ratio),
+      fixed(paper::kCamsRealMeanMm), fixed(paper::kCamsRealMeanDeg),
       datasets.empty() ? 0L : datasets[0]["stamps"].get<long>(), square.rates.tracking_hz);
   if (!result.figures.empty()) md += fmt::format("\n![E3 dataset 1]({})\n", result.figures.front());
   md += fmt::format("\nCommit {}.\n", git_commit());
