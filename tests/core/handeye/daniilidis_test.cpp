@@ -15,7 +15,7 @@ TEST(Daniilidis, RecoversTruthForRotationsPastNinetyDegrees) { expect_recovers_t
 // of the same X: over 10 seeds its mean error must be of the order of Tsai-Lenz's.
 // A wrong root or sign would give errors of the order of the motion (0.1 m, 1 rad),
 // a hundred times more; a factor 3 separates the two cases with wide margins both ways
-// (seen: 1.3x in translation, 0.7x in rotation).
+// (seen: 0.99x in translation, 0.91x in rotation).
 TEST(Daniilidis, NoisyErrorIsOfTheOrderOfTsaiLenz) {
   const SyntheticTruth truth;
   double daniilidis_t = 0.0, daniilidis_r = 0.0, tsai_t = 0.0, tsai_r = 0.0;
