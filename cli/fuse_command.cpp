@@ -52,8 +52,9 @@ fusion::FusionOptions load_options(const FuseArgs& args, const Dataset& dataset,
 std::string counts(const fusion::FusionCounters& c) {
   std::string reasons;
   for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format(" {}={}", reason, n);
-  return fmt::format("received {}, accepted {}, not used {}, rejected {} ({}), re-initialisations {}", c.received,
-                     c.accepted, c.not_used, c.total_rejected(), reasons.substr(1), c.reinitializations);
+  return fmt::format("received {}, accepted {}, not used {}, rejected {} ({}), re-initialisations {}, divergences {}",
+                     c.received, c.accepted, c.not_used, c.total_rejected(), reasons.substr(1), c.reinitializations,
+                     c.divergences);
 }
 
 void run_fuse(const FuseArgs& args) {

@@ -118,4 +118,15 @@ long inject_jump(std::vector<PoseSample>& stream, int device, double t_begin_s, 
   return count;
 }
 
+long inject_world_jump(std::vector<PoseSample>& stream, int device, double t_begin_s, double t_end_s,
+                       const Pose& T_jump) {
+  long count = 0;
+  for (PoseSample& s : stream) {
+    if (!selected(s, device) || s.t_s < t_begin_s || s.t_s >= t_end_s) continue;
+    s.T_W_H = T_jump * s.T_W_H;
+    ++count;
+  }
+  return count;
+}
+
 }  // namespace camstick::sim

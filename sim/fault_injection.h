@@ -42,4 +42,10 @@ long inject_invalid_flags(std::vector<PoseSample>& stream, int device, double pr
 /// T_W_H <- T_W_H * T_jump (a tracking glitch, or a re-localisation when it lasts).
 long inject_jump(std::vector<PoseSample>& stream, int device, double t_begin_s, double t_end_s, const Pose& T_jump);
 
+/// The tracking system's world frame moves by T_jump for the samples of `device` in
+/// [t_begin_s, t_end_s): T_W_H <- T_jump * T_W_H (a re-localisation moves both
+/// controllers alike, and the camera to T_jump * T_W_C).
+long inject_world_jump(std::vector<PoseSample>& stream, int device, double t_begin_s, double t_end_s,
+                       const Pose& T_jump);
+
 }  // namespace camstick::sim

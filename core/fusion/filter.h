@@ -41,7 +41,8 @@ class PoseFilter {
   virtual bool initialized() const = 0;
   /// Time of the state (s); meaningless before initialisation.
   virtual double time_s() const = 0;
-  /// Propagates the state to t_s >= time_s(); a no-op before initialisation.
+  /// Propagates the state to t_s >= time_s(); a no-op before initialisation. A filter
+  /// that diverges here is left uninitialised (the driver counts a divergence).
   virtual void predict(double t_s) = 0;
   /// Uses a measurement stamped time_s() (the caller predicted to it), or initialises the
   /// filter from it when not initialised.

@@ -17,7 +17,9 @@ PushResult FilterDriver::push(const PoseSample& sample) {
     return result;
   }
   const CameraMeasurement z = model_.convert(sample);
+  const bool was_initialized = filter_.initialized();
   filter_.predict(z.t_s);
+  if (was_initialized && !filter_.initialized()) ++counters_.divergences;
   result.outcome = filter_.update(z);
   switch (result.outcome.status) {
     case UpdateOutcome::Status::kNotUsed:
@@ -46,7 +48,10 @@ PushResult FilterDriver::push(const PoseSample& sample) {
 }
 
 void FilterDriver::advance(double t_s) {
-  if (filter_.initialized() && t_s > filter_.time_s()) filter_.predict(t_s);
+  if (filter_.initialized() && t_s > filter_.time_s()) {
+    filter_.predict(t_s);
+    if (!filter_.initialized()) ++counters_.divergences;
+  }
   order_.advance(t_s);
 }
 

@@ -62,7 +62,8 @@ struct FusionOptions {
   /// their stamps differ by at most this (s); otherwise it uses the newest alone.
   double average_max_skew_s = 0.002;
   /// Number of past filter states kept so that estimates can be asked for times before
-  /// the newest sample (live use: an image arriving late). 0 keeps none.
+  /// the newest sample (live use: an image arriving late); one per distinct stamp (both
+  /// controllers' samples of a stamp share it), so 250 keep 1 s at 250 Hz. 0 keeps none.
   long history_size = 0;
   PaperUkfOptions paper_ukf;
   EskfOptions eskf;

@@ -56,16 +56,19 @@ PaperUkf::PaperUkf(const FusionOptions& options) : options_(options) {
   wc_[0] = wm_[0] + (1.0 - u.alpha * u.alpha + u.beta);
 }
 
-PaperUkf::SigmaPoints PaperUkf::sigma_points(const Vector15& x, const Matrix15& P) const {
+bool PaperUkf::draw_sigma_points(const Vector15& x, const Matrix15& P, SigmaPoints& X) const {
   const Eigen::LLT<Matrix15> llt(spread_ * P);
-  if (llt.info() != Eigen::Success) {
-    throw std::runtime_error("paper-ukf: the state covariance is not positive definite (filter diverged)");
-  }
+  if (llt.info() != Eigen::Success) return false;
   const Matrix15 L = llt.matrixL();
-  SigmaPoints X;
   X.col(0) = x;
   X.middleCols<kN>(1) = L.colwise() + x;
   X.rightCols<kN>() = (-L).colwise() + x;
+  return true;
+}
+
+PaperUkf::SigmaPoints PaperUkf::sigma_points(const Vector15& x, const Matrix15& P) const {
+  SigmaPoints X;
+  if (!draw_sigma_points(x, P, X)) throw std::invalid_argument("paper-ukf: covariance not positive definite");
   return X;
 }
 
@@ -101,7 +104,12 @@ void PaperUkf::predict(double t_s) {
   if (!initialized_) return;
   const double dt = t_s - t_s_;
   if (!(dt > 0.0)) return;
-  SigmaPoints X = sigma_points(x_, P_);
+  SigmaPoints X;
+  if (!draw_sigma_points(x_, P_, X)) {
+    // Diverged (e.g. at the q_w = 0 singularity): start again from the next measurement.
+    initialized_ = false;
+    return;
+  }
   for (int i = 0; i < kSigma; ++i) X.col(i) = motion(X.col(i), dt);
   x_.noalias() = X * wm_;
   const SigmaPoints D = X.colwise() - x_;
@@ -148,6 +156,11 @@ UpdateOutcome PaperUkf::update(const CameraMeasurement& z) {
 CameraEstimate PaperUkf::estimate(double t_s) const {
   PaperUkf copy = *this;
   copy.predict(t_s);
+  if (!copy.initialized_) {
+    CameraEstimate diverged;
+    diverged.t_s = t_s;
+    return diverged;  // not valid: nothing to report
+  }
   const Eigen::Quaterniond q = quaternion_of(copy.x_.segment<3>(3));
   CameraEstimate e;
   e.t_s = t_s;

@@ -14,7 +14,9 @@
 /// measurement is exact and equals the Kalman update, which is computed in closed form.
 /// No outlier gating (the paper has none). The vector-part parametrisation is singular at q_w = 0 (rotations of 180
 /// deg from W): this filter is for orientations well inside that hemisphere, as in the
-/// paper's experiments.
+/// paper's experiments. When its covariance stops being positive definite (it diverged,
+/// typically there) predict() leaves it uninitialised, so that the next measurement
+/// starts it again; the driver counts that as a divergence.
 #include <Eigen/Core>
 
 #include "core/fusion/filter.h"
@@ -47,7 +49,8 @@ class PaperUkf : public PoseFilter {
   /// Weights of the mean and of the covariance, sigma point 0 first.
   const Eigen::Matrix<double, kSigma, 1>& mean_weights() const { return wm_; }
   const Eigen::Matrix<double, kSigma, 1>& covariance_weights() const { return wc_; }
-  /// Sigma points of (x, P): x, x + columns of sqrt((n + lambda) P), x - columns.
+  /// Sigma points of (x, P): x, x + columns of sqrt((n + lambda) P), x - columns
+  /// (std::invalid_argument when P is not positive definite).
   SigmaPoints sigma_points(const Vector15& x, const Matrix15& P) const;
   /// The motion model on one state vector.
   static Vector15 motion(const Vector15& x, double dt);
@@ -56,6 +59,8 @@ class PaperUkf : public PoseFilter {
   static Vector6d measurement_vector(const Pose& T_W_C, Matrix6d* J_z_xi = nullptr);
 
  private:
+  bool draw_sigma_points(const Vector15& x, const Matrix15& P, SigmaPoints& X) const;
+
   FusionOptions options_;
   Eigen::Matrix<double, kSigma, 1> wm_, wc_;
   double spread_ = 1.0;  ///< n + lambda

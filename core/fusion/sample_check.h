@@ -38,6 +38,7 @@ struct FusionCounters {
   long accepted = 0;           ///< used by the filter (including the initialising ones)
   long not_used = 0;           ///< valid but not for this filter (the other controller of a baseline)
   long reinitializations = 0;  ///< filter restarts after reinitialize_after_s of outliers
+  long divergences = 0;        ///< filter restarts after its covariance broke down
   std::array<long, kRejectionCount> rejected{};
 
   long total_rejected() const;

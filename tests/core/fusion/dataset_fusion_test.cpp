@@ -1,0 +1,105 @@
+// `camstick fuse` and the library call under it: a simulated dataset with its perfect
+// hand-eye file, fused; the per-image CSV carries pose, covariance and validity.
+#include "core/fusion/dataset_fusion.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "tests/core/fusion/fusion_test_support.h"
+#include "tests/support/temp_dir.h"
+
+namespace camstick::fusion {
+namespace {
+
+using ::testing::HasSubstr;
+
+Dataset short_dataset(const testing::TempDir& dir) {
+  sim::Scenario scenario = testing::paper_square(8.0);
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1);
+  sim::write_dataset(d, scenario, dir.path() / "ds");
+  return io::load_dataset(dir.path() / "ds");
+}
+
+TEST(DatasetFusion, AnswersEveryTrackingStampAndEveryImage) {
+  const testing::TempDir dir;
+  const Dataset ds = short_dataset(dir);
+  const CalibrationFile calibration = io::read_calibration(ds.directory / "truth/handeye.yaml");
+  const FusionOptions o;
+  for (bool smooth : {false, true}) {
+    const DatasetFusion r = fuse_dataset(ds, calibration, o, "eskf", smooth);
+    EXPECT_EQ(r.filter, smooth ? "rts-eskf" : "eskf");
+    EXPECT_EQ(r.at_tracking.size(), ds.controller_1.size());
+    ASSERT_EQ(r.at_images.size(), ds.images.size());
+    for (size_t k = 0; k < ds.images.size(); ++k) {
+      EXPECT_DOUBLE_EQ(r.at_images[k].t_s, ds.images[k].t_s);
+      ASSERT_TRUE(r.at_images[k].valid);
+      // Against the truth at the exposure: within 5 sigma of the filter's own covariance
+      // per translation axis (the E4 errors are about 1 sigma).
+      const Eigen::Vector3d e = r.at_images[k].T_W_C.inverse() * ds.truth->camera_at_images[k].pose.translation();
+      for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(e[i]), 5.0 * std::sqrt(r.at_images[k].covariance(i, i)));
+    }
+  }
+  EXPECT_THROW(fuse_dataset(ds, calibration, o, "average", true), InputError);
+  EXPECT_THROW(fuse_dataset(ds, calibration, o, "nope", false), InputError);
+}
+
+TEST(DatasetFusion, CsvHasPoseCovarianceAndValidityAndNanForInvalidRows) {
+  std::vector<ImageStamp> images = {{1.5, "a.png"}, {2.0, "b.png"}};
+  CameraEstimate good;
+  good.t_s = 1.5;
+  good.T_W_C.translation() << 1.0, 2.0, 3.0;
+  good.covariance = Matrix6d::Identity() * 2.0;
+  good.valid = true;
+  good.status = CameraEstimate::Status::kValid;
+  CameraEstimate bad;
+  bad.t_s = 2.0;
+  bad.status = CameraEstimate::Status::kTimedOut;
+  const std::string csv = format_groundtruth_csv(images, {good, bad});
+  std::istringstream lines(csv);
+  std::string header, row1, row2;
+  std::getline(lines, header);
+  std::getline(lines, row1);
+  std::getline(lines, row2);
+  EXPECT_THAT(header, HasSubstr("timestamp_s,image,tx,ty,tz,qx,qy,qz,qw,c00,c01"));
+  EXPECT_THAT(header, HasSubstr("c55,valid,status"));
+  const auto fields = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+  EXPECT_EQ(fields(header), 2 + 7 + 36 + 2);
+  EXPECT_EQ(fields(row1), fields(header));
+  EXPECT_EQ(fields(row2), fields(header));
+  EXPECT_THAT(row1, HasSubstr("1.500000000,a.png,1,2,3,0,0,0,1,2,0,"));
+  EXPECT_THAT(row1, HasSubstr(",1,valid"));
+  EXPECT_THAT(row2, HasSubstr("2.000000000,b.png,nan,"));
+  EXPECT_THAT(row2, HasSubstr(",0,timed_out"));
+}
+
+// The command end to end: exit 0, both files written, every rejection reason printed;
+// an unknown filter is bad input (exit 2) with a message naming the known ones.
+TEST(FuseCommand, WritesTheTrajectoryAndTheGroundTruthPerImage) {
+  const testing::TempDir dir;
+  short_dataset(dir);
+  const std::string ds = (dir.path() / "ds").string();
+  const std::string out = (dir.path() / "out").string();
+  const std::string log = (dir.path() / "log.txt").string();
+  const std::string command = std::string(CAMSTICK_BINARY) + " fuse " + ds + " --calib " + ds +
+                              "/truth/handeye.yaml --smooth --out " + out + " > " + log + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << io::read_file(log);
+  const std::string text = io::read_file(log);
+  EXPECT_THAT(text, HasSubstr("filter rts-eskf"));
+  EXPECT_THAT(text, HasSubstr("out_of_order=0"));
+  EXPECT_THAT(text, HasSubstr("outlier="));
+  const Trajectory trajectory = io::read_tum(out + "/camera.tum");
+  EXPECT_EQ(trajectory.size(), 2001u);  // 8 s at 250 Hz
+  EXPECT_THAT(io::read_file(out + "/groundtruth_per_image.csv"), HasSubstr("000000.png"));
+  const std::string bad = std::string(CAMSTICK_BINARY) + " fuse " + ds + " --calib " + ds +
+                          "/truth/handeye.yaml --filter kalman > " + log + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_THAT(io::read_file(log), HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, eskf)"));
+}
+
+}  // namespace
+}  // namespace camstick::fusion

@@ -1,0 +1,72 @@
+#include "core/fusion/fusion_yaml.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "sim/scenario.h"
+
+namespace camstick::fusion {
+namespace {
+
+using ::testing::HasSubstr;
+
+FusionOptions parse(const std::string& text) {
+  return read_fusion_options(YAML::Load(text)["fusion"], "test.yaml");
+}
+
+TEST(FusionYaml, ReadsThePaperScenarioSection) {
+  const sim::Scenario s = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  const FusionOptions o = read_fusion_options(s.fusion, s.file);
+  EXPECT_DOUBLE_EQ(o.controller_noise.translation_sigma_m, 0.001);
+  EXPECT_NEAR(o.controller_noise.rotation_sigma_rad, 0.1 * M_PI / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(o.timeout_s, 0.1);
+  EXPECT_DOUBLE_EQ(o.paper_ukf.alpha, 0.001);
+  EXPECT_DOUBLE_EQ(o.paper_ukf.beta, 2.0);
+  EXPECT_DOUBLE_EQ(o.paper_ukf.process_noise_per_s[0], 0.05);
+  EXPECT_DOUBLE_EQ(o.paper_ukf.process_noise_per_s[14], 0.015);
+  EXPECT_DOUBLE_EQ(o.eskf.jerk_psd_m2_s5, 3e-5);
+  EXPECT_DOUBLE_EQ(o.eskf.angular_acceleration_psd_rad2_s3, 1e-5);
+  EXPECT_DOUBLE_EQ(o.eskf.gate_probability, 0.9999);
+}
+
+TEST(FusionYaml, AbsentSectionGivesTheDefaults) {
+  const FusionOptions o = read_fusion_options(YAML::Node(), "none.yaml");
+  EXPECT_DOUBLE_EQ(o.timeout_s, FusionOptions{}.timeout_s);
+  EXPECT_DOUBLE_EQ(o.eskf.jerk_psd_m2_s5, FusionOptions{}.eskf.jerk_psd_m2_s5);
+}
+
+TEST(FusionYaml, ErrorsNameTheFileLineAndKey) {
+  try {
+    parse("fusion:\n  timeout_s: 0.1\n  eskf:\n    jerk_psd: 1.0\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("test.yaml:4: unknown key 'fusion.eskf.jerk_psd'"));
+  }
+  try {
+    parse("fusion:\n  eskf: {gate_probability: 1.5}\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("key 'fusion.eskf.gate_probability' is 1.5 (expected in ["));
+  }
+  try {
+    parse("fusion:\n  paper_ukf: {process_noise_per_s: [1, 2, 3]}\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("fusion.paper_ukf.process_noise_per_s"));
+  }
+}
+
+TEST(FusionOptions, ValidationNamesTheField) {
+  FusionOptions o;
+  o.eskf.jerk_psd_m2_s5 = 0.0;
+  try {
+    o.validate();
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "fusion option 'eskf.jerk_psd_m2_s5' is 0 (expected > 0)");
+  }
+}
+
+}  // namespace
+}  // namespace camstick::fusion
