@@ -295,6 +295,17 @@ FisheyeRenderer::~FisheyeRenderer() {
 
 const FisheyeCamera& FisheyeRenderer::camera() const { return state_->camera; }
 
+void FisheyeRenderer::set_exposure(double exposure) {
+  if (!(exposure > 0.0)) throw InputError(fmt::format("renderer: exposure {} (expected > 0)", exposure));
+  State& s = *state_;
+  s.context.make_current();
+  s.scene.options.sensor.exposure = exposure;
+  for (const auto& [key, program] : s.programs) {
+    glUseProgram(program);
+    glUniform1f(glGetUniformLocation(program, "u_exposure"), static_cast<float>(exposure));
+  }
+}
+
 Pose FisheyeRenderer::T_B_F(vision::Face face) const { return state_->T_B_F[face_index(face)]; }
 
 void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpolated, std::uint32_t seed) {

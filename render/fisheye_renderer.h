@@ -68,6 +68,9 @@ class FisheyeRenderer {
   /// mesh vertices (the plain per-vertex technique), for comparison with the exact ones.
   GeometryImage render_geometry(const Pose& T_W_C, bool interpolated = false);
 
+  /// Changes the sensor's exposure (options.sensor.exposure) for the next frames.
+  void set_exposure(double exposure);
+
   const FisheyeCamera& camera() const;
   /// Pose of face plate `face` (as built) in B.
   Pose T_B_F(vision::Face face) const;

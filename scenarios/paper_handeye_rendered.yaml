@@ -58,3 +58,20 @@ render:
   water: {preset: air}
   sun: {irradiance: [3.0, 3.0, 3.0]}
   sensor: {exposure: 1.0, noise_sigma: 0.004, encoding: linear}
+# The calibration procedure of paper_handeye.yaml (see there), except the joint
+# refinement's weight of T_C_B: the detected pose's own error at 0.4-0.8 m (experiment
+# V1: about 0.1 mm and 0.02 deg per axis), not the oracle's 1 mm and 0.1 deg.
+calibration:
+  solver: park
+  set_count: 20
+  set_size: 50
+  set_selection: interleaved
+  min_pair_rotation_deg: 1.0
+  joint_refinement:
+    enabled: true
+    robust_loss: huber
+    robust_scale: 5.12
+    tracker_translation_sigma_m: 0.001
+    tracker_rotation_sigma_deg: 0.1
+    vision_translation_sigma_m: 0.0001
+    vision_rotation_sigma_deg: 0.02

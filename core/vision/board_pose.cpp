@@ -4,6 +4,9 @@
 #include <ceres/rotation.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/calib3d.hpp>
 
 #include "core/errors.h"
@@ -14,6 +17,13 @@ namespace camstick::vision {
 void BoardPoseOptions::validate(const std::string& context) const {
   if (min_markers < 1) throw InputError(fmt::format("{}: board.min_markers is {} (expected >= 1)", context, min_markers));
   if (!(max_rms_px > 0.0)) throw InputError(fmt::format("{}: board.max_rms_px is {} (expected > 0)", context, max_rms_px));
+  if (!(max_marker_incidence_deg > 0.0 && max_marker_incidence_deg <= 90.0)) {
+    throw InputError(fmt::format("{}: board.max_marker_incidence_deg is {} (expected in (0, 90])", context,
+                                 max_marker_incidence_deg));
+  }
+  if (!(marker_outlier_px >= 0.0)) {
+    throw InputError(fmt::format("{}: board.marker_outlier_px is {} (expected >= 0)", context, marker_outlier_px));
+  }
   if (!(corner_sigma_floor_px >= 0.0)) {
     throw InputError(fmt::format("{}: board.corner_sigma_floor_px is {} (expected >= 0)", context, corner_sigma_floor_px));
   }
@@ -125,8 +135,10 @@ double corner_rms_px(const std::vector<MarkerObservation>& observations, const T
   return n > 0 ? std::sqrt(sum / n) : 0.0;
 }
 
-BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
-                                    const FisheyeCamera& camera, const BoardPoseOptions& options) {
+namespace {
+
+BoardPoseResult fit_once(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                         const FisheyeCamera& camera, const BoardPoseOptions& options) {
   BoardPoseResult result;
   std::vector<Correspondence> points;
   std::vector<int> ids;
@@ -160,13 +172,17 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
     ceres::Solver::Options solver;
     solver.linear_solver_type = ceres::DENSE_QR;
     solver.max_num_iterations = 50;
-    solver.function_tolerance = 1e-14;
-    solver.parameter_tolerance = 1e-14;
-    solver.gradient_tolerance = 1e-16;
+    solver.function_tolerance = 1e-12;
+    solver.parameter_tolerance = 1e-12;
+    solver.gradient_tolerance = 1e-14;
     solver.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
-    if (!summary.IsSolutionUsable()) {
+    // Converged to rounding, LM may shrink its region until steps turn invalid and report
+    // FAILURE; the parameters then hold the last successful step, which is the solution.
+    const bool usable = summary.IsSolutionUsable() ||
+                        (std::isfinite(summary.final_cost) && summary.final_cost <= summary.initial_cost);
+    if (!usable) {
       result.rejection = "pose_failed";
       return result;
     }
@@ -207,6 +223,73 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
   pose.marker_ids = ids;
   result.pose = pose;
   return result;
+}
+
+/// RMS reprojection error of each target marker's corners under T_C_B (px).
+std::map<int, double> marker_rms(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                                 const FisheyeCamera& camera, const Pose& T_C_B) {
+  std::map<int, double> out;
+  for (const MarkerObservation& o : observations) {
+    if (target.find(o.id) && !out.count(o.id)) out[o.id] = corner_rms_px({o}, target, camera, T_C_B);
+  }
+  return out;
+}
+
+}  // namespace
+
+BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
+                                    const FisheyeCamera& camera, const BoardPoseOptions& options) {
+  std::vector<MarkerObservation> used = observations;
+  std::vector<int> dropped;
+  const auto without = [](const std::vector<MarkerObservation>& all, int id) {
+    std::vector<MarkerObservation> out;
+    for (const MarkerObservation& o : all) {
+      if (o.id != id) out.push_back(o);
+    }
+    return out;
+  };
+  for (;;) {
+    BoardPoseResult result = fit_once(used, target, camera, options);
+    if (!result.pose) return result;
+    result.pose->dropped_ids = dropped;
+    if (static_cast<int>(result.pose->marker_ids.size()) <= options.min_markers) return result;
+    int grazing = -1;
+    double steepest = options.max_marker_incidence_deg * M_PI / 180.0;
+    for (const int id : result.pose->marker_ids) {
+      const Pose T_C_M = result.pose->T_C_B * target.find(id)->T_B_M;
+      const double incidence = std::acos(std::clamp(-T_C_M.linear().col(2).dot(T_C_M.translation().normalized()), -1.0, 1.0));
+      if (incidence > steepest) grazing = id, steepest = incidence;
+    }
+    if (grazing >= 0) {
+      dropped.push_back(grazing);
+      used = without(used, grazing);
+      continue;
+    }
+    if (options.marker_outlier_px <= 0.0) return result;
+    const std::map<int, double> rms = marker_rms(used, target, camera, result.pose->T_C_B);
+    double worst = 0.0;
+    for (const auto& [id, r] : rms) worst = std::max(worst, r);
+    if (worst <= options.marker_outlier_px) return result;
+    // A bad marker pulls the joint fit towards itself and spreads its error over the
+    // others, so judge each marker by the fit of the others: an outlier is predicted
+    // badly by a fit that is itself good.
+    int outlier = -1;
+    double best_ratio = 4.0;
+    for (const auto& [id, r] : rms) {
+      const std::vector<MarkerObservation> rest = without(used, id);
+      const BoardPoseResult fit = fit_once(rest, target, camera, options);
+      if (!fit.pose) continue;
+      double left_out = 0.0;
+      for (const MarkerObservation& o : used) {
+        if (o.id == id) left_out = corner_rms_px({o}, target, camera, fit.pose->T_C_B);
+      }
+      const double ratio = left_out / std::max(fit.pose->rms_px, 1e-6);
+      if (left_out > options.marker_outlier_px && ratio > best_ratio) outlier = id, best_ratio = ratio;
+    }
+    if (outlier < 0) return result;
+    dropped.push_back(outlier);
+    used = without(used, outlier);
+  }
 }
 
 }  // namespace camstick::vision

@@ -20,8 +20,18 @@ namespace camstick::vision {
 
 struct BoardPoseOptions {
   int min_markers = 2;        ///< fewer target markers in the image: frame skipped
-  double max_rms_px = 1.5;    ///< larger RMS reprojection error after the fit: frame skipped (px)
+  double max_rms_px = 1.0;    ///< larger RMS reprojection error after the fit: frame skipped (px)
   double corner_sigma_floor_px = 0.03;  ///< smallest corner noise the covariance assumes (px)
+  /// When a marker's corners reproject worse than this (RMS, px), each marker is checked
+  /// against the fit of the others: one that this fit predicts worse than this and four
+  /// times worse than the fit's own RMS is dropped and the pose fitted again without it,
+  /// while at least min_markers remain (a marker seen nearly edge-on can be detected with
+  /// corners off by pixels). 0 disables the check.
+  double marker_outlier_px = 0.5;
+  /// A marker whose normal is turned further than this from the ray to it (deg) is seen
+  /// nearly edge-on; its corners are unreliable, so it is dropped while at least
+  /// min_markers remain.
+  double max_marker_incidence_deg = 75.0;
   /// Throws InputError "<context>: board.<field> ..." for a value out of range.
   void validate(const std::string& context) const;
 };
@@ -31,6 +41,7 @@ struct BoardPose {
   Matrix6d covariance = Matrix6d::Zero();  ///< of [rho (m); phi (rad)] in T_C_B * Exp(.)
   double rms_px = 0.0;                     ///< RMS of the corner reprojection residuals (px)
   std::vector<int> marker_ids;             ///< target markers used
+  std::vector<int> dropped_ids;            ///< target markers detected but dropped as outliers
 };
 
 /// A frame's outcome: the pose, or why there is none ("no_markers", "too_few_markers",
@@ -41,7 +52,7 @@ struct BoardPoseResult {
 };
 
 /// The board pose from the markers detected in one image (markers not in the target are
-/// ignored).
+/// ignored; a repeated id is used once).
 BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
                                     const FisheyeCamera& camera, const BoardPoseOptions& options);
 

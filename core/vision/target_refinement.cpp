@@ -4,6 +4,8 @@
 #include <ceres/rotation.h>
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/errors.h"
 #include "core/vision/fisheye_projection.h"
 
@@ -151,7 +153,10 @@ TargetRefinement refine_target(const std::vector<RefinementImage>& images, const
     solver.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
-    if (!summary.IsSolutionUsable()) {
+    // See board_pose.cpp: a FAILURE after convergence to rounding still holds the solution.
+    const bool usable = summary.IsSolutionUsable() ||
+                        (std::isfinite(summary.final_cost) && summary.final_cost <= summary.initial_cost);
+    if (!usable) {
       throw DegenerateInputError("target refinement: the least-squares problem did not converge (" +
                                  summary.message + ")");
     }

@@ -1,0 +1,298 @@
+// V1: the vision pipeline's own error against the truth (experiments/vision_accuracy.h).
+#include "experiments/vision_accuracy.h"
+
+#include <fmt/format.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/eval/statistics.h"
+#include "core/geometry/pose_ops.h"
+#include "core/io/atomic_file.h"
+#include "core/version.h"
+#include "core/vision/target_detector.h"
+#include "experiments/common.h"
+#include "experiments/vision_common.h"
+#include "render/scenario_scene.h"
+#include "sim/random_streams.h"
+
+namespace camstick::experiments {
+namespace {
+
+constexpr double kMm = 1000.0;
+constexpr double kDeg = 180.0 / M_PI;
+// The point the views aim at, in B (m): the middle of the corner, as the hand-eye motion.
+const Eigen::Vector3d kAim_B(0.06, 0.06, 0.06);
+
+/// T_W_C of a camera at p_W looking at target_W, rolled by roll_rad about its axis.
+Pose look_at(const Eigen::Vector3d& p_W, const Eigen::Vector3d& target_W, double roll_rad) {
+  const Eigen::Vector3d z = (target_W - p_W).normalized();
+  const Eigen::Vector3d y = (-Eigen::Vector3d::UnitZ() + z * z.z()).normalized();
+  Pose T = Pose::Identity();
+  T.linear().col(0) = y.cross(z);
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.linear() = T.linear() * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = p_W;
+  return T;
+}
+
+/// Camera poses at `distance_m` from the aim point, `angle_rad` off the corner's diagonal,
+/// at `count` directions around it; only those inside the tank, under the water and in
+/// front of all three faces (5 cm margin).
+std::vector<Pose> views(const sim::Scenario& s, const render::RenderScene& scene, double distance_m, double angle_rad,
+                        int count, std::mt19937_64& rng) {
+  const Eigen::Vector3d u = Eigen::Vector3d::Ones().normalized();
+  const Eigen::Vector3d e1 = u.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d e2 = u.cross(e1);
+  const double hx = 0.5 * scene.options.tank.size_m.x(), hy = 0.5 * scene.options.tank.size_m.y();
+  std::vector<Pose> out;
+  for (int k = 0; k < count; ++k) {
+    const double phi = 2.0 * M_PI * (k + 0.5) / count;
+    const Eigen::Vector3d d = std::cos(angle_rad) * u + std::sin(angle_rad) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    const Eigen::Vector3d p_B = kAim_B + distance_m * d;
+    const Eigen::Vector3d p_W = s.T_W_B * p_B;
+    const double roll = 2.0 * M_PI * (sim::uniform01(rng) - 0.5);
+    if (p_B.minCoeff() < 0.05 || std::abs(p_W.x()) > hx - 0.05 || std::abs(p_W.y()) > hy - 0.05 || p_W.z() < 0.05 ||
+        p_W.z() > scene.options.tank.water_level_m - 0.05) {
+      continue;
+    }
+    out.push_back(look_at(p_W, s.T_W_B * kAim_B, roll));
+  }
+  return out;
+}
+
+/// Sets the exposure so that the brightest 0.5 % of the probe view's pixels sit at 80 %
+/// of full scale, as a camera whose only free parameter is its exposure time would (the
+/// paper fixes every camera parameter but that one). Returns the exposure.
+double auto_exposure(render::FisheyeRenderer& renderer, const Pose& probe_T_W_C) {
+  renderer.set_exposure(1.0);
+  const render::ImageView view = renderer.render(probe_T_W_C, 0);
+  std::vector<int> histogram(256, 0);
+  const size_t pixels = static_cast<size_t>(view.width) * view.height;
+  for (size_t i = 0; i < pixels; ++i) {
+    const std::uint8_t* p = view.bgra + 4 * i;
+    ++histogram[std::max({p[0], p[1], p[2]})];
+  }
+  size_t above = 0;
+  int level = 255;
+  while (level > 1 && (above += static_cast<size_t>(histogram[level])) < pixels / 200) --level;
+  const double exposure = std::clamp(0.8 * 255.0 / level, 0.05, 50.0);
+  renderer.set_exposure(exposure);
+  return exposure;
+}
+
+struct Cell {
+  long views = 0, detected = 0;
+  std::vector<double> m, rad, px;
+  std::map<std::string, long> skipped;
+};
+
+void measure(render::FisheyeRenderer& renderer, const vision::TargetDetector& detector, const sim::Scenario& s,
+             const std::vector<Pose>& poses, std::uint32_t seed, Cell& cell) {
+  cv::Mat gray;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const render::ImageView view = renderer.render(poses[i], seed + static_cast<std::uint32_t>(i));
+    const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
+    cv::cvtColor(bgra, gray, cv::COLOR_BGRA2GRAY);
+    const vision::FrameDetection f = detector.detect({gray.cols, gray.rows, gray.data, gray.step});
+    ++cell.views;
+    if (!f.board.pose) {
+      ++cell.skipped[f.board.rejection];
+      continue;
+    }
+    const Pose T_C_B = poses[i].inverse() * s.T_W_B;
+    const PoseError e = pose_error(T_C_B, f.board.pose->T_C_B);
+    cell.m.push_back(e.translation_m);
+    cell.rad.push_back(e.rotation_rad);
+    cell.px.push_back(vision::corner_rms_px(used_markers(f), detector.target(), detector.camera(), T_C_B));
+    ++cell.detected;
+  }
+}
+
+nlohmann::json cell_json(const Cell& c) {
+  const Statistics m = compute_statistics(c.m), rad = compute_statistics(c.rad), px = compute_statistics(c.px);
+  return {{"views", c.views},
+          {"detected", c.detected},
+          {"detection_rate", c.views > 0 ? static_cast<double>(c.detected) / c.views : 0.0},
+          {"skipped", c.skipped},
+          {"translation_mean_mm", m.mean * kMm},
+          {"translation_max_mm", m.max * kMm},
+          {"rotation_mean_deg", rad.mean * kDeg},
+          {"rotation_max_deg", rad.max * kDeg},
+          {"corner_rms_mean_px", px.mean}};
+}
+
+std::string cell_cells(const Cell& c) {
+  if (c.views == 0) return "| 0 | - | - | - | - |";
+  const Statistics m = compute_statistics(c.m), rad = compute_statistics(c.rad), px = compute_statistics(c.px);
+  if (c.detected == 0) return fmt::format("| {} | 0 % | - | - | - |", c.views);
+  return fmt::format("| {} | {:.0f} % | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views,
+                     fixed(m.mean * kMm, 3), fixed(m.max * kMm, 3), fixed(rad.mean * kDeg, 4),
+                     fixed(rad.max * kDeg, 4), fixed(px.mean, 3));
+}
+
+/// A small sRGB copy of a view for the report (640 px wide).
+std::string example_image(const std::filesystem::path& out_dir, const std::string& name, const sim::Scenario& s,
+                          render::RenderScene scene, const Pose& T_W_C) {
+  scene.options.sensor.encoding = "srgb";
+  render::FisheyeRenderer renderer(s.camera, scene);
+  const render::ImageView view = renderer.render(T_W_C, 1);
+  const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
+  cv::Mat small, bgr;
+  cv::resize(bgra, small, cv::Size(640, 640 * view.height / view.width), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(small, bgr, cv::COLOR_BGRA2BGR);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
+  const std::string file = "images/" + name + ".png";
+  io::write_file_atomically(out_dir / file, std::string(png.begin(), png.end()));
+  return file;
+}
+
+}  // namespace
+
+ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const VisionAccuracyConfig& config) {
+  const sim::Scenario clear = load_scenario_for(options, "vision_accuracy.yaml");
+  const sim::Scenario turbid = load_scenario_for(options, "vision_turbid.yaml");
+  const sim::Scenario air = load_scenario_for(options, "paper_handeye_rendered.yaml");
+  ExperimentResult result;
+  result.scenarios = {clear.file, turbid.file, air.file};
+  auto rng = sim::make_stream(clear.seed, "v1.views", 0);
+  nlohmann::json rows = nlohmann::json::array();
+  int id = 0;
+
+  // (a) Distance and viewing angle, clear water.
+  const render::RenderScene clear_scene = render::make_render_scene(clear);
+  render::FisheyeRenderer clear_renderer(clear.camera, clear_scene);
+  const Pose probe = look_at(clear.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()),
+                             clear.T_W_B * kAim_B, 0.0);
+  const double clear_exposure = auto_exposure(clear_renderer, probe);
+  const vision::TargetDetector clear_detector(clear_scene.target, clear.camera, detector_options_for(clear_scene));
+  std::string table_a;
+  for (const double distance : config.distances_m) {
+    for (const double angle : config.view_angles_deg) {
+      progress(options, "V1", fmt::format("clear water, {:g} m, {:g} deg off the diagonal", distance, angle));
+      Cell cell;
+      measure(clear_renderer, clear_detector, clear, views(clear, clear_scene, distance, angle / kDeg,
+                                                           config.views_per_cell, rng),
+              static_cast<std::uint32_t>(id * 1000), cell);
+      nlohmann::json row = cell_json(cell);
+      row["id"] = ++id;
+      row["part"] = "distance_angle";
+      row["water"] = clear_scene.options.water.preset;
+      row["distance_m"] = distance;
+      row["view_angle_deg"] = angle;
+      row["exposure"] = clear_exposure;
+      rows.push_back(row);
+      table_a += fmt::format("| {:g} | {:g} {}\n", distance, angle, cell_cells(cell));
+    }
+  }
+
+  // (b) Turbidity: the dyed water's scattering scaled, the dye's absorption kept.
+  const render::RenderScene turbid_base = render::make_render_scene(turbid);
+  const Eigen::Vector3d absorption =
+      turbid_base.options.water.attenuation_per_m - turbid_base.options.water.scattering_per_m;
+  std::string table_b;
+  for (const double scale : config.scattering_scales) {
+    render::RenderScene scene = turbid_base;
+    scene.options.water.scattering_per_m = scale * turbid_base.options.water.scattering_per_m;
+    scene.options.water.attenuation_per_m = absorption + scene.options.water.scattering_per_m;
+    render::FisheyeRenderer renderer(turbid.camera, scene);
+    const double exposure = auto_exposure(renderer, probe);
+    const vision::TargetDetector detector(scene.target, turbid.camera, detector_options_for(scene));
+    for (const double distance : config.turbidity_distances_m) {
+      progress(options, "V1", fmt::format("dyed water, scattering x{:g}, {:g} m", scale, distance));
+      Cell cell;
+      measure(renderer, detector, turbid, views(turbid, scene, distance, 10.0 / kDeg, config.turbidity_views, rng),
+              static_cast<std::uint32_t>(id * 1000), cell);
+      nlohmann::json row = cell_json(cell);
+      row["id"] = ++id;
+      row["part"] = "turbidity";
+      row["water"] = "dyed_scattering";
+      row["scattering_scale"] = scale;
+      row["scattering_green_per_m"] = scene.options.water.scattering_per_m.y();
+      row["attenuation_green_per_m"] = scene.options.water.attenuation_per_m.y();
+      row["distance_m"] = distance;
+      row["exposure"] = exposure;
+      rows.push_back(row);
+      table_b += fmt::format("| {:g} | {} / {} | {} | {:g} {}\n", scale, fixed(scene.options.water.scattering_per_m.y()),
+                             fixed(scene.options.water.attenuation_per_m.y()), fixed(exposure), distance,
+                             cell_cells(cell));
+    }
+  }
+  result.json["datasets"] = rows;
+  result.json["paper"] = nlohmann::json::object();  // the paper has no such table
+
+  std::string images_md;
+  if (config.write_images) {
+    const Pose T_W_C = look_at(clear.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()),
+                               clear.T_W_B * kAim_B, 0.0);
+    render::RenderScene air_scene = render::make_render_scene(air);
+    render::RenderScene sun_only = turbid_base, lights_only = turbid_base;
+    sun_only.options.lights.clear();
+    lights_only.options.sun.enabled = false;
+    const std::pair<std::string, std::pair<const sim::Scenario*, render::RenderScene>> examples[] = {
+        {"v1_in_air", {&air, air_scene}},
+        {"v1_clear_water", {&clear, clear_scene}},
+        {"v1_turbid_sun", {&turbid, sun_only}},
+        {"v1_turbid_colocated_lights", {&turbid, lights_only}},
+        {"v1_turbid_mixed", {&turbid, turbid_base}}};
+    for (const auto& [name, example] : examples) {
+      result.figures.push_back(example_image(options.out_dir, name, *example.first, example.second, T_W_C));
+    }
+    images_md = "Example images (0.6 m on the corner's diagonal, sRGB for viewing, 640 px wide): in air "
+                "(`" + result.figures[0] + "`), clear water (`" + result.figures[1] + "`), and the dyed, "
+                "scattering water under the lamps above (`" + result.figures[2] + "`), the co-moving lights "
+                "alone (`" + result.figures[3] + "`) and both (`" + result.figures[4] + "`), as in the "
+                "paper's Fig. 12.\n\n";
+  }
+
+  std::string md;
+  md += fmt::format(
+      "Scenarios `{}` (clear water, lamps above) and `{}` (the paper's dyed and scattering water, lamps above "
+      "and two co-moving lights). Images rendered at {} x {} px through the paper's fisheye from known camera "
+      "poses aimed at the middle of the target's corner, with random roll; T_C_B measured by the production "
+      "pipeline (ArUco, corners on the marker edges, joint board pose of all markers, min {} markers). "
+      "Error = detected against true T_C_B (translation norm, rotation angle; mean / max over the views with "
+      "a pose); corner error = RMS distance of the detected corners from the projection of the true ones. "
+      "The paper has no such table; it states that the markers are hard to use in its turbid water, which "
+      "is why it tracks from above the water.\n\n",
+      clear.name, turbid.name, clear.camera.width_px, clear.camera.height_px,
+      clear_detector.options().board.min_markers);
+  md += "(a) Over distance and viewing angle (angle between the view direction and the corner's diagonal; "
+        "views outside the tank or behind a face are left out), clear water, exposure " + fixed(clear_exposure) +
+        " (set as in (b)):\n\n| distance [m] | angle [deg] | "
+        "views | with pose | translation [mm] | rotation [deg] | corner error [px] |\n|---|---|---|---|---|---|---|\n" +
+        table_a + "\n";
+  md += "(b) Over turbidity: the dyed water's scattering coefficient b scaled (x1 = the `dyed_scattering` "
+        "preset), absorption kept, so c = a + b; views 10 deg off the diagonal; exposure set per water so that "
+        "the brightest 0.5 % of a probe view (0.6 m) sit at 80 % of full scale:\n\n| b scale | b / c green [1/m] | "
+        "exposure | distance [m] | views | with pose | translation [mm] | rotation [deg] | corner error [px] |\n"
+        "|---|---|---|---|---|---|---|---|---|\n" +
+        table_b + "\n";
+  md += images_md;
+  md += "**Reading the tables.** In clear water the error grows with the distance, as the markers shrink in "
+        "the image (10 cm at 1.2 m is about 55 px) and the corners' pixel error turns into more metres and a "
+        "weaker depth constraint; it grows with the viewing angle, as the faces turn edge-on and the markers' "
+        "images narrow. With turbidity the contrast falls as exp(-c d) on the way to and from the target while "
+        "the backscatter of the lights adds a veil, so the edges' signal-to-noise drops: the error grows "
+        "smoothly until detection itself fails, first at the longer range; the numbers say where for this "
+        "water and light.\n\n";
+  md += fmt::format("Commit {}.\n", git_commit());
+  result.markdown = md;
+  return result;
+}
+
+namespace {
+ExperimentResult run_vision_accuracy_default(const ReproduceOptions& options) {
+  return run_vision_accuracy(options, VisionAccuracyConfig{});
+}
+}  // namespace
+
+CAMSTICK_REGISTER_EXPERIMENT("V1", "Vision pipeline error over distance, viewing angle and turbidity",
+                             run_vision_accuracy_default);
+
+}  // namespace camstick::experiments

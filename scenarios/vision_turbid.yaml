@@ -1,0 +1,65 @@
+# V1 (experiments/vision_accuracy.h), part (b): the vision pipeline over the water's
+# turbidity. The paper's tank: dye for a sea-water-like attenuation and Maaloxan as a
+# scatterer (the `dyed_scattering` preset; V1 scales its scattering coefficient b from 0
+# to 4 times while keeping the dye's absorption), lit as in the paper's mixed
+# illumination: the diffuse lamps above the tank and two co-moving lights beside the
+# camera (two Ulanzi L2 lite in the paper; here 12 cm left and right of the lens, turned
+# 10 deg inwards, 40 deg half-power beam). Motion and datasets are unused (see
+# vision_accuracy.yaml).
+name: vision_turbid
+description: Vision pipeline over turbidity, dyed and scattering water, sun and co-moving lights.
+seed: 20230202
+datasets:
+  count: 5
+  durations_s: [140]
+rates:
+  tracking_hz: 250
+  camera_hz: 7.7
+stick:
+  T_S_H1: {t: [0.0, 0.263, 0.0], rpy_deg: [0.0, 0.0, 89.75]}
+  T_S_H2: {t: [0.0, -0.263, 0.0], rpy_deg: [0.0, 0.0, -89.75]}
+  T_S_C: {t: [0.0, 0.0, -0.9], rpy_deg: [-90.0, 0.0, -90.0]}
+motion:
+  type: handeye
+  look_at_B: [0.06, 0.06, 0.06]
+  view_direction_B: [1.0, 1.0, 0.8]
+  distance_range_m: [0.4, 0.8]
+  azimuth_amplitude_deg: 20.0
+  elevation_amplitude_deg: 20.0
+  roll_amplitude_deg: 20.0
+  periods_s: [19.0, 23.0, 29.0, 31.0]
+tracker_noise:
+  profile: paper
+  translation_sigma_m: 0.001
+  rotation_sigma_deg: 0.1
+vision:
+  profile: rendered
+T_W_B: {t: [-1.1, -0.5, 0.0], rpy_deg: [0.0, 0.0, 0.0]}
+camera:
+  width_px: 1600
+  height_px: 1200
+  fx_px: 655.6
+  fy_px: 655.6
+  cx_px: 799.5
+  cy_px: 599.5
+  distortion: [0.0, 0.0, 0.0, 0.0]
+  max_incidence_deg: 90.0
+# Three 10 cm DICT_4X4_50 markers, one centred on each 15 cm face plate (a choice; the
+# paper gives no sizes).
+target:
+  dictionary: DICT_4X4_50
+  marker_size_m: 0.10
+  plate_size_m: 0.15
+  markers:
+    - {id: 0, face: xy, center_m: [0.075, 0.075]}
+    - {id: 1, face: yz, center_m: [0.075, 0.075]}
+    - {id: 2, face: zx, center_m: [0.075, 0.075]}
+render:
+  supersampling: 3
+  water: {preset: dyed_scattering}
+  sun: {irradiance: [3.5, 3.5, 3.5]}
+  lights:
+    - {T_C_L: {t: [0.12, 0.0, 0.0], rpy_deg: [0.0, -10.0, 0.0]}, intensity: [0.5, 0.5, 0.5], beam_half_angle_deg: 40}
+    - {T_C_L: {t: [-0.12, 0.0, 0.0], rpy_deg: [0.0, 10.0, 0.0]}, intensity: [0.5, 0.5, 0.5], beam_half_angle_deg: 40}
+  seabed: {feature_size_m: 0.04, seed: 7}
+  sensor: {exposure: 1.5, noise_sigma: 0.004, encoding: linear}
