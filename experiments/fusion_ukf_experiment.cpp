@@ -108,6 +108,9 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     const Matrix6d C1 = fusion::propagate_to_camera(d.T_H1_C, fusion::controller_covariance(fo.controller_noise));
     const Matrix6d C2 = fusion::propagate_to_camera(d.T_H2_C, fusion::controller_covariance(fo.controller_noise));
     const Matrix6d Ca = 0.25 * (C1 + C2);
+    // The information-weighted combination of the two, what a filter that follows every
+    // sample reaches: (C1^-1 + C2^-1)^-1.
+    const Matrix6d Cw = (C1.inverse() + C2.inverse()).inverse();
     const auto closed_mm = [](const Matrix6d& C) { return expected_gaussian_norm(C.topLeftCorner<3, 3>()) * kMm; };
     const auto closed_deg = [](const Matrix6d& C) { return expected_gaussian_norm(C.bottomRightCorner<3, 3>()) * kDeg; };
 
@@ -126,6 +129,10 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     row["closed_form_controller1_mm"] = closed_mm(C1);
     row["closed_form_controller2_mm"] = closed_mm(C2);
     row["closed_form_average_mm"] = closed_mm(Ca);
+    row["closed_form_weighted_average_mm"] = closed_mm(Cw);
+    row["closed_form_weighted_average_deg"] = closed_deg(Cw);
+    sums["closed_form_weighted_average_mm"] += closed_mm(Cw);
+    sums["closed_form_weighted_average_deg"] += closed_deg(Cw);
     row["closed_form_controller1_deg"] = closed_deg(C1);
     row["closed_form_controller2_deg"] = closed_deg(C2);
     row["closed_form_average_deg"] = closed_deg(Ca);
@@ -291,23 +298,24 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
       "measurement noise. Our `paper-ukf` implements its state, motion model and sigma points as written, with the "
       "defaults of ROS robot_localization's UKF (the common ROS UKF, whose 15-D state and alpha, beta, kappa the "
       "paper's description matches) as the documented choice of process noise, and the lever-arm covariances: it "
-      "reaches {} mm / {} deg, the information-weighted average of the two controllers, because that process noise "
-      "(0.05 m^2/s on position) lets the state follow every sample.\n"
+      "reaches {} mm / {} deg, close to the closed form of the information-weighted combination of the two "
+      "controllers ({} mm / {} deg), because that process noise (0.05 m^2/s on position) lets the state follow every "
+      "sample; a little of the past still gets in, hence slightly below.\n"
       "- *Structure or tuning?* The same UKF with our filter's process noise (white jerk, white angular "
       "acceleration) gives {} mm / {} deg, equal to {} ({} mm / {} deg): on this motion the orientation stays far from "
       "the 180 deg singularity of the quaternion's vector part, and the measurement is linear in the UKF's state, "
       "so both filters are the same Kalman filter. The gain over the paper is the process noise: a smooth, slow "
       "motion (56.8 mm/s, rms jerk about 7 mm/s^3) is best followed by a model that lets the acceleration and the "
-      "angular velocity drift slowly, so each estimate averages about a second of 250 Hz samples. {} adds what a live "
-      "filter needs (chi-square gating of outliers with the {:.4g} % point of chi-square(6), consistent covariance, "
-      "no singular orientation, half the cost) and is our best causal filter, {:.1f}x better than the paper's "
-      "2.44 mm.\n"
+      "angular velocity drift slowly, so that each estimate draws on many past samples ({:.1f}x below the "
+      "per-sample average). {} adds what a live filter needs (chi-square gating of outliers with the {:.4g} % point "
+      "of chi-square(6), consistent covariance, no singular orientation, less than half the cost per step: "
+      "bench/fusion_bench.cpp) and is our best causal filter, {:.1f}x better than the paper's 2.44 mm.\n"
       "- *Process noise choice.* In the sweep, ten times less noise in either spectral density raises the error by "
       "up to {:.0f} % and makes the filter overconfident (NEES far above 6: it lags where the motion turns); ten "
       "times more raises it by up to {:.0f} % and makes it underconfident. The scenario's values are those for which "
       "the NEES is consistent on dataset 1; the other datasets (other noise) test that choice.\n"
-      "- *Smoother.* The RTS smoother uses the samples after each stamp as well, halving the causal filter's error "
-      "again ({} mm / {} deg): the ground truth per image of a recording should be taken from it. Its NEES is below "
+      "- *Smoother.* The RTS smoother uses the samples after each stamp as well, {:.1f}x below the causal filter "
+      "({} mm / {} deg): the ground truth per image of a recording should be taken from it. Its NEES is below "
       "6 (conservative) because the white-noise motion model is rougher than the real, smooth motion; the causal "
       "filter's lag at the corners uses up that margin, the smoother has no lag.\n"
       "- *At the image stamps* the causal filter predicts up to one tracking interval ahead; its error there ({} mm) "
@@ -316,10 +324,11 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
       "hand-eye, vision and drift errors that a perfect-hand-eye simulation does not have.\n",
       fixed(0.5 * (m("controller1_mm") + m("controller2_mm"))),
       100.0 * (1.0 - kPaperSimMm / (0.5 * (m("controller1_mm") + m("controller2_mm")))), fixed(m("average_mm")),
-      fixed(m("average_deg"), 3), fixed(m("paper_ukf_mm")), fixed(m("paper_ukf_deg"), 3), fixed(m("paper_ukf_tuned_mm"), 3),
-      fixed(m("paper_ukf_tuned_deg"), 4), best, fixed(m("best_filter_mm"), 3), fixed(m("best_filter_deg"), 4), best,
-      100.0 * fo.eskf.gate_probability, kPaperSimMm / m("best_filter_mm"), 100.0 * (worst_low / mid_mm - 1.0),
-      100.0 * (worst_high / mid_mm - 1.0), fixed(m("smoother_mm"), 3),
+      fixed(m("average_deg"), 3), fixed(m("paper_ukf_mm")), fixed(m("paper_ukf_deg"), 3),
+      fixed(m("closed_form_weighted_average_mm")), fixed(m("closed_form_weighted_average_deg"), 3),
+      fixed(m("paper_ukf_tuned_mm"), 3), fixed(m("paper_ukf_tuned_deg"), 4), best, fixed(m("best_filter_mm"), 3),
+      fixed(m("best_filter_deg"), 4), m("average_mm") / m("best_filter_mm"), best, 100.0 * fo.eskf.gate_probability, kPaperSimMm / m("best_filter_mm"), 100.0 * (worst_low / mid_mm - 1.0),
+      100.0 * (worst_high / mid_mm - 1.0), m("best_filter_mm") / m("smoother_mm"), fixed(m("smoother_mm"), 3),
       fixed(m("smoother_deg"), 4), fixed(datasets[0]["best_filter_at_images_mm"].get<double>(), 3));
   if (!result.figures.empty()) md += fmt::format("\n![E4 dataset {}]({})\n", figure_dataset, result.figures.front());
   result.markdown = md;
