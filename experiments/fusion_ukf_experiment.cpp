@@ -166,8 +166,8 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
       const auto cf = [&](const Matrix6d& C) { return mm ? fixed(closed_mm(C)) : fixed(closed_deg(C), 3); };
       std::string line = fmt::format("| {} | {} ({}) | {} ({}) | {} |", index, v(rows[0].errors), cf(C1), v(rows[1].errors),
                                      cf(C2), cf(Ca));
-      for (size_t k = 2; k < rows.size(); ++k) line += " " + v(rows[k].errors) + " |";
-      line += " " + v(best_images) + " | ";
+      for (size_t k = 2; k < rows.size(); ++k) line += fmt::format(" {} |", v(rows[k].errors));
+      line += fmt::format(" {} | ", v(best_images));
       if (!paper) return line + "— |\n";
       return line + (mm ? fmt::format("{} / {} / {}", fixed(paper->c1_mm), fixed(paper->c2_mm), fixed(paper->ukf_mm))
                         : fmt::format("{} / {} / {}", fixed(paper->c1_deg), fixed(paper->c2_deg), fixed(paper->ukf_deg))) +

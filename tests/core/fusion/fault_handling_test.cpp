@@ -117,7 +117,9 @@ TEST_F(FaultHandling, OutOfOrderRepeatedNanNonUnitAndFlaggedSamplesAreCountedExa
     EXPECT_EQ(r.counters[c.reason], injected) << c.name;
     for (int k = 0; k < kRejectionCount; ++k) {
       const auto other = static_cast<Rejection>(k);
-      if (other != c.reason && other != Rejection::kOutlier) EXPECT_EQ(r.counters[other], 0) << c.name << " " << to_string(other);
+      if (other != c.reason && other != Rejection::kOutlier) {
+        EXPECT_EQ(r.counters[other], 0) << c.name << " " << to_string(other);
+      }
     }
     EXPECT_EQ(r.counters.received, r.counters.accepted + r.counters.total_rejected()) << c.name;
     for (const CameraEstimate& e : r.estimates) ASSERT_TRUE(e.valid) << c.name << " " << e.t_s;
