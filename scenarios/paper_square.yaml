@@ -110,8 +110,9 @@ fusion:
     # Here the camera's rms jerk is about 7 mm/s^3 and its rms angular acceleration
     # 3.8 mrad/s^2 per axis, changing within a fraction of a second at the corners, so
     # sigma^2 x tau is of order 1e-5 to 1e-4. In that range we took the values for which
-    # the filter is consistent on dataset 1 (mean NEES 6, experiment E4); the error is
-    # flat within a few per cent over two decades around them (E4's sweep).
+    # the filter is consistent on dataset 1 (mean NEES 5.5, within its 95 % bounds; E4).
+    # E4's sweep: ten times less noise raises the error by up to 40 % and makes the
+    # filter overconfident; ten times more raises it by about 10 %.
     jerk_psd_m2_s5: 3.0e-5
     angular_acceleration_psd_rad2_s3: 1.0e-5
     # Keep 99.99 % of chi-square(6) (threshold 27.9): about one good sample in 10^4 is
