@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -28,6 +29,17 @@ void progress(const ReproduceOptions& options, const std::string& id, const std:
 }
 
 std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }
+
+TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
+                            const std::vector<double>& values, double scale) {
+  TimeSeries series{label, t_s, {}};
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  mean /= std::max<size_t>(1, values.size());
+  series.values.reserve(values.size());
+  for (double v : values) series.values.push_back((v - mean) * scale);
+  return series;
+}
 
 std::string plot_deviation_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
                                      const std::string& title, const std::vector<TimeSeries>& series) {

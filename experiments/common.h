@@ -28,6 +28,11 @@ struct TimeSeries {
   std::vector<double> values;  ///< deviation from the mean, in the unit of the label
 };
 
+/// The series (values - mean(values)) * scale over t_s: a deviation from the mean in
+/// report units (scale kMm or kDeg), as the deviation-over-time figures draw it.
+TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
+                            const std::vector<double>& values, double scale);
+
 /// Writes `out_dir/png_name` with one panel per series: the values over time, a gray
 /// 1-sigma band (sample std of the values) and a zero line, like the paper's figures.
 /// The data goes to `out_dir/<png stem>.csv` beside it; the plot is drawn by

@@ -108,12 +108,9 @@ ExperimentResult run_handeye_e3(const ReproduceOptions& options) {
                         fixed(truth.translation.mean * kMm), fixed(truth.rotation.mean * kDeg, 3));
 
     if (index == 1 && options.figures) {
-      TimeSeries distance{"distance deviation [mm]", combined.t_s, {}};
-      TimeSeries angle{"rotation deviation [deg]", combined.t_s, {}};
-      for (size_t k = 0; k < combined.t_s.size(); ++k) {
-        distance.values.push_back((combined.translation_m[k] - combined.translation.mean) * kMm);
-        angle.values.push_back((combined.rotation_rad[k] - combined.rotation.mean) * kDeg);
-      }
+      const TimeSeries distance =
+          deviation_series("distance deviation [mm]", combined.t_s, combined.translation_m, kMm);
+      const TimeSeries angle = deviation_series("rotation deviation [deg]", combined.t_s, combined.rotation_rad, kDeg);
       result.figures.push_back(plot_deviation_over_time(
           options.out_dir, "e3_cams_dataset1.png",
           fmt::format("E3: camera via controller 1 vs 2, dataset 1 ({}, {})", square.name,

@@ -18,6 +18,7 @@ namespace {
 constexpr double kMm = 1000.0;
 constexpr double kDeg = 180.0 / M_PI;
 
+
 // The paper's simulated means (Sec. 4.1) and its real tracking table (Table 2).
 constexpr double kPaperSimMaxDevMm = 4.99, kPaperSimStdMm = 1.29;
 constexpr double kPaperSimMaxDevDeg = 0.5, kPaperSimStdDeg = 0.13;
@@ -125,12 +126,8 @@ ExperimentResult run_tracking_analysis(const ReproduceOptions& options) {
                               paper_cell(paper ? paper->max_dev_deg : 0), paper_cell(paper ? paper->std_deg : 0));
 
     if (index == 1 && options.figures) {
-      TimeSeries distance{"distance deviation [mm]", series.t_s, {}};
-      TimeSeries angle{"angle deviation [deg]", series.t_s, {}};
-      for (size_t k = 0; k < series.t_s.size(); ++k) {
-        distance.values.push_back((series.distance_m[k] - stats.distance_m.mean) * kMm);
-        angle.values.push_back((series.angle_rad[k] - stats.angle_rad.mean) * kDeg);
-      }
+      const TimeSeries distance = deviation_series("distance deviation [mm]", series.t_s, series.distance_m, kMm);
+      const TimeSeries angle = deviation_series("angle deviation [deg]", series.t_s, series.angle_rad, kDeg);
       result.figures.push_back(plot_deviation_over_time(
           options.out_dir, "e1_tracking_dataset1.png",
           fmt::format("E1: controller-to-controller transform, dataset 1 ({}, commit {})", scenario.name,
