@@ -18,7 +18,6 @@ namespace {
 constexpr double kMm = 1000.0;
 constexpr double kDeg = 180.0 / M_PI;
 
-
 // The paper's simulated means (Sec. 4.1) and its real tracking table (Table 2).
 constexpr double kPaperSimMaxDevMm = 4.99, kPaperSimStdMm = 1.29;
 constexpr double kPaperSimMaxDevDeg = 0.5, kPaperSimStdDeg = 0.13;
