@@ -21,7 +21,7 @@ void setup_reproduce(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
   args->options.scenario_dir = std::filesystem::path(CAMSTICK_SOURCE_DIR) / "scenarios";
   CLI::App* sub = app.add_subcommand(
-      "reproduce", "Run the paper's simulated experiments (E1..E6) and write paper_sim.md/.json and figures");
+      "reproduce", "Run the paper's simulated experiments (E1-E6) and the extensions (U1, vision) and write paper_sim.md/.json and figures");
   sub->add_option("--out", args->options.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--scenario-dir", args->options.scenario_dir, "Directory of the default scenarios")
       ->capture_default_str();
