@@ -29,9 +29,6 @@ constexpr vision::Face kFaces[3] = {vision::Face::xy, vision::Face::yz, vision::
 // its margin at the closest range the camera comes to a surface (a few cm).
 constexpr double kTankCellM = 0.05, kTankMarginM = 0.02;
 constexpr double kPlateCellM = 0.01, kPlateMarginM = 0.01;
-// A plate lying on a tank wall is in front of it by this much (m), so it wins the tie
-// despite the depth interpolation error of the two meshes.
-constexpr double kPlateDepthBiasM = 1e-3;
 
 int face_index(vision::Face face) { return face == vision::Face::xy ? 0 : face == vision::Face::yz ? 1 : 2; }
 
@@ -348,15 +345,8 @@ void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpo
     glActiveTexture(GL_TEXTURE0);
   }
   std::map<GLuint, bool> framed;
-  for (const SurfaceDraw& d : surfaces) {
+  const auto draw_surface = [&](const SurfaceDraw& d) {
     const bool plate = d.surface.kind == PlanarSurface::Kind::plate;
-    // Plates blend their antialiased outline over the tank drawn before them.
-    if (plate && !geometry) {
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    } else {
-      glDisable(GL_BLEND);
-    }
     const GLuint p = program(shader_kind(d.surface.kind), geometry, interpolated);
     if (!framed[p]) {
       set_frame(p);
@@ -369,7 +359,6 @@ void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpo
     set3(p, "u_n_W", d.surface.T_W_P.linear().col(2).cast<float>());
     const Eigen::Vector4f bounds = d.surface.bounds.cast<float>();
     glUniform4fv(glGetUniformLocation(p, "u_bounds"), 1, bounds.data());
-    glUniform1f(glGetUniformLocation(p, "u_depth_bias"), plate ? static_cast<float>(kPlateDepthBiasM) : 0.0f);
     const float code = plate ? static_cast<float>(d.surface.face)
                              : d.surface.kind == PlanarSurface::Kind::floor ? -2.0f : -3.0f;
     glUniform1f(glGetUniformLocation(p, "u_code"), code);
@@ -384,10 +373,13 @@ void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpo
     }
     glBindVertexArray(d.vao);
     glDrawElements(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT, nullptr);
-  }
+  };
+  // The tank, then the background where it left nothing (at the far plane, behind it).
   glDisable(GL_BLEND);
+  for (const SurfaceDraw& d : surfaces) {
+    if (d.surface.kind != PlanarSurface::Kind::plate) draw_surface(d);
+  }
   if (!geometry) {
-    // The background only where no surface is: at the far plane, behind everything.
     const GLuint p = program(ShaderConfig::Kind::background, false, false);
     set_frame(p);
     glDepthFunc(GL_LEQUAL);
@@ -395,7 +387,20 @@ void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpo
     glBindVertexArray(background_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
   }
+  // The target stands inside the tank: nothing of the tank hides it, even where a plate
+  // built off its drawing dips behind the wall it leans on. Its plates hide each other
+  // (seen from behind) and blend their antialiased outlines over what is drawn.
+  glClear(GL_DEPTH_BUFFER_BIT);
+  if (!geometry) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  for (const SurfaceDraw& d : surfaces) {
+    if (d.surface.kind == PlanarSurface::Kind::plate) draw_surface(d);
+  }
+  glDisable(GL_BLEND);
 }
 
 ImageView FisheyeRenderer::render(const Pose& T_W_C, std::uint32_t frame_seed) {

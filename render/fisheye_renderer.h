@@ -4,12 +4,13 @@
 /// floor and walls, the target's three face plates as built) is rasterised as a fine
 /// grid mesh projected per vertex through the fisheye model, which only decides which
 /// fragments run; each fragment then unprojects its own pixel exactly
-/// (theta_d = |((u - cx) / fx, (v - cy) / fy)|, Newton on theta_d(theta) when distorted),
-/// intersects that ray with the surface's plane, discards itself outside the surface and
-/// writes its exact distance as depth. So a point p_W lands where
-/// FisheyeCamera::project(T_C_W p_W) says, to float precision, and surfaces hide each
-/// other per pixel exactly. Marker plates are box-filtered over k x k sub-pixel samples
-/// (options.supersampling), which also antialiases the plates' outlines.
+/// (theta_d = |((u - cx) / fx, (v - cy) / fy)|, Newton on theta_d(theta) when distorted)
+/// and intersects that ray with the surface's plane, so a point p_W appears where
+/// FisheyeCamera::project(T_C_W p_W) says, to float precision. A plate's fragment
+/// discards itself outside the plate, so its outline is exact too; the tank's outlines
+/// are the meshes' (off by the chord of a 5 cm cell). Depth is the distance interpolated
+/// between mesh vertices; the target stands inside the tank and is drawn over it.
+/// Plates are box-filtered over k x k sub-pixel samples (options.supersampling).
 /// Shading: Lambertian surfaces, homogeneous sun from above (decaying with depth by
 /// K_d), co-moving spot lights (1/d^2, cos^m beam), water attenuation exp(-c d) of every
 /// light path and single-scattering backscatter along the pixel's ray (sun: closed form;

@@ -32,7 +32,6 @@ layout(location = 0) in vec3 a_p_W;
 layout(location = 1) in vec2 a_q;
 uniform mat3 u_R_C_W;
 uniform vec3 u_p_C_W;
-uniform float u_depth_bias;
 noperspective out vec2 v_q;
 // Mesh cells of a few cm never span more than a few tens of degrees at the ranges the
 // camera sees them from, so triangles with a vertex this far off the axis lie outside
@@ -56,7 +55,7 @@ void main() {
   // Pixel centre (u, v) = (i, j) sits at window coordinate (i + 0.5, j + 0.5).
   // Depth: the distance, interpolated between vertices (surfaces hide each other to
   // within the interpolation error, ~0.2 mm at 0.3 m for 2 cm cells).
-  float depth = clamp((length(p) - u_depth_bias) / DEPTH_RANGE_M, 0.0, 1.0);
+  float depth = clamp(length(p) / DEPTH_RANGE_M, 0.0, 1.0);
   gl_Position = vec4((uv + 0.5) / u_size * 2.0 - 1.0, 2.0 * depth - 1.0, 1.0);
   gl_ClipDistance[0] = CULL_THETA - theta;
   v_q = a_q;

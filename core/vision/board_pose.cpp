@@ -209,10 +209,6 @@ BoardPoseResult fit_once(const std::vector<MarkerObservation>& observations, con
   double ssr = 0.0;
   for (double r : residuals) ssr += r * r;
   const double rms = std::sqrt(ssr / (0.5 * n));  // per corner: sqrt(mean of dx^2 + dy^2)
-  if (rms > options.max_rms_px) {
-    result.rejection = "reprojection_error";
-    return result;
-  }
   const double dof = std::max(n - 6.0, 1.0);
   const double s2 = std::max(ssr / dof, options.corner_sigma_floor_px * options.corner_sigma_floor_px);
   const Matrix6d information = J.transpose() * J;
@@ -248,11 +244,19 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
     }
     return out;
   };
+  // The fit's RMS is judged once the outliers are out.
+  const auto judged = [&](BoardPoseResult result) {
+    if (result.pose && result.pose->rms_px > options.max_rms_px) {
+      result.pose.reset();
+      result.rejection = "reprojection_error";
+    }
+    return result;
+  };
   for (;;) {
     BoardPoseResult result = fit_once(used, target, camera, options);
     if (!result.pose) return result;
     result.pose->dropped_ids = dropped;
-    if (static_cast<int>(result.pose->marker_ids.size()) <= options.min_markers) return result;
+    if (static_cast<int>(result.pose->marker_ids.size()) <= options.min_markers) return judged(result);
     int grazing = -1;
     double steepest = options.max_marker_incidence_deg * M_PI / 180.0;
     for (const int id : result.pose->marker_ids) {
@@ -265,11 +269,11 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
       used = without(used, grazing);
       continue;
     }
-    if (options.marker_outlier_px <= 0.0) return result;
+    if (options.marker_outlier_px <= 0.0) return judged(result);
     const std::map<int, double> rms = marker_rms(used, target, camera, result.pose->T_C_B);
     double worst = 0.0;
     for (const auto& [id, r] : rms) worst = std::max(worst, r);
-    if (worst <= options.marker_outlier_px) return result;
+    if (worst <= options.marker_outlier_px) return judged(result);
     // A bad marker pulls the joint fit towards itself and spreads its error over the
     // others, so judge each marker by the fit of the others: an outlier is predicted
     // badly by a fit that is itself good.
@@ -286,7 +290,7 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
       const double ratio = left_out / std::max(fit.pose->rms_px, 1e-6);
       if (left_out > options.marker_outlier_px && ratio > best_ratio) outlier = id, best_ratio = ratio;
     }
-    if (outlier < 0) return result;
+    if (outlier < 0) return judged(result);
     dropped.push_back(outlier);
     used = without(used, outlier);
   }
