@@ -318,6 +318,13 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
                     fixed(mean("oracle_optical_vs_camera1_mm")), fixed(mean("rendered_optical_vs_camera1_mm")),
                     fixed(mean("oracle_optical_vs_camera2_mm")), fixed(mean("rendered_optical_vs_camera2_mm")),
                     fixed(mean("oracle_optical_vs_truth_mm")), fixed(mean("rendered_optical_vs_truth_mm")));
+  double tf_difference_mm = 0.0;
+  for (const auto& row : datasets) {
+    for (const char* stem : {"handeye_single", "handeye_combined"}) {
+      tf_difference_mm = std::max(tf_difference_mm, std::abs(row[fmt::format("oracle_{}_mm", stem)].get<double>() -
+                                                             row[fmt::format("rendered_{}_mm", stem)].get<double>()));
+    }
+  }
   const double c_single_o = 0.5 * (mean("oracle_camera1_single_mm") + mean("oracle_camera2_single_mm"));
   const double c_single_r = 0.5 * (mean("rendered_camera1_single_mm") + mean("rendered_camera2_single_mm"));
   md += fmt::format(
@@ -334,7 +341,11 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
       "tracked side (controller noise through the 0.9 m lever).\n\n",
       fixed(all_e_m.mean * kMm, 3), fixed(all_e_rad.mean * kDeg, 4), fixed(all_e_m.max * kMm, 3),
       fixed(all_e_rad.max * kDeg, 3), all_e_m.mean > 0 ? 1.6e-3 / all_e_m.mean : 0.0, fixed(c_single_o),
-      fixed(c_single_r));
+      fixed(c_single_r),
+      mean("oracle_camera1_combined_mm") > 0 ? mean("oracle_camera1_single_mm") / mean("oracle_camera1_combined_mm") : 0.0,
+      mean("rendered_camera1_combined_mm") > 0 ? mean("rendered_camera1_single_mm") / mean("rendered_camera1_combined_mm")
+                                               : 0.0,
+      fixed(tf_difference_mm, 3));
   md += fmt::format("Commit {}.\n", git_commit());
   result.markdown = md;
   return result;

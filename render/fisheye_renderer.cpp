@@ -227,8 +227,9 @@ FisheyeRenderer::FisheyeRenderer(const FisheyeCamera& camera, const RenderScene&
   glGenVertexArrays(1, &s.background_vao);
 
   if (o.seabed.enabled) {
-    // About 1 mm per texel over the paper's tank; mip-mapped and anisotropically
-    // filtered so that the floor does not alias at grazing angles.
+    // About 1 mm per texel over the paper's tank; trilinear mip-mapping keeps the floor
+    // from aliasing (anisotropic filtering would sharpen grazing views but costs
+    // llvmpipe 6 ms a frame).
     const int width = 2048;
     const int height = std::max(16, static_cast<int>(std::lround(width * o.tank.size_m.y() / o.tank.size_m.x())));
     const SeabedTexture tex = make_seabed_texture(width, height, o.tank.size_m.x(), o.tank.size_m.y(),
@@ -243,7 +244,7 @@ FisheyeRenderer::FisheyeRenderer(const FisheyeCamera& camera, const RenderScene&
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, 4.0f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, 1.0f);
   }
   s.light_scatter = !o.water.in_air() && !o.lights.empty();
   s.scatter_range_m = o.tank.size_m.norm() + 0.1;

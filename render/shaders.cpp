@@ -209,23 +209,25 @@ uint hash_u32(uint x) {
   return x;
 }
 
-// About standard normal (Irwin–Hall sum of four uniforms) from integer hashes of the
-// pixel, channel and frame seed: the same on every run and thread count.
-float gaussian_noise(uvec2 pixel, uint channel) {
-  uint h = hash_u32(pixel.x * 0x9E3779B1u ^ hash_u32(pixel.y ^ hash_u32(u_seed + channel * 0x85EBCA6Bu)));
-  float sum = 0.0;
+// About standard normal per channel (Irwin–Hall: the sum of four uniforms, rescaled)
+// from one integer hash of the pixel and frame seed, stepped by xorshift: the same on
+// every run and thread count.
+vec3 gaussian_noise(uvec2 pixel) {
+  uint h = hash_u32(pixel.x * 0x9E3779B1u ^ hash_u32(pixel.y ^ u_seed)) | 1u;
+  vec3 sum = vec3(0.0);
   for (int i = 0; i < 4; ++i) {
-    h = hash_u32(h + uint(i) * 0x27D4EB2Fu);
-    sum += float(h >> 8) * (1.0 / 16777216.0);
+    // 30 bits per step, in three 10-bit uniforms (one per channel).
+    h ^= h << 13; h ^= h >> 17; h ^= h << 5;
+    sum += vec3(uvec3(h, h >> 10, h >> 20) & 1023u) * (1.0 / 1024.0);
   }
-  return (sum - 2.0) * 1.7320508;
+  return (sum - 2.0 + 2.0 / 1024.0) * 1.7320508;
 }
 
 vec4 sensor(vec3 radiance, float alpha) {
   vec3 value = radiance * u_exposure;
 #if NOISE
   uvec2 pixel = uvec2(gl_FragCoord.xy);
-  value += u_noise * vec3(gaussian_noise(pixel, 0u), gaussian_noise(pixel, 1u), gaussian_noise(pixel, 2u));
+  value += u_noise * gaussian_noise(pixel);
 #endif
   value = clamp(value, 0.0, 1.0);
 #if SRGB

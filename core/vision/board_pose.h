@@ -31,7 +31,7 @@ struct BoardPoseOptions {
   /// A marker whose normal is turned further than this from the ray to it (deg) is seen
   /// nearly edge-on; its corners are unreliable, so it is dropped while at least
   /// min_markers remain.
-  double max_marker_incidence_deg = 75.0;
+  double max_marker_incidence_deg = 70.0;
   /// Throws InputError "<context>: board.<field> ..." for a value out of range.
   void validate(const std::string& context) const;
 };

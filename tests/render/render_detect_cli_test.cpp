@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
@@ -100,6 +101,23 @@ TEST(RenderDetectCli, RenderedDatasetGivesTargetPosesNearTheTruth) {
   const vision::TargetModel refined =
       vision::read_target(io::YamlMap::load_file((dataset / "vision/target_refined.yaml").string()));
   EXPECT_EQ(refined.markers.size(), 3u);
+}
+
+TEST(RenderDetectCli, ImagesAreIdenticalWhateverTheRasteriserThreadCount) {
+  // llvmpipe splits a frame into tiles over LP_NUM_THREADS threads; the sensor noise is a
+  // hash of pixel and seed, so the PNGs must not depend on the split.
+  const testing::TempDir dir;
+  const auto one = simulate(dir, short_scenario());
+  const auto two = dir.path() / "copy";
+  std::filesystem::copy(one, two, std::filesystem::copy_options::recursive);
+  for (const auto& [threads, dataset] : {std::pair{1, one}, std::pair{2, two}}) {
+    const std::string command = "LP_NUM_THREADS=" + std::to_string(threads) + " " + CAMSTICK_BINARY + " render " +
+                                dataset.string() + " --quiet --limit 3 > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  for (const char* file : {"000000.png", "000001.png", "000002.png"}) {
+    EXPECT_EQ(io::read_file(one / "images" / file), io::read_file(two / "images" / file)) << file;
+  }
 }
 
 TEST(RenderDetectCli, TargetNeverInViewIsAnInputError) {
