@@ -139,7 +139,9 @@ std::string cell_cells(const Cell& c) {
 std::string example_image(const std::filesystem::path& out_dir, const std::string& name, const sim::Scenario& s,
                           render::RenderScene scene, const Pose& T_W_C) {
   scene.options.sensor.encoding = "srgb";
+  scene.options.sensor.noise_sigma = 0.0;  // noise-free: small files, and nothing to see in it at 640 px
   render::FisheyeRenderer renderer(s.camera, scene);
+  auto_exposure(renderer, T_W_C);
   const render::ImageView view = renderer.render(T_W_C, 1);
   const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
   cv::Mat small, bgr;
@@ -243,7 +245,8 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
     for (const auto& [name, example] : examples) {
       result.figures.push_back(example_image(options.out_dir, name, *example.first, example.second, T_W_C));
     }
-    images_md = "Example images (0.6 m on the corner's diagonal, sRGB for viewing, 640 px wide): in air "
+    images_md = "Example images (0.6 m on the corner's diagonal, exposed as in (b), without sensor noise, sRGB for "
+                "viewing, 640 px wide): in air "
                 "(`" + result.figures[0] + "`), clear water (`" + result.figures[1] + "`), and the dyed, "
                 "scattering water under the lamps above (`" + result.figures[2] + "`), the co-moving lights "
                 "alone (`" + result.figures[3] + "`) and both (`" + result.figures[4] + "`), as in the "
@@ -288,7 +291,16 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
 
 namespace {
 ExperimentResult run_vision_accuracy_default(const ReproduceOptions& options) {
-  return run_vision_accuracy(options, VisionAccuracyConfig{});
+  VisionAccuracyConfig config;
+  if (options.max_duration_s > 0.0 || options.max_datasets > 0) {
+    // A quick look (reproduce's shortening options): a corner of each table.
+    config.distances_m = {0.5, 1.2};
+    config.view_angles_deg = {0.0, 30.0};
+    config.views_per_cell = 2;
+    config.scattering_scales = {0.0, 1.0, 4.0};
+    config.turbidity_views = 2;
+  }
+  return run_vision_accuracy(options, config);
 }
 }  // namespace
 

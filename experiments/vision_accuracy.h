@@ -22,7 +22,9 @@ struct VisionAccuracyConfig {
   bool write_images = true;     ///< example images under out_dir/images/v1_*.png
 };
 
-/// Runs V1 with `config` (the registered experiment uses the defaults).
+/// Runs V1 with `config`. The registered experiment uses the defaults, or a few cells of
+/// each table when the reproduce options shorten the runs (max_duration_s or
+/// max_datasets set), so that quick looks and tests stay quick.
 ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const VisionAccuracyConfig& config);
 
 }  // namespace camstick::experiments

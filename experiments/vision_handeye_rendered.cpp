@@ -333,10 +333,13 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
       "0.4-0.8 m the 12 corners of three 10 cm markers, found to a few hundredths of a pixel on their edges, "
       "fix the pose far better than the paper's assumed marker noise. The hand-eye errors then come mostly "
       "from the tracker: a single calibration drops from {} mm (oracle) to {} mm (rendered) on eps_C, and the "
-      "combination and joint refinement keep their gain. The detected error is not Gaussian and not "
-      "independent between images: it depends on the view (distance and obliquity, see V1), which the smooth "
-      "calibration motion changes slowly, so neighbouring images share part of it; the oracle's noise is "
-      "white. In E5's chain the optical pose inherits the T_C_B error times the 0.4-0.8 m range in rotation, "
+      "combination ({:.1f}x oracle, {:.1f}x rendered on eps_C1) and the joint refinement keep their gain. "
+      "eps_TF is the same in both modes (to {} mm): X_1k and X_2k come from the same images, so the T_C_B "
+      "error cancels in T_C1_C2 = X_1k^-1 T_H1_H2 X_2k (E2's reading of the column) and eps_TF measures the "
+      "tracker alone, whose noise both modes share. The detected error is not Gaussian and not independent "
+      "between images: it depends on the view (distance and obliquity, see V1), which the smooth calibration "
+      "motion changes slowly, so neighbouring images share part of it; the oracle's noise is white. In E5's "
+      "chain the optical pose inherits the T_C_B error times the 0.4-0.8 m range in rotation, "
       "so the optical-vs-truth column shows the same gain, while optical vs tracked stays dominated by the "
       "tracked side (controller noise through the 0.9 m lever).\n\n",
       fixed(all_e_m.mean * kMm, 3), fixed(all_e_rad.mean * kDeg, 4), fixed(all_e_m.max * kMm, 3),
