@@ -14,7 +14,7 @@
 #include "core/geometry/se3.h"
 #include "core/handeye/combination.h"
 #include "core/handeye/options.h"
-#include "core/handeye/trajectory_lookup.h"
+#include "core/eval/trajectory_lookup.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/handeye_experiment.h"
@@ -82,12 +82,12 @@ ExperimentResult run_handeye_e5(const ReproduceOptions& options) {
                                      : Matrix6d::Zero();
     const Matrix6d Sigma_B = gaussian(vision.translation_sigma_m, vision.rotation_sigma_rad);
     for (const handeye::HandEyeSample& s : samples.samples) {
-      const handeye::Lookup truth = handeye::pose_at(d.truth_camera_at_images, s.t_s, 1e-6);
+      const Lookup truth = pose_at(d.truth_camera_at_images, s.t_s, 1e-6);
       const Pose T_W_C_optical = T_W_B.T * s.T_C_B.inverse();
       const Pose T_W_C_tracked[2] = {s.T_W_H1 * X[0], s.T_W_H2 * X[1]};
       for (int k = 0; k < 2; ++k) {
         optical_vs[k].add(pose_error(T_W_C_optical, T_W_C_tracked[k]));
-        if (truth.status == handeye::LookupStatus::kOk) tracked_truth[k].add(pose_error(truth.T, T_W_C_tracked[k]));
+        if (truth.status == LookupStatus::kOk) tracked_truth[k].add(pose_error(truth.T, T_W_C_tracked[k]));
         // T_W_C_optical^-1 T_W_C_tracked = T_C_B e T_C_B^-1 for the chain residual e in B,
         // e ~ Ad((X T_C_B)^-1) xi_H + xi_B (joint_refinement.h); in C: Ad(T_C_B) e.
         const Matrix6d A = se3::adjoint(s.T_C_B) * se3::adjoint((X[k] * s.T_C_B).inverse());
@@ -96,7 +96,7 @@ ExperimentResult run_handeye_e5(const ReproduceOptions& options) {
         const Matrix6d C = scale * A * Sigma_H * A.transpose() + A_B * Sigma_B * A_B.transpose();
         predicted_sq[k] += C.topLeftCorner<3, 3>().trace();
       }
-      if (truth.status == handeye::LookupStatus::kOk) optical_truth.add(pose_error(truth.T, T_W_C_optical));
+      if (truth.status == LookupStatus::kOk) optical_truth.add(pose_error(truth.T, T_W_C_optical));
     }
     const double n = static_cast<double>(samples.samples.size());
     const double values[10] = {target.translation_m * kMm, target.rotation_rad * kDeg,

@@ -14,7 +14,7 @@
 #include "core/handeye/combination.h"
 #include "core/handeye/options.h"
 #include "core/handeye/sample.h"
-#include "core/handeye/trajectory_lookup.h"
+#include "core/eval/trajectory_lookup.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/handeye_experiment.h"
@@ -70,8 +70,8 @@ Chain chain_errors(const Dataset& measured, const sim::SimulatedDataset& d, cons
       vs_m[k].push_back(e.translation_m);
       vs_rad[k].push_back(e.rotation_rad);
     }
-    const handeye::Lookup truth = handeye::pose_at(d.truth_camera_at_images, s.t_s, 1e-6);
-    if (truth.status == handeye::LookupStatus::kOk) {
+    const Lookup truth = pose_at(d.truth_camera_at_images, s.t_s, 1e-6);
+    if (truth.status == LookupStatus::kOk) {
       const PoseError e = pose_error(truth.T, T_W_C_optical);
       truth_m.push_back(e.translation_m);
       truth_rad.push_back(e.rotation_rad);

@@ -47,9 +47,9 @@ class Alignment {
     std::vector<Eigen::Matrix3d> A, B;  // R_W_H at exposure, R_C_B
     std::vector<double> t;
     for (const StampedPose& image : T_C_B_) {
-      const LookupResult r = lookup_pose(tracking_, image.t_s - offset_s, max_gap_s_);
-      if (!r.pose) continue;
-      A.push_back(r.pose->linear());
+      const Lookup r = pose_at(tracking_, image.t_s - offset_s, max_gap_s_);
+      if (!r.ok()) continue;
+      A.push_back(r.T.linear());
       B.push_back(image.pose.linear());
       t.push_back(image.t_s);
     }

@@ -40,18 +40,21 @@ TEST(Statistics, ExpectedMaximumMatchesSimulation) {
   EXPECT_NEAR(expected_max_abs_gaussian(1, 2.0), 2.0 * std::sqrt(2.0 / M_PI), 1e-6);
 }
 
-TEST(TrajectoryLookup, InterpolatesAndCountsGaps) {
+TEST(TrajectoryLookup, InterpolatesAndNamesWhyItCannot) {
   Vector6d xi;
   xi << 0.1, 0.2, 0.0, 0.0, 0.0, 0.2;
-  const Trajectory t = {{0.0, Pose::Identity()}, {0.004, se3::exp(xi)}, {1.0, Pose::Identity()}};
-  const LookupResult mid = lookup_pose(t, 0.002, 0.01);
-  ASSERT_TRUE(mid.pose);
-  EXPECT_NEAR(mid.pose->translation().x(), 0.5 * se3::exp(xi).translation().x(), 1e-12);
-  EXPECT_FALSE(lookup_pose(t, 0.5, 0.01).pose);
-  EXPECT_EQ(lookup_pose(t, 0.5, 0.01).failure, LookupFailure::kGapTooLarge);
-  EXPECT_EQ(lookup_pose(t, -1.0, 0.01).failure, LookupFailure::kBeforeStart);
-  EXPECT_EQ(lookup_pose(t, 2.0, 0.01).failure, LookupFailure::kAfterEnd);
-  EXPECT_TRUE(lookup_pose(t, 1.0, 0.01).pose);  // an exact stamp needs no neighbour
+  Trajectory t = {{0.0, Pose::Identity()}, {0.004, se3::exp(xi)}, {1.0, Pose::Identity()}};
+  const Lookup mid = pose_at(t, 0.001, 0.01);
+  ASSERT_TRUE(mid.ok());
+  EXPECT_NEAR(mid.T.translation().x(), 0.25 * se3::exp(xi).translation().x(), 1e-12);
+  EXPECT_DOUBLE_EQ(mid.alpha, 0.25);
+  EXPECT_EQ(pose_at(t, 0.5, 0.01).status, LookupStatus::kGap);
+  EXPECT_EQ(pose_at(t, -1.0, 0.01).status, LookupStatus::kMissing);
+  EXPECT_EQ(pose_at(t, 2.0, 0.01).status, LookupStatus::kMissing);
+  EXPECT_TRUE(pose_at(t, 1.0, 0.01).ok());  // an exact stamp needs no neighbour
+  t[1].pose.translation().x() = std::nan("");
+  EXPECT_EQ(pose_at(t, 0.002, 0.01).status, LookupStatus::kNonFinite);
+  EXPECT_EQ(to_string(LookupStatus::kGap), "tracking_gap");
 }
 
 }  // namespace
