@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/camera/fisheye_projection.h"
 #include "core/errors.h"
 
 namespace camstick {
@@ -23,13 +24,11 @@ double distorted_angle_derivative(const std::array<double, 4>& k, double theta) 
 
 std::optional<Eigen::Vector2d> FisheyeCamera::project_unbounded(const Eigen::Vector3d& p_C) const {
   if (!p_C.allFinite()) return std::nullopt;
-  const double rho = std::hypot(p_C.x(), p_C.y());
-  const double theta = std::atan2(rho, p_C.z());  // = atan(r) for z > 0, and beyond 90 deg
-  if (theta > max_incidence_rad || (rho == 0.0 && !(p_C.z() > 0.0))) return std::nullopt;
-  const double theta_d = distorted_angle(distortion, theta);
-  // (x', y') = theta_d * (x, y) / rho; the limit at rho -> 0 is (x, y) / z.
-  const double scale = rho > 1e-12 ? theta_d / rho : 1.0 / p_C.z();
-  return Eigen::Vector2d(fx_px * scale * p_C.x() + cx_px, fy_px * scale * p_C.y() + cy_px);
+  const double theta = std::atan2(std::hypot(p_C.x(), p_C.y()), p_C.z());
+  if (theta > max_incidence_rad) return std::nullopt;
+  Eigen::Vector2d pixel;
+  if (!project_fisheye(*this, p_C.data(), pixel.data())) return std::nullopt;
+  return pixel;
 }
 
 std::optional<Eigen::Vector2d> FisheyeCamera::project(const Eigen::Vector3d& p_C) const {

@@ -10,7 +10,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/errors.h"
-#include "core/vision/fisheye_projection.h"
+#include "core/camera/fisheye_projection.h"
 
 namespace camstick::vision {
 

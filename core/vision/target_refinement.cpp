@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/vision/fisheye_projection.h"
+#include "core/camera/fisheye_projection.h"
 
 namespace camstick::vision {
 

@@ -1,10 +1,10 @@
 #pragma once
-/// FisheyeCamera::project_unbounded written as a template for Ceres' automatic
-/// differentiation (core/camera/fisheye_camera.h has the model). Internal to the vision
-/// .cpp files that build Ceres problems.
+/// The projection of OpenCV's fisheye model (core/camera/fisheye_camera.h describes it)
+/// as a template, so that Ceres' automatic differentiation and FisheyeCamera::project
+/// share one formula.
 #include "core/camera/fisheye_camera.h"
 
-namespace camstick::vision {
+namespace camstick {
 
 /// Pixel (px) of the point p_C (m, camera frame) through `camera`; false for a point on
 /// or behind the lens plane's axis (rho = 0 and z <= 0).
@@ -33,4 +33,4 @@ bool project_fisheye(const FisheyeCamera& camera, const T* p_C, T* uv) {
   return true;
 }
 
-}  // namespace camstick::vision
+}  // namespace camstick
