@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/run_camstick.h"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -17,21 +19,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using testing::CommandRun;
 
-CommandRun run(const std::string& arguments) {
-  const std::string command = std::string(CAMSTICK_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  CommandRun r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandRun run(const std::string& arguments) { return testing::run_camstick(arguments); }
 
 TEST(Cli, EverySubcommandHasHelp) {
   const CommandRun top = run("--help");

@@ -4,6 +4,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "tests/support/run_camstick.h"
 #include <fmt/format.h>
 #include <sys/wait.h>
 
@@ -22,20 +24,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
+using testing::CommandRun;
 
-CommandRun run(const std::string& arguments) {
-  FILE* pipe = popen((std::string(CAMSTICK_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
-  CommandRun r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandRun run(const std::string& arguments) { return testing::run_camstick(arguments); }
 
 /// paper_handeye.yaml shortened to `duration` s (7.7 images per s), written as a dataset.
 std::filesystem::path simulated_dataset(const camstick::testing::TempDir& dir, const std::string& scenario_text,

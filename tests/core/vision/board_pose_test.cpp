@@ -4,6 +4,8 @@
 // issue's bound, within 1 mm / 0.1 deg of the truth at 0.5 m in clear water.
 #include <gtest/gtest.h>
 
+#include "tests/support/paper_target.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry/pose_ops.h"
@@ -19,13 +21,7 @@
 namespace camstick {
 namespace {
 
-vision::TargetModel paper_target() {
-  return vision::read_target(io::YamlMap::parse(
-      "dictionary: DICT_4X4_50\nmarker_size_m: 0.10\nplate_size_m: 0.15\nmarkers:\n"
-      "  - {id: 0, face: xy, center_m: [0.075, 0.075]}\n  - {id: 1, face: yz, center_m: [0.075, 0.075]}\n"
-      "  - {id: 2, face: zx, center_m: [0.075, 0.075]}\n",
-      "target"));
-}
+using testing::paper_target;
 
 Pose T_C_B_at(double distance_m, double roll_rad) {
   return test::view_of_target(Pose::Identity(), distance_m, M_PI / 4, 0.6, roll_rad).inverse();

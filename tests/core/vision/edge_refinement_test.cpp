@@ -5,6 +5,8 @@
 // pixel at these L-shaped corners.
 #include <gtest/gtest.h>
 
+#include "tests/support/paper_target.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/yaml_map.h"
@@ -17,13 +19,7 @@
 namespace camstick {
 namespace {
 
-vision::TargetModel paper_target() {
-  return vision::read_target(io::YamlMap::parse(
-      "dictionary: DICT_4X4_50\nmarker_size_m: 0.10\nplate_size_m: 0.15\nmarkers:\n"
-      "  - {id: 0, face: xy, center_m: [0.075, 0.075]}\n  - {id: 1, face: yz, center_m: [0.075, 0.075]}\n"
-      "  - {id: 2, face: zx, center_m: [0.075, 0.075]}\n",
-      "target"));
-}
+using testing::paper_target;
 
 struct CornerStats {
   double raw_rms = 0.0, refined_rms = 0.0, raw_max = 0.0;

@@ -3,6 +3,8 @@
 // degree) measure the as-built marker poses, far better than the drawing gives them.
 #include <gtest/gtest.h>
 
+#include "tests/support/paper_target.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <cstdio>
@@ -19,13 +21,7 @@
 namespace camstick {
 namespace {
 
-vision::TargetModel paper_target() {
-  return vision::read_target(io::YamlMap::parse(
-      "dictionary: DICT_4X4_50\nmarker_size_m: 0.10\nplate_size_m: 0.15\nmarkers:\n"
-      "  - {id: 0, face: xy, center_m: [0.075, 0.075]}\n  - {id: 1, face: yz, center_m: [0.075, 0.075]}\n"
-      "  - {id: 2, face: zx, center_m: [0.075, 0.075]}\n",
-      "target"));
-}
+using testing::paper_target;
 
 Pose error_pose(double x, double y, double z, double roll_deg, double pitch_deg, double yaw_deg) {
   Pose T = Pose::Identity();
