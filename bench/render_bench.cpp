@@ -11,6 +11,7 @@
 #include <GL/osmesa.h>
 #include <GL/glcorearb.h>
 
+#include "core/geometry/look_at.h"
 #include "render/fisheye_renderer.h"
 #include "render/geometry_probe.h"
 #include "render/gl_context.h"
@@ -27,15 +28,7 @@ sim::Scenario scenario(const std::string& file) {
 Pose view(const Pose& T_W_B, double distance_m, double roll_rad) {
   const Eigen::Vector3d aim = T_W_B * Eigen::Vector3d(0.06, 0.06, 0.06);
   const Eigen::Vector3d eye = aim + T_W_B.linear() * (distance_m * Eigen::Vector3d(1.0, 1.0, 0.8).normalized());
-  const Eigen::Vector3d z = (aim - eye).normalized();
-  const Eigen::Vector3d y = (-Eigen::Vector3d::UnitZ() + z * z.z()).normalized();
-  Pose T = Pose::Identity();
-  T.linear().col(0) = y.cross(z);
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.linear() = T.linear() * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = eye;
-  return T;
+  return look_at(eye, aim, roll_rad);
 }
 
 void render_scene(benchmark::State& state, const std::string& file, int supersampling) {

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/geometry/look_at.h"
 #include "core/vision/target_detector.h"
 #include "core/vision/target_refinement.h"
 #include "render/fisheye_renderer.h"
@@ -19,15 +20,7 @@ Pose view(const Pose& T_W_B, double distance_m, double azimuth_rad, double roll_
   const Eigen::Vector3d aim = T_W_B * Eigen::Vector3d(0.06, 0.06, 0.06);
   const Eigen::Vector3d dir(std::cos(0.6) * std::cos(azimuth_rad), std::cos(0.6) * std::sin(azimuth_rad), std::sin(0.6));
   const Eigen::Vector3d eye = aim + T_W_B.linear() * (distance_m * dir);
-  const Eigen::Vector3d z = (aim - eye).normalized();
-  const Eigen::Vector3d y = (-Eigen::Vector3d::UnitZ() + z * z.z()).normalized();
-  Pose T = Pose::Identity();
-  T.linear().col(0) = y.cross(z);
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.linear() = T.linear() * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = eye;
-  return T;
+  return look_at(eye, aim, roll_rad);
 }
 
 struct Fixture {

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/eval/statistics.h"
+#include "core/geometry/look_at.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/version.h"
@@ -26,19 +27,6 @@ constexpr double kMm = 1000.0;
 constexpr double kDeg = 180.0 / M_PI;
 // The point the views aim at, in B (m): the middle of the corner, as the hand-eye motion.
 const Eigen::Vector3d kAim_B(0.06, 0.06, 0.06);
-
-/// T_W_C of a camera at p_W looking at target_W, rolled by roll_rad about its axis.
-Pose look_at(const Eigen::Vector3d& p_W, const Eigen::Vector3d& target_W, double roll_rad) {
-  const Eigen::Vector3d z = (target_W - p_W).normalized();
-  const Eigen::Vector3d y = (-Eigen::Vector3d::UnitZ() + z * z.z()).normalized();
-  Pose T = Pose::Identity();
-  T.linear().col(0) = y.cross(z);
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.linear() = T.linear() * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = p_W;
-  return T;
-}
 
 /// Camera poses at `distance_m` from the aim point, `angle_rad` off the corner's diagonal,
 /// at `count` directions around it; only those inside the tank, under the water and in
