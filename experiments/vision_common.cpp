@@ -5,7 +5,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <chrono>
 
 #include "core/errors.h"
 #include "core/geometry/pose_ops.h"
@@ -51,18 +50,12 @@ RenderedVision render_and_detect(const sim::SimulatedDataset& dataset, const sim
   out.measured.target_in_camera.clear();
   out.images = static_cast<long>(poses.size());
   cv::Mat gray;
-  using Clock = std::chrono::steady_clock;
   for (size_t i = 0; i < poses.size(); ++i) {
-    const auto t0 = Clock::now();
     const auto seed = static_cast<std::uint32_t>(sim::stream_seed(dataset.seed, "render.noise", static_cast<int>(i)));
     const render::ImageView view = renderer.render(poses[i], seed);
     const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
     cv::cvtColor(bgra, gray, cv::COLOR_BGRA2GRAY);
-    const auto t1 = Clock::now();
     const vision::FrameDetection frame = detector.detect({gray.cols, gray.rows, gray.data, gray.step});
-    const auto t2 = Clock::now();
-    out.render_s += std::chrono::duration<double>(t1 - t0).count();
-    out.detect_s += std::chrono::duration<double>(t2 - t1).count();
     if (!frame.board.pose) {
       ++out.skipped[frame.board.rejection];
       continue;

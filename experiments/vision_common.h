@@ -21,7 +21,6 @@ struct RenderedVision {
   std::map<std::string, long> skipped;  ///< images without a pose, by reason
   std::vector<double> error_m, error_rad;  ///< detected T_C_B against the truth, per detected image
   std::vector<double> corner_rms_px;       ///< detected corners against the true corners' projection
-  double render_s = 0.0, detect_s = 0.0;   ///< wall time spent (s)
 };
 
 /// Renders and detects every image of `dataset` (simulated from `scenario`, whose

@@ -155,8 +155,6 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
   nlohmann::json datasets = nlohmann::json::array();
   std::string detection_rows, table_rows_mm, table_rows_deg, chain_rows;
   std::map<std::string, double> sums;
-  double render_s = 0, detect_s = 0;
-  long frames = 0;
   for (int index = 1; index <= count; ++index) {
     const RenderedDataset& r = rendered[static_cast<size_t>(index - 1)];
     const HandEyeTable& o = paper_handeye_table(options, index);
@@ -167,9 +165,6 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
                                        paper_handeye_table(options, calibrated_on), oracle_configured.samples);
     const Statistics e_m = compute_statistics(r.vision.error_m), e_rad = compute_statistics(r.vision.error_rad);
     const Statistics rms = compute_statistics(r.vision.corner_rms_px);
-    render_s += r.vision.render_s;
-    detect_s += r.vision.detect_s;
-    frames += r.vision.images;
 
     nlohmann::json row;
     row["id"] = index;
@@ -250,8 +245,6 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
   result.json["datasets"] = datasets;
   result.json["paper"] = paper_json;
   result.json["mean"] = sums;
-  result.json["render_ms_per_image"] = frames > 0 ? 1e3 * render_s / frames : 0.0;
-  result.json["detect_ms_per_image"] = frames > 0 ? 1e3 * detect_s / frames : 0.0;
 
   const auto mean = [&](const std::string& key) { return sums[key]; };
   const auto pair_cell = [&](const std::string& stem, bool mm) {
@@ -274,13 +267,13 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
       "pipeline (core/vision: ArUco, corners on the marker edges, the joint board pose of all markers by "
       "Gauss-Newton on the reprojection error). Calibration as in E2 (`{}`, {} x {}, combination, joint "
       "refinement; the rendered scenario weights the vision term by the measured detection error, see its "
-      "`calibration:` section). Rendering took {} ms and detection {} ms per image on this machine.\n\n",
+      "`calibration:` section). Speeds are in the benchmarks (bench/render_bench.cpp, bench/vision_bench.cpp), "
+      "not here: a report is a function of scenario, seed and code.\n\n",
       scenario.name, oracle_scenario.name, count, fmt::join(scenario.durations_s, "/"), scenario.seed,
       scenario.camera.width_px, scenario.camera.height_px, render::make_render_scene(scenario).options.supersampling,
       render::make_render_scene(scenario).options.supersampling,
       render::make_render_scene(scenario).options.sensor.noise_sigma, configured.solver, configured.set_count,
-      configured.set_size, fixed(frames > 0 ? 1e3 * render_s / frames : 0.0, 1),
-      fixed(frames > 0 ? 1e3 * detect_s / frames : 0.0, 1));
+      configured.set_size);
   md += "Detection (T_C_B error against the truth, mean / max; corner error = RMS distance of the detected "
         "corners from the projection of the true ones):\n\n| dataset | images | with pose | without pose (reason) | "
         "T_C_B error [mm] | T_C_B error [deg] | corner error median [px] |\n|---|---|---|---|---|---|---|\n" +
