@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/camera/fisheye_projection.h"
+#include "core/vision/pose_perturbation.h"
 
 namespace camstick::vision {
 
@@ -40,20 +41,15 @@ struct Correspondence {
 /// At delta = 0 this perturbation agrees with T0 * Exp(delta) to first order.
 struct CornerResidual {
   const FisheyeCamera* camera;
-  Eigen::Matrix3d R0;
-  Eigen::Vector3d t0, p_B;
+  Pose T0;
+  Eigen::Vector3d p_B;
   Eigen::Vector2d uv;
 
   template <typename T>
   bool operator()(const T* delta, T* residual) const {
     const T p[3] = {T(p_B.x()), T(p_B.y()), T(p_B.z())};
-    T rotated[3];
-    ceres::AngleAxisRotatePoint(delta + 3, p, rotated);
     T p_C[3];
-    for (int r = 0; r < 3; ++r) {
-      p_C[r] = T(t0[r]);
-      for (int c = 0; c < 3; ++c) p_C[r] += T(R0(r, c)) * (rotated[c] + delta[c]);
-    }
+    transform(T0, delta, p, p_C);
     T projected[2];
     if (!project_fisheye(*camera, p_C, projected)) return false;
     residual[0] = projected[0] - T(uv.x());
@@ -61,14 +57,6 @@ struct CornerResidual {
     return true;
   }
 };
-
-Pose apply(const Pose& T0, const Vector6d& delta) {
-  Pose step = Pose::Identity();
-  const Eigen::Vector3d phi = delta.tail<3>();
-  if (phi.norm() > 0.0) step.linear() = Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
-  step.translation() = delta.head<3>();
-  return T0 * step;
-}
 
 std::optional<Pose> initial_pose(const std::vector<Correspondence>& points, const FisheyeCamera& camera,
                                  const std::vector<int>& ids, const TargetModel& target) {
@@ -110,7 +98,7 @@ void add_residuals(ceres::Problem& problem, const std::vector<Correspondence>& p
                    const Pose& T0, double* delta) {
   for (const Correspondence& c : points) {
     auto* cost = new ceres::AutoDiffCostFunction<CornerResidual, 2, 6>(
-        new CornerResidual{&camera, T0.linear(), T0.translation(), c.p_B, c.uv});
+        new CornerResidual{&camera, T0, c.p_B, c.uv});
     problem.AddResidualBlock(cost, nullptr, delta);
   }
 }

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/camera/fisheye_projection.h"
+#include "core/vision/pose_perturbation.h"
 
 namespace camstick::vision {
 
@@ -17,17 +18,6 @@ void TargetRefinementOptions::validate(const std::string& context) const {
 }
 
 namespace {
-
-/// p -> T0 (exp(phi) p + rho) for delta = [rho; phi]: to first order T0 * Exp(delta).
-template <typename T>
-void transform(const Pose& T0, const T* delta, const T* p, T* out) {
-  T rotated[3];
-  ceres::AngleAxisRotatePoint(delta + 3, p, rotated);
-  for (int r = 0; r < 3; ++r) {
-    out[r] = T(T0.translation()[r]);
-    for (int c = 0; c < 3; ++c) out[r] += T(T0.linear()(r, c)) * (rotated[c] + delta[c]);
-  }
-}
 
 struct MarkerCornerResidual {
   const FisheyeCamera* camera;
@@ -47,14 +37,6 @@ struct MarkerCornerResidual {
     return true;
   }
 };
-
-Pose apply(const Pose& T0, const Vector6d& delta) {
-  Pose step = Pose::Identity();
-  const Eigen::Vector3d phi = delta.tail<3>();
-  if (phi.norm() > 0.0) step.linear() = Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
-  step.translation() = delta.head<3>();
-  return T0 * step;
-}
 
 struct Blocks {
   std::vector<Vector6d> images;
