@@ -22,7 +22,6 @@ set(CAMSTICK_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib for 
 
 option(CAMSTICK_BUILD_TESTS "Build the test suite" ON)
 option(CAMSTICK_BUILD_BENCH "Build the benchmarks" ON)
-option(CAMSTICK_WITH_ROS "Build the ROS 1 driver when catkin is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
@@ -48,9 +47,9 @@ add_subdirectory(sim)
 if(EXISTS ${CMAKE_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
-if(EXISTS ${CMAKE_SOURCE_DIR}/drivers/CMakeLists.txt)
-  add_subdirectory(drivers)
-endif()
+# ROS 1 (Debian's noetic packages, in the quick start) is required: the live node, the
+# rosbag import/export and the hardware-in-the-loop check are part of camstick.
+add_subdirectory(drivers)
 add_subdirectory(experiments)
 add_subdirectory(cli)
 

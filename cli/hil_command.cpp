@@ -1,0 +1,57 @@
+// camstick hil SCENARIO [--duration S] [--rate-factor F] [--inject FAULT ...] [--out DIR]
+// [--master URI] [--dataset N] [--no-outage]: hardware in the loop (drivers/hil/hil.h). A
+// simulated dataset is played onto a real ROS master in real time as a Vive driver
+// publishes it, into `camstick node`; the report says how it compares with the truth and
+// with `camstick fuse` on the same samples, its latency, drops and outage behaviour.
+// Exit 0 when every check passed, 1 when one failed.
+#include <fmt/format.h>
+
+#include "cli/command.h"
+#include "core/io/atomic_file.h"
+#include "core/version.h"
+#include "drivers/hil/hil.h"
+
+namespace camstick::cli {
+namespace {
+
+void run_hil_command(drivers::HilOptions options) {
+  options.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  const drivers::HilReport report = drivers::run_hil(options);
+  const std::string command = invoked_command_line();
+  const std::string markdown = report.markdown(command, git_commit());
+  io::write_file_atomically(options.out_dir / "report.md", markdown);
+  io::write_file_atomically(options.out_dir / "report.json", report.json(command, git_commit()));
+  fmt::print("{}", markdown);
+  fmt::print("report: {}\n", (options.out_dir / "report.md").string());
+  if (!report.passed) throw std::runtime_error(fmt::format("hil: {} check(s) failed", report.failures.size()));
+}
+
+void setup_hil(CLI::App& app) {
+  auto options = std::make_shared<drivers::HilOptions>();
+  auto out = std::make_shared<std::string>("hil_out");
+  auto no_outage = std::make_shared<bool>(false);
+  CLI::App* sub = app.add_subcommand(
+      "hil", "Hardware in the loop: a simulated run played onto a real roscore into `camstick node`, checked against "
+             "the truth and `camstick fuse`");
+  sub->add_option("scenario", options->scenario, "Scenario file (e.g. scenarios/paper_square.yaml)")->required();
+  sub->add_option("--duration", options->duration_s, "Played duration in s of scenario time (default 20)");
+  sub->add_option("--rate-factor", options->rate_factor, "Wall-clock speed factor (default 1: real time)");
+  sub->add_option("--inject", options->faults,
+                  "Faults kind:device:args (device 0 = both): dropout:D:T0:T1, jump:D:T0:T1:DX_M, reorder:D:P, "
+                  "repeat:D:P, nan:D:P, invalid:D:P, quaternion:D:P:NORM");
+  sub->add_option("--dataset", options->dataset, "Dataset of the scenario (default 1)");
+  sub->add_flag("--no-outage", *no_outage, "Do not make the controllers disappear mid-run");
+  sub->add_option("--master", options->master_uri, "Use this ROS master (default: start a roscore on a free port)");
+  sub->add_option("--out", *out, "Output directory (default hil_out)");
+  sub->callback([options, out, no_outage] {
+    options->out_dir = *out;
+    options->outage = !*no_outage;
+    run_hil_command(*options);
+  });
+}
+
+}  // namespace
+
+CAMSTICK_REGISTER_COMMAND("hil", setup_hil);
+
+}  // namespace camstick::cli

@@ -1,0 +1,107 @@
+#pragma once
+/// Hardware in the loop (`camstick hil`): a simulated dataset played onto a real ROS
+/// master in real time exactly as a Vive driver publishes it (vive_ros: tf2_msgs/TFMessage
+/// on /tf, world -> controller_1 / controller_2, one message per controller and sample,
+/// stamped with the acquisition time; image stamps as sensor_msgs/CameraInfo), into the
+/// node under test (`camstick node`, spawned as its own process: the code users run),
+/// whose output is recorded and compared with the truth and with the offline fusion
+/// (`camstick fuse`'s library call) on exactly the samples played. Faults of
+/// sim/fault_injection can be injected into the played stream; by default a controller
+/// disappears mid-run and both disappear for a while, and come back. Plain C++ interface.
+#include <functional>
+#include <map>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace camstick::drivers {
+
+struct HilOptions {
+  std::string scenario;          ///< scenario file
+  int dataset = 1;               ///< 1-based dataset of the scenario
+  double duration_s = 20.0;      ///< played duration (s of the scenario's time)
+  double rate_factor = 1.0;      ///< wall-clock speed (2: twice as fast); stamps stay the scenario's
+  /// Faults, each "kind:device:args" (device 0: both): dropout:D:T0:T1, jump:D:T0:T1:DX_M,
+  /// reorder:D:P, repeat:D:P, nan:D:P, invalid:D:P, quaternion:D:P:NORM (P a probability).
+  std::vector<std::string> faults;
+  /// The default outage: controller 2 gone over [0.4, 0.5) of the duration, both
+  /// controllers over [0.7 D, 0.7 D + 0.3 s).
+  bool outage = true;
+  std::string master_uri;        ///< use this master; empty: start a roscore of our own
+  std::string node_binary;       ///< the camstick program (empty: this process's executable)
+  std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
+  bool plot = true;              ///< latency figure via /usr/bin/python3 matplotlib
+  std::function<void(const std::string&)> progress;  ///< progress lines (may be empty)
+};
+
+struct LatencySummary {
+  long count = 0;
+  double p50_ms = 0, p99_ms = 0, max_ms = 0;
+};
+
+struct HilReport {
+  std::string scenario;
+  double duration_s = 0, rate_factor = 1;
+  std::vector<std::string> faults;
+  std::map<std::string, long> injected;   ///< fault kind -> samples changed
+  long played[2] = {0, 0};                ///< samples published per controller
+  long node_received[2] = {0, 0};         ///< what the node counted
+  long dropped = 0;                       ///< played - received, both controllers
+  long node_out_of_order = 0;             ///< the node's out_of_order rejections
+  std::map<std::string, long> node_rejected;  ///< by reason
+  long fused_published = 0, fused_recorded = 0, fused_reordered = 0;
+  long images_played = 0, images_answered = 0, images_valid = 0;
+  // Equality with the offline fusion on the same samples (max over matched stamps).
+  long equality_compared = 0, equality_mismatched_validity = 0;
+  double equality_max_translation_m = 0, equality_max_rotation_rad = 0;
+  long equality_images_compared = 0, equality_images_mismatched_validity = 0;
+  double equality_images_max_translation_m = 0, equality_images_max_rotation_rad = 0;
+  std::string offline_call;  ///< "fuse_dataset" or "fuse (stream)"
+  // Accuracy of the node's per-image answers against the truth.
+  double truth_mean_translation_mm = 0, truth_max_translation_mm = 0;
+  double truth_mean_rotation_deg = 0, truth_max_rotation_deg = 0;
+  LatencySummary latency;       ///< input publish -> fused message received (recorder side)
+  LatencySummary node_latency;  ///< stamp -> publish, as the node measured it (last window)
+  // Outage behaviour (when options.outage).
+  long one_controller_window_published = 0, one_controller_window_expected = 0;
+  double invalid_after_s = -1;  ///< wall s from the last sample before the outage to "invalid" in diagnostics
+  double recovery_after_s = -1; ///< wall s from the first sample after the outage to a fused pose
+  long outage_images = 0, outage_images_invalid = 0;
+  double timeout_s = 0;
+  bool passed = false;
+  std::vector<std::string> failures;
+
+  const char* verdict_word() const { return passed ? "passed" : "FAILED"; }
+  std::string markdown(const std::string& command, const std::string& commit) const;
+  std::string json(const std::string& command, const std::string& commit) const;
+};
+
+/// Runs the loop; throws InputError for bad options, std::runtime_error when the ROS side
+/// fails (no master, node does not come up).
+HilReport run_hil(const HilOptions& options);
+
+/// This process's own ROS client (player, recorder, tests), started once per process on
+/// `master_uri` (std::runtime_error for a second, different URI).
+void start_ros_client(const std::string& master_uri);
+
+/// The node's diagnostics as they arrive, for tests.
+struct DiagnosticRecord {
+  double wall_s = 0;
+  int level = 0;  ///< 0 OK, 1 WARN, 2 ERROR
+  std::string message;
+  std::map<std::string, std::string> values;
+};
+class DiagnosticsListener {
+ public:
+  explicit DiagnosticsListener(const std::string& topic = "/diagnostics");
+  ~DiagnosticsListener();
+  /// Waits up to timeout_s for a record that `match` accepts; returns it, or nullptr.
+  bool wait_for(const std::function<bool(const DiagnosticRecord&)>& match, double timeout_s, DiagnosticRecord* found);
+  std::vector<DiagnosticRecord> records() const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace camstick::drivers

@@ -1,0 +1,59 @@
+#pragma once
+/// Recordings in and out as rosbags (librosbag's C++ API), with plain C++ types.
+/// Import: the two controllers from tf (parent `world_frame` -> `controller_frames`, as
+/// vive_ros records them) or from PoseStamped / PoseWithCovarianceStamped topics, the
+/// image stamps from a sensor_msgs/Image or CameraInfo topic (header stamps), and the
+/// images themselves as PNG when the camera topic carries Images (mono8, rgb8, bgr8,
+/// rgba8, bgra8, mono16). Times become seconds since a time origin: the one a camstick
+/// export carried in its /camstick/dataset message, else the whole second of the first
+/// stamp; it is kept in dataset.yaml (recording.time_origin_ns).
+/// Export: both controllers as tf and as PoseStamped topics, a fused trajectory as
+/// PoseStamped, the image stamps as CameraInfo (and Image when the dataset holds PNGs),
+/// and /camstick/dataset (std_msgs/String: the time origin and dataset.yaml), so that an
+/// import gives back the dataset exactly: stamps to the ns, poses to 1e-12.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "core/io/dataset.h"
+
+namespace camstick::drivers {
+
+/// Topic and frame names; the defaults are what export_bag writes.
+struct BagTopics {
+  std::string world_frame = "world";
+  std::array<std::string, 2> controller_frames = {"controller_1", "controller_2"};
+  /// When set, the controllers come from these pose topics instead of tf.
+  std::optional<std::array<std::string, 2>> controller_topics;
+  /// Image or CameraInfo topic; empty: "/camera/image_raw" when present, else
+  /// "/camera/camera_info" when present, else no images.
+  std::string camera_topic;
+};
+
+struct BagImportSummary {
+  std::int64_t time_origin_ns = 0;
+  std::array<long, 2> samples{};              ///< per controller, as imported
+  std::array<long, 2> repeated_or_older{};    ///< per controller: stamp not after the previous (refused)
+  long images = 0, images_written = 0, images_refused = 0;
+  std::string camera_topic;                   ///< the one used ("" when none)
+  std::map<std::string, long> other_messages;  ///< messages of topics not used, by topic
+};
+
+/// Reads `bag` into an in-memory dataset; with `png_directory` set, writes the images
+/// there as PNG (file names of dataset.images). InputError when the bag cannot be read,
+/// when a named topic or frame is missing (listing what the bag has), or for an image
+/// encoding not listed above.
+Dataset read_bag(const std::filesystem::path& bag, const BagTopics& topics, BagImportSummary& summary,
+                 const std::filesystem::path& png_directory = {});
+
+/// read_bag into the dataset directory `out_dir` (dataset.yaml, tracking/, images/).
+BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
+                            const BagTopics& topics);
+
+/// Writes `dataset` (and `fused`, a T_W_C trajectory, when non-empty) to `out_bag`.
+void export_bag(const Dataset& dataset, const Trajectory& fused, const std::filesystem::path& out_bag);
+
+}  // namespace camstick::drivers

@@ -1,0 +1,92 @@
+#include <fmt/format.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
+#include <yaml-cpp/yaml.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/errors.h"
+#include "drivers/ros1/bag.h"
+#include "drivers/ros1/conversions.h"
+#include "drivers/ros1/image_conversion.h"
+
+namespace camstick::drivers {
+namespace {
+
+/// The recording's origin when the dataset came from a recording, else 1 s: ROS time 0
+/// is not a valid bag time, and simulated datasets start at t = 0.
+std::int64_t origin_of(const Dataset& dataset) {
+  if (!dataset.metadata_yaml.empty()) {
+    const YAML::Node node = YAML::Load(dataset.metadata_yaml);
+    if (node.IsMap() && node["recording"] && node["recording"]["time_origin_ns"]) {
+      return node["recording"]["time_origin_ns"].as<std::int64_t>();
+    }
+  }
+  return 1000000000LL;
+}
+
+}  // namespace
+
+void export_bag(const Dataset& dataset, const Trajectory& fused, const std::filesystem::path& out_bag) {
+  const std::int64_t origin = origin_of(dataset);
+  double first = 0.0;
+  bool any = false;
+  for (const Trajectory* t : {&dataset.controller_1, &dataset.controller_2}) {
+    if (!t->empty() && (!any || t->front().t_s < first)) first = t->front().t_s, any = true;
+  }
+  if (!dataset.images.empty() && (!any || dataset.images.front().t_s < first)) first = dataset.images.front().t_s;
+  if (origin + std::llround(first * 1e9) < 1) {
+    throw InputError(fmt::format("{}: stamps before the ROS time origin (first {} s + origin {} ns)",
+                                 dataset.directory.string(), first, origin));
+  }
+  if (out_bag.has_parent_path()) std::filesystem::create_directories(out_bag.parent_path());
+  const std::filesystem::path temporary = out_bag.string() + ".tmp";
+  {
+    rosbag::Bag bag;
+    bag.open(temporary.string(), rosbag::bagmode::Write);
+    std_msgs::String carried;
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "time_origin_ns" << YAML::Value << origin << YAML::Key << "dataset_yaml"
+      << YAML::Value << YAML::Literal << dataset.metadata_yaml << YAML::EndMap;
+    carried.data = e.c_str();
+    bag.write("/camstick/dataset", stamp_at(first, origin), carried);
+    for (const PoseSample& s : dataset.pose_stream()) {
+      const std::string frame = fmt::format("controller_{}", s.device);
+      tf2_msgs::TFMessage tf;
+      tf.transforms.push_back(transform_stamped_msg(s.T_W_H, s.t_s, origin, "world", frame));
+      const ros::Time stamp = stamp_at(s.t_s, origin);
+      bag.write("/tf", stamp, tf);
+      bag.write(fmt::format("/camstick/{}/pose", frame), stamp, pose_stamped_msg(s.T_W_H, s.t_s, origin, "world"));
+    }
+    for (const StampedPose& p : fused) {
+      bag.write("/camstick/camera_pose", stamp_at(p.t_s, origin), pose_stamped_msg(p.pose, p.t_s, origin, "world"));
+    }
+    for (const ImageStamp& image : dataset.images) {
+      const ros::Time stamp = stamp_at(image.t_s, origin);
+      sensor_msgs::CameraInfo info;
+      info.header.stamp = stamp;
+      info.header.frame_id = "camera";
+      if (dataset.camera) {
+        info.width = static_cast<std::uint32_t>(dataset.camera->width_px);
+        info.height = static_cast<std::uint32_t>(dataset.camera->height_px);
+      }
+      bag.write("/camera/camera_info", stamp, info);
+      const std::filesystem::path png = dataset.directory / "images" / image.file;
+      if (!dataset.directory.empty() && std::filesystem::exists(png)) {
+        const cv::Mat mat = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+        if (mat.empty()) throw InputError(png.string() + ": cannot read as an image (expected a PNG)");
+        sensor_msgs::Image msg = mat_to_image(mat, png.string());
+        msg.header = info.header;
+        bag.write("/camera/image_raw", stamp, msg);
+      }
+    }
+    bag.close();
+  }
+  std::filesystem::rename(temporary, out_bag);
+}
+
+}  // namespace camstick::drivers

@@ -1,0 +1,221 @@
+#include <fmt/format.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "drivers/ros1/bag.h"
+#include "drivers/ros1/conversions.h"
+#include "drivers/ros1/image_conversion.h"
+
+namespace camstick::drivers {
+namespace {
+
+constexpr const char* kDatasetTopic = "/camstick/dataset";
+
+std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
+
+struct NsPose {
+  std::int64_t ns;
+  Pose pose;
+};
+
+std::string list_topics(const std::map<std::string, std::string>& topics) {
+  std::string out;
+  for (const auto& [topic, type] : topics) out += fmt::format("{}{} [{}]", out.empty() ? "" : ", ", topic, type);
+  return out.empty() ? "no topics" : out;
+}
+
+}  // namespace
+
+Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, BagImportSummary& summary,
+                 const std::filesystem::path& png_directory) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path.string(), rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw InputError(fmt::format("{}: cannot read as a rosbag ({})", path.string(), e.what()));
+  }
+  std::map<std::string, std::string> types;  // topic -> message type
+  {
+    rosbag::View all(bag);
+    for (const rosbag::ConnectionInfo* c : all.getConnections()) types[c->topic] = c->datatype;
+  }
+  const auto require = [&](const std::string& topic, const std::set<std::string>& allowed) {
+    const auto it = types.find(topic);
+    if (it == types.end()) {
+      throw InputError(fmt::format("{}: no topic {} (the bag has: {})", path.string(), topic, list_topics(types)));
+    }
+    if (!allowed.count(it->second)) {
+      std::string expected;
+      for (const std::string& a : allowed) expected += (expected.empty() ? "" : " or ") + a;
+      throw InputError(fmt::format("{}: topic {} is {} (expected {})", path.string(), topic, it->second, expected));
+    }
+  };
+  std::vector<std::string> used;
+  if (topics.controller_topics) {
+    for (const std::string& t : *topics.controller_topics) {
+      require(t, {"geometry_msgs/PoseStamped", "geometry_msgs/PoseWithCovarianceStamped"});
+      used.push_back(t);
+    }
+  } else {
+    require("/tf", {"tf2_msgs/TFMessage"});
+    used.push_back("/tf");
+  }
+  std::string camera = topics.camera_topic;
+  if (camera.empty()) {
+    if (types.count("/camera/image_raw")) camera = "/camera/image_raw";
+    else if (types.count("/camera/camera_info")) camera = "/camera/camera_info";
+  }
+  if (!camera.empty()) {
+    require(camera, {"sensor_msgs/Image", "sensor_msgs/CameraInfo"});
+    used.push_back(camera);
+  }
+  summary.camera_topic = camera;
+  const bool has_dataset = types.count(kDatasetTopic) && types[kDatasetTopic] == "std_msgs/String";
+  if (has_dataset) used.push_back(kDatasetTopic);
+
+  std::array<std::vector<NsPose>, 2> samples;
+  std::vector<std::int64_t> image_ns;
+  std::vector<boost::shared_ptr<const sensor_msgs::Image>> images;
+  std::set<std::string> frames_seen;
+  std::optional<std::int64_t> carried_origin;
+  std::string carried_yaml;
+  {
+    rosbag::View view(bag);
+    for (const rosbag::MessageInstance& m : view) {
+      const std::string& topic = m.getTopic();
+      if (std::find(used.begin(), used.end(), topic) == used.end()) {
+        ++summary.other_messages[topic];
+        continue;
+      }
+      if (topic == kDatasetTopic) {
+        const auto text = m.instantiate<std_msgs::String>();
+        const YAML::Node node = YAML::Load(text->data);
+        carried_origin = node["time_origin_ns"].as<std::int64_t>();
+        carried_yaml = node["dataset_yaml"].as<std::string>();
+      } else if (topic == camera) {
+        if (auto image = m.instantiate<sensor_msgs::Image>()) {
+          image_ns.push_back(to_ns(image->header.stamp));
+          images.push_back(image);
+        } else if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
+          image_ns.push_back(to_ns(info->header.stamp));
+        }
+      } else if (topics.controller_topics) {
+        const int k = topic == (*topics.controller_topics)[0] ? 0 : 1;
+        if (auto p = m.instantiate<geometry_msgs::PoseStamped>()) {
+          samples[k].push_back({to_ns(p->header.stamp), pose_from_msg(p->pose)});
+        } else if (auto pc = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
+          samples[k].push_back({to_ns(pc->header.stamp), pose_from_msg(pc->pose.pose)});
+        }
+      } else if (auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
+        for (const geometry_msgs::TransformStamped& t : tf->transforms) {
+          const std::string parent = strip_slash(t.header.frame_id), child = strip_slash(t.child_frame_id);
+          if (frames_seen.size() < 64) frames_seen.insert(parent + " -> " + child);
+          if (parent != topics.world_frame) continue;
+          for (int k = 0; k < 2; ++k) {
+            if (child == topics.controller_frames[k]) samples[k].push_back({to_ns(t.header.stamp), pose_from_msg(t.transform)});
+          }
+        }
+      }
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (!samples[k].empty()) continue;
+    if (topics.controller_topics) {
+      throw InputError(fmt::format("{}: topic {} has no messages", path.string(), (*topics.controller_topics)[k]));
+    }
+    std::string seen;
+    for (const std::string& f : frames_seen) seen += (seen.empty() ? "" : ", ") + f;
+    throw InputError(fmt::format("{}: no tf {} -> {} in /tf (frames in the bag: {})", path.string(), topics.world_frame,
+                                 topics.controller_frames[k], seen.empty() ? "none" : seen));
+  }
+  // The origin: the one a camstick export carried, else the whole second of the first stamp.
+  std::int64_t first = samples[0].front().ns;
+  for (const auto& s : samples) for (const NsPose& p : s) first = std::min(first, p.ns);
+  for (std::int64_t ns : image_ns) first = std::min(first, ns);
+  const std::int64_t origin = carried_origin ? *carried_origin : first / 1000000000LL * 1000000000LL;
+  summary.time_origin_ns = origin;
+
+  Dataset d;
+  for (int k = 0; k < 2; ++k) {
+    std::stable_sort(samples[k].begin(), samples[k].end(), [](const NsPose& a, const NsPose& b) { return a.ns < b.ns; });
+    Trajectory& out = k == 0 ? d.controller_1 : d.controller_2;
+    std::int64_t previous = 0;
+    for (const NsPose& s : samples[k]) {
+      if (!out.empty() && s.ns <= previous) {
+        ++summary.repeated_or_older[k];
+        continue;
+      }
+      previous = s.ns;
+      out.push_back({static_cast<double>(s.ns - origin) * 1e-9, s.pose});
+    }
+    summary.samples[k] = static_cast<long>(out.size());
+  }
+  if (!png_directory.empty() && !images.empty()) std::filesystem::create_directories(png_directory);
+  std::int64_t previous_image = 0;
+  for (size_t i = 0; i < image_ns.size(); ++i) {
+    if (!d.images.empty() && image_ns[i] <= previous_image) {
+      ++summary.images_refused;  // images.csv needs strictly increasing stamps
+      continue;
+    }
+    previous_image = image_ns[i];
+    const ImageStamp stamp{static_cast<double>(image_ns[i] - origin) * 1e-9, fmt::format("{:06d}.png", i)};
+    if (!png_directory.empty() && !images.empty()) {
+      const cv::Mat mat = image_to_mat(*images[i], fmt::format("{}: {} message {}", path.string(), camera, i + 1));
+      if (!cv::imwrite((png_directory / stamp.file).string(), mat)) {
+        throw std::runtime_error((png_directory / stamp.file).string() + ": cannot write PNG");
+      }
+      ++summary.images_written;
+    }
+    d.images.push_back(stamp);
+  }
+  summary.images = static_cast<long>(d.images.size());
+  if (!carried_yaml.empty()) {
+    d.metadata_yaml = carried_yaml;
+  } else {
+    const auto rate = [](const Trajectory& t) {
+      return t.size() > 1 ? static_cast<double>(t.size() - 1) / (t.back().t_s - t.front().t_s) : 0.0;
+    };
+    const double camera_hz = d.images.size() > 1 ? static_cast<double>(d.images.size() - 1) /
+                                                       (d.images.back().t_s - d.images.front().t_s)
+                                                 : 0.0;
+    const std::string source = topics.controller_topics
+                                   ? fmt::format("topics {}, {}", (*topics.controller_topics)[0], (*topics.controller_topics)[1])
+                                   : fmt::format("tf {} -> {}, {}", topics.world_frame, topics.controller_frames[0],
+                                                 topics.controller_frames[1]);
+    d.metadata_yaml = fmt::format(
+        "# Imported from a rosbag by camstick import; times are s since recording.time_origin_ns.\n"
+        "recording:\n  source: rosbag\n  bag: '{}'\n  time_origin_ns: {}\n  controllers: '{}'\n  camera_topic: '{}'\n"
+        "rates:\n  tracking_hz: {:.3f}\n  camera_hz: {:.3f}\n",
+        path.string(), origin, source, camera, rate(d.controller_1), camera_hz);
+  }
+  return d;
+}
+
+BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
+                            const BagTopics& topics) {
+  BagImportSummary summary;
+  const Dataset d = read_bag(bag, topics, summary, out_dir / "images");
+  io::write_file_atomically(out_dir / "tracking/controller_1.tum",
+                            io::format_tum(d.controller_1, "measured T_W_H1, imported from " + bag.string()));
+  io::write_file_atomically(out_dir / "tracking/controller_2.tum",
+                            io::format_tum(d.controller_2, "measured T_W_H2, imported from " + bag.string()));
+  if (!d.images.empty()) io::write_file_atomically(out_dir / "images/images.csv", io::format_images_csv(d.images));
+  // dataset.yaml last: a directory with it is complete.
+  io::write_file_atomically(out_dir / "dataset.yaml", d.metadata_yaml);
+  return summary;
+}
+
+}  // namespace camstick::drivers
