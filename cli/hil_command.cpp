@@ -6,6 +6,8 @@
 // Exit 0 when every check passed, 1 when one failed.
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "cli/command.h"
 #include "core/io/atomic_file.h"
 #include "core/version.h"
@@ -15,7 +17,11 @@ namespace camstick::cli {
 namespace {
 
 void run_hil_command(drivers::HilOptions options) {
-  options.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  const auto start = std::chrono::steady_clock::now();
+  options.progress = [start](const std::string& line) {
+    fmt::print(stderr, "[{:6.1f} s] {}\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+               line);
+  };
   const drivers::HilReport report = drivers::run_hil(options);
   const std::string command = invoked_command_line();
   const std::string markdown = report.markdown(command, git_commit());

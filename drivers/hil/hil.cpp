@@ -392,7 +392,7 @@ HilReport run_hil(const HilOptions& options) {
     if (!x.image && !y.image) return false;
     return x.t_s < y.t_s;
   });
-  const std::int64_t origin_s = static_cast<std::int64_t>(std::floor(wall_now())) + 2;
+  const std::int64_t origin_s = static_cast<std::int64_t>(std::ceil(wall_now() + 0.3));
   const std::int64_t origin_ns = origin_s * 1000000000LL;
   std::vector<double> publish_wall(stream.size(), 0.0);
   std::map<std::int64_t, std::vector<size_t>> samples_at_stamp;

@@ -9,7 +9,8 @@
 /// stamp; it is kept in dataset.yaml (recording.time_origin_ns).
 /// Export: both controllers as tf and as PoseStamped topics, a fused trajectory as
 /// PoseStamped, the image stamps as CameraInfo (and Image when the dataset holds PNGs),
-/// and /camstick/dataset (std_msgs/String: the time origin and dataset.yaml), so that an
+/// and /camstick/dataset (std_msgs/String: a line with the time origin, then dataset.yaml
+/// verbatim), so that an
 /// import gives back the dataset exactly: stamps to the ns, poses to 1e-12.
 #include <array>
 #include <cstdint>

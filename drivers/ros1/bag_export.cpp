@@ -48,11 +48,9 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
   {
     rosbag::Bag bag;
     bag.open(temporary.string(), rosbag::bagmode::Write);
+    // The first line carries the origin; the rest is dataset.yaml byte for byte.
     std_msgs::String carried;
-    YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "time_origin_ns" << YAML::Value << origin << YAML::Key << "dataset_yaml"
-      << YAML::Value << YAML::Literal << dataset.metadata_yaml << YAML::EndMap;
-    carried.data = e.c_str();
+    carried.data = fmt::format("camstick dataset time_origin_ns: {}\n", origin) + dataset.metadata_yaml;
     bag.write("/camstick/dataset", stamp_at(first, origin), carried);
     for (const PoseSample& s : dataset.pose_stream()) {
       const std::string frame = fmt::format("controller_{}", s.device);

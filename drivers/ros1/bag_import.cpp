@@ -101,10 +101,20 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
         continue;
       }
       if (topic == kDatasetTopic) {
-        const auto text = m.instantiate<std_msgs::String>();
-        const YAML::Node node = YAML::Load(text->data);
-        carried_origin = node["time_origin_ns"].as<std::int64_t>();
-        carried_yaml = node["dataset_yaml"].as<std::string>();
+        const std::string text = m.instantiate<std_msgs::String>()->data;
+        const std::string prefix = "camstick dataset time_origin_ns: ";
+        const size_t end = text.find('\n');
+        if (text.rfind(prefix, 0) != 0 || end == std::string::npos) {
+          throw InputError(fmt::format("{}: {} does not start with '{}N' (expected a camstick export)", path.string(),
+                                       kDatasetTopic, prefix));
+        }
+        try {
+          carried_origin = std::stoll(text.substr(prefix.size(), end - prefix.size()));
+        } catch (const std::exception&) {
+          throw InputError(fmt::format("{}: {}: time origin '{}' (expected integer ns)", path.string(), kDatasetTopic,
+                                       text.substr(prefix.size(), end - prefix.size())));
+        }
+        carried_yaml = text.substr(end + 1);
       } else if (topic == camera) {
         if (auto image = m.instantiate<sensor_msgs::Image>()) {
           image_ns.push_back(to_ns(image->header.stamp));

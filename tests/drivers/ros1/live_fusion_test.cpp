@@ -1,0 +1,106 @@
+// The live node's fusion core against `camstick fuse`'s library call on the same samples:
+// samples and image stamps in arrival order (images on time, and images arriving late,
+// after later samples) must give the offline answers exactly.
+#include "drivers/ros1/live_fusion.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/fusion/dataset_fusion.h"
+#include "core/fusion/fusion_yaml.h"
+#include "core/geometry/pose_ops.h"
+#include "sim/fault_injection.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
+
+namespace camstick::drivers {
+namespace {
+
+void expect_equal(const std::vector<fusion::CameraEstimate>& a, const std::vector<fusion::CameraEstimate>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].valid, b[k].valid) << k;
+    EXPECT_EQ(a[k].status, b[k].status) << k;
+    if (!a[k].valid) continue;
+    const PoseError e = pose_error(a[k].T_W_C, b[k].T_W_C);
+    EXPECT_LE(e.translation_m, 1e-12) << k;
+    EXPECT_LE(e.rotation_rad, 1e-12) << k;
+    EXPECT_LE((a[k].covariance - b[k].covariance).cwiseAbs().maxCoeff(), 1e-15) << k;
+  }
+}
+
+class LiveFusionTest : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  scenario.durations_s[0] = 6.0;
+  const sim::SimulatedDataset simulated = sim::simulate(scenario, 1);
+  Dataset dataset = simulated.measured;
+  // Both controllers gone for 0.3 s: timed-out answers are part of the comparison.
+  std::vector<PoseSample> stream = dataset.pose_stream();
+  sim::inject_dropout(stream, 0, 3.0, 3.3);
+  dataset.controller_1.clear();
+  dataset.controller_2.clear();
+  for (const PoseSample& s : stream) (s.device == 1 ? dataset.controller_1 : dataset.controller_2).push_back({s.t_s, s.T_W_H});
+
+  NodeConfig config;
+  config.fusion = fusion::read_fusion_options(scenario.fusion, scenario.file);
+  config.fusion.history_size = 500;
+  CalibrationFile calibration;
+  calibration.T_H1_C = simulated.T_H1_C;
+  calibration.T_H2_C = simulated.T_H2_C;
+  const fusion::DatasetFusion offline = fusion::fuse_dataset(dataset, calibration, config.fusion, "eskf", false);
+
+  LiveFusion live(config, calibration);
+  std::map<double, fusion::CameraEstimate> last_at_stamp;
+  size_t next_image = 0;
+  std::vector<std::pair<size_t, double>> due;
+  const size_t lag = GetParam();
+  for (size_t i = 0; i < stream.size(); ++i) {
+    if (const auto e = live.on_sample(stream[i])) last_at_stamp[stream[i].t_s] = *e;
+    while (next_image < dataset.images.size() &&
+           (i + 1 >= stream.size() || dataset.images[next_image].t_s < stream[i + 1].t_s)) {
+      due.push_back({i + lag, dataset.images[next_image++].t_s});
+    }
+    for (const auto& [when, t] : due) {
+      if (when == i) live.on_image(t);
+    }
+  }
+  for (const auto& [when, t] : due) {
+    if (when >= stream.size()) live.on_image(t);
+  }
+  live.finish();
+
+  std::vector<fusion::CameraEstimate> at_tracking;
+  for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
+  expect_equal(at_tracking, offline.at_tracking);
+  expect_equal(live.image_estimates(), offline.at_images);
+  long invalid = 0;
+  for (const auto& e : offline.at_images) invalid += e.valid ? 0 : 1;
+  EXPECT_GE(invalid, 1);  // the outage was seen by an image
+  // The incremental files hold the same rows as `fuse` writes.
+  EXPECT_EQ(LiveFusion::csv_header() + live.take_csv_rows(),
+            fusion::format_groundtruth_csv(dataset.images, offline.at_images));
+}
+
+// lag 0: images on time (answered at the next sample); 40: images 40 samples (80 ms)
+// late, answered from the kept past states.
+INSTANTIATE_TEST_SUITE_P(Lags, LiveFusionTest, ::testing::Values(size_t{0}, size_t{40}));
+
+TEST(LiveFusion, WithoutCalibrationCountsButFusesNothing) {
+  LiveFusion live(NodeConfig{}, std::nullopt);
+  EXPECT_FALSE(live.on_sample({0.0, 1, Pose::Identity(), std::nullopt, true}).has_value());
+  live.on_image(0.1);
+  live.on_image(0.1);  // not after the previous image: refused, counted
+  live.finish();
+  EXPECT_FALSE(live.fusing());
+  EXPECT_EQ(live.samples_received(1), 1);
+  EXPECT_EQ(live.images_received(), 2);
+  EXPECT_EQ(live.images_refused(), 1);
+  ASSERT_EQ(live.image_estimates().size(), 1u);
+  EXPECT_FALSE(live.image_estimates()[0].valid);
+}
+
+}  // namespace
+}  // namespace camstick::drivers

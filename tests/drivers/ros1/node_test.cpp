@@ -1,0 +1,158 @@
+// The live node as users run it (`camstick node`, its own process) on a real roscore:
+// equality with `camstick fuse` on the same samples through the hardware-in-the-loop
+// player, and the bad inputs: no calibration, frames that never arrive, a bad key, and
+// the master going away.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "core/io/calibration_file.h"
+#include "drivers/hil/hil.h"
+#include "drivers/ros1/conversions.h"
+#include "drivers/ros1/process.h"
+#include "tests/drivers/ros_test_support.h"
+#include "tests/support/temp_dir.h"
+
+namespace camstick::drivers {
+namespace {
+
+using camstick::testing::shared_master_environment;
+using camstick::testing::shared_master_uri;
+using camstick::testing::TempDir;
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `camstick node --config FILE` on `env`'s master; stderr to dir/stderr.
+pid_t start_node(const std::filesystem::path& dir, const std::string& config_text,
+                 const std::map<std::string, std::string>& env) {
+  std::ofstream(dir / "node.yaml") << config_text;
+  return spawn_process({CAMSTICK_BINARY, "node", "--config", (dir / "node.yaml").string()}, env, dir / "stdout",
+                       dir / "stderr");
+}
+
+TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
+  TempDir tmp;
+  HilOptions options;
+  options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
+  options.duration_s = 6.0;
+  options.master_uri = shared_master_uri();
+  options.node_binary = CAMSTICK_BINARY;
+  options.out_dir = tmp.path();
+  options.plot = false;
+  const HilReport r = run_hil(options);
+  // Same samples, same order, same core: the differences are rounding of the message
+  // doubles (quaternion <-> matrix, ~1e-16), far below the 1e-9.
+  EXPECT_GT(r.equality_compared, 2 * 1000);  // live messages and camera.tum, ~1350 stamps each
+  EXPECT_EQ(r.equality_mismatched_validity, 0);
+  EXPECT_LE(r.equality_max_translation_m, 1e-9);
+  EXPECT_LE(r.equality_max_rotation_rad, 1e-9);
+  EXPECT_GT(r.equality_images_compared, 30);
+  EXPECT_EQ(r.equality_images_mismatched_validity, 0);
+  EXPECT_LE(r.equality_images_max_translation_m, 1e-9);
+  EXPECT_LE(r.equality_images_max_rotation_rad, 1e-9);
+  EXPECT_EQ(r.dropped, 0);
+  EXPECT_EQ(r.fused_recorded, r.fused_published);
+  // The paper tracker (1 mm, 0.1 deg per axis on each controller): the fused camera at
+  // the images is well inside 3 mm / 0.2 deg of the truth (a bound, not a tuned value:
+  // a single controller's noise through the 0.9 m lever alone is ~1.6 mm per axis).
+  EXPECT_LT(r.truth_mean_translation_mm, 3.0);
+  EXPECT_LT(r.truth_mean_rotation_deg, 0.2);
+  // Controller 2 gone: the pose goes on from controller 1. Both gone: invalid after the
+  // 0.1 s timeout (plus the node's 2 ms poll and the transport), valid again on return.
+  EXPECT_EQ(r.one_controller_window_published, r.one_controller_window_expected);
+  EXPECT_GE(r.invalid_after_s, r.timeout_s);
+  EXPECT_LT(r.invalid_after_s, r.timeout_s + 0.1);
+  EXPECT_GE(r.recovery_after_s, 0.0);
+  EXPECT_LT(r.recovery_after_s, 0.5);
+  EXPECT_EQ(r.outage_images_invalid, r.outage_images);
+  EXPECT_TRUE(r.passed) << r.markdown("test", "");
+}
+
+TEST(RosNode, WithoutCalibrationSaysSoInOneLineAndInDiagnostics) {
+  TempDir tmp;
+  const auto env = shared_master_environment();
+  DiagnosticsListener diagnostics("/camstick_test/no_calibration");
+  const pid_t node = start_node(tmp.path(), "diagnostics_topic: /camstick_test/no_calibration\n", env);
+  DiagnosticRecord found;
+  const bool seen = diagnostics.wait_for([](const DiagnosticRecord& r) { return r.level == 2; }, 20.0, &found);
+  EXPECT_EQ(stop_process(node), 0);
+  ASSERT_TRUE(seen);
+  EXPECT_NE(found.message.find("no calibration file"), std::string::npos) << found.message;
+  const std::string err = slurp(tmp.path() / "stderr");
+  EXPECT_NE(err.find("camstick node: no calibration file"), std::string::npos) << err;
+}
+
+TEST(RosNode, FramesThatNeverArriveAreNamedWithTheFramesSeen) {
+  TempDir tmp;
+  const auto env = shared_master_environment();
+  CalibrationFile calibration;
+  io::write_calibration(tmp.path() / "handeye.yaml", calibration);
+  DiagnosticsListener diagnostics("/camstick_test/frames");
+  const pid_t node = start_node(tmp.path(),
+                                "calibration: " + (tmp.path() / "handeye.yaml").string() +
+                                    "\ninput_wait_s: 0.5\ndiagnostics_period_s: 0.2\n"
+                                    "controller_frames: [controller_LHR_1, controller_LHR_2]\n"
+                                    "diagnostics_topic: /camstick_test/frames\n",
+                                env);
+  ros::NodeHandle nh;
+  ros::Publisher tf = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (tf.getNumSubscribers() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  tf2_msgs::TFMessage other;
+  other.transforms.push_back(transform_stamped_msg(Pose::Identity(), 0.0, to_ns(ros::Time::now()), "world", "some_tracker"));
+  tf.publish(other);
+  DiagnosticRecord found;
+  const bool seen = diagnostics.wait_for(
+      [](const DiagnosticRecord& r) { return r.level == 2 && r.message.find("no input for controller 2") != std::string::npos; },
+      20.0, &found);
+  EXPECT_EQ(stop_process(node), 0);
+  ASSERT_TRUE(seen);
+  EXPECT_NE(found.message.find("world -> controller_LHR_1"), std::string::npos) << found.message;
+  const std::string err = slurp(tmp.path() / "stderr");
+  EXPECT_NE(err.find("camstick node: no tf world -> controller_LHR_1"), std::string::npos) << err;
+  EXPECT_NE(err.find("world->some_tracker"), std::string::npos) << err;
+}
+
+TEST(RosNode, UnknownKeyExitsTwoNamingIt) {
+  TempDir tmp;
+  const pid_t node = start_node(tmp.path(), "filtr: eskf\n", shared_master_environment());
+  EXPECT_EQ(wait_process(node, 30.0), 2);
+  const std::string err = slurp(tmp.path() / "stderr");
+  EXPECT_NE(err.find("filtr"), std::string::npos) << err;
+}
+
+TEST(RosNode, LosingTheMasterWritesTheOutputsAndExitsOne) {
+  TempDir tmp;
+  RosMasterProcess master;  // its own, to be taken away
+  CalibrationFile calibration;
+  io::write_calibration(tmp.path() / "handeye.yaml", calibration);
+  const pid_t node = start_node(tmp.path(),
+                                "calibration: " + (tmp.path() / "handeye.yaml").string() + "\nout_dir: " +
+                                    (tmp.path() / "out").string() + "\n",
+                                master.environment());
+  // Up when it has written nothing yet but registered: give it the time to start.
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  ASSERT_EQ(wait_process(node, 0.0), -1) << slurp(tmp.path() / "stderr");
+  master.stop();
+  const int status = wait_process(node, 20.0);
+  if (status == -1) stop_process(node);
+  EXPECT_EQ(status, 1);
+  const std::string err = slurp(tmp.path() / "stderr");
+  EXPECT_NE(err.find("lost the ROS master"), std::string::npos) << err;
+  EXPECT_TRUE(std::filesystem::exists(tmp.path() / "out/camera.tum"));
+  EXPECT_TRUE(std::filesystem::exists(tmp.path() / "out/node.yaml"));
+}
+
+}  // namespace
+}  // namespace camstick::drivers
