@@ -6,12 +6,15 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
+#include "core/system/interrupt.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"camstick: ground-truth poses of an underwater camera from an external tracker,\n"
                "and the simulation testbed of that system (Winkel et al., PFG 2023)."};
   app.require_subcommand(1);
+  // Ctrl-C / SIGTERM set a stop flag that long loops poll (core/system/interrupt.h).
+  camstick::system::install_interrupt_handlers();
   camstick::cli::set_invoked_command_line(argc, argv);
   app.set_version_flag("--version", camstick::version() + " (" + camstick::git_commit() + ")");
   for (const auto& [name, setup] : camstick::cli::registered_commands()) setup(app);
@@ -21,6 +24,10 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     // CLI11 uses 0 for --help; every other parse error is bad input.
     return code == 0 ? 0 : 2;
+  } catch (const camstick::system::Interrupted& e) {
+    // Unwinding has removed every unfinished output set: earlier outputs are untouched.
+    std::fprintf(stderr, "camstick: %s; stopped, no partial output left\n", e.what());
+    return camstick::system::kInterruptedExitCode;
   } catch (const camstick::InputError& e) {
     std::fprintf(stderr, "camstick: error: %s\n", e.what());
     return 2;

@@ -18,7 +18,7 @@ packages=(
   build-essential cmake ninja-build git pkg-config ccache
   libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libosmesa6-dev
   libbullet-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
-  nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
   libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-geometry-msgs-dev
   libgeometry-msgs-dev libsensor-msgs-dev catkin ros-core python3-rostopic
   python3-rosbag python3-geometry-msgs python3-sensor-msgs python3-tf2-msgs

@@ -19,7 +19,13 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     if (!out) throw std::runtime_error(temporary.string() + ": cannot open for writing");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
-    if (!out) throw std::runtime_error(temporary.string() + ": write failed");
+    if (!out) {
+      // A full disk must not leave the half-written temporary behind.
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::runtime_error(path.string() + ": write failed (disk full?)");
+    }
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);

@@ -1,0 +1,80 @@
+#pragma once
+/// An output set: every file that one command writes appears at once or not at all.
+///
+/// The files are written into a temporary sibling directory (`.NAME.tmp.PID` beside
+/// `DIR`); commit() writes `manifest.json` (command, commit, inputs and outputs with
+/// their SHA-256), fsyncs every file and directory, and swaps the temporary directory
+/// with `DIR` in one rename (renameat2 RENAME_EXCHANGE; rename when `DIR` is new), then
+/// deletes the earlier set. A reader therefore sees the complete earlier set or the
+/// complete new one. An OutputSet destroyed without commit() (an exception, a full disk,
+/// Ctrl-C through system::Interrupted) removes its temporary directory. An existing `DIR`
+/// is replaced only when it is empty or is itself an output set (has a camstick
+/// manifest.json): a typo'd --out never deletes a user's directory. docs/output_sets.md
+/// describes the layout and the manifest.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace camstick::io {
+
+class OutputSet {
+ public:
+  enum class Existing {
+    replace,  ///< the new set replaces DIR whole (stale files disappear)
+    /// DIR may also be a plain directory (no manifest): its files are kept unless the new
+    /// set writes them or keep_existing() says otherwise (reproduce --only updates).
+    update,
+  };
+
+  /// Prepares the set that will become `directory`; `command` is the command line that
+  /// makes it. Throws InputError when `directory` exists and may not be replaced.
+  OutputSet(std::filesystem::path directory, std::string command, Existing existing = Existing::replace);
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  /// Where the set will appear after commit().
+  const std::filesystem::path& directory() const { return directory_; }
+  /// Where its files are written now (exists from construction until commit()).
+  const std::filesystem::path& staging() const { return staging_; }
+  /// staging() / relative, with its parent directories created.
+  std::filesystem::path path(const std::string& relative) const;
+  /// Writes one file of the set (std::runtime_error naming the file on a write error).
+  void write(const std::string& relative, const std::string& content);
+
+  /// Names an input of the run in the manifest with its SHA-256; a directory names each
+  /// file under it except images (.png, .jpg) and nested output sets (a dataset's
+  /// metadata, streams and images.csv; not its images or fused/).
+  void add_input(const std::filesystem::path& input);
+  /// A free-form fact for the manifest ("filter": "eskf").
+  void note(const std::string& key, const std::string& value);
+
+  /// Existing::update only: called at commit() for every file of the earlier DIR that the
+  /// new set did not write; true keeps it (hard-linked into the new set).
+  void keep_existing(std::function<bool(const std::string& relative)> keep);
+
+  /// Writes manifest.json, fsyncs and renames the set into place.
+  void commit();
+
+ private:
+  std::filesystem::path directory_, staging_;
+  std::string command_;
+  Existing existing_;
+  std::vector<std::pair<std::string, std::string>> inputs_;  // path, sha256
+  std::map<std::string, std::string> notes_;
+  std::function<bool(const std::string&)> keep_;
+  bool committed_ = false;
+};
+
+/// True when `directory` holds a manifest.json written by an OutputSet.
+bool is_output_set(const std::filesystem::path& directory);
+
+/// The file names an earlier output set lists in its manifest (empty when none).
+std::vector<std::string> output_set_files(const std::filesystem::path& directory);
+
+/// Name of the file every set carries.
+inline constexpr const char* kManifestFile = "manifest.json";
+
+}  // namespace camstick::io
