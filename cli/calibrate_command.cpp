@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "cli/command.h"
 #include "core/errors.h"
 #include "core/geometry/pose_ops.h"
@@ -58,7 +59,7 @@ handeye::CalibrationOptions options_from(const CalibrateArgs& args, const Datase
 }
 
 std::string truth_lines(const handeye::HandEyeCalibration& c, const DatasetTruth& truth) {
-  constexpr double kDeg = 180.0 / M_PI;
+  constexpr double kDeg = units::kDegPerRad;
   const auto line = [&](const char* what, const Pose& reference, const Pose& estimate) {
     const PoseError e = pose_error(reference, estimate);
     return fmt::format("  {}: {:.3f} mm, {:.4f} deg\n", what, e.translation_m * 1e3, e.rotation_rad * kDeg);

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
+#include "core/units.h"
+#include "sim/noise.h"
 
 namespace camstick::experiments {
 
@@ -29,6 +31,37 @@ void progress(const ReproduceOptions& options, const std::string& id, const std:
 }
 
 std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }
+
+std::string Cited::operator()(const std::string& key, double value, int decimals) {
+  json_[key] = value;
+  return fixed(value, decimals);
+}
+
+std::string Cited::count(const std::string& key, long value) {
+  json_[key] = value;
+  return std::to_string(value);
+}
+
+std::string compared(double a, double b, int decimals, const std::string& less, const std::string& more) {
+  if (fixed(a, decimals) == fixed(b, decimals)) return "equal to";
+  return a < b ? less : more;
+}
+
+nlohmann::json scenario_json(const sim::Scenario& scenario) {
+  nlohmann::json j{{"name", scenario.name},
+                   {"seed", scenario.seed},
+                   {"dataset_count", scenario.dataset_count},
+                   {"durations_s", scenario.durations_s},
+                   {"tracking_hz", scenario.rates.tracking_hz},
+                   {"camera_hz", scenario.rates.camera_hz},
+                   {"image_width_px", scenario.camera.width_px},
+                   {"image_height_px", scenario.camera.height_px}};
+  if (const auto noise = sim::make_tracker_noise(scenario)->gaussian()) {
+    j["tracker_noise_mm"] = noise->translation_sigma_m * units::kMmPerM;
+    j["tracker_noise_deg"] = noise->rotation_sigma_rad * units::kDegPerRad;
+  }
+  return j;
+}
 
 TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
                             const std::vector<double>& values, double scale) {

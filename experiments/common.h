@@ -3,6 +3,7 @@
 /// options, progress lines, number formatting for the Markdown tables, and the
 /// deviation-over-time figure of the paper (value over time with a 1-sigma band).
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,29 @@ void progress(const ReproduceOptions& options, const std::string& id, const std:
 /// Fixed-point text of a number for the tables ("1.29").
 std::string fixed(double value, int decimals = 2);
 
+/// Formats a number for a sentence of the report and records it in the result under
+/// json[key], so that every number of the prose is in the JSON (the number check).
+class Cited {
+ public:
+  explicit Cited(nlohmann::json& json) : json_(json) {}
+  /// fixed(value, decimals), recorded as json[key] = value.
+  std::string operator()(const std::string& key, double value, int decimals = 2);
+  /// The same for a count.
+  std::string count(const std::string& key, long value);
+
+ private:
+  nlohmann::json& json_;
+};
+
+/// The word for how `a` compares with `b` at the printed precision (`decimals`):
+/// `less` when a < b, `more` when a > b, "equal to" when they print the same.
+std::string compared(double a, double b, int decimals, const std::string& less = "below",
+                     const std::string& more = "above");
+
+/// The scenario's parameters the reports cite: name, seed, dataset count, durations,
+/// rates, and the tracker noise per axis (mm, deg) when it is Gaussian.
+nlohmann::json scenario_json(const sim::Scenario& scenario);
+
 /// One curve of a deviation-over-time figure.
 struct TimeSeries {
   std::string label;           ///< e.g. "distance deviation [mm]"
@@ -29,7 +53,7 @@ struct TimeSeries {
 };
 
 /// The series (values - mean(values)) * scale over t_s: a deviation from the mean in
-/// report units (scale kMm or kDeg), as the deviation-over-time figures draw it.
+/// report units (scale units::kMmPerM or units::kDegPerRad), as the deviation-over-time figures draw it.
 TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
                             const std::vector<double>& values, double scale);
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/geometry/so3.h"
@@ -20,9 +21,6 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kMs = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
 // The paper: 56.8 mm/s, 7.7 Hz, 10 % of a frame interval -> 0.74 mm; a remaining offset
 // of a few ms -> at most 0.2 mm.
 constexpr double kPaperSpeedMmS = 56.8, kPaperFrameHz = 7.7, kPaperFraction = 0.1, kPaperErrorMm = 0.74,
@@ -105,19 +103,19 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
     const sync::TimeOffsetEstimate e = sync::estimate_time_offset(d.measured.controller_1, d.measured.target_in_camera, o);
     const auto motion = sim::make_motion(s, d.seed);
     io::YamlMap vision(s.vision.params, s.vision.file, s.vision.prefix);
-    const double vision_sigma_rad = vision.number_or("rotation_sigma_deg", 0.1) / kDeg;
+    const double vision_sigma_rad = vision.number_or("rotation_sigma_deg", 0.1) / units::kDegPerRad;
     const double predicted = predicted_offset_std_s(*motion, s, d.measured.target_in_camera, kInjected[k], vision_sigma_rad);
     const double error = e.offset_s - kInjected[k];
     sum_z2 += (error / e.std_s) * (error / e.std_s);
     if (k == n_injected - 1) ten_percent_estimate_s = e.offset_s;
-    const double hand_eye_error_deg = so3::angle(e.R_H_C.transpose() * d.T_H1_C.linear()) * kDeg;
-    estimates.push_back({{"dataset", index}, {"injected_offset_ms", kInjected[k] * kMs},
-                         {"estimated_offset_ms", e.offset_s * kMs}, {"error_ms", error * kMs}, {"std_ms", e.std_s * kMs},
-                         {"predicted_std_ms", predicted * kMs}, {"images", e.images_used},
-                         {"residual_rms_deg", e.residual_rms_rad * kDeg}, {"hand_eye_rotation_error_deg", hand_eye_error_deg}});
-    estimate_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", index, fixed(kInjected[k] * kMs, 2),
-                                 fixed(e.offset_s * kMs, 2), fixed(error * kMs, 2), fixed(e.std_s * kMs, 2),
-                                 fixed(predicted * kMs, 2), e.images_used, fixed(hand_eye_error_deg, 3));
+    const double hand_eye_error_deg = so3::angle(e.R_H_C.transpose() * d.T_H1_C.linear()) * units::kDegPerRad;
+    estimates.push_back({{"dataset", index}, {"injected_offset_ms", kInjected[k] * units::kMsPerS},
+                         {"estimated_offset_ms", e.offset_s * units::kMsPerS}, {"error_ms", error * units::kMsPerS}, {"std_ms", e.std_s * units::kMsPerS},
+                         {"predicted_std_ms", predicted * units::kMsPerS}, {"images", e.images_used},
+                         {"residual_rms_deg", e.residual_rms_rad * units::kDegPerRad}, {"hand_eye_rotation_error_deg", hand_eye_error_deg}});
+    estimate_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", index, fixed(kInjected[k] * units::kMsPerS, 2),
+                                 fixed(e.offset_s * units::kMsPerS, 2), fixed(error * units::kMsPerS, 2), fixed(e.std_s * units::kMsPerS, 2),
+                                 fixed(predicted * units::kMsPerS, 2), e.images_used, fixed(hand_eye_error_deg, 3));
   }
   const double z_rms = std::sqrt(sum_z2 / n_injected);
 
@@ -137,7 +135,7 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
     const double stick_speed = sim::mean_speed(*motion, d0.duration_s);
     const Displacement at10 = displacement(*motion, square, d0.truth_camera_at_images, 0.0, offset_s);
     std::vector<double> few_ms;
-    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, square, d0.truth_camera_at_images, 0.0, ms / kMs).mean_error_m);
+    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, square, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
     std::vector<double> stamps0, stamps1, corrected;
     for (const ImageStamp& im : d0.measured.images) stamps0.push_back(im.t_s);
     for (const ImageStamp& im : d1.measured.images) {
@@ -150,29 +148,29 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
     sum_error += at10.mean_error_m;
     sum_speed += at10.camera_speed_m_s;
     sum_stick += stick_speed;
-    datasets.push_back({{"id", index}, {"frame_rate_hz", square.rates.camera_hz}, {"offset_ms", offset_s * kMs},
-                        {"offset_fraction", kPaperFraction}, {"stick_speed_mm_s", stick_speed * kMm},
-                        {"camera_speed_mm_s", at10.camera_speed_m_s * kMm}, {"position_error_mm", at10.mean_error_m * kMm},
-                        {"speed_times_offset_mm", stick_speed * offset_s * kMm},
-                        {"position_error_1ms_mm", few_ms[0] * kMm}, {"position_error_2ms_mm", few_ms[1] * kMm},
-                        {"position_error_3ms_mm", few_ms[2] * kMm}, {"fused_no_offset_mm", fused0 * kMm},
-                        {"fused_with_offset_mm", fused1 * kMm}, {"fused_corrected_mm", fused_corrected * kMm},
-                        {"correction_ms", ten_percent_estimate_s * kMs}});
-    rows += fmt::format("| {} | {} | {} | {} | {} | {} / {} / {} | {} | {} | {} |\n", index, fixed(stick_speed * kMm, 1),
-                        fixed(at10.camera_speed_m_s * kMm, 1), fixed(stick_speed * offset_s * kMm, 3),
-                        fixed(at10.mean_error_m * kMm, 3), fixed(few_ms[0] * kMm, 3), fixed(few_ms[1] * kMm, 3),
-                        fixed(few_ms[2] * kMm, 3), fixed(fused0 * kMm, 3), fixed(fused1 * kMm, 3),
-                        fixed(fused_corrected * kMm, 3));
+    datasets.push_back({{"id", index}, {"frame_rate_hz", square.rates.camera_hz}, {"offset_ms", offset_s * units::kMsPerS},
+                        {"offset_fraction", kPaperFraction}, {"stick_speed_mm_s", stick_speed * units::kMmPerM},
+                        {"camera_speed_mm_s", at10.camera_speed_m_s * units::kMmPerM}, {"position_error_mm", at10.mean_error_m * units::kMmPerM},
+                        {"speed_times_offset_mm", stick_speed * offset_s * units::kMmPerM},
+                        {"position_error_1ms_mm", few_ms[0] * units::kMmPerM}, {"position_error_2ms_mm", few_ms[1] * units::kMmPerM},
+                        {"position_error_3ms_mm", few_ms[2] * units::kMmPerM}, {"fused_no_offset_mm", fused0 * units::kMmPerM},
+                        {"fused_with_offset_mm", fused1 * units::kMmPerM}, {"fused_corrected_mm", fused_corrected * units::kMmPerM},
+                        {"correction_ms", ten_percent_estimate_s * units::kMsPerS}});
+    rows += fmt::format("| {} | {} | {} | {} | {} | {} / {} / {} | {} | {} | {} |\n", index, fixed(stick_speed * units::kMmPerM, 1),
+                        fixed(at10.camera_speed_m_s * units::kMmPerM, 1), fixed(stick_speed * offset_s * units::kMmPerM, 3),
+                        fixed(at10.mean_error_m * units::kMmPerM, 3), fixed(few_ms[0] * units::kMmPerM, 3), fixed(few_ms[1] * units::kMmPerM, 3),
+                        fixed(few_ms[2] * units::kMmPerM, 3), fixed(fused0 * units::kMmPerM, 3), fixed(fused1 * units::kMmPerM, 3),
+                        fixed(fused_corrected * units::kMmPerM, 3));
   }
   const double count = square.dataset_count;
   result.json["datasets"] = datasets;
   result.json["offset_estimation"] = estimates;
   result.json["offset_estimation_z_rms"] = z_rms;
-  result.json["mean"] = {{"position_error_mm", sum_error / count * kMm}, {"camera_speed_mm_s", sum_speed / count * kMm},
-                         {"stick_speed_mm_s", sum_stick / count * kMm}};
+  result.json["mean"] = {{"position_error_mm", sum_error / count * units::kMmPerM}, {"camera_speed_mm_s", sum_speed / count * units::kMmPerM},
+                         {"stick_speed_mm_s", sum_stick / count * units::kMmPerM}};
   result.json["paper"] = {{"position_error_mm", kPaperErrorMm}, {"stick_speed_mm_s", kPaperSpeedMmS},
                           {"frame_rate_hz", kPaperFrameHz}, {"offset_fraction", kPaperFraction},
-                          {"offset_ms", kPaperFraction / kPaperFrameHz * kMs},
+                          {"offset_ms", kPaperFraction / kPaperFrameHz * units::kMsPerS},
                           {"remaining_position_error_max_mm", kPaperRemainingMm}};
 
   std::string md;
@@ -186,12 +184,12 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
       "| dataset | stick speed (mm/s) | camera speed (mm/s) | speed x offset (mm) | displacement (mm) | "
       "displacement at 1 / 2 / 3 ms (mm) | fused, no offset (mm) | fused, offset (mm) | fused, corrected (mm) |\n"
       "|---|---|---|---|---|---|---|---|---|\n",
-      square.name, fixed(offset_s * kMs, 2), interval_s * kMs, square.rates.camera_hz, fusion::kBestFilter,
-      fixed(ten_percent_estimate_s * kMs, 2));
+      square.name, fixed(offset_s * units::kMsPerS, 2), interval_s * units::kMsPerS, square.rates.camera_hz, fusion::kBestFilter,
+      fixed(ten_percent_estimate_s * units::kMsPerS, 2));
   md += rows;
   md += fmt::format("| **mean** | {} | {} | paper: **{}** at {} mm/s | **{}** | paper: below {} for a few ms | | | |\n\n",
-                    fixed(sum_stick / count * kMm, 1), fixed(sum_speed / count * kMm, 1), fixed(kPaperErrorMm),
-                    fixed(kPaperSpeedMmS, 1), fixed(sum_error / count * kMm, 3), fixed(kPaperRemainingMm, 1));
+                    fixed(sum_stick / count * units::kMmPerM, 1), fixed(sum_speed / count * units::kMmPerM, 1), fixed(kPaperErrorMm),
+                    fixed(kPaperSpeedMmS, 1), fixed(sum_error / count * units::kMmPerM, 3), fixed(kPaperRemainingMm, 1));
   md += fmt::format(
       "Part 2, scenario `{}`: the offset estimated from a calibration recording (the controller 1 stream and T_C_B "
       "of every image with the target in view), one injected offset per dataset. `std` is the estimator's own "
@@ -221,7 +219,7 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
       "well below the paper's 'few ms'. The tracking is smoothed first (RTS, zero phase, so no timing bias): with the raw "
       "250 Hz samples, the controller noise interpolated at the shifted stamps changes with the shift, which makes "
       "the cost rough and moves its minimum by more than its curvature suggests.\n",
-      z_rms, fixed(sum_speed / count * kMm, 1), fixed(sum_error / count * kMm, 3),
+      z_rms, fixed(sum_speed / count * units::kMmPerM, 1), fixed(sum_error / count * units::kMmPerM, 3),
       fixed(datasets[0]["fused_with_offset_mm"].get<double>(), 3), fixed(datasets[0]["fused_no_offset_mm"].get<double>(), 3),
       fixed(datasets[0]["fused_corrected_mm"].get<double>(), 3), fixed(datasets[0]["position_error_1ms_mm"].get<double>(), 3),
       fixed(datasets[0]["position_error_3ms_mm"].get<double>(), 3),

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "core/fusion/camera_measurement.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
@@ -17,8 +18,6 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
 // NEES: skip the initial transient, then one sample per second (several filter time
 // constants of about 0.2 s apart, so the samples are independent).
 constexpr double kNeesBurnIn = 5.0, kNeesSpacing = 1.0;
@@ -111,8 +110,8 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     // The information-weighted combination of the two, what a filter that follows every
     // sample reaches: (C1^-1 + C2^-1)^-1.
     const Matrix6d Cw = (C1.inverse() + C2.inverse()).inverse();
-    const auto closed_mm = [](const Matrix6d& C) { return expected_gaussian_norm(C.topLeftCorner<3, 3>()) * kMm; };
-    const auto closed_deg = [](const Matrix6d& C) { return expected_gaussian_norm(C.bottomRightCorner<3, 3>()) * kDeg; };
+    const auto closed_mm = [](const Matrix6d& C) { return expected_gaussian_norm(C.topLeftCorner<3, 3>()) * units::kMmPerM; };
+    const auto closed_deg = [](const Matrix6d& C) { return expected_gaussian_norm(C.bottomRightCorner<3, 3>()) * units::kDegPerRad; };
 
     nlohmann::json row;
     row["id"] = index;
@@ -120,11 +119,11 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     row["samples"] = stamps.size();
     row["best_filter"] = best;
     for (const Row& r : rows) {
-      row[r.key + "_mm"] = r.errors.translation_mean_m * kMm;
-      row[r.key + "_deg"] = r.errors.rotation_mean_rad * kDeg;
+      row[r.key + "_mm"] = r.errors.translation_mean_m * units::kMmPerM;
+      row[r.key + "_deg"] = r.errors.rotation_mean_rad * units::kDegPerRad;
       row[r.key + "_invalid"] = r.errors.invalid;
-      sums[r.key + "_mm"] += r.errors.translation_mean_m * kMm;
-      sums[r.key + "_deg"] += r.errors.rotation_mean_rad * kDeg;
+      sums[r.key + "_mm"] += r.errors.translation_mean_m * units::kMmPerM;
+      sums[r.key + "_deg"] += r.errors.rotation_mean_rad * units::kDegPerRad;
     }
     row["closed_form_controller1_mm"] = closed_mm(C1);
     row["closed_form_controller2_mm"] = closed_mm(C2);
@@ -136,10 +135,10 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     row["closed_form_controller1_deg"] = closed_deg(C1);
     row["closed_form_controller2_deg"] = closed_deg(C2);
     row["closed_form_average_deg"] = closed_deg(Ca);
-    row["best_filter_at_images_mm"] = best_images.translation_mean_m * kMm;
-    row["best_filter_at_images_deg"] = best_images.rotation_mean_rad * kDeg;
-    row["smoother_at_images_mm"] = smoother_images.translation_mean_m * kMm;
-    row["smoother_at_images_deg"] = smoother_images.rotation_mean_rad * kDeg;
+    row["best_filter_at_images_mm"] = best_images.translation_mean_m * units::kMmPerM;
+    row["best_filter_at_images_deg"] = best_images.rotation_mean_rad * units::kDegPerRad;
+    row["smoother_at_images_mm"] = smoother_images.translation_mean_m * units::kMmPerM;
+    row["smoother_at_images_deg"] = smoother_images.rotation_mean_rad * units::kDegPerRad;
     row["images"] = image_stamps.size();
     row["best_filter_outliers"] = best_run.counters[fusion::Rejection::kOutlier];
     row["best_filter_rejected"] = best_run.counters.rejected_by_reason();
@@ -161,7 +160,7 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     // average and every filter (rows 2..), the best filter at the image stamps, the paper.
     const auto table_row = [&](bool mm) {
       const auto v = [&](const FusionErrors& e) {
-        return mm ? fixed(e.translation_mean_m * kMm) : fixed(e.rotation_mean_rad * kDeg, 3);
+        return mm ? fixed(e.translation_mean_m * units::kMmPerM) : fixed(e.rotation_mean_rad * units::kDegPerRad, 3);
       };
       const auto cf = [&](const Matrix6d& C) { return mm ? fixed(closed_mm(C)) : fixed(closed_deg(C), 3); };
       std::string line = fmt::format("| {} | {} ({}) | {} ({}) | {} |", index, v(rows[0].errors), cf(C1), v(rows[1].errors),
@@ -184,12 +183,12 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
       result.figures.push_back(plot_deviation_over_time(
           options.out_dir, fmt::format("e4_fusion_dataset{}.png", index),
           fmt::format("E4: camera pose error vs truth, dataset {} ({}, commit {})", index, scenario.name, git_commit()),
-          {decimated("paper UKF [mm]", ukf, ukf.translation_m, kMm, step),
-           decimated("paper UKF [deg]", ukf, ukf.rotation_rad, kDeg, step),
-           decimated(best + " [mm]", eskf, eskf.translation_m, kMm, step),
-           decimated(best + " [deg]", eskf, eskf.rotation_rad, kDeg, step),
-           decimated("RTS smoother [mm]", rts, rts.translation_m, kMm, step),
-           decimated("RTS smoother [deg]", rts, rts.rotation_rad, kDeg, step)}));
+          {decimated("paper UKF [mm]", ukf, ukf.translation_m, units::kMmPerM, step),
+           decimated("paper UKF [deg]", ukf, ukf.rotation_rad, units::kDegPerRad, step),
+           decimated(best + " [mm]", eskf, eskf.translation_m, units::kMmPerM, step),
+           decimated(best + " [deg]", eskf, eskf.rotation_rad, units::kDegPerRad, step),
+           decimated("RTS smoother [mm]", rts, rts.translation_m, units::kMmPerM, step),
+           decimated("RTS smoother [deg]", rts, rts.rotation_rad, units::kDegPerRad, step)}));
     }
   }
   const double count = scenario.dataset_count;
@@ -214,9 +213,9 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
       const fusion::NeesSummary n = fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing);
       sweep.push_back({{"jerk_psd_m2_s5", o.eskf.jerk_psd_m2_s5},
                        {"angular_acceleration_psd_rad2_s3", o.eskf.angular_acceleration_psd_rad2_s3},
-                       {"best_filter_mm", e.translation_mean_m * kMm}, {"best_filter_deg", e.rotation_mean_rad * kDeg},
+                       {"best_filter_mm", e.translation_mean_m * units::kMmPerM}, {"best_filter_deg", e.rotation_mean_rad * units::kDegPerRad},
                        {"nees", nees_json(n)}});
-      const double mm = e.translation_mean_m * kMm;
+      const double mm = e.translation_mean_m * units::kMmPerM;
       if (fj == 1.0 && fa == 1.0) {
         mid_mm = mm;
       } else {
@@ -224,8 +223,8 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
         worst = std::max(worst, mm);
       }
       sweep_rows += fmt::format("| {:g} | {:g} | {} | {} | {} [{}, {}] |\n", o.eskf.jerk_psd_m2_s5,
-                                o.eskf.angular_acceleration_psd_rad2_s3, fixed(e.translation_mean_m * kMm, 3),
-                                fixed(e.rotation_mean_rad * kDeg, 4), fixed(n.mean), fixed(n.bounds.lower), fixed(n.bounds.upper));
+                                o.eskf.angular_acceleration_psd_rad2_s3, fixed(e.translation_mean_m * units::kMmPerM, 3),
+                                fixed(e.rotation_mean_rad * units::kDegPerRad, 4), fixed(n.mean), fixed(n.bounds.lower), fixed(n.bounds.upper));
     }
   }
 

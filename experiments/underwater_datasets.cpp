@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "core/eval/statistics.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/offline_fusion.h"
@@ -19,8 +20,6 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
 
 struct PerImageErrors {
   Statistics translation_mm, rotation_deg;
@@ -37,8 +36,8 @@ PerImageErrors score(const fusion::FusionRun& run, const Trajectory& truth_at_im
     }
     ++out.valid;
     const PoseError e = pose_error(truth_at_images[i].pose, run.estimates[i].T_W_C);
-    t_mm.push_back(e.translation_m * kMm);
-    r_deg.push_back(e.rotation_rad * kDeg);
+    t_mm.push_back(e.translation_m * units::kMmPerM);
+    r_deg.push_back(e.rotation_rad * units::kDegPerRad);
   }
   out.translation_mm = compute_statistics(t_mm);
   out.rotation_deg = compute_statistics(r_deg);
@@ -55,7 +54,7 @@ std::string plot_trajectory(const ReproduceOptions& options, const std::string& 
     const Eigen::Vector3d p = d.truth_camera_at_images[i].pose.translation();
     const Eigen::Vector3d q = run.estimates[i].T_W_C.translation();
     fmt::format_to(std::back_inserter(text), "{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f}\n",
-                   run.estimates[i].t_s, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), (p - q).norm() * kMm);
+                   run.estimates[i].t_s, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), (p - q).norm() * units::kMmPerM);
   }
   io::write_file_atomically(csv, text);
   const std::string command = fmt::format(

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
 #include "core/eval/statistics.h"
 #include "core/geometry/look_at.h"
 #include "core/geometry/pose_ops.h"
@@ -23,8 +24,6 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
 // The point the views aim at, in B (m): the middle of the corner, as the hand-eye motion.
 const Eigen::Vector3d kAim_B(0.06, 0.06, 0.06);
 
@@ -107,10 +106,10 @@ nlohmann::json cell_json(const Cell& c) {
           {"detected", c.detected},
           {"detection_rate", c.views > 0 ? static_cast<double>(c.detected) / c.views : 0.0},
           {"skipped", c.skipped},
-          {"translation_mean_mm", m.mean * kMm},
-          {"translation_max_mm", m.max * kMm},
-          {"rotation_mean_deg", rad.mean * kDeg},
-          {"rotation_max_deg", rad.max * kDeg},
+          {"translation_mean_mm", m.mean * units::kMmPerM},
+          {"translation_max_mm", m.max * units::kMmPerM},
+          {"rotation_mean_deg", rad.mean * units::kDegPerRad},
+          {"rotation_max_deg", rad.max * units::kDegPerRad},
           {"corner_rms_mean_px", px.mean}};
 }
 
@@ -119,8 +118,8 @@ std::string cell_cells(const Cell& c) {
   const Statistics m = compute_statistics(c.m), rad = compute_statistics(c.rad), px = compute_statistics(c.px);
   if (c.detected == 0) return fmt::format("| {} | 0 % | - | - | - |", c.views);
   return fmt::format("| {} | {:.0f} % | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views,
-                     fixed(m.mean * kMm, 3), fixed(m.max * kMm, 3), fixed(rad.mean * kDeg, 4),
-                     fixed(rad.max * kDeg, 4), fixed(px.mean, 3));
+                     fixed(m.mean * units::kMmPerM, 3), fixed(m.max * units::kMmPerM, 3), fixed(rad.mean * units::kDegPerRad, 4),
+                     fixed(rad.max * units::kDegPerRad, 4), fixed(px.mean, 3));
 }
 
 /// A small sRGB copy of a view for the report (640 px wide).
@@ -166,7 +165,7 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
     for (const double angle : config.view_angles_deg) {
       progress(options, "V1", fmt::format("clear water, {:g} m, {:g} deg off the diagonal", distance, angle));
       Cell cell;
-      measure(clear_renderer, clear_detector, clear, views(clear, clear_scene, distance, angle / kDeg,
+      measure(clear_renderer, clear_detector, clear, views(clear, clear_scene, distance, angle / units::kDegPerRad,
                                                            config.views_per_cell, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
       nlohmann::json row = cell_json(cell);
@@ -196,7 +195,7 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
     for (const double distance : config.turbidity_distances_m) {
       progress(options, "V1", fmt::format("dyed water, scattering x{:g}, {:g} m", scale, distance));
       Cell cell;
-      measure(renderer, detector, turbid, views(turbid, scene, distance, 10.0 / kDeg, config.turbidity_views, rng),
+      measure(renderer, detector, turbid, views(turbid, scene, distance, 10.0 / units::kDegPerRad, config.turbidity_views, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
       nlohmann::json row = cell_json(cell);
       row["id"] = ++id;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "core/units.h"
 #include "core/eval/statistics.h"
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/combination.h"
@@ -18,15 +19,15 @@
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/handeye_experiment.h"
-#include "experiments/handeye_paper_values.h"
+#include "experiments/paper_values.h"
+#include "core/io/yaml_map.h"
+#include "sim/noise.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
 
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
 
 DatasetTruth truth_of(const sim::SimulatedDataset& d) {
   DatasetTruth truth;
@@ -171,17 +172,17 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
     row["images"] = r.vision.images;
     row["detected"] = r.vision.detected;
     row["skipped"] = r.vision.skipped;
-    row["target_in_camera_error_mean_mm"] = e_m.mean * kMm;
-    row["target_in_camera_error_max_mm"] = e_m.max * kMm;
-    row["target_in_camera_error_mean_deg"] = e_rad.mean * kDeg;
-    row["target_in_camera_error_max_deg"] = e_rad.max * kDeg;
+    row["target_in_camera_error_mean_mm"] = e_m.mean * units::kMmPerM;
+    row["target_in_camera_error_max_mm"] = e_m.max * units::kMmPerM;
+    row["target_in_camera_error_mean_deg"] = e_rad.mean * units::kDegPerRad;
+    row["target_in_camera_error_max_deg"] = e_rad.max * units::kDegPerRad;
     row["corner_error_rms_median_px"] = rms.median;
     row["rendered_samples"] = r.table.samples;
     row["oracle_samples"] = o.samples;
     std::string cells_mm, cells_deg;
     for (const char* stem : kStems) {
       for (const auto& [mode, table] : {std::pair{"oracle", &o}, std::pair{"rendered", &r.table}}) {
-        const double mm = value_m(*table, stem) * kMm, deg = value_rad(*table, stem) * kDeg;
+        const double mm = value_m(*table, stem) * units::kMmPerM, deg = value_rad(*table, stem) * units::kDegPerRad;
         row[fmt::format("{}_{}_mm", mode, stem)] = mm;
         row[fmt::format("{}_{}_deg", mode, stem)] = deg;
         sums[fmt::format("{}_{}_mm", mode, stem)] += mm / count;
@@ -190,10 +191,10 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
     }
     for (const auto& [mode, c] : {std::pair{"oracle", &chain_o}, std::pair{"rendered", &chain_r}}) {
       const std::pair<const char*, double> values[] = {
-          {"target_chain_mm", c->target_m * kMm},        {"target_chain_deg", c->target_rad * kDeg},
-          {"optical_vs_camera1_mm", c->optical_vs_m[0] * kMm}, {"optical_vs_camera1_deg", c->optical_vs_rad[0] * kDeg},
-          {"optical_vs_camera2_mm", c->optical_vs_m[1] * kMm}, {"optical_vs_camera2_deg", c->optical_vs_rad[1] * kDeg},
-          {"optical_vs_truth_mm", c->optical_truth_m * kMm},   {"optical_vs_truth_deg", c->optical_truth_rad * kDeg}};
+          {"target_chain_mm", c->target_m * units::kMmPerM},        {"target_chain_deg", c->target_rad * units::kDegPerRad},
+          {"optical_vs_camera1_mm", c->optical_vs_m[0] * units::kMmPerM}, {"optical_vs_camera1_deg", c->optical_vs_rad[0] * units::kDegPerRad},
+          {"optical_vs_camera2_mm", c->optical_vs_m[1] * units::kMmPerM}, {"optical_vs_camera2_deg", c->optical_vs_rad[1] * units::kDegPerRad},
+          {"optical_vs_truth_mm", c->optical_truth_m * units::kMmPerM},   {"optical_vs_truth_deg", c->optical_truth_rad * units::kDegPerRad}};
       for (const auto& [key, v] : values) {
         row[fmt::format("{}_{}", mode, key)] = v;
         sums[fmt::format("{}_{}", mode, key)] += v / count;
@@ -203,12 +204,12 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
     std::string skipped;
     for (const auto& [reason, n] : r.vision.skipped) skipped += fmt::format("{} {}; ", reason, n);
     detection_rows += fmt::format("| {} | {} | {} | {} | {} / {} | {} / {} | {} |\n", index, r.vision.images,
-                                  r.vision.detected, skipped.empty() ? "none" : skipped, fixed(e_m.mean * kMm, 3),
-                                  fixed(e_m.max * kMm, 3), fixed(e_rad.mean * kDeg, 4), fixed(e_rad.max * kDeg, 4),
+                                  r.vision.detected, skipped.empty() ? "none" : skipped, fixed(e_m.mean * units::kMmPerM, 3),
+                                  fixed(e_m.max * units::kMmPerM, 3), fixed(e_rad.mean * units::kDegPerRad, 4), fixed(e_rad.max * units::kDegPerRad, 4),
                                   fixed(rms.median, 3));
     const auto cell = [&](const char* stem, bool mm) {
-      const double a = mm ? value_m(o, stem) * kMm : value_rad(o, stem) * kDeg;
-      const double b = mm ? value_m(r.table, stem) * kMm : value_rad(r.table, stem) * kDeg;
+      const double a = mm ? value_m(o, stem) * units::kMmPerM : value_rad(o, stem) * units::kDegPerRad;
+      const double b = mm ? value_m(r.table, stem) * units::kMmPerM : value_rad(r.table, stem) * units::kDegPerRad;
       return fmt::format("{} / {}", fixed(a, mm ? 2 : 3), fixed(b, mm ? 2 : 3));
     };
     table_rows_mm += fmt::format("| {} | {} / {} | {} | {} | {} | {} | {} | {} | {} |\n", index, o.samples, r.table.samples,
@@ -220,10 +221,10 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
                                   cell("camera1_combined", false), cell("camera1_joint", false),
                                   cell("camera2_single", false), cell("camera2_combined", false));
     chain_rows += fmt::format("| {} | {} | {} / {} | {} / {} | {} / {} | {} / {} |\n", index, calibrated_on,
-                              fixed(chain_o.target_m * kMm), fixed(chain_r.target_m * kMm),
-                              fixed(chain_o.optical_vs_m[0] * kMm), fixed(chain_r.optical_vs_m[0] * kMm),
-                              fixed(chain_o.optical_vs_m[1] * kMm), fixed(chain_r.optical_vs_m[1] * kMm),
-                              fixed(chain_o.optical_truth_m * kMm), fixed(chain_r.optical_truth_m * kMm));
+                              fixed(chain_o.target_m * units::kMmPerM), fixed(chain_r.target_m * units::kMmPerM),
+                              fixed(chain_o.optical_vs_m[0] * units::kMmPerM), fixed(chain_r.optical_vs_m[0] * units::kMmPerM),
+                              fixed(chain_o.optical_vs_m[1] * units::kMmPerM), fixed(chain_r.optical_vs_m[1] * units::kMmPerM),
+                              fixed(chain_o.optical_truth_m * units::kMmPerM), fixed(chain_r.optical_truth_m * units::kMmPerM));
   }
 
   nlohmann::json paper_json;
@@ -234,8 +235,8 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
   for (const auto& [stem, column] : paper_columns) {
     double mm = 0, deg = 0;
     for (int i = 0; i < 5; ++i) {
-      mm += paper::kHandEyeSimMm[i].*column / 5.0;
-      deg += paper::kHandEyeSimDeg[i].*column / 5.0;
+      mm += paper::kSimHandEyeMm[i].*column / 5.0;
+      deg += paper::kSimHandEyeDeg[i].*column / 5.0;
     }
     for (const char* mode : {"oracle", "rendered"}) {
       paper_json[fmt::format("{}_{}_mm", mode, stem)] = mm;
@@ -258,6 +259,14 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
     all_rad.insert(all_rad.end(), r.vision.error_rad.begin(), r.vision.error_rad.end());
   }
   const Statistics all_e_m = compute_statistics(all_m), all_e_rad = compute_statistics(all_rad);
+  result.json["scenario"] = scenario_json(scenario);
+  result.json["render"] = {{"supersampling", render::make_render_scene(scenario).options.supersampling},
+                           {"sensor_noise_sigma", render::make_render_scene(scenario).options.sensor.noise_sigma}};
+  result.json["calibration"] = {{"set_count", configured.set_count}, {"set_size", configured.set_size}};
+  result.json["detection_mean"] = {{"translation_mean_mm", all_e_m.mean * units::kMmPerM},
+                                   {"translation_max_mm", all_e_m.max * units::kMmPerM},
+                                   {"rotation_mean_deg", all_e_rad.mean * units::kDegPerRad},
+                                   {"rotation_max_deg", all_e_rad.max * units::kDegPerRad}};
   std::string md;
   md += fmt::format(
       "Scenario `{}` beside `{}` (E2's oracle mode): the same {} datasets of {} s (seed {}, the same motion and "
@@ -320,28 +329,48 @@ ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
   }
   const double c_single_o = 0.5 * (mean("oracle_camera1_single_mm") + mean("oracle_camera2_single_mm"));
   const double c_single_r = 0.5 * (mean("rendered_camera1_single_mm") + mean("rendered_camera2_single_mm"));
+  // The oracle's T_C_B noise (paper_handeye.yaml's vision section) as a mean norm: E|x| of an
+  // isotropic 3-D Gaussian is 2 sqrt(2/pi) sigma.
+  io::YamlMap oracle_vision_map(oracle_scenario.vision.params, oracle_scenario.vision.file, oracle_scenario.vision.prefix);
+  const sim::GaussianPoseNoise oracle_vision = sim::read_gaussian_pose_noise(oracle_vision_map);
+  const double maxwell_mean = 2.0 * std::sqrt(2.0 / M_PI);
+  const double oracle_norm_mm = maxwell_mean * oracle_vision.translation_sigma_m * units::kMmPerM;
+  const double oracle_norm_deg = maxwell_mean * oracle_vision.rotation_sigma_rad * units::kDegPerRad;
+  Cited cite(result.json["cited"]);
+  result.json["oracle_vision_noise_mm"] = oracle_vision.translation_sigma_m * units::kMmPerM;
+  result.json["oracle_vision_noise_deg"] = oracle_vision.rotation_sigma_rad * units::kDegPerRad;
+  const double factor_oracle =
+      mean("oracle_camera1_combined_mm") > 0 ? mean("oracle_camera1_single_mm") / mean("oracle_camera1_combined_mm") : 0.0;
+  const double factor_rendered = mean("rendered_camera1_combined_mm") > 0
+                                     ? mean("rendered_camera1_single_mm") / mean("rendered_camera1_combined_mm")
+                                     : 0.0;
+  cite("combination_factor_oracle_c1", factor_oracle, 1);
+  cite("combination_factor_rendered_c1", factor_rendered, 1);
   md += fmt::format(
       "**Why the modes differ.** The detected T_C_B is off by {} mm / {} deg on average (max {} mm / {} deg), "
-      "about {:.0f} times less than the oracle's 1 mm / 0.1 deg per axis (mean norms 1.6 mm / 0.16 deg): at "
-      "0.4-0.8 m the 12 corners of three 10 cm markers, found to a few hundredths of a pixel on their edges, "
-      "fix the pose far better than the paper's assumed marker noise. The hand-eye errors then come mostly "
-      "from the tracker: a single calibration drops from {} mm (oracle) to {} mm (rendered) on eps_C, and the "
-      "combination ({:.1f}x oracle, {:.1f}x rendered on eps_C1) and the joint refinement keep their gain. "
-      "eps_TF is the same in both modes (to {} mm): X_1k and X_2k come from the same images, so the T_C_B "
-      "error cancels in T_C1_C2 = X_1k^-1 T_H1_H2 X_2k (E2's reading of the column) and eps_TF measures the "
-      "tracker alone, whose noise both modes share. The detected error is not Gaussian and not independent "
-      "between images: it depends on the view (distance and obliquity, see V1), which the smooth calibration "
-      "motion changes slowly, so neighbouring images share part of it; the oracle's noise is white. In E5's "
-      "chain the optical pose inherits the T_C_B error times the 0.4-0.8 m range in rotation, "
-      "so the optical-vs-truth column shows the same gain, while optical vs tracked stays dominated by the "
-      "tracked side (controller noise through the 0.9 m lever).\n\n",
-      fixed(all_e_m.mean * kMm, 3), fixed(all_e_rad.mean * kDeg, 4), fixed(all_e_m.max * kMm, 3),
-      fixed(all_e_rad.max * kDeg, 3), all_e_m.mean > 0 ? 1.6e-3 / all_e_m.mean : 0.0, fixed(c_single_o),
-      fixed(c_single_r),
-      mean("oracle_camera1_combined_mm") > 0 ? mean("oracle_camera1_single_mm") / mean("oracle_camera1_combined_mm") : 0.0,
-      mean("rendered_camera1_combined_mm") > 0 ? mean("rendered_camera1_single_mm") / mean("rendered_camera1_combined_mm")
-                                               : 0.0,
-      fixed(tf_difference_mm, 3));
+      "{} times {} the oracle's {:g} mm / {:g} deg per axis (mean norms {} mm / {} deg): the markers' corners, "
+      "found to hundredths of a pixel on their edges (the median corner error column), fix the pose {} the "
+      "paper's assumed marker noise. A single calibration goes from {} mm (oracle) to {} mm (rendered) on eps_C, "
+      "and the combination gains {:.1f}x (oracle) and {:.1f}x (rendered) on eps_C1. eps_TF differs between the "
+      "modes by at most {} mm on any dataset: X_1k and X_2k come from the same images, so the T_C_B error cancels "
+      "in T_C1_C2 = X_1k^-1 T_H1_H2 X_2k (E2's reading of the column) and eps_TF measures the tracker, whose noise "
+      "both modes share. The detected error is not Gaussian and not independent between images: it depends on the "
+      "view (distance and obliquity, see V1), which the smooth calibration motion changes slowly, so neighbouring "
+      "images share part of it; the oracle's noise is white. In E5's chain the optical pose inherits the T_C_B "
+      "error, its rotation times the range: optical vs truth goes from {} mm (oracle) to {} mm (rendered), optical "
+      "vs camera 1 from {} mm to {} mm, the rest being the tracked side (controller noise through the lever).\n\n",
+      fixed(all_e_m.mean * units::kMmPerM, 3), fixed(all_e_rad.mean * units::kDegPerRad, 4),
+      fixed(all_e_m.max * units::kMmPerM, 3), fixed(all_e_rad.max * units::kDegPerRad, 3),
+      cite("oracle_over_detected_translation", all_e_m.mean > 0 ? oracle_norm_mm / (all_e_m.mean * units::kMmPerM) : 0.0, 0),
+      all_e_m.mean * units::kMmPerM < oracle_norm_mm ? "below" : "above",
+      oracle_vision.translation_sigma_m * units::kMmPerM, oracle_vision.rotation_sigma_rad * units::kDegPerRad,
+      cite("oracle_norm_mm", oracle_norm_mm, 1), cite("oracle_norm_deg", oracle_norm_deg, 2),
+      all_e_m.mean * units::kMmPerM < oracle_norm_mm ? "better than" : "worse than", fixed(c_single_o),
+      fixed(c_single_r), factor_oracle, factor_rendered, cite("tf_mode_difference_mm", tf_difference_mm, 3),
+      fixed(mean("oracle_optical_vs_truth_mm")), fixed(mean("rendered_optical_vs_truth_mm")),
+      fixed(mean("oracle_optical_vs_camera1_mm")), fixed(mean("rendered_optical_vs_camera1_mm")));
+  result.json["cited"]["camera_single_oracle_mm"] = c_single_o;
+  result.json["cited"]["camera_single_rendered_mm"] = c_single_r;
   md += fmt::format("Commit {}.\n", git_commit());
   result.markdown = md;
   return result;

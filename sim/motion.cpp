@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "sim/motion.h"
 
 #include <fmt/format.h>
@@ -13,7 +14,7 @@
 namespace camstick::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 
 /// Uniform cubic B-spline through a control polygon; C2 everywhere. Periodic splines
 /// wrap the control points; open ones play the polygon forwards then backwards so that

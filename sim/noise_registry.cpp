@@ -3,6 +3,7 @@
 // "paper.rotation", so that switching profile keeps the white noise sample for sample.
 #include <cmath>
 
+#include "core/units.h"
 #include "core/geometry/se3.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
@@ -10,7 +11,7 @@
 namespace camstick::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 
 class NoNoise : public TrackerNoiseModel {
  public:

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "core/fusion/fusion_yaml.h"
 
 #include <cmath>
@@ -8,7 +9,7 @@
 namespace camstick::fusion {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "core/handeye/calibration_output.h"
 
 #include <fmt/format.h>
@@ -11,7 +12,7 @@
 namespace camstick::handeye {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRadToDeg = units::kDegPerRad;
 
 std::string method_text(const HandEyeCalibration& c) {
   std::string text = fmt::format("{}, {} sets of {} ({}), Ceres combination", c.options.solver,

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "core/handeye/degeneracy.h"
 
 #include <fmt/format.h>
@@ -10,7 +11,7 @@
 
 namespace camstick::handeye {
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRadToDeg = units::kDegPerRad;
 }
 
 MotionSummary summarize_motion(const PairSet& pairs, long sample_count) {

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "core/handeye/joint_refinement.h"
 
 #include <ceres/ceres.h>
@@ -15,7 +16,7 @@
 namespace camstick::handeye {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDegToRad = units::kRadPerDeg;
 using PoseManifold = ceres::ProductManifold<ceres::EuclideanManifold<3>, ceres::EigenQuaternionManifold>;
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
 

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "core/handeye/motion_pairs.h"
 
 #include <fmt/format.h>
@@ -11,7 +12,7 @@
 namespace camstick::handeye {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDegToRad = units::kRadPerDeg;
 
 void check_range(const char* field, double value, double min, double max) {
   if (!(value >= min && value <= max)) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/units.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
 #include "core/handeye/sample.h"
@@ -15,7 +16,7 @@
 
 namespace camstick::handeye::testing {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 
 enum class Motion { kThreeAxes, kOneAxis, kPureTranslation };
 
