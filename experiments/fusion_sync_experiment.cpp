@@ -14,6 +14,7 @@
 #include "core/sync/time_offset.h"
 #include "core/version.h"
 #include "experiments/common.h"
+#include "experiments/paper_values.h"
 #include "experiments/fusion_evaluation.h"
 #include "sim/motion.h"
 #include "sim/simulator.h"
@@ -23,8 +24,9 @@ namespace {
 
 // The paper: 56.8 mm/s, 7.7 Hz, 10 % of a frame interval -> 0.74 mm; a remaining offset
 // of a few ms -> at most 0.2 mm.
-constexpr double kPaperSpeedMmS = 56.8, kPaperFrameHz = 7.7, kPaperFraction = 0.1, kPaperErrorMm = 0.74,
-                 kPaperRemainingMm = 0.2;
+constexpr double kPaperSpeedMmS = paper::kMeanSpeedMmPerS, kPaperFrameHz = paper::kCameraRateHz,
+                 kPaperFraction = paper::kSyncOffsetFraction, kPaperErrorMm = paper::kSyncErrorMm,
+                 kPaperRemainingMm = paper::kResidualSyncErrorMm;
 // Offsets injected into the calibration recordings (s): none, a few ms either way, and the
 // paper's 10 % of a frame interval.
 constexpr double kInjected[] = {0.0, 0.002, 0.004, -0.003, kPaperFraction / kPaperFrameHz};
@@ -173,18 +175,26 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
                           {"offset_ms", kPaperFraction / kPaperFrameHz * units::kMsPerS},
                           {"remaining_position_error_max_mm", kPaperRemainingMm}};
 
+  result.json["scenario"] = scenario_json(square);
+  result.json["scenario_handeye"] = scenario_json(handeye);
+  result.json["offset_ms"] = offset_s * units::kMsPerS;
+  result.json["frame_interval_ms"] = interval_s * units::kMsPerS;
+  Cited cite(result.json["cited"]);
+  const sim::SimulatedDataset geometry = sim::simulate(square, 1);
+  const double lever_m = geometry.T_H1_C.translation().norm();
   std::string md;
   md += fmt::format(
-      "Part 1, scenario `{}`: an image stamp {} ms (10 % of the {:.1f} ms frame interval at {:g} Hz) after the true "
-      "exposure. `speed x offset` is the paper's calculation with the stick's mean speed; `displacement` is the "
-      "camera's true mean displacement over the offset from our simulated motion (the camera, 0.9 m below the "
+      "Part 1, scenario `{}`: an image stamp {} ms ({:g} % of the {:.1f} ms frame interval at {:g} Hz, the paper's "
+      "example in {}) after the true exposure. `speed x offset` is the paper's calculation with the stick's mean speed; `displacement` is the "
+      "camera's true mean displacement over the offset from our simulated motion (the camera, {} m from the "
       "controllers, also moves with the stick's rotations); `fused` is the mean error of {} at the image stamps "
       "against the true pose at the exposure, without the offset, with it, and with the stamps corrected by the "
       "offset estimated from a calibration recording (part 2, last row: {} ms).\n\n"
       "| dataset | stick speed (mm/s) | camera speed (mm/s) | speed x offset (mm) | displacement (mm) | "
       "displacement at 1 / 2 / 3 ms (mm) | fused, no offset (mm) | fused, offset (mm) | fused, corrected (mm) |\n"
       "|---|---|---|---|---|---|---|---|---|\n",
-      square.name, fixed(offset_s * units::kMsPerS, 2), interval_s * units::kMsPerS, square.rates.camera_hz, fusion::kBestFilter,
+      square.name, fixed(offset_s * units::kMsPerS, 2), 100.0 * kPaperFraction, interval_s * units::kMsPerS,
+      square.rates.camera_hz, paper::ref(paper::Section::kFilterAnalysis), cite("lever_m", lever_m, 1), fusion::kBestFilter,
       fixed(ten_percent_estimate_s * units::kMsPerS, 2));
   md += rows;
   md += fmt::format("| **mean** | {} | {} | paper: **{}** at {} mm/s | **{}** | paper: below {} for a few ms | | | |\n\n",
@@ -199,31 +209,36 @@ ExperimentResult run_fusion_sync(const ReproduceOptions& options) {
       "|---|---|---|---|---|---|---|---|\n",
       handeye.name);
   md += estimate_rows;
+  const double paper_product_mm = kPaperSpeedMmS * kPaperFraction / kPaperFrameHz;  // mm/s x s
+  const double stick_mm_s = sum_stick / count * units::kMmPerM;
+  const double e1 = datasets[0]["position_error_1ms_mm"].get<double>();
+  const double e3 = datasets[0]["position_error_3ms_mm"].get<double>();
   md += fmt::format(
       "\nRMS of error / std over the rows: {:.2f} (1 for a calibrated standard error).\n\n"
       "**Why ours and the paper's differ.**\n\n"
-      "- *The paper's 0.74 mm* is its mean stick speed times the offset (56.8 mm/s x 13.0 ms = 0.738 mm). Our stick "
-      "moves at the same speed by construction, so the same product gives the same number; the camera itself moves "
-      "at {} mm/s on average (the stick's rotations swing the camera 0.9 m below), and its true displacement over the "
-      "offset, {} mm, is what an offset costs. The error is systematic: it points along the motion, so it does not "
-      "average out over a dataset.\n"
+      "- *The paper's {} mm* is its mean stick speed times the offset ({} mm/s x {} ms = {} mm). Our stick moves at "
+      "{} mm/s on average ({} the paper's speed at one decimal), so the same product gives {} mm; the camera itself "
+      "moves at {} mm/s on average (the stick's rotations swing the camera on its {} m lever), and its true "
+      "displacement over the offset, {} mm, is what an offset costs. The error is systematic: it points along the "
+      "motion, so it does not average out over a dataset.\n"
       "- *Through the fusion* the offset adds to the filter's own error: {} mm instead of {} mm at the images "
-      "(dataset 1). Correcting the stamps by the estimated offset brings it back to {} mm.\n"
-      "- *The paper's 'a few ms, at most 0.2 mm'*: at our camera speed 1-3 ms give {} to {} mm (dataset 1), so the "
-      "paper's bound holds for up to about {:.0f} ms.\n"
+      "(dataset 1). Correcting the stamps by the estimated offset gives {} mm.\n"
+      "- *The paper's 'a few ms, at most {} mm'*: at our camera speed 1 ms and 3 ms give {} and {} mm (dataset 1), so "
+      "the paper's bound holds for up to about {} ms.\n"
       "- *Estimating the offset.* The paper checked synchronisation by looking at rotations and back-and-forth "
       "motions in front of the target. Aligning the camera's orientation from vision with the controller's from "
       "tracking, shifted in time, measures the offset directly: the rotation residual grows with the angular rate "
-      "(about 0.1 rad/s in the calibration motion) times the offset error, against the 0.1 deg vision noise per image, "
-      "so a 140 s recording at 7.7 Hz gives a standard error of about half a millisecond (the predicted column), "
-      "well below the paper's 'few ms'. The tracking is smoothed first (RTS, zero phase, so no timing bias): with the raw "
-      "250 Hz samples, the controller noise interpolated at the shifted stamps changes with the shift, which makes "
-      "the cost rough and moves its minimum by more than its curvature suggests.\n",
-      z_rms, fixed(sum_speed / count * units::kMmPerM, 1), fixed(sum_error / count * units::kMmPerM, 3),
+      "times the offset error, against the vision noise per image; the predicted column gives the standard error "
+      "this implies for each recording. The tracking is smoothed first (RTS, zero phase, so no timing bias): with the "
+      "raw samples, the controller noise interpolated at the shifted stamps changes with the shift, which makes the "
+      "cost rough.\n",
+      z_rms, fixed(kPaperErrorMm), fixed(kPaperSpeedMmS, 1), cite("paper_offset_ms", kPaperFraction / kPaperFrameHz * units::kMsPerS, 1),
+      cite("paper_product_mm", paper_product_mm, 3), fixed(stick_mm_s, 1), compared(stick_mm_s, kPaperSpeedMmS, 1),
+      cite("our_product_mm", stick_mm_s * offset_s, 3), fixed(sum_speed / count * units::kMmPerM, 1),
+      fixed(lever_m, 1), fixed(sum_error / count * units::kMmPerM, 3),
       fixed(datasets[0]["fused_with_offset_mm"].get<double>(), 3), fixed(datasets[0]["fused_no_offset_mm"].get<double>(), 3),
-      fixed(datasets[0]["fused_corrected_mm"].get<double>(), 3), fixed(datasets[0]["position_error_1ms_mm"].get<double>(), 3),
-      fixed(datasets[0]["position_error_3ms_mm"].get<double>(), 3),
-      kPaperRemainingMm / (datasets[0]["position_error_1ms_mm"].get<double>()));
+      fixed(datasets[0]["fused_corrected_mm"].get<double>(), 3), fixed(kPaperRemainingMm, 1), fixed(e1, 3), fixed(e3, 3),
+      cite("paper_bound_holds_up_to_ms", kPaperRemainingMm / e1, 0));
   result.markdown = md;
   return result;
 }

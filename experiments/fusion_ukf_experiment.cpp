@@ -13,6 +13,7 @@
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/fusion_evaluation.h"
+#include "experiments/paper_values.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -22,16 +23,16 @@ namespace {
 // constants of about 0.2 s apart, so the samples are independent).
 constexpr double kNeesBurnIn = 5.0, kNeesSpacing = 1.0;
 
-constexpr double kPaperSimMm = 2.44, kPaperSimDeg = 0.09;
-struct PaperRealRow {
-  double c1_mm, c2_mm, ukf_mm, c1_deg, c2_deg, ukf_deg;
-};
-// The paper's Table 5 (real system against the optically determined camera pose).
-constexpr PaperRealRow kPaperReal[5] = {{3.61, 5.49, 3.20, 0.32, 0.38, 0.32},
-                                        {3.83, 2.91, 2.01, 0.30, 0.39, 0.33},
-                                        {4.78, 2.63, 2.46, 0.23, 0.32, 0.22},
-                                        {5.28, 3.31, 2.40, 0.25, 0.30, 0.21},
-                                        {6.09, 3.61, 2.47, 0.25, 0.34, 0.23}};
+using paper::kSimUkfDeg;
+using paper::kSimUkfMm;
+
+/// JSON key of a filter name ("paper-ukf" -> "paper_ukf").
+std::string key_of(std::string name) {
+  for (char& c : name) {
+    if (c == '-') c = '_';
+  }
+  return name;
+}
 
 /// The paper's UKF with the process noise of our error-state filter: white angular
 /// acceleration on the angular velocity, white jerk on the acceleration, nothing on the
@@ -47,6 +48,7 @@ fusion::FusionOptions tuned_paper_ukf(fusion::FusionOptions options) {
 struct Row {
   std::string key, label;
   FusionErrors errors;
+  bool nees = false;  ///< a filter with a covariance: its NEES goes into the consistency table
 };
 
 nlohmann::json nees_json(const fusion::NeesSummary& n) {
@@ -76,7 +78,9 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
   nlohmann::json datasets = nlohmann::json::array();
   std::string mm_rows, deg_rows, nees_rows;
   std::map<std::string, double> sums;
-  long nees_within = 0;
+  std::map<std::string, std::string> unavailable;  // registered filters that could not run, and why
+  std::map<std::string, long> nees_within, nees_below;  // datasets with the NEES inside / below its bounds
+  std::vector<std::string> column_labels, column_keys, nees_labels;
   for (int index = 1; index <= scenario.dataset_count; ++index) {
     progress(options, "E4", fmt::format("dataset {}/{}", index, scenario.dataset_count));
     const sim::SimulatedDataset d = sim::simulate(scenario, index);
@@ -87,17 +91,42 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     const auto run = [&](const std::string& name, const fusion::FusionOptions& o, const std::vector<double>& q) {
       return fusion::fuse(stream, q, d.T_H1_C, d.T_H2_C, o, name);
     };
+    // Columns: the single controllers and the average first (they carry the closed forms),
+    // then every other registered filter in the registry's order, the paper's UKF with our
+    // process noise beside it, and the smoother after the best filter.
     std::vector<Row> rows;
-    rows.push_back({"controller1", "controller 1 alone", evaluate_run(run("controller1", fo, stamps), d.truth_camera)});
-    rows.push_back({"controller2", "controller 2 alone", evaluate_run(run("controller2", fo, stamps), d.truth_camera)});
-    rows.push_back({"average", "per-sample average", evaluate_run(run("average", fo, stamps), d.truth_camera)});
-    rows.push_back({"paper_ukf", "paper's UKF", evaluate_run(run("paper-ukf", fo, stamps), d.truth_camera)});
-    rows.push_back({"paper_ukf_tuned", "paper's UKF, our process noise",
-                    evaluate_run(run("paper-ukf", tuned, stamps), d.truth_camera)});
-    const fusion::FusionRun best_run = run(best, fo, stamps);
-    rows.push_back({"best_filter", best, evaluate_run(best_run, d.truth_camera)});
-    rows.push_back({"smoother", "RTS smoother over " + best,
-                    evaluate_run(fusion::smooth(stream, stamps, d.T_H1_C, d.T_H2_C, fo), d.truth_camera)});
+    for (const char* name : {"controller1", "controller2", "average"}) {
+      rows.push_back({name, name, evaluate_run(run(name, fo, stamps), d.truth_camera), false});
+    }
+    fusion::FusionRun best_run;
+    for (const std::string& name : fusion::filter_names()) {
+      if (name == "controller1" || name == "controller2" || name == "average") continue;
+      fusion::FusionRun filter_run;
+      try {
+        filter_run = run(name, fo, stamps);
+      } catch (const std::exception& e) {
+        // A registered filter this dataset cannot drive (e.g. one that needs IMU samples):
+        // named in the report, not dropped silently.
+        if (index == 1) unavailable[name] = e.what();
+        continue;
+      }
+      rows.push_back({key_of(name), name, evaluate_run(filter_run, d.truth_camera), true});
+      if (name == "paper-ukf") {
+        rows.push_back({"paper_ukf_tuned", "paper-ukf, our Q", evaluate_run(run("paper-ukf", tuned, stamps), d.truth_camera),
+                        true});
+      }
+      if (name == best) {
+        best_run = filter_run;
+        rows.push_back({"smoother", "RTS smoother over " + best,
+                        evaluate_run(fusion::smooth(stream, stamps, d.T_H1_C, d.T_H2_C, fo), d.truth_camera), true});
+      }
+    }
+    const auto row_of = [&](const std::string& key) -> const Row& {
+      for (const Row& r : rows) {
+        if (r.key == key) return r;
+      }
+      throw std::logic_error("E4: no column " + key);
+    };
     const FusionErrors best_images = evaluate_run(run(best, fo, image_stamps), d.truth_camera_at_images);
     const FusionErrors smoother_images =
         evaluate_run(fusion::smooth(stream, image_stamps, d.T_H1_C, d.T_H2_C, fo), d.truth_camera_at_images);
@@ -118,6 +147,19 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     row["duration_s"] = d.duration_s;
     row["samples"] = stamps.size();
     row["best_filter"] = best;
+    if (column_labels.empty()) {
+      for (size_t k = 2; k < rows.size(); ++k) {
+        column_labels.push_back(rows[k].label);
+        column_keys.push_back(rows[k].key);
+      }
+      for (const Row& r : rows) {
+        if (r.nees) nees_labels.push_back(r.label);
+      }
+    }
+    row["best_filter_mm"] = row_of(key_of(best)).errors.translation_mean_m * units::kMmPerM;
+    row["best_filter_deg"] = row_of(key_of(best)).errors.rotation_mean_rad * units::kDegPerRad;
+    sums["best_filter_mm"] += row["best_filter_mm"].get<double>();
+    sums["best_filter_deg"] += row["best_filter_deg"].get<double>();
     for (const Row& r : rows) {
       row[r.key + "_mm"] = r.errors.translation_mean_m * units::kMmPerM;
       row[r.key + "_deg"] = r.errors.rotation_mean_rad * units::kDegPerRad;
@@ -127,6 +169,8 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     }
     row["closed_form_controller1_mm"] = closed_mm(C1);
     row["closed_form_controller2_mm"] = closed_mm(C2);
+    sums["closed_form_controller1_mm"] += closed_mm(C1);
+    sums["closed_form_controller2_mm"] += closed_mm(C2);
     row["closed_form_average_mm"] = closed_mm(Ca);
     row["closed_form_weighted_average_mm"] = closed_mm(Cw);
     row["closed_form_weighted_average_deg"] = closed_deg(Cw);
@@ -142,20 +186,22 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
     row["images"] = image_stamps.size();
     row["best_filter_outliers"] = best_run.counters[fusion::Rejection::kOutlier];
     row["best_filter_rejected"] = best_run.counters.rejected_by_reason();
-    const std::vector<std::pair<std::string, const FusionErrors*>> nees_of = {
-        {"paper_ukf", &rows[3].errors}, {"best_filter", &rows[5].errors}, {"smoother", &rows[6].errors}};
     std::string nees_cells;
-    for (const auto& [key, errors] : nees_of) {
-      const fusion::NeesSummary n = fusion::summarize_nees(errors->t_s, errors->nees, kNeesBurnIn, kNeesSpacing);
-      row[key + "_nees"] = nees_json(n);
+    for (const Row& r : rows) {
+      if (!r.nees) continue;
+      const fusion::NeesSummary n = fusion::summarize_nees(r.errors.t_s, r.errors.nees, kNeesBurnIn, kNeesSpacing);
+      row[r.key + "_nees"] = nees_json(n);
+      if (r.key == key_of(best)) row["best_filter_nees"] = nees_json(n);
       nees_cells += fmt::format(" {} [{}, {}] {} | {} |", fixed(n.mean), fixed(n.bounds.lower), fixed(n.bounds.upper),
                                 n.within ? "in" : "**out**", fixed(n.fraction_below, 3));
-      if (key == "best_filter" && n.within) ++nees_within;
+      if (n.within) ++nees_within[r.key];
+      if (n.mean < n.bounds.lower) ++nees_below[r.key];
     }
     nees_rows += fmt::format("| {} |{}\n", index, nees_cells);
     datasets.push_back(row);
 
-    const PaperRealRow* paper = index <= 5 ? &kPaperReal[index - 1] : nullptr;
+    const paper::OpticalRow* paper_mm = index <= 5 ? &paper::kRealOpticalMm[index - 1] : nullptr;
+    const paper::OpticalRow* paper_deg = index <= 5 ? &paper::kRealOpticalDeg[index - 1] : nullptr;
     // Columns: each controller with its closed form, the average's closed form, then the
     // average and every filter (rows 2..), the best filter at the image stamps, the paper.
     const auto table_row = [&](bool mm) {
@@ -167,18 +213,17 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
                                      cf(C2), cf(Ca));
       for (size_t k = 2; k < rows.size(); ++k) line += fmt::format(" {} |", v(rows[k].errors));
       line += fmt::format(" {} | ", v(best_images));
-      if (!paper) return line + "— |\n";
-      return line + (mm ? fmt::format("{} / {} / {}", fixed(paper->c1_mm), fixed(paper->c2_mm), fixed(paper->ukf_mm))
-                        : fmt::format("{} / {} / {}", fixed(paper->c1_deg), fixed(paper->c2_deg), fixed(paper->ukf_deg))) +
-             " |\n";
+      if (!paper_mm) return line + "— |\n";
+      const paper::OpticalRow& p = mm ? *paper_mm : *paper_deg;
+      return line + fmt::format("{} / {} / {}", fixed(p.c1), fixed(p.c2), fixed(p.ukf)) + " |\n";
     };
     mm_rows += table_row(true);
     deg_rows += table_row(false);
 
     if (index == figure_dataset && options.figures) {
-      const FusionErrors& ukf = rows[3].errors;
-      const FusionErrors& eskf = rows[5].errors;
-      const FusionErrors& rts = rows[6].errors;
+      const FusionErrors& ukf = row_of("paper_ukf").errors;
+      const FusionErrors& eskf = row_of(key_of(best)).errors;
+      const FusionErrors& rts = row_of("smoother").errors;
       const size_t step = std::max<size_t>(1, static_cast<size_t>(std::lround(scenario.rates.tracking_hz / 25.0)));
       result.figures.push_back(plot_deviation_over_time(
           options.out_dir, fmt::format("e4_fusion_dataset{}.png", index),
@@ -204,8 +249,11 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
   nlohmann::json sweep = nlohmann::json::array();
   std::string sweep_rows;
   double mid_mm = 0.0, worst_low = 0.0, worst_high = 0.0;  // relative error growth off the middle
-  for (double fj : {0.1, 1.0, 10.0}) {
-    for (double fa : {0.1, 1.0, 10.0}) {
+  double low_nees_max = 0.0, high_nees_min = 1e300;       // NEES off the middle
+  fusion::NeesSummary mid_nees;
+  constexpr double kSweepFactor = 10.0;
+  for (double fj : {1.0 / kSweepFactor, 1.0, kSweepFactor}) {
+    for (double fa : {1.0 / kSweepFactor, 1.0, kSweepFactor}) {
       fusion::FusionOptions o = fo;
       o.eskf.jerk_psd_m2_s5 *= fj;
       o.eskf.angular_acceleration_psd_rad2_s3 *= fa;
@@ -218,9 +266,13 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
       const double mm = e.translation_mean_m * units::kMmPerM;
       if (fj == 1.0 && fa == 1.0) {
         mid_mm = mm;
+        mid_nees = n;
+      } else if (fj < 1.0 || fa < 1.0) {
+        worst_low = std::max(worst_low, mm);
+        low_nees_max = std::max(low_nees_max, n.mean);
       } else {
-        double& worst = fj < 1.0 || fa < 1.0 ? worst_low : worst_high;
-        worst = std::max(worst, mm);
+        worst_high = std::max(worst_high, mm);
+        high_nees_min = std::min(high_nees_min, n.mean);
       }
       sweep_rows += fmt::format("| {:g} | {:g} | {} | {} | {} [{}, {}] |\n", o.eskf.jerk_psd_m2_s5,
                                 o.eskf.angular_acceleration_psd_rad2_s3, fixed(e.translation_mean_m * units::kMmPerM, 3),
@@ -231,104 +283,187 @@ ExperimentResult run_fusion_ukf(const ReproduceOptions& options) {
   result.json["datasets"] = datasets;
   result.json["mean"] = mean;
   result.json["best_filter"] = best;
-  result.json["paper"] = {{"paper_ukf_mm", kPaperSimMm}, {"paper_ukf_deg", kPaperSimDeg}};
-  nlohmann::json paper_real = nlohmann::json::array();
-  for (int i = 0; i < 5; ++i) {
-    const PaperRealRow& p = kPaperReal[i];
-    paper_real.push_back({{"id", i + 1}, {"controller1_mm", p.c1_mm}, {"controller2_mm", p.c2_mm}, {"paper_ukf_mm", p.ukf_mm},
-                          {"controller1_deg", p.c1_deg}, {"controller2_deg", p.c2_deg}, {"paper_ukf_deg", p.ukf_deg}});
-  }
-  result.json["paper_real"] = paper_real;
+  result.json["filters"] = column_labels;
+  result.json["unavailable_filters"] = unavailable;
+  result.json["paper"] = {{"paper_ukf_mm", kSimUkfMm}, {"paper_ukf_deg", kSimUkfDeg}};
+  result.json["paper_real"] = paper::values_json()["real_optical_mm"]["rows"];
   result.json["process_noise_sweep"] = sweep;
-  result.json["nees_method"] = {{"burn_in_s", kNeesBurnIn}, {"spacing_s", kNeesSpacing}, {"probability", 0.95}};
+  result.json["process_noise_sweep_factor"] = kSweepFactor;
+  result.json["nees_method"] = {{"burn_in_s", kNeesBurnIn}, {"spacing_s", kNeesSpacing}, {"probability", 0.95},
+                                {"dof", 6}};
+  result.json["nees_within_datasets"] = nees_within;
+  result.json["nees_below_datasets"] = nees_below;
   result.json["options"] = {{"eskf_jerk_psd_m2_s5", fo.eskf.jerk_psd_m2_s5},
                             {"eskf_angular_acceleration_psd_rad2_s3", fo.eskf.angular_acceleration_psd_rad2_s3},
                             {"eskf_gate_probability", fo.eskf.gate_probability},
                             {"paper_ukf_alpha", fo.paper_ukf.alpha}, {"paper_ukf_beta", fo.paper_ukf.beta},
                             {"paper_ukf_kappa", fo.paper_ukf.kappa},
                             {"paper_ukf_process_noise_per_s", fo.paper_ukf.process_noise_per_s}};
+  result.json["scenario"] = scenario_json(scenario);
+  Cited cite(result.json["cited"]);
 
   const auto m = [&](const std::string& key) { return mean[key].get<double>(); };
+  const auto has = [&](const std::string& key) { return mean.contains(key); };
   std::string md;
   md += fmt::format(
       "Scenario `{}`: {} datasets of {} s, tracking at {:g} Hz, tracker noise `{}`; perfect hand-eye (the true "
       "X_1, X_2). Errors are means over every tracking stamp (the filters' outputs after both controllers' samples "
       "of that stamp) against the true camera pose; `at images` is the filter predicted to the image stamps, "
       "against the truth at the exposure. In brackets: the closed-form mean error of the raw measurement (its "
-      "covariance propagated through the lever arm, E|x| of that Gaussian). Paper: its simulated UKF (2.44 mm, "
-      "0.09 deg, a mean over datasets) and its real Table 5 (C1 / C2 / UKF against the optical camera pose).\n\n",
+      "covariance propagated through the lever arm, E|x| of that Gaussian). The filter columns are every filter "
+      "of core/fusion/filter_registry.h that this dataset can drive{}. Paper: its simulated UKF ({} mm, {} deg, a "
+      "mean over datasets, {}) and its real {} (C1 / C2 / UKF against the optical camera pose).\n\n",
       scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.rates.tracking_hz,
-      scenario.tracker_noise.kind);
-  const std::string header =
-      "| dataset | controller 1 (closed form) | controller 2 (closed form) | average closed form | average | paper's UKF | "
-      "paper's UKF, our Q | {} | RTS smoother | {} at images | paper real C1 / C2 / UKF |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  md += "Translation error (mm):\n\n" + fmt::format(fmt::runtime(header), best, best) + mm_rows;
-  md += fmt::format("| **mean** | {} | {} | | {} | **{}** | {} | **{}** | **{}** | | paper sim UKF: **{}** |\n\n",
-                    fixed(m("controller1_mm")), fixed(m("controller2_mm")), fixed(m("average_mm")), fixed(m("paper_ukf_mm")),
-                    fixed(m("paper_ukf_tuned_mm")), fixed(m("best_filter_mm")), fixed(m("smoother_mm")), fixed(kPaperSimMm));
-  md += "Rotation error (deg):\n\n" + fmt::format(fmt::runtime(header), best, best) + deg_rows;
-  md += fmt::format("| **mean** | {} | {} | | {} | **{}** | {} | **{}** | **{}** | | paper sim UKF: **{}** |\n\n",
-                    fixed(m("controller1_deg"), 3), fixed(m("controller2_deg"), 3), fixed(m("average_deg"), 3),
-                    fixed(m("paper_ukf_deg"), 3), fixed(m("paper_ukf_tuned_deg"), 3), fixed(m("best_filter_deg"), 3),
-                    fixed(m("smoother_deg"), 3), fixed(kPaperSimDeg));
+      scenario.tracker_noise.kind, [&] {
+        std::string text;
+        for (const auto& [name, why] : unavailable) text += fmt::format("; `{}` cannot: {}", name, why);
+        return text;
+      }(),
+      fixed(kSimUkfMm), fixed(kSimUkfDeg), paper::ref(paper::Section::kFilterAnalysis),
+      paper::ref(paper::Table::kRealOptical));
+  std::string header = "| dataset | controller 1 (closed form) | controller 2 (closed form) | average closed form |";
+  std::string rule = "|---|---|---|---|";
+  for (const std::string& label : column_labels) {
+    header += " " + label + " |";
+    rule += "---|";
+  }
+  header += fmt::format(" {} at images | paper real C1 / C2 / UKF |\n", best);
+  rule += "---|---|\n";
+  const auto mean_row = [&](bool mm) {
+    const std::string unit = mm ? "_mm" : "_deg";
+    const int decimals = mm ? 2 : 3;
+    std::string line = fmt::format("| **mean** | {} | {} | |", fixed(m("controller1" + unit), decimals),
+                                   fixed(m("controller2" + unit), decimals));
+    for (size_t k = 0; k < column_labels.size(); ++k) {
+      // the keys in column order: average, then the filters (see `rows`)
+      line += " " + fixed(m(column_keys[k] + unit), decimals) + " |";
+    }
+    return line + fmt::format(" | paper sim UKF: **{}** |\n\n", fixed(mm ? kSimUkfMm : kSimUkfDeg));
+  };
+  md += "Translation error (mm):\n\n" + header + rule + mm_rows + mean_row(true);
+  md += "Rotation error (deg):\n\n" + header + rule + deg_rows + mean_row(false);
+  std::string nees_header = "| dataset |", nees_rule = "|---|";
+  for (const std::string& label : nees_labels) {
+    nees_header += fmt::format(" {} NEES [bounds] | below 95 % |", label);
+    nees_rule += "---|---|";
+  }
   md += fmt::format(
       "Consistency: mean NEES of the 6-D pose error over samples {:g} s apart after a {:g} s burn-in, with the 95 % "
       "bounds of that mean for a consistent filter (chi-square(6 n) / n), and the fraction of all samples below the "
-      "95 % point of chi-square(6) (0.95 when consistent). {} of {} datasets have the {} NEES within its bounds.\n\n"
-      "| dataset | paper's UKF NEES [bounds] | below 95 % | {} NEES [bounds] | below 95 % | smoother NEES [bounds] | below 95 % |\n"
-      "|---|---|---|---|---|---|---|\n",
-      kNeesSpacing, kNeesBurnIn, nees_within, scenario.dataset_count, best, best);
-  md += nees_rows + "\n";
+      "95 % point of chi-square(6) (0.95 when consistent). {} of {} datasets have the {} NEES within its bounds.\n\n",
+      kNeesSpacing, kNeesBurnIn, nees_within[key_of(best)], scenario.dataset_count, best);
+  md += nees_header + "\n" + nees_rule + "\n" + nees_rows + "\n";
   md += fmt::format("Process-noise sweep of {} on dataset 1 (the scenario's values in the middle row):\n\n"
                     "| jerk PSD (m^2/s^5) | angular acceleration PSD (rad^2/s^3) | mm | deg | NEES [bounds] |\n"
                     "|---|---|---|---|---|\n", best);
   md += sweep_rows + "\n";
+
+  md += "**Why ours and the paper's differ, and what each filter shows.**\n\n";
+  // Single controllers: the lever and the rotation noise's swing of the camera.
+  const sim::SimulatedDataset geometry = sim::simulate(scenario, 1);
+  const double lever_m = geometry.T_H1_C.translation().norm();
+  const double sigma_rot_deg = fo.controller_noise.rotation_sigma_rad * units::kDegPerRad;
+  const double sigma_t_mm = fo.controller_noise.translation_sigma_m * units::kMmPerM;
+  const double single_mm = 0.5 * (m("controller1_mm") + m("controller2_mm"));
+  const double closed_single_mm = 0.5 * (m("closed_form_controller1_mm") + m("closed_form_controller2_mm"));
   md += fmt::format(
-      "**Why ours and the paper's differ, and what each filter shows.**\n\n"
-      "- *Single controllers.* The camera is 0.9 m below the controllers, so each controller's 0.1 deg rotation "
-      "noise moves the camera by about 1.6 mm per axis perpendicular to the lever arm, on top of its 1 mm "
-      "translation noise: {} mm mean error per controller, as the closed form predicts. This matches the paper's "
-      "simulated deviation between the two camera poses (3.53 mm, E3), which is about sqrt(2) times the single "
-      "error.\n"
-      "- *The paper's 2.44 mm.* It is only {:.0f} % below a single controller, worse than simply averaging the two "
-      "({} mm), while its 0.09 deg is below the average's {} deg: the paper's UKF smoothed the rotation over time but "
-      "did not fuse the positions as well as their average would. The paper states neither its process nor its "
-      "measurement noise. Our `paper-ukf` implements its state, motion model and sigma points as written, with the "
-      "defaults of ROS robot_localization's UKF (the common ROS UKF, whose 15-D state and alpha, beta, kappa the "
-      "paper's description matches) as the documented choice of process noise, and the lever-arm covariances: it "
-      "reaches {} mm / {} deg, close to the closed form of the information-weighted combination of the two "
-      "controllers ({} mm / {} deg), because that process noise (0.05 m^2/s on position) lets the state follow every "
-      "sample; a little of the past still gets in, hence slightly below.\n"
+      "- *Single controllers.* The camera is {} m from each controller, so each controller's {:g} deg rotation "
+      "noise moves the camera by {} mm per axis perpendicular to the lever arm, on top of its {:g} mm translation "
+      "noise: {} mm mean error per controller, the closed form {} mm. The paper's simulated deviation between the "
+      "two camera poses ({} mm, E3) is {}x that single error; two independent errors of that size give sqrt(2) = "
+      "{}x.\n",
+      cite("lever_m", lever_m), sigma_rot_deg, cite("rotation_swing_mm", fo.controller_noise.rotation_sigma_rad * lever_m * units::kMmPerM),
+      sigma_t_mm, cite("single_controller_mm", single_mm), cite("closed_form_single_controller_mm", closed_single_mm),
+      fixed(paper::kSimCamerasMeanMm), cite("paper_cameras_over_single", paper::kSimCamerasMeanMm / single_mm),
+      cite("sqrt2", std::sqrt(2.0)));
+  // The paper's UKF number against the simple estimators.
+  const double below_single = 100.0 * (1.0 - kSimUkfMm / single_mm);
+  const bool worse_than_average_mm = kSimUkfMm > m("average_mm");
+  const bool better_than_average_deg = kSimUkfDeg < m("average_deg");
+  md += fmt::format(
+      "- *The paper's {} mm / {} deg.* In translation it is {} % {} a single controller and {} simply averaging the "
+      "two ({} mm); in rotation it is {} the average's {} deg{}. The paper states neither its process nor its "
+      "measurement noise. Our `paper-ukf` implements its state, motion model and sigma points as written ({}), with "
+      "the defaults of ROS robot_localization's UKF as the documented choice of process noise ({:g} m^2/s on "
+      "position), and the lever-arm covariances: it reaches {} mm / {} deg, {} the closed form of the "
+      "information-weighted combination of the two controllers ({} mm / {} deg).\n",
+      fixed(kSimUkfMm), fixed(kSimUkfDeg), cite("paper_ukf_vs_single_percent", std::abs(below_single), 0),
+      below_single >= 0 ? "below" : "above", worse_than_average_mm ? "worse than" : "better than", fixed(m("average_mm")),
+      compared(kSimUkfDeg, m("average_deg"), 3), fixed(m("average_deg"), 3),
+      worse_than_average_mm && better_than_average_deg
+          ? ": the paper's UKF smoothed the rotation over time but did not fuse the positions as well as their "
+            "average would"
+          : "",
+      paper::ref(paper::Section::kUkf), fo.paper_ukf.process_noise_per_s[0], fixed(m("paper_ukf_mm")),
+      fixed(m("paper_ukf_deg"), 3), compared(m("paper_ukf_mm"), m("closed_form_weighted_average_mm"), 2),
+      fixed(m("closed_form_weighted_average_mm")), fixed(m("closed_form_weighted_average_deg"), 3));
+  if (has("rl_ukf_mm")) {
+    // Which simple estimator the robot_localization-driven UKF is nearest to: the cause of its number.
+    std::string nearest = "controller1";
+    for (const char* key : {"controller2", "average", "paper_ukf"}) {
+      if (std::abs(m(std::string(key) + "_mm") - m("rl_ukf_mm")) < std::abs(m(nearest + "_mm") - m("rl_ukf_mm"))) {
+        nearest = key;
+      }
+    }
+    const double rl_mm = m("rl_ukf_mm"), rl_deg = m("rl_ukf_deg");
+    const bool same_mm = fixed(rl_mm) == fixed(kSimUkfMm), same_deg = fixed(rl_deg) == fixed(kSimUkfDeg);
+    md += fmt::format(
+        "- *The paper's UKF as robot_localization ran it* (`rl-ukf`: two pose inputs per step, the first correction "
+        "after a predict reusing the predicted sigma points, the second overwriting the first) gives {} mm / {} deg "
+        "against the paper's {} mm / {} deg: {} in translation ({} %), {} in rotation ({} %). Its translation error "
+        "is nearest to that of `{}` ({} mm){}.\n",
+        fixed(rl_mm), fixed(rl_deg, 3), fixed(kSimUkfMm), fixed(kSimUkfDeg),
+        same_mm ? "equal to the printed digits" : compared(rl_mm, kSimUkfMm, 2),
+        cite("rl_ukf_vs_paper_percent_mm", 100.0 * (rl_mm / kSimUkfMm - 1.0), 0),
+        same_deg ? "equal to the printed digits" : compared(rl_deg, kSimUkfDeg, 2),
+        cite("rl_ukf_vs_paper_percent_deg", 100.0 * (rl_deg / kSimUkfDeg - 1.0), 0), nearest,
+        fixed(m(nearest + "_mm")),
+        nearest == "controller2" ? ": the second correction overwrites the first, so the estimate follows the second "
+                                   "controller and the first one's information is lost"
+                                 : "");
+  } else {
+    md += "- *The paper's UKF as robot_localization ran it* (`rl-ukf`) is not in this build's filter registry, so "
+          "this report cannot say whether it reproduces the paper's number.\n";
+  }
+  md += fmt::format(
       "- *Structure or tuning?* The same UKF with our filter's process noise (white jerk, white angular "
-      "acceleration) gives {} mm / {} deg, equal to {} ({} mm / {} deg): on this motion the orientation stays far from "
-      "the 180 deg singularity of the quaternion's vector part, and the measurement is linear in the UKF's state, "
-      "so both filters are the same Kalman filter. The gain over the paper is the process noise: a smooth, slow "
-      "motion (56.8 mm/s, rms jerk about 7 mm/s^3) is best followed by a model that lets the acceleration and the "
-      "angular velocity drift slowly, so that each estimate draws on many past samples ({:.1f}x below the "
-      "per-sample average). {} adds what a live filter needs (chi-square gating of outliers with the {:.4g} % point "
-      "of chi-square(6), consistent covariance, no singular orientation, less than half the cost per step: "
-      "bench/fusion_bench.cpp) and is our best causal filter, {:.1f}x better than the paper's 2.44 mm.\n"
-      "- *Process noise choice.* In the sweep, ten times less noise in either spectral density raises the error by "
-      "up to {:.0f} % and makes the filter overconfident (NEES far above 6: it lags where the motion turns); ten "
-      "times more raises it by up to {:.0f} % and makes it underconfident. The scenario's values are those for which "
-      "the NEES is consistent on dataset 1; the other datasets (other noise) test that choice.\n"
-      "- *Smoother.* The RTS smoother uses the samples after each stamp as well, {:.1f}x below the causal filter "
-      "({} mm / {} deg): the ground truth per image of a recording should be taken from it. Its NEES is below "
-      "6 (conservative) because the white-noise motion model is rougher than the real, smooth motion; the causal "
-      "filter's lag at the corners uses up that margin, the smoother has no lag.\n"
-      "- *At the image stamps* the causal filter predicts up to one tracking interval ahead; its error there ({} mm) "
-      "is that of the tracking stamps.\n"
-      "- *The real system* (the paper's Table 5: 2.51 mm, 0.26 deg against the optical camera pose) includes "
+      "acceleration) gives {} mm / {} deg, {} {} ({} mm / {} deg) at these digits. The gain over the paper is the "
+      "process noise: a model that lets the acceleration and the angular velocity drift slowly draws each estimate "
+      "from many past samples ({}x below the per-sample average). {} gates outliers at the {} % point of "
+      "chi-square(6) and is our best causal filter, {}x below the paper's {} mm.\n",
+      fixed(m("paper_ukf_tuned_mm"), 3), fixed(m("paper_ukf_tuned_deg"), 4),
+      fixed(m("paper_ukf_tuned_mm"), 3) == fixed(m("best_filter_mm"), 3) ? "equal to" : "against", best,
+      fixed(m("best_filter_mm"), 3), fixed(m("best_filter_deg"), 4),
+      cite("average_over_best", m("average_mm") / m("best_filter_mm"), 1), best,
+      cite("gate_percent", 100.0 * fo.eskf.gate_probability, 2), cite("paper_over_best", kSimUkfMm / m("best_filter_mm"), 1),
+      fixed(kSimUkfMm));
+  const bool mid_within = mid_nees.within;
+  md += fmt::format(
+      "- *Process noise choice.* In the sweep, {:g} times less noise in either spectral density raises the error by "
+      "up to {} % and the NEES up to {} (upper bound {}: {}); {:g} times more raises the error by up to {} % with a "
+      "NEES down to {} (lower bound {}: {}). The scenario's values give NEES {} on dataset 1, {} its bounds; the "
+      "other datasets (other noise) test that choice.\n",
+      kSweepFactor, cite("sweep_low_error_percent", 100.0 * (worst_low / mid_mm - 1.0), 0), fixed(low_nees_max),
+      fixed(mid_nees.bounds.upper), low_nees_max > mid_nees.bounds.upper ? "overconfident" : "not overconfident",
+      kSweepFactor, cite("sweep_high_error_percent", 100.0 * (worst_high / mid_mm - 1.0), 0), fixed(high_nees_min),
+      fixed(mid_nees.bounds.lower), high_nees_min < mid_nees.bounds.lower ? "underconfident" : "not underconfident",
+      fixed(mid_nees.mean), mid_within ? "within" : "outside");
+  md += fmt::format(
+      "- *Smoother.* The RTS smoother uses the samples after each stamp as well: {} mm / {} deg, {}x below the "
+      "causal filter; the ground truth per image of a recording should be taken from it. Its NEES is within its "
+      "bounds on {} and below them (conservative) on {} of {} datasets.\n",
+      fixed(m("smoother_mm"), 3), fixed(m("smoother_deg"), 4), cite("best_over_smoother", m("best_filter_mm") / m("smoother_mm"), 1),
+      nees_within["smoother"], nees_below["smoother"], scenario.dataset_count);
+  const double at_images_mm = datasets[0]["best_filter_at_images_mm"].get<double>();
+  const double at_stamps_mm = datasets[0]["best_filter_mm"].get<double>();
+  md += fmt::format(
+      "- *At the image stamps* the causal filter predicts up to one tracking interval ahead; its error there ({} mm, "
+      "dataset 1) is {} that at the tracking stamps ({} mm).\n",
+      fixed(at_images_mm, 3), compared(at_images_mm, at_stamps_mm, 3), fixed(at_stamps_mm, 3));
+  md += fmt::format(
+      "- *The real system* (the paper's {}: {} mm, {} deg for its UKF against the optical camera pose) includes "
       "hand-eye, vision and drift errors that a perfect-hand-eye simulation does not have.\n",
-      fixed(0.5 * (m("controller1_mm") + m("controller2_mm"))),
-      100.0 * (1.0 - kPaperSimMm / (0.5 * (m("controller1_mm") + m("controller2_mm")))), fixed(m("average_mm")),
-      fixed(m("average_deg"), 3), fixed(m("paper_ukf_mm")), fixed(m("paper_ukf_deg"), 3),
-      fixed(m("closed_form_weighted_average_mm")), fixed(m("closed_form_weighted_average_deg"), 3),
-      fixed(m("paper_ukf_tuned_mm"), 3), fixed(m("paper_ukf_tuned_deg"), 4), best, fixed(m("best_filter_mm"), 3),
-      fixed(m("best_filter_deg"), 4), m("average_mm") / m("best_filter_mm"), best, 100.0 * fo.eskf.gate_probability, kPaperSimMm / m("best_filter_mm"), 100.0 * (worst_low / mid_mm - 1.0),
-      100.0 * (worst_high / mid_mm - 1.0), m("best_filter_mm") / m("smoother_mm"), fixed(m("smoother_mm"), 3),
-      fixed(m("smoother_deg"), 4), fixed(datasets[0]["best_filter_at_images_mm"].get<double>(), 3));
+      paper::ref(paper::Table::kRealOptical), fixed(paper::kRealUkfMeanMm), fixed(paper::kRealUkfMeanDeg));
   if (!result.figures.empty()) md += fmt::format("\n![E4 dataset {}]({})\n", figure_dataset, result.figures.front());
   result.markdown = md;
   return result;

@@ -15,6 +15,8 @@
 #include "core/io/atomic_file.h"
 #include "core/version.h"
 #include "experiments/common.h"
+#include "experiments/paper_values.h"
+#include "sim/noise.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -108,21 +110,32 @@ ExperimentResult run_underwater(const ReproduceOptions& options) {
   }
   result.json["datasets"] = datasets;
   result.json["paper"] = nlohmann::json::object();  // the paper gives images, not errors, for these
-  std::string md =
-      "The paper's underwater datasets (Sec. 6.1): \"roughly 2000 images\" per illumination setting, along a "
+  result.json["scenario"] = scenario_json(square);
+  Cited cite(result.json["cited"]);
+  const auto tracker = sim::make_tracker_noise(square)->gaussian();
+  size_t worst = 0;
+  for (size_t k = 1; k < datasets.size(); ++k) {
+    if (datasets[k]["eskf_max_mm"].get<double>() > datasets[worst]["eskf_max_mm"].get<double>()) worst = k;
+  }
+  std::string md = fmt::format(
+      "The paper's underwater datasets ({}): \"roughly {} images\" per illumination setting, along a "
       "lawn-mower pattern and a free 3D scan, each image with a synchronized ground-truth pose. The paper "
       "reports no accuracy for them (there is no reference under water); here the simulator's truth scores "
       "the pose per image that camstick delivers: the error-state filter at each image stamp (causal, as "
       "live) and the RTS smoother (offline, the intended ground truth of a recording). Perfect hand-eye, the "
-      "fusion parameters of paper_square.yaml, tracker noise 1 mm / 0.1 deg per axis.\n\n"
-      "| scenario | images | duration [s] | eskf mean / max [mm] | eskf mean [deg] | smoother mean / max [mm] | smoother mean [deg] | invalid images |\n"
-      "|---|---|---|---|---|---|---|---|\n" + rows +
-      fmt::format("\nThe motions are our choices (the paper shows the lawn-mower trajectory in its Fig. 10a but "
-                  "gives no dimensions): see the scenario files. The errors are of the size of E4's on the square "
-                  "(same tracker, stick and mean speed); the lawn-mower's tight lane turns (0.05 m control spacing) "
-                  "carry the largest accelerations and so the largest errors. The smoother, using the future, "
-                  "divides the causal filter's mean error by {:.1f}.\n",
-                  smoothed_sum_mm > 0 ? causal_sum_mm / smoothed_sum_mm : 0.0);
+      "fusion parameters of paper_square.yaml, tracker noise {} per axis.\n\n",
+      paper::ref(paper::Section::kUnderwaterDatasets), paper::kUnderwaterImagesPerSetting,
+      tracker ? fmt::format("{:g} mm / {:g} deg", tracker->translation_sigma_m * units::kMmPerM,
+                            tracker->rotation_sigma_rad * units::kDegPerRad)
+              : std::string("`" + square.tracker_noise.kind + "`"));
+  md += "| scenario | images | duration [s] | eskf mean / max [mm] | eskf mean [deg] | smoother mean / max [mm] | smoother mean [deg] | invalid images |\n"
+        "|---|---|---|---|---|---|---|---|\n" + rows;
+  md += fmt::format("\nThe motions are our choices (the paper shows the lawn-mower trajectory in its {}a but "
+                    "gives no dimensions): see the scenario files. The causal filter's largest error is on `{}` "
+                    "({} mm). The smoother, using the future, divides the causal filter's mean error by {}.\n",
+                    paper::ref(paper::Figure::kUnderwaterExperiment), datasets[worst]["scenario"].get<std::string>(),
+                    fixed(datasets[worst]["eskf_max_mm"].get<double>()),
+                    cite("causal_over_smoother", smoothed_sum_mm > 0 ? causal_sum_mm / smoothed_sum_mm : 0.0, 1));
   for (const std::string& png : result.figures) md += fmt::format("\n![{}]({})\n", png, png);
   result.markdown = md;
   return result;

@@ -2,6 +2,9 @@
 // issue expects, and the paper's values beside ours.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/fusion/filter_registry.h"
 #include "experiments/experiment.h"
 #include "tests/support/temp_dir.h"
 
@@ -44,6 +47,16 @@ TEST(FusionUkfExperiment, ReportsEveryFilterAndTheBestBeatsThePaper) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / r.figures[0]));
   EXPECT_NE(r.markdown.find("paper sim UKF: **2.44**"), std::string::npos);
   EXPECT_EQ(r.json["process_noise_sweep"].size(), 9u);
+  // Every registered filter is a column, or is named as one this dataset cannot drive
+  // (so "rl-ukf" appears as soon as core/fusion registers it).
+  for (const std::string& name : fusion::filter_names()) {
+    std::string key = name;
+    std::replace(key.begin(), key.end(), '-', '_');
+    const bool column = r.json["datasets"][0].contains(key + "_mm");
+    const bool named = r.json["unavailable_filters"].contains(name);
+    EXPECT_TRUE(column || named) << name;
+    if (column) EXPECT_NE(r.markdown.find("| " + name + " |"), std::string::npos) << name;
+  }
 }
 
 }  // namespace
