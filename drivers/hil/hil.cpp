@@ -29,6 +29,8 @@
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
 #include "core/io/tum.h"
+#include "core/system/interrupt.h"
+#include "core/system/spawn.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/process.h"
 #include "sim/fault_injection.h"
@@ -372,6 +374,7 @@ HilReport run_hil(const HilOptions& options) {
       throw std::runtime_error("the node under test exited before it connected: " + read_text(out / "node.stderr"));
     }
     if (wall_now() > up_deadline) throw std::runtime_error("the node under test did not connect within 30 s");
+    system::throw_if_interrupted();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 
@@ -405,6 +408,7 @@ HilReport run_hil(const HilOptions& options) {
   for (const Event& e : events) {
     const double t = std::isfinite(e.t_s) ? e.t_s : 0.0;
     sleep_until_wall(play_start + t / options.rate_factor);
+    system::throw_if_interrupted();  // Ctrl-C: the guards stop the node and the roscore
     if (e.image) {
       sensor_msgs::CameraInfo info;
       info.header.stamp = stamp_at(images[e.index].t_s, origin_ns);
@@ -628,13 +632,16 @@ HilReport run_hil(const HilOptions& options) {
   report.passed = report.failures.empty();
 
   if (options.plot && !latencies.empty()) {
-    const int status = wait_process(
-        spawn_process({CAMSTICK_PYTHON, std::string(CAMSTICK_SOURCE_DIR) + "/drivers/hil/plot_latency.py",
-                       (out / "latency.csv").string(), (out / "latency.png").string(),
-                       fmt::format("camstick hil {}: {} s at 2 x {} Hz, rate factor {}", scenario.name, D,
-                                   scenario.rates.tracking_hz, options.rate_factor)},
-                      {}, {}, out / "plot.stderr"),
-        120.0);
+    system::SpawnOptions spawn;
+    spawn.stderr_file = out / "plot.stderr";
+    const system::SpawnResult plotted = system::run_process(
+        system::python_interpreter(CAMSTICK_PYTHON),
+        {std::string(CAMSTICK_SOURCE_DIR) + "/drivers/hil/plot_latency.py", (out / "latency.csv").string(),
+         (out / "latency.png").string(),
+         fmt::format("camstick hil {}: {} s at 2 x {} Hz, rate factor {}", scenario.name, D, scenario.rates.tracking_hz,
+                     options.rate_factor)},
+        spawn);
+    const int status = plotted.exited_ok() ? 0 : 1;
     if (status != 0) fail("the latency plot failed: " + read_text(out / "plot.stderr"));
   }
   return report;

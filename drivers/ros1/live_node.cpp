@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "core/system/interrupt.h"
 #include "core/io/calibration_file.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/live_fusion.h"
@@ -345,7 +346,7 @@ int LiveNode::run() {
   });
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   double next_diagnostics = start_wall_s_, next_hand_over = start_wall_s_ + config_.write_period_s;
-  while (ros::ok() && !master_lost) {
+  while (ros::ok() && !master_lost && !system::stop_requested()) {
     queue->callAvailable(ros::WallDuration(0.002));
     const double now = ros::WallTime::now().toSec();
     check_inputs(now);
@@ -385,7 +386,9 @@ int run_live_node(const NodeArguments& arguments) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   int argc = static_cast<int>(argv.size());
-  ros::init(argc, argv.data(), "camstick", ros::init_options::NoRosout);
+  // Ctrl-C and SIGTERM reach camstick's stop flag (core/system/interrupt.h), not roscpp's
+  // handler: one way to stop, polled by the loop, which then writes the outputs.
+  ros::init(argc, argv.data(), "camstick", ros::init_options::NoRosout | ros::init_options::NoSigintHandler);
   if (argc > 1) throw InputError(fmt::format("camstick node: argument '{}' is not a ROS remapping (expected name:=value)", argv[1]));
   if (!ros::master::check()) {
     throw std::runtime_error(fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));

@@ -19,7 +19,8 @@ struct NodeArguments {
   std::vector<std::string> ros_args;  ///< ROS remappings and special keys (`__name:=x`, `~calibration:=f`)
 };
 
-/// Runs the node until ROS shuts it down (Ctrl-C, rosnode kill): returns 0. Throws
+/// Runs the node until it is stopped (Ctrl-C or SIGTERM through camstick's stop flag,
+/// rosnode kill): writes the outputs and returns 0. Throws
 /// InputError for a bad configuration, std::runtime_error when the master is unreachable
 /// at start or goes away (after writing the outputs).
 int run_live_node(const NodeArguments& arguments);
