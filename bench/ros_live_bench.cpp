@@ -1,0 +1,72 @@
+// Live performance of the ROS node (issue 8): the hardware-in-the-loop loop at 2 x 250 Hz
+// in real time for CAMSTICK_ROS_BENCH_DURATION_S (default 600 s) on a roscore of its own,
+// counting dropped messages and the latency from a controller message's publication to
+// the fused pose's arrival. One iteration; the figures (report.md, report.json,
+// latency.png) go to CAMSTICK_ROS_BENCH_OUT (default results/ros_live of the source tree),
+// each stating the command and commit. Run:
+//   build/bench/camstick_bench --benchmark_filter=RosLive
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/io/atomic_file.h"
+#include "core/version.h"
+#include "drivers/hil/hil.h"
+
+namespace {
+
+double duration_from_environment() {
+  const char* text = std::getenv("CAMSTICK_ROS_BENCH_DURATION_S");
+  return text ? std::atof(text) : 600.0;
+}
+
+void RosLive2x250Hz(benchmark::State& state) {
+  const double duration_s = duration_from_environment();
+  const char* out_text = std::getenv("CAMSTICK_ROS_BENCH_OUT");
+  const std::filesystem::path results = out_text ? out_text : std::string(CAMSTICK_SOURCE_DIR) + "/results/ros_live";
+  std::random_device random;
+  const std::filesystem::path work =
+      std::filesystem::temp_directory_path() / ("camstick_ros_bench_" + std::to_string(random()));
+  camstick::drivers::HilOptions options;
+  options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
+  options.duration_s = duration_s;
+  options.outage = false;  // steady state: both controllers throughout
+  options.node_binary = CAMSTICK_BINARY;
+  options.out_dir = work;
+  options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  const std::string load_at_start = camstick::io::read_file("/proc/loadavg");
+  camstick::drivers::HilReport report;
+  for (auto _ : state) {
+    report = camstick::drivers::run_hil(options);
+    state.SetIterationTime(duration_s);
+  }
+  state.counters["dropped"] = static_cast<double>(report.dropped);
+  state.counters["fused_lost"] = static_cast<double>(report.fused_published - report.fused_recorded);
+  state.counters["latency_p50_ms"] = report.latency.p50_ms;
+  state.counters["latency_p99_ms"] = report.latency.p99_ms;
+  state.counters["latency_max_ms"] = report.latency.max_ms;
+  state.counters["equality_max_m"] = report.equality_max_translation_m;
+  const std::string command =
+      "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s)) +
+      " build/bench/camstick_bench --benchmark_filter=RosLive";
+  std::filesystem::create_directories(results);
+  std::string markdown = report.markdown(command, camstick::git_commit());
+  markdown += "\nMachine: the shared 2-core development machine (other developers' builds and tests running); "
+              "/proc/loadavg at the start: " + load_at_start + "/proc/loadavg at the end: " +
+              camstick::io::read_file("/proc/loadavg");
+  camstick::io::write_file_atomically(results / "report.md", markdown);
+  camstick::io::write_file_atomically(results / "report.json", report.json(command, camstick::git_commit()));
+  if (std::filesystem::exists(work / "latency.png")) {
+    std::filesystem::copy_file(work / "latency.png", results / "latency.png",
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(work, ignored);
+}
+
+}  // namespace
+
+BENCHMARK(RosLive2x250Hz)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
