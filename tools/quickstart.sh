@@ -20,7 +20,7 @@ packages=(
   libbullet-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
   nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
   libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-geometry-msgs-dev
-  libgeometry-msgs-dev libsensor-msgs-dev catkin ros-core python3-rostopic
+  libgeometry-msgs-dev libsensor-msgs-dev libdiagnostic-msgs-dev libtf2-msgs-dev catkin ros-core python3-rostopic
   python3-rosbag python3-geometry-msgs python3-sensor-msgs python3-tf2-msgs
   python3-matplotlib
 )
