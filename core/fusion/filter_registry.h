@@ -1,6 +1,6 @@
 #pragma once
 /// The filters by name, as `camstick fuse --filter NAME`, the experiments and the
-/// benchmarks ask for them: "paper-ukf" (the paper's UKF), "eskf" (the error-state
+/// benchmarks ask for them: "paper-ukf" (the paper's UKF), "rl-ukf" (that UKF as robot_localization ran it), "eskf" (the error-state
 /// filter on SO(3), the best causal one), "controller1", "controller2", "average".
 #include <memory>
 #include <string>

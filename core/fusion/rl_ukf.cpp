@@ -1,0 +1,165 @@
+#include "core/fusion/rl_ukf.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "core/geometry/so3.h"
+
+namespace camstick::fusion {
+namespace {
+
+/// The unit quaternion with vector part v (real part >= 0), v scaled back onto the unit
+/// sphere when an update pushed it outside (as paper-ukf does).
+Eigen::Quaterniond quaternion_of(const Eigen::Vector3d& v) {
+  const double n2 = v.squaredNorm();
+  if (n2 >= 1.0) {
+    const Eigen::Vector3d u = v / std::sqrt(n2);
+    return Eigen::Quaterniond(0.0, u.x(), u.y(), u.z());
+  }
+  return Eigen::Quaterniond(std::sqrt(1.0 - n2), v.x(), v.y(), v.z());
+}
+
+void recover_real_part(Eigen::Ref<Eigen::Vector3d> v) {
+  const double n2 = v.squaredNorm();
+  if (n2 > 1.0) v /= std::sqrt(n2);
+}
+
+/// The unscented correction of a measurement that stacks M / 6 observations of the
+/// first six state components, robot_localization's way: Pzz and Pxz from the given
+/// sigma points (centred on the current mean x), gain K = Pxz (Pzz + R)^-1, and the
+/// covariance update P -= K Pzz K^T, without R. Returns the squared Mahalanobis distance
+/// of the innovation, or a negative value when Pzz + R is not positive definite.
+template <int M>
+double correct_stacked(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, M>& R,
+                       const PaperUkf::SigmaPoints& X, const Eigen::Matrix<double, PaperUkf::kSigma, 1>& wm,
+                       const Eigen::Matrix<double, PaperUkf::kSigma, 1>& wc, PaperUkf::Vector15& x,
+                       PaperUkf::Matrix15& P) {
+  constexpr int kSigma = PaperUkf::kSigma;
+  Eigen::Matrix<double, M, kSigma> Z;
+  for (int block = 0; block < M / 6; ++block) Z.template middleRows<6>(6 * block) = X.template topRows<6>();
+  const Eigen::Matrix<double, M, 1> z_mean = Z * wm;
+  const Eigen::Matrix<double, M, kSigma> DZ = Z.colwise() - z_mean;
+  const PaperUkf::SigmaPoints DX = X.colwise() - x;
+  const Eigen::Matrix<double, M, M> Pzz = DZ * wc.asDiagonal() * DZ.transpose();
+  const Eigen::Matrix<double, PaperUkf::kN, M> Pxz = DX * wc.asDiagonal() * DZ.transpose();
+  const Eigen::Matrix<double, M, M> S = Pzz + R;
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  if (llt.info() != Eigen::Success) return -1.0;
+  const Eigen::Matrix<double, PaperUkf::kN, M> K = llt.solve(Pxz.transpose()).transpose();
+  const Eigen::Matrix<double, M, 1> innovation = z - z_mean;
+  x += K * innovation;
+  P -= K * Pzz * K.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  recover_real_part(x.template segment<3>(3));
+  return innovation.dot(llt.solve(innovation));
+}
+
+}  // namespace
+
+RlUkf::RlUkf(const FusionOptions& options)
+    : options_(options), model_(options), received_covariance_(controller_covariance(options.controller_noise)) {}
+
+void RlUkf::predict(double t_s) {
+  if (!initialized_) return;
+  const double dt = t_s - t_s_;
+  if (!(dt > 0.0)) return;
+  SigmaPoints X;
+  try {
+    X = model_.sigma_points(x_, P_);
+  } catch (const std::invalid_argument&) {
+    initialized_ = false;  // diverged: start again from the next measurement
+    return;
+  }
+  for (int i = 0; i < PaperUkf::kSigma; ++i) X.col(i) = PaperUkf::motion(X.col(i), dt);
+  x_.noalias() = X * model_.mean_weights();
+  const SigmaPoints D = X.colwise() - x_;
+  P_.noalias() = D * model_.covariance_weights().asDiagonal() * D.transpose();
+  P_.diagonal() += Eigen::Map<const Vector15>(options_.paper_ukf.process_noise_per_s.data()) * dt;
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  recover_real_part(x_.segment<3>(3));
+  // The propagated points, as they are: they carry the motion but not this step's noise.
+  X_ = X;
+  sigma_points_from_predict_ = true;
+  t_s_ = t_s;
+}
+
+UpdateOutcome RlUkf::update(const CameraMeasurement& z) {
+  Matrix6d J;
+  const Vector6d zv = PaperUkf::measurement_vector(z.T_W_C, &J);
+  const Matrix6d Rz = J * received_covariance_ * J.transpose();
+  if (!initialized_) {
+    x_.setZero();
+    x_.head<6>() = zv;
+    P_.setZero();
+    P_.topLeftCorner<6, 6>() = Rz;
+    const InitialSigma& s = options_.initial_sigma;
+    P_.block<3, 3>(6, 6).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
+    P_.block<3, 3>(9, 9).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
+    P_.block<3, 3>(12, 12).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+    t_s_ = z.t_s;
+    initialized_ = true;
+    sigma_points_from_predict_ = false;
+    return {UpdateOutcome::Status::kInitialized, 0.0};
+  }
+  if (!sigma_points_from_predict_) {
+    try {
+      X_ = model_.sigma_points(x_, P_);
+    } catch (const std::invalid_argument&) {
+      initialized_ = false;
+      return {UpdateOutcome::Status::kNotUsed, 0.0};
+    }
+  }
+  const double d2 = correct_stacked<6>(zv, Rz, X_, model_.mean_weights(), model_.covariance_weights(), x_, P_);
+  sigma_points_from_predict_ = false;
+  if (d2 < 0.0) return {UpdateOutcome::Status::kNotUsed, 0.0};
+  return {UpdateOutcome::Status::kAccepted, d2};
+}
+
+UpdateOutcome RlUkf::update_jointly(const std::vector<CameraMeasurement>& measurements) {
+  if (!initialized_) throw std::logic_error("rl-ukf: update_jointly before initialisation");
+  std::set<int> devices;
+  for (const CameraMeasurement& m : measurements) devices.insert(m.device);
+  if (measurements.size() != 2 || devices.size() != 2) {
+    throw std::invalid_argument("rl-ukf: update_jointly takes one measurement of each controller");
+  }
+  Eigen::Matrix<double, 12, 1> z;
+  Eigen::Matrix<double, 12, 12> R = Eigen::Matrix<double, 12, 12>::Zero();
+  for (int i = 0; i < 2; ++i) {
+    Matrix6d J;
+    z.segment<6>(6 * i) = PaperUkf::measurement_vector(measurements[i].T_W_C, &J);
+    R.block<6, 6>(6 * i, 6 * i) = J * received_covariance_ * J.transpose();
+  }
+  if (!sigma_points_from_predict_) X_ = model_.sigma_points(x_, P_);
+  const double d2 = correct_stacked<12>(z, R, X_, model_.mean_weights(), model_.covariance_weights(), x_, P_);
+  sigma_points_from_predict_ = false;
+  if (d2 < 0.0) return {UpdateOutcome::Status::kNotUsed, 0.0};
+  return {UpdateOutcome::Status::kAccepted, d2};
+}
+
+CameraEstimate RlUkf::estimate(double t_s) const {
+  RlUkf copy = *this;
+  copy.predict(t_s);
+  if (!copy.initialized_) {
+    CameraEstimate diverged;
+    diverged.t_s = t_s;
+    return diverged;
+  }
+  const Eigen::Quaterniond q = quaternion_of(copy.x_.segment<3>(3));
+  CameraEstimate e;
+  e.t_s = t_s;
+  e.T_W_C.linear() = q.toRotationMatrix();
+  e.T_W_C.translation() = copy.x_.head<3>();
+  // Back to body-frame [rho; phi]: rho = R^T dp, phi = 2 (w I + hat(v))^-1 dv.
+  Matrix6d J = Matrix6d::Zero();
+  J.topLeftCorner<3, 3>() = e.T_W_C.linear().transpose();
+  J.bottomRightCorner<3, 3>() = 2.0 * (q.w() * Eigen::Matrix3d::Identity() + so3::hat(q.vec())).inverse();
+  e.covariance = J * copy.P_.topLeftCorner<6, 6>() * J.transpose();
+  e.valid = true;
+  e.status = CameraEstimate::Status::kValid;
+  return e;
+}
+
+}  // namespace camstick::fusion
