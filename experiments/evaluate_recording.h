@@ -1,0 +1,93 @@
+#pragma once
+/// `camstick evaluate`: the paper's real-data analysis on any recording, no truth needed.
+///   Rigidity (the paper's Table 2): T_H1_H2 = T_W_H1^-1 T_W_H2 at every controller-1
+///     stamp; mean, max deviation and std of its distance (m) and angle (rad).
+///   Camera agreement (Table 4): T_C1_C2 of the camera poses through X_1 and X_2 of the
+///     calibration file.
+///   Optical against tracked (Table 5): at every image with a T_C_B (vision/
+///     target_in_camera.tum) the optical camera pose T_W_B T_C_B^-1, with T_W_B from the
+///     calibration file, against T_W_Hk X_k of each controller (interpolated at the
+///     image stamp, as the calibration samples are) and against the fused pose of a
+///     filter (default: the best causal one).
+/// With truth (a simulated dataset) it adds the errors of the tracked, fused and optical
+/// camera poses against the true camera pose at the images. The same core functions as
+/// the experiments E1 (rigidity), E3 (camera agreement) and E5 (optical vs tracked).
+/// Lengths in m, angles in rad, times in s; the report converts to mm and deg.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/eval/rigidity.h"
+#include "core/eval/statistics.h"
+#include "core/fusion/options.h"
+#include "core/handeye/camera_agreement.h"
+#include "core/handeye/sample.h"
+#include "core/io/calibration_file.h"
+#include "core/io/dataset.h"
+
+namespace camstick::experiments {
+
+/// Errors of one camera-pose source against a reference, per compared pose.
+struct PoseErrorSeries {
+  std::vector<double> t_s;            ///< stamps (s)
+  std::vector<double> translation_m;  ///< |t_est - t_ref| (m)
+  std::vector<double> rotation_rad;   ///< angle of R_ref^T R_est (rad)
+  Statistics translation, rotation;   ///< of the two series
+  void add(double t_s, double translation_m, double rotation_rad);
+  void finish();  ///< computes the statistics
+};
+
+struct EvaluateSettings {
+  std::string filter;  ///< fused column's filter (filter_registry.h); empty = the best causal one
+  /// Largest gap between the neighbours of a looked-up controller pose for the rigidity
+  /// analysis (s); 0 = 1.5 tracking periods (the dataset's tracking_hz), as E1 uses.
+  double rigidity_max_gap_s = 0.0;
+};
+
+struct RecordingEvaluation {
+  std::string dataset;  ///< directory evaluated
+  std::string filter;   ///< fused column's filter
+  // Table 2
+  RigiditySeries rigidity_series;
+  RigidityStatistics rigidity;
+  // Table 4
+  handeye::CameraAgreement agreement;
+  // Table 5: optical T_W_B T_C_B^-1 against controller 1, controller 2 and fused.
+  handeye::SampleSet samples;  ///< the images compared (and those rejected, by reason)
+  PoseErrorSeries optical_vs_camera[2];
+  PoseErrorSeries optical_vs_fused;
+  long fused_invalid_at_images = 0;  ///< samples where the fused pose was not valid
+  std::map<std::string, long> fusion_rejected;  ///< samples the fusion refused, by reason
+  bool has_target_pose = false;  ///< the calibration file holds T_W_B (else no Table 5)
+  // With truth: errors against the true camera pose at the compared images.
+  bool has_truth = false;
+  PoseErrorSeries truth_vs_camera[2], truth_vs_fused, truth_vs_optical;
+  /// The fused trajectory at every tracking stamp (valid estimates) against the truth.
+  PoseErrorSeries truth_vs_fused_tracking;
+};
+
+/// Evaluates `dataset` with `calibration`; `fusion` and `sample_options` are the fusion
+/// and calibration-sample options (those of the dataset's scenario for a simulated one).
+RecordingEvaluation evaluate_recording(const Dataset& dataset, const CalibrationFile& calibration,
+                                       const fusion::FusionOptions& fusion, const handeye::SampleOptions& sample_options,
+                                       const EvaluateSettings& settings);
+
+/// The fusion options of the `fusion:` section of the scenario embedded in dataset.yaml,
+/// or the defaults (InputError naming dataset.yaml on a bad section).
+fusion::FusionOptions dataset_fusion_options(const Dataset& dataset);
+
+/// The JSON summary (mm and deg, keys with unit suffixes).
+std::string evaluation_json(const RecordingEvaluation& evaluation);
+/// The Markdown summary, naming the figures it shows.
+std::string evaluation_markdown(const RecordingEvaluation& evaluation, const std::vector<std::string>& figures,
+                                const std::string& command_line);
+
+/// Writes evaluation.md, evaluation.json and (when `figures`) the deviation-over-time
+/// figures with their CSV data into `out_dir` as one set: everything goes to a sibling
+/// temporary directory first, which then replaces out_dir.
+void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvaluation& evaluation, bool figures,
+                      const std::string& command_line);
+
+}  // namespace camstick::experiments

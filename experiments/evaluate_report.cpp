@@ -1,0 +1,170 @@
+// The report of `camstick evaluate`: JSON and Markdown summaries of a RecordingEvaluation
+// and the deviation-over-time figures, written as one set.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "core/io/atomic_file.h"
+#include "core/version.h"
+#include "experiments/common.h"
+#include "experiments/evaluate_recording.h"
+
+namespace camstick::experiments {
+namespace {
+
+constexpr double kMm = 1000.0;
+constexpr double kDeg = 180.0 / M_PI;
+
+nlohmann::json statistics_json(const Statistics& s, double scale, const std::string& unit) {
+  return {{"count", s.count},
+          {"mean_" + unit, s.mean * scale},
+          {"max_" + unit, s.max * scale},
+          {"max_dev_" + unit, s.max_deviation * scale},
+          {"std_" + unit, s.std * scale},
+          {"rms_" + unit, s.rmse * scale}};
+}
+
+nlohmann::json pose_errors_json(const PoseErrorSeries& e) {
+  return {{"translation", statistics_json(e.translation, kMm, "mm")},
+          {"rotation", statistics_json(e.rotation, kDeg, "deg")}};
+}
+
+std::string error_row(const std::string& name, const PoseErrorSeries& e) {
+  if (e.translation.count == 0) return fmt::format("| {} | 0 | - | - | - | - |\n", name);
+  return fmt::format("| {} | {} | {} | {} | {} | {} |\n", name, e.translation.count, fixed(e.translation.mean * kMm),
+                     fixed(e.translation.std * kMm), fixed(e.rotation.mean * kDeg, 3), fixed(e.rotation.std * kDeg, 3));
+}
+
+TimeSeries error_series(const std::string& label, const PoseErrorSeries& e, bool translation) {
+  TimeSeries s{label, e.t_s, {}};
+  for (double v : translation ? e.translation_m : e.rotation_rad) s.values.push_back(v * (translation ? kMm : kDeg));
+  return s;
+}
+
+}  // namespace
+
+std::string evaluation_json(const RecordingEvaluation& r) {
+  nlohmann::json j;
+  j["dataset"] = r.dataset;
+  j["commit"] = git_commit();
+  j["filter"] = r.filter;
+  j["rigidity"] = {{"distance", statistics_json(r.rigidity.distance_m, kMm, "mm")},
+                   {"angle", statistics_json(r.rigidity.angle_rad, kDeg, "deg")},
+                   {"rejected", r.rigidity_series.rejected}};
+  j["camera_agreement"] = {{"translation", statistics_json(r.agreement.translation, kMm, "mm")},
+                           {"rotation", statistics_json(r.agreement.rotation, kDeg, "deg")},
+                           {"unmatched", r.agreement.unmatched}};
+  j["images"] = {{"compared", r.samples.samples.size()}, {"rejected", r.samples.rejected}};
+  if (r.has_target_pose) {
+    j["optical_vs_camera1"] = pose_errors_json(r.optical_vs_camera[0]);
+    j["optical_vs_camera2"] = pose_errors_json(r.optical_vs_camera[1]);
+    j["optical_vs_fused"] = pose_errors_json(r.optical_vs_fused);
+  }
+  j["fused_invalid_at_images"] = r.fused_invalid_at_images;
+  j["fusion_rejected"] = r.fusion_rejected;
+  if (r.has_truth) {
+    j["truth"] = {{"camera1", pose_errors_json(r.truth_vs_camera[0])},
+                  {"camera2", pose_errors_json(r.truth_vs_camera[1])},
+                  {"fused", pose_errors_json(r.truth_vs_fused)},
+                  {"fused_at_tracking", pose_errors_json(r.truth_vs_fused_tracking)}};
+    if (r.has_target_pose) j["truth"]["optical"] = pose_errors_json(r.truth_vs_optical);
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<std::string>& figures,
+                                const std::string& command_line) {
+  std::string md = fmt::format("# Evaluation of {}\n\nMade by `{}` at commit {}; fused column: filter `{}`.\n\n",
+                               r.dataset, command_line, git_commit(), r.filter);
+  const RigidityStatistics& g = r.rigidity;
+  md += "## Rigidity of the two controllers (the paper's Table 2)\n\n";
+  md += "| samples | distance mean [mm] | max dev [mm] | std [mm] | angle mean [deg] | max dev [deg] | std [deg] |\n"
+        "|---|---|---|---|---|---|---|\n";
+  md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n\n", g.distance_m.count, fixed(g.distance_m.mean * kMm),
+                    fixed(g.distance_m.max_deviation * kMm), fixed(g.distance_m.std * kMm),
+                    fixed(g.angle_rad.mean * kDeg), fixed(g.angle_rad.max_deviation * kDeg, 3),
+                    fixed(g.angle_rad.std * kDeg, 3));
+  long rigidity_rejected = 0;
+  for (const auto& [reason, n] : r.rigidity_series.rejected) rigidity_rejected += n;
+  md += fmt::format("Controller-1 samples without a controller-2 partner: {}.\n\n", rigidity_rejected);
+  const handeye::CameraAgreement& a = r.agreement;
+  md += "## Camera-to-camera agreement through both calibrations (the paper's Table 4)\n\n";
+  md += "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n\n", a.translation.count,
+                    fixed(a.translation.mean * kMm), fixed(a.translation.max * kMm),
+                    fixed(a.translation.max_deviation * kMm), fixed(a.translation.std * kMm),
+                    fixed(a.rotation.mean * kDeg, 3), fixed(a.rotation.max * kDeg, 3),
+                    fixed(a.rotation.max_deviation * kDeg, 3), fixed(a.rotation.std * kDeg, 3));
+  md += fmt::format("Controller-1 stamps without controller 2: {}.\n\n", a.unmatched);
+  md += "## Tracked against optical camera pose (the paper's Table 5)\n\n";
+  long images_rejected = 0;
+  for (const auto& [reason, n] : r.samples.rejected) images_rejected += n;
+  md += fmt::format("Images compared: {}; images without a usable sample: {}", r.samples.samples.size(),
+                    images_rejected);
+  for (const auto& [reason, n] : r.samples.rejected) md += fmt::format(", {} {}", reason, n);
+  md += fmt::format("; images where the fused pose was not valid: {}.\n\n", r.fused_invalid_at_images);
+  if (r.has_target_pose) {
+    md += "| against the optical pose | images | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
+    md += error_row("controller 1", r.optical_vs_camera[0]);
+    md += error_row("controller 2", r.optical_vs_camera[1]);
+    md += error_row("fused (" + r.filter + ")", r.optical_vs_fused);
+    md += "\n";
+  } else {
+    md += "The calibration file holds no T_W_B: no optical camera pose to compare with.\n\n";
+  }
+  if (r.has_truth) {
+    md += "## Against the truth (simulated dataset)\n\n";
+    md += "| against the true camera pose | poses | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
+    md += error_row("controller 1, at the images", r.truth_vs_camera[0]);
+    md += error_row("controller 2, at the images", r.truth_vs_camera[1]);
+    md += error_row("fused, at the images", r.truth_vs_fused);
+    md += error_row("fused, at every tracking stamp", r.truth_vs_fused_tracking);
+    if (r.has_target_pose) md += error_row("optical, at the images", r.truth_vs_optical);
+    md += "\n";
+  }
+  for (const std::string& f : figures) md += fmt::format("![{}]({})\n\n", f, f);
+  return md;
+}
+
+void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvaluation& r, bool figures,
+                      const std::string& command_line) {
+  namespace fs = std::filesystem;
+  const fs::path target = fs::absolute(out_dir).lexically_normal();
+  const fs::path parent = target.parent_path();
+  fs::create_directories(parent);
+  const fs::path staging = parent / (target.filename().string() + ".partial");
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+  std::vector<std::string> pngs;
+  if (figures) {
+    pngs.push_back(plot_deviation_over_time(
+        staging, "rigidity.png", "controller-to-controller transform (Table 2)",
+        {deviation_series("distance deviation [mm]", r.rigidity_series.t_s, r.rigidity_series.distance_m, kMm),
+         deviation_series("angle deviation [deg]", r.rigidity_series.t_s, r.rigidity_series.angle_rad, kDeg)}));
+    pngs.push_back(plot_deviation_over_time(
+        staging, "camera_agreement.png", "camera through controller 1 vs controller 2 (Table 4)",
+        {deviation_series("translation deviation [mm]", r.agreement.t_s, r.agreement.translation_m, kMm),
+         deviation_series("rotation deviation [deg]", r.agreement.t_s, r.agreement.rotation_rad, kDeg)}));
+    if (r.has_target_pose && r.optical_vs_camera[0].translation.count > 1) {
+      pngs.push_back(plot_deviation_over_time(
+          staging, "optical_vs_tracked.png", "tracked against optical camera pose (Table 5)",
+          {error_series("controller 1 [mm]", r.optical_vs_camera[0], true),
+           error_series("controller 2 [mm]", r.optical_vs_camera[1], true),
+           error_series("fused [mm]", r.optical_vs_fused, true)}));
+    }
+  }
+  io::write_file_atomically(staging / "evaluation.json", evaluation_json(r));
+  io::write_file_atomically(staging / "evaluation.md", evaluation_markdown(r, pngs, command_line));
+  // The set replaces the previous one in two renames; a crash in between leaves the new
+  // set complete under the .partial name and the old one under .previous.
+  const fs::path previous = parent / (target.filename().string() + ".previous");
+  fs::remove_all(previous);
+  if (fs::exists(target)) fs::rename(target, previous);
+  fs::rename(staging, target);
+  fs::remove_all(previous);
+}
+
+}  // namespace camstick::experiments
