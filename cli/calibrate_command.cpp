@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "cli/set_option.h"
 #include "core/errors.h"
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/calibrate_dataset.h"
@@ -12,6 +13,7 @@
 #include "core/handeye/options.h"
 #include "core/handeye/solver.h"
 #include "core/io/yaml_map.h"
+#include "sim/scenario_overrides.h"
 
 namespace camstick::cli {
 namespace {
@@ -29,11 +31,36 @@ struct CalibrateArgs {
   double min_pair_rotation_deg = -1.0;
   bool no_joint = false;
   std::string robust_loss;
+  std::vector<std::string> overrides;
 };
+
+/// The `calibration:` section of the dataset's embedded scenario (null when it has none).
+YAML::Node embedded_calibration(const Dataset& dataset) {
+  try {
+    const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
+    if (!metadata.IsMap() || !metadata["scenario"] || !metadata["scenario"].IsScalar()) return {};
+    const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
+    return scenario.IsMap() ? scenario["calibration"] : YAML::Node();
+  } catch (const YAML::Exception& e) {
+    throw InputError((dataset.directory / "dataset.yaml").string() + ": not valid YAML (" + e.what() + ")");
+  }
+}
 
 handeye::CalibrationOptions options_from(const CalibrateArgs& args, const Dataset& dataset) {
   handeye::CalibrationOptions o;
-  if (!args.scenario.empty()) {
+  const std::vector<sim::Override> overrides = sim::parse_overrides(args.overrides);
+  if (!overrides.empty()) {
+    // --set changes the section the options come from, then the strict reader checks it.
+    const std::string source =
+        args.scenario.empty() ? (dataset.directory / "dataset.yaml").string() + " (embedded scenario)" : args.scenario;
+    const YAML::Node section =
+        args.scenario.empty() ? embedded_calibration(dataset)
+                              : (io::YamlMap::load_file(args.scenario).has("calibration")
+                                     ? io::YamlMap::load_file(args.scenario).raw("calibration")
+                                     : YAML::Node());
+    const std::string name = sim::overridden_source_name(source, overrides);
+    o = handeye::read_calibration_options(sim::overridden_section(section, "calibration", overrides, name), name);
+  } else if (!args.scenario.empty()) {
     io::YamlMap scenario = io::YamlMap::load_file(args.scenario);
     o = handeye::read_calibration_options(scenario.has("calibration") ? scenario.raw("calibration") : YAML::Node(),
                                           args.scenario);
@@ -97,6 +124,7 @@ void setup_calibrate(CLI::App& app) {
   sub->add_flag("--no-joint", args->no_joint, "Skip the joint refinement (write the combination)");
   sub->add_option("--robust-loss", args->robust_loss, "Loss of the joint refinement")
       ->check(CLI::IsMember({"huber", "cauchy", "none"}));
+  add_set_option(sub, args->overrides);
   sub->callback([args] {
     const Dataset dataset = io::load_dataset(args->dataset);
     const handeye::CalibrationOptions options = options_from(*args, dataset);

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cli/command.h"
+#include "cli/set_option.h"
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
@@ -14,6 +15,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/yaml_map.h"
 #include "core/io/tum.h"
+#include "sim/scenario_overrides.h"
 
 namespace camstick::cli {
 namespace {
@@ -25,28 +27,32 @@ struct FuseArgs {
   bool smooth = false;
   std::string out;
   std::string fusion_file;
+  std::vector<std::string> overrides;
 };
 
 /// The fusion options: --fusion FILE (its top-level `fusion:` mapping), else the
 /// `fusion:` section of the scenario a simulated dataset.yaml embeds, else the defaults.
-fusion::FusionOptions load_options(const FuseArgs& args, const Dataset& dataset, std::string& source) {
+fusion::FusionOptions load_section_options(const FuseArgs& args, const Dataset& dataset, std::string& source,
+                                           const std::vector<sim::Override>& overrides) {
+  // --set changes the section before the strict reader sees it (only fusion.* keys).
+  const auto read = [&](const YAML::Node& section, const std::string& where) {
+    source = sim::overridden_source_name(where, overrides);
+    return fusion::read_fusion_options(sim::overridden_section(section, "fusion", overrides, source), source);
+  };
   if (!args.fusion_file.empty()) {
     const YAML::Node root = io::YamlMap::load_file(args.fusion_file).node();
     if (!root["fusion"]) throw InputError(args.fusion_file + ": no 'fusion' mapping (expected fusion options)");
-    source = args.fusion_file;
-    return fusion::read_fusion_options(root["fusion"], args.fusion_file);
+    return read(root["fusion"], args.fusion_file);
   }
   const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
   if (metadata["scenario"]) {
     const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
     if (scenario["fusion"]) {
       const std::string where = (dataset.directory / "dataset.yaml").string() + " (scenario)";
-      source = where;
-      return fusion::read_fusion_options(scenario["fusion"], where);
+      return read(scenario["fusion"], where);
     }
   }
-  source = "built-in defaults";
-  return {};
+  return read(YAML::Node(), "built-in defaults");
 }
 
 std::string counts(const fusion::FusionCounters& c) {
@@ -61,7 +67,7 @@ void run_fuse(const FuseArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
   std::string source;
-  const fusion::FusionOptions options = load_options(args, dataset, source);
+  const fusion::FusionOptions options = load_section_options(args, dataset, source, sim::parse_overrides(args.overrides));
   const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
   const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
@@ -106,6 +112,7 @@ void setup_fuse(CLI::App& app) {
   sub->add_option("--out", args->out, "Output directory (default DATASET/fused)");
   sub->add_option("--fusion", args->fusion_file,
                   "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");
+  add_set_option(sub, args->overrides);
   sub->callback([args] { run_fuse(*args); });
 }
 

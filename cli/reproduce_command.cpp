@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/set_option.h"
 #include "experiments/reproduce.h"
 
 namespace camstick::cli {
@@ -15,6 +16,7 @@ struct ReproduceArgs {
   long long seed = -1;
   bool no_figures = false;
   bool quiet = false;
+  std::vector<std::string> overrides;
 };
 
 void setup_reproduce(CLI::App& app) {
@@ -34,7 +36,9 @@ void setup_reproduce(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--no-figures", args->no_figures, "Do not draw the PNG figures");
   sub->add_flag("--quiet", args->quiet, "No progress lines, no tables on stdout");
+  add_set_option(sub, args->overrides);
   sub->callback([args] {
+    args->options.overrides = sim::parse_overrides(args->overrides);
     args->options.only = std::set<std::string>(args->only.begin(), args->only.end());
     if (args->seed >= 0) args->options.seed = static_cast<std::uint64_t>(args->seed);
     args->options.figures = !args->no_figures;

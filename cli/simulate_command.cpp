@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/set_option.h"
 #include "core/errors.h"
+#include "sim/scenario_overrides.h"
 #include "sim/simulator.h"
 
 namespace camstick::cli {
@@ -13,6 +15,7 @@ struct SimulateArgs {
   std::string out;
   int dataset = 0;
   long long seed = -1;
+  std::vector<std::string> overrides;
 };
 
 void setup_simulate(CLI::App& app) {
@@ -25,8 +28,9 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--dataset", args->dataset, "Only this dataset (1-based); default all")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", args->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
+  add_set_option(sub, args->overrides);
   sub->callback([args] {
-    sim::Scenario scenario = sim::load_scenario(args->scenario);
+    sim::Scenario scenario = sim::load_scenario(args->scenario, sim::parse_overrides(args->overrides));
     if (args->seed >= 0) scenario.seed = static_cast<std::uint64_t>(args->seed);
     if (args->dataset > scenario.dataset_count) {
       throw InputError(fmt::format("--dataset {}: scenario {} has {} datasets", args->dataset,

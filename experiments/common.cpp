@@ -12,7 +12,7 @@
 namespace camstick::experiments {
 
 sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::string& file_name) {
-  sim::Scenario scenario = sim::load_scenario((options.scenario_dir / file_name).string());
+  sim::Scenario scenario = sim::load_scenario((options.scenario_dir / file_name).string(), options.overrides);
   if (options.seed) scenario.seed = *options.seed;
   if (options.max_datasets > 0 && scenario.dataset_count > options.max_datasets) {
     scenario.dataset_count = options.max_datasets;

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario_overrides.h"
+
 namespace camstick::experiments {
 
 struct ReproduceOptions {
@@ -28,6 +30,7 @@ struct ReproduceOptions {
   bool figures = true;   ///< write PNG figures (needs /usr/bin/python3 with matplotlib)
   bool progress = true;  ///< progress lines on stderr
   std::string command_line;  ///< the command that started the run, for the report
+  std::vector<sim::Override> overrides;  ///< --set: applied to every scenario before it is read
 };
 
 struct ExperimentResult {
