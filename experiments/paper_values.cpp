@@ -109,6 +109,7 @@ nlohmann::json values_json() {
       {"mean", &CR::mean}, {"max_dev", &CR::max_dev}, {"std", &CR::std}};
   const std::vector<std::pair<std::string, double OR::*>> optical = {{"c1", &OR::c1}, {"c2", &OR::c2}, {"ukf", &OR::ukf}};
   nlohmann::json j;
+  j["publication_year"] = kPublicationYear;
   j["real_tracking"] = rows_json(kRealTracking, tracking);
   j["sim_tracking"] = {{"max_dev_mm", kSimTrackingMaxDevMm}, {"std_mm", kSimTrackingStdMm},
                        {"max_dev_deg", kSimTrackingMaxDevDeg}, {"std_deg", kSimTrackingStdDeg}};

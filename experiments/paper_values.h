@@ -10,6 +10,8 @@
 
 namespace camstick::experiments::paper {
 
+inline constexpr int kPublicationYear = 2023;
+
 /// The paper's tables, numbered as printed (order of the \begin{table} environments).
 enum class Table {
   kCameraLens = 1,     ///< properties of the camera and lens

@@ -17,6 +17,7 @@
 #include "core/version.h"
 #include "core/vision/target_detector.h"
 #include "experiments/common.h"
+#include "experiments/paper_values.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
 #include "sim/random_streams.h"
@@ -26,6 +27,11 @@ namespace {
 
 // The point the views aim at, in B (m): the middle of the corner, as the hand-eye motion.
 const Eigen::Vector3d kAim_B(0.06, 0.06, 0.06);
+constexpr double kProbeDistanceM = 0.6;          ///< exposure probe and example images, on the diagonal
+constexpr double kTurbidityViewAngleDeg = 10.0;  ///< off the diagonal, part (b)
+constexpr double kExposureTopFraction = 0.005;   ///< the brightest pixels the exposure sets ...
+constexpr double kExposureTargetLevel = 0.8;     ///< ... to this share of full scale
+constexpr int kExampleWidthPx = 640;
 
 /// Camera poses at `distance_m` from the aim point, `angle_rad` off the corner's diagonal,
 /// at `count` directions around it; only those inside the tank, under the water and in
@@ -52,8 +58,8 @@ std::vector<Pose> views(const sim::Scenario& s, const render::RenderScene& scene
   return out;
 }
 
-/// Sets the exposure so that the brightest 0.5 % of the probe view's pixels sit at 80 %
-/// of full scale, as a camera whose only free parameter is its exposure time would (the
+/// Sets the exposure so that the brightest kExposureTopFraction of the probe view's pixels
+/// sit at kExposureTargetLevel of full scale, as a camera whose only free parameter is its exposure time would (the
 /// paper fixes every camera parameter but that one). Returns the exposure.
 double auto_exposure(render::FisheyeRenderer& renderer, const Pose& probe_T_W_C) {
   renderer.set_exposure(1.0);
@@ -66,8 +72,9 @@ double auto_exposure(render::FisheyeRenderer& renderer, const Pose& probe_T_W_C)
   }
   size_t above = 0;
   int level = 255;
-  while (level > 1 && (above += static_cast<size_t>(histogram[level])) < pixels / 200) --level;
-  const double exposure = std::clamp(0.8 * 255.0 / level, 0.05, 50.0);
+  const auto top = static_cast<size_t>(kExposureTopFraction * static_cast<double>(pixels));
+  while (level > 1 && (above += static_cast<size_t>(histogram[level])) < top) --level;
+  const double exposure = std::clamp(kExposureTargetLevel * 255.0 / level, 0.05, 50.0);
   renderer.set_exposure(exposure);
   return exposure;
 }
@@ -110,14 +117,23 @@ nlohmann::json cell_json(const Cell& c) {
           {"translation_max_mm", m.max * units::kMmPerM},
           {"rotation_mean_deg", rad.mean * units::kDegPerRad},
           {"rotation_max_deg", rad.max * units::kDegPerRad},
-          {"corner_rms_mean_px", px.mean}};
+          {"corner_rms_mean_px", px.mean},
+          {"with_pose_percent", c.views > 0 ? 100.0 * static_cast<double>(c.detected) / c.views : 0.0},
+          {"rejected", c.views - c.detected}};
+}
+
+/// "none" or "reason n; ..." for the views without a pose.
+std::string rejections(const Cell& c) {
+  std::string text;
+  for (const auto& [reason, n] : c.skipped) text += fmt::format("{}{} {}", text.empty() ? "" : "; ", reason, n);
+  return text.empty() ? "none" : text;
 }
 
 std::string cell_cells(const Cell& c) {
-  if (c.views == 0) return "| 0 | - | - | - | - |";
+  if (c.views == 0) return "| 0 | - | - | - | - | - |";
   const Statistics m = compute_statistics(c.m), rad = compute_statistics(c.rad), px = compute_statistics(c.px);
-  if (c.detected == 0) return fmt::format("| {} | 0 % | - | - | - |", c.views);
-  return fmt::format("| {} | {:.0f} % | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views,
+  if (c.detected == 0) return fmt::format("| {} | 0 % | {} | - | - | - |", c.views, rejections(c));
+  return fmt::format("| {} | {:.0f} % | {} | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views, rejections(c),
                      fixed(m.mean * units::kMmPerM, 3), fixed(m.max * units::kMmPerM, 3), fixed(rad.mean * units::kDegPerRad, 4),
                      fixed(rad.max * units::kDegPerRad, 4), fixed(px.mean, 3));
 }
@@ -132,13 +148,115 @@ std::string example_image(const std::filesystem::path& out_dir, const std::strin
   const render::ImageView view = renderer.render(T_W_C, 1);
   const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
   cv::Mat small, bgr;
-  cv::resize(bgra, small, cv::Size(640, 640 * view.height / view.width), 0, 0, cv::INTER_AREA);
+  cv::resize(bgra, small, cv::Size(kExampleWidthPx, kExampleWidthPx * view.height / view.width), 0, 0, cv::INTER_AREA);
   cv::cvtColor(small, bgr, cv::COLOR_BGRA2BGR);
   std::vector<unsigned char> png;
   cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
   const std::string file = "images/" + name + ".png";
   io::write_file_atomically(out_dir / file, std::string(png.begin(), png.end()));
   return file;
+}
+
+
+/// "grows" when the values increase at every step, "falls" when they decrease at every
+/// step, "does not grow monotonically" otherwise; the steps as "a -> b -> c".
+std::string trend(const std::vector<double>& values, int decimals) {
+  bool up = values.size() > 1, down = values.size() > 1;
+  std::string steps;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) {
+      up = up && values[i] > values[i - 1];
+      down = down && values[i] < values[i - 1];
+    }
+    steps += (i ? " -> " : "") + fixed(values[i], decimals);
+  }
+  return fmt::format("{} ({})", up ? "grows" : down ? "falls" : "does not grow monotonically", steps);
+}
+
+/// The trend sentences of V1, computed from its rows: along distance at each angle, along
+/// the angle at each distance, along the scattering at each distance; and where the
+/// views without a pose are.
+std::string reading_the_tables(const nlohmann::json& rows, nlohmann::json& cited) {
+  std::map<double, std::map<double, const nlohmann::json*>> by_angle, by_distance, by_scale;
+  for (const auto& row : rows) {
+    if (row["detected"].get<long>() == 0) continue;
+    if (row["part"] == "distance_angle") {
+      by_angle[row["view_angle_deg"].get<double>()][row["distance_m"].get<double>()] = &row;
+      by_distance[row["distance_m"].get<double>()][row["view_angle_deg"].get<double>()] = &row;
+    } else {
+      by_scale[row["distance_m"].get<double>()][row["scattering_scale"].get<double>()] = &row;
+    }
+  }
+  const auto series = [](const std::map<double, const nlohmann::json*>& cells, const char* key) {
+    std::vector<double> v;
+    for (const auto& [x, row] : cells) v.push_back((*row)[key].get<double>());
+    return v;
+  };
+  const auto axis = [](const std::map<double, const nlohmann::json*>& cells, const char* unit) {
+    std::vector<std::string> v;
+    for (const auto& [x, row] : cells) v.push_back(fmt::format("{:g}{}", x, unit));
+    return fmt::format("{}", fmt::join(v, ", "));
+  };
+  std::string md = "**Reading the tables** (computed from them; mean errors over the views with a pose).";
+  md += " In clear water, over distance:";
+  for (const auto& [angle, cells] : by_angle) {
+    if (cells.size() < 2) continue;
+    md += fmt::format(" at {:g} deg ({}) the translation error {} and the rotation error {};", angle,
+                      axis(cells, " m"), trend(series(cells, "translation_mean_mm"), 3),
+                      trend(series(cells, "rotation_mean_deg"), 4));
+  }
+  md += " over the viewing angle:";
+  for (const auto& [distance, cells] : by_distance) {
+    if (cells.size() < 2) continue;
+    md += fmt::format(" at {:g} m ({}) the translation error {} and the rotation error {};", distance,
+                      axis(cells, " deg"), trend(series(cells, "translation_mean_mm"), 3),
+                      trend(series(cells, "rotation_mean_deg"), 4));
+  }
+  md += " with turbidity:";
+  for (const auto& [distance, cells] : by_scale) {
+    if (cells.size() < 2) continue;
+    md += fmt::format(" at {:g} m (b scale {}) the translation error {};", distance, axis(cells, ""),
+                      trend(series(cells, "translation_mean_mm"), 3));
+  }
+  if (md.back() == ';') md.back() = '.';
+  // Where detection or the pose gates fail: the first scattering scale with views without a
+  // pose, per distance, and the clear-water cells that lost views.
+  long rejected_clear = 0, rejected_turbid = 0;
+  std::map<double, double> first_loss;
+  for (const auto& row : rows) {
+    const long rejected = row["rejected"].get<long>();
+    if (row["part"] == "distance_angle") {
+      rejected_clear += rejected;
+    } else {
+      rejected_turbid += rejected;
+      const double d = row["distance_m"].get<double>();
+      if (rejected > 0 && !first_loss.count(d)) first_loss[d] = row["scattering_scale"].get<double>();
+    }
+  }
+  cited["views_without_pose_clear"] = rejected_clear;
+  cited["views_without_pose_turbid"] = rejected_turbid;
+  md += fmt::format(" Views without a pose (each counted by its reason in the tables): {} in clear water, {} in the "
+                    "dyed water", rejected_clear, rejected_turbid);
+  for (const auto& [d, scale] : first_loss) md += fmt::format("; at {:g} m the first from b scale {:g} on", d, scale);
+  md += ".";
+  // The worst accepted pose: what the pose gates let through.
+  const nlohmann::json* worst = nullptr;
+  for (const auto& row : rows) {
+    if (row["detected"].get<long>() > 0 &&
+        (!worst || row["translation_max_mm"].get<double>() > (*worst)["translation_max_mm"].get<double>())) {
+      worst = &row;
+    }
+  }
+  if (worst) {
+    md += fmt::format(" The largest error of an accepted pose is {} mm / {} deg ({} water, {:g} m{}).",
+                      fixed((*worst)["translation_max_mm"].get<double>(), 3),
+                      fixed((*worst)["rotation_max_deg"].get<double>(), 4), (*worst)["water"].get<std::string>(),
+                      (*worst)["distance_m"].get<double>(),
+                      worst->contains("view_angle_deg")
+                          ? fmt::format(", {:g} deg", (*worst)["view_angle_deg"].get<double>())
+                          : fmt::format(", b scale {:g}", (*worst)["scattering_scale"].get<double>()));
+  }
+  return md + "\n\n";
 }
 
 }  // namespace
@@ -156,7 +274,7 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
   // (a) Distance and viewing angle, clear water.
   const render::RenderScene clear_scene = render::make_render_scene(clear);
   render::FisheyeRenderer clear_renderer(clear.camera, clear_scene);
-  const Pose probe = look_at(clear.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()),
+  const Pose probe = look_at(clear.T_W_B * (kAim_B + kProbeDistanceM * Eigen::Vector3d::Ones().normalized()),
                              clear.T_W_B * kAim_B, 0.0);
   const double clear_exposure = auto_exposure(clear_renderer, probe);
   const vision::TargetDetector clear_detector(clear_scene.target, clear.camera, detector_options_for(clear_scene));
@@ -195,7 +313,7 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
     for (const double distance : config.turbidity_distances_m) {
       progress(options, "V1", fmt::format("dyed water, scattering x{:g}, {:g} m", scale, distance));
       Cell cell;
-      measure(renderer, detector, turbid, views(turbid, scene, distance, 10.0 / units::kDegPerRad, config.turbidity_views, rng),
+      measure(renderer, detector, turbid, views(turbid, scene, distance, kTurbidityViewAngleDeg * units::kRadPerDeg, config.turbidity_views, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
       nlohmann::json row = cell_json(cell);
       row["id"] = ++id;
@@ -214,10 +332,18 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
   }
   result.json["datasets"] = rows;
   result.json["paper"] = nlohmann::json::object();  // the paper has no such table
+  result.json["scenario"] = scenario_json(clear);
+  result.json["method"] = {{"probe_distance_m", kProbeDistanceM},
+                           {"turbidity_view_angle_deg", kTurbidityViewAngleDeg},
+                           {"exposure_top_fraction", kExposureTopFraction},
+                           {"exposure_target_level", kExposureTargetLevel},
+                           {"example_width_px", kExampleWidthPx},
+                           {"min_markers", clear_detector.options().board.min_markers},
+                           {"clear_exposure", clear_exposure}};
 
   std::string images_md;
   if (config.write_images) {
-    const Pose T_W_C = look_at(clear.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()),
+    const Pose T_W_C = look_at(clear.T_W_B * (kAim_B + kProbeDistanceM * Eigen::Vector3d::Ones().normalized()),
                                clear.T_W_B * kAim_B, 0.0);
     render::RenderScene air_scene = render::make_render_scene(air);
     render::RenderScene sun_only = turbid_base, lights_only = turbid_base;
@@ -232,12 +358,12 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
     for (const auto& [name, example] : examples) {
       result.figures.push_back(example_image(options.out_dir, name, *example.first, example.second, T_W_C));
     }
-    images_md = "Example images (0.6 m on the corner's diagonal, exposed as in (b), without sensor noise, sRGB for "
-                "viewing, 640 px wide): in air "
+    images_md = fmt::format("Example images ({:g} m on the corner's diagonal, exposed as in (b), without sensor "
+                            "noise, sRGB for viewing, {} px wide): in air ", kProbeDistanceM, kExampleWidthPx) +
                 "(`" + result.figures[0] + "`), clear water (`" + result.figures[1] + "`), and the dyed, "
                 "scattering water under the lamps above (`" + result.figures[2] + "`), the co-moving lights "
                 "alone (`" + result.figures[3] + "`) and both (`" + result.figures[4] + "`), as in the "
-                "paper's Fig. 12.\n\n";
+                "paper's " + paper::ref(paper::Figure::kUnderwaterDataset) + ".\n\n";
   }
 
   std::string md;
@@ -255,22 +381,20 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
   md += "(a) Over distance and viewing angle (angle between the view direction and the corner's diagonal; "
         "views outside the tank or behind a face are left out), clear water, exposure " + fixed(clear_exposure) +
         " (set as in (b)):\n\n| distance [m] | angle [deg] | "
-        "views | with pose | translation [mm] | rotation [deg] | corner error [px] |\n|---|---|---|---|---|---|---|\n" +
+        "views | with pose | without pose (reason) | translation [mm] | rotation [deg] | corner error [px] |\n"
+        "|---|---|---|---|---|---|---|---|\n" +
         table_a + "\n";
   md += "(b) Over turbidity: the dyed water's scattering coefficient b scaled (x1 = the `dyed_scattering` "
-        "preset), absorption kept, so c = a + b; views 10 deg off the diagonal; exposure set per water so that "
-        "the brightest 0.5 % of a probe view (0.6 m) sit at 80 % of full scale:\n\n| b scale | b / c green [1/m] | "
-        "exposure | distance [m] | views | with pose | translation [mm] | rotation [deg] | corner error [px] |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" +
+        "preset), absorption kept, so c = a + b; views " + fmt::format("{:g}", kTurbidityViewAngleDeg) +
+        " deg off the diagonal; exposure set per water so that the brightest " +
+        fmt::format("{:g} % of a probe view ({:g} m) sit at {:g} %", 100.0 * kExposureTopFraction, kProbeDistanceM,
+                    100.0 * kExposureTargetLevel) +
+        " of full scale:\n\n| b scale | b / c green [1/m] | "
+        "exposure | distance [m] | views | with pose | without pose (reason) | translation [mm] | rotation [deg] | "
+        "corner error [px] |\n|---|---|---|---|---|---|---|---|---|---|\n" +
         table_b + "\n";
   md += images_md;
-  md += "**Reading the tables.** In clear water the error grows with the distance, as the markers shrink in "
-        "the image (10 cm at 1.2 m is about 55 px) and the corners' pixel error turns into more metres and a "
-        "weaker depth constraint; it grows with the viewing angle, as the faces turn edge-on and the markers' "
-        "images narrow. With turbidity the contrast falls as exp(-c d) on the way to and from the target while "
-        "the backscatter of the lights adds a veil, so the edges' signal-to-noise drops: the error grows "
-        "smoothly until detection itself fails, first at the longer range; the numbers say where for this "
-        "water and light.\n\n";
+  md += reading_the_tables(rows, result.json["cited"]);
   md += fmt::format("Commit {}.\n", git_commit());
   result.markdown = md;
   return result;

@@ -76,7 +76,7 @@ render:
 # combination. Choices where the paper is silent (stated here and in the report): the
 # solver, Park-Martin: the paper cites Tsai-Lenz, but Tsai-Lenz parametrises the rotation
 # of X by tan(theta/2) and X_1 = T_H1_C of this stick rotates by almost 180 deg, where
-# that is singular (E2 shows the 1.5 deg it costs); sets drawn interleaved over the
+# that is singular (E2's solver table shows what it costs); sets drawn interleaved over the
 # whole recording (disjoint, each seeing the whole motion); and the joint refinement of
 # X_1, X_2, T_W_B over all samples weighted with the scenario's own noise.
 calibration:

@@ -59,9 +59,9 @@ render:
   sun: {irradiance: [3.0, 3.0, 3.0]}
   sensor: {exposure: 1.0, noise_sigma: 0.004, encoding: linear}
 # The calibration procedure of paper_handeye.yaml (see there), except the joint
-# refinement's weight of T_C_B: the detected pose is off by 0.03-0.06 mm and 0.015-0.02
-# deg at 0.4-0.8 m (mean norms, experiment V1), not by the oracle's 1 mm and 0.1 deg per
-# axis; the weight takes 0.1 mm and 0.02 deg per axis (a choice, with a margin for the
+# refinement's weight of T_C_B: the detected pose is far more precise than the oracle's
+# 1 mm and 0.1 deg per axis (E2R's detection table and V1 measure by how much); the
+# weight takes 0.1 mm and 0.02 deg per axis (a choice, with a margin for the
 # view-dependent part of the error).
 calibration:
   solver: park
