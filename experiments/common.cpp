@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
+#include "core/system/spawn.h"
 
 namespace camstick::experiments {
 
@@ -52,14 +52,12 @@ std::string plot_deviation_over_time(const std::filesystem::path& out_dir, const
     }
   }
   io::write_file_atomically(csv, text);
-  std::string labels;
-  for (const TimeSeries& s : series) labels += " '" + s.label + "'";
-  const std::string command = fmt::format("'{}' '{}/experiments/plots/deviation_over_time.py' '{}' '{}' '{}'{}",
-                                          CAMSTICK_PYTHON, CAMSTICK_SOURCE_DIR, csv.string(), png.string(),
-                                          title, labels);
-  if (std::system(command.c_str()) != 0) {
-    throw std::runtime_error("figure " + png.string() + " failed: " + command);
-  }
+  // An argument vector, never a shell line: titles and paths may hold any character.
+  std::vector<std::string> arguments = {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/deviation_over_time.py",
+                                        csv.string(), png.string(), title};
+  for (const TimeSeries& s : series) arguments.push_back(s.label);
+  const system::SpawnResult run = system::run_process(system::python_interpreter(CAMSTICK_PYTHON), arguments);
+  if (!run.exited_ok()) throw std::runtime_error("figure " + png.string() + " failed (" + run.describe() + ")");
   return png_name;
 }
 

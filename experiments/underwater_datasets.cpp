@@ -12,6 +12,7 @@
 #include "core/fusion/rts_smoother.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
+#include "core/system/spawn.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "sim/simulator.h"
@@ -58,10 +59,12 @@ std::string plot_trajectory(const ReproduceOptions& options, const std::string& 
                    run.estimates[i].t_s, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), (p - q).norm() * kMm);
   }
   io::write_file_atomically(csv, text);
-  const std::string command = fmt::format(
-      "'{}' '{}/experiments/plots/trajectory_top_view.py' '{}' '{}' 'U1: {} (camera per image, smoother; commit {})'",
-      CAMSTICK_PYTHON, CAMSTICK_SOURCE_DIR, csv.string(), (options.out_dir / png).string(), name, git_commit());
-  if (std::system(command.c_str()) != 0) throw std::runtime_error("figure " + png + " failed: " + command);
+  const system::SpawnResult plot = system::run_process(
+      system::python_interpreter(CAMSTICK_PYTHON),
+      {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/trajectory_top_view.py", csv.string(),
+       (options.out_dir / png).string(),
+       fmt::format("U1: {} (camera per image, smoother; commit {})", name, git_commit())});
+  if (!plot.exited_ok()) throw std::runtime_error("figure " + png + " failed (" + plot.describe() + ")");
   return png;
 }
 

@@ -10,6 +10,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/camera_yaml.h"
 #include "core/io/yaml_map.h"
+#include "core/system/interrupt.h"
 #include "core/version.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
@@ -79,6 +80,7 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
   // Tracking stamps k / rate, computed from k (not accumulated) so they are exact.
   const long samples = static_cast<long>(std::floor(out.duration_s * scenario.rates.tracking_hz + 1e-9)) + 1;
   for (long k = 0; k < samples; ++k) {
+    if (k % 1024 == 0) system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
     const double t = static_cast<double>(k) / scenario.rates.tracking_hz;
     const Pose T_W_S = motion->T_W_S(t);
     const Pose T_W_H1 = T_W_S * scenario.stick.T_S_H1;

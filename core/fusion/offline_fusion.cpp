@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/streaming_fusion.h"
+#include "core/system/interrupt.h"
 
 namespace camstick::fusion {
 
@@ -25,7 +26,9 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>&
   const auto answer_queries_before = [&](double t_s) {
     for (; q < query_times_s.size() && query_times_s[q] < t_s; ++q) run.estimates.push_back(fusion.estimate(query_times_s[q]));
   };
+  size_t pushed = 0;
   for (const PoseSample& sample : stream) {
+    if (++pushed % 1024 == 0) system::throw_if_interrupted();
     answer_queries_before(sample.t_s);
     fusion.push(sample);
   }

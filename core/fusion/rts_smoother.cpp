@@ -7,6 +7,8 @@
 #include "core/errors.h"
 #include "core/fusion/eskf.h"
 #include "core/fusion/filter_driver.h"
+#include "core/fusion/plausibility.h"
+#include "core/system/interrupt.h"
 
 namespace camstick::fusion {
 namespace {
@@ -82,7 +84,9 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
       query_node[q] = static_cast<long>(nodes.size()) - 1;
     }
   };
+  size_t pushed = 0;
   for (const PoseSample& sample : stream) {
+    if (++pushed % 1024 == 0) system::throw_if_interrupted();
     answer_queries_before(sample.t_s);
     const PushResult r = driver.push(sample);
     const bool used = r.used() || r.rejection == Rejection::kOutlier;
@@ -117,6 +121,7 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
         e.valid = false;
         e.status = CameraEstimate::Status::kTimedOut;
       }
+      apply_validity_bounds(e, options);
     }
     run.estimates.push_back(e);
   }

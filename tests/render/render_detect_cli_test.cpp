@@ -102,9 +102,9 @@ TEST(RenderDetectCli, ImagesAreIdenticalWhateverTheRasteriserThreadCount) {
   const auto two = dir.path() / "copy";
   std::filesystem::copy(one, two, std::filesystem::copy_options::recursive);
   for (const auto& [threads, dataset] : {std::pair{1, one}, std::pair{2, two}}) {
-    const std::string command = "LP_NUM_THREADS=" + std::to_string(threads) + " " + CAMSTICK_BINARY + " render " +
-                                dataset.string() + " --quiet --limit 3 > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const CommandRun rendered = testing::run_camstick({"render", dataset.string(), "--quiet", "--limit", "3"},
+                                                      {"LP_NUM_THREADS=" + std::to_string(threads)});
+    ASSERT_EQ(rendered.exit_code, 0) << rendered.output;
   }
   for (const char* file : {"000000.png", "000001.png", "000002.png"}) {
     EXPECT_EQ(io::read_file(one / "images" / file), io::read_file(two / "images" / file)) << file;

@@ -1,10 +1,15 @@
 #pragma once
-// Runs the camstick program as a user does and captures its exit code and output.
-#include <sys/wait.h>
+// Runs the camstick program as a user does and captures its exit code and output, without
+// a shell (core/system/spawn.h): the arguments reach camstick exactly as given.
+#include <unistd.h>
 
-#include <array>
-#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "core/system/spawn.h"
 
 namespace camstick::testing {
 
@@ -13,15 +18,36 @@ struct CommandRun {
   std::string output;  ///< stdout and stderr
 };
 
-/// Runs `camstick ARGUMENTS` (the binary of this build) with stderr merged into stdout.
-inline CommandRun run_camstick(const std::string& arguments) {
-  FILE* pipe = popen((std::string(CAMSTICK_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
+/// Runs the binary of this build with `arguments` (an argument vector, never split or
+/// interpreted) and `environment` ("NAME=value") added; stderr merged into stdout.
+inline CommandRun run_camstick(const std::vector<std::string>& arguments,
+                               const std::vector<std::string>& environment = {}) {
+  static int counter = 0;
+  const std::filesystem::path log = std::filesystem::temp_directory_path() /
+                                    ("camstick_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".log");
+  system::SpawnOptions options;
+  options.stdout_file = log;
+  options.stderr_to_stdout = true;
+  options.environment = environment;
+  const system::SpawnResult result = system::run_process(CAMSTICK_BINARY, arguments, options);
   CommandRun r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.exit_code = result.exit_code;
+  std::ifstream in(log);
+  std::ostringstream text;
+  text << in.rdbuf();
+  r.output = text.str();
+  std::error_code ignored;
+  std::filesystem::remove(log, ignored);
   return r;
+}
+
+/// The same with the arguments given as one line split at spaces (no quoting: an
+/// argument with a space needs the vector form).
+inline CommandRun run_camstick(const std::string& arguments) {
+  std::vector<std::string> words;
+  std::istringstream in(arguments);
+  for (std::string word; in >> word;) words.push_back(word);
+  return run_camstick(words);
 }
 
 }  // namespace camstick::testing

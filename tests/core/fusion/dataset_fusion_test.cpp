@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
 #include "tests/core/fusion/fusion_test_support.h"
+#include "tests/support/run_camstick.h"
 #include "tests/support/temp_dir.h"
 
 namespace camstick::fusion {
@@ -84,21 +85,20 @@ TEST(FuseCommand, WritesTheTrajectoryAndTheGroundTruthPerImage) {
   short_dataset(dir);
   const std::string ds = (dir.path() / "ds").string();
   const std::string out = (dir.path() / "out").string();
-  const std::string log = (dir.path() / "log.txt").string();
-  const std::string command = std::string(CAMSTICK_BINARY) + " fuse " + ds + " --calib " + ds +
-                              "/truth/handeye.yaml --smooth --out " + out + " > " + log + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << io::read_file(log);
-  const std::string text = io::read_file(log);
+  const testing::CommandRun run =
+      testing::run_camstick({"fuse", ds, "--calib", ds + "/truth/handeye.yaml", "--smooth", "--out", out});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string& text = run.output;
   EXPECT_THAT(text, HasSubstr("filter rts-eskf"));
   EXPECT_THAT(text, HasSubstr("out_of_order=0"));
   EXPECT_THAT(text, HasSubstr("outlier="));
   const Trajectory trajectory = io::read_tum(out + "/camera.tum");
   EXPECT_EQ(trajectory.size(), 2001u);  // 8 s at 250 Hz
   EXPECT_THAT(io::read_file(out + "/groundtruth_per_image.csv"), HasSubstr("000000.png"));
-  const std::string bad = std::string(CAMSTICK_BINARY) + " fuse " + ds + " --calib " + ds +
-                          "/truth/handeye.yaml --filter kalman > " + log + " 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
-  EXPECT_THAT(io::read_file(log), HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, eskf)"));
+  const testing::CommandRun bad =
+      testing::run_camstick({"fuse", ds, "--calib", ds + "/truth/handeye.yaml", "--filter", "kalman"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, eskf)"));
 }
 
 }  // namespace
