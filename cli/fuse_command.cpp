@@ -12,6 +12,8 @@
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
+#include "core/io/output_set.h"
+#include "core/version.h"
 #include "core/io/yaml_map.h"
 #include "core/io/tum.h"
 
@@ -62,18 +64,38 @@ void run_fuse(const FuseArgs& args) {
   const CalibrationFile calibration = io::read_calibration(args.calibration);
   std::string source;
   const fusion::FusionOptions options = load_options(args, dataset, source);
-  const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
+  io::OutputSet output(out, invoked_command_line());  // refuses a foreign --out before any work
+  const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
   const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
-  io::write_tum(out / "camera.tum", trajectory,
-                fmt::format("fused T_W_C ({}), dataset {}, calibration {}", result.filter, args.dataset, args.calibration));
-  io::write_file_atomically(out / "groundtruth_per_image.csv",
-                            fusion::format_groundtruth_csv(dataset.images, result.at_images));
+  // Both files appear together or not at all (core/io/output_set.h), with a manifest that
+  // names this command, the commit and the hashes of dataset, calibration and options.
+  output.add_input(args.dataset);
+  output.add_input(args.calibration);
+  if (!args.fusion_file.empty()) output.add_input(args.fusion_file);
+  output.note("filter", result.filter);
+  output.note("options_from", source);
+  // Every filter is gated, by itself or by the shared driver; a disabled gate is said.
+  const std::string gating =
+      options.eskf.gate_probability >= 1.0
+          ? "none: UNGATED (eskf.gate_probability is 1)"
+          : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
+                        fusion::make_filter(args.smooth ? std::string(fusion::kBestFilter) : args.filter, options)
+                                ->gates_measurements()
+                            ? "the filter"
+                            : "the fusion driver (the filter has no gate of its own)");
+  output.note("gating", gating);
+  io::write_tum(output.path("camera.tum"), trajectory,
+                fmt::format("fused T_W_C ({}) by '{}' at commit {}, dataset {}, calibration {}", result.filter,
+                            invoked_command_line(), git_commit(), args.dataset, args.calibration));
+  output.write("groundtruth_per_image.csv", fusion::format_groundtruth_csv(dataset.images, result.at_images));
+  output.commit();
   long valid_images = 0;
   for (const fusion::CameraEstimate& e : result.at_images) valid_images += e.valid ? 1 : 0;
   fmt::print("fuse: dataset {}, filter {}, calibration {}, options from {}\n", args.dataset, result.filter,
              args.calibration, source);
   fmt::print("samples: {}\n", counts(result.counters));
+  fmt::print("gating: {}\n", gating);
   fmt::print("trajectory: {} of {} tracking stamps valid -> {}\n", trajectory.size(), result.at_tracking.size(),
              (out / "camera.tum").string());
   fmt::print("images: {} of {} valid -> {}\n", valid_images, dataset.images.size(),

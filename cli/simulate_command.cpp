@@ -3,6 +3,7 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
+#include "core/io/output_set.h"
 #include "sim/simulator.h"
 
 namespace camstick::cli {
@@ -32,14 +33,18 @@ void setup_simulate(CLI::App& app) {
       throw InputError(fmt::format("--dataset {}: scenario {} has {} datasets", args->dataset,
                                    args->scenario, scenario.dataset_count));
     }
+    // The whole --out is one output set: a reused directory loses its stale fused/,
+    // images and datasets at once, when the new set is complete.
+    io::OutputSet output(args->out, invoked_command_line());
+    output.add_input(args->scenario);
+    output.note("seed", std::to_string(scenario.seed));
     const int first = args->dataset > 0 ? args->dataset : 1;
     const int last = args->dataset > 0 ? args->dataset : scenario.dataset_count;
     for (int index = first; index <= last; ++index) {
-      const std::filesystem::path dir =
-          first == last ? std::filesystem::path(args->out)
-                        : std::filesystem::path(args->out) / fmt::format("dataset_{}", index);
+      const std::string relative = first == last ? "" : fmt::format("dataset_{}", index);
+      const std::filesystem::path dir = std::filesystem::path(args->out) / relative;
       const sim::SimulatedDataset dataset = sim::simulate(scenario, index);
-      sim::write_dataset(dataset, scenario, dir);
+      sim::write_dataset(dataset, scenario, output.staging() / relative);
       std::string dropped;
       for (const auto& [reason, count] : dataset.not_delivered) dropped += fmt::format(" {}={}", reason, count);
       fmt::print("dataset {} -> {}: {:.1f} s, {} + {} controller samples, {} images, {} target "
@@ -48,6 +53,7 @@ void setup_simulate(CLI::App& app) {
                  dataset.measured.controller_2.size(), dataset.measured.images.size(),
                  dataset.measured.target_in_camera.size(), dropped.empty() ? " none" : dropped);
     }
+    output.commit();
   });
 }
 

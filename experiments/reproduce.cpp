@@ -2,14 +2,87 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+#include <fstream>
 #include <set>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
+#include "core/system/interrupt.h"
 #include "core/version.h"
 #include "experiments/common.h"
 
 namespace camstick::experiments {
+namespace {
+
+/// One experiment's section of an earlier report, kept when --only reruns others.
+struct EarlierSection {
+  std::string title, markdown;
+  nlohmann::json json, provenance;
+};
+
+/// The sections of an earlier paper_sim.md / paper_sim.json in `dir` (none when absent or
+/// unreadable): the Markdown is split at the "## ID: TITLE" headings of registered ids.
+std::map<std::string, EarlierSection> earlier_sections(const std::filesystem::path& dir) {
+  std::map<std::string, EarlierSection> out;
+  std::ifstream json_in(dir / "paper_sim.json");
+  std::ifstream md_in(dir / "paper_sim.md");
+  if (!json_in || !md_in) return out;
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(json_in);
+  } catch (const nlohmann::json::exception&) {
+    return out;
+  }
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  const auto& experiments = registered_experiments();
+  std::vector<std::pair<size_t, std::string>> headings;  // offset, id
+  for (size_t at = 0; at < md.size();) {
+    const size_t line_end = std::min(md.find('\n', at), md.size());
+    const std::string line = md.substr(at, line_end - at);
+    if (line.rfind("## ", 0) == 0) {
+      const size_t colon = line.find(": ");
+      if (colon != std::string::npos && experiments.count(line.substr(3, colon - 3))) {
+        headings.emplace_back(at, line.substr(3, colon - 3));
+      }
+    }
+    at = line_end + 1;
+  }
+  for (size_t k = 0; k < headings.size(); ++k) {
+    const auto [start, id] = headings[k];
+    if (!json.contains(id)) continue;
+    const size_t end = k + 1 < headings.size() ? headings[k + 1].first : md.size();
+    const std::string block = md.substr(start, end - start);
+    const size_t title_end = block.find('\n');
+    EarlierSection section;
+    section.title = block.substr(3 + id.size() + 2, title_end - (3 + id.size() + 2));
+    // The block is "## ID: TITLE\n\nMARKDOWN\n" (see below); recover MARKDOWN exactly.
+    section.markdown = block.size() > title_end + 2 ? block.substr(title_end + 2) : "";
+    if (!section.markdown.empty() && section.markdown.back() == '\n') section.markdown.pop_back();
+    section.json = json[id];
+    if (json.contains("sections") && json["sections"].contains(id)) section.provenance = json["sections"][id];
+    else section.provenance = {{"command", json.value("command", "unknown")}, {"commit", json.value("commit", "unknown")}};
+    out[id] = std::move(section);
+  }
+  return out;
+}
+
+/// True when `relative` (a file of the output directory) is a figure or table of
+/// experiment `id`: listed in its earlier section, or named after it ("e4_...", "images/v1_...").
+bool belongs_to(const std::string& relative, const std::string& id, const nlohmann::json& provenance) {
+  if (provenance.contains("files")) {
+    for (const auto& f : provenance["files"]) {
+      if (f.get<std::string>() == relative) return true;
+    }
+  }
+  std::string prefix;
+  for (char c : id) prefix += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  prefix += "_";
+  return std::filesystem::path(relative).filename().string().rfind(prefix, 0) == 0;
+}
+
+}  // namespace
 
 ReproduceSummary reproduce(const ReproduceOptions& options) {
   const auto& experiments = registered_experiments();
@@ -21,12 +94,21 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
                                    fmt::join(known, ", ")));
     }
   }
-  std::filesystem::create_directories(options.out_dir);
+  // The report, its JSON and every figure are one output set (core/io/output_set.h):
+  // the experiments write into its temporary directory, and the earlier report stays
+  // whole until the new one is complete. The output directory may hold other files
+  // (results/sweeps/, ...): an update keeps them.
+  io::OutputSet output(options.out_dir, options.command_line, io::OutputSet::Existing::update);
+  ReproduceOptions staged = options;
+  staged.out_dir = output.staging();
+  const std::map<std::string, EarlierSection> earlier =
+      options.only.empty() ? std::map<std::string, EarlierSection>{} : earlier_sections(options.out_dir);
   ReproduceSummary summary;
   for (const auto& [id, entry] : experiments) {
     if (!options.only.empty() && !options.only.count(id)) continue;
+    system::throw_if_interrupted();
     progress(options, id, entry.title);
-    ExperimentResult result = entry.run(options);
+    ExperimentResult result = entry.run(staged);
     result.id = id;
     result.title = entry.title;
     summary.results.push_back(std::move(result));
@@ -39,6 +121,7 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
       const auto relative = std::filesystem::path(file).lexically_relative(CAMSTICK_SOURCE_DIR);
       const bool inside = !relative.empty() && *relative.begin() != "..";
       scenario_files.insert(inside ? relative.string() : file);
+      output.add_input(file);
     }
   }
   nlohmann::json json;
@@ -55,14 +138,51 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
       options.command_line, git_commit(), version(),
       options.seed ? std::to_string(*options.seed) : "from each scenario",
       fmt::join(scenario_files, ", "));
-  for (const auto& r : summary.results) {
-    json[r.id] = r.json;
-    markdown += fmt::format("## {}: {}\n\n{}\n", r.id, r.title, r.markdown);
+  // --only: the sections of the other experiments come from the earlier report, in id
+  // order, each with the command and commit that made it.
+  std::map<std::string, const ExperimentResult*> fresh;
+  for (const auto& r : summary.results) fresh[r.id] = &r;
+  std::vector<std::string> kept;
+  for (const auto& [id, section] : earlier) {
+    if (!fresh.count(id)) kept.push_back(fmt::format("{} (`{}` at `{}`)", id, section.provenance.value("command", "?"),
+                                                     section.provenance.value("commit", "?")));
   }
+  if (!kept.empty()) {
+    markdown += fmt::format("Sections kept from earlier runs (this run made only {}): {}.\n\n",
+                            fmt::join(options.only, ", "), fmt::join(kept, "; "));
+  }
+  for (const auto& [id, entry] : experiments) {
+    if (fresh.count(id)) {
+      const ExperimentResult& r = *fresh[id];
+      json[r.id] = r.json;
+      std::vector<std::string> files = r.figures;
+      for (const std::string& png : r.figures) {
+        files.push_back(std::filesystem::path(png).replace_extension(".csv").string());
+      }
+      json["sections"][r.id] = {{"command", options.command_line}, {"commit", git_commit()}, {"files", files}};
+      markdown += fmt::format("## {}: {}\n\n{}\n", r.id, r.title, r.markdown);
+    } else if (earlier.count(id)) {
+      const EarlierSection& section = earlier.at(id);
+      json[id] = section.json;
+      json["sections"][id] = section.provenance;
+      markdown += fmt::format("## {}: {}\n\n{}\n", id, section.title, section.markdown);
+    }
+  }
+  output.write("paper_sim.md", markdown);
+  output.write("paper_sim.json", json.dump(2) + "\n");
+  // Figures of the rerun experiments are replaced (a stale one is dropped); every other
+  // file of the directory stays.
+  output.keep_existing([&](const std::string& relative) {
+    for (const auto& [id, r] : fresh) {
+      const nlohmann::json provenance = earlier.count(id) ? earlier.at(id).provenance : nlohmann::json::object();
+      if (belongs_to(relative, id, provenance)) return false;
+    }
+    return true;
+  });
+  for (const auto& [id, r] : fresh) output.note("experiment " + id, r->title);
+  output.commit();
   summary.markdown_path = options.out_dir / "paper_sim.md";
   summary.json_path = options.out_dir / "paper_sim.json";
-  io::write_file_atomically(summary.markdown_path, markdown);
-  io::write_file_atomically(summary.json_path, json.dump(2) + "\n");
   return summary;
 }
 

@@ -1,0 +1,126 @@
+// Output sets: the complete earlier set or the complete new one, never a mix; no
+// temporary left behind; the manifest names command, commit, inputs and outputs by hash.
+#include "core/io/output_set.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/file_hash.h"
+#include "core/version.h"
+#include "tests/support/temp_dir.h"
+
+namespace camstick::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> siblings(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(OutputSet, CommitMakesTheSetWithAManifestOfHashes) {
+  const testing::TempDir dir;
+  write_file_atomically(dir.path() / "input.txt", "input bytes");
+  {
+    OutputSet set(dir.path() / "out", "camstick test");
+    set.add_input(dir.path() / "input.txt");
+    set.note("filter", "eskf");
+    set.write("a.txt", "A");
+    set.write("sub/b.txt", "B");
+    EXPECT_FALSE(fs::exists(dir.path() / "out"));  // nothing visible before commit
+    set.commit();
+  }
+  EXPECT_EQ(read_file(dir.path() / "out/a.txt"), "A");
+  EXPECT_EQ(read_file(dir.path() / "out/sub/b.txt"), "B");
+  const auto manifest = nlohmann::json::parse(read_file(dir.path() / "out/manifest.json"));
+  EXPECT_EQ(manifest["command"], "camstick test");
+  EXPECT_EQ(manifest["commit"], git_commit());
+  EXPECT_EQ(manifest["inputs"][0]["sha256"], sha256_hex("input bytes"));
+  EXPECT_EQ(manifest["notes"]["filter"], "eskf");
+  ASSERT_EQ(manifest["outputs"].size(), 2u);
+  EXPECT_EQ(manifest["outputs"][0]["path"], "a.txt");
+  EXPECT_EQ(manifest["outputs"][0]["sha256"], sha256_hex("A"));
+  EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"input.txt", "out"}));
+  EXPECT_TRUE(is_output_set(dir.path() / "out"));
+}
+
+TEST(OutputSet, AnUnfinishedSetLeavesTheEarlierOneWholeAndNoTemporary) {
+  const testing::TempDir dir;
+  {
+    OutputSet first(dir.path() / "out", "first");
+    first.write("a.txt", "old A");
+    first.write("b.txt", "old B");
+    first.commit();
+  }
+  try {
+    OutputSet second(dir.path() / "out", "second");
+    second.write("a.txt", "new A");
+    throw std::runtime_error("interrupted half way");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(read_file(dir.path() / "out/a.txt"), "old A");
+  EXPECT_EQ(read_file(dir.path() / "out/b.txt"), "old B");
+  EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"out"}));
+}
+
+TEST(OutputSet, ANewSetReplacesTheEarlierOneWhole) {
+  const testing::TempDir dir;
+  {
+    OutputSet first(dir.path() / "out", "first");
+    first.write("stale.png", "old");
+    first.write("fused/camera.tum", "old");
+    first.commit();
+  }
+  {
+    OutputSet second(dir.path() / "out", "second");
+    second.write("dataset.yaml", "new");
+    second.commit();
+  }
+  EXPECT_EQ(siblings(dir.path() / "out"), (std::vector<std::string>{"dataset.yaml", "manifest.json"}));
+  EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"out"}));
+}
+
+TEST(OutputSet, RefusesToReplaceADirectoryThatIsNotASet) {
+  const testing::TempDir dir;
+  write_file_atomically(dir.path() / "home/precious.txt", "keep me");
+  EXPECT_THROW(OutputSet(dir.path() / "home", "x"), InputError);
+  EXPECT_EQ(read_file(dir.path() / "home/precious.txt"), "keep me");
+  fs::create_directories(dir.path() / "empty");
+  EXPECT_NO_THROW(OutputSet(dir.path() / "empty", "x"));
+}
+
+TEST(OutputSet, UpdateKeepsOtherFilesAndDropsWhatTheFilterRefuses) {
+  const testing::TempDir dir;
+  write_file_atomically(dir.path() / "results/sweeps/table.md", "someone else's");
+  write_file_atomically(dir.path() / "results/e4_old.png", "stale figure");
+  write_file_atomically(dir.path() / "results/paper_sim.md", "old report");
+  {
+    OutputSet set(dir.path() / "results", "reproduce", OutputSet::Existing::update);
+    set.write("paper_sim.md", "new report");
+    set.keep_existing([](const std::string& relative) { return relative.rfind("e4_", 0) != 0; });
+    set.commit();
+  }
+  EXPECT_EQ(read_file(dir.path() / "results/sweeps/table.md"), "someone else's");
+  EXPECT_EQ(read_file(dir.path() / "results/paper_sim.md"), "new report");
+  EXPECT_FALSE(fs::exists(dir.path() / "results/e4_old.png"));
+  EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"results"}));
+}
+
+TEST(OutputSet, AbandonedTemporaryOfADeadProcessIsRemoved) {
+  const testing::TempDir dir;
+  // pid 2^22 + 1 is above Linux's pid_max default (4194304): no such process.
+  write_file_atomically(dir.path() / ".out.tmp.4194305/half.txt", "half");
+  OutputSet set(dir.path() / "out", "x");
+  set.commit();
+  EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"out"}));
+}
+
+}  // namespace
+}  // namespace camstick::io
