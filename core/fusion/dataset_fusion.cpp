@@ -7,17 +7,66 @@
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
+#include "core/fusion/plausibility.h"
 
 namespace camstick::fusion {
 
+namespace {
+
+std::string controller_file(const Dataset& dataset, int device) {
+  return (dataset.directory / fmt::format("tracking/controller_{}.tum", device)).string();
+}
+
+void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& stream,
+                         const CalibrationFile& calibration, const FusionOptions& options,
+                         const std::string& calibration_name) {
+  for (int device = 1; device <= 2; ++device) {
+    if ((device == 1 ? dataset.controller_1 : dataset.controller_2).empty()) {
+      throw InputError(controller_file(dataset, device) +
+                       ": no samples (expected the controller's poses; fusing one controller would hide it)");
+    }
+  }
+  if (!dataset.images.empty() && !stream.empty()) {
+    const double t0 = stream.front().t_s, t1 = stream.back().t_s;
+    const double i0 = dataset.images.front().t_s, i1 = dataset.images.back().t_s;
+    if (i1 < t0 || i0 > t1) {
+      throw InputError(fmt::format(
+          "{}: image stamps {:.6f}..{:.6f} s never overlap the tracking stamps {:.6f}..{:.6f} s of {} (expected one "
+          "clock; check the time offset)",
+          (dataset.directory / "images/images.csv").string(), i0, i1, t0, t1,
+          (dataset.directory / "tracking").string()));
+    }
+  }
+  check_calibration_against_data(stream, calibration.T_H1_C, calibration.T_H2_C, options, calibration_name,
+                                 dataset.directory.string());
+}
+
+void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) {
+  for (int device = 1; device <= 2; ++device) {
+    const long received = counters.received_by_device[device - 1];
+    if (received > 0 && counters.accepted_by_device[device - 1] == 0 && counters.not_used < received) {
+      std::string reasons;
+      for (const auto& [reason, n] : counters.rejected_by_reason()) {
+        if (n > 0) reasons += fmt::format(" {}={}", reason, n);
+      }
+      throw InputError(fmt::format("{}: none of its {} samples was used (rejected:{}; expected a controller the "
+                                   "filter can trust)",
+                                   controller_file(dataset, device), received, reasons));
+    }
+  }
+}
+
+}  // namespace
+
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
-                           const std::string& filter_name, bool smooth) {
+                           const std::string& filter_name, bool smooth, const std::string& calibration_name) {
   if (smooth && filter_name != kBestFilter) {
     throw InputError(fmt::format("--smooth runs the RTS smoother over '{}'; it cannot smooth '{}'", kBestFilter,
                                  filter_name));
   }
   make_filter(filter_name, options);  // InputError for an unknown name, before any work
   const std::vector<PoseSample> stream = dataset.pose_stream();
+  check_before_fusing(dataset, stream, calibration, options, calibration_name);
   std::vector<double> tracking;
   tracking.reserve(stream.size());
   for (const PoseSample& s : stream) {
@@ -40,6 +89,7 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   for (const Query& q : queries) times.push_back(q.t_s);
   const FusionRun run = smooth ? fusion::smooth(stream, times, calibration.T_H1_C, calibration.T_H2_C, options)
                                : fuse(stream, times, calibration.T_H1_C, calibration.T_H2_C, options, filter_name);
+  check_after_fusing(dataset, run.counters);
   DatasetFusion out;
   out.filter = run.filter;
   out.counters = run.counters;

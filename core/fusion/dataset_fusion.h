@@ -24,8 +24,13 @@ struct DatasetFusion {
 
 /// Fuses `dataset` with X_1, X_2 of `calibration`; `smooth` runs the RTS smoother over the
 /// best filter instead of `filter_name` (InputError if both name another filter).
+/// Before fusing, plausibility (InputError naming the file): both controller files hold
+/// samples, the tracking and image clocks overlap (the message gives both ranges), and
+/// the calibration fits the data (plausibility.h, named `calibration_name`). After it: a
+/// controller that had samples of which the filter used none is an error too.
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
-                           const std::string& filter_name, bool smooth);
+                           const std::string& filter_name, bool smooth,
+                           const std::string& calibration_name = "calibration");
 
 /// The CSV text of the per-image ground truth (header and one row per image).
 std::string format_groundtruth_csv(const std::vector<ImageStamp>& images, const std::vector<CameraEstimate>& estimates);

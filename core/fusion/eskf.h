@@ -43,6 +43,7 @@ class Eskf : public PoseFilter {
   void reset() override { initialized_ = false; }
   std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<Eskf>(*this); }
   void assign(const PoseFilter& other) override { *this = static_cast<const Eskf&>(other); }
+  bool gates_measurements() const override { return gate_threshold_ < 1e300; }
 
   const State& state() const { return x_; }
   const Matrix15& covariance() const { return P_; }

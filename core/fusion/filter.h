@@ -22,7 +22,8 @@ struct CameraEstimate {
   /// False when the output must not be used: no measurement yet, or none accepted for
   /// longer than the timeout (see status).
   bool valid = false;
-  enum class Status { kValid, kNotInitialized, kTimedOut, kBeyondHistory } status = Status::kNotInitialized;
+  /// kUncertain: the covariance is not finite or exceeds the bounds of FusionOptions.
+  enum class Status { kValid, kNotInitialized, kTimedOut, kBeyondHistory, kUncertain } status = Status::kNotInitialized;
 };
 
 const char* to_string(CameraEstimate::Status status);
@@ -55,6 +56,10 @@ class PoseFilter {
   virtual std::unique_ptr<PoseFilter> clone() const = 0;
   /// Copies the state of `other`, which must be of the same type; allocates nothing.
   virtual void assign(const PoseFilter& other) = 0;
+  /// True when update() gates its measurements itself (kGated). The shared driver
+  /// (filter_driver.h) gates every other filter with the same chi-square test on the
+  /// innovation against estimate(), so a new filter is gated without writing a gate.
+  virtual bool gates_measurements() const { return false; }
 };
 
 }  // namespace camstick::fusion

@@ -1,14 +1,37 @@
 #include "core/fusion/filter_driver.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/fusion/plausibility.h"
+
 namespace camstick::fusion {
 
 FilterDriver::FilterDriver(PoseFilter& filter, const CameraMeasurementModel& model, const FusionOptions& options)
-    : filter_(filter), model_(model), options_(options) {
+    : filter_(filter), model_(model), options_(options), gate_threshold_(gate_threshold(options)) {
   options_.validate();
+}
+
+bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {
+  const auto& other = latest_[2 - z.device];
+  if (!other || std::abs(z.t_s - other->t_s) > options_.agreement_window_s) return false;
+  return agreement_mahalanobis2(other->T_W_C, other->covariance, z.T_W_C, z.covariance) <= gate_threshold_;
+}
+
+bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
+  const CameraEstimate predicted = filter_.estimate(z.t_s);
+  Matrix6d allowance = Matrix6d::Zero();
+  const double dt = std::max(0.0, z.t_s - last_accepted_s_);
+  // The distance the stick can move in dt at max speed counts as one standard deviation.
+  allowance.diagonal().head<3>().setConstant(std::pow(options_.max_speed_m_s * dt, 2));
+  allowance.diagonal().tail<3>().setConstant(std::pow(options_.max_angular_speed_rad_s * dt, 2));
+  return agreement_mahalanobis2(predicted.T_W_C, predicted.covariance + allowance, z.T_W_C, z.covariance) <=
+         gate_threshold_;
 }
 
 PushResult FilterDriver::push(const PoseSample& sample) {
   ++counters_.received;
+  if (sample.device == 1 || sample.device == 2) ++counters_.received_by_device[sample.device - 1];
   PushResult result;
   result.rejection = check_content(sample);
   if (!result.rejection) result.rejection = order_.admit(sample.t_s, sample.device);
@@ -17,21 +40,41 @@ PushResult FilterDriver::push(const PoseSample& sample) {
     return result;
   }
   const CameraMeasurement z = model_.convert(sample);
+  const auto reject = [&](Rejection reason) {
+    result.rejection = reason;
+    counters_.count(reason);
+    latest_[z.device - 1] = z;
+    return result;
+  };
   const bool was_initialized = filter_.initialized();
   filter_.predict(z.t_s);
   if (was_initialized && !filter_.initialized()) ++counters_.divergences;
-  result.outcome = filter_.update(z);
+  // Starting, or resuming after the timeout, from one controller's word alone would let
+  // a jump of that controller (while the other is missing) become a confident pose: the
+  // other controller must agree first.
+  const bool resuming = !filter_.initialized() || z.t_s - last_accepted_s_ > options_.timeout_s;
+  if (resuming && !confirmed_by_other(z)) return reject(Rejection::kUnconfirmed);
+  if (filter_.initialized() && !filter_.gates_measurements()) {
+    ++counters_.driver_gated_checks;
+    if (!passes_driver_gate(z)) {
+      result.outcome = {UpdateOutcome::Status::kGated, 0.0};
+    } else {
+      result.outcome = filter_.update(z);
+    }
+  } else {
+    result.outcome = filter_.update(z);
+  }
   switch (result.outcome.status) {
     case UpdateOutcome::Status::kNotUsed:
       ++counters_.not_used;
+      latest_[z.device - 1] = z;
       return result;
     case UpdateOutcome::Status::kGated:
       if (!first_gated_s_) first_gated_s_ = z.t_s;
-      if (z.t_s - *first_gated_s_ < options_.reinitialize_after_s) {
-        result.rejection = Rejection::kOutlier;
-        counters_.count(Rejection::kOutlier);
-        return result;
-      }
+      if (z.t_s - *first_gated_s_ < options_.reinitialize_after_s) return reject(Rejection::kOutlier);
+      // Every measurement for reinitialize_after_s was gated: the state may be wrong, but
+      // restarting needs the other controller's agreement with this sample.
+      if (!confirmed_by_other(z)) return reject(Rejection::kOutlier);
       filter_.reset();
       result.outcome = filter_.update(z);
       result.reinitialized = true;
@@ -42,8 +85,10 @@ PushResult FilterDriver::push(const PoseSample& sample) {
       break;
   }
   ++counters_.accepted;
+  ++counters_.accepted_by_device[z.device - 1];
   last_accepted_s_ = z.t_s;
   first_gated_s_.reset();
+  latest_[z.device - 1] = z;
   return result;
 }
 

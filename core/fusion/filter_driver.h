@@ -4,6 +4,16 @@
 /// reason), conversion to a camera measurement through the hand-eye transform, predict
 /// and update, outlier counting, and re-initialisation when every measurement for
 /// reinitialize_after_s was gated (then the state, not the data, is wrong).
+/// The plausibility rules live here so that every filter gets them (plausibility.h):
+/// - a filter without its own gate (gates_measurements() false: paper-ukf, average,
+///   the single-controller baselines, any new filter) is gated by the driver: chi-square
+///   (eskf.gate_probability, 6 dof) on the innovation against its estimate, with room for
+///   the motion since the last accepted sample (max_speed_m_s, max_angular_speed_rad_s);
+/// - initialising, resuming after timeout_s without an accepted measurement, and
+///   re-initialising all need the other controller's camera pose within
+///   agreement_window_s agreeing with the sample within the gate (else "unconfirmed", or
+///   "outlier" for a refused re-initialisation): one controller alone never restarts it.
+#include <array>
 #include <optional>
 
 #include "core/fusion/camera_measurement.h"
@@ -36,6 +46,9 @@ class FilterDriver {
   const FusionCounters& counters() const { return counters_; }
 
  private:
+  bool confirmed_by_other(const CameraMeasurement& z) const;
+  bool passes_driver_gate(const CameraMeasurement& z) const;
+
   PoseFilter& filter_;
   const CameraMeasurementModel& model_;
   FusionOptions options_;
@@ -43,6 +56,8 @@ class FilterDriver {
   FusionCounters counters_;
   double last_accepted_s_ = -1e300;
   std::optional<double> first_gated_s_;  ///< first outlier since the last accepted sample
+  double gate_threshold_;
+  std::array<std::optional<CameraMeasurement>, 2> latest_;  ///< newest admitted measurement per controller
 };
 
 }  // namespace camstick::fusion

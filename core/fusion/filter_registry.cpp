@@ -26,6 +26,7 @@ const char* to_string(CameraEstimate::Status status) {
     case CameraEstimate::Status::kNotInitialized: return "not_initialized";
     case CameraEstimate::Status::kTimedOut: return "timed_out";
     case CameraEstimate::Status::kBeyondHistory: return "beyond_history";
+    case CameraEstimate::Status::kUncertain: return "uncertain";
   }
   return "unknown";
 }

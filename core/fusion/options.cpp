@@ -32,6 +32,12 @@ void FusionOptions::validate() const {
   require(finite_positive(reinitialize_after_s), "reinitialize_after_s", reinitialize_after_s, "> 0");
   require(std::isfinite(average_max_skew_s) && average_max_skew_s >= 0.0, "average_max_skew_s",
           average_max_skew_s, ">= 0");
+  require(finite_positive(max_position_sigma_m), "max_position_sigma_m", max_position_sigma_m, "> 0");
+  require(finite_positive(max_rotation_sigma_rad), "max_rotation_sigma_rad", max_rotation_sigma_rad, "> 0");
+  require(std::isfinite(agreement_window_s) && agreement_window_s >= 0.0, "agreement_window_s", agreement_window_s,
+          ">= 0");
+  require(finite_positive(max_speed_m_s), "max_speed_m_s", max_speed_m_s, "> 0");
+  require(finite_positive(max_angular_speed_rad_s), "max_angular_speed_rad_s", max_angular_speed_rad_s, "> 0");
   require(history_size >= 0 && history_size <= 1000000, "history_size", static_cast<double>(history_size),
           "0..1000000");
   require(finite_positive(paper_ukf.alpha) && paper_ukf.alpha <= 1.0, "paper_ukf.alpha", paper_ukf.alpha,

@@ -65,6 +65,20 @@ struct FusionOptions {
   /// the newest sample (live use: an image arriving late); one per distinct stamp (both
   /// controllers' samples of a stamp share it), so 250 keep 1 s at 250 Hz. 0 keeps none.
   long history_size = 0;
+  /// A pose is valid only while its covariance is finite and its largest per-axis
+  /// standard deviation is at most these bounds (m, rad); beyond them the estimate says
+  /// "uncertain" (10x the tracker's 1 mm / 0.1 deg: a filter that has coasted that far
+  /// no longer knows where the camera is).
+  double max_position_sigma_m = 0.01;
+  double max_rotation_sigma_rad = 1.0 * 3.14159265358979323846 / 180.0;
+  /// Initialising, and resuming after a timeout, from one controller needs the other
+  /// one's camera pose within this many seconds of it, agreeing within the gate (s).
+  double agreement_window_s = 0.005;
+  /// The driver's gate for filters without their own (filter.h gates_measurements()):
+  /// the innovation against the filter's estimate may also hold the motion of a hand-held
+  /// stick since the last accepted measurement, up to these speeds (m/s, rad/s) per axis.
+  double max_speed_m_s = 1.5;
+  double max_angular_speed_rad_s = 2.0 * 3.14159265358979323846;
   PaperUkfOptions paper_ukf;
   EskfOptions eskf;
 

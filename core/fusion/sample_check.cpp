@@ -15,6 +15,7 @@ const char* to_string(Rejection reason) {
     case Rejection::kRepeatedTimestamp: return "repeated_timestamp";
     case Rejection::kOutOfOrder: return "out_of_order";
     case Rejection::kOutlier: return "outlier";
+    case Rejection::kUnconfirmed: return "unconfirmed";
   }
   return "unknown";
 }

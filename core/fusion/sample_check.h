@@ -24,8 +24,11 @@ enum class Rejection {
   kRepeatedTimestamp,  ///< same stamp as the device's previous sample
   kOutOfOrder,         ///< earlier than the newest sample already used
   kOutlier,            ///< gated by the filter (chi-square test of the innovation)
+  /// (Re-)initialising or resuming after a timeout from this sample needs the other
+  /// controller's camera pose agreeing with it within the agreement window; it did not.
+  kUnconfirmed,
 };
-constexpr int kRejectionCount = 8;
+constexpr int kRejectionCount = 9;
 
 /// Snake-case name of a reason, as in reports ("out_of_order").
 const char* to_string(Rejection reason);
@@ -39,6 +42,10 @@ struct FusionCounters {
   long not_used = 0;           ///< valid but not for this filter (the other controller of a baseline)
   long reinitializations = 0;  ///< filter restarts after reinitialize_after_s of outliers
   long divergences = 0;        ///< filter restarts after its covariance broke down
+  /// Measurements of a filter without its own gate that the driver's gate checked.
+  long driver_gated_checks = 0;
+  /// Per controller (index device - 1): samples pushed, and used by the filter.
+  std::array<long, 2> received_by_device{}, accepted_by_device{};
   std::array<long, kRejectionCount> rejected{};
 
   long total_rejected() const;

@@ -1,5 +1,7 @@
 #include "core/fusion/streaming_fusion.h"
 
+#include "core/fusion/plausibility.h"
+
 namespace camstick::fusion {
 
 StreamingFusion::StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose& T_H1_C, const Pose& T_H2_C,
@@ -41,6 +43,7 @@ CameraEstimate StreamingFusion::checked(CameraEstimate e, double last_accepted_s
     e.valid = false;
     e.status = CameraEstimate::Status::kTimedOut;
   }
+  apply_validity_bounds(e, options_);  // finite covariance below the stated bound, or invalid
   return e;
 }
 

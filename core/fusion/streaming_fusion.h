@@ -7,7 +7,8 @@
 ///   before that time, kept in a history of options.history_size states;
 /// - flagged invalid (status says why) before the first sample, further than
 ///   options.timeout_s from the last accepted measurement (the pose is then the bare
-///   prediction: never use it), or older than the history.
+///   prediction: never use it), older than the history, or with a covariance that is not
+///   finite or exceeds options.max_position_sigma_m / max_rotation_sigma_rad.
 /// Rejected samples are counted by reason (counters()).
 #include <memory>
 #include <vector>
