@@ -10,3 +10,13 @@ target_compile_definitions(camstick_tests PRIVATE CAMSTICK_SOURCE_DIR="${CMAKE_S
   CAMSTICK_BINARY="$<TARGET_FILE:camstick>")
 add_dependencies(camstick_tests camstick)
 gtest_discover_tests(camstick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The short libFuzzer run of every reader (tools/fuzz/run.sh: its own clang++-14 build,
+# a few seconds per target). Registered only when clang++-14 is installed; run.sh exits
+# 77 (skipped) when the compiler cannot build a fuzzer.
+find_program(CAMSTICK_FUZZ_CXX clang++-14)
+if(CAMSTICK_FUZZ_CXX)
+  add_test(NAME fuzz_readers_short COMMAND ${CMAKE_SOURCE_DIR}/tools/fuzz/run.sh 5)
+  set_tests_properties(fuzz_readers_short PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77
+    ENVIRONMENT "CAMSTICK_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;CAMSTICK_FUZZ_CXX=${CAMSTICK_FUZZ_CXX}")
+endif()

@@ -1,0 +1,43 @@
+# The libFuzzer harnesses of the file readers (tests/fuzz/*_fuzz.cpp), a build of its own:
+# clang++-14 with -fsanitize=fuzzer,address over the reader sources only (core/io,
+# core/geometry, core/camera and the scenario loader of sim/), as static libraries so
+# that a harness pulls in just the objects it needs. Driven by tools/fuzz/run.sh.
+cmake_minimum_required(VERSION 3.22)
+project(camstick_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+set(SANITIZE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
+file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/core/io/*.cpp ${SOURCE_ROOT}/core/geometry/*.cpp
+  ${SOURCE_ROOT}/core/camera/*.cpp)
+# version.cpp needs the generated commit header of the main build: a fixed one here.
+file(WRITE ${CMAKE_BINARY_DIR}/generated/camstick_commit.h "#pragma once\n#define CAMSTICK_GIT_COMMIT \"fuzz\"\n")
+add_library(fuzz_readers STATIC ${READER_SOURCES} ${SOURCE_ROOT}/core/version.cpp
+  ${SOURCE_ROOT}/sim/scenario.cpp ${SOURCE_ROOT}/sim/motion.cpp ${SOURCE_ROOT}/sim/noise.cpp
+  ${SOURCE_ROOT}/sim/noise_registry.cpp ${SOURCE_ROOT}/sim/random_streams.cpp
+  ${SOURCE_ROOT}/tests/fuzz/fuzz_support.cpp)
+target_include_directories(fuzz_readers PUBLIC ${SOURCE_ROOT} ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(fuzz_readers PUBLIC CAMSTICK_VERSION="fuzz")
+target_compile_options(fuzz_readers PUBLIC ${SANITIZE})
+target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt ${OpenCV_LIBS}
+  nlohmann_json::nlohmann_json OpenSSL::Crypto)
+
+file(GLOB HARNESSES CONFIGURE_DEPENDS ${SOURCE_ROOT}/tests/fuzz/*_fuzz.cpp)
+foreach(harness ${HARNESSES})
+  get_filename_component(name ${harness} NAME_WE)
+  add_executable(${name} ${harness})
+  target_link_libraries(${name} PRIVATE fuzz_readers)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

@@ -1,0 +1,338 @@
+#!/usr/bin/python3
+"""Re-measures issue 12 by running the camstick binary on every bad input, fault and
+interruption of the issue, and writes results/reliability.md:
+
+    tools/reliability.py [--camstick build/cli/camstick] [--out results/reliability.md]
+
+Every case is run as a user would (an argument vector, no shell); the table gives its
+exit code, the first message line and, for fusion, the valid/invalid image counts and
+the largest error of a valid image in units of its own sigma (per axis, body frame,
+first order). Takes about a minute (short simulated datasets)."""
+import argparse
+import json
+import math
+import os
+import re
+import resource
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(camstick, args, env=None, preexec=None, timeout=600):
+    p = subprocess.run([camstick] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       env=env, preexec_fn=preexec, timeout=timeout)
+    return p.returncode, p.stdout
+
+
+def message_line(output):
+    lines = [l for l in output.splitlines() if l.startswith("camstick:")]
+    return lines[0] if lines else (output.splitlines()[-1] if output.strip() else "")
+
+
+def short_scenario(tmp, seconds):
+    text = open(os.path.join(ROOT, "scenarios/paper_square.yaml")).read()
+    text = re.sub(r"count: 5", "count: 1", text, count=1)
+    text = re.sub(r"durations_s: \[[^\]]*\]", "durations_s: [%g]" % seconds, text, count=1)
+    path = os.path.join(tmp, "square_%gs.yaml" % seconds)
+    open(path, "w").write(text)
+    return path
+
+
+def read_tum(path):
+    rows = []
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        rows.append([float(x) for x in line.split()])
+    return np.array(rows)
+
+
+def write_tum(path, rows):
+    with open(path, "w") as f:
+        for r in rows:
+            f.write(" ".join("%.17g" % x for x in r) + "\n")
+
+
+def quat_to_matrix(q):  # x y z w
+    x, y, z, w = q / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def rotation_log(R):
+    c = max(-1.0, min(1.0, (np.trace(R) - 1) / 2))
+    a = math.acos(c)
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return v * (0.5 if a < 1e-9 else a / (2 * math.sin(a)))
+
+
+def score(dataset, csv_path):
+    """valid, invalid, worst |error|/sigma over valid images and axes, max error (mm)."""
+    truth = read_tum(os.path.join(dataset, "truth/camera_at_images.tum"))
+    valid = invalid = 0
+    worst_sigma = 0.0
+    worst_mm = 0.0
+    with open(csv_path) as f:
+        header = f.readline().strip().split(",")
+        for k, line in enumerate(f):
+            cols = line.strip().split(",")
+            if cols[header.index("valid")] != "1":
+                invalid += 1
+                continue
+            valid += 1
+            t = np.array([float(x) for x in cols[2:5]])
+            R = quat_to_matrix(np.array([float(x) for x in cols[5:9]]))
+            P = np.array([float(x) for x in cols[9:45]]).reshape(6, 6)
+            tt = truth[k, 1:4]
+            Rt = quat_to_matrix(truth[k, 4:8])
+            xi = np.concatenate([R.T @ (tt - t), rotation_log(R.T @ Rt)])
+            worst_sigma = max(worst_sigma, float(np.max(np.abs(xi) / np.sqrt(np.diag(P)))))
+            worst_mm = max(worst_mm, 1e3 * float(np.linalg.norm(tt - t)))
+    return valid, invalid, worst_sigma, worst_mm
+
+
+def temporaries(root):
+    return [os.path.join(d, n) for d, dirs, files in os.walk(root) for n in dirs + files if ".tmp." in n]
+
+
+class Report:
+    def __init__(self):
+        self.rows = []
+
+    def add(self, group, case, outcome, expected_ok, detail=""):
+        self.rows.append((group, case, outcome, "holds" if expected_ok else "**FAILS**", detail))
+        print("%-12s %-60s %s" % (group, case, "ok" if expected_ok else "FAILS"), file=sys.stderr)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--camstick", default=os.path.join(ROOT, "build/cli/camstick"))
+    parser.add_argument("--out", default=os.path.join(ROOT, "results/reliability.md"))
+    a = parser.parse_args()
+    cam = os.path.abspath(a.camstick)
+    rep = Report()
+    tmp = tempfile.mkdtemp(prefix="camstick_reliability_")
+    started = time.time()
+    try:
+        cases(cam, tmp, rep)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short=12", "HEAD"], stdout=subprocess.PIPE,
+                            text=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
+                           stdout=subprocess.PIPE, text=True).stdout.strip()
+    version = run(cam, ["--version"])[1].strip()
+    held = sum(1 for r in rep.rows if r[3] == "holds")
+    lines = ["# camstick reliability report (issue 12, re-measured)", "",
+             "Generated by `tools/reliability.py` at commit `%s%s` (%s) in %.0f s. Each row is one bad input, "
+             "fault or interruption run through the `camstick` binary as a user would; \"outcome\" is what this "
+             "run measured, \"verdict\" whether it meets issue 12 (exit 2 naming the place, or an invalid/refused "
+             "output, never a valid pose more than 5 sigma from the truth; SIGINT: exit 130, the old or the new "
+             "output set, no temporary file). %d of %d hold." % (commit, "-dirty" if dirty else "", version,
+                                                                 time.time() - started, held, len(rep.rows)),
+             "", "| class | case | outcome (exit code, message line, counts) | verdict | detail |",
+             "|---|---|---|---|---|"]
+    for r in rep.rows:
+        lines.append("| " + " | ".join(c.replace("|", "\\|").replace("\n", " ") for c in r) + " |")
+    lines += ["", "Sigma: the largest |error| / sqrt(covariance diagonal) over the valid images and the six "
+              "body-frame axes (first-order log of T_est^-1 T_true). Fuzzing: `tools/fuzz/run.sh SECONDS` "
+              "(see tests/fuzz/README.md for its findings).", ""]
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out + ".tmp", "w") as f:
+        f.write("\n".join(lines))
+    os.replace(a.out + ".tmp", a.out)
+    print("wrote %s (%d of %d hold)" % (a.out, held, len(rep.rows)))
+
+
+def fuse_case(cam, rep, group, name, dataset, calib, extra, out):
+    code, output = run(cam, ["fuse", dataset, "--calib", calib, "--out", out] + extra)
+    if code != 0:
+        ok = code == 2 and ": " in message_line(output)
+        rep.add(group, name, "exit %d: `%s`" % (code, message_line(output)), ok)
+        return
+    valid, invalid, sigma, mm = score(dataset, os.path.join(out, "groundtruth_per_image.csv"))
+    ok = sigma <= 5.0
+    rep.add(group, name, "exit 0; images valid %d, invalid %d; worst valid %.1f sigma (%.1f mm)" %
+            (valid, invalid, sigma, mm), ok)
+
+
+def cases(cam, tmp, rep):
+    scen16 = short_scenario(tmp, 16)
+    base = os.path.join(tmp, "base")
+    code, out = run(cam, ["simulate", scen16, "--out", base])
+    assert code == 0, out
+    calib = os.path.join(base, "truth/handeye.yaml")
+
+    # --- no shell
+    marker = os.path.join(tmp, "PWNED")
+    hostile = os.path.join(tmp, "it's; touch PWNED; $(touch %s) 'x y" % marker)
+    code, output = run(cam, ["reproduce", "--out", hostile, "--only", "E1", "--max-duration", "3",
+                             "--max-datasets", "1", "--quiet"])
+    rep.add("no shell", "reproduce --out \"it's; touch PWNED; $(touch …) 'x y\" --only E1",
+            "exit %d; figure %s; PWNED %s" % (code, "drawn" if os.path.exists(os.path.join(hostile, "e1_tracking_dataset1.png")) else "missing",
+                                             "created" if os.path.exists(marker) or os.path.exists("PWNED") else "absent"),
+            code == 0 and not os.path.exists(marker))
+
+    # --- interruptions
+    fused = os.path.join(tmp, "fused")
+    old = ["fuse", base, "--calib", calib, "--out", fused]
+    run(cam, old)
+    results = {"130": 0, "0": 0, "other": 0}
+    bad = 0
+    for delay in [0.05, 0.2, 0.4, 0.7, 1.0]:
+        p = subprocess.Popen([cam] + old + ["--smooth"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        time.sleep(delay)
+        p.send_signal(signal.SIGINT)
+        output = p.communicate()[0]
+        key = str(p.returncode) if p.returncode in (0, 130) else "other"
+        results[key] += 1
+        manifest = json.load(open(os.path.join(fused, "manifest.json")))
+        for f in manifest["outputs"]:
+            if not os.path.exists(os.path.join(fused, f["path"])):
+                bad += 1
+        bad += len(temporaries(tmp))
+        if p.returncode == 0:
+            run(cam, old)
+    rep.add("interruption", "SIGINT to `fuse --smooth` at 50, 200, 400, 700, 1000 ms",
+            "exit 130: %d, exit 0: %d, other: %d; incomplete sets or temporaries: %d" %
+            (results["130"], results["0"], results["other"], bad), bad == 0 and results["other"] == 0)
+    res = os.path.join(tmp, "results")
+    counts = {"130": 0, "0": 0, "other": 0}
+    bad = 0
+    for delay in [0.3, 1.0, 2.0]:
+        p = subprocess.Popen([cam, "reproduce", "--out", res, "--only", "E1", "--max-duration", "20",
+                              "--max-datasets", "1", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        time.sleep(delay)
+        p.send_signal(signal.SIGINT)
+        output = p.communicate()[0]
+        counts[str(p.returncode) if p.returncode in (0, 130) else "other"] += 1
+        bad += len(temporaries(tmp)) + (1 if "Traceback" in output else 0)
+    rep.add("interruption", "SIGINT to `reproduce --only E1` at 0.3, 1, 2 s",
+            "exit 130: %d, exit 0: %d, other: %d; temporaries or Python tracebacks: %d" %
+            (counts["130"], counts["0"], counts["other"], bad), bad == 0 and counts["other"] == 0)
+
+    # --- full disk (RLIMIT_FSIZE: every write beyond 64 kB fails as on a full disk)
+    def small_disk():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (65536, 65536))
+    full = os.path.join(tmp, "full")
+    code, output = run(cam, ["fuse", base, "--calib", calib, "--out", full], preexec=small_disk)
+    rep.add("fault", "fuse with writes failing after 64 kB (full disk)",
+            "exit %d: `%s`; temporaries left: %d; output set present: %s" %
+            (code, message_line(output), len(temporaries(tmp)), os.path.exists(full)),
+            code == 1 and not temporaries(tmp) and not os.path.exists(full))
+
+    # --- stale outputs
+    reused = os.path.join(tmp, "reused")
+    run(cam, ["simulate", scen16, "--out", reused])
+    run(cam, ["fuse", reused, "--calib", os.path.join(reused, "truth/handeye.yaml")])
+    open(os.path.join(reused, "images", "stale.png"), "w").write("x")
+    code, output = run(cam, ["simulate", scen16, "--out", reused, "--seed", "7"])
+    stale = [p for p in ("fused", "images/stale.png") if os.path.exists(os.path.join(reused, p))]
+    rep.add("mixed outputs", "simulate into a reused --out with fused/ and a PNG",
+            "exit %d; stale left: %s" % (code, ", ".join(stale) or "none"), code == 0 and not stale)
+    mine = os.path.join(tmp, "mine")
+    os.makedirs(mine)
+    open(os.path.join(mine, "notes.txt"), "w").write("mine")
+    code, output = run(cam, ["simulate", scen16, "--out", mine])
+    rep.add("mixed outputs", "simulate --out a non-empty directory that is not an output set",
+            "exit %d: `%s`" % (code, message_line(output)), code == 2 and os.path.exists(os.path.join(mine, "notes.txt")))
+
+    # --- valid but wrong
+    ident = os.path.join(tmp, "identity.yaml")
+    open(ident, "w").write("T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n")
+    fuse_case(cam, rep, "valid but wrong", "identity T_H1_C and T_H2_C", base, ident, [], os.path.join(tmp, "o1"))
+    text = open(calib).read()
+    huge = os.path.join(tmp, "huge.yaml")
+    open(huge, "w").write(re.sub(r"t: \[[^,\]]*", "t: [1e300", text, count=1))
+    fuse_case(cam, rep, "valid but wrong", "calibration translation 1e300", base, huge, [], os.path.join(tmp, "o2"))
+
+    def variant(name, edit):
+        d = os.path.join(tmp, name)
+        shutil.copytree(base, d)
+        shutil.rmtree(os.path.join(d, "fused"), ignore_errors=True)
+        edit(d)
+        return d
+
+    def gap_and_jump(d):
+        c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
+        c2 = read_tum(os.path.join(d, "tracking/controller_2.tum"))
+        c2 = c2[(c2[:, 0] < 3.0) | (c2[:, 0] >= 13.0)]
+        jump = (c1[:, 0] >= 8.0) & (c1[:, 0] < 13.0)
+        c1[jump, 3] += 0.05
+        write_tum(os.path.join(d, "tracking/controller_1.tum"), c1)
+        write_tum(os.path.join(d, "tracking/controller_2.tum"), c2)
+    gap = variant("gap", gap_and_jump)
+    for f in ["eskf", "paper-ukf", "average"]:
+        fuse_case(cam, rep, "valid but wrong", "controller 2 missing 3-13 s, 5 cm jump of controller 1 at 8-13 s, %s" % f,
+                  gap, calib, ["--filter", f], os.path.join(tmp, "o_gap_" + f))
+    fuse_case(cam, rep, "valid but wrong", "the same, smoother (--smooth)", gap, calib, ["--smooth"],
+              os.path.join(tmp, "o_gap_smooth"))
+
+    def big_jump(d):
+        c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
+        jump = (c1[:, 0] >= 3.0) & (c1[:, 0] < 5.0)
+        c1[jump, 1] += 0.5
+        write_tum(os.path.join(d, "tracking/controller_1.tum"), c1)
+    jumped = variant("jump50", big_jump)
+    for f in ["paper-ukf", "average", "eskf"]:
+        fuse_case(cam, rep, "valid but wrong", "50 cm jump of controller 1 for 2 s, %s" % f, jumped, calib,
+                  ["--filter", f], os.path.join(tmp, "o_jump_" + f))
+
+    # --- silently accepted
+    empty = variant("empty", lambda d: open(os.path.join(d, "tracking/controller_2.tum"), "w").write("# no samples\n"))
+    fuse_case(cam, rep, "silently accepted", "empty controller_2.tum", empty, calib, [], os.path.join(tmp, "o3"))
+
+    def shift_images(d):
+        p = os.path.join(d, "images/images.csv")
+        lines = open(p).read().splitlines()
+        out = [lines[0]] + ["%.9f,%s" % (float(l.split(",")[0]) + 1000.0, l.split(",")[1]) for l in lines[1:]]
+        open(p, "w").write("\n".join(out) + "\n")
+    shifted = variant("clocks", shift_images)
+    fuse_case(cam, rep, "silently accepted", "image clock 1000 s after the tracking clock", shifted, calib, [],
+              os.path.join(tmp, "o4"))
+
+    # --- YAML and loader cases (issue 12 item 3; the io developer's fixes, re-measured here)
+    def yaml_case(name, path, args):
+        code, output = run(cam, args)
+        rep.add("bad input", name, "exit %d: `%s`" % (code, message_line(output)),
+                code == 2 and os.path.basename(path) in message_line(output))
+    scen_text = open(scen16).read()
+    for name, text in [("scenario key that is a list `[a, b]: 3`", scen_text + "[a, b]: 3\n"),
+                       ("scenario with a duplicate key (seed twice)", scen_text + "seed: 5\n"),
+                       ("scenario with an unknown key", scen_text + "sead: 5\n")]:
+        p = os.path.join(tmp, "bad_%d.yaml" % len(rep.rows))
+        open(p, "w").write(text)
+        yaml_case(name, p, ["simulate", p, "--out", os.path.join(tmp, "never")])
+    for name, text in [("calibration with an unknown key", open(calib).read() + "T_H3_C: 1\n"),
+                       ("calibration with a duplicate key", open(calib).read() + open(calib).read().splitlines()[0] + "\n"),
+                       ("calibration with a non-scalar value", "T_H1_C: {t: [[0], 0, 0], q_xyzw: [0, 0, 0, 1]}\n"
+                        "T_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n")]:
+        p = os.path.join(tmp, "calib_%d.yaml" % len(rep.rows))
+        open(p, "w").write(text)
+        yaml_case(name, p, ["fuse", base, "--calib", p, "--out", os.path.join(tmp, "never")])
+    fusion_file = os.path.join(tmp, "fusion_list.yaml")
+    open(fusion_file, "w").write("fusion:\n  timeout_s: [1, 2]\n")
+    yaml_case("--fusion file with a non-scalar value", fusion_file,
+              ["fuse", base, "--calib", calib, "--fusion", fusion_file, "--out", os.path.join(tmp, "never")])
+
+    def embed_bad(d):
+        p = os.path.join(d, "dataset.yaml")
+        text = open(p).read()
+        open(p, "w").write(text.replace("scenario: ", "scenario: \"[a, b]: 3\\n{\"\n_was: ", 1))
+    embedded = variant("embedded", embed_bad)
+    yaml_case("malformed scenario embedded in dataset.yaml", os.path.join(embedded, "dataset.yaml"),
+              ["fuse", embedded, "--calib", calib, "--out", os.path.join(tmp, "never")])
+
+
+if __name__ == "__main__":
+    main()
