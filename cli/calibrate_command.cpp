@@ -12,6 +12,7 @@
 #include "core/handeye/calibration_output.h"
 #include "core/handeye/options.h"
 #include "core/handeye/solver.h"
+#include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 
 namespace camstick::cli {

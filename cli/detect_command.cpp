@@ -3,13 +3,11 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "core/vision/dataset_detection.h"
 #include "core/vision/target_yaml.h"
-#include "render/dataset_render.h"
 #include "render/render_options.h"
-#include "render/scenario_scene.h"
 
 namespace camstick::cli {
 namespace {
@@ -40,29 +38,29 @@ void setup_detect(CLI::App& app) {
   sub->callback([args] {
     const std::filesystem::path dir(args->dataset);
     const Dataset dataset = io::load_dataset(dir);
-    if (!dataset.camera) {
+    if (!dataset.metadata.camera) {
       throw InputError((dir / "dataset.yaml").string() + ": no 'camera' key (expected the camera intrinsics)");
     }
-    const bool simulated = io::YamlMap::parse(dataset.metadata_yaml, "dataset.yaml").node()["scenario"].IsDefined();
-    std::optional<sim::Scenario> scenario;
-    if (simulated) scenario = render::dataset_scenario(dir);
+    // A simulated dataset carries its target and sensor encoding in the embedded scenario.
+    const auto& scenario = dataset.metadata.scenario;
     vision::TargetModel target;
     if (!args->target.empty()) {
       target = vision::read_target(io::YamlMap::load_file(args->target));
     } else if (scenario) {
-      target = render::scenario_target(*scenario);
+      target = vision::read_target_section(scenario->section("target"), scenario->source);
     } else {
       throw InputError(dir.string() + ": a recorded dataset needs --target FILE (expected the target description)");
     }
     std::string encoding = args->encoding;
     if (encoding.empty()) {
-      encoding = scenario ? render::read_render_options(scenario->render, scenario->file).sensor.encoding : "linear";
+      encoding = scenario ? render::read_render_options(scenario->section("render"), scenario->source).sensor.encoding
+                          : "linear";
     }
     vision::DatasetDetectionOptions options;
     options.detection.edges.srgb_input = encoding == "srgb";
     options.detection.board.min_markers = args->min_markers;
     options.refine_target = args->refine_target;
-    const vision::DatasetDetectionReport report = vision::detect_dataset(dir, target, *dataset.camera, options);
+    const vision::DatasetDetectionReport report = vision::detect_dataset(dir, target, *dataset.metadata.camera, options);
     std::string skipped;
     for (const auto& [reason, count] : report.skipped) skipped += fmt::format(" {}={}", reason, count);
     fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped:{}\n", args->dataset,

@@ -12,6 +12,7 @@
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
+#include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "core/io/tum.h"
 
@@ -36,14 +37,10 @@ fusion::FusionOptions load_options(const FuseArgs& args, const Dataset& dataset,
     source = args.fusion_file;
     return fusion::read_fusion_options(root["fusion"], args.fusion_file);
   }
-  const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
-  if (metadata["scenario"]) {
-    const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
-    if (scenario["fusion"]) {
-      const std::string where = (dataset.directory / "dataset.yaml").string() + " (scenario)";
-      source = where;
-      return fusion::read_fusion_options(scenario["fusion"], where);
-    }
+  const auto& scenario = dataset.metadata.scenario;
+  if (scenario && scenario->section("fusion")) {
+    source = scenario->source + " (scenario)";
+    return fusion::read_fusion_options(scenario->section("fusion"), scenario->source);
   }
   source = "built-in defaults";
   return {};

@@ -15,7 +15,7 @@
 #include "core/handeye/combination.h"
 #include "core/handeye/options.h"
 #include "core/handeye/sample.h"
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/handeye_experiment.h"

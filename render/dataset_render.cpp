@@ -7,22 +7,23 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "core/io/tum.h"
-#include "core/io/yaml_map.h"
 #include "render/scenario_scene.h"
 #include "sim/random_streams.h"
 
 namespace camstick::render {
 
-sim::Scenario dataset_scenario(const std::filesystem::path& directory) {
-  const auto path = directory / "dataset.yaml";
-  const io::YamlMap metadata = io::YamlMap::parse(io::read_file(path), path.string());
-  const YAML::Node node = metadata.node()["scenario"];
-  if (!node || !node.IsScalar()) {
-    throw InputError(path.string() + ": no 'scenario' key (expected the scenario text of a simulated dataset)");
+sim::Scenario dataset_scenario(const Dataset& dataset) {
+  const auto& embedded = dataset.metadata.scenario;
+  if (!embedded) {
+    throw InputError((dataset.directory / "dataset.yaml").string() +
+                     ": no 'scenario' key (expected the scenario text of a simulated dataset)");
   }
-  return sim::parse_scenario(node.Scalar(), path.string() + " (key 'scenario')");
+  // Parsed from text with dataset.yaml's line numbers, so errors name dataset.yaml:LINE.
+  sim::Scenario scenario = sim::parse_scenario(embedded->text_with_file_lines(), embedded->source);
+  scenario.source_text = embedded->text;
+  return scenario;
 }
 
 long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C) {
@@ -53,9 +54,9 @@ std::string encode_png(const ImageView& view) {
 }
 
 DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options) {
-  const sim::Scenario scenario = dataset_scenario(directory);
-  const RenderScene scene = make_render_scene(scenario);
   const Dataset dataset = io::load_dataset(directory);
+  const sim::Scenario scenario = dataset_scenario(dataset);
+  const RenderScene scene = make_render_scene(scenario);
   if (!dataset.truth || dataset.truth->camera_at_images.empty()) {
     throw InputError((directory / "truth" / "camera_at_images.tum").string() +
                      ": missing or empty (expected the true camera poses of a simulated dataset)");
@@ -71,7 +72,7 @@ DatasetRenderReport render_dataset(const std::filesystem::path& directory, const
                                    directory.string(), dataset.images[i].file, dataset.images[i].t_s, truth[i].t_s));
     }
   }
-  const FisheyeCamera camera = dataset.camera ? *dataset.camera : scenario.camera;
+  const FisheyeCamera camera = dataset.metadata.camera ? *dataset.metadata.camera : scenario.camera;
   const long count = options.limit > 0 ? std::min<long>(options.limit, static_cast<long>(truth.size()))
                                        : static_cast<long>(truth.size());
   std::vector<Pose> poses;
@@ -83,11 +84,7 @@ DatasetRenderReport render_dataset(const std::filesystem::path& directory, const
                                  "(expected the camera to see at least one marker; check T_W_B and the motion)",
                                  directory.string(), scenario.name, count));
   }
-  std::uint64_t dataset_seed = 0;
-  {
-    const io::YamlMap metadata = io::YamlMap::parse(dataset.metadata_yaml, (directory / "dataset.yaml").string());
-    if (metadata.node()["dataset_seed"]) dataset_seed = metadata.node()["dataset_seed"].as<std::uint64_t>();
-  }
+  const std::uint64_t dataset_seed = dataset.metadata.simulation ? dataset.metadata.simulation->dataset_seed : 0;
   FisheyeRenderer renderer(camera, scene);
   for (long i = 0; i < count; ++i) {
     // One noise pattern per image, from the dataset seed and the image's index.

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "core/io/dataset.h"
 #include "render/fisheye_renderer.h"
 #include "sim/scenario.h"
 
@@ -24,8 +25,9 @@ struct DatasetRenderReport {
   long target_in_view = 0;  ///< of them, with at least one marker fully in view
 };
 
-/// The scenario stored in a dataset's dataset.yaml (InputError when absent or malformed).
-sim::Scenario dataset_scenario(const std::filesystem::path& directory);
+/// The scenario embedded in a loaded dataset's dataset.yaml (InputError naming
+/// dataset.yaml:LINE when absent or malformed).
+sim::Scenario dataset_scenario(const Dataset& dataset);
 
 /// Number of poses T_W_C from which at least one target marker is in view: all four
 /// corners inside the image, its printed side facing the camera.

@@ -7,11 +7,7 @@
 namespace camstick::render {
 
 vision::TargetModel scenario_target(const sim::Scenario& scenario) {
-  if (!scenario.target || scenario.target.IsNull()) {
-    throw InputError(scenario.file + ": no 'target:' section (expected the marker dictionary, sizes and "
-                                     "placements to render or detect the target)");
-  }
-  return vision::read_target(io::YamlMap(scenario.target, scenario.file, "target"));
+  return vision::read_target_section(scenario.target, scenario.file);
 }
 
 RenderScene make_render_scene(const sim::Scenario& scenario) {

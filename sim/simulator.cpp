@@ -6,10 +6,13 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/fusion/fusion_yaml.h"
 #include "core/geometry/se3.h"
+#include "core/handeye/options.h"
 #include "core/io/atomic_file.h"
-#include "core/io/camera_yaml.h"
+#include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
+#include "core/vision/target_yaml.h"
 #include "core/version.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
@@ -67,9 +70,9 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
   out.T_H1_C = scenario.stick.T_S_H1.inverse() * scenario.stick.T_S_C;
   out.T_H2_C = scenario.stick.T_S_H2.inverse() * scenario.stick.T_S_C;
   out.T_W_B = scenario.T_W_B;
-  out.measured.camera = scenario.camera;
-  out.measured.tracking_hz = scenario.rates.tracking_hz;
-  out.measured.camera_hz = scenario.rates.camera_hz;
+  out.measured.metadata.camera = scenario.camera;
+  out.measured.metadata.tracking_hz = scenario.rates.tracking_hz;
+  out.measured.metadata.camera_hz = scenario.rates.camera_hz;
 
   const auto motion = make_motion(scenario, out.seed);
   auto noise_1 = make_tracker_noise(scenario);
@@ -134,18 +137,6 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
 
 namespace {
 
-std::string handeye_yaml(const Pose& T_H1_C, const Pose& T_H2_C) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  out << YAML::Key << "T_H1_C" << YAML::Value;
-  io::emit_pose(out, T_H1_C);
-  out << YAML::Key << "T_H2_C" << YAML::Value;
-  io::emit_pose(out, T_H2_C);
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
-}
-
 std::string kinematics_csv(const Trajectory& stamps, const std::vector<Kinematics>& kinematics) {
   std::string out = "t_s,vx_W,vy_W,vz_W,ax_W,ay_W,az_W,wx_C,wy_C,wz_C,alphax_C,alphay_C,alphaz_C\n";
   for (size_t i = 0; i < stamps.size(); ++i) {
@@ -159,70 +150,61 @@ std::string kinematics_csv(const Trajectory& stamps, const std::vector<Kinematic
   return out;
 }
 
-std::string metadata_yaml(const SimulatedDataset& d, const Scenario& scenario) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  out << YAML::Key << "source" << YAML::Value << "simulation";
-  out << YAML::Key << "camstick_version" << YAML::Value << version();
-  out << YAML::Key << "commit" << YAML::Value << git_commit();
-  out << YAML::Key << "scenario_name" << YAML::Value << scenario.name;
-  out << YAML::Key << "scenario_file" << YAML::Value << scenario.file;
-  out << YAML::Key << "scenario_seed" << YAML::Value << scenario.seed;
-  out << YAML::Key << "dataset_index" << YAML::Value << d.index;
-  out << YAML::Key << "dataset_seed" << YAML::Value << d.seed;
-  out << YAML::Key << "duration_s" << YAML::Value << d.duration_s;
-  out << YAML::Key << "rates" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "tracking_hz" << YAML::Value << scenario.rates.tracking_hz;
-  out << YAML::Key << "camera_hz" << YAML::Value << scenario.rates.camera_hz;
-  out << YAML::EndMap;
-  out << YAML::Key << "camera" << YAML::Value;
-  io::emit_camera(out, scenario.camera);
-  out << YAML::Key << "stick" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "T_S_H1" << YAML::Value;
-  io::emit_pose(out, scenario.stick.T_S_H1);
-  out << YAML::Key << "T_S_H2" << YAML::Value;
-  io::emit_pose(out, scenario.stick.T_S_H2);
-  out << YAML::Key << "T_S_C" << YAML::Value;
-  io::emit_pose(out, scenario.stick.T_S_C);
-  out << YAML::EndMap;
-  out << YAML::Key << "tracker_noise_profile" << YAML::Value << scenario.tracker_noise.kind;
-  out << YAML::Key << "vision_profile" << YAML::Value << scenario.vision.kind;
-  out << YAML::Key << "not_delivered" << YAML::Value << YAML::BeginMap;
-  for (const auto& [reason, count] : d.not_delivered) out << YAML::Key << reason << YAML::Value << count;
-  out << YAML::EndMap;
-  out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << scenario.source_text;
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+}  // namespace
+
+Dataset dataset_to_write(const SimulatedDataset& d, const Scenario& scenario) {
+  Dataset out = d.measured;
+  DatasetMetadata& m = out.metadata;
+  m.source = "simulation";
+  m.camstick_version = version();
+  m.commit = git_commit();
+  m.tracking_hz = scenario.rates.tracking_hz;
+  m.camera_hz = scenario.rates.camera_hz;
+  m.camera = scenario.camera;
+  m.stick = StickDesign{scenario.stick.T_S_H1, scenario.stick.T_S_H2, scenario.stick.T_S_C};
+  SimulationInfo s;
+  s.scenario_name = scenario.name;
+  s.scenario_file = scenario.file;
+  s.scenario_seed = scenario.seed;
+  s.dataset_index = d.index;
+  s.dataset_seed = d.seed;
+  s.duration_s = d.duration_s;
+  s.tracker_noise_profile = scenario.tracker_noise.kind;
+  s.vision_profile = scenario.vision.kind;
+  s.not_delivered = d.not_delivered;
+  m.simulation = std::move(s);
+  EmbeddedScenario embedded;
+  embedded.text = scenario.source_text;
+  m.scenario = std::move(embedded);
+  DatasetTruth truth;
+  truth.controller_1 = d.truth_controller_1;
+  truth.controller_2 = d.truth_controller_2;
+  truth.camera = d.truth_camera;
+  truth.camera_at_images = d.truth_camera_at_images;
+  truth.T_H1_C = d.T_H1_C;
+  truth.T_H2_C = d.T_H2_C;
+  truth.T_W_B = d.T_W_B;
+  truth.has_handeye = truth.has_target = true;
+  truth.extra_files["camera_kinematics.csv"] = kinematics_csv(d.truth_camera, d.truth_camera_kinematics);
+  out.truth = std::move(truth);
+  return out;
 }
 
-}  // namespace
+void validate_embedded_sections(const Scenario& scenario) {
+  // parse_scenario keeps these sections raw for their owners; read them here, so that a bad
+  // fusion, calibration or target section fails `simulate`, not a later `fuse`.
+  handeye::read_calibration_options(scenario.calibration, scenario.file);
+  fusion::read_fusion_options(scenario.fusion, scenario.file);
+  if (scenario.target && !scenario.target.IsNull()) vision::read_target_section(scenario.target, scenario.file);
+}
 
 void write_dataset(const SimulatedDataset& d, const Scenario& scenario,
                    const std::filesystem::path& dir) {
+  validate_embedded_sections(scenario);
   const std::string origin = fmt::format("camstick {} ({}), scenario {}, dataset {}, seed {}",
                                          version(), git_commit(), scenario.name,
                                          d.index, d.seed);
-  io::write_file_atomically(dir / "dataset.yaml", metadata_yaml(d, scenario));
-  io::write_tum(dir / "tracking/controller_1.tum", d.measured.controller_1, "measured T_W_H1; " + origin);
-  io::write_tum(dir / "tracking/controller_2.tum", d.measured.controller_2, "measured T_W_H2; " + origin);
-  io::write_tum(dir / "vision/target_in_camera.tum", d.measured.target_in_camera,
-                "measured T_C_B (" + scenario.vision.kind + " vision); " + origin);
-  io::write_file_atomically(dir / "images/images.csv", io::format_images_csv(d.measured.images));
-  io::write_tum(dir / "truth/controller_1.tum", d.truth_controller_1, "true T_W_H1; " + origin);
-  io::write_tum(dir / "truth/controller_2.tum", d.truth_controller_2, "true T_W_H2; " + origin);
-  io::write_tum(dir / "truth/camera.tum", d.truth_camera, "true T_W_C; " + origin);
-  io::write_tum(dir / "truth/camera_at_images.tum", d.truth_camera_at_images,
-                "true T_W_C at the image stamps' true exposure times; " + origin);
-  io::write_file_atomically(dir / "truth/camera_kinematics.csv",
-                            kinematics_csv(d.truth_camera, d.truth_camera_kinematics));
-  io::write_file_atomically(dir / "truth/handeye.yaml", handeye_yaml(d.T_H1_C, d.T_H2_C));
-  YAML::Emitter target;
-  target.SetDoublePrecision(17);
-  target << YAML::BeginMap << YAML::Key << "T_W_B" << YAML::Value;
-  io::emit_pose(target, d.T_W_B);
-  target << YAML::EndMap;
-  io::write_file_atomically(dir / "truth/target.yaml", std::string(target.c_str()) + "\n");
+  io::write_dataset(dataset_to_write(d, scenario), dir, origin);
 }
 
 }  // namespace camstick::sim

@@ -40,8 +40,17 @@ struct SimulatedDataset {
 /// Simulates dataset `index` (1-based) of the scenario.
 SimulatedDataset simulate(const Scenario& scenario, int index);
 
-/// Writes the dataset directory of DESIGN.md (every file atomically): dataset.yaml,
-/// tracking/, vision/, images/images.csv and truth/.
+/// The dataset directory's content: the measured part with its metadata (source
+/// "simulation", the scenario embedded) and the truth.
+Dataset dataset_to_write(const SimulatedDataset& dataset, const Scenario& scenario);
+
+/// InputError naming the scenario file, line and key when a section the simulator keeps
+/// raw for a later stage (calibration, fusion, target) is malformed.
+void validate_embedded_sections(const Scenario& scenario);
+
+/// Writes the dataset directory of DESIGN.md through io::write_dataset (every file
+/// atomically): dataset.yaml, tracking/, vision/, images/images.csv and truth/. The
+/// scenario's sections are validated first (validate_embedded_sections).
 void write_dataset(const SimulatedDataset& dataset, const Scenario& scenario,
                    const std::filesystem::path& directory);
 

@@ -1,6 +1,6 @@
 #include "core/eval/rigidity.h"
 
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 #include "core/geometry/so3.h"
 
 namespace camstick {

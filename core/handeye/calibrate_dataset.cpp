@@ -1,29 +1,15 @@
 #include "core/handeye/calibrate_dataset.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/errors.h"
 #include "core/handeye/options.h"
 
 namespace camstick::handeye {
 
 CalibrationOptions dataset_calibration_options(const Dataset& dataset) {
-  const std::string source = (dataset.directory / "dataset.yaml").string();
-  YAML::Node metadata;
-  try {
-    metadata = YAML::Load(dataset.metadata_yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": not valid YAML (" + e.what() + ")");
-  }
-  if (!metadata.IsMap() || !metadata["scenario"] || !metadata["scenario"].IsScalar()) return CalibrationOptions{};
-  YAML::Node scenario;
-  try {
-    scenario = YAML::Load(metadata["scenario"].as<std::string>());
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": key 'scenario' is not valid YAML (" + e.what() + ")");
-  }
-  if (!scenario.IsMap()) return CalibrationOptions{};
-  return read_calibration_options(scenario["calibration"], source + " (embedded scenario)");
+  // The embedded scenario was parsed (with dataset.yaml's lines) when the dataset loaded.
+  const auto& scenario = dataset.metadata.scenario;
+  if (!scenario || !scenario->section("calibration")) return CalibrationOptions{};
+  return read_calibration_options(scenario->section("calibration"), scenario->source);
 }
 
 DatasetCalibration calibrate_dataset(const Dataset& dataset, const CalibrationOptions& options) {

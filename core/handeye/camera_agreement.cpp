@@ -1,7 +1,7 @@
 #include "core/handeye/camera_agreement.h"
 
 #include "core/geometry/so3.h"
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 
 namespace camstick::handeye {
 

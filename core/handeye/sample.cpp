@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 
 namespace camstick::handeye {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 #include "core/fusion/rts_smoother.h"
 #include "core/geometry/so3.h"
 

@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "core/io/tum.h"
 #include "core/vision/target_yaml.h"
 

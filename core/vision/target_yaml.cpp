@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "core/errors.h"
 #include "core/vision/aruco_dictionary.h"
 
 namespace camstick::vision {
@@ -42,6 +43,14 @@ TargetModel read_target(io::YamlMap m) {
   m.finish();
   target.validate(fmt::format("{}: key '{}'", m.file(), m.prefix().empty() ? "target" : m.prefix()));
   return target;
+}
+
+TargetModel read_target_section(const YAML::Node& section, const std::string& file) {
+  if (!section || section.IsNull()) {
+    throw InputError(file + ": no 'target:' section (expected the marker dictionary, sizes and "
+                            "placements to render or detect the target)");
+  }
+  return read_target(io::YamlMap(section, file, "target"));
 }
 
 std::string format_target_yaml(const TargetModel& target, const std::string& header_comment) {

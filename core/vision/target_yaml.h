@@ -18,6 +18,9 @@ namespace camstick::vision {
 
 /// Reads and validates the mapping (InputError naming file, line and key).
 TargetModel read_target(io::YamlMap target_map);
+/// The `target:` section of a scenario (a dataset's embedded scenario included): InputError
+/// naming `file` when the section is absent or malformed.
+TargetModel read_target_section(const YAML::Node& section, const std::string& file);
 /// YAML text of the model with every marker as a measured T_B_M (and its face, when known).
 std::string format_target_yaml(const TargetModel& target, const std::string& header_comment);
 

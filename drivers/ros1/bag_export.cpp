@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
+#include "core/io/dataset_io.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
@@ -20,13 +21,7 @@ namespace {
 /// The recording's origin when the dataset came from a recording, else 1 s: ROS time 0
 /// is not a valid bag time, and simulated datasets start at t = 0.
 std::int64_t origin_of(const Dataset& dataset) {
-  if (!dataset.metadata_yaml.empty()) {
-    const YAML::Node node = YAML::Load(dataset.metadata_yaml);
-    if (node.IsMap() && node["recording"] && node["recording"]["time_origin_ns"]) {
-      return node["recording"]["time_origin_ns"].as<std::int64_t>();
-    }
-  }
-  return 1000000000LL;
+  return dataset.metadata.time_origin_ns != 0 ? dataset.metadata.time_origin_ns : 1000000000LL;
 }
 
 }  // namespace
@@ -51,7 +46,7 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     std_msgs::String carried;
     YAML::Emitter e;
     e << YAML::BeginMap << YAML::Key << "time_origin_ns" << YAML::Value << origin << YAML::Key << "dataset_yaml"
-      << YAML::Value << YAML::Literal << dataset.metadata_yaml << YAML::EndMap;
+      << YAML::Value << YAML::Literal << io::format_metadata(dataset.metadata) << YAML::EndMap;
     carried.data = e.c_str();
     bag.write("/camstick/dataset", stamp_at(first, origin), carried);
     for (const PoseSample& s : dataset.pose_stream()) {
@@ -70,9 +65,9 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
       sensor_msgs::CameraInfo info;
       info.header.stamp = stamp;
       info.header.frame_id = "camera";
-      if (dataset.camera) {
-        info.width = static_cast<std::uint32_t>(dataset.camera->width_px);
-        info.height = static_cast<std::uint32_t>(dataset.camera->height_px);
+      if (dataset.metadata.camera) {
+        info.width = static_cast<std::uint32_t>(dataset.metadata.camera->width_px);
+        info.height = static_cast<std::uint32_t>(dataset.metadata.camera->height_px);
       }
       bag.write("/camera/camera_info", stamp, info);
       const std::filesystem::path png = dataset.directory / "images" / image.file;

@@ -15,6 +15,8 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/dataset_io.h"
+#include "core/io/yaml_map.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
@@ -102,9 +104,10 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
       }
       if (topic == kDatasetTopic) {
         const auto text = m.instantiate<std_msgs::String>();
-        const YAML::Node node = YAML::Load(text->data);
-        carried_origin = node["time_origin_ns"].as<std::int64_t>();
-        carried_yaml = node["dataset_yaml"].as<std::string>();
+        io::YamlMap carried = io::YamlMap::parse(text->data, path.string() + " (" + kDatasetTopic + ")");
+        carried_origin = carried.integer("time_origin_ns", 0);
+        carried_yaml = carried.string("dataset_yaml");
+        carried.finish();
       } else if (topic == camera) {
         if (auto image = m.instantiate<sensor_msgs::Image>()) {
           image_ns.push_back(to_ns(image->header.stamp));
@@ -183,7 +186,7 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
   }
   summary.images = static_cast<long>(d.images.size());
   if (!carried_yaml.empty()) {
-    d.metadata_yaml = carried_yaml;
+    d.metadata = io::parse_metadata(carried_yaml, path.string() + " (" + kDatasetTopic + ")");
   } else {
     const auto rate = [](const Trajectory& t) {
       return t.size() > 1 ? static_cast<double>(t.size() - 1) / (t.back().t_s - t.front().t_s) : 0.0;
@@ -195,11 +198,12 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
                                    ? fmt::format("topics {}, {}", (*topics.controller_topics)[0], (*topics.controller_topics)[1])
                                    : fmt::format("tf {} -> {}, {}", topics.world_frame, topics.controller_frames[0],
                                                  topics.controller_frames[1]);
-    d.metadata_yaml = fmt::format(
-        "# Imported from a rosbag by camstick import; times are s since recording.time_origin_ns.\n"
-        "recording:\n  source: rosbag\n  bag: '{}'\n  time_origin_ns: {}\n  controllers: '{}'\n  camera_topic: '{}'\n"
-        "rates:\n  tracking_hz: {:.3f}\n  camera_hz: {:.3f}\n",
-        path.string(), origin, source, camera, rate(d.controller_1), camera_hz);
+    // Times are s since time_origin_ns (the bag's first used stamp).
+    d.metadata.source = "rosbag";
+    d.metadata.time_origin_ns = origin;
+    d.metadata.tracking_hz = rate(d.controller_1);
+    d.metadata.camera_hz = camera_hz;
+    d.metadata.provenance = {{"bag", path.string()}, {"controllers", source}, {"camera_topic", camera}};
   }
   return d;
 }
@@ -208,13 +212,7 @@ BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesys
                             const BagTopics& topics) {
   BagImportSummary summary;
   const Dataset d = read_bag(bag, topics, summary, out_dir / "images");
-  io::write_file_atomically(out_dir / "tracking/controller_1.tum",
-                            io::format_tum(d.controller_1, "measured T_W_H1, imported from " + bag.string()));
-  io::write_file_atomically(out_dir / "tracking/controller_2.tum",
-                            io::format_tum(d.controller_2, "measured T_W_H2, imported from " + bag.string()));
-  if (!d.images.empty()) io::write_file_atomically(out_dir / "images/images.csv", io::format_images_csv(d.images));
-  // dataset.yaml last: a directory with it is complete.
-  io::write_file_atomically(out_dir / "dataset.yaml", d.metadata_yaml);
+  io::write_dataset(d, out_dir, "imported from " + bag.string());
   return summary;
 }
 

@@ -14,7 +14,7 @@
 
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "core/io/tum.h"
 #include "core/io/yaml_map.h"
 #include "core/vision/target_yaml.h"

@@ -6,7 +6,7 @@
 
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "tests/support/scenario_text.h"
 #include "tests/support/temp_dir.h"
 
@@ -51,10 +51,10 @@ TEST(Simulator, WrittenDatasetLoadsBack) {
   EXPECT_EQ(back.controller_1.size(), d.measured.controller_1.size());
   EXPECT_EQ(back.target_in_camera.size(), d.measured.target_in_camera.size());
   EXPECT_EQ(back.images.size(), d.measured.images.size());
-  ASSERT_TRUE(back.truth && back.camera);
+  ASSERT_TRUE(back.truth && back.metadata.camera);
   EXPECT_LT((back.truth->T_H1_C.matrix() - d.T_H1_C.matrix()).norm(), 1e-14);
-  EXPECT_EQ(back.camera->width_px, 1600);
-  EXPECT_EQ(back.tracking_hz, 250.0);
+  EXPECT_EQ(back.metadata.camera->width_px, 1600);
+  EXPECT_EQ(back.metadata.tracking_hz, 250.0);
 }
 
 TEST(Simulator, PaperNoiseHasTheStatedSigmaPerAxisInTheBodyFrame) {

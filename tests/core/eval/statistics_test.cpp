@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 #include "core/geometry/se3.h"
 
 namespace camstick {

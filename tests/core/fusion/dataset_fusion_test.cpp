@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/dataset_io.h"
 #include "tests/core/fusion/fusion_test_support.h"
 #include "tests/support/temp_dir.h"
 

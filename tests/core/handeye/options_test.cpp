@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/handeye/calibrate_dataset.h"
+#include "core/io/dataset_io.h"
 
 namespace camstick::handeye {
 namespace {
@@ -83,17 +84,18 @@ TEST(HandEyeOptions, RejectsBadValues) {
 TEST(HandEyeOptions, ComeFromTheDatasetsEmbeddedScenario) {
   Dataset d;
   d.directory = "/data/run1";
-  d.metadata_yaml = "source: simulation\nscenario: |\n  name: x\n  calibration:\n    set_count: 3\n";
-  EXPECT_EQ(dataset_calibration_options(d).set_count, 3);
-  d.metadata_yaml = "source: recording\n";
-  EXPECT_EQ(dataset_calibration_options(d).set_count, 20);
-  d.metadata_yaml = "scenario: |\n  calibration:\n    set_count: x\n";
+  const auto with = [&](const std::string& text) {
+    d.metadata = io::parse_metadata(text, "/data/run1/dataset.yaml");
+    return dataset_calibration_options(d);
+  };
+  EXPECT_EQ(with("source: simulation\nscenario: |\n  name: x\n  calibration:\n    set_count: 3\n").set_count, 3);
+  EXPECT_EQ(with("source: recording\n").set_count, 20);
   try {
-    dataset_calibration_options(d);
+    // Line 4 of dataset.yaml holds the bad value.
+    with("source: simulation\nscenario: |\n  calibration:\n    set_count: x\n");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("/data/run1/dataset.yaml (embedded scenario)"));
-    EXPECT_THAT(e.what(), HasSubstr("calibration.set_count"));
+    EXPECT_THAT(e.what(), HasSubstr("/data/run1/dataset.yaml:4: key 'calibration.set_count'"));
   }
 }
 

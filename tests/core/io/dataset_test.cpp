@@ -1,4 +1,4 @@
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -54,6 +54,82 @@ TEST(Dataset, MissingTrackingFileIsNamed) {
     EXPECT_THAT(e.what(), HasSubstr("tracking/controller_2.tum: cannot open"));
   }
   EXPECT_THROW(io::load_dataset(dir.path() / "nope"), InputError);
+}
+
+TEST(DatasetMetadata, RoundTripsEveryField) {
+  DatasetMetadata m;
+  m.source = "simulation";
+  m.camstick_version = "1.2.3";
+  m.tracking_hz = 250.0;
+  m.camera_hz = 7.5;
+  SimulationInfo s;
+  s.scenario_name = "square";
+  s.dataset_index = 3;
+  s.dataset_seed = 18446744073709551615ULL;  // the full 64-bit range survives
+  s.not_delivered = {{"dropout", 4}};
+  m.simulation = s;
+  m.provenance = {{"input", "run.rec"}};
+  EmbeddedScenario e;
+  e.text = "name: square\nseed: 1\n";
+  m.scenario = e;
+  const DatasetMetadata back = io::parse_metadata(io::format_metadata(m), "dataset.yaml");
+  EXPECT_EQ(back.source, "simulation");
+  EXPECT_EQ(back.tracking_hz, 250.0);
+  EXPECT_EQ(back.camera_hz, 7.5);
+  ASSERT_TRUE(back.simulation && back.scenario);
+  EXPECT_EQ(back.simulation->dataset_seed, s.dataset_seed);
+  EXPECT_EQ(back.simulation->dataset_index, 3);
+  EXPECT_EQ(back.simulation->not_delivered, s.not_delivered);
+  EXPECT_EQ(back.provenance, m.provenance);
+  EXPECT_EQ(back.scenario->text, e.text);
+  EXPECT_EQ(back.scenario->section("name").Scalar(), "square");
+}
+
+TEST(DatasetMetadata, ErrorsInTheEmbeddedScenarioNameDatasetYamlLines) {
+  // Line 5 of dataset.yaml is the scenario's malformed line: the error says so.
+  const std::string text = "source: simulation\nrates: {tracking_hz: 250}\nscenario: |\n  name: x\n  seed: [1\n";
+  try {
+    io::parse_metadata(text, "d/dataset.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("d/dataset.yaml:"));
+    EXPECT_THAT(e.what(), HasSubstr("malformed YAML"));
+  }
+  const std::string fusion = "source: simulation\nscenario: |\n  name: x\n  fusion:\n    filter: 3\n";
+  const DatasetMetadata m = io::parse_metadata(fusion, "d/dataset.yaml");
+  EXPECT_EQ(m.scenario->section("fusion")["filter"].Mark().line + 1, 5);
+  EXPECT_THROW(io::parse_metadata("source: simulation\nscenario: [1, 2]\n", "d/dataset.yaml"), InputError);
+  EXPECT_THROW(io::parse_metadata("source: x\nsurprise: 1\n", "d/dataset.yaml"), InputError);
+}
+
+TEST(Dataset, TruthWithOnlySomeFilesLoads) {
+  testing::TempDir dir;
+  Dataset d;
+  d.controller_1 = {{0.0, Pose::Identity()}};
+  d.controller_2 = {{0.0, Pose::Identity()}};
+  DatasetTruth truth;
+  truth.camera = {{0.0, Pose::Identity()}, {0.1, Pose::Identity()}};
+  d.truth = truth;
+  io::write_dataset(d, dir.path(), "test");
+  const Dataset back = io::load_dataset(dir.path());
+  ASSERT_TRUE(back.truth);
+  EXPECT_EQ(back.truth->camera.size(), 2u);
+  EXPECT_TRUE(back.truth->controller_1.empty());
+  EXPECT_FALSE(back.truth->has_handeye);
+  EXPECT_FALSE(back.truth->has_target);
+  // The true T_W_B lives in truth/handeye.yaml beside X_1 and X_2 (DESIGN.md).
+  std::mt19937_64 rng(5);
+  truth.T_H1_C = testing::random_pose(rng);
+  truth.T_H2_C = testing::random_pose(rng);
+  truth.T_W_B = testing::random_pose(rng);
+  truth.has_handeye = truth.has_target = true;
+  d.truth = truth;
+  io::write_dataset(d, dir.path(), "test");
+  std::filesystem::remove(dir.path() / "truth/target.yaml");
+  const Dataset full = io::load_dataset(dir.path());
+  ASSERT_TRUE(full.truth->has_target);
+  EXPECT_LT((full.truth->T_W_B.matrix() - truth.T_W_B.matrix()).norm(), 1e-14);
+  EXPECT_TRUE(io::read_calibration(dir.path() / "truth/handeye.yaml").T_W_B.has_value());
 }
 
 TEST(CalibrationFile, RoundTrip) {

@@ -1,4 +1,4 @@
-#include "core/eval/trajectory_lookup.h"
+#include "core/stream/trajectory_lookup.h"
 
 #include <algorithm>
 
