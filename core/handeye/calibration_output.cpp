@@ -16,7 +16,9 @@ constexpr double kRadToDeg = units::kDegPerRad;
 
 std::string method_text(const HandEyeCalibration& c) {
   std::string text = fmt::format("{}, {} sets of {} ({}), Ceres combination", c.options.solver,
-                                 c.options.set_count, c.options.set_size, to_string(c.options.set_selection));
+                                 c.options.set_count, c.options.set_size,
+                                 c.overlapping_sets ? fmt::format("overlapping random sets: only {} samples", c.samples)
+                                                    : to_string(c.options.set_selection));
   if (c.joint) {
     text += fmt::format(", joint refinement of X_1, X_2, T_W_B ({} loss, scale {})", c.options.joint.robust_loss,
                         c.options.joint.robust_scale);
@@ -64,7 +66,8 @@ std::string summary_yaml(const HandEyeCalibration& c, const std::optional<Camera
   out << YAML::Key << "solver" << YAML::Value << c.options.solver;
   out << YAML::Key << "sets" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "count" << YAML::Value
       << c.sets.size() << YAML::Key << "size" << YAML::Value << c.options.set_size << YAML::Key << "selection"
-      << YAML::Value << to_string(c.options.set_selection) << YAML::EndMap;
+      << YAML::Value << (c.overlapping_sets ? "overlapping_random" : to_string(c.options.set_selection))
+      << YAML::EndMap;
   for (int k = 0; k < 2; ++k) {
     const ControllerCalibration& cc = c.controllers[static_cast<size_t>(k)];
     out << YAML::Key << fmt::format("controller_{}", k + 1) << YAML::Value << YAML::BeginMap;

@@ -39,12 +39,34 @@ Pose HandEyeCalibration::X(int controller) const {
   return controllers.at(static_cast<size_t>(controller - 1)).combined.T;
 }
 
+bool sets_overlap(long sample_count, const CalibrationOptions& options) {
+  return sample_count < static_cast<long>(options.set_count) * options.set_size;
+}
+
 std::vector<std::vector<int>> select_sets(long sample_count, const CalibrationOptions& options) {
   const long n_sets = options.set_count, size = options.set_size, needed = n_sets * size;
+  if (sample_count < size) {
+    throw InputError(fmt::format("{} usable samples for sets of {} (expected at least {}); lower "
+                                 "calibration.set_size, or record longer",
+                                 sample_count, size, size));
+  }
   if (sample_count < needed) {
-    throw InputError(fmt::format("{} usable samples for {} sets of {} (expected at least {}); lower "
-                                 "calibration.set_count or calibration.set_size, or record longer",
-                                 sample_count, n_sets, size, needed));
+    // Too few for N disjoint sets: N sets of M distinct samples each, drawn at random
+    // (seeded by selection_seed) and overlapping one another. Partial Fisher-Yates with
+    // raw mt19937_64 draws, so that the sets are the same on every platform.
+    std::mt19937_64 rng(options.selection_seed);
+    std::vector<std::vector<int>> sets(static_cast<size_t>(n_sets));
+    std::vector<int> order(static_cast<size_t>(sample_count));
+    for (auto& set : sets) {
+      for (long i = 0; i < sample_count; ++i) order[static_cast<size_t>(i)] = static_cast<int>(i);
+      for (long i = 0; i < size; ++i) {
+        const long j = i + static_cast<long>(rng() % static_cast<std::uint64_t>(sample_count - i));
+        std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(j)]);
+      }
+      set.assign(order.begin(), order.begin() + size);
+      std::sort(set.begin(), set.end());
+    }
+    return sets;
   }
   // An even spread of N M of the samples over the recording.
   std::vector<int> chosen(static_cast<size_t>(needed));
@@ -73,6 +95,7 @@ HandEyeCalibration calibrate(const std::vector<HandEyeSample>& samples, const Ca
   out.options = options;
   out.samples = static_cast<long>(samples.size());
   out.sets = select_sets(out.samples, options);
+  out.overlapping_sets = sets_overlap(out.samples, options);
   for (size_t s = 0; s < out.sets.size(); ++s) {
     std::vector<Pose> T_W_H1, T_W_H2, T_C_B;
     for (int index : out.sets[s]) {

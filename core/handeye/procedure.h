@@ -60,13 +60,19 @@ struct HandEyeCalibration {
   std::array<ControllerCalibration, 2> controllers;  ///< [0] = controller 1
   std::optional<JointResult> joint;
   long samples = 0;  ///< samples given (all enter the joint refinement)
+  /// Fewer samples than N M: the sets were drawn at random and overlap (select_sets).
+  bool overlapping_sets = false;
 
   /// The final X_k (k = 1, 2): the joint refinement when run, else the combination.
   Pose X(int controller) const;
 };
 
-/// Sample indices of each set for `sample_count` samples. InputError when there are
-/// fewer than N M samples (naming the option to lower).
+/// Whether `sample_count` samples are too few for N disjoint sets of M.
+bool sets_overlap(long sample_count, const CalibrationOptions& options);
+
+/// Sample indices of each set for `sample_count` samples: N disjoint sets chosen by
+/// set_selection, or, with fewer than N M samples, N sets of M distinct samples drawn at
+/// random (selection_seed) that overlap. InputError when there are fewer than M samples.
 std::vector<std::vector<int>> select_sets(long sample_count, const CalibrationOptions& options);
 
 /// Runs the procedure. DegenerateInputError (naming the set and controller) when a set's

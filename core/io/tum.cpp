@@ -2,40 +2,22 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
+#include "core/io/text_input.h"
 
 namespace camstick::io {
-namespace {
-
-// Quaternions written with 9+ digits are unit to ~1e-9; anything farther than this is
-// not a rotation someone meant to write.
-constexpr double kUnitQuaternionTolerance = 1e-6;
-
-bool parse_double(std::string_view token, double& value) {
-  const char* end = token.data() + token.size();
-  auto [ptr, ec] = std::from_chars(token.data(), end, value);
-  return ec == std::errc() && ptr == end;
-}
-
-}  // namespace
-
 Trajectory parse_tum(const std::string& text, const std::string& source_name) {
   Trajectory trajectory;
-  std::istringstream lines(text);
-  std::string line;
-  int line_number = 0;
-  while (std::getline(lines, line)) {
-    ++line_number;
-    const auto where = [&] { return fmt::format("{}:{}: ", source_name, line_number); };
-    const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream fields(line);
+  for (const TextLine& line : split_lines(text)) {
+    const auto where = [&] { return fmt::format("{}:{}: ", source_name, line.number); };
+    const std::string content = trim(line.text);
+    if (content.empty() || content[0] == '#') continue;
+    std::istringstream fields(content);
     std::vector<std::string> tokens;
     for (std::string token; fields >> token;) tokens.push_back(token);
     if (tokens.size() != 8) {
@@ -44,26 +26,29 @@ Trajectory parse_tum(const std::string& text, const std::string& source_name) {
     }
     double v[8];
     for (int i = 0; i < 8; ++i) {
-      if (!parse_double(tokens[i], v[i])) {
+      const auto value = parse_number(tokens[i]);
+      if (!value) {
         throw InputError(where() + fmt::format("field {} is '{}' (expected a number)", i + 1,
                                                tokens[i]));
       }
-      if (!std::isfinite(v[i])) {
+      if (!std::isfinite(*value)) {
         throw InputError(where() + fmt::format("field {} is '{}' (expected a finite number)",
                                                i + 1, tokens[i]));
       }
+      v[i] = *value;
     }
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (std::abs(q.norm() - 1.0) > kUnitQuaternionTolerance) {
+    if (std::abs(q.norm() - 1.0) > kTumQuaternionNormTolerance) {
       throw InputError(where() + fmt::format("quaternion norm {:.9g} (expected 1 within {:g})",
-                                             q.norm(), kUnitQuaternionTolerance));
+                                             q.norm(), kTumQuaternionNormTolerance));
     }
     if (!trajectory.empty() && !(v[0] > trajectory.back().t_s)) {
       throw InputError(where() + fmt::format("timestamp {:.9f} after {:.9f} (expected strictly "
                                              "increasing timestamps)",
                                              v[0], trajectory.back().t_s));
     }
-    trajectory.push_back({v[0], se3::from_tq(Eigen::Vector3d(v[1], v[2], v[3]), q)});
+    // from_tq normalises: a quaternion written to 4-6 decimals becomes the nearest rotation.
+    trajectory.push_back({v[0], se3::from_tq(Eigen::Vector3d(v[1], v[2], v[3]), q.normalized())});
   }
   return trajectory;
 }

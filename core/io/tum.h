@@ -1,9 +1,12 @@
 #pragma once
 /// TUM trajectory files: one pose per line, `t tx ty tz qx qy qz qw` (s, m, unit
-/// quaternion in TUM order), '#' starts a comment line. The reader is strict: a line
-/// with the wrong number of fields, a non-number, a NaN or infinity, a quaternion far
-/// from unit norm, or a timestamp not strictly after the previous one is an InputError
-/// naming the file and line. The writer prints enough digits to round-trip doubles.
+/// quaternion in TUM order), '#' starts a comment line. The reader takes what other tools
+/// write (core/io/text_input.h: a UTF-8 BOM, CRLF, "+1.5") and normalises quaternions
+/// whose norm is within kTumQuaternionNormTolerance of 1 (4 decimals give ~1e-4). It is
+/// strict otherwise: a line with the wrong number of fields, a non-number, a NaN or
+/// infinity, a quaternion farther from unit norm, or a timestamp not strictly after the
+/// previous one is an InputError naming the file and line. The writer prints enough
+/// digits to round-trip doubles.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +22,11 @@ struct StampedPose {
 };
 
 using Trajectory = std::vector<StampedPose>;
+
+/// |‖q‖ - 1| accepted (and normalised) by the reader: a quaternion rounded to 4 decimals
+/// per component is off by at most 2 x 5e-5 = 1e-4; 1e-3 leaves a margin, and farther is
+/// not a rotation someone meant to write.
+inline constexpr double kTumQuaternionNormTolerance = 1e-3;
 
 namespace io {
 

@@ -14,6 +14,7 @@
 
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
+#include "core/io/dataset_io.h"
 #include "core/io/calibration_file.h"
 #include "sim/simulator.h"
 #include "tests/support/scenario_text.h"
@@ -44,19 +45,19 @@ std::string short_handeye(double duration_s) {
                                      fmt::format("durations_s: [{}]", duration_s));
 }
 
-// 30 s give 231 images: the scenario's 20 x 50 cannot be formed, and the error says
-// which options to change; with --sets 4 the calibration runs, and every component of
+// 30 s give 231 images: the scenario's 20 disjoint sets of 50 cannot be formed, so the
+// sets are drawn at random, overlapping, and the summary says so; with --sets 4 they are
+// disjoint again, and every component of
 // the joint result lies within 5 sigma of the truth (a false alarm for one of 18
 // Gaussian components has probability 18 x 5.7e-7 = 1e-5).
 TEST(CalibrateCommand, CalibratesAShortDataset) {
   const camstick::testing::TempDir dir;
   const auto dataset = simulated_dataset(dir, short_handeye(30), "short");
   const auto out = dir.path() / "handeye.yaml";
-  const CommandRun too_few = run("calibrate " + dataset.string() + " --out " + out.string());
-  EXPECT_EQ(too_few.exit_code, 2);
-  EXPECT_THAT(too_few.output, HasSubstr("camstick: error: 231 usable samples for 20 sets of 50 (expected at least "
-                                        "1000); lower calibration.set_count or calibration.set_size"));
-  EXPECT_FALSE(std::filesystem::exists(out));
+  const CommandRun overlapping = run("calibrate " + dataset.string() + " --out " + out.string());
+  ASSERT_EQ(overlapping.exit_code, 0) << overlapping.output;
+  EXPECT_THAT(overlapping.output, HasSubstr("method: park, 20 sets of 50 (overlapping random sets: only 231 samples)"));
+  EXPECT_THAT(io::read_file(out), HasSubstr("selection: overlapping_random"));
 
   const CommandRun ok = run("calibrate " + dataset.string() + " --out " + out.string() + " --sets 4");
   ASSERT_EQ(ok.exit_code, 0) << ok.output;

@@ -124,10 +124,11 @@ TEST(HandEyeDegeneracy, ProcedureNamesTheDegenerateSet) {
   EXPECT_THAT(message, HasSubstr("set 1 of 2, controller 1: rotation about one axis only"));
 }
 
-TEST(HandEyeDegeneracy, ProcedureNeedsEnoughSamplesForItsSets) {
+TEST(HandEyeDegeneracy, ProcedureNeedsEnoughSamplesForOneSet) {
   CalibrationOptions options;
+  options.set_size = 60;
   const std::string message = message_of<InputError>([&] { calibrate(make_samples(SyntheticSpec{}), options); });
-  EXPECT_THAT(message, HasSubstr("50 usable samples for 20 sets of 50 (expected at least 1000)"));
+  EXPECT_THAT(message, HasSubstr("50 usable samples for sets of 60 (expected at least 60)"));
 }
 
 // Rotation about one axis leaves the translation of X along that axis free (together

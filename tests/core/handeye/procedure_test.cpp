@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "core/geometry/pose_ops.h"
@@ -58,6 +59,31 @@ TEST(HandEyeProcedure, RandomSetsFollowTheirSeed) {
   EXPECT_EQ(a, select_sets(400, o));
   o.selection_seed = 2;
   EXPECT_NE(a, select_sets(400, o));
+}
+
+// Fewer samples than N x M: N sets of M distinct samples each, overlapping, reproducible
+// from the seed; the calibration says so instead of refusing.
+TEST(HandEyeProcedure, TooFewSamplesGiveOverlappingRandomSets) {
+  CalibrationOptions o = sets_of(20, 50, SetSelection::kInterleaved);
+  EXPECT_TRUE(sets_overlap(231, o));
+  EXPECT_FALSE(sets_overlap(1000, o));
+  const auto a = select_sets(231, o);
+  ASSERT_EQ(a.size(), 20u);
+  std::set<int> used;
+  for (const auto& set : a) {
+    ASSERT_EQ(set.size(), 50u);
+    EXPECT_TRUE(std::adjacent_find(set.begin(), set.end()) == set.end()) << "a sample twice in one set";
+    EXPECT_GE(set.front(), 0);
+    EXPECT_LT(set.back(), 231);
+    used.insert(set.begin(), set.end());
+  }
+  // 20 x 50 draws from 231: the chance that a given sample is never drawn is
+  // (1 - 50/231)^20 = 0.8 %, so nearly all samples are used and the sets differ.
+  EXPECT_GT(used.size(), 220u);
+  EXPECT_NE(a[0], a[1]);
+  EXPECT_EQ(a, select_sets(231, o));
+  o.selection_seed = 7;
+  EXPECT_NE(a, select_sets(231, o));
 }
 
 TEST(HandEyeProcedure, RecoversTheTruthWithoutNoise) {
