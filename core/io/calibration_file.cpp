@@ -43,7 +43,7 @@ CalibrationFile read_calibration(const std::filesystem::path& path) {
     if (samples.has("reasons")) {
       YamlMap reasons = samples.map("reasons");
       for (const auto& entry : reasons.node()) {
-        const std::string reason = entry.first.as<std::string>();
+        const std::string reason = entry.first.Scalar();
         c.rejection_reasons[reason] = reasons.integer(reason, 0);
       }
       reasons.finish();
@@ -51,6 +51,10 @@ CalibrationFile read_calibration(const std::filesystem::path& path) {
     samples.finish();
   }
   c.method = m.string_or("method", "");
+  // `camstick calibrate` appends a human-readable `summary` mapping (residuals, spreads);
+  // readers do not interpret it, but it must be a mapping.
+  if (m.has("summary")) m.map("summary");
+  m.finish();
   return c;
 }
 

@@ -7,8 +7,9 @@
 ///   covariance_H1_C: [36 numbers, row-major, tangent order [rho; phi], m and rad]
 ///   covariance_H2_C: [...]
 ///   samples: {used: N, rejected: N, reasons: {small_rotation: N, ...}}
-/// Further keys (e.g. a `summary` mapping of residuals, a `method`) are written by the
-/// calibration and ignored by readers that do not need them.
+///   method: "park, 20 sets of 50 ..."                   # free text
+///   summary: {...}                                      # residuals; not interpreted
+/// Any other key, and any duplicate key, is an InputError naming file and line.
 #include <filesystem>
 #include <map>
 #include <optional>

@@ -10,12 +10,29 @@
 
 namespace camstick::io {
 
+namespace {
+int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 1; }
+}  // namespace
+
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
     : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
   if (!node_.IsMap()) {
-    const int line = node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1;
     throw InputError(fmt::format("{}:{}: {} is not a mapping (expected 'key: value' lines)", file_,
-                                 line, prefix_.empty() ? "the document" : "key '" + prefix_ + "'"));
+                                 line_of(node_), prefix_.empty() ? "the document" : "key '" + prefix_ + "'"));
+  }
+  // yaml-cpp keeps duplicate keys in the mapping but finds only the first, and takes any
+  // node as a key: both are checked here, once, for every mapping read.
+  std::set<std::string> seen;
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) {
+      throw InputError(fmt::format("{}:{}: a key of {} is a {} (expected a plain name as key)", file_,
+                                   line_of(entry.first), prefix_.empty() ? "the document" : "'" + prefix_ + "'",
+                                   entry.first.IsSequence() ? "list" : entry.first.IsMap() ? "mapping" : "null"));
+    }
+    if (!seen.insert(entry.first.Scalar()).second) {
+      throw InputError(fmt::format("{}:{}: duplicate key '{}' (expected each key once)", file_,
+                                   line_of(entry.first), full_key(entry.first.Scalar())));
+    }
   }
 }
 
@@ -48,10 +65,14 @@ void YamlMap::fail(const std::string& key, const std::string& found,
   throw InputError(fmt::format("{} is {} (expected {})", where(key), found, expected));
 }
 
-bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool YamlMap::has(const std::string& key) const {
+  known_keys_.insert(key);
+  return static_cast<bool>(node_[key]);
+}
 
 YAML::Node YamlMap::require(const std::string& key) {
   read_keys_.insert(key);
+  known_keys_.insert(key);
   const YAML::Node child = node_[key];
   if (!child) {
     throw InputError(fmt::format("{}:{}: missing key '{}' (expected in this mapping)", file_,
@@ -93,6 +114,7 @@ double YamlMap::number(const std::string& key, double min, double max) {
 double YamlMap::number_or(const std::string& key, double fallback, double min, double max) {
   if (!has(key)) {
     read_keys_.insert(key);
+    known_keys_.insert(key);
     return fallback;
   }
   return number(key, min, max);
@@ -115,6 +137,7 @@ long YamlMap::integer(const std::string& key, long min, long max) {
 long YamlMap::integer_or(const std::string& key, long fallback, long min, long max) {
   if (!has(key)) {
     read_keys_.insert(key);
+    known_keys_.insert(key);
     return fallback;
   }
   return integer(key, min, max);
@@ -132,6 +155,7 @@ bool YamlMap::boolean(const std::string& key) {
 bool YamlMap::boolean_or(const std::string& key, bool fallback) {
   if (!has(key)) {
     read_keys_.insert(key);
+    known_keys_.insert(key);
     return fallback;
   }
   return boolean(key);
@@ -146,6 +170,7 @@ std::string YamlMap::string(const std::string& key) {
 std::string YamlMap::string_or(const std::string& key, const std::string& fallback) {
   if (!has(key)) {
     read_keys_.insert(key);
+    known_keys_.insert(key);
     return fallback;
   }
   return string(key);
@@ -237,9 +262,9 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) {
 
 void YamlMap::finish() const {
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = entry.first.Scalar();
     if (!read_keys_.count(key)) {
-      std::vector<std::string> known(read_keys_.begin(), read_keys_.end());
+      std::vector<std::string> known(known_keys_.begin(), known_keys_.end());
       throw InputError(fmt::format("{}:{}: unknown key '{}' (expected one of: {})", file_,
                                    entry.first.Mark().line + 1, full_key(key),
                                    fmt::join(known, ", ")));

@@ -2,7 +2,10 @@
 /// Strict reading of one YAML mapping: every key read is checked for presence, type and
 /// range, and finish() rejects any key that was never read. Every error is an
 /// InputError "FILE:LINE: key 'a.b.c' ... (expected ...)", so a typo in a scenario or a
-/// calibration file is caught where it is, never silently ignored.
+/// calibration file is caught where it is, never silently ignored. A mapping with a
+/// duplicate key (yaml-cpp would silently keep the first) or a non-scalar key
+/// (`[a, b]: 3`) is refused when it is wrapped. This is the one way camstick reads YAML:
+/// no yaml-cpp exception reaches a caller.
 #include <yaml-cpp/yaml.h>
 
 #include <limits>
@@ -26,6 +29,7 @@ class YamlMap {
   /// Parses YAML text; `source_name` is used in messages.
   static YamlMap parse(const std::string& text, const std::string& source_name);
 
+  /// Whether `key` is present (the key is then listed among the expected ones).
   bool has(const std::string& key) const;
   double number(const std::string& key, double min = -std::numeric_limits<double>::infinity(),
                 double max = std::numeric_limits<double>::infinity());
@@ -77,6 +81,9 @@ class YamlMap {
   std::string file_;
   std::string prefix_;
   std::set<std::string> read_keys_;
+  /// Every key asked about (read, defaulted or tested with has()): the "expected one of"
+  /// list of finish().
+  mutable std::set<std::string> known_keys_;
 };
 
 /// Writes a pose as a YAML flow map {t: [...], q_xyzw: [...]} (metres).
