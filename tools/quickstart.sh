@@ -16,7 +16,7 @@ build=${CAMSTICK_BUILD_DIR:-$here/build}
 
 packages=(
   build-essential cmake ninja-build git pkg-config ccache
-  libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libosmesa6-dev
+  libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libosmesa6-dev zlib1g-dev
   libbullet-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
   nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
   libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-geometry-msgs-dev
