@@ -13,6 +13,7 @@
 #include "core/handeye/calibration_output.h"
 #include "core/handeye/options.h"
 #include "core/handeye/solver.h"
+#include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "sim/scenario_overrides.h"
 
@@ -37,14 +38,7 @@ struct CalibrateArgs {
 
 /// The `calibration:` section of the dataset's embedded scenario (null when it has none).
 YAML::Node embedded_calibration(const Dataset& dataset) {
-  try {
-    const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
-    if (!metadata.IsMap() || !metadata["scenario"] || !metadata["scenario"].IsScalar()) return {};
-    const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
-    return scenario.IsMap() ? scenario["calibration"] : YAML::Node();
-  } catch (const YAML::Exception& e) {
-    throw InputError((dataset.directory / "dataset.yaml").string() + ": not valid YAML (" + e.what() + ")");
-  }
+  return dataset.metadata.scenario ? dataset.metadata.scenario->section("calibration") : YAML::Node();
 }
 
 handeye::CalibrationOptions options_from(const CalibrateArgs& args, const Dataset& dataset) {

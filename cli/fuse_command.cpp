@@ -15,6 +15,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/output_set.h"
 #include "core/version.h"
+#include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "core/io/tum.h"
 #include "sim/scenario_overrides.h"
@@ -46,13 +47,8 @@ fusion::FusionOptions load_section_options(const FuseArgs& args, const Dataset& 
     if (!root["fusion"]) throw InputError(args.fusion_file + ": no 'fusion' mapping (expected fusion options)");
     return read(root["fusion"], args.fusion_file);
   }
-  const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
-  if (metadata["scenario"]) {
-    const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
-    if (scenario["fusion"]) {
-      const std::string where = (dataset.directory / "dataset.yaml").string() + " (scenario)";
-      return read(scenario["fusion"], where);
-    }
+  const auto& scenario = dataset.metadata.scenario;
+  if (scenario && scenario->section("fusion")) return read(scenario->section("fusion"), scenario->source + " (scenario)");
   }
   return read(YAML::Node(), "built-in defaults");
 }

@@ -26,12 +26,9 @@ void PoseErrorSeries::finish() {
 }
 
 fusion::FusionOptions dataset_fusion_options(const Dataset& dataset) {
-  const std::string where = (dataset.directory / "dataset.yaml").string() + " (scenario)";
-  const YAML::Node metadata = YAML::Load(dataset.metadata_yaml);
-  if (!metadata["scenario"]) return {};
-  const YAML::Node scenario = YAML::Load(metadata["scenario"].as<std::string>());
-  if (!scenario["fusion"]) return {};
-  return fusion::read_fusion_options(scenario["fusion"], where);
+  const auto& scenario = dataset.metadata.scenario;
+  if (!scenario || !scenario->section("fusion")) return {};
+  return fusion::read_fusion_options(scenario->section("fusion"), scenario->source + " (scenario)");
 }
 
 namespace {

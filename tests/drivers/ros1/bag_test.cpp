@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
+#include "core/io/dataset_io.h"
 #include "drivers/ros1/conversions.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
@@ -51,7 +52,7 @@ TEST(RosBag, DatasetToBagToDatasetIsExact) {
     EXPECT_EQ(std::llround(original.images[k].t_s * 1e9), std::llround(imported.images[k].t_s * 1e9));
     EXPECT_EQ(original.images[k].file, imported.images[k].file);
   }
-  EXPECT_EQ(original.metadata_yaml, imported.metadata_yaml);
+  EXPECT_EQ(io::format_metadata(original.metadata), io::format_metadata(imported.metadata));
   EXPECT_EQ(summary.camera_topic, "/camera/camera_info");
   EXPECT_EQ(summary.repeated_or_older[0] + summary.repeated_or_older[1], 0);
   // The pose topics carry the same samples as tf.
