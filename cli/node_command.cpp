@@ -16,6 +16,7 @@ void setup_node(CLI::App& app) {
                   "YAML file with the node's keys (docs/ros_node.md); private ROS parameters override it");
   sub->add_option("ros_args", args->ros_args, "ROS remappings and parameters, e.g. __name:=camstick ~filter:=eskf");
   sub->callback([args] {
+    args->command = invoked_command_line();
     const int code = drivers::run_live_node(*args);
     if (code != 0) throw CLI::RuntimeError(code);
   });

@@ -424,8 +424,8 @@ HilReport run_hil(const HilOptions& options) {
       // counts flagged samples; here the flag travels as a NaN translation instead.
       tf.transforms[0].transform.translation.x = std::numeric_limits<double>::quiet_NaN();
     }
+    publish_wall[e.index] = wall_now();  // the latency includes the publish call itself
     tf_pub.publish(tf);
-    publish_wall[e.index] = wall_now();
     ++report.played[s.device - 1];
     samples_at_stamp[to_ns(tf.transforms[0].header.stamp)].push_back(e.index);
     if (publish_wall[e.index] >= next_progress) {
@@ -666,7 +666,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| node rejections | {} |\n"
       "| fused poses published / received / reordered | {} / {} / {} |\n"
       "| images played / answered / valid | {} / {} / {} |\n"
-      "| equality with offline ({}): stamps compared | {} |\n"
+      "| equality with offline ({}): comparisons (live messages and camera.tum, per stamp) | {} |\n"
       "| max difference (m / rad) | {:.3g} / {:.3g} |\n"
       "| validity mismatches (tracking / images) | {} / {} |\n"
       "| images compared, max difference (m / rad) | {}, {:.3g} / {:.3g} |\n"
@@ -692,7 +692,11 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
   }
   out += "\n";
   for (const std::string& f : failures) out += "- FAILED: " + f + "\n";
-  if (failures.empty()) out += "All checks passed (equality to 1e-9, no drops, outage flagged and recovered).\n";
+  if (failures.empty()) {
+    out += one_controller_window_expected > 0
+               ? "All checks passed (equality to 1e-9, no drops, outage flagged and recovered).\n"
+               : "All checks passed (equality to 1e-9, no drops; no outage in this run).\n";
+  }
   return out;
 }
 

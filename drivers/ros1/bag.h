@@ -51,8 +51,14 @@ Dataset read_bag(const std::filesystem::path& bag, const BagTopics& topics, BagI
                  const std::filesystem::path& png_directory = {});
 
 /// read_bag into the dataset directory `out_dir` (dataset.yaml, tracking/, images/).
+/// `camera_file` (optional): camstick's camera YAML (a `camera:` mapping of
+/// core/io/camera_yaml.h, or that mapping alone), copied into dataset.yaml so that
+/// `camstick detect` can run on the import.
+/// The directory is written as one output set (core/io/output_set.h); `command` goes into
+/// its manifest.
 BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
-                            const BagTopics& topics);
+                            const BagTopics& topics, const std::filesystem::path& camera_file = {},
+                            const std::string& command = "camstick import");
 
 /// Writes `dataset` (and `fused`, a T_W_C trajectory, when non-empty) to `out_bag`.
 void export_bag(const Dataset& dataset, const Trajectory& fused, const std::filesystem::path& out_bag);

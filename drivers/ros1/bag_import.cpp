@@ -15,6 +15,9 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
+#include "core/io/camera_yaml.h"
+#include "core/io/yaml_map.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
@@ -215,16 +218,33 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
 }
 
 BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
-                            const BagTopics& topics) {
+                            const BagTopics& topics, const std::filesystem::path& camera_file,
+                            const std::string& command) {
+  std::string camera_section;
+  if (!camera_file.empty()) {
+    const io::YamlMap root = io::YamlMap::load_file(camera_file.string());
+    const YAML::Node node = root.node()["camera"] ? root.node()["camera"] : root.node();
+    read_camera(io::YamlMap(node, camera_file.string(), "camera"));  // InputError naming the key
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "camera" << YAML::Value << node << YAML::EndMap;
+    camera_section = std::string(e.c_str()) + "\n";
+  }
+  io::OutputSet set(out_dir, command);
+  set.add_input(bag);
   BagImportSummary summary;
-  const Dataset d = read_bag(bag, topics, summary, out_dir / "images");
-  io::write_file_atomically(out_dir / "tracking/controller_1.tum",
-                            io::format_tum(d.controller_1, "measured T_W_H1, imported from " + bag.string()));
-  io::write_file_atomically(out_dir / "tracking/controller_2.tum",
-                            io::format_tum(d.controller_2, "measured T_W_H2, imported from " + bag.string()));
-  if (!d.images.empty()) io::write_file_atomically(out_dir / "images/images.csv", io::format_images_csv(d.images));
-  // dataset.yaml last: a directory with it is complete.
-  io::write_file_atomically(out_dir / "dataset.yaml", d.metadata_yaml);
+  Dataset d = read_bag(bag, topics, summary, set.path("images/images.csv").parent_path());
+  if (!camera_section.empty()) {
+    if (YAML::Load(d.metadata_yaml)["camera"]) {
+      throw InputError(fmt::format("{}: the bag's dataset.yaml has a camera already; --camera {} would be a duplicate key",
+                                   bag.string(), camera_file.string()));
+    }
+    d.metadata_yaml += camera_section;
+  }
+  set.write("tracking/controller_1.tum", io::format_tum(d.controller_1, "measured T_W_H1, imported from " + bag.string()));
+  set.write("tracking/controller_2.tum", io::format_tum(d.controller_2, "measured T_W_H2, imported from " + bag.string()));
+  if (!d.images.empty()) set.write("images/images.csv", io::format_images_csv(d.images));
+  set.write("dataset.yaml", d.metadata_yaml);
+  set.commit();
   return summary;
 }
 

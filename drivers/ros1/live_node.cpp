@@ -73,8 +73,12 @@ LatencyStats stats_of(std::vector<double>& window) {
 
 class LiveNode {
  public:
-  LiveNode(const NodeConfig& config, std::optional<CalibrationFile> calibration, std::string calibration_problem)
-      : config_(config), calibration_problem_(std::move(calibration_problem)), fusion_(config, calibration) {}
+  LiveNode(const NodeConfig& config, std::optional<CalibrationFile> calibration, std::string calibration_problem,
+           std::string command)
+      : config_(config),
+        calibration_problem_(std::move(calibration_problem)),
+        command_(std::move(command)),
+        fusion_(config, calibration) {}
 
   int run();
 
@@ -91,6 +95,7 @@ class LiveNode {
 
   NodeConfig config_;
   std::string calibration_problem_;
+  std::string command_;
   LiveFusion fusion_;
   std::optional<std::int64_t> origin_ns_;
   ros::NodeHandle nh_;
@@ -322,7 +327,7 @@ void LiveNode::start_io() {
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>(config_.diagnostics_topic, 10, true);
   if (!config_.out_dir.empty()) {
     writer_ = std::make_unique<OutputWriter>(
-        config_.out_dir,
+        config_.out_dir, command_,
         io::format_tum({}, fmt::format("fused T_W_C ({}), camstick node, calibration {}; t in s since time_origin_ns of node.yaml",
                                        config_.filter, config_.calibration)),
         LiveFusion::csv_header(), !config_.camera_topic.empty(), config_.write_period_s);
@@ -412,7 +417,7 @@ int run_live_node(const NodeArguments& arguments) {
     calibration = io::read_calibration(config.calibration);  // malformed: InputError, exit 2
   }
   if (!problem.empty()) std::fprintf(stderr, "camstick node: %s\n", problem.c_str());
-  LiveNode node(config, calibration, problem);
+  LiveNode node(config, calibration, problem, arguments.command.empty() ? "camstick node" : arguments.command);
   const int code = node.run();
   ros::shutdown();
   return code;

@@ -16,7 +16,8 @@ namespace camstick::drivers {
 
 struct NodeArguments {
   std::string config_file;            ///< YAML with the keys of node_config.h (may be empty)
-  std::vector<std::string> ros_args;  ///< ROS remappings and special keys (`__name:=x`, `~calibration:=f`)
+  std::vector<std::string> ros_args;  ///< ROS remappings and special keys (`__name:=x`, `_calibration:=f`)
+  std::string command;                ///< the command line, for the output set's manifest
 };
 
 /// Runs the node until it is stopped (Ctrl-C or SIGTERM through camstick's stop flag,

@@ -4,18 +4,19 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
 
 namespace camstick::drivers {
 
-OutputWriter::OutputWriter(std::filesystem::path directory, std::string tum_header, std::string csv_header,
-                           bool with_images, double period_s)
+OutputWriter::OutputWriter(std::filesystem::path directory, std::string command, std::string tum_header,
+                           std::string csv_header, bool with_images, double period_s)
     : directory_(std::move(directory)),
+      command_(std::move(command)),
       tum_(std::move(tum_header)),
       csv_(std::move(csv_header)),
       with_images_(with_images),
       period_s_(period_s) {
-  std::filesystem::create_directories(directory_);
+  write_all();  // a directory that may not be replaced is refused now, not in 10 s
   thread_ = std::thread([this] { run(); });
 }
 
@@ -58,9 +59,11 @@ void OutputWriter::run() {
 }
 
 void OutputWriter::write_all() {
-  io::write_file_atomically(directory_ / "camera.tum", tum_);
-  if (with_images_) io::write_file_atomically(directory_ / "groundtruth_per_image.csv", csv_);
-  if (!summary_.empty()) io::write_file_atomically(directory_ / "node.yaml", summary_);
+  io::OutputSet set(directory_, command_);
+  set.write("camera.tum", tum_);
+  if (with_images_) set.write("groundtruth_per_image.csv", csv_);
+  if (!summary_.empty()) set.write("node.yaml", summary_);
+  set.commit();
 }
 
 void OutputWriter::stop() {

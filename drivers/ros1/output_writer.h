@@ -1,10 +1,10 @@
 #pragma once
-/// Rewrites the node's output files atomically in a thread of its own, so that
-/// formatting and writing never delay the callbacks: the caller hands over the text
-/// produced since the last hand-over (append-only rows) and a summary; the writer
-/// appends them to its copy and rewrites every file (core/io/atomic_file.h) at most
-/// every period_s and once more at stop(). Files: camera.tum, groundtruth_per_image.csv
-/// (when images are expected) and node.yaml.
+/// Rewrites the node's output files in a thread of its own, so that formatting and
+/// writing never delay the callbacks: the caller hands over the text produced since the
+/// last hand-over (append-only rows) and a summary; the writer appends them to its copy
+/// and rewrites the directory as one output set (core/io/output_set.h: all files or
+/// none) at construction, at most every period_s, and once more at stop(). Files:
+/// camera.tum, groundtruth_per_image.csv (when images are expected), node.yaml.
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
@@ -15,8 +15,10 @@ namespace camstick::drivers {
 
 class OutputWriter {
  public:
-  OutputWriter(std::filesystem::path directory, std::string tum_header, std::string csv_header, bool with_images,
-               double period_s);
+  /// `command` goes into each set's manifest. Throws InputError at once when `directory`
+  /// may not be replaced (a non-empty directory that is not an output set).
+  OutputWriter(std::filesystem::path directory, std::string command, std::string tum_header, std::string csv_header,
+               bool with_images, double period_s);
   ~OutputWriter();
   OutputWriter(const OutputWriter&) = delete;
   OutputWriter& operator=(const OutputWriter&) = delete;
@@ -30,6 +32,7 @@ class OutputWriter {
   void write_all();
 
   std::filesystem::path directory_;
+  std::string command_;
   std::string tum_, csv_, summary_;
   bool with_images_;
   double period_s_;
