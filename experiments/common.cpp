@@ -4,17 +4,17 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
 #include "core/units.h"
 #include "sim/noise.h"
+#include "core/system/spawn.h"
 
 namespace camstick::experiments {
 
 sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::string& file_name) {
-  sim::Scenario scenario = sim::load_scenario((options.scenario_dir / file_name).string());
+  sim::Scenario scenario = sim::load_scenario((options.scenario_dir / file_name).string(), options.overrides);
   if (options.seed) scenario.seed = *options.seed;
   if (options.max_datasets > 0 && scenario.dataset_count > options.max_datasets) {
     scenario.dataset_count = options.max_datasets;
@@ -85,14 +85,12 @@ std::string plot_deviation_over_time(const std::filesystem::path& out_dir, const
     }
   }
   io::write_file_atomically(csv, text);
-  std::string labels;
-  for (const TimeSeries& s : series) labels += " '" + s.label + "'";
-  const std::string command = fmt::format("'{}' '{}/experiments/plots/deviation_over_time.py' '{}' '{}' '{}'{}",
-                                          CAMSTICK_PYTHON, CAMSTICK_SOURCE_DIR, csv.string(), png.string(),
-                                          title, labels);
-  if (std::system(command.c_str()) != 0) {
-    throw std::runtime_error("figure " + png.string() + " failed: " + command);
-  }
+  // An argument vector, never a shell line: titles and paths may hold any character.
+  std::vector<std::string> arguments = {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/deviation_over_time.py",
+                                        csv.string(), png.string(), title};
+  for (const TimeSeries& s : series) arguments.push_back(s.label);
+  const system::SpawnResult run = system::run_process(system::python_interpreter(CAMSTICK_PYTHON), arguments);
+  if (!run.exited_ok()) throw std::runtime_error("figure " + png.string() + " failed (" + run.describe() + ")");
   return png_name;
 }
 
