@@ -1,5 +1,7 @@
-// camstick export DATASET --euroc DIR | --tum FILE: a dataset in the layouts SLAM
-// benchmarks read. The ground truth exported is T_W_C at the image stamps: the valid rows
+// camstick export DATASET --euroc DIR | --tum FILE | --bag OUT.bag: a dataset in the
+// layouts SLAM benchmarks and ROS read. --bag (drivers/ros1/bag.h) carries both controllers
+// as tf and PoseStamped, the fused camera trajectory, the image stamps and PNG images: what
+// `camstick import` reads back exactly. The ground truth exported is T_W_C at the image stamps: the valid rows
 // of fused/groundtruth_per_image.csv (what `camstick fuse` computed) when present, else the
 // simulated truth; the output says which.
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 #include "core/io/dataset_io.h"
 #include "core/io/tum.h"
 #include "drivers/formats/euroc.h"
+#include "drivers/ros1/bag.h"
 
 namespace camstick::cli {
 namespace {
@@ -17,13 +20,27 @@ struct ExportArgs {
   std::string dataset;
   std::string euroc;
   std::string tum;
+  std::string bag;
+  std::string fused;
 };
 
 void run_export(const ExportArgs& args) {
-  if (args.euroc.empty() && args.tum.empty()) {
-    throw InputError("export: nothing to write (expected --euroc DIR or --tum FILE)");
+  if (args.euroc.empty() && args.tum.empty() && args.bag.empty()) {
+    throw InputError("export: nothing to write (expected --euroc DIR, --tum FILE or --bag OUT.bag)");
   }
   const Dataset dataset = io::load_dataset(args.dataset);
+  if (!args.bag.empty()) {
+    std::filesystem::path fused_path = args.fused;
+    if (fused_path.empty() && std::filesystem::exists(dataset.directory / "fused/camera.tum")) {
+      fused_path = dataset.directory / "fused/camera.tum";
+    }
+    const Trajectory fused = fused_path.empty() ? Trajectory{} : io::read_tum(fused_path);
+    drivers::export_bag(dataset, fused, args.bag);
+    fmt::print("bag -> {}: {} + {} controller samples, {} images, fused {}\n", args.bag, dataset.controller_1.size(),
+               dataset.controller_2.size(), dataset.images.size(),
+               fused_path.empty() ? std::string("none") : fmt::format("{} poses from {}", fused.size(), fused_path.string()));
+    if (args.euroc.empty() && args.tum.empty()) return;
+  }
   std::string source;
   const Trajectory ground_truth = drivers::ground_truth_at_images(dataset, source);
   fmt::print("ground truth T_W_C at {} image stamps from {}\n", ground_truth.size(), source);
@@ -42,10 +59,13 @@ void run_export(const ExportArgs& args) {
 
 void setup_export(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
-  CLI::App* sub = app.add_subcommand("export", "Export a dataset as EuRoC or as TUM ground truth at the image stamps");
+  CLI::App* sub = app.add_subcommand("export", "Export a dataset as EuRoC, as TUM ground truth at the image stamps, or as a rosbag");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
   sub->add_option("--euroc", args->euroc, "EuRoC directory to write (mav0/...)");
   sub->add_option("--tum", args->tum, "TUM file of the ground truth T_W_C at the image stamps");
+  sub->add_option("--bag", args->bag, "Rosbag to write (tf, pose topics, fused pose, camera stamps and images)");
+  sub->add_option("--fused", args->fused,
+                  "--bag: fused T_W_C trajectory (TUM; default DATASET/fused/camera.tum when present)");
   sub->callback([args] { run_export(*args); });
 }
 

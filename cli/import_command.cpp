@@ -3,6 +3,8 @@
 // detect, calibrate and fuse run on it unchanged. The source decides the reader:
 //   *.rec, *.rec.gz   libsurvive recording (drivers/formats/libsurvive_recording.h)
 //   DIR with mav0/    EuRoC layout written by `camstick export --euroc`
+//   *.bag             rosbag: controllers from tf or pose topics, camera topic stamps and
+//                     images (drivers/ros1/bag.h)
 #include <fmt/format.h>
 
 #include "cli/command.h"
@@ -12,6 +14,7 @@
 #include "drivers/formats/camera_intrinsics.h"
 #include "drivers/formats/euroc.h"
 #include "drivers/formats/libsurvive_recording.h"
+#include "drivers/ros1/bag.h"
 
 namespace camstick::cli {
 namespace {
@@ -23,6 +26,9 @@ struct ImportArgs {
   std::string camera;
   std::string camera_name = "cam0";
   double max_incidence_deg = 90.0;
+  // rosbag topics
+  std::string world_frame = "world", camera_topic;
+  std::vector<std::string> controller_frames, controller_topics;
 };
 
 bool ends_with(const std::string& text, const std::string& tail) {
@@ -56,7 +62,44 @@ Dataset import_libsurvive(const ImportArgs& args) {
   return d;
 }
 
+std::array<std::string, 2> two(const std::vector<std::string>& names, const char* option) {
+  if (names.size() != 2) {
+    throw InputError(fmt::format("{} needs two names (controller 1, controller 2), got {}", option, names.size()));
+  }
+  return {names[0], names[1]};
+}
+
+std::optional<drivers::IntrinsicsRead> intrinsics_of(const ImportArgs& args) {
+  if (args.camera.empty()) return std::nullopt;
+  drivers::IntrinsicsRead intrinsics = drivers::read_intrinsics(args.camera, args.camera_name, args.max_incidence_deg);
+  fmt::print("camera: {} ({}): {} x {} px, f {:.3f} / {:.3f} px\n", args.camera, intrinsics.format,
+             intrinsics.camera.width_px, intrinsics.camera.height_px, intrinsics.camera.fx_px, intrinsics.camera.fy_px);
+  return intrinsics;
+}
+
+/// A rosbag is written by drivers/ros1 as one output set (images as PNG included).
+void import_rosbag(const ImportArgs& args) {
+  drivers::BagTopics topics;
+  topics.world_frame = args.world_frame;
+  if (!args.controller_frames.empty()) topics.controller_frames = two(args.controller_frames, "--controller-frames");
+  if (!args.controller_topics.empty()) topics.controller_topics = two(args.controller_topics, "--controller-topics");
+  topics.camera_topic = args.camera_topic;
+  const auto intrinsics = intrinsics_of(args);
+  const drivers::BagImportSummary s = drivers::import_bag(
+      args.source, args.out, topics, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
+      intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line());
+  std::string others;
+  for (const auto& [topic, n] : s.other_messages) others += fmt::format("{}{} ({})", others.empty() ? "" : ", ", topic, n);
+  fmt::print("import: {} -> {} (time origin {} ns)\n", args.source, args.out, s.time_origin_ns);
+  fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
+             s.samples[1], s.repeated_or_older[0], s.repeated_or_older[1]);
+  fmt::print("images: {} from {} ({} PNG written, {} refused: stamp not after the previous)\n", s.images,
+             s.camera_topic.empty() ? "no camera topic" : s.camera_topic, s.images_written, s.images_refused);
+  fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
+}
+
 void run_import(const ImportArgs& args) {
+  if (ends_with(args.source, ".bag")) return import_rosbag(args);
   Dataset d;
   if (ends_with(args.source, ".rec") || ends_with(args.source, ".rec.gz")) {
     d = import_libsurvive(args);
@@ -66,17 +109,12 @@ void run_import(const ImportArgs& args) {
                d.controller_1.size(), d.controller_2.size(), d.images.size(),
                d.truth ? d.truth->camera_at_images.size() : 0);
   } else {
-    throw InputError(args.source + ": unknown recording (expected a libsurvive .rec or .rec.gz, or an EuRoC "
-                                   "directory with mav0/)");
+    throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
+                                   "or an EuRoC directory with mav0/)");
   }
-  if (!args.camera.empty()) {
-    const drivers::IntrinsicsRead intrinsics =
-        drivers::read_intrinsics(args.camera, args.camera_name, args.max_incidence_deg);
-    d.metadata.camera = intrinsics.camera;
-    d.metadata.provenance["camera"] = fmt::format("{} ({})", args.camera, intrinsics.format);
-    fmt::print("camera: {} ({}): {} x {} px, f {:.3f} / {:.3f} px\n", args.camera, intrinsics.format,
-               intrinsics.camera.width_px, intrinsics.camera.height_px, intrinsics.camera.fx_px,
-               intrinsics.camera.fy_px);
+  if (const auto intrinsics = intrinsics_of(args)) {
+    d.metadata.camera = intrinsics->camera;
+    d.metadata.provenance["camera"] = fmt::format("{} ({})", args.camera, intrinsics->format);
   }
   d.metadata.camstick_version = version();
   d.metadata.commit = git_commit();
@@ -86,9 +124,10 @@ void run_import(const ImportArgs& args) {
 
 void setup_import(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
-  CLI::App* sub = app.add_subcommand("import", "Import a recording (libsurvive .rec/.rec.gz, EuRoC directory) as a "
-                                               "dataset directory");
-  sub->add_option("source", args->source, "Recording: FILE.rec, FILE.rec.gz or an EuRoC directory")->required();
+  CLI::App* sub = app.add_subcommand("import", "Import a recording (rosbag, libsurvive .rec/.rec.gz, EuRoC directory) "
+                                               "as a dataset directory");
+  sub->add_option("source", args->source, "Recording: FILE.bag, FILE.rec, FILE.rec.gz or an EuRoC directory")
+      ->required();
   sub->add_option("--out", args->out, "Dataset directory to write")->required();
   sub->add_option("--objects", args->objects, "libsurvive objects of controller 1 and 2 (default WM0,WM1)")
       ->delimiter(',');
@@ -98,6 +137,15 @@ void setup_import(CLI::App& app) {
   sub->add_option("--max-incidence-deg", args->max_incidence_deg,
                   "Largest incidence angle the lens sees (deg), which Kalibr and OpenCV do not store (default 90)")
       ->check(CLI::Range(1.0, 179.0));
+  sub->add_option("--world-frame", args->world_frame,
+                  "rosbag: tf parent of the controllers (default world; vive_ros: world_vive)");
+  sub->add_option("--controller-frames", args->controller_frames, "rosbag: tf child frames of controller 1 and 2")
+      ->delimiter(',')->expected(2);
+  sub->add_option("--controller-topics", args->controller_topics,
+                  "rosbag: PoseStamped / PoseWithCovarianceStamped topics of controller 1 and 2 (instead of tf)")
+      ->delimiter(',')->expected(2);
+  sub->add_option("--camera-topic", args->camera_topic,
+                  "rosbag: Image or CameraInfo topic (default /camera/image_raw, else /camera/camera_info)");
   sub->callback([args] { run_import(*args); });
 }
 

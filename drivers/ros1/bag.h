@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "core/camera/fisheye_camera.h"
 #include "core/io/dataset.h"
 
 namespace camstick::drivers {
@@ -51,8 +52,15 @@ Dataset read_bag(const std::filesystem::path& bag, const BagTopics& topics, BagI
                  const std::filesystem::path& png_directory = {});
 
 /// read_bag into the dataset directory `out_dir` (dataset.yaml, tracking/, images/).
+/// `camera` (optional): intrinsics to put into dataset.yaml (the CLI reads them from any
+/// format camstick knows: drivers/formats/camera_intrinsics.h), so that `camstick detect`
+/// can run on the import; `camera_source` names where they came from.
+/// The directory is written as one output set (core/io/output_set.h); `command` goes into
+/// its manifest.
 BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
-                            const BagTopics& topics);
+                            const BagTopics& topics, const std::optional<FisheyeCamera>& camera = std::nullopt,
+                            const std::string& camera_source = "",
+                            const std::string& command = "camstick import");
 
 /// Writes `dataset` (and `fused`, a T_W_C trajectory, when non-empty) to `out_bag`.
 void export_bag(const Dataset& dataset, const Trajectory& fused, const std::filesystem::path& out_bag);

@@ -11,11 +11,13 @@
 
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <set>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
+#include "core/io/output_set.h"
 #include "core/io/yaml_map.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/conversions.h"
@@ -209,10 +211,24 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
 }
 
 BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
-                            const BagTopics& topics) {
+                            const BagTopics& topics, const std::optional<FisheyeCamera>& camera,
+                            const std::string& camera_source,
+                            const std::string& command) {
+  io::OutputSet set(out_dir, command);
+  set.add_input(bag);
   BagImportSummary summary;
-  const Dataset d = read_bag(bag, topics, summary, out_dir / "images");
-  io::write_dataset(d, out_dir, "imported from " + bag.string());
+  Dataset d = read_bag(bag, topics, summary, set.path("images"));
+  if (camera) {
+    if (d.metadata.camera) {
+      throw InputError(fmt::format("{}: the bag's dataset.yaml has a camera already (expected no --camera {})",
+                                   bag.string(), camera_source));
+    }
+    d.metadata.camera = *camera;
+    d.metadata.provenance["camera"] = camera_source;
+  }
+  // The whole directory (tracking, images, dataset.yaml) appears at once (core/io/output_set.h).
+  io::write_dataset(d, set.staging(), "imported from " + bag.string());
+  set.commit();
   return summary;
 }
 
