@@ -42,18 +42,21 @@ void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& 
 }
 
 void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) {
+  // Both are named when both are unused: one bad controller leaves the other unconfirmed.
+  std::vector<std::string> unused;
   for (int device = 1; device <= 2; ++device) {
     const long received = counters.received_by_device[device - 1];
     if (received > 0 && counters.accepted_by_device[device - 1] == 0 && counters.not_used < received) {
-      std::string reasons;
-      for (const auto& [reason, n] : counters.rejected_by_reason()) {
-        if (n > 0) reasons += fmt::format(" {}={}", reason, n);
-      }
-      throw InputError(fmt::format("{}: none of its {} samples was used (rejected:{}; expected a controller the "
-                                   "filter can trust)",
-                                   controller_file(dataset, device), received, reasons));
+      unused.push_back(fmt::format("{}: none of its {} samples was used", controller_file(dataset, device), received));
     }
   }
+  if (unused.empty()) return;
+  std::string reasons;
+  for (const auto& [reason, n] : counters.rejected_by_reason()) {
+    if (n > 0) reasons += fmt::format(" {}={}", reason, n);
+  }
+  throw InputError(fmt::format("{} (rejected:{}; expected controllers the filter can trust)", fmt::join(unused, "; "),
+                               reasons));
 }
 
 }  // namespace

@@ -21,7 +21,12 @@ bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {
 bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
   const CameraEstimate predicted = filter_.estimate(z.t_s);
   Matrix6d allowance = Matrix6d::Zero();
-  const double dt = std::max(0.0, z.t_s - last_accepted_s_);
+  if (filter_.has_motion_model()) {
+    return agreement_mahalanobis2(predicted.T_W_C, predicted.covariance, z.T_W_C, z.covariance) <= gate_threshold_;
+  }
+  // Capped at the agreement window: a longer gap is a resumption, which needs the other
+  // controller anyway, and an allowance growing with the gap would let any jump through.
+  const double dt = std::clamp(z.t_s - last_accepted_s_, 0.0, options_.agreement_window_s);
   // The distance the stick can move in dt at max speed counts as one standard deviation.
   allowance.diagonal().head<3>().setConstant(std::pow(options_.max_speed_m_s * dt, 2));
   allowance.diagonal().tail<3>().setConstant(std::pow(options_.max_angular_speed_rad_s * dt, 2));
@@ -54,6 +59,13 @@ PushResult FilterDriver::push(const PoseSample& sample) {
   // other controller must agree first.
   const bool resuming = !filter_.initialized() || z.t_s - last_accepted_s_ > options_.timeout_s;
   if (resuming && !confirmed_by_other(z)) return reject(Rejection::kUnconfirmed);
+  // After outliers, the first measurement that would pass may be where a jump settled
+  // (the gate widens while the filter coasts): only the other controller's agreement ends
+  // the streak; until then every sample counts as an outlier, unseen by the filter.
+  if (first_gated_s_ && !confirmed_by_other(z)) {
+    if (z.t_s - *first_gated_s_ >= options_.reinitialize_after_s) ++counters_.refused_reinitializations;
+    return reject(Rejection::kOutlier);
+  }
   if (filter_.initialized() && !filter_.gates_measurements()) {
     ++counters_.driver_gated_checks;
     if (!passes_driver_gate(z)) {
@@ -72,9 +84,8 @@ PushResult FilterDriver::push(const PoseSample& sample) {
     case UpdateOutcome::Status::kGated:
       if (!first_gated_s_) first_gated_s_ = z.t_s;
       if (z.t_s - *first_gated_s_ < options_.reinitialize_after_s) return reject(Rejection::kOutlier);
-      // Every measurement for reinitialize_after_s was gated: the state may be wrong, but
-      // restarting needs the other controller's agreement with this sample.
-      if (!confirmed_by_other(z)) return reject(Rejection::kOutlier);
+      // Every measurement for reinitialize_after_s was gated: the state is wrong; this
+      // sample is confirmed by the other controller (checked above), so restart from it.
       filter_.reset();
       result.outcome = filter_.update(z);
       result.reinitialized = true;

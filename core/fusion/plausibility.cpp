@@ -27,10 +27,10 @@ void require_finite_bounded(const Pose& T_H_C, const std::string& key, const std
   if (!T_H_C.matrix().allFinite() || !se3::is_valid(T_H_C, 1e-6)) {
     throw InputError(fmt::format("{}: {} is not a finite rigid transform", calibration_name, key));
   }
-  const double t = T_H_C.translation().norm();
+  const double t = T_H_C.translation().lpNorm<Eigen::Infinity>();  // norm() overflows for 1e300
   if (t > kMaxHandEyeTranslationM) {
-    throw InputError(fmt::format("{}: {} translation is {:.3g} m (expected at most {} m: the controller-to-camera "
-                                 "lever arm of a stick)",
+    throw InputError(fmt::format("{}: {} translation is {:.3g} m (expected at most {} m per axis: the "
+                                 "controller-to-camera lever arm of a stick)",
                                  calibration_name, key, t, kMaxHandEyeTranslationM));
   }
 }

@@ -60,13 +60,13 @@ int start_process(const std::filesystem::path& program, const std::vector<std::s
   SpawnFileActions actions;
   if (options.stdout_file) {
     ::posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, options.stdout_file->c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
   }
   if (options.stderr_to_stdout) {
     ::posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
   } else if (options.stderr_file) {
     ::posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, options.stderr_file->c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
   }
   SpawnAttributes attributes;
   short flags = POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK;

@@ -110,7 +110,7 @@ TEST(Plausibility, ControllerWithEverySampleRejectedIsAnError) {
     fuse_dataset(ds, perfect(ds), FusionOptions{}, "eskf", false);
     FAIL() << "a controller with every sample rejected was accepted";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("tracking/controller_2.tum: none of its"));
+    EXPECT_THAT(e.what(), HasSubstr("tracking/controller_2.tum: none of its 1001 samples was used"));
     EXPECT_THAT(e.what(), HasSubstr("non_finite="));
   }
 }
