@@ -10,6 +10,7 @@
 #include "core/io/dataset.h"
 #include "core/io/tum.h"
 #include "core/io/yaml_map.h"
+#include "core/system/interrupt.h"
 #include "render/scenario_scene.h"
 #include "sim/random_streams.h"
 
@@ -90,6 +91,7 @@ DatasetRenderReport render_dataset(const std::filesystem::path& directory, const
   }
   FisheyeRenderer renderer(camera, scene);
   for (long i = 0; i < count; ++i) {
+    system::throw_if_interrupted();  // Ctrl-C: stop between images (each written whole)
     // One noise pattern per image, from the dataset seed and the image's index.
     const auto seed = static_cast<std::uint32_t>(sim::stream_seed(dataset_seed, "render.noise", static_cast<int>(i)));
     const ImageView view = renderer.render(poses[static_cast<size_t>(i)], seed);

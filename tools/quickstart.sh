@@ -22,7 +22,7 @@ packages=(
   libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-geometry-msgs-dev
   libgeometry-msgs-dev libsensor-msgs-dev libdiagnostic-msgs-dev libtf2-msgs-dev catkin ros-core python3-rostopic
   python3-rosbag python3-geometry-msgs python3-sensor-msgs python3-tf2-msgs
-  python3-matplotlib libopenmpi-dev openmpi-bin
+  python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -19,7 +19,6 @@ class SingleControllerFilter : public PoseFilter {
  public:
   explicit SingleControllerFilter(int device) : device_(device) {}
   std::string name() const override { return device_ == 1 ? "controller1" : "controller2"; }
-  bool has_motion_model() const override { return false; }
   bool initialized() const override { return last_.has_value(); }
   double time_s() const override { return t_s_; }
   void predict(double t_s) override {
@@ -41,7 +40,6 @@ class AverageFilter : public PoseFilter {
  public:
   explicit AverageFilter(const FusionOptions& options) : max_skew_s_(options.average_max_skew_s) {}
   std::string name() const override { return "average"; }
-  bool has_motion_model() const override { return false; }
   bool initialized() const override { return last_[0].has_value() || last_[1].has_value(); }
   double time_s() const override { return t_s_; }
   void predict(double t_s) override {

@@ -60,9 +60,6 @@ class PoseFilter {
   /// (filter_driver.h) gates every other filter with the same chi-square test on the
   /// innovation against estimate(), so a new filter is gated without writing a gate.
   virtual bool gates_measurements() const { return false; }
-  /// False for a filter that holds its last measurement (no motion model: its covariance
-  /// does not grow with time); the driver's gate then allows for the stick's motion.
-  virtual bool has_motion_model() const { return true; }
 };
 
 }  // namespace camstick::fusion

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fusion/baselines.h"
 #include "core/fusion/plausibility.h"
 
 namespace camstick::fusion {
@@ -21,7 +22,11 @@ bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {
 bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
   const CameraEstimate predicted = filter_.estimate(z.t_s);
   Matrix6d allowance = Matrix6d::Zero();
-  if (filter_.has_motion_model()) {
+  // The baselines hold their last measurement (no motion model, a covariance that does
+  // not grow with time): only for them the gate must allow for the stick's motion.
+  const bool holds_last_measurement = dynamic_cast<const SingleControllerFilter*>(&filter_) != nullptr ||
+                                      dynamic_cast<const AverageFilter*>(&filter_) != nullptr;
+  if (!holds_last_measurement) {
     return agreement_mahalanobis2(predicted.T_W_C, predicted.covariance, z.T_W_C, z.covariance) <= gate_threshold_;
   }
   // Capped at the agreement window: a longer gap is a resumption, which needs the other
@@ -63,7 +68,6 @@ PushResult FilterDriver::push(const PoseSample& sample) {
   // (the gate widens while the filter coasts): only the other controller's agreement ends
   // the streak; until then every sample counts as an outlier, unseen by the filter.
   if (first_gated_s_ && !confirmed_by_other(z)) {
-    if (z.t_s - *first_gated_s_ >= options_.reinitialize_after_s) ++counters_.refused_reinitializations;
     return reject(Rejection::kOutlier);
   }
   if (filter_.initialized() && !filter_.gates_measurements()) {

@@ -44,9 +44,6 @@ struct FusionCounters {
   long divergences = 0;        ///< filter restarts after its covariance broke down
   /// Measurements of a filter without its own gate that the driver's gate checked.
   long driver_gated_checks = 0;
-  /// Re-initialisations due (reinitialize_after_s of outliers) but refused because the
-  /// other controller did not agree with the sample.
-  long refused_reinitializations = 0;
   /// Per controller (index device - 1): samples pushed, and used by the filter.
   std::array<long, 2> received_by_device{}, accepted_by_device{};
   std::array<long, kRejectionCount> rejected{};

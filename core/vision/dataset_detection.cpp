@@ -9,6 +9,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/dataset.h"
 #include "core/io/tum.h"
+#include "core/system/interrupt.h"
 #include "core/vision/target_yaml.h"
 
 namespace camstick::vision {
@@ -69,6 +70,7 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
   std::vector<FrameDetection> frames;
   frames.reserve(stamps.size());
   for (const ImageStamp& stamp : stamps) {
+    system::throw_if_interrupted();  // Ctrl-C: stop between images
     const auto path = directory / "images" / stamp.file;
     if (!std::filesystem::exists(path)) {
       throw InputError(fmt::format("{}: missing image listed in {} (run `camstick render` for simulated datasets)",

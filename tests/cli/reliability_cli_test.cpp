@@ -122,10 +122,10 @@ TEST(ReliabilityCli, SigintDuringReproduceLeavesTheOldOrTheNewReportAndNoTempora
   const testing::TempDir dir;
   const fs::path out = dir.path() / "results";
   io::write_file_atomically(out / "sweeps/other.md", "another command's file");
-  const std::vector<std::string> run = {"reproduce", "--out", out.string(), "--only", "E1", "--max-duration", "20",
+  const std::vector<std::string> run = {"reproduce", "--out", out.string(), "--only", "E1", "--max-duration", "60",
                                         "--max-datasets", "1", "--quiet"};
   int interrupted = 0;
-  for (int delay_ms : {200, 800, 2000}) {
+  for (int delay_ms : {300, 1000, 2500}) {
     const Interrupted r = interrupt_after(run, std::chrono::milliseconds(delay_ms), dir.path() / "log.txt");
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 130) << delay_ms << " ms: " << r.output;
     interrupted += r.exit_code == 130 ? 1 : 0;
