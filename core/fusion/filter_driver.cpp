@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fusion/baselines.h"
 #include "core/fusion/plausibility.h"
 
 namespace camstick::fusion {
@@ -21,7 +22,16 @@ bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {
 bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
   const CameraEstimate predicted = filter_.estimate(z.t_s);
   Matrix6d allowance = Matrix6d::Zero();
-  const double dt = std::max(0.0, z.t_s - last_accepted_s_);
+  // The baselines hold their last measurement (no motion model, a covariance that does
+  // not grow with time): only for them the gate must allow for the stick's motion.
+  const bool holds_last_measurement = dynamic_cast<const SingleControllerFilter*>(&filter_) != nullptr ||
+                                      dynamic_cast<const AverageFilter*>(&filter_) != nullptr;
+  if (!holds_last_measurement) {
+    return agreement_mahalanobis2(predicted.T_W_C, predicted.covariance, z.T_W_C, z.covariance) <= gate_threshold_;
+  }
+  // Capped at the agreement window: a longer gap is a resumption, which needs the other
+  // controller anyway, and an allowance growing with the gap would let any jump through.
+  const double dt = std::clamp(z.t_s - last_accepted_s_, 0.0, options_.agreement_window_s);
   // The distance the stick can move in dt at max speed counts as one standard deviation.
   allowance.diagonal().head<3>().setConstant(std::pow(options_.max_speed_m_s * dt, 2));
   allowance.diagonal().tail<3>().setConstant(std::pow(options_.max_angular_speed_rad_s * dt, 2));
@@ -54,6 +64,12 @@ PushResult FilterDriver::push(const PoseSample& sample) {
   // other controller must agree first.
   const bool resuming = !filter_.initialized() || z.t_s - last_accepted_s_ > options_.timeout_s;
   if (resuming && !confirmed_by_other(z)) return reject(Rejection::kUnconfirmed);
+  // After outliers, the first measurement that would pass may be where a jump settled
+  // (the gate widens while the filter coasts): only the other controller's agreement ends
+  // the streak; until then every sample counts as an outlier, unseen by the filter.
+  if (first_gated_s_ && !confirmed_by_other(z)) {
+    return reject(Rejection::kOutlier);
+  }
   if (filter_.initialized() && !filter_.gates_measurements()) {
     ++counters_.driver_gated_checks;
     if (!passes_driver_gate(z)) {
@@ -72,9 +88,8 @@ PushResult FilterDriver::push(const PoseSample& sample) {
     case UpdateOutcome::Status::kGated:
       if (!first_gated_s_) first_gated_s_ = z.t_s;
       if (z.t_s - *first_gated_s_ < options_.reinitialize_after_s) return reject(Rejection::kOutlier);
-      // Every measurement for reinitialize_after_s was gated: the state may be wrong, but
-      // restarting needs the other controller's agreement with this sample.
-      if (!confirmed_by_other(z)) return reject(Rejection::kOutlier);
+      // Every measurement for reinitialize_after_s was gated: the state is wrong; this
+      // sample is confirmed by the other controller (checked above), so restart from it.
       filter_.reset();
       result.outcome = filter_.update(z);
       result.reinitialized = true;
