@@ -179,6 +179,13 @@ ExperimentResult run_handeye_e2(const ReproduceOptions& options) {
   result.json["datasets"] = datasets;
   result.json["paper"] = paper_json;
   result.json["paper_datasets"] = paper_rows;
+  means["target_joint_mm"] = sum_target_mm / count;
+  means["target_joint_deg"] = sum_target_deg / count;
+  means["joint_sigma_camera1_mm"] = sum_sigma_mm[0] / count;
+  means["joint_sigma_camera2_mm"] = sum_sigma_mm[1] / count;
+  means["joint_sigma_camera1_deg"] = sum_sigma_deg[0] / count;
+  means["joint_sigma_camera2_deg"] = sum_sigma_deg[1] / count;
+  means["joint_chi2_per_dof"] = sum_chi2 / count;
   result.json["mean"] = means;
 
   // Every solver, and the motion's amplitude, on dataset 1 (the procedure without the
@@ -227,7 +234,9 @@ ExperimentResult run_handeye_e2(const ReproduceOptions& options) {
   std::vector<double> amplitude_singles_mm;
   for (const double amplitude : amplitudes_deg) {
     sim::Scenario varied = scenario;
-    varied.motion.params = YAML::Clone(scenario.motion.params);
+    // reset(), not operator=: a copied YAML::Node shares its node, and assigning to it would
+    // write the clone into the scenario's own motion section.
+    varied.motion.params.reset(YAML::Clone(scenario.motion.params));
     for (const char* key : {"azimuth_amplitude_deg", "elevation_amplitude_deg", "roll_amplitude_deg"}) {
       varied.motion.params[key] = amplitude;
     }
