@@ -4,6 +4,7 @@
 #include <ceres/rotation.h>
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -24,6 +25,14 @@ void BoardPoseOptions::validate(const std::string& context) const {
   }
   if (!(marker_outlier_px >= 0.0)) {
     throw InputError(fmt::format("{}: board.marker_outlier_px is {} (expected >= 0)", context, marker_outlier_px));
+  }
+  if (!(max_translation_sigma_m > 0.0)) {
+    throw InputError(fmt::format("{}: board.max_translation_sigma_m is {} (expected > 0)", context,
+                                 max_translation_sigma_m));
+  }
+  if (!(max_rotation_sigma_deg > 0.0)) {
+    throw InputError(fmt::format("{}: board.max_rotation_sigma_deg is {} (expected > 0)", context,
+                                 max_rotation_sigma_deg));
   }
   if (!(corner_sigma_floor_px >= 0.0)) {
     throw InputError(fmt::format("{}: board.corner_sigma_floor_px is {} (expected >= 0)", context, corner_sigma_floor_px));
@@ -221,6 +230,17 @@ std::map<int, double> marker_rms(const std::vector<MarkerObservation>& observati
 
 }  // namespace
 
+double largest_sigma(const Eigen::Matrix3d& covariance) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(eigen.eigenvalues().maxCoeff(), 0.0));
+}
+
+bool within_covariance_bound(const BoardPose& pose, const BoardPoseOptions& options) {
+  const double translation = largest_sigma(pose.covariance.topLeftCorner<3, 3>());
+  const double rotation = largest_sigma(pose.covariance.bottomRightCorner<3, 3>());
+  return translation <= options.max_translation_sigma_m && rotation <= options.max_rotation_sigma_deg * M_PI / 180.0;
+}
+
 BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
                                     const FisheyeCamera& camera, const BoardPoseOptions& options) {
   std::vector<MarkerObservation> used = observations;
@@ -237,6 +257,10 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
     if (result.pose && result.pose->rms_px > options.max_rms_px) {
       result.pose.reset();
       result.rejection = "reprojection_error";
+    }
+    if (result.pose && !within_covariance_bound(*result.pose, options)) {
+      result.pose.reset();
+      result.rejection = "covariance_bound";
     }
     return result;
   };

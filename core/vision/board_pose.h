@@ -32,6 +32,15 @@ struct BoardPoseOptions {
   /// nearly edge-on; its corners are unreliable, so it is dropped while at least
   /// min_markers remain.
   double max_marker_incidence_deg = 70.0;
+  /// Pose-consistency gate: a pose whose own covariance (the fit's, below) has a
+  /// principal standard deviation above these is rejected as "covariance_bound". The
+  /// reprojection RMS alone does not catch a pose pulled off by one marker's biased
+  /// corners (the joint fit spreads their error over all corners, e.g. 10.6 mm / 1.86
+  /// deg off at 1.2 m and 45 deg with 0.44 px RMS); its covariance, scaled by that
+  /// residual, does (4.8 mm / 0.36 deg there). The bounds are the accuracy a target
+  /// pose must have to serve as a reference for a tracker of 1 mm / 0.1 deg.
+  double max_translation_sigma_m = 1e-3;  ///< (m)
+  double max_rotation_sigma_deg = 0.1;    ///< (deg)
   /// Throws InputError "<context>: board.<field> ..." for a value out of range.
   void validate(const std::string& context) const;
 };
@@ -45,7 +54,7 @@ struct BoardPose {
 };
 
 /// A frame's outcome: the pose, or why there is none ("no_markers", "too_few_markers",
-/// "pose_failed", "reprojection_error").
+/// "pose_failed", "reprojection_error", "covariance_bound").
 struct BoardPoseResult {
   std::optional<BoardPose> pose;
   std::string rejection;
@@ -55,6 +64,11 @@ struct BoardPoseResult {
 /// ignored; a repeated id is used once).
 BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observations, const TargetModel& target,
                                     const FisheyeCamera& camera, const BoardPoseOptions& options);
+
+/// True when the largest standard deviations of the pose's translation and rotation
+/// (square roots of the largest eigenvalues of the two 3x3 blocks of its covariance)
+/// are within options.max_translation_sigma_m and max_rotation_sigma_deg.
+bool within_covariance_bound(const BoardPose& pose, const BoardPoseOptions& options);
 
 /// RMS distance (px) between observed corners and the projection of the target's
 /// corners through T_C_B, over the target markers in `observations`.

@@ -1,5 +1,7 @@
 #include "core/vision/dataset_detection.h"
 
+#include <limits>
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -83,8 +85,17 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
   TargetModel used = target;
   if (options.refine_target) {
     std::vector<RefinementImage> images;
+    // The refinement needs start poses only: a pose the drawing fits too poorly for the
+    // covariance gate still starts it (the gate judges the poses of the refined target).
+    BoardPoseOptions ungated = options.detection.board;
+    ungated.max_translation_sigma_m = ungated.max_rotation_sigma_deg = std::numeric_limits<double>::infinity();
     for (const FrameDetection& f : frames) {
-      if (f.board.pose) images.push_back({f.markers, f.board.pose->T_C_B});
+      if (f.board.pose) {
+        images.push_back({f.markers, f.board.pose->T_C_B});
+      } else if (f.board.rejection == "covariance_bound") {
+        const BoardPoseResult start = estimate_board_pose(f.markers, target, camera, ungated);
+        if (start.pose) images.push_back({f.markers, start.pose->T_C_B});
+      }
     }
     report.refinement = refine_target(images, target, camera, options.refinement);
     used = report.refinement->target;

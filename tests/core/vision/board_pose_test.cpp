@@ -69,6 +69,9 @@ TEST(BoardPose, CovarianceMatchesTheScatterUnderKnownCornerNoise) {
   const vision::TargetModel t = paper_target();
   vision::BoardPoseOptions options;
   options.corner_sigma_floor_px = 0.0;
+  // No covariance gate: at 0.2 px and 0.8 m some poses exceed its bound, and a sample
+  // cut by its own covariance would not show the covariance's scatter.
+  options.max_translation_sigma_m = options.max_rotation_sigma_deg = 1e9;
   auto rng = sim::make_stream(3, "test.corner_noise", 0);
   const double sigma_px = 0.2;
   double sum_known = 0.0, sum_fit = 0.0;

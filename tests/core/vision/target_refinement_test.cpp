@@ -43,8 +43,12 @@ TEST(TargetRefinement, MeasuresTheAsBuiltMarkerPoses) {
   scene.options.target_build_error[vision::Face::yz] = error_pose(0.0008, -0.0005, 0.0006, 0.4, -0.3, 0.2);
   scene.options.target_build_error[vision::Face::zx] = error_pose(-0.0006, 0.0004, -0.0007, -0.3, 0.5, -0.2);
   render::FisheyeRenderer renderer(camera, scene);
-  // The detector uses the drawing, as a real one would before the refinement.
-  const vision::TargetDetector detector(scene.target, camera);
+  // The detector uses the drawing, as a real one would before the refinement; its poses
+  // only start the refinement, so the covariance gate (which the drawing's misfit of up
+  // to 0.5 deg trips) is off, as camstick detect --refine-target does for its start poses.
+  vision::TargetDetectorOptions start_options;
+  start_options.board.max_translation_sigma_m = start_options.board.max_rotation_sigma_deg = 1e9;
+  const vision::TargetDetector detector(scene.target, camera, start_options);
   std::vector<vision::RefinementImage> images;
   cv::Mat gray;
   for (int i = 0; i < 12; ++i) {
