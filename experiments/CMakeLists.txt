@@ -9,3 +9,7 @@ if(TARGET camstick_render)
 endif()
 target_compile_definitions(camstick_experiments PUBLIC CAMSTICK_PYTHON="${CAMSTICK_PYTHON}"
   CAMSTICK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Open MPI behind the sweep runner (experiments/sweep/mpi_ranks.cpp): used only when the
+# program was started by mpirun, so ordinary runs need no MPI environment.
+find_package(MPI REQUIRED COMPONENTS CXX)
+target_link_libraries(camstick_experiments PUBLIC MPI::MPI_CXX)

@@ -31,6 +31,7 @@ struct ReproduceOptions {
   bool progress = true;  ///< progress lines on stderr
   std::string command_line;  ///< the command that started the run, for the report
   std::vector<sim::Override> overrides;  ///< --set: applied to every scenario before it is read
+  int jobs = 0;  ///< experiments run in parallel on this many threads (0: the cores); same bytes for any
 };
 
 struct ExperimentResult {

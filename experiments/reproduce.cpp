@@ -8,6 +8,7 @@
 #include "core/io/atomic_file.h"
 #include "core/version.h"
 #include "experiments/common.h"
+#include "experiments/parallel.h"
 
 namespace camstick::experiments {
 
@@ -23,14 +24,21 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   }
   std::filesystem::create_directories(options.out_dir);
   ReproduceSummary summary;
+  std::vector<const ExperimentEntry*> selected;
   for (const auto& [id, entry] : experiments) {
-    if (!options.only.empty() && !options.only.count(id)) continue;
-    progress(options, id, entry.title);
-    ExperimentResult result = entry.run(options);
-    result.id = id;
-    result.title = entry.title;
-    summary.results.push_back(std::move(result));
+    if (options.only.empty() || options.only.count(id)) selected.push_back(&entry);
   }
+  // The experiments run on the pool (--jobs); each fills only its own slot, in id order,
+  // so the report is the same bytes as a serial run (tests/experiments/parallel_test.cpp).
+  summary.results.resize(selected.size());
+  parallel_for(selected.size(), options.jobs, [&](std::size_t i) {
+    const ExperimentEntry& entry = *selected[i];
+    progress(options, entry.id, entry.title);
+    ExperimentResult result = entry.run(options);
+    result.id = entry.id;
+    result.title = entry.title;
+    summary.results[i] = std::move(result);
+  });
 
   // Scenario paths relative to the source tree, so that reports do not name the machine.
   std::set<std::string> scenario_files;

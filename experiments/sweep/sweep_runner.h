@@ -1,0 +1,35 @@
+#pragma once
+/// Runs a sweep: every point's runs on a worker pool (experiments/parallel.h) and, under
+/// mpirun, split over the ranks (point i on rank i mod K). Each finished point is one
+/// atomic file DIR/points/point_NNNNNN.json holding a fingerprint of the sweep file, the
+/// base scenario, the point and the code, so --resume skips exactly the points that are
+/// finished and still current. Rank 0 gathers every point (through MPI, not the file
+/// system) and writes DIR/results.csv, results.json, summary.md and plots/ (sweep_report.h)
+/// as one output set (core/io/output_set.h; the points are kept in it): the same bytes for
+/// any job count, rank count or interruption and resume. Ctrl-C (core/system/interrupt.h):
+/// running points finish and are saved, none starts, and system::Interrupted is thrown.
+#include <filesystem>
+#include <string>
+
+#include "experiments/sweep/mpi_ranks.h"
+#include "experiments/sweep/sweep_definition.h"
+
+namespace camstick::experiments::sweep {
+
+struct SweepOptions {
+  std::filesystem::path out_dir = "sweep_out";
+  int jobs = 0;          ///< worker threads per rank (<= 0: cores / ranks on this node)
+  bool resume = false;   ///< keep finished, current point files
+  bool plots = true;     ///< draw the PNG plots (/usr/bin/python3 with matplotlib)
+  bool progress = true;  ///< progress bar on stderr (points done, elapsed, ETA)
+  std::string command_line;  ///< the reproducible command, for the outputs
+};
+
+struct SweepRunSummary {
+  std::size_t points = 0, computed = 0, resumed = 0;
+  std::filesystem::path summary_path;  ///< DIR/summary.md (rank 0, when complete)
+};
+
+SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& options, const MpiRanks& ranks);
+
+}  // namespace camstick::experiments::sweep

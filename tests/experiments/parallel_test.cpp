@@ -1,0 +1,61 @@
+#include "experiments/parallel.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <stdexcept>
+
+#include "core/io/atomic_file.h"
+#include "tests/support/run_camstick.h"
+#include "tests/support/temp_dir.h"
+
+namespace camstick::experiments {
+namespace {
+
+TEST(ParallelFor, EveryTaskOnceInItsSlotForAnyJobCount) {
+  for (int jobs : {1, 2, 5}) {
+    std::vector<int> slots(1000, 0);
+    parallel_for(slots.size(), jobs, [&](std::size_t i) { slots[i] += static_cast<int>(i); });
+    std::vector<int> expected(1000);
+    std::iota(expected.begin(), expected.end(), 0);
+    EXPECT_EQ(slots, expected) << jobs << " jobs";
+  }
+}
+
+TEST(ParallelFor, RethrowsTheLowestFailingIndex) {
+  for (int jobs : {1, 2, 4}) {
+    try {
+      parallel_for(100, jobs, [](std::size_t i) {
+        if (i == 37 || i == 38 || i == 90) throw std::runtime_error("task " + std::to_string(i));
+      });
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "task 37") << jobs << " jobs";
+    }
+  }
+}
+
+TEST(ParallelReproduce, SameReportForOneAndTwoJobs) {
+  const testing::TempDir dir;
+  std::string reports[2];
+  for (int jobs : {1, 2}) {
+    const std::string out = (dir.path() / ("jobs" + std::to_string(jobs))).string();
+    const auto r = testing::run_camstick("reproduce --only E1,E4,E6 --max-duration 6 --max-datasets 2 --no-figures "
+                                         "--quiet --jobs " + std::to_string(jobs) + " --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    reports[jobs - 1] = io::read_file(out + "/paper_sim.json") + io::read_file(out + "/paper_sim.md");
+  }
+  // The command line (with its --jobs and --out) is part of the report: compare without it.
+  const auto strip = [](std::string text) {
+    for (const char* key : {"--jobs 1", "--jobs 2", "jobs1", "jobs2"}) {
+      for (size_t at; (at = text.find(key)) != std::string::npos;) text.erase(at, std::string(key).size());
+    }
+    return text;
+  };
+  EXPECT_EQ(strip(reports[0]), strip(reports[1]));
+  EXPECT_THAT(reports[0], ::testing::HasSubstr("\"E6\""));
+}
+
+}  // namespace
+}  // namespace camstick::experiments
