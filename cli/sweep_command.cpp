@@ -7,6 +7,7 @@
 #include "cli/set_option.h"
 #include "core/errors.h"
 #include "experiments/sweep/mpi_ranks.h"
+#include "experiments/sweep/sweep_points.h"
 #include "experiments/sweep/sweep_runner.h"
 
 namespace camstick::cli {
