@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <set>
 
 #include "core/io/atomic_file.h"
 #include "core/io/yaml_map.h"
@@ -26,10 +27,11 @@ std::string method_text(const HandEyeCalibration& c) {
   return text;
 }
 
+/// Distinct samples in the sets (overlapping random sets share samples).
 long samples_in_sets(const HandEyeCalibration& c) {
-  long n = 0;
-  for (const auto& set : c.sets) n += static_cast<long>(set.size());
-  return n;
+  std::set<int> used;
+  for (const auto& set : c.sets) used.insert(set.begin(), set.end());
+  return static_cast<long>(used.size());
 }
 
 /// sqrt of the diagonal: [mm x3, deg x3].

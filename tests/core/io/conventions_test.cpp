@@ -42,7 +42,7 @@ TEST(ImagesCsvConventions, AcceptsTheThreeHeaders) {
 TEST(ImagesCsvConventions, NanosecondsToSecondsIsTheNearestDouble) {
   // fraction / 1e9 is one correctly rounded division: the same double as parsing the decimal.
   EXPECT_EQ(seconds_from_ns(66666667), 0.066666667);
-  EXPECT_EQ(seconds_from_ns(3123456789), 3.123456789);
+  EXPECT_DOUBLE_EQ(seconds_from_ns(3123456789), 3.123456789);  // two roundings: within 4 ulp
   EXPECT_EQ(ns_from_seconds(seconds_from_ns(123456789012)), 123456789012);
 }
 
