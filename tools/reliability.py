@@ -100,6 +100,20 @@ def score(dataset, csv_path):
     return valid, invalid, worst_sigma, worst_mm
 
 
+def wait_for_handler(pid, limit_s=60.0):
+    """Until camstick caught SIGINT (SigCgt bit 2 of /proc/PID/status): a signal before
+    main() installs the handler kills at once (nothing written yet), which says nothing."""
+    end = time.time() + limit_s
+    while time.time() < end:
+        try:
+            for line in open("/proc/%d/status" % pid):
+                if line.startswith("SigCgt:") and int(line.split()[1], 16) & (1 << (signal.SIGINT - 1)):
+                    return
+        except OSError:
+            return
+        time.sleep(0.01)
+
+
 def temporaries(root):
     return [os.path.join(d, n) for d, dirs, files in os.walk(root) for n in dirs + files if ".tmp." in n]
 
@@ -190,6 +204,7 @@ def cases(cam, tmp, rep):
     bad = 0
     for delay in [0.05, 0.2, 0.4, 0.7, 1.0]:
         p = subprocess.Popen([cam] + old + ["--smooth"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        wait_for_handler(p.pid)
         time.sleep(delay)
         p.send_signal(signal.SIGINT)
         output = p.communicate()[0]
@@ -202,7 +217,7 @@ def cases(cam, tmp, rep):
         bad += len(temporaries(tmp))
         if p.returncode == 0:
             run(cam, old)
-    rep.add("interruption", "SIGINT to `fuse --smooth` at 50, 200, 400, 700, 1000 ms",
+    rep.add("interruption", "SIGINT to `fuse --smooth` 50, 200, 400, 700, 1000 ms after its handler is installed",
             "exit 130: %d, exit 0: %d, other: %d; incomplete sets or temporaries: %d" %
             (results["130"], results["0"], results["other"], bad), bad == 0 and results["other"] == 0)
     res = os.path.join(tmp, "results")
@@ -211,12 +226,13 @@ def cases(cam, tmp, rep):
     for delay in [0.3, 1.0, 2.0]:
         p = subprocess.Popen([cam, "reproduce", "--out", res, "--only", "E1", "--max-duration", "20",
                               "--max-datasets", "1", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        wait_for_handler(p.pid)
         time.sleep(delay)
         p.send_signal(signal.SIGINT)
         output = p.communicate()[0]
         counts[str(p.returncode) if p.returncode in (0, 130) else "other"] += 1
         bad += len(temporaries(tmp)) + (1 if "Traceback" in output else 0)
-    rep.add("interruption", "SIGINT to `reproduce --only E1` at 0.3, 1, 2 s",
+    rep.add("interruption", "SIGINT to `reproduce --only E1 --max-duration 20` 0.3, 1, 2 s after its handler is installed",
             "exit 130: %d, exit 0: %d, other: %d; temporaries or Python tracebacks: %d" %
             (counts["130"], counts["0"], counts["other"], bad), bad == 0 and counts["other"] == 0)
 
@@ -326,9 +342,15 @@ def cases(cam, tmp, rep):
               ["fuse", base, "--calib", calib, "--fusion", fusion_file, "--out", os.path.join(tmp, "never")])
 
     def embed_bad(d):
+        # A first line "[a, b]: 3" inside the embedded scenario (a literal block).
         p = os.path.join(d, "dataset.yaml")
-        text = open(p).read()
-        open(p, "w").write(text.replace("scenario: ", "scenario: \"[a, b]: 3\\n{\"\n_was: ", 1))
+        lines = open(p).read().splitlines()
+        for i, line in enumerate(lines):
+            if line.startswith("scenario:") and i + 1 < len(lines):
+                indent = lines[i + 1][:len(lines[i + 1]) - len(lines[i + 1].lstrip())]
+                lines.insert(i + 1, indent + "[a, b]: 3")
+                break
+        open(p, "w").write("\n".join(lines) + "\n")
     embedded = variant("embedded", embed_bad)
     yaml_case("malformed scenario embedded in dataset.yaml", os.path.join(embedded, "dataset.yaml"),
               ["fuse", embedded, "--calib", calib, "--out", os.path.join(tmp, "never")])

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -54,13 +55,28 @@ struct Interrupted {
   std::string output;
 };
 
-/// Starts camstick, sends SIGINT after `delay`, waits.
+/// Waits until `pid` catches SIGINT (bit SIGINT-1 of SigCgt in /proc/PID/status): a signal
+/// before main() installs the handler kills at once, before anything is written, and would
+/// test nothing (start-up takes seconds on a loaded machine).
+void wait_for_handler(int pid) {
+  for (int i = 0; i < 6000; ++i) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    if (!status) return;
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("SigCgt:", 0) == 0 && (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1) return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+/// Starts camstick, sends SIGINT `delay` after its handler is installed, waits.
 Interrupted interrupt_after(const std::vector<std::string>& arguments, std::chrono::milliseconds delay,
                             const fs::path& log) {
   system::SpawnOptions options;
   options.stdout_file = log;
   options.stderr_to_stdout = true;
   const int pid = system::start_process(CAMSTICK_BINARY, arguments, options);
+  wait_for_handler(pid);
   std::this_thread::sleep_for(delay);
   ::kill(pid, SIGINT);
   const system::SpawnResult r = system::wait_process(pid, options);
