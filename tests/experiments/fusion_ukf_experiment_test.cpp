@@ -55,7 +55,9 @@ TEST(FusionUkfExperiment, ReportsEveryFilterAndTheBestBeatsThePaper) {
     const bool column = r.json["datasets"][0].contains(key + "_mm");
     const bool named = r.json["unavailable_filters"].contains(name);
     EXPECT_TRUE(column || named) << name;
-    if (column) EXPECT_NE(r.markdown.find("| " + name + " |"), std::string::npos) << name;
+    if (column) {
+      EXPECT_NE(r.markdown.find("| " + name + " |"), std::string::npos) << name;
+    }
   }
 }
 
