@@ -8,6 +8,7 @@
 #include "core/fusion/filter_registry.h"
 #include "core/handeye/calibrate_dataset.h"
 #include "core/io/calibration_file.h"
+#include "core/units.h"
 #include "experiments/evaluate_recording.h"
 
 namespace camstick::cli {
@@ -31,8 +32,9 @@ void run_evaluate(const EvaluateArgs& args) {
       dataset, calibration, experiments::dataset_fusion_options(dataset),
       handeye::dataset_calibration_options(dataset).samples, settings);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
-  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line());
-  constexpr double kMm = 1000.0, kDeg = 180.0 / M_PI;
+  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(),
+                               {args.dataset, args.calibration});
+  constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
   fmt::print("evaluate: dataset {}, calibration {}, fused with {}\n", args.dataset, args.calibration, r.filter);
   fmt::print("rigidity: distance {:.2f} mm (std {:.2f}), angle {:.2f} deg (std {:.3f}) over {} samples\n",
              r.rigidity.distance_m.mean * kMm, r.rigidity.distance_m.std * kMm, r.rigidity.angle_rad.mean * kDeg,
@@ -40,11 +42,12 @@ void run_evaluate(const EvaluateArgs& args) {
   fmt::print("camera agreement: {:.2f} mm / {:.3f} deg mean over {} stamps\n", r.agreement.translation.mean * kMm,
              r.agreement.rotation.mean * kDeg, r.agreement.translation.count);
   if (r.has_target_pose) {
-    fmt::print("optical vs tracked over {} images: controller 1 {:.2f} mm, controller 2 {:.2f} mm, fused {:.2f} mm\n",
-               r.samples.samples.size(), r.optical_vs_camera[0].translation.mean * kMm,
+    fmt::print("optical vs tracked over {} images (T_W_B from the {}): controller 1 {:.2f} mm, controller 2 {:.2f} mm, "
+               "fused {:.2f} mm\n",
+               r.samples.samples.size(), r.target_pose_source, r.optical_vs_camera[0].translation.mean * kMm,
                r.optical_vs_camera[1].translation.mean * kMm, r.optical_vs_fused.translation.mean * kMm);
   } else {
-    fmt::print("optical vs tracked: skipped, {} holds no T_W_B\n", args.calibration);
+    fmt::print("optical vs tracked: skipped, no image with a target pose\n");
   }
   if (r.has_truth) {
     fmt::print("truth: fused {:.3f} mm / {:.4f} deg mean at the tracking stamps\n",

@@ -11,6 +11,7 @@
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/geometry/pose_ops.h"
+#include "experiments/chain_analysis.h"
 
 namespace camstick::experiments {
 
@@ -75,7 +76,13 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
 
   r.samples = handeye::build_samples(dataset, sample_options);
   r.has_truth = dataset.truth.has_value();
-  r.has_target_pose = calibration.T_W_B.has_value();
+  std::optional<Pose> T_W_B = calibration.T_W_B;
+  r.target_pose_source = "calibration file";
+  if (!T_W_B && !r.samples.samples.empty()) {
+    T_W_B = analyse_chain(r.samples.samples, calibration.T_H1_C, calibration.T_H2_C).T_W_B.T;
+    r.target_pose_source = "chain";
+  }
+  r.has_target_pose = T_W_B.has_value();
   const fusion::DatasetFusion fused = fusion::fuse_dataset(dataset, calibration, fusion_options, r.filter, false);
   r.fusion_rejected = fused.counters.rejected_by_reason();
   const Pose X[2] = {calibration.T_H1_C, calibration.T_H2_C};
@@ -86,7 +93,7 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
     const bool fused_valid = estimate && estimate->valid;
     if (!fused_valid) ++r.fused_invalid_at_images;
     if (r.has_target_pose) {
-      const Pose T_W_C_optical = *calibration.T_W_B * s.T_C_B.inverse();
+      const Pose T_W_C_optical = *T_W_B * s.T_C_B.inverse();
       for (int k = 0; k < 2; ++k) add_error(r.optical_vs_camera[k], s.t_s, T_W_C_optical, T_W_C_tracked[k]);
       if (fused_valid) add_error(r.optical_vs_fused, s.t_s, T_W_C_optical, estimate->T_W_C);
     }
@@ -95,7 +102,7 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
       if (!truth.ok()) continue;
       for (int k = 0; k < 2; ++k) add_error(r.truth_vs_camera[k], s.t_s, truth.T, T_W_C_tracked[k]);
       if (fused_valid) add_error(r.truth_vs_fused, s.t_s, truth.T, estimate->T_W_C);
-      if (r.has_target_pose) add_error(r.truth_vs_optical, s.t_s, truth.T, *calibration.T_W_B * s.T_C_B.inverse());
+      if (r.has_target_pose) add_error(r.truth_vs_optical, s.t_s, truth.T, *T_W_B * s.T_C_B.inverse());
     }
   }
   if (r.has_truth) {

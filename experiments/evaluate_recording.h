@@ -6,7 +6,8 @@
 ///     calibration file.
 ///   Optical against tracked (Table 5): at every image with a T_C_B (vision/
 ///     target_in_camera.tum) the optical camera pose T_W_B T_C_B^-1, with T_W_B from the
-///     calibration file, against T_W_Hk X_k of each controller (interpolated at the
+///     calibration file (or, when it has none, estimated from the chain of every image as
+///     E5 does, experiments/chain_analysis.h), against T_W_Hk X_k of each controller (interpolated at the
 ///     image stamp, as the calibration samples are) and against the fused pose of a
 ///     filter (default: the best causal one).
 /// With truth (a simulated dataset) it adds the errors of the tracked, fused and optical
@@ -60,7 +61,9 @@ struct RecordingEvaluation {
   PoseErrorSeries optical_vs_fused;
   long fused_invalid_at_images = 0;  ///< samples where the fused pose was not valid
   std::map<std::string, long> fusion_rejected;  ///< samples the fusion refused, by reason
-  bool has_target_pose = false;  ///< the calibration file holds T_W_B (else no Table 5)
+  bool has_target_pose = false;  ///< a T_W_B was available (else no Table 5)
+  /// "calibration file" or "chain" (estimated from the images' chain poses, as E5).
+  std::string target_pose_source;
   // With truth: errors against the true camera pose at the compared images.
   bool has_truth = false;
   PoseErrorSeries truth_vs_camera[2], truth_vs_fused, truth_vs_optical;
@@ -85,9 +88,9 @@ std::string evaluation_markdown(const RecordingEvaluation& evaluation, const std
                                 const std::string& command_line);
 
 /// Writes evaluation.md, evaluation.json and (when `figures`) the deviation-over-time
-/// figures with their CSV data into `out_dir` as one set: everything goes to a sibling
-/// temporary directory first, which then replaces out_dir.
+/// figures with their CSV data into `out_dir` as one output set (core/io/output_set.h),
+/// naming `inputs` (dataset directory, calibration file) in its manifest.
 void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvaluation& evaluation, bool figures,
-                      const std::string& command_line);
+                      const std::string& command_line, const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace camstick::experiments

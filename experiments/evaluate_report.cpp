@@ -4,9 +4,9 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <system_error>
 
-#include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
+#include "core/units.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/evaluate_recording.h"
@@ -14,8 +14,8 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
+constexpr double kMm = units::kMmPerM;
+constexpr double kDeg = units::kDegPerRad;
 
 nlohmann::json statistics_json(const Statistics& s, double scale, const std::string& unit) {
   return {{"count", s.count},
@@ -61,6 +61,7 @@ std::string evaluation_json(const RecordingEvaluation& r) {
     j["optical_vs_camera1"] = pose_errors_json(r.optical_vs_camera[0]);
     j["optical_vs_camera2"] = pose_errors_json(r.optical_vs_camera[1]);
     j["optical_vs_fused"] = pose_errors_json(r.optical_vs_fused);
+    j["target_pose_source"] = r.target_pose_source;
   }
   j["fused_invalid_at_images"] = r.fused_invalid_at_images;
   j["fusion_rejected"] = r.fusion_rejected;
@@ -107,13 +108,16 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   for (const auto& [reason, n] : r.samples.rejected) md += fmt::format(", {} {}", reason, n);
   md += fmt::format("; images where the fused pose was not valid: {}.\n\n", r.fused_invalid_at_images);
   if (r.has_target_pose) {
+    md += fmt::format("T_W_B from the {}.\n\n", r.target_pose_source == "chain"
+                                                   ? "chain of every compared image (the calibration file has none)"
+                                                   : "calibration file");
     md += "| against the optical pose | images | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
     md += error_row("controller 1", r.optical_vs_camera[0]);
     md += error_row("controller 2", r.optical_vs_camera[1]);
     md += error_row("fused (" + r.filter + ")", r.optical_vs_fused);
     md += "\n";
   } else {
-    md += "The calibration file holds no T_W_B: no optical camera pose to compare with.\n\n";
+    md += "No image to compare: no optical camera pose.\n\n";
   }
   if (r.has_truth) {
     md += "## Against the truth (simulated dataset)\n\n";
@@ -130,41 +134,31 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
 }
 
 void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvaluation& r, bool figures,
-                      const std::string& command_line) {
-  namespace fs = std::filesystem;
-  const fs::path target = fs::absolute(out_dir).lexically_normal();
-  const fs::path parent = target.parent_path();
-  fs::create_directories(parent);
-  const fs::path staging = parent / (target.filename().string() + ".partial");
-  fs::remove_all(staging);
-  fs::create_directories(staging);
+                      const std::string& command_line, const std::vector<std::filesystem::path>& inputs) {
+  io::OutputSet set(out_dir, command_line);
+  for (const std::filesystem::path& input : inputs) set.add_input(input);
+  set.note("filter", r.filter);
   std::vector<std::string> pngs;
   if (figures) {
     pngs.push_back(plot_deviation_over_time(
-        staging, "rigidity.png", "controller-to-controller transform (Table 2)",
+        set.staging(), "rigidity.png", "controller-to-controller transform (Table 2)",
         {deviation_series("distance deviation [mm]", r.rigidity_series.t_s, r.rigidity_series.distance_m, kMm),
          deviation_series("angle deviation [deg]", r.rigidity_series.t_s, r.rigidity_series.angle_rad, kDeg)}));
     pngs.push_back(plot_deviation_over_time(
-        staging, "camera_agreement.png", "camera through controller 1 vs controller 2 (Table 4)",
+        set.staging(), "camera_agreement.png", "camera through controller 1 vs controller 2 (Table 4)",
         {deviation_series("translation deviation [mm]", r.agreement.t_s, r.agreement.translation_m, kMm),
          deviation_series("rotation deviation [deg]", r.agreement.t_s, r.agreement.rotation_rad, kDeg)}));
     if (r.has_target_pose && r.optical_vs_camera[0].translation.count > 1) {
       pngs.push_back(plot_deviation_over_time(
-          staging, "optical_vs_tracked.png", "tracked against optical camera pose (Table 5)",
+          set.staging(), "optical_vs_tracked.png", "tracked against optical camera pose (Table 5)",
           {error_series("controller 1 [mm]", r.optical_vs_camera[0], true),
            error_series("controller 2 [mm]", r.optical_vs_camera[1], true),
            error_series("fused [mm]", r.optical_vs_fused, true)}));
     }
   }
-  io::write_file_atomically(staging / "evaluation.json", evaluation_json(r));
-  io::write_file_atomically(staging / "evaluation.md", evaluation_markdown(r, pngs, command_line));
-  // The set replaces the previous one in two renames; a crash in between leaves the new
-  // set complete under the .partial name and the old one under .previous.
-  const fs::path previous = parent / (target.filename().string() + ".previous");
-  fs::remove_all(previous);
-  if (fs::exists(target)) fs::rename(target, previous);
-  fs::rename(staging, target);
-  fs::remove_all(previous);
+  set.write("evaluation.json", evaluation_json(r));
+  set.write("evaluation.md", evaluation_markdown(r, pngs, command_line));
+  set.commit();
 }
 
 }  // namespace camstick::experiments

@@ -9,7 +9,9 @@
 #include "core/handeye/calibrate_dataset.h"
 #include "core/handeye/combination.h"
 #include "core/io/atomic_file.h"
+#include "core/units.h"
 #include "core/io/dataset.h"
+#include "core/io/output_set.h"
 #include "experiments/common.h"
 #include "experiments/evaluate_recording.h"
 #include "experiments/handeye_experiment.h"
@@ -19,8 +21,8 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kMm = 1000.0;
-constexpr double kDeg = 180.0 / M_PI;
+constexpr double kMm = units::kMmPerM;
+constexpr double kDeg = units::kDegPerRad;
 
 ReproduceOptions short_run() {
   ReproduceOptions o;
@@ -82,7 +84,7 @@ TEST(EvaluateRecording, GivesTheRigidityOfE1AndTheCameraAgreementOfE3) {
   EXPECT_NEAR(r.agreement.translation.std * kMm, e3.at("cams_std_mm").get<double>(), kTolerance);
   EXPECT_NEAR(r.agreement.rotation.mean * kDeg, e3.at("cams_mean_deg").get<double>(), kTolerance);
   EXPECT_NEAR(r.agreement.rotation.std * kDeg, e3.at("cams_std_deg").get<double>(), kTolerance);
-  EXPECT_FALSE(r.has_target_pose);
+  EXPECT_FALSE(r.has_target_pose);  // paper_square has the target out of view
   EXPECT_TRUE(r.has_truth);
 }
 
@@ -110,6 +112,7 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   const RecordingEvaluation r = evaluate(dataset, calibration);
 
   ASSERT_TRUE(r.has_target_pose);
+  EXPECT_EQ(r.target_pose_source, "calibration file");
   EXPECT_EQ(static_cast<long>(r.samples.samples.size()), e5.at("samples").get<long>());
   EXPECT_NEAR(r.optical_vs_camera[0].translation.mean * kMm, e5.at("optical_vs_camera1_mm").get<double>(), kTolerance);
   EXPECT_NEAR(r.optical_vs_camera[0].rotation.mean * kDeg, e5.at("optical_vs_camera1_deg").get<double>(), kTolerance);
@@ -126,6 +129,13 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   EXPECT_EQ(r.optical_vs_fused.translation.count, r.optical_vs_camera[0].translation.count);
   EXPECT_LT(r.truth_vs_fused.translation.mean, std::min(r.truth_vs_camera[0].translation.mean,
                                                         r.truth_vs_camera[1].translation.mean));
+  // Without a T_W_B in the file, evaluate estimates it from the chain as E5 does: the same
+  // numbers (the same function on the same samples).
+  calibration.T_W_B.reset();
+  const RecordingEvaluation chain = evaluate(dataset, calibration);
+  EXPECT_EQ(chain.target_pose_source, "chain");
+  EXPECT_NEAR(chain.optical_vs_camera[1].translation.mean * kMm, e5.at("optical_vs_camera2_mm").get<double>(),
+              kTolerance);
 }
 
 // The command writes its set: Markdown and JSON with the three tables, and the JSON holds
@@ -140,10 +150,9 @@ TEST(EvaluateRecording, WritesMarkdownAndJsonAsOneSet) {
   calibration.T_W_B = square.truth->T_W_B;
   const RecordingEvaluation r = evaluate(square, calibration);
   const std::filesystem::path out = dir.path() / "evaluation";
-  std::filesystem::create_directories(out);
   write_evaluation(out, r, false, "camstick evaluate (test)");
   write_evaluation(out, r, false, "camstick evaluate (test)");  // replaces the set
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "evaluation.partial"));
+  EXPECT_TRUE(std::filesystem::exists(out / io::kManifestFile));
   const nlohmann::json j = nlohmann::json::parse(io::read_file(out / "evaluation.json"));
   EXPECT_NEAR(j.at("rigidity").at("distance").at("std_mm").get<double>(), r.rigidity.distance_m.std * kMm, 1e-9);
   EXPECT_NEAR(j.at("camera_agreement").at("translation").at("mean_mm").get<double>(),
