@@ -186,8 +186,8 @@ std::string finding_text(const Context& c, const Finding& f) {
   const auto& best_group = groups[ranking.front().second];
   const Interval best_i = group_interval(c.table, best_group, m, c.sweep.seeds);
   const bool others = at_axes.size() < c.sweep.axes.size();
-  return fmt::format("At {}, {} is {}{}; it ranks {} of {} (lowest first); the lowest is {} at {}.",
-                     fmt::join(at_parts, ", "), f.metric, interval_text(*reference, unit),
+  return fmt::format("At {}{}, {} is {}{}; it ranks {} of {} (lowest first); the lowest is {} at {}.",
+                     fmt::join(at_parts, ", "), scope, f.metric, interval_text(*reference, unit),
                      others ? " (averaged over the other axes)" : "", rank, ranking.size(), interval_text(best_i, unit),
                      c.label(c.points[best_group.front()], at_axes));
 }
