@@ -132,10 +132,13 @@ std::string speed_filter() {
 SpeedResult run_speed_suite(const std::string& bench_binary) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / fmt::format("camstick_regress_bench_{}.json", static_cast<long>(::getpid()));
+  // The JSON goes to --benchmark_out, not through a redirected stdout: system::run_process
+  // opens its stdout_file with O_CLOEXEC, so the child would lose it at exec.
   system::SpawnOptions spawn;
-  spawn.stdout_file = out;
+  spawn.stdout_file = "/dev/null";
   const auto result = system::run_process(std::filesystem::absolute(bench_binary),
                                           {"--benchmark_filter=" + speed_filter(), "--benchmark_format=json",
+                                           "--benchmark_out=" + out.string(), "--benchmark_out_format=json",
                                            "--benchmark_min_time=0.1"},
                                           spawn);
   const std::string text = std::filesystem::exists(out) ? io::read_file(out) : "";
