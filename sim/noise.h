@@ -6,7 +6,9 @@
 /// rotation_walk_deg_per_sqrt_s); `outliers` adds jumps of fixed size (jump_translation_m,
 /// jump_rotation_deg) with a per-sample probability; `dropouts` withholds samples in
 /// exponentially distributed outages (mean_time_between_s, mean_duration_s). Profiles
-/// live in sim/noise_registry.cpp; each draws only from its own named streams.
+/// live in sim/noise_registry.cpp; each draws only from its own named streams. `lighthouse`
+/// is the physical tracker of sim/lighthouse/lighthouse_noise.h (sweeps through the Bullet
+/// scene, the pose solver and the controller's IMU).
 #include <functional>
 #include <map>
 #include <memory>
@@ -42,6 +44,18 @@ class NoiseStreams {
   std::map<std::string, std::mt19937_64> streams_;
 };
 
+class Motion;
+
+/// What a physical model needs beyond one device's true pose: the whole scenario (its
+/// world, stick and IMU sections), the stick's motion and the dataset.
+struct NoiseContext {
+  const Scenario& scenario;
+  const Motion& motion;
+  int device = 1;
+  std::uint64_t dataset_seed = 0;
+  double duration_s = 0.0;
+};
+
 /// A noise model of one device. measure() is called once per true sample, in time
 /// order; it returns the measured sample (valid may be false), or nullopt when the
 /// sample is not delivered at all (a dropout).
@@ -52,6 +66,9 @@ class TrackerNoiseModel {
   /// The Gaussian part of the model, when it has one (nullopt for models without a
   /// closed form).
   virtual std::optional<GaussianPoseNoise> gaussian() const { return std::nullopt; }
+  /// Called once before the first measure() of a dataset; models that only perturb the
+  /// given pose ignore it (InputError when the context contradicts the model).
+  virtual void attach(const NoiseContext& context) {}
 };
 
 /// Builds a model from its section (params read strictly; finish() is called by the registry).

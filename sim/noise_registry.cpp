@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/geometry/se3.h"
+#include "sim/lighthouse/lighthouse_noise.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
 
@@ -160,6 +161,7 @@ const NoiseRegistry& NoiseRegistry::builtin() {
       return std::make_unique<DropoutNoise>(white, params.number("mean_time_between_s", 1e-3, 1e6),
                                             params.number("mean_duration_s", 1e-3, 1e6));
     });
+    r.add("lighthouse", lighthouse::make_lighthouse_noise);
     return r;
   }();
   return registry;

@@ -10,6 +10,7 @@
 #include "core/io/yaml_map.h"
 #include "sim/motion.h"
 #include "sim/noise.h"
+#include "sim/world/world_config.h"
 
 namespace camstick::sim {
 namespace {
@@ -76,7 +77,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source_name)
   s.camera = io::read_camera(top.map("camera"));
 
   for (auto [key, slot] : {std::pair{"calibration", &s.calibration}, std::pair{"fusion", &s.fusion},
-                           std::pair{"render", &s.render}, std::pair{"target", &s.target}}) {
+                           std::pair{"render", &s.render}, std::pair{"target", &s.target},
+                           std::pair{"world", &s.world}, std::pair{"imu", &s.imu}}) {
     if (top.has(key)) *slot = top.raw(key);
   }
   top.finish();
@@ -84,6 +86,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source_name)
   // section is reported at load time, not minutes into a run.
   make_motion(s, dataset_seed(s.seed, 1));
   make_tracker_noise(s);
+  if (s.world && !s.world.IsNull()) world::parse_world(s.world, s.file, "world");
   return s;
 }
 

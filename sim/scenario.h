@@ -59,6 +59,8 @@ struct Scenario {
   YAML::Node fusion;       ///< filter options (core/fusion), may be null
   YAML::Node render;       ///< renderer options (render/), may be null
   YAML::Node target;       ///< target geometry (markers, dictionary), may be null
+  YAML::Node world;        ///< Bullet scene of the tracker (sim/world/world_config.h), may be null
+  YAML::Node imu;          ///< simulated IMUs (sim/imu/imu_config.h), may be null
 };
 
 /// Loads and validates a scenario file (InputError on any bad input).

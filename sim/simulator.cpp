@@ -11,6 +11,7 @@
 #include "core/io/camera_yaml.h"
 #include "core/io/yaml_map.h"
 #include "core/version.h"
+#include "sim/imu/imu_config.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
 
@@ -75,6 +76,8 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
   auto noise_1 = make_tracker_noise(scenario);
   auto noise_2 = make_tracker_noise(scenario);
   NoiseStreams streams_1(out.seed, 1), streams_2(out.seed, 2);
+  noise_1->attach({scenario, *motion, 1, out.seed, out.duration_s});
+  noise_2->attach({scenario, *motion, 2, out.seed, out.duration_s});
 
   // Tracking stamps k / rate, computed from k (not accumulated) so they are exact.
   const long samples = static_cast<long>(std::floor(out.duration_s * scenario.rates.tracking_hz + 1e-9)) + 1;
@@ -97,7 +100,21 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
         ++out.not_delivered[fmt::format("controller_{}_invalid", device)];
       } else {
         (device == 1 ? out.measured.controller_1 : out.measured.controller_2).push_back({t, measured->T_W_H});
+        out.delivered.push_back(*measured);
       }
+    }
+  }
+
+  const imu::ImuConfig imu_config = imu::imu_config(scenario);
+  for (const int device : imu_config.devices) {
+    imu::ImuModel model = imu::make_imu(imu_config.parameters, out.seed, device);
+    const Pose T_S_I = imu::T_S_I(scenario, device);
+    std::vector<ImuSample>& samples = out.imu[device];
+    const long count = static_cast<long>(std::floor(out.duration_s * imu_config.parameters.rate_hz + 1e-9)) + 1;
+    samples.reserve(static_cast<size_t>(count));
+    for (long k = 0; k < count; ++k) {
+      const double t = static_cast<double>(k) / imu_config.parameters.rate_hz;
+      samples.push_back(model.sample(kinematics(*motion, t, T_S_I), t, device));
     }
   }
 

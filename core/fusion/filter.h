@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/fusion/camera_measurement.h"
+#include "core/stream/imu_sample.h"
 
 namespace camstick::fusion {
 
@@ -50,6 +51,9 @@ class PoseFilter {
   /// The camera pose at t_s >= time_s(), without changing the state. `valid` and `status`
   /// are left to the caller (the filter does not know the timeout); they say kValid.
   virtual CameraEstimate estimate(double t_s) const = 0;
+  /// Uses an IMU sample stamped >= time_s() (the caller predicted to it); T_C_I is the
+  /// IMU's pose in the camera frame. Filters without IMU input ignore it and return false.
+  virtual bool update_imu(const ImuSample& sample, const Pose& T_C_I) { return false; }
   /// Back to the uninitialised state.
   virtual void reset() = 0;
   virtual std::unique_ptr<PoseFilter> clone() const = 0;

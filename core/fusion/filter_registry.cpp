@@ -5,15 +5,17 @@
 #include "core/errors.h"
 #include "core/fusion/baselines.h"
 #include "core/fusion/eskf.h"
+#include "core/fusion/imu_eskf.h"
 #include "core/fusion/paper_ukf.h"
 
 namespace camstick::fusion {
 
-std::vector<std::string> filter_names() { return {"controller1", "controller2", "average", "paper-ukf", "eskf"}; }
+std::vector<std::string> filter_names() { return {"controller1", "controller2", "average", "paper-ukf", "eskf", "imu-eskf"}; }
 
 std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOptions& options) {
   if (name == "paper-ukf") return std::make_unique<PaperUkf>(options);
   if (name == "eskf") return std::make_unique<Eskf>(options);
+  if (name == "imu-eskf") return std::make_unique<ImuEskf>(options);
   if (name == "controller1") return std::make_unique<SingleControllerFilter>(1);
   if (name == "controller2") return std::make_unique<SingleControllerFilter>(2);
   if (name == "average") return std::make_unique<AverageFilter>(options);

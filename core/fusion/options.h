@@ -7,6 +7,8 @@
 #include <array>
 #include <string>
 
+#include "core/fusion/imu_navigation.h"
+
 namespace camstick::fusion {
 
 /// Per-axis standard deviations of a controller pose sample as a body-frame
@@ -50,6 +52,8 @@ struct EskfOptions {
 
 struct FusionOptions {
   ControllerNoise controller_noise;
+  /// IMU noise the "imu-eskf" filter assumes (imu_navigation.h).
+  ImuNoise imu;
   InitialSigma initial_sigma;
   /// An estimate more than this after the last accepted measurement is flagged invalid
   /// (s); the filter keeps predicting, the output says it is no longer trustworthy.

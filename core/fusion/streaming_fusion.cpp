@@ -18,6 +18,21 @@ PushResult StreamingFusion::push(const PoseSample& sample) {
   return result;
 }
 
+bool StreamingFusion::push(const ImuSample& sample) {
+  // The filter's time only moves forward; an IMU sample older than it is out of order.
+  if ((filter_->initialized() && sample.t_s < filter_->time_s()) || sample.device < 0 || sample.device > 2) {
+    ++imu_not_used_;
+    return false;
+  }
+  const Pose T_C_I = sample.device == 0 ? Pose::Identity() : model_.T_H_C(sample.device).inverse();
+  filter_->predict(sample.t_s);
+  if (!filter_->update_imu(sample, T_C_I)) {
+    ++imu_not_used_;
+    return false;
+  }
+  return true;
+}
+
 void StreamingFusion::remember() {
   if (history_.empty() || !filter_->initialized()) return;
   // A second sample at the same stamp replaces the state kept for that stamp.

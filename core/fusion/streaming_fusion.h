@@ -25,6 +25,11 @@ class StreamingFusion {
   StreamingFusion& operator=(const StreamingFusion&) = delete;
 
   PushResult push(const PoseSample& sample);
+  /// An IMU sample (device 0 beside the camera, 1 or 2 on a controller), in time order
+  /// with the pose samples. Returns false when it was not used: out of order, or a filter
+  /// without IMU input (counted in imu_not_used()).
+  bool push(const ImuSample& sample);
+  long imu_not_used() const { return imu_not_used_; }
   /// The camera pose at t_s (s).
   CameraEstimate estimate(double t_s) const;
 
@@ -45,6 +50,7 @@ class StreamingFusion {
   FilterDriver driver_;
   std::vector<Snapshot> history_;  ///< ring buffer, allocated once
   size_t history_next_ = 0, history_count_ = 0;
+  long imu_not_used_ = 0;
 };
 
 }  // namespace camstick::fusion
