@@ -12,6 +12,7 @@
 #include "core/io/yaml_map.h"
 #include "core/version.h"
 #include "sim/imu/imu_config.h"
+#include "sim/imu/imu_csv.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
 
@@ -234,6 +235,10 @@ void write_dataset(const SimulatedDataset& d, const Scenario& scenario,
   io::write_file_atomically(dir / "truth/camera_kinematics.csv",
                             kinematics_csv(d.truth_camera, d.truth_camera_kinematics));
   io::write_file_atomically(dir / "truth/handeye.yaml", handeye_yaml(d.T_H1_C, d.T_H2_C));
+  for (const auto& [device, samples] : d.imu) {
+    io::write_file_atomically(dir / fmt::format("tracking/imu_{}.csv", device),
+                              imu::format_imu_csv(samples, fmt::format("IMU of device {}; ", device) + origin));
+  }
   YAML::Emitter target;
   target.SetDoublePrecision(17);
   target << YAML::BeginMap << YAML::Key << "T_W_B" << YAML::Value;

@@ -1,6 +1,9 @@
 #include "core/fusion/imu_eskf.h"
 
+#include "core/errors.h"
 #include "core/fusion/chi_square.h"
+
+#include <string>
 #include "core/geometry/se3.h"
 
 namespace camstick::fusion {
@@ -36,6 +39,12 @@ bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
 UpdateOutcome ImuEskf::update(const CameraMeasurement& z) {
   UpdateOutcome out;
   if (!imu_device_) {
+    // A stream without IMU samples cannot drive this filter: say so rather than answer
+    // "invalid" for ever (a live stream's first IMU sample comes within milliseconds).
+    if (++poses_without_imu_ > kMaxPosesWithoutImu) {
+      throw InputError("filter 'imu-eskf' needs IMU samples: none came with the first " +
+                       std::to_string(kMaxPosesWithoutImu) + " pose samples (the stream has no IMU)");
+    }
     out.status = UpdateOutcome::Status::kNotUsed;
     return out;
   }

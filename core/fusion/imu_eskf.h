@@ -6,7 +6,8 @@
 /// with T_C_I given by the caller (the hand-eye transform for a controller's IMU, the
 /// identity for one beside the camera). It uses the IMU of the first device whose sample
 /// it gets; samples of other IMUs are ignored (update_imu returns false). Before the
-/// first IMU sample it cannot place the camera and does not initialise.
+/// first IMU sample it cannot place the camera and does not initialise; 500 pose samples
+/// without any IMU sample are an InputError (a stream without IMU cannot drive it).
 /// IMU noise densities: FusionOptions::imu (SI units, see imu_navigation.h).
 #include <optional>
 
@@ -41,6 +42,8 @@ class ImuEskf : public PoseFilter {
   Pose T_I_C_ = Pose::Identity();
   std::optional<ImuSample> last_imu_;
   double t_s_ = 0.0;
+  static constexpr long kMaxPosesWithoutImu = 500;
+  long poses_without_imu_ = 0;
 };
 
 }  // namespace camstick::fusion

@@ -12,6 +12,12 @@ namespace camstick::fusion {
 FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
                const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options,
                const std::string& filter_name) {
+  return fuse(stream, {}, query_times_s, T_H1_C, T_H2_C, options, filter_name);
+}
+
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
+               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+               const FusionOptions& options, const std::string& filter_name) {
   if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
     throw InputError("fusion: query times must not decrease");
   }
@@ -25,10 +31,19 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>&
   const auto answer_queries_before = [&](double t_s) {
     for (; q < query_times_s.size() && query_times_s[q] < t_s; ++q) run.estimates.push_back(fusion.estimate(query_times_s[q]));
   };
+  size_t next_imu = 0;
+  const auto push_imu_until = [&](double t_s) {
+    for (; next_imu < imu.size() && imu[next_imu].t_s <= t_s; ++next_imu) {
+      answer_queries_before(imu[next_imu].t_s);
+      fusion.push(imu[next_imu]);
+    }
+  };
   for (const PoseSample& sample : stream) {
+    push_imu_until(sample.t_s);
     answer_queries_before(sample.t_s);
     fusion.push(sample);
   }
+  push_imu_until(std::numeric_limits<double>::infinity());
   answer_queries_before(std::numeric_limits<double>::infinity());
   run.counters = fusion.counters();
   return run;

@@ -16,4 +16,11 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>&
                const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options,
                const std::string& filter_name);
 
+/// The same with IMU samples (time order, any devices; see StreamingFusion::push) merged
+/// into the stream by stamp, an IMU sample before a pose sample at the same stamp: for
+/// the IMU-aided filter ("imu-eskf"); other filters ignore them.
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
+               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+               const FusionOptions& options, const std::string& filter_name);
+
 }  // namespace camstick::fusion

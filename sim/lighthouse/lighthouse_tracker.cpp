@@ -37,6 +37,7 @@ LighthouseTracker::LighthouseTracker(const world::WorldConfig& world, const worl
       imu_(options.imu, make_stream(dataset_seed, "imu", device)),
       jitter_(make_stream(dataset_seed, "lighthouse.jitter", device)),
       fixed_(filter_noise(options.imu)),
+      current_(filter_noise(options.imu)),
       gate_threshold_(options.gate_probability >= 1.0 ? 1e300
                                                       : fusion::chi_square_quantile(options.gate_probability, 6)) {
   counts_.diodes_seen_per_station.assign(world.base_stations.size(), 0);
@@ -105,6 +106,12 @@ void LighthouseTracker::run_cycle(long cycle) {
     last_folded_ = since_fix_[folded];
   }
   since_fix_.erase(since_fix_.begin(), since_fix_.begin() + static_cast<long>(folded));
+  // The output state: the filter brought up to the newest IMU sample.
+  current_ = fixed_;
+  for (const ImuSample& sample : since_fix_) {
+    current_.propagate(sample.t_s);
+    current_.set_imu(sample);
+  }
 }
 
 std::optional<PoseSample> LighthouseTracker::output(double t_s) {
@@ -118,17 +125,15 @@ std::optional<PoseSample> LighthouseTracker::output(double t_s) {
     if (t_imu > t_s && t_cycle_end > t_s) break;
     if (t_imu <= t_cycle_end) {
       since_fix_.push_back(imu_.sample(kinematics(motion_, t_imu, T_S_H_), t_imu, device_));
+      current_.propagate(t_imu);
+      current_.set_imu(since_fix_.back());
       ++next_imu_;
     } else {
       run_cycle(next_cycle_++);
     }
   }
   if (!fixed_.initialized()) return std::nullopt;
-  fusion::ImuNavigation now = fixed_;
-  for (const ImuSample& s : since_fix_) {
-    now.propagate(s.t_s);
-    now.set_imu(s);
-  }
+  fusion::ImuNavigation now = current_;
   now.propagate(t_s);
   PoseSample out;
   out.t_s = t_s;

@@ -98,14 +98,17 @@ SolveResult solve_pose(const std::vector<SweepHit>& hits, const Constellation& c
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_QR;
   solver_options.max_num_iterations = options.max_iterations;
-  solver_options.function_tolerance = 1e-14;
-  solver_options.gradient_tolerance = 1e-14;
-  solver_options.parameter_tolerance = 1e-14;
+  // Converged when the whitened cost changes by less than 1e-10 of itself or a step is
+  // below 1e-12 of the parameters (1e-14 m / rad here): far below any noise.
+  solver_options.function_tolerance = 1e-10;
+  solver_options.gradient_tolerance = 1e-16;
+  solver_options.parameter_tolerance = 1e-12;
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
-  if (summary.termination_type != ceres::CONVERGENCE) {
+  // A usable solution that ran out of iterations is judged by its fit below.
+  if (!summary.IsSolutionUsable()) {
     result.failure = SolveFailure::kNotConverged;
     return result;
   }

@@ -17,7 +17,7 @@ namespace camstick::sim::lighthouse {
 
 struct SolverOptions {
   int min_diodes = 4;            ///< distinct diodes needed (fewer leave P3P ambiguities)
-  int max_iterations = 20;
+  int max_iterations = 50;
   /// A solution whose whitened cost per residual exceeds this is rejected as wrong
   /// (a wrong local minimum from a poor initial guess).
   double max_cost_per_residual = 25.0;

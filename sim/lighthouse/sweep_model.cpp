@@ -21,8 +21,9 @@ Visibility diode_visibility(const world::Scene& scene, const world::BaseStationC
   }
   const Eigen::Vector3d to_station = (station.position_W - p_W).normalized();
   if (n_W.dot(to_station) < std::cos(max_incidence_rad)) return Visibility::kFacingAway;
-  // The ray starts 1 mm off the diode so the controller's own surface is not a hit.
-  if (!scene.clear_line(p_W + 1e-3 * to_station, station.position_W, own_body)) return Visibility::kOccluded;
+  // Traced from the station to 1 mm off the diode: a ray that starts inside a convex body
+  // (a hand closed over the controller) is not reported by Bullet, one that enters it is.
+  if (!scene.clear_line(station.position_W, p_W + 1e-3 * to_station, own_body)) return Visibility::kOccluded;
   return Visibility::kSeen;
 }
 

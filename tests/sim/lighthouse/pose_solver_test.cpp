@@ -19,11 +19,11 @@ Pose at(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy_rad = Eigen::Vector
   return se3::from_rt(R, p);
 }
 
-struct Setup {
+struct SolverSetup {
   world::Scene scene{world::default_world(), {}, at({-1.5, -1.5, -3.0})};
   Constellation constellation = vive_controller_constellation();
   Pose T_W_H = at({0.2, 0.1, 1.35}, {0.1, -0.15, 0.7});
-  Setup() { scene.set_stick_pose(at({3.0, 3.0, 5.0})); }  // the stick's own bodies away from the rays
+  SolverSetup() { scene.set_stick_pose(at({3.0, 3.0, 5.0})); }  // the stick's own bodies away from the rays
 
   std::vector<SweepHit> hits(const SweepOptions& options, std::mt19937_64& rng, int only_station = -1) const {
     std::vector<SweepHit> out;
@@ -38,7 +38,7 @@ struct Setup {
 double pose_error(const Pose& a, const Pose& b) { return se3::log(a.inverse() * b).norm(); }
 
 TEST(PoseSolver, RecoversANoiseFreePoseTo1e9FromBothStationsAndFromOne) {
-  Setup setup;
+  SolverSetup setup;
   SweepOptions options;
   options.timing_jitter_s = 0.0;
   std::mt19937_64 rng(3);
@@ -48,7 +48,7 @@ TEST(PoseSolver, RecoversANoiseFreePoseTo1e9FromBothStationsAndFromOne) {
     const std::vector<SweepHit> hits = setup.hits(options, rng, station);
     ASSERT_GE(hits.size(), 8u) << station;
     const SolveResult r = solve_pose(hits, setup.constellation, setup.scene.config().base_stations,
-                                     setup.T_W_H * se3::exp(offset), options.angle_sigma_rad());
+                                     setup.T_W_H * se3::exp(offset), SweepOptions{}.angle_sigma_rad());
     ASSERT_TRUE(r.solution) << to_string(r.failure);
     EXPECT_LT((r.solution->T_W_H.translation() - setup.T_W_H.translation()).norm(), 1e-9) << station;
     EXPECT_LT(pose_error(r.solution->T_W_H, setup.T_W_H), 1e-9) << station;
@@ -57,7 +57,7 @@ TEST(PoseSolver, RecoversANoiseFreePoseTo1e9FromBothStationsAndFromOne) {
 }
 
 TEST(PoseSolver, CovariancePassesAChiSquareCheckOverManyDraws) {
-  Setup setup;
+  SolverSetup setup;
   SweepOptions options;  // the default 250 ns jitter
   std::mt19937_64 rng(11);
   const int draws = 400;
@@ -83,7 +83,7 @@ TEST(PoseSolver, CovariancePassesAChiSquareCheckOverManyDraws) {
 }
 
 TEST(PoseSolver, FewerThanFourDiodesGiveNoPose) {
-  Setup setup;
+  SolverSetup setup;
   SweepOptions options;
   std::mt19937_64 rng(5);
   std::vector<SweepHit> hits = setup.hits(options, rng);
