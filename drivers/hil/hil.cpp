@@ -385,16 +385,19 @@ HilReport run_hil(const HilOptions& options) {
     bool image;
     size_t index;
   };
+  // Arrival order is the stream's order (reordered faults stay reordered); each image
+  // goes in before the first sample stamped after it. (A merge, not a sort: samples
+  // must keep their order whatever their stamps.)
   std::vector<Event> events;
   events.reserve(stream.size() + images.size());
-  for (size_t k = 0; k < stream.size(); ++k) events.push_back({stream[k].t_s, false, k});
-  for (size_t k = 0; k < images.size(); ++k) events.push_back({images[k].t_s, true, k});
-  // Arrival order is the stream's order (reordered faults stay reordered); images go
-  // between the samples by stamp.
-  std::stable_sort(events.begin(), events.end(), [&](const Event& x, const Event& y) {
-    if (!x.image && !y.image) return false;
-    return x.t_s < y.t_s;
-  });
+  size_t next_image = 0;
+  for (size_t k = 0; k < stream.size(); ++k) {
+    for (; next_image < images.size() && images[next_image].t_s < stream[k].t_s; ++next_image) {
+      events.push_back({images[next_image].t_s, true, next_image});
+    }
+    events.push_back({stream[k].t_s, false, k});
+  }
+  for (; next_image < images.size(); ++next_image) events.push_back({images[next_image].t_s, true, next_image});
   const std::int64_t origin_s = static_cast<std::int64_t>(std::ceil(wall_now() + 0.3));
   const std::int64_t origin_ns = origin_s * 1000000000LL;
   std::vector<double> publish_wall(stream.size(), 0.0);

@@ -141,8 +141,12 @@ TEST(RosNode, LosingTheMasterWritesTheOutputsAndExitsOne) {
                                 "calibration: " + (tmp.path() / "handeye.yaml").string() + "\nout_dir: " +
                                     (tmp.path() / "out").string() + "\n",
                                 master.environment());
-  // Up when it has written nothing yet but registered: give it the time to start.
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // Up once it has written its first (empty) output set, which follows its registration.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!std::filesystem::exists(tmp.path() / "out/camera.tum") && std::chrono::steady_clock::now() < deadline &&
+         wait_process(node, 0.0) == -1) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   ASSERT_EQ(wait_process(node, 0.0), -1) << slurp(tmp.path() / "stderr");
   master.stop();
   const int status = wait_process(node, 20.0);
