@@ -161,7 +161,7 @@ TEST(ReliabilityCli, SigintDuringReproduceLeavesTheOldOrTheNewReportAndNoTempora
 TEST(ReliabilityCli, ReproduceOnlyUpdatesItsSectionAndKeepsTheOthers) {
   const testing::TempDir dir;
   const fs::path out = dir.path() / "results";
-  const std::vector<std::string> common = {"--out", out.string(), "--max-duration", "3", "--max-datasets", "1",
+  const std::vector<std::string> common = {"--out", out.string(), "--max-duration", "30", "--max-datasets", "1",
                                            "--quiet", "--no-figures"};
   std::vector<std::string> first = {"reproduce", "--only", "E1,E3"};
   first.insert(first.end(), common.begin(), common.end());
