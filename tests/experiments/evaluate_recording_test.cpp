@@ -132,9 +132,9 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   // Without a T_W_B in the file, evaluate estimates it from the chain as E5 does: the same
   // numbers (the same function on the same samples).
   calibration.T_W_B.reset();
-  const RecordingEvaluation chain = evaluate(dataset, calibration);
-  EXPECT_EQ(chain.target_pose_source, "chain");
-  EXPECT_NEAR(chain.optical_vs_camera[1].translation.mean * kMm, e5.at("optical_vs_camera2_mm").get<double>(),
+  const RecordingEvaluation from_chain = evaluate(dataset, calibration);
+  EXPECT_EQ(from_chain.target_pose_source, "chain");
+  EXPECT_NEAR(from_chain.optical_vs_camera[1].translation.mean * kMm, e5.at("optical_vs_camera2_mm").get<double>(),
               kTolerance);
 }
 
