@@ -29,7 +29,7 @@ std::vector<std::optional<PoseSample>> run(TrackerNoiseModel& model, double dura
 
 TEST(NoiseProfiles, UnknownProfileAndUnknownKeyAreRejected) {
   EXPECT_THAT([] { make("profile: lighthouse_v3"); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("'profile' is 'lighthouse_v3' (expected one of: drift, dropouts, none, outliers, paper)")));
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("'profile' is 'lighthouse_v3' (expected one of: drift, dropouts, lighthouse, none, outliers, paper)")));
   EXPECT_THAT([] { make("profile: paper\ntranslation_sigma: 0.001"); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("unknown key 'translation_sigma'")));
   EXPECT_THROW(make("profile: dropouts\nmean_time_between_s: 5"), InputError);  // missing duration
