@@ -8,6 +8,7 @@
 #include "core/fusion/filter_registry.h"
 #include "core/handeye/calibrate_dataset.h"
 #include "core/io/calibration_file.h"
+#include "core/io/dataset_io.h"
 #include "core/units.h"
 #include "experiments/evaluate_recording.h"
 

@@ -49,7 +49,6 @@ fusion::FusionOptions load_section_options(const FuseArgs& args, const Dataset& 
   }
   const auto& scenario = dataset.metadata.scenario;
   if (scenario && scenario->section("fusion")) return read(scenario->section("fusion"), scenario->source + " (scenario)");
-  }
   return read(YAML::Node(), "built-in defaults");
 }
 

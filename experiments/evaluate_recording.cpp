@@ -60,11 +60,11 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
   }
   double rigidity_gap = settings.rigidity_max_gap_s;
   if (!(rigidity_gap > 0.0)) {
-    if (!(dataset.tracking_hz > 0.0)) {
+    if (!(dataset.metadata.tracking_hz > 0.0)) {
       throw InputError((dataset.directory / "dataset.yaml").string() +
                        ": no tracking rate (expected rates.tracking_hz, or give the rigidity gap)");
     }
-    rigidity_gap = 1.5 / dataset.tracking_hz;
+    rigidity_gap = 1.5 / dataset.metadata.tracking_hz;
   }
   r.rigidity_series = rigidity_series(dataset.controller_1, dataset.controller_2, rigidity_gap);
   r.rigidity = rigidity_statistics(r.rigidity_series);

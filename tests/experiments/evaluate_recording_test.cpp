@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/dataset_io.h"
 #include "core/handeye/calibrate_dataset.h"
 #include "core/handeye/combination.h"
 #include "core/io/atomic_file.h"

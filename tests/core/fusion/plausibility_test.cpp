@@ -3,6 +3,7 @@
 // 5 sigma of the truth. 5 sigma per axis of the estimate's own covariance: for a
 // consistent filter a 5-sigma excursion has probability 6e-7 per axis and image, so over
 // the ~100 images x 6 axes of a run a failure means a confident wrong pose, not bad luck.
+#include "core/io/dataset_io.h"
 #include "core/fusion/plausibility.h"
 
 #include <gmock/gmock.h>

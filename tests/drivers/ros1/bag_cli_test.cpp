@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io/dataset_io.h"
 #include "core/io/dataset.h"
 #include "drivers/ros1/process.h"
 #include "sim/scenario.h"
