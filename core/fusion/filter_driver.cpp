@@ -14,6 +14,7 @@ FilterDriver::FilterDriver(PoseFilter& filter, const CameraMeasurementModel& mod
 }
 
 bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {
+  if (options_.single_device) return true;
   const auto& other = latest_[2 - z.device];
   if (!other || std::abs(z.t_s - other->t_s) > options_.agreement_window_s) return false;
   return agreement_mahalanobis2(other->T_W_C, other->covariance, z.T_W_C, z.covariance) <= gate_threshold_;

@@ -78,6 +78,9 @@ struct FusionOptions {
   /// Initialising, and resuming after a timeout, from one controller needs the other
   /// one's camera pose within this many seconds of it, agreeing within the gate (s).
   double agreement_window_s = 0.005;
+  /// True for a stream of one device only (a controller smoothed on its own, as the time
+  /// offset estimator does): no other controller exists to confirm a start, so none is asked.
+  bool single_device = false;
   /// The driver's gate for filters without their own (filter.h gates_measurements()):
   /// the innovation against the filter's estimate may also hold the motion of a hand-held
   /// stick since the last accepted measurement, up to these speeds (m/s, rad/s) per axis.

@@ -96,7 +96,7 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
     }
   }
   answer_queries_before(std::numeric_limits<double>::infinity());
-  smooth_backward(nodes, filter);
+  if (!nodes.empty()) smooth_backward(nodes, filter);  // nothing accepted: every query stays invalid
 
   // Nearest accepted measurement before and after each node, for validity.
   const size_t n = nodes.size();

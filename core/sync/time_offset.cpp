@@ -112,7 +112,9 @@ TimeOffsetEstimate estimate_time_offset(const Trajectory& T_W_H, const Trajector
       stream.push_back({s.t_s, 1, s.pose, std::nullopt, true});
       stamps.push_back(s.t_s);
     }
-    const fusion::FusionRun run = fusion::smooth(stream, stamps, Pose::Identity(), Pose::Identity(), options.smoothing);
+    fusion::FusionOptions smoothing = options.smoothing;
+    smoothing.single_device = true;  // one controller: nothing else can confirm its start
+    const fusion::FusionRun run = fusion::smooth(stream, stamps, Pose::Identity(), Pose::Identity(), smoothing);
     tracking.clear();
     for (const fusion::CameraEstimate& e : run.estimates) {
       if (e.valid) tracking.push_back({e.t_s, e.T_W_C});

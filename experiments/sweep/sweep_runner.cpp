@@ -148,14 +148,14 @@ SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& opti
   }
   std::vector<std::optional<Json>> documents(mine.size());
   std::vector<std::string> prints(mine.size());
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> unfinished;
   for (std::size_t k = 0; k < mine.size(); ++k) {
     prints[k] = fingerprint(sweep, points[mine[k]]);
     if (options.resume) documents[k] = finished_point(point_path(options.out_dir, mine[k]), prints[k]);
     if (documents[k]) {
       ++summary.resumed;
     } else {
-      todo.push_back(k);
+      unfinished.push_back(k);
     }
   }
   std::string failure;
@@ -163,14 +163,14 @@ SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& opti
   {
     ProgressBar bar(options.progress, sweep.name, mine.size(), summary.resumed, ranks);
     try {
-      parallel_for(todo.size(), default_jobs(options.jobs, ranks), [&](std::size_t t) {
-        const std::size_t k = todo[t];
+      parallel_for(unfinished.size(), default_jobs(options.jobs, ranks), [&](std::size_t t) {
+        const std::size_t k = unfinished[t];
         Json doc = point_document(sweep, points[mine[k]], prints[k]);
         io::write_file_atomically(point_path(options.out_dir, mine[k]), doc.dump(1) + "\n");
         documents[k] = std::move(doc);
         bar.point_done();
       });
-      summary.computed = todo.size();
+      summary.computed = unfinished.size();
     } catch (const system::Interrupted&) {
       interrupted = true;
     } catch (const std::exception& e) {

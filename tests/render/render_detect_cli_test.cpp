@@ -126,10 +126,13 @@ TEST(RenderDetectCli, TargetNeverInViewIsAnInputError) {
 }
 
 TEST(RenderDetectCli, UnknownDictionaryIsAnInputErrorNamingTheKey) {
+  // The embedded target section is validated when the dataset is written (issue 12), so
+  // `simulate` already refuses it, naming the scenario's line and key.
   const testing::TempDir dir;
-  const auto dataset =
-      simulate(dir, testing::replaced(short_scenario(), "dictionary: DICT_4X4_50", "dictionary: DICT_4X4_51"));
-  const CommandRun r = run("render " + dataset.string());
+  const auto scenario = dir.path() / "scenario.yaml";
+  io::write_file_atomically(scenario,
+                            testing::replaced(short_scenario(), "dictionary: DICT_4X4_50", "dictionary: DICT_4X4_51"));
+  const CommandRun r = run("simulate " + scenario.string() + " --out " + (dir.path() / "d").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("key 'target.dictionary'"));
   EXPECT_THAT(r.output, HasSubstr("unknown ArUco dictionary 'DICT_4X4_51' (expected one of DICT_4X4_50"));

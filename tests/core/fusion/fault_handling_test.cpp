@@ -57,7 +57,10 @@ TEST_F(FaultHandling, OneControllerDropsOutAndTheOtherCarriesOn) {
   EXPECT_EQ(removed, 1250);  // 5 s at 250 Hz
   const FusionRun r = run(s);
   EXPECT_EQ(r.counters.received, static_cast<long>(s.size()));
-  EXPECT_EQ(r.counters.total_rejected() - r.counters[Rejection::kOutlier], 0);
+  // The first sample waits for the other controller's agreement (issue 12: no start from
+  // one controller alone), so at most one start-up sample is unconfirmed.
+  EXPECT_LE(r.counters[Rejection::kUnconfirmed], 1);
+  EXPECT_EQ(r.counters.total_rejected() - r.counters[Rejection::kOutlier] - r.counters[Rejection::kUnconfirmed], 0);
   for (const CameraEstimate& e : r.estimates) ASSERT_TRUE(e.valid) << e.t_s;
   EXPECT_LT(max_nees(r, 8.0, 13.0), kNeesMax);
   // With one controller the steady-state covariance is larger than with two.
@@ -117,7 +120,9 @@ TEST_F(FaultHandling, OutOfOrderRepeatedNanNonUnitAndFlaggedSamplesAreCountedExa
     EXPECT_EQ(r.counters[c.reason], injected) << c.name;
     for (int k = 0; k < kRejectionCount; ++k) {
       const auto other = static_cast<Rejection>(k);
-      if (other != c.reason && other != Rejection::kOutlier) {
+      if (other == Rejection::kUnconfirmed) {
+        EXPECT_LE(r.counters[other], 1) << c.name << " (at most the start-up sample)";
+      } else if (other != c.reason && other != Rejection::kOutlier) {
         EXPECT_EQ(r.counters[other], 0) << c.name << " " << to_string(other);
       }
     }
@@ -140,7 +145,11 @@ TEST_F(FaultHandling, AJumpOfOneControllerIsGatedAsAnOutlier) {
   long gated_jumps = 0;
   for (const PoseSample& sample : s) {
     const PushResult result = fusion.push(sample);
-    if (sample.device == 1 && sample.t_s >= 10.0 && sample.t_s < 10.5) gated_jumps += result.rejection == Rejection::kOutlier;
+    // Gated as an outlier, or (once a streak of outliers runs) refused until controller 2
+    // agrees: either way the jumped sample is not used.
+    if (sample.device == 1 && sample.t_s >= 10.0 && sample.t_s < 10.5) {
+      gated_jumps += result.rejection == Rejection::kOutlier || result.rejection == Rejection::kUnconfirmed;
+    }
   }
   EXPECT_EQ(gated_jumps, jumped);
   EXPECT_EQ(fusion.counters().reinitializations, 0);

@@ -98,6 +98,11 @@ TEST(FusionAccuracy, ErrorStateFilterHasNoSingularOrientationWhereThePaperUkfDiv
     for (int i = 0; i < 3; ++i) xi[i] = o.controller_noise.translation_sigma_m * n(rng);
     for (int i = 3; i < 6; ++i) xi[i] = o.controller_noise.rotation_sigma_rad * n(rng);
     stream.push_back({0.004 * k, 1, truth * se3::exp(xi), std::nullopt, true});
+    // Controller 2 (identity calibration too) with its own noise: a start needs both
+    // controllers to agree (issue 12).
+    for (int i = 0; i < 3; ++i) xi[i] = o.controller_noise.translation_sigma_m * n(rng);
+    for (int i = 3; i < 6; ++i) xi[i] = o.controller_noise.rotation_sigma_rad * n(rng);
+    stream.push_back({0.004 * k, 2, truth * se3::exp(xi), std::nullopt, true});
     stamps.push_back(0.004 * k);
   }
   const FusionRun eskf = fuse(stream, stamps, Pose::Identity(), Pose::Identity(), o, "eskf");

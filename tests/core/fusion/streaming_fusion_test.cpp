@@ -43,8 +43,13 @@ TEST(StreamingFusion, FlagsEstimatesBeforeTheFirstSampleAndAfterTheTimeout) {
   StreamingFusion fusion(make_filter("eskf", o), Pose::Identity(), Pose::Identity(), o);
   EXPECT_EQ(fusion.estimate(1.0).status, CameraEstimate::Status::kNotInitialized);
   EXPECT_FALSE(fusion.estimate(1.0).valid);
+  // A start needs both controllers to agree (issue 12): one sample of each, same pose.
   fusion.push({1.0, 1, Pose::Identity(), std::nullopt, true});
-  EXPECT_TRUE(fusion.estimate(1.0999).valid);
+  fusion.push({1.0, 2, Pose::Identity(), std::nullopt, true});
+  EXPECT_TRUE(fusion.estimate(1.0).valid) << to_string(fusion.estimate(1.0).status);
+  // Just inside the timeout the pose may already be too uncertain (the covariance bound of
+  // options.h: the velocity is unknown after one stamp), but it has not timed out.
+  EXPECT_NE(fusion.estimate(1.0999).status, CameraEstimate::Status::kTimedOut);
   const CameraEstimate late = fusion.estimate(1.1001);
   EXPECT_FALSE(late.valid);
   EXPECT_EQ(late.status, CameraEstimate::Status::kTimedOut);
