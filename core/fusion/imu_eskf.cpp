@@ -42,8 +42,8 @@ UpdateOutcome ImuEskf::update(const CameraMeasurement& z) {
     // A stream without IMU samples cannot drive this filter: say so rather than answer
     // "invalid" for ever (a live stream's first IMU sample comes within milliseconds).
     if (++poses_without_imu_ > kMaxPosesWithoutImu) {
-      throw InputError("filter 'imu-eskf' needs IMU samples: none came with the first " +
-                       std::to_string(kMaxPosesWithoutImu) + " pose samples (the stream has no IMU)");
+      // No count in the text: reports quote this message, and their numbers come from runs.
+      throw InputError("filter 'imu-eskf' needs IMU samples, and the pose stream came without any");
     }
     out.status = UpdateOutcome::Status::kNotUsed;
     return out;

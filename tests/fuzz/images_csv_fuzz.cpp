@@ -1,5 +1,5 @@
 // libFuzzer harness: the images.csv reader (core/io/dataset.h).
-#include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -37,6 +37,7 @@ struct MonteCarloNees {
 // samples of one controller at the camera (X = I) with the default noise.
 MonteCarloNees model_consistent_nees(int runs, std::uint64_t seed, double jerk_psd, double angular_psd) {
   FusionOptions o;
+  o.single_device = true;  // one controller only: nothing else can confirm the start
   o.eskf.jerk_psd_m2_s5 = jerk_psd;
   o.eskf.angular_acceleration_psd_rad2_s3 = angular_psd;
   o.eskf.gate_probability = 1.0;

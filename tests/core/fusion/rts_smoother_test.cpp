@@ -22,6 +22,7 @@ namespace {
 // far below the estimate's 2e-5 m standard error: 1e-8 m.
 TEST(RtsSmoother, WithoutProcessNoiseItIsTheBatchLeastSquaresFit) {
   FusionOptions o;
+  o.single_device = true;  // one controller only: nothing else can confirm the start
   o.eskf.jerk_psd_m2_s5 = 1e-30;
   o.eskf.angular_acceleration_psd_rad2_s3 = 1e-30;
   const Eigen::Matrix3d R = so3::exp(Eigen::Vector3d(0.3, -0.4, 0.5));
