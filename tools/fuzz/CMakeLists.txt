@@ -18,10 +18,16 @@ find_package(fmt REQUIRED)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# The scenario reader validates the `world:` section and the `lighthouse` noise profile
+# (sim/world, sim/lighthouse, sim/imu): those need Ceres and Bullet too.
+find_package(Ceres 2.1 REQUIRED)
+find_package(Bullet REQUIRED)
 
 set(SANITIZE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
 file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/core/io/*.cpp ${SOURCE_ROOT}/core/geometry/*.cpp
-  ${SOURCE_ROOT}/core/camera/*.cpp)
+  ${SOURCE_ROOT}/core/camera/*.cpp ${SOURCE_ROOT}/sim/world/*.cpp ${SOURCE_ROOT}/sim/lighthouse/*.cpp
+  ${SOURCE_ROOT}/sim/imu/*.cpp ${SOURCE_ROOT}/core/fusion/*.cpp ${SOURCE_ROOT}/core/stream/*.cpp
+  ${SOURCE_ROOT}/core/system/*.cpp)
 # version.cpp needs the generated commit header of the main build: a fixed one here.
 file(WRITE ${CMAKE_BINARY_DIR}/generated/camstick_commit.h "#pragma once\n#define CAMSTICK_GIT_COMMIT \"fuzz\"\n")
 add_library(fuzz_readers STATIC ${READER_SOURCES} ${SOURCE_ROOT}/core/version.cpp
@@ -29,10 +35,11 @@ add_library(fuzz_readers STATIC ${READER_SOURCES} ${SOURCE_ROOT}/core/version.cp
   ${SOURCE_ROOT}/sim/noise_registry.cpp ${SOURCE_ROOT}/sim/random_streams.cpp
   ${SOURCE_ROOT}/tests/fuzz/fuzz_support.cpp)
 target_include_directories(fuzz_readers PUBLIC ${SOURCE_ROOT} ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(fuzz_readers SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(fuzz_readers PUBLIC CAMSTICK_VERSION="fuzz")
 target_compile_options(fuzz_readers PUBLIC ${SANITIZE})
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt ${OpenCV_LIBS}
-  nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  nlohmann_json::nlohmann_json OpenSSL::Crypto Ceres::ceres ${BULLET_LIBRARIES})
 
 file(GLOB HARNESSES CONFIGURE_DEPENDS ${SOURCE_ROOT}/tests/fuzz/*_fuzz.cpp)
 foreach(harness ${HARNESSES})
