@@ -40,6 +40,21 @@ bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
          gate_threshold_;
 }
 
+Matrix6d FilterDriver::sample_covariance(const PoseSample& sample) const {
+  return sample.covariance ? *sample.covariance : controller_covariance(options_.controller_noise);
+}
+
+bool FilterDriver::continuous_with_previous(const PoseSample& sample) const {
+  const std::optional<PoseSample>& previous = previous_sample_[sample.device - 1];
+  if (!previous) return true;
+  const double dt = sample.t_s - previous->t_s;  // > 0: the order check refused the rest
+  Matrix6d allowance = Matrix6d::Zero();
+  allowance.diagonal().head<3>().setConstant(std::pow(options_.max_speed_m_s * dt, 2));
+  allowance.diagonal().tail<3>().setConstant(std::pow(options_.max_angular_speed_rad_s * dt, 2));
+  return agreement_mahalanobis2(previous->T_W_H, sample_covariance(*previous) + allowance, sample.T_W_H,
+                                sample_covariance(sample)) <= gate_threshold_;
+}
+
 PushResult FilterDriver::push(const PoseSample& sample) {
   ++counters_.received;
   if (sample.device == 1 || sample.device == 2) ++counters_.received_by_device[sample.device - 1];
@@ -51,6 +66,8 @@ PushResult FilterDriver::push(const PoseSample& sample) {
     return result;
   }
   const CameraMeasurement z = model_.convert(sample);
+  const bool continuous = continuous_with_previous(sample);
+  previous_sample_[sample.device - 1] = sample;
   const auto reject = [&](Rejection reason) {
     result.rejection = reason;
     counters_.count(reason);
@@ -65,6 +82,12 @@ PushResult FilterDriver::push(const PoseSample& sample) {
   // other controller must agree first.
   const bool resuming = !filter_.initialized() || z.t_s - last_accepted_s_ > options_.timeout_s;
   if (resuming && !confirmed_by_other(z)) return reject(Rejection::kUnconfirmed);
+  // A jump of this controller: refused, and the streak it starts lasts until the other
+  // controller agrees with this one again.
+  if (!continuous) {
+    if (!first_gated_s_) first_gated_s_ = z.t_s;
+    return reject(Rejection::kDiscontinuous);
+  }
   // After outliers, the first measurement that would pass may be where a jump settled
   // (the gate widens while the filter coasts): only the other controller's agreement ends
   // the streak; until then every sample counts as an outlier, unseen by the filter.

@@ -9,6 +9,12 @@
 ///   the single-controller baselines, any new filter) is gated by the driver: chi-square
 ///   (eskf.gate_probability, 6 dof) on the innovation against its estimate, with room for
 ///   the motion since the last accepted sample (max_speed_m_s, max_angular_speed_rad_s);
+/// - every sample must be continuous with the same controller's previous one: within
+///   the gate of their two noises plus the motion max_speed_m_s / max_angular_speed_rad_s
+///   allow in the time between them (a tracker's jump is refused whatever the filter's
+///   covariance, which may be wide after a gap);
+/// - a refused sample starts a streak of outliers that only the other controller's
+///   agreement ends;
 /// - initialising, resuming after timeout_s without an accepted measurement, and
 ///   re-initialising all need the other controller's camera pose within
 ///   agreement_window_s agreeing with the sample within the gate (else "unconfirmed", or
@@ -48,6 +54,8 @@ class FilterDriver {
  private:
   bool confirmed_by_other(const CameraMeasurement& z) const;
   bool passes_driver_gate(const CameraMeasurement& z) const;
+  bool continuous_with_previous(const PoseSample& sample) const;
+  Matrix6d sample_covariance(const PoseSample& sample) const;
 
   PoseFilter& filter_;
   const CameraMeasurementModel& model_;
@@ -58,6 +66,7 @@ class FilterDriver {
   std::optional<double> first_gated_s_;  ///< first outlier since the last accepted sample
   double gate_threshold_;
   std::array<std::optional<CameraMeasurement>, 2> latest_;  ///< newest admitted measurement per controller
+  std::array<std::optional<PoseSample>, 2> previous_sample_;  ///< newest admitted sample per controller
 };
 
 }  // namespace camstick::fusion

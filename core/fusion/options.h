@@ -81,9 +81,10 @@ struct FusionOptions {
   /// True for a stream of one device only (a controller smoothed on its own, as the time
   /// offset estimator does): no other controller exists to confirm a start, so none is asked.
   bool single_device = false;
-  /// The driver's gate for filters without their own (filter.h gates_measurements()):
-  /// the innovation against the filter's estimate may also hold the motion of a hand-held
-  /// stick since the last accepted measurement, up to these speeds (m/s, rad/s) per axis.
+  /// The fastest a hand-held stick moves, per axis (m/s, rad/s). Every controller sample
+  /// must lie within this motion (as one standard deviation) of the same controller's
+  /// previous sample (else "discontinuous"); the driver's gate for filters without their
+  /// own (filter.h gates_measurements()) also allows it since the last accepted measurement.
   double max_speed_m_s = 1.5;
   double max_angular_speed_rad_s = 2.0 * 3.14159265358979323846;
   PaperUkfOptions paper_ukf;

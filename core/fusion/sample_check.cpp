@@ -16,6 +16,7 @@ const char* to_string(Rejection reason) {
     case Rejection::kOutOfOrder: return "out_of_order";
     case Rejection::kOutlier: return "outlier";
     case Rejection::kUnconfirmed: return "unconfirmed";
+    case Rejection::kDiscontinuous: return "discontinuous";
   }
   return "unknown";
 }

@@ -27,8 +27,12 @@ enum class Rejection {
   /// (Re-)initialising or resuming after a timeout from this sample needs the other
   /// controller's camera pose agreeing with it within the agreement window; it did not.
   kUnconfirmed,
+  /// Farther from the same controller's previous sample than the stick can move in the
+  /// time between them (FusionOptions::max_speed_m_s, max_angular_speed_rad_s) plus both
+  /// samples' noise allow: the tracker jumped.
+  kDiscontinuous,
 };
-constexpr int kRejectionCount = 9;
+constexpr int kRejectionCount = 10;
 
 /// Snake-case name of a reason, as in reports ("out_of_order").
 const char* to_string(Rejection reason);

@@ -145,10 +145,11 @@ TEST_F(FaultHandling, AJumpOfOneControllerIsGatedAsAnOutlier) {
   long gated_jumps = 0;
   for (const PoseSample& sample : s) {
     const PushResult result = fusion.push(sample);
-    // Gated as an outlier, or (once a streak of outliers runs) refused until controller 2
-    // agrees: either way the jumped sample is not used.
+    // Refused as a jump from its predecessor, gated as an outlier, or (once a streak of
+    // outliers runs) refused until controller 2 agrees: either way it is not used.
     if (sample.device == 1 && sample.t_s >= 10.0 && sample.t_s < 10.5) {
-      gated_jumps += result.rejection == Rejection::kOutlier || result.rejection == Rejection::kUnconfirmed;
+      gated_jumps += result.rejection == Rejection::kOutlier || result.rejection == Rejection::kUnconfirmed ||
+                     result.rejection == Rejection::kDiscontinuous;
     }
   }
   EXPECT_EQ(gated_jumps, jumped);
@@ -167,12 +168,15 @@ TEST_F(FaultHandling, APersistentJumpOfBothRestartsTheFilter) {
   sim::inject_world_jump(s, 0, 10.0, 1e9, jump);
   const FusionRun r = run(s);
   EXPECT_EQ(r.counters.reinitializations, 1);
-  // Gated from 10.0 s for 0.25 s: the 63 stamps 10.000..10.248 of two controllers, plus
-  // the gate's false alarms elsewhere (1e-4 of 10^4 good samples: about 1; 4 allows for
-  // a Poisson(1) count with probability 0.996).
+  // Refused from 10.0 s for 0.25 s: the 63 stamps 10.000..10.248 of two controllers (the
+  // first of each as a jump from its predecessor, the rest as outliers), plus the gates'
+  // false alarms elsewhere (1e-4 of 10^4 good samples per gate: about 2; 6 allows for a
+  // Poisson(2) count with probability 0.995).
   const double gated = 2.0 * 63;
-  EXPECT_GE(r.counters[Rejection::kOutlier], gated);
-  EXPECT_LE(r.counters[Rejection::kOutlier], gated + 4);
+  const long refused = r.counters[Rejection::kOutlier] + r.counters[Rejection::kDiscontinuous];
+  EXPECT_GE(r.counters[Rejection::kDiscontinuous], 2);
+  EXPECT_GE(refused, gated);
+  EXPECT_LE(refused, gated + 6);
   // After the restart the output follows the moved world: against the moved truth
   // T_jump * T_W_C it is consistent again.
   for (size_t i = 0; i < r.estimates.size(); ++i) {

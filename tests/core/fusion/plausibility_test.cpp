@@ -144,14 +144,15 @@ TEST(Plausibility, JumpOfTheOnlyControllerInAGapNeverGivesAConfidentWrongPose) {
   valid_and_within_5_sigma(ds, smoothed, "rts-eskf");
 }
 
-// Known failure, not fixed this session (results/reliability.md measures it): paper-ukf's
-// covariance with one controller is so wide (sigma ~10 mm along z) that the first 5 cm
-// jumped sample passes the driver's gate, and the filter then follows the jump with a
-// shrinking covariance: valid images up to 18 sigma (51 mm) off.
-TEST(Plausibility, DISABLED_PaperUkfJumpOfTheOnlyControllerInAGap) {
+// paper-ukf's covariance with one controller is wide (sigma ~10 mm along z), so its own
+// innovation would let the first 5 cm jumped sample through; the jump from controller 1's
+// previous sample (12.5 m/s for one 4 ms step) is what refuses it.
+TEST(Plausibility, PaperUkfJumpOfTheOnlyControllerInAGap) {
   const testing::TempDir dir;
   const Dataset ds = gap_and_jump(dir);
-  valid_and_within_5_sigma(ds, fuse_dataset(ds, perfect(ds), FusionOptions{}, "paper-ukf", false), "paper-ukf");
+  const DatasetFusion r = fuse_dataset(ds, perfect(ds), FusionOptions{}, "paper-ukf", false);
+  EXPECT_GT(valid_and_within_5_sigma(ds, r, "paper-ukf"), 0);
+  EXPECT_GT(r.counters[Rejection::kDiscontinuous], 0);
 }
 
 // A 50 cm jump of one controller for 2 s with both present: the filters without a gate
