@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
 #include "core/version.h"
 #include "drivers/hil/hil.h"
 
@@ -52,17 +54,20 @@ void RosLive2x250Hz(benchmark::State& state) {
   const std::string command =
       "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s)) +
       " build/bench/camstick_bench --benchmark_filter=RosLive";
-  std::filesystem::create_directories(results);
+  // report.md, report.json and latency.png appear together (core/io/output_set.h).
+  camstick::io::OutputSet output(results, command, camstick::io::OutputSet::Existing::update);
+  output.add_input(options.scenario);
   std::string markdown = report.markdown(command, camstick::git_commit());
-  markdown += "\nMachine: the shared 2-core development machine (other developers' builds and tests running); "
-              "/proc/loadavg at the start: " + load_at_start + "/proc/loadavg at the end: " +
-              camstick::io::read_file("/proc/loadavg");
-  camstick::io::write_file_atomically(results / "report.md", markdown);
-  camstick::io::write_file_atomically(results / "report.json", report.json(command, camstick::git_commit()));
+  markdown += "\nMachine: " + std::to_string(std::thread::hardware_concurrency()) +
+              " hardware threads; /proc/loadavg at the start: " + load_at_start +
+              "/proc/loadavg at the end: " + camstick::io::read_file("/proc/loadavg");
+  output.write("report.md", markdown);
+  output.write("report.json", report.json(command, camstick::git_commit()));
   if (std::filesystem::exists(work / "latency.png")) {
-    std::filesystem::copy_file(work / "latency.png", results / "latency.png",
-                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(work / "latency.png", output.path("latency.png"));
   }
+  output.keep_existing([](const std::string&) { return false; });
+  output.commit();
   std::error_code ignored;
   std::filesystem::remove_all(work, ignored);
 }

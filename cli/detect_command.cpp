@@ -4,6 +4,7 @@
 #include "cli/command.h"
 #include "core/errors.h"
 #include "core/io/dataset_io.h"
+#include "core/io/output_set.h"
 #include "core/io/yaml_map.h"
 #include "core/vision/dataset_detection.h"
 #include "core/vision/target_yaml.h"
@@ -60,7 +61,20 @@ void setup_detect(CLI::App& app) {
     options.detection.edges.srgb_input = encoding == "srgb";
     options.detection.board.min_markers = args->min_markers;
     options.refine_target = args->refine_target;
-    const vision::DatasetDetectionReport report = vision::detect_dataset(dir, target, *dataset.metadata.camera, options);
+    // vision/ is one output set: the poses, their covariances and the counts appear together.
+    // It may hold a simulation's oracle poses (a plain directory): the update replaces
+    // detect's own files, a refined target of an earlier run included, and keeps the rest.
+    io::OutputSet output(dir / "vision", invoked_command_line(), io::OutputSet::Existing::update);
+    output.keep_existing([](const std::string& relative) {
+      return relative != "target_in_camera.tum" && relative != "target_in_camera_covariance.csv" &&
+             relative != "detection.yaml" && relative != "target_refined.yaml";
+    });
+    output.add_input(dir / "dataset.yaml");
+    output.add_input(dir / "images" / "images.csv");
+    if (!args->target.empty()) output.add_input(args->target);
+    const vision::DatasetDetectionReport report =
+        vision::detect_dataset(dir, target, *dataset.metadata.camera, options, output.staging());
+    output.commit();
     std::string skipped;
     for (const auto& [reason, count] : report.skipped) skipped += fmt::format(" {}={}", reason, count);
     fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped:{}\n", args->dataset,

@@ -9,6 +9,7 @@
 #include "cli/command.h"
 #include "core/errors.h"
 #include "core/io/dataset_io.h"
+#include "core/io/output_set.h"
 #include "core/io/tum.h"
 #include "drivers/formats/euroc.h"
 #include "drivers/ros1/bag.h"
@@ -45,7 +46,11 @@ void run_export(const ExportArgs& args) {
   const Trajectory ground_truth = drivers::ground_truth_at_images(dataset, source);
   fmt::print("ground truth T_W_C at {} image stamps from {}\n", ground_truth.size(), source);
   if (!args.euroc.empty()) {
-    const drivers::EurocExport e = drivers::export_euroc(dataset, ground_truth, args.euroc);
+    // The EuRoC directory is one output set (mav0/ whole, or the earlier one).
+    io::OutputSet output(args.euroc, invoked_command_line());
+    output.add_input(dataset.directory);
+    const drivers::EurocExport e = drivers::export_euroc(dataset, ground_truth, output.staging());
+    output.commit();
     fmt::print("euroc -> {}: {} image stamps ({} PNGs copied), {} + {} controller poses, {} ground-truth poses\n",
                args.euroc, e.images, e.images_copied, dataset.controller_1.size(), dataset.controller_2.size(),
                e.ground_truth);

@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
 #include "core/version.h"
 #include "drivers/hil/hil.h"
 
@@ -22,13 +23,20 @@ void run_hil_command(drivers::HilOptions options) {
     fmt::print(stderr, "[{:6.1f} s] {}\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                line);
   };
-  const drivers::HilReport report = drivers::run_hil(options);
+  // The report, latencies, figure and the node's own outputs appear as one set; a run
+  // that stops early (an error, Ctrl-C) leaves the earlier set as it was.
   const std::string command = invoked_command_line();
+  const std::filesystem::path out = options.out_dir;
+  io::OutputSet output(out, command);
+  output.add_input(options.scenario);
+  options.out_dir = output.staging();
+  const drivers::HilReport report = drivers::run_hil(options);
   const std::string markdown = report.markdown(command, git_commit());
-  io::write_file_atomically(options.out_dir / "report.md", markdown);
-  io::write_file_atomically(options.out_dir / "report.json", report.json(command, git_commit()));
+  output.write("report.md", markdown);
+  output.write("report.json", report.json(command, git_commit()));
+  output.commit();
   fmt::print("{}", markdown);
-  fmt::print("report: {}\n", (options.out_dir / "report.md").string());
+  fmt::print("report: {}\n", (out / "report.md").string());
   if (!report.passed) throw std::runtime_error(fmt::format("hil: {} check(s) failed", report.failures.size()));
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "core/io/output_set.h"
 #include "render/dataset_render.h"
 
 namespace camstick::cli {
@@ -31,7 +32,14 @@ void setup_render(CLI::App& app) {
         if (done % 100 == 0 || done == count) std::fprintf(stderr, "rendered %ld/%ld\n", done, count);
       };
     }
-    const render::DatasetRenderReport report = render::render_dataset(args->dataset, options);
+    // images/ is one output set: every rendered image appears at once, beside images.csv
+    // and any image not rendered this time (--limit), which the update keeps.
+    const std::filesystem::path dataset(args->dataset);
+    io::OutputSet output(dataset / "images", invoked_command_line(), io::OutputSet::Existing::update);
+    output.add_input(dataset / "dataset.yaml");
+    output.add_input(dataset / "truth" / "camera_at_images.tum");
+    const render::DatasetRenderReport report = render::render_dataset(dataset, options, output.staging());
+    output.commit();
     fmt::print("{}: {} images rendered, target in view in {}\n", args->dataset, report.images, report.target_in_view);
   });
 }

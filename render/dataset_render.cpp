@@ -54,7 +54,8 @@ std::string encode_png(const ImageView& view) {
   return std::string(bytes.begin(), bytes.end());
 }
 
-DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options) {
+DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options,
+                                   const std::filesystem::path& images_directory) {
   const Dataset dataset = io::load_dataset(directory);
   const sim::Scenario scenario = dataset_scenario(dataset);
   const RenderScene scene = make_render_scene(scenario);
@@ -88,11 +89,11 @@ DatasetRenderReport render_dataset(const std::filesystem::path& directory, const
   const std::uint64_t dataset_seed = dataset.metadata.simulation ? dataset.metadata.simulation->dataset_seed : 0;
   FisheyeRenderer renderer(camera, scene);
   for (long i = 0; i < count; ++i) {
-    system::throw_if_interrupted();  // Ctrl-C: stop between images (each written whole)
+    system::throw_if_interrupted();  // Ctrl-C: stop between images (the caller's set is dropped)
     // One noise pattern per image, from the dataset seed and the image's index.
     const auto seed = static_cast<std::uint32_t>(sim::stream_seed(dataset_seed, "render.noise", static_cast<int>(i)));
     const ImageView view = renderer.render(poses[static_cast<size_t>(i)], seed);
-    io::write_file_atomically(directory / "images" / dataset.images[static_cast<size_t>(i)].file, encode_png(view));
+    io::write_file_atomically(images_directory / dataset.images[static_cast<size_t>(i)].file, encode_png(view));
     ++report.images;
     if (options.progress) options.progress(i + 1, count);
   }

@@ -3,7 +3,9 @@
 /// scenario is recovered from dataset.yaml (its `scenario` key holds the scenario text),
 /// so its `target:` and `render:` sections decide what is drawn; images/images.csv gives
 /// the stamps and file names and truth/camera_at_images.tum the pose T_W_C of each.
-/// Each image is written atomically as an 8-bit BGR PNG (encoding as render.sensor says).
+/// Each image is written as an 8-bit BGR PNG (encoding as render.sensor says) into the
+/// directory the caller names: the CLI passes the staging directory of the dataset's
+/// images/ output set (core/io/output_set.h), so all images appear at once.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -33,10 +35,11 @@ sim::Scenario dataset_scenario(const Dataset& dataset);
 /// corners inside the image, its printed side facing the camera.
 long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C);
 
-/// Renders the dataset's images. InputError when the dataset has no truth, its stamps
-/// and truth disagree, its scenario has no target, or the target is in view in none of
-/// the images.
-DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options = {});
+/// Renders the images of the dataset `directory` into `images_directory` (file names of
+/// images/images.csv). InputError when the dataset has no truth, its stamps and truth
+/// disagree, its scenario has no target, or the target is in view in none of the images.
+DatasetRenderReport render_dataset(const std::filesystem::path& directory, const DatasetRenderOptions& options,
+                                   const std::filesystem::path& images_directory);
 
 /// PNG bytes of a rendered view (BGRA buffer to BGR).
 std::string encode_png(const ImageView& view);

@@ -136,11 +136,13 @@ void OutputSet::write(const std::string& relative, const std::string& content) {
 void OutputSet::add_input(const fs::path& input) {
   if (fs::is_directory(input)) {
     // A dataset: its metadata, streams and tables; not the images (large, and named with
-    // their stamps by images/images.csv, which is hashed) nor nested sets (fused/).
+    // their stamps by images/images.csv, which is hashed); of a nested set (fused/,
+    // vision/, rendered images/) its manifest, which holds the hash of each of its files.
     std::vector<fs::path> files;
     for (auto it = fs::recursive_directory_iterator(input); it != fs::recursive_directory_iterator(); ++it) {
       if (it->is_directory() && it.depth() >= 0 && is_output_set(it->path())) {
         it.disable_recursion_pending();
+        files.push_back(it->path() / kManifestFile);
         continue;
       }
       const std::string extension = it->path().extension().string();

@@ -45,8 +45,8 @@ class OutputSet {
   void write(const std::string& relative, const std::string& content);
 
   /// Names an input of the run in the manifest with its SHA-256; a directory names each
-  /// file under it except images (.png, .jpg) and nested output sets (a dataset's
-  /// metadata, streams and images.csv; not its images or fused/).
+  /// file under it except images (.png, .jpg), and of a nested output set (fused/,
+  /// vision/, images/ after a render) only its manifest.json, which pins its files.
   void add_input(const std::filesystem::path& input);
   /// A free-form fact for the manifest ("filter": "eskf").
   void note(const std::string& key, const std::string& value);

@@ -62,7 +62,8 @@ std::string report_yaml(const DatasetDetectionReport& report, bool refined) {
 }  // namespace
 
 DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, const TargetModel& target,
-                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options) {
+                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options,
+                                      const std::filesystem::path& vision_directory) {
   const auto csv = directory / "images" / "images.csv";
   const std::vector<ImageStamp> stamps = io::parse_images_csv(io::read_file(csv), csv.string());
   if (stamps.empty()) throw InputError(csv.string() + ": lists no images (expected at least one image to detect in)");
@@ -103,7 +104,7 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
     used = report.refinement->target;
     for (FrameDetection& f : frames) f.board = estimate_board_pose(f.markers, used, camera, options.detection.board);
     io::write_file_atomically(
-        directory / "vision" / "target_refined.yaml",
+        vision_directory / "target_refined.yaml",
         format_target_yaml(used, fmt::format("target refined over {} images of {} (camstick detect --refine-target); "
                                              "corner RMS {:.3f} px before, {:.3f} px after",
                                              report.refinement->images_used, directory.string(),
@@ -132,11 +133,11 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
                                  "in view of at least one image)",
                                  directory.string(), report.images, reasons));
   }
-  io::write_tum(directory / "vision" / "target_in_camera.tum", poses,
+  io::write_tum(vision_directory / "target_in_camera.tum", poses,
                 fmt::format("T_C_B from images (camstick detect, dictionary {}, {} of {} images)", used.dictionary,
                             report.detected, report.images));
-  io::write_file_atomically(directory / "vision" / "target_in_camera_covariance.csv", format_covariance_csv(covariances));
-  io::write_file_atomically(directory / "vision" / "detection.yaml", report_yaml(report, options.refine_target));
+  io::write_file_atomically(vision_directory / "target_in_camera_covariance.csv", format_covariance_csv(covariances));
+  io::write_file_atomically(vision_directory / "detection.yaml", report_yaml(report, options.refine_target));
   return report;
 }
 

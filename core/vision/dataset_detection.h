@@ -34,11 +34,14 @@ struct DatasetDetectionReport {
   std::optional<TargetRefinement> refinement;
 };
 
-/// Runs the pipeline over the dataset's images and writes the files above. InputError
-/// for a missing or unreadable image, an image whose size is not the camera's, a dataset
+/// Runs the pipeline over the images of the dataset `directory` and writes the files above
+/// into `vision_directory` (the CLI passes the staging directory of the dataset's vision/
+/// output set, core/io/output_set.h, so that they appear together). InputError for a
+/// missing or unreadable image, an image whose size is not the camera's, a dataset
 /// without images, or a target seen in none of them.
 DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, const TargetModel& target,
-                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options = {});
+                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options,
+                                      const std::filesystem::path& vision_directory);
 
 /// The covariance CSV text for stamped 6x6 covariances.
 std::string format_covariance_csv(const std::vector<std::pair<double, Matrix6d>>& covariances);
