@@ -7,7 +7,8 @@ file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 list(FILTER TEST_SOURCES EXCLUDE REGEX "/tests/drivers/")
 add_executable(camstick_tests ${TEST_SOURCES})
 target_include_directories(camstick_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(camstick_tests PRIVATE camstick_experiments GTest::gtest_main GTest::gmock)
+find_package(ZLIB REQUIRED)  # a .rec.gz fixture of the import test
+target_link_libraries(camstick_tests PRIVATE camstick_experiments GTest::gtest_main GTest::gmock ZLIB::ZLIB)
 target_compile_definitions(camstick_tests PRIVATE CAMSTICK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CAMSTICK_BINARY="$<TARGET_FILE:camstick>")
 add_dependencies(camstick_tests camstick)

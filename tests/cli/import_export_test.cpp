@@ -5,6 +5,7 @@
 // recording line is exit 2 with file:line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <fmt/format.h>
 
@@ -119,9 +120,11 @@ TEST(ImportExport, LibsurviveRecordingImportsTheSamePoses) {
   expect_same(d.controller_2, back.controller_2, 1e-9, "WM1");
   // The same recording gzip-compressed (.rec.gz, as survive-cli --record x.rec.gz writes).
   const auto gz = dir.path() / "run.rec.gz";
-  FILE* gzip = popen(("gzip -c " + rec.string() + " > " + gz.string()).c_str(), "w");
+  gzFile gzip = gzopen(gz.c_str(), "wb");
   ASSERT_NE(gzip, nullptr);
-  ASSERT_EQ(pclose(gzip), 0);
+  const std::string text = io::read_file(rec);
+  ASSERT_EQ(gzwrite(gzip, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+  ASSERT_EQ(gzclose(gzip), Z_OK);
   const CommandRun z = run("import " + gz.string() + " --out " + (dir.path() / "z").string() + " --objects WM1,WM0");
   ASSERT_EQ(z.exit_code, 0) << z.output;
   const Dataset swapped = io::load_dataset(dir.path() / "z");

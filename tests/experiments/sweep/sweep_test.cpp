@@ -21,14 +21,24 @@
 extern char** environ;
 
 namespace {
-/// `PREFIX camstick ARGUMENTS` (e.g. under mpirun), output captured as run_camstick does.
-camstick::testing::CommandRun run_camstick_with_prefix(const std::string& prefix, const std::string& arguments) {
-  FILE* pipe = popen((prefix + " " + CAMSTICK_BINARY + " " + arguments + " 2>&1").c_str(), "r");
+/// camstick under `launcher` (e.g. mpirun and its options; empty: camstick alone), without
+/// a shell, output captured as run_camstick does.
+camstick::testing::CommandRun run_camstick_under(const std::vector<std::string>& launcher,
+                                                 const std::vector<std::string>& arguments) {
+  if (launcher.empty()) return camstick::testing::run_camstick(arguments);
+  std::vector<std::string> rest(launcher.begin() + 1, launcher.end());
+  rest.push_back(CAMSTICK_BINARY);
+  rest.insert(rest.end(), arguments.begin(), arguments.end());
+  const std::filesystem::path log = std::filesystem::temp_directory_path() /
+                                    ("camstick_mpi_" + std::to_string(::getpid()) + ".log");
+  camstick::system::SpawnOptions options;
+  options.stdout_file = log;
+  options.stderr_to_stdout = true;
+  const auto result = camstick::system::run_process(launcher.front(), rest, options);
   camstick::testing::CommandRun r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.exit_code = result.exit_code;
+  r.output = camstick::io::read_file(log);
+  std::filesystem::remove(log);
   return r;
 }
 }  // namespace
@@ -187,15 +197,15 @@ const std::string kDeterminismAxes =
 TEST(SweepRunner, SameBytesForOneTwoJobsAndTwoMpiRanks) {
   const testing::TempDir dir;
   const std::string path = write(dir, "s.yaml", quick_sweep(kDeterminismAxes));
-  const auto run = [&](const std::string& prefix, const std::string& name, const std::string& options) {
-    const auto r = run_camstick_with_prefix(prefix, "sweep " + path + " --no-plots --quiet --out " +
-                                                                 (dir.path() / name).string() + " " + options);
+  const auto run = [&](const std::vector<std::string>& launcher, const std::string& name, const std::string& jobs) {
+    const auto r = run_camstick_under(
+        launcher, {"sweep", path, "--no-plots", "--quiet", "--out", (dir.path() / name).string(), "--jobs", jobs});
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return outputs(dir.path() / name);
   };
-  const Outputs one = run("", "one", "--jobs 1");
-  EXPECT_EQ(one, run("", "two", "--jobs 2"));
-  EXPECT_EQ(one, run("mpirun --allow-run-as-root --oversubscribe -np 2", "mpi", "--jobs 1"));
+  const Outputs one = run({}, "one", "1");
+  EXPECT_EQ(one, run({}, "two", "2"));
+  EXPECT_EQ(one, run({"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"}, "mpi", "1"));
   EXPECT_THAT(one.md, HasSubstr("| 250 | average |"));
   EXPECT_THAT(one.md, HasSubstr("fusion_mm [mm] over pipeline.filter"));
 }
