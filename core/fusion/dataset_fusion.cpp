@@ -104,32 +104,6 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   return out;
 }
 
-std::string format_groundtruth_csv(const std::vector<ImageStamp>& images, const std::vector<CameraEstimate>& estimates) {
-  if (images.size() != estimates.size()) throw std::invalid_argument("format_groundtruth_csv: one estimate per image");
-  std::string out = "timestamp_s,image,tx,ty,tz,qx,qy,qz,qw";
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) out += fmt::format(",c{}{}", r, c);
-  }
-  out += ",valid,status\n";
-  for (size_t k = 0; k < images.size(); ++k) {
-    const CameraEstimate& e = estimates[k];
-    out += fmt::format("{:.9f},{}", images[k].t_s, images[k].file);
-    if (e.valid) {
-      const Eigen::Quaterniond q(e.T_W_C.linear());
-      const Eigen::Vector3d t = e.T_W_C.translation();
-      out += fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", t.x(), t.y(), t.z(), q.x(), q.y(),
-                         q.z(), q.w());
-      for (int r = 0; r < 6; ++r) {
-        for (int c = 0; c < 6; ++c) out += fmt::format(",{:.17g}", e.covariance(r, c));
-      }
-    } else {
-      for (int n = 0; n < 7 + 36; ++n) out += ",nan";
-    }
-    out += fmt::format(",{},{}\n", e.valid ? 1 : 0, to_string(e.status));
-  }
-  return out;
-}
-
 Trajectory valid_trajectory(const std::vector<CameraEstimate>& estimates) {
   Trajectory out;
   for (const CameraEstimate& e : estimates) {

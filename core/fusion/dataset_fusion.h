@@ -2,13 +2,11 @@
 /// A dataset directory through the fusion, as `camstick fuse` runs it: the controllers'
 /// pose stream with the calibration's hand-eye transforms, through one causal filter or
 /// the RTS smoother, answered at every tracking stamp (the fused camera trajectory) and
-/// at every image stamp (the ground truth per image), and the file formats of the result:
-///   groundtruth_per_image.csv: timestamp_s,image,tx,ty,tz,qx,qy,qz,qw (T_W_C, m, TUM
-///   quaternion order), c00..c55 (6x6 covariance of the body-frame [rho; phi], row-major,
-///   m^2 and rad^2), valid (1/0), status. Invalid rows carry nan: no pose is made up.
+/// at every image stamp (the ground truth per image, written as groundtruth_csv.h says).
 #include <string>
 #include <vector>
 
+#include "core/fusion/groundtruth_csv.h"
 #include "core/fusion/rts_smoother.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset.h"
@@ -31,9 +29,6 @@ struct DatasetFusion {
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
                            const std::string& filter_name, bool smooth,
                            const std::string& calibration_name = "calibration");
-
-/// The CSV text of the per-image ground truth (header and one row per image).
-std::string format_groundtruth_csv(const std::vector<ImageStamp>& images, const std::vector<CameraEstimate>& estimates);
 
 /// The valid estimates as a trajectory (for a TUM file).
 Trajectory valid_trajectory(const std::vector<CameraEstimate>& estimates);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/fusion/groundtruth_csv.h"
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
@@ -168,35 +169,8 @@ Trajectory ground_truth_at_images(const Dataset& dataset, std::string& source) {
   const auto fused = dataset.directory / "fused/groundtruth_per_image.csv";
   if (std::filesystem::exists(fused)) {
     Trajectory out;
-    std::vector<std::string> header;
-    for (const io::TextLine& line : io::split_lines(io::read_file(fused))) {
-      const std::string text = io::trim(line.text);
-      if (text.empty() || text[0] == '#') continue;
-      const auto fields = split_csv(text);
-      if (header.empty()) {
-        header = fields;
-        continue;
-      }
-      const auto column = [&](const std::string& name) -> const std::string& {
-        for (size_t i = 0; i < header.size(); ++i) {
-          if (header[i] == name && i < fields.size()) return fields[i];
-        }
-        throw InputError(fmt::format("{}:{}: no column '{}' (expected the header of camstick fuse)", fused.string(),
-                                     line.number, name));
-      };
-      if (column("valid") != "1") continue;
-      double v[8];
-      const char* names[8] = {"timestamp_s", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
-      for (int i = 0; i < 8; ++i) {
-        const auto value = io::parse_number(column(names[i]));
-        if (!value || !std::isfinite(*value)) {
-          throw InputError(fmt::format("{}:{}: column {} is '{}' (expected a finite number in a valid row)",
-                                       fused.string(), line.number, names[i], column(names[i])));
-        }
-        v[i] = *value;
-      }
-      const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-      out.push_back({v[0], se3::from_tq(Eigen::Vector3d(v[1], v[2], v[3]), q.normalized())});
+    for (const fusion::GroundTruthRow& row : fusion::parse_groundtruth_csv(io::read_file(fused), fused.string())) {
+      if (row.valid) out.push_back({row.t_s, row.T_W_C});
     }
     source = "the valid rows of " + fused.string() + " (camstick fuse)";
     return out;

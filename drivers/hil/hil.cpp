@@ -23,6 +23,7 @@
 
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
+#include "core/fusion/groundtruth_csv.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/geometry/pose_ops.h"
@@ -141,34 +142,6 @@ struct Recorded {
   std::int64_t stamp_ns;
   Pose T_W_C;
 };
-
-/// One row of groundtruth_per_image.csv.
-struct CsvRow {
-  bool valid = false;
-  Pose T_W_C = Pose::Identity();
-};
-
-std::vector<CsvRow> parse_groundtruth_csv(const std::string& text) {
-  std::vector<CsvRow> rows;
-  std::stringstream in(text);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> f = split(line, ',');
-    CsvRow row;
-    if (f.size() < 47) throw std::runtime_error("groundtruth_per_image.csv: short row '" + line + "'");
-    row.valid = f[f.size() - 2] == "1";
-    if (row.valid) {
-      const Eigen::Quaterniond q(std::stod(f[8]), std::stod(f[5]), std::stod(f[6]), std::stod(f[7]));
-      row.T_W_C = Pose::Identity();
-      row.T_W_C.linear() = q.normalized().toRotationMatrix();
-      row.T_W_C.translation() = Eigen::Vector3d(std::stod(f[2]), std::stod(f[3]), std::stod(f[4]));
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::string own_executable() {
   std::vector<char> buffer(4096);
@@ -522,7 +495,8 @@ HilReport run_hil(const HilOptions& options) {
   };
   compare(live);
   compare(from_file);
-  const std::vector<CsvRow> rows = parse_groundtruth_csv(read_text(node_out / "groundtruth_per_image.csv"));
+  const auto csv = node_out / "groundtruth_per_image.csv";
+  const std::vector<fusion::GroundTruthRow> rows = fusion::parse_groundtruth_csv(read_text(csv), csv.string());
   double sum_t = 0, sum_r = 0;
   long n_truth = 0;
   for (size_t k = 0; k < rows.size() && k < offline_images.size(); ++k) {
