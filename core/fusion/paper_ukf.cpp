@@ -5,21 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/fusion/ukf_state.h"
 #include "core/geometry/so3.h"
 
 namespace camstick::fusion {
 namespace {
-
-/// The unit quaternion with vector part v and real part sqrt(1 - |v|^2); a vector
-/// longer than 1 (possible after an update) is scaled back onto the unit sphere.
-Eigen::Quaterniond quaternion_of(const Eigen::Vector3d& v) {
-  const double n2 = v.squaredNorm();
-  if (n2 >= 1.0) {
-    const Eigen::Vector3d u = v / std::sqrt(n2);
-    return Eigen::Quaterniond(0.0, u.x(), u.y(), u.z());
-  }
-  return Eigen::Quaterniond(std::sqrt(1.0 - n2), v.x(), v.y(), v.z());
-}
 
 /// exp of a rotation vector as a quaternion. Below 1e-2 rad (every step at tracking
 /// rates) the series to theta^6 is exact in double precision (next term < 1e-22).
@@ -35,12 +25,6 @@ Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
     s = std::sin(0.5 * theta) / theta;
   }
   return Eigen::Quaterniond(c, s * phi.x(), s * phi.y(), s * phi.z());
-}
-
-/// Recovers the real part: the vector part back inside the unit ball.
-void recover_real_part(Eigen::Ref<Eigen::Vector3d> v) {
-  const double n2 = v.squaredNorm();
-  if (n2 > 1.0) v /= std::sqrt(n2);
 }
 
 }  // namespace
@@ -78,7 +62,7 @@ PaperUkf::Vector15 PaperUkf::motion(const Vector15& x, double dt) {
   y.segment<3>(0) = p + v * dt + 0.5 * dt * dt * a;
   y.segment<3>(6) = v + a * dt;
   // av is in W, so the increment multiplies from the left: q_W_C' = exp(av dt) q_W_C.
-  Eigen::Quaterniond q = quaternion_exp(av * dt) * quaternion_of(x.segment<3>(3));
+  Eigen::Quaterniond q = quaternion_exp(av * dt) * quaternion_of_vector_part(x.segment<3>(3));
   q.normalize();
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   y.segment<3>(3) = q.vec();
@@ -161,19 +145,7 @@ CameraEstimate PaperUkf::estimate(double t_s) const {
     diverged.t_s = t_s;
     return diverged;  // not valid: nothing to report
   }
-  const Eigen::Quaterniond q = quaternion_of(copy.x_.segment<3>(3));
-  CameraEstimate e;
-  e.t_s = t_s;
-  e.T_W_C.linear() = q.toRotationMatrix();
-  e.T_W_C.translation() = copy.x_.head<3>();
-  // Back to body-frame [rho; phi]: rho = R^T dp, phi = 2 (w I + hat(v))^-1 dv.
-  Matrix6d J = Matrix6d::Zero();
-  J.topLeftCorner<3, 3>() = e.T_W_C.linear().transpose();
-  J.bottomRightCorner<3, 3>() = 2.0 * (q.w() * Eigen::Matrix3d::Identity() + so3::hat(q.vec())).inverse();
-  e.covariance = J * copy.P_.topLeftCorner<6, 6>() * J.transpose();
-  e.valid = true;
-  e.status = CameraEstimate::Status::kValid;
-  return e;
+  return estimate_from_vector_part_state(t_s, copy.x_.head<3>(), copy.x_.segment<3>(3), copy.P_.topLeftCorner<6, 6>());
 }
 
 }  // namespace camstick::fusion

@@ -6,26 +6,10 @@
 #include <set>
 #include <stdexcept>
 
-#include "core/geometry/so3.h"
+#include "core/fusion/ukf_state.h"
 
 namespace camstick::fusion {
 namespace {
-
-/// The unit quaternion with vector part v (real part >= 0), v scaled back onto the unit
-/// sphere when an update pushed it outside (as paper-ukf does).
-Eigen::Quaterniond quaternion_of(const Eigen::Vector3d& v) {
-  const double n2 = v.squaredNorm();
-  if (n2 >= 1.0) {
-    const Eigen::Vector3d u = v / std::sqrt(n2);
-    return Eigen::Quaterniond(0.0, u.x(), u.y(), u.z());
-  }
-  return Eigen::Quaterniond(std::sqrt(1.0 - n2), v.x(), v.y(), v.z());
-}
-
-void recover_real_part(Eigen::Ref<Eigen::Vector3d> v) {
-  const double n2 = v.squaredNorm();
-  if (n2 > 1.0) v /= std::sqrt(n2);
-}
 
 /// The unscented correction of a measurement that stacks M / 6 observations of the
 /// first six state components, robot_localization's way: Pzz and Pxz from the given
@@ -147,19 +131,7 @@ CameraEstimate RlUkf::estimate(double t_s) const {
     diverged.t_s = t_s;
     return diverged;
   }
-  const Eigen::Quaterniond q = quaternion_of(copy.x_.segment<3>(3));
-  CameraEstimate e;
-  e.t_s = t_s;
-  e.T_W_C.linear() = q.toRotationMatrix();
-  e.T_W_C.translation() = copy.x_.head<3>();
-  // Back to body-frame [rho; phi]: rho = R^T dp, phi = 2 (w I + hat(v))^-1 dv.
-  Matrix6d J = Matrix6d::Zero();
-  J.topLeftCorner<3, 3>() = e.T_W_C.linear().transpose();
-  J.bottomRightCorner<3, 3>() = 2.0 * (q.w() * Eigen::Matrix3d::Identity() + so3::hat(q.vec())).inverse();
-  e.covariance = J * copy.P_.topLeftCorner<6, 6>() * J.transpose();
-  e.valid = true;
-  e.status = CameraEstimate::Status::kValid;
-  return e;
+  return estimate_from_vector_part_state(t_s, copy.x_.head<3>(), copy.x_.segment<3>(3), copy.P_.topLeftCorner<6, 6>());
 }
 
 }  // namespace camstick::fusion
