@@ -4,13 +4,22 @@
 // the master going away.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <sensor_msgs/Image.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "core/fusion/camera_measurement.h"
+#include "core/fusion/dataset_fusion.h"
+#include "core/fusion/groundtruth_csv.h"
+#include "core/geometry/pose_ops.h"
+#include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
 #include "drivers/hil/hil.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/process.h"
@@ -75,6 +84,84 @@ TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
   EXPECT_LT(r.recovery_after_s, 0.5);
   EXPECT_EQ(r.outage_images_invalid, r.outage_images);
   EXPECT_TRUE(r.passed) << r.markdown("test", "");
+}
+
+// The other input kinds, as a driver other than vive_ros publishes them: each controller
+// as geometry_msgs/PoseWithCovarianceStamped on a topic of its own (with the covariance the
+// offline fusion assumes, in ROS's convention), the camera as sensor_msgs/Image. The
+// node's answers at the images equal `camstick fuse` on the same samples (1e-9 m / rad:
+// the same core in the same order; the message doubles round to ~1e-16).
+TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicEqualOfflineFusion) {
+  TempDir tmp;
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  scenario.durations_s[0] = 3.0;
+  const sim::SimulatedDataset simulated = sim::simulate(scenario, 1);
+  const Dataset& d = simulated.measured;
+  CalibrationFile calibration;
+  calibration.T_H1_C = simulated.T_H1_C;
+  calibration.T_H2_C = simulated.T_H2_C;
+  io::write_calibration(tmp.path() / "handeye.yaml", calibration);
+  const fusion::FusionOptions defaults;
+  const fusion::DatasetFusion offline = fusion::fuse_dataset(d, calibration, defaults, "eskf", false);
+
+  const std::int64_t origin_ns = 1000LL * 1000000000LL;
+  const pid_t node = start_node(tmp.path(),
+                                "input: pose_with_covariance\n"
+                                "controller_topics: [/camstick_test/c1/pose, /camstick_test/c2/pose]\n"
+                                "camera_topic: /camstick_test/image_raw\ncamera_type: image\n"
+                                "calibration: " + (tmp.path() / "handeye.yaml").string() + "\n"
+                                "time_origin_s: 1000\npublish_tf: false\n"
+                                "output_topic: /camstick_test/camera_pose\n"
+                                "diagnostics_topic: /camstick_test/pose_topics_diagnostics\n"
+                                "out_dir: " + (tmp.path() / "out").string() + "\n",
+                                shared_master_environment());
+  ros::NodeHandle nh;
+  std::array<ros::Publisher, 2> pose = {nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/camstick_test/c1/pose", 4000),
+                                        nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/camstick_test/c2/pose", 4000)};
+  ros::Publisher image = nh.advertise<sensor_msgs::Image>("/camstick_test/image_raw", 1000);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while ((pose[0].getNumSubscribers() == 0 || pose[1].getNumSubscribers() == 0 || image.getNumSubscribers() == 0) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GT(image.getNumSubscribers(), 0u) << slurp(tmp.path() / "stderr");
+  const Matrix6d covariance = fusion::controller_covariance(defaults.controller_noise);
+  size_t next_image = 0;
+  const auto publish_image = [&] {
+    sensor_msgs::Image msg;
+    msg.header.stamp = stamp_at(d.images[next_image].t_s, origin_ns);
+    msg.height = 2;
+    msg.width = 2;
+    msg.encoding = "mono8";
+    msg.step = 2;
+    msg.data.assign(4, 128);
+    image.publish(msg);
+    ++next_image;
+  };
+  for (const PoseSample& sample : d.pose_stream()) {
+    // Each image goes out at its time: after every sample stamped before it.
+    while (next_image < d.images.size() && d.images[next_image].t_s <= sample.t_s) publish_image();
+    pose[sample.device - 1].publish(pose_with_covariance_msg(sample.T_W_H, covariance, sample.t_s, origin_ns, "world"));
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  while (next_image < d.images.size()) publish_image();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // delivery (a margin, not a measurement)
+  ASSERT_EQ(stop_process(node), 0) << slurp(tmp.path() / "stderr");
+
+  const auto csv = tmp.path() / "out" / "groundtruth_per_image.csv";
+  const std::vector<fusion::GroundTruthRow> rows = fusion::parse_groundtruth_csv(io::read_file(csv), csv.string());
+  ASSERT_EQ(rows.size(), d.images.size());
+  long valid = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(rows[k].t_s, d.images[k].t_s, 1e-9) << k;
+    ASSERT_EQ(rows[k].valid, offline.at_images[k].valid) << k;
+    if (!rows[k].valid) continue;
+    ++valid;
+    const PoseError e = pose_error(rows[k].T_W_C, offline.at_images[k].T_W_C);
+    EXPECT_LE(e.translation_m, 1e-9) << k;
+    EXPECT_LE(e.rotation_rad, 1e-9) << k;
+  }
+  EXPECT_GT(valid, static_cast<long>(d.images.size()) * 9 / 10);
 }
 
 TEST(RosNode, WithoutCalibrationSaysSoInOneLineAndInDiagnostics) {
