@@ -1,14 +1,21 @@
 // `camstick import` / `camstick export` on rosbags, run as users run them: a bag without
 // the expected topics exits 2 with one line listing what it has; export then import gives
-// the dataset back.
+// the dataset back; a bag recorded as vive_ros publishes evaluates like the dataset it
+// came from.
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <sstream>
 
+#include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
+#include "drivers/ros1/conversions.h"
 #include "core/io/dataset.h"
 #include "drivers/ros1/process.h"
 #include "sim/scenario.h"
@@ -64,6 +71,55 @@ TEST(BagCli, ExportThenImportGivesTheDatasetBack) {
     EXPECT_LT((a.controller_2[k].pose.matrix() - b.controller_2[k].pose.matrix()).cwiseAbs().maxCoeff(), 1e-9);
   }
   EXPECT_EQ(a.images.size(), b.images.size());
+}
+
+// A recording as a ROS workstation makes it (`rosbag record /tf /camera/camera_info` with
+// vive_ros: one TFMessage per controller sample at wall-clock stamps near 1.7e9 s, no
+// camstick metadata): import, then evaluate, gives the numbers evaluate gives on the
+// simulated dataset the samples came from (same samples, times shifted by the whole-second
+// origin, stamps exact to the ns: the rigidity and camera agreement agree to 1e-6 mm).
+TEST(BagCli, EvaluateRunsOnABagRecordedAsViveRosPublishes) {
+  TempDir tmp;
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  scenario.durations_s[0] = 6.0;
+  const sim::SimulatedDataset simulated = sim::simulate(scenario, 1);
+  sim::write_dataset(simulated, scenario, tmp.path() / "sim");
+  const std::int64_t origin_ns = 1700000000LL * 1000000000LL;
+  {
+    rosbag::Bag bag(( tmp.path() / "recording.bag").string(), rosbag::bagmode::Write);
+    for (const PoseSample& sample : simulated.measured.pose_stream()) {
+      tf2_msgs::TFMessage tf;
+      tf.transforms.push_back(transform_stamped_msg(sample.T_W_H, sample.t_s, origin_ns, "world",
+                                                    sample.device == 1 ? "controller_1" : "controller_2"));
+      bag.write("/tf", stamp_at(sample.t_s, origin_ns), tf);
+    }
+    for (const ImageStamp& image : simulated.measured.images) {
+      sensor_msgs::CameraInfo info;
+      info.header.stamp = stamp_at(image.t_s, origin_ns);
+      bag.write("/camera/camera_info", info.header.stamp, info);
+    }
+  }
+  std::string err;
+  ASSERT_EQ(run({"import", (tmp.path() / "recording.bag").string(), "--out", (tmp.path() / "ds").string()}, tmp.path(),
+                &err), 0) << err;
+  const std::string calibration = (tmp.path() / "sim/truth/handeye.yaml").string();
+  for (const char* name : {"sim", "ds"}) {
+    ASSERT_EQ(run({"evaluate", (tmp.path() / name).string(), "--calib", calibration, "--no-figures"}, tmp.path(), &err),
+              0) << name << ": " << err;
+  }
+  const auto json = [&](const char* name) {
+    return nlohmann::json::parse(io::read_file(tmp.path() / name / "evaluation" / "evaluation.json"));
+  };
+  const nlohmann::json a = json("sim"), b = json("ds");
+  for (const char* key : {"mean_mm", "std_mm", "max_dev_mm"}) {
+    EXPECT_NEAR(a.at("rigidity").at("distance").at(key).get<double>(),
+                b.at("rigidity").at("distance").at(key).get<double>(), 1e-6) << key;
+  }
+  EXPECT_NEAR(a.at("camera_agreement").at("translation").at("mean_mm").get<double>(),
+              b.at("camera_agreement").at("translation").at("mean_mm").get<double>(), 1e-6);
+  EXPECT_GT(b.at("rigidity").at("distance").at("std_mm").get<double>(), 0.0);
+  EXPECT_TRUE(a.contains("truth"));   // the simulated dataset carries its truth
+  EXPECT_FALSE(b.contains("truth"));  // a recording has none
 }
 
 }  // namespace
