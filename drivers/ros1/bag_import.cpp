@@ -20,6 +20,7 @@
 #include "core/io/output_set.h"
 #include "core/io/yaml_map.h"
 #include "drivers/ros1/bag.h"
+#include "drivers/ros1/bag_structure.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
 
@@ -41,16 +42,11 @@ std::string list_topics(const std::map<std::string, std::string>& topics) {
   return out.empty() ? "no topics" : out;
 }
 
-}  // namespace
-
-Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, BagImportSummary& summary,
-                 const std::filesystem::path& png_directory) {
+Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& topics, BagImportSummary& summary,
+                          const std::filesystem::path& png_directory) {
+  check_bag_structure(path);  // before librosbag trusts the file's lengths
   rosbag::Bag bag;
-  try {
-    bag.open(path.string(), rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw InputError(fmt::format("{}: cannot read as a rosbag ({})", path.string(), e.what()));
-  }
+  bag.open(path.string(), rosbag::bagmode::Read);
   std::map<std::string, std::string> types;  // topic -> message type
   {
     rosbag::View all(bag);
@@ -106,6 +102,7 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
       }
       if (topic == kDatasetTopic) {
         const auto text = m.instantiate<std_msgs::String>();
+        if (!text) throw InputError(fmt::format("{}: {} is not a std_msgs/String message", path.string(), kDatasetTopic));
         io::YamlMap carried = io::YamlMap::parse(text->data, path.string() + " (" + kDatasetTopic + ")");
         carried_origin = carried.integer("time_origin_ns", 0);
         carried_yaml = carried.string("dataset_yaml");
@@ -208,6 +205,20 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
     d.metadata.provenance = {{"bag", path.string()}, {"controllers", source}, {"camera_topic", camera}};
   }
   return d;
+}
+
+}  // namespace
+
+Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, BagImportSummary& summary,
+                 const std::filesystem::path& png_directory) {
+  // librosbag reports a damaged file (bad header, chunk, index) as rosbag::BagException and
+  // a message that does not deserialise as ros::serialization::StreamOverrunException,
+  // both ros::Exception, at open or at any later read: all of it is bad input.
+  try {
+    return read_bag_messages(path, topics, summary, png_directory);
+  } catch (const ros::Exception& e) {
+    throw InputError(fmt::format("{}: cannot read as a rosbag ({})", path.string(), e.what()));
+  }
 }
 
 BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,

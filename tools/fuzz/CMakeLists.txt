@@ -1,7 +1,8 @@
 # The libFuzzer harnesses of the file readers (tests/fuzz/*_fuzz.cpp), a build of its own:
 # clang++-14 with -fsanitize=fuzzer,address over the reader sources only (core/io,
-# core/geometry, core/camera and the scenario loader of sim/), as static libraries so
-# that a harness pulls in just the objects it needs. Driven by tools/fuzz/run.sh.
+# core/geometry, core/camera, the scenario loader of sim/, the recording formats of
+# drivers/formats and the rosbag importer of drivers/ros1), as static libraries so that a
+# harness pulls in just the objects it needs. Driven by tools/fuzz/run.sh.
 cmake_minimum_required(VERSION 3.22)
 project(camstick_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -15,19 +16,25 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # The scenario reader validates the `world:` section and the `lighthouse` noise profile
 # (sim/world, sim/lighthouse, sim/imu): those need Ceres and Bullet too.
 find_package(Ceres 2.1 REQUIRED)
 find_package(Bullet REQUIRED)
+find_package(ZLIB REQUIRED)
+# catkin runs Python with catkin_pkg: Debian's python3, not a pyenv shim; no catkin tests.
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian's python3 for catkin")
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian's python3 for ament (rosbag_storage)")
+set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "catkin's own test targets are not wanted here" FORCE)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag geometry_msgs sensor_msgs std_msgs tf2_msgs)
 
 set(SANITIZE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
 file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/core/io/*.cpp ${SOURCE_ROOT}/core/geometry/*.cpp
   ${SOURCE_ROOT}/core/camera/*.cpp ${SOURCE_ROOT}/sim/world/*.cpp ${SOURCE_ROOT}/sim/lighthouse/*.cpp
   ${SOURCE_ROOT}/sim/imu/*.cpp ${SOURCE_ROOT}/core/fusion/*.cpp ${SOURCE_ROOT}/core/stream/*.cpp
-  ${SOURCE_ROOT}/core/system/*.cpp)
+  ${SOURCE_ROOT}/core/system/*.cpp ${SOURCE_ROOT}/drivers/formats/*.cpp)
 # version.cpp needs the generated commit header of the main build: a fixed one here.
 file(WRITE ${CMAKE_BINARY_DIR}/generated/camstick_commit.h "#pragma once\n#define CAMSTICK_GIT_COMMIT \"fuzz\"\n")
 add_library(fuzz_readers STATIC ${READER_SOURCES} ${SOURCE_ROOT}/core/version.cpp
@@ -39,12 +46,24 @@ target_include_directories(fuzz_readers SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(fuzz_readers PUBLIC CAMSTICK_VERSION="fuzz")
 target_compile_options(fuzz_readers PUBLIC ${SANITIZE})
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt ${OpenCV_LIBS}
-  nlohmann_json::nlohmann_json OpenSSL::Crypto Ceres::ceres ${BULLET_LIBRARIES})
+  nlohmann_json::nlohmann_json OpenSSL::Crypto Ceres::ceres ${BULLET_LIBRARIES} ZLIB::ZLIB)
+
+# The rosbag importer: C++17, as in the main build (ROS 1 headers are not C++20).
+add_library(fuzz_rosbag STATIC ${SOURCE_ROOT}/drivers/ros1/bag_import.cpp ${SOURCE_ROOT}/drivers/ros1/conversions.cpp
+  ${SOURCE_ROOT}/drivers/ros1/image_conversion.cpp ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp
+  ${SOURCE_ROOT}/drivers/ros1/bag_structure.cpp)
+set_target_properties(fuzz_rosbag PROPERTIES CXX_STANDARD 17)
+target_include_directories(fuzz_rosbag SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(fuzz_rosbag PUBLIC fuzz_readers ${catkin_LIBRARIES})
 
 file(GLOB HARNESSES CONFIGURE_DEPENDS ${SOURCE_ROOT}/tests/fuzz/*_fuzz.cpp)
 foreach(harness ${HARNESSES})
   get_filename_component(name ${harness} NAME_WE)
   add_executable(${name} ${harness})
-  target_link_libraries(${name} PRIVATE fuzz_readers)
+  if(name STREQUAL "rosbag_fuzz")
+    target_link_libraries(${name} PRIVATE fuzz_rosbag)
+  else()
+    target_link_libraries(${name} PRIVATE fuzz_readers)
+  endif()
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()

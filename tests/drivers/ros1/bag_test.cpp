@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
 #include "drivers/ros1/conversions.h"
 #include "sim/scenario.h"
@@ -189,7 +190,37 @@ TEST(RosBag, NotABagIsAnInputError) {
   TempDir tmp;
   std::ofstream(tmp.path() / "text.bag") << "not a bag\n";
   BagImportSummary summary;
-  EXPECT_THROW(read_bag(tmp.path() / "text.bag", BagTopics{}, summary), InputError);
+  try {
+    read_bag(tmp.path() / "text.bag", BagTopics{}, summary);
+    FAIL() << "a text file read as a bag";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("text.bag: not a rosbag 2.0 file"), std::string::npos) << e.what();
+  }
+}
+
+// A damaged length (the fuzzer's finding: librosbag allocated 2.3 GB for it) and a bag
+// cut short are refused by the structure check with the byte of the damaged record.
+TEST(RosBag, DamagedLengthsAreRefusedBeforeLibrosbagReadsThem) {
+  TempDir tmp;
+  const auto seed = std::filesystem::path(CAMSTICK_SOURCE_DIR) / "tests/fuzz/corpus/rosbag/two_controllers.bag";
+  const std::string good = io::read_file(seed);
+  BagImportSummary summary;
+  EXPECT_EQ(read_bag(seed, BagTopics{}, summary).controller_1.size(), 2u);
+  // The first record's header length (bytes 13..16) made huge.
+  std::string huge = good;
+  huge[16] = '\x7f';
+  io::write_file_atomically(tmp.path() / "huge.bag", huge);
+  // The file cut in the middle of its last record.
+  io::write_file_atomically(tmp.path() / "cut.bag", good.substr(0, good.size() - 10));
+  for (const char* name : {"huge.bag", "cut.bag"}) {
+    try {
+      read_bag(tmp.path() / name, BagTopics{}, summary);
+      FAIL() << name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(name) + ": byte "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("the file is damaged"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
