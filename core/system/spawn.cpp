@@ -7,8 +7,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 #include "core/system/interrupt.h"
 
@@ -16,6 +19,13 @@ extern char** environ;  // NOLINT: POSIX
 
 namespace camstick::system {
 namespace {
+
+SpawnResult result_of(int status) {
+  SpawnResult result;
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) result.term_signal = WTERMSIG(status);
+  return result;
+}
 
 class SpawnFileActions {
  public:
@@ -125,10 +135,43 @@ SpawnResult wait_process(int pid, const SpawnOptions& options) {
     ::usleep(20000);
   }
   if (terminated) throw Interrupted(stop_signal());
-  SpawnResult result;
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.term_signal = WTERMSIG(status);
-  return result;
+  return result_of(status);
+}
+
+std::optional<SpawnResult> wait_process_for(int pid, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    int status = 0;
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) return result_of(status);
+    if (r < 0 && errno != EINTR) throw std::runtime_error("waitpid: " + std::string(std::strerror(errno)));
+    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+SpawnResult stop_process_group(int pid, int signal, double grace_s) {
+  ::kill(-pid, signal);
+  if (const auto result = wait_process_for(pid, grace_s)) return *result;
+  ::kill(-pid, SIGKILL);
+  if (const auto result = wait_process_for(pid, 5.0)) return *result;
+  throw std::runtime_error("process " + std::to_string(pid) + " survived SIGKILL for 5 s");
+}
+
+std::filesystem::path find_program(const std::string& name) {
+  if (name.find('/') != std::string::npos) return std::filesystem::absolute(name);
+  const char* path = std::getenv("PATH");
+  const std::string directories = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  size_t start = 0;
+  for (;;) {
+    const size_t colon = directories.find(':', start);
+    const std::string directory = directories.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+    const std::filesystem::path candidate = std::filesystem::absolute(directory.empty() ? "." : directory) / name;
+    if (::access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return candidate;
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  throw std::runtime_error("cannot find the program '" + name + "' in PATH (" + directories + ")");
 }
 
 SpawnResult run_process(const std::filesystem::path& program, const std::vector<std::string>& arguments,

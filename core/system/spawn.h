@@ -39,6 +39,18 @@ int start_process(const std::filesystem::path& program, const std::vector<std::s
 /// Waits for `pid` started by start_process(); see SpawnOptions::stop_on_interrupt.
 SpawnResult wait_process(int pid, const SpawnOptions& options = {});
 
+/// Waits at most timeout_s (s, 0: just looks) for `pid` started by start_process(); the
+/// result when it ended, nullopt while it still runs. Does not look at the stop flag.
+std::optional<SpawnResult> wait_process_for(int pid, double timeout_s);
+
+/// Sends `signal` to the child's process group (start_process with own_process_group),
+/// waits up to grace_s (s) and then kills the group (SIGKILL); the child's result.
+SpawnResult stop_process_group(int pid, int signal, double grace_s);
+
+/// The absolute path of `name` found in PATH as a shell would find it (a name with a '/'
+/// is returned as it is, made absolute); std::runtime_error when there is none.
+std::filesystem::path find_program(const std::string& name);
+
 /// start_process() then wait_process().
 SpawnResult run_process(const std::filesystem::path& program, const std::vector<std::string>& arguments,
                         const SpawnOptions& options = {});

@@ -1,12 +1,9 @@
 #include "drivers/ros1/process.h"
 
 #include <arpa/inet.h>
-#include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,69 +15,33 @@
 #include <stdexcept>
 #include <thread>
 
-extern char** environ;
+#include "core/system/spawn.h"
 
 namespace camstick::drivers {
 
 pid_t spawn_process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env,
                     const std::filesystem::path& stdout_file, const std::filesystem::path& stderr_file) {
-  std::map<std::string, std::string> merged;
-  for (char** e = environ; *e; ++e) {
-    const std::string entry(*e);
-    const size_t eq = entry.find('=');
-    if (eq != std::string::npos) merged[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
-  for (const auto& [k, v] : env) merged[k] = v;
-  std::vector<std::string> env_strings;
-  for (const auto& [k, v] : merged) env_strings.push_back(k + "=" + v);
-  std::vector<char*> envp, args;
-  for (std::string& s : env_strings) envp.push_back(s.data());
-  envp.push_back(nullptr);
-  std::vector<std::string> argv_copy = argv;
-  for (std::string& s : argv_copy) args.push_back(s.data());
-  args.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!stdout_file.empty()) {
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  }
-  if (!stderr_file.empty()) {
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  }
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attributes, 0);
-  pid_t pid = -1;
-  const int error = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  if (error != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(error));
-  return pid;
+  if (argv.empty()) throw std::invalid_argument("spawn_process: no program");
+  system::SpawnOptions options;
+  if (!stdout_file.empty()) options.stdout_file = stdout_file;
+  if (!stderr_file.empty()) options.stderr_file = stderr_file;
+  options.own_process_group = true;  // stopped with its children (roscore: rosmaster, rosout)
+  for (const auto& [name, value] : env) options.environment.push_back(name + "=" + value);
+  return system::start_process(system::find_program(argv[0]), {argv.begin() + 1, argv.end()}, options);
 }
+
+namespace {
+
+int status_of(const system::SpawnResult& r) { return r.term_signal != 0 ? 128 + r.term_signal : r.exit_code; }
+
+}  // namespace
 
 int wait_process(pid_t pid, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  for (;;) {
-    int status = 0;
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (r < 0 && errno != EINTR) return -2;
-    if (std::chrono::steady_clock::now() >= deadline) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  const auto result = system::wait_process_for(pid, timeout_s);
+  return result ? status_of(*result) : -1;
 }
 
-int stop_process(pid_t pid, double grace_s) {
-  ::kill(-pid, SIGINT);
-  int status = wait_process(pid, grace_s);
-  if (status == -1) {
-    ::kill(-pid, SIGKILL);
-    status = wait_process(pid, 5.0);
-  }
-  return status;
-}
+int stop_process(pid_t pid, double grace_s) { return status_of(system::stop_process_group(pid, SIGINT, grace_s)); }
 
 int free_tcp_port() {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);

@@ -1,8 +1,8 @@
 #pragma once
-/// Child processes for the ROS tooling (roscore, the node under test, the plot script),
-/// always spawned from an argument vector (posix_spawnp; never a shell string), each in
-/// a process group of its own so that it and its children (roscore starts rosmaster and
-/// rosout) are stopped together by its id. Plain C++.
+/// Child processes for the ROS tooling (roscore, the node under test), through
+/// core/system/spawn.h: an argument vector (never a shell string), each child in a process
+/// group of its own so that it and its children (roscore starts rosmaster and rosout) are
+/// stopped together by its id; and a roscore of our own on a free port. Plain C++.
 #include <sys/types.h>
 
 #include <filesystem>
@@ -12,7 +12,7 @@
 
 namespace camstick::drivers {
 
-/// Spawns argv[0] (searched in PATH) with the parent's environment changed by `env`
+/// Spawns argv[0] (found in PATH, system::find_program) with the parent's environment changed by `env`
 /// (NAME -> value); stdout and stderr go to the given files (empty: inherited).
 pid_t spawn_process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env,
                     const std::filesystem::path& stdout_file = {}, const std::filesystem::path& stderr_file = {});

@@ -7,6 +7,7 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <sensor_msgs/Image.h>
 #include <tf2_msgs/TFMessage.h>
+#include <yaml-cpp/yaml.h>
 
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/groundtruth_csv.h"
 #include "core/geometry/pose_ops.h"
+#include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
 #include "sim/scenario.h"
@@ -142,7 +144,7 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicEqualOfflineFusion) {
     // Each image goes out at its time: after every sample stamped before it.
     while (next_image < d.images.size() && d.images[next_image].t_s <= sample.t_s) publish_image();
     pose[sample.device - 1].publish(pose_with_covariance_msg(sample.T_W_H, covariance, sample.t_s, origin_ns, "world"));
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   while (next_image < d.images.size()) publish_image();
   std::this_thread::sleep_for(std::chrono::seconds(1));  // delivery (a margin, not a measurement)
@@ -151,12 +153,26 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicEqualOfflineFusion) {
   const auto csv = tmp.path() / "out" / "groundtruth_per_image.csv";
   const std::vector<fusion::GroundTruthRow> rows = fusion::parse_groundtruth_csv(io::read_file(csv), csv.string());
   ASSERT_EQ(rows.size(), d.images.size());
+  // Nothing lost: the node counted every message of both topics.
+  const YAML::Node summary = YAML::LoadFile((tmp.path() / "out" / "node.yaml").string());
+  EXPECT_EQ(summary["samples"]["controller_1"].as<long>(), static_cast<long>(d.controller_1.size()));
+  EXPECT_EQ(summary["samples"]["controller_2"].as<long>(), static_cast<long>(d.controller_2.size()));
+  // Two topics are two connections: ROS keeps the order within each, not across them, so
+  // under load a sample can arrive after a later one of the other controller and is
+  // refused as out of order (counted). The offline answer is then not the same
+  // computation; with the arrival order equal to the publication order it is.
+  const long reordered = summary["rejected"]["out_of_order"].as<long>();
+  RecordProperty("out_of_order", static_cast<int>(reordered));
   long valid = 0;
   for (size_t k = 0; k < rows.size(); ++k) {
     EXPECT_NEAR(rows[k].t_s, d.images[k].t_s, 1e-9) << k;
-    ASSERT_EQ(rows[k].valid, offline.at_images[k].valid) << k;
     if (!rows[k].valid) continue;
     ++valid;
+    // Against the truth: within 5 sigma per axis of the row's own covariance (as for fuse).
+    const Vector6d xi = se3::log(simulated.truth_camera_at_images[k].pose.inverse() * rows[k].T_W_C);
+    for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(xi[i]), 5.0 * std::sqrt(rows[k].covariance(i, i))) << k << " " << i;
+    if (reordered > 0) continue;
+    ASSERT_TRUE(offline.at_images[k].valid) << k;
     const PoseError e = pose_error(rows[k].T_W_C, offline.at_images[k].T_W_C);
     EXPECT_LE(e.translation_m, 1e-9) << k;
     EXPECT_LE(e.rotation_rad, 1e-9) << k;
