@@ -542,14 +542,11 @@ HilReport run_hil(const HilOptions& options) {
   report.latency = summarize(latencies);
   io::write_file_atomically(out / "latency.csv", latency_csv);
   const std::vector<DiagnosticRecord> diag = diagnostics.records();
-  for (auto it = diag.rbegin(); it != diag.rend(); ++it) {
-    if (it->values.count("latency_p99_ms") && it->values.at("latency_p99_ms") != "0.000") {
-      report.node_latency.p50_ms = std::stod(it->values.at("latency_p50_ms"));
-      report.node_latency.p99_ms = std::stod(it->values.at("latency_p99_ms"));
-      report.node_latency.max_ms = std::stod(it->values.at("latency_max_since_start_ms"));
-      break;
-    }
-  }
+  // The node's own measure over the whole run (node.yaml): message stamp -> fused publish.
+  report.node_latency.count = summary["latency_ms"]["count"].as<long>();
+  report.node_latency.p50_ms = summary["latency_ms"]["p50"].as<double>();
+  report.node_latency.p99_ms = summary["latency_ms"]["p99"].as<double>();
+  report.node_latency.max_ms = summary["latency_ms"]["max"].as<double>();
 
   if (options.outage) {
     std::set<std::int64_t> stamps_in_a;
@@ -649,7 +646,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| images compared, max difference (m / rad) | {}, {:.3g} / {:.3g} |\n"
       "| error against truth at the images, mean / max | {:.3f} / {:.3f} mm, {:.4f} / {:.4f} deg |\n"
       "| latency publish -> fused received: p50 / p99 / max (n) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n"
-      "| latency in the node, stamp -> publish: p50 / p99 (last window) / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
+      "| latency in the node, message stamp -> fused publish: p50 / p99 / max (n, whole run) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n",
       verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text.empty() ? "none" : faults_text,
       played[0], played[1], node_received[0], node_received[1], dropped, rejected.empty() ? "none" : rejected,
       fused_published, fused_recorded, fused_reordered, images_played, images_answered, images_valid, offline_call,
@@ -657,7 +654,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       equality_images_mismatched_validity, equality_images_compared, equality_images_max_translation_m,
       equality_images_max_rotation_rad, truth_mean_translation_mm, truth_max_translation_mm, truth_mean_rotation_deg,
       truth_max_rotation_deg, latency.p50_ms, latency.p99_ms, latency.max_ms, latency.count, node_latency.p50_ms,
-      node_latency.p99_ms, node_latency.max_ms);
+      node_latency.p99_ms, node_latency.max_ms, node_latency.count);
   if (invalid_after_s >= 0 || recovery_after_s >= 0 || one_controller_window_expected > 0) {
     out += fmt::format(
         "| controller 2 gone: fused poses published / stamps | {} / {} |\n"
@@ -704,7 +701,8 @@ std::string HilReport::json(const std::string& command, const std::string& commi
   j["truth"] = {{"mean_translation_mm", truth_mean_translation_mm}, {"max_translation_mm", truth_max_translation_mm},
                 {"mean_rotation_deg", truth_mean_rotation_deg}, {"max_rotation_deg", truth_max_rotation_deg}};
   j["latency_ms"] = {{"p50", latency.p50_ms}, {"p99", latency.p99_ms}, {"max", latency.max_ms}, {"count", latency.count}};
-  j["node_latency_ms"] = {{"p50", node_latency.p50_ms}, {"p99", node_latency.p99_ms}, {"max", node_latency.max_ms}};
+  j["node_latency_ms"] = {{"p50", node_latency.p50_ms}, {"p99", node_latency.p99_ms}, {"max", node_latency.max_ms},
+                          {"count", node_latency.count}};
   j["outage"] = {{"one_controller_published", one_controller_window_published},
                  {"one_controller_stamps", one_controller_window_expected},
                  {"invalid_after_s", invalid_after_s},

@@ -61,7 +61,7 @@ struct HilReport {
   double truth_mean_translation_mm = 0, truth_max_translation_mm = 0;
   double truth_mean_rotation_deg = 0, truth_max_rotation_deg = 0;
   LatencySummary latency;       ///< input publish -> fused message received (recorder side)
-  LatencySummary node_latency;  ///< stamp -> publish, as the node measured it (last window)
+  LatencySummary node_latency;  ///< message stamp -> fused publish, as the node measured it (whole run)
   // Outage behaviour (when options.outage).
   long one_controller_window_published = 0, one_controller_window_expected = 0;
   double invalid_after_s = -1;  ///< wall s from the last sample before the outage to "invalid" in diagnostics

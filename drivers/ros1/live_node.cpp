@@ -24,6 +24,7 @@
 #include "core/system/interrupt.h"
 #include "core/io/calibration_file.h"
 #include "drivers/ros1/conversions.h"
+#include "drivers/ros1/latency_histogram.h"
 #include "drivers/ros1/live_fusion.h"
 #include "drivers/ros1/output_writer.h"
 
@@ -111,6 +112,7 @@ class LiveNode {
   std::vector<double> latency_window_s_;
   LatencyStats last_latency_;
   double latency_max_total_s_ = 0;
+  LatencyHistogram latency_run_;  ///< stamp -> publish over the whole run
   long published_ = 0;
   std::set<std::string> frames_seen_;
   bool stale_ = false;
@@ -153,7 +155,9 @@ void LiveNode::on_sample(const PoseSample& sample, const ros::Time& stamp) {
   }
   ++published_;
   // End-to-end latency: the driver stamps its messages with the wall clock at acquisition.
-  latency_window_s_.push_back(ros::WallTime::now().toSec() - stamp.toSec());
+  const double latency_s = ros::WallTime::now().toSec() - stamp.toSec();
+  latency_window_s_.push_back(latency_s);
+  latency_run_.add(latency_s);
 }
 
 void LiveNode::on_camera(const ros::Time& stamp) {
@@ -264,12 +268,15 @@ std::string LiveNode::summary_yaml() const {
       "divergences: {}}}\nrejected: {{{}}}\n"
       "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
       "images: {{received: {}, refused_not_increasing: {}, answered: {}, valid: {}}}\n"
-      "latency_max_ms: {:.3f}\n",
+      "latency_max_ms: {:.3f}\n"
+      "# stamp -> publish over the whole run (10 us bins)\n"
+      "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
       config_.filter, config_.calibration, fusion_.fusing() ? "true" : "false",
       origin_ns_ ? std::to_string(*origin_ns_) : "null", fusion_.samples_received(1), fusion_.samples_received(2),
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
       fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
-      fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), 1e3 * latency_max_total_s_);
+      fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), 1e3 * latency_max_total_s_,
+      latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s());
 }
 
 void LiveNode::hand_over() {
