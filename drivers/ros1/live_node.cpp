@@ -13,6 +13,10 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <algorithm>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -345,15 +349,17 @@ int LiveNode::run() {
   start_io();
   start_wall_s_ = window_start_wall_s_ = ros::WallTime::now().toSec();
   // The master is polled from a thread of its own: a call to a dead master must not
-  // delay the callbacks.
+  // delay the callbacks. Every 2 s, at the lowest priority: each check is an XML-RPC call
+  // that wakes the master's Python process, which competes with the callbacks for the cores.
   std::atomic<bool> master_lost{false}, stop_watch{false};
   std::thread watch([&] {
+    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 19);
     while (!stop_watch) {
       if (!ros::master::check()) {
         master_lost = true;
         return;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      for (int k = 0; k < 20 && !stop_watch; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   });
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();

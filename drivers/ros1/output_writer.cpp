@@ -1,5 +1,10 @@
 #include "drivers/ros1/output_writer.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <utility>
@@ -38,16 +43,26 @@ void OutputWriter::hand_over(std::string tum_rows, std::string csv_rows, std::st
 }
 
 void OutputWriter::run() {
+  // The callbacks come first: this thread runs at the lowest priority (nice 19, which
+  // needs no privilege; Linux applies nice per thread), and a rewrite, which grows with
+  // the run, waits at least kPausePerWrite times as long as the last one took, so that it
+  // never takes more than about 5 % of a core.
+  constexpr double kPausePerWrite = 20.0;
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 19);
+  double wait_s = period_s_;
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    wake_.wait_for(lock, std::chrono::duration<double>(period_s_), [this] { return stopping_; });
+    wake_.wait_for(lock, std::chrono::duration<double>(wait_s), [this] { return stopping_; });
     tum_ += std::exchange(new_tum_, {});
     csv_ += std::exchange(new_csv_, {});
     if (!new_summary_.empty()) summary_ = std::exchange(new_summary_, {});
     const bool last = stopping_;
     lock.unlock();
     try {
+      const auto start = std::chrono::steady_clock::now();
       write_all();
+      const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      wait_s = std::max(period_s_, kPausePerWrite * took_s);
     } catch (const std::exception& e) {
       lock.lock();
       error_ = e.what();

@@ -3,7 +3,9 @@
 /// writing never delay the callbacks: the caller hands over the text produced since the
 /// last hand-over (append-only rows) and a summary; the writer appends them to its copy
 /// and rewrites the directory as one output set (core/io/output_set.h: all files or
-/// none) at construction, at most every period_s, and once more at stop(). Files:
+/// none) at construction, at most every period_s (longer when a rewrite takes more than
+/// 5 % of it: the set grows with the run), and once more at stop(), from a thread at the
+/// lowest priority. Files:
 /// camera.tum, groundtruth_per_image.csv (when images are expected), node.yaml.
 #include <condition_variable>
 #include <filesystem>

@@ -91,9 +91,9 @@ TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
 // The other input kinds, as a driver other than vive_ros publishes them: each controller
 // as geometry_msgs/PoseWithCovarianceStamped on a topic of its own (with the covariance the
 // offline fusion assumes, in ROS's convention), the camera as sensor_msgs/Image. The
-// node's answers at the images equal `camstick fuse` on the same samples (1e-9 m / rad:
-// the same core in the same order; the message doubles round to ~1e-16).
-TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicEqualOfflineFusion) {
+// node's answers at the images agree with `camstick fuse` on the same samples up to the
+// order in which two topics deliver the samples of one stamp (below).
+TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicAgreeWithOfflineFusion) {
   TempDir tmp;
   sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
   scenario.durations_s[0] = 3.0;
@@ -157,10 +157,12 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicEqualOfflineFusion) {
   const YAML::Node summary = YAML::LoadFile((tmp.path() / "out" / "node.yaml").string());
   EXPECT_EQ(summary["samples"]["controller_1"].as<long>(), static_cast<long>(d.controller_1.size()));
   EXPECT_EQ(summary["samples"]["controller_2"].as<long>(), static_cast<long>(d.controller_2.size()));
-  // Two topics are two connections: ROS keeps the order within each, not across them, so
-  // under load a sample can arrive after a later one of the other controller and is
-  // refused as out of order (counted). The offline answer is then not the same
-  // computation; with the arrival order equal to the publication order it is.
+  // Two topics are two connections: ROS keeps the order within each, not across them. The
+  // two samples of one stamp may arrive in either order (both are used; the filter's two
+  // sequential updates then differ from fuse's order by second-order terms, about
+  // sigma_z^2 / lever = (1 mm)^2 / 0.9 m ~ 1e-6 m, and as much in rad); under load a
+  // sample can even arrive after a later one of the other controller and is refused as
+  // out of order (counted), and the offline answer is then another computation.
   const long reordered = summary["rejected"]["out_of_order"].as<long>();
   RecordProperty("out_of_order", static_cast<int>(reordered));
   long valid = 0;
@@ -174,8 +176,8 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicEqualOfflineFusion) {
     if (reordered > 0) continue;
     ASSERT_TRUE(offline.at_images[k].valid) << k;
     const PoseError e = pose_error(rows[k].T_W_C, offline.at_images[k].T_W_C);
-    EXPECT_LE(e.translation_m, 1e-9) << k;
-    EXPECT_LE(e.rotation_rad, 1e-9) << k;
+    EXPECT_LE(e.translation_m, 1e-6) << k;
+    EXPECT_LE(e.rotation_rad, 1e-6) << k;
   }
   EXPECT_GT(valid, static_cast<long>(d.images.size()) * 9 / 10);
 }
