@@ -45,6 +45,24 @@ long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene,
   return count;
 }
 
+void require_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C,
+                            const std::string& where) {
+  if (count_target_in_view(camera, scene, T_W_C) > 0) return;
+  throw InputError(fmt::format("{}: the target (T_W_B) is in view in none of the {} images (expected the camera to "
+                               "see at least one marker; check T_W_B and the motion)",
+                               where, T_W_C.size()));
+}
+
+void render_views(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C,
+                  std::uint64_t dataset_seed, const std::function<void(size_t, const ImageView&)>& visit) {
+  FisheyeRenderer renderer(camera, scene);
+  for (size_t i = 0; i < T_W_C.size(); ++i) {
+    system::throw_if_interrupted();  // Ctrl-C: stop between images
+    const auto seed = static_cast<std::uint32_t>(sim::stream_seed(dataset_seed, "render.noise", static_cast<int>(i)));
+    visit(i, renderer.render(T_W_C[i], seed));
+  }
+}
+
 std::string encode_png(const ImageView& view) {
   const cv::Mat bgra(view.height, view.width, CV_8UC4, const_cast<std::uint8_t*>(view.bgra));
   cv::Mat bgr;
@@ -80,23 +98,14 @@ DatasetRenderReport render_dataset(const std::filesystem::path& directory, const
   std::vector<Pose> poses;
   for (long i = 0; i < count; ++i) poses.push_back(truth[static_cast<size_t>(i)].pose);
   DatasetRenderReport report;
+  require_target_in_view(camera, scene, poses, fmt::format("{} (scenario '{}')", directory.string(), scenario.name));
   report.target_in_view = count_target_in_view(camera, scene, poses);
-  if (report.target_in_view == 0) {
-    throw InputError(fmt::format("{}: the target (T_W_B of scenario '{}') is in view in none of the {} images "
-                                 "(expected the camera to see at least one marker; check T_W_B and the motion)",
-                                 directory.string(), scenario.name, count));
-  }
   const std::uint64_t dataset_seed = dataset.metadata.simulation ? dataset.metadata.simulation->dataset_seed : 0;
-  FisheyeRenderer renderer(camera, scene);
-  for (long i = 0; i < count; ++i) {
-    system::throw_if_interrupted();  // Ctrl-C: stop between images (the caller's set is dropped)
-    // One noise pattern per image, from the dataset seed and the image's index.
-    const auto seed = static_cast<std::uint32_t>(sim::stream_seed(dataset_seed, "render.noise", static_cast<int>(i)));
-    const ImageView view = renderer.render(poses[static_cast<size_t>(i)], seed);
-    io::write_file_atomically(images_directory / dataset.images[static_cast<size_t>(i)].file, encode_png(view));
+  render_views(camera, scene, poses, dataset_seed, [&](size_t i, const ImageView& view) {
+    io::write_file_atomically(images_directory / dataset.images[i].file, encode_png(view));
     ++report.images;
-    if (options.progress) options.progress(i + 1, count);
-  }
+    if (options.progress) options.progress(static_cast<long>(i) + 1, count);
+  });
   return report;
 }
 

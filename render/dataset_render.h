@@ -7,6 +7,7 @@
 /// directory the caller names: the CLI passes the staging directory of the dataset's
 /// images/ output set (core/io/output_set.h), so all images appear at once.
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -34,6 +35,18 @@ sim::Scenario dataset_scenario(const Dataset& dataset);
 /// Number of poses T_W_C from which at least one target marker is in view: all four
 /// corners inside the image, its printed side facing the camera.
 long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C);
+
+/// InputError "WHERE: the target (T_W_B) is in view in none of the N images ..." when
+/// count_target_in_view is 0 for `T_W_C`.
+void require_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C,
+                            const std::string& where);
+
+/// Renders the poses T_W_C in order, image i with its own noise pattern from the dataset
+/// seed and its index (sim::stream_seed(dataset_seed, "render.noise", i)), so that a
+/// dataset's images are the same whichever command renders them; `visit(i, view)` sees
+/// each view (valid until the next). Stops between images on Ctrl-C (system::Interrupted).
+void render_views(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C,
+                  std::uint64_t dataset_seed, const std::function<void(size_t, const ImageView&)>& visit);
 
 /// Renders the images of the dataset `directory` into `images_directory` (file names of
 /// images/images.csv). InputError when the dataset has no truth, its stamps and truth

@@ -122,7 +122,7 @@ TEST(RenderDetectCli, TargetNeverInViewIsAnInputError) {
   const auto dataset = simulate(dir, s);
   const CommandRun r = run("render " + dataset.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("(T_W_B of scenario 'paper_square') is in view in none of the 23 images"));
+  EXPECT_THAT(r.output, HasSubstr("(scenario 'paper_square'): the target (T_W_B) is in view in none of the 23 images"));
 }
 
 TEST(RenderDetectCli, UnknownDictionaryIsAnInputErrorNamingTheKey) {
