@@ -355,6 +355,21 @@ def cases(cam, tmp, rep):
     yaml_case("malformed scenario embedded in dataset.yaml", os.path.join(embedded, "dataset.yaml"),
               ["fuse", embedded, "--calib", calib, "--out", os.path.join(tmp, "never")])
 
+    # --- recordings (issue 8's readers, fuzzed by tests/fuzz): the fuzzer's damaged bag, a
+    # bag cut short, and a malformed libsurvive line, each through `camstick import`.
+    finding = os.path.join(ROOT, "tests/fuzz/regressions/rosbag/oom_header_length.bag")
+    yaml_case("rosbag whose header length the fuzzer damaged (librosbag allocated 2.3 GB for it)", finding,
+              ["import", finding, "--out", os.path.join(tmp, "never_bag")])
+    seed = open(os.path.join(ROOT, "tests/fuzz/corpus/rosbag/two_controllers.bag"), "rb").read()
+    cut = os.path.join(tmp, "cut.bag")
+    open(cut, "wb").write(seed[:len(seed) - 10])
+    yaml_case("rosbag cut short", cut, ["import", cut, "--out", os.path.join(tmp, "never_cut")])
+    rec = os.path.join(tmp, "bad.rec")
+    open(rec, "w").write("0.1 WM0 POSE 0 0 0 1 0 0 0\n0.2 WM1 POSE 0 0 0 1 0 0 0\n0.3 WM0 POSE 0 0 x 1 0 0 0\n")
+    code, output = run(cam, ["import", rec, "--out", os.path.join(tmp, "never_rec")])
+    rep.add("bad input", "libsurvive .rec with a malformed POSE line", "exit %d: `%s`" % (code, message_line(output)),
+            code == 2 and "bad.rec:3" in message_line(output))
+
 
 if __name__ == "__main__":
     main()
