@@ -10,7 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
+#include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
+#include "core/system/interrupt.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
@@ -38,11 +40,11 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     throw InputError(fmt::format("{}: stamps before the ROS time origin (first {} s + origin {} ns)",
                                  dataset.directory.string(), first, origin));
   }
-  if (out_bag.has_parent_path()) std::filesystem::create_directories(out_bag.parent_path());
-  const std::filesystem::path temporary = out_bag.string() + ".tmp";
+  // Written beside the target and renamed over it when whole; removed on an error or Ctrl-C.
+  io::AtomicFileTarget target(out_bag);
   {
     rosbag::Bag bag;
-    bag.open(temporary.string(), rosbag::bagmode::Write);
+    bag.open(target.path().string(), rosbag::bagmode::Write);
     // The first line carries the origin; the rest is dataset.yaml byte for byte.
     std_msgs::String carried;
     YAML::Emitter e;
@@ -51,6 +53,7 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     carried.data = e.c_str();
     bag.write("/camstick/dataset", stamp_at(first, origin), carried);
     for (const PoseSample& s : dataset.pose_stream()) {
+      if (s.device == 1) system::throw_if_interrupted();
       const std::string frame = fmt::format("controller_{}", s.device);
       tf2_msgs::TFMessage tf;
       tf.transforms.push_back(transform_stamped_msg(s.T_W_H, s.t_s, origin, "world", frame));
@@ -62,6 +65,7 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
       bag.write("/camstick/camera_pose", stamp_at(p.t_s, origin), pose_stamped_msg(p.pose, p.t_s, origin, "world"));
     }
     for (const ImageStamp& image : dataset.images) {
+      system::throw_if_interrupted();
       const ros::Time stamp = stamp_at(image.t_s, origin);
       sensor_msgs::CameraInfo info;
       info.header.stamp = stamp;
@@ -82,7 +86,7 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     }
     bag.close();
   }
-  std::filesystem::rename(temporary, out_bag);
+  target.commit();
 }
 
 }  // namespace camstick::drivers

@@ -122,5 +122,27 @@ TEST(BagCli, EvaluateRunsOnABagRecordedAsViveRosPublishes) {
   EXPECT_FALSE(b.contains("truth"));  // a recording has none
 }
 
+// export --bag writes a temporary beside the bag and renames it when whole: an export that
+// fails half-way (an image that is not a PNG) exits 2, leaves the earlier bag as it was
+// and no temporary.
+TEST(BagCli, AFailedExportLeavesTheEarlierBagAndNoTemporary) {
+  TempDir tmp;
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  scenario.durations_s[0] = 2.0;
+  sim::write_dataset(sim::simulate(scenario, 1), scenario, tmp.path() / "sim");
+  std::string err;
+  const std::string bag = (tmp.path() / "out.bag").string();
+  ASSERT_EQ(run({"export", (tmp.path() / "sim").string(), "--bag", bag}, tmp.path(), &err), 0) << err;
+  const std::string before = io::read_file(bag);
+  const Dataset d = io::load_dataset(tmp.path() / "sim");
+  io::write_file_atomically(tmp.path() / "sim" / "images" / d.images[3].file, "not a png");
+  EXPECT_EQ(run({"export", (tmp.path() / "sim").string(), "--bag", bag}, tmp.path(), &err), 2);
+  EXPECT_NE(err.find(d.images[3].file + ": cannot read as an image"), std::string::npos) << err;
+  EXPECT_EQ(io::read_file(bag), before);
+  for (const auto& entry : std::filesystem::directory_iterator(tmp.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+}
+
 }  // namespace
 }  // namespace camstick::drivers
