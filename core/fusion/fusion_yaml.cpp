@@ -40,6 +40,14 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
   o.reinitialize_after_s = m.number_or("reinitialize_after_s", o.reinitialize_after_s, 1e-6, 1e6);
   o.average_max_skew_s = m.number_or("average_max_skew_s", o.average_max_skew_s, 0.0, 10.0);
   o.history_size = m.integer_or("history_size", o.history_size, 0, 1000000);
+  // The plausibility rules (plausibility.h, filter_driver.h): the validity bound, the
+  // agreement window of a (re)start, the fastest motion of the stick.
+  o.max_position_sigma_m = m.number_or("max_position_sigma_m", o.max_position_sigma_m, 1e-9, 1e3);
+  o.max_rotation_sigma_rad = m.number_or("max_rotation_sigma_deg", o.max_rotation_sigma_rad / kDeg, 1e-9, 180.0) * kDeg;
+  o.agreement_window_s = m.number_or("agreement_window_s", o.agreement_window_s, 0.0, 10.0);
+  o.max_speed_m_s = m.number_or("max_speed_m_s", o.max_speed_m_s, 1e-6, 1e3);
+  o.max_angular_speed_rad_s =
+      m.number_or("max_angular_speed_deg_s", o.max_angular_speed_rad_s / kDeg, 1e-6, 1e6) * kDeg;
   if (m.has("paper_ukf")) {
     io::YamlMap u = m.map("paper_ukf");
     o.paper_ukf.alpha = u.number_or("alpha", o.paper_ukf.alpha, 1e-9, 1.0);

@@ -4,6 +4,8 @@
 ///   controller_noise: {translation_sigma_m, rotation_sigma_deg}
 ///   initial_sigma: {velocity_m_s, angular_velocity_deg_s, acceleration_m_s2}
 ///   timeout_s, reinitialize_after_s, average_max_skew_s, history_size
+///   max_position_sigma_m, max_rotation_sigma_deg   (validity bound of an estimate)
+///   agreement_window_s, max_speed_m_s, max_angular_speed_deg_s   (plausibility rules)
 ///   paper_ukf: {alpha, beta, kappa, process_noise_per_s: [15 numbers]}
 ///   eskf: {jerk_psd_m2_s5, angular_acceleration_psd_rad2_s3, gate_probability}
 /// An unknown key or a bad value is an InputError "FILE:LINE: key 'fusion.x' ...".

@@ -36,6 +36,29 @@ TEST(FusionYaml, AbsentSectionGivesTheDefaults) {
   EXPECT_DOUBLE_EQ(o.eskf.jerk_psd_m2_s5, FusionOptions{}.eskf.jerk_psd_m2_s5);
 }
 
+// The plausibility rules and the validity bound are a user's to state (a faster stick, a
+// looser bound), and an unknown key lists them among the keys there are.
+TEST(FusionYaml, ReadsThePlausibilityRulesAndTheValidityBound) {
+  const FusionOptions o = parse(
+      "fusion:\n  max_position_sigma_m: 0.02\n  max_rotation_sigma_deg: 2\n  agreement_window_s: 0.01\n"
+      "  max_speed_m_s: 3\n  max_angular_speed_deg_s: 720\n");
+  EXPECT_DOUBLE_EQ(o.max_position_sigma_m, 0.02);
+  EXPECT_NEAR(o.max_rotation_sigma_rad, 2.0 * M_PI / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(o.agreement_window_s, 0.01);
+  EXPECT_DOUBLE_EQ(o.max_speed_m_s, 3.0);
+  EXPECT_NEAR(o.max_angular_speed_rad_s, 4.0 * M_PI, 1e-12);
+  try {
+    parse("fusion:\n  max_sped_m_s: 3\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("unknown key 'fusion.max_sped_m_s'"));
+    for (const char* key : {"agreement_window_s", "max_angular_speed_deg_s", "max_position_sigma_m",
+                            "max_rotation_sigma_deg", "max_speed_m_s", "timeout_s"}) {
+      EXPECT_THAT(e.what(), HasSubstr(key));
+    }
+  }
+}
+
 TEST(FusionYaml, ErrorsNameTheFileLineAndKey) {
   try {
     parse("fusion:\n  timeout_s: 0.1\n  eskf:\n    jerk_psd: 1.0\n");
