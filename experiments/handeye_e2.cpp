@@ -104,7 +104,7 @@ DatasetTruth truth_of(const sim::SimulatedDataset& d) {
 
 ExperimentResult run_handeye_e2(const ReproduceOptions& options) {
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
-  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.file);
+  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
   ExperimentResult result;
   result.scenarios = {scenario.file};
 

@@ -100,7 +100,7 @@ const HandEyeTable& paper_handeye_table(const ReproduceOptions& options, int ind
   truth.T_H2_C = d.T_H2_C;
   truth.T_W_B = d.T_W_B;
   const handeye::CalibrationOptions configured =
-      handeye::read_calibration_options(scenario.calibration, scenario.file);
+      handeye::read_calibration_options(scenario.calibration, scenario.source);
   const long usable = static_cast<long>(handeye::build_samples(d.measured, configured.samples).samples.size());
   return cache.emplace(key, run_handeye_table(d.measured, truth, fit_options_to_samples(configured, usable)))
       .first->second;

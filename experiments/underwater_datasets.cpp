@@ -73,7 +73,7 @@ ExperimentResult run_underwater(const ReproduceOptions& options) {
   ExperimentResult result;
   // The fusion parameters of the paper scenario: same tracker, same filter tuning.
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
-  const fusion::FusionOptions fusion_options = fusion::read_fusion_options(square.fusion, square.file);
+  const fusion::FusionOptions fusion_options = fusion::read_fusion_options(square.fusion, square.source);
   nlohmann::json datasets = nlohmann::json::array();
   std::string rows;
   int id = 0;

@@ -104,7 +104,7 @@ RenderedDataset rendered_dataset(const ReproduceOptions& options, const sim::Sce
   r.simulated = sim::simulate(scenario, index);
   const render::RenderScene scene = render::make_render_scene(scenario);
   r.vision = render_and_detect(r.simulated, scenario, detector_options_for(scene), options, "E2R");
-  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.file);
+  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
   const long usable = static_cast<long>(handeye::build_samples(r.vision.measured, configured.samples).samples.size());
   r.table = run_handeye_table(r.vision.measured, truth_of(r.simulated), fit_options_to_samples(configured, usable));
   return r;
@@ -138,9 +138,9 @@ const char* kStems[] = {"handeye_single", "handeye_combined", "handeye_joint",  
 ExperimentResult run_vision_handeye_rendered(const ReproduceOptions& options) {
   const sim::Scenario oracle_scenario = load_scenario_for(options, "paper_handeye.yaml");
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye_rendered.yaml");
-  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.file);
+  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
   const handeye::CalibrationOptions oracle_configured =
-      handeye::read_calibration_options(oracle_scenario.calibration, oracle_scenario.file);
+      handeye::read_calibration_options(oracle_scenario.calibration, oracle_scenario.source);
   ExperimentResult result;
   result.scenarios = {oracle_scenario.file, scenario.file};
   const int count = scenario.dataset_count;

@@ -7,14 +7,14 @@
 namespace camstick::render {
 
 vision::TargetModel scenario_target(const sim::Scenario& scenario) {
-  return vision::read_target_section(scenario.target, scenario.file);
+  return vision::read_target_section(scenario.target, scenario.source);
 }
 
 RenderScene make_render_scene(const sim::Scenario& scenario) {
   RenderScene scene;
   scene.target = scenario_target(scenario);
   scene.T_W_B = scenario.T_W_B;
-  scene.options = read_render_options(scenario.render, scenario.file);
+  scene.options = read_render_options(scenario.render, scenario.source);
   return scene;
 }
 

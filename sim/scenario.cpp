@@ -38,9 +38,21 @@ std::uint64_t dataset_seed(std::uint64_t seed, int index) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source_name) {
-  io::YamlMap top = io::YamlMap::parse(text, source_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", source_name, e.mark.line + 1,
+                                 e.msg));
+  }
+  return parse_scenario_node(root, source_name, text);
+}
+
+Scenario parse_scenario_node(const YAML::Node& root, const std::string& source_name, const std::string& text) {
+  io::YamlMap top(root, source_name);
   Scenario s;
   s.file = source_name;
+  s.source = source_name;
   s.source_text = text;
   s.name = top.string("name");
   s.description = top.string_or("description", "");

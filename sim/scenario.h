@@ -42,6 +42,9 @@ struct Section {
 
 struct Scenario {
   std::string file;         ///< path it was loaded from
+  /// The name in messages about its sections: the file, or "FILE --set k=v ..." when
+  /// overridden (line numbers then count in the overridden text, which dataset.yaml keeps).
+  std::string source;
   std::string source_text;  ///< the YAML as read, copied into dataset.yaml
   std::string name;
   std::string description;
@@ -67,6 +70,10 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 /// Parses scenario text; `source_name` is used in messages.
 Scenario parse_scenario(const std::string& text, const std::string& source_name);
+/// The same from a parsed document (its marks give the line numbers of messages; an
+/// overridden document keeps the original lines of every key it did not change);
+/// `text` is kept as source_text.
+Scenario parse_scenario_node(const YAML::Node& root, const std::string& source_name, const std::string& text);
 
 /// Seed of dataset `index` (1-based) of a scenario with `seed`: independent streams per
 /// dataset, stable under changes to the number of datasets.

@@ -139,7 +139,20 @@ std::string overridden_text(const std::string& text, const std::vector<Override>
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   if (overrides.empty()) return load_scenario(path);
   const std::string name = overridden_source_name(path, overrides);
-  Scenario s = parse_scenario(overridden_text(io::read_file(path), overrides, path), name);
+  // The overrides are applied to the parsed file, whose keys keep their lines for the
+  // messages; the overridden text is what dataset.yaml records.
+  const std::string text = io::read_file(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", path, e.mark.line + 1, e.msg));
+  }
+  if (!root.IsMap()) {
+    throw InputError(fmt::format("{}: the document is not a mapping (expected 'key: value' lines)", path));
+  }
+  apply_overrides(root, overrides, path);
+  Scenario s = parse_scenario_node(root, name, overridden_text(text, overrides, path));
   s.file = path;
   bool touches_calibration = false, touches_fusion = false;
   for (const Override& o : overrides) {

@@ -213,9 +213,9 @@ Dataset dataset_to_write(const SimulatedDataset& d, const Scenario& scenario) {
 void validate_embedded_sections(const Scenario& scenario) {
   // parse_scenario keeps these sections raw for their owners; read them here, so that a bad
   // fusion, calibration or target section fails `simulate`, not a later `fuse`.
-  handeye::read_calibration_options(scenario.calibration, scenario.file);
-  fusion::read_fusion_options(scenario.fusion, scenario.file);
-  if (scenario.target && !scenario.target.IsNull()) vision::read_target_section(scenario.target, scenario.file);
+  handeye::read_calibration_options(scenario.calibration, scenario.source);
+  fusion::read_fusion_options(scenario.fusion, scenario.source);
+  if (scenario.target && !scenario.target.IsNull()) vision::read_target_section(scenario.target, scenario.source);
 }
 
 void write_dataset(const SimulatedDataset& d, const Scenario& scenario,

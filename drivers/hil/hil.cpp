@@ -248,7 +248,7 @@ HilReport run_hil(const HilOptions& options) {
     throw InputError(fmt::format("{}: dataset {} does not exist", options.scenario, options.dataset));
   }
   scenario.durations_s[options.dataset - 1] = options.duration_s;
-  const fusion::FusionOptions fusion_options = fusion::read_fusion_options(scenario.fusion, scenario.file);
+  const fusion::FusionOptions fusion_options = fusion::read_fusion_options(scenario.fusion, scenario.source);
   const double D = options.duration_s;
 
   HilReport report;

@@ -101,7 +101,7 @@ RunOutcome run_point(const SweepDefinition& sweep, const SweepPoint& point, std:
     truth.T_H1_C = d.T_H1_C;
     truth.T_H2_C = d.T_H2_C;
     truth.T_W_B = d.T_W_B;
-    const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.file);
+    const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
     const long usable = static_cast<long>(handeye::build_samples(measured, configured.samples).samples.size());
     out.handeye = run_handeye_table(measured, truth, fit_options_to_samples(configured, usable));
   }

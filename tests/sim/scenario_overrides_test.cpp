@@ -3,8 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/errors.h"
 #include "core/handeye/options.h"
+#include "core/io/atomic_file.h"
 #include "sim/simulator.h"
 #include "tests/support/run_camstick.h"
 #include "tests/support/scenario_text.h"
@@ -77,6 +80,26 @@ TEST(ScenarioOverrides, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_THAT(load_error({"rates..x=1"}), HasSubstr("empty part"));
   EXPECT_THAT(load_error({"rates.tracking_hz=[1, 2"}), HasSubstr("not valid YAML"));
   EXPECT_EQ(load_error({"rates.tracking_hz=100"}), "no error");
+}
+
+// An error in a key that no --set touched names the line of the file, as without --set
+// (the overrides are applied to the parsed file, not to re-emitted text).
+TEST(ScenarioOverrides, ErrorsElsewhereKeepTheLineOfTheFile) {
+  const testing::TempDir dir;
+  std::string text = io::read_file(kSquare);
+  const size_t at = text.find("\n  timeout_s:");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 12, "\n  tmeout_s");
+  const int line = 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const std::string path = (dir.path() / "typo.yaml").string();
+  io::write_file_atomically(path, text);
+  const Scenario s = load_scenario(path, parse_overrides({"seed=3"}));
+  try {
+    validate_embedded_sections(s);
+    FAIL() << "the typo was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path + " --set seed=3:" + std::to_string(line) + ": unknown key 'fusion.tmeout_s'"));
+  }
 }
 
 TEST(ScenarioOverrides, SectionOverridesStayInTheirSection) {
