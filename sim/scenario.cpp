@@ -38,14 +38,7 @@ std::uint64_t dataset_seed(std::uint64_t seed, int index) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", source_name, e.mark.line + 1,
-                                 e.msg));
-  }
-  return parse_scenario_node(root, source_name, text);
+  return parse_scenario_node(io::load_yaml_text(text, source_name), source_name, text);
 }
 
 Scenario parse_scenario_node(const YAML::Node& root, const std::string& source_name, const std::string& text) {

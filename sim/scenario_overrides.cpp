@@ -9,6 +9,7 @@
 #include "core/fusion/fusion_yaml.h"
 #include "core/handeye/options.h"
 #include "core/io/atomic_file.h"
+#include "core/io/yaml_map.h"
 
 namespace camstick::sim {
 namespace {
@@ -121,13 +122,7 @@ std::string overridden_source_name(const std::string& file, const std::vector<Ov
 std::string overridden_text(const std::string& text, const std::vector<Override>& overrides,
                             const std::string& source_name) {
   if (overrides.empty()) return text;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", source_name, e.mark.line + 1,
-                                 e.msg));
-  }
+  YAML::Node root = io::load_yaml_text(text, source_name);
   if (!root.IsMap()) throw InputError(fmt::format("{}: the document is not a mapping (expected 'key: value' lines)",
                                                   source_name));
   apply_overrides(root, overrides, source_name);
@@ -142,12 +137,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   // The overrides are applied to the parsed file, whose keys keep their lines for the
   // messages; the overridden text is what dataset.yaml records.
   const std::string text = io::read_file(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", path, e.mark.line + 1, e.msg));
-  }
+  YAML::Node root = io::load_yaml_text(text, path);
   if (!root.IsMap()) {
     throw InputError(fmt::format("{}: the document is not a mapping (expected 'key: value' lines)", path));
   }

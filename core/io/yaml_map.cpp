@@ -36,15 +36,17 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
   }
 }
 
-YamlMap YamlMap::parse(const std::string& text, const std::string& source_name) {
-  YAML::Node root;
+YAML::Node load_yaml_text(const std::string& text, const std::string& source_name) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", source_name,
                                  e.mark.line + 1, e.msg));
   }
-  return YamlMap(root, source_name);
+}
+
+YamlMap YamlMap::parse(const std::string& text, const std::string& source_name) {
+  return YamlMap(load_yaml_text(text, source_name), source_name);
 }
 
 YamlMap YamlMap::load_file(const std::string& path) { return parse(read_file(path), path); }

@@ -17,6 +17,10 @@
 
 namespace camstick::io {
 
+/// The YAML document in `text`; InputError "SOURCE:LINE: malformed YAML: ..." when it is
+/// not valid YAML (yaml-cpp's exception never escapes).
+YAML::Node load_yaml_text(const std::string& text, const std::string& source_name);
+
 class YamlMap {
  public:
   /// `node` must be a mapping; `file` names the source, `prefix` is the dotted path of
