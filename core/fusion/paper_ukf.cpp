@@ -104,19 +104,23 @@ void PaperUkf::predict(double t_s) {
   t_s_ = t_s;
 }
 
+void PaperUkf::initial_state(const Vector6d& zv, const Matrix6d& Rz, const InitialSigma& sigma, Vector15& x,
+                             Matrix15& P) {
+  x.setZero();
+  x.head<6>() = zv;
+  P.setZero();
+  P.topLeftCorner<6, 6>() = Rz;
+  P.block<3, 3>(6, 6).diagonal().setConstant(sigma.velocity_m_s * sigma.velocity_m_s);
+  P.block<3, 3>(9, 9).diagonal().setConstant(sigma.angular_velocity_rad_s * sigma.angular_velocity_rad_s);
+  P.block<3, 3>(12, 12).diagonal().setConstant(sigma.acceleration_m_s2 * sigma.acceleration_m_s2);
+}
+
 UpdateOutcome PaperUkf::update(const CameraMeasurement& z) {
   Matrix6d J;
   const Vector6d zv = measurement_vector(z.T_W_C, &J);
   const Matrix6d Rz = J * z.covariance * J.transpose();
   if (!initialized_) {
-    x_.setZero();
-    x_.head<6>() = zv;
-    P_.setZero();
-    P_.topLeftCorner<6, 6>() = Rz;
-    const InitialSigma& s = options_.initial_sigma;
-    P_.block<3, 3>(6, 6).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
-    P_.block<3, 3>(9, 9).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
-    P_.block<3, 3>(12, 12).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+    initial_state(zv, Rz, options_.initial_sigma, x_, P_);
     t_s_ = z.t_s;
     initialized_ = true;
     return {UpdateOutcome::Status::kInitialized, 0.0};

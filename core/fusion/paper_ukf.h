@@ -57,6 +57,10 @@ class PaperUkf : public PoseFilter {
   /// [p; q_xyz] of a camera pose with q_w >= 0, and the Jacobian of that vector with
   /// respect to a body-frame perturbation [rho; phi] of the pose.
   static Vector6d measurement_vector(const Pose& T_W_C, Matrix6d* J_z_xi = nullptr);
+  /// The state of a first measurement zv with covariance Rz (of zv): pose from it, motion
+  /// zero with the initial standard deviations of `sigma` (robot_localization's start).
+  static void initial_state(const Vector6d& zv, const Matrix6d& Rz, const InitialSigma& sigma, Vector15& x,
+                            Matrix15& P);
 
  private:
   bool draw_sigma_points(const Vector15& x, const Matrix15& P, SigmaPoints& X) const;

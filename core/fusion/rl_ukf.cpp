@@ -75,14 +75,7 @@ UpdateOutcome RlUkf::update(const CameraMeasurement& z) {
   const Vector6d zv = PaperUkf::measurement_vector(z.T_W_C, &J);
   const Matrix6d Rz = J * received_covariance_ * J.transpose();
   if (!initialized_) {
-    x_.setZero();
-    x_.head<6>() = zv;
-    P_.setZero();
-    P_.topLeftCorner<6, 6>() = Rz;
-    const InitialSigma& s = options_.initial_sigma;
-    P_.block<3, 3>(6, 6).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
-    P_.block<3, 3>(9, 9).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
-    P_.block<3, 3>(12, 12).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+    PaperUkf::initial_state(zv, Rz, options_.initial_sigma, x_, P_);
     t_s_ = z.t_s;
     initialized_ = true;
     sigma_points_from_predict_ = false;
