@@ -2,6 +2,7 @@
 /// Shared by the fusion experiments (E4, E6): the errors of a fusion run against the
 /// simulated truth at its query times (translation m, rotation rad, NEES), and the
 /// `fusion:` section of a scenario read into the fusion options.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,9 @@ struct FusionErrors {
   std::vector<double> rotation_rad;   ///< angle(R_true^T R_est) (rad)
   std::vector<double> nees;           ///< pose NEES (dimensionless)
   long invalid = 0;                   ///< estimates flagged invalid (not in the errors)
-  double translation_mean_m = 0.0;
-  double rotation_mean_rad = 0.0;
+  /// Over the valid estimates; NaN when there is none (never a made-up zero).
+  double translation_mean_m = std::numeric_limits<double>::quiet_NaN();
+  double rotation_mean_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Errors of `run` against `truth` (truth[i] is the true T_W_C at query i; same length).

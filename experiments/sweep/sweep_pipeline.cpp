@@ -53,8 +53,13 @@ void fuse(const sim::SimulatedDataset& d, const Dataset& measured, const sim::Sc
     X_2 = c.X(2);
   }
   std::vector<PoseSample> stream = measured.pose_stream();
-  if (p.controllers == 1) std::erase_if(stream, [](const PoseSample& s) { return s.device != 1; });
-  const fusion::FusionOptions options = fusion_options(scenario);
+  fusion::FusionOptions options = fusion_options(scenario);
+  if (p.controllers == 1) {
+    // Controller 1 alone: no other controller exists to confirm a start (filter_driver.h),
+    // as for any one-device stream; the continuity and gate checks still apply.
+    std::erase_if(stream, [](const PoseSample& s) { return s.device != 1; });
+    options.single_device = true;
+  }
   std::vector<double> stamps;
   for (const StampedPose& s : d.truth_camera) stamps.push_back(s.t_s);
   out.fusion = evaluate_run(fusion::fuse(stream, stamps, X_1, X_2, options, p.filter), d.truth_camera);

@@ -13,6 +13,8 @@
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
 #include "experiments/sweep/sweep_definition.h"
+#include "experiments/sweep/sweep_metrics.h"
+#include "experiments/sweep/sweep_pipeline.h"
 #include "experiments/sweep/sweep_points.h"
 #include "experiments/sweep/sweep_report.h"
 #include "tests/support/run_camstick.h"
@@ -122,6 +124,22 @@ TEST(SweepPoints, LatinHypercubeHitsEveryStratumOnceAndRandomIsSeeded) {
                                                                              "sampling: {random: 5}\n")));
   EXPECT_EQ(make_points(random)[3].values, make_points(random)[3].values);
   EXPECT_NE(make_points(random)[3].values, make_points(random)[4].values);
+}
+
+// One controller alone fuses (nothing can confirm a start, and nothing is asked to): a
+// finite error, larger than with both (one controller's noise through the lever arm
+// against the average of two), never a made-up zero from no valid pose.
+TEST(SweepPipeline, OneControllerFusesAndCostsAccuracy) {
+  const testing::TempDir dir;
+  const SweepDefinition s = read_sweep(write(dir, "c.yaml", quick_sweep("  - {key: pipeline.controllers, values: [1, 2]}\n",
+                                                                        "[fusion_mm]", 1)));
+  const auto points = make_points(s);
+  ASSERT_EQ(points.size(), 2u);
+  const double one = find_metric("fusion_mm")->value(run_point(s, points[0], 1));
+  const double two = find_metric("fusion_mm")->value(run_point(s, points[1], 1));
+  EXPECT_TRUE(std::isfinite(one));
+  EXPECT_GT(one, two);
+  EXPECT_GT(two, 0.0);
 }
 
 TEST(SweepReport, StudentIntervalMatchesTheTable) {
