@@ -58,9 +58,11 @@ std::vector<Pose> views(const sim::Scenario& s, const render::RenderScene& scene
   return out;
 }
 
-/// Sets the exposure so that the brightest kExposureTopFraction of the probe view's pixels
-/// sit at kExposureTargetLevel of full scale, as a camera whose only free parameter is its exposure time would (the
-/// paper fixes every camera parameter but that one). Returns the exposure.
+}  // namespace
+
+// Sets the exposure so that the brightest kExposureTopFraction of the probe view's pixels
+// sit at kExposureTargetLevel of full scale, as a camera whose only free parameter is its exposure time would (the
+// paper fixes every camera parameter but that one). Returns the exposure.
 double auto_exposure(render::FisheyeRenderer& renderer, const Pose& probe_T_W_C) {
   renderer.set_exposure(1.0);
   const render::ImageView view = renderer.render(probe_T_W_C, 0);
@@ -78,6 +80,8 @@ double auto_exposure(render::FisheyeRenderer& renderer, const Pose& probe_T_W_C)
   renderer.set_exposure(exposure);
   return exposure;
 }
+
+namespace {
 
 struct Cell {
   long views = 0, detected = 0;

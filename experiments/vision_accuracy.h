@@ -8,7 +8,9 @@
 /// the projection of the true ones (px), and the share of images with a pose.
 #include <vector>
 
+#include "core/geometry/types.h"
 #include "experiments/experiment.h"
+#include "render/fisheye_renderer.h"
 
 namespace camstick::experiments {
 
@@ -25,6 +27,11 @@ struct VisionAccuracyConfig {
 /// Runs V1 with `config`. The registered experiment uses the defaults, or a few cells of
 /// each table when the reproduce options shorten the runs (max_duration_s or
 /// max_datasets set), so that quick looks and tests stay quick.
+/// V1's exposure: renders the probe view at exposure 1 and sets the renderer's exposure so
+/// that the brightest 0.5 % of its pixels sit at 80 % of full scale, as a camera whose only
+/// free parameter is its exposure time would. Returns the exposure (clamped to [0.05, 50]).
+double auto_exposure(render::FisheyeRenderer& renderer, const Pose& probe_T_W_C);
+
 ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const VisionAccuracyConfig& config);
 
 }  // namespace camstick::experiments

@@ -12,6 +12,7 @@
 #include "core/geometry/se3.h"
 #include "core/vision/board_pose.h"
 #include "core/vision/target_detector.h"
+#include "experiments/vision_accuracy.h"
 #include "experiments/vision_common.h"
 #include "render/fisheye_renderer.h"
 #include "render/scenario_scene.h"
@@ -35,18 +36,7 @@ class V1Views {
         detector_(scene_.target, s_.camera, experiments::detector_options_for(scene_)) {
     // V1's exposure: the brightest 0.5 % of the probe view's pixels at 80 % of full scale.
     const Pose probe = look_at(s_.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()), s_.T_W_B * kAim_B, 0.0);
-    renderer_.set_exposure(1.0);
-    const render::ImageView view = renderer_.render(probe, 0);
-    std::vector<int> histogram(256, 0);
-    const size_t pixels = static_cast<size_t>(view.width) * view.height;
-    for (size_t i = 0; i < pixels; ++i) {
-      const std::uint8_t* p = view.bgra + 4 * i;
-      ++histogram[std::max({p[0], p[1], p[2]})];
-    }
-    size_t above = 0;
-    int level = 255;
-    while (level > 1 && (above += static_cast<size_t>(histogram[level])) < pixels / 200) --level;
-    renderer_.set_exposure(std::clamp(0.8 * 255.0 / level, 0.05, 50.0));
+    experiments::auto_exposure(renderer_, probe);
   }
 
   /// The views of V1's cell (distance_m, angle_deg), with V1's render seeds.
