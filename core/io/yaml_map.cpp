@@ -1,4 +1,5 @@
 #include "core/io/yaml_map.h"
+#include "core/units.h"
 
 #include <fmt/format.h>
 
@@ -230,7 +231,7 @@ Pose YamlMap::pose(const std::string& key) {
     R = quat.normalized().toRotationMatrix();
   } else if (sub.has("rpy_deg")) {
     const auto rpy = sub.numbers("rpy_deg", 3);
-    const double d = M_PI / 180.0;
+    const double d = units::kRadPerDeg;
     R = (Eigen::AngleAxisd(rpy[2] * d, Eigen::Vector3d::UnitZ()) *
          Eigen::AngleAxisd(rpy[1] * d, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(rpy[0] * d, Eigen::Vector3d::UnitX()))

@@ -1,4 +1,5 @@
 #include "sim/lighthouse/constellation.h"
+#include "core/units.h"
 
 #include <fmt/format.h>
 
@@ -9,7 +10,7 @@
 
 namespace camstick::sim::lighthouse {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 }
 
 Constellation vive_controller_constellation() {

@@ -1,4 +1,5 @@
 #include "sim/lighthouse/lighthouse_noise.h"
+#include "core/units.h"
 
 #include <cmath>
 
@@ -8,7 +9,7 @@
 namespace camstick::sim::lighthouse {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 
 class LighthouseNoise : public TrackerNoiseModel {
  public:

@@ -1,4 +1,5 @@
 #include "sim/world/world_config.h"
+#include "core/units.h"
 
 #include <fmt/format.h>
 
@@ -12,7 +13,7 @@
 namespace camstick::sim::world {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = units::kRadPerDeg;
 
 BaseStationConfig make_station(const std::string& name, const Eigen::Vector3d& position_W,
                                const Eigen::Vector3d& look_at_W, double h_fov_deg, double v_fov_deg) {
