@@ -107,9 +107,21 @@ render:
 # Fusion (core/fusion; read strictly by core/fusion/fusion_yaml.h). The paper states no
 # filter parameters: these are our choices, each with its reason.
 fusion:
-  # Noise assumed for a controller sample without its own covariance: the tracker model
-  # above (1 mm, 0.1 deg per axis), propagated to the camera through the lever arm.
-  controller_noise: {translation_sigma_m: 0.001, rotation_sigma_deg: 0.1}
+  controller_noise:
+    # Noise assumed for a controller sample without its own covariance (1 mm, 0.1 deg per
+    # axis, propagated to the camera through the lever arm); the lighthouse tracker's
+    # samples carry their own.
+    translation_sigma_m: 0.001
+    rotation_sigma_deg: 0.1
+    # The tracker's 250 Hz poses come from its IMU filter between optical fixes 33 ms
+    # apart, so consecutive errors are correlated and a filter that takes each sample as
+    # independent is overconfident. Their covariance is scaled by this factor: a fusion
+    # tuning choice, the value for which the fused NEES is within its bounds (asserted by
+    # LighthouseTracker.FusionThroughATwoSecondOcclusionOfOneControllerStaysValidAndHonest).
+    # It lies between 1 and the statistical inefficiency of the tracker's error (samples
+    # per independent one, LighthouseTracker.ErrorsAreCorrelatedAtLeastAsTheScaleAssumes):
+    # the fusion forgets faster than the tracker's errors decorrelate.
+    sample_covariance_scale: 20.0
   # The motion at the first sample is unknown: 0.5 m/s, 30 deg/s and 1 m/s^2 are far above
   # what the hand-held stick does, so the first second is not overconfident.
   initial_sigma: {velocity_m_s: 0.5, angular_velocity_deg_s: 30.0, acceleration_m_s2: 1.0}
@@ -132,13 +144,8 @@ fusion:
     process_noise_per_s: [0.05, 0.05, 0.06, 0.0075, 0.0075, 0.015, 0.025, 0.025, 0.04,
                           0.01, 0.01, 0.02, 0.01, 0.01, 0.015]
   eskf:
-    # White jerk and white angular acceleration stand for the motion the model leaves out.
-    # Here the camera's rms jerk is about 7 mm/s^3 and its rms angular acceleration
-    # 3.8 mrad/s^2 per axis, changing within a fraction of a second at the corners, so
-    # sigma^2 x tau is of order 1e-5 to 1e-4. In that range we took the values for which
-    # the filter is consistent on dataset 1 (mean NEES 5.5, within its 95 % bounds; E4).
-    # E4's sweep: ten times less noise raises the error by up to 40 % and makes the
-    # filter overconfident; ten times more raises it by about 10 %.
+    # White jerk and white angular acceleration stand for the motion the model leaves out:
+    # the values of paper_square.yaml (the same motion).
     jerk_psd_m2_s5: 3.0e-5
     angular_acceleration_psd_rad2_s3: 1.0e-5
     # Keep 99.99 % of chi-square(6) (threshold 27.9): about one good sample in 10^4 is

@@ -106,13 +106,10 @@ fusion:
     process_noise_per_s: [0.05, 0.05, 0.06, 0.0075, 0.0075, 0.015, 0.025, 0.025, 0.04,
                           0.01, 0.01, 0.02, 0.01, 0.01, 0.015]
   eskf:
-    # White jerk and white angular acceleration stand for the motion the model leaves out.
-    # Here the camera's rms jerk is about 7 mm/s^3 and its rms angular acceleration
-    # 3.8 mrad/s^2 per axis, changing within a fraction of a second at the corners, so
-    # sigma^2 x tau is of order 1e-5 to 1e-4. In that range we took the values for which
-    # the filter is consistent on dataset 1 (mean NEES 5.5, within its 95 % bounds; E4).
-    # E4's sweep: ten times less noise raises the error by up to 40 % and makes the
-    # filter overconfident; ten times more raises it by about 10 %.
+    # White jerk and white angular acceleration stand for the motion the model leaves out:
+    # the square's corners and its slow rotations change the acceleration within a fraction
+    # of a second. These values are the ones E4's process-noise sweep on dataset 1 shows
+    # consistent (E4 reports the NEES and the error at ten times less and more noise).
     jerk_psd_m2_s5: 3.0e-5
     angular_acceleration_psd_rad2_s3: 1.0e-5
     # Keep 99.99 % of chi-square(6) (threshold 27.9): about one good sample in 10^4 is

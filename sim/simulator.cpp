@@ -16,7 +16,6 @@
 #include "core/vision/target_yaml.h"
 #include "core/version.h"
 #include "sim/imu/imu_config.h"
-#include "sim/imu/imu_csv.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
 
@@ -115,7 +114,7 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
   for (const int device : imu_config.devices) {
     imu::ImuModel model = imu::make_imu(imu_config.parameters, out.seed, device);
     const Pose T_S_I = imu::T_S_I(scenario, device);
-    std::vector<ImuSample>& samples = out.imu[device];
+    std::vector<ImuSample>& samples = out.measured.imu[device];
     const long count = static_cast<long>(std::floor(out.duration_s * imu_config.parameters.rate_hz + 1e-9)) + 1;
     samples.reserve(static_cast<size_t>(count));
     for (long k = 0; k < count; ++k) {
@@ -225,11 +224,6 @@ void write_dataset(const SimulatedDataset& d, const Scenario& scenario,
                                          version(), git_commit(), scenario.name,
                                          d.index, d.seed);
   io::write_dataset(dataset_to_write(d, scenario), dir, origin);
-  // The IMU streams (sim/imu) beside the tracking files, one per device.
-  for (const auto& [device, samples] : d.imu) {
-    io::write_file_atomically(dir / fmt::format("tracking/imu_{}.csv", device),
-                              imu::format_imu_csv(samples, fmt::format("IMU of device {}; ", device) + origin));
-  }
 }
 
 }  // namespace camstick::sim

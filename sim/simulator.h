@@ -24,13 +24,12 @@ struct SimulatedDataset {
   std::uint64_t seed = 0;           ///< dataset seed (sim::dataset_seed)
   double duration_s = 0.0;
   /// What a driver would deliver: both controllers' measured samples in time order
-  /// (device 1 before device 2 at equal stamps), plus images and target observations.
+  /// (device 1 before device 2 at equal stamps), images, target observations and the
+  /// IMU streams of the scenario's `imu:` devices.
   Dataset measured;
   /// The delivered valid samples as the tracker gave them (with its covariance when the
   /// profile has one, e.g. `lighthouse`), in the order of measured's pose stream.
   std::vector<PoseSample> delivered;
-  /// The IMU samples of the scenario's `imu:` devices, each device in time order.
-  std::map<int, std::vector<ImuSample>> imu;
   /// Truth at the tracking stamps: T_W_S, T_W_H1, T_W_H2, T_W_C.
   Trajectory truth_stick, truth_controller_1, truth_controller_2, truth_camera;
   /// Truth at the true exposure times of the images: T_W_C and T_C_B.

@@ -19,7 +19,7 @@ Matrix6d controller_covariance(const ControllerNoise& noise) {
 
 CameraMeasurementModel::CameraMeasurementModel(const Pose& T_H1_C, const Pose& T_H2_C,
                                                const ControllerNoise& noise)
-    : T_H_C_{T_H1_C, T_H2_C} {
+    : T_H_C_{T_H1_C, T_H2_C}, sample_covariance_scale_(noise.sample_covariance_scale) {
   const Matrix6d covariance_H = controller_covariance(noise);
   for (int i = 0; i < 2; ++i) {
     adjoint_C_H_[i] = se3::adjoint(T_H_C_[i].inverse());
@@ -34,7 +34,8 @@ CameraMeasurement CameraMeasurementModel::convert(const PoseSample& sample) cons
   z.device = sample.device;
   z.T_W_C = sample.T_W_H * T_H_C_[i];
   z.covariance = sample.covariance
-                     ? Matrix6d(adjoint_C_H_[i] * *sample.covariance * adjoint_C_H_[i].transpose())
+                     ? Matrix6d(sample_covariance_scale_ * adjoint_C_H_[i] * *sample.covariance *
+                                adjoint_C_H_[i].transpose())
                      : default_covariance_[i];
   return z;
 }

@@ -27,7 +27,8 @@ Matrix6d propagate_to_camera(const Pose& T_H_C, const Matrix6d& covariance_H);
 Matrix6d controller_covariance(const ControllerNoise& noise);
 
 /// The hand-eye transforms of both controllers and the noise assumed for samples that
-/// carry no covariance of their own.
+/// carry no covariance of their own (a sample's own covariance is scaled by
+/// noise.sample_covariance_scale).
 class CameraMeasurementModel {
  public:
   CameraMeasurementModel(const Pose& T_H1_C, const Pose& T_H2_C, const ControllerNoise& noise);
@@ -39,6 +40,7 @@ class CameraMeasurementModel {
   Pose T_H_C_[2];
   Matrix6d adjoint_C_H_[2];        ///< Ad(T_H_C^-1)
   Matrix6d default_covariance_[2];  ///< the default noise propagated to the camera
+  double sample_covariance_scale_ = 1.0;
 };
 
 }  // namespace camstick::fusion

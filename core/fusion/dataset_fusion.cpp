@@ -91,7 +91,8 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
   const FusionRun run = smooth ? fusion::smooth(stream, times, calibration.T_H1_C, calibration.T_H2_C, options)
-                               : fuse(stream, times, calibration.T_H1_C, calibration.T_H2_C, options, filter_name);
+                               : fuse(stream, dataset.imu_stream(), times, calibration.T_H1_C, calibration.T_H2_C, options,
+                                      filter_name);
   check_after_fusing(dataset, run.counters);
   DatasetFusion out;
   out.filter = run.filter;

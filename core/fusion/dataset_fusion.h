@@ -1,6 +1,7 @@
 #pragma once
 /// A dataset directory through the fusion, as `camstick fuse` runs it: the controllers'
-/// pose stream with the calibration's hand-eye transforms, through one causal filter or
+/// pose stream with the calibration's hand-eye transforms (and the dataset's IMU streams
+/// for a filter that uses them, "imu-eskf"), through one causal filter or
 /// the RTS smoother, answered at every tracking stamp (the fused camera trajectory) and
 /// at every image stamp (the ground truth per image, written as groundtruth_csv.h says).
 #include <string>

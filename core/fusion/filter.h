@@ -55,6 +55,9 @@ class PoseFilter {
   /// Uses an IMU sample stamped >= time_s() (the caller predicted to it); T_C_I is the
   /// IMU's pose in the camera frame. Filters without IMU input ignore it and return false.
   virtual bool update_imu(const ImuSample& sample, const Pose& T_C_I) { return false; }
+  /// True for a filter that takes IMU samples; the others never see one, so a dataset's
+  /// IMU stream changes nothing of their results.
+  virtual bool uses_imu() const { return false; }
   /// Back to the uninitialised state.
   virtual void reset() = 0;
   virtual std::unique_ptr<PoseFilter> clone() const = 0;

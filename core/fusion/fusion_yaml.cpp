@@ -14,6 +14,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
+ImuNoise read_imu_noise(io::YamlMap& m, const ImuNoise& defaults) {
+  ImuNoise n = defaults;
+  n.gyro_noise_density = m.number_or("gyro_noise_density_deg_s_sqrt_hz", n.gyro_noise_density / kDeg, 0.0, 10.0) * kDeg;
+  n.gyro_bias_walk = m.number_or("gyro_bias_walk_deg_s2_sqrt_hz", n.gyro_bias_walk / kDeg, 0.0, 10.0) * kDeg;
+  n.initial_gyro_bias_sigma =
+      m.number_or("gyro_initial_bias_deg_s", n.initial_gyro_bias_sigma / kDeg, 0.0, 100.0) * kDeg;
+  n.accel_noise_density = m.number_or("accel_noise_density_m_s2_sqrt_hz", n.accel_noise_density, 0.0, 10.0);
+  n.accel_bias_walk = m.number_or("accel_bias_walk_m_s3_sqrt_hz", n.accel_bias_walk, 0.0, 10.0);
+  n.initial_accel_bias_sigma = m.number_or("accel_initial_bias_m_s2", n.initial_accel_bias_sigma, 0.0, 100.0);
+  return n;
+}
+
 FusionOptions read_fusion_options(const YAML::Node& node, const std::string& file, const std::string& prefix) {
   FusionOptions o;
   if (!node || node.IsNull()) return o;
@@ -25,6 +37,8 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
         c.number_or("translation_sigma_m", o.controller_noise.translation_sigma_m, 1e-9, 1.0);
     o.controller_noise.rotation_sigma_rad =
         c.number_or("rotation_sigma_deg", o.controller_noise.rotation_sigma_rad / kDeg, 1e-9, 90.0) * kDeg;
+    o.controller_noise.sample_covariance_scale =
+        c.number_or("sample_covariance_scale", o.controller_noise.sample_covariance_scale, 1.0, 1e6);
     c.finish();
   }
   if (m.has("initial_sigma")) {
@@ -66,6 +80,12 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
         e.number_or("angular_acceleration_psd_rad2_s3", o.eskf.angular_acceleration_psd_rad2_s3, 1e-300, kInf);
     o.eskf.gate_probability = e.number_or("gate_probability", o.eskf.gate_probability, 1e-9, 1.0);
     e.finish();
+  }
+  if (m.has("imu")) {
+    io::YamlMap i = m.map("imu");
+    o.imu = read_imu_noise(i, o.imu);
+    o.imu.initial_velocity_sigma = i.number_or("initial_velocity_m_s", o.imu.initial_velocity_sigma, 1e-9, 100.0);
+    i.finish();
   }
   m.finish();
   o.validate();

@@ -28,6 +28,7 @@ class ImuEskf : public PoseFilter {
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
   bool update_imu(const ImuSample& sample, const Pose& T_C_I) override;
+  bool uses_imu() const override { return true; }
   void reset() override;
   std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<ImuEskf>(*this); }
   void assign(const PoseFilter& other) override { *this = static_cast<const ImuEskf&>(other); }

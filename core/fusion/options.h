@@ -16,6 +16,12 @@ namespace camstick::fusion {
 struct ControllerNoise {
   double translation_sigma_m = 0.001;                  ///< per axis (m)
   double rotation_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0;  ///< per axis (rad)
+  /// Multiplies the covariance a sample carries itself (dimensionless, >= 1). A tracker's
+  /// poses at its output rate are its own filter's state, correlated from sample to
+  /// sample; a filter that takes each as independent counts one error many times. The
+  /// scale is the number of samples per independent one (the statistical inefficiency
+  /// 1 + 2 sum_k rho_k of the tracker's error, rho_k its autocorrelation at lag k).
+  double sample_covariance_scale = 1.0;
 };
 
 /// Standard deviations of the motion states at initialisation (the pose comes from the

@@ -22,7 +22,8 @@ PushResult StreamingFusion::push(const PoseSample& sample) {
 
 bool StreamingFusion::push(const ImuSample& sample) {
   // The filter's time only moves forward; an IMU sample older than it is out of order.
-  if ((filter_->initialized() && sample.t_s < filter_->time_s()) || sample.device < 0 || sample.device > 2) {
+  if (!filter_->uses_imu() || (filter_->initialized() && sample.t_s < filter_->time_s()) || sample.device < 0 ||
+      sample.device > 2) {
     ++imu_not_used_;
     return false;
   }

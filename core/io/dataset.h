@@ -4,6 +4,7 @@
 ///                                 simulation facts, the embedded scenario)
 ///   tracking/controller_1.tum     measured T_W_H1 at the tracking rate
 ///   tracking/controller_2.tum     measured T_W_H2
+///   tracking/imu_<d>.csv          optional IMU stream of device d (imu_csv.h)
 ///   vision/target_in_camera.tum   T_C_B per image in which the target was found
 ///   images/images.csv             image timestamps (s) and file names (PNG optional)
 ///   truth/                        simulation only, each part optional: controller_1.tum,
@@ -21,6 +22,7 @@
 
 #include "core/camera/fisheye_camera.h"
 #include "core/io/tum.h"
+#include "core/stream/imu_sample.h"
 #include "core/stream/pose_sample.h"
 
 namespace camstick {
@@ -97,12 +99,18 @@ struct Dataset {
   DatasetMetadata metadata;
   Trajectory controller_1, controller_2;  ///< measured T_W_H1, T_W_H2
   Trajectory target_in_camera;            ///< measured T_C_B
+  /// IMU streams by device (0 beside the camera, 1 and 2 on the controllers), each in
+  /// time order; empty when the dataset has none.
+  std::map<int, std::vector<ImuSample>> imu;
   std::vector<ImageStamp> images;
   std::optional<DatasetTruth> truth;
 
   /// Both controllers' samples merged in time order (device 1 first at equal stamps):
   /// the PoseStream that fusion consumes.
   std::vector<PoseSample> pose_stream() const;
+  /// Every IMU sample in time order (lower device first at equal stamps), the form
+  /// fusion::fuse takes.
+  std::vector<ImuSample> imu_stream() const;
 };
 
 }  // namespace camstick

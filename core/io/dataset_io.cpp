@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
 #include "core/io/camera_yaml.h"
+#include "core/io/imu_csv.h"
 #include "core/io/text_input.h"
 #include "core/io/yaml_map.h"
 
@@ -25,6 +27,14 @@ std::vector<PoseSample> Dataset::pose_stream() const {
     const StampedPose& s = take_first ? controller_1[i++] : controller_2[j++];
     stream.push_back({s.t_s, take_first ? 1 : 2, s.pose, std::nullopt, true});
   }
+  return stream;
+}
+
+std::vector<ImuSample> Dataset::imu_stream() const {
+  std::vector<ImuSample> stream;
+  for (const auto& [device, samples] : imu) stream.insert(stream.end(), samples.begin(), samples.end());
+  // Stable: the map's order puts the lower device first at equal stamps.
+  std::stable_sort(stream.begin(), stream.end(), [](const ImuSample& a, const ImuSample& b) { return a.t_s < b.t_s; });
   return stream;
 }
 
@@ -311,6 +321,23 @@ void write_truth(const DatasetTruth& truth, const std::filesystem::path& dir, co
   if (truth.has_target) write_file_atomically(dir / "target.yaml", target_yaml(truth.T_W_B));
 }
 
+/// tracking/imu_<d>.csv for the devices 0, 1, 2; any other imu_*.csv is an error, not
+/// a stream silently left out.
+std::map<int, std::vector<ImuSample>> read_imu_streams(const std::filesystem::path& tracking_dir) {
+  std::map<int, std::vector<ImuSample>> streams;
+  if (!std::filesystem::is_directory(tracking_dir)) return streams;
+  for (const auto& entry : std::filesystem::directory_iterator(tracking_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("imu_", 0) != 0 || entry.path().extension() != ".csv") continue;
+    const std::string device = name.substr(4, name.size() - 8);
+    if (device != "0" && device != "1" && device != "2") {
+      throw InputError(entry.path().string() + ": unknown IMU stream (expected imu_0.csv, imu_1.csv or imu_2.csv)");
+    }
+    streams[device[0] - '0'] = parse_imu_csv(read_file(entry.path()), device[0] - '0', entry.path().string());
+  }
+  return streams;
+}
+
 }  // namespace
 
 Dataset load_dataset(const std::filesystem::path& directory) {
@@ -326,6 +353,7 @@ Dataset load_dataset(const std::filesystem::path& directory) {
   d.target_in_camera = read_optional_tum(directory / "vision/target_in_camera.tum");
   const auto images_path = directory / "images/images.csv";
   if (std::filesystem::exists(images_path)) d.images = parse_images_csv(read_file(images_path), images_path.string());
+  d.imu = read_imu_streams(directory / "tracking");
   if (std::filesystem::is_directory(directory / "truth")) d.truth = read_truth(directory / "truth");
   return d;
 }
@@ -338,6 +366,10 @@ void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std
   write_tum(dir / "tracking/controller_2.tum", d.controller_2, "measured T_W_H2; " + origin);
   if (!d.target_in_camera.empty() || std::filesystem::exists(dir / "vision/target_in_camera.tum")) {
     write_tum(dir / "vision/target_in_camera.tum", d.target_in_camera, "measured T_C_B; " + origin);
+  }
+  for (const auto& [device, samples] : d.imu) {
+    write_file_atomically(dir / fmt::format("tracking/imu_{}.csv", device),
+                          format_imu_csv(samples, fmt::format("IMU of device {}; {}", device, origin)));
   }
   if (!d.images.empty()) write_file_atomically(dir / "images/images.csv", format_images_csv(d.images));
   if (d.truth) write_truth(*d.truth, dir / "truth", origin);

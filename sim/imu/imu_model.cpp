@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/fusion/fusion_yaml.h"
 #include "core/io/yaml_map.h"
 #include "sim/random_streams.h"
 
@@ -10,15 +11,28 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 }
 
+fusion::ImuNoise noise_of(const ImuParameters& p) {
+  fusion::ImuNoise n;
+  n.gyro_noise_density = p.gyro_noise_density;
+  n.gyro_bias_walk = p.gyro_bias_walk;
+  n.initial_gyro_bias_sigma = p.gyro_initial_bias_sigma;
+  n.accel_noise_density = p.accel_noise_density;
+  n.accel_bias_walk = p.accel_bias_walk;
+  n.initial_accel_bias_sigma = p.accel_initial_bias_sigma;
+  return n;
+}
+
 ImuParameters read_imu_parameters(io::YamlMap& m) {
   ImuParameters p;
   p.rate_hz = m.number_or("rate_hz", p.rate_hz, 1.0, 100000.0);
-  p.gyro_noise_density = m.number_or("gyro_noise_density_deg_s_sqrt_hz", p.gyro_noise_density / kDeg, 0.0, 10.0) * kDeg;
-  p.gyro_bias_walk = m.number_or("gyro_bias_walk_deg_s2_sqrt_hz", p.gyro_bias_walk / kDeg, 0.0, 10.0) * kDeg;
-  p.gyro_initial_bias_sigma = m.number_or("gyro_initial_bias_deg_s", p.gyro_initial_bias_sigma / kDeg, 0.0, 100.0) * kDeg;
-  p.accel_noise_density = m.number_or("accel_noise_density_m_s2_sqrt_hz", p.accel_noise_density, 0.0, 10.0);
-  p.accel_bias_walk = m.number_or("accel_bias_walk_m_s3_sqrt_hz", p.accel_bias_walk, 0.0, 10.0);
-  p.accel_initial_bias_sigma = m.number_or("accel_initial_bias_m_s2", p.accel_initial_bias_sigma, 0.0, 100.0);
+  // The noise keys are the fusion filter's (one reader), so a filter can be told the same.
+  const fusion::ImuNoise n = fusion::read_imu_noise(m, noise_of(p));
+  p.gyro_noise_density = n.gyro_noise_density;
+  p.gyro_bias_walk = n.gyro_bias_walk;
+  p.gyro_initial_bias_sigma = n.initial_gyro_bias_sigma;
+  p.accel_noise_density = n.accel_noise_density;
+  p.accel_bias_walk = n.accel_bias_walk;
+  p.accel_initial_bias_sigma = n.initial_accel_bias_sigma;
   return p;
 }
 

@@ -11,8 +11,8 @@
 /// controller's (BMI055-class data sheet values).
 #include <random>
 
+#include "core/fusion/imu_navigation.h"
 #include "core/io/yaml_map.h"
-
 #include "core/stream/imu_sample.h"
 #include "sim/motion.h"
 
@@ -32,6 +32,9 @@ struct ImuParameters {
 /// gyro_initial_bias_deg_s, accel_noise_density_m_s2_sqrt_hz, accel_bias_walk_m_s3_sqrt_hz,
 /// accel_initial_bias_m_s2} from `m` (the caller finishes it); every key has the default above.
 ImuParameters read_imu_parameters(io::YamlMap& m);
+
+/// The same densities as the noise a fusion filter assumes (core/fusion/imu_navigation.h).
+fusion::ImuNoise noise_of(const ImuParameters& parameters);
 
 /// One simulated IMU; sample() is called at increasing times k / rate_hz.
 class ImuModel {

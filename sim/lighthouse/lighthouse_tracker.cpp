@@ -13,14 +13,22 @@ namespace camstick::sim::lighthouse {
 namespace {
 
 fusion::ImuNoise filter_noise(const imu::ImuParameters& p) {
-  fusion::ImuNoise n;
-  n.gyro_noise_density = p.gyro_noise_density;
-  n.gyro_bias_walk = p.gyro_bias_walk;
-  n.accel_noise_density = p.accel_noise_density;
-  n.accel_bias_walk = p.accel_bias_walk;
-  n.initial_gyro_bias_sigma = std::max(p.gyro_initial_bias_sigma, 1e-6);
-  n.initial_accel_bias_sigma = std::max(p.accel_initial_bias_sigma, 1e-6);
+  fusion::ImuNoise n = imu::noise_of(p);
+  // A perfect simulated bias is still not known exactly to the tracker's filter.
+  n.initial_gyro_bias_sigma = std::max(n.initial_gyro_bias_sigma, 1e-6);
+  n.initial_accel_bias_sigma = std::max(n.initial_accel_bias_sigma, 1e-6);
   return n;
+}
+
+/// `motion` evaluated once per distinct time (the hits of one sweep share their slot time).
+HitMotion cached_by_time(const HitMotion& motion) {
+  if (!motion) return motion;
+  auto cache = std::make_shared<std::map<double, Pose>>();
+  return [motion, cache](double t_s) {
+    auto it = cache->find(t_s);
+    if (it == cache->end()) it = cache->emplace(t_s, motion(t_s)).first;
+    return it->second;
+  };
 }
 
 }  // namespace
@@ -74,8 +82,25 @@ void LighthouseTracker::run_cycle(long cycle) {
   at_fix.propagate(t_fix);
   const bool tracking = at_fix.initialized() && t_fix - last_fix_s_ <= options_.lost_after_s;
   const Pose initial = tracking ? at_fix.T_W_I() : T_W_H_true(t_fix);
+  // The sweeps are taken at different times while the stick moves (~1 mm in a cycle at
+  // the square's speed, more than the angle noise): a tracker that is tracking refers
+  // each hit to the fix time with its IMU's motion, as real trackers do. A first lock
+  // has no motion estimate and takes the sweeps as simultaneous.
+  HitMotion motion;
+  if (tracking) {
+    const Pose T_H_W_fix = at_fix.T_W_I().inverse();
+    motion = [this, T_H_W_fix](double t_s) {
+      fusion::ImuNavigation at = fixed_;
+      for (size_t k = 0; k < since_fix_.size() && since_fix_[k].t_s <= t_s; ++k) {
+        at.propagate(since_fix_[k].t_s);
+        at.set_imu(since_fix_[k]);
+      }
+      at.propagate(t_s);
+      return Pose(T_H_W_fix * at.T_W_I());
+    };
+  }
   const SolveResult r = solve_pose(hits_, options_.constellation, scene_.config().base_stations, initial,
-                                   options_.sweep.angle_sigma_rad(), options_.solver);
+                                   options_.sweep.angle_sigma_rad(), options_.solver, cached_by_time(motion));
   bool fused = false;
   if (!r.solution) {
     ++counts_.failures[to_string(r.failure)];

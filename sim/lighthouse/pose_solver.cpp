@@ -74,8 +74,14 @@ Eigen::Matrix<double, 1, 6> angle_jacobian(const Pose& T_W_H, const Pose& T_W_L,
 
 SolveResult solve_pose(const std::vector<SweepHit>& hits, const Constellation& constellation,
                        const std::vector<world::BaseStationConfig>& stations, const Pose& initial_T_W_H,
-                       double sigma_rad, const SolverOptions& options) {
+                       double sigma_rad, const SolverOptions& options, const HitMotion& motion) {
   SolveResult result;
+  // Where each hit's diode is in H at the solved time (the motion within the cycle).
+  std::vector<Eigen::Vector3d> p_H(hits.size());
+  for (size_t k = 0; k < hits.size(); ++k) {
+    const Eigen::Vector3d& p = constellation.diodes.at(hits[k].diode).p_H;
+    p_H[k] = motion ? Eigen::Vector3d(motion(hits[k].t_s) * p) : p;
+  }
   std::set<int> diodes, used_stations;
   for (const SweepHit& h : hits) {
     diodes.insert(h.diode);
@@ -89,10 +95,11 @@ SolveResult solve_pose(const std::vector<SweepHit>& hits, const Constellation& c
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  for (const SweepHit& h : hits) {
+  for (size_t k = 0; k < hits.size(); ++k) {
+    const SweepHit& h = hits[k];
     const Pose T_L_W = stations.at(h.station).T_W_L.inverse();
     auto* cost = new ceres::AutoDiffCostFunction<AngleResidual, 1, 3, 3>(
-        new AngleResidual(T_L_W, initial_T_W_H, constellation.diodes.at(h.diode).p_H, h.axis, h.angle_rad, sigma_rad));
+        new AngleResidual(T_L_W, initial_T_W_H, p_H[k], h.axis, h.angle_rad, sigma_rad));
     problem.AddResidualBlock(cost, nullptr, dphi, drho);
   }
   ceres::Solver::Options solver_options;
@@ -126,9 +133,9 @@ SolveResult solve_pose(const std::vector<SweepHit>& hits, const Constellation& c
     return result;
   }
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
-  for (const SweepHit& h : hits) {
-    const Eigen::Matrix<double, 1, 6> J =
-        angle_jacobian(s.T_W_H, stations.at(h.station).T_W_L, constellation.diodes.at(h.diode).p_H, h.axis) / sigma_rad;
+  for (size_t k = 0; k < hits.size(); ++k) {
+    const SweepHit& h = hits[k];
+    const Eigen::Matrix<double, 1, 6> J = angle_jacobian(s.T_W_H, stations.at(h.station).T_W_L, p_H[k], h.axis) / sigma_rad;
     information += J.transpose() * J;
   }
   const Eigen::LDLT<Matrix6d> ldlt(information);

@@ -6,6 +6,7 @@
 /// with the predicted angle from sweep_model.h. The covariance is (J^T J)^-1 of the
 /// whitened residuals at the solution, for a body-frame perturbation
 /// T_W_H_true = T_W_H exp([rho (m); phi (rad)]).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,11 +42,18 @@ struct SolveResult {
   SolveFailure failure = SolveFailure::kTooFewDiodes;
 };
 
+/// The controller's motion within a sweep cycle: T_H_Ht, the pose at time t (s) in the
+/// frame H of the solved pose. A tracker knows it from its IMU; without it (empty) every
+/// hit is taken as if all sweeps of the cycle were simultaneous.
+using HitMotion = std::function<Pose(double t_s)>;
+
 /// Solves from `hits` (angles of `constellation`'s diodes, stations of `stations`),
-/// starting at `initial_T_W_H`; sigma_rad is the angle noise of one hit.
+/// starting at `initial_T_W_H`; sigma_rad is the angle noise of one hit. With `motion`,
+/// a hit at time t is predicted from the diode at T_W_H T_H_Ht p_H, so T_W_H is the pose
+/// at the time motion() refers to.
 SolveResult solve_pose(const std::vector<SweepHit>& hits, const Constellation& constellation,
                        const std::vector<world::BaseStationConfig>& stations, const Pose& initial_T_W_H,
-                       double sigma_rad, const SolverOptions& options = {});
+                       double sigma_rad, const SolverOptions& options = {}, const HitMotion& motion = {});
 
 /// The 1x6 Jacobian of one hit's angle with respect to a body-frame perturbation of
 /// T_W_H (for the covariance and the tests).

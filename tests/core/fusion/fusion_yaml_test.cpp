@@ -59,6 +59,33 @@ TEST(FusionYaml, ReadsThePlausibilityRulesAndTheValidityBound) {
   }
 }
 
+// The IMU noise the imu-eskf filter assumes, in the keys (and units) of a scenario's `imu:`
+// section, and the covariance scale of samples that carry their own.
+TEST(FusionYaml, ReadsTheImuNoiseAndTheSampleCovarianceScale) {
+  const FusionOptions o = parse(
+      "fusion:\n  controller_noise: {sample_covariance_scale: 20}\n"
+      "  imu: {gyro_noise_density_deg_s_sqrt_hz: 0.02, gyro_bias_walk_deg_s2_sqrt_hz: 0.006,\n"
+      "        gyro_initial_bias_deg_s: 0.3, accel_noise_density_m_s2_sqrt_hz: 0.002,\n"
+      "        accel_bias_walk_m_s3_sqrt_hz: 0.0003, accel_initial_bias_m_s2: 0.05, initial_velocity_m_s: 0.2}\n");
+  EXPECT_DOUBLE_EQ(o.controller_noise.sample_covariance_scale, 20.0);
+  EXPECT_NEAR(o.imu.gyro_noise_density, 0.02 * M_PI / 180.0, 1e-18);
+  EXPECT_NEAR(o.imu.gyro_bias_walk, 0.006 * M_PI / 180.0, 1e-18);
+  EXPECT_NEAR(o.imu.initial_gyro_bias_sigma, 0.3 * M_PI / 180.0, 1e-18);
+  EXPECT_DOUBLE_EQ(o.imu.accel_noise_density, 0.002);
+  EXPECT_DOUBLE_EQ(o.imu.accel_bias_walk, 0.0003);
+  EXPECT_DOUBLE_EQ(o.imu.initial_accel_bias_sigma, 0.05);
+  EXPECT_DOUBLE_EQ(o.imu.initial_velocity_sigma, 0.2);
+  EXPECT_DOUBLE_EQ(FusionOptions{}.controller_noise.sample_covariance_scale, 1.0);
+  try {
+    parse("fusion:\n  imu:\n    gyro_noise: 1\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("test.yaml:3"));
+    EXPECT_THAT(e.what(), HasSubstr("fusion.imu.gyro_noise"));
+  }
+  EXPECT_THROW(parse("fusion:\n  controller_noise: {sample_covariance_scale: 0.5}\n"), InputError);
+}
+
 TEST(FusionYaml, ErrorsNameTheFileLineAndKey) {
   try {
     parse("fusion:\n  timeout_s: 0.1\n  eskf:\n    jerk_psd: 1.0\n");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/fusion/consistency.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/streaming_fusion.h"
@@ -36,7 +37,7 @@ FusedRun fuse(const SimulatedDataset& d, const Scenario& s, const std::string& f
   fusion::StreamingFusion f(fusion::make_filter(filter, options), d.T_H1_C, d.T_H2_C, options);
   FusedRun out;
   size_t next = 0;
-  const std::vector<ImuSample>& imu = d.imu.at(1);
+  const std::vector<ImuSample>& imu = d.measured.imu.at(1);
   size_t next_imu = 0;
   for (size_t k = 0; k < d.truth_camera.size(); ++k) {
     const double t = d.truth_camera[k].t_s;
@@ -90,6 +91,127 @@ TEST(LighthouseTracker, LossOfBothControllersIsInvalidAfterTheTimeout) {
       EXPECT_TRUE(e.valid) << e.t_s;
     }
   }
+}
+
+/// NEES of one controller's delivered poses against its truth (consistency.h: samples
+/// 1 s apart after a 2 s burn-in, 95 % bounds of the mean).
+fusion::NeesSummary controller_nees(const SimulatedDataset& d, int device) {
+  const Trajectory& truth = device == 1 ? d.truth_controller_1 : d.truth_controller_2;
+  std::vector<double> t, nees;
+  size_t k = 0;
+  for (const PoseSample& s : d.delivered) {
+    if (s.device != device || !s.covariance) continue;
+    while (k < truth.size() && truth[k].t_s < s.t_s) ++k;
+    if (k == truth.size() || truth[k].t_s != s.t_s) continue;
+    fusion::CameraEstimate e;
+    e.t_s = s.t_s;
+    e.T_W_C = s.T_W_H;
+    e.covariance = *s.covariance;
+    e.valid = true;
+    t.push_back(s.t_s);
+    nees.push_back(fusion::pose_nees(e, truth[k].pose));
+  }
+  return fusion::summarize_nees(t, nees, 2.0, 1.0);
+}
+
+// The tracker's covariance is what the fusion trusts: its NEES against the truth must be
+// chi-square(6), both controllers, while both are in view (30 s of the square).
+TEST(LighthouseTracker, CovarianceIsHonestAgainstTheTruth) {
+  const Scenario s = short_run(30.0);
+  const SimulatedDataset d = simulate(s, 1);
+  for (int device = 1; device <= 2; ++device) {
+    const fusion::NeesSummary n = controller_nees(d, device);
+    ASSERT_GE(n.samples, 25) << device;
+    EXPECT_TRUE(n.within) << "controller " << device << ": mean NEES " << n.mean << " outside [" << n.bounds.lower
+                          << ", " << n.bounds.upper << "] over " << n.samples << " samples";
+  }
+}
+
+/// The statistical inefficiency 1 + 2 sum_k rho_k of a series (lags until rho first
+/// drops below 0.05, at most max_lag): how many samples carry one independent error.
+double statistical_inefficiency(const std::vector<double>& x, int max_lag) {
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  const auto autocovariance = [&](int lag) {
+    double sum = 0.0;
+    for (size_t k = 0; k + lag < x.size(); ++k) sum += (x[k] - mean) * (x[k + lag] - mean);
+    return sum / static_cast<double>(x.size());
+  };
+  const double variance = autocovariance(0);
+  double g = 1.0;
+  for (int lag = 1; lag <= max_lag; ++lag) {
+    const double rho = autocovariance(lag) / variance;
+    if (rho < 0.05) break;
+    g += 2.0 * rho;
+  }
+  return g;
+}
+
+// The fusion's sample_covariance_scale of lighthouse_square.yaml stands for the
+// correlation of the tracker's consecutive errors: measured here as the statistical
+// inefficiency of each whitened error component (lags up to 1 s), averaged over both
+// controllers' six components, it must be at least the scale the scenario states (a
+// scale above it would count the tracker's samples for less than they carry).
+TEST(LighthouseTracker, ErrorsAreCorrelatedAtLeastAsTheScaleAssumes) {
+  const Scenario s = short_run(30.0);
+  const SimulatedDataset d = simulate(s, 1);
+  const double scale = fusion::read_fusion_options(s.fusion, s.file).controller_noise.sample_covariance_scale;
+  double sum_g = 0.0;
+  int components = 0;
+  for (int device = 1; device <= 2; ++device) {
+    const Trajectory& truth = device == 1 ? d.truth_controller_1 : d.truth_controller_2;
+    std::vector<std::vector<double>> whitened(6);
+    size_t k = 0;
+    for (const PoseSample& sample : d.delivered) {
+      if (sample.device != device || !sample.covariance || sample.t_s < 2.0) continue;
+      while (k < truth.size() && truth[k].t_s < sample.t_s) ++k;
+      if (k == truth.size() || truth[k].t_s != sample.t_s) continue;
+      const Vector6d xi = se3::log(sample.T_W_H.inverse() * truth[k].pose);
+      const Vector6d w = Eigen::LLT<Matrix6d>(*sample.covariance).matrixL().solve(xi);
+      for (int c = 0; c < 6; ++c) whitened[c].push_back(w[c]);
+    }
+    ASSERT_GT(whitened[0].size(), 5000u);
+    for (const auto& series : whitened) {
+      sum_g += statistical_inefficiency(series, 250);
+      ++components;
+    }
+  }
+  const double g = sum_g / components;
+  EXPECT_GT(scale, 1.0);
+  EXPECT_GE(g, scale) << "measured statistical inefficiency " << g << ", scenario's scale " << scale;
+}
+
+// A hand over controller 1 for 2 s (12-14 s of a 30 s run): its tracker loses the optical
+// fix and stops after lost_after_s; the fusion carries on with controller 2 alone. The
+// camera pose stays valid through the occlusion and its covariance stays honest: the NEES
+// over the whole run (1 s apart) and over the occlusion alone (every 0.1 s: 20 samples,
+// correlated, so only the upper bound is asserted there) against the truth.
+TEST(LighthouseTracker, FusionThroughATwoSecondOcclusionOfOneControllerStaysValidAndHonest) {
+  const Scenario s = short_run(30.0, "[{controller: 1, from_s: 12.0, to_s: 14.0}]");
+  const SimulatedDataset d = simulate(s, 1);
+  ASSERT_GT(d.not_delivered.at("controller_1_invalid"), 0) << "the cover must take controller 1 out";
+  const FusedRun run = fuse(d, s, "eskf");
+  std::vector<double> t, nees, t_occluded, nees_occluded;
+  for (size_t k = 0; k < run.estimates.size(); ++k) {
+    const fusion::CameraEstimate& e = run.estimates[k];
+    if (e.t_s > 2.0) {
+      EXPECT_TRUE(e.valid) << e.t_s;
+    }
+    if (!e.valid) continue;
+    t.push_back(e.t_s);
+    nees.push_back(fusion::pose_nees(e, run.truth[k]));
+    if (e.t_s >= 12.0 && e.t_s < 14.0) {
+      t_occluded.push_back(e.t_s);
+      nees_occluded.push_back(nees.back());
+    }
+  }
+  const fusion::NeesSummary whole = fusion::summarize_nees(t, nees, 2.0, 1.0);
+  EXPECT_TRUE(whole.within) << "mean NEES " << whole.mean << " outside [" << whole.bounds.lower << ", "
+                            << whole.bounds.upper << "] over " << whole.samples;
+  const fusion::NeesSummary occluded = fusion::summarize_nees(t_occluded, nees_occluded, 12.0, 0.1);
+  ASSERT_GE(occluded.samples, 19);
+  EXPECT_LE(occluded.mean, occluded.bounds.upper) << "overconfident through the occlusion";
 }
 
 }  // namespace
