@@ -9,8 +9,8 @@
 namespace camstick {
 namespace {
 
-sim::Scenario bench_scenario(double duration_s) {
-  sim::Scenario s = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+sim::Scenario bench_scenario(double duration_s, const std::string& file = "paper_square.yaml") {
+  sim::Scenario s = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/" + file);
   s.durations_s[0] = duration_s;
   return s;
 }
@@ -39,6 +39,22 @@ void BM_WriteDataset(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_WriteDataset)->Unit(benchmark::kMillisecond);
+
+// The physical tracker (issue 10): lighthouse sweeps through the Bullet scene, the Ceres
+// pose solver once per sweep cycle and the IMU filter, two controllers at 250 Hz with
+// their 1000 Hz IMUs, on one thread. real_time_factor = simulated s per wall s (target
+// >= 10).
+void BM_SimulateLighthouseSquareTwoControllers(benchmark::State& state) {
+  const sim::Scenario s = bench_scenario(20.0, "lighthouse_square.yaml");
+  double simulated_s = 0.0;
+  for (auto _ : state) {
+    const sim::SimulatedDataset d = sim::simulate(s, 1);
+    simulated_s += d.duration_s;
+    benchmark::DoNotOptimize(d.truth_camera.data());
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulateLighthouseSquareTwoControllers)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace camstick
