@@ -1,0 +1,59 @@
+#include "experiments/figures.h"
+
+#include <fmt/format.h>
+
+#include <iterator>
+#include <stdexcept>
+
+#include "core/io/atomic_file.h"
+#include "core/system/spawn.h"
+
+namespace camstick::experiments {
+namespace {
+
+/// Writes the CSV beside the PNG and runs experiments/plots/SCRIPT CSV PNG ARGUMENTS...
+std::string draw(const std::filesystem::path& out_dir, const std::string& png_name, const std::string& csv_text,
+                 const std::string& script, const std::vector<std::string>& arguments) {
+  const std::filesystem::path png = out_dir / png_name;
+  const std::filesystem::path csv = std::filesystem::path(png).replace_extension(".csv");
+  io::write_file_atomically(csv, csv_text);
+  std::vector<std::string> argv = {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/" + script, csv.string(),
+                                   png.string()};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  const system::SpawnResult run = system::run_process(system::python_interpreter(CAMSTICK_PYTHON), argv);
+  if (!run.exited_ok()) throw std::runtime_error("figure " + png.string() + " failed (" + run.describe() + ")");
+  return png_name;
+}
+
+}  // namespace
+
+std::string plot_error_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
+                                 const std::string& title, const std::string& y_label,
+                                 const std::vector<TimeSeries>& curves, double window_from_s, double window_to_s) {
+  std::string text = "series,t_s,value\n";
+  std::vector<std::string> arguments = {title, y_label, fmt::format("{}", window_from_s),
+                                        fmt::format("{}", window_to_s)};
+  for (size_t k = 0; k < curves.size(); ++k) {
+    for (size_t i = 0; i < curves[k].t_s.size(); ++i) {
+      fmt::format_to(std::back_inserter(text), "{},{:.6f},{:.9g}\n", k, curves[k].t_s[i], curves[k].values[i]);
+    }
+    arguments.push_back(curves[k].label);
+  }
+  return draw(out_dir, png_name, text, "error_over_time.py", arguments);
+}
+
+std::string plot_layout_maps(const std::filesystem::path& out_dir, const std::string& png_name,
+                             const std::string& title, const std::string& colorbar_label, double vmax,
+                             const std::vector<LayoutMap>& maps) {
+  std::string text = "layout,x_m,y_m,value\n";
+  std::vector<std::string> arguments = {title, colorbar_label, fmt::format("{}", vmax)};
+  for (size_t k = 0; k < maps.size(); ++k) {
+    for (const MapCell& c : maps[k].cells) {
+      fmt::format_to(std::back_inserter(text), "{},{:.4f},{:.4f},{:.9g}\n", k, c.x_m, c.y_m, c.value);
+    }
+    arguments.push_back(maps[k].name);
+  }
+  return draw(out_dir, png_name, text, "occlusion_map.py", arguments);
+}
+
+}  // namespace camstick::experiments

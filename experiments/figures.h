@@ -1,0 +1,32 @@
+#pragma once
+/// Figures of the issue-10 experiments (E7, E8) beside common.h's deviation plot: the
+/// data goes to a CSV beside the PNG, and a script of experiments/plots/ draws it with
+/// /usr/bin/python3 (matplotlib), spawned with an argument vector. Each throws
+/// std::runtime_error when the plot fails and returns the PNG's name.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiments/common.h"
+
+namespace camstick::experiments {
+
+/// Curves (e.g. translation error in mm over time in s) in one log-scaled panel, with
+/// the time window [window_from_s, window_to_s) shaded (NaN: none).
+std::string plot_error_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
+                                 const std::string& title, const std::string& y_label,
+                                 const std::vector<TimeSeries>& curves, double window_from_s, double window_to_s);
+
+/// One value per cell of an x-y grid over the tank (m), one panel per layout.
+struct MapCell {
+  double x_m = 0.0, y_m = 0.0, value = 0.0;
+};
+struct LayoutMap {
+  std::string name;
+  std::vector<MapCell> cells;
+};
+std::string plot_layout_maps(const std::filesystem::path& out_dir, const std::string& png_name,
+                             const std::string& title, const std::string& colorbar_label, double vmax,
+                             const std::vector<LayoutMap>& maps);
+
+}  // namespace camstick::experiments

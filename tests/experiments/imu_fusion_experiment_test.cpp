@@ -1,0 +1,52 @@
+// E8 on short runs: the IMU-aided filter against the pose-only one on the paper's noise,
+// and both through the occlusion of controller 1 by the physical tracker.
+#include "experiments/imu_fusion_experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace camstick::experiments {
+namespace {
+
+const ImuFusionRow& find(const ImuFusionResult& r, const std::string& key, const std::string& filter) {
+  for (const ImuFusionRow& row : r.rows) {
+    if (row.case_key == key && row.filter == filter) return row;
+  }
+  throw std::logic_error("no row " + key + " " + filter);
+}
+
+TEST(ImuFusionExperiment, TheImuHelpsOnThePapersNoiseAndTheOcclusionKeepsAValidPose) {
+  ReproduceOptions options;
+  options.scenario_dir = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios";
+  options.max_duration_s = 25.0;
+  options.figures = false;
+  options.progress = false;
+  const ImuFusionResult r = run_imu_fusion(options);
+  ASSERT_EQ(r.cases.size(), 3u);
+  // 20 s after the burn-in at 250 Hz: the IMU's information about the motion between
+  // samples lowers the error; a quieter IMU lowers it further.
+  const ImuFusionRow& eskf = find(r, "consumer_imu", "eskf");
+  const ImuFusionRow& imu = find(r, "consumer_imu", "imu-eskf");
+  const ImuFusionRow& quiet = find(r, "low_noise_imu", "imu-eskf");
+  EXPECT_LT(imu.translation_mean_mm, eskf.translation_mean_mm);
+  EXPECT_LT(imu.rotation_mean_deg, eskf.rotation_mean_deg);
+  EXPECT_LT(quiet.translation_mean_mm, imu.translation_mean_mm);
+  // The occlusion window lies inside the shortened run; controller 2 carries both
+  // filters through it without an invalid stamp.
+  const ImuFusionCase& occlusion = r.cases[2];
+  EXPECT_GT(occlusion.occlusion_from_s, r.burn_in_s);
+  EXPECT_LT(occlusion.occlusion_to_s, occlusion.duration_s);
+  for (const char* filter : {"eskf", "imu-eskf"}) {
+    const ImuFusionRow& row = find(r, "lighthouse_occlusion", filter);
+    EXPECT_EQ(row.invalid, 0) << filter;
+    EXPECT_FALSE(std::isnan(row.occluded_translation_mean_mm)) << filter;
+  }
+  // The report states the table's numbers and passes the number check's input shape.
+  const ExperimentResult report = report_imu_fusion(r);
+  EXPECT_EQ(report.json["rows"].size(), r.rows.size());
+  EXPECT_NE(report.markdown.find("Through an occlusion"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace camstick::experiments
