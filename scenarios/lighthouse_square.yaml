@@ -6,8 +6,10 @@
 # Choices where the paper is silent (stated here and in the reports):
 # - Base stations: the paper's 2.3 m above the floor and about 4.2 m apart, on the far
 #   long side of the tank (y = -1.6 m) at x = -2.1 and +2.1 m, looking at the tank's
-#   centre 1 m above the floor; the operator walks on the near side (y = +0.85 m), so
-#   they do not stand between the stations and the controllers (the paper's rule).
+#   centre 1 m above the floor; the operator walks on the near side (y = +1.05 m), so
+#   they do not stand between the stations and the controllers (the paper's rule), and
+#   their torso (0.17 m radius) stays clear of controller 1, whose head reaches
+#   y = 0.5 + 0.263 + 0.05 m at the square's near edge.
 #   150 x 110 deg field of view (the paper's).
 # - Sweeps: generation 1.0 (60 Hz rotors, one sweep per 1/120 s slot, horizontal and
 #   vertical alternating, the two stations taking turns: 30 Hz per station and axis).
@@ -61,7 +63,7 @@ world:
   stick: {pole_radius_m: 0.015, crossbar_radius_m: 0.012, controller_radius_m: 0.05, controller_length_m: 0.10,
           housing_radius_m: 0.08, housing_length_m: 0.25}
   target: {plate_size_m: 0.15, plate_thickness_m: 0.005}
-  operator: {walk_line_y_m: 0.85, facing: -y, hip_height_m: 0.95, shoulder_height_m: 1.45, shoulder_width_m: 0.40,
+  operator: {walk_line_y_m: 1.05, facing: -y, hip_height_m: 0.95, shoulder_height_m: 1.45, shoulder_width_m: 0.40,
              torso_radius_m: 0.17, head_radius_m: 0.11, arm_radius_m: 0.05,
              grips_S: [[0.0, 0.0, -0.15], [0.0, 0.0, -0.35]]}
   base_stations:

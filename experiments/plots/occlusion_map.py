@@ -22,22 +22,29 @@ def main() -> None:
     with open(data_path, newline="") as f:
         for row in csv.DictReader(f):
             cells[int(row["layout"])][(float(row["x_m"]), float(row["y_m"]))] = float(row["value"])
-    fig, axes = plt.subplots(len(layouts), 1, figsize=(7.0, 2.3 * len(layouts)), squeeze=False)
+    columns = 2 if len(layouts) > 1 else 1
+    rows = (len(layouts) + columns - 1) // columns
+    fig, grid_axes = plt.subplots(rows, columns, figsize=(5.2 * columns, 2.6 * rows), squeeze=False)
+    axes = [grid_axes[k // columns][k % columns] for k in range(rows * columns)]
+    for ax in axes[len(layouts):]:
+        ax.set_visible(False)
     image = None
     for k, name in enumerate(layouts):
         xs = sorted({x for x, _ in cells[k]})
         ys = sorted({y for _, y in cells[k]})
         grid = [[cells[k].get((x, y), float("nan")) for x in xs] for y in ys]
-        ax = axes[k][0]
+        ax = axes[k]
         dx = (xs[1] - xs[0]) if len(xs) > 1 else 0.1
         dy = (ys[1] - ys[0]) if len(ys) > 1 else 0.1
         image = ax.imshow(grid, origin="lower", cmap="viridis", vmin=0.0, vmax=vmax, aspect="equal",
                           extent=(xs[0] - dx / 2, xs[-1] + dx / 2, ys[0] - dy / 2, ys[-1] + dy / 2))
-        ax.set_title(name, fontsize=9)
-        ax.set_ylabel("y [m]")
-    axes[-1][0].set_xlabel("x [m]")
-    fig.colorbar(image, ax=[a[0] for a in axes], label=colorbar_label, shrink=0.9)
-    fig.suptitle(title, fontsize=10)
+        ax.set_title(name, fontsize=8)
+        ax.set_ylabel("y [m]", fontsize=8)
+        ax.set_xlabel("x [m]", fontsize=8)
+        ax.tick_params(labelsize=7)
+    fig.subplots_adjust(hspace=0.6, wspace=0.25, right=0.85, top=0.9)
+    fig.colorbar(image, cax=fig.add_axes([0.88, 0.15, 0.02, 0.7]), label=colorbar_label)
+    fig.suptitle(title, fontsize=9)
     fig.savefig(png_path, dpi=110)
 
 

@@ -1,7 +1,11 @@
 #include "sim/lighthouse/lighthouse_noise.h"
 #include "core/units.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
+
+#include "core/errors.h"
 
 #include "sim/imu/imu_config.h"
 #include "sim/lighthouse/lighthouse_tracker.h"
@@ -17,11 +21,9 @@ class LighthouseNoise : public TrackerNoiseModel {
 
   void attach(const NoiseContext& c) override {
     const Scenario& s = c.scenario;
-    const world::WorldConfig world =
-        s.world && !s.world.IsNull() ? world::parse_world(s.world, s.file, "world") : world::default_world();
-    const imu::ImuConfig imu = imu::imu_config(s);
-    options_.imu = imu.parameters;
-    const world::StickFrames stick{s.stick.T_S_H1, s.stick.T_S_H2, s.stick.T_S_C};
+    const world::WorldConfig world = scenario_world(s);
+    options_.imu = imu::imu_config(s).parameters;
+    const world::StickFrames stick = stick_frames(s);
     check_stations_see(world, stick, s.T_W_B, c.motion, c.device, options_, c.duration_s, s.file);
     tracker_ = std::make_unique<LighthouseTracker>(world, stick, s.T_W_B, c.motion, c.device, options_, c.dataset_seed);
   }
@@ -40,7 +42,7 @@ class LighthouseNoise : public TrackerNoiseModel {
 
 }  // namespace
 
-std::unique_ptr<TrackerNoiseModel> make_lighthouse_noise(io::YamlMap& params) {
+TrackerOptions read_tracker_options(io::YamlMap& params) {
   TrackerOptions o;
   o.sweep.generation = static_cast<int>(params.integer_or("generation", 1, 1, 1));
   o.sweep.rotor_hz = params.number_or("rotor_hz", 60.0, 1.0, 1000.0);
@@ -52,7 +54,29 @@ std::unique_ptr<TrackerNoiseModel> make_lighthouse_noise(io::YamlMap& params) {
                                           params.prefix().empty() ? "constellation" : params.prefix() + ".constellation",
                                           "the controllers");
   }
-  return std::make_unique<LighthouseNoise>(o);
+  return o;
 }
+
+std::unique_ptr<TrackerNoiseModel> make_lighthouse_noise(io::YamlMap& params) {
+  return std::make_unique<LighthouseNoise>(read_tracker_options(params));
+}
+
+TrackerOptions tracker_options(const Scenario& s) {
+  if (s.tracker_noise.kind != "lighthouse") {
+    throw InputError(fmt::format("{}: tracker_noise.profile '{}' (expected 'lighthouse')", s.file, s.tracker_noise.kind));
+  }
+  io::YamlMap params(s.tracker_noise.params, s.tracker_noise.file, s.tracker_noise.prefix);
+  params.string("profile");
+  TrackerOptions o = read_tracker_options(params);
+  params.finish();
+  o.imu = imu::imu_config(s).parameters;
+  return o;
+}
+
+world::WorldConfig scenario_world(const Scenario& s) {
+  return s.world && !s.world.IsNull() ? world::parse_world(s.world, s.file, "world") : world::default_world();
+}
+
+world::StickFrames stick_frames(const Scenario& s) { return {s.stick.T_S_H1, s.stick.T_S_H2, s.stick.T_S_C}; }
 
 }  // namespace camstick::sim::lighthouse

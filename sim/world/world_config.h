@@ -46,7 +46,7 @@ struct TargetBodyConfig {
 /// The operator walks along the tank's long side (a line of constant y) following the
 /// stick's x, upright, facing the tank, and holds the pole with both hands.
 struct OperatorConfig {
-  double walk_line_y_m = 0.85;
+  double walk_line_y_m = 1.05;  ///< torso clear of controller 1 at the square's near edge (m)
   double facing_sign = -1.0;  ///< the operator looks toward -y (facing: -y) or +y
   double hip_height_m = 0.95, shoulder_height_m = 1.45, shoulder_width_m = 0.40;
   double torso_radius_m = 0.17, head_radius_m = 0.11, arm_radius_m = 0.05;
