@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <chrono>
+#include <cmath>
+#include <mutex>
 #include <fstream>
 #include <set>
 
@@ -113,11 +116,33 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   // The experiments run on the pool (--jobs); each fills only its own slot, in id order,
   // so the report is the same bytes as a serial run (tests/experiments/parallel_test.cpp).
   summary.results.resize(selected.size());
+  // Progress: each experiment's wall time when it ends, with the count done and an ETA
+  // from the mean time per experiment so far (rough: the experiments differ in cost).
+  const auto started = std::chrono::steady_clock::now();
+  std::mutex progress_mutex;
+  std::size_t finished = 0;
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const auto clock_text = [](double s) {
+    const long total = std::lround(s);
+    return fmt::format("{}:{:02d}", total / 60, static_cast<int>(total % 60));
+  };
   parallel_for(selected.size(), options.jobs, [&](std::size_t i) {
     const ExperimentEntry& entry = *selected[i];
     system::throw_if_interrupted();
     progress(options, entry.id, entry.title);
+    const auto experiment_started = std::chrono::steady_clock::now();
     ExperimentResult result = entry.run(staged);
+    {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      ++finished;
+      const double elapsed = seconds_since(started);
+      const double eta = elapsed / static_cast<double>(finished) * static_cast<double>(selected.size() - finished);
+      progress(options, entry.id,
+               fmt::format("done in {:.1f} s | {}/{} experiments | elapsed {} | ETA {}", seconds_since(experiment_started),
+                           finished, selected.size(), clock_text(elapsed), clock_text(eta)));
+    }
     result.id = entry.id;
     result.title = entry.title;
     summary.results[i] = std::move(result);

@@ -1,0 +1,153 @@
+// E8's report step: the table and the sentences from ImuFusionResult alone.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "experiments/imu_fusion_experiment.h"
+
+namespace camstick::experiments {
+namespace {
+
+const ImuFusionRow& row_of(const ImuFusionResult& r, const std::string& case_key, const std::string& filter) {
+  for (const ImuFusionRow& row : r.rows) {
+    if (row.case_key == case_key && row.filter == filter) return row;
+  }
+  throw std::logic_error("E8: no row " + case_key + " / " + filter);
+}
+
+std::string cell(double v, int decimals) { return std::isnan(v) ? "—" : fixed(v, decimals); }
+
+/// "1.23x below" / "1.23x above": the factor between a and b in the comparison's direction.
+std::string factor(Cited& cite, const std::string& key, double a, double b) {
+  const bool below = a < b;
+  return cite(key, below ? b / a : a / b, 2) + "x " + (below ? "below" : "above");
+}
+
+}  // namespace
+
+ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
+  ExperimentResult out;
+  out.id = "E8";
+  out.scenarios = r.scenario_files;
+  out.figures = r.figures;
+  nlohmann::json cases = nlohmann::json::array();
+  for (const ImuFusionCase& c : r.cases) {
+    nlohmann::json j = {{"key", c.key},
+                        {"label", c.label},
+                        {"scenario", c.scenario_file},
+                        {"duration_s", c.duration_s},
+                        {"gyro_noise_deg_s_sqrt_hz", c.gyro_noise_deg_s_sqrt_hz},
+                        {"accel_noise_m_s2_sqrt_hz", c.accel_noise_m_s2_sqrt_hz}};
+    if (!std::isnan(c.occlusion_from_s)) {
+      j["occlusion_from_s"] = c.occlusion_from_s;
+      j["occlusion_to_s"] = c.occlusion_to_s;
+    }
+    cases.push_back(j);
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  std::string table;
+  for (const ImuFusionRow& row : r.rows) {
+    nlohmann::json j = {{"case", row.case_key},
+                        {"filter", row.filter},
+                        {"causal", row.causal},
+                        {"translation_mean_mm", row.translation_mean_mm},
+                        {"translation_max_mm", row.translation_max_mm},
+                        {"rotation_mean_deg", row.rotation_mean_deg},
+                        {"invalid", row.invalid},
+                        {"stamps", row.stamps},
+                        {"nees_mean", row.nees_mean},
+                        {"nees_lower", row.nees_lower},
+                        {"nees_upper", row.nees_upper},
+                        {"nees_samples", row.nees_samples}};
+    if (!std::isnan(row.occluded_translation_mean_mm)) {
+      j["occluded_translation_mean_mm"] = row.occluded_translation_mean_mm;
+      j["occluded_translation_max_mm"] = row.occluded_translation_max_mm;
+    }
+    rows.push_back(j);
+    std::string label;
+    for (const ImuFusionCase& c : r.cases) {
+      if (c.key == row.case_key) label = c.label;
+    }
+    table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter,
+                         row.causal ? "" : " (offline)", fixed(row.translation_mean_mm, 3),
+                         fixed(row.translation_max_mm, 2), fixed(row.rotation_mean_deg, 4),
+                         cell(row.occluded_translation_mean_mm, 3), cell(row.occluded_translation_max_mm, 2), row.invalid,
+                         row.stamps, fixed(row.nees_mean, 2), fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
+  }
+  out.json["cases"] = cases;
+  out.json["rows"] = rows;
+  out.json["burn_in_s"] = r.burn_in_s;
+  Cited cite(out.json["cited"]);
+
+  const ImuFusionCase& consumer = r.cases[0];
+  const ImuFusionCase& occlusion = r.cases[2];
+  std::string md = fmt::format(
+      "Dataset 1 of each case; errors of the camera pose against the truth at every tracking stamp after a {} s "
+      "burn-in. `imu-eskf` propagates with the first controller's IMU (`tracking/imu_1.csv`) and corrects with both "
+      "controllers' poses; `eskf` has no IMU; the smoother runs offline over `eskf`. NEES: samples 1 s apart, 95 % "
+      "bounds of the mean.\n\n",
+      cite("burn_in_s", r.burn_in_s, 0));
+  md += "| case | filter | mean mm | max mm | mean deg | occluded mean mm | occluded max mm | invalid / stamps | NEES [bounds] |\n"
+        "|---|---|---|---|---|---|---|---|---|\n" + table + "\n";
+
+  const ImuFusionRow& eskf = row_of(r, "consumer_imu", "eskf");
+  const ImuFusionRow& imu = row_of(r, "consumer_imu", "imu-eskf");
+  const ImuFusionRow& smoother = row_of(r, "consumer_imu", "rts-eskf");
+  const ImuFusionRow& quiet = row_of(r, "low_noise_imu", "imu-eskf");
+  md += fmt::format(
+      "- *The paper's noise.* With a consumer IMU on each controller (gyroscope {} deg/s/sqrt(Hz), accelerometer {} "
+      "m/s^2/sqrt(Hz)), `imu-eskf`'s causal error is {} mm / {} deg, {} `eskf`'s {} mm; the offline smoother without "
+      "IMU gives {} mm, {} the IMU-aided causal filter. With ten times less IMU noise `imu-eskf` reaches {} mm, {} "
+      "the consumer IMU's.\n",
+      cite("consumer_gyro_noise_deg_s_sqrt_hz", consumer.gyro_noise_deg_s_sqrt_hz, 3),
+      cite("consumer_accel_noise_m_s2_sqrt_hz", consumer.accel_noise_m_s2_sqrt_hz, 4),
+      fixed(imu.translation_mean_mm, 3), fixed(imu.rotation_mean_deg, 4),
+      factor(cite, "imu_vs_eskf_factor", imu.translation_mean_mm, eskf.translation_mean_mm),
+      fixed(eskf.translation_mean_mm, 3), fixed(smoother.translation_mean_mm, 3),
+      factor(cite, "smoother_vs_imu_factor", smoother.translation_mean_mm, imu.translation_mean_mm),
+      fixed(quiet.translation_mean_mm, 3),
+      factor(cite, "quiet_vs_consumer_factor", quiet.translation_mean_mm, imu.translation_mean_mm));
+
+  const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
+  const ImuFusionRow& lh_imu = row_of(r, "lighthouse_occlusion", "imu-eskf");
+  if (!std::isnan(lh_eskf.occluded_translation_mean_mm) && !std::isnan(lh_imu.occluded_translation_mean_mm)) {
+    md += fmt::format(
+        "- *Through an occlusion.* With the operator's hand over controller 1 from {} s to {} s, its tracker loses "
+        "the optical fix and, after its IMU-only interval, stops; the fusion runs on controller 2. Inside the window "
+        "`eskf`'s mean error is {} mm (max {} mm), {} its {} mm over the whole run; `imu-eskf`'s is {} mm (max {} mm), "
+        "{} `eskf`'s there. Stamps without a valid pose after the burn-in: {} for `eskf`, {} for `imu-eskf`.\n",
+        fixed(occlusion.occlusion_from_s, 1), fixed(occlusion.occlusion_to_s, 1),
+        fixed(lh_eskf.occluded_translation_mean_mm, 3), fixed(lh_eskf.occluded_translation_max_mm, 2),
+        compared(lh_eskf.occluded_translation_mean_mm, lh_eskf.translation_mean_mm, 3),
+        fixed(lh_eskf.translation_mean_mm, 3), fixed(lh_imu.occluded_translation_mean_mm, 3),
+        fixed(lh_imu.occluded_translation_max_mm, 2),
+        compared(lh_imu.occluded_translation_mean_mm, lh_eskf.occluded_translation_mean_mm, 3), lh_eskf.invalid,
+        lh_imu.invalid);
+  }
+  long within = 0, overconfident_with_tracker_imu = 0;
+  std::vector<std::string> outside;
+  for (const ImuFusionRow& row : r.rows) {
+    if (row.nees_mean >= row.nees_lower && row.nees_mean <= row.nees_upper) {
+      ++within;
+      continue;
+    }
+    const bool over = row.nees_mean > row.nees_upper;
+    if (over && row.case_key == "lighthouse_occlusion" && row.filter == "imu-eskf") ++overconfident_with_tracker_imu;
+    outside.push_back(fmt::format("`{}` on \"{}\" ({})", row.filter, row.case_key, over ? "overconfident" : "conservative"));
+  }
+  md += fmt::format("- *Consistency.* {} of {} runs have their mean NEES within its bounds{}.{}\n",
+                    cite.count("nees_within_runs", within), cite.count("runs", static_cast<long>(r.rows.size())),
+                    outside.empty() ? "" : fmt::format("; outside: {}", fmt::join(outside, ", ")),
+                    overconfident_with_tracker_imu
+                        ? " The lighthouse tracker already fuses the controller's IMU into the poses it delivers "
+                          "(sim/lighthouse/lighthouse_tracker.h), so `imu-eskf` given the same IMU counts those samples "
+                          "twice: a likely cause of its overconfidence there, which a filter fed the optical fixes "
+                          "alone would not have."
+                        : "");
+  if (!out.figures.empty()) md += fmt::format("\n![E8 occlusion]({})\n", out.figures.front());
+  out.markdown = md;
+  return out;
+}
+
+}  // namespace camstick::experiments
