@@ -8,7 +8,9 @@
 /// exponentially distributed outages (mean_time_between_s, mean_duration_s). Profiles
 /// live in sim/noise_registry.cpp; each draws only from its own named streams. `lighthouse`
 /// is the physical tracker of sim/lighthouse/lighthouse_noise.h (sweeps through the Bullet
-/// scene, the pose solver and the controller's IMU).
+/// scene, the pose solver and the controller's IMU). `vive-real` is a reduced model of the
+/// real tracker fitted to the paper's real tables (CorrelatedPoseNoise below; the fit is
+/// experiment E9).
 #include <functional>
 #include <map>
 #include <memory>
@@ -91,6 +93,20 @@ class NoiseRegistry {
 /// Reads a Gaussian pose noise section {translation_sigma_m (m), rotation_sigma_deg
 /// (deg)}, defaulting to the paper's 1 mm and 0.1 deg per axis.
 GaussianPoseNoise read_gaussian_pose_noise(io::YamlMap& params);
+
+/// The `vive-real` profile: a body-frame error that is a first-order Gauss-Markov process
+/// per axis (the output of a tracker's own filter is correlated in time, unlike the
+/// paper's white noise), stationary, with standard deviations per axis of H: translation
+/// (m, all three axes), tilt (rad, about H's x and y) and yaw (rad, about H's z, the
+/// controller's vertical axis), and correlation time tau (s): between samples dt apart
+/// x' = a x + sqrt(1 - a^2) sigma n, a = exp(-dt / tau). Keys: translation_sigma_m,
+/// tilt_sigma_deg, yaw_sigma_deg, correlation_time_s.
+struct CorrelatedPoseNoise {
+  double translation_sigma_m = 0.0;
+  double tilt_sigma_rad = 0.0, yaw_sigma_rad = 0.0;
+  double correlation_time_s = 0.0;
+};
+std::unique_ptr<TrackerNoiseModel> make_correlated_noise(const CorrelatedPoseNoise& noise);
 
 /// Builds the scenario's tracker noise model for one device (InputError on a bad section).
 std::unique_ptr<TrackerNoiseModel> make_tracker_noise(const Scenario& scenario);

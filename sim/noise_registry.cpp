@@ -128,7 +128,39 @@ class DropoutNoise : public TrackerNoiseModel {
   std::optional<double> next_switch_s_;
 };
 
+/// The reduced real-tracker model (noise.h, CorrelatedPoseNoise).
+class CorrelatedNoise : public TrackerNoiseModel {
+ public:
+  explicit CorrelatedNoise(const CorrelatedPoseNoise& noise) : noise_(noise) {
+    sigma_ << Eigen::Vector3d::Constant(noise.translation_sigma_m), noise.tilt_sigma_rad, noise.tilt_sigma_rad,
+        noise.yaw_sigma_rad;
+  }
+
+  std::optional<PoseSample> measure(const PoseSample& truth, NoiseStreams& streams) override {
+    std::mt19937_64& rng = streams.stream("vive_real.markov");
+    // Stationary from the first sample on: x_0 ~ N(0, sigma^2).
+    const double a = last_t_ ? std::exp(-std::max(0.0, truth.t_s - *last_t_) / noise_.correlation_time_s) : 0.0;
+    const double b = std::sqrt(1.0 - a * a);
+    for (int k = 0; k < 6; ++k) state_[k] = a * state_[k] + b * sigma_[k] * standard_normal(rng);
+    last_t_ = truth.t_s;
+    PoseSample measured = truth;
+    measured.T_W_H = truth.T_W_H * se3::exp(state_);
+    return measured;
+  }
+  // Not white: no closed form of the paper's kind applies.
+  std::optional<GaussianPoseNoise> gaussian() const override { return std::nullopt; }
+
+ private:
+  CorrelatedPoseNoise noise_;
+  Vector6d sigma_, state_ = Vector6d::Zero();
+  std::optional<double> last_t_;
+};
+
 }  // namespace
+
+std::unique_ptr<TrackerNoiseModel> make_correlated_noise(const CorrelatedPoseNoise& noise) {
+  return std::make_unique<CorrelatedNoise>(noise);
+}
 
 /// Reads {translation_sigma_m, rotation_sigma_deg}, with the paper's 1 mm and 0.1 deg
 /// as defaults.
@@ -163,6 +195,14 @@ const NoiseRegistry& NoiseRegistry::builtin() {
                                             params.number("mean_duration_s", 1e-3, 1e6));
     });
     r.add("lighthouse", lighthouse::make_lighthouse_noise);
+    r.add("vive-real", [](io::YamlMap& params) {
+      CorrelatedPoseNoise n;
+      n.translation_sigma_m = params.number("translation_sigma_m", 0.0, 1.0);
+      n.tilt_sigma_rad = params.number("tilt_sigma_deg", 0.0, 90.0) * kDeg;
+      n.yaw_sigma_rad = params.number("yaw_sigma_deg", 0.0, 90.0) * kDeg;
+      n.correlation_time_s = params.number("correlation_time_s", 1e-6, 1e6);
+      return make_correlated_noise(n);
+    });
     return r;
   }();
   return registry;

@@ -29,7 +29,7 @@ std::vector<std::optional<PoseSample>> run(TrackerNoiseModel& model, double dura
 
 TEST(NoiseProfiles, UnknownProfileAndUnknownKeyAreRejected) {
   EXPECT_THAT([] { make("profile: lighthouse_v3"); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("'profile' is 'lighthouse_v3' (expected one of: drift, dropouts, lighthouse, none, outliers, paper)")));
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("'profile' is 'lighthouse_v3' (expected one of: drift, dropouts, lighthouse, none, outliers, paper, vive-real)")));
   EXPECT_THAT([] { make("profile: paper\ntranslation_sigma: 0.001"); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("unknown key 'translation_sigma'")));
   EXPECT_THROW(make("profile: dropouts\nmean_time_between_s: 5"), InputError);  // missing duration
@@ -90,6 +90,33 @@ TEST(NoiseProfiles, DriftIsARandomWalkOfTheStatedRate) {
   }
   const double expected = 0.0002 * 0.0002 * 2.0;
   EXPECT_NEAR(sum_squares / count, expected, 4.0 * 0.026 * expected);
+}
+
+// vive-real: a stationary Gauss-Markov error per axis of H with the stated sigmas and
+// the lag-dt autocorrelation exp(-dt / tau). Over 4000 s at 250 Hz with tau = 0.5 s there
+// are about 4000 / (2 tau) = 4000 independent stretches: the variance estimate has a
+// relative standard error of about sqrt(2 / 4000) = 2.2 %; allow 4 of them (9 %, 4.5 %
+// on a sigma). The autocorrelation estimate at lag 0.1 s has a standard error below
+// 0.02 by the same count; allow 0.05.
+TEST(NoiseProfiles, ViveRealIsAGaussMarkovErrorWithItsSigmasAndCorrelationTime) {
+  auto model = make("profile: vive-real\ntranslation_sigma_m: 0.001\ntilt_sigma_deg: 0.2\nyaw_sigma_deg: 0.05\n"
+                    "correlation_time_s: 0.5");
+  EXPECT_FALSE(model->gaussian().has_value());
+  const auto samples = run(*model, 4000.0);
+  std::vector<Vector6d> xi;
+  for (const auto& s : samples) xi.push_back(se3::log(s->T_W_H));
+  const double expected[6] = {0.001, 0.001, 0.001, 0.2 * M_PI / 180, 0.2 * M_PI / 180, 0.05 * M_PI / 180};
+  const size_t lag = 25;  // 0.1 s
+  for (int axis = 0; axis < 6; ++axis) {
+    double sum2 = 0.0, sum_lag = 0.0;
+    for (size_t k = 0; k < xi.size(); ++k) {
+      sum2 += xi[k][axis] * xi[k][axis];
+      if (k + lag < xi.size()) sum_lag += xi[k][axis] * xi[k + lag][axis];
+    }
+    const double variance = sum2 / xi.size();
+    EXPECT_NEAR(std::sqrt(variance), expected[axis], 0.045 * expected[axis]) << axis;
+    EXPECT_NEAR(sum_lag / (xi.size() - lag) / variance, std::exp(-0.1 / 0.5), 0.05) << axis;
+  }
 }
 
 }  // namespace

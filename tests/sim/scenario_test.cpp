@@ -69,7 +69,7 @@ TEST(Scenario, OutOfRangeAndWrongTypesAreRejected) {
   EXPECT_THAT(load_error(replaced(base, "translation_sigma_m: 0.001", "translation_sigma_m: .nan")),
               HasSubstr("expected a finite number"));
   EXPECT_THAT(load_error(replaced(base, "profile: paper", "profile: gaussian")),
-              HasSubstr("key 'tracker_noise.profile' is 'gaussian' (expected one of: drift, dropouts, lighthouse, none, outliers, paper)"));
+              HasSubstr("key 'tracker_noise.profile' is 'gaussian' (expected one of: drift, dropouts, lighthouse, none, outliers, paper, vive-real)"));
   EXPECT_THAT(load_error(replaced(base, "type: square", "type: circle")), HasSubstr("'motion.type' is 'circle'"));
   EXPECT_THAT(load_error(replaced(base, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [112, 124]")),
               HasSubstr("key 'datasets.durations_s'"));

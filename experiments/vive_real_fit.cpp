@@ -1,0 +1,216 @@
+// E9: the vive-real tracker noise fitted to the paper's real Tables 2 and 4, and the
+// fusion on it beside the paper's real Table 5 (experiments/vive_real_fit.h).
+#include "experiments/vive_real_fit.h"
+
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/eval/rigidity.h"
+#include "core/fusion/offline_fusion.h"
+#include "core/geometry/pose_ops.h"
+#include "core/geometry/so3.h"
+#include "core/io/yaml_map.h"
+#include "core/system/interrupt.h"
+#include "core/units.h"
+#include "experiments/fusion_evaluation.h"
+#include "experiments/paper_values.h"
+#include "sim/simulator.h"
+
+namespace camstick::experiments {
+namespace {
+
+/// The true controller trajectories of every dataset of the square, simulated once.
+struct SquareTruth {
+  std::vector<Trajectory> controller_1, controller_2;
+  std::vector<std::uint64_t> seeds;
+  Pose T_H1_C, T_H2_C;
+  double tracking_hz = 0;
+};
+
+SquareTruth square_truth(const sim::Scenario& square) {
+  SquareTruth t;
+  for (int index = 1; index <= square.dataset_count; ++index) {
+    const sim::SimulatedDataset d = sim::simulate(square, index);
+    t.controller_1.push_back(d.truth_controller_1);
+    t.controller_2.push_back(d.truth_controller_2);
+    t.seeds.push_back(d.seed);
+    t.T_H1_C = d.T_H1_C;
+    t.T_H2_C = d.T_H2_C;
+  }
+  t.tracking_hz = square.rates.tracking_hz;
+  return t;
+}
+
+/// The truth through the model, drawn from the streams the simulator gives the profile
+/// (NoiseStreams of the dataset seed and device), so a scenario with these parameters
+/// and seeds simulates the very same samples.
+Trajectory measured(const Trajectory& truth, const sim::CorrelatedPoseNoise& noise, std::uint64_t seed, int device) {
+  const auto model = sim::make_correlated_noise(noise);
+  sim::NoiseStreams streams(seed, device);
+  Trajectory out;
+  out.reserve(truth.size());
+  for (const StampedPose& s : truth) {
+    out.push_back({s.t_s, model->measure({s.t_s, device, s.pose, std::nullopt, true}, streams)->T_W_H});
+  }
+  return out;
+}
+
+ViveRealStatistics statistics_on(const SquareTruth& truth, const sim::CorrelatedPoseNoise& noise) {
+  ViveRealStatistics s;
+  const double n = static_cast<double>(truth.seeds.size());
+  for (size_t k = 0; k < truth.seeds.size(); ++k) {
+    const Trajectory c1 = measured(truth.controller_1[k], noise, truth.seeds[k], 1);
+    const Trajectory c2 = measured(truth.controller_2[k], noise, truth.seeds[k], 2);
+    const RigidityStatistics r = rigidity_statistics(rigidity_series(c1, c2, 1.5 / truth.tracking_hz));
+    s.values[0] += r.distance_m.std * units::kMmPerM / n;
+    s.values[1] += r.distance_m.max_deviation * units::kMmPerM / n;
+    s.values[2] += r.angle_rad.std * units::kDegPerRad / n;
+    double sum_mm = 0, sum_deg = 0;
+    for (size_t i = 0; i < c1.size(); ++i) {
+      const Pose T_C1_C2 = (c1[i].pose * truth.T_H1_C).inverse() * (c2[i].pose * truth.T_H2_C);
+      sum_mm += T_C1_C2.translation().norm() * units::kMmPerM;
+      sum_deg += so3::angle(T_C1_C2.linear()) * units::kDegPerRad;
+    }
+    s.values[3] += sum_mm / static_cast<double>(c1.size()) / n;
+    s.values[4] += sum_deg / static_cast<double>(c1.size()) / n;
+  }
+  return s;
+}
+
+sim::CorrelatedPoseNoise from_log(const double* x) {
+  return {std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), std::exp(x[3])};
+}
+
+/// Relative residuals of the five statistics against the paper's real means.
+struct FitCost {
+  const SquareTruth* truth;
+  ViveRealStatistics target;
+  bool operator()(const double* x, double* residual) const {
+    system::throw_if_interrupted();
+    const ViveRealStatistics s = statistics_on(*truth, from_log(x));
+    for (int i = 0; i < 5; ++i) residual[i] = s.values[i] / target.values[i] - 1.0;
+    return true;
+  }
+};
+
+void paper_targets(ViveRealFitResult& r) {
+  const auto range = [&](int i, double v) {
+    r.target_min.values[i] = std::min(r.target_min.values[i], v);
+    r.target_max.values[i] = std::max(r.target_max.values[i], v);
+  };
+  for (int i = 0; i < 5; ++i) {
+    r.target_min.values[i] = 1e300;
+    r.target_max.values[i] = -1e300;
+  }
+  for (int k = 0; k < 5; ++k) {
+    range(0, paper::kRealTracking[k].std_mm);
+    range(1, paper::kRealTracking[k].max_dev_mm);
+    range(2, paper::kRealTracking[k].std_deg);
+    range(3, paper::kRealCamerasMm[k].mean);
+    range(4, paper::kRealCamerasDeg[k].mean);
+  }
+  r.target.values = {paper::mean_of(paper::kRealTracking, &paper::TrackingRow::std_mm),
+                     paper::mean_of(paper::kRealTracking, &paper::TrackingRow::max_dev_mm),
+                     paper::mean_of(paper::kRealTracking, &paper::TrackingRow::std_deg), paper::kRealCamerasMeanMm,
+                     paper::kRealCamerasMeanDeg};
+}
+
+sim::CorrelatedPoseNoise scenario_profile(const sim::Scenario& s) {
+  io::YamlMap m(s.tracker_noise.params, s.tracker_noise.file, s.tracker_noise.prefix);
+  sim::CorrelatedPoseNoise n;
+  n.translation_sigma_m = m.number("translation_sigma_m", 0.0, 1.0);
+  n.tilt_sigma_rad = m.number("tilt_sigma_deg", 0.0, 90.0) * units::kRadPerDeg;
+  n.yaw_sigma_rad = m.number("yaw_sigma_deg", 0.0, 90.0) * units::kRadPerDeg;
+  n.correlation_time_s = m.number("correlation_time_s", 1e-6, 1e6);
+  return n;
+}
+
+}  // namespace
+
+ViveRealStatistics vive_real_statistics(const sim::Scenario& square, const sim::CorrelatedPoseNoise& noise) {
+  return statistics_on(square_truth(square), noise);
+}
+
+ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
+  ViveRealFitResult r;
+  const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
+  const sim::Scenario fitted = load_scenario_for(options, "vive_real_square.yaml");
+  if (fitted.tracker_noise.kind != "vive-real") {
+    throw InputError(fitted.file + ": tracker_noise.profile '" + fitted.tracker_noise.kind + "' (expected 'vive-real')");
+  }
+  r.square_file = square.file;
+  r.fitted_file = fitted.file;
+  r.datasets = square.dataset_count;
+  paper_targets(r);
+  progress(options, "E9", fmt::format("truth of {} datasets", square.dataset_count));
+  const SquareTruth truth = square_truth(square);
+
+  // Start: the paper's stated noise sizes, with a correlation time of one tenth of a second.
+  r.start = {paper::kNoiseMm / units::kMmPerM, paper::kNoiseDeg * units::kRadPerDeg,
+             paper::kNoiseDeg * units::kRadPerDeg, 0.1};
+  double x[4] = {std::log(r.start.translation_sigma_m), std::log(r.start.tilt_sigma_rad),
+                 std::log(r.start.yaw_sigma_rad), std::log(r.start.correlation_time_s)};
+  progress(options, "E9", "least-squares fit of the four parameters");
+  ceres::Problem problem;
+  problem.AddResidualBlock(
+      new ceres::NumericDiffCostFunction<FitCost, ceres::CENTRAL, 5, 4>(new FitCost{&truth, r.target}), nullptr, x);
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = 40;
+  solver.function_tolerance = 1e-8;
+  solver.num_threads = 1;  // the cost is a simulation; one thread keeps the run's bytes fixed
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  r.fitted = from_log(x);
+  r.iterations = static_cast<int>(summary.iterations.size());
+  r.converged = summary.termination_type == ceres::CONVERGENCE;
+  r.in_scenario = scenario_profile(fitted);
+  r.at_start = statistics_on(truth, r.start);
+  r.at_fit = statistics_on(truth, r.fitted);
+  r.at_scenario = statistics_on(truth, r.in_scenario);
+
+  // The fusion on the fitted scenario, at the image stamps, as the paper's Table 5 is.
+  const fusion::FusionOptions fo = fusion_options(fitted);
+  std::map<std::string, ViveRealFusionRow> rows;
+  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf"};
+  for (int index = 1; index <= fitted.dataset_count; ++index) {
+    progress(options, "E9", fmt::format("fusion on {} dataset {}/{}", fitted.name, index, fitted.dataset_count));
+    const sim::SimulatedDataset d = sim::simulate(fitted, index);
+    const std::vector<PoseSample> stream = d.measured.pose_stream();
+    std::vector<double> stamps;
+    for (const StampedPose& s : d.truth_camera_at_images) stamps.push_back(s.t_s);
+    for (const std::string& filter : filters) {
+      const FusionErrors e =
+          evaluate_run(fusion::fuse(stream, stamps, d.T_H1_C, d.T_H2_C, fo, filter), d.truth_camera_at_images);
+      ViveRealFusionRow& row = rows[filter];
+      row.filter = filter;
+      row.images += static_cast<long>(stamps.size());
+      row.invalid += e.invalid;
+      for (size_t k = 0; k < e.t_s.size(); ++k) {
+        row.mean_mm += e.translation_m[k] * units::kMmPerM;
+        row.mean_deg += e.rotation_rad[k] * units::kDegPerRad;
+      }
+    }
+  }
+  for (const std::string& filter : filters) {
+    ViveRealFusionRow row = rows[filter];
+    const double valid = static_cast<double>(row.images - row.invalid);
+    row.mean_mm = valid > 0 ? row.mean_mm / valid : std::nan("");
+    row.mean_deg = valid > 0 ? row.mean_deg / valid : std::nan("");
+    r.fusion.push_back(row);
+  }
+  return r;
+}
+
+ExperimentResult run_and_report_vive_real_fit(const ReproduceOptions& options) {
+  return report_vive_real_fit(run_vive_real_fit(options));
+}
+
+CAMSTICK_REGISTER_EXPERIMENT("E9", "The vive-real tracker noise fitted to the paper's real tables, and the fusion on it",
+                             run_and_report_vive_real_fit);
+
+}  // namespace camstick::experiments

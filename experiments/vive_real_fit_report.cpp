@@ -1,0 +1,147 @@
+// E9's report step: the fit, its residuals, the scenario's values against it, and the
+// fusion on the fitted tracker beside the paper's real Table 5.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/units.h"
+#include "experiments/paper_values.h"
+#include "experiments/vive_real_fit.h"
+
+namespace camstick::experiments {
+namespace {
+
+constexpr double kTolerance = 0.2;  // the "within +-20 %" of the paper's real mean
+
+nlohmann::json parameters_json(const sim::CorrelatedPoseNoise& n) {
+  return {{"translation_sigma_mm", n.translation_sigma_m * units::kMmPerM},
+          {"tilt_sigma_deg", n.tilt_sigma_rad * units::kDegPerRad},
+          {"yaw_sigma_deg", n.yaw_sigma_rad * units::kDegPerRad},
+          {"correlation_time_s", n.correlation_time_s}};
+}
+
+nlohmann::json statistics_json(const ViveRealStatistics& s) {
+  nlohmann::json j;
+  for (int i = 0; i < 5; ++i) j[ViveRealStatistics::kKeys[i]] = s.values[i];
+  return j;
+}
+
+const char* const kLabels[5] = {"E1 distance std (mm)", "E1 distance max dev (mm)", "E1 angle std (deg)",
+                                "E3 camera-to-camera mean (mm)", "E3 camera-to-camera mean (deg)"};
+
+}  // namespace
+
+ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
+  ExperimentResult out;
+  out.scenarios = {r.square_file, r.fitted_file};
+  out.json["start"] = parameters_json(r.start);
+  out.json["fitted"] = parameters_json(r.fitted);
+  out.json["in_scenario"] = parameters_json(r.in_scenario);
+  out.json["target"] = statistics_json(r.target);
+  out.json["at_start"] = statistics_json(r.at_start);
+  out.json["at_fit"] = statistics_json(r.at_fit);
+  out.json["at_scenario"] = statistics_json(r.at_scenario);
+  out.json["iterations"] = r.iterations;
+  out.json["converged"] = r.converged;
+  out.json["datasets"] = r.datasets;
+  Cited cite(out.json["cited"]);
+
+  std::string md = fmt::format(
+      "The `vive-real` profile (a stationary Gauss-Markov body-frame error per controller: translation, tilt and yaw "
+      "sigmas and a correlation time) fitted by least squares (Ceres, {} iterations, {}) to the means of the paper's "
+      "real per-dataset values of {} and {} on the {} datasets of `paper_square` (its motion and seeds; true hand-eye "
+      "transforms, so the camera-to-camera statistics hold no calibration error, which the paper's do). Residuals are "
+      "relative to the paper's mean; the acceptance band is ±{} %.\n\n",
+      r.iterations, r.converged ? "converged" : "stopped before convergence", paper::ref(paper::Table::kRealTracking),
+      paper::ref(paper::Table::kRealCameras), r.datasets, cite("tolerance_percent", 100 * kTolerance, 0));
+  md += "| statistic | paper real (range) | paper real mean | at the start | fitted | residual | within ±20 % | "
+        "vive_real_square.yaml |\n|---|---|---|---|---|---|---|---|\n";
+  int within = 0;
+  std::vector<std::string> outside;
+  for (int i = 0; i < 5; ++i) {
+    const double residual = r.at_fit.values[i] / r.target.values[i] - 1.0;
+    const bool ok = std::abs(residual) <= kTolerance;
+    within += ok;
+    if (!ok) outside.push_back(kLabels[i]);
+    const int d = i == 2 || i == 4 ? 3 : 2;
+    md += fmt::format("| {} | {}–{} | {} | {} | {} | {:+.1f} % | {} | {} |\n", kLabels[i], fixed(r.target_min.values[i], 2),
+                      fixed(r.target_max.values[i], 2), fixed(r.target.values[i], d), fixed(r.at_start.values[i], d),
+                      fixed(r.at_fit.values[i], d), 100 * residual, ok ? "yes" : "no",
+                      fixed(r.at_scenario.values[i], d));
+    out.json["residual_percent"][ViveRealStatistics::kKeys[i]] = 100 * residual;
+  }
+  md += "\n| parameter | start | fitted | vive_real_square.yaml |\n|---|---|---|---|\n";
+  const auto param_row = [&](const char* name, double start, double fit, double scenario, int decimals) {
+    md += fmt::format("| {} | {} | {} | {} |\n", name, fixed(start, decimals), fixed(fit, decimals),
+                      fixed(scenario, decimals));
+  };
+  param_row("translation sigma (mm)", r.start.translation_sigma_m * units::kMmPerM,
+            r.fitted.translation_sigma_m * units::kMmPerM, r.in_scenario.translation_sigma_m * units::kMmPerM, 3);
+  param_row("tilt sigma (deg)", r.start.tilt_sigma_rad * units::kDegPerRad, r.fitted.tilt_sigma_rad * units::kDegPerRad,
+            r.in_scenario.tilt_sigma_rad * units::kDegPerRad, 4);
+  param_row("yaw sigma (deg)", r.start.yaw_sigma_rad * units::kDegPerRad, r.fitted.yaw_sigma_rad * units::kDegPerRad,
+            r.in_scenario.yaw_sigma_rad * units::kDegPerRad, 4);
+  param_row("correlation time (s)", r.start.correlation_time_s, r.fitted.correlation_time_s,
+            r.in_scenario.correlation_time_s, 3);
+
+  // Does the scenario carry the fit? Each of its values against the fitted one.
+  double worst_parameter = 0.0;
+  const double pairs[4][2] = {{r.in_scenario.translation_sigma_m, r.fitted.translation_sigma_m},
+                              {r.in_scenario.tilt_sigma_rad, r.fitted.tilt_sigma_rad},
+                              {r.in_scenario.yaw_sigma_rad, r.fitted.yaw_sigma_rad},
+                              {r.in_scenario.correlation_time_s, r.fitted.correlation_time_s}};
+  for (const auto& p : pairs) worst_parameter = std::max(worst_parameter, std::abs(p[0] / p[1] - 1.0));
+  md += fmt::format(
+      "\n- *The fit.* {} of the five statistics are within ±{} % of the paper's real means{}. The scenario's "
+      "parameters differ from the fitted ones by at most {} %{}.\n",
+      cite.count("statistics_within", within), fixed(100 * kTolerance, 0),
+      outside.empty() ? "" : fmt::format(" (outside: {})", fmt::join(outside, "; ")),
+      cite("scenario_vs_fit_percent", 100 * worst_parameter, 1),
+      worst_parameter <= 0.01 ? " (rounding): vive_real_square.yaml is this fit"
+                              : ": vive_real_square.yaml is not this fit, update it from the fitted column");
+
+  // The fusion beside the paper's real Table 5 (against its optical camera pose).
+  double paper_c1 = 0, paper_c2 = 0, paper_ukf = 0, paper_c1_deg = 0, paper_c2_deg = 0, paper_ukf_deg = 0;
+  for (int k = 0; k < 5; ++k) {
+    paper_c1 += paper::kRealOpticalMm[k].c1 / 5;
+    paper_c2 += paper::kRealOpticalMm[k].c2 / 5;
+    paper_ukf += paper::kRealOpticalMm[k].ukf / 5;
+    paper_c1_deg += paper::kRealOpticalDeg[k].c1 / 5;
+    paper_c2_deg += paper::kRealOpticalDeg[k].c2 / 5;
+    paper_ukf_deg += paper::kRealOpticalDeg[k].ukf / 5;
+  }
+  md += fmt::format(
+      "\nFusion on `vive_real_square` (all datasets), error of the camera pose at the image stamps against the truth; "
+      "the paper's real {} is against its optical camera pose (which has its own error), mean of its five datasets:\n\n",
+      paper::ref(paper::Table::kRealOptical));
+  md += "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg |\n|---|---|---|---|---|---|\n";
+  nlohmann::json fusion = nlohmann::json::array();
+  double ours_ukf = 0, ours_eskf = 0;
+  long ukf_invalid = 0, ukf_images = 0;
+  for (const ViveRealFusionRow& row : r.fusion) {
+    fusion.push_back({{"filter", row.filter}, {"mean_mm", row.mean_mm}, {"mean_deg", row.mean_deg},
+                      {"invalid", row.invalid}, {"images", row.images}});
+    std::string paper_mm = "—", paper_deg = "—";
+    if (row.filter == "controller1") paper_mm = fixed(paper_c1), paper_deg = fixed(paper_c1_deg);
+    if (row.filter == "controller2") paper_mm = fixed(paper_c2), paper_deg = fixed(paper_c2_deg);
+    if (row.filter == "paper-ukf") paper_mm = fixed(paper_ukf), paper_deg = fixed(paper_ukf_deg), ours_ukf = row.mean_mm, ukf_invalid = row.invalid, ukf_images = row.images;
+    if (row.filter == "eskf") ours_eskf = row.mean_mm;
+    md += fmt::format("| {} | {} | {} | {} / {} | {} | {} |\n", row.filter, fixed(row.mean_mm, 3), fixed(row.mean_deg, 4),
+                      row.invalid, row.images, paper_mm, paper_deg);
+  }
+  out.json["fusion"] = fusion;
+  out.json["paper_real_optical_means"] = {{"c1_mm", paper_c1}, {"c2_mm", paper_c2}, {"ukf_mm", paper_ukf},
+                                          {"c1_deg", paper_c1_deg}, {"c2_deg", paper_c2_deg}, {"ukf_deg", paper_ukf_deg}};
+  md += fmt::format(
+      "\n- *Against the paper's real UKF.* Our `paper-ukf` on the fitted tracker is {} mm against the truth{}, {} the "
+      "paper's real {} mm against its optical pose; `eskf` gives {} mm. The paper's column also holds the optical "
+      "pose's own error and the calibration's, which ours does not.\n",
+      fixed(ours_ukf, 3),
+      ukf_invalid > 0 ? fmt::format(" over the {} of {} images where it gives a valid pose", ukf_images - ukf_invalid, ukf_images)
+                      : "",
+      compared(ours_ukf, paper_ukf, 2), fixed(paper_ukf), fixed(ours_eskf, 3));
+  out.markdown = md;
+  return out;
+}
+
+}  // namespace camstick::experiments
