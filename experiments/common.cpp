@@ -47,21 +47,43 @@ std::string compared(double a, double b, int decimals, const std::string& less, 
   return a < b ? less : more;
 }
 
-nlohmann::json scenario_json(const sim::Scenario& scenario) {
+ScenarioFacts scenario_facts(const sim::Scenario& scenario) {
+  ScenarioFacts facts{scenario.file,
+                      scenario.name,
+                      scenario.seed,
+                      scenario.dataset_count,
+                      scenario.durations_s,
+                      scenario.rates.tracking_hz,
+                      scenario.rates.camera_hz,
+                      scenario.camera.width_px,
+                      scenario.camera.height_px,
+                      scenario.tracker_noise.kind,
+                      std::nullopt,
+                      std::nullopt};
+  if (const auto noise = sim::make_tracker_noise(scenario)->gaussian()) {
+    facts.tracker_noise_sigma_m = noise->translation_sigma_m;
+    facts.tracker_noise_sigma_rad = noise->rotation_sigma_rad;
+  }
+  return facts;
+}
+
+nlohmann::json scenario_json(const ScenarioFacts& scenario) {
   nlohmann::json j{{"name", scenario.name},
                    {"seed", scenario.seed},
                    {"dataset_count", scenario.dataset_count},
                    {"durations_s", scenario.durations_s},
-                   {"tracking_hz", scenario.rates.tracking_hz},
-                   {"camera_hz", scenario.rates.camera_hz},
-                   {"image_width_px", scenario.camera.width_px},
-                   {"image_height_px", scenario.camera.height_px}};
-  if (const auto noise = sim::make_tracker_noise(scenario)->gaussian()) {
-    j["tracker_noise_mm"] = noise->translation_sigma_m * units::kMmPerM;
-    j["tracker_noise_deg"] = noise->rotation_sigma_rad * units::kDegPerRad;
+                   {"tracking_hz", scenario.tracking_hz},
+                   {"camera_hz", scenario.camera_hz},
+                   {"image_width_px", scenario.image_width_px},
+                   {"image_height_px", scenario.image_height_px}};
+  if (scenario.tracker_noise_sigma_m && scenario.tracker_noise_sigma_rad) {
+    j["tracker_noise_mm"] = *scenario.tracker_noise_sigma_m * units::kMmPerM;
+    j["tracker_noise_deg"] = *scenario.tracker_noise_sigma_rad * units::kDegPerRad;
   }
   return j;
 }
+
+nlohmann::json scenario_json(const sim::Scenario& scenario) { return scenario_json(scenario_facts(scenario)); }
 
 TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
                             const std::vector<double>& values, double scale) {

@@ -3,7 +3,9 @@
 /// options, progress lines, number formatting for the Markdown tables, and the
 /// deviation-over-time figure of the paper (value over time with a 1-sigma band).
 #include <filesystem>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,8 +43,28 @@ class Cited {
 std::string compared(double a, double b, int decimals, const std::string& less = "below",
                      const std::string& more = "above");
 
+/// The facts of a loaded scenario that a report step cites, so that a report needs no
+/// scenario file: its path and name, seed, dataset count and durations (s), the tracking
+/// and image rates (Hz), the image size (px) and the tracker noise model's kind with its
+/// per-axis sigmas (m, rad) when it is Gaussian.
+struct ScenarioFacts {
+  std::string file;  ///< path it was loaded from
+  std::string name;
+  std::uint64_t seed = 0;
+  int dataset_count = 0;
+  std::vector<double> durations_s;  ///< one per dataset (s)
+  double tracking_hz = 0.0, camera_hz = 0.0;
+  int image_width_px = 0, image_height_px = 0;
+  std::string tracker_noise_kind;  ///< `tracker_noise:` profile or type
+  std::optional<double> tracker_noise_sigma_m, tracker_noise_sigma_rad;  ///< per axis, when Gaussian
+};
+
+/// The facts of `scenario` (as loaded, with the reproduce options applied).
+ScenarioFacts scenario_facts(const sim::Scenario& scenario);
+
 /// The scenario's parameters the reports cite: name, seed, dataset count, durations,
 /// rates, and the tracker noise per axis (mm, deg) when it is Gaussian.
+nlohmann::json scenario_json(const ScenarioFacts& scenario);
 nlohmann::json scenario_json(const sim::Scenario& scenario);
 
 /// One curve of a deviation-over-time figure.

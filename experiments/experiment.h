@@ -61,4 +61,11 @@ struct ExperimentRegistrar {
 #define CAMSTICK_REGISTER_EXPERIMENT(id, title, function) \
   static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##function(id, title, function)
 
+/// Registers an experiment made of a run step, `XResult run(const ReproduceOptions&)`,
+/// which simulates and computes, and a report step, `ExperimentResult report(const XResult&)`,
+/// which turns the numbers into the section's JSON and Markdown: it runs report(run(options)).
+#define CAMSTICK_REGISTER_RUN_AND_REPORT(id, title, run, report)                             \
+  static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##run(      \
+      id, title, [](const ::camstick::experiments::ReproduceOptions& options) { return report(run(options)); })
+
 }  // namespace camstick::experiments
