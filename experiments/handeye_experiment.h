@@ -46,6 +46,13 @@ struct HandEyeTable {
   std::shared_ptr<const handeye::HandEyeCalibration> calibration;
 };
 
+/// The settings of the calibration procedure that a report cites: the solver's name and
+/// the N sets of M samples it combines.
+struct ProcedureFacts {
+  std::string solver;
+  int set_count = 0, set_size = 0;  ///< N, M
+};
+
 /// Builds the samples of `measured` (its T_C_B whatever produced it), runs the
 /// calibration procedure with `options` and scores it against `truth`.
 HandEyeTable run_handeye_table(const Dataset& measured, const DatasetTruth& truth,
