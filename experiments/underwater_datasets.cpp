@@ -1,7 +1,9 @@
-// U1: the paper's underwater datasets (Sec. 6.1, Fig. 10): a lawn-mower survey and a
-// free 3D scan, each about 2000 images, with the ground-truth pose per image that the
-// system delivers (causal filter and the offline smoother, perfect hand-eye) against
-// the simulator's truth; and the lawn-mower trajectory figure.
+// U1's run step: a lawn-mower survey and a free 3D scan, each about 2000 images, with the
+// ground-truth pose per image that the system delivers (causal filter and the offline
+// smoother, perfect hand-eye) scored against the simulator's truth; and the trajectory
+// figures.
+#include "experiments/underwater_datasets.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -15,9 +17,6 @@
 #include "core/io/atomic_file.h"
 #include "core/system/spawn.h"
 #include "core/version.h"
-#include "experiments/common.h"
-#include "experiments/paper_values.h"
-#include "sim/noise.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -69,18 +68,18 @@ std::string plot_trajectory(const ReproduceOptions& options, const std::string& 
   return png;
 }
 
-ExperimentResult run_underwater(const ReproduceOptions& options) {
-  ExperimentResult result;
+}  // namespace
+
+UnderwaterResult run_underwater(const ReproduceOptions& options) {
+  UnderwaterResult result;
   // The fusion parameters of the paper scenario: same tracker, same filter tuning.
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
+  result.square = scenario_facts(square);
   const fusion::FusionOptions fusion_options = fusion::read_fusion_options(square.fusion, square.source);
-  nlohmann::json datasets = nlohmann::json::array();
-  std::string rows;
   int id = 0;
-  double causal_sum_mm = 0.0, smoothed_sum_mm = 0.0;
   for (const char* file : {"underwater_lawnmower.yaml", "underwater_free_scan.yaml"}) {
     const sim::Scenario scenario = load_scenario_for(options, file);
-    result.scenarios.push_back(scenario.file);
+    result.scenario_files.push_back(scenario.file);
     progress(options, "U1", fmt::format("{}: simulate, filter and smooth", scenario.name));
     const sim::SimulatedDataset d = sim::simulate(scenario, 1);
     std::vector<double> image_times;
@@ -90,63 +89,25 @@ ExperimentResult run_underwater(const ReproduceOptions& options) {
     const fusion::FusionRun smoothed = fusion::smooth(stream, image_times, d.T_H1_C, d.T_H2_C, fusion_options);
     const PerImageErrors c = score(causal, d.truth_camera_at_images);
     const PerImageErrors s = score(smoothed, d.truth_camera_at_images);
-    nlohmann::json row;
-    row["id"] = ++id;
-    row["scenario"] = scenario.name;
-    row["images"] = static_cast<long>(image_times.size());
-    row["duration_s"] = d.duration_s;
-    row["eskf_mean_mm"] = c.translation_mm.mean;
-    row["eskf_max_mm"] = c.translation_mm.max;
-    row["eskf_mean_deg"] = c.rotation_deg.mean;
-    row["smoother_mean_mm"] = s.translation_mm.mean;
-    row["smoother_max_mm"] = s.translation_mm.max;
-    row["smoother_mean_deg"] = s.rotation_deg.mean;
-    row["invalid_images"] = c.invalid + s.invalid;
-    datasets.push_back(row);
-    causal_sum_mm += c.translation_mm.mean;
-    smoothed_sum_mm += s.translation_mm.mean;
-    rows += fmt::format("| {} | {} | {:.0f} | {} / {} | {} | {} / {} | {} | {} |\n", scenario.name, image_times.size(),
-                        d.duration_s, fixed(c.translation_mm.mean), fixed(c.translation_mm.max),
-                        fixed(c.rotation_deg.mean, 3), fixed(s.translation_mm.mean), fixed(s.translation_mm.max),
-                        fixed(s.rotation_deg.mean, 3), c.invalid + s.invalid);
+    UnderwaterRow row;
+    row.id = ++id;
+    row.scenario = scenario.name;
+    row.images = static_cast<long>(image_times.size());
+    row.duration_s = d.duration_s;
+    row.eskf_mean_mm = c.translation_mm.mean;
+    row.eskf_max_mm = c.translation_mm.max;
+    row.eskf_mean_deg = c.rotation_deg.mean;
+    row.smoother_mean_mm = s.translation_mm.mean;
+    row.smoother_max_mm = s.translation_mm.max;
+    row.smoother_mean_deg = s.rotation_deg.mean;
+    row.invalid_images = c.invalid + s.invalid;
+    result.datasets.push_back(row);
     if (options.figures) result.figures.push_back(plot_trajectory(options, scenario.name, d, smoothed));
   }
-  result.json["datasets"] = datasets;
-  result.json["paper"] = nlohmann::json::object();  // the paper gives images, not errors, for these
-  result.json["scenario"] = scenario_json(square);
-  Cited cite(result.json["cited"]);
-  const auto tracker = sim::make_tracker_noise(square)->gaussian();
-  size_t worst = 0;
-  for (size_t k = 1; k < datasets.size(); ++k) {
-    if (datasets[k]["eskf_max_mm"].get<double>() > datasets[worst]["eskf_max_mm"].get<double>()) worst = k;
-  }
-  std::string md = fmt::format(
-      "The paper's underwater datasets ({}): \"roughly {} images\" per illumination setting, along a "
-      "lawn-mower pattern and a free 3D scan, each image with a synchronized ground-truth pose. The paper "
-      "reports no accuracy for them (there is no reference under water); here the simulator's truth scores "
-      "the pose per image that camstick delivers: the error-state filter at each image stamp (causal, as "
-      "live) and the RTS smoother (offline, the intended ground truth of a recording). Perfect hand-eye, the "
-      "fusion parameters of paper_square.yaml, tracker noise {} per axis.\n\n",
-      paper::ref(paper::Section::kUnderwaterDatasets), paper::kUnderwaterImagesPerSetting,
-      tracker ? fmt::format("{:g} mm / {:g} deg", tracker->translation_sigma_m * units::kMmPerM,
-                            tracker->rotation_sigma_rad * units::kDegPerRad)
-              : std::string("`" + square.tracker_noise.kind + "`"));
-  md += "| scenario | images | duration [s] | eskf mean / max [mm] | eskf mean [deg] | smoother mean / max [mm] | smoother mean [deg] | invalid images |\n"
-        "|---|---|---|---|---|---|---|---|\n" + rows;
-  md += fmt::format("\nThe motions are our choices (the paper shows the lawn-mower trajectory in its {}a but "
-                    "gives no dimensions): see the scenario files. The causal filter's largest error is on `{}` "
-                    "({} mm). The smoother, using the future, divides the causal filter's mean error by {}.\n",
-                    paper::ref(paper::Figure::kUnderwaterExperiment), datasets[worst]["scenario"].get<std::string>(),
-                    fixed(datasets[worst]["eskf_max_mm"].get<double>()),
-                    cite("causal_over_smoother", smoothed_sum_mm > 0 ? causal_sum_mm / smoothed_sum_mm : 0.0, 1));
-  for (const std::string& png : result.figures) md += fmt::format("\n![{}]({})\n", png, png);
-  result.markdown = md;
   return result;
 }
 
-}  // namespace
-
-CAMSTICK_REGISTER_EXPERIMENT("U1", "Underwater datasets: ground truth per image along a lawn-mower survey and a free scan",
-                             run_underwater);
+CAMSTICK_REGISTER_RUN_AND_REPORT("U1", "Underwater datasets: ground truth per image along a lawn-mower survey and a free scan",
+                                 run_underwater, report_underwater);
 
 }  // namespace camstick::experiments
