@@ -1,4 +1,5 @@
-// V1: the vision pipeline's own error against the truth (experiments/vision_accuracy.h).
+// V1's run step: renders the views and measures the vision pipeline's error against the
+// truth in each cell (experiments/vision_accuracy.h).
 #include "experiments/vision_accuracy.h"
 
 #include <fmt/format.h>
@@ -14,10 +15,7 @@
 #include "core/geometry/look_at.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
-#include "core/version.h"
 #include "core/vision/target_detector.h"
-#include "experiments/common.h"
-#include "experiments/paper_values.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
 #include "sim/random_streams.h"
@@ -111,35 +109,19 @@ void measure(render::FisheyeRenderer& renderer, const vision::TargetDetector& de
   }
 }
 
-nlohmann::json cell_json(const Cell& c) {
+/// The table cell of `c`'s views: counts and the statistics of the views with a pose.
+VisionCell cell_of(const Cell& c) {
   const Statistics m = compute_statistics(c.m), rad = compute_statistics(c.rad), px = compute_statistics(c.px);
-  return {{"views", c.views},
-          {"detected", c.detected},
-          {"detection_rate", c.views > 0 ? static_cast<double>(c.detected) / c.views : 0.0},
-          {"skipped", c.skipped},
-          {"translation_mean_mm", m.mean * units::kMmPerM},
-          {"translation_max_mm", m.max * units::kMmPerM},
-          {"rotation_mean_deg", rad.mean * units::kDegPerRad},
-          {"rotation_max_deg", rad.max * units::kDegPerRad},
-          {"corner_rms_mean_px", px.mean},
-          {"with_pose_percent", c.views > 0 ? 100.0 * static_cast<double>(c.detected) / c.views : 0.0},
-          {"rejected", c.views - c.detected}};
-}
-
-/// "none" or "reason n; ..." for the views without a pose.
-std::string rejections(const Cell& c) {
-  std::string text;
-  for (const auto& [reason, n] : c.skipped) text += fmt::format("{}{} {}", text.empty() ? "" : "; ", reason, n);
-  return text.empty() ? "none" : text;
-}
-
-std::string cell_cells(const Cell& c) {
-  if (c.views == 0) return "| 0 | - | - | - | - | - |";
-  const Statistics m = compute_statistics(c.m), rad = compute_statistics(c.rad), px = compute_statistics(c.px);
-  if (c.detected == 0) return fmt::format("| {} | 0 % | {} | - | - | - |", c.views, rejections(c));
-  return fmt::format("| {} | {:.0f} % | {} | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views, rejections(c),
-                     fixed(m.mean * units::kMmPerM, 3), fixed(m.max * units::kMmPerM, 3), fixed(rad.mean * units::kDegPerRad, 4),
-                     fixed(rad.max * units::kDegPerRad, 4), fixed(px.mean, 3));
+  VisionCell cell;
+  cell.views = c.views;
+  cell.detected = c.detected;
+  cell.skipped = c.skipped;
+  cell.translation_mean_mm = m.mean * units::kMmPerM;
+  cell.translation_max_mm = m.max * units::kMmPerM;
+  cell.rotation_mean_deg = rad.mean * units::kDegPerRad;
+  cell.rotation_max_deg = rad.max * units::kDegPerRad;
+  cell.corner_rms_mean_px = px.mean;
+  return cell;
 }
 
 /// A small sRGB copy of a view for the report (640 px wide).
@@ -162,117 +144,22 @@ std::string example_image(const std::filesystem::path& out_dir, const std::strin
 }
 
 
-/// "grows" when the values increase at every step, "falls" when they decrease at every
-/// step, "does not grow monotonically" otherwise; the steps as "a -> b -> c".
-std::string trend(const std::vector<double>& values, int decimals) {
-  bool up = values.size() > 1, down = values.size() > 1;
-  std::string steps;
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) {
-      up = up && values[i] > values[i - 1];
-      down = down && values[i] < values[i - 1];
-    }
-    steps += (i ? " -> " : "") + fixed(values[i], decimals);
-  }
-  return fmt::format("{} ({})", up ? "grows" : down ? "falls" : "does not grow monotonically", steps);
-}
-
-/// The trend sentences of V1, computed from its rows: along distance at each angle, along
-/// the angle at each distance, along the scattering at each distance; and where the
-/// views without a pose are.
-std::string reading_the_tables(const nlohmann::json& rows, nlohmann::json& cited) {
-  std::map<double, std::map<double, const nlohmann::json*>> by_angle, by_distance, by_scale;
-  for (const auto& row : rows) {
-    if (row["detected"].get<long>() == 0) continue;
-    if (row["part"] == "distance_angle") {
-      by_angle[row["view_angle_deg"].get<double>()][row["distance_m"].get<double>()] = &row;
-      by_distance[row["distance_m"].get<double>()][row["view_angle_deg"].get<double>()] = &row;
-    } else {
-      by_scale[row["distance_m"].get<double>()][row["scattering_scale"].get<double>()] = &row;
-    }
-  }
-  const auto series = [](const std::map<double, const nlohmann::json*>& cells, const char* key) {
-    std::vector<double> v;
-    for (const auto& [x, row] : cells) v.push_back((*row)[key].get<double>());
-    return v;
-  };
-  const auto axis = [](const std::map<double, const nlohmann::json*>& cells, const char* unit) {
-    std::vector<std::string> v;
-    for (const auto& [x, row] : cells) v.push_back(fmt::format("{:g}{}", x, unit));
-    return fmt::format("{}", fmt::join(v, ", "));
-  };
-  std::string md = "**Reading the tables** (computed from them; mean errors over the views with a pose).";
-  md += " In clear water, over distance:";
-  for (const auto& [angle, cells] : by_angle) {
-    if (cells.size() < 2) continue;
-    md += fmt::format(" at {:g} deg ({}) the translation error {} and the rotation error {};", angle,
-                      axis(cells, " m"), trend(series(cells, "translation_mean_mm"), 3),
-                      trend(series(cells, "rotation_mean_deg"), 4));
-  }
-  md += " over the viewing angle:";
-  for (const auto& [distance, cells] : by_distance) {
-    if (cells.size() < 2) continue;
-    md += fmt::format(" at {:g} m ({}) the translation error {} and the rotation error {};", distance,
-                      axis(cells, " deg"), trend(series(cells, "translation_mean_mm"), 3),
-                      trend(series(cells, "rotation_mean_deg"), 4));
-  }
-  md += " with turbidity:";
-  for (const auto& [distance, cells] : by_scale) {
-    if (cells.size() < 2) continue;
-    md += fmt::format(" at {:g} m (b scale {}) the translation error {};", distance, axis(cells, ""),
-                      trend(series(cells, "translation_mean_mm"), 3));
-  }
-  if (md.back() == ';') md.back() = '.';
-  // Where detection or the pose gates fail: the first scattering scale with views without a
-  // pose, per distance, and the clear-water cells that lost views.
-  long rejected_clear = 0, rejected_turbid = 0;
-  std::map<double, double> first_loss;
-  for (const auto& row : rows) {
-    const long rejected = row["rejected"].get<long>();
-    if (row["part"] == "distance_angle") {
-      rejected_clear += rejected;
-    } else {
-      rejected_turbid += rejected;
-      const double d = row["distance_m"].get<double>();
-      if (rejected > 0 && !first_loss.count(d)) first_loss[d] = row["scattering_scale"].get<double>();
-    }
-  }
-  cited["views_without_pose_clear"] = rejected_clear;
-  cited["views_without_pose_turbid"] = rejected_turbid;
-  md += fmt::format(" Views without a pose (each counted by its reason in the tables): {} in clear water, {} in the "
-                    "dyed water", rejected_clear, rejected_turbid);
-  for (const auto& [d, scale] : first_loss) md += fmt::format("; at {:g} m the first from b scale {:g} on", d, scale);
-  md += ".";
-  // The worst accepted pose: what the pose gates let through.
-  const nlohmann::json* worst = nullptr;
-  for (const auto& row : rows) {
-    if (row["detected"].get<long>() > 0 &&
-        (!worst || row["translation_max_mm"].get<double>() > (*worst)["translation_max_mm"].get<double>())) {
-      worst = &row;
-    }
-  }
-  if (worst) {
-    md += fmt::format(" The largest error of an accepted pose is {} mm / {} deg ({} water, {:g} m{}).",
-                      fixed((*worst)["translation_max_mm"].get<double>(), 3),
-                      fixed((*worst)["rotation_max_deg"].get<double>(), 4), (*worst)["water"].get<std::string>(),
-                      (*worst)["distance_m"].get<double>(),
-                      worst->contains("view_angle_deg")
-                          ? fmt::format(", {:g} deg", (*worst)["view_angle_deg"].get<double>())
-                          : fmt::format(", b scale {:g}", (*worst)["scattering_scale"].get<double>()));
-  }
-  return md + "\n\n";
-}
-
 }  // namespace
 
-ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const VisionAccuracyConfig& config) {
+VisionAccuracyResult run_vision_accuracy(const ReproduceOptions& options, const VisionAccuracyConfig& config) {
   const sim::Scenario clear = load_scenario_for(options, "vision_accuracy.yaml");
   const sim::Scenario turbid = load_scenario_for(options, "vision_turbid.yaml");
   const sim::Scenario air = load_scenario_for(options, "paper_handeye_rendered.yaml");
-  ExperimentResult result;
-  result.scenarios = {clear.file, turbid.file, air.file};
+  VisionAccuracyResult result;
+  result.clear = scenario_facts(clear);
+  result.turbid_name = turbid.name;
+  result.scenario_files = {clear.file, turbid.file, air.file};
+  result.probe_distance_m = kProbeDistanceM;
+  result.turbidity_view_angle_deg = kTurbidityViewAngleDeg;
+  result.exposure_top_fraction = kExposureTopFraction;
+  result.exposure_target_level = kExposureTargetLevel;
+  result.example_width_px = kExampleWidthPx;
   auto rng = sim::make_stream(clear.seed, "v1.views", 0);
-  nlohmann::json rows = nlohmann::json::array();
   int id = 0;
 
   // (a) Distance and viewing angle, clear water.
@@ -282,7 +169,8 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
                              clear.T_W_B * kAim_B, 0.0);
   const double clear_exposure = auto_exposure(clear_renderer, probe);
   const vision::TargetDetector clear_detector(clear_scene.target, clear.camera, detector_options_for(clear_scene));
-  std::string table_a;
+  result.clear_exposure = clear_exposure;
+  result.min_markers = clear_detector.options().board.min_markers;
   for (const double distance : config.distances_m) {
     for (const double angle : config.view_angles_deg) {
       progress(options, "V1", fmt::format("clear water, {:g} m, {:g} deg off the diagonal", distance, angle));
@@ -290,15 +178,14 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
       measure(clear_renderer, clear_detector, clear, views(clear, clear_scene, distance, angle / units::kDegPerRad,
                                                            config.views_per_cell, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
-      nlohmann::json row = cell_json(cell);
-      row["id"] = ++id;
-      row["part"] = "distance_angle";
-      row["water"] = clear_scene.options.water.preset;
-      row["distance_m"] = distance;
-      row["view_angle_deg"] = angle;
-      row["exposure"] = clear_exposure;
-      rows.push_back(row);
-      table_a += fmt::format("| {:g} | {:g} {}\n", distance, angle, cell_cells(cell));
+      VisionCell row = cell_of(cell);
+      row.id = ++id;
+      row.part = "distance_angle";
+      row.water = clear_scene.options.water.preset;
+      row.distance_m = distance;
+      row.view_angle_deg = angle;
+      row.exposure = clear_exposure;
+      result.cells.push_back(row);
     }
   }
 
@@ -306,7 +193,6 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
   const render::RenderScene turbid_base = render::make_render_scene(turbid);
   const Eigen::Vector3d absorption =
       turbid_base.options.water.attenuation_per_m - turbid_base.options.water.scattering_per_m;
-  std::string table_b;
   for (const double scale : config.scattering_scales) {
     render::RenderScene scene = turbid_base;
     scene.options.water.scattering_per_m = scale * turbid_base.options.water.scattering_per_m;
@@ -319,33 +205,18 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
       Cell cell;
       measure(renderer, detector, turbid, views(turbid, scene, distance, kTurbidityViewAngleDeg * units::kRadPerDeg, config.turbidity_views, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
-      nlohmann::json row = cell_json(cell);
-      row["id"] = ++id;
-      row["part"] = "turbidity";
-      row["water"] = "dyed_scattering";
-      row["scattering_scale"] = scale;
-      row["scattering_green_per_m"] = scene.options.water.scattering_per_m.y();
-      row["attenuation_green_per_m"] = scene.options.water.attenuation_per_m.y();
-      row["distance_m"] = distance;
-      row["exposure"] = exposure;
-      rows.push_back(row);
-      table_b += fmt::format("| {:g} | {} / {} | {} | {:g} {}\n", scale, fixed(scene.options.water.scattering_per_m.y()),
-                             fixed(scene.options.water.attenuation_per_m.y()), fixed(exposure), distance,
-                             cell_cells(cell));
+      VisionCell row = cell_of(cell);
+      row.id = ++id;
+      row.part = "turbidity";
+      row.water = "dyed_scattering";
+      row.scattering_scale = scale;
+      row.scattering_green_per_m = scene.options.water.scattering_per_m.y();
+      row.attenuation_green_per_m = scene.options.water.attenuation_per_m.y();
+      row.distance_m = distance;
+      row.exposure = exposure;
+      result.cells.push_back(row);
     }
   }
-  result.json["datasets"] = rows;
-  result.json["paper"] = nlohmann::json::object();  // the paper has no such table
-  result.json["scenario"] = scenario_json(clear);
-  result.json["method"] = {{"probe_distance_m", kProbeDistanceM},
-                           {"turbidity_view_angle_deg", kTurbidityViewAngleDeg},
-                           {"exposure_top_fraction", kExposureTopFraction},
-                           {"exposure_target_level", kExposureTargetLevel},
-                           {"example_width_px", kExampleWidthPx},
-                           {"min_markers", clear_detector.options().board.min_markers},
-                           {"clear_exposure", clear_exposure}};
-
-  std::string images_md;
   if (config.write_images) {
     const Pose T_W_C = look_at(clear.T_W_B * (kAim_B + kProbeDistanceM * Eigen::Vector3d::Ones().normalized()),
                                clear.T_W_B * kAim_B, 0.0);
@@ -362,50 +233,12 @@ ExperimentResult run_vision_accuracy(const ReproduceOptions& options, const Visi
     for (const auto& [name, example] : examples) {
       result.figures.push_back(example_image(options.out_dir, name, *example.first, example.second, T_W_C));
     }
-    images_md = fmt::format("Example images ({:g} m on the corner's diagonal, exposed as in (b), without sensor "
-                            "noise, sRGB for viewing, {} px wide): in air ", kProbeDistanceM, kExampleWidthPx) +
-                "(`" + result.figures[0] + "`), clear water (`" + result.figures[1] + "`), and the dyed, "
-                "scattering water under the lamps above (`" + result.figures[2] + "`), the co-moving lights "
-                "alone (`" + result.figures[3] + "`) and both (`" + result.figures[4] + "`), as in the "
-                "paper's " + paper::ref(paper::Figure::kUnderwaterDataset) + ".\n\n";
   }
-
-  std::string md;
-  md += fmt::format(
-      "Scenarios `{}` (clear water, lamps above) and `{}` (the paper's dyed and scattering water, lamps above "
-      "and two co-moving lights). Images rendered at {} x {} px through the paper's fisheye from known camera "
-      "poses aimed at the middle of the target's corner, with random roll; T_C_B measured by the production "
-      "pipeline (ArUco, corners on the marker edges, joint board pose of all markers, min {} markers). "
-      "Error = detected against true T_C_B (translation norm, rotation angle; mean / max over the views with "
-      "a pose); corner error = RMS distance of the detected corners from the projection of the true ones. "
-      "The paper has no such table; it states that the markers are hard to use in its turbid water, which "
-      "is why it tracks from above the water.\n\n",
-      clear.name, turbid.name, clear.camera.width_px, clear.camera.height_px,
-      clear_detector.options().board.min_markers);
-  md += "(a) Over distance and viewing angle (angle between the view direction and the corner's diagonal; "
-        "views outside the tank or behind a face are left out), clear water, exposure " + fixed(clear_exposure) +
-        " (set as in (b)):\n\n| distance [m] | angle [deg] | "
-        "views | with pose | without pose (reason) | translation [mm] | rotation [deg] | corner error [px] |\n"
-        "|---|---|---|---|---|---|---|---|\n" +
-        table_a + "\n";
-  md += "(b) Over turbidity: the dyed water's scattering coefficient b scaled (x1 = the `dyed_scattering` "
-        "preset), absorption kept, so c = a + b; views " + fmt::format("{:g}", kTurbidityViewAngleDeg) +
-        " deg off the diagonal; exposure set per water so that the brightest " +
-        fmt::format("{:g} % of a probe view ({:g} m) sit at {:g} %", 100.0 * kExposureTopFraction, kProbeDistanceM,
-                    100.0 * kExposureTargetLevel) +
-        " of full scale:\n\n| b scale | b / c green [1/m] | "
-        "exposure | distance [m] | views | with pose | without pose (reason) | translation [mm] | rotation [deg] | "
-        "corner error [px] |\n|---|---|---|---|---|---|---|---|---|---|\n" +
-        table_b + "\n";
-  md += images_md;
-  md += reading_the_tables(rows, result.json["cited"]);
-  md += fmt::format("Commit {}.\n", git_commit());
-  result.markdown = md;
   return result;
 }
 
 namespace {
-ExperimentResult run_vision_accuracy_default(const ReproduceOptions& options) {
+VisionAccuracyResult run_vision_accuracy_default(const ReproduceOptions& options) {
   VisionAccuracyConfig config;
   if (options.max_duration_s > 0.0 || options.max_datasets > 0) {
     // A quick look (reproduce's shortening options): a corner of each table.
@@ -419,7 +252,7 @@ ExperimentResult run_vision_accuracy_default(const ReproduceOptions& options) {
 }
 }  // namespace
 
-CAMSTICK_REGISTER_EXPERIMENT("V1", "Vision pipeline error over distance, viewing angle and turbidity",
-                             run_vision_accuracy_default);
+CAMSTICK_REGISTER_RUN_AND_REPORT("V1", "Vision pipeline error over distance, viewing angle and turbidity",
+                                 run_vision_accuracy_default, report_vision_accuracy);
 
 }  // namespace camstick::experiments

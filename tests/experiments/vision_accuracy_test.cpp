@@ -22,7 +22,8 @@ TEST(VisionAccuracyExperiment, ClearWaterMeetsTheBoundAndTurbidityCostsDetection
   config.scattering_scales = {1.0, 8.0};
   config.turbidity_views = 3;
   config.write_images = false;
-  const experiments::ExperimentResult r = experiments::run_vision_accuracy(options, config);
+  const experiments::ExperimentResult r =
+      experiments::report_vision_accuracy(experiments::run_vision_accuracy(options, config));
   const auto& rows = r.json["datasets"];
   ASSERT_EQ(rows.size(), 3u);
   const auto& clear = rows[0];
