@@ -83,8 +83,6 @@ nlohmann::json scenario_json(const ScenarioFacts& scenario) {
   return j;
 }
 
-nlohmann::json scenario_json(const sim::Scenario& scenario) { return scenario_json(scenario_facts(scenario)); }
-
 TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
                             const std::vector<double>& values, double scale) {
   TimeSeries series{label, t_s, {}};

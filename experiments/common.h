@@ -65,7 +65,6 @@ ScenarioFacts scenario_facts(const sim::Scenario& scenario);
 /// The scenario's parameters the reports cite: name, seed, dataset count, durations,
 /// rates, and the tracker noise per axis (mm, deg) when it is Gaussian.
 nlohmann::json scenario_json(const ScenarioFacts& scenario);
-nlohmann::json scenario_json(const sim::Scenario& scenario);
 
 /// One curve of a deviation-over-time figure.
 struct TimeSeries {

@@ -21,19 +21,13 @@
 namespace camstick::experiments {
 namespace {
 
-/// The table's numbers without the calibration behind them.
-HandEyeTable numbers_of(HandEyeTable table) {
-  table.calibration.reset();
-  return table;
-}
-
 /// Single and combined camera-pose errors of one variant of dataset 1 (joint refinement off).
 HandEyeVariant run_variant(const std::string& label, const Dataset& measured, const DatasetTruth& truth,
                            const handeye::CalibrationOptions& options) {
   HandEyeVariant v;
   v.label = label;
   try {
-    v.table = numbers_of(run_handeye_table(measured, truth, options));
+    v.table = numbers_only(run_handeye_table(measured, truth, options));
     v.ok = true;
   } catch (const InputError& e) {
     v.error = e.what();
@@ -66,7 +60,7 @@ HandEyeE2Result run_handeye_e2(const ReproduceOptions& options) {
 
   for (int index = 1; index <= scenario.dataset_count; ++index) {
     progress(options, "E2", fmt::format("dataset {}/{}: simulate and calibrate", index, scenario.dataset_count));
-    result.datasets.push_back(numbers_of(paper_handeye_table(options, index)));
+    result.datasets.push_back(numbers_only(paper_handeye_table(options, index)));
   }
 
   // Every solver, and the motion's amplitude, on dataset 1 (the procedure without the

@@ -85,6 +85,11 @@ HandEyeTable run_handeye_table(const Dataset& measured, const DatasetTruth& trut
   return table;
 }
 
+HandEyeTable numbers_only(HandEyeTable table) {
+  table.calibration.reset();
+  return table;
+}
+
 const HandEyeTable& paper_handeye_table(const ReproduceOptions& options, int index) {
   static std::mutex mutex;
   static std::map<std::string, HandEyeTable> cache;

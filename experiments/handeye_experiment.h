@@ -58,6 +58,9 @@ struct ProcedureFacts {
 HandEyeTable run_handeye_table(const Dataset& measured, const DatasetTruth& truth,
                                const handeye::CalibrationOptions& options);
 
+/// `table` without the calibration behind it: the numbers a report step needs.
+HandEyeTable numbers_only(HandEyeTable table);
+
 /// The calibration options of a scenario's `calibration:` section; when the dataset has
 /// fewer than N M usable samples (a shortened run), N is lowered to samples / M (at
 /// least 2, then M is lowered to samples / 2), and the returned options say so.

@@ -95,12 +95,6 @@ RenderedDataset rendered_dataset(const ReproduceOptions& options, const sim::Sce
   return r;
 }
 
-/// The table's numbers without the calibration behind them.
-HandEyeTable numbers_of(HandEyeTable table) {
-  table.calibration.reset();
-  return table;
-}
-
 }  // namespace
 
 RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& options) {
@@ -152,8 +146,8 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
     row.target_in_camera_error_mean_deg = e_rad.mean * units::kDegPerRad;
     row.target_in_camera_error_max_deg = e_rad.max * units::kDegPerRad;
     row.corner_error_rms_median_px = rms.median;
-    row.oracle = numbers_of(o);
-    row.rendered = numbers_of(r.table);
+    row.oracle = numbers_only(o);
+    row.rendered = numbers_only(r.table);
     result.datasets.push_back(row);
   }
 
