@@ -1,6 +1,8 @@
 #pragma once
 /// The named experiments that `camstick reproduce` runs (the paper's E1..E6 and the
-/// ablations). Each registers itself with CAMSTICK_REGISTER_EXPERIMENT; reproduce runs
+/// ablations). Each is a run step that returns a plain struct of numbers (declared in the
+/// experiment's header) and a report step that turns that struct alone into the section's
+/// JSON and Markdown; it registers both with CAMSTICK_REGISTER_RUN_AND_REPORT. reproduce runs
 /// them in id order and assembles paper_sim.md / paper_sim.json as DESIGN.md specifies:
 /// each experiment's JSON object holds "datasets" (one object per dataset, "id" from 1,
 /// keys in snake case with a unit suffix) and "paper" (the paper's values, same keys).
