@@ -1,6 +1,8 @@
 #pragma once
 /// The named experiments that `camstick reproduce` runs (the paper's E1..E6 and the
-/// ablations). Each registers itself with CAMSTICK_REGISTER_EXPERIMENT; reproduce runs
+/// ablations). Each is a run step that returns a plain struct of numbers (declared in the
+/// experiment's header) and a report step that turns that struct alone into the section's
+/// JSON and Markdown; it registers both with CAMSTICK_REGISTER_RUN_AND_REPORT. reproduce runs
 /// them in id order and assembles paper_sim.md / paper_sim.json as DESIGN.md specifies:
 /// each experiment's JSON object holds "datasets" (one object per dataset, "id" from 1,
 /// keys in snake case with a unit suffix) and "paper" (the paper's values, same keys).
@@ -60,5 +62,12 @@ struct ExperimentRegistrar {
 
 #define CAMSTICK_REGISTER_EXPERIMENT(id, title, function) \
   static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##function(id, title, function)
+
+/// Registers an experiment made of a run step, `XResult run(const ReproduceOptions&)`,
+/// which simulates and computes, and a report step, `ExperimentResult report(const XResult&)`,
+/// which turns the numbers into the section's JSON and Markdown: it runs report(run(options)).
+#define CAMSTICK_REGISTER_RUN_AND_REPORT(id, title, run, report)                             \
+  static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##run(      \
+      id, title, [](const ::camstick::experiments::ReproduceOptions& options) { return report(run(options)); })
 
 }  // namespace camstick::experiments

@@ -46,10 +46,20 @@ struct HandEyeTable {
   std::shared_ptr<const handeye::HandEyeCalibration> calibration;
 };
 
+/// The settings of the calibration procedure that a report cites: the solver's name and
+/// the N sets of M samples it combines.
+struct ProcedureFacts {
+  std::string solver;
+  int set_count = 0, set_size = 0;  ///< N, M
+};
+
 /// Builds the samples of `measured` (its T_C_B whatever produced it), runs the
 /// calibration procedure with `options` and scores it against `truth`.
 HandEyeTable run_handeye_table(const Dataset& measured, const DatasetTruth& truth,
                                const handeye::CalibrationOptions& options);
+
+/// `table` without the calibration behind it: the numbers a report step needs.
+HandEyeTable numbers_only(HandEyeTable table);
 
 /// The calibration options of a scenario's `calibration:` section; when the dataset has
 /// fewer than N M usable samples (a shortened run), N is lowered to samples / M (at
