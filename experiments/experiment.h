@@ -60,9 +60,6 @@ struct ExperimentRegistrar {
   ExperimentRegistrar(const std::string& id, const std::string& title, ExperimentFunction run);
 };
 
-#define CAMSTICK_REGISTER_EXPERIMENT(id, title, function) \
-  static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##function(id, title, function)
-
 /// Registers an experiment made of a run step, `XResult run(const ReproduceOptions&)`,
 /// which simulates and computes, and a report step, `ExperimentResult report(const XResult&)`,
 /// which turns the numbers into the section's JSON and Markdown: it runs report(run(options)).

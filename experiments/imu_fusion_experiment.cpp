@@ -189,11 +189,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
   return result;
 }
 
-ExperimentResult run_and_report_imu_fusion(const ReproduceOptions& options) {
-  return report_imu_fusion(run_imu_fusion(options));
-}
-
-CAMSTICK_REGISTER_EXPERIMENT("E8", "IMU-aided fusion: with and without the controllers' IMUs, through an occlusion",
-                             run_and_report_imu_fusion);
+CAMSTICK_REGISTER_RUN_AND_REPORT("E8", "IMU-aided fusion: with and without the controllers' IMUs, through an occlusion",
+                                 run_imu_fusion, report_imu_fusion);
 
 }  // namespace camstick::experiments

@@ -202,11 +202,7 @@ OcclusionResult run_occlusion(const ReproduceOptions& options) {
   return result;
 }
 
-ExperimentResult run_and_report_occlusion(const ReproduceOptions& options) {
-  return report_occlusion(run_occlusion(options));
-}
-
-CAMSTICK_REGISTER_EXPERIMENT("E7", "Occlusion: how often and how long each controller is lost, per base-station layout",
-                             run_and_report_occlusion);
+CAMSTICK_REGISTER_RUN_AND_REPORT("E7", "Occlusion: how often and how long each controller is lost, per base-station layout",
+                                 run_occlusion, report_occlusion);
 
 }  // namespace camstick::experiments

@@ -206,11 +206,7 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   return r;
 }
 
-ExperimentResult run_and_report_vive_real_fit(const ReproduceOptions& options) {
-  return report_vive_real_fit(run_vive_real_fit(options));
-}
-
-CAMSTICK_REGISTER_EXPERIMENT("E9", "The vive-real tracker noise fitted to the paper's real tables, and the fusion on it",
-                             run_and_report_vive_real_fit);
+CAMSTICK_REGISTER_RUN_AND_REPORT("E9", "The vive-real tracker noise fitted to the paper's real tables, and the fusion on it",
+                                 run_vive_real_fit, report_vive_real_fit);
 
 }  // namespace camstick::experiments
