@@ -1,16 +1,15 @@
 # Vision: how do distance, viewing angle and turbidity change the target pose T_C_B, and
 # how far is the oracle (the scenario's 1 mm, 0.1 deg noise) from rendered and detected
-# images? Small images (800 x 600, the paper camera's field of view at half the
-# resolution, supersampling 1) and 6 s runs (46 images) so that it finishes in minutes.
+# images? The paper camera's 1600 x 1200 px (at half that resolution the 10 cm markers
+# are too small to decode beyond 0.5 m), supersampling 1 and 6 s runs (46 images) so
+# that it finishes in minutes.
 # The viewing direction's z component sets its elevation above the target floor's
 # diagonal: 0.3, 0.8, 2.0 -> 12, 29, 55 deg.
 # Run: camstick sweep scenarios/sweeps/vision.yaml --out results/sweeps/vision
 name: vision
 question: How do distance, viewing angle and turbidity change the target pose, oracle against rendered?
 scenario: ../vision_accuracy.yaml
-set: {datasets.count: 1, datasets.durations_s: [6], camera.width_px: 800, camera.height_px: 600,
-      camera.fx_px: 327.8, camera.fy_px: 327.8, camera.cx_px: 399.5, camera.cy_px: 299.5,
-      render.supersampling: 1, vision.profile: oracle, vision.translation_sigma_m: 0.001,
+set: {datasets.count: 1, datasets.durations_s: [6], render.supersampling: 1, vision.profile: oracle, vision.translation_sigma_m: 0.001,
       vision.rotation_sigma_deg: 0.1}
 seed: 31
 seeds: 2
