@@ -96,11 +96,13 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     // Single controllers: the lever through which the rotation noise swings the camera.
     if (index == 1) result.lever_m = d.T_H1_C.translation().norm();
     const std::vector<PoseSample> stream = d.measured.pose_stream();
+    // The scenario's IMU streams, for imu-eskf (the other filters never see them).
+    const std::vector<ImuSample> imu = d.measured.imu_stream();
     std::vector<double> stamps, image_stamps;
     for (const StampedPose& s : d.truth_camera) stamps.push_back(s.t_s);
     for (const StampedPose& s : d.truth_camera_at_images) image_stamps.push_back(s.t_s);
     const auto run = [&](const std::string& name, const fusion::FusionOptions& o, const std::vector<double>& q) {
-      return fusion::fuse(stream, q, d.T_H1_C, d.T_H2_C, o, name);
+      return fusion::fuse(stream, imu, q, d.T_H1_C, d.T_H2_C, o, name);
     };
     // Columns: the single controllers and the average first (they carry the closed forms),
     // then every other registered filter in the registry's order, the paper's UKF with our

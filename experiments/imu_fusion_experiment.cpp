@@ -115,7 +115,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
 
   // 1. The paper's noise with a consumer IMU on each controller.
   progress(options, "E8", "paper_square with the controllers' IMUs");
-  const sim::Scenario consumer = load_dataset_1(options, "paper_square.yaml", {{"imu.devices", "[1, 2]"}});
+  const sim::Scenario consumer = load_dataset_1(options, "paper_square.yaml", {});
   result.scenario_files.push_back(consumer.file);
   result.cases.push_back(case_of("consumer_imu", "paper noise, consumer IMUs", consumer));
   {

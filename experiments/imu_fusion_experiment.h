@@ -2,7 +2,7 @@
 /// E8, IMU-aided fusion (issue 10), as a run step and a report step. The run step fuses
 /// dataset 1 of two scenarios with and without the controllers' IMUs and scores every
 /// tracking stamp against the simulator's truth:
-///   - paper_square.yaml with an IMU on each controller (sim/imu defaults: a consumer MEMS
+///   - paper_square.yaml with its IMU on each controller (sim/imu defaults: a consumer MEMS
 ///     part), and the same with ten times less IMU noise (what a better IMU would give);
 ///   - lighthouse_square.yaml (the physical tracker) with controller 1 covered by the
 ///     operator's hand for 2 s, so the fusion runs on controller 2 and the IMU alone.

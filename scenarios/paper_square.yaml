@@ -41,6 +41,12 @@ tracker_noise:
   profile: paper
   translation_sigma_m: 0.001
   rotation_sigma_deg: 0.1
+# A consumer MEMS IMU on each controller (sim/imu defaults, 1000 Hz), written as the
+# dataset's IMU streams: for the IMU-aided filter imu-eskf in E4 (the paper's controllers
+# have IMUs; its filter did not use them). Its own random streams leave every other
+# number of the run as without it.
+imu:
+  devices: [1, 2]
 vision:
   profile: oracle
   translation_sigma_m: 0.001

@@ -129,5 +129,26 @@ TEST(Simulator, ImageTimeOffsetShiftsTheStampsNotTheExposures) {
   }
 }
 
+// The IMUs draw from streams of their own: a scenario with and without its imu: section
+// gives the same controller samples, images and target observations.
+TEST(Simulator, TheImuSectionChangesNoOtherSample) {
+  std::string text = camstick::testing::scenario_text("paper_square.yaml");
+  text = camstick::testing::replaced(text, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [5]");
+  text = camstick::testing::replaced(text, "count: 5", "count: 1");
+  const Scenario with_imu = parse_scenario(text, "paper_square.yaml");
+  const Scenario without =
+      parse_scenario(camstick::testing::replaced(text, "imu:\n  devices: [1, 2]\n", ""), "paper_square.yaml");
+  const SimulatedDataset a = simulate(with_imu, 1), b = simulate(without, 1);
+  ASSERT_EQ(a.measured.imu.size(), 2u);
+  EXPECT_TRUE(b.measured.imu.empty());
+  ASSERT_EQ(a.measured.controller_1.size(), b.measured.controller_1.size());
+  for (size_t k = 0; k < a.measured.controller_1.size(); ++k) {
+    EXPECT_TRUE(a.measured.controller_1[k].pose.isApprox(b.measured.controller_1[k].pose, 0.0)) << k;
+    EXPECT_TRUE(a.measured.controller_2[k].pose.isApprox(b.measured.controller_2[k].pose, 0.0)) << k;
+  }
+  ASSERT_EQ(a.measured.images.size(), b.measured.images.size());
+  for (size_t k = 0; k < a.measured.images.size(); ++k) EXPECT_EQ(a.measured.images[k].t_s, b.measured.images[k].t_s);
+}
+
 }  // namespace
 }  // namespace camstick::sim
