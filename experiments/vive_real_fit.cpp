@@ -176,16 +176,17 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   // The fusion on the fitted scenario, at the image stamps, as the paper's Table 5 is.
   const fusion::FusionOptions fo = fusion_options(fitted);
   std::map<std::string, ViveRealFusionRow> rows;
-  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf"};
+  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf", "imu-eskf"};
   for (int index = 1; index <= fitted.dataset_count; ++index) {
     progress(options, "E9", fmt::format("fusion on {} dataset {}/{}", fitted.name, index, fitted.dataset_count));
     const sim::SimulatedDataset d = sim::simulate(fitted, index);
     const std::vector<PoseSample> stream = d.measured.pose_stream();
+    const std::vector<ImuSample> imu = d.measured.imu_stream();
     std::vector<double> stamps;
     for (const StampedPose& s : d.truth_camera_at_images) stamps.push_back(s.t_s);
     for (const std::string& filter : filters) {
       const FusionErrors e =
-          evaluate_run(fusion::fuse(stream, stamps, d.T_H1_C, d.T_H2_C, fo, filter), d.truth_camera_at_images);
+          evaluate_run(fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter), d.truth_camera_at_images);
       ViveRealFusionRow& row = rows[filter];
       row.filter = filter;
       row.images += static_cast<long>(stamps.size());

@@ -116,7 +116,7 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
       paper::ref(paper::Table::kRealOptical));
   md += "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg |\n|---|---|---|---|---|---|\n";
   nlohmann::json fusion = nlohmann::json::array();
-  double ours_ukf = 0, ours_eskf = 0;
+  double ours_ukf = 0, ours_eskf = 0, ours_imu = std::nan("");
   long ukf_invalid = 0, ukf_images = 0;
   for (const ViveRealFusionRow& row : r.fusion) {
     fusion.push_back({{"filter", row.filter}, {"mean_mm", row.mean_mm}, {"mean_deg", row.mean_deg},
@@ -126,6 +126,7 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
     if (row.filter == "controller2") paper_mm = fixed(paper_c2), paper_deg = fixed(paper_c2_deg);
     if (row.filter == "paper-ukf") paper_mm = fixed(paper_ukf), paper_deg = fixed(paper_ukf_deg), ours_ukf = row.mean_mm, ukf_invalid = row.invalid, ukf_images = row.images;
     if (row.filter == "eskf") ours_eskf = row.mean_mm;
+    if (row.filter == "imu-eskf") ours_imu = row.mean_mm;
     md += fmt::format("| {} | {} | {} | {} / {} | {} | {} |\n", row.filter, fixed(row.mean_mm, 3), fixed(row.mean_deg, 4),
                       row.invalid, row.images, paper_mm, paper_deg);
   }
@@ -134,12 +135,15 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
                                           {"c1_deg", paper_c1_deg}, {"c2_deg", paper_c2_deg}, {"ukf_deg", paper_ukf_deg}};
   md += fmt::format(
       "\n- *Against the paper's real UKF.* Our `paper-ukf` on the fitted tracker is {} mm against the truth{}, {} the "
-      "paper's real {} mm against its optical pose; `eskf` gives {} mm. The paper's column also holds the optical "
+      "paper's real {} mm against its optical pose; `eskf` gives {} mm{}. The paper's column also holds the optical "
       "pose's own error and the calibration's, which ours does not.\n",
       fixed(ours_ukf, 3),
       ukf_invalid > 0 ? fmt::format(" over the {} of {} images where it gives a valid pose", ukf_images - ukf_invalid, ukf_images)
                       : "",
-      compared(ours_ukf, paper_ukf, 2), fixed(paper_ukf), fixed(ours_eskf, 3));
+      compared(ours_ukf, paper_ukf, 2), fixed(paper_ukf), fixed(ours_eskf, 3),
+      std::isnan(ours_imu) ? std::string()
+                           : fmt::format(" and `imu-eskf`, with the controllers' IMUs, {} mm ({} `eskf`)", fixed(ours_imu, 3),
+                                         compared(ours_imu, ours_eskf, 3)));
   out.markdown = md;
   return out;
 }

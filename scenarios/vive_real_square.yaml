@@ -40,6 +40,10 @@ tracker_noise:
   tilt_sigma_deg: 0.172
   yaw_sigma_deg: 0.0842
   correlation_time_s: 0.954
+# A consumer MEMS IMU on each controller (sim/imu defaults, 1000 Hz), as in
+# paper_square.yaml: for imu-eskf in E9's fusion table.
+imu:
+  devices: [1, 2]
 vision:
   profile: oracle
   translation_sigma_m: 0.001

@@ -71,6 +71,12 @@ PoseSample sample_from_msg(const geometry_msgs::PoseStamped& msg, int device, st
   return {seconds_since(msg.header.stamp, origin_ns), device, pose_from_msg(msg.pose), std::nullopt, true};
 }
 
+ImuSample imu_from_msg(const sensor_msgs::Imu& msg, int device, std::int64_t origin_ns) {
+  return {seconds_since(msg.header.stamp, origin_ns), device,
+          {msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z},
+          {msg.linear_acceleration.x, msg.linear_acceleration.y, msg.linear_acceleration.z}};
+}
+
 PoseSample sample_from_msg(const geometry_msgs::PoseWithCovarianceStamped& msg, int device, std::int64_t origin_ns) {
   PoseSample s{seconds_since(msg.header.stamp, origin_ns), device, pose_from_msg(msg.pose.pose), std::nullopt, true};
   Matrix6d ros_covariance;

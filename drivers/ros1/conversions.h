@@ -14,12 +14,14 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/time.h>
+#include <sensor_msgs/Imu.h>
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "core/geometry/types.h"
+#include "core/stream/imu_sample.h"
 #include "core/stream/pose_sample.h"
 
 namespace camstick::drivers {
@@ -42,6 +44,11 @@ geometry_msgs::Transform transform_to_msg(const Pose& T);
 PoseSample sample_from_msg(const geometry_msgs::PoseStamped& msg, int device, std::int64_t origin_ns);
 PoseSample sample_from_msg(const geometry_msgs::PoseWithCovarianceStamped& msg, int device, std::int64_t origin_ns);
 PoseSample sample_from_msg(const geometry_msgs::TransformStamped& msg, int device, std::int64_t origin_ns);
+/// An IMU sample of `device` (its IMU frame is the controller's H) from sensor_msgs/Imu:
+/// angular_velocity (rad/s) and linear_acceleration (m/s^2, specific force as ROS's REP
+/// 145 has it: +9.81 up at rest) are camstick's gyro and accelerometer; the orientation
+/// field is not used.
+ImuSample imu_from_msg(const sensor_msgs::Imu& msg, int device, std::int64_t origin_ns);
 
 /// A pose T_parent_child at t_s as each message kind; `covariance` is body-frame [rho; phi]
 /// (written in ROS's convention; all zeros when absent).

@@ -39,6 +39,14 @@ std::optional<fusion::CameraEstimate> LiveFusion::on_sample(const PoseSample& sa
   return estimate;
 }
 
+bool LiveFusion::on_imu(const ImuSample& sample) {
+  ++imu_received_;
+  if (!fusion_) return false;
+  // Offline, an image time is answered before the first IMU sample stamped after it too.
+  answer_images_before(sample.t_s);
+  return fusion_->push(sample);
+}
+
 void LiveFusion::close_stamp() {
   if (open_stamp_ && open_stamp_->valid) {
     const std::string text = io::format_tum({{open_stamp_->t_s, open_stamp_->T_W_C}});

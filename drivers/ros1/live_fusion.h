@@ -34,6 +34,9 @@ class LiveFusion {
   /// The estimate at the sample's stamp, when the stamp is not older than the newest one
   /// seen (nullopt for an older one, and without calibration).
   std::optional<fusion::CameraEstimate> on_sample(const PoseSample& sample);
+  /// An IMU sample: the images stamped before it are answered first (as offline), then it
+  /// goes to the filter (StreamingFusion::push); true when the filter used it.
+  bool on_imu(const ImuSample& sample);
   /// An image stamped `stamp_s` (before subtracting the time offset).
   void on_image(double stamp_s);
   /// Answers every image still waiting and closes the trajectory.
@@ -44,6 +47,8 @@ class LiveFusion {
   const fusion::FusionCounters& counters() const;
   long samples_received(int device) const { return received_[device == 1 ? 0 : 1]; }
   long images_received() const { return images_received_; }
+  long imu_received() const { return imu_received_; }
+  long imu_not_used() const { return fusion_ ? fusion_->imu_not_used() : imu_received_; }
   long images_refused() const { return images_refused_; }  ///< stamp not after the previous image's
   long images_answered() const { return static_cast<long>(answered_images_.size()); }
   long images_valid() const { return images_valid_; }
@@ -72,7 +77,7 @@ class LiveFusion {
   std::unique_ptr<fusion::StreamingFusion> fusion_;
   fusion::FusionCounters no_counters_;
   std::array<long, 2> received_{};
-  long images_received_ = 0, images_refused_ = 0, images_valid_ = 0;
+  long images_received_ = 0, images_refused_ = 0, images_valid_ = 0, imu_received_ = 0;
   long estimates_valid_ = 0, estimates_invalid_ = 0;
   const char* last_status_ = "not_initialized";
   double newest_s_ = -1e300;

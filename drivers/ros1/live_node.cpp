@@ -244,6 +244,8 @@ void LiveNode::publish_diagnostics(bool stale) {
   add("estimates_invalid", std::to_string(fusion_.estimates_invalid()));
   add("published", std::to_string(published_));
   add("images_received", std::to_string(fusion_.images_received()));
+  add("imu_received", std::to_string(fusion_.imu_received()));
+  add("imu_not_used", std::to_string(fusion_.imu_not_used()));
   add("images_refused_not_increasing", std::to_string(fusion_.images_refused()));
   add("images_answered", std::to_string(fusion_.images_answered()));
   add("images_valid", std::to_string(fusion_.images_valid()));
@@ -318,6 +320,15 @@ void LiveNode::start_io() {
             ros::VoidConstPtr(), hints));
       }
       break;
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (config_.imu_topics[k].empty()) continue;
+    subscribers_.push_back(nh_.subscribe<sensor_msgs::Imu>(
+        config_.imu_topics[k], q, boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k](const auto& m) {
+          ensure_origin(m->header.stamp);
+          fusion_.on_imu(imu_from_msg(*m, k + 1, *origin_ns_));
+        }),
+        ros::VoidConstPtr(), hints));
   }
   if (!config_.camera_topic.empty()) {
     if (config_.camera_kind == NodeConfig::CameraKind::kImage) {

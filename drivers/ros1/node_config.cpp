@@ -34,6 +34,7 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.world_frame = map.string_or("world_frame", c.world_frame);
   c.controller_frames = two_strings(map, "controller_frames", c.controller_frames);
   c.controller_topics = two_strings(map, "controller_topics", c.controller_topics);
+  c.imu_topics = two_strings(map, "imu_topics", c.imu_topics);
   c.camera_topic = map.string_or("camera_topic", c.camera_topic);
   if (map.has("camera_type")) {
     c.camera_kind = map.choice("camera_type", {"image", "camera_info"}) == "image" ? CameraKind::kImage

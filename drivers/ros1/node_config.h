@@ -26,6 +26,9 @@ struct NodeConfig {
   std::array<std::string, 2> controller_frames = {"controller_1", "controller_2"};
   /// Pose topics of controller 1 and 2 (input pose / pose_with_covariance).
   std::array<std::string, 2> controller_topics = {"controller_1/pose", "controller_2/pose"};
+  /// sensor_msgs/Imu topics of controller 1 and 2 (empty: none), for the filter imu-eskf
+  /// (the other filters do not use them).
+  std::array<std::string, 2> imu_topics = {"", ""};
   std::string camera_topic;  ///< empty: no images (no groundtruth_per_image.csv)
   CameraKind camera_kind = CameraKind::kCameraInfo;
   std::string calibration;   ///< path of the file `camstick calibrate` writes

@@ -88,6 +88,59 @@ TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
 // late, answered from the kept past states.
 INSTANTIATE_TEST_SUITE_P(Lags, LiveFusionTest, ::testing::Values(size_t{0}, size_t{40}));
 
+// imu-eskf live: the controllers' IMU samples interleaved with the poses in the order
+// offline fusion merges them (an IMU sample before a pose at the same stamp), images on
+// time: the node's core gives `fuse --filter imu-eskf`'s answers exactly.
+TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  scenario.durations_s[0] = 6.0;
+  const sim::SimulatedDataset simulated = sim::simulate(scenario, 1);
+  const Dataset& dataset = simulated.measured;
+  ASSERT_FALSE(dataset.imu.empty()) << "paper_square.yaml simulates the controllers' IMUs";
+  NodeConfig config;
+  config.filter = "imu-eskf";
+  config.fusion = fusion::read_fusion_options(scenario.fusion, scenario.file);
+  config.fusion.history_size = 500;
+  CalibrationFile calibration;
+  calibration.T_H1_C = simulated.T_H1_C;
+  calibration.T_H2_C = simulated.T_H2_C;
+  const fusion::DatasetFusion offline = fusion::fuse_dataset(dataset, calibration, config.fusion, "imu-eskf", false);
+
+  LiveFusion live(config, calibration);
+  const std::vector<PoseSample> stream = dataset.pose_stream();
+  const std::vector<ImuSample> imu = dataset.imu_stream();
+  std::map<double, fusion::CameraEstimate> last_at_stamp;
+  size_t next_imu = 0, next_image = 0;
+  const auto images_before = [&](double t_s) {
+    for (; next_image < dataset.images.size() && dataset.images[next_image].t_s < t_s; ++next_image) {
+      live.on_image(dataset.images[next_image].t_s);
+    }
+  };
+  long imu_used = 0;
+  for (const PoseSample& sample : stream) {
+    for (; next_imu < imu.size() && imu[next_imu].t_s <= sample.t_s; ++next_imu) {
+      images_before(imu[next_imu].t_s);
+      imu_used += live.on_imu(imu[next_imu]);
+    }
+    images_before(sample.t_s);
+    if (const auto e = live.on_sample(sample)) last_at_stamp[sample.t_s] = *e;
+  }
+  for (; next_imu < imu.size(); ++next_imu) {
+    images_before(imu[next_imu].t_s);
+    imu_used += live.on_imu(imu[next_imu]);
+  }
+  images_before(1e300);
+  live.finish();
+  // imu-eskf takes the first device's IMU (here controller 1's, 1000 Hz) and not the other.
+  EXPECT_GT(imu_used, 5000);
+  EXPECT_EQ(live.imu_received(), static_cast<long>(imu.size()));
+  EXPECT_EQ(live.imu_not_used(), live.imu_received() - imu_used);
+  std::vector<fusion::CameraEstimate> at_tracking;
+  for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
+  expect_equal(at_tracking, offline.at_tracking);
+  expect_equal(live.image_estimates(), offline.at_images);
+}
+
 TEST(LiveFusion, WithoutCalibrationCountsButFusesNothing) {
   LiveFusion live(NodeConfig{}, std::nullopt);
   EXPECT_FALSE(live.on_sample({0.0, 1, Pose::Identity(), std::nullopt, true}).has_value());
