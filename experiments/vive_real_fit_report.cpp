@@ -138,7 +138,8 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
       "paper's real {} mm against its optical pose; `eskf` gives {} mm{}. The paper's column also holds the optical "
       "pose's own error and the calibration's, which ours does not.\n",
       fixed(ours_ukf, 3),
-      ukf_invalid > 0 ? fmt::format(" over the {} of {} images where it gives a valid pose", ukf_images - ukf_invalid, ukf_images)
+      ukf_invalid > 0 ? fmt::format(" over the {} of {} images where it gives a valid pose",
+                                          cite.count("paper_ukf_valid_images", ukf_images - ukf_invalid), ukf_images)
                       : "",
       compared(ours_ukf, paper_ukf, 2), fixed(paper_ukf), fixed(ours_eskf, 3),
       std::isnan(ours_imu) ? std::string()
