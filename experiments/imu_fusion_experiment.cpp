@@ -101,8 +101,8 @@ ImuFusionCase case_of(const std::string& key, const std::string& label, const si
   c.scenario_file = s.file;
   c.duration_s = s.durations_s.front();
   const sim::imu::ImuParameters p = sim::imu::imu_config(s).parameters;
-  c.gyro_noise_deg_s_sqrt_hz = p.gyro_noise_density * units::kDegPerRad;
-  c.accel_noise_m_s2_sqrt_hz = p.accel_noise_density;
+  c.gyro_noise_deg_s_sqrt_hz = p.noise.gyro_noise_density * units::kDegPerRad;
+  c.accel_noise_m_s2_sqrt_hz = p.noise.accel_noise_density;
   return c;
 }
 

@@ -18,14 +18,13 @@
 
 namespace camstick::sim::imu {
 
+/// The simulated IMU: its rate and its noise, in the same struct a fusion filter assumes
+/// (core/fusion/imu_navigation.h: densities, bias walks and initial bias sigmas in SI
+/// units; its initial_velocity_sigma is the filter's and not used here), so that a filter
+/// can be told the simulated values as they are.
 struct ImuParameters {
-  double rate_hz = 1000.0;
-  double gyro_noise_density = 0.014 * M_PI / 180.0;        ///< rad/s/sqrt(Hz)
-  double gyro_bias_walk = 1e-4;                            ///< rad/s^2/sqrt(Hz)
-  double gyro_initial_bias_sigma = 0.2 * M_PI / 180.0;     ///< rad/s
-  double accel_noise_density = 1.5e-3;                     ///< m/s^2/sqrt(Hz)
-  double accel_bias_walk = 2e-4;                           ///< m/s^3/sqrt(Hz)
-  double accel_initial_bias_sigma = 0.02;                  ///< m/s^2
+  double rate_hz = 1000.0;  ///< Hz
+  fusion::ImuNoise noise;
 };
 
 /// Reads {rate_hz, gyro_noise_density_deg_s_sqrt_hz, gyro_bias_walk_deg_s2_sqrt_hz,
@@ -33,8 +32,6 @@ struct ImuParameters {
 /// accel_initial_bias_m_s2} from `m` (the caller finishes it); every key has the default above.
 ImuParameters read_imu_parameters(io::YamlMap& m);
 
-/// The same densities as the noise a fusion filter assumes (core/fusion/imu_navigation.h).
-fusion::ImuNoise noise_of(const ImuParameters& parameters);
 
 /// One simulated IMU; sample() is called at increasing times k / rate_hz.
 class ImuModel {

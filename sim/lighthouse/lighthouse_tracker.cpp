@@ -13,7 +13,7 @@ namespace camstick::sim::lighthouse {
 namespace {
 
 fusion::ImuNoise filter_noise(const imu::ImuParameters& p) {
-  fusion::ImuNoise n = imu::noise_of(p);
+  fusion::ImuNoise n = p.noise;
   // A perfect simulated bias is still not known exactly to the tracker's filter.
   n.initial_gyro_bias_sigma = std::max(n.initial_gyro_bias_sigma, 1e-6);
   n.initial_accel_bias_sigma = std::max(n.initial_accel_bias_sigma, 1e-6);

@@ -12,8 +12,8 @@ namespace {
 TEST(ImuModel, WhiteNoiseStdIsDensityTimesSqrtRateAndTheMeanIsTheBiasAndGravity) {
   ImuParameters p;
   p.rate_hz = 500.0;
-  p.gyro_bias_walk = 0.0;
-  p.accel_bias_walk = 0.0;
+  p.noise.gyro_bias_walk = 0.0;
+  p.noise.accel_bias_walk = 0.0;
   ImuModel imu(p, std::mt19937_64(42));
   const Kinematics rest;  // identity pose, no motion
   const int n = 20000;
@@ -25,7 +25,7 @@ TEST(ImuModel, WhiteNoiseStdIsDensityTimesSqrtRateAndTheMeanIsTheBiasAndGravity)
     as += s.accel_m_s2;
     as2 += s.accel_m_s2.cwiseAbs2();
   }
-  const double sg = p.gyro_noise_density * std::sqrt(p.rate_hz), sa = p.accel_noise_density * std::sqrt(p.rate_hz);
+  const double sg = p.noise.gyro_noise_density * std::sqrt(p.rate_hz), sa = p.noise.accel_noise_density * std::sqrt(p.rate_hz);
   const Eigen::Vector3d gravity(0.0, 0.0, kGravity_m_s2);  // at rest the accelerometer reads +g up
   for (int i = 0; i < 3; ++i) {
     const double gm = gs[i] / n, am = as[i] / n;
@@ -40,8 +40,8 @@ TEST(ImuModel, WhiteNoiseStdIsDensityTimesSqrtRateAndTheMeanIsTheBiasAndGravity)
 TEST(ImuModel, BiasRandomWalkVarianceGrowsAsWalkSquaredTimesTime) {
   ImuParameters p;
   p.rate_hz = 200.0;
-  p.gyro_initial_bias_sigma = 0.0;
-  p.accel_initial_bias_sigma = 0.0;
+  p.noise.initial_gyro_bias_sigma = 0.0;
+  p.noise.initial_accel_bias_sigma = 0.0;
   const double duration_s = 5.0;
   const int imus = 300, steps = static_cast<int>(duration_s * p.rate_hz);
   double gyro_var = 0.0, accel_var = 0.0;
@@ -53,8 +53,8 @@ TEST(ImuModel, BiasRandomWalkVarianceGrowsAsWalkSquaredTimesTime) {
   }
   gyro_var /= imus;
   accel_var /= imus;
-  const double expected_gyro = p.gyro_bias_walk * p.gyro_bias_walk * duration_s;
-  const double expected_accel = p.accel_bias_walk * p.accel_bias_walk * duration_s;
+  const double expected_gyro = p.noise.gyro_bias_walk * p.noise.gyro_bias_walk * duration_s;
+  const double expected_accel = p.noise.accel_bias_walk * p.noise.accel_bias_walk * duration_s;
   // A mean of 3 * imus squared Gaussians: relative standard error sqrt(2 / (3 imus)).
   const double rel = 4.0 * std::sqrt(2.0 / (3.0 * imus));
   EXPECT_NEAR(gyro_var / expected_gyro, 1.0, rel);
@@ -63,9 +63,9 @@ TEST(ImuModel, BiasRandomWalkVarianceGrowsAsWalkSquaredTimesTime) {
 
 TEST(ImuModel, MovingFrameMeasuresBodyRateAndSpecificForce) {
   ImuParameters p;
-  p.gyro_noise_density = p.accel_noise_density = 0.0;
-  p.gyro_bias_walk = p.accel_bias_walk = 0.0;
-  p.gyro_initial_bias_sigma = p.accel_initial_bias_sigma = 0.0;
+  p.noise.gyro_noise_density = p.noise.accel_noise_density = 0.0;
+  p.noise.gyro_bias_walk = p.noise.accel_bias_walk = 0.0;
+  p.noise.initial_gyro_bias_sigma = p.noise.initial_accel_bias_sigma = 0.0;
   ImuModel imu(p, std::mt19937_64(1));
   Kinematics k;
   k.T_W_F.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // F's y is W's z
