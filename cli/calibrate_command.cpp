@@ -54,7 +54,11 @@ handeye::CalibrationOptions options_from(const CalibrateArgs& args, const Datase
                                      ? io::YamlMap::load_file(args.scenario).raw("calibration")
                                      : YAML::Node());
     const std::string name = sim::overridden_source_name(source, overrides);
-    o = handeye::read_calibration_options(sim::overridden_section(section, "calibration", overrides, name), name);
+    try {
+      o = handeye::read_calibration_options(sim::overridden_section(section, "calibration", overrides, name), name);
+    } catch (const InputError& e) {
+      throw sim::located_at_override(e, name, overrides);
+    }
   } else if (!args.scenario.empty()) {
     io::YamlMap scenario = io::YamlMap::load_file(args.scenario);
     o = handeye::read_calibration_options(scenario.has("calibration") ? scenario.raw("calibration") : YAML::Node(),

@@ -40,7 +40,11 @@ fusion::FusionOptions load_section_options(const FuseArgs& args, const Dataset& 
   // --set changes the section before the strict reader sees it (only fusion.* keys).
   const auto read = [&](const YAML::Node& section, const std::string& where) {
     source = sim::overridden_source_name(where, overrides);
-    return fusion::read_fusion_options(sim::overridden_section(section, "fusion", overrides, source), source);
+    try {
+      return fusion::read_fusion_options(sim::overridden_section(section, "fusion", overrides, source), source);
+    } catch (const InputError& e) {
+      throw sim::located_at_override(e, source, overrides);
+    }
   };
   if (!args.fusion_file.empty()) {
     const YAML::Node root = io::YamlMap::load_file(args.fusion_file).node();

@@ -131,8 +131,30 @@ std::string overridden_text(const std::string& text, const std::vector<Override>
   return fmt::format("# {}\n{}\n", overridden_source_name(source_name, overrides), out.c_str());
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
-  if (overrides.empty()) return load_scenario(path);
+InputError located_at_override(const InputError& error, const std::string& source_name,
+                               const std::vector<Override>& overrides) {
+  const std::string message = error.what();
+  const std::string prefix = source_name + ":";
+  if (message.rfind(prefix, 0) != 0) return error;
+  // After "SOURCE:" comes "LINE: " (digits) when the reader located it in the text.
+  size_t rest = prefix.size();
+  while (rest < message.size() && std::isdigit(static_cast<unsigned char>(message[rest]))) ++rest;
+  if (rest == prefix.size() || message.compare(rest, 2, ": ") != 0) return error;
+  for (const Override& o : overrides) {
+    const bool about_it = message.find("key '" + o.key + "'", rest) != std::string::npos ||
+                          message.find("key '" + o.key + ".", rest) != std::string::npos;
+    if (about_it) {
+      // The file alone, then the one --set argument the error is about.
+      const std::string file = source_name.substr(0, source_name.find(" --set "));
+      return InputError(fmt::format("{}: --set {}={}{}", file, o.key, o.value, message.substr(rest)));
+    }
+  }
+  return error;
+}
+
+namespace {
+
+Scenario load_overridden_scenario(const std::string& path, const std::vector<Override>& overrides) {
   const std::string name = overridden_source_name(path, overrides);
   // The overrides are applied to the parsed file, whose keys keep their lines for the
   // messages; the overridden text is what dataset.yaml records.
@@ -154,6 +176,17 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (touches_calibration) handeye::read_calibration_options(s.calibration, name);
   if (touches_fusion) fusion::read_fusion_options(s.fusion, name);
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  if (overrides.empty()) return load_scenario(path);
+  try {
+    return load_overridden_scenario(path, overrides);
+  } catch (const InputError& e) {
+    throw located_at_override(e, overridden_source_name(path, overrides), overrides);
+  }
 }
 
 }  // namespace camstick::sim

@@ -11,6 +11,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/errors.h"
+
 #include "sim/scenario.h"
 
 namespace camstick::sim {
@@ -39,8 +41,15 @@ std::string overridden_text(const std::string& text, const std::vector<Override>
 /// "FILE --set a=1 --set b=2": the source name that messages about overridden text carry.
 std::string overridden_source_name(const std::string& file, const std::vector<Override>& overrides);
 
+/// `error` (a strict reader's "SOURCE:LINE: ... key 'a.b' ...") located at the override
+/// when it is about an overridden key (or a key below one): "FILE: --set a.b=VALUE: ...",
+/// since an overridden value has no line in any file. Other errors come back unchanged.
+InputError located_at_override(const InputError& error, const std::string& source_name,
+                               const std::vector<Override>& overrides);
+
 /// Loads a scenario file with the overrides applied, through the strict reader; its
 /// calibration: and fusion: sections are validated too when an override touches them.
+/// An error about an overridden key names the --set argument (located_at_override).
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides);
 
 }  // namespace camstick::sim

@@ -112,6 +112,32 @@ TEST(ScenarioOverrides, SectionOverridesStayInTheirSection) {
                InputError);
 }
 
+// An overridden value has no line in any file: an error about it names the --set
+// argument instead (a key that was not overridden keeps its file line).
+TEST(ScenarioOverrides, AnErrorAboutAnOverriddenKeyNamesTheSetArgument) {
+  const std::string file = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
+  try {
+    load_scenario(file, parse_overrides({"seed=3", "rates.tracking_hz=-5"}));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith(file + ": --set rates.tracking_hz=-5: key 'rates.tracking_hz' is -5"));
+  }
+  try {
+    load_scenario(file, parse_overrides({"rates.bogus=5"}));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith(file + ": --set rates.bogus=5: unknown key 'rates.bogus'"));
+  }
+  try {
+    load_scenario(file, parse_overrides({"datasets.count=1"}));  // durations_s keeps its five entries
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--set datasets.count=1:"));   // the source name lists the overrides
+    EXPECT_THAT(e.what(), HasSubstr("key 'datasets.durations_s'"));
+    EXPECT_THAT(e.what(), ::testing::Not(HasSubstr(": --set datasets.count=1: key")));
+  }
+}
+
 TEST(ScenarioOverrides, CommandsExitTwoWithOneLineNamingTheKey) {
   const testing::TempDir dir;
   const std::string out = (dir.path() / "d").string();
