@@ -6,10 +6,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "core/io/atomic_file.h"
+#include "experiments/figures.h"
 #include "core/units.h"
 #include "sim/noise.h"
-#include "core/system/spawn.h"
 
 namespace camstick::experiments {
 
@@ -96,22 +95,15 @@ TimeSeries deviation_series(const std::string& label, const std::vector<double>&
 
 std::string plot_deviation_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
                                      const std::string& title, const std::vector<TimeSeries>& series) {
-  const std::filesystem::path png = out_dir / png_name;
-  const std::filesystem::path csv = std::filesystem::path(png).replace_extension(".csv");
   std::string text = "series,t_s,value\n";
   for (size_t k = 0; k < series.size(); ++k) {
     for (size_t i = 0; i < series[k].t_s.size(); ++i) {
       fmt::format_to(std::back_inserter(text), "{},{:.6f},{:.9g}\n", k, series[k].t_s[i], series[k].values[i]);
     }
   }
-  io::write_file_atomically(csv, text);
-  // An argument vector, never a shell line: titles and paths may hold any character.
-  std::vector<std::string> arguments = {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/deviation_over_time.py",
-                                        csv.string(), png.string(), title};
+  std::vector<std::string> arguments = {title};
   for (const TimeSeries& s : series) arguments.push_back(s.label);
-  const system::SpawnResult run = system::run_process(system::python_interpreter(CAMSTICK_PYTHON), arguments);
-  if (!run.exited_ok()) throw std::runtime_error("figure " + png.string() + " failed (" + run.describe() + ")");
-  return png_name;
+  return draw_figure(out_dir, png_name, text, "deviation_over_time.py", arguments);
 }
 
 }  // namespace camstick::experiments

@@ -9,11 +9,9 @@
 #include "core/system/spawn.h"
 
 namespace camstick::experiments {
-namespace {
 
-/// Writes the CSV beside the PNG and runs experiments/plots/SCRIPT CSV PNG ARGUMENTS...
-std::string draw(const std::filesystem::path& out_dir, const std::string& png_name, const std::string& csv_text,
-                 const std::string& script, const std::vector<std::string>& arguments) {
+std::string draw_figure(const std::filesystem::path& out_dir, const std::string& png_name, const std::string& csv_text,
+                        const std::string& script, const std::vector<std::string>& arguments) {
   const std::filesystem::path png = out_dir / png_name;
   const std::filesystem::path csv = std::filesystem::path(png).replace_extension(".csv");
   io::write_file_atomically(csv, csv_text);
@@ -24,8 +22,6 @@ std::string draw(const std::filesystem::path& out_dir, const std::string& png_na
   if (!run.exited_ok()) throw std::runtime_error("figure " + png.string() + " failed (" + run.describe() + ")");
   return png_name;
 }
-
-}  // namespace
 
 std::string plot_error_over_time(const std::filesystem::path& out_dir, const std::string& png_name,
                                  const std::string& title, const std::string& y_label,
@@ -39,7 +35,7 @@ std::string plot_error_over_time(const std::filesystem::path& out_dir, const std
     }
     arguments.push_back(curves[k].label);
   }
-  return draw(out_dir, png_name, text, "error_over_time.py", arguments);
+  return draw_figure(out_dir, png_name, text, "error_over_time.py", arguments);
 }
 
 std::string plot_layout_maps(const std::filesystem::path& out_dir, const std::string& png_name,
@@ -53,7 +49,7 @@ std::string plot_layout_maps(const std::filesystem::path& out_dir, const std::st
     }
     arguments.push_back(maps[k].name);
   }
-  return draw(out_dir, png_name, text, "occlusion_map.py", arguments);
+  return draw_figure(out_dir, png_name, text, "occlusion_map.py", arguments);
 }
 
 }  // namespace camstick::experiments

@@ -11,6 +11,11 @@
 
 namespace camstick::experiments {
 
+/// Writes `csv_text` to out_dir/<png stem>.csv and runs experiments/plots/SCRIPT CSV PNG
+/// ARGUMENTS... (argument vector, no shell); returns png_name. Every figure goes through it.
+std::string draw_figure(const std::filesystem::path& out_dir, const std::string& png_name, const std::string& csv_text,
+                        const std::string& script, const std::vector<std::string>& arguments);
+
 /// Curves (e.g. translation error in mm over time in s) in one log-scaled panel, with
 /// the time window [window_from_s, window_to_s) shaded (NaN: none).
 std::string plot_error_over_time(const std::filesystem::path& out_dir, const std::string& png_name,

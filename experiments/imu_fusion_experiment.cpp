@@ -31,37 +31,36 @@ sim::Scenario load_dataset_1(const ReproduceOptions& options, const std::string&
   return load_scenario_for(o, file);
 }
 
-/// Scores one run against the truth at its query stamps.
+/// Scores one run against the truth at its query stamps (evaluate_run), after the burn-in.
 ImuFusionRow score(const std::string& case_key, const std::string& filter, bool causal, const fusion::FusionRun& run,
                    const Trajectory& truth, double occluded_from_s, double occluded_to_s) {
   ImuFusionRow row;
   row.case_key = case_key;
   row.filter = filter;
   row.causal = causal;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    if (truth[k].t_s < kBurnIn_s) continue;
+    ++row.stamps;
+    if (!run.estimates[k].valid) ++row.invalid;
+  }
+  const FusionErrors e = evaluate_run(run, truth);
   double sum_t = 0, sum_r = 0, sum_occluded = 0;
   long valid = 0, occluded = 0;
   std::vector<double> t_s, nees;
-  for (size_t k = 0; k < truth.size(); ++k) {
-    const fusion::CameraEstimate& e = run.estimates[k];
-    if (truth[k].t_s < kBurnIn_s) continue;
-    ++row.stamps;
-    if (!e.valid) {
-      ++row.invalid;
-      continue;
-    }
-    const PoseError err = pose_error(truth[k].pose, e.T_W_C);
-    const double mm = err.translation_m * units::kMmPerM;
+  for (size_t k = 0; k < e.t_s.size(); ++k) {
+    if (e.t_s[k] < kBurnIn_s) continue;
+    const double mm = e.translation_m[k] * units::kMmPerM;
     sum_t += mm;
-    sum_r += err.rotation_rad * units::kDegPerRad;
+    sum_r += e.rotation_rad[k] * units::kDegPerRad;
     row.translation_max_mm = std::max(row.translation_max_mm, mm);
     ++valid;
-    if (truth[k].t_s >= occluded_from_s && truth[k].t_s < occluded_to_s) {
+    if (e.t_s[k] >= occluded_from_s && e.t_s[k] < occluded_to_s) {
       sum_occluded += mm;
       row.occluded_translation_max_mm = occluded == 0 ? mm : std::max(row.occluded_translation_max_mm, mm);
       ++occluded;
     }
-    t_s.push_back(truth[k].t_s);
-    nees.push_back(fusion::pose_nees(e, truth[k].pose));
+    t_s.push_back(e.t_s[k]);
+    nees.push_back(e.nees[k]);
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   row.translation_mean_mm = valid ? sum_t / valid : nan;

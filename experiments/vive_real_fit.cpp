@@ -120,12 +120,7 @@ void paper_targets(ViveRealFitResult& r) {
 
 sim::CorrelatedPoseNoise scenario_profile(const sim::Scenario& s) {
   io::YamlMap m(s.tracker_noise.params, s.tracker_noise.file, s.tracker_noise.prefix);
-  sim::CorrelatedPoseNoise n;
-  n.translation_sigma_m = m.number("translation_sigma_m", 0.0, 1.0);
-  n.tilt_sigma_rad = m.number("tilt_sigma_deg", 0.0, 90.0) * units::kRadPerDeg;
-  n.yaw_sigma_rad = m.number("yaw_sigma_deg", 0.0, 90.0) * units::kRadPerDeg;
-  n.correlation_time_s = m.number("correlation_time_s", 1e-6, 1e6);
-  return n;
+  return sim::read_correlated_noise(m);
 }
 
 }  // namespace

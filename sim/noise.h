@@ -107,6 +107,8 @@ struct CorrelatedPoseNoise {
   double correlation_time_s = 0.0;
 };
 std::unique_ptr<TrackerNoiseModel> make_correlated_noise(const CorrelatedPoseNoise& noise);
+/// The four keys above from a `vive-real` section (the caller finishes `params`).
+CorrelatedPoseNoise read_correlated_noise(io::YamlMap& params);
 
 /// Builds the scenario's tracker noise model for one device (InputError on a bad section).
 std::unique_ptr<TrackerNoiseModel> make_tracker_noise(const Scenario& scenario);

@@ -162,6 +162,15 @@ std::unique_ptr<TrackerNoiseModel> make_correlated_noise(const CorrelatedPoseNoi
   return std::make_unique<CorrelatedNoise>(noise);
 }
 
+CorrelatedPoseNoise read_correlated_noise(io::YamlMap& params) {
+  CorrelatedPoseNoise n;
+  n.translation_sigma_m = params.number("translation_sigma_m", 0.0, 1.0);
+  n.tilt_sigma_rad = params.number("tilt_sigma_deg", 0.0, 90.0) * kDeg;
+  n.yaw_sigma_rad = params.number("yaw_sigma_deg", 0.0, 90.0) * kDeg;
+  n.correlation_time_s = params.number("correlation_time_s", 1e-6, 1e6);
+  return n;
+}
+
 /// Reads {translation_sigma_m, rotation_sigma_deg}, with the paper's 1 mm and 0.1 deg
 /// as defaults.
 GaussianPoseNoise read_gaussian_pose_noise(io::YamlMap& params) {
@@ -195,14 +204,7 @@ const NoiseRegistry& NoiseRegistry::builtin() {
                                             params.number("mean_duration_s", 1e-3, 1e6));
     });
     r.add("lighthouse", lighthouse::make_lighthouse_noise);
-    r.add("vive-real", [](io::YamlMap& params) {
-      CorrelatedPoseNoise n;
-      n.translation_sigma_m = params.number("translation_sigma_m", 0.0, 1.0);
-      n.tilt_sigma_rad = params.number("tilt_sigma_deg", 0.0, 90.0) * kDeg;
-      n.yaw_sigma_rad = params.number("yaw_sigma_deg", 0.0, 90.0) * kDeg;
-      n.correlation_time_s = params.number("correlation_time_s", 1e-6, 1e6);
-      return make_correlated_noise(n);
-    });
+    r.add("vive-real", [](io::YamlMap& params) { return make_correlated_noise(read_correlated_noise(params)); });
     return r;
   }();
   return registry;

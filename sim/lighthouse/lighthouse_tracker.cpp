@@ -20,17 +20,6 @@ fusion::ImuNoise filter_noise(const imu::ImuParameters& p) {
   return n;
 }
 
-/// `motion` evaluated once per distinct time (the hits of one sweep share their slot time).
-HitMotion cached_by_time(const HitMotion& motion) {
-  if (!motion) return motion;
-  auto cache = std::make_shared<std::map<double, Pose>>();
-  return [motion, cache](double t_s) {
-    auto it = cache->find(t_s);
-    if (it == cache->end()) it = cache->emplace(t_s, motion(t_s)).first;
-    return it->second;
-  };
-}
-
 }  // namespace
 
 LighthouseTracker::LighthouseTracker(const world::WorldConfig& world, const world::StickFrames& stick,
@@ -86,21 +75,25 @@ void LighthouseTracker::run_cycle(long cycle) {
   // the square's speed, more than the angle noise): a tracker that is tracking refers
   // each hit to the fix time with its IMU's motion, as real trackers do. A first lock
   // has no motion estimate and takes the sweeps as simultaneous.
-  HitMotion motion;
+  std::map<double, Pose> T_H_Ht;  // at each slot time of this cycle's hits
   if (tracking) {
+    for (const SweepHit& h : hits_) T_H_Ht.emplace(h.t_s, Pose::Identity());
     const Pose T_H_W_fix = at_fix.T_W_I().inverse();
-    motion = [this, T_H_W_fix](double t_s) {
-      fusion::ImuNavigation at = fixed_;
-      for (size_t k = 0; k < since_fix_.size() && since_fix_[k].t_s <= t_s; ++k) {
+    fusion::ImuNavigation at = fixed_;
+    size_t k = 0;
+    for (auto& [t_s, T] : T_H_Ht) {  // increasing times: one pass through the IMU samples
+      for (; k < since_fix_.size() && since_fix_[k].t_s <= t_s; ++k) {
         at.propagate(since_fix_[k].t_s);
         at.set_imu(since_fix_[k]);
       }
-      at.propagate(t_s);
-      return Pose(T_H_W_fix * at.T_W_I());
-    };
+      fusion::ImuNavigation at_t = at;
+      at_t.propagate(t_s);
+      T = T_H_W_fix * at_t.T_W_I();
+    }
   }
+  const HitMotion motion = tracking ? HitMotion([&T_H_Ht](double t_s) { return T_H_Ht.at(t_s); }) : HitMotion();
   const SolveResult r = solve_pose(hits_, options_.constellation, scene_.config().base_stations, initial,
-                                   options_.sweep.angle_sigma_rad(), options_.solver, cached_by_time(motion));
+                                   options_.sweep.angle_sigma_rad(), options_.solver, motion);
   bool fused = false;
   if (!r.solution) {
     ++counts_.failures[to_string(r.failure)];

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/units.h"
+#include "core/io/yaml_map.h"
 #include "experiments/paper_values.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
@@ -15,9 +15,8 @@ namespace camstick::experiments {
 namespace {
 
 sim::CorrelatedPoseNoise scenario_noise(const sim::Scenario& s) {
-  const YAML::Node& p = s.tracker_noise.params;
-  return {p["translation_sigma_m"].as<double>(), p["tilt_sigma_deg"].as<double>() * units::kRadPerDeg,
-          p["yaw_sigma_deg"].as<double>() * units::kRadPerDeg, p["correlation_time_s"].as<double>()};
+  io::YamlMap m(s.tracker_noise.params, s.tracker_noise.file, s.tracker_noise.prefix);
+  return sim::read_correlated_noise(m);
 }
 
 TEST(ViveRealFit, TheScenariosTrackerIsWithinTwentyPercentOfThePapersRealTables) {
