@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "experiments/figures.h"
+#include "experiments/run_cache.h"
 #include "core/units.h"
 #include "sim/noise.h"
 
@@ -23,6 +24,13 @@ sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::stri
     for (double& d : scenario.durations_s) d = std::min(d, options.max_duration_s);
   }
   return scenario;
+}
+
+std::shared_ptr<const sim::SimulatedDataset> default_dataset(const ReproduceOptions& options,
+                                                            const std::string& file_name, int index) {
+  const auto make = [&] { return sim::simulate(load_scenario_for(options, file_name), index); };
+  if (!options.cache) return std::make_shared<const sim::SimulatedDataset>(make());
+  return options.cache->datasets.get(fmt::format("{}|{}", file_name, index), make);
 }
 
 void progress(const ReproduceOptions& options, const std::string& id, const std::string& message) {

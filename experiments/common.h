@@ -3,6 +3,7 @@
 /// options, progress lines, number formatting for the Markdown tables, and the
 /// deviation-over-time figure of the paper (value over time with a 1-sigma band).
 #include <filesystem>
+#include <memory>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,12 +12,19 @@
 
 #include "experiments/experiment.h"
 #include "sim/scenario.h"
+#include "sim/simulator.h"
 
 namespace camstick::experiments {
 
 /// Loads options.scenario_dir / file_name and applies the options: seed override,
 /// max_duration_s (shortens every dataset) and max_datasets.
 sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::string& file_name);
+
+/// Dataset `index` of the default scenario `file_name` as load_scenario_for loads it,
+/// with its IMU streams: simulated once per reproduce run and shared by every experiment
+/// that reads it unmodified (options.cache), or simulated here when there is no cache.
+std::shared_ptr<const sim::SimulatedDataset> default_dataset(const ReproduceOptions& options,
+                                                            const std::string& file_name, int index);
 
 /// One progress line on stderr ("[E1] dataset 2/5 ..."), when options.progress.
 void progress(const ReproduceOptions& options, const std::string& id, const std::string& message);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -19,6 +20,8 @@
 #include "sim/scenario_overrides.h"
 
 namespace camstick::experiments {
+
+class RunCache;  // experiments/run_cache.h
 
 struct ReproduceOptions {
   std::filesystem::path scenario_dir = "scenarios";  ///< where the default scenarios live
@@ -33,7 +36,12 @@ struct ReproduceOptions {
   bool progress = true;  ///< progress lines on stderr
   std::string command_line;  ///< the command that started the run, for the report
   std::vector<sim::Override> overrides;  ///< --set: applied to every scenario before it is read
-  int jobs = 0;  ///< experiments run in parallel on this many threads (0: the cores); same bytes for any
+  /// Experiments, and the datasets inside an experiment, run in parallel on this many
+  /// threads each (0: the cores); same bytes for any.
+  int jobs = 0;
+  /// Set by reproduce(): the datasets and tables its experiments share (run_cache.h).
+  /// Null when an experiment runs on its own: it then makes everything itself.
+  std::shared_ptr<RunCache> cache;
 };
 
 struct ExperimentResult {

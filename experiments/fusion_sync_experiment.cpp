@@ -16,6 +16,7 @@
 #include "core/sync/time_offset.h"
 #include "experiments/paper_values.h"
 #include "experiments/fusion_evaluation.h"
+#include "experiments/parallel.h"
 #include "sim/motion.h"
 #include "sim/simulator.h"
 
@@ -89,13 +90,16 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
   result.square = scenario_facts(square);
   result.handeye = scenario_facts(handeye);
 
-  // Part 2 first: the offset estimates, one injected offset per calibration dataset.
-  double ten_percent_estimate_s = 0.0, sum_z2 = 0.0;
-  const int n_injected = static_cast<int>(std::size(kInjected));
-  for (int k = 0; k < n_injected; ++k) {
-    const int index = k % handeye.dataset_count + 1;
+  // Part 2 first: the offset estimates, one injected offset per calibration dataset. The
+  // cases run on the pool (ReproduceOptions::jobs), each with a scenario of its own (yaml-cpp
+  // nodes are not safe to read from two threads) and filling its own slot.
+  const size_t n_injected = std::size(kInjected);
+  result.offset_estimation.resize(n_injected);
+  std::vector<double> z2(n_injected);
+  parallel_for(n_injected, options.jobs, [&](size_t k) {
+    const int index = static_cast<int>(k) % handeye.dataset_count + 1;
     progress(options, "E6", fmt::format("offset estimation {}/{} (calibration dataset {})", k + 1, n_injected, index));
-    sim::Scenario s = handeye;
+    sim::Scenario s = load_scenario_for(options, "paper_handeye.yaml");
     s.rates.camera_time_offset_s = kInjected[k];
     const sim::SimulatedDataset d = sim::simulate(s, index);
     sync::TimeOffsetOptions o;
@@ -106,13 +110,15 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     const double vision_sigma_rad = vision.number_or("rotation_sigma_deg", 0.1) / units::kDegPerRad;
     const double predicted = predicted_offset_std_s(*motion, s, d.measured.target_in_camera, kInjected[k], vision_sigma_rad);
     const double error = e.offset_s - kInjected[k];
-    sum_z2 += (error / e.std_s) * (error / e.std_s);
-    if (k == n_injected - 1) ten_percent_estimate_s = e.offset_s;
+    z2[k] = (error / e.std_s) * (error / e.std_s);
     const double hand_eye_error_deg = so3::angle(e.R_H_C.transpose() * d.T_H1_C.linear()) * units::kDegPerRad;
-    result.offset_estimation.push_back({index, kInjected[k], e.offset_s, error, e.std_s, predicted, e.images_used,
-                                        e.residual_rms_rad, hand_eye_error_deg});
-  }
-  result.offset_estimation_z_rms = std::sqrt(sum_z2 / n_injected);
+    result.offset_estimation[k] = {index, kInjected[k], e.offset_s, error, e.std_s, predicted, e.images_used,
+                                   e.residual_rms_rad, hand_eye_error_deg};
+  });
+  double sum_z2 = 0.0;
+  for (const double z : z2) sum_z2 += z;
+  result.offset_estimation_z_rms = std::sqrt(sum_z2 / static_cast<double>(n_injected));
+  const double ten_percent_estimate_s = result.offset_estimation.back().estimated_offset_s;
   result.correction_s = ten_percent_estimate_s;
 
   // Part 1: the error an offset of 10 % of a frame interval causes on the square.
@@ -120,25 +126,29 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
   const double offset_s = kPaperFraction * interval_s;
   result.frame_interval_s = interval_s;
   result.offset_s = offset_s;
-  for (int index = 1; index <= square.dataset_count; ++index) {
+  result.datasets.resize(static_cast<size_t>(square.dataset_count));
+  parallel_for(result.datasets.size(), options.jobs, [&](size_t slot) {
+    const int index = static_cast<int>(slot) + 1;
     progress(options, "E6", fmt::format("offset effect on the square, dataset {}/{}", index, square.dataset_count));
-    const sim::SimulatedDataset d0 = sim::simulate(square, index);
+    const std::shared_ptr<const sim::SimulatedDataset> dataset0 = default_dataset(options, "paper_square.yaml", index);
+    const sim::SimulatedDataset& d0 = *dataset0;
     if (index == 1) result.lever_m = d0.T_H1_C.translation().norm();
-    sim::Scenario shifted = square;
+    const sim::Scenario own = load_scenario_for(options, "paper_square.yaml");
+    sim::Scenario shifted = load_scenario_for(options, "paper_square.yaml");
     shifted.rates.camera_time_offset_s = offset_s;
-    const sim::SimulatedDataset d1 = sim::simulate(shifted, index);
-    const auto motion = sim::make_motion(square, d0.seed);
+    const sim::SimulatedDataset d1 = sim::simulate(shifted, index, sim::ImuStreams::kSkip);
+    const auto motion = sim::make_motion(own, d0.seed);
     const double stick_speed = sim::mean_speed(*motion, d0.duration_s);
-    const Displacement at10 = displacement(*motion, square, d0.truth_camera_at_images, 0.0, offset_s);
+    const Displacement at10 = displacement(*motion, own, d0.truth_camera_at_images, 0.0, offset_s);
     std::vector<double> few_ms;
-    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, square, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
+    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, own, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
     std::vector<double> stamps0, stamps1, corrected;
     for (const ImageStamp& im : d0.measured.images) stamps0.push_back(im.t_s);
     for (const ImageStamp& im : d1.measured.images) {
       stamps1.push_back(im.t_s);
       corrected.push_back(im.t_s - ten_percent_estimate_s);
     }
-    SyncEffectRow row;
+    SyncEffectRow& row = result.datasets[slot];
     row.id = index;
     row.stick_speed_m_s = stick_speed;
     row.camera_speed_m_s = at10.camera_speed_m_s;
@@ -149,8 +159,7 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     row.fused_no_offset_m = fused_error_m(d0, square_fusion, stamps0);
     row.fused_with_offset_m = fused_error_m(d1, square_fusion, stamps1);
     row.fused_corrected_m = fused_error_m(d1, square_fusion, corrected);
-    result.datasets.push_back(row);
-  }
+  });
   return result;
 }
 

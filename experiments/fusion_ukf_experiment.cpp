@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
+#include <mutex>
 
 #include "core/units.h"
 #include "core/fusion/camera_measurement.h"
@@ -14,6 +16,7 @@
 #include "core/fusion/offline_fusion.h"
 #include "core/version.h"
 #include "experiments/fusion_evaluation.h"
+#include "experiments/parallel.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -90,9 +93,16 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   const int figure_dataset = std::min(2, scenario.dataset_count);
   result.figure_dataset = figure_dataset;
 
-  for (int index = 1; index <= scenario.dataset_count; ++index) {
+  // One task per dataset and per process-noise point, on the pool (ReproduceOptions::jobs):
+  // each fills its own slot.
+  std::vector<std::function<void()>> tasks;
+  result.datasets.resize(static_cast<size_t>(scenario.dataset_count));
+  std::vector<std::string> figures(result.datasets.size());
+  std::mutex unavailable_mutex;
+  for (int index = 1; index <= scenario.dataset_count; ++index) tasks.push_back([&, index] {
     progress(options, "E4", fmt::format("dataset {}/{}", index, scenario.dataset_count));
-    const sim::SimulatedDataset d = sim::simulate(scenario, index);
+    const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_square.yaml", index);
+    const sim::SimulatedDataset& d = *dataset;
     // Single controllers: the lever through which the rotation noise swings the camera.
     if (index == 1) result.lever_m = d.T_H1_C.translation().norm();
     const std::vector<PoseSample> stream = d.measured.pose_stream();
@@ -120,7 +130,10 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
       } catch (const std::exception& e) {
         // A registered filter this dataset cannot drive (e.g. one that needs IMU samples):
         // named in the report, not dropped silently.
-        if (index == 1) result.unavailable_filters[name] = e.what();
+        if (index == 1) {
+          const std::lock_guard<std::mutex> lock(unavailable_mutex);
+          result.unavailable_filters[name] = e.what();
+        }
         continue;
       }
       rows.push_back({key_of(name), name, evaluate_run(filter_run, d.truth_camera), true});
@@ -155,7 +168,7 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     const auto closed_mm = [](const Matrix6d& C) { return expected_gaussian_norm(C.topLeftCorner<3, 3>()) * units::kMmPerM; };
     const auto closed_deg = [](const Matrix6d& C) { return expected_gaussian_norm(C.bottomRightCorner<3, 3>()) * units::kDegPerRad; };
 
-    FusionUkfRow row;
+    FusionUkfRow& row = result.datasets[static_cast<size_t>(index - 1)];
     row.id = index;
     row.duration_s = d.duration_s;
     row.samples = static_cast<long>(stamps.size());
@@ -175,14 +188,13 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     row.smoother_at_images_deg = smoother_images.rotation_mean_rad * units::kDegPerRad;
     row.best_filter_outliers = best_run.counters[fusion::Rejection::kOutlier];
     row.best_filter_rejected = best_run.counters.rejected_by_reason();
-    result.datasets.push_back(row);
 
     if (index == figure_dataset && options.figures) {
       const FusionErrors& ukf = row_of("paper_ukf").errors;
       const FusionErrors& eskf = row_of(key_of(best)).errors;
       const FusionErrors& rts = row_of("smoother").errors;
       const size_t step = std::max<size_t>(1, static_cast<size_t>(std::lround(scenario.rates.tracking_hz / 25.0)));
-      result.figures.push_back(plot_deviation_over_time(
+      figures[static_cast<size_t>(index - 1)] = plot_deviation_over_time(
           options.out_dir, fmt::format("e4_fusion_dataset{}.png", index),
           fmt::format("E4: camera pose error vs truth, dataset {} ({}, commit {})", index, scenario.name, git_commit()),
           {decimated("paper UKF [mm]", ukf, ukf.translation_m, units::kMmPerM, step),
@@ -190,28 +202,33 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
            decimated(best + " [mm]", eskf, eskf.translation_m, units::kMmPerM, step),
            decimated(best + " [deg]", eskf, eskf.rotation_rad, units::kDegPerRad, step),
            decimated("RTS smoother [mm]", rts, rts.translation_m, units::kMmPerM, step),
-           decimated("RTS smoother [deg]", rts, rts.rotation_rad, units::kDegPerRad, step)}));
+           decimated("RTS smoother [deg]", rts, rts.rotation_rad, units::kDegPerRad, step)});
     }
-  }
+  });
 
   // Process-noise sweep of the error-state filter on dataset 1: error and consistency.
-  progress(options, "E4", "process-noise sweep on dataset 1");
-  const sim::SimulatedDataset d1 = sim::simulate(scenario, 1);
-  const std::vector<PoseSample> stream1 = d1.measured.pose_stream();
-  std::vector<double> stamps1;
-  for (const StampedPose& s : d1.truth_camera) stamps1.push_back(s.t_s);
   constexpr double kSweepFactor = 10.0;
   result.sweep_factor = kSweepFactor;
-  for (double fj : {1.0 / kSweepFactor, 1.0, kSweepFactor}) {
-    for (double fa : {1.0 / kSweepFactor, 1.0, kSweepFactor}) {
-      fusion::FusionOptions o = fo;
-      o.eskf.jerk_psd_m2_s5 *= fj;
-      o.eskf.angular_acceleration_psd_rad2_s3 *= fa;
-      const FusionErrors e = evaluate_run(fusion::fuse(stream1, stamps1, d1.T_H1_C, d1.T_H2_C, o, best), d1.truth_camera);
-      result.process_noise_sweep.push_back({fj, fa, o.eskf.jerk_psd_m2_s5, o.eskf.angular_acceleration_psd_rad2_s3,
-                                            e.translation_mean_m * units::kMmPerM, e.rotation_mean_rad * units::kDegPerRad,
-                                            fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing)});
-    }
+  const std::vector<double> factors = {1.0 / kSweepFactor, 1.0, kSweepFactor};
+  result.process_noise_sweep.resize(factors.size() * factors.size());
+  for (size_t k = 0; k < result.process_noise_sweep.size(); ++k) tasks.push_back([&, k] {
+    const double fj = factors[k / factors.size()], fa = factors[k % factors.size()];
+    progress(options, "E4", fmt::format("process-noise sweep on dataset 1: jerk x{:g}, angular acceleration x{:g}", fj, fa));
+    const std::shared_ptr<const sim::SimulatedDataset> d1 = default_dataset(options, "paper_square.yaml", 1);
+    std::vector<double> stamps1;
+    for (const StampedPose& s : d1->truth_camera) stamps1.push_back(s.t_s);
+    fusion::FusionOptions o = fo;
+    o.eskf.jerk_psd_m2_s5 *= fj;
+    o.eskf.angular_acceleration_psd_rad2_s3 *= fa;
+    const FusionErrors e =
+        evaluate_run(fusion::fuse(d1->measured.pose_stream(), stamps1, d1->T_H1_C, d1->T_H2_C, o, best), d1->truth_camera);
+    result.process_noise_sweep[k] = {fj, fa, o.eskf.jerk_psd_m2_s5, o.eskf.angular_acceleration_psd_rad2_s3,
+                                     e.translation_mean_m * units::kMmPerM, e.rotation_mean_rad * units::kDegPerRad,
+                                     fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing)};
+  });
+  parallel_for(tasks.size(), options.jobs, [&](size_t i) { tasks[i](); });
+  for (const std::string& figure : figures) {
+    if (!figure.empty()) result.figures.push_back(figure);
   }
   return result;
 }

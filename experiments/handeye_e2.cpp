@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
+
 #include "core/errors.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
@@ -15,6 +17,7 @@
 #include "core/units.h"
 #include "core/io/yaml_map.h"
 #include "experiments/fusion_evaluation.h"
+#include "experiments/parallel.h"
 #include "sim/noise.h"
 #include "sim/simulator.h"
 
@@ -58,47 +61,68 @@ HandEyeE2Result run_handeye_e2(const ReproduceOptions& options) {
   result.vision_noise_mm = vision.translation_sigma_m * units::kMmPerM;
   result.vision_noise_deg = vision.rotation_sigma_rad * units::kDegPerRad;
 
-  for (int index = 1; index <= scenario.dataset_count; ++index) {
-    progress(options, "E2", fmt::format("dataset {}/{}: simulate and calibrate", index, scenario.dataset_count));
-    result.datasets.push_back(numbers_only(paper_handeye_table(options, index)));
-  }
-
   // Every solver, and the motion's amplitude, on dataset 1 (the procedure without the
   // joint refinement, which does not depend on the solver beyond its start).
-  progress(options, "E2", "dataset 1: every solver and the motion amplitude");
-  const sim::SimulatedDataset d1 = sim::simulate(scenario, 1);
+  const std::shared_ptr<const sim::SimulatedDataset> dataset1 = default_dataset(options, "paper_handeye.yaml", 1);
+  const sim::SimulatedDataset& d1 = *dataset1;
   const DatasetTruth truth1 = truth_of(d1);
   const long usable1 = static_cast<long>(handeye::build_samples(d1.measured, configured.samples).samples.size());
   handeye::CalibrationOptions base = fit_options_to_samples(configured, usable1);
   base.joint_refinement = false;
-  for (const std::string& name : handeye::solver_names()) {
-    handeye::CalibrationOptions o = base;
-    o.solver = name;
-    result.solvers.push_back(run_variant(name, d1.measured, truth1, o));
+  result.amplitudes_deg = {5.0, 10.0, 20.0, 30.0};
+
+  // One task per calibration, on the pool (ReproduceOptions::jobs): each fills its own slot
+  // and reads no YAML node another task reads.
+  std::vector<std::function<void()>> tasks;
+  result.datasets.resize(static_cast<size_t>(scenario.dataset_count));
+  for (int index = 1; index <= scenario.dataset_count; ++index) {
+    tasks.push_back([&, index] {
+      progress(options, "E2", fmt::format("dataset {}/{}: simulate and calibrate", index, scenario.dataset_count));
+      result.datasets[static_cast<size_t>(index - 1)] = numbers_only(*paper_handeye_table(options, index));
+    });
+  }
+  const std::vector<std::string> solvers = handeye::solver_names();
+  result.solvers.resize(solvers.size());
+  for (size_t k = 0; k < solvers.size(); ++k) {
+    tasks.push_back([&, k] {
+      progress(options, "E2", fmt::format("dataset 1: solver {}", solvers[k]));
+      handeye::CalibrationOptions o = base;
+      o.solver = solvers[k];
+      result.solvers[k] = run_variant(solvers[k], d1.measured, truth1, o);
+    });
   }
   for (const handeye::SetSelection selection : {handeye::SetSelection::kContiguous, handeye::SetSelection::kRandom}) {
-    handeye::CalibrationOptions o = base;
-    o.set_selection = selection;
-    const HandEyeVariant v = run_variant(fmt::format("{} sets", handeye::to_string(selection)), d1.measured, truth1, o);
-    (selection == handeye::SetSelection::kContiguous ? result.contiguous_selection : result.random_selection) = v;
+    tasks.push_back([&, selection] {
+      handeye::CalibrationOptions o = base;
+      o.set_selection = selection;
+      const HandEyeVariant v = run_variant(fmt::format("{} sets", handeye::to_string(selection)), d1.measured, truth1, o);
+      (selection == handeye::SetSelection::kContiguous ? result.contiguous_selection : result.random_selection) = v;
+    });
   }
-  result.amplitudes_deg = {5.0, 10.0, 20.0, 30.0};
-  for (const double amplitude : result.amplitudes_deg) {
-    sim::Scenario varied = scenario;
-    // reset(), not operator=: a copied YAML::Node shares its node, and assigning to it would
-    // write the clone into the scenario's own motion section.
-    varied.motion.params.reset(YAML::Clone(scenario.motion.params));
-    for (const char* key : {"azimuth_amplitude_deg", "elevation_amplitude_deg", "roll_amplitude_deg"}) {
-      varied.motion.params[key] = amplitude;
-    }
-    const sim::SimulatedDataset dv = sim::simulate(varied, 1);
-    const long usable = static_cast<long>(handeye::build_samples(dv.measured, base.samples).samples.size());
-    result.amplitudes.push_back(run_variant(fmt::format("+-{:g} deg", amplitude), dv.measured, truth_of(dv),
-                                            fit_options_to_samples(base, usable)));
+  result.amplitudes.resize(result.amplitudes_deg.size());
+  for (size_t k = 0; k < result.amplitudes_deg.size(); ++k) {
+    tasks.push_back([&, k] {
+      const double amplitude = result.amplitudes_deg[k];
+      progress(options, "E2", fmt::format("dataset 1 at motion amplitude +-{:g} deg", amplitude));
+      // A scenario of its own: yaml-cpp nodes are not safe to read from two threads, and a
+      // copied Scenario would share the nodes of `scenario` (and assigning to them would
+      // write into its motion section).
+      sim::Scenario varied = load_scenario_for(options, "paper_handeye.yaml");
+      for (const char* key : {"azimuth_amplitude_deg", "elevation_amplitude_deg", "roll_amplitude_deg"}) {
+        varied.motion.params[key] = amplitude;
+      }
+      const sim::SimulatedDataset dv = sim::simulate(varied, 1);
+      const long usable = static_cast<long>(handeye::build_samples(dv.measured, base.samples).samples.size());
+      result.amplitudes[k] = run_variant(fmt::format("+-{:g} deg", amplitude), dv.measured, truth_of(dv),
+                                         fit_options_to_samples(base, usable));
+    });
   }
+  tasks.push_back([&] {
+    result.scenario_selection = run_variant(fmt::format("{} sets (the scenario's)", handeye::to_string(base.set_selection)),
+                                            d1.measured, truth1, base);
+  });
+  parallel_for(tasks.size(), options.jobs, [&](size_t i) { tasks[i](); });
   result.base_set_selection = handeye::to_string(base.set_selection);
-  result.scenario_selection = run_variant(fmt::format("{} sets (the scenario's)", result.base_set_selection),
-                                          d1.measured, truth1, base);
   result.scenario_amplitude_deg = scenario.motion.params["azimuth_amplitude_deg"]
                                       ? scenario.motion.params["azimuth_amplitude_deg"].as<double>()
                                       : 0.0;

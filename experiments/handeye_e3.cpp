@@ -13,6 +13,7 @@
 #include "core/handeye/options.h"
 #include "core/units.h"
 #include "core/version.h"
+#include "experiments/parallel.h"
 #include "sim/noise.h"
 #include "sim/simulator.h"
 
@@ -45,14 +46,17 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
   result.handeye_scenario_file = handeye.file;
   result.procedure = {calibration_options.solver, calibration_options.set_count, calibration_options.set_size};
 
-  double predicted_mm = 0, predicted_deg = 0;
-  for (int index = 1; index <= square.dataset_count; ++index) {
+  // The datasets on the pool (ReproduceOptions::jobs), each filling its own row.
+  result.datasets.resize(static_cast<size_t>(square.dataset_count));
+  parallel_for(result.datasets.size(), options.jobs, [&](size_t slot) {
+    const int index = static_cast<int>(slot) + 1;
     const int calibrated_on = (index - 1) % handeye.dataset_count + 1;
     progress(options, "E3", fmt::format("dataset {}/{} (calibration of paper_handeye dataset {})", index,
                                         square.dataset_count, calibrated_on));
-    const HandEyeTable& table = paper_handeye_table(options, calibrated_on);
-    const handeye::HandEyeCalibration& c = *table.calibration;
-    const sim::SimulatedDataset d = sim::simulate(square, index);
+    const std::shared_ptr<const HandEyeTable> table = paper_handeye_table(options, calibrated_on);
+    const handeye::HandEyeCalibration& c = *table->calibration;
+    const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_square.yaml", index);
+    const sim::SimulatedDataset& d = *dataset;
     // The lever of the camera below the controllers, through which the rotation noise acts.
     if (index == 1) result.lever_m = d.T_H1_C.translation().norm();
     const auto& c1 = d.measured.controller_1;
@@ -62,9 +66,10 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
     const handeye::CameraAgreement truth = handeye::camera_agreement(c1, c2, d.T_H1_C, d.T_H2_C, max_gap_s);
     std::optional<handeye::CameraAgreement> joint;
     if (c.joint) joint = handeye::camera_agreement(c1, c2, c.joint->T_H1_C, c.joint->T_H2_C, max_gap_s);
+    double predicted_mm = 0, predicted_deg = 0;
     if (noise) std::tie(predicted_mm, predicted_deg) = predicted_rms(d.T_H1_C, d.T_H2_C, *noise);
 
-    HandEyeE3Row row;
+    HandEyeE3Row& row = result.datasets[slot];
     row.id = index;
     row.calibrated_on_paper_handeye_dataset = calibrated_on;
     row.stamps = combined.translation.count;
@@ -87,7 +92,6 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
       row.cams_joint_mean_mm = joint->translation.mean * units::kMmPerM;
       row.cams_joint_mean_deg = joint->rotation.mean * units::kDegPerRad;
     }
-    result.datasets.push_back(row);
 
     if (index == 1 && options.figures) {
       const TimeSeries distance =
@@ -99,7 +103,7 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
                       git_commit()),
           {distance, angle}));
     }
-  }
+  });
   return result;
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/eval/statistics.h"
@@ -17,6 +18,7 @@
 #include "core/stream/trajectory_lookup.h"
 #include "core/units.h"
 #include "experiments/chain_analysis.h"
+#include "experiments/parallel.h"
 #include "sim/noise.h"
 #include "sim/simulator.h"
 
@@ -56,22 +58,28 @@ HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
   result.vision_noise_mm = vision.translation_sigma_m * units::kMmPerM;
   result.vision_noise_deg = vision.rotation_sigma_rad * units::kDegPerRad;
 
-  double range_lo_m = 1e9, range_hi_m = 0.0;
-  for (int index = 1; index <= scenario.dataset_count; ++index) {
+  // The datasets on the pool (ReproduceOptions::jobs), each filling its own slot.
+  const size_t count = static_cast<size_t>(scenario.dataset_count);
+  result.datasets.resize(count);
+  std::vector<double> range_lo_m(count), range_hi_m(count);
+  parallel_for(count, options.jobs, [&](size_t slot) {
+    const int index = static_cast<int>(slot) + 1;
     const int calibrated_on = index % scenario.dataset_count + 1;
     progress(options, "E5", fmt::format("dataset {}/{} (calibration of dataset {})", index, scenario.dataset_count,
                                         calibrated_on));
-    const HandEyeTable& table = paper_handeye_table(options, calibrated_on);
-    const Pose X[2] = {table.calibration->controllers[0].combined.T, table.calibration->controllers[1].combined.T};
-    const sim::SimulatedDataset d = sim::simulate(scenario, index);
+    const std::shared_ptr<const HandEyeTable> table = paper_handeye_table(options, calibrated_on);
+    const Pose X[2] = {table->calibration->controllers[0].combined.T, table->calibration->controllers[1].combined.T};
+    const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_handeye.yaml", index);
+    const sim::SimulatedDataset& d = *dataset;
     const handeye::SampleSet samples = handeye::build_samples(d.measured, calibration_options.samples);
 
     const ChainAnalysis chain = analyse_chain(samples.samples, X[0], X[1]);
     const handeye::CombinedPose& T_W_B = chain.T_W_B;
     const PoseError target = pose_error(d.T_W_B, T_W_B.T);
-    range_lo_m = std::min(range_lo_m, chain.range_m.min);
-    range_hi_m = std::max(range_hi_m, chain.range_m.max);
-    result.lever_m = X[0].translation().norm();
+    range_lo_m[slot] = chain.range_m.min;
+    range_hi_m[slot] = chain.range_m.max;
+    // The lever of the last dataset's calibration, as the report cites it.
+    if (slot + 1 == count) result.lever_m = X[0].translation().norm();
 
     Errors optical_vs[2], optical_truth, tracked_truth[2];
     for (int k = 0; k < 2; ++k) {
@@ -99,7 +107,7 @@ HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
       if (truth.status == LookupStatus::kOk) optical_truth.add(pose_error(truth.T, T_W_C_optical));
     }
     const double n = static_cast<double>(samples.samples.size());
-    HandEyeE5Row row;
+    HandEyeE5Row& row = result.datasets[slot];
     row.id = index;
     row.calibrated_on_dataset = calibrated_on;
     row.samples = static_cast<long>(samples.samples.size());
@@ -120,10 +128,9 @@ HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
     row.camera1_vs_truth_deg = tracked_truth[0].mean_deg();
     row.camera2_vs_truth_mm = tracked_truth[1].mean_mm();
     row.camera2_vs_truth_deg = tracked_truth[1].mean_deg();
-    result.datasets.push_back(row);
-  }
-  result.range_min_m = range_lo_m;
-  result.range_max_m = range_hi_m;
+  });
+  result.range_min_m = *std::min_element(range_lo_m.begin(), range_lo_m.end());
+  result.range_max_m = *std::max_element(range_hi_m.begin(), range_hi_m.end());
   return result;
 }
 

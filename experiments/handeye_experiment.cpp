@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <mutex>
+#include <memory>
 
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/options.h"
 #include "experiments/common.h"
+#include "experiments/run_cache.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -90,25 +91,21 @@ HandEyeTable numbers_only(HandEyeTable table) {
   return table;
 }
 
-const HandEyeTable& paper_handeye_table(const ReproduceOptions& options, int index) {
-  static std::mutex mutex;
-  static std::map<std::string, HandEyeTable> cache;
-  const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
-  const std::string key = fmt::format("{}|{}|{}|{}|{}", scenario.file, scenario.seed, index,
-                                      fmt::join(scenario.durations_s, ","), scenario.dataset_count);
-  std::lock_guard<std::mutex> lock(mutex);
-  const auto found = cache.find(key);
-  if (found != cache.end()) return found->second;
-  const sim::SimulatedDataset d = sim::simulate(scenario, index);
-  DatasetTruth truth;
-  truth.T_H1_C = d.T_H1_C;
-  truth.T_H2_C = d.T_H2_C;
-  truth.T_W_B = d.T_W_B;
-  const handeye::CalibrationOptions configured =
-      handeye::read_calibration_options(scenario.calibration, scenario.source);
-  const long usable = static_cast<long>(handeye::build_samples(d.measured, configured.samples).samples.size());
-  return cache.emplace(key, run_handeye_table(d.measured, truth, fit_options_to_samples(configured, usable)))
-      .first->second;
+std::shared_ptr<const HandEyeTable> paper_handeye_table(const ReproduceOptions& options, int index) {
+  const auto make = [&] {
+    const std::shared_ptr<const sim::SimulatedDataset> d = default_dataset(options, "paper_handeye.yaml", index);
+    DatasetTruth truth;
+    truth.T_H1_C = d->T_H1_C;
+    truth.T_H2_C = d->T_H2_C;
+    truth.T_W_B = d->T_W_B;
+    const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
+    const handeye::CalibrationOptions configured =
+        handeye::read_calibration_options(scenario.calibration, scenario.source);
+    const long usable = static_cast<long>(handeye::build_samples(d->measured, configured.samples).samples.size());
+    return run_handeye_table(d->measured, truth, fit_options_to_samples(configured, usable));
+  };
+  if (!options.cache) return std::make_shared<const HandEyeTable>(make());
+  return options.cache->handeye_tables.get(std::to_string(index), make);
 }
 
 }  // namespace camstick::experiments

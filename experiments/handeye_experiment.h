@@ -66,8 +66,9 @@ HandEyeTable numbers_only(HandEyeTable table);
 /// least 2, then M is lowered to samples / 2), and the returned options say so.
 handeye::CalibrationOptions fit_options_to_samples(handeye::CalibrationOptions options, long samples);
 
-/// E2's table of dataset `index` of paper_handeye.yaml under `options` (seed, durations),
-/// computed once per process and shared by E2, E3 and E5.
-const HandEyeTable& paper_handeye_table(const ReproduceOptions& options, int index);
+/// E2's table of dataset `index` of paper_handeye.yaml under `options` (seed, durations,
+/// overrides), computed once per reproduce run (options.cache) and shared by E2, E3, E5
+/// and E2R.
+std::shared_ptr<const HandEyeTable> paper_handeye_table(const ReproduceOptions& options, int index);
 
 }  // namespace camstick::experiments

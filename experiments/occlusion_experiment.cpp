@@ -155,7 +155,7 @@ OcclusionResult run_occlusion(const ReproduceOptions& options) {
     layout.name = spec.name;
     for (const auto& station : sim::lighthouse::scenario_world(s).base_stations) layout.stations_W.push_back(station.position_W);
     try {
-      const sim::SimulatedDataset d = sim::simulate(s, 1);
+      const sim::SimulatedDataset d = sim::simulate(s, 1, sim::ImuStreams::kSkip);
       std::vector<bool> lost[2];
       for (int device = 1; device <= 2; ++device) layout.controller[device - 1] = outages_of(d, device, lost[device - 1]);
       long both = 0;

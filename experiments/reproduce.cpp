@@ -17,6 +17,7 @@
 #include "experiments/common.h"
 #include "experiments/paper_values.h"
 #include "experiments/parallel.h"
+#include "experiments/run_cache.h"
 
 namespace camstick::experiments {
 namespace {
@@ -106,6 +107,8 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   io::OutputSet output(options.out_dir, options.command_line, io::OutputSet::Existing::update);
   ReproduceOptions staged = options;
   staged.out_dir = output.staging();
+  // The datasets and tables several experiments read, made once for this run.
+  staged.cache = std::make_shared<RunCache>();
   const std::map<std::string, EarlierSection> earlier =
       options.only.empty() ? std::map<std::string, EarlierSection>{} : earlier_sections(options.out_dir);
   ReproduceSummary summary;

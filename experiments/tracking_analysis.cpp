@@ -10,6 +10,7 @@
 #include "core/geometry/so3.h"
 #include "core/units.h"
 #include "core/version.h"
+#include "experiments/parallel.h"
 #include "sim/noise.h"
 #include "sim/simulator.h"
 
@@ -26,9 +27,13 @@ TrackingAnalysisResult run_tracking_analysis(const ReproduceOptions& options) {
   result.true_angle_deg = so3::angle(T_H1_H2.linear()) * units::kDegPerRad;
   const Eigen::Vector3d true_axis = so3::log(T_H1_H2.linear()).normalized();
 
-  for (int index = 1; index <= scenario.dataset_count; ++index) {
+  // The datasets on the pool (ReproduceOptions::jobs), each filling its own row.
+  result.datasets.resize(static_cast<size_t>(scenario.dataset_count));
+  parallel_for(result.datasets.size(), options.jobs, [&](size_t slot) {
+    const int index = static_cast<int>(slot) + 1;
     progress(options, "E1", fmt::format("dataset {}/{}", index, scenario.dataset_count));
-    const sim::SimulatedDataset d = sim::simulate(scenario, index);
+    const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_square.yaml", index);
+    const sim::SimulatedDataset& d = *dataset;
     const RigiditySeries series = rigidity_series(d.measured.controller_1, d.measured.controller_2,
                                                   1.5 / scenario.rates.tracking_hz);
     const RigidityStatistics stats = rigidity_statistics(series);
@@ -46,7 +51,7 @@ TrackingAnalysisResult run_tracking_analysis(const ReproduceOptions& options) {
       if (unfolded > 180.0) ++folded;
     }
 
-    TrackingAnalysisRow row;
+    TrackingAnalysisRow& row = result.datasets[slot];
     row.id = index;
     row.samples = n;
     row.duration_s = d.duration_s;
@@ -65,7 +70,6 @@ TrackingAnalysisResult run_tracking_analysis(const ReproduceOptions& options) {
       row.predicted_angle_max_dev_deg = expected_max_abs_gaussian(n, *row.predicted_angle_std_deg);
     }
     row.rejected = series.rejected;
-    result.datasets.push_back(row);
 
     if (index == 1 && options.figures) {
       const TimeSeries distance = deviation_series("distance deviation [mm]", series.t_s, series.distance_m, units::kMmPerM);
@@ -76,7 +80,7 @@ TrackingAnalysisResult run_tracking_analysis(const ReproduceOptions& options) {
                       git_commit()),
           {distance, angle}));
     }
-  }
+  });
   return result;
 }
 

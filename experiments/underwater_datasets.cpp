@@ -17,6 +17,7 @@
 #include "core/io/atomic_file.h"
 #include "core/system/spawn.h"
 #include "core/version.h"
+#include "experiments/parallel.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -76,10 +77,14 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
   result.square = scenario_facts(square);
   const fusion::FusionOptions fusion_options = fusion::read_fusion_options(square.fusion, square.source);
-  int id = 0;
-  for (const char* file : {"underwater_lawnmower.yaml", "underwater_free_scan.yaml"}) {
-    const sim::Scenario scenario = load_scenario_for(options, file);
-    result.scenario_files.push_back(scenario.file);
+  // The two scenarios on the pool (ReproduceOptions::jobs), each filling its own slot.
+  const std::vector<std::string> files = {"underwater_lawnmower.yaml", "underwater_free_scan.yaml"};
+  result.scenario_files.resize(files.size());
+  result.datasets.resize(files.size());
+  std::vector<std::string> figures(files.size());
+  parallel_for(files.size(), options.jobs, [&](size_t slot) {
+    const sim::Scenario scenario = load_scenario_for(options, files[slot]);
+    result.scenario_files[slot] = scenario.file;
     progress(options, "U1", fmt::format("{}: simulate, filter and smooth", scenario.name));
     const sim::SimulatedDataset d = sim::simulate(scenario, 1);
     std::vector<double> image_times;
@@ -89,8 +94,8 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
     const fusion::FusionRun smoothed = fusion::smooth(stream, image_times, d.T_H1_C, d.T_H2_C, fusion_options);
     const PerImageErrors c = score(causal, d.truth_camera_at_images);
     const PerImageErrors s = score(smoothed, d.truth_camera_at_images);
-    UnderwaterRow row;
-    row.id = ++id;
+    UnderwaterRow& row = result.datasets[slot];
+    row.id = static_cast<int>(slot) + 1;
     row.scenario = scenario.name;
     row.images = static_cast<long>(image_times.size());
     row.duration_s = d.duration_s;
@@ -101,8 +106,10 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
     row.smoother_max_mm = s.translation_mm.max;
     row.smoother_mean_deg = s.rotation_deg.mean;
     row.invalid_images = c.invalid + s.invalid;
-    result.datasets.push_back(row);
-    if (options.figures) result.figures.push_back(plot_trajectory(options, scenario.name, d, smoothed));
+    if (options.figures) figures[slot] = plot_trajectory(options, scenario.name, d, smoothed);
+  });
+  for (const std::string& figure : figures) {
+    if (!figure.empty()) result.figures.push_back(figure);
   }
   return result;
 }

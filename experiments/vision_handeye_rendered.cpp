@@ -20,6 +20,7 @@
 #include "core/stream/trajectory_lookup.h"
 #include "core/io/yaml_map.h"
 #include "sim/noise.h"
+#include "experiments/parallel.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
 
@@ -117,25 +118,30 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
   result.oracle_vision_sigma_rad = oracle_vision.rotation_sigma_rad;
   const int count = scenario.dataset_count;
 
-  std::vector<RenderedDataset> rendered;
-  std::vector<sim::SimulatedDataset> oracle;
-  for (int index = 1; index <= count; ++index) {
+  // The datasets on the pool (ReproduceOptions::jobs): each task renders in a GL context
+  // of its own thread and reads a scenario of its own (yaml-cpp nodes are not safe to
+  // read from two threads).
+  std::vector<RenderedDataset> rendered(static_cast<size_t>(count));
+  std::vector<std::shared_ptr<const sim::SimulatedDataset>> oracle(static_cast<size_t>(count));
+  parallel_for(rendered.size(), options.jobs, [&](size_t slot) {
+    const int index = static_cast<int>(slot) + 1;
     progress(options, "E2R", fmt::format("dataset {}/{}: simulate, render, detect, calibrate", index, count));
-    rendered.push_back(rendered_dataset(options, scenario, index));
-    oracle.push_back(sim::simulate(oracle_scenario, index));
-  }
+    rendered[slot] = rendered_dataset(options, load_scenario_for(options, "paper_handeye_rendered.yaml"), index);
+    oracle[slot] = default_dataset(options, "paper_handeye.yaml", index);
+  });
 
   for (int index = 1; index <= count; ++index) {
     const RenderedDataset& r = rendered[static_cast<size_t>(index - 1)];
-    const HandEyeTable& o = paper_handeye_table(options, index);
+    const std::shared_ptr<const HandEyeTable> o = paper_handeye_table(options, index);
     const int calibrated_on = index % count + 1;
     RenderedHandEyeRow row;
     row.id = index;
     row.calibrated_on = calibrated_on;
     row.chain_rendered = chain_errors(r.vision.measured, r.simulated, rendered[static_cast<size_t>(calibrated_on - 1)].table,
                                       configured.samples);
-    row.chain_oracle = chain_errors(oracle[static_cast<size_t>(index - 1)].measured, oracle[static_cast<size_t>(index - 1)],
-                                    paper_handeye_table(options, calibrated_on), oracle_configured.samples);
+    const sim::SimulatedDataset& oracle_dataset = *oracle[static_cast<size_t>(index - 1)];
+    row.chain_oracle = chain_errors(oracle_dataset.measured, oracle_dataset, *paper_handeye_table(options, calibrated_on),
+                                    oracle_configured.samples);
     const Statistics e_m = compute_statistics(r.vision.error_m), e_rad = compute_statistics(r.vision.error_rad);
     const Statistics rms = compute_statistics(r.vision.corner_rms_px);
     row.images = r.vision.images;
@@ -146,7 +152,7 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
     row.target_in_camera_error_mean_deg = e_rad.mean * units::kDegPerRad;
     row.target_in_camera_error_max_deg = e_rad.max * units::kDegPerRad;
     row.corner_error_rms_median_px = rms.median;
-    row.oracle = numbers_only(o);
+    row.oracle = numbers_only(*o);
     row.rendered = numbers_only(r.table);
     result.datasets.push_back(row);
   }

@@ -5,7 +5,9 @@
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <memory>
 
 #include "core/errors.h"
 #include "core/eval/rigidity.h"
@@ -16,7 +18,9 @@
 #include "core/system/interrupt.h"
 #include "core/units.h"
 #include "experiments/fusion_evaluation.h"
+#include "experiments/common.h"
 #include "experiments/paper_values.h"
+#include "experiments/parallel.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -30,17 +34,16 @@ struct SquareTruth {
   double tracking_hz = 0;
 };
 
-SquareTruth square_truth(const sim::Scenario& square) {
+SquareTruth square_truth(const std::vector<std::shared_ptr<const sim::SimulatedDataset>>& datasets, double tracking_hz) {
   SquareTruth t;
-  for (int index = 1; index <= square.dataset_count; ++index) {
-    const sim::SimulatedDataset d = sim::simulate(square, index);
-    t.controller_1.push_back(d.truth_controller_1);
-    t.controller_2.push_back(d.truth_controller_2);
-    t.seeds.push_back(d.seed);
-    t.T_H1_C = d.T_H1_C;
-    t.T_H2_C = d.T_H2_C;
+  for (const auto& d : datasets) {
+    t.controller_1.push_back(d->truth_controller_1);
+    t.controller_2.push_back(d->truth_controller_2);
+    t.seeds.push_back(d->seed);
+    t.T_H1_C = d->T_H1_C;
+    t.T_H2_C = d->T_H2_C;
   }
-  t.tracking_hz = square.rates.tracking_hz;
+  t.tracking_hz = tracking_hz;
   return t;
 }
 
@@ -58,24 +61,28 @@ Trajectory measured(const Trajectory& truth, const sim::CorrelatedPoseNoise& noi
   return out;
 }
 
-ViveRealStatistics statistics_on(const SquareTruth& truth, const sim::CorrelatedPoseNoise& noise) {
-  ViveRealStatistics s;
-  const double n = static_cast<double>(truth.seeds.size());
-  for (size_t k = 0; k < truth.seeds.size(); ++k) {
+/// The five statistics, each the mean over the datasets; the datasets on `jobs` threads,
+/// summed in dataset order (the same bytes for any job count).
+ViveRealStatistics statistics_on(const SquareTruth& truth, const sim::CorrelatedPoseNoise& noise, int jobs) {
+  std::vector<std::array<double, 5>> per_dataset(truth.seeds.size());
+  parallel_for(per_dataset.size(), jobs, [&](size_t k) {
     const Trajectory c1 = measured(truth.controller_1[k], noise, truth.seeds[k], 1);
     const Trajectory c2 = measured(truth.controller_2[k], noise, truth.seeds[k], 2);
     const RigidityStatistics r = rigidity_statistics(rigidity_series(c1, c2, 1.5 / truth.tracking_hz));
-    s.values[0] += r.distance_m.std * units::kMmPerM / n;
-    s.values[1] += r.distance_m.max_deviation * units::kMmPerM / n;
-    s.values[2] += r.angle_rad.std * units::kDegPerRad / n;
     double sum_mm = 0, sum_deg = 0;
     for (size_t i = 0; i < c1.size(); ++i) {
       const Pose T_C1_C2 = (c1[i].pose * truth.T_H1_C).inverse() * (c2[i].pose * truth.T_H2_C);
       sum_mm += T_C1_C2.translation().norm() * units::kMmPerM;
       sum_deg += so3::angle(T_C1_C2.linear()) * units::kDegPerRad;
     }
-    s.values[3] += sum_mm / static_cast<double>(c1.size()) / n;
-    s.values[4] += sum_deg / static_cast<double>(c1.size()) / n;
+    per_dataset[k] = {r.distance_m.std * units::kMmPerM, r.distance_m.max_deviation * units::kMmPerM,
+                      r.angle_rad.std * units::kDegPerRad, sum_mm / static_cast<double>(c1.size()),
+                      sum_deg / static_cast<double>(c1.size())};
+  });
+  ViveRealStatistics s;
+  const double n = static_cast<double>(truth.seeds.size());
+  for (const auto& v : per_dataset) {
+    for (int i = 0; i < 5; ++i) s.values[i] += v[i] / n;
   }
   return s;
 }
@@ -88,9 +95,10 @@ sim::CorrelatedPoseNoise from_log(const double* x) {
 struct FitCost {
   const SquareTruth* truth;
   ViveRealStatistics target;
+  int jobs = 1;
   bool operator()(const double* x, double* residual) const {
     system::throw_if_interrupted();
-    const ViveRealStatistics s = statistics_on(*truth, from_log(x));
+    const ViveRealStatistics s = statistics_on(*truth, from_log(x), jobs);
     for (int i = 0; i < 5; ++i) residual[i] = s.values[i] / target.values[i] - 1.0;
     return true;
   }
@@ -126,7 +134,11 @@ sim::CorrelatedPoseNoise scenario_profile(const sim::Scenario& s) {
 }  // namespace
 
 ViveRealStatistics vive_real_statistics(const sim::Scenario& square, const sim::CorrelatedPoseNoise& noise) {
-  return statistics_on(square_truth(square), noise);
+  std::vector<std::shared_ptr<const sim::SimulatedDataset>> datasets;
+  for (int index = 1; index <= square.dataset_count; ++index) {
+    datasets.push_back(std::make_shared<const sim::SimulatedDataset>(sim::simulate(square, index, sim::ImuStreams::kSkip)));
+  }
+  return statistics_on(square_truth(datasets, square.rates.tracking_hz), noise, 1);
 }
 
 ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
@@ -141,7 +153,12 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   r.datasets = square.dataset_count;
   paper_targets(r);
   progress(options, "E9", fmt::format("truth of {} datasets", square.dataset_count));
-  const SquareTruth truth = square_truth(square);
+  std::vector<std::shared_ptr<const sim::SimulatedDataset>> square_datasets(static_cast<size_t>(square.dataset_count));
+  parallel_for(square_datasets.size(), options.jobs, [&](size_t k) {
+    square_datasets[k] = default_dataset(options, "paper_square.yaml", static_cast<int>(k) + 1);
+  });
+  const SquareTruth truth = square_truth(square_datasets, square.rates.tracking_hz);
+  square_datasets.clear();  // the truth is copied out; the shared datasets stay in the run's cache
 
   // Start: the paper's stated noise sizes, with a correlation time of one tenth of a second.
   r.start = {paper::kNoiseMm / units::kMmPerM, paper::kNoiseDeg * units::kRadPerDeg,
@@ -151,7 +168,7 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   progress(options, "E9", "least-squares fit of the four parameters");
   ceres::Problem problem;
   problem.AddResidualBlock(
-      new ceres::NumericDiffCostFunction<FitCost, ceres::CENTRAL, 5, 4>(new FitCost{&truth, r.target}), nullptr, x);
+      new ceres::NumericDiffCostFunction<FitCost, ceres::CENTRAL, 5, 4>(new FitCost{&truth, r.target, options.jobs}), nullptr, x);
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = 40;
@@ -164,32 +181,42 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   r.iterations = static_cast<int>(summary.iterations.size());
   r.converged = summary.termination_type == ceres::CONVERGENCE;
   r.in_scenario = scenario_profile(fitted);
-  r.at_start = statistics_on(truth, r.start);
-  r.at_fit = statistics_on(truth, r.fitted);
-  r.at_scenario = statistics_on(truth, r.in_scenario);
+  r.at_start = statistics_on(truth, r.start, options.jobs);
+  r.at_fit = statistics_on(truth, r.fitted, options.jobs);
+  r.at_scenario = statistics_on(truth, r.in_scenario, options.jobs);
 
   // The fusion on the fitted scenario, at the image stamps, as the paper's Table 5 is.
   const fusion::FusionOptions fo = fusion_options(fitted);
   std::map<std::string, ViveRealFusionRow> rows;
   const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf", "imu-eskf"};
-  for (int index = 1; index <= fitted.dataset_count; ++index) {
-    progress(options, "E9", fmt::format("fusion on {} dataset {}/{}", fitted.name, index, fitted.dataset_count));
-    const sim::SimulatedDataset d = sim::simulate(fitted, index);
-    const std::vector<PoseSample> stream = d.measured.pose_stream();
-    const std::vector<ImuSample> imu = d.measured.imu_stream();
+  // Every (dataset, filter) run on the pool, then summed in dataset order as one pass would.
+  const size_t n_filters = filters.size();
+  std::vector<FusionErrors> errors(static_cast<size_t>(fitted.dataset_count) * n_filters);
+  std::vector<std::shared_ptr<const sim::SimulatedDataset>> fitted_datasets(static_cast<size_t>(fitted.dataset_count));
+  parallel_for(fitted_datasets.size(), options.jobs, [&](size_t k) {
+    progress(options, "E9", fmt::format("simulate {} dataset {}/{}", fitted.name, k + 1, fitted.dataset_count));
+    fitted_datasets[k] = default_dataset(options, "vive_real_square.yaml", static_cast<int>(k) + 1);
+  });
+  parallel_for(errors.size(), options.jobs, [&](size_t task) {
+    const sim::SimulatedDataset& d = *fitted_datasets[task / n_filters];
+    const std::string& filter = filters[task % n_filters];
+    progress(options, "E9", fmt::format("fusion on {} dataset {}/{}: {}", fitted.name, task / n_filters + 1,
+                                        fitted.dataset_count, filter));
     std::vector<double> stamps;
     for (const StampedPose& s : d.truth_camera_at_images) stamps.push_back(s.t_s);
-    for (const std::string& filter : filters) {
-      const FusionErrors e =
-          evaluate_run(fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter), d.truth_camera_at_images);
-      ViveRealFusionRow& row = rows[filter];
-      row.filter = filter;
-      row.images += static_cast<long>(stamps.size());
-      row.invalid += e.invalid;
-      for (size_t k = 0; k < e.t_s.size(); ++k) {
-        row.mean_mm += e.translation_m[k] * units::kMmPerM;
-        row.mean_deg += e.rotation_rad[k] * units::kDegPerRad;
-      }
+    errors[task] = evaluate_run(fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps, d.T_H1_C,
+                                             d.T_H2_C, fo, filter),
+                                d.truth_camera_at_images);
+  });
+  for (size_t task = 0; task < errors.size(); ++task) {
+    const FusionErrors& e = errors[task];
+    ViveRealFusionRow& row = rows[filters[task % n_filters]];
+    row.filter = filters[task % n_filters];
+    row.images += static_cast<long>(fitted_datasets[task / n_filters]->truth_camera_at_images.size());
+    row.invalid += e.invalid;
+    for (size_t k = 0; k < e.t_s.size(); ++k) {
+      row.mean_mm += e.translation_m[k] * units::kMmPerM;
+      row.mean_deg += e.rotation_rad[k] * units::kDegPerRad;
     }
   }
   for (const std::string& filter : filters) {

@@ -60,7 +60,7 @@ struct OracleVision {
 
 }  // namespace
 
-SimulatedDataset simulate(const Scenario& scenario, int index) {
+SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_streams) {
   if (index < 1 || index > scenario.dataset_count) {
     throw InputError(fmt::format("{}: dataset {} does not exist (expected 1..{})", scenario.file, index,
                                  scenario.dataset_count));
@@ -85,6 +85,12 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
 
   // Tracking stamps k / rate, computed from k (not accumulated) so they are exact.
   const long samples = static_cast<long>(std::floor(out.duration_s * scenario.rates.tracking_hz + 1e-9)) + 1;
+  for (Trajectory* t : {&out.truth_stick, &out.truth_controller_1, &out.truth_controller_2, &out.truth_camera,
+                        &out.measured.controller_1, &out.measured.controller_2}) {
+    t->reserve(static_cast<size_t>(samples));
+  }
+  out.truth_camera_kinematics.reserve(static_cast<size_t>(samples));
+  out.delivered.reserve(2 * static_cast<size_t>(samples));
   for (long k = 0; k < samples; ++k) {
     if (k % 1024 == 0) system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
     const double t = static_cast<double>(k) / scenario.rates.tracking_hz;
@@ -112,6 +118,7 @@ SimulatedDataset simulate(const Scenario& scenario, int index) {
 
   const imu::ImuConfig imu_config = imu::imu_config(scenario);
   for (const int device : imu_config.devices) {
+    if (imu_streams == ImuStreams::kSkip) break;
     imu::ImuModel model = imu::make_imu(imu_config.parameters, out.seed, device);
     const Pose T_S_I = imu::T_S_I(scenario, device);
     std::vector<ImuSample>& samples = out.measured.imu[device];

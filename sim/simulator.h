@@ -42,8 +42,15 @@ struct SimulatedDataset {
   std::map<std::string, long> not_delivered;
 };
 
-/// Simulates dataset `index` (1-based) of the scenario.
-SimulatedDataset simulate(const Scenario& scenario, int index);
+/// Whether simulate() draws the scenario's IMU streams. An experiment that never reads
+/// them skips them: at 1000 Hz per device they are most of a dataset's cost, and since
+/// they draw from random streams of their own every other sample stays the same
+/// (Simulator.SkippingTheImuStreamsChangesNoOtherSample).
+enum class ImuStreams { kSimulate, kSkip };
+
+/// Simulates dataset `index` (1-based) of the scenario (with kSkip, measured.imu stays
+/// empty; a tracker that fuses its own IMU, e.g. `lighthouse`, still does).
+SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_streams = ImuStreams::kSimulate);
 
 /// The dataset directory's content: the measured part with its metadata (source
 /// "simulation", the scenario embedded) and the truth.

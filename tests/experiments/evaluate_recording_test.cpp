@@ -64,7 +64,8 @@ TEST(EvaluateRecording, GivesTheRigidityOfE1AndTheCameraAgreementOfE3) {
   const Dataset square = written_and_loaded(o, "paper_square.yaml", dir.path() / "square");
   // E3 evaluates square dataset 1 with the calibration of paper_handeye dataset 1.
   ASSERT_EQ(e3.at("calibrated_on_paper_handeye_dataset").get<int>(), 1);
-  const handeye::HandEyeCalibration& c = *paper_handeye_table(o, 1).calibration;
+  const std::shared_ptr<const HandEyeTable> table = paper_handeye_table(o, 1);
+  const handeye::HandEyeCalibration& c = *table->calibration;
   CalibrationFile calibration;
   calibration.T_H1_C = c.controllers[0].combined.T;
   calibration.T_H2_C = c.controllers[1].combined.T;
@@ -96,7 +97,8 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   sim::SimulatedDataset simulated;
   const Dataset dataset = written_and_loaded(o, "paper_handeye.yaml", dir.path() / "handeye", &simulated);
   const int calibrated_on = e5.at("calibrated_on_dataset").get<int>();
-  const handeye::HandEyeCalibration& c = *paper_handeye_table(o, calibrated_on).calibration;
+  const std::shared_ptr<const HandEyeTable> table = paper_handeye_table(o, calibrated_on);
+  const handeye::HandEyeCalibration& c = *table->calibration;
   CalibrationFile calibration;
   calibration.T_H1_C = c.controllers[0].combined.T;
   calibration.T_H2_C = c.controllers[1].combined.T;

@@ -53,7 +53,8 @@ TEST(HandEyeE2, WritesEveryQuantityAndThePapersTable) {
 // rounding.
 TEST(HandEyeE2, ColumnsAreTheCameraPoseErrorsOverTheTrueTrajectory) {
   const ReproduceOptions options = short_run();
-  const HandEyeTable& table = paper_handeye_table(options, 1);
+  const std::shared_ptr<const HandEyeTable> shared = paper_handeye_table(options, 1);
+  const HandEyeTable& table = *shared;
   const sim::SimulatedDataset d = sim::simulate(load_scenario_for(options, "paper_handeye.yaml"), 1);
   const auto& singles_1 = table.calibration->controllers[0].singles;
   const auto& singles_2 = table.calibration->controllers[1].singles;

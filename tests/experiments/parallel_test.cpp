@@ -36,12 +36,14 @@ TEST(ParallelFor, RethrowsTheLowestFailingIndex) {
   }
 }
 
+// The experiments run on the pool and so do their datasets and cases (sharing the run's
+// cached datasets and hand-eye tables): the report must not depend on the job count.
 TEST(ParallelReproduce, SameReportForOneAndTwoJobs) {
   const testing::TempDir dir;
   std::string reports[2];
   for (int jobs : {1, 2}) {
     const std::string out = (dir.path() / ("jobs" + std::to_string(jobs))).string();
-    const auto r = testing::run_camstick("reproduce --only E1,E4,E6 --max-duration 6 --max-datasets 2 --no-figures "
+    const auto r = testing::run_camstick("reproduce --only E1,E2,E3,E4,E5,E6,E9,U1 --max-duration 6 --max-datasets 2 --no-figures "
                                          "--quiet --jobs " + std::to_string(jobs) + " --out " + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     reports[jobs - 1] = io::read_file(out + "/paper_sim.json") + io::read_file(out + "/paper_sim.md");

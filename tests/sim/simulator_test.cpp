@@ -150,5 +150,26 @@ TEST(Simulator, TheImuSectionChangesNoOtherSample) {
   for (size_t k = 0; k < a.measured.images.size(); ++k) EXPECT_EQ(a.measured.images[k].t_s, b.measured.images[k].t_s);
 }
 
+TEST(Simulator, SkippingTheImuStreamsChangesNoOtherSample) {
+  std::string text = camstick::testing::scenario_text("paper_square.yaml");
+  text = camstick::testing::replaced(text, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [5]");
+  text = camstick::testing::replaced(text, "count: 5", "count: 1");
+  const Scenario scenario = parse_scenario(text, "paper_square.yaml");
+  const SimulatedDataset a = simulate(scenario, 1), b = simulate(scenario, 1, ImuStreams::kSkip);
+  ASSERT_EQ(a.measured.imu.size(), 2u);
+  EXPECT_TRUE(b.measured.imu.empty());
+  EXPECT_EQ(a.measured.pose_stream().size(), b.measured.pose_stream().size());
+  ASSERT_EQ(a.delivered.size(), b.delivered.size());
+  for (size_t k = 0; k < a.delivered.size(); ++k) {
+    EXPECT_EQ(a.delivered[k].t_s, b.delivered[k].t_s) << k;
+    EXPECT_TRUE(a.delivered[k].T_W_H.isApprox(b.delivered[k].T_W_H, 0.0)) << k;
+  }
+  ASSERT_EQ(a.measured.target_in_camera.size(), b.measured.target_in_camera.size());
+  for (size_t k = 0; k < a.measured.target_in_camera.size(); ++k) {
+    EXPECT_EQ(a.measured.target_in_camera[k].t_s, b.measured.target_in_camera[k].t_s) << k;
+    EXPECT_TRUE(a.measured.target_in_camera[k].pose.isApprox(b.measured.target_in_camera[k].pose, 0.0)) << k;
+  }
+}
+
 }  // namespace
 }  // namespace camstick::sim
