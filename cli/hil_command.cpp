@@ -1,5 +1,5 @@
 // camstick hil SCENARIO [--duration S] [--rate-factor F] [--inject FAULT ...] [--out DIR]
-// [--master URI] [--dataset N] [--no-outage]: hardware in the loop (drivers/hil/hil.h). A
+// [--master URI] [--dataset N] [--filter NAME] [--no-outage]: hardware in the loop (drivers/hil/hil.h). A
 // simulated dataset is played onto a real ROS master in real time as a Vive driver
 // publishes it, into `camstick node`; the report says how it compares with the truth and
 // with `camstick fuse` on the same samples, its latency, drops and outage behaviour.
@@ -54,6 +54,8 @@ void setup_hil(CLI::App& app) {
                   "Faults kind:device:args (device 0 = both): dropout:D:T0:T1, jump:D:T0:T1:DX_M, reorder:D:P, "
                   "repeat:D:P, nan:D:P, invalid:D:P, quaternion:D:P:NORM");
   sub->add_option("--dataset", options->dataset, "Dataset of the scenario (default 1)");
+  sub->add_option("--filter", options->filter,
+                  "The node's filter (default eskf); imu-eskf also plays the scenario's IMU streams as sensor_msgs/Imu");
   sub->add_flag("--no-outage", *no_outage, "Do not make the controllers disappear mid-run");
   sub->add_option("--master", options->master_uri, "Use this ROS master (default: start a roscore on a free port)");
   sub->add_option("--out", *out, "Output directory (default hil_out)");

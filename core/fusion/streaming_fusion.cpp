@@ -33,6 +33,9 @@ bool StreamingFusion::push(const ImuSample& sample) {
     ++imu_not_used_;
     return false;
   }
+  // An IMU sample moves the state too: a past query between it and the next pose sample
+  // must see it, as offline (where the query is answered before the next sample).
+  remember();
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Imu.h>
 #include <tf2_msgs/TFMessage.h>
 #include <time.h>
 #include <unistd.h>
@@ -23,6 +24,7 @@
 
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
+#include "core/fusion/filter_registry.h"
 #include "core/fusion/groundtruth_csv.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/offline_fusion.h"
@@ -257,6 +259,8 @@ HilReport run_hil(const HilOptions& options) {
   report.rate_factor = options.rate_factor;
   report.faults = options.faults;
   report.timeout_s = fusion_options.timeout_s;
+  report.filter = options.filter;
+  const bool with_imu = fusion::make_filter(options.filter, fusion_options)->uses_imu();  // InputError: unknown filter
 
   say(fmt::format("hil: simulating {} s of {} (dataset {})", D, scenario.name, options.dataset));
   const sim::SimulatedDataset simulated = sim::simulate(scenario, options.dataset);
@@ -274,6 +278,20 @@ HilReport run_hil(const HilOptions& options) {
     if (kind != "dropout" && kind != "jump") dataset_like = false;
   }
   const std::vector<ImageStamp>& images = simulated.measured.images;
+  // An IMU-aided filter gets the controllers' IMU streams, as a libsurvive driver
+  // publishes them (one sensor_msgs/Imu topic per controller).
+  std::vector<ImuSample> imu;
+  if (with_imu) {
+    for (const ImuSample& s : simulated.measured.imu_stream()) {
+      if (s.device == 1 || s.device == 2) imu.push_back(s);
+    }
+    if (imu.empty()) {
+      throw InputError(fmt::format("{}: filter {} needs IMU streams, and the scenario has no `imu:` devices 1 or 2",
+                                   options.scenario, options.filter));
+    }
+  }
+  std::set<int> imu_devices;
+  for (const ImuSample& s : imu) imu_devices.insert(s.device);
 
   // The node under test and its inputs.
   const std::filesystem::path out = options.out_dir, node_out = out / "node";
@@ -289,9 +307,17 @@ HilReport run_hil(const HilOptions& options) {
          << "world" << YAML::Key << "controller_frames" << YAML::Value << YAML::Flow << YAML::BeginSeq << "controller_1"
          << "controller_2" << YAML::EndSeq << YAML::Key << "camera_topic" << YAML::Value << "/camera/camera_info"
          << YAML::Key << "camera_type" << YAML::Value << "camera_info" << YAML::Key << "calibration" << YAML::Value
-         << (out / "handeye.yaml").string() << YAML::Key << "filter" << YAML::Value << "eskf" << YAML::Key
+         << (out / "handeye.yaml").string() << YAML::Key << "filter" << YAML::Value << options.filter << YAML::Key
          << "output_topic" << YAML::Value << "/camstick/camera_pose" << YAML::Key << "out_dir" << YAML::Value
          << node_out.string() << YAML::Key << "write_period_s" << YAML::Value << 5.0;
+  if (!imu_devices.empty()) {
+    config << YAML::Key << "imu_topics" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int d = 1; d <= 2; ++d) config << (imu_devices.count(d) ? fmt::format("/controller_{}/imu", d) : std::string());
+    config << YAML::EndSeq;
+    // The equality check needs fuse's order: on a loaded machine one connection can lag
+    // another by tens of ms, longer than the node's default wait.
+    config << YAML::Key << "merge_max_wait_s" << YAML::Value << 0.2;
+  }
   if (scenario.fusion && scenario.fusion.IsMap()) config << YAML::Key << "fusion" << YAML::Value << scenario.fusion;
   config << YAML::EndMap;
   io::write_file_atomically(out / "node.yaml", std::string(config.c_str()) + "\n");
@@ -328,6 +354,14 @@ HilReport run_hil(const HilOptions& options) {
   DiagnosticsListener diagnostics;
   ros::Publisher tf_pub = nh.advertise<tf2_msgs::TFMessage>("/tf", 10000);
   ros::Publisher camera_pub = nh.advertise<sensor_msgs::CameraInfo>("/camera/camera_info", 1000);
+  std::map<int, ros::Publisher> imu_pubs;
+  for (const int d : imu_devices) imu_pubs[d] = nh.advertise<sensor_msgs::Imu>(fmt::format("/controller_{}/imu", d), 10000);
+  const auto imu_connected = [&] {
+    for (const auto& [d, pub] : imu_pubs) {
+      if (pub.getNumSubscribers() < 1) return false;
+    }
+    return true;
+  };
 
   const std::string binary = options.node_binary.empty() ? own_executable() : options.node_binary;
   say("hil: starting the node under test: " + binary + " node");
@@ -341,7 +375,8 @@ HilReport run_hil(const HilOptions& options) {
     }
   } guard{node};
   const double up_deadline = wall_now() + 30.0;
-  while (tf_pub.getNumSubscribers() < 1 || camera_pub.getNumSubscribers() < 1 || pose_sub.getNumPublishers() < 1) {
+  while (tf_pub.getNumSubscribers() < 1 || camera_pub.getNumSubscribers() < 1 || pose_sub.getNumPublishers() < 1 ||
+         !imu_connected()) {
     if (wait_process(node, 0.0) != -1) {
       guard.running = false;
       throw std::runtime_error("the node under test exited before it connected: " + read_text(out / "node.stderr"));
@@ -353,39 +388,50 @@ HilReport run_hil(const HilOptions& options) {
 
   // Play: stamps origin + t (the whole second after the node connected), published at
   // wall time origin + t / rate_factor, as a driver stamps what it acquires.
+  enum class Kind { kSample, kImage, kImu };
   struct Event {
     double t_s;
-    bool image;
+    Kind kind;
     size_t index;
   };
   // Arrival order is the stream's order (reordered faults stay reordered); each image
-  // goes in before the first sample stamped after it. (A merge, not a sort: samples
-  // must keep their order whatever their stamps.)
+  // goes in before the first sample stamped after it, each IMU sample before the first
+  // sample stamped at or after it (as offline). (A merge, not a sort: samples must keep
+  // their order whatever their stamps.)
   std::vector<Event> events;
-  events.reserve(stream.size() + images.size());
-  size_t next_image = 0;
+  events.reserve(stream.size() + images.size() + imu.size());
+  size_t next_image = 0, next_imu = 0;
   for (size_t k = 0; k < stream.size(); ++k) {
-    for (; next_image < images.size() && images[next_image].t_s < stream[k].t_s; ++next_image) {
-      events.push_back({images[next_image].t_s, true, next_image});
+    for (; next_imu < imu.size() && imu[next_imu].t_s <= stream[k].t_s; ++next_imu) {
+      events.push_back({imu[next_imu].t_s, Kind::kImu, next_imu});
     }
-    events.push_back({stream[k].t_s, false, k});
+    for (; next_image < images.size() && images[next_image].t_s < stream[k].t_s; ++next_image) {
+      events.push_back({images[next_image].t_s, Kind::kImage, next_image});
+    }
+    events.push_back({stream[k].t_s, Kind::kSample, k});
   }
-  for (; next_image < images.size(); ++next_image) events.push_back({images[next_image].t_s, true, next_image});
+  for (; next_imu < imu.size(); ++next_imu) events.push_back({imu[next_imu].t_s, Kind::kImu, next_imu});
+  for (; next_image < images.size(); ++next_image) events.push_back({images[next_image].t_s, Kind::kImage, next_image});
   const std::int64_t origin_s = static_cast<std::int64_t>(std::ceil(wall_now() + 0.3));
   const std::int64_t origin_ns = origin_s * 1000000000LL;
   std::vector<double> publish_wall(stream.size(), 0.0);
   std::map<std::int64_t, std::vector<size_t>> samples_at_stamp;
   double t_max = 0;
   for (const Event& e : events) t_max = std::max(t_max, std::isfinite(e.t_s) ? e.t_s : 0.0);
-  say(fmt::format("hil: playing {} samples and {} image stamps, {:.0f} s at rate factor {}", stream.size(), images.size(),
-                  t_max / options.rate_factor, options.rate_factor));
+  say(fmt::format("hil: playing {} samples, {} IMU samples and {} image stamps, {:.0f} s at rate factor {}", stream.size(),
+                  imu.size(), images.size(), t_max / options.rate_factor, options.rate_factor));
   double next_progress = wall_now() + 10.0;
   const double play_start = static_cast<double>(origin_s);
   for (const Event& e : events) {
     const double t = std::isfinite(e.t_s) ? e.t_s : 0.0;
     sleep_until_wall(play_start + t / options.rate_factor);
     system::throw_if_interrupted();  // Ctrl-C: the guards stop the node and the roscore
-    if (e.image) {
+    if (e.kind == Kind::kImu) {
+      imu_pubs[imu[e.index].device].publish(imu_msg(imu[e.index], origin_ns, fmt::format("controller_{}", imu[e.index].device)));
+      ++report.imu_played;
+      continue;
+    }
+    if (e.kind == Kind::kImage) {
       sensor_msgs::CameraInfo info;
       info.header.stamp = stamp_at(images[e.index].t_s, origin_ns);
       info.header.frame_id = "camera";
@@ -432,6 +478,9 @@ HilReport run_hil(const HilOptions& options) {
   for (size_t k = 1; k < recorded.size(); ++k) report.fused_reordered += recorded[k].stamp_ns < recorded[k - 1].stamp_ns;
   report.images_answered = summary["images"]["answered"].as<long>();
   report.images_valid = summary["images"]["valid"].as<long>();
+  report.node_imu_received = summary["imu"]["received"].as<long>();
+  report.node_imu_not_used = summary["imu"]["not_used"].as<long>();
+  report.node_merge_timed_out = summary["merge_timed_out"].as<long>();
 
   // The offline fusion on exactly the played samples (stamps through the ns, as the node reads them).
   std::vector<PoseSample> played = stream;
@@ -441,12 +490,15 @@ HilReport run_hil(const HilOptions& options) {
   }
   std::vector<ImageStamp> played_images = images;
   for (ImageStamp& i : played_images) i.t_s = static_cast<double>(std::llround(i.t_s * 1e9)) * 1e-9;
+  std::vector<ImuSample> played_imu = imu;
+  for (ImuSample& i : played_imu) i.t_s = static_cast<double>(std::llround(i.t_s * 1e9)) * 1e-9;
   std::vector<fusion::CameraEstimate> offline_tracking, offline_images;
   if (dataset_like) {
     Dataset d;
     for (const PoseSample& s : played) (s.device == 1 ? d.controller_1 : d.controller_2).push_back({s.t_s, s.T_W_H});
     d.images = played_images;
-    const fusion::DatasetFusion f = fusion::fuse_dataset(d, calibration, fusion_options, "eskf", false);
+    for (const ImuSample& i : played_imu) d.imu[i.device].push_back(i);
+    const fusion::DatasetFusion f = fusion::fuse_dataset(d, calibration, fusion_options, options.filter, false);
     offline_tracking = f.at_tracking;
     offline_images = f.at_images;
     report.offline_call = "fuse_dataset (camstick fuse)";
@@ -466,7 +518,8 @@ HilReport run_hil(const HilOptions& options) {
     std::stable_sort(queries.begin(), queries.end(), [](const Query& x, const Query& y) { return x.t < y.t; });
     std::vector<double> times;
     for (const Query& q : queries) times.push_back(q.t);
-    const fusion::FusionRun run = fusion::fuse(played, times, calibration.T_H1_C, calibration.T_H2_C, fusion_options, "eskf");
+    const fusion::FusionRun run =
+        fusion::fuse(played, played_imu, times, calibration.T_H1_C, calibration.T_H2_C, fusion_options, options.filter);
     offline_tracking.resize(tracking.size());
     offline_images.resize(played_images.size());
     for (size_t q = 0; q < queries.size(); ++q) (queries[q].image ? offline_images : offline_tracking)[queries[q].index] = run.estimates[q];
@@ -592,6 +645,9 @@ HilReport run_hil(const HilOptions& options) {
     fail("the node's poses differ from the offline fusion by more than 1e-9");
   }
   if (report.dropped != 0) fail(fmt::format("{} played samples did not reach the node", report.dropped));
+  if (report.node_imu_received != report.imu_played) {
+    fail(fmt::format("{} IMU samples played, {} reached the node", report.imu_played, report.node_imu_received));
+  }
   if (report.fused_recorded != report.fused_published) {
     fail(fmt::format("{} fused poses published, {} received", report.fused_published, report.fused_recorded));
   }
@@ -631,11 +687,15 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
   std::string out = fmt::format(
       "# camstick hil: {}\n\nCommand: `{}`  \nCommit: {}\n\n"
       "Played {} s of `{}` at rate factor {} onto a real ROS master (tf world -> controller_1/2, one message per "
-      "controller and sample; image stamps as CameraInfo) into `camstick node`.\n\n"
+      "controller and sample; image stamps as CameraInfo; the IMU samples as sensor_msgs/Imu when the filter uses "
+      "them) into `camstick node`.\n\n"
       "| quantity | value |\n|---|---|\n"
       "| injected (samples changed) | {} |\n"
+      "| filter of the node | {} |\n"
       "| samples played (controller 1 / 2) | {} / {} |\n"
       "| samples the node received | {} / {} |\n"
+      "| IMU samples played / received / not used by the filter | {} / {} / {} |\n"
+      "| samples the connection merge released after its wait (order may differ from fuse's) | {} |\n"
       "| dropped | {} |\n"
       "| node rejections | {} |\n"
       "| fused poses published / received / reordered | {} / {} / {} |\n"
@@ -648,7 +708,8 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| latency publish -> fused received: p50 / p99 / max (n) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n"
       "| latency in the node, message stamp -> fused publish: p50 / p99 / max (n, whole run) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n",
       verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text.empty() ? "none" : faults_text,
-      played[0], played[1], node_received[0], node_received[1], dropped, rejected.empty() ? "none" : rejected,
+      filter, played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
+      node_merge_timed_out, dropped, rejected.empty() ? "none" : rejected,
       fused_published, fused_recorded, fused_reordered, images_played, images_answered, images_valid, offline_call,
       equality_compared, equality_max_translation_m, equality_max_rotation_rad, equality_mismatched_validity,
       equality_images_mismatched_validity, equality_images_compared, equality_images_max_translation_m,
@@ -683,7 +744,10 @@ std::string HilReport::json(const std::string& command, const std::string& commi
   j["rate_factor"] = rate_factor;
   j["faults"] = faults;
   j["injected"] = injected;
+  j["filter"] = filter;
   j["played"] = {played[0], played[1]};
+  j["imu"] = {{"played", imu_played}, {"received", node_imu_received}, {"not_used", node_imu_not_used}};
+  j["merge_timed_out"] = node_merge_timed_out;
   j["node_received"] = {node_received[0], node_received[1]};
   j["dropped"] = dropped;
   j["node_rejected"] = node_rejected;

@@ -2,7 +2,8 @@
 /// Hardware in the loop (`camstick hil`): a simulated dataset played onto a real ROS
 /// master in real time exactly as a Vive driver publishes it (vive_ros: tf2_msgs/TFMessage
 /// on /tf, world -> controller_1 / controller_2, one message per controller and sample,
-/// stamped with the acquisition time; image stamps as sensor_msgs/CameraInfo), into the
+/// stamped with the acquisition time; image stamps as sensor_msgs/CameraInfo; for an
+/// IMU-aided filter the controllers' IMUs as sensor_msgs/Imu, as libsurvive does), into the
 /// node under test (`camstick node`, spawned as its own process: the code users run),
 /// whose output is recorded and compared with the truth and with the offline fusion
 /// (`camstick fuse`'s library call) on exactly the samples played. Faults of
@@ -27,6 +28,9 @@ struct HilOptions {
   /// The default outage: controller 2 gone over [0.4, 0.5) of the duration, both
   /// controllers over [0.7 D, 0.7 D + 0.3 s).
   bool outage = true;
+  /// The node's filter (any registered one). An IMU-aided one (imu-eskf) also gets the
+  /// scenario's IMU streams, played as sensor_msgs/Imu on /controller_<d>/imu.
+  std::string filter = "eskf";
   std::string master_uri;        ///< use this master; empty: start a roscore of our own
   std::string node_binary;       ///< the camstick program (empty: this process's executable)
   std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
@@ -44,7 +48,10 @@ struct HilReport {
   double duration_s = 0, rate_factor = 1;
   std::vector<std::string> faults;
   std::map<std::string, long> injected;   ///< fault kind -> samples changed
+  std::string filter;
   long played[2] = {0, 0};                ///< samples published per controller
+  long imu_played = 0, node_imu_received = 0, node_imu_not_used = 0;
+  long node_merge_timed_out = 0;          ///< samples the node's connection merge released late
   long node_received[2] = {0, 0};         ///< what the node counted
   long dropped = 0;                       ///< played - received, both controllers
   long node_out_of_order = 0;             ///< the node's out_of_order rejections

@@ -77,6 +77,20 @@ ImuSample imu_from_msg(const sensor_msgs::Imu& msg, int device, std::int64_t ori
           {msg.linear_acceleration.x, msg.linear_acceleration.y, msg.linear_acceleration.z}};
 }
 
+sensor_msgs::Imu imu_msg(const ImuSample& sample, std::int64_t origin_ns, const std::string& frame_id) {
+  sensor_msgs::Imu msg;
+  msg.header.stamp = stamp_at(sample.t_s, origin_ns);
+  msg.header.frame_id = frame_id;
+  msg.orientation_covariance[0] = -1.0;
+  msg.angular_velocity.x = sample.gyro_rad_s.x();
+  msg.angular_velocity.y = sample.gyro_rad_s.y();
+  msg.angular_velocity.z = sample.gyro_rad_s.z();
+  msg.linear_acceleration.x = sample.accel_m_s2.x();
+  msg.linear_acceleration.y = sample.accel_m_s2.y();
+  msg.linear_acceleration.z = sample.accel_m_s2.z();
+  return msg;
+}
+
 PoseSample sample_from_msg(const geometry_msgs::PoseWithCovarianceStamped& msg, int device, std::int64_t origin_ns) {
   PoseSample s{seconds_since(msg.header.stamp, origin_ns), device, pose_from_msg(msg.pose.pose), std::nullopt, true};
   Matrix6d ros_covariance;

@@ -49,6 +49,9 @@ PoseSample sample_from_msg(const geometry_msgs::TransformStamped& msg, int devic
 /// 145 has it: +9.81 up at rest) are camstick's gyro and accelerometer; the orientation
 /// field is not used.
 ImuSample imu_from_msg(const sensor_msgs::Imu& msg, int device, std::int64_t origin_ns);
+/// The sample as sensor_msgs/Imu in `frame_id`: orientation unknown (covariance[0] = -1,
+/// REP 145), rate and specific force covariances unknown (zeros).
+sensor_msgs::Imu imu_msg(const ImuSample& sample, std::int64_t origin_ns, const std::string& frame_id);
 
 /// A pose T_parent_child at t_s as each message kind; `covariance` is body-frame [rho; phi]
 /// (written in ROS's convention; all zeros when absent).

@@ -23,6 +23,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <variant>
 
 #include "core/errors.h"
 #include "core/system/interrupt.h"
@@ -31,9 +32,18 @@
 #include "drivers/ros1/latency_histogram.h"
 #include "drivers/ros1/live_fusion.h"
 #include "drivers/ros1/output_writer.h"
+#include "drivers/ros1/stamp_order_merge.h"
 
 namespace camstick::drivers {
 namespace {
+
+/// The node's input connections, as stamp_order_merge.h numbers them: the pose input
+/// (one /tf connection, or one topic per controller), then each IMU topic.
+int pose_streams(const NodeConfig& config) { return config.input == NodeConfig::Input::kTf ? 1 : 2; }
+int imu_streams(const NodeConfig& config) {
+  return static_cast<int>(std::count_if(config.imu_topics.begin(), config.imu_topics.end(),
+                                        [](const std::string& topic) { return !topic.empty(); }));
+}
 
 std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
 
@@ -83,14 +93,19 @@ class LiveNode {
       : config_(config),
         calibration_problem_(std::move(calibration_problem)),
         command_(std::move(command)),
-        fusion_(config, calibration) {}
+        fusion_(config, calibration),
+        merge_(pose_streams(config), imu_streams(config), config.merge_max_wait_s) {}
 
   int run();
 
  private:
   void start_io();
   void on_tf(const tf2_msgs::TFMessage::ConstPtr& msg);
-  void on_sample(const PoseSample& sample, const ros::Time& stamp);
+  /// An item that arrived on input connection `stream` (stamp_order_merge.h): into the
+  /// merge, and whatever it releases into the fusion.
+  void receive(int stream, const StampOrderMerge::Item& item);
+  void process(const std::vector<StampOrderMerge::Item>& items);
+  void on_sample(const PoseSample& sample);
   void on_camera(const ros::Time& stamp);
   void ensure_origin(const ros::Time& stamp);
   void check_inputs(double now_wall_s);
@@ -102,6 +117,7 @@ class LiveNode {
   std::string calibration_problem_;
   std::string command_;
   LiveFusion fusion_;
+  StampOrderMerge merge_;
   std::optional<std::int64_t> origin_ns_;
   ros::NodeHandle nh_;
   std::vector<ros::Subscriber> subscribers_;
@@ -135,19 +151,35 @@ void LiveNode::on_tf(const tf2_msgs::TFMessage::ConstPtr& msg) {
     for (int k = 0; k < 2; ++k) {
       if (child != config_.controller_frames[k]) continue;
       ensure_origin(t.header.stamp);
-      on_sample(sample_from_msg(t, k + 1, *origin_ns_), t.header.stamp);
+      receive(0, sample_from_msg(t, k + 1, *origin_ns_));
     }
   }
 }
 
-void LiveNode::on_sample(const PoseSample& sample, const ros::Time& stamp) {
-  const int k = sample.device - 1;
-  last_sample_wall_s_[k] = ros::WallTime::now().toSec();
-  ++window_received_[k];
+void LiveNode::receive(int stream, const StampOrderMerge::Item& item) {
+  const double now = ros::WallTime::now().toSec();
+  if (const auto* sample = std::get_if<PoseSample>(&item)) {
+    // Input diagnostics count arrivals, whatever the merge holds.
+    last_sample_wall_s_[sample->device - 1] = now;
+    ++window_received_[sample->device - 1];
+  }
+  merge_.push(stream, item, now);
+  process(merge_.release(now));
+}
+
+void LiveNode::process(const std::vector<StampOrderMerge::Item>& items) {
+  for (const StampOrderMerge::Item& item : items) {
+    if (const auto* sample = std::get_if<PoseSample>(&item)) on_sample(*sample);
+    else fusion_.on_imu(std::get<ImuSample>(item));
+  }
+}
+
+void LiveNode::on_sample(const PoseSample& sample) {
   const std::optional<fusion::CameraEstimate> estimate = fusion_.on_sample(sample);
   if (!estimate || !estimate->valid) return;
   pose_pub_.publish(pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_,
                                              config_.world_frame));
+  const ros::Time stamp = stamp_at(sample.t_s, *origin_ns_);
   const std::int64_t ns = to_ns(stamp);
   if (config_.publish_tf && ns > last_tf_ns_) {
     // tf refuses a second transform at the same stamp; the first answer of a stamp goes out.
@@ -246,6 +278,8 @@ void LiveNode::publish_diagnostics(bool stale) {
   add("images_received", std::to_string(fusion_.images_received()));
   add("imu_received", std::to_string(fusion_.imu_received()));
   add("imu_not_used", std::to_string(fusion_.imu_not_used()));
+  add("merge_held", std::to_string(merge_.held()));
+  add("merge_timed_out", std::to_string(merge_.timed_out()));
   add("images_refused_not_increasing", std::to_string(fusion_.images_refused()));
   add("images_answered", std::to_string(fusion_.images_answered()));
   add("images_valid", std::to_string(fusion_.images_valid()));
@@ -274,6 +308,9 @@ std::string LiveNode::summary_yaml() const {
       "divergences: {}}}\nrejected: {{{}}}\n"
       "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
       "images: {{received: {}, refused_not_increasing: {}, answered: {}, valid: {}}}\n"
+      "imu: {{received: {}, not_used: {}}}\n"
+      "# samples released by the connection merge after merge_max_wait_s (order may differ from fuse's)\n"
+      "merge_timed_out: {}\n"
       "latency_max_ms: {:.3f}\n"
       "# stamp -> publish over the whole run (10 us bins)\n"
       "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
@@ -281,7 +318,8 @@ std::string LiveNode::summary_yaml() const {
       origin_ns_ ? std::to_string(*origin_ns_) : "null", fusion_.samples_received(1), fusion_.samples_received(2),
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
       fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
-      fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), 1e3 * latency_max_total_s_,
+      fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),
+      fusion_.imu_not_used(), merge_.timed_out(), 1e3 * latency_max_total_s_,
       latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s());
 }
 
@@ -304,7 +342,7 @@ void LiveNode::start_io() {
             config_.controller_topics[k], q,
             boost::function<void(const geometry_msgs::PoseStamped::ConstPtr&)>([this, k](const auto& m) {
               ensure_origin(m->header.stamp);
-              on_sample(sample_from_msg(*m, k + 1, *origin_ns_), m->header.stamp);
+              receive(k, sample_from_msg(*m, k + 1, *origin_ns_));
             }),
             ros::VoidConstPtr(), hints));
       }
@@ -315,20 +353,22 @@ void LiveNode::start_io() {
             config_.controller_topics[k], q,
             boost::function<void(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr&)>([this, k](const auto& m) {
               ensure_origin(m->header.stamp);
-              on_sample(sample_from_msg(*m, k + 1, *origin_ns_), m->header.stamp);
+              receive(k, sample_from_msg(*m, k + 1, *origin_ns_));
             }),
             ros::VoidConstPtr(), hints));
       }
       break;
   }
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0, stream = pose_streams(config_); k < 2; ++k) {
     if (config_.imu_topics[k].empty()) continue;
     subscribers_.push_back(nh_.subscribe<sensor_msgs::Imu>(
-        config_.imu_topics[k], q, boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k](const auto& m) {
+        config_.imu_topics[k], q,
+        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k, stream](const auto& m) {
           ensure_origin(m->header.stamp);
-          fusion_.on_imu(imu_from_msg(*m, k + 1, *origin_ns_));
+          receive(stream, imu_from_msg(*m, k + 1, *origin_ns_));
         }),
         ros::VoidConstPtr(), hints));
+    ++stream;
   }
   if (!config_.camera_topic.empty()) {
     if (config_.camera_kind == NodeConfig::CameraKind::kImage) {
@@ -378,6 +418,7 @@ int LiveNode::run() {
   while (ros::ok() && !master_lost && !system::stop_requested()) {
     queue->callAvailable(ros::WallDuration(0.002));
     const double now = ros::WallTime::now().toSec();
+    process(merge_.release(now));  // what waited for a connection that stayed silent
     check_inputs(now);
     // The pose goes stale when the newest sample is older than the timeout: say so at once.
     // (Wall time since the newest sample arrived: stamps need not be on this clock.)
@@ -396,6 +437,7 @@ int LiveNode::run() {
   stop_watch = true;
   watch.join();
   queue->callAvailable();  // what already arrived is still processed
+  process(merge_.release_all());
   fusion_.finish();
   hand_over();
   if (writer_) writer_->stop();

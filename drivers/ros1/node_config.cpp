@@ -67,6 +67,7 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.out_dir = map.string_or("out_dir", c.out_dir);
   c.write_period_s = map.number_or("write_period_s", c.write_period_s, 0.1, 86400.0);
   c.input_wait_s = map.number_or("input_wait_s", c.input_wait_s, 0.01, 3600.0);
+  c.merge_max_wait_s = map.number_or("merge_max_wait_s", c.merge_max_wait_s, 1e-4, 10.0);
   c.queue_size = static_cast<int>(map.integer_or("queue_size", c.queue_size, 1, 1000000));
   map.finish();
   fusion::make_filter(c.filter, c.fusion);  // InputError naming the known filters

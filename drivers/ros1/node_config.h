@@ -50,6 +50,10 @@ struct NodeConfig {
   /// Wall time (s) after start, or after the last sample of a controller, at which the
   /// node says the controller's frames or topic do not arrive.
   double input_wait_s = 3.0;
+  /// Longest wall time (s) a sample is held to put the connections (the pose input and
+  /// the IMU topics) back into fuse's order (stamp_order_merge.h); also how long a silent
+  /// connection is waited for. Only a node with more than one input connection holds.
+  double merge_max_wait_s = 0.02;
   int queue_size = 2000;  ///< subscriber and publisher queues (messages)
 
   /// The fields named by the mapping `node`; `source` names the file in messages.

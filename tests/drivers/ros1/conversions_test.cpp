@@ -102,5 +102,22 @@ TEST(RosConversions, AllZeroCovarianceMeansUnknown) {
   EXPECT_FALSE(sample_from_msg(msg, 1, 0).covariance.has_value());
 }
 
+TEST(RosConversions, ImuSampleRoundTripsWithUnknownOrientation) {
+  ImuSample in;
+  in.t_s = 12.345678901;
+  in.device = 2;
+  in.gyro_rad_s = {0.1, -0.2, 0.3};
+  in.accel_m_s2 = {0.5, -0.25, 9.81};
+  const std::int64_t origin_ns = 1700000000LL * 1000000000LL;
+  const sensor_msgs::Imu msg = imu_msg(in, origin_ns, "controller_2");
+  EXPECT_EQ(msg.orientation_covariance[0], -1.0);  // REP 145: no orientation estimate
+  EXPECT_EQ(msg.header.frame_id, "controller_2");
+  const ImuSample out = imu_from_msg(msg, 2, origin_ns);
+  EXPECT_NEAR(out.t_s, in.t_s, 1e-9);
+  EXPECT_EQ(out.device, 2);
+  EXPECT_EQ(out.gyro_rad_s, in.gyro_rad_s);
+  EXPECT_EQ(out.accel_m_s2, in.accel_m_s2);
+}
+
 }  // namespace
 }  // namespace camstick::drivers

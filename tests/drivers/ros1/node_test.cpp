@@ -17,7 +17,6 @@
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/groundtruth_csv.h"
 #include "core/geometry/pose_ops.h"
-#include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
 #include "sim/scenario.h"
@@ -88,11 +87,40 @@ TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
   EXPECT_TRUE(r.passed) << r.markdown("test", "");
 }
 
+// The IMU-aided filter through the same loop: the controllers' IMUs at 1000 Hz on topics
+// of their own beside /tf, three connections whose messages interleave as they arrive;
+// the node's merge (stamp_order_merge.h) puts them back in fuse's order, so the answers
+// equal `camstick fuse --filter imu-eskf` on the same samples.
+TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
+  TempDir tmp;
+  HilOptions options;
+  options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
+  options.duration_s = 6.0;
+  options.filter = "imu-eskf";
+  options.master_uri = shared_master_uri();
+  options.node_binary = CAMSTICK_BINARY;
+  options.out_dir = tmp.path();
+  options.plot = false;
+  const HilReport r = run_hil(options);
+  EXPECT_EQ(r.imu_played, 2 * 6001);  // two controllers, 1000 Hz, 6 s
+  EXPECT_EQ(r.node_imu_received, r.imu_played);
+  EXPECT_EQ(r.node_merge_timed_out, 0);
+  EXPECT_GT(r.equality_compared, 2 * 1000);
+  EXPECT_EQ(r.equality_mismatched_validity, 0);
+  EXPECT_LE(r.equality_max_translation_m, 1e-9);
+  EXPECT_LE(r.equality_max_rotation_rad, 1e-9);
+  EXPECT_GT(r.equality_images_compared, 30);
+  EXPECT_LE(r.equality_images_max_translation_m, 1e-9);
+  EXPECT_LE(r.equality_images_max_rotation_rad, 1e-9);
+  EXPECT_TRUE(r.passed) << r.markdown("test", "");
+}
+
 // The other input kinds, as a driver other than vive_ros publishes them: each controller
 // as geometry_msgs/PoseWithCovarianceStamped on a topic of its own (with the covariance the
-// offline fusion assumes, in ROS's convention), the camera as sensor_msgs/Image. The
-// node's answers at the images agree with `camstick fuse` on the same samples up to the
-// order in which two topics deliver the samples of one stamp (below).
+// offline fusion assumes, in ROS's convention), the camera as sensor_msgs/Image. Two
+// topics are two connections: ROS keeps the order within each, not across them; the
+// node's merge puts the samples back in (stamp, device) order, so its answers at the
+// images equal `camstick fuse` on the same samples.
 TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicAgreeWithOfflineFusion) {
   TempDir tmp;
   sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
@@ -113,6 +141,9 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicAgreeWithOfflineFusion) {
                                 "camera_topic: /camstick_test/image_raw\ncamera_type: image\n"
                                 "calibration: " + (tmp.path() / "handeye.yaml").string() + "\n"
                                 "time_origin_s: 1000\npublish_tf: false\n"
+                                // Longer than a loaded CI machine delays one connection against
+                                // the other (the default trades order for latency at 20 ms).
+                                "merge_max_wait_s: 0.5\n"
                                 "output_topic: /camstick_test/camera_pose\n"
                                 "diagnostics_topic: /camstick_test/pose_topics_diagnostics\n"
                                 "out_dir: " + (tmp.path() / "out").string() + "\n",
@@ -157,27 +188,17 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicAgreeWithOfflineFusion) {
   const YAML::Node summary = YAML::LoadFile((tmp.path() / "out" / "node.yaml").string());
   EXPECT_EQ(summary["samples"]["controller_1"].as<long>(), static_cast<long>(d.controller_1.size()));
   EXPECT_EQ(summary["samples"]["controller_2"].as<long>(), static_cast<long>(d.controller_2.size()));
-  // Two topics are two connections: ROS keeps the order within each, not across them. The
-  // two samples of one stamp may arrive in either order (both are used; the filter's two
-  // sequential updates then differ from fuse's order by second-order terms, about
-  // sigma_z^2 / lever = (1 mm)^2 / 0.9 m ~ 1e-6 m, and as much in rad); under load a
-  // sample can even arrive after a later one of the other controller and is refused as
-  // out of order (counted), and the offline answer is then another computation.
-  const long reordered = summary["rejected"]["out_of_order"].as<long>();
-  RecordProperty("out_of_order", static_cast<int>(reordered));
+  EXPECT_EQ(summary["merge_timed_out"].as<long>(), 0);
+  EXPECT_EQ(summary["rejected"]["out_of_order"].as<long>(), 0);
   long valid = 0;
   for (size_t k = 0; k < rows.size(); ++k) {
     EXPECT_NEAR(rows[k].t_s, d.images[k].t_s, 1e-9) << k;
+    ASSERT_EQ(rows[k].valid, offline.at_images[k].valid) << k;
     if (!rows[k].valid) continue;
     ++valid;
-    // Against the truth: within 5 sigma per axis of the row's own covariance (as for fuse).
-    const Vector6d xi = se3::log(simulated.truth_camera_at_images[k].pose.inverse() * rows[k].T_W_C);
-    for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(xi[i]), 5.0 * std::sqrt(rows[k].covariance(i, i))) << k << " " << i;
-    if (reordered > 0) continue;
-    ASSERT_TRUE(offline.at_images[k].valid) << k;
     const PoseError e = pose_error(rows[k].T_W_C, offline.at_images[k].T_W_C);
-    EXPECT_LE(e.translation_m, 1e-6) << k;
-    EXPECT_LE(e.rotation_rad, 1e-6) << k;
+    EXPECT_LE(e.translation_m, 1e-9) << k;
+    EXPECT_LE(e.rotation_rad, 1e-9) << k;
   }
   EXPECT_GT(valid, static_cast<long>(d.images.size()) * 9 / 10);
 }

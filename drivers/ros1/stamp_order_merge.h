@@ -1,0 +1,75 @@
+#pragma once
+/// Puts what the live node receives on several ROS connections back into the order in
+/// which `camstick fuse` reads the same samples, so that the node gives fuse's answers.
+/// Each connection (a stream: the /tf topic with both controllers, one pose topic per
+/// controller, one IMU topic per device) delivers in its own order, but messages of two
+/// connections interleave as the network and the scheduler happen to deliver them.
+/// Offline, the pose samples are read in their order and every IMU sample goes in before
+/// the first pose sample stamped at or after it (offline_fusion.h); two pose streams are
+/// read in (stamp, device) order. The merge holds each stream's items in arrival order
+/// and releases the head that comes first in that order as soon as no other stream can
+/// still deliver something that goes before it: every other live stream has delivered
+/// up to its stamp (stamps rise within an IMU stream and, outside faults, within a pose
+/// stream). A stream that has been silent for max_wait_s (an occluded controller, an IMU
+/// that stopped) holds nothing back, and no item waits longer than max_wait_s: such a
+/// release is counted (timed_out()), since from then on the order may differ from
+/// fuse's. A pose with a stamp older than its stream's newest (a reordered message) or
+/// a NaN stamp goes out at once, as fuse reads it in arrival order. With one stream the
+/// merge passes everything through at once. Times: stamps in s (the node's origin),
+/// arrival times in wall-clock s.
+#include <cstddef>
+#include <deque>
+#include <variant>
+#include <vector>
+
+#include "core/stream/imu_sample.h"
+#include "core/stream/pose_sample.h"
+
+namespace camstick::drivers {
+
+class StampOrderMerge {
+ public:
+  using Item = std::variant<PoseSample, ImuSample>;
+
+  /// `pose_streams` (1 for /tf, 2 for one topic per controller) and `imu_streams`
+  /// (0 to 3); streams are numbered poses first, then IMUs. max_wait_s > 0 (s).
+  StampOrderMerge(int pose_streams, int imu_streams, double max_wait_s);
+
+  /// Queues an item that arrived on `stream` at wall time `arrival_wall_s`.
+  void push(int stream, const Item& item, double arrival_wall_s);
+  /// The items whose turn has come by wall time `now_wall_s`, in release order.
+  std::vector<Item> release(double now_wall_s);
+  /// Everything still held, in release order (at shutdown).
+  std::vector<Item> release_all();
+
+  int streams() const { return static_cast<int>(queues_.size()); }
+  long timed_out() const { return timed_out_; }  ///< items released because they waited max_wait_s
+  std::size_t held() const;                      ///< items waiting now
+
+ private:
+  struct Held {
+    Item item;
+    double arrival_wall_s;
+  };
+  /// Where an item goes in fuse's order: stamp (NaN first), IMU before pose, device.
+  struct Key {
+    double t_s;
+    int kind;  // 0 IMU, 1 pose
+    int device;
+    bool operator<(const Key& o) const;
+  };
+  static Key key_of(const Item& item);
+  /// The stream whose head goes out next (-1 when every queue is empty).
+  int next_stream() const;
+  /// True when no other stream can still deliver something that goes before `key`.
+  bool others_have_passed(int stream, const Key& key, double now_wall_s) const;
+
+  double max_wait_s_;
+  std::vector<std::deque<Held>> queues_;
+  std::vector<double> newest_t_s_;        ///< per stream: newest stamp delivered (-inf before)
+  std::vector<double> last_arrival_wall_s_;  ///< per stream (the first push's time before its first item)
+  bool started_ = false;
+  long timed_out_ = 0;
+};
+
+}  // namespace camstick::drivers
