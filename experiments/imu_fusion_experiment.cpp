@@ -38,11 +38,18 @@ ImuFusionRow score(const std::string& case_key, const std::string& filter, bool 
   row.case_key = case_key;
   row.filter = filter;
   row.causal = causal;
+  double sum_predicted_mm = 0;
   for (size_t k = 0; k < truth.size(); ++k) {
     if (truth[k].t_s < kBurnIn_s) continue;
     ++row.stamps;
-    if (!run.estimates[k].valid) ++row.invalid;
+    const fusion::CameraEstimate& estimate = run.estimates[k];
+    if (!estimate.valid) {
+      ++row.invalid;
+      continue;
+    }
+    sum_predicted_mm += expected_gaussian_norm(estimate.covariance.topLeftCorner<3, 3>()) * units::kMmPerM;
   }
+  if (row.stamps > row.invalid) row.predicted_translation_mean_mm = sum_predicted_mm / static_cast<double>(row.stamps - row.invalid);
   const FusionErrors e = evaluate_run(run, truth);
   double sum_t = 0, sum_r = 0, sum_occluded = 0;
   long valid = 0, occluded = 0;

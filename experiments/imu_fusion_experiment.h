@@ -18,7 +18,8 @@
 namespace camstick::experiments {
 
 /// One filter on one case: errors over the valid tracking stamps after the burn-in
-/// (mean and max translation in mm, mean rotation in deg), the same inside the occlusion
+/// (mean and max translation in mm, mean rotation in deg), the mean the filter's covariance
+/// predicts (mm), the same inside the occlusion
 /// window (NaN without one), the stamps without a valid pose, and the NEES summary
 /// (consistency.h: samples 1 s apart after the burn-in, 95 % bounds of the mean).
 struct ImuFusionRow {
@@ -29,6 +30,9 @@ struct ImuFusionRow {
   double occluded_translation_mean_mm = std::numeric_limits<double>::quiet_NaN();
   double occluded_translation_max_mm = std::numeric_limits<double>::quiet_NaN();
   long invalid = 0, stamps = 0;
+  /// What the filter's own covariance says its mean translation error is: E|e| of the
+  /// position block at each valid stamp after the burn-in, averaged (mm).
+  double predicted_translation_mean_mm = std::numeric_limits<double>::quiet_NaN();
   double nees_mean = 0, nees_lower = 0, nees_upper = 0;
   long nees_samples = 0;
 };

@@ -54,6 +54,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
                         {"translation_mean_mm", row.translation_mean_mm},
                         {"translation_max_mm", row.translation_max_mm},
                         {"rotation_mean_deg", row.rotation_mean_deg},
+                        {"predicted_translation_mean_mm", row.predicted_translation_mean_mm},
                         {"invalid", row.invalid},
                         {"stamps", row.stamps},
                         {"nees_mean", row.nees_mean},
@@ -69,8 +70,9 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     for (const ImuFusionCase& c : r.cases) {
       if (c.key == row.case_key) label = c.label;
     }
-    table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter,
+    table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter,
                          row.causal ? "" : " (offline)", fixed(row.translation_mean_mm, 3),
+                         cell(row.predicted_translation_mean_mm, 3),
                          fixed(row.translation_max_mm, 2), fixed(row.rotation_mean_deg, 4),
                          cell(row.occluded_translation_mean_mm, 3), cell(row.occluded_translation_max_mm, 2), row.invalid,
                          row.stamps, fixed(row.nees_mean, 2), fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
@@ -88,8 +90,9 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       "controllers' poses; `eskf` has no IMU; the smoother runs offline over `eskf`. NEES: samples 1 s apart, 95 % "
       "bounds of the mean.\n\n",
       cite("burn_in_s", r.burn_in_s, 0));
-  md += "| case | filter | mean mm | max mm | mean deg | occluded mean mm | occluded max mm | invalid / stamps | NEES [bounds] |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" + table + "\n";
+  md += "| case | filter | mean mm | predicted mean mm | max mm | mean deg | occluded mean mm | occluded max mm | invalid / "
+        "stamps | NEES [bounds] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n" + table + "\n";
 
   const ImuFusionRow& eskf = row_of(r, "consumer_imu", "eskf");
   const ImuFusionRow& imu = row_of(r, "consumer_imu", "imu-eskf");
@@ -108,6 +111,20 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       factor(cite, "smoother_vs_imu_factor", smoother.translation_mean_mm, imu.translation_mean_mm),
       fixed(quiet.translation_mean_mm, 3),
       factor(cite, "quiet_vs_consumer_factor", quiet.translation_mean_mm, imu.translation_mean_mm));
+  const bool imu_consistent = imu.nees_mean >= imu.nees_lower && imu.nees_mean <= imu.nees_upper;
+  md += fmt::format(
+      "- *What the sensors allow.* `imu-eskf`'s own covariance predicts a mean error of {} mm with the consumer IMU "
+      "(\"predicted mean\": E|e| of its position covariance over the same stamps), {} the {} mm it has, and {} mm with "
+      "the quieter IMU ({} mm measured); its NEES with the consumer IMU, {}, is {} its bounds.{}\n",
+      fixed(imu.predicted_translation_mean_mm, 3),
+      compared(imu.predicted_translation_mean_mm, imu.translation_mean_mm, 3, "below", "above"),
+      fixed(imu.translation_mean_mm, 3), fixed(quiet.predicted_translation_mean_mm, 3), fixed(quiet.translation_mean_mm, 3),
+      fixed(imu.nees_mean, 2), imu_consistent ? "within" : "outside",
+      imu_consistent ? " With the simulation's noise model in the filter and a covariance that matches its error, it is "
+                       "(to first order) the Kalman filter of what it is given: a lower error needs more information (a "
+                       "quieter IMU, the second controller's IMU, which `imu-eskf` does not use, or a camera IMU), not "
+                       "another tuning."
+                     : "");
 
   const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
   const ImuFusionRow& lh_imu = row_of(r, "lighthouse_occlusion", "imu-eskf");

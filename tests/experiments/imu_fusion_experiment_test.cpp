@@ -32,6 +32,13 @@ TEST(ImuFusionExperiment, TheImuHelpsOnThePapersNoiseAndTheOcclusionKeepsAValidP
   EXPECT_LT(imu.translation_mean_mm, eskf.translation_mean_mm);
   EXPECT_LT(imu.rotation_mean_deg, eskf.rotation_mean_deg);
   EXPECT_LT(quiet.translation_mean_mm, imu.translation_mean_mm);
+  // The covariance's own prediction of the mean error matches the error: over 20 s the
+  // error's correlation time (about 0.2 s, the filter's constant) leaves ~100 independent
+  // samples, so the measured mean |e| scatters by about 0.4 / sqrt(100) = 4 % (|e| of a
+  // 3-D Gaussian has a relative std of 0.42); 15 % is more than 3 of those.
+  for (const ImuFusionRow* row : {&imu, &quiet}) {
+    EXPECT_NEAR(row->predicted_translation_mean_mm / row->translation_mean_mm, 1.0, 0.15) << row->case_key;
+  }
   // The occlusion window lies inside the shortened run; controller 2 carries both
   // filters through it without an invalid stamp.
   const ImuFusionCase& occlusion = r.cases[2];
