@@ -50,6 +50,9 @@ void RosLive2x250Hz(benchmark::State& state) {
   state.counters["latency_p50_ms"] = report.latency.p50_ms;
   state.counters["latency_p99_ms"] = report.latency.p99_ms;
   state.counters["latency_max_ms"] = report.latency.max_ms;
+  // The node's own part of the latency (callback -> publish) and the player's wake-up.
+  state.counters["in_node_p99_ms"] = report.node_in_node.p99_ms;
+  state.counters["player_late_p99_ms"] = report.player_late.p99_ms;
   state.counters["equality_max_m"] = report.equality_max_translation_m;
   const std::string command =
       "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s)) +

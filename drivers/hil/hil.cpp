@@ -422,6 +422,8 @@ HilReport run_hil(const HilOptions& options) {
                   imu.size(), images.size(), t_max / options.rate_factor, options.rate_factor));
   double next_progress = wall_now() + 10.0;
   const double play_start = static_cast<double>(origin_s);
+  std::vector<double> player_late_s;
+  player_late_s.reserve(stream.size());
   for (const Event& e : events) {
     const double t = std::isfinite(e.t_s) ? e.t_s : 0.0;
     sleep_until_wall(play_start + t / options.rate_factor);
@@ -447,6 +449,7 @@ HilReport run_hil(const HilOptions& options) {
       tf.transforms[0].transform.translation.x = std::numeric_limits<double>::quiet_NaN();
     }
     publish_wall[e.index] = wall_now();  // the latency includes the publish call itself
+    player_late_s.push_back(publish_wall[e.index] - (play_start + t / options.rate_factor));
     tf_pub.publish(tf);
     ++report.played[s.device - 1];
     samples_at_stamp[to_ns(tf.transforms[0].header.stamp)].push_back(e.index);
@@ -600,6 +603,11 @@ HilReport run_hil(const HilOptions& options) {
   report.node_latency.p50_ms = summary["latency_ms"]["p50"].as<double>();
   report.node_latency.p99_ms = summary["latency_ms"]["p99"].as<double>();
   report.node_latency.max_ms = summary["latency_ms"]["max"].as<double>();
+  report.node_in_node.count = summary["in_node_ms"]["count"].as<long>();
+  report.node_in_node.p50_ms = summary["in_node_ms"]["p50"].as<double>();
+  report.node_in_node.p99_ms = summary["in_node_ms"]["p99"].as<double>();
+  report.node_in_node.max_ms = summary["in_node_ms"]["max"].as<double>();
+  report.player_late = summarize(player_late_s);
 
   if (options.outage) {
     std::set<std::int64_t> stamps_in_a;
@@ -706,7 +714,9 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| images compared, max difference (m / rad) | {}, {:.3g} / {:.3g} |\n"
       "| error against truth at the images, mean / max | {:.3f} / {:.3f} mm, {:.4f} / {:.4f} deg |\n"
       "| latency publish -> fused received: p50 / p99 / max (n) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n"
-      "| latency in the node, message stamp -> fused publish: p50 / p99 / max (n, whole run) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n",
+      "| latency in the node, message stamp -> fused publish: p50 / p99 / max (n, whole run) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n"
+      "| of it, the player's wake-up: sample published after its scheduled time, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n"
+      "| of it, the node's own part: callback -> fused publish, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
       verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text.empty() ? "none" : faults_text,
       filter, played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
       node_merge_timed_out, dropped, rejected.empty() ? "none" : rejected,
@@ -715,7 +725,8 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       equality_images_mismatched_validity, equality_images_compared, equality_images_max_translation_m,
       equality_images_max_rotation_rad, truth_mean_translation_mm, truth_max_translation_mm, truth_mean_rotation_deg,
       truth_max_rotation_deg, latency.p50_ms, latency.p99_ms, latency.max_ms, latency.count, node_latency.p50_ms,
-      node_latency.p99_ms, node_latency.max_ms, node_latency.count);
+      node_latency.p99_ms, node_latency.max_ms, node_latency.count, player_late.p50_ms, player_late.p99_ms,
+      player_late.max_ms, node_in_node.p50_ms, node_in_node.p99_ms, node_in_node.max_ms);
   if (invalid_after_s >= 0 || recovery_after_s >= 0 || one_controller_window_expected > 0) {
     out += fmt::format(
         "| controller 2 gone: fused poses published / stamps | {} / {} |\n"
@@ -767,6 +778,10 @@ std::string HilReport::json(const std::string& command, const std::string& commi
   j["latency_ms"] = {{"p50", latency.p50_ms}, {"p99", latency.p99_ms}, {"max", latency.max_ms}, {"count", latency.count}};
   j["node_latency_ms"] = {{"p50", node_latency.p50_ms}, {"p99", node_latency.p99_ms}, {"max", node_latency.max_ms},
                           {"count", node_latency.count}};
+  j["node_in_node_ms"] = {{"p50", node_in_node.p50_ms}, {"p99", node_in_node.p99_ms}, {"max", node_in_node.max_ms},
+                          {"count", node_in_node.count}};
+  j["player_late_ms"] = {{"p50", player_late.p50_ms}, {"p99", player_late.p99_ms}, {"max", player_late.max_ms},
+                         {"count", player_late.count}};
   j["outage"] = {{"one_controller_published", one_controller_window_published},
                  {"one_controller_stamps", one_controller_window_expected},
                  {"invalid_after_s", invalid_after_s},

@@ -69,6 +69,11 @@ struct HilReport {
   double truth_mean_rotation_deg = 0, truth_max_rotation_deg = 0;
   LatencySummary latency;       ///< input publish -> fused message received (recorder side)
   LatencySummary node_latency;  ///< message stamp -> fused publish, as the node measured it (whole run)
+  /// Of node_latency, the node's own part: the message's callback -> fused publish.
+  LatencySummary node_in_node;
+  /// The player's part: its publish of a sample after the sample's scheduled wall time
+  /// (the wake-up of a thread on this machine; a driver stamping at acquisition has it too).
+  LatencySummary player_late;
   // Outage behaviour (when options.outage).
   long one_controller_window_published = 0, one_controller_window_expected = 0;
   double invalid_after_s = -1;  ///< wall s from the last sample before the outage to "invalid" in diagnostics

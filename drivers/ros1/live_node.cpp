@@ -104,8 +104,8 @@ class LiveNode {
   /// An item that arrived on input connection `stream` (stamp_order_merge.h): into the
   /// merge, and whatever it releases into the fusion.
   void receive(int stream, const StampOrderMerge::Item& item);
-  void process(const std::vector<StampOrderMerge::Item>& items);
-  void on_sample(const PoseSample& sample);
+  void process(const std::vector<StampOrderMerge::Released>& items);
+  void on_sample(const PoseSample& sample, double arrival_wall_s);
   void on_camera(const ros::Time& stamp);
   void ensure_origin(const ros::Time& stamp);
   void check_inputs(double now_wall_s);
@@ -133,6 +133,7 @@ class LiveNode {
   LatencyStats last_latency_;
   double latency_max_total_s_ = 0;
   LatencyHistogram latency_run_;  ///< stamp -> publish over the whole run
+  LatencyHistogram in_node_run_;  ///< arrival in the node -> publish over the whole run
   long published_ = 0;
   std::set<std::string> frames_seen_;
   bool stale_ = false;
@@ -167,14 +168,14 @@ void LiveNode::receive(int stream, const StampOrderMerge::Item& item) {
   process(merge_.release(now));
 }
 
-void LiveNode::process(const std::vector<StampOrderMerge::Item>& items) {
-  for (const StampOrderMerge::Item& item : items) {
-    if (const auto* sample = std::get_if<PoseSample>(&item)) on_sample(*sample);
-    else fusion_.on_imu(std::get<ImuSample>(item));
+void LiveNode::process(const std::vector<StampOrderMerge::Released>& items) {
+  for (const StampOrderMerge::Released& released : items) {
+    if (const auto* sample = std::get_if<PoseSample>(&released.item)) on_sample(*sample, released.arrival_wall_s);
+    else fusion_.on_imu(std::get<ImuSample>(released.item));
   }
 }
 
-void LiveNode::on_sample(const PoseSample& sample) {
+void LiveNode::on_sample(const PoseSample& sample, double arrival_wall_s) {
   const std::optional<fusion::CameraEstimate> estimate = fusion_.on_sample(sample);
   if (!estimate || !estimate->valid) return;
   pose_pub_.publish(pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_,
@@ -191,9 +192,13 @@ void LiveNode::on_sample(const PoseSample& sample) {
   }
   ++published_;
   // End-to-end latency: the driver stamps its messages with the wall clock at acquisition.
-  const double latency_s = ros::WallTime::now().toSec() - stamp.toSec();
+  // Of it, the node's own part: from the message's arrival in the node (its callback) to
+  // the publish, the merge's hold included.
+  const double now = ros::WallTime::now().toSec();
+  const double latency_s = now - stamp.toSec();
   latency_window_s_.push_back(latency_s);
   latency_run_.add(latency_s);
+  in_node_run_.add(now - arrival_wall_s);
 }
 
 void LiveNode::on_camera(const ros::Time& stamp) {
@@ -313,14 +318,17 @@ std::string LiveNode::summary_yaml() const {
       "merge_timed_out: {}\n"
       "latency_max_ms: {:.3f}\n"
       "# stamp -> publish over the whole run (10 us bins)\n"
-      "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
+      "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n"
+      "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
+      "in_node_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
       config_.filter, config_.calibration, fusion_.fusing() ? "true" : "false",
       origin_ns_ ? std::to_string(*origin_ns_) : "null", fusion_.samples_received(1), fusion_.samples_received(2),
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
       fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
       fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),
       fusion_.imu_not_used(), merge_.timed_out(), 1e3 * latency_max_total_s_,
-      latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s());
+      latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s(),
+      in_node_run_.count(), 1e3 * in_node_run_.quantile(0.5), 1e3 * in_node_run_.quantile(0.99), 1e3 * in_node_run_.max_s());
 }
 
 void LiveNode::hand_over() {

@@ -78,26 +78,26 @@ bool StampOrderMerge::others_have_passed(int stream, const Key& key, double now_
   return true;
 }
 
-std::vector<StampOrderMerge::Item> StampOrderMerge::release(double now_wall_s) {
-  std::vector<Item> out;
+std::vector<StampOrderMerge::Released> StampOrderMerge::release(double now_wall_s) {
+  std::vector<Released> out;
   for (int s = next_stream(); s >= 0; s = next_stream()) {
-    std::deque<Held>& queue = queues_[static_cast<size_t>(s)];
-    const Held& head = queue.front();
+    std::deque<Released>& queue = queues_[static_cast<size_t>(s)];
+    const Released& head = queue.front();
     if (!others_have_passed(s, key_of(head.item), now_wall_s)) {
       if (now_wall_s - head.arrival_wall_s < max_wait_s_) break;
       ++timed_out_;
     }
-    out.push_back(head.item);
+    out.push_back(head);
     queue.pop_front();
   }
   return out;
 }
 
-std::vector<StampOrderMerge::Item> StampOrderMerge::release_all() {
-  std::vector<Item> out;
+std::vector<StampOrderMerge::Released> StampOrderMerge::release_all() {
+  std::vector<Released> out;
   for (int s = next_stream(); s >= 0; s = next_stream()) {
-    std::deque<Held>& queue = queues_[static_cast<size_t>(s)];
-    out.push_back(queue.front().item);
+    std::deque<Released>& queue = queues_[static_cast<size_t>(s)];
+    out.push_back(queue.front());
     queue.pop_front();
   }
   return out;

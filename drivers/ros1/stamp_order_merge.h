@@ -30,6 +30,12 @@ namespace camstick::drivers {
 class StampOrderMerge {
  public:
   using Item = std::variant<PoseSample, ImuSample>;
+  /// An item with the wall time it arrived (s), so that a caller can tell how long it
+  /// spent in the node.
+  struct Released {
+    Item item;
+    double arrival_wall_s;
+  };
 
   /// `pose_streams` (1 for /tf, 2 for one topic per controller) and `imu_streams`
   /// (0 to 3); streams are numbered poses first, then IMUs. max_wait_s > 0 (s).
@@ -38,19 +44,15 @@ class StampOrderMerge {
   /// Queues an item that arrived on `stream` at wall time `arrival_wall_s`.
   void push(int stream, const Item& item, double arrival_wall_s);
   /// The items whose turn has come by wall time `now_wall_s`, in release order.
-  std::vector<Item> release(double now_wall_s);
+  std::vector<Released> release(double now_wall_s);
   /// Everything still held, in release order (at shutdown).
-  std::vector<Item> release_all();
+  std::vector<Released> release_all();
 
   int streams() const { return static_cast<int>(queues_.size()); }
   long timed_out() const { return timed_out_; }  ///< items released because they waited max_wait_s
   std::size_t held() const;                      ///< items waiting now
 
  private:
-  struct Held {
-    Item item;
-    double arrival_wall_s;
-  };
   /// Where an item goes in fuse's order: stamp (NaN first), IMU before pose, device.
   struct Key {
     double t_s;
@@ -65,7 +67,7 @@ class StampOrderMerge {
   bool others_have_passed(int stream, const Key& key, double now_wall_s) const;
 
   double max_wait_s_;
-  std::vector<std::deque<Held>> queues_;
+  std::vector<std::deque<Released>> queues_;
   std::vector<double> newest_t_s_;        ///< per stream: newest stamp delivered (-inf before)
   std::vector<double> last_arrival_wall_s_;  ///< per stream (the first push's time before its first item)
   bool started_ = false;

@@ -24,7 +24,8 @@ using Item = StampOrderMerge::Item;
 /// (kind 0 IMU / 1 pose, device, stamp): what identifies an item in a sequence.
 using Tag = std::tuple<int, int, double>;
 
-Tag tag(const Item& item) {
+Tag tag(const StampOrderMerge::Released& released) {
+  const Item& item = released.item;
   if (const auto* p = std::get_if<PoseSample>(&item)) return {1, p->device, p->t_s};
   const ImuSample& i = std::get<ImuSample>(item);
   return {0, i.device, i.t_s};
@@ -35,10 +36,10 @@ std::vector<Tag> offline_order(const std::vector<PoseSample>& poses, const std::
   std::vector<Tag> out;
   size_t next = 0;
   for (const PoseSample& p : poses) {
-    for (; next < imu.size() && imu[next].t_s <= p.t_s; ++next) out.push_back(tag(imu[next]));
-    out.push_back(tag(p));
+    for (; next < imu.size() && imu[next].t_s <= p.t_s; ++next) out.push_back(tag({imu[next], 0.0}));
+    out.push_back(tag({p, 0.0}));
   }
-  for (; next < imu.size(); ++next) out.push_back(tag(imu[next]));
+  for (; next < imu.size(); ++next) out.push_back(tag({imu[next], 0.0}));
   return out;
 }
 
@@ -86,9 +87,9 @@ TEST(StampOrderMerge, AnyInterleavingOfTheConnectionsGivesFusesOrder) {
     std::vector<Tag> released;
     for (const Arrival& a : arrivals(poses, imu, 0.003, seed)) {
       merge.push(a.stream, a.item, a.wall_s);
-      for (const Item& item : merge.release(a.wall_s)) released.push_back(tag(item));
+      for (const auto& r : merge.release(a.wall_s)) released.push_back(tag(r));
     }
-    for (const Item& item : merge.release_all()) released.push_back(tag(item));
+    for (const auto& r : merge.release_all()) released.push_back(tag(r));
     EXPECT_EQ(merge.timed_out(), 0) << "seed " << seed;
     ASSERT_EQ(released.size(), expected.size());
     EXPECT_TRUE(released == expected) << "seed " << seed;
@@ -112,10 +113,10 @@ TEST(StampOrderMerge, LiveFusionBehindItGivesTheOfflineImuEskfAnswers) {
 
   LiveFusion live(config, calibration);
   StampOrderMerge merge(1, 2, 0.05);
-  const auto feed = [&](const std::vector<Item>& items) {
-    for (const Item& item : items) {
-      if (const auto* p = std::get_if<PoseSample>(&item)) live.on_sample(*p);
-      else live.on_imu(std::get<ImuSample>(item));
+  const auto feed = [&](const std::vector<StampOrderMerge::Released>& items) {
+    for (const auto& released : items) {
+      if (const auto* p = std::get_if<PoseSample>(&released.item)) live.on_sample(*p);
+      else live.on_imu(std::get<ImuSample>(released.item));
     }
   };
   std::vector<Arrival> in = arrivals(d.measured.pose_stream(), d.measured.imu_stream(), 0.003, 7);
@@ -154,7 +155,7 @@ TEST(StampOrderMerge, WithoutItTheArrivalOrderDiffersFromFuses) {
   const std::vector<PoseSample> poses = d.measured.pose_stream();
   const std::vector<ImuSample> imu = d.measured.imu_stream();
   std::vector<Tag> arrived;
-  for (const Arrival& a : arrivals(poses, imu, 0.003, 1)) arrived.push_back(tag(a.item));
+  for (const Arrival& a : arrivals(poses, imu, 0.003, 1)) arrived.push_back(tag({a.item, a.wall_s}));
   EXPECT_FALSE(arrived == offline_order(poses, imu));
 }
 
@@ -189,7 +190,7 @@ TEST(StampOrderMerge, AnItemThatWaitedMaxWaitGoesOutAndIsCounted) {
   merge.push(1, imu_at(0.000), 0.000);
   merge.push(0, pose(0.100), 0.100);
   merge.push(1, imu_at(0.050), 0.110);
-  const std::vector<Item> early = merge.release(0.110);
+  const std::vector<StampOrderMerge::Released> early = merge.release(0.110);
   ASSERT_EQ(early.size(), 2u);  // the IMU samples go first, the pose still waits
   EXPECT_EQ(std::get<0>(tag(early[0])), 0);
   EXPECT_EQ(std::get<0>(tag(early[1])), 0);
@@ -203,7 +204,7 @@ TEST(StampOrderMerge, AReorderedPoseGoesOutWhereFuseReadsIt) {
   StampOrderMerge merge(1, 1, 0.05);
   std::vector<Tag> out;
   const auto take = [&](double now) {
-    for (const Item& i : merge.release(now)) out.push_back(tag(i));
+    for (const auto& r : merge.release(now)) out.push_back(tag(r));
   };
   merge.push(1, imu_at(0.004), 0.0040);
   merge.push(0, pose(0.004), 0.0041);
