@@ -22,6 +22,7 @@ namespace {
 constexpr double kBurnIn_s = 5.0;      // the filters' start-up transient (as E4)
 constexpr double kOcclusion_s = 2.0;   // the length of the cover over controller 1
 constexpr double kNoiseReduction = 10.0;  // the better IMU of the second case
+constexpr double kPredictionSpacing_s = 0.1;  // between two covariance predictions of the error
 
 sim::Scenario load_dataset_1(const ReproduceOptions& options, const std::string& file,
                              const std::vector<sim::Override>& extra) {
@@ -39,6 +40,8 @@ ImuFusionRow score(const std::string& case_key, const std::string& filter, bool 
   row.filter = filter;
   row.causal = causal;
   double sum_predicted_mm = 0;
+  long used = 0;
+  double next_prediction_s = kBurnIn_s;
   for (size_t k = 0; k < truth.size(); ++k) {
     if (truth[k].t_s < kBurnIn_s) continue;
     ++row.stamps;
@@ -47,9 +50,15 @@ ImuFusionRow score(const std::string& case_key, const std::string& filter, bool 
       ++row.invalid;
       continue;
     }
-    sum_predicted_mm += expected_gaussian_norm(estimate.covariance.topLeftCorner<3, 3>()) * units::kMmPerM;
+    // Every kPredictionSpacing_s: the covariance changes over the filter's time constant,
+    // and each E|e| is a 4000-point quadrature.
+    if (truth[k].t_s >= next_prediction_s) {
+      sum_predicted_mm += expected_gaussian_norm(estimate.covariance.topLeftCorner<3, 3>()) * units::kMmPerM;
+      ++used;
+      next_prediction_s = truth[k].t_s + kPredictionSpacing_s;
+    }
   }
-  if (row.stamps > row.invalid) row.predicted_translation_mean_mm = sum_predicted_mm / static_cast<double>(row.stamps - row.invalid);
+  if (used > 0) row.predicted_translation_mean_mm = sum_predicted_mm / static_cast<double>(used);
   const FusionErrors e = evaluate_run(run, truth);
   double sum_t = 0, sum_r = 0, sum_occluded = 0;
   long valid = 0, occluded = 0;

@@ -31,7 +31,7 @@ struct ImuFusionRow {
   double occluded_translation_max_mm = std::numeric_limits<double>::quiet_NaN();
   long invalid = 0, stamps = 0;
   /// What the filter's own covariance says its mean translation error is: E|e| of the
-  /// position block at each valid stamp after the burn-in, averaged (mm).
+  /// position block at valid stamps 0.1 s apart after the burn-in, averaged (mm).
   double predicted_translation_mean_mm = std::numeric_limits<double>::quiet_NaN();
   double nees_mean = 0, nees_lower = 0, nees_upper = 0;
   long nees_samples = 0;

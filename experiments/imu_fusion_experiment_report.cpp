@@ -114,7 +114,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
   const bool imu_consistent = imu.nees_mean >= imu.nees_lower && imu.nees_mean <= imu.nees_upper;
   md += fmt::format(
       "- *What the sensors allow.* `imu-eskf`'s own covariance predicts a mean error of {} mm with the consumer IMU "
-      "(\"predicted mean\": E|e| of its position covariance over the same stamps), {} the {} mm it has, and {} mm with "
+      "(\"predicted mean\": E|e| of its position covariance every 0.1 s over the same run), {} the {} mm it has, and {} mm with "
       "the quieter IMU ({} mm measured); its NEES with the consumer IMU, {}, is {} its bounds.{}\n",
       fixed(imu.predicted_translation_mean_mm, 3),
       compared(imu.predicted_translation_mean_mm, imu.translation_mean_mm, 3, "below", "above"),
