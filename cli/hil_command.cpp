@@ -54,6 +54,8 @@ void setup_hil(CLI::App& app) {
                   "Faults kind:device:args (device 0 = both): dropout:D:T0:T1, jump:D:T0:T1:DX_M, reorder:D:P, "
                   "repeat:D:P, nan:D:P, invalid:D:P, quaternion:D:P:NORM");
   sub->add_option("--dataset", options->dataset, "Dataset of the scenario (default 1)");
+  sub->add_option("--merge-max-wait", options->merge_max_wait_s,
+                  "The node's merge_max_wait_s in s when IMU topics are played (default 0.2; the node's own default is 0.02)");
   sub->add_option("--filter", options->filter,
                   "The node's filter (default eskf); imu-eskf also plays the scenario's IMU streams as sensor_msgs/Imu");
   sub->add_flag("--no-outage", *no_outage, "Do not make the controllers disappear mid-run");

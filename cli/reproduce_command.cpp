@@ -37,7 +37,7 @@ void setup_reproduce(CLI::App& app) {
   sub->add_flag("--no-figures", args->no_figures, "Do not draw the PNG figures");
   sub->add_flag("--quiet", args->quiet, "No progress lines, no tables on stdout");
   add_set_option(sub, args->overrides);
-  sub->add_option("--jobs", args->options.jobs, "Experiments run in parallel on this many threads (default: the cores; the same bytes for any)")
+  sub->add_option("--jobs", args->options.jobs, "Experiments, and the datasets and cases inside each, run in parallel on this many threads each (default: the cores; the same bytes for any)")
       ->check(CLI::PositiveNumber);
   sub->callback([args] {
     args->options.overrides = sim::parse_overrides(args->overrides);

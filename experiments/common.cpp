@@ -26,11 +26,18 @@ sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::stri
   return scenario;
 }
 
+std::string scenario_options_key(const ReproduceOptions& options) {
+  std::string key = fmt::format("{}|{}|{}|{}", options.scenario_dir.string(), options.seed ? std::to_string(*options.seed) : "-",
+                                options.max_duration_s, options.max_datasets);
+  for (const sim::Override& o : options.overrides) key += "|" + o.key + "=" + o.value;
+  return key;
+}
+
 std::shared_ptr<const sim::SimulatedDataset> default_dataset(const ReproduceOptions& options,
                                                             const std::string& file_name, int index) {
   const auto make = [&] { return sim::simulate(load_scenario_for(options, file_name), index); };
   if (!options.cache) return std::make_shared<const sim::SimulatedDataset>(make());
-  return options.cache->datasets.get(fmt::format("{}|{}", file_name, index), make);
+  return options.cache->datasets.get(fmt::format("{}|{}|{}", scenario_options_key(options), file_name, index), make);
 }
 
 void progress(const ReproduceOptions& options, const std::string& id, const std::string& message) {

@@ -20,6 +20,11 @@ namespace camstick::experiments {
 /// max_duration_s (shortens every dataset) and max_datasets.
 sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::string& file_name);
 
+/// The options that change what load_scenario_for loads (scenario directory, seed,
+/// max_duration_s, max_datasets, --set overrides) as text: part of every cache key, so an
+/// experiment that runs with modified options never gets another's dataset.
+std::string scenario_options_key(const ReproduceOptions& options);
+
 /// Dataset `index` of the default scenario `file_name` as load_scenario_for loads it,
 /// with its IMU streams: simulated once per reproduce run and shared by every experiment
 /// that reads it unmodified (options.cache), or simulated here when there is no cache.

@@ -105,7 +105,7 @@ std::shared_ptr<const HandEyeTable> paper_handeye_table(const ReproduceOptions& 
     return run_handeye_table(d->measured, truth, fit_options_to_samples(configured, usable));
   };
   if (!options.cache) return std::make_shared<const HandEyeTable>(make());
-  return options.cache->handeye_tables.get(std::to_string(index), make);
+  return options.cache->handeye_tables.get(fmt::format("{}|{}", scenario_options_key(options), index), make);
 }
 
 }  // namespace camstick::experiments

@@ -57,9 +57,10 @@ class OnceMap {
 /// The shared work of one reproduce run (see the file comment).
 class RunCache {
  public:
-  /// Simulated datasets by "scenario file|index", with their IMU streams.
+  /// Simulated datasets by "options|scenario file|index" (scenario_options_key), with
+  /// their IMU streams.
   OnceMap<sim::SimulatedDataset> datasets;
-  /// E2's hand-eye tables of paper_handeye.yaml by dataset index.
+  /// E2's hand-eye tables of paper_handeye.yaml by "options|dataset index".
   OnceMap<HandEyeTable> handeye_tables;
 };
 

@@ -195,7 +195,10 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   std::vector<std::shared_ptr<const sim::SimulatedDataset>> fitted_datasets(static_cast<size_t>(fitted.dataset_count));
   parallel_for(fitted_datasets.size(), options.jobs, [&](size_t k) {
     progress(options, "E9", fmt::format("simulate {} dataset {}/{}", fitted.name, k + 1, fitted.dataset_count));
-    fitted_datasets[k] = default_dataset(options, "vive_real_square.yaml", static_cast<int>(k) + 1);
+    // Only E9 reads these: simulated here, not kept in the run's cache. A scenario of its
+    // own per task (yaml-cpp nodes are not safe to read from two threads).
+    fitted_datasets[k] = std::make_shared<const sim::SimulatedDataset>(
+        sim::simulate(load_scenario_for(options, "vive_real_square.yaml"), static_cast<int>(k) + 1));
   });
   parallel_for(errors.size(), options.jobs, [&](size_t task) {
     const sim::SimulatedDataset& d = *fitted_datasets[task / n_filters];

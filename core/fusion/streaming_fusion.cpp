@@ -29,14 +29,13 @@ bool StreamingFusion::push(const ImuSample& sample) {
   }
   const Pose T_C_I = sample.device == 0 ? Pose::Identity() : model_.T_H_C(sample.device).inverse();
   filter_->predict(sample.t_s);
-  if (!filter_->update_imu(sample, T_C_I)) {
-    ++imu_not_used_;
-    return false;
-  }
-  // An IMU sample moves the state too: a past query between it and the next pose sample
-  // must see it, as offline (where the query is answered before the next sample).
+  const bool used = filter_->update_imu(sample, T_C_I);
+  if (!used) ++imu_not_used_;
+  // The state moved (the prediction to the sample's time, and its update when used): a
+  // past query between it and the next pose sample must see it, as offline (where the
+  // query is answered before the next sample).
   remember();
-  return true;
+  return used;
 }
 
 void StreamingFusion::remember() {

@@ -5,7 +5,7 @@
 /// - at or after the newest sample: the filter's prediction to that time;
 /// - before it (an image that arrives late): the prediction from the newest state at or
 ///   before that time, kept in a history of options.history_size states (one per accepted
-///   pose sample or used IMU sample);
+///   pose sample or IMU sample);
 /// - flagged invalid (status says why) before the first sample, further than
 ///   options.timeout_s from the last accepted measurement (the pose is then the bare
 ///   prediction: never use it), older than the history, or with a covariance that is not

@@ -241,6 +241,9 @@ HilReport run_hil(const HilOptions& options) {
     if (options.progress) options.progress(line);
   };
   if (!(options.duration_s > 1.0)) throw InputError(fmt::format("--duration {} (expected more than 1 s)", options.duration_s));
+  if (!(options.merge_max_wait_s >= 1e-4 && options.merge_max_wait_s <= 10.0)) {
+    throw InputError(fmt::format("--merge-max-wait {} (expected in [0.0001, 10] s)", options.merge_max_wait_s));
+  }
   if (!(options.rate_factor > 0.0 && options.rate_factor <= 20.0)) {
     throw InputError(fmt::format("--rate-factor {} (expected in (0, 20])", options.rate_factor));
   }
@@ -314,9 +317,8 @@ HilReport run_hil(const HilOptions& options) {
     config << YAML::Key << "imu_topics" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int d = 1; d <= 2; ++d) config << (imu_devices.count(d) ? fmt::format("/controller_{}/imu", d) : std::string());
     config << YAML::EndSeq;
-    // The equality check needs fuse's order: on a loaded machine one connection can lag
-    // another by tens of ms, longer than the node's default wait.
-    config << YAML::Key << "merge_max_wait_s" << YAML::Value << 0.2;
+    config << YAML::Key << "merge_max_wait_s" << YAML::Value << options.merge_max_wait_s;
+    report.merge_max_wait_s = options.merge_max_wait_s;
   }
   if (scenario.fusion && scenario.fusion.IsMap()) config << YAML::Key << "fusion" << YAML::Value << scenario.fusion;
   config << YAML::EndMap;
@@ -402,11 +404,20 @@ HilReport run_hil(const HilOptions& options) {
   events.reserve(stream.size() + images.size() + imu.size());
   size_t next_image = 0, next_imu = 0;
   for (size_t k = 0; k < stream.size(); ++k) {
-    for (; next_imu < imu.size() && imu[next_imu].t_s <= stream[k].t_s; ++next_imu) {
-      events.push_back({imu[next_imu].t_s, Kind::kImu, next_imu});
-    }
-    for (; next_image < images.size() && images[next_image].t_s < stream[k].t_s; ++next_image) {
-      events.push_back({images[next_image].t_s, Kind::kImage, next_image});
+    // Between two samples, the images and IMU samples in time order (an IMU sample before
+    // an image of its stamp, as offline answers the image after it).
+    for (;;) {
+      const bool imu_due = next_imu < imu.size() && imu[next_imu].t_s <= stream[k].t_s;
+      const bool image_due = next_image < images.size() && images[next_image].t_s < stream[k].t_s;
+      if (imu_due && (!image_due || imu[next_imu].t_s <= images[next_image].t_s)) {
+        events.push_back({imu[next_imu].t_s, Kind::kImu, next_imu});
+        ++next_imu;
+      } else if (image_due) {
+        events.push_back({images[next_image].t_s, Kind::kImage, next_image});
+        ++next_image;
+      } else {
+        break;
+      }
     }
     events.push_back({stream[k].t_s, Kind::kSample, k});
   }
@@ -424,6 +435,7 @@ HilReport run_hil(const HilOptions& options) {
   const double play_start = static_cast<double>(origin_s);
   std::vector<double> player_late_s;
   player_late_s.reserve(stream.size());
+  double newest_played_t = -std::numeric_limits<double>::infinity();
   for (const Event& e : events) {
     const double t = std::isfinite(e.t_s) ? e.t_s : 0.0;
     sleep_until_wall(play_start + t / options.rate_factor);
@@ -449,7 +461,10 @@ HilReport run_hil(const HilOptions& options) {
       tf.transforms[0].transform.translation.x = std::numeric_limits<double>::quiet_NaN();
     }
     publish_wall[e.index] = wall_now();  // the latency includes the publish call itself
-    player_late_s.push_back(publish_wall[e.index] - (play_start + t / options.rate_factor));
+    // The wake-up: the publish after the sample's scheduled time (a reordered sample is
+    // late by design and does not count).
+    if (!(t < newest_played_t)) player_late_s.push_back(publish_wall[e.index] - (play_start + t / options.rate_factor));
+    newest_played_t = std::max(newest_played_t, t);
     tf_pub.publish(tf);
     ++report.played[s.device - 1];
     samples_at_stamp[to_ns(tf.transforms[0].header.stamp)].push_back(e.index);
@@ -484,6 +499,7 @@ HilReport run_hil(const HilOptions& options) {
   report.node_imu_received = summary["imu"]["received"].as<long>();
   report.node_imu_not_used = summary["imu"]["not_used"].as<long>();
   report.node_merge_timed_out = summary["merge_timed_out"].as<long>();
+  report.node_merge_misordered = summary["merge_misordered"].as<long>();
 
   // The offline fusion on exactly the played samples (stamps through the ns, as the node reads them).
   std::vector<PoseSample> played = stream;
@@ -703,7 +719,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| samples played (controller 1 / 2) | {} / {} |\n"
       "| samples the node received | {} / {} |\n"
       "| IMU samples played / received / not used by the filter | {} / {} / {} |\n"
-      "| samples the connection merge released after its wait (order may differ from fuse's) | {} |\n"
+      "| samples the node's connection merge (wait {} s) released after its wait / out of fuse's order | {} / {} |\n"
       "| dropped | {} |\n"
       "| node rejections | {} |\n"
       "| fused poses published / received / reordered | {} / {} / {} |\n"
@@ -719,7 +735,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| of it, the node's own part: callback -> fused publish, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
       verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text.empty() ? "none" : faults_text,
       filter, played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
-      node_merge_timed_out, dropped, rejected.empty() ? "none" : rejected,
+      merge_max_wait_s, node_merge_timed_out, node_merge_misordered, dropped, rejected.empty() ? "none" : rejected,
       fused_published, fused_recorded, fused_reordered, images_played, images_answered, images_valid, offline_call,
       equality_compared, equality_max_translation_m, equality_max_rotation_rad, equality_mismatched_validity,
       equality_images_mismatched_validity, equality_images_compared, equality_images_max_translation_m,
@@ -758,7 +774,9 @@ std::string HilReport::json(const std::string& command, const std::string& commi
   j["filter"] = filter;
   j["played"] = {played[0], played[1]};
   j["imu"] = {{"played", imu_played}, {"received", node_imu_received}, {"not_used", node_imu_not_used}};
+  j["merge_max_wait_s"] = merge_max_wait_s;
   j["merge_timed_out"] = node_merge_timed_out;
+  j["merge_misordered"] = node_merge_misordered;
   j["node_received"] = {node_received[0], node_received[1]};
   j["dropped"] = dropped;
   j["node_rejected"] = node_rejected;

@@ -31,6 +31,10 @@ struct HilOptions {
   /// The node's filter (any registered one). An IMU-aided one (imu-eskf) also gets the
   /// scenario's IMU streams, played as sensor_msgs/Imu on /controller_<d>/imu.
   std::string filter = "eskf";
+  /// The node's merge_max_wait_s (s) when IMU topics are played. Longer than the node's
+  /// default 0.02 s: on a loaded machine one connection can lag another by tens of ms, and
+  /// the check is equality with fuse (a wait that ran out is counted in the report).
+  double merge_max_wait_s = 0.2;
   std::string master_uri;        ///< use this master; empty: start a roscore of our own
   std::string node_binary;       ///< the camstick program (empty: this process's executable)
   std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
@@ -49,9 +53,11 @@ struct HilReport {
   std::vector<std::string> faults;
   std::map<std::string, long> injected;   ///< fault kind -> samples changed
   std::string filter;
+  double merge_max_wait_s = 0;            ///< the node's, when IMU topics were played (else 0)
   long played[2] = {0, 0};                ///< samples published per controller
   long imu_played = 0, node_imu_received = 0, node_imu_not_used = 0;
-  long node_merge_timed_out = 0;          ///< samples the node's connection merge released late
+  long node_merge_timed_out = 0;          ///< samples the node's connection merge released after its wait
+  long node_merge_misordered = 0;         ///< ... and after a sample fuse reads after them
   long node_received[2] = {0, 0};         ///< what the node counted
   long dropped = 0;                       ///< played - received, both controllers
   long node_out_of_order = 0;             ///< the node's out_of_order rejections
@@ -72,7 +78,9 @@ struct HilReport {
   /// Of node_latency, the node's own part: the message's callback -> fused publish.
   LatencySummary node_in_node;
   /// The player's part: its publish of a sample after the sample's scheduled wall time
-  /// (the wake-up of a thread on this machine; a driver stamping at acquisition has it too).
+  /// (the wake-up of a thread on this machine; a driver stamping at acquisition has it too),
+  /// reordered samples left out. Percentiles of parts do not add up: what remains of the
+  /// stamp -> publish latency beside these two (the transport) is not measured on its own.
   LatencySummary player_late;
   // Outage behaviour (when options.outage).
   long one_controller_window_published = 0, one_controller_window_expected = 0;

@@ -1,6 +1,7 @@
 #pragma once
-/// The transport-free heart of the live node: controller samples and image stamps in
-/// arrival order through StreamingFusion, strictly causally, with the answers that
+/// The transport-free heart of the live node: controller samples, IMU samples and image
+/// stamps in the order the node hands them over (the connection merge's,
+/// stamp_order_merge.h; images as they arrive) through StreamingFusion, strictly causally, with the answers that
 /// `camstick fuse` gives on the same samples in the same order:
 /// - after every sample whose stamp is not older than the newest one seen, the camera
 ///   estimate at that stamp (the node publishes it when valid; at a stamp shared by both

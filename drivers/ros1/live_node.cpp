@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -26,6 +27,7 @@
 #include <variant>
 
 #include "core/errors.h"
+#include "core/fusion/filter_registry.h"
 #include "core/system/interrupt.h"
 #include "core/io/calibration_file.h"
 #include "drivers/ros1/conversions.h"
@@ -40,9 +42,18 @@ namespace {
 /// The node's input connections, as stamp_order_merge.h numbers them: the pose input
 /// (one /tf connection, or one topic per controller), then each IMU topic.
 int pose_streams(const NodeConfig& config) { return config.input == NodeConfig::Input::kTf ? 1 : 2; }
+/// IMU topics go through the merge only for a filter that uses them (the others only count
+/// them, and must not hold poses back for them).
 int imu_streams(const NodeConfig& config) {
+  if (!fusion::make_filter(config.filter, config.fusion)->uses_imu()) return 0;
   return static_cast<int>(std::count_if(config.imu_topics.begin(), config.imu_topics.end(),
                                         [](const std::string& topic) { return !topic.empty(); }));
+}
+
+/// The merge's and the in-node latency's clock: steady (a wall-clock step must not hold
+/// or release samples).
+double steady_now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
@@ -105,7 +116,7 @@ class LiveNode {
   /// merge, and whatever it releases into the fusion.
   void receive(int stream, const StampOrderMerge::Item& item);
   void process(const std::vector<StampOrderMerge::Released>& items);
-  void on_sample(const PoseSample& sample, double arrival_wall_s);
+  void on_sample(const PoseSample& sample, double arrival_steady_s);
   void on_camera(const ros::Time& stamp);
   void ensure_origin(const ros::Time& stamp);
   void check_inputs(double now_wall_s);
@@ -158,12 +169,16 @@ void LiveNode::on_tf(const tf2_msgs::TFMessage::ConstPtr& msg) {
 }
 
 void LiveNode::receive(int stream, const StampOrderMerge::Item& item) {
-  const double now = ros::WallTime::now().toSec();
   if (const auto* sample = std::get_if<PoseSample>(&item)) {
     // Input diagnostics count arrivals, whatever the merge holds.
-    last_sample_wall_s_[sample->device - 1] = now;
+    last_sample_wall_s_[sample->device - 1] = ros::WallTime::now().toSec();
     ++window_received_[sample->device - 1];
   }
+  if (stream < 0) {  // an IMU topic the filter does not use: counted, not merged
+    fusion_.on_imu(std::get<ImuSample>(item));
+    return;
+  }
+  const double now = steady_now_s();
   merge_.push(stream, item, now);
   process(merge_.release(now));
 }
@@ -175,7 +190,7 @@ void LiveNode::process(const std::vector<StampOrderMerge::Released>& items) {
   }
 }
 
-void LiveNode::on_sample(const PoseSample& sample, double arrival_wall_s) {
+void LiveNode::on_sample(const PoseSample& sample, double arrival_steady_s) {
   const std::optional<fusion::CameraEstimate> estimate = fusion_.on_sample(sample);
   if (!estimate || !estimate->valid) return;
   pose_pub_.publish(pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_,
@@ -194,11 +209,10 @@ void LiveNode::on_sample(const PoseSample& sample, double arrival_wall_s) {
   // End-to-end latency: the driver stamps its messages with the wall clock at acquisition.
   // Of it, the node's own part: from the message's arrival in the node (its callback) to
   // the publish, the merge's hold included.
-  const double now = ros::WallTime::now().toSec();
-  const double latency_s = now - stamp.toSec();
+  const double latency_s = ros::WallTime::now().toSec() - stamp.toSec();
   latency_window_s_.push_back(latency_s);
   latency_run_.add(latency_s);
-  in_node_run_.add(now - arrival_wall_s);
+  in_node_run_.add(steady_now_s() - arrival_steady_s);
 }
 
 void LiveNode::on_camera(const ros::Time& stamp) {
@@ -285,6 +299,7 @@ void LiveNode::publish_diagnostics(bool stale) {
   add("imu_not_used", std::to_string(fusion_.imu_not_used()));
   add("merge_held", std::to_string(merge_.held()));
   add("merge_timed_out", std::to_string(merge_.timed_out()));
+  add("merge_misordered", std::to_string(merge_.misordered()));
   add("images_refused_not_increasing", std::to_string(fusion_.images_refused()));
   add("images_answered", std::to_string(fusion_.images_answered()));
   add("images_valid", std::to_string(fusion_.images_valid()));
@@ -314,8 +329,8 @@ std::string LiveNode::summary_yaml() const {
       "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
       "images: {{received: {}, refused_not_increasing: {}, answered: {}, valid: {}}}\n"
       "imu: {{received: {}, not_used: {}}}\n"
-      "# samples released by the connection merge after merge_max_wait_s (order may differ from fuse's)\n"
-      "merge_timed_out: {}\n"
+      "# samples the connection merge released after merge_max_wait_s, and after one fuse reads after them\n"
+      "merge_timed_out: {}\nmerge_misordered: {}\n"
       "latency_max_ms: {:.3f}\n"
       "# stamp -> publish over the whole run (10 us bins)\n"
       "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n"
@@ -326,7 +341,7 @@ std::string LiveNode::summary_yaml() const {
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
       fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
       fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),
-      fusion_.imu_not_used(), merge_.timed_out(), 1e3 * latency_max_total_s_,
+      fusion_.imu_not_used(), merge_.timed_out(), merge_.misordered(), 1e3 * latency_max_total_s_,
       latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s(),
       in_node_run_.count(), 1e3 * in_node_run_.quantile(0.5), 1e3 * in_node_run_.quantile(0.99), 1e3 * in_node_run_.max_s());
 }
@@ -367,11 +382,12 @@ void LiveNode::start_io() {
       }
       break;
   }
+  const bool merge_imu = imu_streams(config_) > 0;
   for (int k = 0, stream = pose_streams(config_); k < 2; ++k) {
     if (config_.imu_topics[k].empty()) continue;
     subscribers_.push_back(nh_.subscribe<sensor_msgs::Imu>(
         config_.imu_topics[k], q,
-        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k, stream](const auto& m) {
+        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k, stream = merge_imu ? stream : -1](const auto& m) {
           ensure_origin(m->header.stamp);
           receive(stream, imu_from_msg(*m, k + 1, *origin_ns_));
         }),
@@ -426,7 +442,7 @@ int LiveNode::run() {
   while (ros::ok() && !master_lost && !system::stop_requested()) {
     queue->callAvailable(ros::WallDuration(0.002));
     const double now = ros::WallTime::now().toSec();
-    process(merge_.release(now));  // what waited for a connection that stayed silent
+    process(merge_.release(steady_now_s()));  // what waited for a connection that stayed silent
     check_inputs(now);
     // The pose goes stale when the newest sample is older than the timeout: say so at once.
     // (Wall time since the newest sample arrived: stamps need not be on this clock.)

@@ -42,13 +42,11 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   }
   c.calibration = map.string_or("calibration", c.calibration);
   c.filter = map.string_or("filter", c.filter);
+  bool history_given = false;
   if (map.has("fusion")) {
     const YAML::Node fusion_node = map.raw("fusion");
     c.fusion = fusion::read_fusion_options(fusion_node, source);
-    // Late images are answered from past states; keep 2 s of them unless told otherwise.
-    if (!fusion_node["history_size"]) c.fusion.history_size = 500;
-  } else {
-    c.fusion.history_size = 500;
+    history_given = static_cast<bool>(fusion_node["history_size"]);
   }
   c.time_offset_s = map.number_or("time_offset_s", c.time_offset_s, -1.0, 1.0);
   if (map.has("time_origin_s")) {
@@ -70,6 +68,15 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.merge_max_wait_s = map.number_or("merge_max_wait_s", c.merge_max_wait_s, 1e-4, 10.0);
   c.queue_size = static_cast<int>(map.integer_or("queue_size", c.queue_size, 1, 1000000));
   map.finish();
+  if (!history_given) {
+    // Late images are answered from past states: keep about 2 s of them unless told
+    // otherwise. A state is kept per pose stamp (250 Hz; both controllers' samples of a
+    // stamp share one) and per IMU sample (up to 1000 Hz per topic, the consumer parts
+    // camstick simulates).
+    long imu_topics = 0;
+    for (const std::string& topic : c.imu_topics) imu_topics += topic.empty() ? 0 : 1;
+    c.fusion.history_size = 2 * (250 + 1000 * imu_topics);
+  }
   fusion::make_filter(c.filter, c.fusion);  // InputError naming the known filters
   return c;
 }

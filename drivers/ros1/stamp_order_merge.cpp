@@ -22,6 +22,7 @@ StampOrderMerge::StampOrderMerge(int pose_streams, int imu_streams, double max_w
   const size_t n = static_cast<size_t>(pose_streams + imu_streams);
   queues_.resize(n);
   newest_t_s_.assign(n, kNever);
+  greatest_released_in_stream_.resize(n);
   last_arrival_wall_s_.assign(n, kNever);
 }
 
@@ -78,6 +79,16 @@ bool StampOrderMerge::others_have_passed(int stream, const Key& key, double now_
   return true;
 }
 
+void StampOrderMerge::count_release(int stream, const Key& key) {
+  std::optional<Key>& own = greatest_released_in_stream_[static_cast<size_t>(stream)];
+  // Behind something already released, other than its own stream's predecessor (a
+  // reordered message, which fuse reads in arrival order too).
+  const bool reordered_in_stream = own && key < *own;
+  if (greatest_released_ && key < *greatest_released_ && !reordered_in_stream) ++misordered_;
+  if (!own || *own < key) own = key;
+  if (!greatest_released_ || *greatest_released_ < key) greatest_released_ = key;
+}
+
 std::vector<StampOrderMerge::Released> StampOrderMerge::release(double now_wall_s) {
   std::vector<Released> out;
   for (int s = next_stream(); s >= 0; s = next_stream()) {
@@ -87,6 +98,7 @@ std::vector<StampOrderMerge::Released> StampOrderMerge::release(double now_wall_
       if (now_wall_s - head.arrival_wall_s < max_wait_s_) break;
       ++timed_out_;
     }
+    count_release(s, key_of(head.item));
     out.push_back(head);
     queue.pop_front();
   }
@@ -97,6 +109,7 @@ std::vector<StampOrderMerge::Released> StampOrderMerge::release_all() {
   std::vector<Released> out;
   for (int s = next_stream(); s >= 0; s = next_stream()) {
     std::deque<Released>& queue = queues_[static_cast<size_t>(s)];
+    count_release(s, key_of(queue.front().item));
     out.push_back(queue.front());
     queue.pop_front();
   }

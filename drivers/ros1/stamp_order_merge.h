@@ -11,14 +11,18 @@
 /// still deliver something that goes before it: every other live stream has delivered
 /// up to its stamp (stamps rise within an IMU stream and, outside faults, within a pose
 /// stream). A stream that has been silent for max_wait_s (an occluded controller, an IMU
-/// that stopped) holds nothing back, and no item waits longer than max_wait_s: such a
-/// release is counted (timed_out()), since from then on the order may differ from
-/// fuse's. A pose with a stamp older than its stream's newest (a reordered message) or
-/// a NaN stamp goes out at once, as fuse reads it in arrival order. With one stream the
-/// merge passes everything through at once. Times: stamps in s (the node's origin),
-/// arrival times in wall-clock s.
+/// that stopped) holds nothing back, and the head of the order waits at most max_wait_s
+/// (the items behind it wait for it): such a release is counted (timed_out()). Whatever
+/// the cause, an item released after one that fuse reads after it is counted too
+/// (misordered(): e.g. the first sample of a connection that was silent, stamped before
+/// what the others delivered meanwhile); from then on the answers may differ from fuse's.
+/// A pose with a stamp older than its stream's previous one (a reordered message) goes
+/// out right behind it, as fuse reads it in arrival order. With one stream the merge
+/// passes everything through at once. Times: stamps in s (the node's origin), arrival
+/// times in s of a steady clock.
 #include <cstddef>
 #include <deque>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -50,6 +54,7 @@ class StampOrderMerge {
 
   int streams() const { return static_cast<int>(queues_.size()); }
   long timed_out() const { return timed_out_; }  ///< items released because they waited max_wait_s
+  long misordered() const { return misordered_; }  ///< items released after one fuse reads after them
   std::size_t held() const;                      ///< items waiting now
 
  private:
@@ -70,8 +75,12 @@ class StampOrderMerge {
   std::vector<std::deque<Released>> queues_;
   std::vector<double> newest_t_s_;        ///< per stream: newest stamp delivered (-inf before)
   std::vector<double> last_arrival_wall_s_;  ///< per stream (the first push's time before its first item)
+  /// Bookkeeping of misordered(): the greatest key released, and per stream its own.
+  void count_release(int stream, const Key& key);
+  std::optional<Key> greatest_released_;
+  std::vector<std::optional<Key>> greatest_released_in_stream_;
   bool started_ = false;
-  long timed_out_ = 0;
+  long timed_out_ = 0, misordered_ = 0;
 };
 
 }  // namespace camstick::drivers

@@ -91,6 +91,7 @@ TEST(StampOrderMerge, AnyInterleavingOfTheConnectionsGivesFusesOrder) {
     }
     for (const auto& r : merge.release_all()) released.push_back(tag(r));
     EXPECT_EQ(merge.timed_out(), 0) << "seed " << seed;
+    EXPECT_EQ(merge.misordered(), 0) << "seed " << seed;
     ASSERT_EQ(released.size(), expected.size());
     EXPECT_TRUE(released == expected) << "seed " << seed;
   }
@@ -181,6 +182,12 @@ TEST(StampOrderMerge, ASilentStreamHoldsNothingBackOnceMaxWaitHasPassed) {
   merge.push(0, pose(0.008), 0.021);
   EXPECT_EQ(merge.release(0.021).size(), 1u);
   EXPECT_EQ(merge.timed_out(), 0);
+  EXPECT_EQ(merge.misordered(), 0);
+  // The IMU comes back with a sample stamped before the poses released meanwhile: fuse
+  // reads it before them, the merge could not, and says so.
+  merge.push(1, imu_at(0.006), 0.022);
+  EXPECT_EQ(merge.release(0.022).size(), 1u);
+  EXPECT_EQ(merge.misordered(), 1);
 }
 
 TEST(StampOrderMerge, AnItemThatWaitedMaxWaitGoesOutAndIsCounted) {
@@ -217,6 +224,7 @@ TEST(StampOrderMerge, AReorderedPoseGoesOutWhereFuseReadsIt) {
   take(0.0081);
   const std::vector<Tag> expected = {{0, 1, 0.004}, {1, 1, 0.004}, {1, 1, 0.002}, {0, 1, 0.005}, {0, 1, 0.008}, {1, 1, 0.008}};
   EXPECT_EQ(out, expected);
+  EXPECT_EQ(merge.misordered(), 0);  // the late pose is where fuse reads it
   const std::vector<Tag> offline = offline_order({pose(0.004), pose(0.002), pose(0.008)},
                                                  {imu_at(0.004), imu_at(0.005), imu_at(0.008)});
   EXPECT_EQ(offline, expected);
