@@ -49,8 +49,10 @@ void StampOrderMerge::push(int stream, const Item& item, double arrival_wall_s) 
   }
   const size_t s = static_cast<size_t>(stream);
   queues_[s].push_back({item, arrival_wall_s});
+  // The stream's last stamp, not its greatest: one bogus future stamp must not make the
+  // stream hold nothing back from then on (after a reordered message this is conservative).
   const double t = key_of(item).t_s;
-  if (t > newest_t_s_[s]) newest_t_s_[s] = t;
+  if (std::isfinite(t)) newest_t_s_[s] = t;
   last_arrival_wall_s_[s] = arrival_wall_s;
 }
 
