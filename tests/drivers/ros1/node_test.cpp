@@ -97,6 +97,9 @@ TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
   options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
   options.duration_s = 6.0;
   options.filter = "imu-eskf";
+  // Under ctest -j2 a starved node once held samples past the HIL's 0.2 s (6 of 18000
+  // timed out, none out of order): a wait the loaded CI machine does not reach.
+  options.merge_max_wait_s = 1.0;
   options.master_uri = shared_master_uri();
   options.node_binary = CAMSTICK_BINARY;
   options.out_dir = tmp.path();
@@ -105,6 +108,7 @@ TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
   EXPECT_EQ(r.imu_played, 2 * 6001);  // two controllers, 1000 Hz, 6 s
   EXPECT_EQ(r.node_imu_received, r.imu_played);
   EXPECT_EQ(r.node_merge_timed_out, 0);
+  EXPECT_EQ(r.node_merge_misordered, 0);
   EXPECT_GT(r.equality_compared, 2 * 1000);
   EXPECT_EQ(r.equality_mismatched_validity, 0);
   EXPECT_LE(r.equality_max_translation_m, 1e-9);
