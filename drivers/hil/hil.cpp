@@ -719,7 +719,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| samples played (controller 1 / 2) | {} / {} |\n"
       "| samples the node received | {} / {} |\n"
       "| IMU samples played / received / not used by the filter | {} / {} / {} |\n"
-      "| samples the node's connection merge (wait {} s) released after its wait / out of fuse's order | {} / {} |\n"
+      "| samples the node's connection merge ({}) released after its wait / out of fuse's order | {} / {} |\n"
       "| dropped | {} |\n"
       "| node rejections | {} |\n"
       "| fused poses published / received / reordered | {} / {} / {} |\n"
@@ -735,7 +735,8 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| of it, the node's own part: callback -> fused publish, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
       verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text.empty() ? "none" : faults_text,
       filter, played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
-      merge_max_wait_s, node_merge_timed_out, node_merge_misordered, dropped, rejected.empty() ? "none" : rejected,
+      merge_max_wait_s > 0 ? fmt::format("wait {} s", merge_max_wait_s) : std::string("one connection: nothing held"),
+      node_merge_timed_out, node_merge_misordered, dropped, rejected.empty() ? "none" : rejected,
       fused_published, fused_recorded, fused_reordered, images_played, images_answered, images_valid, offline_call,
       equality_compared, equality_max_translation_m, equality_max_rotation_rad, equality_mismatched_validity,
       equality_images_mismatched_validity, equality_images_compared, equality_images_max_translation_m,
