@@ -49,16 +49,21 @@ pid_t start_node(const std::filesystem::path& dir, const std::string& config_tex
                        dir / "stderr");
 }
 
-TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
-  TempDir tmp;
+/// The HIL loop on 6 s of paper_square on the tests' master, into `out_dir`.
+HilOptions six_seconds_of_paper_square(const std::filesystem::path& out_dir) {
   HilOptions options;
   options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
   options.duration_s = 6.0;
   options.master_uri = shared_master_uri();
   options.node_binary = CAMSTICK_BINARY;
-  options.out_dir = tmp.path();
+  options.out_dir = out_dir;
   options.plot = false;
-  const HilReport r = run_hil(options);
+  return options;
+}
+
+TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
+  TempDir tmp;
+  const HilReport r = run_hil(six_seconds_of_paper_square(tmp.path()));
   // Same samples, same order, same core: the differences are rounding of the message
   // doubles (quaternion <-> matrix, ~1e-16), far below the 1e-9.
   EXPECT_GT(r.equality_compared, 2 * 1000);  // live messages and camera.tum, ~1350 stamps each
@@ -93,17 +98,11 @@ TEST(RosNode, EqualsOfflineFusionOnPaperSquare) {
 // equal `camstick fuse --filter imu-eskf` on the same samples.
 TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
   TempDir tmp;
-  HilOptions options;
-  options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
-  options.duration_s = 6.0;
+  HilOptions options = six_seconds_of_paper_square(tmp.path());
   options.filter = "imu-eskf";
   // Under ctest -j2 a starved node once held samples past the HIL's 0.2 s (6 of 18000
   // timed out, none out of order): a wait the loaded CI machine does not reach.
   options.merge_max_wait_s = 1.0;
-  options.master_uri = shared_master_uri();
-  options.node_binary = CAMSTICK_BINARY;
-  options.out_dir = tmp.path();
-  options.plot = false;
   const HilReport r = run_hil(options);
   EXPECT_EQ(r.imu_played, 2 * 6001);  // two controllers, 1000 Hz, 6 s
   EXPECT_EQ(r.node_imu_received, r.imu_played);
