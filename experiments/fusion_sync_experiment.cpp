@@ -133,15 +133,16 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     const std::shared_ptr<const sim::SimulatedDataset> dataset0 = default_dataset(options, "paper_square.yaml", index);
     const sim::SimulatedDataset& d0 = *dataset0;
     if (index == 1) result.lever_m = d0.T_H1_C.translation().norm();
-    const sim::Scenario own = load_scenario_for(options, "paper_square.yaml");
+    // The same scenario with the image stamps shifted (the motion and the stick do not
+    // depend on the offset).
     sim::Scenario shifted = load_scenario_for(options, "paper_square.yaml");
     shifted.rates.camera_time_offset_s = offset_s;
     const sim::SimulatedDataset d1 = sim::simulate(shifted, index, sim::ImuStreams::kSkip);
-    const auto motion = sim::make_motion(own, d0.seed);
+    const auto motion = sim::make_motion(shifted, d0.seed);
     const double stick_speed = sim::mean_speed(*motion, d0.duration_s);
-    const Displacement at10 = displacement(*motion, own, d0.truth_camera_at_images, 0.0, offset_s);
+    const Displacement at10 = displacement(*motion, shifted, d0.truth_camera_at_images, 0.0, offset_s);
     std::vector<double> few_ms;
-    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, own, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
+    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, shifted, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
     std::vector<double> stamps0, stamps1, corrected;
     for (const ImageStamp& im : d0.measured.images) stamps0.push_back(im.t_s);
     for (const ImageStamp& im : d1.measured.images) {

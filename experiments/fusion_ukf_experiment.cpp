@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <functional>
-#include <mutex>
 
 #include "core/units.h"
 #include "core/fusion/camera_measurement.h"
@@ -98,7 +97,6 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   std::vector<std::function<void()>> tasks;
   result.datasets.resize(static_cast<size_t>(scenario.dataset_count));
   std::vector<std::string> figures(result.datasets.size());
-  std::mutex unavailable_mutex;
   for (int index = 1; index <= scenario.dataset_count; ++index) tasks.push_back([&, index] {
     progress(options, "E4", fmt::format("dataset {}/{}", index, scenario.dataset_count));
     const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_square.yaml", index);
@@ -130,10 +128,7 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
       } catch (const std::exception& e) {
         // A registered filter this dataset cannot drive (e.g. one that needs IMU samples):
         // named in the report, not dropped silently.
-        if (index == 1) {
-          const std::lock_guard<std::mutex> lock(unavailable_mutex);
-          result.unavailable_filters[name] = e.what();
-        }
+        if (index == 1) result.unavailable_filters[name] = e.what();  // dataset 1's task alone writes it
         continue;
       }
       rows.push_back({key_of(name), name, evaluate_run(filter_run, d.truth_camera), true});

@@ -45,9 +45,7 @@ int pose_streams(const NodeConfig& config) { return config.input == NodeConfig::
 /// IMU topics go through the merge only for a filter that uses them (the others only count
 /// them, and must not hold poses back for them).
 int imu_streams(const NodeConfig& config) {
-  if (!fusion::make_filter(config.filter, config.fusion)->uses_imu()) return 0;
-  return static_cast<int>(std::count_if(config.imu_topics.begin(), config.imu_topics.end(),
-                                        [](const std::string& topic) { return !topic.empty(); }));
+  return fusion::make_filter(config.filter, config.fusion)->uses_imu() ? config.imu_topic_count() : 0;
 }
 
 /// The merge's and the in-node latency's clock: steady (a wall-clock step must not hold
@@ -382,7 +380,7 @@ void LiveNode::start_io() {
       }
       break;
   }
-  const bool merge_imu = imu_streams(config_) > 0;
+  const bool merge_imu = merge_.streams() > pose_streams(config_);
   for (int k = 0, stream = pose_streams(config_); k < 2; ++k) {
     if (config_.imu_topics[k].empty()) continue;
     subscribers_.push_back(nh_.subscribe<sensor_msgs::Imu>(

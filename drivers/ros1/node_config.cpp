@@ -1,5 +1,7 @@
 #include "drivers/ros1/node_config.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/errors.h"
@@ -73,12 +75,14 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
     // otherwise. A state is kept per pose stamp (250 Hz; both controllers' samples of a
     // stamp share one) and per IMU sample (up to 1000 Hz per topic, the consumer parts
     // camstick simulates).
-    long imu_topics = 0;
-    for (const std::string& topic : c.imu_topics) imu_topics += topic.empty() ? 0 : 1;
-    c.fusion.history_size = 2 * (250 + 1000 * imu_topics);
+    c.fusion.history_size = 2 * (250 + 1000 * c.imu_topic_count());
   }
   fusion::make_filter(c.filter, c.fusion);  // InputError naming the known filters
   return c;
+}
+
+int NodeConfig::imu_topic_count() const {
+  return static_cast<int>(std::count_if(imu_topics.begin(), imu_topics.end(), [](const std::string& t) { return !t.empty(); }));
 }
 
 NodeConfig NodeConfig::load(const std::string& file, const YAML::Node& overrides, const std::string& overrides_source) {

@@ -56,6 +56,9 @@ struct NodeConfig {
   double merge_max_wait_s = 0.02;
   int queue_size = 2000;  ///< subscriber and publisher queues (messages)
 
+  /// How many of imu_topics are set.
+  int imu_topic_count() const;
+
   /// The fields named by the mapping `node`; `source` names the file in messages.
   static NodeConfig from_yaml(const YAML::Node& node, const std::string& source);
   /// The fields of `file` (may be empty) overridden key by key by `overrides` (may be null).

@@ -13,6 +13,7 @@
 #include "sim/fault_injection.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
+#include "tests/drivers/ros1/live_fusion_support.h"
 
 namespace camstick::drivers {
 namespace {
@@ -44,13 +45,7 @@ TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
   dataset.controller_2.clear();
   for (const PoseSample& s : stream) (s.device == 1 ? dataset.controller_1 : dataset.controller_2).push_back({s.t_s, s.T_W_H});
 
-  NodeConfig config;
-  config.fusion = fusion::read_fusion_options(scenario.fusion, scenario.file);
-  config.fusion.history_size = 500;
-  CalibrationFile calibration;
-  calibration.T_H1_C = simulated.T_H1_C;
-  calibration.T_H2_C = simulated.T_H2_C;
-  const fusion::DatasetFusion offline = fusion::fuse_dataset(dataset, calibration, config.fusion, "eskf", false);
+  const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "eskf");
 
   LiveFusion live(config, calibration);
   std::map<double, fusion::CameraEstimate> last_at_stamp;
@@ -97,14 +92,7 @@ TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
   const sim::SimulatedDataset simulated = sim::simulate(scenario, 1);
   const Dataset& dataset = simulated.measured;
   ASSERT_FALSE(dataset.imu.empty()) << "paper_square.yaml simulates the controllers' IMUs";
-  NodeConfig config;
-  config.filter = "imu-eskf";
-  config.fusion = fusion::read_fusion_options(scenario.fusion, scenario.file);
-  config.fusion.history_size = 500;
-  CalibrationFile calibration;
-  calibration.T_H1_C = simulated.T_H1_C;
-  calibration.T_H2_C = simulated.T_H2_C;
-  const fusion::DatasetFusion offline = fusion::fuse_dataset(dataset, calibration, config.fusion, "imu-eskf", false);
+  const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "imu-eskf");
 
   LiveFusion live(config, calibration);
   const std::vector<PoseSample> stream = dataset.pose_stream();

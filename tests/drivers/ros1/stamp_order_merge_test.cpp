@@ -16,6 +16,7 @@
 #include "drivers/ros1/live_fusion.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
+#include "tests/drivers/ros1/live_fusion_support.h"
 
 namespace camstick::drivers {
 namespace {
@@ -101,16 +102,9 @@ TEST(StampOrderMerge, AnyInterleavingOfTheConnectionsGivesFusesOrder) {
 // interleaved at random give `fuse --filter imu-eskf`'s answers exactly.
 TEST(StampOrderMerge, LiveFusionBehindItGivesTheOfflineImuEskfAnswers) {
   const sim::SimulatedDataset d = short_square(4.0);
-  NodeConfig config;
-  config.filter = "imu-eskf";
-  config.fusion = fusion::read_fusion_options(sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) +
-                                                                 "/scenarios/paper_square.yaml").fusion,
-                                              "paper_square.yaml");
-  config.fusion.history_size = 500;  // images arriving after later samples are answered from the past
-  CalibrationFile calibration;
-  calibration.T_H1_C = d.T_H1_C;
-  calibration.T_H2_C = d.T_H2_C;
-  const fusion::DatasetFusion offline = fusion::fuse_dataset(d.measured, calibration, config.fusion, "imu-eskf", false);
+  // 500 past states: images arriving after later samples are answered from the past.
+  const auto [config, calibration, offline] = testing::live_fusion_case(
+      sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml"), d, d.measured, "imu-eskf");
 
   LiveFusion live(config, calibration);
   StampOrderMerge merge(1, 2, 0.05);
