@@ -149,10 +149,18 @@ void OutputSet::add_input(const fs::path& input) {
       if (it->is_regular_file() && extension != ".png" && extension != ".jpg") files.push_back(it->path());
     }
     std::sort(files.begin(), files.end());
-    for (const fs::path& file : files) inputs_.emplace_back(file.string(), sha256_file_hex(file));
+    for (const fs::path& file : files) add_input_file(file);
     return;
   }
-  inputs_.emplace_back(input.string(), sha256_file_hex(input));
+  add_input_file(input);
+}
+
+void OutputSet::add_input_file(const fs::path& file) {
+  // A file named twice (a scenario several experiments read) is listed, and hashed, once.
+  for (const auto& [path, hash] : inputs_) {
+    if (path == file.string()) return;
+  }
+  inputs_.emplace_back(file.string(), sha256_file_hex(file));
 }
 
 void OutputSet::note(const std::string& key, const std::string& value) { notes_[key] = value; }

@@ -44,7 +44,8 @@ class OutputSet {
   /// Writes one file of the set (std::runtime_error naming the file on a write error).
   void write(const std::string& relative, const std::string& content);
 
-  /// Names an input of the run in the manifest with its SHA-256; a directory names each
+  /// Names an input of the run in the manifest with its SHA-256 (once, however often it is
+  /// named); a directory names each
   /// file under it except images (.png, .jpg), and of a nested output set (fused/,
   /// vision/, images/ after a render) only its manifest.json, which pins its files.
   void add_input(const std::filesystem::path& input);
@@ -63,6 +64,7 @@ class OutputSet {
   std::string command_;
   Existing existing_;
   std::vector<std::pair<std::string, std::string>> inputs_;  // path, sha256
+  void add_input_file(const std::filesystem::path& file);
   std::map<std::string, std::string> notes_;
   std::function<bool(const std::string&)> keep_;
   bool committed_ = false;

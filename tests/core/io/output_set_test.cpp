@@ -31,6 +31,7 @@ TEST(OutputSet, CommitMakesTheSetWithAManifestOfHashes) {
   {
     OutputSet set(dir.path() / "out", "camstick test");
     set.add_input(dir.path() / "input.txt");
+    set.add_input(dir.path() / "input.txt");  // named twice, listed once
     set.note("filter", "eskf");
     set.write("a.txt", "A");
     set.write("sub/b.txt", "B");
@@ -42,6 +43,7 @@ TEST(OutputSet, CommitMakesTheSetWithAManifestOfHashes) {
   const auto manifest = nlohmann::json::parse(read_file(dir.path() / "out/manifest.json"));
   EXPECT_EQ(manifest["command"], "camstick test");
   EXPECT_EQ(manifest["commit"], git_commit());
+  ASSERT_EQ(manifest["inputs"].size(), 1u);
   EXPECT_EQ(manifest["inputs"][0]["sha256"], sha256_hex("input bytes"));
   EXPECT_EQ(manifest["notes"]["filter"], "eskf");
   ASSERT_EQ(manifest["outputs"].size(), 2u);
