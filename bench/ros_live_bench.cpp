@@ -1,11 +1,15 @@
 // Live performance of the ROS node (issue 8): the hardware-in-the-loop loop at 2 x 250 Hz
 // in real time for CAMSTICK_ROS_BENCH_DURATION_S (default 600 s) on a roscore of its own,
-// counting dropped messages and the latency from a controller message's publication to
-// the fused pose's arrival. One iteration; the figures (report.md, report.json,
-// latency.png) go to CAMSTICK_ROS_BENCH_OUT (default results/ros_live of the source tree),
-// each stating the command and commit. Run:
+// counting dropped messages and the latency from a controller message's stamp to the
+// fused pose's publication. The latency setting of docs/ros_node.md by default: player and
+// node pinned to CAMSTICK_ROS_BENCH_CPU (default 1; -1: no pinning), the player waking
+// CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS (default 2) before each message and waiting actively.
+// One iteration; the figures (report.md, report.json, latency.png) go to
+// CAMSTICK_ROS_BENCH_OUT (default results/ros_live of the source tree), each stating the
+// command and commit. Run:
 //   build/bench/camstick_bench --benchmark_filter=RosLive
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -20,13 +24,15 @@
 
 namespace {
 
-double duration_from_environment() {
-  const char* text = std::getenv("CAMSTICK_ROS_BENCH_DURATION_S");
-  return text ? std::atof(text) : 600.0;
+double number_from_environment(const char* name, double fallback) {
+  const char* text = std::getenv(name);
+  return text ? std::atof(text) : fallback;
 }
 
 void RosLive2x250Hz(benchmark::State& state) {
-  const double duration_s = duration_from_environment();
+  const double duration_s = number_from_environment("CAMSTICK_ROS_BENCH_DURATION_S", 600.0);
+  const int cpu = static_cast<int>(number_from_environment("CAMSTICK_ROS_BENCH_CPU", 1.0));
+  const double lead_ms = number_from_environment("CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS", 2.0);
   const char* out_text = std::getenv("CAMSTICK_ROS_BENCH_OUT");
   const std::filesystem::path results = out_text ? out_text : std::string(CAMSTICK_SOURCE_DIR) + "/results/ros_live";
   std::random_device random;
@@ -36,6 +42,8 @@ void RosLive2x250Hz(benchmark::State& state) {
   options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
   options.duration_s = duration_s;
   options.outage = false;  // steady state: both controllers throughout
+  options.cpu = cpu;
+  options.player_lead_s = 1e-3 * lead_ms;
   options.node_binary = CAMSTICK_BINARY;
   options.out_dir = work;
   options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
@@ -54,9 +62,12 @@ void RosLive2x250Hz(benchmark::State& state) {
   state.counters["in_node_p99_ms"] = report.node_in_node.p99_ms;
   state.counters["player_late_p99_ms"] = report.player_late.p99_ms;
   state.counters["equality_max_m"] = report.equality_max_translation_m;
-  const std::string command =
-      "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s)) +
-      " build/bench/camstick_bench --benchmark_filter=RosLive";
+  state.counters["node_latency_p99_ms"] = report.node_latency.p99_ms;
+  std::string command = "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s));
+  if (cpu != 1) command += " CAMSTICK_ROS_BENCH_CPU=" + std::to_string(cpu);
+  if (lead_ms != 2.0) command += fmt::format(" CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS={}", lead_ms);
+  if (out_text) command += std::string(" CAMSTICK_ROS_BENCH_OUT=") + out_text;
+  command += " build/bench/camstick_bench --benchmark_filter=RosLive";
   // report.md, report.json and latency.png appear together (core/io/output_set.h).
   camstick::io::OutputSet output(results, command, camstick::io::OutputSet::Existing::update);
   output.add_input(options.scenario);

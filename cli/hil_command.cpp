@@ -58,11 +58,18 @@ void setup_hil(CLI::App& app) {
                   "The node's merge_max_wait_s in s when IMU topics are played (default 0.2; the node's own default is 0.02)");
   sub->add_option("--filter", options->filter,
                   "The node's filter (default eskf); imu-eskf also plays the scenario's IMU streams as sensor_msgs/Imu");
+  sub->add_option("--cpu", options->cpu,
+                  "Pin the player and the node under test to this CPU (default -1: no pinning); see docs/ros_node.md, Latency");
+  auto lead_ms = std::make_shared<double>(0.0);
+  sub->add_option("--player-lead", *lead_ms,
+                  "The player wakes this many ms before each message and waits actively for its time (default 0; "
+                  "at most 4), so its own wake-up stays out of the latency");
   sub->add_flag("--no-outage", *no_outage, "Do not make the controllers disappear mid-run");
   sub->add_option("--master", options->master_uri, "Use this ROS master (default: start a roscore on a free port)");
   sub->add_option("--out", *out, "Output directory (default hil_out)");
-  sub->callback([options, out, no_outage] {
+  sub->callback([options, out, no_outage, lead_ms] {
     options->out_dir = *out;
+    options->player_lead_s = 1e-3 * *lead_ms;
     options->outage = !*no_outage;
     run_hil_command(*options);
   });

@@ -8,6 +8,8 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Imu.h>
 #include <tf2_msgs/TFMessage.h>
+#include <sched.h>
+#include <sys/prctl.h>
 #include <time.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -48,7 +51,14 @@ std::string g_client_uri;
 
 double wall_now() { return ros::WallTime::now().toSec(); }
 
-void sleep_until_wall(double wall_s) {
+// Sleeps until lead_s before wall_s, then waits actively for wall_s.
+void sleep_until_wall(double wall_s, double lead_s) {
+  if (lead_s > 0.0) {
+    sleep_until_wall(wall_s - lead_s, 0.0);
+    while (wall_now() < wall_s) {
+    }
+    return;
+  }
   timespec ts;
   ts.tv_sec = static_cast<time_t>(std::floor(wall_s));
   ts.tv_nsec = static_cast<long>((wall_s - std::floor(wall_s)) * 1e9);
@@ -248,6 +258,13 @@ HilReport run_hil(const HilOptions& options) {
     throw InputError(fmt::format("--rate-factor {} (expected in (0, 20])", options.rate_factor));
   }
   if (options.out_dir.empty()) throw InputError("hil: an output directory is required");
+  const long cpu_count = sysconf(_SC_NPROCESSORS_ONLN);
+  if (options.cpu < -1 || options.cpu >= cpu_count) {
+    throw InputError(fmt::format("--cpu {} (expected -1 for no pinning, or a CPU in [0, {}])", options.cpu, cpu_count - 1));
+  }
+  if (!(options.player_lead_s >= 0.0 && options.player_lead_s <= 0.004)) {
+    throw InputError(fmt::format("--player-lead {} ms (expected in [0, 4] ms, the sample period)", 1e3 * options.player_lead_s));
+  }
   sim::Scenario scenario = sim::load_scenario(options.scenario);
   if (options.dataset < 1 || options.dataset > static_cast<int>(scenario.durations_s.size())) {
     throw InputError(fmt::format("{}: dataset {} does not exist", options.scenario, options.dataset));
@@ -263,6 +280,8 @@ HilReport run_hil(const HilOptions& options) {
   report.faults = options.faults;
   report.timeout_s = fusion_options.timeout_s;
   report.filter = options.filter;
+  report.cpu = options.cpu;
+  report.player_lead_s = options.player_lead_s;
   const bool with_imu = fusion::make_filter(options.filter, fusion_options)->uses_imu();  // InputError: unknown filter
 
   say(fmt::format("hil: simulating {} s of {} (dataset {})", D, scenario.name, options.dataset));
@@ -335,6 +354,32 @@ HilReport run_hil(const HilOptions& options) {
   } else {
     environment = {{"ROS_MASTER_URI", uri}, {"ROS_HOSTNAME", "localhost"}};
   }
+  // The player's thread, the threads it starts and the node it spawns share the CPU
+  // (restored when the run ends: the caller may be a test process); its sleeps end to the
+  // microsecond instead of the default 50 us timer slack.
+  struct PlayerThreadSettings {
+    cpu_set_t previous_cpus;
+    int previous_slack_ns = static_cast<int>(prctl(PR_GET_TIMERSLACK));
+    bool pinned = false;
+    explicit PlayerThreadSettings(int cpu) {
+      prctl(PR_SET_TIMERSLACK, 1UL);
+      if (cpu < 0) return;
+      if (sched_getaffinity(0, sizeof previous_cpus, &previous_cpus) != 0) {
+        throw std::runtime_error(fmt::format("hil: reading the CPU affinity failed: {}", std::strerror(errno)));
+      }
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpu, &one);
+      if (sched_setaffinity(0, sizeof one, &one) != 0) {
+        throw std::runtime_error(fmt::format("hil: pinning to CPU {} failed: {}", cpu, std::strerror(errno)));
+      }
+      pinned = true;
+    }
+    ~PlayerThreadSettings() {
+      if (pinned) sched_setaffinity(0, sizeof previous_cpus, &previous_cpus);
+      prctl(PR_SET_TIMERSLACK, static_cast<unsigned long>(previous_slack_ns));
+    }
+  } player_thread_settings(options.cpu);
   start_ros_client(uri);
   ros::NodeHandle nh;
   ros::CallbackQueue record_queue;
@@ -438,7 +483,7 @@ HilReport run_hil(const HilOptions& options) {
   double newest_played_t = -std::numeric_limits<double>::infinity();
   for (const Event& e : events) {
     const double t = std::isfinite(e.t_s) ? e.t_s : 0.0;
-    sleep_until_wall(play_start + t / options.rate_factor);
+    sleep_until_wall(play_start + t / options.rate_factor, options.player_lead_s);
     system::throw_if_interrupted();  // Ctrl-C: the guards stop the node and the roscore
     if (e.kind == Kind::kImu) {
       imu_pubs[imu[e.index].device].publish(imu_msg(imu[e.index], origin_ns, fmt::format("controller_{}", imu[e.index].device)));
@@ -500,6 +545,7 @@ HilReport run_hil(const HilOptions& options) {
   report.node_imu_not_used = summary["imu"]["not_used"].as<long>();
   report.node_merge_timed_out = summary["merge_timed_out"].as<long>();
   report.node_merge_misordered = summary["merge_misordered"].as<long>();
+  report.node_cpus = summary["cpus"].as<std::vector<int>>();
 
   // The offline fusion on exactly the played samples (stamps through the ns, as the node reads them).
   std::vector<PoseSample> played = stream;
@@ -668,6 +714,9 @@ HilReport run_hil(const HilOptions& options) {
       report.equality_images_max_translation_m > 1e-9 || report.equality_images_max_rotation_rad > 1e-9) {
     fail("the node's poses differ from the offline fusion by more than 1e-9");
   }
+  if (options.cpu >= 0 && report.node_cpus != std::vector<int>{options.cpu}) {
+    fail(fmt::format("the node was to run on CPU {} and may run on {} CPUs", options.cpu, report.node_cpus.size()));
+  }
   if (report.dropped != 0) fail(fmt::format("{} played samples did not reach the node", report.dropped));
   if (report.node_imu_received != report.imu_played) {
     fail(fmt::format("{} IMU samples played, {} reached the node", report.imu_played, report.node_imu_received));
@@ -716,6 +765,8 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| quantity | value |\n|---|---|\n"
       "| injected (samples changed) | {} |\n"
       "| filter of the node | {} |\n"
+      "| player and node pinned to | {} |\n"
+      "| player's sleep before each message | {} |\n"
       "| samples played (controller 1 / 2) | {} / {} |\n"
       "| samples the node received | {} / {} |\n"
       "| IMU samples played / received / not used by the filter | {} / {} / {} |\n"
@@ -734,7 +785,10 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| of it, the player's wake-up: sample published after its scheduled time, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n"
       "| of it, the node's own part: callback -> fused publish, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
       verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text.empty() ? "none" : faults_text,
-      filter, played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
+      filter, cpu >= 0 ? fmt::format("CPU {}", cpu) : std::string("no CPU (the scheduler's choice)"),
+      player_lead_s > 0 ? fmt::format("to {:.2f} ms before its time, then an active wait", 1e3 * player_lead_s)
+                        : std::string("to its time"),
+      played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
       merge_max_wait_s > 0 ? fmt::format("wait {} s", merge_max_wait_s) : std::string("one connection: nothing held"),
       node_merge_timed_out, node_merge_misordered, dropped, rejected.empty() ? "none" : rejected,
       fused_published, fused_recorded, fused_reordered, images_played, images_answered, images_valid, offline_call,
@@ -776,6 +830,9 @@ std::string HilReport::json(const std::string& command, const std::string& commi
   j["played"] = {played[0], played[1]};
   j["imu"] = {{"played", imu_played}, {"received", node_imu_received}, {"not_used", node_imu_not_used}};
   j["merge_max_wait_s"] = merge_max_wait_s;
+  j["cpu"] = cpu;
+  j["node_cpus"] = node_cpus;
+  j["player_lead_s"] = player_lead_s;
   j["merge_timed_out"] = node_merge_timed_out;
   j["merge_misordered"] = node_merge_misordered;
   j["node_received"] = {node_received[0], node_received[1]};

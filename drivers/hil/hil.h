@@ -35,6 +35,15 @@ struct HilOptions {
   /// default 0.02 s: on a loaded machine one connection can lag another by tens of ms, and
   /// the check is equality with fuse (a wait that ran out is counted in the report).
   double merge_max_wait_s = 0.2;
+  /// Pin the player and the node under test to this CPU (-1: no pinning). A message that
+  /// wakes a thread on an idle CPU waits for that CPU to wake (on a VM: for the hypervisor
+  /// to run it); on one CPU the chain player -> node -> fused publish stays on a running one.
+  int cpu = -1;
+  /// The player wakes this long (s) before each message's time and waits for it actively,
+  /// so that the latency measures the transport and the node, not the player's sleep (a
+  /// real driver is woken by its device instead, with a wake-up of its own that is not the
+  /// node's). 0: it sleeps to the time. Costs up to lead / 4 ms of a core at 250 Hz.
+  double player_lead_s = 0.0;
   std::string master_uri;        ///< use this master; empty: start a roscore of our own
   std::string node_binary;       ///< the camstick program (empty: this process's executable)
   std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
@@ -54,6 +63,9 @@ struct HilReport {
   std::map<std::string, long> injected;   ///< fault kind -> samples changed
   std::string filter;
   double merge_max_wait_s = 0;            ///< the node's, when IMU topics were played (else 0)
+  int cpu = -1;                           ///< the CPU the player and the node ran on (-1: any)
+  std::vector<int> node_cpus;             ///< the CPUs the node says it may run on
+  double player_lead_s = 0;               ///< the player's active wait before each message (s)
   long played[2] = {0, 0};                ///< samples published per controller
   long imu_played = 0, node_imu_received = 0, node_imu_not_used = 0;
   long node_merge_timed_out = 0;          ///< samples the node's connection merge released after its wait

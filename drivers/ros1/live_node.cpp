@@ -13,6 +13,7 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <algorithm>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -52,6 +53,17 @@ int imu_streams(const NodeConfig& config) {
 /// or release samples).
 double steady_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// The CPUs the node may run on, e.g. "[1]" under `taskset -c 1` (a latency setting).
+std::string allowed_cpus_yaml() {
+  cpu_set_t cpus;
+  if (sched_getaffinity(0, sizeof cpus, &cpus) != 0) return "[]";
+  std::string list;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &cpus)) list += fmt::format("{}{}", list.empty() ? "" : ", ", c);
+  }
+  return "[" + list + "]";
 }
 
 std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
@@ -322,6 +334,7 @@ std::string LiveNode::summary_yaml() const {
   return fmt::format(
       "# camstick node summary (rewritten with the outputs)\n"
       "filter: {}\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
+      "# the CPUs the node may run on\ncpus: {}\n"
       "samples: {{controller_1: {}, controller_2: {}, accepted: {}, not_used: {}, rejected: {}, reinitializations: {}, "
       "divergences: {}}}\nrejected: {{{}}}\n"
       "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
@@ -335,7 +348,7 @@ std::string LiveNode::summary_yaml() const {
       "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
       "in_node_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
       config_.filter, config_.calibration, fusion_.fusing() ? "true" : "false",
-      origin_ns_ ? std::to_string(*origin_ns_) : "null", fusion_.samples_received(1), fusion_.samples_received(2),
+      origin_ns_ ? std::to_string(*origin_ns_) : "null", allowed_cpus_yaml(), fusion_.samples_received(1), fusion_.samples_received(2),
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
       fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
       fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),

@@ -12,7 +12,9 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <unistd.h>
 
+#include "core/errors.h"
 #include "core/fusion/camera_measurement.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/groundtruth_csv.h"
@@ -103,7 +105,10 @@ TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
   // Under ctest -j2 a starved node once held samples past the HIL's 0.2 s (6 of 18000
   // timed out, none out of order): a wait the loaded CI machine does not reach.
   options.merge_max_wait_s = 1.0;
+  // Player and node on one CPU (the latency setting of docs/ros_node.md): the node says so.
+  options.cpu = 0;
   const HilReport r = run_hil(options);
+  EXPECT_EQ(r.node_cpus, std::vector<int>{0});
   EXPECT_EQ(r.imu_played, 2 * 6001);  // two controllers, 1000 Hz, 6 s
   EXPECT_EQ(r.node_imu_received, r.imu_played);
   EXPECT_EQ(r.node_merge_timed_out, 0);
@@ -116,6 +121,16 @@ TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
   EXPECT_LE(r.equality_images_max_translation_m, 1e-9);
   EXPECT_LE(r.equality_images_max_rotation_rad, 1e-9);
   EXPECT_TRUE(r.passed) << r.markdown("test", "");
+}
+
+TEST(RosNode, HilRefusesACpuThatDoesNotExistAndALeadBeyondTheSamplePeriod) {
+  TempDir tmp;
+  HilOptions options = six_seconds_of_paper_square(tmp.path());
+  options.cpu = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  EXPECT_THROW(run_hil(options), InputError);
+  options.cpu = -1;
+  options.player_lead_s = 0.005;
+  EXPECT_THROW(run_hil(options), InputError);
 }
 
 // The other input kinds, as a driver other than vive_ros publishes them: each controller
