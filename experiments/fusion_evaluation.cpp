@@ -34,6 +34,28 @@ FusionErrors evaluate_run(const fusion::FusionRun& run, const Trajectory& truth)
   return e;
 }
 
+MergedQueries merge_queries(const std::vector<std::vector<double>>& sets_s) {
+  MergedQueries merged;
+  merged.set_count = sets_s.size();
+  std::vector<size_t> next(sets_s.size(), 0);
+  for (;;) {
+    size_t pick = sets_s.size();
+    for (size_t k = 0; k < sets_s.size(); ++k) {
+      if (next[k] < sets_s[k].size() && (pick == sets_s.size() || sets_s[k][next[k]] < sets_s[pick][next[pick]])) pick = k;
+    }
+    if (pick == sets_s.size()) return merged;
+    merged.times_s.push_back(sets_s[pick][next[pick]++]);
+    merged.set.push_back(pick);
+  }
+}
+
+std::vector<fusion::FusionRun> MergedQueries::split(const fusion::FusionRun& run) const {
+  if (run.estimates.size() != times_s.size()) throw std::invalid_argument("MergedQueries::split: one estimate per query");
+  std::vector<fusion::FusionRun> parts(set_count, fusion::FusionRun{run.filter, {}, run.counters});
+  for (size_t i = 0; i < times_s.size(); ++i) parts[set[i]].estimates.push_back(run.estimates[i]);
+  return parts;
+}
+
 double expected_gaussian_norm(const Eigen::Matrix3d& covariance) {
   // x = L u with u standard normal; |x| = r |L s| with r ~ chi(3) independent of the
   // direction s, uniform on the sphere; E r = 2 sqrt(2 / pi).

@@ -28,6 +28,20 @@ struct FusionErrors {
 /// Errors of `run` against `truth` (truth[i] is the true T_W_C at query i; same length).
 FusionErrors evaluate_run(const fusion::FusionRun& run, const Trajectory& truth);
 
+/// Several sets of query times (each non-decreasing) merged into one, so that one causal
+/// run (fusion::fuse) answers them all: its answers do not change the filter
+/// (StreamingFusion::estimate is const), so each set's part of the run equals the run of
+/// that set alone, at the cost of one run. (Not for fusion::smooth, which puts a node at
+/// each query time.)
+struct MergedQueries {
+  std::vector<double> times_s;  ///< all sets in time order, a lower set first at equal times (s)
+  std::vector<size_t> set;      ///< per merged query: the set it belongs to
+  size_t set_count = 0;
+  /// The run of `times_s` split into the run of each set (each with the whole run's counters).
+  std::vector<fusion::FusionRun> split(const fusion::FusionRun& run) const;
+};
+MergedQueries merge_queries(const std::vector<std::vector<double>>& sets_s);
+
 /// E|x| for x ~ N(0, covariance) in 3-D: E|u| = 2 sqrt(2/pi) for the radius of a standard
 /// normal times the average over directions s of sqrt(s^T covariance s) (a 4000-point
 /// Fibonacci sphere; relative error below 1e-4). The closed-form mean error of a

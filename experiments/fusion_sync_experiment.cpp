@@ -53,13 +53,16 @@ Displacement displacement(const sim::Motion& motion, const sim::Scenario& scenar
   return out;
 }
 
-/// Mean translation error of the best causal filter at `query_times` against the truth
-/// at the images' exposures.
-double fused_error_m(const sim::SimulatedDataset& d, const fusion::FusionOptions& options,
-                     const std::vector<double>& query_times) {
-  const fusion::FusionRun run =
-      fusion::fuse(d.measured.pose_stream(), query_times, d.T_H1_C, d.T_H2_C, options, fusion::kBestFilter);
-  return evaluate_run(run, d.truth_camera_at_images).translation_mean_m;
+/// Mean translation error of the best causal filter at each set of query times (one per
+/// image) against the truth at the images' exposures, from one run.
+std::vector<double> fused_error_m(const sim::SimulatedDataset& d, const fusion::FusionOptions& options,
+                                  const std::vector<std::vector<double>>& query_time_sets) {
+  const MergedQueries queries = merge_queries(query_time_sets);
+  const std::vector<fusion::FusionRun> runs = queries.split(
+      fusion::fuse(d.measured.pose_stream(), queries.times_s, d.T_H1_C, d.T_H2_C, options, fusion::kBestFilter));
+  std::vector<double> errors;
+  for (const fusion::FusionRun& run : runs) errors.push_back(evaluate_run(run, d.truth_camera_at_images).translation_mean_m);
+  return errors;
 }
 
 /// A priori standard error of the offset estimate: the rotation residual changes with the
@@ -157,9 +160,11 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     row.position_error_1ms_m = few_ms[0];
     row.position_error_2ms_m = few_ms[1];
     row.position_error_3ms_m = few_ms[2];
-    row.fused_no_offset_m = fused_error_m(d0, square_fusion, stamps0);
-    row.fused_with_offset_m = fused_error_m(d1, square_fusion, stamps1);
-    row.fused_corrected_m = fused_error_m(d1, square_fusion, corrected);
+    row.fused_no_offset_m = fused_error_m(d0, square_fusion, {stamps0})[0];
+    // One run of the shifted dataset answers its stamps and the corrected ones.
+    const std::vector<double> shifted_errors = fused_error_m(d1, square_fusion, {stamps1, corrected});
+    row.fused_with_offset_m = shifted_errors[0];
+    row.fused_corrected_m = shifted_errors[1];
   });
   return result;
 }

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include "core/units.h"
 #include "core/fusion/camera_measurement.h"
@@ -119,12 +120,20 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     for (const char* name : {"controller1", "controller2", "average"}) {
       rows.push_back({name, name, evaluate_run(run(name, fo, stamps), d.truth_camera), false});
     }
-    fusion::FusionRun best_run;
+    // The best filter answers the tracking and the image stamps in one run.
+    const MergedQueries tracking_and_images = merge_queries({stamps, image_stamps});
+    fusion::FusionRun best_run, best_images_run;
     for (const std::string& name : fusion::filter_names()) {
       if (name == "controller1" || name == "controller2" || name == "average") continue;
       fusion::FusionRun filter_run;
       try {
-        filter_run = run(name, fo, stamps);
+        if (name == best) {
+          std::vector<fusion::FusionRun> parts = tracking_and_images.split(run(name, fo, tracking_and_images.times_s));
+          filter_run = std::move(parts[0]);
+          best_images_run = std::move(parts[1]);
+        } else {
+          filter_run = run(name, fo, stamps);
+        }
       } catch (const std::exception& e) {
         // A registered filter this dataset cannot drive (e.g. one that needs IMU samples):
         // named in the report, not dropped silently.
@@ -148,7 +157,7 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
       }
       throw std::logic_error("E4: no column " + key);
     };
-    const FusionErrors best_images = evaluate_run(run(best, fo, image_stamps), d.truth_camera_at_images);
+    const FusionErrors best_images = evaluate_run(best_images_run, d.truth_camera_at_images);
     const FusionErrors smoother_images =
         evaluate_run(fusion::smooth(stream, image_stamps, d.T_H1_C, d.T_H2_C, fo), d.truth_camera_at_images);
 
@@ -206,7 +215,10 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   result.sweep_factor = kSweepFactor;
   const std::vector<double> factors = {1.0 / kSweepFactor, 1.0, kSweepFactor};
   result.process_noise_sweep.resize(factors.size() * factors.size());
+  // The centre point (both factors 1) is dataset 1's column of the best filter: not run twice.
+  const size_t centre = (factors.size() / 2) * factors.size() + factors.size() / 2;
   for (size_t k = 0; k < result.process_noise_sweep.size(); ++k) tasks.push_back([&, k] {
+    if (k == centre) return;
     const double fj = factors[k / factors.size()], fa = factors[k % factors.size()];
     progress(options, "E4", fmt::format("process-noise sweep on dataset 1: jerk x{:g}, angular acceleration x{:g}", fj, fa));
     const std::shared_ptr<const sim::SimulatedDataset> d1 = default_dataset(options, "paper_square.yaml", 1);
@@ -222,6 +234,12 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
                                      fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing)};
   });
   parallel_for(tasks.size(), options.jobs, [&](size_t i) { tasks[i](); });
+  for (const FusionColumn& c : result.datasets[0].columns) {
+    if (c.key == result.best_filter_key) {
+      result.process_noise_sweep[centre] = {1.0, 1.0, fo.eskf.jerk_psd_m2_s5, fo.eskf.angular_acceleration_psd_rad2_s3,
+                                            c.mean_mm, c.mean_deg, c.nees};
+    }
+  }
   for (const std::string& figure : figures) {
     if (!figure.empty()) result.figures.push_back(figure);
   }

@@ -1,0 +1,50 @@
+// One causal run answering several sets of query times gives each set exactly the
+// answers of a run of that set alone (what E4 and E6 rely on to run the filter once).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/fusion/offline_fusion.h"
+#include "experiments/fusion_evaluation.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
+#include "tests/support/scenario_text.h"
+
+namespace camstick::experiments {
+namespace {
+
+TEST(MergedQueries, EachSetGetsTheAnswersOfItsOwnRunToTheBit) {
+  std::string text = testing::scenario_text("paper_square.yaml");
+  text = testing::replaced(text, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [6]");
+  text = testing::replaced(text, "count: 5", "count: 1");
+  const sim::Scenario scenario = sim::parse_scenario(text, "paper_square.yaml");
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+  const fusion::FusionOptions options = fusion_options(scenario);
+  std::vector<double> tracking, images, shifted;
+  for (const StampedPose& s : d.truth_camera) tracking.push_back(s.t_s);
+  for (const StampedPose& s : d.truth_camera_at_images) {
+    images.push_back(s.t_s);
+    shifted.push_back(s.t_s + 0.004);  // a third set, interleaved with the other two
+  }
+  const MergedQueries merged = merge_queries({tracking, images, shifted});
+  ASSERT_EQ(merged.times_s.size(), tracking.size() + images.size() + shifted.size());
+  EXPECT_TRUE(std::is_sorted(merged.times_s.begin(), merged.times_s.end()));
+  const std::vector<fusion::FusionRun> parts = merged.split(
+      fusion::fuse(d.measured.pose_stream(), merged.times_s, d.T_H1_C, d.T_H2_C, options, "eskf"));
+  ASSERT_EQ(parts.size(), 3u);
+  const std::vector<std::vector<double>> sets = {tracking, images, shifted};
+  for (size_t k = 0; k < sets.size(); ++k) {
+    const fusion::FusionRun alone = fusion::fuse(d.measured.pose_stream(), sets[k], d.T_H1_C, d.T_H2_C, options, "eskf");
+    ASSERT_EQ(parts[k].estimates.size(), alone.estimates.size()) << k;
+    EXPECT_EQ(parts[k].counters.accepted, alone.counters.accepted);
+    for (size_t i = 0; i < alone.estimates.size(); ++i) {
+      EXPECT_EQ(parts[k].estimates[i].t_s, alone.estimates[i].t_s);
+      EXPECT_EQ(parts[k].estimates[i].valid, alone.estimates[i].valid);
+      EXPECT_EQ(parts[k].estimates[i].T_W_C.matrix(), alone.estimates[i].T_W_C.matrix()) << k << " " << i;
+      EXPECT_EQ(parts[k].estimates[i].covariance, alone.estimates[i].covariance) << k << " " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace camstick::experiments
