@@ -19,6 +19,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/output_set.h"
+#include "core/system/interrupt.h"
 #include "core/version.h"
 #include "drivers/hil/hil.h"
 
@@ -49,8 +50,16 @@ void RosLive2x250Hz(benchmark::State& state) {
   options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const std::string load_at_start = camstick::io::read_file("/proc/loadavg");
   camstick::drivers::HilReport report;
+  // Ctrl-C or SIGTERM ends the run through the HIL's guards (node and roscore stopped,
+  // nothing written) instead of killing the process and orphaning them.
+  camstick::system::install_interrupt_handlers();
   for (auto _ : state) {
-    report = camstick::drivers::run_hil(options);
+    try {
+      report = camstick::drivers::run_hil(options);
+    } catch (const camstick::system::Interrupted& stop) {
+      state.SkipWithError(stop.what());
+      return;
+    }
     state.SetIterationTime(duration_s);
   }
   state.counters["dropped"] = static_cast<double>(report.dropped);
