@@ -17,6 +17,7 @@
 #include "experiments/common.h"
 #include "experiments/paper_values.h"
 #include "experiments/parallel.h"
+#include "experiments/reproduce_timings.h"
 #include "experiments/run_cache.h"
 
 namespace camstick::experiments {
@@ -120,7 +121,15 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   // so the report is the same bytes as a serial run (tests/experiments/parallel_test.cpp).
   summary.results.resize(selected.size());
   // Progress: each experiment's wall time when it ends, with the count done and an ETA
-  // from the mean time per experiment so far (rough: the experiments differ in cost).
+  // that weighs the experiments by their times in the directory's timings.json (the last
+  // run's), or by the mean time per experiment so far when there is none.
+  std::string timings_problem;
+  const ReproduceTimings previous_timings = ReproduceTimings::load(options.out_dir, timings_problem);
+  if (!timings_problem.empty()) progress(options, "reproduce", timings_problem);
+  std::vector<std::string> selected_ids;
+  for (const ExperimentEntry* entry : selected) selected_ids.push_back(entry->id);
+  WeightedEta eta(selected_ids, previous_timings);
+  std::vector<double> experiment_seconds(selected.size(), 0.0);
   const auto started = std::chrono::steady_clock::now();
   std::mutex progress_mutex;
   std::size_t finished = 0;
@@ -141,10 +150,10 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
       const std::lock_guard<std::mutex> lock(progress_mutex);
       ++finished;
       const double elapsed = seconds_since(started);
-      const double eta = elapsed / static_cast<double>(finished) * static_cast<double>(selected.size() - finished);
+      experiment_seconds[i] = seconds_since(experiment_started);
       progress(options, entry.id,
-               fmt::format("done in {:.1f} s | {}/{} experiments | elapsed {} | ETA {}", seconds_since(experiment_started),
-                           finished, selected.size(), clock_text(elapsed), clock_text(eta)));
+               fmt::format("done in {:.1f} s | {}/{} experiments | elapsed {} | ETA {}", experiment_seconds[i], finished,
+                           selected.size(), clock_text(elapsed), clock_text(eta.finished(entry.id, elapsed))));
     }
     result.id = entry.id;
     result.title = entry.title;
@@ -210,6 +219,20 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   }
   output.write("paper_sim.md", markdown);
   output.write("paper_sim.json", json.dump(2) + "\n");
+  // The times (not in paper_sim.*: those are a function of scenario, seed and code).
+  ReproduceTimings timings;
+  timings.command = options.command_line;
+  timings.commit = git_commit();
+  timings.jobs = pool_jobs(options.jobs);
+  timings.wall_s = seconds_since(started);
+  for (const auto& [id, t] : previous_timings.experiments) {
+    if (!options.only.empty() && experiments.count(id)) timings.experiments[id] = t;  // --only keeps the others'
+  }
+  for (size_t i = 0; i < selected.size(); ++i) {
+    timings.experiments[selected[i]->id] = {experiment_seconds[i], options.command_line, git_commit()};
+  }
+  output.write("timings.json", timings.json());
+  output.write("timings.md", timings.markdown());
   // Figures of the rerun experiments are replaced (a stale one is dropped); every other
   // file of the directory stays.
   output.keep_existing([&](const std::string& relative) {
