@@ -1,7 +1,8 @@
 // Live performance of the ROS node (issue 8): the hardware-in-the-loop loop at 2 x 250 Hz
 // in real time for CAMSTICK_ROS_BENCH_DURATION_S (default 600 s) on a roscore of its own,
-// counting dropped messages and the latency from a controller message's stamp to the
-// fused pose's publication. The latency setting of docs/ros_node.md by default: player and
+// counting dropped messages and two latencies: from a controller message's stamp to the
+// fused pose's publication as the node measures it (counter node_latency_p99_ms), and from
+// the player's publish to the fused pose's arrival at the recorder (latency_*_ms). The latency setting of docs/ros_node.md by default: player and
 // node pinned to CAMSTICK_ROS_BENCH_CPU (default 1; -1: no pinning), the player waking
 // CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS (default 2) before each message and waiting actively.
 // One iteration; the figures (report.md, report.json, latency.png) go to
@@ -39,6 +40,13 @@ void RosLive2x250Hz(benchmark::State& state) {
   std::random_device random;
   const std::filesystem::path work =
       std::filesystem::temp_directory_path() / ("camstick_ros_bench_" + std::to_string(random()));
+  struct RemoveOnExit {
+    std::filesystem::path dir;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    }
+  } remove_work{work};
   camstick::drivers::HilOptions options;
   options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
   options.duration_s = duration_s;
@@ -51,13 +59,15 @@ void RosLive2x250Hz(benchmark::State& state) {
   const std::string load_at_start = camstick::io::read_file("/proc/loadavg");
   camstick::drivers::HilReport report;
   // Ctrl-C or SIGTERM ends the run through the HIL's guards (node and roscore stopped,
-  // nothing written) instead of killing the process and orphaning them.
+  // no results written) instead of killing the process and orphaning them; a setting this
+  // machine refuses (e.g. CPU 1 on a one-CPU machine) ends this benchmark, not the suite.
   camstick::system::install_interrupt_handlers();
   for (auto _ : state) {
     try {
       report = camstick::drivers::run_hil(options);
-    } catch (const camstick::system::Interrupted& stop) {
-      state.SkipWithError(stop.what());
+      camstick::system::throw_if_interrupted();
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
       return;
     }
     state.SetIterationTime(duration_s);
@@ -91,8 +101,6 @@ void RosLive2x250Hz(benchmark::State& state) {
   }
   output.keep_existing([](const std::string&) { return false; });
   output.commit();
-  std::error_code ignored;
-  std::filesystem::remove_all(work, ignored);
 }
 
 }  // namespace

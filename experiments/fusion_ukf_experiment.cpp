@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <utility>
 
 #include "core/units.h"
@@ -215,8 +217,12 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   result.sweep_factor = kSweepFactor;
   const std::vector<double> factors = {1.0 / kSweepFactor, 1.0, kSweepFactor};
   result.process_noise_sweep.resize(factors.size() * factors.size());
-  // The centre point (both factors 1) is dataset 1's column of the best filter: not run twice.
-  const size_t centre = (factors.size() / 2) * factors.size() + factors.size() / 2;
+  // The centre point (both factors 1) is dataset 1's column of the best filter (same
+  // filter, options and samples; the column's run also carries the IMU stream and the
+  // image stamps, which eskf does not use and whose queries do not change it): not run twice.
+  const size_t one = static_cast<size_t>(std::find(factors.begin(), factors.end(), 1.0) - factors.begin());
+  if (one == factors.size()) throw std::logic_error("E4: the process-noise sweep has no factor 1");
+  const size_t centre = one * factors.size() + one;
   for (size_t k = 0; k < result.process_noise_sweep.size(); ++k) tasks.push_back([&, k] {
     if (k == centre) return;
     const double fj = factors[k / factors.size()], fa = factors[k % factors.size()];
@@ -234,12 +240,12 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
                                      fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing)};
   });
   parallel_for(tasks.size(), options.jobs, [&](size_t i) { tasks[i](); });
-  for (const FusionColumn& c : result.datasets[0].columns) {
-    if (c.key == result.best_filter_key) {
-      result.process_noise_sweep[centre] = {1.0, 1.0, fo.eskf.jerk_psd_m2_s5, fo.eskf.angular_acceleration_psd_rad2_s3,
-                                            c.mean_mm, c.mean_deg, c.nees};
-    }
-  }
+  const auto& columns = result.datasets[0].columns;
+  const auto best_column = std::find_if(columns.begin(), columns.end(),
+                                        [&](const FusionColumn& c) { return c.key == result.best_filter_key; });
+  if (best_column == columns.end()) throw std::logic_error("E4: no column of the best filter " + best);
+  result.process_noise_sweep[centre] = {1.0, 1.0, fo.eskf.jerk_psd_m2_s5, fo.eskf.angular_acceleration_psd_rad2_s3,
+                                        best_column->mean_mm, best_column->mean_deg, best_column->nees};
   for (const std::string& figure : figures) {
     if (!figure.empty()) result.figures.push_back(figure);
   }

@@ -23,7 +23,8 @@ ReproduceTimings ReproduceTimings::load(const std::filesystem::path& dir, std::s
                            e.at("commit").get<std::string>()};
     }
   } catch (const nlohmann::json::exception& e) {
-    problem = fmt::format("{}: ignored for the ETA ({})", file.string(), e.what());
+    problem = fmt::format("{}: not read ({}); the ETA weighs every experiment the same, and a run with --only "
+                          "keeps no earlier time", file.string(), e.what());
     return {};
   }
   return t;

@@ -23,7 +23,8 @@ struct ReproduceTimings {
   double wall_s = 0.0;          ///< that run's whole wall time (s)
 
   /// The times in `dir`/timings.json; empty when the file is absent. A file that does not
-  /// parse is not an error (it only weighs an ETA): `problem` then says why it was ignored.
+  /// parse is not an error (it only weighs an ETA and keeps earlier times): `problem` then
+  /// says why it was not read, and the next file holds this run's times only.
   static ReproduceTimings load(const std::filesystem::path& dir, std::string& problem);
   std::string json() const;
   /// A table of the experiments' times with the run each comes from.

@@ -2,6 +2,7 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -50,6 +51,17 @@ std::mutex g_client_mutex;
 std::string g_client_uri;
 
 double wall_now() { return ros::WallTime::now().toSec(); }
+
+/// The CPUs this process may run on (its affinity mask).
+std::vector<int> allowed_cpus() {
+  cpu_set_t cpus;
+  std::vector<int> out;
+  if (sched_getaffinity(0, sizeof cpus, &cpus) != 0) return out;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &cpus)) out.push_back(c);
+  }
+  return out;
+}
 
 // Sleeps until lead_s before wall_s, then waits actively for wall_s.
 void sleep_until_wall(double wall_s, double lead_s) {
@@ -258,9 +270,12 @@ HilReport run_hil(const HilOptions& options) {
     throw InputError(fmt::format("--rate-factor {} (expected in (0, 20])", options.rate_factor));
   }
   if (options.out_dir.empty()) throw InputError("hil: an output directory is required");
-  const long cpu_count = sysconf(_SC_NPROCESSORS_ONLN);
-  if (options.cpu < -1 || options.cpu >= cpu_count) {
-    throw InputError(fmt::format("--cpu {} (expected -1 for no pinning, or a CPU in [0, {}])", options.cpu, cpu_count - 1));
+  if (options.cpu != -1) {
+    const std::vector<int> allowed = allowed_cpus();
+    if (std::find(allowed.begin(), allowed.end(), options.cpu) == allowed.end()) {
+      throw InputError(fmt::format("--cpu {} (expected -1 for no pinning, or a CPU this process may run on: {})",
+                                   options.cpu, fmt::join(allowed, ", ")));
+    }
   }
   if (!(options.player_lead_s >= 0.0 && options.player_lead_s <= 0.004)) {
     throw InputError(fmt::format("--player-lead {} ms (expected in [0, 4] ms, the sample period)", 1e3 * options.player_lead_s));
@@ -354,15 +369,14 @@ HilReport run_hil(const HilOptions& options) {
   } else {
     environment = {{"ROS_MASTER_URI", uri}, {"ROS_HOSTNAME", "localhost"}};
   }
-  // The player's thread, the threads it starts and the node it spawns share the CPU
-  // (restored when the run ends: the caller may be a test process); its sleeps end to the
-  // microsecond instead of the default 50 us timer slack.
-  struct PlayerThreadSettings {
+  // --cpu: the player's thread, the threads it starts (roscpp's, when this run is the
+  // process's first ROS client, and the recorder's) and the node it spawns share the CPU.
+  // The calling thread's affinity is restored when the run ends (the caller may be a test
+  // process); roscpp's threads keep theirs for the process's life.
+  struct PinnedThread {
     cpu_set_t previous_cpus;
-    int previous_slack_ns = static_cast<int>(prctl(PR_GET_TIMERSLACK));
     bool pinned = false;
-    explicit PlayerThreadSettings(int cpu) {
-      prctl(PR_SET_TIMERSLACK, 1UL);
+    explicit PinnedThread(int cpu) {
       if (cpu < 0) return;
       if (sched_getaffinity(0, sizeof previous_cpus, &previous_cpus) != 0) {
         throw std::runtime_error(fmt::format("hil: reading the CPU affinity failed: {}", std::strerror(errno)));
@@ -375,11 +389,10 @@ HilReport run_hil(const HilOptions& options) {
       }
       pinned = true;
     }
-    ~PlayerThreadSettings() {
+    ~PinnedThread() {
       if (pinned) sched_setaffinity(0, sizeof previous_cpus, &previous_cpus);
-      prctl(PR_SET_TIMERSLACK, static_cast<unsigned long>(previous_slack_ns));
     }
-  } player_thread_settings(options.cpu);
+  } pinned_player(options.cpu);
   start_ros_client(uri);
   ros::NodeHandle nh;
   ros::CallbackQueue record_queue;
@@ -481,6 +494,19 @@ HilReport run_hil(const HilOptions& options) {
   std::vector<double> player_late_s;
   player_late_s.reserve(stream.size());
   double newest_played_t = -std::numeric_limits<double>::infinity();
+  // With the latency settings (--cpu, --player-lead) the player's sleeps end to the
+  // microsecond instead of after the default 50 us timer slack; set now, after the node
+  // was spawned, so that the node runs with the slack it has outside the HIL.
+  struct PlayerTimerSlack {
+    unsigned long previous = static_cast<unsigned long>(prctl(PR_GET_TIMERSLACK));
+    bool set = false;
+    explicit PlayerTimerSlack(bool tight) : set(tight) {
+      if (set) prctl(PR_SET_TIMERSLACK, 1UL);
+    }
+    ~PlayerTimerSlack() {
+      if (set) prctl(PR_SET_TIMERSLACK, previous);
+    }
+  } player_slack(options.cpu >= 0 || options.player_lead_s > 0.0);
   for (const Event& e : events) {
     const double t = std::isfinite(e.t_s) ? e.t_s : 0.0;
     sleep_until_wall(play_start + t / options.rate_factor, options.player_lead_s);
@@ -715,7 +741,7 @@ HilReport run_hil(const HilOptions& options) {
     fail("the node's poses differ from the offline fusion by more than 1e-9");
   }
   if (options.cpu >= 0 && report.node_cpus != std::vector<int>{options.cpu}) {
-    fail(fmt::format("the node was to run on CPU {} and may run on {} CPUs", options.cpu, report.node_cpus.size()));
+    fail(fmt::format("the node was to run on CPU {} and may run on CPUs {}", options.cpu, fmt::join(report.node_cpus, ", ")));
   }
   if (report.dropped != 0) fail(fmt::format("{} played samples did not reach the node", report.dropped));
   if (report.node_imu_received != report.imu_played) {

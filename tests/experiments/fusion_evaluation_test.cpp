@@ -26,17 +26,20 @@ TEST(MergedQueries, EachSetGetsTheAnswersOfItsOwnRunToTheBit) {
     images.push_back(s.t_s);
     shifted.push_back(s.t_s + 0.004);  // a third set, interleaved with the other two
   }
-  const MergedQueries merged = merge_queries({tracking, images, shifted});
-  ASSERT_EQ(merged.times_s.size(), tracking.size() + images.size() + shifted.size());
+  // The image stamps twice (equal stamps across sets) and an empty set beside the others.
+  const std::vector<std::vector<double>> sets = {tracking, images, shifted, images, {}};
+  const MergedQueries merged = merge_queries(sets);
+  ASSERT_EQ(merged.times_s.size(), tracking.size() + 3 * images.size());
   EXPECT_TRUE(std::is_sorted(merged.times_s.begin(), merged.times_s.end()));
   const std::vector<fusion::FusionRun> parts = merged.split(
       fusion::fuse(d.measured.pose_stream(), merged.times_s, d.T_H1_C, d.T_H2_C, options, "eskf"));
-  ASSERT_EQ(parts.size(), 3u);
-  const std::vector<std::vector<double>> sets = {tracking, images, shifted};
+  ASSERT_EQ(parts.size(), sets.size());
   for (size_t k = 0; k < sets.size(); ++k) {
     const fusion::FusionRun alone = fusion::fuse(d.measured.pose_stream(), sets[k], d.T_H1_C, d.T_H2_C, options, "eskf");
     ASSERT_EQ(parts[k].estimates.size(), alone.estimates.size()) << k;
+    EXPECT_EQ(parts[k].counters.received, alone.counters.received);
     EXPECT_EQ(parts[k].counters.accepted, alone.counters.accepted);
+    EXPECT_EQ(parts[k].counters.rejected_by_reason(), alone.counters.rejected_by_reason());
     for (size_t i = 0; i < alone.estimates.size(); ++i) {
       EXPECT_EQ(parts[k].estimates[i].t_s, alone.estimates[i].t_s);
       EXPECT_EQ(parts[k].estimates[i].valid, alone.estimates[i].valid);

@@ -40,13 +40,13 @@ TEST(ReproduceTimings, RoundTripsAndAFileThatDoesNotParseIsNamedAndIgnored) {
   t.commit = "abc";
   t.jobs = 2;
   t.wall_s = 12.5;
-  t.experiments["E1"] = {5.25, t.command, t.commit};
+  t.experiments["E1"] = {5.26, t.command, t.commit};
   t.experiments["E2"] = {7.0, "camstick reproduce --only E2", "def"};
   io::write_file_atomically(dir.path() / "timings.json", t.json());
   const ReproduceTimings back = ReproduceTimings::load(dir.path(), problem);
   EXPECT_TRUE(problem.empty()) << problem;
   EXPECT_EQ(back.json(), t.json());
-  EXPECT_THAT(t.markdown(), ::testing::HasSubstr("| E1 | 5.2 | this run |"));
+  EXPECT_THAT(t.markdown(), ::testing::HasSubstr("| E1 | 5.3 | this run |"));
   EXPECT_THAT(t.markdown(), ::testing::HasSubstr("| E2 | 7.0 | `camstick reproduce --only E2` at `def` |"));
   io::write_file_atomically(dir.path() / "timings.json", "{\"command\": 3}");
   EXPECT_TRUE(ReproduceTimings::load(dir.path(), problem).experiments.empty());

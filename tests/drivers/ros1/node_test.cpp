@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <sched.h>
 #include <unistd.h>
 
 #include "core/errors.h"
@@ -106,9 +107,13 @@ TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
   // timed out, none out of order): a wait the loaded CI machine does not reach.
   options.merge_max_wait_s = 1.0;
   // Player and node on one CPU (the latency setting of docs/ros_node.md): the node says so.
-  options.cpu = 0;
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  int first_allowed = 0;
+  while (!CPU_ISSET(first_allowed, &allowed)) ++first_allowed;
+  options.cpu = first_allowed;
   const HilReport r = run_hil(options);
-  EXPECT_EQ(r.node_cpus, std::vector<int>{0});
+  EXPECT_EQ(r.node_cpus, std::vector<int>{options.cpu});
   EXPECT_EQ(r.imu_played, 2 * 6001);  // two controllers, 1000 Hz, 6 s
   EXPECT_EQ(r.node_imu_received, r.imu_played);
   EXPECT_EQ(r.node_merge_timed_out, 0);
@@ -126,7 +131,7 @@ TEST(RosNode, ImuEskfEqualsOfflineFusionThroughTheHil) {
 TEST(RosNode, HilRefusesACpuThatDoesNotExistAndALeadBeyondTheSamplePeriod) {
   TempDir tmp;
   HilOptions options = six_seconds_of_paper_square(tmp.path());
-  options.cpu = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  options.cpu = CPU_SETSIZE;  // beyond any CPU
   EXPECT_THROW(run_hil(options), InputError);
   options.cpu = -1;
   options.player_lead_s = 0.005;
