@@ -121,14 +121,14 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   // so the report is the same bytes as a serial run (tests/experiments/parallel_test.cpp).
   summary.results.resize(selected.size());
   // Progress: each experiment's wall time when it ends, with the count done and an ETA
-  // that weighs the experiments by their times in the directory's timings.json (the last
-  // run's), or by the mean time per experiment so far when there is none.
+  // from the experiments' times in the directory's timings.json (the last run's; see
+  // WeightedEta), or from equal times when there is none.
   std::string timings_problem;
   const ReproduceTimings previous_timings = ReproduceTimings::load(options.out_dir, timings_problem);
   if (!timings_problem.empty()) progress(options, "reproduce", timings_problem);
   std::vector<std::string> selected_ids;
   for (const ExperimentEntry* entry : selected) selected_ids.push_back(entry->id);
-  WeightedEta eta(selected_ids, previous_timings);
+  WeightedEta eta(selected_ids, previous_timings, pool_jobs(options.jobs));
   std::vector<double> experiment_seconds(selected.size(), 0.0);
   const auto started = std::chrono::steady_clock::now();
   std::mutex progress_mutex;
@@ -145,6 +145,10 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
     system::throw_if_interrupted();
     progress(options, entry.id, entry.title);
     const auto experiment_started = std::chrono::steady_clock::now();
+    {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      eta.started(entry.id, seconds_since(started));
+    }
     ExperimentResult result = entry.run(staged);
     {
       const std::lock_guard<std::mutex> lock(progress_mutex);

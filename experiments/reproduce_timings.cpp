@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -58,13 +59,14 @@ std::string ReproduceTimings::markdown() const {
   return out;
 }
 
-WeightedEta::WeightedEta(const std::vector<std::string>& ids, const ReproduceTimings& previous) {
+WeightedEta::WeightedEta(const std::vector<std::string>& ids, const ReproduceTimings& previous, int jobs)
+    : order_(ids), jobs_(std::max(1, jobs)) {
   double known_sum = 0.0;
   int known = 0;
   for (const std::string& id : ids) {
     const auto it = previous.experiments.find(id);
     if (it != previous.experiments.end() && it->second.seconds > 0.0) {
-      weight_[id] = it->second.seconds;
+      expected_s_[id] = it->second.seconds;
       known_sum += it->second.seconds;
       ++known;
     }
@@ -72,16 +74,34 @@ WeightedEta::WeightedEta(const std::vector<std::string>& ids, const ReproduceTim
   weighted_ = known > 0;
   const double fallback = known > 0 ? known_sum / known : 1.0;
   for (const std::string& id : ids) {
-    if (!weight_.count(id)) weight_[id] = fallback;
-    total_ += weight_[id];
+    if (!expected_s_.count(id)) expected_s_[id] = fallback;
   }
 }
 
+void WeightedEta::started(const std::string& id, double elapsed_s) { started_s_[id] = elapsed_s; }
+
 double WeightedEta::finished(const std::string& id, double elapsed_s) {
-  const auto it = weight_.find(id);
-  if (it != weight_.end()) done_ += it->second;
-  if (done_ <= 0.0) return 0.0;
-  return std::max(0.0, elapsed_s * (total_ - done_) / done_);
+  took_s_[id] = elapsed_s - (started_s_.count(id) ? started_s_[id] : 0.0);
+  // How this run compares with the expected times, over what finished.
+  double took = 0.0, expected = 0.0;
+  for (const auto& [done, seconds] : took_s_) {
+    took += seconds;
+    expected += expected_s_[done];
+  }
+  const double pace = expected > 0.0 && took > 0.0 ? took / expected : 1.0;
+  // The pool's threads: each running experiment's expected rest, then the waiting ones in order.
+  std::vector<double> free_at;
+  for (const std::string& e : order_) {
+    if (started_s_.count(e) && !took_s_.count(e)) {
+      free_at.push_back(std::max(0.0, pace * expected_s_[e] - (elapsed_s - started_s_[e])));
+    }
+  }
+  while (static_cast<int>(free_at.size()) < jobs_) free_at.push_back(0.0);
+  for (const std::string& e : order_) {
+    if (started_s_.count(e)) continue;
+    *std::min_element(free_at.begin(), free_at.end()) += pace * expected_s_[e];
+  }
+  return *std::max_element(free_at.begin(), free_at.end());
 }
 
 }  // namespace camstick::experiments

@@ -31,19 +31,25 @@ struct ReproduceTimings {
   std::string markdown() const;
 };
 
-/// An ETA for a run of `ids` from the expected time of each: its time in `previous`, else
-/// the mean of the known ones (equal weights when none is known).
+/// An ETA for a run of `ids` on a pool of `jobs` threads that takes them in order, from
+/// the expected time of each: its time in `previous` (measured with the same sharing of
+/// the machine), else the mean of the known ones (1 s each when none is known), scaled by
+/// how the finished ones compared with their expected times. The ETA is when the pool
+/// would finish: each running experiment's expected rest, then the waiting ones given in
+/// order to the first free thread.
 class WeightedEta {
  public:
-  WeightedEta(const std::vector<std::string>& ids, const ReproduceTimings& previous);
-  /// Marks experiment `id` done and returns the estimated remaining wall time (s) after
-  /// `elapsed_s`, assuming the rest goes at the pace of the done part.
+  WeightedEta(const std::vector<std::string>& ids, const ReproduceTimings& previous, int jobs);
+  /// Experiment `id` started `elapsed_s` (s) after the run began.
+  void started(const std::string& id, double elapsed_s);
+  /// Marks `id` done at `elapsed_s` (s) and returns the estimated remaining wall time (s).
   double finished(const std::string& id, double elapsed_s);
   bool weighted() const { return weighted_; }
 
  private:
-  std::map<std::string, double> weight_;
-  double total_ = 0.0, done_ = 0.0;
+  std::vector<std::string> order_;
+  std::map<std::string, double> expected_s_, started_s_, took_s_;
+  int jobs_ = 1;
   bool weighted_ = false;
 };
 

@@ -16,17 +16,36 @@ TEST(WeightedEta, WeighsByTheLastRunAndTheMeanOfItForAnUnknownExperiment) {
   ReproduceTimings previous;
   previous.experiments["A"] = {10.0, "c", "x"};
   previous.experiments["B"] = {30.0, "c", "x"};
-  WeightedEta eta({"A", "B", "C"}, previous);  // C unknown: the mean, 20 s; 60 s in all
+  WeightedEta eta({"A", "B", "C"}, previous, 1);  // C unknown: the mean, 20 s
   EXPECT_TRUE(eta.weighted());
-  // A (10 of 60) done after 5 s: the rest (50) at 0.5 s per weight unit.
+  eta.started("A", 0.0);
+  // A took 5 s of its 10: this run goes at half the pace, so B and C take 15 + 10 s.
   EXPECT_DOUBLE_EQ(eta.finished("A", 5.0), 25.0);
-  EXPECT_DOUBLE_EQ(eta.finished("C", 15.0), 15.0);  // 30 of 60 done in 15 s
-  EXPECT_DOUBLE_EQ(eta.finished("B", 40.0), 0.0);
+  eta.started("B", 5.0);
+  EXPECT_DOUBLE_EQ(eta.finished("B", 20.0), 10.0);  // 20 s for 40 expected: C's 20 at 0.5
+  eta.started("C", 20.0);
+  EXPECT_DOUBLE_EQ(eta.finished("C", 30.0), 0.0);
 }
 
-TEST(WeightedEta, WithoutEarlierTimesEveryExperimentWeighsTheSame) {
-  WeightedEta eta({"A", "B", "C", "D"}, ReproduceTimings{});
+// Two threads: a long experiment runs beside the short ones from the start. The ETA is
+// its rest, not the short ones' pace times what is left (which E2R made wrong by minutes).
+TEST(WeightedEta, ALongExperimentBesideTheOthersSetsTheEta) {
+  ReproduceTimings previous;
+  previous.experiments["A"] = {10.0, "c", "x"};
+  previous.experiments["L"] = {100.0, "c", "x"};
+  previous.experiments["B"] = {10.0, "c", "x"};
+  WeightedEta eta({"A", "L", "B"}, previous, 2);
+  eta.started("A", 0.0);
+  eta.started("L", 0.0);
+  EXPECT_DOUBLE_EQ(eta.finished("A", 10.0), 90.0);  // B (10 s) fits on A's thread meanwhile
+  eta.started("B", 10.0);
+  EXPECT_DOUBLE_EQ(eta.finished("B", 20.0), 80.0);
+}
+
+TEST(WeightedEta, WithoutEarlierTimesEveryExperimentTakesAsLongAsTheFinishedOnes) {
+  WeightedEta eta({"A", "B", "C", "D"}, ReproduceTimings{}, 1);
   EXPECT_FALSE(eta.weighted());
+  eta.started("B", 0.0);
   EXPECT_DOUBLE_EQ(eta.finished("B", 8.0), 24.0);
 }
 
