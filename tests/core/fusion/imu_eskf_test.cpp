@@ -1,0 +1,92 @@
+// imu-eskf's virtual IMU of the two controllers: the mean of two ideal IMUs on the
+// simulated stick is the ideal IMU at their midpoint (closed form of a rigid body), one
+// IMU moved there is off by at most the neglected angular-acceleration term, and the
+// filter runs on the pair exactly when both IMUs stream.
+#include "core/fusion/imu_eskf.h"
+
+#include <gtest/gtest.h>
+
+#include "core/fusion/fusion_yaml.h"
+#include "sim/motion.h"
+#include "sim/scenario.h"
+#include "tests/support/scenario_text.h"
+
+namespace camstick::fusion {
+namespace {
+
+/// A noise-free IMU at frame F of the stick (what sim/imu/imu_model.h measures without noise).
+ImuSample ideal_sample(const sim::Kinematics& k, double t_s, int device) {
+  ImuSample s;
+  s.t_s = t_s;
+  s.device = device;
+  s.gyro_rad_s = k.omega_F;
+  s.accel_m_s2 = k.T_W_F.linear().transpose() * (k.a_W - Eigen::Vector3d(0.0, 0.0, -kGravity_m_s2));
+  return s;
+}
+
+struct Stick {
+  sim::Scenario scenario = sim::parse_scenario(testing::scenario_text("paper_square.yaml"), "paper_square.yaml");
+  std::unique_ptr<sim::Motion> motion = sim::make_motion(scenario, 7);
+  Pose T_S_V = [this] {
+    Pose T = scenario.stick.T_S_H1;
+    T.translation() = 0.5 * (scenario.stick.T_S_H1.translation() + scenario.stick.T_S_H2.translation());
+    return T;
+  }();
+};
+
+TEST(ImuEskfVirtualImu, TheMeanOfTheTwoControllerImusIsTheImuAtTheirMidpoint) {
+  const Stick stick;
+  ASSERT_GT((stick.scenario.stick.T_S_H1.translation() - stick.scenario.stick.T_S_H2.translation()).norm(), 0.05);
+  for (double t = 1.0; t < 60.0; t += 3.7) {
+    const ImuSample s1 = ideal_sample(sim::kinematics(*stick.motion, t, stick.scenario.stick.T_S_H1), t, 1);
+    const ImuSample s2 = ideal_sample(sim::kinematics(*stick.motion, t, stick.scenario.stick.T_S_H2), t, 2);
+    const ImuSample truth = ideal_sample(sim::kinematics(*stick.motion, t, stick.T_S_V), t, 1);
+    // The stick frame S as the camera frame: T_C_I = T_S_H.
+    const ImuSample v = midpoint_imu_sample(s1, s2, stick.scenario.stick.T_S_H1, stick.scenario.stick.T_S_H2);
+    EXPECT_LT((v.gyro_rad_s - truth.gyro_rad_s).norm(), 1e-9) << t;
+    EXPECT_LT((v.accel_m_s2 - truth.accel_m_s2).norm(), 1e-9) << t;
+    EXPECT_EQ(v.t_s, t);
+  }
+}
+
+TEST(ImuEskfVirtualImu, OneImuMovedToTheMidpointIsOffByTheAngularAccelerationTermAtMost) {
+  const Stick stick;
+  const double r = 0.5 * (stick.scenario.stick.T_S_H1.translation() - stick.scenario.stick.T_S_H2.translation()).norm();
+  for (double t = 1.0; t < 60.0; t += 3.7) {
+    const sim::Kinematics at_v = sim::kinematics(*stick.motion, t, stick.T_S_V);
+    const ImuSample s2 = ideal_sample(sim::kinematics(*stick.motion, t, stick.scenario.stick.T_S_H2), t, 2);
+    const ImuSample truth = ideal_sample(at_v, t, 1);
+    const ImuSample moved = moved_imu_sample(s2, stick.scenario.stick.T_S_H2, stick.T_S_V);
+    EXPECT_LT((moved.gyro_rad_s - truth.gyro_rad_s).norm(), 1e-9) << t;
+    EXPECT_LE((moved.accel_m_s2 - truth.accel_m_s2).norm(), at_v.alpha_F.norm() * r + 1e-9) << t;
+  }
+}
+
+TEST(ImuEskfVirtualImu, RunsOnThePairExactlyWhenBothControllerImusStream) {
+  const Stick stick;
+  const FusionOptions options = read_fusion_options(stick.scenario.fusion, stick.scenario.source);
+  CameraMeasurement z;
+  z.t_s = 0.0;
+  z.covariance = 1e-6 * Matrix6d::Identity();
+  ImuSample one, two;  // at rest: the accelerometers measure gravity's reaction
+  one.device = 1;
+  two.device = 2;
+  one.accel_m_s2 = two.accel_m_s2 = Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
+  // Both IMUs before the first pose: the state follows their pair.
+  ImuEskf both(options);
+  both.update_imu(one, stick.scenario.stick.T_S_H1);
+  both.update_imu(two, stick.scenario.stick.T_S_H2);
+  EXPECT_EQ(both.update(z).status, UpdateOutcome::Status::kInitialized);
+  EXPECT_TRUE(both.uses_both_controller_imus());
+  two.t_s = 0.001;
+  EXPECT_TRUE(both.update_imu(two, stick.scenario.stick.T_S_H2));
+  // One IMU: it alone; the other's samples, arriving after the first pose, are not used.
+  ImuEskf single(options);
+  single.update_imu(one, stick.scenario.stick.T_S_H1);
+  EXPECT_EQ(single.update(z).status, UpdateOutcome::Status::kInitialized);
+  EXPECT_FALSE(single.uses_both_controller_imus());
+  EXPECT_FALSE(single.update_imu(two, stick.scenario.stick.T_S_H2));
+}
+
+}  // namespace
+}  // namespace camstick::fusion
