@@ -52,17 +52,6 @@ std::string g_client_uri;
 
 double wall_now() { return ros::WallTime::now().toSec(); }
 
-/// The CPUs this process may run on (its affinity mask).
-std::vector<int> allowed_cpus() {
-  cpu_set_t cpus;
-  std::vector<int> out;
-  if (sched_getaffinity(0, sizeof cpus, &cpus) != 0) return out;
-  for (int c = 0; c < CPU_SETSIZE; ++c) {
-    if (CPU_ISSET(c, &cpus)) out.push_back(c);
-  }
-  return out;
-}
-
 // Sleeps until lead_s before wall_s, then waits actively for wall_s.
 void sleep_until_wall(double wall_s, double lead_s) {
   if (lead_s > 0.0) {

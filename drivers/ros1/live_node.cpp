@@ -2,6 +2,7 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <ros/callback_queue.h>
@@ -13,7 +14,6 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <algorithm>
-#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -35,6 +35,7 @@
 #include "drivers/ros1/latency_histogram.h"
 #include "drivers/ros1/live_fusion.h"
 #include "drivers/ros1/output_writer.h"
+#include "drivers/ros1/process.h"
 #include "drivers/ros1/stamp_order_merge.h"
 
 namespace camstick::drivers {
@@ -53,17 +54,6 @@ int imu_streams(const NodeConfig& config) {
 /// or release samples).
 double steady_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// The CPUs the node may run on, e.g. "[1]" under `taskset -c 1` (a latency setting).
-std::string allowed_cpus_yaml() {
-  cpu_set_t cpus;
-  if (sched_getaffinity(0, sizeof cpus, &cpus) != 0) return "[]";
-  std::string list;
-  for (int c = 0; c < CPU_SETSIZE; ++c) {
-    if (CPU_ISSET(c, &cpus)) list += fmt::format("{}{}", list.empty() ? "" : ", ", c);
-  }
-  return "[" + list + "]";
 }
 
 std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
@@ -129,7 +119,7 @@ class LiveNode {
   void on_sample(const PoseSample& sample, double arrival_steady_s);
   void on_camera(const ros::Time& stamp);
   void ensure_origin(const ros::Time& stamp);
-  void check_inputs(double now_wall_s);
+  void check_inputs(double now_s);
   void publish_diagnostics(bool stale);
   std::string summary_yaml() const;
   void hand_over();
@@ -195,7 +185,7 @@ void LiveNode::receive(int stream, const StampOrderMerge::Item& item) {
 
 void LiveNode::process(const std::vector<StampOrderMerge::Released>& items) {
   for (const StampOrderMerge::Released& released : items) {
-    if (const auto* sample = std::get_if<PoseSample>(&released.item)) on_sample(*sample, released.arrival_wall_s);
+    if (const auto* sample = std::get_if<PoseSample>(&released.item)) on_sample(*sample, released.arrival_s);
     else fusion_.on_imu(std::get<ImuSample>(released.item));
   }
 }
@@ -230,9 +220,9 @@ void LiveNode::on_camera(const ros::Time& stamp) {
   fusion_.on_image(seconds_since(stamp, *origin_ns_));
 }
 
-void LiveNode::check_inputs(double now_wall_s) {
+void LiveNode::check_inputs(double now_s) {
   for (int k = 0; k < 2; ++k) {
-    const double since = now_wall_s - (last_sample_wall_s_[k] < 0 ? start_wall_s_ : last_sample_wall_s_[k]);
+    const double since = now_s - (last_sample_wall_s_[k] < 0 ? start_wall_s_ : last_sample_wall_s_[k]);
     if (since > config_.input_wait_s && !reported_missing_[k]) {
       reported_missing_[k] = true;
       const std::string what = config_.input == NodeConfig::Input::kTf
@@ -348,7 +338,7 @@ std::string LiveNode::summary_yaml() const {
       "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
       "in_node_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
       config_.filter, config_.calibration, fusion_.fusing() ? "true" : "false",
-      origin_ns_ ? std::to_string(*origin_ns_) : "null", allowed_cpus_yaml(), fusion_.samples_received(1), fusion_.samples_received(2),
+      origin_ns_ ? std::to_string(*origin_ns_) : "null", fmt::format("[{}]", fmt::join(allowed_cpus(), ", ")), fusion_.samples_received(1), fusion_.samples_received(2),
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
       fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
       fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),

@@ -1,6 +1,7 @@
 #include "drivers/ros1/process.h"
 
 #include <arpa/inet.h>
+#include <sched.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -42,6 +43,16 @@ int wait_process(pid_t pid, double timeout_s) {
 }
 
 int stop_process(pid_t pid, double grace_s) { return status_of(system::stop_process_group(pid, SIGINT, grace_s)); }
+
+std::vector<int> allowed_cpus() {
+  cpu_set_t cpus;
+  std::vector<int> out;
+  if (sched_getaffinity(0, sizeof cpus, &cpus) != 0) return out;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &cpus)) out.push_back(c);
+  }
+  return out;
+}
 
 int free_tcp_port() {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);

@@ -22,6 +22,9 @@ int wait_process(pid_t pid, double timeout_s);
 /// SIGINT to the child's process group, then SIGKILL after grace_s; returns the status.
 int stop_process(pid_t pid, double grace_s = 5.0);
 
+/// The CPUs this process (its calling thread) may run on: its affinity mask, in order.
+std::vector<int> allowed_cpus();
+
 /// A TCP port on localhost that was free a moment ago.
 int free_tcp_port();
 /// True when something accepts TCP connections on localhost:port.

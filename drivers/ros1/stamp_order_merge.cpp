@@ -23,7 +23,7 @@ StampOrderMerge::StampOrderMerge(int pose_streams, int imu_streams, double max_w
   queues_.resize(n);
   newest_t_s_.assign(n, kNever);
   greatest_released_in_stream_.resize(n);
-  last_arrival_wall_s_.assign(n, kNever);
+  last_arrival_s_.assign(n, kNever);
 }
 
 bool StampOrderMerge::Key::operator<(const Key& o) const {
@@ -40,20 +40,20 @@ StampOrderMerge::Key StampOrderMerge::key_of(const Item& item) {
   return {std::isnan(imu.t_s) ? kNever : imu.t_s, 0, imu.device};
 }
 
-void StampOrderMerge::push(int stream, const Item& item, double arrival_wall_s) {
+void StampOrderMerge::push(int stream, const Item& item, double arrival_s) {
   if (stream < 0 || stream >= streams()) throw std::invalid_argument(fmt::format("StampOrderMerge: no stream {}", stream));
   if (!started_) {
     // A stream that has not delivered yet counts as live for max_wait_s from the start.
     started_ = true;
-    last_arrival_wall_s_.assign(queues_.size(), arrival_wall_s);
+    last_arrival_s_.assign(queues_.size(), arrival_s);
   }
   const size_t s = static_cast<size_t>(stream);
-  queues_[s].push_back({item, arrival_wall_s});
+  queues_[s].push_back({item, arrival_s});
   // The stream's last stamp, not its greatest: one bogus future stamp must not make the
   // stream hold nothing back from then on (after a reordered message this is conservative).
   const double t = key_of(item).t_s;
   if (std::isfinite(t)) newest_t_s_[s] = t;
-  last_arrival_wall_s_[s] = arrival_wall_s;
+  last_arrival_s_[s] = arrival_s;
 }
 
 int StampOrderMerge::next_stream() const {
@@ -70,10 +70,10 @@ int StampOrderMerge::next_stream() const {
   return best;
 }
 
-bool StampOrderMerge::others_have_passed(int stream, const Key& key, double now_wall_s) const {
+bool StampOrderMerge::others_have_passed(int stream, const Key& key, double now_s) const {
   for (size_t o = 0; o < queues_.size(); ++o) {
     if (static_cast<int>(o) == stream || !queues_[o].empty()) continue;  // a held head goes after this one
-    if (now_wall_s - last_arrival_wall_s_[o] >= max_wait_s_) continue;    // silent: holds nothing back
+    if (now_s - last_arrival_s_[o] >= max_wait_s_) continue;    // silent: holds nothing back
     // Its next item has a stamp after its newest (IMU streams rise strictly; at an equal
     // stamp a pose goes after an IMU sample), so it goes after `key` once newest >= key.
     if (!(newest_t_s_[o] >= key.t_s)) return false;
@@ -91,13 +91,13 @@ void StampOrderMerge::count_release(int stream, const Key& key) {
   if (!greatest_released_ || *greatest_released_ < key) greatest_released_ = key;
 }
 
-std::vector<StampOrderMerge::Released> StampOrderMerge::release(double now_wall_s) {
+std::vector<StampOrderMerge::Released> StampOrderMerge::release(double now_s) {
   std::vector<Released> out;
   for (int s = next_stream(); s >= 0; s = next_stream()) {
     std::deque<Released>& queue = queues_[static_cast<size_t>(s)];
     const Released& head = queue.front();
-    if (!others_have_passed(s, key_of(head.item), now_wall_s)) {
-      if (now_wall_s - head.arrival_wall_s < max_wait_s_) break;
+    if (!others_have_passed(s, key_of(head.item), now_s)) {
+      if (now_s - head.arrival_s < max_wait_s_) break;
       ++timed_out_;
     }
     count_release(s, key_of(head.item));

@@ -34,21 +34,21 @@ namespace camstick::drivers {
 class StampOrderMerge {
  public:
   using Item = std::variant<PoseSample, ImuSample>;
-  /// An item with the wall time it arrived (s), so that a caller can tell how long it
-  /// spent in the node.
+  /// An item with the time it arrived (s, the caller's steady clock), so that a caller
+  /// can tell how long it spent in the node.
   struct Released {
     Item item;
-    double arrival_wall_s;
+    double arrival_s;
   };
 
   /// `pose_streams` (1 for /tf, 2 for one topic per controller) and `imu_streams`
   /// (0 to 3); streams are numbered poses first, then IMUs. max_wait_s > 0 (s).
   StampOrderMerge(int pose_streams, int imu_streams, double max_wait_s);
 
-  /// Queues an item that arrived on `stream` at wall time `arrival_wall_s`.
-  void push(int stream, const Item& item, double arrival_wall_s);
-  /// The items whose turn has come by wall time `now_wall_s`, in release order.
-  std::vector<Released> release(double now_wall_s);
+  /// Queues an item that arrived on `stream` at time `arrival_s` (s, steady clock).
+  void push(int stream, const Item& item, double arrival_s);
+  /// The items whose turn has come by time `now_s` (s, the same clock), in release order.
+  std::vector<Released> release(double now_s);
   /// Everything still held, in release order (at shutdown).
   std::vector<Released> release_all();
 
@@ -69,12 +69,12 @@ class StampOrderMerge {
   /// The stream whose head goes out next (-1 when every queue is empty).
   int next_stream() const;
   /// True when no other stream can still deliver something that goes before `key`.
-  bool others_have_passed(int stream, const Key& key, double now_wall_s) const;
+  bool others_have_passed(int stream, const Key& key, double now_s) const;
 
   double max_wait_s_;
   std::vector<std::deque<Released>> queues_;
   std::vector<double> newest_t_s_;        ///< per stream: the last finite stamp delivered (-inf before)
-  std::vector<double> last_arrival_wall_s_;  ///< per stream (the first push's time before its first item)
+  std::vector<double> last_arrival_s_;  ///< per stream (the first push's time before its first item)
   /// Bookkeeping of misordered(): the greatest key released, and per stream its own.
   void count_release(int stream, const Key& key);
   std::optional<Key> greatest_released_;
