@@ -6,6 +6,7 @@
 #include "core/fusion/camera_measurement.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
+#include "core/fusion/offline_fusion.h"
 #include "core/fusion/rts_smoother.h"
 #include "sim/simulator.h"
 
@@ -73,6 +74,28 @@ void BM_EstimateAhead(benchmark::State& state, const std::string& name) {
 }
 BENCHMARK_CAPTURE(BM_EstimateAhead, paper_ukf, std::string("paper-ukf"));
 BENCHMARK_CAPTURE(BM_EstimateAhead, eskf, std::string("eskf"));
+
+/// The whole offline fusion (driver checks, filter, an estimate at every tracking stamp)
+/// over 20 s of both controllers, as `camstick fuse` and E4 run it; imu-eskf also reads
+/// the dataset's IMU streams (1 kHz on each controller). Items = tracking stamps.
+void BM_Fuse(benchmark::State& state, const std::string& name) {
+  const Input& in = input();
+  const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
+  const std::vector<ImuSample> imu = in.dataset.measured.imu_stream();
+  std::vector<double> stamps;
+  for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        fusion::fuse(stream, imu, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, name));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(stamps.size()));
+  state.SetLabel("items = tracking stamps");
+}
+BENCHMARK_CAPTURE(BM_Fuse, controller1, std::string("controller1"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, paper_ukf, std::string("paper-ukf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, rl_ukf, std::string("rl-ukf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, eskf, std::string("eskf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, imu_eskf, std::string("imu-eskf"))->Unit(benchmark::kMillisecond);
 
 /// The whole smoother (forward pass with checks, backward pass) over 20 s of both
 /// controllers; items = controller samples.

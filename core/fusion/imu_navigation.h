@@ -75,7 +75,9 @@ class ImuNavigation {
   const Matrix15& covariance() const { return P_; }
 
  private:
-  Eigen::Matrix<double, 6, 15> measurement_jacobian(const Pose& T_I_X) const;
+  /// M H^T and H M for the measurement Jacobian H of X = I T_I_X, Ad = Ad(T_I_X^-1).
+  Eigen::Matrix<double, 15, 6> times_jacobian_transpose(const Matrix15& M, const Matrix6d& Ad) const;
+  Matrix6d jacobian_times(const Eigen::Matrix<double, 15, 6>& M, const Matrix6d& Ad) const;
   Vector6d residual(const Pose& T_W_X, const Pose& T_I_X) const;
 
   ImuNoise noise_;

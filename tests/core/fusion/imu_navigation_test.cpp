@@ -1,0 +1,123 @@
+// ImuNavigation forms its covariance products block by block (propagation, the
+// measurement's innovation and the Joseph update): each equals the dense textbook product
+// with the full 15 x 15 transition and the full 6 x 15 measurement Jacobian, built here
+// from their definitions, to rounding (a few ulps of P's largest entries).
+#include "core/fusion/imu_navigation.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/geometry/se3.h"
+#include "core/geometry/so3.h"
+
+namespace camstick::fusion {
+namespace {
+
+using Matrix15 = ImuNavigation::Matrix15;
+constexpr int kP = ImuNavigation::kP, kV = ImuNavigation::kV, kTheta = ImuNavigation::kTheta,
+              kBg = ImuNavigation::kBg, kBa = ImuNavigation::kBa;
+
+Eigen::Vector3d random_vector(std::mt19937_64& rng, double scale) {
+  std::normal_distribution<double> n(0.0, scale);
+  return {n(rng), n(rng), n(rng)};
+}
+
+/// A filter some steps in, so that P is dense: a random pose, IMU samples and updates.
+ImuNavigation warmed_up(std::mt19937_64& rng, const ImuNoise& noise) {
+  ImuNavigation nav(noise);
+  const Pose T_W_I = se3::from_rt(so3::exp(random_vector(rng, 1.0)), random_vector(rng, 1.0));
+  Matrix6d c = Matrix6d::Identity() * 1e-6;
+  c.bottomRightCorner<3, 3>() *= 0.1;
+  nav.initialize(0.0, T_W_I, c);
+  const Pose T_I_X = se3::from_rt(so3::exp(random_vector(rng, 0.5)), Eigen::Vector3d(0.05, -0.4, 0.9));
+  for (int k = 1; k <= 40; ++k) {
+    ImuSample s;
+    s.t_s = 0.001 * k;
+    s.gyro_rad_s = random_vector(rng, 0.5);
+    s.accel_m_s2 = Eigen::Vector3d(0.0, 0.0, 9.81) + random_vector(rng, 1.0);
+    nav.set_imu(s);
+    nav.propagate(s.t_s);
+    if (k % 4 == 0) {
+      const Pose noisy = nav.T_W_I() * T_I_X * se3::exp((Vector6d() << random_vector(rng, 1e-3), random_vector(rng, 1e-3)).finished());
+      nav.update(noisy, c, T_I_X);
+    }
+  }
+  return nav;
+}
+
+/// The measurement Jacobian of X = I T_I_X in full: body-frame error of I is
+/// [R^T dp; dtheta], that of X is Ad(T_I_X^-1) of it.
+Eigen::Matrix<double, 6, 15> dense_jacobian(const ImuNavigation& nav, const Pose& T_I_X) {
+  Eigen::Matrix<double, 6, 15> S = Eigen::Matrix<double, 6, 15>::Zero();
+  S.block<3, 3>(0, kP) = nav.state().R_W_I.transpose();
+  S.block<3, 3>(3, kTheta) = Eigen::Matrix3d::Identity();
+  return se3::adjoint(T_I_X.inverse()) * S;
+}
+
+double scale_of(const Matrix15& P) { return P.cwiseAbs().maxCoeff(); }
+
+TEST(ImuNavigation, PropagationEqualsTheDenseTransitionProduct) {
+  std::mt19937_64 rng(3);
+  const ImuNoise noise;
+  for (int trial = 0; trial < 5; ++trial) {
+    ImuNavigation nav = warmed_up(rng, noise);
+    const ImuNavigation before = nav;
+    ImuSample s;
+    s.t_s = nav.time_s();
+    s.gyro_rad_s = random_vector(rng, 0.5);
+    s.accel_m_s2 = Eigen::Vector3d(0.0, 0.0, 9.81) + random_vector(rng, 1.0);
+    nav.set_imu(s);
+    const double dt = 0.004;
+    nav.propagate(nav.time_s() + dt);
+    // The textbook error-state transition and noise (Sola 2017, Sec. 5.3), dense.
+    const Eigen::Matrix3d R = before.state().R_W_I;
+    const Eigen::Vector3d omega = s.gyro_rad_s - before.state().b_g, f = s.accel_m_s2 - before.state().b_a;
+    Matrix15 F = Matrix15::Identity();
+    F.block<3, 3>(kP, kV) = Eigen::Matrix3d::Identity() * dt;
+    F.block<3, 3>(kP, kTheta) = -0.5 * R * so3::hat(f) * dt * dt;
+    F.block<3, 3>(kV, kTheta) = -R * so3::hat(f) * dt;
+    F.block<3, 3>(kV, kBa) = -R * dt;
+    F.block<3, 3>(kTheta, kTheta) = so3::exp(-omega * dt);
+    F.block<3, 3>(kTheta, kBg) = -Eigen::Matrix3d::Identity() * dt;
+    Matrix15 Q = Matrix15::Zero();
+    const double sa2 = noise.accel_noise_density * noise.accel_noise_density;
+    Q.block<3, 3>(kP, kP) = sa2 * dt * dt * dt / 3.0 * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kP, kV) = Q.block<3, 3>(kV, kP) = sa2 * dt * dt / 2.0 * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kV, kV) = sa2 * dt * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kTheta, kTheta) = noise.gyro_noise_density * noise.gyro_noise_density * dt * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kBg, kBg) = noise.gyro_bias_walk * noise.gyro_bias_walk * dt * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kBa, kBa) = noise.accel_bias_walk * noise.accel_bias_walk * dt * Eigen::Matrix3d::Identity();
+    const Matrix15 expected = F * before.covariance() * F.transpose() + Q;
+    EXPECT_LT((nav.covariance() - expected).cwiseAbs().maxCoeff(), 1e-13 * scale_of(expected)) << trial;
+  }
+}
+
+TEST(ImuNavigation, InnovationPoseCovarianceAndJosephUpdateEqualTheDenseProducts) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 5; ++trial) {
+    ImuNavigation nav = warmed_up(rng, ImuNoise{});
+    const Pose T_I_X = se3::from_rt(so3::exp(random_vector(rng, 0.5)), random_vector(rng, 0.5));
+    const Eigen::Matrix<double, 6, 15> H = dense_jacobian(nav, T_I_X);
+    const Matrix15 P = nav.covariance();
+    const Matrix6d HPHt = H * P * H.transpose();
+    EXPECT_LT((nav.pose_covariance(T_I_X) - HPHt).cwiseAbs().maxCoeff(), 1e-13 * HPHt.cwiseAbs().maxCoeff()) << trial;
+
+    Matrix6d R = Matrix6d::Identity() * 4e-6;
+    R.bottomRightCorner<3, 3>() *= 0.25;
+    const Pose T_W_X = nav.T_W_I() * T_I_X * se3::exp((Vector6d() << random_vector(rng, 2e-3), random_vector(rng, 1e-3)).finished());
+    const Vector6d r = se3::log((nav.T_W_I() * T_I_X).inverse() * T_W_X);
+    const Matrix6d S = HPHt + R;
+    const double d2 = r.dot(S.inverse() * r);
+    EXPECT_NEAR(nav.mahalanobis2(T_W_X, R, T_I_X), d2, 1e-10 * d2) << trial;
+
+    const Eigen::Matrix<double, 15, 6> K = P * H.transpose() * S.inverse();
+    const Matrix15 I_KH = Matrix15::Identity() - K * H;
+    const Matrix15 joseph = I_KH * P * I_KH.transpose() + K * R * K.transpose();
+    EXPECT_NEAR(nav.update(T_W_X, R, T_I_X), d2, 1e-10 * d2) << trial;
+    EXPECT_LT((nav.covariance() - joseph).cwiseAbs().maxCoeff(), 1e-10 * scale_of(P)) << trial;
+  }
+}
+
+}  // namespace
+}  // namespace camstick::fusion
