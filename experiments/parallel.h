@@ -16,7 +16,23 @@ namespace camstick::experiments {
 int pool_jobs(int jobs);
 
 /// Runs task(0) .. task(count - 1) on pool_jobs(jobs) threads (the calling thread is one
-/// of them). Returns once every task ran.
+/// of them). Returns once every task ran. A parallel_for inside a task shares the
+/// outermost one's `jobs` compute slots: however deep the nesting, at most that many
+/// threads compute at once.
 void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task);
+
+/// Marks a scope in which the current thread waits for work of other pool threads (e.g.
+/// a value another task is making): its compute slot, if it holds one, is free for them
+/// meanwhile, and taken back at the end of the scope.
+class WaitingForOthers {
+ public:
+  WaitingForOthers();
+  ~WaitingForOthers();
+  WaitingForOthers(const WaitingForOthers&) = delete;
+  WaitingForOthers& operator=(const WaitingForOthers&) = delete;
+
+ private:
+  void* slots_;  ///< the pool's slots (parallel.cpp), or null outside a pool
+};
 
 }  // namespace camstick::experiments

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "experiments/handeye_experiment.h"
+#include "experiments/parallel.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -45,6 +46,10 @@ class OnceMap {
       } catch (...) {
         promise.set_exception(std::current_exception());
       }
+    }
+    if (!mine) {
+      const WaitingForOthers waiting;  // the maker computes meanwhile, on this thread's slot
+      value.wait();
     }
     return value.get();
   }

@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/errors.h"
 #include "core/geometry/se3.h"
@@ -325,6 +327,62 @@ Kinematics kinematics(const Motion& motion, double t, const Pose& T_S_F) {
   const auto phi = [&](int k) -> Eigen::Vector3d { return so3::log(Rt * T[k + 2].linear()); };
   out.omega_F = (-phi(2) + 8.0 * phi(1) - 8.0 * phi(-1) + phi(-2)) / (12.0 * h);
   out.alpha_F = (-phi(2) + 16.0 * phi(1) + 16.0 * phi(-1) - phi(-2)) / (12.0 * h * h);  // phi(0) = 0
+  return out;
+}
+
+GridKinematics::GridKinematics(const Motion& motion, double rate_hz, const Pose& T_S_F)
+    : motion_(motion), T_S_F_(T_S_F) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument("GridKinematics: rate must be positive");
+  // The fewest stencil steps per period that keep h at most 1 ms (the 1e-9 absorbs the
+  // rounding of 1 / (1e-3 rate) at rates that divide 1 kHz).
+  substeps_ = std::max(1L, static_cast<long>(std::ceil(1.0 / (1e-3 * rate_hz) - 1e-9)));
+  stencil_rate_hz_ = static_cast<double>(substeps_) * rate_hz;
+}
+
+GridKinematics::Point& GridKinematics::point(long n) {
+  Point& p = ring_[((n % 8) + 8) % 8];
+  if (!p.known || p.n != n) {
+    // t = n / (m rate): a correctly rounded quotient, so the sample's own point is k / rate.
+    p = Point{n, true, false, false, motion_.T_W_S(static_cast<double>(n) / stencil_rate_hz_) * T_S_F_, {}, {}};
+  }
+  return p;
+}
+
+const Eigen::Vector3d& GridKinematics::log_to_next(long n) {
+  const Eigen::Matrix3d R_next = point(n + 1).T_W_F.linear();
+  Point& p = point(n);
+  if (!p.has_step_1) {
+    p.log_to_next = so3::log(p.T_W_F.linear().transpose() * R_next);
+    p.has_step_1 = true;
+  }
+  return p.log_to_next;
+}
+
+const Eigen::Vector3d& GridKinematics::log_to_second(long n) {
+  const Eigen::Matrix3d R_second = point(n + 2).T_W_F.linear();
+  Point& p = point(n);
+  if (!p.has_step_2) {
+    p.log_to_second = so3::log(p.T_W_F.linear().transpose() * R_second);
+    p.has_step_2 = true;
+  }
+  return p.log_to_second;
+}
+
+Kinematics GridKinematics::at(long k) {
+  const long n = k * substeps_;
+  const double h = 1.0 / stencil_rate_hz_;
+  Eigen::Vector3d p[5];
+  for (int j = -2; j <= 2; ++j) p[j + 2] = point(n + j).T_W_F.translation();
+  Kinematics out;
+  out.T_W_F = point(n).T_W_F;
+  out.v_W = (-p[4] + 8.0 * p[3] - 8.0 * p[1] + p[0]) / (12.0 * h);
+  out.a_W = (-p[4] + 16.0 * p[3] - 30.0 * p[2] + 16.0 * p[1] - p[0]) / (12.0 * h * h);
+  // phi(s) = log(R(t)^T R(t + s)) as in kinematics(); log(R^T) = -log(R) gives the
+  // backward ones from the earlier points' forward logs.
+  const Eigen::Vector3d phi_1 = log_to_next(n), phi_2 = log_to_second(n);
+  const Eigen::Vector3d phi_m1 = -log_to_next(n - 1), phi_m2 = -log_to_second(n - 2);
+  out.omega_F = (-phi_2 + 8.0 * phi_1 - 8.0 * phi_m1 + phi_m2) / (12.0 * h);
+  out.alpha_F = (-phi_2 + 16.0 * phi_1 + 16.0 * phi_m1 - phi_m2) / (12.0 * h * h);
   return out;
 }
 

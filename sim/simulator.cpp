@@ -119,7 +119,6 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
                         &out.measured.controller_1, &out.measured.controller_2}) {
     t->reserve(static_cast<size_t>(samples));
   }
-  out.truth_camera_kinematics.reserve(static_cast<size_t>(samples));
   out.delivered.reserve(2 * static_cast<size_t>(samples));
   for (long k = 0; k < samples; ++k) {
     if (k % 1024 == 0) system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
@@ -131,7 +130,6 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
     out.truth_controller_1.push_back({t, T_W_H1});
     out.truth_controller_2.push_back({t, T_W_H2});
     out.truth_camera.push_back({t, T_W_S * scenario.stick.T_S_C});
-    out.truth_camera_kinematics.push_back(kinematics(*motion, t, scenario.stick.T_S_C));
     for (int device = 1; device <= 2; ++device) {
       PoseSample truth{t, device, device == 1 ? T_W_H1 : T_W_H2, std::nullopt, true};
       auto measured = device == 1 ? noise_1->measure(truth, streams_1) : noise_2->measure(truth, streams_2);
@@ -154,9 +152,10 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
     std::vector<ImuSample>& samples = out.measured.imu[device];
     const long count = static_cast<long>(std::floor(out.duration_s * imu_config.parameters.rate_hz + 1e-9)) + 1;
     samples.reserve(static_cast<size_t>(count));
+    GridKinematics grid(*motion, imu_config.parameters.rate_hz, T_S_I);
     for (long k = 0; k < count; ++k) {
       const double t = static_cast<double>(k) / imu_config.parameters.rate_hz;
-      samples.push_back(model.sample(kinematics(*motion, t, T_S_I), t, device));
+      samples.push_back(model.sample(grid.at(k), t, device));
     }
   }
 
@@ -186,10 +185,15 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
 
 namespace {
 
-std::string kinematics_csv(const Trajectory& stamps, const std::vector<Kinematics>& kinematics) {
+/// The camera's true kinematics at the tracking stamps k / tracking_hz, from the motion
+/// (made here, when a dataset is written, not by every simulate()).
+std::string kinematics_csv(const SimulatedDataset& d, const Scenario& scenario) {
+  const auto motion = make_motion(scenario, d.seed);
+  GridKinematics grid(*motion, scenario.rates.tracking_hz, scenario.stick.T_S_C);
+  const Trajectory& stamps = d.truth_camera;
   std::string out = "t_s,vx_W,vy_W,vz_W,ax_W,ay_W,az_W,wx_C,wy_C,wz_C,alphax_C,alphay_C,alphaz_C\n";
   for (size_t i = 0; i < stamps.size(); ++i) {
-    const Kinematics& k = kinematics[i];
+    const Kinematics k = grid.at(static_cast<long>(i));
     fmt::format_to(std::back_inserter(out), "{:.9f},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
                    "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n",
                    stamps[i].t_s, k.v_W.x(), k.v_W.y(), k.v_W.z(), k.a_W.x(), k.a_W.y(), k.a_W.z(),
@@ -234,7 +238,7 @@ Dataset dataset_to_write(const SimulatedDataset& d, const Scenario& scenario) {
   truth.T_H2_C = d.T_H2_C;
   truth.T_W_B = d.T_W_B;
   truth.has_handeye = truth.has_target = true;
-  truth.extra_files["camera_kinematics.csv"] = kinematics_csv(d.truth_camera, d.truth_camera_kinematics);
+  truth.extra_files["camera_kinematics.csv"] = kinematics_csv(d, scenario);
   out.truth = std::move(truth);
   return out;
 }

@@ -34,8 +34,6 @@ struct SimulatedDataset {
   Trajectory truth_stick, truth_controller_1, truth_controller_2, truth_camera;
   /// Truth at the true exposure times of the images: T_W_C and T_C_B.
   Trajectory truth_camera_at_images, truth_target_in_camera;
-  /// Ground-truth camera kinematics at the tracking stamps.
-  std::vector<Kinematics> truth_camera_kinematics;
   Pose T_H1_C = Pose::Identity(), T_H2_C = Pose::Identity(), T_W_B = Pose::Identity();
   /// Samples or images the generator did not deliver, by reason (e.g. "dropout",
   /// "target_not_in_view").

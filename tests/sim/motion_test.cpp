@@ -136,5 +136,32 @@ TEST(Motion, UnderwaterSurveysStayInTheirBoxesAtTheirSpeed) {
   }
 }
 
+TEST(Motion, GridKinematicsIsKinematicsAtTheGridStamps) {
+  for (const char* file : {"paper_square.yaml", "paper_handeye.yaml"}) {
+    const Scenario s = load(file);
+    const auto motion = make_motion(s, 1);
+    // Rates whose stencil step is kinematics()' 1 ms (m = 1, 4, 10 steps per period): the
+    // two differ by rounding only. The stencil times differ by an ulp of t (< 1e-14 s below
+    // 60 s), which moves a point by dp < 0.1 m/s * 1e-14 s + 2.2e-16 * 1 m ~ 1e-15 m; the
+    // stencils' weights turn that into 1.5 dp / h in v, 5.3 dp / h^2 in a (and alike for
+    // the rotation), bounded here with a factor of 10.
+    const double dp = 1e-15, h = 1e-3;
+    for (const double rate_hz : {1000.0, 250.0, 100.0}) {
+      GridKinematics grid(*motion, rate_hz, s.stick.T_S_C);
+      const long last = static_cast<long>(60.0 * rate_hz);
+      // Consecutive stamps first (shared stencil points), then jumps (no sharing).
+      for (long k = 0; k <= last; k += k < 3000 ? 1 : 37) {
+        const double t = static_cast<double>(k) / rate_hz;
+        const Kinematics a = grid.at(k), b = kinematics(*motion, t, s.stick.T_S_C);
+        ASSERT_TRUE(a.T_W_F.isApprox(b.T_W_F, 1e-15)) << file << " " << rate_hz << " Hz, t=" << t;
+        ASSERT_LT((a.v_W - b.v_W).norm(), 10 * 1.5 * dp / h) << file << " " << rate_hz << " Hz, t=" << t;
+        ASSERT_LT((a.a_W - b.a_W).norm(), 10 * 5.3 * dp / (h * h)) << file << " " << rate_hz << " Hz, t=" << t;
+        ASSERT_LT((a.omega_F - b.omega_F).norm(), 10 * 1.5 * dp / h) << file << " " << rate_hz << " Hz, t=" << t;
+        ASSERT_LT((a.alpha_F - b.alpha_F).norm(), 10 * 2.8 * dp / (h * h)) << file << " " << rate_hz << " Hz, t=" << t;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace camstick::sim
