@@ -47,6 +47,14 @@ double agreement_mahalanobis2(const Pose& T_W_C_a, const Matrix6d& covariance_a,
   const Vector6d xi = se3::log(T_W_C_a.inverse() * T_W_C_b);
   const Matrix6d S = covariance_a + covariance_b;
   if (!xi.allFinite() || !S.allFinite()) return std::numeric_limits<double>::infinity();
+  // Two samples with the profile's diagonal covariance (the driver's continuity check on
+  // every sample): LDLT of a diagonal S is D = diag(S) with L = I and its solve divides by
+  // D, so this is the same number, bit for bit, without the factorisation.
+  if (S.isDiagonal(0.0) && (S.diagonal().array() > 0.0).all()) {
+    const Vector6d solved = xi.cwiseQuotient(S.diagonal());  // evaluated: dot() then reduces the same way
+    const double d2 = xi.dot(solved);
+    return std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
+  }
   const Eigen::LDLT<Matrix6d> ldlt(S);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::numeric_limits<double>::infinity();
   const double d2 = xi.dot(ldlt.solve(xi));

@@ -9,6 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/geometry/se3.h"
@@ -204,6 +206,31 @@ TEST(Plausibility, FuseCommandRefusesAnIdentityCalibration) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("camstick: error: " + calibration.string() + ": does not fit"));
   EXPECT_FALSE(std::filesystem::exists(ds.directory / "fused"));
+}
+
+TEST(AgreementMahalanobis, ADiagonalSumGivesTheFactorisationsNumberBitForBit) {
+  // The driver's continuity check sums two diagonal covariances and a diagonal allowance:
+  // its shortcut must give exactly what the LDLT solve gives, and a full S must too.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector6d xi_a, xi_b, va, vb;
+    for (int i = 0; i < 6; ++i) {
+      xi_a[i] = (u(rng) - 1.25) * 1e-3;
+      xi_b[i] = (u(rng) - 1.25) * 1e-3;
+      va[i] = u(rng) * (i < 3 ? 1e-6 : 3e-6);
+      vb[i] = u(rng) * (i < 3 ? 1e-6 : 3e-6);
+    }
+    const Pose a = se3::exp(xi_a), b = se3::exp(xi_b);
+    const Matrix6d Ca = va.asDiagonal(), Cb = vb.asDiagonal();
+    const Vector6d xi = se3::log(a.inverse() * b);
+    const Matrix6d S = Ca + Cb;
+    EXPECT_EQ(agreement_mahalanobis2(a, Ca, b, Cb), xi.dot(S.ldlt().solve(xi))) << trial;
+    Matrix6d full = Ca;
+    full(0, 4) = full(4, 0) = 0.3 * std::sqrt(Ca(0, 0) * Ca(4, 4));
+    const Matrix6d S_full = full + Cb;
+    EXPECT_EQ(agreement_mahalanobis2(a, full, b, Cb), xi.dot(S_full.ldlt().solve(xi))) << trial;
+  }
 }
 
 }  // namespace
