@@ -39,22 +39,37 @@ Eskf::Matrix15 Eskf::transition(const State& x, double dt) {
   return F;
 }
 
-Eskf::Matrix15 Eskf::propagate_covariance(const State& x, const Matrix15& P, double dt) {
-  // F P F^T with F = I plus a few 3x3 blocks (transition()): the blocks applied to the
-  // rows, then to the columns, a seventh of the work of two dense 15x15 products.
+// F = I plus a few 3x3 blocks (transition()): F P applies them to P's rows and A F^T to
+// A's columns, a seventh of the work of dense 15x15 products. The 3x3 by 3x15 products
+// are lazy (coefficient-based): Eigen's general product path costs more than their work.
+
+Eskf::Matrix15 Eskf::transition_times(const State& x, const Matrix15& P, double dt) {
   const Eigen::Vector3d phi = x.omega_C * dt;
   const Eigen::Matrix3d Rt = so3::exp(phi).transpose();
   const Eigen::Matrix3d J = so3::right_jacobian(phi) * dt;
   const double h = 0.5 * dt * dt;
   Matrix15 A = P;
   A.middleRows<3>(kP) += dt * P.middleRows<3>(kV) + h * P.middleRows<3>(kA);
-  A.middleRows<3>(kTheta) = Rt * P.middleRows<3>(kTheta) + J * P.middleRows<3>(kOmega);
+  A.middleRows<3>(kTheta) = Rt.lazyProduct(P.middleRows<3>(kTheta)) + J.lazyProduct(P.middleRows<3>(kOmega));
   A.middleRows<3>(kV) += dt * P.middleRows<3>(kA);
+  return A;
+}
+
+Eskf::Matrix15 Eskf::times_transition_transpose(const State& x, const Matrix15& A, double dt) {
+  const Eigen::Vector3d phi = x.omega_C * dt;
+  const Eigen::Matrix3d Rt = so3::exp(phi).transpose();
+  const Eigen::Matrix3d J = so3::right_jacobian(phi) * dt;
+  const double h = 0.5 * dt * dt;
   Matrix15 B = A;
   B.middleCols<3>(kP) += dt * A.middleCols<3>(kV) + h * A.middleCols<3>(kA);
-  B.middleCols<3>(kTheta) = A.middleCols<3>(kTheta) * Rt.transpose() + A.middleCols<3>(kOmega) * J.transpose();
+  B.middleCols<3>(kTheta) =
+      A.middleCols<3>(kTheta).lazyProduct(Rt.transpose()) + A.middleCols<3>(kOmega).lazyProduct(J.transpose());
   B.middleCols<3>(kV) += dt * A.middleCols<3>(kA);
   return B;
+}
+
+Eskf::Matrix15 Eskf::propagate_covariance(const State& x, const Matrix15& P, double dt) {
+  return times_transition_transpose(x, transition_times(x, P, dt), dt);
 }
 
 Eskf::Matrix15 Eskf::process_noise(double dt) const {
@@ -154,7 +169,7 @@ UpdateOutcome Eskf::update(const CameraMeasurement& z) {
   const Eigen::Matrix3d Jinv = so3::left_jacobian_inverse(r.tail<3>());
   Eigen::Matrix<double, 15, 6> PHt;
   PHt.leftCols<3>() = P_.middleCols<3>(kP);
-  PHt.rightCols<3>() = P_.middleCols<3>(kTheta) * Jinv.transpose();
+  PHt.rightCols<3>() = P_.middleCols<3>(kTheta).lazyProduct(Jinv.transpose());
   // Measurement noise in residual coordinates: [R rho; phi].
   Matrix6d M = Matrix6d::Identity();
   M.topLeftCorner<3, 3>() = x_.R_W_C;
@@ -171,8 +186,9 @@ UpdateOutcome Eskf::update(const CameraMeasurement& z) {
   // Reset: the error is re-expressed about the corrected orientation,
   // dtheta+ = (I - hat(m)/2) dtheta - m for the injected m.
   const Eigen::Matrix3d G = Eigen::Matrix3d::Identity() - 0.5 * so3::hat(dx.segment<3>(kTheta));
-  P_.middleRows<3>(kTheta) = G * P_.middleRows<3>(kTheta);
-  P_.middleCols<3>(kTheta) = P_.middleCols<3>(kTheta) * G.transpose();
+  // (Evaluated first: a lazy product reads the rows it would be writing.)
+  P_.middleRows<3>(kTheta) = G.lazyProduct(P_.middleRows<3>(kTheta)).eval();
+  P_.middleCols<3>(kTheta) = P_.middleCols<3>(kTheta).lazyProduct(G.transpose()).eval();
   P_ = 0.5 * (P_ + P_.transpose()).eval();
   x_ = boxplus(x_, dx);
   return {UpdateOutcome::Status::kAccepted, d2};

@@ -55,6 +55,9 @@ class Eskf : public PoseFilter {
   static Matrix15 transition(const State& x, double dt);  ///< d(error after)/d(error before)
   /// F P F^T for F = transition(x, dt), exploiting F's sparsity.
   static Matrix15 propagate_covariance(const State& x, const Matrix15& P, double dt);
+  /// F P and A F^T for F = transition(x, dt), the two halves of propagate_covariance().
+  static Matrix15 transition_times(const State& x, const Matrix15& P, double dt);
+  static Matrix15 times_transition_transpose(const State& x, const Matrix15& A, double dt);
   Matrix15 process_noise(double dt) const;
   static State boxplus(const State& x, const Vector15& dx);
   static Vector15 boxminus(const State& a, const State& b);  ///< a [-] b, so b [+] (a [-] b) = a
