@@ -18,7 +18,7 @@ int pool_jobs(int jobs) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-namespace {
+namespace detail {
 
 /// The compute slots of the outermost parallel_for. Pools nested in its tasks (an
 /// experiment's datasets inside reproduce's experiments) run their tasks on the same
@@ -26,9 +26,9 @@ namespace {
 /// pool's long task does not wait behind the pools that happened to start first. A thread
 /// that waits (for its pool's other threads, or for a value another thread is making)
 /// gives its slot back meanwhile.
-class Slots {
+class ComputeSlots {
  public:
-  explicit Slots(int count) : free_(count) {}
+  explicit ComputeSlots(int count) : free_(count) {}
   void acquire() {
     std::unique_lock<std::mutex> lock(mutex_);
     available_.wait(lock, [&] { return free_ > 0; });
@@ -48,13 +48,19 @@ class Slots {
   int free_;
 };
 
+}  // namespace detail
+
+namespace {
+
+using detail::ComputeSlots;
+
 /// The slots of the pool this thread computes in, while it holds one of them.
-thread_local Slots* t_slots = nullptr;
+thread_local ComputeSlots* t_slots = nullptr;
 
 /// Holds one of `slots` for this thread from construction to destruction.
 class HeldSlot {
  public:
-  explicit HeldSlot(Slots& slots) : slots_(slots), previous_(t_slots) {
+  explicit HeldSlot(ComputeSlots& slots) : slots_(slots), previous_(t_slots) {
     slots_.acquire();
     t_slots = &slots_;
   }
@@ -66,31 +72,31 @@ class HeldSlot {
   HeldSlot& operator=(const HeldSlot&) = delete;
 
  private:
-  Slots& slots_;
-  Slots* previous_;
+  ComputeSlots& slots_;
+  ComputeSlots* previous_;
 };
 
 }  // namespace
 
 WaitingForOthers::WaitingForOthers() : slots_(t_slots) {
-  if (slots_) static_cast<Slots*>(slots_)->release();
+  if (slots_) slots_->release();
 }
 
 WaitingForOthers::~WaitingForOthers() {
-  if (slots_) static_cast<Slots*>(slots_)->acquire();
+  if (slots_) slots_->acquire();
 }
 
 void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& task) {
   const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(pool_jobs(jobs)), count);
   // The outermost pool makes the slots and this thread takes one; a nested pool's caller
   // already holds one of its pool's.
-  std::optional<Slots> own_slots;
+  std::optional<ComputeSlots> own_slots;
   std::optional<HeldSlot> caller_slot;
   if (!t_slots) {
     own_slots.emplace(pool_jobs(jobs));
     caller_slot.emplace(*own_slots);
   }
-  Slots& slots = *t_slots;
+  ComputeSlots& slots = *t_slots;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::mutex mutex;

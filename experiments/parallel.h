@@ -12,6 +12,10 @@
 
 namespace camstick::experiments {
 
+namespace detail {
+class ComputeSlots;  ///< parallel.cpp
+}
+
 /// Threads a pool uses when asked for `jobs` (<= 0: the machine's core count, at least 1).
 int pool_jobs(int jobs);
 
@@ -32,7 +36,7 @@ class WaitingForOthers {
   WaitingForOthers& operator=(const WaitingForOthers&) = delete;
 
  private:
-  void* slots_;  ///< the pool's slots (parallel.cpp), or null outside a pool
+  detail::ComputeSlots* slots_;  ///< the slots this thread gave back, or null outside a pool
 };
 
 }  // namespace camstick::experiments

@@ -3,7 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <future>
 #include <numeric>
+#include <thread>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
@@ -34,6 +38,58 @@ TEST(ParallelFor, RethrowsTheLowestFailingIndex) {
       EXPECT_STREQ(e.what(), "task 37") << jobs << " jobs";
     }
   }
+}
+
+TEST(ParallelFor, NestedPoolsComputeOnTheOutermostJobCount) {
+  // Each leaf task counts the threads computing at once (a sleep makes overlaps likely;
+  // the assertion is on the count, not on time): jobs, not jobs^2.
+  for (int jobs : {1, 2, 3}) {
+    std::atomic<int> computing{0}, most{0};
+    std::vector<int> sums(6, 0);
+    parallel_for(sums.size(), jobs, [&](std::size_t i) {
+      std::vector<int> inner(5, 0);
+      parallel_for(inner.size(), jobs, [&](std::size_t k) {
+        const int now = ++computing;
+        int seen = most.load();
+        while (now > seen && !most.compare_exchange_weak(seen, now)) {
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        --computing;
+        inner[k] = static_cast<int>(k);
+      });
+      sums[i] = std::accumulate(inner.begin(), inner.end(), 0);
+    });
+    EXPECT_EQ(sums, std::vector<int>(6, 10)) << jobs << " jobs";
+    EXPECT_LE(most.load(), jobs) << jobs << " jobs";
+  }
+}
+
+TEST(ParallelFor, AThreadWaitingForAnothersValueLendsItsSlotToThatThreadsInnerPool) {
+  // Two jobs: task 0 makes a value with an inner pool whose first task needs the second
+  // to run beside it; task 1 waits for the value. Both slots are taken until the waiter
+  // gives its slot back: without that, the inner pool's second task never starts and the
+  // pools deadlock (ctest's timeout then fails the test).
+  std::promise<void> second_started;
+  std::shared_future<void> started = second_started.get_future().share();
+  std::promise<int> made;
+  std::shared_future<int> value = made.get_future().share();
+  std::atomic<bool> ran_beside{true};
+  parallel_for(2, 2, [&](std::size_t i) {
+    if (i == 0) {
+      parallel_for(2, 2, [&](std::size_t k) {
+        if (k == 1) {
+          second_started.set_value();
+        } else if (started.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+          ran_beside = false;  // (a deadlock, cut short)
+        }
+      });
+      made.set_value(42);
+    } else {
+      const WaitingForOthers waiting;
+      EXPECT_EQ(value.get(), 42);
+    }
+  });
+  EXPECT_TRUE(ran_beside.load());
 }
 
 // The experiments run on the pool and so do their datasets and cases (sharing the run's
