@@ -51,7 +51,7 @@ std::vector<LayoutSpec> layouts() {
 /// the controller's first valid pose.
 ControllerOutages outages_of(const sim::SimulatedDataset& d, int device, std::vector<bool>& lost) {
   std::set<double> delivered;
-  for (const PoseSample& s : d.delivered) {
+  for (const PoseSample& s : d.delivered_samples()) {
     if (s.device == device) delivered.insert(s.t_s);
   }
   ControllerOutages out;

@@ -119,7 +119,7 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
                         &out.measured.controller_1, &out.measured.controller_2}) {
     t->reserve(static_cast<size_t>(samples));
   }
-  out.delivered.reserve(2 * static_cast<size_t>(samples));
+  bool keep_delivered = false;  // see SimulatedDataset::delivered
   for (long k = 0; k < samples; ++k) {
     if (k % 1024 == 0) system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
     const double t = static_cast<double>(k) / scenario.rates.tracking_hz;
@@ -138,8 +138,13 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
       } else if (!measured->valid) {
         ++out.not_delivered[fmt::format("controller_{}_invalid", device)];
       } else {
+        // The first sample with a covariance: the ones before it are the pose stream so far.
+        if (measured->covariance && !keep_delivered) {
+          out.delivered = out.measured.pose_stream();
+          keep_delivered = true;
+        }
         (device == 1 ? out.measured.controller_1 : out.measured.controller_2).push_back({t, measured->T_W_H});
-        out.delivered.push_back(*measured);
+        if (keep_delivered) out.delivered.push_back(*measured);
       }
     }
   }

@@ -27,9 +27,15 @@ struct SimulatedDataset {
   /// (device 1 before device 2 at equal stamps), images, target observations and the
   /// IMU streams of the scenario's `imu:` devices.
   Dataset measured;
-  /// The delivered valid samples as the tracker gave them (with its covariance when the
-  /// profile has one, e.g. `lighthouse`), in the order of measured's pose stream.
+  /// The delivered valid samples as the tracker gave them, with their covariances, in the
+  /// order of measured's pose stream; kept only when the profile gives a covariance (e.g.
+  /// `lighthouse`). Otherwise they are measured's pose stream itself, and this stays empty
+  /// (hundreds of MB fewer for the paper's datasets): read them with delivered_samples().
   std::vector<PoseSample> delivered;
+  /// The delivered valid samples: `delivered`, or measured's pose stream when it is empty.
+  std::vector<PoseSample> delivered_samples() const {
+    return delivered.empty() ? measured.pose_stream() : delivered;
+  }
   /// Truth at the tracking stamps: T_W_S, T_W_H1, T_W_H2, T_W_C.
   Trajectory truth_stick, truth_controller_1, truth_controller_2, truth_camera;
   /// Truth at the true exposure times of the images: T_W_C and T_C_B.

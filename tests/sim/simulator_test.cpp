@@ -160,10 +160,11 @@ TEST(Simulator, SkippingTheImuStreamsChangesNoOtherSample) {
   ASSERT_EQ(a.measured.imu.size(), 2u);
   EXPECT_TRUE(b.measured.imu.empty());
   EXPECT_EQ(a.measured.pose_stream().size(), b.measured.pose_stream().size());
-  ASSERT_EQ(a.delivered.size(), b.delivered.size());
-  for (size_t k = 0; k < a.delivered.size(); ++k) {
-    EXPECT_EQ(a.delivered[k].t_s, b.delivered[k].t_s) << k;
-    EXPECT_TRUE(a.delivered[k].T_W_H.isApprox(b.delivered[k].T_W_H, 0.0)) << k;
+  const std::vector<PoseSample> delivered_a = a.delivered_samples(), delivered_b = b.delivered_samples();
+  ASSERT_EQ(delivered_a.size(), delivered_b.size());
+  for (size_t k = 0; k < delivered_a.size(); ++k) {
+    EXPECT_EQ(delivered_a[k].t_s, delivered_b[k].t_s) << k;
+    EXPECT_TRUE(delivered_a[k].T_W_H.isApprox(delivered_b[k].T_W_H, 0.0)) << k;
   }
   ASSERT_EQ(a.measured.target_in_camera.size(), b.measured.target_in_camera.size());
   for (size_t k = 0; k < a.measured.target_in_camera.size(); ++k) {
@@ -196,11 +197,47 @@ TEST(Simulator, ImageTimesMatchSimulatesImagesAndTheCameraOffsetMovesOnlyThem) {
     EXPECT_EQ(fmt::format("{:06d}.png", times[k].frame), b.measured.images[k].file) << k;
     EXPECT_TRUE((motion->T_W_S(times[k].exposure_s) * shifted.stick.T_S_C).isApprox(b.truth_camera_at_images[k].pose, 0.0)) << k;
   }
-  ASSERT_EQ(a.delivered.size(), b.delivered.size());
-  for (size_t k = 0; k < a.delivered.size(); ++k) {
-    EXPECT_EQ(a.delivered[k].t_s, b.delivered[k].t_s) << k;
-    EXPECT_TRUE(a.delivered[k].T_W_H.isApprox(b.delivered[k].T_W_H, 0.0)) << k;
+  const std::vector<PoseSample> delivered_a = a.delivered_samples(), delivered_b = b.delivered_samples();
+  ASSERT_EQ(delivered_a.size(), delivered_b.size());
+  for (size_t k = 0; k < delivered_a.size(); ++k) {
+    EXPECT_EQ(delivered_a[k].t_s, delivered_b[k].t_s) << k;
+    EXPECT_TRUE(delivered_a[k].T_W_H.isApprox(delivered_b[k].T_W_H, 0.0)) << k;
   }
+}
+
+TEST(Simulator, DeliveredSamplesAreThePoseStreamOrTheTrackersOwnWithCovariances) {
+  // The paper profile gives no covariance: nothing is kept twice, and the delivered
+  // samples are the pose stream. The lighthouse profile gives one with every pose: they
+  // are kept, in the pose stream's order and with its poses.
+  std::string text = camstick::testing::scenario_text("paper_square.yaml");
+  text = camstick::testing::replaced(text, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [3]");
+  text = camstick::testing::replaced(text, "count: 5", "count: 1");
+  const SimulatedDataset paper = simulate(parse_scenario(text, "paper_square.yaml"), 1, ImuStreams::kSkip);
+  EXPECT_TRUE(paper.delivered.empty());
+  const std::vector<PoseSample> stream = paper.measured.pose_stream(), delivered = paper.delivered_samples();
+  ASSERT_EQ(delivered.size(), stream.size());
+  ASSERT_GT(stream.size(), 0u);
+  for (size_t k = 0; k < stream.size(); ++k) {
+    EXPECT_EQ(delivered[k].t_s, stream[k].t_s);
+    EXPECT_EQ(delivered[k].device, stream[k].device);
+    EXPECT_FALSE(delivered[k].covariance.has_value());
+  }
+  std::string lighthouse = camstick::testing::scenario_text("lighthouse_square.yaml");
+  const Scenario lh = parse_scenario(lighthouse, "lighthouse_square.yaml");
+  Scenario short_lh = lh;
+  short_lh.durations_s[0] = 3.0;
+  const SimulatedDataset d = simulate(short_lh, 1, ImuStreams::kSkip);
+  const std::vector<PoseSample> lh_stream = d.measured.pose_stream();
+  ASSERT_EQ(d.delivered.size(), lh_stream.size());
+  ASSERT_GT(lh_stream.size(), 0u);
+  long with_covariance = 0;
+  for (size_t k = 0; k < lh_stream.size(); ++k) {
+    EXPECT_EQ(d.delivered[k].t_s, lh_stream[k].t_s) << k;
+    EXPECT_EQ(d.delivered[k].device, lh_stream[k].device) << k;
+    EXPECT_TRUE(d.delivered[k].T_W_H.isApprox(lh_stream[k].T_W_H, 0.0)) << k;
+    with_covariance += d.delivered[k].covariance.has_value();
+  }
+  EXPECT_GT(with_covariance, 0);
 }
 
 }  // namespace

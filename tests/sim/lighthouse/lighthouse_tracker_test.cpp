@@ -36,13 +36,14 @@ FusedRun fuse(const SimulatedDataset& d, const Scenario& s, const std::string& f
   const fusion::FusionOptions options = fusion::read_fusion_options(s.fusion, s.file);
   fusion::StreamingFusion f(fusion::make_filter(filter, options), d.T_H1_C, d.T_H2_C, options);
   FusedRun out;
+  const std::vector<PoseSample> delivered = d.delivered_samples();
   size_t next = 0;
   const std::vector<ImuSample>& imu = d.measured.imu.at(1);
   size_t next_imu = 0;
   for (size_t k = 0; k < d.truth_camera.size(); ++k) {
     const double t = d.truth_camera[k].t_s;
     while (next_imu < imu.size() && imu[next_imu].t_s <= t) f.push(imu[next_imu++]);
-    while (next < d.delivered.size() && d.delivered[next].t_s <= t) f.push(d.delivered[next++]);
+    while (next < delivered.size() && delivered[next].t_s <= t) f.push(delivered[next++]);
     out.estimates.push_back(f.estimate(t));
     out.truth.push_back(d.truth_camera[k].pose);
   }
@@ -99,7 +100,7 @@ fusion::NeesSummary controller_nees(const SimulatedDataset& d, int device) {
   const Trajectory& truth = device == 1 ? d.truth_controller_1 : d.truth_controller_2;
   std::vector<double> t, nees;
   size_t k = 0;
-  for (const PoseSample& s : d.delivered) {
+  for (const PoseSample& s : d.delivered_samples()) {
     if (s.device != device || !s.covariance) continue;
     while (k < truth.size() && truth[k].t_s < s.t_s) ++k;
     if (k == truth.size() || truth[k].t_s != s.t_s) continue;
@@ -163,7 +164,7 @@ TEST(LighthouseTracker, ErrorsAreCorrelatedAtLeastAsTheScaleAssumes) {
     const Trajectory& truth = device == 1 ? d.truth_controller_1 : d.truth_controller_2;
     std::vector<std::vector<double>> whitened(6);
     size_t k = 0;
-    for (const PoseSample& sample : d.delivered) {
+    for (const PoseSample& sample : d.delivered_samples()) {
       if (sample.device != device || !sample.covariance || sample.t_s < 2.0) continue;
       while (k < truth.size() && truth[k].t_s < sample.t_s) ++k;
       if (k == truth.size() || truth[k].t_s != sample.t_s) continue;
