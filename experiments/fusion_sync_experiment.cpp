@@ -112,17 +112,23 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     progress(options, "E6", fmt::format("offset estimation {}/{} (calibration dataset {})", k + 1, n_injected, index));
     sim::Scenario s = load_scenario_for(options, "paper_handeye.yaml");
     s.rates.camera_time_offset_s = kInjected[k];
-    const sim::SimulatedDataset d = sim::simulate(s, index);
+    // The tracking does not depend on the offset (its random streams are its own): the run's
+    // dataset (E2's) with the images drawn again for the offset, exactly as simulate() would.
+    const std::shared_ptr<const sim::SimulatedDataset> tracking = default_dataset(options, "paper_handeye.yaml", index);
+    const auto motion = sim::make_motion(s, tracking->seed);
+    sim::SimulatedDataset images;
+    images.seed = tracking->seed;
+    sim::simulate_images(s, index, *motion, images);
+    const Trajectory& observed = images.measured.target_in_camera;
     sync::TimeOffsetOptions o;
     o.smoothing = fusion_options(s);
-    const sync::TimeOffsetEstimate e = sync::estimate_time_offset(d.measured.controller_1, d.measured.target_in_camera, o);
-    const auto motion = sim::make_motion(s, d.seed);
+    const sync::TimeOffsetEstimate e = sync::estimate_time_offset(tracking->measured.controller_1, observed, o);
     io::YamlMap vision(s.vision.params, s.vision.file, s.vision.prefix);
     const double vision_sigma_rad = vision.number_or("rotation_sigma_deg", 0.1) / units::kDegPerRad;
-    const double predicted = predicted_offset_std_s(*motion, s, d.measured.target_in_camera, kInjected[k], vision_sigma_rad);
+    const double predicted = predicted_offset_std_s(*motion, s, observed, kInjected[k], vision_sigma_rad);
     const double error = e.offset_s - kInjected[k];
     z2[k] = (error / e.std_s) * (error / e.std_s);
-    const double hand_eye_error_deg = so3::angle(e.R_H_C.transpose() * d.T_H1_C.linear()) * units::kDegPerRad;
+    const double hand_eye_error_deg = so3::angle(e.R_H_C.transpose() * tracking->T_H1_C.linear()) * units::kDegPerRad;
     result.offset_estimation[k] = {index, kInjected[k], e.offset_s, error, e.std_s, predicted, e.images_used,
                                    e.residual_rms_rad, hand_eye_error_deg};
   });

@@ -93,6 +93,30 @@ std::vector<ImageTime> image_times(const Scenario& scenario, int index, long* no
   return out;
 }
 
+void simulate_images(const Scenario& scenario, int index, const Motion& motion, SimulatedDataset& out) {
+  const OracleVision vision(scenario.vision);
+  std::mt19937_64 vision_translation = make_stream(out.seed, "vision.translation", 0);
+  std::mt19937_64 vision_rotation = make_stream(out.seed, "vision.rotation", 0);
+  long not_increasing = 0;
+  const std::vector<ImageTime> images = image_times(scenario, index, &not_increasing);
+  if (not_increasing > 0) out.not_delivered["image_stamp_not_increasing"] = not_increasing;
+  for (const ImageTime& image : images) {
+    const double t_true = image.exposure_s, t_stamp = image.stamp_s;
+    const Pose T_W_C = motion.T_W_S(t_true) * scenario.stick.T_S_C;
+    const Pose T_C_B = T_W_C.inverse() * scenario.T_W_B;
+    out.measured.images.push_back({t_stamp, fmt::format("{:06d}.png", image.frame)});
+    out.truth_camera_at_images.push_back({t_stamp, T_W_C});
+    out.truth_target_in_camera.push_back({t_stamp, T_C_B});
+    if (scenario.vision.kind != "oracle") continue;
+    if (!vision.in_view(scenario.camera, T_C_B)) {
+      ++out.not_delivered["target_not_in_view"];
+      continue;
+    }
+    out.measured.target_in_camera.push_back(
+        {t_stamp, perturb_pose(T_C_B, vision.noise, vision_translation, vision_rotation)});
+  }
+}
+
 SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_streams) {
   check_dataset_index(scenario, index);
   SimulatedDataset out;
@@ -164,27 +188,7 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
     }
   }
 
-  const OracleVision vision(scenario.vision);
-  std::mt19937_64 vision_translation = make_stream(out.seed, "vision.translation", 0);
-  std::mt19937_64 vision_rotation = make_stream(out.seed, "vision.rotation", 0);
-  long not_increasing = 0;
-  const std::vector<ImageTime> images = image_times(scenario, index, &not_increasing);
-  if (not_increasing > 0) out.not_delivered["image_stamp_not_increasing"] = not_increasing;
-  for (const ImageTime& image : images) {
-    const double t_true = image.exposure_s, t_stamp = image.stamp_s;
-    const Pose T_W_C = motion->T_W_S(t_true) * scenario.stick.T_S_C;
-    const Pose T_C_B = T_W_C.inverse() * scenario.T_W_B;
-    out.measured.images.push_back({t_stamp, fmt::format("{:06d}.png", image.frame)});
-    out.truth_camera_at_images.push_back({t_stamp, T_W_C});
-    out.truth_target_in_camera.push_back({t_stamp, T_C_B});
-    if (scenario.vision.kind != "oracle") continue;
-    if (!vision.in_view(scenario.camera, T_C_B)) {
-      ++out.not_delivered["target_not_in_view"];
-      continue;
-    }
-    out.measured.target_in_camera.push_back(
-        {t_stamp, perturb_pose(T_C_B, vision.noise, vision_translation, vision_rotation)});
-  }
+  simulate_images(scenario, index, *motion, out);
   return out;
 }
 

@@ -66,6 +66,14 @@ struct ImageTime {
 /// camera_time_offset_s) without simulating the tracking again.
 std::vector<ImageTime> image_times(const Scenario& scenario, int index, long* not_increasing = nullptr);
 
+/// simulate()'s images of dataset `index`, drawn into `out` exactly as simulate() does
+/// (from the dataset's motion and out.seed, the vision streams of that seed): the image
+/// stamps and files, the truth at their exposures, the oracle's target observations and
+/// the images' not-delivered counts. For an experiment that needs the images of a
+/// scenario variant whose tracking is unchanged (e.g. another camera_time_offset_s)
+/// beside a dataset it already has, without simulating the tracking again.
+void simulate_images(const Scenario& scenario, int index, const Motion& motion, SimulatedDataset& out);
+
 /// Simulates dataset `index` (1-based) of the scenario (with kSkip, measured.imu stays
 /// empty; a tracker that fuses its own IMU, e.g. `lighthouse`, still does).
 SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_streams = ImuStreams::kSimulate);

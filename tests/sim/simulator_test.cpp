@@ -240,5 +240,32 @@ TEST(Simulator, DeliveredSamplesAreThePoseStreamOrTheTrackersOwnWithCovariances)
   EXPECT_GT(with_covariance, 0);
 }
 
+TEST(Simulator, SimulateImagesDrawsSimulatesImagesBesideAnotherOffsetsTracking) {
+  // E6 takes a dataset's tracking and draws only the images again for another stamp
+  // offset: they must be what simulate() gives for that offset, observations and
+  // not-delivered counts included.
+  Scenario shifted = parse_scenario(camstick::testing::scenario_text("paper_handeye.yaml"), "paper_handeye.yaml");
+  shifted.durations_s[0] = 20.0;
+  shifted.rates.camera_time_offset_s = 0.004;
+  const SimulatedDataset whole = simulate(shifted, 1, ImuStreams::kSkip);
+  SimulatedDataset images;
+  images.seed = whole.seed;
+  simulate_images(shifted, 1, *make_motion(shifted, whole.seed), images);
+  ASSERT_GT(whole.measured.target_in_camera.size(), 50u);
+  ASSERT_EQ(images.measured.target_in_camera.size(), whole.measured.target_in_camera.size());
+  for (size_t k = 0; k < whole.measured.target_in_camera.size(); ++k) {
+    EXPECT_EQ(images.measured.target_in_camera[k].t_s, whole.measured.target_in_camera[k].t_s) << k;
+    EXPECT_TRUE(images.measured.target_in_camera[k].pose.isApprox(whole.measured.target_in_camera[k].pose, 0.0)) << k;
+  }
+  ASSERT_EQ(images.measured.images.size(), whole.measured.images.size());
+  for (size_t k = 0; k < whole.measured.images.size(); ++k) {
+    EXPECT_EQ(images.measured.images[k].t_s, whole.measured.images[k].t_s) << k;
+    EXPECT_EQ(images.measured.images[k].file, whole.measured.images[k].file) << k;
+    EXPECT_TRUE(images.truth_camera_at_images[k].pose.isApprox(whole.truth_camera_at_images[k].pose, 0.0)) << k;
+    EXPECT_TRUE(images.truth_target_in_camera[k].pose.isApprox(whole.truth_target_in_camera[k].pose, 0.0)) << k;
+  }
+  for (const auto& [reason, count] : images.not_delivered) EXPECT_EQ(whole.not_delivered.at(reason), count) << reason;
+}
+
 }  // namespace
 }  // namespace camstick::sim
