@@ -122,6 +122,7 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
   const auto worker = [&] {
     while (more()) {
       const HeldSlot held(slots);
+      if (!more()) return;  // the slot may have come after a failure or Ctrl-C
       const std::size_t i = next.fetch_add(1);
       if (i >= count) return;
       run(i);
@@ -134,7 +135,7 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
     if (i >= count) break;
     run(i);
   }
-  {
+  if (!pool.empty()) {
     const WaitingForOthers waiting;
     for (std::thread& t : pool) t.join();
   }

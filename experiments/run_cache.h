@@ -48,7 +48,7 @@ class OnceMap {
       }
     }
     if (!mine) {
-      const WaitingForOthers waiting;  // the maker computes meanwhile, on this thread's slot
+      const WaitingForOthers waiting;  // this thread's slot is free for other tasks meanwhile
       value.wait();
     }
     return value.get();

@@ -342,30 +342,21 @@ GridKinematics::GridKinematics(const Motion& motion, double rate_hz, const Pose&
 GridKinematics::Point& GridKinematics::point(long n) {
   Point& p = ring_[((n % 8) + 8) % 8];
   if (!p.known || p.n != n) {
-    // t = n / (m rate): a correctly rounded quotient, so the sample's own point is k / rate.
-    p = Point{n, true, false, false, motion_.T_W_S(static_cast<double>(n) / stencil_rate_hz_) * T_S_F_, {}, {}};
+    // t = n / (m rate): a correctly rounded quotient, so the sample's own point is k / rate
+    // (when m rate is exact, as for integer rates).
+    p = Point{n, true, {false, false}, motion_.T_W_S(static_cast<double>(n) / stencil_rate_hz_) * T_S_F_, {}};
   }
   return p;
 }
 
-const Eigen::Vector3d& GridKinematics::log_to_next(long n) {
-  const Eigen::Matrix3d R_next = point(n + 1).T_W_F.linear();
+const Eigen::Vector3d& GridKinematics::log_to(long n, int steps) {
+  const Eigen::Matrix3d R_ahead = point(n + steps).T_W_F.linear();
   Point& p = point(n);
-  if (!p.has_step_1) {
-    p.log_to_next = so3::log(p.T_W_F.linear().transpose() * R_next);
-    p.has_step_1 = true;
+  if (!p.has_log[steps - 1]) {
+    p.log_to[steps - 1] = so3::log(p.T_W_F.linear().transpose() * R_ahead);
+    p.has_log[steps - 1] = true;
   }
-  return p.log_to_next;
-}
-
-const Eigen::Vector3d& GridKinematics::log_to_second(long n) {
-  const Eigen::Matrix3d R_second = point(n + 2).T_W_F.linear();
-  Point& p = point(n);
-  if (!p.has_step_2) {
-    p.log_to_second = so3::log(p.T_W_F.linear().transpose() * R_second);
-    p.has_step_2 = true;
-  }
-  return p.log_to_second;
+  return p.log_to[steps - 1];
 }
 
 Kinematics GridKinematics::at(long k) {
@@ -379,8 +370,8 @@ Kinematics GridKinematics::at(long k) {
   out.a_W = (-p[4] + 16.0 * p[3] - 30.0 * p[2] + 16.0 * p[1] - p[0]) / (12.0 * h * h);
   // phi(s) = log(R(t)^T R(t + s)) as in kinematics(); log(R^T) = -log(R) gives the
   // backward ones from the earlier points' forward logs.
-  const Eigen::Vector3d phi_1 = log_to_next(n), phi_2 = log_to_second(n);
-  const Eigen::Vector3d phi_m1 = -log_to_next(n - 1), phi_m2 = -log_to_second(n - 2);
+  const Eigen::Vector3d phi_1 = log_to(n, 1), phi_2 = log_to(n, 2);
+  const Eigen::Vector3d phi_m1 = -log_to(n - 1, 1), phi_m2 = -log_to(n - 2, 2);
   out.omega_F = (-phi_2 + 8.0 * phi_1 - 8.0 * phi_m1 + phi_m2) / (12.0 * h);
   out.alpha_F = (-phi_2 + 16.0 * phi_1 + 16.0 * phi_m1 - phi_m2) / (12.0 * h * h);
   return out;

@@ -55,28 +55,32 @@ double mean_speed(const Motion& motion, double duration_s);
 Kinematics kinematics(const Motion& motion, double t_s, const Pose& T_S_F = Pose::Identity());
 
 /// kinematics() along the uniform grid t_k = k / rate_hz (k = 0, 1, ...: an IMU's or the
-/// tracker's stamps), with the same 5-point stencil on a step h = 1 / (m rate_hz), the
-/// largest at most 1 ms. Neighbouring stamps share stencil points, so each pose and each
-/// relative rotation of the stencil is computed once: at 1 kHz (h = the sample period)
-/// one pose and two rotation logarithms per sample instead of five and four. Equal to
-/// kinematics() at t_k to rounding (tests/sim/motion_test.cpp).
+/// tracker's stamps), with the same 5-point stencil on the step h = 1 / (m rate_hz), m
+/// the fewest substeps that keep h at most 1 ms (above 1 kHz, h is the sample period).
+/// Neighbouring stamps share stencil points, so each pose and each relative rotation of
+/// the stencil is computed once: at 1 kHz (h = the sample period) one pose and two
+/// rotation logarithms per sample instead of five and four. Where h is kinematics()' 1 ms
+/// (rates that divide 1 kHz) the two agree to rounding; elsewhere to the stencils'
+/// truncation error (tests/sim/motion_test.cpp).
 class GridKinematics {
  public:
   GridKinematics(const Motion& motion, double rate_hz, const Pose& T_S_F = Pose::Identity());
-  /// The kinematics at t_k = k / rate_hz (s); k must not decrease from call to call.
+  /// The kinematics at t_k = k / rate_hz (s). Any k; the points are shared when k grows
+  /// by one from call to call.
   Kinematics at(long k);
 
  private:
   /// Stencil point n (at t = n h): its pose and the rotation logs to the next two points.
   struct Point {
     long n = 0;
-    bool known = false, has_step_1 = false, has_step_2 = false;
+    bool known = false;
+    bool has_log[2] = {false, false};
     Pose T_W_F;
-    Eigen::Vector3d log_to_next = Eigen::Vector3d::Zero(), log_to_second = Eigen::Vector3d::Zero();
+    Eigen::Vector3d log_to[2];  ///< log(R_n^T R_{n+1}), log(R_n^T R_{n+2}) (rad)
   };
   Point& point(long n);
-  const Eigen::Vector3d& log_to_next(long n);    ///< log(R_n^T R_{n+1})
-  const Eigen::Vector3d& log_to_second(long n);  ///< log(R_n^T R_{n+2})
+  /// log(R_n^T R_{n+steps}) for steps 1 or 2 (rad).
+  const Eigen::Vector3d& log_to(long n, int steps);
 
   const Motion& motion_;
   Pose T_S_F_;

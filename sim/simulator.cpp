@@ -143,7 +143,10 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
                         &out.measured.controller_1, &out.measured.controller_2}) {
     t->reserve(static_cast<size_t>(samples));
   }
-  bool keep_delivered = false;  // see SimulatedDataset::delivered
+  // The delivered samples are the pose stream in its order; only their covariances, when
+  // the tracker gives any, need keeping beside it (SimulatedDataset::delivered).
+  std::vector<std::pair<size_t, Matrix6d>> covariances;
+  size_t delivered_count = 0;
   for (long k = 0; k < samples; ++k) {
     if (k % 1024 == 0) system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
     const double t = static_cast<double>(k) / scenario.rates.tracking_hz;
@@ -162,15 +165,16 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
       } else if (!measured->valid) {
         ++out.not_delivered[fmt::format("controller_{}_invalid", device)];
       } else {
-        // The first sample with a covariance: the ones before it are the pose stream so far.
-        if (measured->covariance && !keep_delivered) {
-          out.delivered = out.measured.pose_stream();
-          keep_delivered = true;
-        }
         (device == 1 ? out.measured.controller_1 : out.measured.controller_2).push_back({t, measured->T_W_H});
-        if (keep_delivered) out.delivered.push_back(*measured);
+        if (measured->covariance) covariances.emplace_back(delivered_count, *measured->covariance);
+        ++delivered_count;
       }
     }
+  }
+
+  if (!covariances.empty()) {
+    out.delivered = out.measured.pose_stream();
+    for (const auto& [k, covariance] : covariances) out.delivered[k].covariance = covariance;
   }
 
   const imu::ImuConfig imu_config = imu::imu_config(scenario);

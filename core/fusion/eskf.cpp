@@ -42,34 +42,45 @@ Eskf::Matrix15 Eskf::transition(const State& x, double dt) {
 // F = I plus a few 3x3 blocks (transition()): F P applies them to P's rows and A F^T to
 // A's columns, a seventh of the work of dense 15x15 products. The 3x3 by 3x15 products
 // are lazy (coefficient-based): Eigen's general product path costs more than their work.
+namespace {
 
-Eskf::Matrix15 Eskf::transition_times(const State& x, const Matrix15& P, double dt) {
+struct TransitionBlocks {
+  Eigen::Matrix3d Rt;  ///< dtheta' / dtheta = exp(omega dt)^T
+  Eigen::Matrix3d J;   ///< dtheta' / domega = Jr(omega dt) dt
+  double dt, h;        ///< dp' / dv = dv' / da = dt; dp' / da = h = dt^2 / 2
+};
+
+TransitionBlocks transition_blocks(const Eskf::State& x, double dt) {
   const Eigen::Vector3d phi = x.omega_C * dt;
-  const Eigen::Matrix3d Rt = so3::exp(phi).transpose();
-  const Eigen::Matrix3d J = so3::right_jacobian(phi) * dt;
-  const double h = 0.5 * dt * dt;
-  Matrix15 A = P;
-  A.middleRows<3>(kP) += dt * P.middleRows<3>(kV) + h * P.middleRows<3>(kA);
-  A.middleRows<3>(kTheta) = Rt.lazyProduct(P.middleRows<3>(kTheta)) + J.lazyProduct(P.middleRows<3>(kOmega));
-  A.middleRows<3>(kV) += dt * P.middleRows<3>(kA);
+  return {so3::exp(phi).transpose(), so3::right_jacobian(phi) * dt, dt, 0.5 * dt * dt};
+}
+
+Eskf::Matrix15 rows_times(const TransitionBlocks& b, const Eskf::Matrix15& P) {
+  constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta, kV = Eskf::kV, kOmega = Eskf::kOmega, kA = Eskf::kA;
+  Eskf::Matrix15 A = P;
+  A.middleRows<3>(kP) += b.dt * P.middleRows<3>(kV) + b.h * P.middleRows<3>(kA);
+  A.middleRows<3>(kTheta) = b.Rt.lazyProduct(P.middleRows<3>(kTheta)) + b.J.lazyProduct(P.middleRows<3>(kOmega));
+  A.middleRows<3>(kV) += b.dt * P.middleRows<3>(kA);
   return A;
 }
 
-Eskf::Matrix15 Eskf::times_transition_transpose(const State& x, const Matrix15& A, double dt) {
-  const Eigen::Vector3d phi = x.omega_C * dt;
-  const Eigen::Matrix3d Rt = so3::exp(phi).transpose();
-  const Eigen::Matrix3d J = so3::right_jacobian(phi) * dt;
-  const double h = 0.5 * dt * dt;
-  Matrix15 B = A;
-  B.middleCols<3>(kP) += dt * A.middleCols<3>(kV) + h * A.middleCols<3>(kA);
+Eskf::Matrix15 columns_times(const TransitionBlocks& b, const Eskf::Matrix15& A) {
+  constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta, kV = Eskf::kV, kOmega = Eskf::kOmega, kA = Eskf::kA;
+  Eskf::Matrix15 B = A;
+  B.middleCols<3>(kP) += b.dt * A.middleCols<3>(kV) + b.h * A.middleCols<3>(kA);
   B.middleCols<3>(kTheta) =
-      A.middleCols<3>(kTheta).lazyProduct(Rt.transpose()) + A.middleCols<3>(kOmega).lazyProduct(J.transpose());
-  B.middleCols<3>(kV) += dt * A.middleCols<3>(kA);
+      A.middleCols<3>(kTheta).lazyProduct(b.Rt.transpose()) + A.middleCols<3>(kOmega).lazyProduct(b.J.transpose());
+  B.middleCols<3>(kV) += b.dt * A.middleCols<3>(kA);
   return B;
 }
 
-Eskf::Matrix15 Eskf::propagate_covariance(const State& x, const Matrix15& P, double dt) {
-  return times_transition_transpose(x, transition_times(x, P, dt), dt);
+}  // namespace
+
+Eskf::Matrix15 Eskf::propagate_covariance(const State& x, const Matrix15& P, double dt, Matrix15* FP) {
+  const TransitionBlocks b = transition_blocks(x, dt);
+  const Matrix15 A = rows_times(b, P);
+  if (FP) *FP = A;
+  return columns_times(b, A);
 }
 
 Eskf::Matrix15 Eskf::process_noise(double dt) const {

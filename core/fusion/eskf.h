@@ -53,11 +53,9 @@ class Eskf : public PoseFilter {
   /// The pieces of the model, for the smoother and the tests.
   static State propagate(const State& x, double dt);
   static Matrix15 transition(const State& x, double dt);  ///< d(error after)/d(error before)
-  /// F P F^T for F = transition(x, dt), exploiting F's sparsity.
-  static Matrix15 propagate_covariance(const State& x, const Matrix15& P, double dt);
-  /// F P and A F^T for F = transition(x, dt), the two halves of propagate_covariance().
-  static Matrix15 transition_times(const State& x, const Matrix15& P, double dt);
-  static Matrix15 times_transition_transpose(const State& x, const Matrix15& A, double dt);
+  /// F P F^T for F = transition(x, dt) over dt (s), exploiting F's sparsity; with `FP`,
+  /// also F P (what the smoother's gain needs).
+  static Matrix15 propagate_covariance(const State& x, const Matrix15& P, double dt, Matrix15* FP = nullptr);
   Matrix15 process_noise(double dt) const;
   static State boxplus(const State& x, const Vector15& dx);
   static Vector15 boxminus(const State& a, const State& b);  ///< a [-] b, so b [+] (a [-] b) = a

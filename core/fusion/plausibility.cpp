@@ -49,8 +49,9 @@ double agreement_mahalanobis2(const Pose& T_W_C_a, const Matrix6d& covariance_a,
   if (!xi.allFinite() || !S.allFinite()) return std::numeric_limits<double>::infinity();
   // Two samples with the profile's diagonal covariance (the driver's continuity check on
   // every sample): LDLT of a diagonal S is D = diag(S) with L = I and its solve divides by
-  // D, so this is the same number, bit for bit, without the factorisation.
-  if (S.isDiagonal(0.0) && (S.diagonal().array() > 0.0).all()) {
+  // D, so this is the same number, bit for bit, without the factorisation. (LDLT drops a
+  // pivot at or below the smallest normal double; such an S takes the general path.)
+  if (S.isDiagonal(0.0) && (S.diagonal().array() > std::numeric_limits<double>::min()).all()) {
     const Vector6d solved = xi.cwiseQuotient(S.diagonal());  // evaluated: dot() then reduces the same way
     const double d2 = xi.dot(solved);
     return std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();

@@ -47,8 +47,8 @@ void smooth_backward(std::vector<Node>& nodes, const Eskf& model) {
     if (next.segment_start) continue;
     Node& n = nodes[k];
     const double dt = next.t_s - n.t_s;
-    const Eskf::Matrix15 FP = Eskf::transition_times(n.x, n.P, dt);
-    const Eskf::Matrix15 P_pred = Eskf::times_transition_transpose(n.x, FP, dt) + model.process_noise(dt);
+    Eskf::Matrix15 FP;
+    const Eskf::Matrix15 P_pred = Eskf::propagate_covariance(n.x, n.P, dt, &FP) + model.process_noise(dt);
     // G = P F^T P_pred^-1, i.e. G^T = P_pred^-1 (F P).
     const Eskf::Matrix15 G = Eigen::LLT<Eskf::Matrix15>(P_pred).solve(FP).transpose();
     const Eskf::State x_pred = Eskf::propagate(n.x, dt);

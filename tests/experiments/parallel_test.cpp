@@ -65,27 +65,30 @@ TEST(ParallelFor, NestedPoolsComputeOnTheOutermostJobCount) {
 }
 
 TEST(ParallelFor, AThreadWaitingForAnothersValueLendsItsSlotToThatThreadsInnerPool) {
-  // Two jobs: task 0 makes a value with an inner pool whose first task needs the second
-  // to run beside it; task 1 waits for the value. Both slots are taken until the waiter
-  // gives its slot back: without that, the inner pool's second task never starts and the
-  // pools deadlock (ctest's timeout then fails the test).
-  std::promise<void> second_started;
+  // Two jobs: task 1 waits for a value; task 0 makes it, once task 1 waits, with an inner
+  // pool whose first task needs the second to run beside it. Both slots are taken unless
+  // the waiter gives its slot back: without that the inner pool's second task never
+  // starts (its first one notes this after 20 s, and the pools then deadlock).
+  std::promise<void> waiter_waits, second_started;
+  std::shared_future<void> waiting_now = waiter_waits.get_future().share();
   std::shared_future<void> started = second_started.get_future().share();
   std::promise<int> made;
   std::shared_future<int> value = made.get_future().share();
   std::atomic<bool> ran_beside{true};
   parallel_for(2, 2, [&](std::size_t i) {
     if (i == 0) {
+      waiting_now.wait();
       parallel_for(2, 2, [&](std::size_t k) {
         if (k == 1) {
           second_started.set_value();
         } else if (started.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
-          ran_beside = false;  // (a deadlock, cut short)
+          ran_beside = false;
         }
       });
       made.set_value(42);
     } else {
       const WaitingForOthers waiting;
+      waiter_waits.set_value();
       EXPECT_EQ(value.get(), 42);
     }
   });

@@ -160,6 +160,14 @@ TEST(Motion, GridKinematicsIsKinematicsAtTheGridStamps) {
         ASSERT_LT((a.alpha_F - b.alpha_F).norm(), 10 * 2.8 * dp / (h * h)) << file << " " << rate_hz << " Hz, t=" << t;
       }
     }
+    // 90 Hz (a tracking rate of the fusion_timing sweep): h = 1 / 1080 s, not 1 ms, so the
+    // two differ by the stencils' truncation errors, each below kinematics()' stated 1e-9 m/s.
+    GridKinematics grid(*motion, 90.0, s.stick.T_S_C);
+    for (long k = 0; k <= 90 * 60; ++k) {
+      const double t = static_cast<double>(k) / 90.0;
+      const Kinematics a = grid.at(k), b = kinematics(*motion, t, s.stick.T_S_C);
+      ASSERT_LT((a.v_W - b.v_W).norm(), 2e-9) << file << " 90 Hz, t=" << t;
+    }
   }
 }
 

@@ -1,11 +1,18 @@
 // ImuNavigation forms its covariance products block by block (propagation, the
-// measurement's innovation and the Joseph update): each equals the dense textbook product
-// with the full 15 x 15 transition and the full 6 x 15 measurement Jacobian, built here
-// from their definitions, to rounding (a few ulps of P's largest entries).
+// measurement's innovation and the Joseph update): each equals the dense product with the
+// full 15 x 15 transition and the full 6 x 15 measurement Jacobian, built here from their
+// definitions, to rounding. Errors are compared entry by entry on the scale of that entry,
+// sqrt(P_ii P_jj), so that the small bias blocks are held to the same relative precision
+// as the large velocity block.
 #include "core/fusion/imu_navigation.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/geometry/se3.h"
@@ -55,7 +62,23 @@ Eigen::Matrix<double, 6, 15> dense_jacobian(const ImuNavigation& nav, const Pose
   return se3::adjoint(T_I_X.inverse()) * S;
 }
 
-double scale_of(const Matrix15& P) { return P.cwiseAbs().maxCoeff(); }
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// max_ij |A_ij - B_ij| / sqrt(P_ii P_jj): the difference on each entry's own scale.
+template <class M>
+double scaled_difference(const M& A, const M& B) {
+  double worst = 0.0;
+  for (int i = 0; i < A.rows(); ++i) {
+    for (int j = 0; j < A.cols(); ++j) {
+      worst = std::max(worst, std::abs(A(i, j) - B(i, j)) / std::sqrt(B(i, i) * B(j, j)));
+    }
+  }
+  return worst;
+}
+
+/// Each entry of a product of 15 x 15 factors whose entries are at most about 1 sums 15
+/// terms per factor: its rounding is within 15 ulps of the scale per factor, 2 factors.
+constexpr double kProductTolerance = 2 * 15 * kEps;
 
 TEST(ImuNavigation, PropagationEqualsTheDenseTransitionProduct) {
   std::mt19937_64 rng(3);
@@ -70,7 +93,8 @@ TEST(ImuNavigation, PropagationEqualsTheDenseTransitionProduct) {
     nav.set_imu(s);
     const double dt = 0.004;
     nav.propagate(nav.time_s() + dt);
-    // The textbook error-state transition and noise (Sola 2017, Sec. 5.3), dense.
+    // The filter's error-state transition and noise (imu_navigation.cpp's model:
+    // dp' = dv, dv' = -R hat(f) dtheta - R db_a, dtheta' = -hat(omega) dtheta - db_g), dense.
     const Eigen::Matrix3d R = before.state().R_W_I;
     const Eigen::Vector3d omega = s.gyro_rad_s - before.state().b_g, f = s.accel_m_s2 - before.state().b_a;
     Matrix15 F = Matrix15::Identity();
@@ -89,7 +113,7 @@ TEST(ImuNavigation, PropagationEqualsTheDenseTransitionProduct) {
     Q.block<3, 3>(kBg, kBg) = noise.gyro_bias_walk * noise.gyro_bias_walk * dt * Eigen::Matrix3d::Identity();
     Q.block<3, 3>(kBa, kBa) = noise.accel_bias_walk * noise.accel_bias_walk * dt * Eigen::Matrix3d::Identity();
     const Matrix15 expected = F * before.covariance() * F.transpose() + Q;
-    EXPECT_LT((nav.covariance() - expected).cwiseAbs().maxCoeff(), 1e-13 * scale_of(expected)) << trial;
+    EXPECT_LT(scaled_difference(nav.covariance(), expected), kProductTolerance) << trial;
   }
 }
 
@@ -101,7 +125,7 @@ TEST(ImuNavigation, InnovationPoseCovarianceAndJosephUpdateEqualTheDenseProducts
     const Eigen::Matrix<double, 6, 15> H = dense_jacobian(nav, T_I_X);
     const Matrix15 P = nav.covariance();
     const Matrix6d HPHt = H * P * H.transpose();
-    EXPECT_LT((nav.pose_covariance(T_I_X) - HPHt).cwiseAbs().maxCoeff(), 1e-13 * HPHt.cwiseAbs().maxCoeff()) << trial;
+    EXPECT_LT(scaled_difference(nav.pose_covariance(T_I_X), HPHt), kProductTolerance) << trial;
 
     Matrix6d R = Matrix6d::Identity() * 4e-6;
     R.bottomRightCorner<3, 3>() *= 0.25;
@@ -109,13 +133,17 @@ TEST(ImuNavigation, InnovationPoseCovarianceAndJosephUpdateEqualTheDenseProducts
     const Vector6d r = se3::log((nav.T_W_I() * T_I_X).inverse() * T_W_X);
     const Matrix6d S = HPHt + R;
     const double d2 = r.dot(S.inverse() * r);
-    EXPECT_NEAR(nav.mahalanobis2(T_W_X, R, T_I_X), d2, 1e-10 * d2) << trial;
+    // The filter solves with S's LDLT, this with its inverse: the two differ by up to
+    // cond(S) eps, relative (6 components), which the update carries into P.
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(S);
+    const double cond = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+    EXPECT_NEAR(nav.mahalanobis2(T_W_X, R, T_I_X), d2, 6 * cond * kEps * d2) << trial;
 
     const Eigen::Matrix<double, 15, 6> K = P * H.transpose() * S.inverse();
     const Matrix15 I_KH = Matrix15::Identity() - K * H;
     const Matrix15 joseph = I_KH * P * I_KH.transpose() + K * R * K.transpose();
-    EXPECT_NEAR(nav.update(T_W_X, R, T_I_X), d2, 1e-10 * d2) << trial;
-    EXPECT_LT((nav.covariance() - joseph).cwiseAbs().maxCoeff(), 1e-10 * scale_of(P)) << trial;
+    EXPECT_NEAR(nav.update(T_W_X, R, T_I_X), d2, 6 * cond * kEps * d2) << trial;
+    EXPECT_LT(scaled_difference(nav.covariance(), joseph), kProductTolerance + 6 * cond * kEps) << trial;
   }
 }
 
