@@ -3,7 +3,8 @@
 // counting dropped messages and two latencies: from a controller message's stamp to the
 // fused pose's publication as the node measures it (counter node_latency_p99_ms), and from
 // the player's publish to the fused pose's arrival at the recorder (latency_*_ms). By
-// default with the latency setting of docs/ros_node.md: player and node pinned to CAMSTICK_ROS_BENCH_CPU (default 1; -1: no pinning), the player waking
+// default with the latency setting of docs/ros_node.md: player and node pinned to
+// CAMSTICK_ROS_BENCH_CPU (default 1; -1: no pinning), the player waking
 // CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS (default 2) before each message and waiting actively.
 // One iteration; the figures (report.md, report.json, latency.png) go to
 // CAMSTICK_ROS_BENCH_OUT (default results/ros_live of the source tree), each stating the

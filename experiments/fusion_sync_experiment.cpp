@@ -117,7 +117,6 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     const std::shared_ptr<const sim::SimulatedDataset> tracking = default_dataset(options, "paper_handeye.yaml", index);
     const auto motion = sim::make_motion(s, tracking->seed);
     sim::SimulatedDataset images;
-    images.seed = tracking->seed;
     sim::simulate_images(s, index, *motion, images);
     const Trajectory& observed = images.measured.target_in_camera;
     sync::TimeOffsetOptions o;
@@ -156,10 +155,9 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     sim::Scenario shifted = load_scenario_for(options, "paper_square.yaml");
     shifted.rates.camera_time_offset_s = offset_s;
     const auto motion = sim::make_motion(shifted, d0.seed);
-    Trajectory truth1;
-    for (const sim::ImageTime& image : sim::image_times(shifted, index)) {
-      truth1.push_back({image.stamp_s, motion->T_W_S(image.exposure_s) * shifted.stick.T_S_C});
-    }
+    sim::SimulatedDataset shifted_images;
+    sim::simulate_images(shifted, index, *motion, shifted_images);
+    const Trajectory& truth1 = shifted_images.truth_camera_at_images;
     const double stick_speed = sim::mean_speed(*motion, d0.duration_s);
     const Displacement at10 = displacement(*motion, shifted, d0.truth_camera_at_images, 0.0, offset_s);
     std::vector<double> few_ms;

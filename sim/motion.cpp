@@ -313,21 +313,34 @@ std::unique_ptr<Motion> make_motion(const Scenario& scenario, std::uint64_t data
   return motion;
 }
 
+namespace {
+
+/// The 5-point central differences of kinematics() and GridKinematics: p[j + 2] the origin
+/// at t + j h (m), phi[j + 2] = log(R(t)^T R(t + j h)) (rad; phi(s) = omega s + alpha s^2 / 2
+/// + O(s^3) in the body frame, and phi[2] = 0 is not read).
+Kinematics from_stencil(const Pose& T_W_F, const Eigen::Vector3d (&p)[5], const Eigen::Vector3d (&phi)[5], double h) {
+  Kinematics out;
+  out.T_W_F = T_W_F;
+  out.v_W = (-p[4] + 8.0 * p[3] - 8.0 * p[1] + p[0]) / (12.0 * h);
+  out.a_W = (-p[4] + 16.0 * p[3] - 30.0 * p[2] + 16.0 * p[1] - p[0]) / (12.0 * h * h);
+  out.omega_F = (-phi[4] + 8.0 * phi[3] - 8.0 * phi[1] + phi[0]) / (12.0 * h);
+  out.alpha_F = (-phi[4] + 16.0 * phi[3] + 16.0 * phi[1] - phi[0]) / (12.0 * h * h);
+  return out;
+}
+
+}  // namespace
+
 Kinematics kinematics(const Motion& motion, double t, const Pose& T_S_F) {
   constexpr double h = 1e-3;
   Pose T[5];
   for (int k = -2; k <= 2; ++k) T[k + 2] = motion.T_W_S(t + k * h) * T_S_F;
-  Kinematics out;
-  out.T_W_F = T[2];
-  const auto p = [&](int k) -> Eigen::Vector3d { return T[k + 2].translation(); };
-  out.v_W = (-p(2) + 8.0 * p(1) - 8.0 * p(-1) + p(-2)) / (12.0 * h);
-  out.a_W = (-p(2) + 16.0 * p(1) - 30.0 * p(0) + 16.0 * p(-1) - p(-2)) / (12.0 * h * h);
-  // phi(s) = log(R(t)^T R(t + s)) = omega s + alpha s^2 / 2 + O(s^3) in the body frame.
   const Eigen::Matrix3d Rt = T[2].linear().transpose();
-  const auto phi = [&](int k) -> Eigen::Vector3d { return so3::log(Rt * T[k + 2].linear()); };
-  out.omega_F = (-phi(2) + 8.0 * phi(1) - 8.0 * phi(-1) + phi(-2)) / (12.0 * h);
-  out.alpha_F = (-phi(2) + 16.0 * phi(1) + 16.0 * phi(-1) - phi(-2)) / (12.0 * h * h);  // phi(0) = 0
-  return out;
+  Eigen::Vector3d p[5], phi[5];
+  for (int j = 0; j < 5; ++j) {
+    p[j] = T[j].translation();
+    phi[j] = j == 2 ? Eigen::Vector3d::Zero() : so3::log(Rt * T[j].linear());
+  }
+  return from_stencil(T[2], p, phi, h);
 }
 
 GridKinematics::GridKinematics(const Motion& motion, double rate_hz, const Pose& T_S_F)
@@ -344,7 +357,10 @@ GridKinematics::Point& GridKinematics::point(long n) {
   if (!p.known || p.n != n) {
     // t = n / (m rate): a correctly rounded quotient, so the sample's own point is k / rate
     // (when m rate is exact, as for integer rates).
-    p = Point{n, true, {false, false}, motion_.T_W_S(static_cast<double>(n) / stencil_rate_hz_) * T_S_F_, {}};
+    p.n = n;
+    p.known = true;
+    p.has_log[0] = p.has_log[1] = false;
+    p.T_W_F = motion_.T_W_S(static_cast<double>(n) / stencil_rate_hz_) * T_S_F_;
   }
   return p;
 }
@@ -361,20 +377,12 @@ const Eigen::Vector3d& GridKinematics::log_to(long n, int steps) {
 
 Kinematics GridKinematics::at(long k) {
   const long n = k * substeps_;
-  const double h = 1.0 / stencil_rate_hz_;
   Eigen::Vector3d p[5];
   for (int j = -2; j <= 2; ++j) p[j + 2] = point(n + j).T_W_F.translation();
-  Kinematics out;
-  out.T_W_F = point(n).T_W_F;
-  out.v_W = (-p[4] + 8.0 * p[3] - 8.0 * p[1] + p[0]) / (12.0 * h);
-  out.a_W = (-p[4] + 16.0 * p[3] - 30.0 * p[2] + 16.0 * p[1] - p[0]) / (12.0 * h * h);
-  // phi(s) = log(R(t)^T R(t + s)) as in kinematics(); log(R^T) = -log(R) gives the
-  // backward ones from the earlier points' forward logs.
-  const Eigen::Vector3d phi_1 = log_to(n, 1), phi_2 = log_to(n, 2);
-  const Eigen::Vector3d phi_m1 = -log_to(n - 1, 1), phi_m2 = -log_to(n - 2, 2);
-  out.omega_F = (-phi_2 + 8.0 * phi_1 - 8.0 * phi_m1 + phi_m2) / (12.0 * h);
-  out.alpha_F = (-phi_2 + 16.0 * phi_1 + 16.0 * phi_m1 - phi_m2) / (12.0 * h * h);
-  return out;
+  // log(R^T) = -log(R) gives the backward logs from the earlier points' forward ones.
+  const Eigen::Vector3d phi[5] = {-log_to(n - 2, 2), -log_to(n - 1, 1), Eigen::Vector3d::Zero(), log_to(n, 1),
+                                  log_to(n, 2)};
+  return from_stencil(point(n).T_W_F, p, phi, 1.0 / stencil_rate_hz_);
 }
 
 double mean_speed(const Motion& motion, double duration_s) {

@@ -95,8 +95,9 @@ std::vector<ImageTime> image_times(const Scenario& scenario, int index, long* no
 
 void simulate_images(const Scenario& scenario, int index, const Motion& motion, SimulatedDataset& out) {
   const OracleVision vision(scenario.vision);
-  std::mt19937_64 vision_translation = make_stream(out.seed, "vision.translation", 0);
-  std::mt19937_64 vision_rotation = make_stream(out.seed, "vision.rotation", 0);
+  const std::uint64_t seed = dataset_seed(scenario.seed, index);
+  std::mt19937_64 vision_translation = make_stream(seed, "vision.translation", 0);
+  std::mt19937_64 vision_rotation = make_stream(seed, "vision.rotation", 0);
   long not_increasing = 0;
   const std::vector<ImageTime> images = image_times(scenario, index, &not_increasing);
   if (not_increasing > 0) out.not_delivered["image_stamp_not_increasing"] = not_increasing;

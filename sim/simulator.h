@@ -61,17 +61,15 @@ struct ImageTime {
 
 /// The image times of dataset `index` exactly as simulate() draws them (the camera.jitter
 /// stream of the dataset's seed), in order, with the stamps that do not increase left
-/// out and added to `*not_increasing` (when given). For an experiment that needs the
-/// images of a scenario variant whose tracking is unchanged (e.g. another
-/// camera_time_offset_s) without simulating the tracking again.
+/// out and added to `*not_increasing` (when given).
 std::vector<ImageTime> image_times(const Scenario& scenario, int index, long* not_increasing = nullptr);
 
-/// simulate()'s images of dataset `index`, drawn into `out` exactly as simulate() does
-/// (from the dataset's motion and out.seed, the vision streams of that seed): the image
-/// stamps and files, the truth at their exposures, the oracle's target observations and
-/// the images' not-delivered counts. For an experiment that needs the images of a
-/// scenario variant whose tracking is unchanged (e.g. another camera_time_offset_s)
-/// beside a dataset it already has, without simulating the tracking again.
+/// simulate()'s images of dataset `index`, added to `out` exactly as simulate() draws them
+/// (from the dataset's `motion` and the vision streams of its seed): the image stamps and
+/// files, the truth at their exposures, the oracle's target observations and the images'
+/// not-delivered counts. For an experiment that needs the images of a scenario variant
+/// whose tracking is unchanged (e.g. another camera_time_offset_s) beside a dataset it
+/// already has, without simulating the tracking again.
 void simulate_images(const Scenario& scenario, int index, const Motion& motion, SimulatedDataset& out);
 
 /// Simulates dataset `index` (1-based) of the scenario (with kSkip, measured.imu stays

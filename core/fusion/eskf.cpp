@@ -44,6 +44,8 @@ Eskf::Matrix15 Eskf::transition(const State& x, double dt) {
 // are lazy (coefficient-based): Eigen's general product path costs more than their work.
 namespace {
 
+constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta, kV = Eskf::kV, kOmega = Eskf::kOmega, kA = Eskf::kA;
+
 struct TransitionBlocks {
   Eigen::Matrix3d Rt;  ///< dtheta' / dtheta = exp(omega dt)^T
   Eigen::Matrix3d J;   ///< dtheta' / domega = Jr(omega dt) dt
@@ -56,7 +58,6 @@ TransitionBlocks transition_blocks(const Eskf::State& x, double dt) {
 }
 
 Eskf::Matrix15 rows_times(const TransitionBlocks& b, const Eskf::Matrix15& P) {
-  constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta, kV = Eskf::kV, kOmega = Eskf::kOmega, kA = Eskf::kA;
   Eskf::Matrix15 A = P;
   A.middleRows<3>(kP) += b.dt * P.middleRows<3>(kV) + b.h * P.middleRows<3>(kA);
   A.middleRows<3>(kTheta) = b.Rt.lazyProduct(P.middleRows<3>(kTheta)) + b.J.lazyProduct(P.middleRows<3>(kOmega));
@@ -65,7 +66,6 @@ Eskf::Matrix15 rows_times(const TransitionBlocks& b, const Eskf::Matrix15& P) {
 }
 
 Eskf::Matrix15 columns_times(const TransitionBlocks& b, const Eskf::Matrix15& A) {
-  constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta, kV = Eskf::kV, kOmega = Eskf::kOmega, kA = Eskf::kA;
   Eskf::Matrix15 B = A;
   B.middleCols<3>(kP) += b.dt * A.middleCols<3>(kV) + b.h * A.middleCols<3>(kA);
   B.middleCols<3>(kTheta) =

@@ -98,8 +98,7 @@ Vector6d ImuNavigation::residual(const Pose& T_W_X, const Pose& T_I_X) const {
 }
 
 double ImuNavigation::mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X) const {
-  const Matrix6d Ad = se3::adjoint(T_I_X.inverse());
-  const Matrix6d S = jacobian_times(times_jacobian_transpose(P_, Ad), Ad) + covariance_X;
+  const Matrix6d S = pose_covariance(T_I_X) + covariance_X;
   const Vector6d r = residual(T_W_X, T_I_X);
   return r.dot(S.ldlt().solve(r));
 }

@@ -249,7 +249,6 @@ TEST(Simulator, SimulateImagesDrawsSimulatesImagesBesideAnotherOffsetsTracking) 
   shifted.rates.camera_time_offset_s = 0.004;
   const SimulatedDataset whole = simulate(shifted, 1, ImuStreams::kSkip);
   SimulatedDataset images;
-  images.seed = whole.seed;
   simulate_images(shifted, 1, *make_motion(shifted, whole.seed), images);
   ASSERT_GT(whole.measured.target_in_camera.size(), 50u);
   ASSERT_EQ(images.measured.target_in_camera.size(), whole.measured.target_in_camera.size());
