@@ -122,9 +122,9 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       fixed(imu.translation_mean_mm, 3), fixed(quiet.predicted_translation_mean_mm, 3), fixed(quiet.translation_mean_mm, 3),
       fixed(imu.nees_mean, 2), imu_consistent ? "within" : "outside",
       imu_consistent ? " With the simulation's noise model in the filter and a covariance that matches its error, it is "
-                       "(to first order) the Kalman filter of what it is given: a lower error needs more information (a "
-                       "quieter IMU, the second controller's IMU, which `imu-eskf` does not use, or a camera IMU), not "
-                       "another tuning."
+                       "(to first order) the Kalman filter of what it is given, the two controllers' IMUs and poses: a "
+                       "lower error needs more information (quieter IMUs, or a third one such as an IMU beside the "
+                       "camera, which `imu-eskf` does not combine), not another tuning."
                      : "");
 
   const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
