@@ -35,7 +35,9 @@ std::string complete_set_command(const fs::path& dir) {
     EXPECT_EQ(io::sha256_file_hex(dir / path), f["sha256"]) << path << " is not the file of its set";
   }
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) EXPECT_TRUE(listed.count(e.path().lexically_relative(dir).string())) << e.path();
+    if (e.is_regular_file()) {
+      EXPECT_TRUE(listed.count(e.path().lexically_relative(dir).string())) << e.path();
+    }
   }
   return manifest["command"];
 }
