@@ -17,6 +17,7 @@ FusionErrors evaluate_run(const fusion::FusionRun& run, const Trajectory& truth)
     const fusion::CameraEstimate& est = run.estimates[i];
     if (!est.valid) {
       ++e.invalid;
+      ++e.invalid_by_status[fusion::to_string(est.status)];
       continue;
     }
     const PoseError err = pose_error(truth[i].pose, est.T_W_C);

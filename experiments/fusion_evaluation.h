@@ -3,6 +3,7 @@
 /// simulated truth at its query times (translation m, rotation rad, NEES), and the
 /// `fusion:` section of a scenario read into the fusion options.
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct FusionErrors {
   std::vector<double> rotation_rad;   ///< angle(R_true^T R_est) (rad)
   std::vector<double> nees;           ///< pose NEES (dimensionless)
   long invalid = 0;                   ///< estimates flagged invalid (not in the errors)
+  /// The invalid ones by their status (fusion::to_string: "uncertain", "timed_out", ...).
+  std::map<std::string, long> invalid_by_status;
   /// Over the valid estimates; NaN when there is none (never a made-up zero).
   double translation_mean_m = std::numeric_limits<double>::quiet_NaN();
   double rotation_mean_rad = std::numeric_limits<double>::quiet_NaN();

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -187,6 +188,11 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
 
   // The fusion on the fitted scenario, at the image stamps, as the paper's Table 5 is.
   const fusion::FusionOptions fo = fusion_options(fitted);
+  r.max_position_sigma_m = fo.max_position_sigma_m;
+  r.max_rotation_sigma_rad = fo.max_rotation_sigma_rad;
+  const auto& q = fo.paper_ukf.process_noise_per_s;
+  r.paper_ukf_position_q_m2_s = std::min({q[0], q[1], q[2]});
+  r.tracking_interval_s = 1.0 / fitted.rates.tracking_hz;
   std::map<std::string, ViveRealFusionRow> rows;
   const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf", "imu-eskf"};
   // Every (dataset, filter) run on the pool, then summed in dataset order as one pass would.
@@ -217,6 +223,7 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
     row.filter = filters[task % n_filters];
     row.images += static_cast<long>(fitted_datasets[task / n_filters]->truth_camera_at_images.size());
     row.invalid += e.invalid;
+    for (const auto& [status, n] : e.invalid_by_status) row.invalid_by_status[status] += n;
     for (size_t k = 0; k < e.t_s.size(); ++k) {
       row.mean_mm += e.translation_m[k] * units::kMmPerM;
       row.mean_deg += e.rotation_rad[k] * units::kDegPerRad;

@@ -11,6 +11,7 @@
 /// the paper's UKF, eskf and imu-eskf) and scored against the truth at the image stamps, beside
 /// the paper's real Table 5 (against its optical camera pose).
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct ViveRealFusionRow {
   std::string filter;
   double mean_mm = 0, mean_deg = 0;
   long invalid = 0, images = 0;
+  std::map<std::string, long> invalid_by_status;  ///< the invalid poses by status (fusion::to_string)
 };
 
 struct ViveRealFitResult {
@@ -46,6 +48,12 @@ struct ViveRealFitResult {
   int iterations = 0;
   bool converged = false;
   std::vector<ViveRealFusionRow> fusion;
+  /// The fusion's validity bounds on the pose's standard deviations (m, rad): beyond them
+  /// a pose is `uncertain` (docs/valid_pose.md).
+  double max_position_sigma_m = 0.0, max_rotation_sigma_rad = 0.0;
+  /// paper-ukf's smallest position process noise (m^2/s, Q = diag(...) dt) and the
+  /// tracking interval (s): between samples its covariance grows by that product.
+  double paper_ukf_position_q_m2_s = 0.0, tracking_interval_s = 0.0;
 };
 
 ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options);

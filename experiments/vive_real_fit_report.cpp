@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "core/units.h"
 #include "experiments/paper_values.h"
@@ -28,6 +31,53 @@ nlohmann::json statistics_json(const ViveRealStatistics& s) {
 
 const char* const kLabels[5] = {"E1 distance std (mm)", "E1 distance max dev (mm)", "E1 angle std (deg)",
                                 "E3 camera-to-camera mean (mm)", "E3 camera-to-camera mean (deg)"};
+
+}  // namespace
+
+namespace {
+
+/// "- *Invalid poses, by status.* ...": each filter's invalid poses by their status, what
+/// the statuses mean, and for `uncertain` poses of paper-ukf the growth of its covariance
+/// between samples that puts them beyond the validity bound.
+std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
+  std::vector<std::string> parts;
+  std::set<std::string> statuses;
+  bool ukf_uncertain = false;
+  for (const ViveRealFusionRow& row : r.fusion) {
+    if (row.invalid_by_status.empty()) continue;
+    std::vector<std::string> counts;
+    for (const auto& [status, n] : row.invalid_by_status) {
+      counts.push_back(fmt::format("{} `{}`", cite.count("invalid_" + row.filter + "_" + status, n), status));
+      statuses.insert(status);
+      ukf_uncertain = ukf_uncertain || (row.filter == "paper-ukf" && status == "uncertain");
+    }
+    parts.push_back(fmt::format("`{}` {}", row.filter, fmt::join(counts, ", ")));
+  }
+  if (parts.empty()) return "\n- *Invalid poses.* None: every filter gives a valid pose at every image.\n";
+  std::string md = fmt::format("\n- *Invalid poses, by status.* {}.", fmt::join(parts, "; "));
+  if (statuses.count("uncertain")) {
+    md += fmt::format(
+        " `uncertain`: the pose's covariance exceeds the validity bounds, a position sigma of {} mm or a rotation sigma of "
+        "{} deg per axis (docs/valid_pose.md).",
+        cite("max_position_sigma_mm", r.max_position_sigma_m * units::kMmPerM, 0),
+        cite("max_rotation_sigma_deg", r.max_rotation_sigma_rad * units::kDegPerRad, 0));
+  }
+  for (const std::string& status : statuses) {
+    if (status != "uncertain") md += fmt::format(" `{}`: see docs/valid_pose.md.", status);
+  }
+  if (ukf_uncertain) {
+    const double added_mm = std::sqrt(r.paper_ukf_position_q_m2_s * r.tracking_interval_s) * units::kMmPerM;
+    const double bound_mm = r.max_position_sigma_m * units::kMmPerM;
+    md += fmt::format(
+        " An image falls between two tracking samples, and `paper-ukf`'s process noise (Q = diag(...) dt, at least {} "
+        "m^2/s on each position axis) adds to its position variance over the time since the last sample: over a whole "
+        "tracking interval ({} ms) a sigma of {} mm alone, {} the bound's {} mm.",
+        cite("paper_ukf_position_q_m2_s", r.paper_ukf_position_q_m2_s, 3),
+        cite("tracking_interval_ms", r.tracking_interval_s * units::kMsPerS, 0), cite("paper_ukf_interval_sigma_mm", added_mm, 1),
+        compared(added_mm, bound_mm, 1), fixed(bound_mm, 0));
+  }
+  return md + "\n";
+}
 
 }  // namespace
 
@@ -120,7 +170,7 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
   long ukf_invalid = 0, ukf_images = 0;
   for (const ViveRealFusionRow& row : r.fusion) {
     fusion.push_back({{"filter", row.filter}, {"mean_mm", row.mean_mm}, {"mean_deg", row.mean_deg},
-                      {"invalid", row.invalid}, {"images", row.images}});
+                      {"invalid", row.invalid}, {"invalid_by_status", row.invalid_by_status}, {"images", row.images}});
     std::string paper_mm = "—", paper_deg = "—";
     if (row.filter == "controller1") paper_mm = fixed(paper_c1), paper_deg = fixed(paper_c1_deg);
     if (row.filter == "controller2") paper_mm = fixed(paper_c2), paper_deg = fixed(paper_c2_deg);
@@ -131,6 +181,7 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
                       row.invalid, row.images, paper_mm, paper_deg);
   }
   out.json["fusion"] = fusion;
+  md += invalid_by_status_bullet(r, cite);
   out.json["paper_real_optical_means"] = {{"c1_mm", paper_c1}, {"c2_mm", paper_c2}, {"ukf_mm", paper_ukf},
                                           {"c1_deg", paper_c1_deg}, {"c2_deg", paper_c2_deg}, {"ukf_deg", paper_ukf_deg}};
   md += fmt::format(

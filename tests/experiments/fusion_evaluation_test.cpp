@@ -1,8 +1,12 @@
 // One causal run answering several sets of query times gives each set exactly the
-// answers of a run of that set alone (what E4 and E6 rely on to run the filter once).
+// answers of a run of that set alone (what E4 and E6 rely on to run the filter once);
+// evaluate_run counts every invalid estimate under its status.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "core/fusion/offline_fusion.h"
 #include "experiments/fusion_evaluation.h"
@@ -47,6 +51,29 @@ TEST(MergedQueries, EachSetGetsTheAnswersOfItsOwnRunToTheBit) {
       EXPECT_EQ(parts[k].estimates[i].covariance, alone.estimates[i].covariance) << k << " " << i;
     }
   }
+}
+
+TEST(EvaluateRun, CountsEveryInvalidEstimateUnderItsStatusAndScoresOnlyTheValidOnes) {
+  using Status = fusion::CameraEstimate::Status;
+  const std::vector<Status> statuses = {Status::kValid,    Status::kUncertain, Status::kTimedOut,
+                                        Status::kUncertain, Status::kValid,    Status::kNotInitialized};
+  fusion::FusionRun run;
+  Trajectory truth;
+  for (size_t i = 0; i < statuses.size(); ++i) {
+    fusion::CameraEstimate e;
+    e.t_s = static_cast<double>(i);
+    e.status = statuses[i];
+    e.valid = statuses[i] == Status::kValid;
+    e.T_W_C.translation() = Eigen::Vector3d(0.001 * static_cast<double>(i), 0.0, 0.0);  // i mm from the truth
+    run.estimates.push_back(e);
+    truth.push_back({e.t_s, Pose::Identity()});
+  }
+  const FusionErrors errors = evaluate_run(run, truth);
+  EXPECT_EQ(errors.invalid, 4);
+  const std::map<std::string, long> expected = {{"uncertain", 2}, {"timed_out", 1}, {"not_initialized", 1}};
+  EXPECT_EQ(errors.invalid_by_status, expected);
+  ASSERT_EQ(errors.t_s, (std::vector<double>{0.0, 4.0}));
+  EXPECT_NEAR(errors.translation_mean_m, 0.002, 1e-15);  // (0 + 4 mm) / 2
 }
 
 }  // namespace
