@@ -38,7 +38,14 @@ void run_regress(const RegressArgs& args) {
   const AccuracyResult accuracy = run_accuracy_suite(overrides, args.jobs);
   std::optional<SpeedResult> speed;
   if (!args.no_speed) {
-    fmt::print("speed: {} --benchmark_filter='{}'\n", args.bench.empty() ? default_bench() : args.bench, speed_filter());
+    // Printed so that it can be pasted into a shell (it is run as an argument vector).
+    std::vector<std::string> shown;
+    for (const std::string& a : speed_benchmark_arguments()) {
+      const bool plain = a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_=./:-") ==
+                         std::string::npos;
+      shown.push_back(plain ? a : "'" + a + "'");
+    }
+    fmt::print("speed: {} {}\n", args.bench.empty() ? default_bench() : args.bench, fmt::join(shown, " "));
     speed = run_speed_suite(args.bench.empty() ? default_bench() : args.bench);
   }
   const Comparison comparison = compare(baseline ? *baseline : Baseline{}, accuracy, speed);

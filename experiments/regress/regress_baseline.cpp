@@ -16,7 +16,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr double kStandardErrors = 3.0;
 constexpr double kRelativeFloor = 0.01;
-constexpr double kSpeedTolerance = 0.30;
+constexpr double kSpeedTolerance = 0.15;  // regress_baseline.h says why
 
 }  // namespace
 
@@ -114,7 +114,7 @@ Comparison compare(const Baseline& baseline, const AccuracyResult& accuracy, con
       if (baseline.speed && baseline.speed->ratio.count(name)) {
         const double base = baseline.speed->ratio.at(name);
         row.baseline = fmt::format("{:.4g}", base);
-        row.change = fmt::format("{:+.1f} %  (tol 30 %)", 100.0 * (ratio / base - 1.0));
+        row.change = fmt::format("{:+.1f} %  (tol {:.0f} %)", 100.0 * (ratio / base - 1.0), 100.0 * kSpeedTolerance);
         row.verdict = ratio > base * (1.0 + kSpeedTolerance)   ? "REGRESSION"
                       : ratio < base / (1.0 + kSpeedTolerance) ? "improved"
                                                                : "ok";

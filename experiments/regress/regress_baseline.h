@@ -10,8 +10,10 @@
 /// at least 1 % of the baseline mean (so a quantity that hardly varies over the seeds
 /// does not flag rounding); "improved" for a fall beyond the same bound. Speed: the
 /// benchmark's time as a ratio to the reference workload timed in the same run (so a
-/// slower or busier machine scales both), a regression when the ratio grew by more than
-/// 30 % (the spread of such ratios between runs on this shared machine).
+/// slower or busier machine scales both; each time is the fastest of interleaved
+/// repetitions, regress_suite.h), a regression when the ratio grew by more than 15 %:
+/// three times the largest change of an unchanged benchmark's ratio measured between two
+/// days on the development VM (4.5 %; between consecutive runs about 1 %).
 #include <optional>
 #include <string>
 #include <vector>

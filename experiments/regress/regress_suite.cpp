@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -129,30 +130,44 @@ std::string speed_filter() {
                      kReferenceBenchmark);
 }
 
+std::vector<std::string> speed_benchmark_arguments() {
+  return {"--benchmark_filter=" + speed_filter(), "--benchmark_min_time=0.05",
+          "--benchmark_repetitions=" + std::to_string(kSpeedRepetitions), "--benchmark_enable_random_interleaving=true"};
+}
+
 SpeedResult run_speed_suite(const std::string& bench_binary) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / fmt::format("camstick_regress_bench_{}.json", static_cast<long>(::getpid()));
   // The JSON goes to --benchmark_out, not through a redirected stdout: system::run_process
   // opens its stdout_file with O_CLOEXEC, so the child would lose it at exec.
+  std::vector<std::string> arguments = speed_benchmark_arguments();
+  for (const char* a : {"--benchmark_format=json", "--benchmark_out_format=json"}) arguments.push_back(a);
+  arguments.push_back("--benchmark_out=" + out.string());
   system::SpawnOptions spawn;
   spawn.stdout_file = "/dev/null";
   const auto result = system::run_process(std::filesystem::absolute(bench_binary),
-                                          {"--benchmark_filter=" + speed_filter(), "--benchmark_format=json",
-                                           "--benchmark_out=" + out.string(), "--benchmark_out_format=json",
-                                           "--benchmark_min_time=0.1"},
+                                          arguments,
                                           spawn);
   const std::string text = std::filesystem::exists(out) ? io::read_file(out) : "";
   std::filesystem::remove(out);
   if (!result.exited_ok()) throw std::runtime_error(fmt::format("{}: {}", bench_binary, result.describe()));
-  const nlohmann::json json = nlohmann::json::parse(text);
+  return speed_from_benchmark_json(text, bench_binary);
+}
+
+SpeedResult speed_from_benchmark_json(const std::string& json_text, const std::string& source) {
+  const nlohmann::json json = nlohmann::json::parse(json_text);
   SpeedResult r;
   r.reference = kReferenceBenchmark;
   for (const auto& b : json.at("benchmarks")) {
+    if (b.value("run_type", "iteration") != "iteration") continue;  // mean, median, stddev, cv
     const std::string unit = b.value("time_unit", "ns");
     const double scale = unit == "ms" ? 1e6 : unit == "us" ? 1e3 : unit == "s" ? 1e9 : 1.0;
-    r.ns[b.at("name").get<std::string>()] = b.at("cpu_time").get<double>() * scale;
+    const double ns = b.at("cpu_time").get<double>() * scale;
+    const std::string name = b.value("run_name", b.at("name").get<std::string>());
+    const auto [it, first] = r.ns.emplace(name, ns);
+    if (!first) it->second = std::min(it->second, ns);
   }
-  if (!r.ns.count(r.reference)) throw std::runtime_error(fmt::format("{}: no {} in its output", bench_binary, r.reference));
+  if (!r.ns.count(r.reference)) throw std::runtime_error(fmt::format("{}: no {} in its output", source, r.reference));
   r.reference_ns = r.ns[r.reference];
   for (const auto& [name, ns] : r.ns) {
     if (name != r.reference) r.ratio[name] = ns / r.reference_ns;

@@ -45,8 +45,28 @@ struct SpeedResult {
 std::string speed_filter();
 inline const char* const kReferenceBenchmark = "BM_ReferenceWorkload";
 
-/// Spawns `bench_binary --benchmark_filter=... --benchmark_format=json` (argument vector)
-/// and reads its JSON (std::runtime_error when it fails or the reference is missing).
+/// Repetitions of each benchmark in the speed part. On a shared or virtual machine the
+/// speed changes over seconds, so one measurement of each benchmark, taken one after the
+/// other, gave ratios that moved by 30 % between two runs a minute apart on the 2-core
+/// development VM. The repetitions run interleaved in random order, so every benchmark
+/// samples the same slow and fast phases, and each benchmark's fastest repetition is its
+/// time (a disturbance only ever adds time): then the ratios of consecutive runs agree to
+/// about 1 %.
+inline constexpr int kSpeedRepetitions = 7;
+
+/// The speed part's arguments to the benchmark binary: the filter, kSpeedRepetitions
+/// interleaved repetitions, and the minimum time of each (0.05 s).
+std::vector<std::string> speed_benchmark_arguments();
+
+/// Spawns `bench_binary` with speed_benchmark_arguments() and a JSON output file (an
+/// argument vector) and reads that JSON with
+/// speed_from_benchmark_json (std::runtime_error when it fails or the reference is missing).
 SpeedResult run_speed_suite(const std::string& bench_binary);
+
+/// The speed result of Google Benchmark's JSON output (`--benchmark_format=json`): each
+/// benchmark's time is the least CPU time (ns per iteration) over its repetitions (the
+/// entries of run_type "iteration" with one run_name; aggregates are ignored), and its
+/// ratio is that time over the reference's (std::runtime_error when the reference is missing).
+SpeedResult speed_from_benchmark_json(const std::string& json_text, const std::string& source);
 
 }  // namespace camstick::experiments::regress

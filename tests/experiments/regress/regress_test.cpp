@@ -56,10 +56,36 @@ TEST(RegressBaseline, SpeedIsARatioToTheReference) {
   base.ratio["BM_X"] = 10.0;
   b.speed = base;
   SpeedResult now = base;
-  now.ratio["BM_X"] = 12.9;  // +29 %: within the 30 % of run-to-run spread
+  now.ratio["BM_X"] = 11.4;  // +14 %: within the 15 % tolerance
   EXPECT_EQ(compare(b, now_with(1.0), now).regressions, 0);
-  now.ratio["BM_X"] = 13.1;
+  now.ratio["BM_X"] = 11.6;
   EXPECT_EQ(compare(b, now_with(1.0), now).regressions, 1);
+}
+
+TEST(RegressSpeed, EachBenchmarksTimeIsItsFastestRepetitionAndAggregatesAreIgnored) {
+  // Interleaved repetitions as Google Benchmark writes them: a slow phase hit the second
+  // repetition of BM_ReferenceWorkload and the first of BM_X; the aggregates' mean would differ.
+  const std::string json = R"({"benchmarks": [
+    {"name": "BM_X", "run_name": "BM_X", "run_type": "iteration", "cpu_time": 3.0, "time_unit": "us"},
+    {"name": "BM_ReferenceWorkload", "run_name": "BM_ReferenceWorkload", "run_type": "iteration",
+     "cpu_time": 100.0, "time_unit": "ns"},
+    {"name": "BM_ReferenceWorkload", "run_name": "BM_ReferenceWorkload", "run_type": "iteration",
+     "cpu_time": 170.0, "time_unit": "ns"},
+    {"name": "BM_X", "run_name": "BM_X", "run_type": "iteration", "cpu_time": 2.0, "time_unit": "us"},
+    {"name": "BM_X_mean", "run_name": "BM_X", "run_type": "aggregate", "aggregate_name": "mean",
+     "cpu_time": 2.5, "time_unit": "us"}]})";
+  const SpeedResult r = speed_from_benchmark_json(json, "test");
+  EXPECT_DOUBLE_EQ(r.reference_ns, 100.0);
+  EXPECT_DOUBLE_EQ(r.ns.at("BM_X"), 2000.0);
+  EXPECT_DOUBLE_EQ(r.ratio.at("BM_X"), 20.0);
+  EXPECT_EQ(r.ratio.size(), 1u);
+  // Without repetitions (one entry per benchmark, no run_name) the same reading holds.
+  const SpeedResult single = speed_from_benchmark_json(
+      R"({"benchmarks": [{"name": "BM_ReferenceWorkload", "cpu_time": 2.0, "time_unit": "ms"},
+                         {"name": "BM_X", "cpu_time": 1.0, "time_unit": "ms"}]})",
+      "test");
+  EXPECT_DOUBLE_EQ(single.ratio.at("BM_X"), 0.5);
+  EXPECT_THROW(speed_from_benchmark_json(R"({"benchmarks": []})", "test"), std::runtime_error);
 }
 
 TEST(RegressBaseline, RoundTripAndForeignSchema) {
