@@ -40,10 +40,12 @@ void restore_user_tunables() {
 }
 
 void reexec_with_huge_pages(char** argv) {
+  // The process is named after the executed file (camstick-main, or "exe" after an exec of
+  // /proc/self/exe); users and tools look for the name they typed.
+  const std::string name = argv[0] ? argv[0] : "camstick";
+  prctl(PR_SET_NAME, name.substr(name.find_last_of('/') + 1).c_str());
   if (const char* marker = std::getenv(kMarker); marker && std::to_string(getpid()) == marker) {
     restore_user_tunables();
-    const std::string name = argv[0] ? argv[0] : "camstick";
-    prctl(PR_SET_NAME, name.substr(name.find_last_of('/') + 1).c_str());
     return;
   }
   if (!add_huge_pages_tunable()) return;

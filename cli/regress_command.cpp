@@ -38,12 +38,15 @@ void run_regress(const RegressArgs& args) {
   const AccuracyResult accuracy = run_accuracy_suite(overrides, args.jobs);
   std::optional<SpeedResult> speed;
   if (!args.no_speed) {
-    // Printed so that it can be pasted into a shell (it is run as an argument vector).
+    // Printed so that it can be pasted into a shell (it is run as an argument vector); the
+    // JSON output arguments that run_speed_suite adds are left out.
     std::vector<std::string> shown;
     for (const std::string& a : speed_benchmark_arguments()) {
       const bool plain = a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_=./:-") ==
                          std::string::npos;
-      shown.push_back(plain ? a : "'" + a + "'");
+      std::string quoted = "'";
+      for (const char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      shown.push_back(plain ? a : quoted + "'");
     }
     fmt::print("speed: {} {}\n", args.bench.empty() ? default_bench() : args.bench, fmt::join(shown, " "));
     speed = run_speed_suite(args.bench.empty() ? default_bench() : args.bench);

@@ -32,10 +32,6 @@ nlohmann::json statistics_json(const ViveRealStatistics& s) {
 const char* const kLabels[5] = {"E1 distance std (mm)", "E1 distance max dev (mm)", "E1 angle std (deg)",
                                 "E3 camera-to-camera mean (mm)", "E3 camera-to-camera mean (deg)"};
 
-}  // namespace
-
-namespace {
-
 /// "- *Invalid poses, by status.* ...": each filter's invalid poses by their status, what
 /// the statuses mean, and for `uncertain` poses of paper-ukf the growth of its covariance
 /// between samples that puts them beyond the validity bound.

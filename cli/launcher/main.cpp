@@ -16,7 +16,9 @@ namespace {
 
 constexpr const char* kProgram = "camstick-main";
 
-/// The directory of this executable: from /proc/self/exe, else from argv[0]'s path.
+/// The directory of this executable: from /proc/self/exe, else from argv[0] when it is a
+/// path; empty when neither says (argv[0] found on PATH without /proc: the current
+/// directory could hold another program, so it is not guessed).
 std::string own_directory(const char* argv0) {
   std::string path(4096, '\0');
   const ssize_t n = readlink("/proc/self/exe", path.data(), path.size() - 1);
@@ -26,13 +28,19 @@ std::string own_directory(const char* argv0) {
     path = argv0 ? argv0 : "";
   }
   const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
 }  // namespace
 
 int main(int, char** argv) {
-  const std::string program = own_directory(argv[0]) + "/" + kProgram;
+  const std::string directory = own_directory(argv[0]);
+  if (directory.empty()) {
+    std::fprintf(stderr, "camstick: failure: cannot find this launcher's directory (no /proc/self/exe, and argv[0] is "
+                         "not a path), so not %s beside it\n", kProgram);
+    return 1;
+  }
+  const std::string program = directory + kProgram;
   const bool tuned = camstick::cli::add_huge_pages_tunable();
   execv(program.c_str(), argv);
   const int error = errno;

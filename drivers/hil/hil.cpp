@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
+#include <filesystem>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -158,11 +159,17 @@ struct Recorded {
   Pose T_W_C;
 };
 
+/// The program to start as the node: the launcher `camstick` beside this executable when
+/// there is one (it turns huge pages on in one exec; this program started directly would
+/// load its libraries twice, cli/huge_pages.h), else this executable itself.
 std::string own_executable() {
   std::vector<char> buffer(4096);
   const ssize_t n = ::readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
   if (n <= 0) throw std::runtime_error("cannot find this program's path (/proc/self/exe)");
-  return std::string(buffer.data(), static_cast<size_t>(n));
+  const std::filesystem::path self(std::string(buffer.data(), static_cast<size_t>(n)));
+  const std::filesystem::path launcher = self.parent_path() / "camstick";
+  if (self.filename() != "camstick" && ::access(launcher.c_str(), X_OK) == 0) return launcher.string();
+  return self.string();
 }
 
 std::string read_text(const std::filesystem::path& p) {

@@ -160,6 +160,11 @@ SpeedResult speed_from_benchmark_json(const std::string& json_text, const std::s
   r.reference = kReferenceBenchmark;
   for (const auto& b : json.at("benchmarks")) {
     if (b.value("run_type", "iteration") != "iteration") continue;  // mean, median, stddev, cv
+    if (b.value("error_occurred", false)) {
+      // Its time is 0: as a minimum it would read as a speed-up.
+      throw std::runtime_error(fmt::format("{}: benchmark {} failed: {}", source, b.value("name", std::string("?")),
+                                           b.value("error_message", std::string("no message"))));
+    }
     const std::string unit = b.value("time_unit", "ns");
     const double scale = unit == "ms" ? 1e6 : unit == "us" ? 1e3 : unit == "s" ? 1e9 : 1.0;
     const double ns = b.at("cpu_time").get<double>() * scale;

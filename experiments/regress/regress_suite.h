@@ -66,7 +66,8 @@ SpeedResult run_speed_suite(const std::string& bench_binary);
 /// The speed result of Google Benchmark's JSON output (`--benchmark_format=json`): each
 /// benchmark's time is the least CPU time (ns per iteration) over its repetitions (the
 /// entries of run_type "iteration" with one run_name; aggregates are ignored), and its
-/// ratio is that time over the reference's (std::runtime_error when the reference is missing).
+/// ratio is that time over the reference's (std::runtime_error when the reference is missing
+/// or a repetition failed, error_occurred).
 SpeedResult speed_from_benchmark_json(const std::string& json_text, const std::string& source);
 
 }  // namespace camstick::experiments::regress

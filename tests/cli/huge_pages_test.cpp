@@ -4,12 +4,14 @@
 // its program fails with one line naming it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -80,15 +82,28 @@ TEST_F(HugePages, AUsersOwnHugetlbSettingWins) {
 }
 
 TEST_F(HugePages, TheExecutedImageRestoresTheUsersTunablesWithoutExecutingAgain) {
-  // What the launcher leaves for the program: the mark is this pid (an exec keeps it).
-  set_user_tunables("glibc.malloc.arena_max=2");
-  ASSERT_TRUE(add_huge_pages_tunable());
-  std::string name = "camstick-main";
-  char* argv[] = {name.data(), nullptr};
-  reexec_with_huge_pages(argv);  // would not return if it executed again
-  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.arena_max=2");
-  EXPECT_EQ(env(kMarker), std::nullopt);
+  // What the launcher leaves for the program: the mark is this pid (an exec keeps it). In a
+  // child: a broken mark check would execute the test binary again, and the call renames
+  // the process.
+  const auto child = [] {
+    // Should it execute this test binary again, the new image runs only a test that fails.
+    setenv("GTEST_FILTER", "HugePagesExecGuard.DISABLED_FailsWhenRun", 1);
+    setenv("GTEST_ALSO_RUN_DISABLED_TESTS", "1", 1);
+    set_user_tunables("glibc.malloc.arena_max=2");
+    if (!add_huge_pages_tunable()) std::_Exit(3);
+    std::string name = "build/cli/camstick";
+    char* argv[] = {name.data(), nullptr};
+    reexec_with_huge_pages(argv);  // returns only when it does not execute again
+    const bool restored = env("GLIBC_TUNABLES") == "glibc.malloc.arena_max=2" && !env(kMarker);
+    char comm[17] = {};
+    prctl(PR_GET_NAME, comm);
+    std::_Exit(restored && std::string(comm) == "camstick" ? 0 : 4);
+  };
+  EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "");
 }
+
+// Run only by the child above if reexec_with_huge_pages executed the test binary again.
+TEST(HugePagesExecGuard, DISABLED_FailsWhenRun) { FAIL() << "reexec_with_huge_pages executed the program again"; }
 
 TEST(Launcher, WithoutItsProgramItFailsWithOneLineNamingIt) {
   const testing::TempDir dir;
@@ -106,6 +121,29 @@ TEST(Launcher, WithoutItsProgramItFailsWithOneLineNamingIt) {
   std::getline(in, line);
   EXPECT_THAT(line, HasSubstr((dir.path() / "camstick-main").string()));
   EXPECT_FALSE(std::getline(in, extra)) << "more than one line: " << extra;
+}
+
+TEST(Launcher, ExecutesTheProgramBesideItWithTheTunableAndTheUsersSettingKept) {
+  // /usr/bin/env stands in for the program: it prints the environment it was started with.
+  const testing::TempDir dir;
+  const std::filesystem::path launcher = dir.path() / "camstick";
+  std::filesystem::copy_file(CAMSTICK_BINARY, launcher);
+  std::filesystem::copy_file("/usr/bin/env", dir.path() / "camstick-main");
+  std::filesystem::permissions(launcher, std::filesystem::perms::owner_all);
+  std::filesystem::permissions(dir.path() / "camstick-main", std::filesystem::perms::owner_all);
+  system::SpawnOptions options;
+  const std::filesystem::path log = dir.path() / "env.log";
+  options.stdout_file = log;
+  options.environment = {"GLIBC_TUNABLES=glibc.malloc.arena_max=2"};
+  const int pid = system::start_process(launcher, {}, options);
+  ASSERT_EQ(system::wait_process(pid, options).exit_code, 0);
+  std::ifstream in(log);
+  std::set<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.insert(line);
+  EXPECT_TRUE(lines.count("GLIBC_TUNABLES=glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1"));
+  EXPECT_TRUE(lines.count("CAMSTICK_USER_GLIBC_TUNABLES=glibc.malloc.arena_max=2"));
+  // The mark is the launcher's pid, which the exec keeps: env's own pid, i.e. the child's.
+  EXPECT_TRUE(lines.count("CAMSTICK_HUGE_PAGES_EXEC_PID=" + std::to_string(pid)));
 }
 
 TEST(Launcher, RunsTheProgramBesideIt) {

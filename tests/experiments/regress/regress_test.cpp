@@ -73,7 +73,9 @@ TEST(RegressSpeed, EachBenchmarksTimeIsItsFastestRepetitionAndAggregatesAreIgnor
      "cpu_time": 170.0, "time_unit": "ns"},
     {"name": "BM_X", "run_name": "BM_X", "run_type": "iteration", "cpu_time": 2.0, "time_unit": "us"},
     {"name": "BM_X_mean", "run_name": "BM_X", "run_type": "aggregate", "aggregate_name": "mean",
-     "cpu_time": 2.5, "time_unit": "us"}]})";
+     "cpu_time": 2.5, "time_unit": "us"},
+    {"name": "BM_X_stddev", "run_name": "BM_X", "run_type": "aggregate", "aggregate_name": "stddev",
+     "cpu_time": 0.1, "time_unit": "us"}]})";
   const SpeedResult r = speed_from_benchmark_json(json, "test");
   EXPECT_DOUBLE_EQ(r.reference_ns, 100.0);
   EXPECT_DOUBLE_EQ(r.ns.at("BM_X"), 2000.0);
@@ -86,6 +88,13 @@ TEST(RegressSpeed, EachBenchmarksTimeIsItsFastestRepetitionAndAggregatesAreIgnor
       "test");
   EXPECT_DOUBLE_EQ(single.ratio.at("BM_X"), 0.5);
   EXPECT_THROW(speed_from_benchmark_json(R"({"benchmarks": []})", "test"), std::runtime_error);
+  // A failed repetition (time 0) is an error, not the fastest one.
+  EXPECT_THROW(speed_from_benchmark_json(
+                   R"({"benchmarks": [{"name": "BM_ReferenceWorkload", "cpu_time": 2.0, "time_unit": "ms"},
+                                      {"name": "BM_X", "cpu_time": 0.0, "time_unit": "ms", "error_occurred": true,
+                                       "error_message": "no data"}]})",
+                   "test"),
+               std::runtime_error);
 }
 
 TEST(RegressBaseline, RoundTripAndForeignSchema) {
