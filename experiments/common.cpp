@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "experiments/figures.h"
@@ -42,6 +43,12 @@ std::shared_ptr<const sim::SimulatedDataset> default_dataset(const ReproduceOpti
 
 void progress(const ReproduceOptions& options, const std::string& id, const std::string& message) {
   if (options.progress) std::fprintf(stderr, "[%s] %s\n", id.c_str(), message.c_str());
+}
+
+std::string source_relative_path(const std::string& file) {
+  const auto relative = std::filesystem::path(file).lexically_normal().lexically_relative(CAMSTICK_SOURCE_DIR);
+  const bool inside = !relative.empty() && *relative.begin() != "..";
+  return inside ? relative.string() : file;
 }
 
 std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }

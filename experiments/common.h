@@ -34,6 +34,10 @@ std::shared_ptr<const sim::SimulatedDataset> default_dataset(const ReproduceOpti
 /// One progress line on stderr ("[E1] dataset 2/5 ..."), when options.progress.
 void progress(const ReproduceOptions& options, const std::string& id, const std::string& message);
 
+/// `file` relative to the source tree when it lies inside it ("scenarios/paper_square.yaml"),
+/// else as given: what reports name, so that they do not name the machine they ran on.
+std::string source_relative_path(const std::string& file);
+
 /// Fixed-point text of a number for the tables ("1.29").
 std::string fixed(double value, int decimals = 2);
 

@@ -35,7 +35,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
   for (const ImuFusionCase& c : r.cases) {
     nlohmann::json j = {{"key", c.key},
                         {"label", c.label},
-                        {"scenario", c.scenario_file},
+                        {"scenario", source_relative_path(c.scenario_file)},
                         {"duration_s", c.duration_s},
                         {"gyro_noise_deg_s_sqrt_hz", c.gyro_noise_deg_s_sqrt_hz},
                         {"accel_noise_m_s2_sqrt_hz", c.accel_noise_m_s2_sqrt_hz}};

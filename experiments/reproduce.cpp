@@ -164,13 +164,10 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
     summary.results[i] = std::move(result);
   });
 
-  // Scenario paths relative to the source tree, so that reports do not name the machine.
   std::set<std::string> scenario_files;
   for (const auto& r : summary.results) {
     for (const std::string& file : r.scenarios) {
-      const auto relative = std::filesystem::path(file).lexically_relative(CAMSTICK_SOURCE_DIR);
-      const bool inside = !relative.empty() && *relative.begin() != "..";
-      scenario_files.insert(inside ? relative.string() : file);
+      scenario_files.insert(source_relative_path(file));
       output.add_input(file);
     }
   }
