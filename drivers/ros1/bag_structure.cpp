@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -14,7 +15,7 @@ namespace camstick::drivers {
 namespace {
 
 constexpr std::string_view kMagic = "#ROSBAG V2.0\n";
-constexpr std::uint8_t kOpChunk = 0x05, kOpIndexData = 0x04, kOpChunkInfo = 0x06;
+constexpr std::uint8_t kOpMessageData = 0x02, kOpChunk = 0x05, kOpIndexData = 0x04, kOpChunkInfo = 0x06;
 /// Largest record header read (bytes): real ones hold a few fields (< 1 KiB).
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
 
@@ -86,8 +87,15 @@ class Walker {
     return h;
   }
 
-  /// The records in [at, end); inside an uncompressed chunk as well.
-  void records(std::size_t at, std::size_t end) const {
+  /// The records in [at, end); inside an uncompressed chunk as well, whose message records'
+  /// offsets (from `at`) go to `message_offsets`. An index record follows its chunk, and
+  /// librosbag parses a message header wherever an index entry points: so each entry must
+  /// point at a message record of the chunk before it (uncompressed), or inside it.
+  void records(std::size_t at, std::size_t end, std::set<std::uint32_t>* message_offsets = nullptr) const {
+    const std::size_t base = at;
+    bool after_chunk = false;
+    std::uint32_t chunk_size = 0;
+    std::optional<std::set<std::uint32_t>> chunk_messages;  // empty when compressed
     while (at < end) {
       const std::size_t start = at;
       const std::uint32_t header_length = u32(at, end);
@@ -96,6 +104,7 @@ class Walker {
       }
       const Header h = header(at + 4, at + 4 + header_length);
       if (!h.op) fail(start, "a record without an op field");
+      if (message_offsets && *h.op == kOpMessageData) message_offsets->insert(static_cast<std::uint32_t>(start - base));
       at += 4 + header_length;
       const std::uint32_t data_length = u32(at, end);
       if (static_cast<std::size_t>(data_length) > end - at - 4) {
@@ -104,9 +113,13 @@ class Walker {
       at += 4;
       if (*h.op == kOpChunk) {
         if (!h.size) fail(start, "a chunk without its size");
+        after_chunk = true;
+        chunk_size = *h.size;
+        chunk_messages.reset();
         if (h.compression == "none") {
           if (*h.size != data_length) fail(start, fmt::format("an uncompressed chunk of size {} holding {} bytes", *h.size, data_length));
-          records(at, at + data_length);
+          chunk_messages.emplace();
+          records(at, at + data_length, &*chunk_messages);
         } else if (*h.size > kMaxChunkBytes) {
           fail(start, fmt::format("a {} chunk claiming {} bytes (at most {})", h.compression, *h.size, kMaxChunkBytes));
         }
@@ -115,6 +128,19 @@ class Walker {
         const std::uint64_t entry = *h.op == kOpIndexData ? 12 : 8;
         if (!h.count || static_cast<std::uint64_t>(*h.count) * entry > data_length) {
           fail(start, fmt::format("an index record whose count does not fit its {} data bytes", data_length));
+        }
+        if (*h.op == kOpIndexData && h.ver == 1u) {
+          if (!after_chunk) fail(start, "an index record before any chunk");
+          const std::string entries = bytes(at, static_cast<std::size_t>(*h.count) * 12);
+          for (std::uint32_t i = 0; i < *h.count; ++i) {
+            std::uint32_t offset;
+            std::memcpy(&offset, entries.data() + 12 * i + 8, 4);
+            const bool points_at_message = chunk_messages ? chunk_messages->count(offset) > 0 : offset < chunk_size;
+            if (!points_at_message) {
+              fail(start, fmt::format("index entry {} points at byte {} of its chunk, where no message record begins", i,
+                                      offset));
+            }
+          }
         }
       }
       at += data_length;
