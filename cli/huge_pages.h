@@ -14,10 +14,9 @@ namespace camstick::cli {
 /// When GLIBC_TUNABLES does not name glibc.malloc.hugetlb (a user's own setting, e.g.
 /// glibc.malloc.hugetlb=0, is kept) and the calling process is not in glibc's secure mode
 /// (set-id or file capabilities, where glibc drops the tunable; the image it executes is
-/// not checked), adds glibc.malloc.hugetlb=1 to it
-/// and marks the environment with this process's pid (an exec keeps the pid; a child that
-/// inherits the mark has another), so that the executed image knows to undo it. Returns
-/// whether it changed the environment.
+/// not checked), adds glibc.malloc.hugetlb=1 to it and marks the environment with this
+/// process's pid (an exec keeps the pid; a child that inherits the mark has another), so
+/// that the executed image knows to undo it. Returns whether it changed the environment.
 bool add_huge_pages_tunable();
 
 /// Puts GLIBC_TUNABLES back as the user had it and removes the mark: after a failed exec,
@@ -27,8 +26,8 @@ void restore_user_tunables();
 
 /// Names the process after argv[0] (not after the executed file, camstick-main or "exe"
 /// after an exec of /proc/self/exe). Then, in an image that add_huge_pages_tunable's exec
-/// started (the mark is this pid): restores the user's tunables and returns. Otherwise adds the tunable and re-executes
-/// /proc/self/exe with `argv`. Returns when nothing was to be done, after that clean-up,
+/// started (the mark is this pid): restores the user's tunables and returns. Otherwise
+/// adds the tunable and re-executes /proc/self/exe with `argv`. Returns when nothing was to be done, after that clean-up,
 /// or when the exec failed (then the environment is as before and the run goes on with
 /// small pages). Under valgrind /proc/self/exe is valgrind's tool: run camstick-main with
 /// GLIBC_TUNABLES=glibc.malloc.hugetlb=0.

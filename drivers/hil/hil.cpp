@@ -18,8 +18,8 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <set>

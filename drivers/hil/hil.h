@@ -49,7 +49,9 @@ struct HilOptions {
   /// spacing or more keeps the player waiting actively (and yielding) all the time.
   double player_lead_s = 0.0;
   std::string master_uri;        ///< use this master; empty: start a roscore of our own
-  std::string node_binary;       ///< the camstick program (empty: the launcher beside this process's executable, else that executable)
+  /// The camstick program; empty: the launcher `camstick` beside this process's
+  /// executable, else that executable.
+  std::string node_binary;
   std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
   bool plot = true;              ///< latency figure via /usr/bin/python3 matplotlib
   std::function<void(const std::string&)> progress;  ///< progress lines (may be empty)

@@ -145,9 +145,7 @@ SpeedResult run_speed_suite(const std::string& bench_binary) {
   arguments.push_back("--benchmark_out=" + out.string());
   system::SpawnOptions spawn;
   spawn.stdout_file = "/dev/null";
-  const auto result = system::run_process(std::filesystem::absolute(bench_binary),
-                                          arguments,
-                                          spawn);
+  const auto result = system::run_process(std::filesystem::absolute(bench_binary), arguments, spawn);
   const std::string text = std::filesystem::exists(out) ? io::read_file(out) : "";
   std::filesystem::remove(out);
   if (!result.exited_ok()) throw std::runtime_error(fmt::format("{}: {}", bench_binary, result.describe()));

@@ -59,8 +59,8 @@ inline constexpr int kSpeedRepetitions = 7;
 std::vector<std::string> speed_benchmark_arguments();
 
 /// Spawns `bench_binary` with speed_benchmark_arguments() and a JSON output file (an
-/// argument vector) and reads that JSON with
-/// speed_from_benchmark_json (std::runtime_error when it fails or the reference is missing).
+/// argument vector) and reads that JSON with speed_from_benchmark_json (std::runtime_error
+/// when it fails or the reference is missing).
 SpeedResult run_speed_suite(const std::string& bench_binary);
 
 /// The speed result of Google Benchmark's JSON output (`--benchmark_format=json`): each
