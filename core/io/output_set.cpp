@@ -55,6 +55,15 @@ void remove_abandoned_staging(const fs::path& directory) {
   }
 }
 
+std::string input_name(const fs::path& file) {
+  // As a command line names it, so that a manifest does not name the machine it was made
+  // on: relative to the working directory when inside it, else absolute; normalised.
+  const fs::path normal = fs::absolute(file).lexically_normal();
+  const fs::path relative = normal.lexically_relative(fs::current_path());
+  const bool inside = !relative.empty() && *relative.begin() != "..";
+  return inside ? relative.string() : normal.string();
+}
+
 }  // namespace
 
 bool is_output_set(const fs::path& directory) {
@@ -157,10 +166,11 @@ void OutputSet::add_input(const fs::path& input) {
 
 void OutputSet::add_input_file(const fs::path& file) {
   // A file named twice (a scenario several experiments read) is listed, and hashed, once.
+  const std::string name = input_name(file);
   for (const auto& [path, hash] : inputs_) {
-    if (path == file.string()) return;
+    if (path == name) return;
   }
-  inputs_.emplace_back(file.string(), sha256_file_hex(file));
+  inputs_.emplace_back(name, sha256_file_hex(file));
 }
 
 void OutputSet::note(const std::string& key, const std::string& value) { notes_[key] = value; }

@@ -53,6 +53,27 @@ TEST(OutputSet, CommitMakesTheSetWithAManifestOfHashes) {
   EXPECT_TRUE(is_output_set(dir.path() / "out"));
 }
 
+TEST(OutputSet, InputsAreNamedRelativeToTheWorkingDirectoryWhenBelowIt) {
+  const testing::TempDir work, elsewhere;
+  write_file_atomically(work.path() / "scenarios/a.yaml", "a");
+  write_file_atomically(elsewhere.path() / "b.yaml", "b");
+  const fs::path before = fs::current_path();
+  fs::current_path(work.path());
+  {
+    OutputSet set(work.path() / "out", "camstick test");
+    set.add_input(work.path() / "scenarios/../scenarios/a.yaml");  // absolute, as reproduce names it
+    set.add_input("scenarios/a.yaml");                              // the same file: listed once
+    set.add_input(elsewhere.path() / "." / "b.yaml");
+    set.commit();
+  }
+  fs::current_path(before);
+  const auto manifest = nlohmann::json::parse(read_file(work.path() / "out/manifest.json"));
+  ASSERT_EQ(manifest["inputs"].size(), 2u);
+  EXPECT_EQ(manifest["inputs"][0]["path"], "scenarios/a.yaml");
+  EXPECT_EQ(manifest["inputs"][1]["path"], (fs::absolute(elsewhere.path()) / "b.yaml").lexically_normal().string());
+  EXPECT_EQ(manifest["inputs"][1]["sha256"], sha256_hex("b"));
+}
+
 TEST(OutputSet, AnUnfinishedSetLeavesTheEarlierOneWholeAndNoTemporary) {
   const testing::TempDir dir;
   {
