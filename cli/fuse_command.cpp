@@ -100,6 +100,10 @@ void run_fuse(const FuseArgs& args) {
   fmt::print("fuse: dataset {}, filter {}, calibration {}, options from {}\n", args.dataset, result.filter,
              args.calibration, source);
   fmt::print("samples: {}\n", counts(result.counters));
+  if (result.imu_received > 0) {
+    fmt::print("IMU samples: received {}, used {}, not used {}\n", result.imu_received,
+               result.imu_received - result.imu_not_used, result.imu_not_used);
+  }
   fmt::print("gating: {}\n", gating);
   fmt::print("trajectory: {} of {} tracking stamps valid -> {}\n", trajectory.size(), result.at_tracking.size(),
              (out / "camera.tum").string());

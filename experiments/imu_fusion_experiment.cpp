@@ -39,6 +39,7 @@ ImuFusionRow score(const std::string& case_key, const std::string& filter, bool 
   row.case_key = case_key;
   row.filter = filter;
   row.causal = causal;
+  row.imu_not_used = run.imu_not_used;
   double sum_predicted_mm = 0;
   long used = 0;
   double next_prediction_s = kBurnIn_s;
@@ -166,7 +167,20 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
                                 d.truth_camera, nan, nan));
   }
 
-  // 3. The physical tracker with controller 1 covered for 2 s, 40 % into the run.
+  // 3. The same consumer IMUs with a third one beside the camera (device 0), the
+  //    paper's camera housing carries IMUs: the same controller IMU samples as case 1.
+  progress(options, "E8", "paper_square with the controllers' and the camera's IMUs");
+  const sim::Scenario with_camera = load_dataset_1(options, "paper_square.yaml", {{"imu.devices", "[0, 1, 2]"}});
+  result.cases.push_back(case_of("camera_imu", "paper noise, consumer IMUs and one beside the camera", with_camera));
+  {
+    const sim::SimulatedDataset d = sim::simulate(with_camera, 1);
+    result.rows.push_back(score("camera_imu", "imu-eskf", true,
+                                fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps_of(d.truth_camera),
+                                             d.T_H1_C, d.T_H2_C, fusion_options(with_camera), "imu-eskf"),
+                                d.truth_camera, nan, nan));
+  }
+
+  // 4. The physical tracker with controller 1 covered for 2 s, 40 % into the run.
   progress(options, "E8", "lighthouse_square with controller 1 covered");
   const double duration = load_dataset_1(options, "lighthouse_square.yaml", {}).durations_s.front();
   const double from = std::round(0.4 * duration * 10.0) / 10.0, to = from + kOcclusion_s;

@@ -23,7 +23,7 @@ namespace camstick::experiments {
 /// window (NaN without one), the stamps without a valid pose, and the NEES summary
 /// (consistency.h: samples 1 s apart after the burn-in, 95 % bounds of the mean).
 struct ImuFusionRow {
-  std::string case_key;  ///< "consumer_imu", "low_noise_imu", "lighthouse_occlusion"
+  std::string case_key;  ///< "consumer_imu", "low_noise_imu", "camera_imu", "lighthouse_occlusion"
   std::string filter;    ///< "eskf", "imu-eskf", "rts-eskf"
   bool causal = true;    ///< false for the smoother
   double translation_mean_mm = 0, translation_max_mm = 0, rotation_mean_deg = 0;
@@ -35,6 +35,7 @@ struct ImuFusionRow {
   double predicted_translation_mean_mm = std::numeric_limits<double>::quiet_NaN();
   double nees_mean = 0, nees_lower = 0, nees_upper = 0;
   long nees_samples = 0;
+  long imu_not_used = 0;  ///< the case's IMU samples the filter did not use (all, for eskf)
 };
 
 /// One scenario case: what it is, the IMU noise densities simulated (and assumed by

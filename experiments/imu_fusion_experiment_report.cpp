@@ -16,6 +16,13 @@ const ImuFusionRow& row_of(const ImuFusionResult& r, const std::string& case_key
   throw std::logic_error("E8: no row " + case_key + " / " + filter);
 }
 
+const ImuFusionCase& case_of(const ImuFusionResult& r, const std::string& key) {
+  for (const ImuFusionCase& c : r.cases) {
+    if (c.key == key) return c;
+  }
+  throw std::logic_error("E8: no case " + key);
+}
+
 std::string cell(double v, int decimals) { return std::isnan(v) ? "—" : fixed(v, decimals); }
 
 /// "1.23x below" / "1.23x above": the factor between a and b in the comparison's direction.
@@ -60,7 +67,8 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
                         {"nees_mean", row.nees_mean},
                         {"nees_lower", row.nees_lower},
                         {"nees_upper", row.nees_upper},
-                        {"nees_samples", row.nees_samples}};
+                        {"nees_samples", row.nees_samples},
+                        {"imu_not_used", row.imu_not_used}};
     if (!std::isnan(row.occluded_translation_mean_mm)) {
       j["occluded_translation_mean_mm"] = row.occluded_translation_mean_mm;
       j["occluded_translation_max_mm"] = row.occluded_translation_max_mm;
@@ -82,12 +90,13 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
   out.json["burn_in_s"] = r.burn_in_s;
   Cited cite(out.json["cited"]);
 
-  const ImuFusionCase& consumer = r.cases[0];
-  const ImuFusionCase& occlusion = r.cases[2];
+  const ImuFusionCase& consumer = case_of(r, "consumer_imu");
+  const ImuFusionCase& occlusion = case_of(r, "lighthouse_occlusion");
   std::string md = fmt::format(
       "Dataset 1 of each case; errors of the camera pose against the truth at every tracking stamp after a {} s "
-      "burn-in. `imu-eskf` propagates with the mean of both controllers' IMUs (`tracking/imu_1.csv`, `imu_2.csv`), a "
-      "virtual IMU at their midpoint with half the noise variance, and corrects with both controllers' poses; "
+      "burn-in. `imu-eskf` propagates with the mean of the IMUs a case has (both controllers', `tracking/imu_1.csv`, "
+      "`imu_2.csv`; in one case also the camera's, `imu_0.csv`), a virtual IMU at the centroid of their origins whose "
+      "noise variance is one IMU's divided by their number, and corrects with both controllers' poses; "
       "`eskf` has no IMU; the smoother runs offline over `eskf`. NEES: samples 1 s apart, 95 % "
       "bounds of the mean.\n\n",
       cite("burn_in_s", r.burn_in_s, 0));
@@ -123,9 +132,18 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       fixed(imu.nees_mean, 2), imu_consistent ? "within" : "outside",
       imu_consistent ? " With the simulation's noise model in the filter and a covariance that matches its error, it is "
                        "(to first order) the Kalman filter of what it is given, the two controllers' IMUs and poses: a "
-                       "lower error needs more information (quieter IMUs, or a third one such as an IMU beside the "
-                       "camera, which `imu-eskf` does not combine), not another tuning."
+                       "lower error needs more information (quieter IMUs, or more of them), not another tuning."
                      : "");
+
+  const ImuFusionRow& third = row_of(r, "camera_imu", "imu-eskf");
+  md += fmt::format(
+      "- *A third IMU.* With one more consumer IMU beside the camera (the paper's camera housing carries IMUs), "
+      "`imu-eskf` combines the three: {} mm, {} the two controllers' {} mm, for a predicted {} mm. It left {} of the "
+      "IMU samples unused, those of the other IMUs before its first pose, while it follows the first IMU alone.\n",
+      fixed(third.translation_mean_mm, 3),
+      factor(cite, "camera_imu_vs_consumer_factor", third.translation_mean_mm, imu.translation_mean_mm),
+      fixed(imu.translation_mean_mm, 3), fixed(third.predicted_translation_mean_mm, 3),
+      cite.count("camera_imu_not_used", third.imu_not_used));
 
   const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
   const ImuFusionRow& lh_imu = row_of(r, "lighthouse_occlusion", "imu-eskf");

@@ -97,6 +97,8 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   DatasetFusion out;
   out.filter = run.filter;
   out.counters = run.counters;
+  out.imu_received = run.imu_received;
+  out.imu_not_used = run.imu_not_used;
   out.at_tracking.resize(tracking.size());
   out.at_images.resize(dataset.images.size());
   for (size_t q = 0; q < queries.size(); ++q) {

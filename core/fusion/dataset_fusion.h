@@ -19,6 +19,8 @@ struct DatasetFusion {
   std::vector<CameraEstimate> at_tracking;     ///< one per distinct tracking stamp
   std::vector<CameraEstimate> at_images;       ///< one per dataset.images entry
   FusionCounters counters;
+  long imu_received = 0;  ///< the dataset's IMU samples given to the filter
+  long imu_not_used = 0;  ///< of them, not used (every one, for a filter without IMU)
 };
 
 /// Fuses `dataset` with X_1, X_2 of `calibration`; `smooth` runs the RTS smoother over the

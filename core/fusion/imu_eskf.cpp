@@ -1,6 +1,8 @@
 #include "core/fusion/imu_eskf.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/errors.h"
@@ -9,12 +11,48 @@
 
 namespace camstick::fusion {
 
+Eigen::Vector3d centroid_of(std::span<const Pose> T_C_I) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Pose& T : T_C_I) sum += T.translation();
+  return sum / static_cast<double>(T_C_I.size());
+}
+
+ImuSample combined_imu_sample(std::span<const ImuSample> samples, std::span<const Pose> T_C_I, const Pose& T_C_V) {
+  if (samples.empty() || samples.size() != T_C_I.size()) {
+    throw std::invalid_argument("combined_imu_sample: one mounting per sample, at least one sample");
+  }
+  if (samples.size() == 1) return moved_imu_sample(samples[0], T_C_I[0], T_C_V);
+  ImuSample v = samples[0];
+  v.gyro_rad_s.setZero();
+  v.accel_m_s2.setZero();
+  for (size_t i = 0; i < samples.size(); ++i) {
+    // An IMU with V's axes needs no rotation (and keeps its bits: R^T R is not exactly I).
+    if (T_C_I[i].linear() == T_C_V.linear()) {
+      v.gyro_rad_s += samples[i].gyro_rad_s;
+      v.accel_m_s2 += samples[i].accel_m_s2;
+    } else {
+      const Eigen::Matrix3d R_V_I = T_C_V.linear().transpose() * T_C_I[i].linear();
+      v.gyro_rad_s += R_V_I * samples[i].gyro_rad_s;
+      v.accel_m_s2 += R_V_I * samples[i].accel_m_s2;
+    }
+  }
+  const double n = static_cast<double>(samples.size());
+  v.gyro_rad_s /= n;
+  v.accel_m_s2 /= n;
+  // The mean is the IMU with V's axes at the centroid; V elsewhere: move it there.
+  Pose T_C_M = T_C_V;
+  T_C_M.translation() = centroid_of(T_C_I);
+  if (T_C_M.translation() == T_C_V.translation()) return v;
+  ImuSample moved = moved_imu_sample(v, T_C_M, T_C_V);
+  return moved;
+}
+
 ImuSample midpoint_imu_sample(const ImuSample& first, const ImuSample& second, const Pose& T_C_I1, const Pose& T_C_I2) {
-  const Eigen::Matrix3d R_V_I2 = T_C_I1.linear().transpose() * T_C_I2.linear();  // V has I1's axes
-  ImuSample v = first;
-  v.gyro_rad_s = 0.5 * (first.gyro_rad_s + R_V_I2 * second.gyro_rad_s);
-  v.accel_m_s2 = 0.5 * (first.accel_m_s2 + R_V_I2 * second.accel_m_s2);
-  return v;
+  const std::array<ImuSample, 2> samples = {first, second};
+  const std::array<Pose, 2> mountings = {T_C_I1, T_C_I2};
+  Pose T_C_V = T_C_I1;
+  T_C_V.translation() = centroid_of(mountings);
+  return combined_imu_sample(samples, mountings, T_C_V);
 }
 
 ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pose& T_C_V) {
@@ -34,9 +72,9 @@ ImuEskf::ImuEskf(const FusionOptions& options)
                                                            : chi_square_quantile(options.eskf.gate_probability, 6)) {}
 
 ImuNoise ImuEskf::state_noise() const {
-  if (!paired_) return noise_;
-  // The mean of two independent IMUs: each noise and bias term's standard deviation / sqrt(2).
-  const double s = 1.0 / std::sqrt(2.0);
+  if (combined_.empty()) return noise_;
+  // The mean of n independent IMUs: each noise and bias term's standard deviation / sqrt(n).
+  const double s = 1.0 / std::sqrt(static_cast<double>(combined_.size()));
   ImuNoise n = noise_;
   n.gyro_noise_density *= s;
   n.gyro_bias_walk *= s;
@@ -63,27 +101,32 @@ void ImuEskf::hold(const ImuSample& sample) {
 }
 
 ImuSample ImuEskf::virtual_sample(int device) const {
-  const ImuSample& own = *latest_[device - 1];
-  const std::optional<ImuSample>& other = latest_[2 - device];
-  if (!other || own.t_s - other->t_s > kPairWindow_s) {
-    return moved_imu_sample(own, T_C_H_[device - 1], T_C_V_);
+  const ImuSample& own = *latest_[device];
+  // The newest sample of each device of V that is recent enough, the device's own first
+  // in V's order (at most three).
+  std::array<ImuSample, 3> samples;
+  std::array<Pose, 3> mountings;
+  size_t n = 0;
+  for (int d : combined_) {
+    const std::optional<ImuSample>& s = latest_[d];
+    if (d != device && (!s || own.t_s - s->t_s > kPairWindow_s)) continue;
+    samples[n] = *s;
+    mountings[n] = T_C_I_[d];
+    ++n;
   }
-  ImuSample v = device == 1 ? midpoint_imu_sample(own, *other, T_C_H_[0], T_C_H_[1])
-                            : midpoint_imu_sample(*other, own, T_C_H_[0], T_C_H_[1]);
+  ImuSample v = combined_imu_sample(std::span(samples.data(), n), std::span(mountings.data(), n), T_C_V_);
   v.t_s = own.t_s;
   v.device = own.device;
   return v;
 }
 
 bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
-  const bool controller = sample.device == 1 || sample.device == 2;
-  if (controller) {
-    latest_[sample.device - 1] = sample;
-    T_C_H_[sample.device - 1] = T_C_I;
-  }
+  if (sample.device < 0 || sample.device > 2) return false;
+  latest_[sample.device] = sample;
+  T_C_I_[sample.device] = T_C_I;
   predict(sample.t_s);
-  if (paired_) {
-    if (!controller) return false;
+  if (!combined_.empty()) {
+    if (std::find(combined_.begin(), combined_.end(), sample.device) == combined_.end()) return false;
     hold(virtual_sample(sample.device));
     return true;
   }
@@ -96,9 +139,31 @@ bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
   return true;
 }
 
+void ImuEskf::combine_present_imus() {
+  std::vector<int> devices;
+  for (int d : {1, 2, 0}) {
+    if (latest_[d]) devices.push_back(d);
+  }
+  if (devices.size() < 2) return;
+  combined_ = devices;
+  imu_device_.reset();
+  std::array<Pose, 3> mountings;
+  for (size_t i = 0; i < devices.size(); ++i) mountings[i] = T_C_I_[devices[i]];
+  T_C_V_ = mountings[0];
+  T_C_V_.translation() = centroid_of(std::span(mountings.data(), devices.size()));
+  T_I_C_ = T_C_V_.inverse();
+  nav_ = ImuNavigation(state_noise());
+  // The device whose sample came last renews V's sample (the others' are at most as new).
+  int newest = devices[0];
+  for (int d : devices) {
+    if (latest_[d]->t_s > latest_[newest]->t_s) newest = d;
+  }
+  hold(virtual_sample(newest));
+}
+
 UpdateOutcome ImuEskf::update(const CameraMeasurement& z) {
   UpdateOutcome out;
-  if (!imu_device_ && !paired_) {
+  if (!imu_device_ && combined_.empty()) {
     // A stream without IMU samples cannot drive this filter: say so rather than answer
     // "invalid" for ever (a live stream's first IMU sample comes within milliseconds).
     if (++poses_without_imu_ > kMaxPosesWithoutImu) {
@@ -110,16 +175,8 @@ UpdateOutcome ImuEskf::update(const CameraMeasurement& z) {
   }
   t_s_ = std::max(t_s_, z.t_s);
   if (!nav_.initialized()) {
-    if (!paired_ && latest_[0] && latest_[1]) {
-      // Both controllers' IMUs are here: the virtual IMU at their midpoint, axes of IMU 1.
-      paired_ = true;
-      imu_device_.reset();
-      T_C_V_ = T_C_H_[0];
-      T_C_V_.translation() = 0.5 * (T_C_H_[0].translation() + T_C_H_[1].translation());
-      T_I_C_ = T_C_V_.inverse();
-      nav_ = ImuNavigation(state_noise());
-      hold(virtual_sample(latest_[0]->t_s >= latest_[1]->t_s ? 1 : 2));
-    }
+    // Two or more IMUs are here: the state follows their virtual IMU V.
+    if (combined_.empty()) combine_present_imus();
     // The camera pose and its covariance, moved to the IMU frame: T_W_I = T_W_C T_C_I.
     const Pose T_C_I = T_I_C_.inverse();
     const Matrix6d Ad = se3::adjoint(T_I_C_);

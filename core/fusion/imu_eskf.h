@@ -6,22 +6,26 @@
 /// given by the caller (the hand-eye transform for a controller's IMU, the identity for
 /// one beside the camera).
 ///
-/// Which IMU: when both controllers' IMUs (devices 1 and 2) have sent a sample by the
-/// first pose measurement, the state follows one virtual IMU V at the midpoint of the
-/// two, with the axes of the first (midpoint_imu_sample): two independent IMUs halve the
-/// noise variance, so V's noise densities, bias walks and initial biases are
-/// FusionOptions::imu divided by sqrt(2). V's sample is renewed with every controller IMU
-/// sample, from it and the other IMU's newest one (for IMUs of one rate and clock, the
-/// pair of each stamp is what propagates the state). When the other IMU has sent nothing
-/// for kPairWindow_s, the sample comes from one IMU alone, moved to V (moved_imu_sample),
-/// with more noise than V's model assumes until the other IMU is back. Otherwise (one IMU
-/// only) it uses the IMU of the first device whose sample it gets, and samples of other
-/// IMUs are ignored (update_imu returns false). Before the first IMU sample it cannot
-/// place the camera and does not initialise; 500 pose samples without any IMU sample are
-/// an InputError (a stream without IMU cannot drive it). IMU noise densities:
-/// FusionOptions::imu (SI units, see imu_navigation.h).
+/// Which IMU: when two or more IMUs (the controllers' devices 1 and 2, the camera's
+/// device 0) have sent a sample by the first pose measurement, the state follows one
+/// virtual IMU V at the centroid of their origins, with the axes of the first of them in
+/// the order 1, 2, 0 (combined_imu_sample): n independent IMUs of one model divide the
+/// noise variance by n, so V's noise densities, bias walks and initial biases are
+/// FusionOptions::imu divided by sqrt(n). V's sample is renewed with every sample of one
+/// of them, from it and the others' newest ones (for IMUs of one rate and clock, the set
+/// of each stamp is what propagates the state). An IMU that has sent nothing for
+/// kPairWindow_s is left out of the mean, which is then moved from the centroid of the
+/// rest to V (moved_imu_sample), with more noise than V's model assumes until it is
+/// back; samples of a device that was not there at the first pose are ignored
+/// (update_imu returns false). Otherwise (one IMU only) it uses the IMU of the first
+/// device whose sample it gets, and samples of other IMUs are ignored. Before the first
+/// IMU sample it cannot place the camera and does not initialise; 500 pose samples
+/// without any IMU sample are an InputError (a stream without IMU cannot drive it). IMU
+/// noise densities: FusionOptions::imu (SI units, see imu_navigation.h).
 #include <array>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "core/fusion/filter.h"
 #include "core/fusion/imu_navigation.h"
@@ -29,11 +33,19 @@
 
 namespace camstick::fusion {
 
-/// The sample of a virtual IMU V at the midpoint of IMUs 1 and 2 on one rigid body, with
-/// the axes of IMU 1 (T_C_V: T_C_I1's rotation, the mean of the two origins; m): the mean
-/// of both gyros (rad/s) and of both accelerometers (m/s^2), each rotated into V's axes.
-/// Exact on a rigid body: the angular rate is the same everywhere and the specific force
-/// is affine in the position on the body. Stamp and device of `first`.
+/// The sample of a virtual IMU V on the rigid body of IMUs i with mountings T_C_Ii (m),
+/// from one sample of each taken at one instant: the mean of their gyros (rad/s) and of
+/// their accelerometers (m/s^2), each rotated into V's axes. That is the IMU with V's
+/// axes at the centroid of their origins, exactly on a rigid body (the angular rate is
+/// the same everywhere, the specific force is affine in the position on the body); it is
+/// then moved to V's origin (moved_imu_sample), nothing to move when V is at the
+/// centroid. One sample alone is moved_imu_sample's. Stamp and device of the first.
+ImuSample combined_imu_sample(std::span<const ImuSample> samples, std::span<const Pose> T_C_I, const Pose& T_C_V);
+
+/// The centroid of the origins of mountings T_C_I (m, in C): V's origin.
+Eigen::Vector3d centroid_of(std::span<const Pose> T_C_I);
+
+/// combined_imu_sample of two IMUs for V at their midpoint with the axes of IMU 1.
 ImuSample midpoint_imu_sample(const ImuSample& first, const ImuSample& second, const Pose& T_C_I1, const Pose& T_C_I2);
 
 /// One IMU's sample moved to the frame V of the same rigid body: the gyro rotated into
@@ -44,7 +56,7 @@ ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pos
 
 class ImuEskf : public PoseFilter {
  public:
-  /// Longest age (s) of the other controller IMU's newest sample for V's sample to use it.
+  /// Longest age (s) of another IMU's newest sample for V's sample to use it.
   static constexpr double kPairWindow_s = 0.005;
 
   explicit ImuEskf(const FusionOptions& options);
@@ -62,24 +74,26 @@ class ImuEskf : public PoseFilter {
   void assign(const PoseFilter& other) override { *this = static_cast<const ImuEskf&>(other); }
 
   const ImuNavigation& navigation() const { return nav_; }
-  /// True once the state follows the virtual IMU of both controllers.
-  bool uses_both_controller_imus() const { return paired_; }
+  /// The devices whose virtual IMU the state follows (in the order 1, 2, 0), or none.
+  const std::vector<int>& combined_devices() const { return combined_; }
 
  private:
-  /// The noise of the IMU the state follows: one IMU's, or the virtual pair's.
+  /// The noise of the IMU the state follows: one IMU's, or the virtual one's.
   ImuNoise state_noise() const;
   void hold(const ImuSample& sample);
-  /// V's sample after controller IMU sample `device` (1 or 2) arrived.
+  /// V's sample after a sample of `device` (one of combined_) arrived.
   ImuSample virtual_sample(int device) const;
+  /// Starts following V of every device that has sent a sample, if two or more have.
+  void combine_present_imus();
 
   ImuNoise noise_;
   ImuNavigation nav_;
   double gate_threshold_;
   std::optional<int> imu_device_;  ///< one-IMU mode: the device used
-  bool paired_ = false;            ///< both controller IMUs, as the virtual IMU V
-  std::array<std::optional<ImuSample>, 2> latest_;                    ///< newest of device 1 and 2
-  std::array<Pose, 2> T_C_H_ = {Pose::Identity(), Pose::Identity()};  ///< their mountings
-  Pose T_C_V_ = Pose::Identity();  ///< V in the camera frame (paired mode)
+  std::vector<int> combined_;      ///< the devices of V (in the order 1, 2, 0), or none
+  std::array<std::optional<ImuSample>, 3> latest_;  ///< newest sample of devices 0, 1, 2
+  std::array<Pose, 3> T_C_I_ = {Pose::Identity(), Pose::Identity(), Pose::Identity()};  ///< their mountings
+  Pose T_C_V_ = Pose::Identity();  ///< V in the camera frame (combined mode)
   Pose T_I_C_ = Pose::Identity();  ///< the state's IMU (a device, or V) to the camera
   std::optional<ImuSample> last_imu_;  ///< the sample the state's IMU holds
   double t_s_ = 0.0;

@@ -49,6 +49,8 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSampl
   push_imu_until(std::numeric_limits<double>::infinity());
   answer_queries_before(std::numeric_limits<double>::infinity());
   run.counters = fusion.counters();
+  run.imu_received = static_cast<long>(imu.size());
+  run.imu_not_used = fusion.imu_not_used();
   return run;
 }
 

@@ -22,6 +22,8 @@ struct FusionRun {
   std::string filter;                     ///< name of the filter ("eskf", "rts-eskf", ...)
   std::vector<CameraEstimate> estimates;  ///< one per query time, in order
   FusionCounters counters;
+  long imu_received = 0;  ///< IMU samples given to the run (offline fuse with an IMU stream)
+  long imu_not_used = 0;  ///< of them, not used by the filter (filter.h's PoseFilter::update_imu)
 };
 
 /// Smooths `stream` (in arrival order; faults are counted like the live filter counts

@@ -23,7 +23,7 @@ TEST(ImuFusionExperiment, TheImuHelpsOnThePapersNoiseAndTheOcclusionKeepsAValidP
   options.figures = false;
   options.progress = false;
   const ImuFusionResult r = run_imu_fusion(options);
-  ASSERT_EQ(r.cases.size(), 3u);
+  ASSERT_EQ(r.cases.size(), 4u);
   // 20 s after the burn-in at 250 Hz: the IMU's information about the motion between
   // samples lowers the error; a quieter IMU lowers it further.
   const ImuFusionRow& eskf = find(r, "consumer_imu", "eskf");
@@ -36,12 +36,22 @@ TEST(ImuFusionExperiment, TheImuHelpsOnThePapersNoiseAndTheOcclusionKeepsAValidP
   // error's correlation time (about 0.2 s, the filter's constant) leaves ~100 independent
   // samples, so the measured mean |e| scatters by about 0.4 / sqrt(100) = 4 % (|e| of a
   // 3-D Gaussian has a relative std of 0.42); 15 % is more than 3 of those.
-  for (const ImuFusionRow* row : {&imu, &quiet}) {
+  const ImuFusionRow& three = find(r, "camera_imu", "imu-eskf");
+  for (const ImuFusionRow* row : {&imu, &quiet, &three}) {
     EXPECT_NEAR(row->predicted_translation_mean_mm / row->translation_mean_mm, 1.0, 0.15) << row->case_key;
   }
+  // A third IMU (beside the camera) on the same pose samples: more information, so the
+  // covariance's prediction is lower, by the (3/2)^(1/8..1/4) of the accelerometer and
+  // gyro terms (5-10 %), which is below the 15 % scatter of the measured means over 20 s.
+  EXPECT_LT(three.predicted_translation_mean_mm, imu.predicted_translation_mean_mm);
+  // Every IMU sample is used but the other IMUs' first ones: before its first pose the
+  // filter follows the first IMU alone (imu_eskf.h).
+  EXPECT_EQ(three.imu_not_used, 2);
+  EXPECT_EQ(imu.imu_not_used, 1);
   // The occlusion window lies inside the shortened run; controller 2 carries both
   // filters through it without an invalid stamp.
-  const ImuFusionCase& occlusion = r.cases[2];
+  const ImuFusionCase& occlusion = r.cases[3];
+  ASSERT_EQ(occlusion.key, "lighthouse_occlusion");
   EXPECT_GT(occlusion.occlusion_from_s, r.burn_in_s);
   EXPECT_LT(occlusion.occlusion_to_s, occlusion.duration_s);
   for (const char* filter : {"eskf", "imu-eskf"}) {

@@ -1,10 +1,15 @@
-// imu-eskf's virtual IMU of the two controllers: the mean of two ideal IMUs on the
-// simulated stick is the ideal IMU at their midpoint (closed form of a rigid body), one
-// IMU moved there is off by at most the neglected angular-acceleration term, and the
-// filter runs on the pair exactly when both IMUs stream.
+// imu-eskf's virtual IMU: the mean of two (three) ideal IMUs on the simulated stick is
+// the ideal IMU at their midpoint (centroid) (closed form of a rigid body), one IMU or the
+// mean moved elsewhere is off by at most the neglected angular-acceleration term, and
+// the filter combines exactly the IMUs that stream by its first pose.
 #include "core/fusion/imu_eskf.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <span>
+#include <stdexcept>
 
 #include "core/fusion/fusion_yaml.h"
 #include "sim/motion.h"
@@ -62,6 +67,36 @@ TEST(ImuEskfVirtualImu, OneImuMovedToTheMidpointIsOffByTheAngularAccelerationTer
   }
 }
 
+TEST(ImuEskfVirtualImu, TheMeanOfThreeImusIsTheImuAtTheirCentroidAndMovesToAnyV) {
+  const Stick stick;
+  const std::array<Pose, 3> mountings = {stick.scenario.stick.T_S_H1, stick.scenario.stick.T_S_H2,
+                                         stick.scenario.stick.T_S_C};  // device 1, 2, and 0 beside the camera
+  Pose T_S_centroid = mountings[0];
+  T_S_centroid.translation() = centroid_of(mountings);
+  ASSERT_NEAR(T_S_centroid.translation().z(), stick.scenario.stick.T_S_C.translation().z() / 3.0, 1e-12);
+  // V at the controllers' midpoint: the mean is moved from the centroid, 0.3 m above.
+  const double r = (T_S_centroid.translation() - stick.T_S_V.translation()).norm();
+  ASSERT_GT(r, 0.25);
+  double largest_alpha_r = 0.0;
+  for (double t = 1.0; t < 60.0; t += 3.7) {
+    std::array<ImuSample, 3> samples;
+    for (size_t i = 0; i < 3; ++i) samples[i] = ideal_sample(sim::kinematics(*stick.motion, t, mountings[i]), t, 1);
+    const ImuSample at_centroid = ideal_sample(sim::kinematics(*stick.motion, t, T_S_centroid), t, 1);
+    const ImuSample v = combined_imu_sample(samples, mountings, T_S_centroid);
+    EXPECT_LT((v.gyro_rad_s - at_centroid.gyro_rad_s).norm(), 1e-9) << t;
+    EXPECT_LT((v.accel_m_s2 - at_centroid.accel_m_s2).norm(), 1e-9) << t;
+    const sim::Kinematics at_v = sim::kinematics(*stick.motion, t, stick.T_S_V);
+    const ImuSample moved = combined_imu_sample(samples, mountings, stick.T_S_V);
+    const ImuSample truth = ideal_sample(at_v, t, 1);
+    EXPECT_LT((moved.gyro_rad_s - truth.gyro_rad_s).norm(), 1e-9) << t;
+    EXPECT_LE((moved.accel_m_s2 - truth.accel_m_s2).norm(), at_v.alpha_F.norm() * r + 1e-9) << t;
+    largest_alpha_r = std::max(largest_alpha_r, at_v.alpha_F.norm() * r);
+  }
+  EXPECT_GT(largest_alpha_r, 0.0);  // the bound above is not trivially zero
+  EXPECT_THROW(combined_imu_sample(std::span<const ImuSample>(), std::span<const Pose>(), stick.T_S_V),
+               std::invalid_argument);
+}
+
 TEST(ImuEskfVirtualImu, RunsOnThePairExactlyWhenBothControllerImusStream) {
   const Stick stick;
   const FusionOptions options = read_fusion_options(stick.scenario.fusion, stick.scenario.source);
@@ -77,15 +112,28 @@ TEST(ImuEskfVirtualImu, RunsOnThePairExactlyWhenBothControllerImusStream) {
   both.update_imu(one, stick.scenario.stick.T_S_H1);
   both.update_imu(two, stick.scenario.stick.T_S_H2);
   EXPECT_EQ(both.update(z).status, UpdateOutcome::Status::kInitialized);
-  EXPECT_TRUE(both.uses_both_controller_imus());
+  EXPECT_EQ(both.combined_devices(), (std::vector<int>{1, 2}));
   two.t_s = 0.001;
   EXPECT_TRUE(both.update_imu(two, stick.scenario.stick.T_S_H2));
   // One IMU: it alone; the other's samples, arriving after the first pose, are not used.
   ImuEskf single(options);
   single.update_imu(one, stick.scenario.stick.T_S_H1);
   EXPECT_EQ(single.update(z).status, UpdateOutcome::Status::kInitialized);
-  EXPECT_FALSE(single.uses_both_controller_imus());
+  EXPECT_TRUE(single.combined_devices().empty());
   EXPECT_FALSE(single.update_imu(two, stick.scenario.stick.T_S_H2));
+  // With the camera's IMU (device 0, frame C) before the first pose: all three, in the
+  // order 1, 2, 0; a camera IMU that comes after the first pose is not used.
+  ImuSample camera = one;
+  camera.device = 0;
+  ImuEskf three(options);
+  three.update_imu(camera, stick.scenario.stick.T_S_C);
+  three.update_imu(one, stick.scenario.stick.T_S_H1);
+  three.update_imu(two, stick.scenario.stick.T_S_H2);
+  EXPECT_EQ(three.update(z).status, UpdateOutcome::Status::kInitialized);
+  EXPECT_EQ(three.combined_devices(), (std::vector<int>{1, 2, 0}));
+  camera.t_s = 0.001;
+  EXPECT_TRUE(three.update_imu(camera, stick.scenario.stick.T_S_C));
+  EXPECT_FALSE(both.update_imu(camera, stick.scenario.stick.T_S_C));
 }
 
 }  // namespace
