@@ -5,13 +5,13 @@
 #include <exception>
 
 #include "cli/command.h"
-#include "cli/huge_pages.h"
+#include "cli/heap_tunables.h"
 #include "core/errors.h"
 #include "core/system/interrupt.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
-  camstick::cli::reexec_with_huge_pages(argv);
+  camstick::cli::reexec_with_heap_tunables(argv);
   CLI::App app{"camstick: ground-truth poses of an underwater camera from an external tracker,\n"
                "and the simulation testbed of that system (Winkel et al., PFG 2023)."};
   app.require_subcommand(1);

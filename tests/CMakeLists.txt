@@ -5,8 +5,8 @@ file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
   ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 # tests/drivers includes ROS headers (C++17): a binary of its own (tests/drivers/CMakeLists.txt).
 list(FILTER TEST_SOURCES EXCLUDE REGEX "/tests/drivers/")
-# cli/huge_pages.cpp is the launcher's and the program's; its test calls it directly.
-add_executable(camstick_tests ${TEST_SOURCES} ${CMAKE_SOURCE_DIR}/cli/huge_pages.cpp)
+# cli/heap_tunables.cpp is the launcher's and the program's; its test calls it directly.
+add_executable(camstick_tests ${TEST_SOURCES} ${CMAKE_SOURCE_DIR}/cli/heap_tunables.cpp)
 target_include_directories(camstick_tests PRIVATE ${CMAKE_SOURCE_DIR})
 find_package(ZLIB REQUIRED)  # a .rec.gz fixture of the import test
 target_link_libraries(camstick_tests PRIVATE camstick_experiments GTest::gtest_main GTest::gmock ZLIB::ZLIB)

@@ -1,5 +1,5 @@
-// camstick's launcher: executes the program, camstick-main beside it, with huge pages on
-// (cli/huge_pages.h). It exists because glibc reads its tunables only at start-up and
+// camstick's launcher: executes the program, camstick-main beside it, with camstick's
+// malloc tunables (cli/heap_tunables.h). It exists because glibc reads its tunables only at start-up and
 // the program loads about 200 shared libraries (OpenCV, Ceres, ROS, OSMesa, MPI), about
 // 0.3 s on the development VM: a program that executed itself again to set the tunable
 // paid that twice on every command. This launcher links only the C and C++ runtimes.
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <string>
 
-#include "cli/huge_pages.h"
+#include "cli/heap_tunables.h"
 
 namespace {
 
@@ -41,7 +41,7 @@ int main(int, char** argv) {
     return 1;
   }
   const std::string program = directory + kProgram;
-  const bool tuned = camstick::cli::add_huge_pages_tunable();
+  const bool tuned = camstick::cli::add_heap_tunables();
   execv(program.c_str(), argv);
   const int error = errno;
   if (tuned) camstick::cli::restore_user_tunables();

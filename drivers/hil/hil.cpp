@@ -160,8 +160,8 @@ struct Recorded {
 };
 
 /// The program to start as the node: the launcher `camstick` beside this executable when
-/// there is one (it turns huge pages on in one exec; this program started directly would
-/// load its libraries twice, cli/huge_pages.h), else this executable itself.
+/// there is one (it sets the malloc tunables in one exec; this program started directly would
+/// load its libraries twice, cli/heap_tunables.h), else this executable itself.
 std::string own_executable() {
   std::vector<char> buffer(4096);
   const ssize_t n = ::readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);

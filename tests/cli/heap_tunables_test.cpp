@@ -1,5 +1,5 @@
-// The huge-page tunable of camstick's heap (cli/huge_pages.h) and its launcher
-// (cli/launcher/main.cpp): the tunable is added once, a user's own setting wins, the
+// The malloc tunables of camstick's heap (cli/heap_tunables.h) and its launcher
+// (cli/launcher/main.cpp): the tunables are added once, a user's own setting wins, the
 // executed image gives its children the user's environment back, and a launcher without
 // its program fails with one line naming it.
 #include <gmock/gmock.h>
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/huge_pages.h"
+#include "cli/heap_tunables.h"
 #include "tests/support/run_camstick.h"
 #include "tests/support/temp_dir.h"
 
@@ -24,7 +24,10 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr const char* kMarker = "CAMSTICK_HUGE_PAGES_EXEC_PID";
+constexpr const char* kMarker = "CAMSTICK_HEAP_TUNABLES_EXEC_PID";
+// What the tunables add, in their order.
+const std::string kAdded =
+    "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776:glibc.malloc.arena_max=1";
 
 std::optional<std::string> env(const char* name) {
   const char* value = std::getenv(name);
@@ -32,7 +35,7 @@ std::optional<std::string> env(const char* name) {
 }
 
 /// Sets GLIBC_TUNABLES for one test and puts the test process's own value back after it.
-class HugePages : public ::testing::Test {
+class HeapTunables : public ::testing::Test {
  protected:
   void SetUp() override { saved_ = env("GLIBC_TUNABLES"); }
   void TearDown() override {
@@ -56,45 +59,54 @@ class HugePages : public ::testing::Test {
   std::optional<std::string> saved_;
 };
 
-TEST_F(HugePages, TheTunableIsAddedAndTheUsersEnvironmentComesBack) {
+TEST_F(HeapTunables, TheTunablesAreAddedAndTheUsersEnvironmentComesBack) {
   set_user_tunables(nullptr);
-  ASSERT_TRUE(add_huge_pages_tunable());
-  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.hugetlb=1");
+  ASSERT_TRUE(add_heap_tunables());
+  EXPECT_EQ(env("GLIBC_TUNABLES"), kAdded);
   EXPECT_EQ(env(kMarker), std::to_string(getpid()));
   restore_user_tunables();
   EXPECT_EQ(env("GLIBC_TUNABLES"), std::nullopt);
   EXPECT_EQ(env(kMarker), std::nullopt);
 }
 
-TEST_F(HugePages, AUsersOtherTunablesAreKeptBesideIt) {
-  set_user_tunables("glibc.malloc.arena_max=2");
-  ASSERT_TRUE(add_huge_pages_tunable());
-  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1");
+TEST_F(HeapTunables, AUsersOtherTunablesAreKeptBesideThem) {
+  set_user_tunables("glibc.malloc.tcache_count=0");
+  ASSERT_TRUE(add_heap_tunables());
+  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.tcache_count=0:" + kAdded);
   restore_user_tunables();
-  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.arena_max=2");
+  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.tcache_count=0");
 }
 
-TEST_F(HugePages, AUsersOwnHugetlbSettingWins) {
-  set_user_tunables("glibc.malloc.hugetlb=0");
-  EXPECT_FALSE(add_huge_pages_tunable());
-  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.hugetlb=0");
+TEST_F(HeapTunables, AUsersOwnSettingOfOneWinsAndTheOthersAreAdded) {
+  // A name that merely contains another (mmap_max in a longer name) is not that tunable.
+  set_user_tunables("glibc.malloc.hugetlb=0:glibc.malloc.arena_max=4:x.glibc.malloc.mmap_max=7");
+  ASSERT_TRUE(add_heap_tunables());
+  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.hugetlb=0:glibc.malloc.arena_max=4:x.glibc.malloc.mmap_max=7:"
+                                   "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776");
+}
+
+TEST_F(HeapTunables, AUserWhoSetsAllOfThemIsLeftAlone) {
+  const char* own = "glibc.malloc.arena_max=8:glibc.malloc.trim_threshold=0:glibc.malloc.mmap_max=1:glibc.malloc.hugetlb=0";
+  set_user_tunables(own);
+  EXPECT_FALSE(add_heap_tunables());
+  EXPECT_EQ(env("GLIBC_TUNABLES"), own);
   EXPECT_EQ(env(kMarker), std::nullopt);
 }
 
-TEST_F(HugePages, TheExecutedImageRestoresTheUsersTunablesWithoutExecutingAgain) {
+TEST_F(HeapTunables, TheExecutedImageRestoresTheUsersTunablesWithoutExecutingAgain) {
   // What the launcher leaves for the program: the mark is this pid (an exec keeps it). In a
   // child: a broken mark check would execute the test binary again, and the call renames
   // the process.
   const auto child = [] {
     // Should it execute this test binary again, the new image runs only a test that fails.
-    setenv("GTEST_FILTER", "HugePagesExecGuard.DISABLED_FailsWhenRun", 1);
+    setenv("GTEST_FILTER", "HeapTunablesExecGuard.DISABLED_FailsWhenRun", 1);
     setenv("GTEST_ALSO_RUN_DISABLED_TESTS", "1", 1);
-    set_user_tunables("glibc.malloc.arena_max=2");
-    if (!add_huge_pages_tunable()) std::_Exit(3);
+    set_user_tunables("glibc.malloc.tcache_count=0");
+    if (!add_heap_tunables()) std::_Exit(3);
     std::string name = "build/cli/camstick";
     char* argv[] = {name.data(), nullptr};
-    reexec_with_huge_pages(argv);  // returns only when it does not execute again
-    const bool restored = env("GLIBC_TUNABLES") == "glibc.malloc.arena_max=2" && !env(kMarker);
+    reexec_with_heap_tunables(argv);  // returns only when it does not execute again
+    const bool restored = env("GLIBC_TUNABLES") == "glibc.malloc.tcache_count=0" && !env(kMarker);
     char comm[17] = {};
     prctl(PR_GET_NAME, comm);
     std::_Exit(restored && std::string(comm) == "camstick" ? 0 : 4);
@@ -102,8 +114,8 @@ TEST_F(HugePages, TheExecutedImageRestoresTheUsersTunablesWithoutExecutingAgain)
   EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "");
 }
 
-// Run only by the child above if reexec_with_huge_pages executed the test binary again.
-TEST(HugePagesExecGuard, DISABLED_FailsWhenRun) { FAIL() << "reexec_with_huge_pages executed the program again"; }
+// Run only by the child above if reexec_with_heap_tunables executed the test binary again.
+TEST(HeapTunablesExecGuard, DISABLED_FailsWhenRun) { FAIL() << "reexec_with_heap_tunables executed the program again"; }
 
 TEST(Launcher, WithoutItsProgramItFailsWithOneLineNamingIt) {
   const testing::TempDir dir;
@@ -123,7 +135,7 @@ TEST(Launcher, WithoutItsProgramItFailsWithOneLineNamingIt) {
   EXPECT_FALSE(std::getline(in, extra)) << "more than one line: " << extra;
 }
 
-TEST(Launcher, ExecutesTheProgramBesideItWithTheTunableAndTheUsersSettingKept) {
+TEST(Launcher, ExecutesTheProgramBesideItWithTheTunablesAndTheUsersSettingKept) {
   // /usr/bin/env stands in for the program: it prints the environment it was started with.
   const testing::TempDir dir;
   const std::filesystem::path launcher = dir.path() / "camstick";
@@ -134,16 +146,17 @@ TEST(Launcher, ExecutesTheProgramBesideItWithTheTunableAndTheUsersSettingKept) {
   system::SpawnOptions options;
   const std::filesystem::path log = dir.path() / "env.log";
   options.stdout_file = log;
-  options.environment = {"GLIBC_TUNABLES=glibc.malloc.arena_max=2"};
+  options.environment = {"GLIBC_TUNABLES=glibc.malloc.arena_max=2"};  // the user's: kept
   const int pid = system::start_process(launcher, {}, options);
   ASSERT_EQ(system::wait_process(pid, options).exit_code, 0);
   std::ifstream in(log);
   std::set<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.insert(line);
-  EXPECT_TRUE(lines.count("GLIBC_TUNABLES=glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1"));
+  EXPECT_TRUE(lines.count("GLIBC_TUNABLES=glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:"
+                          "glibc.malloc.trim_threshold=1099511627776"));
   EXPECT_TRUE(lines.count("CAMSTICK_USER_GLIBC_TUNABLES=glibc.malloc.arena_max=2"));
   // The mark is the launcher's pid, which the exec keeps: env's own pid, i.e. the child's.
-  EXPECT_TRUE(lines.count("CAMSTICK_HUGE_PAGES_EXEC_PID=" + std::to_string(pid)));
+  EXPECT_TRUE(lines.count("CAMSTICK_HEAP_TUNABLES_EXEC_PID=" + std::to_string(pid)));
 }
 
 TEST(Launcher, RunsTheProgramBesideIt) {

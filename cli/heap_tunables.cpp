@@ -1,4 +1,4 @@
-#include "cli/huge_pages.h"
+#include "cli/heap_tunables.h"
 
 #include <sys/auxv.h>
 #include <sys/prctl.h>
@@ -10,19 +10,38 @@
 namespace camstick::cli {
 namespace {
 
-constexpr const char* kTunable = "glibc.malloc.hugetlb";
+// Each "name=value"; see the header for why.
+constexpr const char* kTunables[] = {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_max=0",
+                                     "glibc.malloc.trim_threshold=1099511627776", "glibc.malloc.arena_max=1"};
 // The pid of the process that executed the tuned image, and the user's GLIBC_TUNABLES.
-constexpr const char* kMarker = "CAMSTICK_HUGE_PAGES_EXEC_PID";
+constexpr const char* kMarker = "CAMSTICK_HEAP_TUNABLES_EXEC_PID";
 constexpr const char* kUserTunables = "CAMSTICK_USER_GLIBC_TUNABLES";
+
+/// Whether the colon-separated `tunables` set the tunable `name`.
+bool names(const std::string& tunables, const std::string& name) {
+  size_t start = 0;
+  while (start <= tunables.size()) {
+    size_t end = tunables.find(':', start);
+    if (end == std::string::npos) end = tunables.size();
+    const std::string entry = tunables.substr(start, end - start);
+    if (entry.substr(0, entry.find('=')) == name) return true;
+    start = end + 1;
+  }
+  return false;
+}
 
 }  // namespace
 
-bool add_huge_pages_tunable() {
+bool add_heap_tunables() {
   if (getauxval(AT_SECURE) != 0) return false;
   const char* previous = std::getenv("GLIBC_TUNABLES");
   const std::string before = previous ? previous : "";
-  if (before.find(kTunable) != std::string::npos) return false;
-  const std::string tuned = (before.empty() ? "" : before + ":") + kTunable + "=1";
+  std::string tuned = before;
+  for (const std::string tunable : kTunables) {
+    if (names(before, tunable.substr(0, tunable.find('=')))) continue;
+    tuned += (tuned.empty() ? "" : ":") + tunable;
+  }
+  if (tuned == before) return false;
   if (previous) setenv(kUserTunables, previous, 1);
   setenv(kMarker, std::to_string(getpid()).c_str(), 1);
   setenv("GLIBC_TUNABLES", tuned.c_str(), 1);
@@ -39,7 +58,7 @@ void restore_user_tunables() {
   unsetenv(kMarker);
 }
 
-void reexec_with_huge_pages(char** argv) {
+void reexec_with_heap_tunables(char** argv) {
   // The process is named after the executed file (camstick-main, or "exe" after an exec of
   // /proc/self/exe); users and tools look for the name they typed.
   const std::string name = argv[0] ? argv[0] : "camstick";
@@ -48,7 +67,7 @@ void reexec_with_huge_pages(char** argv) {
     restore_user_tunables();
     return;
   }
-  if (!add_huge_pages_tunable()) return;
+  if (!add_heap_tunables()) return;
   execv("/proc/self/exe", argv);
   // Not executed (e.g. no /proc): go on as before, with the environment as it was.
   restore_user_tunables();
