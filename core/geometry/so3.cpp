@@ -5,9 +5,51 @@
 
 namespace camstick::so3 {
 namespace {
-// Below this angle the series expansions are used; their next terms are O(theta^4)
-// and vanish in double precision.
-constexpr double kSmallAngle = 1e-5;
+// Below this angle (rad) the coefficients of exp, log and the Jacobians are their Taylor
+// series in t = theta^2, to the t^3 term: the first term left out is below 3e-22 of the
+// coefficient (t^4 / 9! for sin(theta) / theta), far under double precision, while the
+// closed forms lose digits there to cancellation (1 - cos(theta) at 1e-3 rad keeps 10 of
+// 16) and cost a sin, a cos or an atan2. Rotations between samples and errors of poses
+// are mostly below it.
+constexpr double kSeriesAngle = 1e-2;
+
+/// sin(theta) / theta.
+double sin_over(double theta) {
+  if (theta < kSeriesAngle) {
+    const double t = theta * theta;
+    return 1.0 - t / 6.0 * (1.0 - t / 20.0 * (1.0 - t / 42.0));
+  }
+  return std::sin(theta) / theta;
+}
+
+/// (1 - cos(theta)) / theta^2.
+double one_minus_cos_over(double theta) {
+  if (theta < kSeriesAngle) {
+    const double t = theta * theta;
+    return 0.5 * (1.0 - t / 12.0 * (1.0 - t / 30.0 * (1.0 - t / 56.0)));
+  }
+  return (1.0 - std::cos(theta)) / (theta * theta);
+}
+
+/// (theta - sin(theta)) / theta^3.
+double theta_minus_sin_over(double theta) {
+  if (theta < kSeriesAngle) {
+    const double t = theta * theta;
+    return (1.0 - t / 20.0 * (1.0 - t / 42.0 * (1.0 - t / 72.0))) / 6.0;
+  }
+  return (theta - std::sin(theta)) / (theta * theta * theta);
+}
+
+/// (1 - (theta / 2) cot(theta / 2)) / theta^2.
+double inverse_jacobian_coefficient(double theta) {
+  if (theta < kSeriesAngle) {
+    const double t = theta * theta;
+    return 1.0 / 12.0 + t * (1.0 / 720.0 + t * (1.0 / 30240.0 + t / 1209600.0));
+  }
+  const double half = 0.5 * theta;
+  return (1.0 - half * std::cos(half) / std::sin(half)) / (theta * theta);
+}
+
 }  // namespace
 
 Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
@@ -23,11 +65,7 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& W) {
 Eigen::Matrix3d exp(const Eigen::Vector3d& phi) {
   const double theta = phi.norm();
   const Eigen::Matrix3d Phi = hat(phi);
-  if (theta < kSmallAngle) {
-    return Eigen::Matrix3d::Identity() + Phi + 0.5 * Phi * Phi;
-  }
-  return Eigen::Matrix3d::Identity() + (std::sin(theta) / theta) * Phi +
-         ((1.0 - std::cos(theta)) / (theta * theta)) * Phi * Phi;
+  return Eigen::Matrix3d::Identity() + sin_over(theta) * Phi + one_minus_cos_over(theta) * Phi * Phi;
 }
 
 Eigen::Vector3d log(const Eigen::Matrix3d& R) {
@@ -37,13 +75,16 @@ Eigen::Vector3d log(const Eigen::Matrix3d& R) {
   q.normalize();
   if (q.w() < 0.0) q.coeffs() *= -1.0;
   const Eigen::Vector3d v = q.vec();
-  const double s = v.norm();
-  if (s < kSmallAngle) {
-    // 2*atan2(s, w)/s -> 2/w (1 - s^2/(3 w^2)) for small s.
-    return v * (2.0 / q.w()) * (1.0 - s * s / (3.0 * q.w() * q.w()));
+  const double s2 = v.squaredNorm(), w = q.w();
+  // theta = 2 atan(s / w), s = sin(theta / 2), w = cos(theta / 2) >= 0.
+  if (s2 < 0.25 * kSeriesAngle * kSeriesAngle * w * w) {
+    // atan(x) / x = 1 - x^2/3 + x^4/5 - x^6/7 + x^8/9 for x = s / w < 5e-3 (next: x^10 / 11 < 1e-24).
+    const double x2 = s2 / (w * w);
+    const double atan_over = 1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 / 9.0)));
+    return v * (2.0 * atan_over / w);
   }
-  const double theta = 2.0 * std::atan2(s, q.w());
-  return v * (theta / s);
+  const double s = std::sqrt(s2);
+  return v * (2.0 * std::atan2(s, w) / s);
 }
 
 double angle(const Eigen::Matrix3d& R) { return log(R).norm(); }
@@ -51,23 +92,13 @@ double angle(const Eigen::Matrix3d& R) { return log(R).norm(); }
 Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
   const double theta = phi.norm();
   const Eigen::Matrix3d Phi = hat(phi);
-  if (theta < kSmallAngle) {
-    return Eigen::Matrix3d::Identity() + 0.5 * Phi + Phi * Phi / 6.0;
-  }
-  const double t2 = theta * theta;
-  return Eigen::Matrix3d::Identity() + ((1.0 - std::cos(theta)) / t2) * Phi +
-         ((theta - std::sin(theta)) / (t2 * theta)) * Phi * Phi;
+  return Eigen::Matrix3d::Identity() + one_minus_cos_over(theta) * Phi + theta_minus_sin_over(theta) * Phi * Phi;
 }
 
 Eigen::Matrix3d left_jacobian_inverse(const Eigen::Vector3d& phi) {
   const double theta = phi.norm();
   const Eigen::Matrix3d Phi = hat(phi);
-  if (theta < kSmallAngle) {
-    return Eigen::Matrix3d::Identity() - 0.5 * Phi + Phi * Phi / 12.0;
-  }
-  const double half = 0.5 * theta;
-  const double cot_term = (1.0 - half * std::cos(half) / std::sin(half)) / (theta * theta);
-  return Eigen::Matrix3d::Identity() - 0.5 * Phi + cot_term * Phi * Phi;
+  return Eigen::Matrix3d::Identity() - 0.5 * Phi + inverse_jacobian_coefficient(theta) * Phi * Phi;
 }
 
 Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi) { return left_jacobian(-phi); }

@@ -53,6 +53,30 @@ TEST(So3, NearZeroAngleRoundTrip) {
   }
 }
 
+TEST(So3, SmallAngleSeriesAreConsistentToMachinePrecisionAndMeetTheClosedForms) {
+  // Below 1e-2 rad exp, log and the Jacobians use series; each is checked against an
+  // identity that ties it to another one, and at the switch against the closed forms.
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.5, 0.81).normalized();
+  for (double angle : {1e-7, 1e-5, 1e-4, 1e-3, 3e-3, 9.99e-3}) {
+    const Eigen::Vector3d phi = axis * angle;
+    const Eigen::Matrix3d R = so3::exp(phi);
+    EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-15) << angle;
+    // The atan series of log against the sin and cos series of exp: relative 1e-15.
+    EXPECT_LE((so3::log(R) - phi).norm(), 1e-15 * angle) << angle;
+    // Jl Jl^-1 = I ties (1 - cos)/theta^2 and (theta - sin)/theta^3 to the cot series.
+    EXPECT_LT((so3::left_jacobian(phi) * so3::left_jacobian_inverse(phi) - Eigen::Matrix3d::Identity()).norm(), 1e-15)
+        << angle;
+    // Eigen's AngleAxis evaluates sin and cos: the same rotation to rounding.
+    EXPECT_LT((R - Eigen::AngleAxisd(angle, axis).toRotationMatrix()).norm(), 4e-16) << angle;
+  }
+  // Across the switch at 1e-2 rad the two forms meet: the closed forms' own cancellation
+  // there is 1e-16 / (1 - cos(1e-2)) ~ 2e-12 of the coefficient.
+  for (auto f : {&so3::exp, &so3::left_jacobian, &so3::left_jacobian_inverse}) {
+    const Eigen::Matrix3d below = f(axis * std::nextafter(1e-2, 0.0)), above = f(axis * 1e-2);
+    EXPECT_LT((below - above).norm(), 1e-14);
+  }
+}
+
 TEST(So3, NearPiAngleRoundTrip) {
   std::mt19937_64 rng(4);
   for (double gap : {0.0, 1e-12, 1e-9, 1e-6, 1e-3}) {
