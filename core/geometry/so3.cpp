@@ -69,22 +69,25 @@ Eigen::Matrix3d exp(const Eigen::Vector3d& phi) {
 }
 
 Eigen::Vector3d log(const Eigen::Matrix3d& R) {
-  // The quaternion route is stable at both ends: 2*atan2(|v|, w) keeps full precision
-  // near 0 and near pi, where acos of the trace loses half the digits.
+  // Near the identity (errors, and the increments between samples): the antisymmetric
+  // part of R is sin(theta) a, and theta / sin(theta) = asin(x) / x is its series in
+  // x = sin(theta) < 1e-2 (next term 63/2816 x^10 < 3e-22); cos(theta) > 0 tells theta
+  // from pi - theta.
+  const Eigen::Vector3d s(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(theta) a
+  const double x2 = 0.25 * s.squaredNorm();
+  if (x2 < kSeriesAngle * kSeriesAngle && R.trace() > 1.0) {
+    const double asin_over =
+        1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0))));
+    return (0.5 * asin_over) * s;
+  }
+  // Elsewhere the quaternion route is stable at both ends: 2*atan2(|v|, w) keeps full
+  // precision near pi, where acos of the trace loses half the digits.
   Eigen::Quaterniond q(R);
   q.normalize();
   if (q.w() < 0.0) q.coeffs() *= -1.0;
   const Eigen::Vector3d v = q.vec();
-  const double s2 = v.squaredNorm(), w = q.w();
-  // theta = 2 atan(s / w), s = sin(theta / 2), w = cos(theta / 2) >= 0.
-  if (s2 < 0.25 * kSeriesAngle * kSeriesAngle * w * w) {
-    // atan(x) / x = 1 - x^2/3 + x^4/5 - x^6/7 + x^8/9 for x = s / w < 5e-3 (next: x^10 / 11 < 1e-24).
-    const double x2 = s2 / (w * w);
-    const double atan_over = 1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 / 9.0)));
-    return v * (2.0 * atan_over / w);
-  }
-  const double s = std::sqrt(s2);
-  return v * (2.0 * std::atan2(s, w) / s);
+  const double sin_half = v.norm();
+  return v * (2.0 * std::atan2(sin_half, q.w()) / sin_half);
 }
 
 double angle(const Eigen::Matrix3d& R) { return log(R).norm(); }

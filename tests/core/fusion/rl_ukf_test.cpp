@@ -26,7 +26,9 @@ Matrix15 process_noise(const FusionOptions& o, double dt) {
 // do not carry this step's process noise), and the covariance update P -= K Pzz K^T
 // leaves out R. The second correction draws fresh sigma points: gain from the full P.
 // Tolerances: the sigma-point sums cancel weights of about -1e6 (alpha = 1e-3), which
-// costs about 6 of double's 16 digits (as in paper_ukf_test.cpp).
+// costs about 6 of double's 16 digits (as in paper_ukf_test.cpp): each of the 31 terms
+// of a state sum is up to 1e6 x 1.2 (the position), so its roundings reach
+// 31 x 0.5 ulp(1.2e6) = 4e-9 at worst.
 TEST(RlUkf, FirstCorrectionReusesThePredictedSigmaPointsAndLeavesOutR) {
   const FusionOptions o;
   RlUkf ukf(o);
@@ -53,7 +55,7 @@ TEST(RlUkf, FirstCorrectionReusesThePredictedSigmaPointsAndLeavesOutR) {
   const Matrix15 P1 = P - K1 * P_propagated.topLeftCorner<6, 6>() * K1.transpose();
   ukf.update({dt, 1, T1, 4.0 * C});
   EXPECT_FALSE(ukf.reuses_predicted_sigma_points());
-  EXPECT_LT((ukf.state() - x1).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((ukf.state() - x1).cwiseAbs().maxCoeff(), 4e-9);
   EXPECT_LT((ukf.covariance() - P1).cwiseAbs().maxCoeff(), 1e-7 * P.cwiseAbs().maxCoeff());
 
   const Pose T2 = T0 * se3::exp((Vector6d() << -1e-3, 1e-3, 2e-3, -1e-3, 2e-3, 1e-3).finished());
@@ -63,7 +65,7 @@ TEST(RlUkf, FirstCorrectionReusesThePredictedSigmaPointsAndLeavesOutR) {
   const Vector15 x2 = x1 + K2 * (z2 - x1.head<6>());
   const Matrix15 P2 = P1 - K2 * P1.topLeftCorner<6, 6>() * K2.transpose();
   ukf.update({dt, 2, T2, 4.0 * C});
-  EXPECT_LT((ukf.state() - x2).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((ukf.state() - x2).cwiseAbs().maxCoeff(), 4e-9);
   EXPECT_LT((ukf.covariance() - P2).cwiseAbs().maxCoeff(), 1e-7 * P.cwiseAbs().maxCoeff());
 }
 
