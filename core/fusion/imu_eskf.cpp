@@ -43,8 +43,7 @@ ImuSample combined_imu_sample(std::span<const ImuSample> samples, std::span<cons
   Pose T_C_M = T_C_V;
   T_C_M.translation() = centroid_of(T_C_I);
   if (T_C_M.translation() == T_C_V.translation()) return v;
-  ImuSample moved = moved_imu_sample(v, T_C_M, T_C_V);
-  return moved;
+  return moved_imu_sample(v, T_C_M, T_C_V);
 }
 
 ImuSample midpoint_imu_sample(const ImuSample& first, const ImuSample& second, const Pose& T_C_I1, const Pose& T_C_I2) {
@@ -102,8 +101,8 @@ void ImuEskf::hold(const ImuSample& sample) {
 
 ImuSample ImuEskf::virtual_sample(int device) const {
   const ImuSample& own = *latest_[device];
-  // The newest sample of each device of V that is recent enough, the device's own first
-  // in V's order (at most three).
+  // In V's order, the newest sample of each of V's devices that is recent enough (the
+  // arriving device's always).
   std::array<ImuSample, 3> samples;
   std::array<Pose, 3> mountings;
   size_t n = 0;
