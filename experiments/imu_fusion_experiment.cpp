@@ -122,6 +122,16 @@ ImuFusionCase case_of(const std::string& key, const std::string& label, const si
   return c;
 }
 
+/// imu-eskf on dataset 1 of `scenario`, scored at every tracking stamp (no occlusion).
+ImuFusionRow imu_eskf_on_dataset_1(const std::string& case_key, const sim::Scenario& scenario) {
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return score(case_key, "imu-eskf", true,
+               fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps_of(d.truth_camera), d.T_H1_C,
+                            d.T_H2_C, fusion_options(scenario), "imu-eskf"),
+               d.truth_camera, nan, nan);
+}
+
 }  // namespace
 
 ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
@@ -159,26 +169,14 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
       options, "paper_square.yaml",
       {{"imu", "{devices: [1, 2], " + quiet_keys + "}"}, {"fusion.imu", "{" + quiet_keys + "}"}});
   result.cases.push_back(case_of("low_noise_imu", "paper noise, IMUs with 10x less noise", better));
-  {
-    const sim::SimulatedDataset d = sim::simulate(better, 1);
-    result.rows.push_back(score("low_noise_imu", "imu-eskf", true,
-                                fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps_of(d.truth_camera),
-                                             d.T_H1_C, d.T_H2_C, fusion_options(better), "imu-eskf"),
-                                d.truth_camera, nan, nan));
-  }
+  result.rows.push_back(imu_eskf_on_dataset_1("low_noise_imu", better));
 
   // 3. The same consumer IMUs with a third one beside the camera (device 0), the
   //    paper's camera housing carries IMUs: the same controller IMU samples as case 1.
   progress(options, "E8", "paper_square with the controllers' and the camera's IMUs");
   const sim::Scenario with_camera = load_dataset_1(options, "paper_square.yaml", {{"imu.devices", "[0, 1, 2]"}});
   result.cases.push_back(case_of("camera_imu", "paper noise, consumer IMUs and one beside the camera", with_camera));
-  {
-    const sim::SimulatedDataset d = sim::simulate(with_camera, 1);
-    result.rows.push_back(score("camera_imu", "imu-eskf", true,
-                                fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps_of(d.truth_camera),
-                                             d.T_H1_C, d.T_H2_C, fusion_options(with_camera), "imu-eskf"),
-                                d.truth_camera, nan, nan));
-  }
+  result.rows.push_back(imu_eskf_on_dataset_1("camera_imu", with_camera));
 
   // 4. The physical tracker with controller 1 covered for 2 s, 40 % into the run.
   progress(options, "E8", "lighthouse_square with controller 1 covered");
