@@ -10,9 +10,16 @@
 namespace camstick::cli {
 namespace {
 
-// Each "name=value"; see the header for why.
-constexpr const char* kTunables[] = {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_max=0",
-                                     "glibc.malloc.trim_threshold=1099511627776", "glibc.malloc.arena_max=1"};
+// Each "name=value" and the environment variable glibc also reads it from; see the
+// header for why.
+struct Tunable {
+  const char* setting;
+  const char* alias;  ///< or null
+};
+constexpr Tunable kTunables[] = {{"glibc.malloc.hugetlb=1", nullptr},
+                                 {"glibc.malloc.mmap_max=0", "MALLOC_MMAP_MAX_"},
+                                 {"glibc.malloc.trim_threshold=1099511627776", "MALLOC_TRIM_THRESHOLD_"},
+                                 {"glibc.malloc.arena_max=1", "MALLOC_ARENA_MAX"}};
 // The pid of the process that executed the tuned image, and the user's GLIBC_TUNABLES.
 constexpr const char* kMarker = "CAMSTICK_HEAP_TUNABLES_EXEC_PID";
 constexpr const char* kUserTunables = "CAMSTICK_USER_GLIBC_TUNABLES";
@@ -37,9 +44,10 @@ bool add_heap_tunables() {
   const char* previous = std::getenv("GLIBC_TUNABLES");
   const std::string before = previous ? previous : "";
   std::string tuned = before;
-  for (const std::string tunable : kTunables) {
-    if (names(before, tunable.substr(0, tunable.find('=')))) continue;
-    tuned += (tuned.empty() ? "" : ":") + tunable;
+  for (const Tunable& tunable : kTunables) {
+    const std::string setting = tunable.setting;
+    if (names(before, setting.substr(0, setting.find('='))) || (tunable.alias && std::getenv(tunable.alias))) continue;
+    tuned += (tuned.empty() ? "" : ":") + setting;
   }
   if (tuned == before) return false;
   if (previous) setenv(kUserTunables, previous, 1);

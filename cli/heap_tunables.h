@@ -3,8 +3,8 @@
 /// allocate and free arrays of tens to hundreds of MB per dataset; every page of fresh
 /// memory is zeroed by the kernel on first touch, and on a paravirtualised VM a page
 /// fault costs microseconds. Four tunables cut that work (on the 2-core development VM,
-/// hugetlb made 4x fewer page faults, and the other three halve the oracle reproduce's
-/// system time again, bench/time_reproduce.sh):
+/// hugetlb made 4x fewer page faults, and the other three cut the oracle reproduce's
+/// system time by another 40 %, bench/time_reproduce.sh):
 ///   glibc.malloc.hugetlb=1           back the heap with 2 MB pages;
 ///   glibc.malloc.mmap_max=0          large blocks from the heap too, not from mmap, whose
 ///                                    pages munmap gives back on every free;
@@ -20,8 +20,9 @@
 /// nothing else.
 namespace camstick::cli {
 
-/// Adds to GLIBC_TUNABLES each of the tunables above that it does not name (a user's own
-/// setting of one, e.g. glibc.malloc.hugetlb=0, is kept), unless the calling process is
+/// Adds to GLIBC_TUNABLES each of the tunables above that it does not name and whose
+/// environment alias (MALLOC_MMAP_MAX_, MALLOC_TRIM_THRESHOLD_, MALLOC_ARENA_MAX) is not
+/// set (a user's own setting of one, e.g. glibc.malloc.hugetlb=0, is kept), unless the calling process is
 /// in glibc's secure mode (set-id or file capabilities, where glibc drops tunables; the
 /// image it executes is not checked). When it adds any, it marks the environment with
 /// this process's pid (an exec keeps the pid; a child that inherits the mark has

@@ -138,12 +138,12 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
   const ImuFusionRow& third = row_of(r, "camera_imu", "imu-eskf");
   md += fmt::format(
       "- *A third IMU.* With one more consumer IMU beside the camera (the paper's camera housing carries IMUs), "
-      "`imu-eskf` combines the three: {} mm, {} the two controllers' {} mm, for a predicted {} mm. It left {} of the "
-      "IMU samples unused, those of the other IMUs before its first pose, while it follows the first IMU alone.\n",
+      "`imu-eskf` combines the three: {} mm, {} the two controllers' {} mm, for a predicted {} mm; {}.\n",
       fixed(third.translation_mean_mm, 3),
       factor(cite, "camera_imu_vs_consumer_factor", third.translation_mean_mm, imu.translation_mean_mm),
       fixed(imu.translation_mean_mm, 3), fixed(third.predicted_translation_mean_mm, 3),
-      cite.count("camera_imu_not_used", third.imu_not_used));
+      third.imu_not_used == 0 ? "it used every sample of the three IMUs"
+                              : "it left " + cite.count("camera_imu_not_used", third.imu_not_used) + " IMU samples unused");
 
   const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
   const ImuFusionRow& lh_imu = row_of(r, "lighthouse_occlusion", "imu-eskf");

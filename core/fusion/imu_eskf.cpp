@@ -133,7 +133,9 @@ bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
     imu_device_ = sample.device;
     T_I_C_ = T_C_I.inverse();
   }
-  if (sample.device != *imu_device_) return false;
+  // Another device's sample before the first pose is kept for it: the first pose
+  // combines every device that has sent one (combine_present_imus).
+  if (sample.device != *imu_device_) return !nav_.initialized();
   hold(sample);
   return true;
 }

@@ -18,7 +18,8 @@
 /// rest to V (moved_imu_sample), with more noise than V's model assumes until it is
 /// back; samples of a device that was not there at the first pose are ignored
 /// (update_imu returns false). Otherwise (one IMU only) it uses the IMU of the first
-/// device whose sample it gets, and samples of other IMUs are ignored. Before the first
+/// device whose sample it gets, and samples of other IMUs after the first pose are
+/// ignored (before it, they are kept for the first pose's choice). Before the first
 /// IMU sample it cannot place the camera and does not initialise; 500 pose samples
 /// without any IMU sample are an InputError (a stream without IMU cannot drive it). IMU
 /// noise densities: FusionOptions::imu (SI units, see imu_navigation.h).

@@ -87,6 +87,7 @@ Eigen::Vector3d log(const Eigen::Matrix3d& R) {
   if (q.w() < 0.0) q.coeffs() *= -1.0;
   const Eigen::Vector3d v = q.vec();
   const double sin_half = v.norm();
+  if (sin_half == 0.0) return Eigen::Vector3d::Zero();  // no rotation (a scaled identity, not a rotation, as input)
   return v * (2.0 * std::atan2(sin_half, q.w()) / sin_half);
 }
 

@@ -46,7 +46,8 @@ class OutputSet {
 
   /// Names an input of the run in the manifest with its SHA-256 (once, however often it is
   /// named), by its path relative to the working directory when it lies below it (as the
-  /// command line names it) and by its absolute path otherwise; a directory names each
+  /// command line names it) and by its absolute path otherwise, normalised lexically (a
+  /// ".." after a symbolic link is taken as written); a directory names each
   /// file under it except images (.png, .jpg), and of a nested output set (fused/,
   /// vision/, images/ after a render) only its manifest.json, which pins its files.
   void add_input(const std::filesystem::path& input);

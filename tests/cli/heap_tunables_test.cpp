@@ -85,6 +85,15 @@ TEST_F(HeapTunables, AUsersOwnSettingOfOneWinsAndTheOthersAreAdded) {
                                    "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776");
 }
 
+TEST_F(HeapTunables, AnEnvironmentAliasIsTheUsersSettingToo) {
+  set_user_tunables(nullptr);
+  setenv("MALLOC_ARENA_MAX", "4", 1);
+  ASSERT_TRUE(add_heap_tunables());
+  unsetenv("MALLOC_ARENA_MAX");
+  EXPECT_EQ(env("GLIBC_TUNABLES"),
+            "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776");
+}
+
 TEST_F(HeapTunables, AUserWhoSetsAllOfThemIsLeftAlone) {
   const char* own = "glibc.malloc.arena_max=8:glibc.malloc.trim_threshold=0:glibc.malloc.mmap_max=1:glibc.malloc.hugetlb=0";
   set_user_tunables(own);

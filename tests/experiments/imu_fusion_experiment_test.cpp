@@ -44,10 +44,12 @@ TEST(ImuFusionExperiment, TheImuHelpsOnThePapersNoiseAndTheOcclusionKeepsAValidP
   // covariance's prediction is lower, by the (3/2)^(1/8..1/4) of the accelerometer and
   // gyro terms (5-10 %), which is below the 15 % scatter of the measured means over 20 s.
   EXPECT_LT(three.predicted_translation_mean_mm, imu.predicted_translation_mean_mm);
-  // Every IMU sample is used but the other IMUs' first ones: before its first pose the
-  // filter follows the first IMU alone (imu_eskf.h).
-  EXPECT_EQ(three.imu_not_used, 2);
-  EXPECT_EQ(imu.imu_not_used, 1);
+  // imu-eskf uses every IMU sample (those before its first pose choose the IMUs it
+  // combines); eskf and the smoother use none of them.
+  EXPECT_EQ(three.imu_not_used, 0);
+  EXPECT_EQ(imu.imu_not_used, 0);
+  EXPECT_GT(eskf.imu_not_used, 25L * 2 * 900);  // two 1000 Hz IMUs over 25 s
+  EXPECT_EQ(find(r, "consumer_imu", "rts-eskf").imu_not_used, eskf.imu_not_used);
   // The occlusion window lies inside the shortened run; controller 2 carries both
   // filters through it without an invalid stamp.
   const ImuFusionCase& occlusion = r.cases[3];

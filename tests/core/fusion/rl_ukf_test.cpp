@@ -25,10 +25,12 @@ Matrix15 process_noise(const FusionOptions& o, double dt) {
 // [p; q_xyz] with the prior covariance of the propagated sigma points, P - Q dt (they
 // do not carry this step's process noise), and the covariance update P -= K Pzz K^T
 // leaves out R. The second correction draws fresh sigma points: gain from the full P.
-// Tolerances: the sigma-point sums cancel weights of about -1e6 (alpha = 1e-3), which
-// costs about 6 of double's 16 digits (as in paper_ukf_test.cpp): each of the 31 terms
-// of a state sum is up to 1e6 x 1.2 (the position), so its roundings reach
-// 31 x 0.5 ulp(1.2e6) = 4e-9 at worst.
+// Tolerances: the sigma-point sums cancel a centre weight of about -1e6 against 30 of
+// +3.3e4 (alpha = 1e-3), which costs about 6 of double's 16 digits (as in
+// paper_ukf_test.cpp): the partial sums of a state component reach 1e6 x 1.2 (the
+// position), so the 31 roundings of one sum reach 31 x 0.5 ulp(1.2e6) = 4e-9 at worst.
+// Each correction is checked against the filter's own state before it, so that this
+// bound is not carried from one to the next.
 TEST(RlUkf, FirstCorrectionReusesThePredictedSigmaPointsAndLeavesOutR) {
   const FusionOptions o;
   RlUkf ukf(o);
@@ -58,12 +60,15 @@ TEST(RlUkf, FirstCorrectionReusesThePredictedSigmaPointsAndLeavesOutR) {
   EXPECT_LT((ukf.state() - x1).cwiseAbs().maxCoeff(), 4e-9);
   EXPECT_LT((ukf.covariance() - P1).cwiseAbs().maxCoeff(), 1e-7 * P.cwiseAbs().maxCoeff());
 
+  const Vector15 x1_filter = ukf.state();
+  const Matrix15 P1_filter = ukf.covariance();
   const Pose T2 = T0 * se3::exp((Vector6d() << -1e-3, 1e-3, 2e-3, -1e-3, 2e-3, 1e-3).finished());
   const Vector6d z2 = PaperUkf::measurement_vector(T2, &J);
   const Matrix6d R2 = J * C * J.transpose();
-  const Eigen::Matrix<double, 15, 6> K2 = P1.leftCols<6>() * (P1.topLeftCorner<6, 6>() + R2).inverse();
-  const Vector15 x2 = x1 + K2 * (z2 - x1.head<6>());
-  const Matrix15 P2 = P1 - K2 * P1.topLeftCorner<6, 6>() * K2.transpose();
+  const Eigen::Matrix<double, 15, 6> K2 =
+      P1_filter.leftCols<6>() * (P1_filter.topLeftCorner<6, 6>() + R2).inverse();
+  const Vector15 x2 = x1_filter + K2 * (z2 - x1_filter.head<6>());
+  const Matrix15 P2 = P1_filter - K2 * P1_filter.topLeftCorner<6, 6>() * K2.transpose();
   ukf.update({dt, 2, T2, 4.0 * C});
   EXPECT_LT((ukf.state() - x2).cwiseAbs().maxCoeff(), 4e-9);
   EXPECT_LT((ukf.covariance() - P2).cwiseAbs().maxCoeff(), 1e-7 * P.cwiseAbs().maxCoeff());

@@ -61,19 +61,27 @@ TEST(So3, SmallAngleSeriesAreConsistentToMachinePrecisionAndMeetTheClosedForms) 
     const Eigen::Vector3d phi = axis * angle;
     const Eigen::Matrix3d R = so3::exp(phi);
     EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-15) << angle;
-    // The atan series of log against the sin and cos series of exp: relative 1e-15.
+    // The asin series of log against the sin and cos series of exp: relative 1e-15.
     EXPECT_LE((so3::log(R) - phi).norm(), 1e-15 * angle) << angle;
     // Jl Jl^-1 = I ties (1 - cos)/theta^2 and (theta - sin)/theta^3 to the cot series.
     EXPECT_LT((so3::left_jacobian(phi) * so3::left_jacobian_inverse(phi) - Eigen::Matrix3d::Identity()).norm(), 1e-15)
         << angle;
-    // Eigen's AngleAxis evaluates sin and cos: the same rotation to rounding.
-    EXPECT_LT((R - Eigen::AngleAxisd(angle, axis).toRotationMatrix()).norm(), 4e-16) << angle;
+    // Eigen's AngleAxis evaluates sin and cos: the same rotation to rounding, a few
+    // roundings of 0.5 ulp(1) = 1.1e-16 in each of 9 entries of size <= 1 (Frobenius 3x).
+    EXPECT_LT((R - Eigen::AngleAxisd(angle, axis).toRotationMatrix()).norm(), 3 * 2 * 1.1e-16) << angle;
   }
   // Across the switch at 1e-2 rad the two forms meet: the closed forms' own cancellation
-  // there is 1e-16 / (1 - cos(1e-2)) ~ 2e-12 of the coefficient.
+  // there is 1.1e-16 / (1 - cos(1e-2)) ~ 2e-12 of a coefficient, which multiplies
+  // |Phi^2| = 1e-4; with the rounding of I + ... (a few 1.1e-16) the matrices differ by
+  // well under 1e-15.
   for (auto f : {&so3::exp, &so3::left_jacobian, &so3::left_jacobian_inverse}) {
     const Eigen::Matrix3d below = f(axis * std::nextafter(1e-2, 0.0)), above = f(axis * 1e-2);
-    EXPECT_LT((below - above).norm(), 1e-14);
+    EXPECT_LT((below - above).norm(), 1e-15);
+  }
+  // log switches where sin(theta) = 1e-2: both sides invert exp to 1e-15 relative.
+  for (double angle : {std::nextafter(std::asin(1e-2), 0.0), std::nextafter(std::asin(1e-2), 1.0)}) {
+    const Eigen::Vector3d phi = axis * angle;
+    EXPECT_LE((so3::log(so3::exp(phi)) - phi).norm(), 1e-15 * angle) << angle;
   }
 }
 

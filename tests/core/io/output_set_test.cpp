@@ -57,7 +57,11 @@ TEST(OutputSet, InputsAreNamedRelativeToTheWorkingDirectoryWhenBelowIt) {
   const testing::TempDir work, elsewhere;
   write_file_atomically(work.path() / "scenarios/a.yaml", "a");
   write_file_atomically(elsewhere.path() / "b.yaml", "b");
-  const fs::path before = fs::current_path();
+  // The working directory is the process's: put back whatever happens below.
+  struct WorkingDirectory {
+    fs::path before = fs::current_path();
+    ~WorkingDirectory() { fs::current_path(before); }
+  } restore;
   fs::current_path(work.path());
   {
     OutputSet set(work.path() / "out", "camstick test");
@@ -66,7 +70,6 @@ TEST(OutputSet, InputsAreNamedRelativeToTheWorkingDirectoryWhenBelowIt) {
     set.add_input(elsewhere.path() / "." / "b.yaml");
     set.commit();
   }
-  fs::current_path(before);
   const auto manifest = nlohmann::json::parse(read_file(work.path() / "out/manifest.json"));
   ASSERT_EQ(manifest["inputs"].size(), 2u);
   EXPECT_EQ(manifest["inputs"][0]["path"], "scenarios/a.yaml");
