@@ -119,7 +119,7 @@ TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
   }
   images_before(1e300);
   live.finish();
-  // imu-eskf takes the first device's IMU (here controller 1's, 1000 Hz) and not the other.
+  // imu-eskf combines both controllers' 1000 Hz IMUs; every sample it did not use is counted.
   EXPECT_GT(imu_used, 5000);
   EXPECT_EQ(live.imu_received(), static_cast<long>(imu.size()));
   EXPECT_EQ(live.imu_not_used(), live.imu_received() - imu_used);
