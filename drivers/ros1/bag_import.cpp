@@ -13,6 +13,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <set>
+#include <vector>
+
+#include <boost/make_shared.hpp>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
@@ -23,11 +26,29 @@
 #include "drivers/ros1/bag_structure.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
+#include "drivers/ros1/message_bounds.h"
 
 namespace camstick::drivers {
 namespace {
 
 constexpr const char* kDatasetTopic = "/camstick/dataset";
+
+/// The message as M, or null when it is another type; its array lengths are checked
+/// first (message_bounds.h), since roscpp would allocate whatever a damaged count says.
+template <class M>
+boost::shared_ptr<M> checked_instance(const rosbag::MessageInstance& m, const std::filesystem::path& bag) {
+  if (!m.isType<M>()) return nullptr;
+  std::vector<std::uint8_t> bytes(m.size());
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(out);
+  check_message_array_lengths(m.getDataType(), bytes.data(), bytes.size(),
+                              fmt::format("{}: {} message on {} at {} s", bag.string(), m.getDataType(), m.getTopic(),
+                                          m.getTime().toSec()));
+  auto message = boost::make_shared<M>();
+  ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, *message);
+  return message;
+}
 
 std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
 
@@ -108,10 +129,10 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
         carried_yaml = carried.string("dataset_yaml");
         carried.finish();
       } else if (topic == camera) {
-        if (auto image = m.instantiate<sensor_msgs::Image>()) {
+        if (auto image = checked_instance<sensor_msgs::Image>(m, path)) {
           image_ns.push_back(to_ns(image->header.stamp));
           images.push_back(image);
-        } else if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
+        } else if (auto info = checked_instance<sensor_msgs::CameraInfo>(m, path)) {
           image_ns.push_back(to_ns(info->header.stamp));
         }
       } else if (topics.controller_topics) {
@@ -121,7 +142,7 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
         } else if (auto pc = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
           samples[k].push_back({to_ns(pc->header.stamp), pose_from_msg(pc->pose.pose)});
         }
-      } else if (auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
+      } else if (auto tf = checked_instance<tf2_msgs::TFMessage>(m, path)) {
         for (const geometry_msgs::TransformStamped& t : tf->transforms) {
           const std::string parent = strip_slash(t.header.frame_id), child = strip_slash(t.child_frame_id);
           if (frames_seen.size() < 64) frames_seen.insert(parent + " -> " + child);
