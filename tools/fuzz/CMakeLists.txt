@@ -51,7 +51,7 @@ target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt ${Open
 # The rosbag importer: C++17, as in the main build (ROS 1 headers are not C++20).
 add_library(fuzz_rosbag STATIC ${SOURCE_ROOT}/drivers/ros1/bag_import.cpp ${SOURCE_ROOT}/drivers/ros1/conversions.cpp
   ${SOURCE_ROOT}/drivers/ros1/image_conversion.cpp ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp
-  ${SOURCE_ROOT}/drivers/ros1/bag_structure.cpp)
+  ${SOURCE_ROOT}/drivers/ros1/bag_structure.cpp ${SOURCE_ROOT}/drivers/ros1/message_bounds.cpp)
 set_target_properties(fuzz_rosbag PROPERTIES CXX_STANDARD 17)
 target_include_directories(fuzz_rosbag SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(fuzz_rosbag PUBLIC fuzz_readers ${catkin_LIBRARIES})
