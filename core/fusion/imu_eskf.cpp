@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -141,9 +142,21 @@ bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
 }
 
 void ImuEskf::combine_present_imus() {
+  // Only the devices still sending at the first pose: one that stopped before it would
+  // divide V's noise by its count for nothing.
+  double newest_s = -std::numeric_limits<double>::infinity();
+  for (const std::optional<ImuSample>& s : latest_) {
+    if (s) newest_s = std::max(newest_s, s->t_s);
+  }
   std::vector<int> devices;
   for (int d : {1, 2, 0}) {
-    if (latest_[d]) devices.push_back(d);
+    if (latest_[d] && newest_s - latest_[d]->t_s <= kPairWindow_s) devices.push_back(d);
+  }
+  if (devices.size() == 1 && imu_device_ != devices[0]) {
+    // The first device seen has stopped: follow the one that sends.
+    imu_device_ = devices[0];
+    T_I_C_ = T_C_I_[devices[0]].inverse();
+    hold(*latest_[devices[0]]);
   }
   if (devices.size() < 2) return;
   combined_ = devices;

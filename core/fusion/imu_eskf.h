@@ -7,7 +7,8 @@
 /// one beside the camera).
 ///
 /// Which IMU: when two or more IMUs (the controllers' devices 1 and 2, the camera's
-/// device 0) have sent a sample by the first pose measurement, the state follows one
+/// device 0) have sent a sample by the first pose measurement and still send then (their
+/// newest at most kPairWindow_s older than the newest of all), the state follows one
 /// virtual IMU V at the centroid of their origins, with the axes of the first of them in
 /// the order 1, 2, 0 (combined_imu_sample): n independent IMUs of one model divide the
 /// noise variance by n, so V's noise densities, bias walks and initial biases are
@@ -84,7 +85,8 @@ class ImuEskf : public PoseFilter {
   void hold(const ImuSample& sample);
   /// V's sample after a sample of `device` (one of combined_) arrived.
   ImuSample virtual_sample(int device) const;
-  /// Starts following V of every device that has sent a sample, if two or more have.
+  /// Starts following V of every device whose newest sample is within kPairWindow_s of
+  /// the newest of all, if two or more are; with one, follows that device alone.
   void combine_present_imus();
 
   ImuNoise noise_;

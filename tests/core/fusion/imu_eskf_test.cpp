@@ -134,6 +134,20 @@ TEST(ImuEskfVirtualImu, RunsOnThePairExactlyWhenBothControllerImusStream) {
   camera.t_s = 0.001;
   EXPECT_TRUE(three.update_imu(camera, stick.scenario.stick.T_S_C));
   EXPECT_FALSE(both.update_imu(camera, stick.scenario.stick.T_S_C));
+  // An IMU that stopped before the first pose is not combined: controller 1 sent once at
+  // 0 s, controller 2 still sends at 1 s, when the first pose comes; the filter follows 2.
+  ImuEskf stopped(options);
+  ImuSample late = two;
+  late.t_s = 1.0;
+  stopped.update_imu(one, stick.scenario.stick.T_S_H1);
+  stopped.update_imu(late, stick.scenario.stick.T_S_H2);
+  z.t_s = 1.0;
+  EXPECT_EQ(stopped.update(z).status, UpdateOutcome::Status::kInitialized);
+  EXPECT_TRUE(stopped.combined_devices().empty());
+  late.t_s = 1.001;
+  EXPECT_TRUE(stopped.update_imu(late, stick.scenario.stick.T_S_H2));
+  one.t_s = 1.001;
+  EXPECT_FALSE(stopped.update_imu(one, stick.scenario.stick.T_S_H1));
 }
 
 }  // namespace
