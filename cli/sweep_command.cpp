@@ -6,6 +6,7 @@
 #include "cli/command.h"
 #include "cli/set_option.h"
 #include "core/errors.h"
+#include "core/io/relative_path.h"
 #include "experiments/sweep/mpi_ranks.h"
 #include "experiments/sweep/sweep_points.h"
 #include "experiments/sweep/sweep_runner.h"
@@ -26,10 +27,7 @@ struct SweepArgs {
 /// The command as the outputs record it: what determines the bytes (the sweep file and
 /// the overrides), not --jobs, --resume, --out or the rank count, which do not.
 std::string reproducible_command(const SweepArgs& args) {
-  std::string file = args.file;
-  const auto relative = std::filesystem::absolute(args.file).lexically_normal().lexically_relative(CAMSTICK_SOURCE_DIR);
-  if (!relative.empty() && *relative.begin() != "..") file = relative.string();
-  std::string command = "camstick sweep " + file;
+  std::string command = "camstick sweep " + io::relative_if_below(args.file, CAMSTICK_SOURCE_DIR);
   for (const std::string& o : args.overrides) command += " --set " + o;
   return command;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/io/relative_path.h"
 #include "experiments/figures.h"
 #include "experiments/run_cache.h"
 #include "core/units.h"
@@ -45,11 +46,7 @@ void progress(const ReproduceOptions& options, const std::string& id, const std:
   if (options.progress) std::fprintf(stderr, "[%s] %s\n", id.c_str(), message.c_str());
 }
 
-std::string source_relative_path(const std::string& file) {
-  const auto relative = std::filesystem::path(file).lexically_normal().lexically_relative(CAMSTICK_SOURCE_DIR);
-  const bool inside = !relative.empty() && *relative.begin() != "..";
-  return inside ? relative.string() : file;
-}
+std::string source_relative_path(const std::string& file) { return io::relative_if_below(file, CAMSTICK_SOURCE_DIR); }
 
 std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }
 

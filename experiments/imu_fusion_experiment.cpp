@@ -122,15 +122,6 @@ ImuFusionCase case_of(const std::string& key, const std::string& label, const si
   return c;
 }
 
-/// The smoother over eskf, which uses no IMU: the case's IMU samples count as not used.
-fusion::FusionRun smooth_without_imu(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
-                                     const std::vector<double>& stamps, const sim::SimulatedDataset& d,
-                                     const fusion::FusionOptions& options) {
-  fusion::FusionRun run = fusion::smooth(stream, stamps, d.T_H1_C, d.T_H2_C, options);
-  run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
-  return run;
-}
-
 /// imu-eskf on dataset 1 of `scenario`, scored at every tracking stamp (no occlusion).
 ImuFusionRow imu_eskf_on_dataset_1(const std::string& case_key, const sim::Scenario& scenario) {
   const sim::SimulatedDataset d = sim::simulate(scenario, 1);
@@ -163,8 +154,8 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
       result.rows.push_back(score("consumer_imu", filter, true, fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter),
                                   d.truth_camera, nan, nan));
     }
-    result.rows.push_back(score("consumer_imu", "rts-eskf", false, smooth_without_imu(stream, imu, stamps, d, fo),
-                                d.truth_camera, nan, nan));
+    result.rows.push_back(score("consumer_imu", "rts-eskf", false,
+                                fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo), d.truth_camera, nan, nan));
   }
 
   // 2. The same motion and tracker noise with an IMU ten times quieter (simulated and
@@ -211,7 +202,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
       result.rows.push_back(score("lighthouse_occlusion", filter, true, run, d.truth_camera, from, to));
       curves.push_back(error_series(filter, run, d.truth_camera));
     }
-    const fusion::FusionRun smoothed = smooth_without_imu(stream, imu, stamps, d, fo);
+    const fusion::FusionRun smoothed = fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo);
     result.rows.push_back(score("lighthouse_occlusion", "rts-eskf", false, smoothed, d.truth_camera, from, to));
     curves.push_back(error_series("RTS smoother over eskf", smoothed, d.truth_camera));
     if (options.figures) {

@@ -91,10 +91,8 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
   const std::vector<ImuSample> imu = dataset.imu_stream();
-  FusionRun run = smooth ? fusion::smooth(stream, times, calibration.T_H1_C, calibration.T_H2_C, options)
-                         : fuse(stream, imu, times, calibration.T_H1_C, calibration.T_H2_C, options, filter_name);
-  // The smoother runs over eskf without IMU: the dataset's IMU samples are not used.
-  if (smooth) run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
+  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, calibration.T_H1_C, calibration.T_H2_C, options)
+                               : fuse(stream, imu, times, calibration.T_H1_C, calibration.T_H2_C, options, filter_name);
   check_after_fusing(dataset, run.counters);
   DatasetFusion out;
   out.filter = run.filter;

@@ -47,14 +47,6 @@ ImuSample combined_imu_sample(std::span<const ImuSample> samples, std::span<cons
   return moved_imu_sample(v, T_C_M, T_C_V);
 }
 
-ImuSample midpoint_imu_sample(const ImuSample& first, const ImuSample& second, const Pose& T_C_I1, const Pose& T_C_I2) {
-  const std::array<ImuSample, 2> samples = {first, second};
-  const std::array<Pose, 2> mountings = {T_C_I1, T_C_I2};
-  Pose T_C_V = T_C_I1;
-  T_C_V.translation() = centroid_of(mountings);
-  return combined_imu_sample(samples, mountings, T_C_V);
-}
-
 ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pose& T_C_V) {
   const Pose T_V_I = T_C_V.inverse() * T_C_I;
   ImuSample v = sample;

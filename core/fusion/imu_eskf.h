@@ -47,9 +47,6 @@ ImuSample combined_imu_sample(std::span<const ImuSample> samples, std::span<cons
 /// The centroid of the origins of mountings T_C_I (m, in C): V's origin.
 Eigen::Vector3d centroid_of(std::span<const Pose> T_C_I);
 
-/// combined_imu_sample of two IMUs for V at their midpoint with the axes of IMU 1.
-ImuSample midpoint_imu_sample(const ImuSample& first, const ImuSample& second, const Pose& T_C_I1, const Pose& T_C_I2);
-
 /// One IMU's sample moved to the frame V of the same rigid body: the gyro rotated into
 /// V's axes, the accelerometer rotated and moved by the centripetal term w x (w x r)
 /// (r from the IMU to V, m); the angular-acceleration term is neglected (it needs the

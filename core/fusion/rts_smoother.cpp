@@ -127,4 +127,12 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
   return run;
 }
 
+FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
+                 const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+                 const FusionOptions& options) {
+  FusionRun run = smooth(stream, query_times_s, T_H1_C, T_H2_C, options);
+  run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
+  return run;
+}
+
 }  // namespace camstick::fusion

@@ -13,6 +13,7 @@
 
 #include "core/errors.h"
 #include "core/io/file_hash.h"
+#include "core/io/relative_path.h"
 #include "core/version.h"
 
 namespace camstick::io {
@@ -53,15 +54,6 @@ void remove_abandoned_staging(const fs::path& directory) {
     const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
     if (end && *end == '\0' && !process_alive(pid)) fs::remove_all(entry.path(), error);
   }
-}
-
-std::string input_name(const fs::path& file) {
-  // As a command line names it, so that a manifest does not name the machine it was made
-  // on: relative to the working directory when inside it, else absolute; normalised.
-  const fs::path normal = fs::absolute(file).lexically_normal();
-  const fs::path relative = normal.lexically_relative(fs::current_path());
-  const bool inside = !relative.empty() && *relative.begin() != "..";
-  return inside ? relative.string() : normal.string();
 }
 
 }  // namespace
@@ -166,7 +158,8 @@ void OutputSet::add_input(const fs::path& input) {
 
 void OutputSet::add_input_file(const fs::path& file) {
   // A file named twice (a scenario several experiments read) is listed, and hashed, once.
-  const std::string name = input_name(file);
+  // As a command line names it, so that a manifest does not name the machine it was made on.
+  const std::string name = relative_if_below(file, fs::current_path());
   for (const auto& [path, hash] : inputs_) {
     if (path == name) return;
   }

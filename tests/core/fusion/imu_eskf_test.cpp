@@ -47,7 +47,9 @@ TEST(ImuEskfVirtualImu, TheMeanOfTheTwoControllerImusIsTheImuAtTheirMidpoint) {
     const ImuSample s2 = ideal_sample(sim::kinematics(*stick.motion, t, stick.scenario.stick.T_S_H2), t, 2);
     const ImuSample truth = ideal_sample(sim::kinematics(*stick.motion, t, stick.T_S_V), t, 1);
     // The stick frame S as the camera frame: T_C_I = T_S_H.
-    const ImuSample v = midpoint_imu_sample(s1, s2, stick.scenario.stick.T_S_H1, stick.scenario.stick.T_S_H2);
+    const std::array<ImuSample, 2> samples = {s1, s2};
+    const std::array<Pose, 2> mountings = {stick.scenario.stick.T_S_H1, stick.scenario.stick.T_S_H2};
+    const ImuSample v = combined_imu_sample(samples, mountings, stick.T_S_V);
     EXPECT_LT((v.gyro_rad_s - truth.gyro_rad_s).norm(), 1e-9) << t;
     EXPECT_LT((v.accel_m_s2 - truth.accel_m_s2).norm(), 1e-9) << t;
     EXPECT_EQ(v.t_s, t);
