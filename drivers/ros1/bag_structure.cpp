@@ -15,7 +15,8 @@ namespace camstick::drivers {
 namespace {
 
 constexpr std::string_view kMagic = "#ROSBAG V2.0\n";
-constexpr std::uint8_t kOpMessageData = 0x02, kOpChunk = 0x05, kOpIndexData = 0x04, kOpChunkInfo = 0x06;
+constexpr std::uint8_t kOpMessageData = 0x02, kOpChunk = 0x05, kOpIndexData = 0x04, kOpChunkInfo = 0x06,
+                       kOpConnection = 0x07;
 /// Largest record header read (bytes): real ones hold a few fields (< 1 KiB).
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
 
@@ -123,6 +124,10 @@ class Walker {
         } else if (*h.size > kMaxChunkBytes) {
           fail(start, fmt::format("a {} chunk claiming {} bytes (at most {})", h.compression, *h.size, kMaxChunkBytes));
         }
+      } else if (*h.op == kOpConnection) {
+        // Its data is a header too (topic, type, md5sum, definition), which librosbag
+        // parses with ros::Header::parse, which reads past a field that outgrows it.
+        header(at, at + data_length);
       } else if (*h.op == kOpIndexData || *h.op == kOpChunkInfo) {
         // Index data 1: 12 bytes per message; chunk info 1: 8 bytes per connection.
         const std::uint64_t entry = *h.op == kOpIndexData ? 12 : 8;

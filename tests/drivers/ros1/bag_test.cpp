@@ -212,7 +212,14 @@ TEST(RosBag, DamagedLengthsAreRefusedBeforeLibrosbagReadsThem) {
   io::write_file_atomically(tmp.path() / "huge.bag", huge);
   // The file cut in the middle of its last record.
   io::write_file_atomically(tmp.path() / "cut.bag", good.substr(0, good.size() - 10));
-  for (const char* name : {"huge.bag", "cut.bag"}) {
+  // A field of a connection record's data (a header librosbag parses) made longer than
+  // the record: "type=" is only there, its length the 4 bytes before it.
+  const std::size_t type = good.find("type=");
+  ASSERT_NE(type, std::string::npos);
+  std::string field = good;
+  field[type - 1] = '\x7f';
+  io::write_file_atomically(tmp.path() / "field.bag", field);
+  for (const char* name : {"huge.bag", "cut.bag", "field.bag"}) {
     try {
       read_bag(tmp.path() / name, BagTopics{}, summary);
       FAIL() << name << " accepted";
