@@ -41,6 +41,23 @@ class NodeRecorder {
   std::vector<Node>& nodes_;
 };
 
+/// The number of distinct stamps among the samples and the (sorted) query times: the
+/// nodes the recorder keeps, but for a second node at the stamp of a re-initialisation.
+size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s) {
+  size_t count = 0, q = 0;
+  double last = std::numeric_limits<double>::quiet_NaN();
+  const auto take = [&](double t_s) {
+    if (!(t_s == last)) ++count;
+    last = t_s;
+  };
+  for (const PoseSample& sample : stream) {
+    for (; q < query_times_s.size() && query_times_s[q] < sample.t_s; ++q) take(query_times_s[q]);
+    take(sample.t_s);
+  }
+  for (; q < query_times_s.size(); ++q) take(query_times_s[q]);
+  return count;
+}
+
 void smooth_backward(std::vector<Node>& nodes, const Eskf& model) {
   for (size_t k = nodes.size() - 1; k-- > 0;) {
     const Node& next = nodes[k + 1];
@@ -70,7 +87,9 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
   const CameraMeasurementModel model(T_H1_C, T_H2_C, options.controller_noise);
   FilterDriver driver(filter, model, options);
   std::vector<Node> nodes;
-  nodes.reserve(stream.size() + query_times_s.size());
+  // One node per distinct stamp: reserving one per sample and query would claim three
+  // times the memory (2 kB a node) for both controllers' samples sharing their stamps.
+  nodes.reserve(distinct_stamps(stream, query_times_s));
   NodeRecorder recorder(nodes);
   // Node index answering each query (or none before the first measurement).
   std::vector<long> query_node(query_times_s.size(), -1);
