@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/fusion/chi_square.h"
+#include "core/fusion/symmetrize.h"
 #include "core/geometry/so3.h"
 
 namespace camstick::fusion {
@@ -200,7 +201,7 @@ UpdateOutcome Eskf::update(const CameraMeasurement& z) {
   // (Evaluated first: a lazy product reads the rows it would be writing.)
   P_.middleRows<3>(kTheta) = G.lazyProduct(P_.middleRows<3>(kTheta)).eval();
   P_.middleCols<3>(kTheta) = P_.middleCols<3>(kTheta).lazyProduct(G.transpose()).eval();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   x_ = boxplus(x_, dx);
   return {UpdateOutcome::Status::kAccepted, d2};
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/fusion/symmetrize.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
 
@@ -68,7 +69,7 @@ void ImuNavigation::propagate(double t_s) {
   P_.block<3, 3>(kTheta, kTheta).diagonal().array() += sg2 * dt;
   P_.block<3, 3>(kBg, kBg).diagonal().array() += std::pow(noise_.gyro_bias_walk, 2) * dt;
   P_.block<3, 3>(kBa, kBa).diagonal().array() += std::pow(noise_.accel_bias_walk, 2) * dt;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   t_s_ = t_s;
 }
 
@@ -122,7 +123,7 @@ double ImuNavigation::update(const Pose& T_W_X, const Matrix6d& covariance_X, co
   x_.R_W_I = so3::project_to_rotation(x_.R_W_I * so3::exp(dx.segment<3>(kTheta)));
   x_.b_g += dx.segment<3>(kBg);
   x_.b_a += dx.segment<3>(kBa);
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   return d2;
 }
 

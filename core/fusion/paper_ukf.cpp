@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/fusion/symmetrize.h"
 #include "core/fusion/ukf_state.h"
 #include "core/geometry/so3.h"
 
@@ -99,7 +100,7 @@ void PaperUkf::predict(double t_s) {
   const SigmaPoints D = X.colwise() - x_;
   P_.noalias() = D * wc_.asDiagonal() * D.transpose();
   P_.diagonal() += Eigen::Map<const Vector15>(options_.paper_ukf.process_noise_per_s.data()) * dt;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   recover_real_part(x_.segment<3>(3));
   t_s_ = t_s;
 }
@@ -136,7 +137,7 @@ UpdateOutcome PaperUkf::update(const CameraMeasurement& z) {
   const Eigen::Matrix<double, kN, 6> K = llt.solve(PHt.transpose()).transpose();
   x_ += K * innovation;
   P_ -= K * PHt.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   recover_real_part(x_.segment<3>(3));
   return {UpdateOutcome::Status::kAccepted, innovation.dot(llt.solve(innovation))};
 }

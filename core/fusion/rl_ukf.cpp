@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/fusion/symmetrize.h"
 #include "core/fusion/ukf_state.h"
 
 namespace camstick::fusion {
@@ -36,7 +37,7 @@ double correct_stacked(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix
   const Eigen::Matrix<double, M, 1> innovation = z - z_mean;
   x += K * innovation;
   P -= K * Pzz * K.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
+  symmetrize(P);
   recover_real_part(x.template segment<3>(3));
   return innovation.dot(llt.solve(innovation));
 }
@@ -62,7 +63,7 @@ void RlUkf::predict(double t_s) {
   const SigmaPoints D = X.colwise() - x_;
   P_.noalias() = D * model_.covariance_weights().asDiagonal() * D.transpose();
   P_.diagonal() += Eigen::Map<const Vector15>(options_.paper_ukf.process_noise_per_s.data()) * dt;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  symmetrize(P_);
   recover_real_part(x_.segment<3>(3));
   // The propagated points, as they are: they carry the motion but not this step's noise.
   X_ = X;

@@ -8,6 +8,7 @@
 #include "core/fusion/eskf.h"
 #include "core/fusion/filter_driver.h"
 #include "core/fusion/plausibility.h"
+#include "core/fusion/symmetrize.h"
 #include "core/system/interrupt.h"
 
 namespace camstick::fusion {
@@ -72,7 +73,7 @@ void smooth_backward(std::vector<Node>& nodes, const Eskf& model) {
     // `next` already holds the smoothed successor.
     n.x = Eskf::boxplus(n.x, G * Eskf::boxminus(next.x, x_pred));
     n.P = n.P + G * (next.P - P_pred) * G.transpose();
-    n.P = 0.5 * (n.P + n.P.transpose()).eval();
+    symmetrize(n.P);
   }
 }
 
