@@ -143,6 +143,11 @@ UpdateOutcome PaperUkf::update(const CameraMeasurement& z) {
 }
 
 CameraEstimate PaperUkf::estimate(double t_s) const {
+  // At or before the state's time predict() changes nothing: no copy (the driver asks at
+  // every sample's own stamp, after predicting to it).
+  if (initialized_ && !(t_s - t_s_ > 0.0)) {
+    return estimate_from_vector_part_state(t_s, x_.head<3>(), x_.segment<3>(3), P_.topLeftCorner<6, 6>());
+  }
   PaperUkf copy = *this;
   copy.predict(t_s);
   if (!copy.initialized_) {
