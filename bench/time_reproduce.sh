@@ -2,7 +2,9 @@
 # Wall-clock time of `camstick reproduce` (the issue's targets: the oracle tables
 # E1-E6 and U1 in <= 10 s, everything in <= 90 s on 2 cores), with the machine's load
 # average before and after, since on a shared machine the wall time says little without it.
-#   bench/time_reproduce.sh [BUILD_DIR] [--jobs N] [--all]
+#   bench/time_reproduce.sh [BUILD_DIR] [--jobs N] [--all | --skip IDS]
+# (--skip E2R: everything but the rendered hand-eye experiment, whose software rendering
+# is most of the whole run.)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$here/build}
@@ -10,7 +12,7 @@ shift || true
 only="--only E1,E2,E3,E4,E5,E6,U1"
 extra=()
 for a in "$@"; do
-  case "$a" in --all) only="" ;; *) extra+=("$a") ;; esac
+  case "$a" in --all) only="" ;; --skip) only="" ; extra+=("$a") ;; *) extra+=("$a") ;; esac
 done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

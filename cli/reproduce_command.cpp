@@ -12,7 +12,7 @@ namespace {
 
 struct ReproduceArgs {
   experiments::ReproduceOptions options;
-  std::vector<std::string> only;
+  std::vector<std::string> only, skip;
   long long seed = -1;
   bool no_figures = false;
   bool quiet = false;
@@ -27,7 +27,11 @@ void setup_reproduce(CLI::App& app) {
   sub->add_option("--out", args->options.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--scenario-dir", args->options.scenario_dir, "Directory of the default scenarios")
       ->capture_default_str();
-  sub->add_option("--only", args->only, "Experiment ids to run (e.g. E1,E2); default all")->delimiter(',');
+  CLI::Option* only =
+      sub->add_option("--only", args->only, "Experiment ids to run (e.g. E1,E2); default all")->delimiter(',');
+  sub->add_option("--skip", args->skip, "Experiment ids not to run (e.g. E2R, the rendered one); default none")
+      ->delimiter(',')
+      ->excludes(only);
   sub->add_option("--seed", args->seed, "Override every scenario's seed")->check(CLI::NonNegativeNumber);
   sub->add_option("--max-duration", args->options.max_duration_s,
                   "Shorten every dataset to at most this many seconds (quick looks; not for results)")
@@ -42,6 +46,7 @@ void setup_reproduce(CLI::App& app) {
   sub->callback([args] {
     args->options.overrides = sim::parse_overrides(args->overrides);
     args->options.only = std::set<std::string>(args->only.begin(), args->only.end());
+    if (!args->skip.empty()) args->options.only = experiments::all_but(args->skip);
     if (args->seed >= 0) args->options.seed = static_cast<std::uint64_t>(args->seed);
     args->options.figures = !args->no_figures;
     args->options.progress = !args->quiet;

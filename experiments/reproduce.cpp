@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -89,18 +90,32 @@ bool belongs_to(const std::string& relative, const std::string& id, const nlohma
   return std::filesystem::path(relative).filename().string().rfind(prefix, 0) == 0;
 }
 
-}  // namespace
-
-ReproduceSummary reproduce(const ReproduceOptions& options) {
+void require_registered(const std::string& option, const std::vector<std::string>& ids) {
   const auto& experiments = registered_experiments();
-  for (const std::string& id : options.only) {
+  for (const std::string& id : ids) {
     if (!experiments.count(id)) {
       std::vector<std::string> known;
       for (const auto& [name, entry] : experiments) known.push_back(name);
-      throw InputError(fmt::format("--only: unknown experiment '{}' (expected one of: {})", id,
-                                   fmt::join(known, ", ")));
+      throw InputError(fmt::format("{}: unknown experiment '{}' (expected one of: {})", option, id, fmt::join(known, ", ")));
     }
   }
+}
+
+}  // namespace
+
+std::set<std::string> all_but(const std::vector<std::string>& skip) {
+  require_registered("--skip", skip);
+  std::set<std::string> rest;
+  for (const auto& [id, entry] : registered_experiments()) {
+    if (std::find(skip.begin(), skip.end(), id) == skip.end()) rest.insert(id);
+  }
+  if (rest.empty()) throw InputError("--skip: leaves no experiment to run");
+  return rest;
+}
+
+ReproduceSummary reproduce(const ReproduceOptions& options) {
+  const auto& experiments = registered_experiments();
+  require_registered("--only", std::vector<std::string>(options.only.begin(), options.only.end()));
   // The report, its JSON and every figure are one output set (core/io/output_set.h):
   // the experiments write into its temporary directory, and the earlier report stays
   // whole until the new one is complete. The output directory may hold other files

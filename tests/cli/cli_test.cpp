@@ -51,6 +51,7 @@ TEST(Cli, MissingFileAndUnknownOptionExitTwo) {
   EXPECT_THAT(missing.output, HasSubstr("/nonexistent.yaml: cannot open"));
   EXPECT_EQ(run("simulate --bogus").exit_code, 2);
   EXPECT_EQ(run("reproduce --only E99 --out /tmp/camstick_cli_test_unused").exit_code, 2);
+  EXPECT_EQ(run("reproduce --skip E99 --out /tmp/camstick_cli_test_unused").exit_code, 2);
 }
 
 TEST(Cli, SimulateWritesTheDatasetDirectory) {
