@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/command.h"
 #include "cli/heap_tunables.h"
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   camstick::cli::set_invoked_command_line(argc, argv);
   app.set_version_flag("--version", camstick::version() + " (" + camstick::git_commit() + ")");
   for (const auto& [name, setup] : camstick::cli::registered_commands()) setup(app);
+  // A bad command line is bad input like any other: one line, in the form of the others.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "camstick: error: " + std::string(e.what()) + " (see --help)\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -54,6 +54,16 @@ TEST(Cli, MissingFileAndUnknownOptionExitTwo) {
   EXPECT_EQ(run("reproduce --skip E99 --out /tmp/camstick_cli_test_unused").exit_code, 2);
 }
 
+// A command line CLI11 refuses gets the one-line form of every other bad input.
+TEST(Cli, BadCommandLineIsOneLine) {
+  for (const char* arguments : {"simulate --bogus", "reproduce --only E1 --skip E2 --out /tmp/camstick_cli_test_unused",
+                                ""}) {
+    const CommandRun r = run(arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments;
+    EXPECT_THAT(r.output, ::testing::MatchesRegex("camstick: error: [^\n]+ \\(see --help\\)\n")) << arguments;
+  }
+}
+
 TEST(Cli, SimulateWritesTheDatasetDirectory) {
   testing::TempDir dir;
   const auto scenario = dir.path() / "short.yaml";
