@@ -97,6 +97,26 @@ BENCHMARK_CAPTURE(BM_Fuse, rl_ukf, std::string("rl-ukf"))->Unit(benchmark::kMill
 BENCHMARK_CAPTURE(BM_Fuse, eskf, std::string("eskf"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, imu_eskf, std::string("imu-eskf"))->Unit(benchmark::kMillisecond);
 
+/// BM_Fuse over a stream prepared once (core/fusion/prepared_stream.h), as E4 runs its
+/// filters: what the filter-independent checks cost each run shows as the difference.
+void BM_FusePrepared(benchmark::State& state, const std::string& name) {
+  const Input& in = input();
+  const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
+  const std::vector<ImuSample> imu = in.dataset.measured.imu_stream();
+  std::vector<double> stamps;
+  for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
+  const fusion::PreparedStream prepared(stream, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        fusion::fuse(prepared, imu, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, name));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(stamps.size()));
+  state.SetLabel("items = tracking stamps");
+}
+BENCHMARK_CAPTURE(BM_FusePrepared, controller1, std::string("controller1"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FusePrepared, paper_ukf, std::string("paper-ukf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FusePrepared, eskf, std::string("eskf"))->Unit(benchmark::kMillisecond);
+
 /// The whole smoother (forward pass with checks, backward pass) over 20 s of both
 /// controllers; items = controller samples.
 void BM_Smoother(benchmark::State& state) {

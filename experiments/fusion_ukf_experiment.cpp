@@ -112,8 +112,10 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     std::vector<double> stamps, image_stamps;
     for (const StampedPose& s : d.truth_camera) stamps.push_back(s.t_s);
     for (const StampedPose& s : d.truth_camera_at_images) image_stamps.push_back(s.t_s);
+    // A dozen runs over the same stream: its filter-independent checks are made once.
+    const fusion::PreparedStream prepared(stream, d.T_H1_C, d.T_H2_C, fo);
     const auto run = [&](const std::string& name, const fusion::FusionOptions& o, const std::vector<double>& q) {
-      return fusion::fuse(stream, imu, q, d.T_H1_C, d.T_H2_C, o, name);
+      return fusion::fuse(prepared, imu, q, d.T_H1_C, d.T_H2_C, o, name);
     };
     // Columns: the single controllers and the average first (they carry the closed forms),
     // then every other registered filter in the registry's order, the paper's UKF with our
@@ -153,7 +155,7 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
         // prediction-only nodes of its chain, which change the tracking answers by
         // rounding only (in the 10th digit), at half the cost of two runs.
         std::vector<fusion::FusionRun> smoothed =
-            tracking_and_images.split(fusion::smooth(stream, tracking_and_images.times_s, d.T_H1_C, d.T_H2_C, fo));
+            tracking_and_images.split(fusion::smooth(prepared, tracking_and_images.times_s, d.T_H1_C, d.T_H2_C, fo));
         rows.push_back({"smoother", "RTS smoother over " + best, evaluate_run(smoothed[0], d.truth_camera), true});
         smoother_images_run = std::move(smoothed[1]);
       }

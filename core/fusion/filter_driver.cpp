@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/fusion/baselines.h"
 #include "core/fusion/plausibility.h"
@@ -9,7 +10,11 @@
 namespace camstick::fusion {
 
 FilterDriver::FilterDriver(PoseFilter& filter, const CameraMeasurementModel& model, const FusionOptions& options)
-    : filter_(filter), model_(model), options_(options), gate_threshold_(gate_threshold(options)) {
+    : filter_(filter),
+      model_(model),
+      options_(options),
+      gate_threshold_(gate_threshold(options)),
+      default_covariance_(controller_covariance(options.controller_noise)) {
   options_.validate();
 }
 
@@ -40,34 +45,38 @@ bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
          gate_threshold_;
 }
 
-Matrix6d FilterDriver::sample_covariance(const PoseSample& sample) const {
-  return sample.covariance ? *sample.covariance : controller_covariance(options_.controller_noise);
+const Matrix6d& FilterDriver::sample_covariance(const PoseSample& sample) const {
+  return sample.covariance ? *sample.covariance : default_covariance_;
 }
 
 bool FilterDriver::continuous_with_previous(const PoseSample& sample) const {
   const std::optional<PoseSample>& previous = previous_sample_[sample.device - 1];
-  if (!previous) return true;
-  const double dt = sample.t_s - previous->t_s;  // > 0: the order check refused the rest
-  Matrix6d allowance = Matrix6d::Zero();
-  allowance.diagonal().head<3>().setConstant(std::pow(options_.max_speed_m_s * dt, 2));
-  allowance.diagonal().tail<3>().setConstant(std::pow(options_.max_angular_speed_rad_s * dt, 2));
-  return agreement_mahalanobis2(previous->T_W_H, sample_covariance(*previous) + allowance, sample.T_W_H,
-                                sample_covariance(sample)) <= gate_threshold_;
+  if (!previous) return true;  // later than it: the order check refused the rest
+  return continuous_with(*previous, sample_covariance(*previous), sample, sample_covariance(sample), options_,
+                         gate_threshold_);
 }
 
-PushResult FilterDriver::push(const PoseSample& sample) {
+PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* prepared) {
   ++counters_.received;
   if (sample.device == 1 || sample.device == 2) ++counters_.received_by_device[sample.device - 1];
   PushResult result;
-  result.rejection = check_content(sample);
+  result.rejection = prepared ? prepared->content : check_content(sample);
   if (!result.rejection) result.rejection = order_.admit(sample.t_s, sample.device);
+  // The prepared continuity assumed the stream's own admissions. Offline, a query is
+  // answered before the first sample stamped after it, so it never refuses a sample the
+  // stream admits; a caller that departs from that must not pass prepared samples.
+  if (prepared && prepared->admitted == static_cast<bool>(result.rejection)) {
+    throw std::logic_error("FilterDriver: a prepared sample's admission differs from the driver's order check");
+  }
   if (result.rejection) {
     counters_.count(*result.rejection);
     return result;
   }
-  const CameraMeasurement z = model_.convert(sample);
-  const bool continuous = continuous_with_previous(sample);
-  previous_sample_[sample.device - 1] = sample;
+  CameraMeasurement converted;
+  if (!prepared) converted = model_.convert(sample);
+  const CameraMeasurement& z = prepared ? prepared->z : converted;
+  const bool continuous = prepared ? prepared->continuous : continuous_with_previous(sample);
+  if (!prepared) previous_sample_[sample.device - 1] = sample;  // the prepared stream holds it
   const auto reject = [&](Rejection reason) {
     result.rejection = reason;
     counters_.count(reason);

@@ -16,9 +16,12 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>&
   return fuse(stream, {}, query_times_s, T_H1_C, T_H2_C, options, filter_name);
 }
 
-FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
-               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-               const FusionOptions& options, const std::string& filter_name) {
+namespace {
+
+/// fuse() over `stream`, with `prepared` (one entry per sample) or without (null).
+FusionRun run_offline(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
+                      const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                      const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name) {
   if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
     throw InputError("fusion: query times must not decrease");
   }
@@ -39,12 +42,12 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSampl
       fusion.push(imu[next_imu]);
     }
   };
-  size_t pushed = 0;
-  for (const PoseSample& sample : stream) {
-    if (++pushed % 1024 == 0) system::throw_if_interrupted();
+  for (size_t k = 0; k < stream.size(); ++k) {
+    if ((k + 1) % 1024 == 0) system::throw_if_interrupted();
+    const PoseSample& sample = stream[k];
     push_imu_until(sample.t_s);
     answer_queries_before(sample.t_s);
-    fusion.push(sample);
+    fusion.push(sample, prepared ? &(*prepared)[k] : nullptr);
   }
   push_imu_until(std::numeric_limits<double>::infinity());
   answer_queries_before(std::numeric_limits<double>::infinity());
@@ -52,6 +55,20 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSampl
   run.imu_received = static_cast<long>(imu.size());
   run.imu_not_used = fusion.imu_not_used();
   return run;
+}
+
+}  // namespace
+
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
+               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+               const FusionOptions& options, const std::string& filter_name) {
+  return run_offline(stream, nullptr, imu, query_times_s, T_H1_C, T_H2_C, options, filter_name);
+}
+
+FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
+               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name) {
+  stream.require_made_for(T_H1_C, T_H2_C, options);
+  return run_offline(stream.stream(), &stream.samples(), imu, query_times_s, T_H1_C, T_H2_C, options, filter_name);
 }
 
 }  // namespace camstick::fusion

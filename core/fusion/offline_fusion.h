@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fusion/prepared_stream.h"
 #include "core/fusion/rts_smoother.h"
 
 namespace camstick::fusion {
@@ -22,5 +23,11 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>&
 FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                const FusionOptions& options, const std::string& filter_name);
+
+/// The same over a stream prepared once for several runs (prepared_stream.h), with the
+/// same results bit for bit; std::invalid_argument when `options` or the transforms are
+/// not those it was prepared with (PreparedStream::require_made_for).
+FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
+               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name);
 
 }  // namespace camstick::fusion

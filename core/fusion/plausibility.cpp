@@ -62,6 +62,16 @@ double agreement_mahalanobis2(const Pose& T_W_C_a, const Matrix6d& covariance_a,
   return std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
 }
 
+bool continuous_with(const PoseSample& previous, const Matrix6d& covariance_previous, const PoseSample& sample,
+                     const Matrix6d& covariance, const FusionOptions& options, double gate_threshold) {
+  const double dt = sample.t_s - previous.t_s;
+  Matrix6d allowance = Matrix6d::Zero();
+  allowance.diagonal().head<3>().setConstant(std::pow(options.max_speed_m_s * dt, 2));
+  allowance.diagonal().tail<3>().setConstant(std::pow(options.max_angular_speed_rad_s * dt, 2));
+  return agreement_mahalanobis2(previous.T_W_H, covariance_previous + allowance, sample.T_W_H, covariance) <=
+         gate_threshold;
+}
+
 void apply_validity_bounds(CameraEstimate& estimate, const FusionOptions& options) {
   if (!estimate.valid) return;
   const Matrix6d& P = estimate.covariance;

@@ -29,6 +29,14 @@ double gate_threshold(const FusionOptions& options);
 double agreement_mahalanobis2(const Pose& T_W_C_a, const Matrix6d& covariance_a, const Pose& T_W_C_b,
                               const Matrix6d& covariance_b);
 
+/// Whether `sample` is continuous with `previous`, the same controller's previous
+/// admitted sample: their poses agree within `gate_threshold` under the sum of their
+/// covariances (body frame, each its own or the profile's) plus the motion that
+/// options.max_speed_m_s and max_angular_speed_rad_s allow in the time between them, so
+/// that a tracker's jump is refused whatever a filter's covariance. `sample` is later.
+bool continuous_with(const PoseSample& previous, const Matrix6d& covariance_previous, const PoseSample& sample,
+                     const Matrix6d& covariance, const FusionOptions& options, double gate_threshold);
+
 /// Marks `estimate` invalid (status kUncertain) when its covariance is not finite or a
 /// per-axis standard deviation exceeds the bounds of `options`; otherwise unchanged.
 void apply_validity_bounds(CameraEstimate& estimate, const FusionOptions& options);

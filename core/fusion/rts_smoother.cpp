@@ -77,10 +77,10 @@ void smooth_backward(std::vector<Node>& nodes, const Eskf& model) {
   }
 }
 
-}  // namespace
-
-FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
-                 const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
+/// smooth() over `stream`, with `prepared` (one entry per sample) or without (null).
+FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
+                        const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+                        const FusionOptions& options) {
   if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
     throw InputError("smoother: query times must not decrease");
   }
@@ -103,11 +103,11 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
       query_node[q] = static_cast<long>(nodes.size()) - 1;
     }
   };
-  size_t pushed = 0;
-  for (const PoseSample& sample : stream) {
-    if (++pushed % 1024 == 0) system::throw_if_interrupted();
+  for (size_t i = 0; i < stream.size(); ++i) {
+    if ((i + 1) % 1024 == 0) system::throw_if_interrupted();
+    const PoseSample& sample = stream[i];
     answer_queries_before(sample.t_s);
-    const PushResult r = driver.push(sample);
+    const PushResult r = driver.push(sample, prepared ? &(*prepared)[i] : nullptr);
     const bool used = r.used() || r.rejection == Rejection::kOutlier;
     if (used) {
       const bool segment_start = r.reinitialized || r.outcome.status == UpdateOutcome::Status::kInitialized;
@@ -145,6 +145,19 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
     run.estimates.push_back(e);
   }
   return run;
+}
+
+}  // namespace
+
+FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
+                 const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
+  return smooth_stream(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+}
+
+FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                 const Pose& T_H2_C, const FusionOptions& options) {
+  stream.require_made_for(T_H1_C, T_H2_C, options);
+  return smooth_stream(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
 }
 
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,

@@ -13,6 +13,7 @@
 
 #include "core/fusion/filter.h"
 #include "core/fusion/options.h"
+#include "core/fusion/prepared_stream.h"
 #include "core/fusion/sample_check.h"
 #include "core/stream/imu_sample.h"
 #include "core/stream/pose_sample.h"
@@ -32,6 +33,12 @@ struct FusionRun {
 /// (InputError otherwise). T_H1_C, T_H2_C: the hand-eye transforms (m).
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
                  const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options);
+
+/// The same over a stream prepared once for several runs (prepared_stream.h), with the
+/// same results bit for bit; std::invalid_argument when `options` or the transforms are
+/// not those it was prepared with.
+FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                 const Pose& T_H2_C, const FusionOptions& options);
 
 /// The same for a stream with IMU samples, which the smoother (over eskf) does not use:
 /// the run counts every one as received and not used, as fuse() does for a filter

@@ -14,8 +14,8 @@ StreamingFusion::StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose&
   for (Snapshot& s : history_) s.filter = filter_->clone();
 }
 
-PushResult StreamingFusion::push(const PoseSample& sample) {
-  const PushResult result = driver_.push(sample);
+PushResult StreamingFusion::push(const PoseSample& sample, const PreparedSample* prepared) {
+  const PushResult result = driver_.push(sample, prepared);
   if (!result.rejection || result.rejection == Rejection::kOutlier) remember();
   return result;
 }

@@ -26,7 +26,8 @@ class StreamingFusion {
   StreamingFusion(const StreamingFusion&) = delete;
   StreamingFusion& operator=(const StreamingFusion&) = delete;
 
-  PushResult push(const PoseSample& sample);
+  /// `prepared`: as for FilterDriver::push (offline runs over a PreparedStream).
+  PushResult push(const PoseSample& sample, const PreparedSample* prepared = nullptr);
   /// An IMU sample (device 0 beside the camera, 1 or 2 on a controller), in time order
   /// with the pose samples. Returns false when it was not used: out of order, or a filter
   /// without IMU input (counted in imu_not_used()).

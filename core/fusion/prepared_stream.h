@@ -1,0 +1,47 @@
+#pragma once
+/// A pose stream prepared once for several offline runs over it (E4 runs a dozen filters
+/// over each dataset): the part of FilterDriver::push that depends on the stream, the
+/// hand-eye transforms and the noise options alone, and not on the filter: the content
+/// check, the order check as the stream alone moves it, the camera measurement, and the
+/// continuity with the same controller's previous admitted sample. A run given it takes
+/// the same decisions, bit for bit, as one that computes them (offline, where queries
+/// never refuse a sample the stream admits; FilterDriver::push checks that it holds).
+/// Poses in m and rad, times in s.
+#include <optional>
+#include <vector>
+
+#include "core/fusion/camera_measurement.h"
+#include "core/fusion/options.h"
+#include "core/fusion/sample_check.h"
+
+namespace camstick::fusion {
+
+/// What push() computes of one sample from the stream alone.
+struct PreparedSample {
+  std::optional<Rejection> content;  ///< check_content's verdict
+  bool admitted = false;             ///< content passed and the stream's own order check too
+  CameraMeasurement z;               ///< the camera measurement, when content passed
+  bool continuous = true;            ///< continuous with its device's previous admitted sample
+};
+
+class PreparedStream {
+ public:
+  /// `stream` (arrival order) must outlive this object; T_H1_C, T_H2_C as for fuse().
+  PreparedStream(const std::vector<PoseSample>& stream, const Pose& T_H1_C, const Pose& T_H2_C,
+                 const FusionOptions& options);
+
+  const std::vector<PoseSample>& stream() const { return stream_; }
+  /// One per sample of stream(), in its order.
+  const std::vector<PreparedSample>& samples() const { return samples_; }
+  /// std::invalid_argument unless these are the transforms and options (noise, speed
+  /// limits, gate) the stream was prepared with: other ones would need other decisions.
+  void require_made_for(const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) const;
+
+ private:
+  const std::vector<PoseSample>& stream_;
+  Pose T_H_C_[2];
+  FusionOptions options_;
+  std::vector<PreparedSample> samples_;
+};
+
+}  // namespace camstick::fusion
