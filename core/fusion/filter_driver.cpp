@@ -51,7 +51,7 @@ const Matrix6d& FilterDriver::sample_covariance(const PoseSample& sample) const 
 
 bool FilterDriver::continuous_with_previous(const PoseSample& sample) const {
   const std::optional<PoseSample>& previous = previous_sample_[sample.device - 1];
-  if (!previous) return true;  // later than it: the order check refused the rest
+  if (!previous) return true;  // its controller's first admitted sample
   return continuous_with(*previous, sample_covariance(*previous), sample, sample_covariance(sample), options_,
                          gate_threshold_);
 }

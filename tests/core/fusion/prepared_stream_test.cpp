@@ -5,10 +5,12 @@
 // that every rejection reason, re-initialisation and confirmation path is exercised.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
+#include "core/fusion/prepared_stream.h"
 #include "core/geometry/se3.h"
 #include "sim/fault_injection.h"
 #include "tests/core/fusion/fusion_test_support.h"
