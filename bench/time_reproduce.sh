@@ -12,7 +12,7 @@ shift || true
 only="--only E1,E2,E3,E4,E5,E6,U1"
 extra=()
 for a in "$@"; do
-  case "$a" in --all) only="" ;; --skip) only="" ; extra+=("$a") ;; *) extra+=("$a") ;; esac
+  case "$a" in --all) only="" ;; --skip) only="" skipping=1 ; extra+=("$a") ;; *) extra+=("$a") ;; esac
 done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -22,4 +22,6 @@ start=$(date +%s.%N)
 "$build/cli/camstick" reproduce $only --no-figures --quiet --out "$out" "${extra[@]}" >/dev/null
 end=$(date +%s.%N)
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "camstick reproduce ${only:-(all)} ${extra[*]}: $(echo "$end - $start" | bc) s wall"
+label=${only:-(all)}
+[[ -n ${skipping:-} ]] && label="(all but the skipped)"
+echo "camstick reproduce $label ${extra[*]}: $(echo "$end - $start" | bc) s wall"
