@@ -12,10 +12,11 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/units.h"
+#include "core/errors.h"
 #include "core/fusion/camera_measurement.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
+#include "core/units.h"
 #include "core/version.h"
 #include "experiments/fusion_evaluation.h"
 #include "experiments/parallel.h"
@@ -138,9 +139,9 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
         } else {
           filter_run = run(name, fo, stamps);
         }
-      } catch (const std::exception& e) {
+      } catch (const InputError& e) {
         // A registered filter this dataset cannot drive (e.g. one that needs IMU samples):
-        // named in the report, not dropped silently.
+        // named in the report, not dropped silently. Any other error is a failure.
         if (index == 1) result.unavailable_filters[name] = e.what();  // dataset 1's task alone writes it
         continue;
       }

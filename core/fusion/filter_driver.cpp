@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "core/fusion/baselines.h"
 #include "core/fusion/plausibility.h"
+#include "core/fusion/prepared_stream.h"
 
 namespace camstick::fusion {
 
@@ -45,15 +45,11 @@ bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
          gate_threshold_;
 }
 
-const Matrix6d& FilterDriver::sample_covariance(const PoseSample& sample) const {
-  return sample.covariance ? *sample.covariance : default_covariance_;
-}
-
 bool FilterDriver::continuous_with_previous(const PoseSample& sample) const {
   const std::optional<PoseSample>& previous = previous_sample_[sample.device - 1];
   if (!previous) return true;  // its controller's first admitted sample
-  return continuous_with(*previous, sample_covariance(*previous), sample, sample_covariance(sample), options_,
-                         gate_threshold_);
+  return continuous_with(*previous, own_or_default_covariance(*previous, default_covariance_), sample,
+                         own_or_default_covariance(sample, default_covariance_), options_, gate_threshold_);
 }
 
 PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* prepared) {
@@ -62,12 +58,6 @@ PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* pr
   PushResult result;
   result.rejection = prepared ? prepared->content : check_content(sample);
   if (!result.rejection) result.rejection = order_.admit(sample.t_s, sample.device);
-  // The prepared continuity assumed the stream's own admissions. Offline, a query is
-  // answered before the first sample stamped after it, so it never refuses a sample the
-  // stream admits; a caller that departs from that must not pass prepared samples.
-  if (prepared && prepared->admitted == static_cast<bool>(result.rejection)) {
-    throw std::logic_error("FilterDriver: a prepared sample's admission differs from the driver's order check");
-  }
   if (result.rejection) {
     counters_.count(*result.rejection);
     return result;
@@ -75,8 +65,14 @@ PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* pr
   CameraMeasurement converted;
   if (!prepared) converted = model_.convert(sample);
   const CameraMeasurement& z = prepared ? prepared->z : converted;
-  const bool continuous = prepared ? prepared->continuous : continuous_with_previous(sample);
-  if (!prepared) previous_sample_[sample.device - 1] = sample;  // the prepared stream holds it
+  // The prepared continuity is against the previous sample the stream's own order check
+  // admitted; a query time that moved this driver's order check (the smoother advances it)
+  // can make this driver's previous admitted sample another one.
+  long& previous_index = previous_index_[sample.device - 1];
+  const bool continuous = prepared && previous_index == prepared->previous ? prepared->continuous
+                                                                             : continuous_with_previous(sample);
+  previous_index = prepared ? prepared->index : kNotPrepared;
+  previous_sample_[sample.device - 1] = sample;
   const auto reject = [&](Rejection reason) {
     result.rejection = reason;
     counters_.count(reason);

@@ -25,10 +25,11 @@
 #include "core/fusion/camera_measurement.h"
 #include "core/fusion/filter.h"
 #include "core/fusion/options.h"
-#include "core/fusion/prepared_stream.h"
 #include "core/fusion/sample_check.h"
 
 namespace camstick::fusion {
+
+struct PreparedSample;  // prepared_stream.h
 
 /// What happened to one pushed sample.
 struct PushResult {
@@ -43,11 +44,8 @@ class FilterDriver {
   /// The filter and model must outlive the driver.
   FilterDriver(PoseFilter& filter, const CameraMeasurementModel& model, const FusionOptions& options);
 
-  /// `prepared`: the sample's entry in a PreparedStream of the stream being pushed (every
-  /// sample of it, in its order, each with its entry), to skip the work it holds; or
-  /// null for every sample. std::logic_error when this driver refuses a sample the
-  /// stream's own order check admitted or the reverse (query times between the samples
-  /// that are not answered in stamp order, as fuse() and smooth() answer them).
+  /// `prepared`: the sample's entry in a PreparedStream of the samples being pushed, to
+  /// skip the work it holds (the same decisions as without it); or null.
   PushResult push(const PoseSample& sample, const PreparedSample* prepared = nullptr);
   /// Predicts the filter to t_s (a query time) when t_s is later than its state; later
   /// samples stamped before t_s are then out of order.
@@ -61,7 +59,6 @@ class FilterDriver {
   bool confirmed_by_other(const CameraMeasurement& z) const;
   bool passes_driver_gate(const CameraMeasurement& z) const;
   bool continuous_with_previous(const PoseSample& sample) const;
-  const Matrix6d& sample_covariance(const PoseSample& sample) const;
 
   PoseFilter& filter_;
   const CameraMeasurementModel& model_;
@@ -74,6 +71,10 @@ class FilterDriver {
   Matrix6d default_covariance_;  ///< the profile's, for samples without their own
   std::array<std::optional<CameraMeasurement>, 2> latest_;  ///< newest admitted measurement per controller
   std::array<std::optional<PoseSample>, 2> previous_sample_;  ///< newest admitted sample per controller
+  /// Its position in the prepared stream (-1 before the first; kNotPrepared when it came
+  /// without an entry, so that no prepared continuity is taken against it).
+  static constexpr long kNotPrepared = -2;
+  std::array<long, 2> previous_index_{-1, -1};
 };
 
 }  // namespace camstick::fusion

@@ -29,6 +29,11 @@ double gate_threshold(const FusionOptions& options);
 double agreement_mahalanobis2(const Pose& T_W_C_a, const Matrix6d& covariance_a, const Pose& T_W_C_b,
                               const Matrix6d& covariance_b);
 
+/// The covariance a sample carries, or `default_covariance` (the profile's) when none.
+inline const Matrix6d& own_or_default_covariance(const PoseSample& sample, const Matrix6d& default_covariance) {
+  return sample.covariance ? *sample.covariance : default_covariance;
+}
+
 /// Whether `sample` is continuous with `previous`, the same controller's previous
 /// admitted sample: their poses agree within `gate_threshold` under the sum of their
 /// covariances (body frame, each its own or the profile's) plus the motion that

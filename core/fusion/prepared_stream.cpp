@@ -15,29 +15,33 @@ PreparedStream::PreparedStream(const std::vector<PoseSample>& stream, const Pose
   const Matrix6d default_covariance = controller_covariance(options.controller_noise);
   const double threshold = gate_threshold(options);
   OrderCheck order;
-  const PoseSample* previous[2] = {nullptr, nullptr};
+  long previous[2] = {-1, -1};
   samples_.reserve(stream.size());
-  for (const PoseSample& sample : stream) {
+  for (size_t k = 0; k < stream.size(); ++k) {
+    const PoseSample& sample = stream[k];
     PreparedSample p;
+    p.index = static_cast<long>(k);
     p.content = check_content(sample);
     if (!p.content) {
       p.z = model.convert(sample);
-      p.admitted = !order.admit(sample.t_s, sample.device);
-    }
-    if (p.admitted) {
-      const PoseSample*& last = previous[sample.device - 1];
-      if (last) {
-        p.continuous = continuous_with(*last, last->covariance ? *last->covariance : default_covariance, sample,
-                                       sample.covariance ? *sample.covariance : default_covariance, options,
-                                       threshold);
+      if (!order.admit(sample.t_s, sample.device)) {
+        long& last = previous[sample.device - 1];
+        p.previous = last;
+        if (last >= 0) {
+          const PoseSample& before = stream[static_cast<size_t>(last)];
+          p.continuous = continuous_with(before, own_or_default_covariance(before, default_covariance), sample,
+                                         own_or_default_covariance(sample, default_covariance), options, threshold);
+        }
+        last = p.index;
       }
-      last = &sample;
     }
     samples_.push_back(p);
   }
 }
 
 void PreparedStream::require_made_for(const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) const {
+  // (The ROS targets build this header as C++17: no defaulted operator== on the options.)
+  static_assert(sizeof(ControllerNoise) == 3 * sizeof(double), "compare every field of ControllerNoise here");
   const ControllerNoise &a = options.controller_noise, &b = options_.controller_noise;
   const bool same = T_H1_C.matrix() == T_H_C_[0].matrix() && T_H2_C.matrix() == T_H_C_[1].matrix() &&
                     a.translation_sigma_m == b.translation_sigma_m && a.rotation_sigma_rad == b.rotation_sigma_rad &&

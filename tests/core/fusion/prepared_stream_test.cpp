@@ -2,7 +2,9 @@
 // smoother the same run, bit for bit, as the stream itself: checked on a paper_square
 // stream carrying every fault the driver handles (dropout, reordering, repeats, NaN,
 // non-unit quaternions, flagged samples, a jump of one controller, a re-localisation), so
-// that every rejection reason, re-initialisation and confirmation path is exercised.
+// that every rejection reason, re-initialisation and confirmation path is exercised, and
+// with refused samples stamped ahead, after which the smoother's previous admitted sample
+// is not the stream's (a driver that took the prepared continuity there fails it: tried).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +20,7 @@
 namespace camstick::fusion {
 namespace {
 
-std::vector<PoseSample> faulty_stream(const sim::SimulatedDataset& d) {
+std::vector<PoseSample> faulty_stream(const sim::SimulatedDataset& d, const std::vector<double>& queries) {
   std::vector<PoseSample> s = d.measured.pose_stream();
   sim::inject_dropout(s, 2, 3.0, 4.5);
   sim::inject_reordering(s, 0, 0.01, 11);
@@ -30,6 +32,25 @@ std::vector<PoseSample> faulty_stream(const sim::SimulatedDataset& d) {
   jump << 0.02, 0.0, 0.0, 0.0, 0.0, M_PI / 180.0;
   sim::inject_jump(s, 1, 6.0, 6.5, se3::exp(jump));
   sim::inject_world_jump(s, 0, 9.0, 1e9, se3::from_rt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0)));
+  // Samples the content check refuses, stamped 1 s ahead: the smoother answers the queries
+  // before them and so moves its order check past samples the stream's own check admits.
+  s[s.size() / 3].valid = false;
+  s[s.size() / 3].t_s += 1.0;
+  // 40 ms ahead, within the timeout (0.1 s), so that the next admitted sample is not a
+  // resumption, whose confirmation would hide its continuity.
+  const size_t ahead = s.size() * 5 / 8;  // at about 7.5 s, clear of the other faults
+  s[ahead].device = 3;
+  s[ahead].t_s += 0.04;
+  // The smoother answers the queries before it and refuses the samples stamped before the
+  // last of them. The last such sample of controller 1, 5 cm off: continuity against it
+  // (the stream's previous sample) refuses the next one, continuity against the
+  // smoother's own previous (40 ms older) does not.
+  const double answered_s = *(std::lower_bound(queries.begin(), queries.end(), s[ahead].t_s) - 1);
+  size_t last = ahead;
+  for (size_t k = ahead + 1; k < s.size() && s[k].t_s < s[ahead].t_s; ++k) {
+    if (s[k].device == 1 && s[k].t_s < answered_s) last = k;
+  }
+  s[last].T_W_H = s[last].T_W_H * se3::from_rt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
   return s;
 }
 
@@ -44,37 +65,45 @@ void expect_same_run(const FusionRun& a, const FusionRun& b, const std::string& 
         << name << " at " << x.t_s;
     ASSERT_EQ(std::memcmp(x.covariance.data(), y.covariance.data(), 36 * sizeof(double)), 0) << name << " at " << x.t_s;
   }
-  for (int k = 0; k < kRejectionCount; ++k) {
-    EXPECT_EQ(a.counters[static_cast<Rejection>(k)], b.counters[static_cast<Rejection>(k)])
-        << name << " " << to_string(static_cast<Rejection>(k));
-  }
-  EXPECT_EQ(a.counters.received, b.counters.received) << name;
-  EXPECT_EQ(a.counters.accepted, b.counters.accepted) << name;
-  EXPECT_EQ(a.counters.reinitializations, b.counters.reinitializations) << name;
-  EXPECT_EQ(a.counters.divergences, b.counters.divergences) << name;
+  const FusionCounters &p = a.counters, &q = b.counters;
+  EXPECT_EQ(p.rejected, q.rejected) << name;
+  EXPECT_EQ(p.received, q.received) << name;
+  EXPECT_EQ(p.accepted, q.accepted) << name;
+  EXPECT_EQ(p.not_used, q.not_used) << name;
+  EXPECT_EQ(p.reinitializations, q.reinitializations) << name;
+  EXPECT_EQ(p.divergences, q.divergences) << name;
+  EXPECT_EQ(p.driver_gated_checks, q.driver_gated_checks) << name;
+  EXPECT_EQ(p.received_by_device, q.received_by_device) << name;
+  EXPECT_EQ(p.accepted_by_device, q.accepted_by_device) << name;
+  EXPECT_EQ(a.imu_received, b.imu_received) << name;
+  EXPECT_EQ(a.imu_not_used, b.imu_not_used) << name;
 }
 
 TEST(PreparedStream, EveryFilterAndTheSmootherRunAsOnTheStreamItself) {
   const sim::Scenario scenario = testing::paper_square(12.0);
   const sim::SimulatedDataset d = sim::simulate(scenario, 1);
   const FusionOptions options = testing::fusion_options_of(scenario);
-  const std::vector<PoseSample> stream = faulty_stream(d);
-  const std::vector<ImuSample> imu = d.measured.imu_stream();
   // Tracking stamps with the image stamps between them, as E4 asks.
   std::vector<double> queries = testing::stamps_of(d.truth_camera);
   for (const StampedPose& s : d.truth_camera_at_images) queries.push_back(s.t_s);
   std::sort(queries.begin(), queries.end());
+  const std::vector<PoseSample> stream = faulty_stream(d, queries);
+  const std::vector<ImuSample> imu = d.measured.imu_stream();
   const PreparedStream prepared(stream, d.T_H1_C, d.T_H2_C, options);
   ASSERT_EQ(prepared.samples().size(), stream.size());
-  long reinitializations = 0;
+  long reinitializations = 0, fuse_out_of_order = 0;
   for (const std::string& name : filter_names()) {
     const FusionRun plain = fuse(stream, imu, queries, d.T_H1_C, d.T_H2_C, options, name);
     expect_same_run(plain, fuse(prepared, imu, queries, d.T_H1_C, d.T_H2_C, options, name), name);
     reinitializations += plain.counters.reinitializations;
+    fuse_out_of_order = plain.counters[Rejection::kOutOfOrder];  // the stream's own refusals
   }
   EXPECT_GT(reinitializations, 0) << "the re-localisation must restart the filters";
-  expect_same_run(smooth(stream, queries, d.T_H1_C, d.T_H2_C, options),
-                  smooth(prepared, queries, d.T_H1_C, d.T_H2_C, options), "rts-eskf");
+  const FusionRun smoothed = smooth(stream, queries, d.T_H1_C, d.T_H2_C, options);
+  // The samples stamped ahead leave the smoother's order check ahead of the stream's: the
+  // case where the driver's previous admitted sample is not the prepared one.
+  EXPECT_GT(smoothed.counters[Rejection::kOutOfOrder], fuse_out_of_order) << "no such case";
+  expect_same_run(smoothed, smooth(prepared, queries, d.T_H1_C, d.T_H2_C, options), "rts-eskf");
 }
 
 TEST(PreparedStream, RefusesOptionsOrTransformsItWasNotMadeFor) {
