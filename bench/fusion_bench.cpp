@@ -76,46 +76,33 @@ BENCHMARK_CAPTURE(BM_EstimateAhead, paper_ukf, std::string("paper-ukf"));
 BENCHMARK_CAPTURE(BM_EstimateAhead, eskf, std::string("eskf"));
 
 /// The whole offline fusion (driver checks, filter, an estimate at every tracking stamp)
-/// over 20 s of both controllers, as `camstick fuse` and E4 run it; imu-eskf also reads
+/// over 20 s of both controllers, as `camstick fuse` runs it, or over a stream prepared
+/// once (core/fusion/prepared_stream.h) as E4 runs its filters: what the
+/// filter-independent checks cost each run shows as the difference. imu-eskf also reads
 /// the dataset's IMU streams (1 kHz on each controller). Items = tracking stamps.
-void BM_Fuse(benchmark::State& state, const std::string& name) {
+void BM_Fuse(benchmark::State& state, const std::string& name, bool prepared) {
   const Input& in = input();
   const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
   const std::vector<ImuSample> imu = in.dataset.measured.imu_stream();
   std::vector<double> stamps;
   for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
+  const fusion::PreparedStream prepared_stream(stream, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options);
+  const Pose &T_H1_C = in.dataset.T_H1_C, &T_H2_C = in.dataset.T_H2_C;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        fusion::fuse(stream, imu, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, name));
+    benchmark::DoNotOptimize(prepared ? fusion::fuse(prepared_stream, imu, stamps, T_H1_C, T_H2_C, in.options, name)
+                                      : fusion::fuse(stream, imu, stamps, T_H1_C, T_H2_C, in.options, name));
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(stamps.size()));
   state.SetLabel("items = tracking stamps");
 }
-BENCHMARK_CAPTURE(BM_Fuse, controller1, std::string("controller1"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fuse, paper_ukf, std::string("paper-ukf"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fuse, rl_ukf, std::string("rl-ukf"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fuse, eskf, std::string("eskf"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Fuse, imu_eskf, std::string("imu-eskf"))->Unit(benchmark::kMillisecond);
-
-/// BM_Fuse over a stream prepared once (core/fusion/prepared_stream.h), as E4 runs its
-/// filters: what the filter-independent checks cost each run shows as the difference.
-void BM_FusePrepared(benchmark::State& state, const std::string& name) {
-  const Input& in = input();
-  const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
-  const std::vector<ImuSample> imu = in.dataset.measured.imu_stream();
-  std::vector<double> stamps;
-  for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
-  const fusion::PreparedStream prepared(stream, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        fusion::fuse(prepared, imu, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, name));
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(stamps.size()));
-  state.SetLabel("items = tracking stamps");
-}
-BENCHMARK_CAPTURE(BM_FusePrepared, controller1, std::string("controller1"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FusePrepared, paper_ukf, std::string("paper-ukf"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FusePrepared, eskf, std::string("eskf"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, controller1, std::string("controller1"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, paper_ukf, std::string("paper-ukf"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, rl_ukf, std::string("rl-ukf"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, eskf, std::string("eskf"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, imu_eskf, std::string("imu-eskf"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, controller1_prepared, std::string("controller1"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, paper_ukf_prepared, std::string("paper-ukf"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, eskf_prepared, std::string("eskf"), true)->Unit(benchmark::kMillisecond);
 
 /// The whole smoother (forward pass with checks, backward pass) over 20 s of both
 /// controllers; items = controller samples.
