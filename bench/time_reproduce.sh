@@ -12,7 +12,7 @@ shift || true
 only="--only E1,E2,E3,E4,E5,E6,U1"
 extra=()
 for a in "$@"; do
-  case "$a" in --all) only="" ;; --skip) only="" skipping=1 ; extra+=("$a") ;; *) extra+=("$a") ;; esac
+  case "$a" in --all) only="" ;; --skip | --skip=*) only="" skipping=1 ; extra+=("$a") ;; *) extra+=("$a") ;; esac
 done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
