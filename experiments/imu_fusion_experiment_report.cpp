@@ -142,8 +142,9 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       fixed(third.translation_mean_mm, 3),
       factor(cite, "camera_imu_vs_consumer_factor", third.translation_mean_mm, imu.translation_mean_mm),
       fixed(imu.translation_mean_mm, 3), fixed(third.predicted_translation_mean_mm, 3),
-      third.imu_not_used == 0 ? "it used every sample of the three IMUs"
-                              : "it left " + cite.count("camera_imu_not_used", third.imu_not_used) + " IMU samples unused");
+      third.imu_not_used == 0
+          ? "it used every sample of the three IMUs"
+          : "it left " + cite.count("camera_imu_not_used", third.imu_not_used) + " IMU samples unused");
 
   const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
   const ImuFusionRow& lh_imu = row_of(r, "lighthouse_occlusion", "imu-eskf");

@@ -96,7 +96,8 @@ void require_registered(const std::string& option, const std::vector<std::string
     if (!experiments.count(id)) {
       std::vector<std::string> known;
       for (const auto& [name, entry] : experiments) known.push_back(name);
-      throw InputError(fmt::format("{}: unknown experiment '{}' (expected one of: {})", option, id, fmt::join(known, ", ")));
+      throw InputError(
+          fmt::format("{}: unknown experiment '{}' (expected one of: {})", option, id, fmt::join(known, ", ")));
     }
   }
 }

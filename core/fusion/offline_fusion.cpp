@@ -65,8 +65,9 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSampl
   return run_offline(stream, nullptr, imu, query_times_s, T_H1_C, T_H2_C, options, filter_name);
 }
 
-FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
-               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name) {
+FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu,
+               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+               const FusionOptions& options, const std::string& filter_name) {
   stream.require_made_for(T_H1_C, T_H2_C, options);
   return run_offline(stream.stream(), &stream.samples(), imu, query_times_s, T_H1_C, T_H2_C, options, filter_name);
 }

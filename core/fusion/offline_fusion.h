@@ -27,7 +27,8 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSampl
 /// The same over a stream prepared once for several runs (prepared_stream.h), with the
 /// same results bit for bit; std::invalid_argument when `options` or the transforms are
 /// not those it was prepared with (PreparedStream::require_made_for).
-FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
-               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name);
+FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu,
+               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+               const FusionOptions& options, const std::string& filter_name);
 
 }  // namespace camstick::fusion

@@ -7,9 +7,10 @@
 /// (each a 4-byte length and "name=value"), data length and data; inside an uncompressed
 /// chunk the same records again; a connection record's data is a header too. It refuses
 /// a length beyond what holds it, a record without an "op" field, a compressed chunk
-/// claiming more than kMaxChunkBytes, and an index record whose count does not fit its data or whose entries do not point at a
-/// message record of the chunk before it (librosbag parses a header wherever an entry
-/// points, and ros::Header::parse reads past a damaged one). Plain C++, no ROS.
+/// claiming more than kMaxChunkBytes, and an index record whose count does not fit its
+/// data or whose entries do not point at a message record of the chunk before it
+/// (librosbag parses a header wherever an entry points, and ros::Header::parse reads past
+/// a damaged one). Plain C++, no ROS.
 #include <cstdint>
 #include <filesystem>
 
