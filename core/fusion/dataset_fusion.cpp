@@ -70,11 +70,29 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   make_filter(filter_name, options);  // InputError for an unknown name, before any work
   const std::vector<PoseSample> stream = dataset.pose_stream();
   check_before_fusing(dataset, stream, calibration, options, calibration_name);
-  std::vector<double> tracking;
-  tracking.reserve(stream.size());
+  std::vector<double> image_stamps_s;
+  image_stamps_s.reserve(dataset.images.size());
+  for (const ImageStamp& image : dataset.images) image_stamps_s.push_back(image.t_s);
+  DatasetFusion out = fuse_at_tracking_and_images(stream, dataset.imu_stream(), image_stamps_s, calibration.T_H1_C,
+                                                  calibration.T_H2_C, options, filter_name, smooth);
+  check_after_fusing(dataset, out.counters);
+  return out;
+}
+
+std::vector<double> tracking_stamps(const std::vector<PoseSample>& stream) {
+  std::vector<double> stamps;
+  stamps.reserve(stream.size());
   for (const PoseSample& s : stream) {
-    if (tracking.empty() || s.t_s > tracking.back()) tracking.push_back(s.t_s);
+    if (carries_time(s) && (stamps.empty() || s.t_s > stamps.back())) stamps.push_back(s.t_s);
   }
+  return stamps;
+}
+
+DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
+                                          const std::vector<double>& image_stamps_s, const Pose& T_H1_C,
+                                          const Pose& T_H2_C, const FusionOptions& options,
+                                          const std::string& filter_name, bool smooth) {
+  const std::vector<double> tracking = tracking_stamps(stream);
   // One run answers both sets of queries, merged in time order; each answer goes back
   // to its place (tracking stamp k or image k).
   struct Query {
@@ -83,24 +101,22 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
     size_t index;
   };
   std::vector<Query> queries;
-  queries.reserve(tracking.size() + dataset.images.size());
+  queries.reserve(tracking.size() + image_stamps_s.size());
   for (size_t k = 0; k < tracking.size(); ++k) queries.push_back({tracking[k], false, k});
-  for (size_t k = 0; k < dataset.images.size(); ++k) queries.push_back({dataset.images[k].t_s, true, k});
+  for (size_t k = 0; k < image_stamps_s.size(); ++k) queries.push_back({image_stamps_s[k], true, k});
   std::stable_sort(queries.begin(), queries.end(), [](const Query& a, const Query& b) { return a.t_s < b.t_s; });
   std::vector<double> times;
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
-  const std::vector<ImuSample> imu = dataset.imu_stream();
-  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, calibration.T_H1_C, calibration.T_H2_C, options)
-                               : fuse(stream, imu, times, calibration.T_H1_C, calibration.T_H2_C, options, filter_name);
-  check_after_fusing(dataset, run.counters);
+  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, T_H1_C, T_H2_C, options)
+                               : fuse(stream, imu, times, T_H1_C, T_H2_C, options, filter_name);
   DatasetFusion out;
   out.filter = run.filter;
   out.counters = run.counters;
   out.imu_received = run.imu_received;
   out.imu_not_used = run.imu_not_used;
   out.at_tracking.resize(tracking.size());
-  out.at_images.resize(dataset.images.size());
+  out.at_images.resize(image_stamps_s.size());
   for (size_t q = 0; q < queries.size(); ++q) {
     (queries[q].image ? out.at_images : out.at_tracking)[queries[q].index] = run.estimates[q];
   }

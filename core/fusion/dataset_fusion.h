@@ -33,6 +33,18 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
                            const std::string& filter_name, bool smooth,
                            const std::string& calibration_name = "calibration");
 
+/// The stamps the fused trajectory is answered at: each sample's stamp that carries time
+/// (sample_check.h) and is later than the previous one, in s.
+std::vector<double> tracking_stamps(const std::vector<PoseSample>& stream);
+
+/// The run behind fuse_dataset without its checks: `stream` and `imu` (fuse()'s
+/// arguments) through `filter_name`, or the smoother when `smooth`, answered in one run at
+/// tracking_stamps(stream) and at `image_stamps_s` (s; at_images keeps their order).
+DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
+                                          const std::vector<double>& image_stamps_s, const Pose& T_H1_C,
+                                          const Pose& T_H2_C, const FusionOptions& options,
+                                          const std::string& filter_name, bool smooth);
+
 /// The valid estimates as a trajectory (for a TUM file).
 Trajectory valid_trajectory(const std::vector<CameraEstimate>& estimates);
 

@@ -45,9 +45,12 @@ FusionRun run_offline(const std::vector<PoseSample>& stream, const std::vector<P
   for (size_t k = 0; k < stream.size(); ++k) {
     if ((k + 1) % 1024 == 0) system::throw_if_interrupted();
     const PoseSample& sample = stream[k];
-    push_imu_until(sample.t_s);
-    answer_queries_before(sample.t_s);
-    fusion.push(sample, prepared ? &(*prepared)[k] : nullptr);
+    const PreparedSample* entry = prepared ? &(*prepared)[k] : nullptr;
+    if (entry ? !entry->content : carries_time(sample)) {
+      push_imu_until(sample.t_s);
+      answer_queries_before(sample.t_s);
+    }
+    fusion.push(sample, entry);
   }
   push_imu_until(std::numeric_limits<double>::infinity());
   answer_queries_before(std::numeric_limits<double>::infinity());

@@ -2,7 +2,9 @@
 /// A recorded (or simulated) pose stream through a causal filter, answering queries at
 /// given times as a live run would: each query time t is answered once every sample
 /// stamped at or before t has been pushed (and before any later one), so the answer uses
-/// exactly the data up to t. The library call behind `camstick fuse` and the experiments.
+/// exactly the data up to t. A sample the content check refuses carries no time
+/// (sample_check.h's carries_time): the answers are those of the stream without it, and
+/// only the counters see it. The library call behind `camstick fuse` and the experiments.
 #include <string>
 #include <vector>
 

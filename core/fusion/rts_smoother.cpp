@@ -52,6 +52,7 @@ size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<
     last = t_s;
   };
   for (const PoseSample& sample : stream) {
+    if (!carries_time(sample)) continue;  // refused by the content check: no node
     for (; q < query_times_s.size() && query_times_s[q] < sample.t_s; ++q) take(query_times_s[q]);
     take(sample.t_s);
   }
@@ -106,8 +107,9 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
   for (size_t i = 0; i < stream.size(); ++i) {
     if ((i + 1) % 1024 == 0) system::throw_if_interrupted();
     const PoseSample& sample = stream[i];
-    answer_queries_before(sample.t_s);
-    const PushResult r = driver.push(sample, prepared ? &(*prepared)[i] : nullptr);
+    const PreparedSample* entry = prepared ? &(*prepared)[i] : nullptr;
+    if (entry ? !entry->content : carries_time(sample)) answer_queries_before(sample.t_s);
+    const PushResult r = driver.push(sample, entry);
     const bool used = r.used() || r.rejection == Rejection::kOutlier;
     if (used) {
       const bool segment_start = r.reinitialized || r.outcome.status == UpdateOutcome::Status::kInitialized;

@@ -40,6 +40,13 @@ const char* to_string(Rejection reason);
 /// The content checks (no order); nullopt when the sample is usable.
 std::optional<Rejection> check_content(const PoseSample& sample);
 
+/// Whether a sample moves its stream's clock: one that passes the content check. A
+/// refused sample carries no time (its stamp may be as broken as its pose): it answers no
+/// query stamped before it, is no tracking stamp, and moves no order check. Offline
+/// fusion, the smoother and the live node all treat it so, and so give the answers of
+/// the stream without it.
+inline bool carries_time(const PoseSample& sample) { return !check_content(sample); }
+
 struct FusionCounters {
   long received = 0;           ///< samples pushed
   long accepted = 0;           ///< used by the filter (including the initialising ones)

@@ -592,26 +592,13 @@ HilReport run_hil(const HilOptions& options) {
     offline_images = f.at_images;
     report.offline_call = "fuse_dataset (camstick fuse)";
   } else {
-    std::vector<double> tracking;
-    for (const PoseSample& s : played) {
-      if (tracking.empty() || s.t_s > tracking.back()) tracking.push_back(s.t_s);
-    }
-    struct Query {
-      double t;
-      bool image;
-      size_t index;
-    };
-    std::vector<Query> queries;
-    for (size_t k = 0; k < tracking.size(); ++k) queries.push_back({tracking[k], false, k});
-    for (size_t k = 0; k < played_images.size(); ++k) queries.push_back({played_images[k].t_s, true, k});
-    std::stable_sort(queries.begin(), queries.end(), [](const Query& x, const Query& y) { return x.t < y.t; });
-    std::vector<double> times;
-    for (const Query& q : queries) times.push_back(q.t);
-    const fusion::FusionRun run =
-        fusion::fuse(played, played_imu, times, calibration.T_H1_C, calibration.T_H2_C, fusion_options, options.filter);
-    offline_tracking.resize(tracking.size());
-    offline_images.resize(played_images.size());
-    for (size_t q = 0; q < queries.size(); ++q) (queries[q].image ? offline_images : offline_tracking)[queries[q].index] = run.estimates[q];
+    std::vector<double> image_stamps_s;
+    for (const ImageStamp& i : played_images) image_stamps_s.push_back(i.t_s);
+    const fusion::DatasetFusion f = fusion::fuse_at_tracking_and_images(
+        played, played_imu, image_stamps_s, calibration.T_H1_C, calibration.T_H2_C, fusion_options, options.filter,
+        false);
+    offline_tracking = f.at_tracking;
+    offline_images = f.at_images;
     report.offline_call = "fuse (the stream call of camstick fuse)";
   }
 

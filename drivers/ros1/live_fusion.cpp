@@ -21,6 +21,12 @@ const fusion::FusionCounters& LiveFusion::counters() const { return fusion_ ? fu
 std::optional<fusion::CameraEstimate> LiveFusion::on_sample(const PoseSample& sample) {
   if (sample.device == 1 || sample.device == 2) ++received_[sample.device - 1];
   if (!fusion_) return std::nullopt;
+  // A sample the content check refuses carries no time (sample_check.h): counted by the
+  // fusion, and nothing else, as offline.
+  if (!fusion::carries_time(sample)) {
+    fusion_->push(sample);
+    return std::nullopt;
+  }
   // Offline, an image time is answered before the first sample stamped after it.
   answer_images_before(sample.t_s);
   fusion_->push(sample);

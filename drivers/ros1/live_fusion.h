@@ -3,7 +3,9 @@
 /// stamps in the order the node hands them over (the connection merge's,
 /// stamp_order_merge.h; images as they arrive) through StreamingFusion, strictly causally, with the answers that
 /// `camstick fuse` gives on the same samples in the same order:
-/// - after every sample whose stamp is not older than the newest one seen, the camera
+/// - a sample the content check refuses carries no time (sample_check.h): counted, and
+///   neither answered nor answering an image;
+/// - after every other sample whose stamp is not older than the newest one seen, the camera
 ///   estimate at that stamp (the node publishes it when valid; at a stamp shared by both
 ///   controllers the later message's answer supersedes the earlier one, as `fuse`'s
 ///   answer at that stamp uses both);
@@ -33,7 +35,8 @@ class LiveFusion {
   LiveFusion(const NodeConfig& config, const std::optional<CalibrationFile>& calibration);
 
   /// The estimate at the sample's stamp, when the stamp is not older than the newest one
-  /// seen (nullopt for an older one, and without calibration).
+  /// seen (nullopt for an older one, a sample the content check refuses, and without
+  /// calibration).
   std::optional<fusion::CameraEstimate> on_sample(const PoseSample& sample);
   /// An IMU sample: the images stamped before it are answered first (as offline), then it
   /// goes to the filter (StreamingFusion::push); true when the filter used it.

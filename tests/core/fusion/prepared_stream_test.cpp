@@ -1,10 +1,12 @@
 // A stream prepared once (core/fusion/prepared_stream.h) gives every filter and the
 // smoother the same run, bit for bit, as the stream itself: checked on a paper_square
 // stream carrying every fault the driver handles (dropout, reordering, repeats, NaN,
-// non-unit quaternions, flagged samples, a jump of one controller, a re-localisation), so
-// that every rejection reason, re-initialisation and confirmation path is exercised, and
-// with refused samples stamped ahead, after which the smoother's previous admitted sample
-// is not the stream's (a driver that took the prepared continuity there fails it: tried).
+// non-unit quaternions, flagged samples, a jump of one controller, a re-localisation, and
+// refused samples stamped ahead), so that every rejection reason, re-initialisation and
+// confirmation path is exercised. A caller that pushes only part of a prepared stream
+// gets the run of that part: where the driver's previous admitted sample is not the one
+// the preparation assumed, it computes the continuity itself (taking the prepared one
+// there fails the last test: tried).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/fusion/prepared_stream.h"
+#include "core/fusion/streaming_fusion.h"
 #include "core/geometry/se3.h"
 #include "sim/fault_injection.h"
 #include "tests/core/fusion/fusion_test_support.h"
@@ -20,7 +23,7 @@
 namespace camstick::fusion {
 namespace {
 
-std::vector<PoseSample> faulty_stream(const sim::SimulatedDataset& d, const std::vector<double>& queries) {
+std::vector<PoseSample> faulty_stream(const sim::SimulatedDataset& d) {
   std::vector<PoseSample> s = d.measured.pose_stream();
   sim::inject_dropout(s, 2, 3.0, 4.5);
   sim::inject_reordering(s, 0, 0.01, 11);
@@ -32,25 +35,11 @@ std::vector<PoseSample> faulty_stream(const sim::SimulatedDataset& d, const std:
   jump << 0.02, 0.0, 0.0, 0.0, 0.0, M_PI / 180.0;
   sim::inject_jump(s, 1, 6.0, 6.5, se3::exp(jump));
   sim::inject_world_jump(s, 0, 9.0, 1e9, se3::from_rt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0)));
-  // Samples the content check refuses, stamped 1 s ahead: the smoother answers the queries
-  // before them and so moves its order check past samples the stream's own check admits.
+  // Samples the content check refuses, stamped ahead (they carry no time).
   s[s.size() / 3].valid = false;
   s[s.size() / 3].t_s += 1.0;
-  // 40 ms ahead, within the timeout (0.1 s), so that the next admitted sample is not a
-  // resumption, whose confirmation would hide its continuity.
-  const size_t ahead = s.size() * 5 / 8;  // at about 7.5 s, clear of the other faults
-  s[ahead].device = 3;
-  s[ahead].t_s += 0.04;
-  // The smoother answers the queries before it and refuses the samples stamped before the
-  // last of them. The last such sample of controller 1, 5 cm off: continuity against it
-  // (the stream's previous sample) refuses the next one, continuity against the
-  // smoother's own previous (40 ms older) does not.
-  const double answered_s = *(std::lower_bound(queries.begin(), queries.end(), s[ahead].t_s) - 1);
-  size_t last = ahead;
-  for (size_t k = ahead + 1; k < s.size() && s[k].t_s < s[ahead].t_s; ++k) {
-    if (s[k].device == 1 && s[k].t_s < answered_s) last = k;
-  }
-  s[last].T_W_H = s[last].T_W_H * se3::from_rt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  s[s.size() * 5 / 8].device = 3;
+  s[s.size() * 5 / 8].t_s += 0.04;
   return s;
 }
 
@@ -87,23 +76,52 @@ TEST(PreparedStream, EveryFilterAndTheSmootherRunAsOnTheStreamItself) {
   std::vector<double> queries = testing::stamps_of(d.truth_camera);
   for (const StampedPose& s : d.truth_camera_at_images) queries.push_back(s.t_s);
   std::sort(queries.begin(), queries.end());
-  const std::vector<PoseSample> stream = faulty_stream(d, queries);
+  const std::vector<PoseSample> stream = faulty_stream(d);
   const std::vector<ImuSample> imu = d.measured.imu_stream();
   const PreparedStream prepared(stream, d.T_H1_C, d.T_H2_C, options);
   ASSERT_EQ(prepared.samples().size(), stream.size());
-  long reinitializations = 0, fuse_out_of_order = 0;
+  long reinitializations = 0;
   for (const std::string& name : filter_names()) {
     const FusionRun plain = fuse(stream, imu, queries, d.T_H1_C, d.T_H2_C, options, name);
     expect_same_run(plain, fuse(prepared, imu, queries, d.T_H1_C, d.T_H2_C, options, name), name);
     reinitializations += plain.counters.reinitializations;
-    fuse_out_of_order = plain.counters[Rejection::kOutOfOrder];  // the stream's own refusals
   }
   EXPECT_GT(reinitializations, 0) << "the re-localisation must restart the filters";
-  const FusionRun smoothed = smooth(stream, queries, d.T_H1_C, d.T_H2_C, options);
-  // The samples stamped ahead leave the smoother's order check ahead of the stream's: the
-  // case where the driver's previous admitted sample is not the prepared one.
-  EXPECT_GT(smoothed.counters[Rejection::kOutOfOrder], fuse_out_of_order) << "no such case";
-  expect_same_run(smoothed, smooth(prepared, queries, d.T_H1_C, d.T_H2_C, options), "rts-eskf");
+  expect_same_run(smooth(stream, queries, d.T_H1_C, d.T_H2_C, options),
+                  smooth(prepared, queries, d.T_H1_C, d.T_H2_C, options), "rts-eskf");
+}
+
+// Part of a prepared stream pushed with its entries: a sample of controller 1, 5 cm off,
+// is left out. The preparation found the next sample of controller 1 discontinuous with
+// it; the driver, whose previous sample of controller 1 is the one before, must find it
+// continuous, as the same part pushed without entries does.
+TEST(PreparedStream, PartOfAStreamPushedWithItsEntriesRunsAsPushedPlain) {
+  const sim::Scenario scenario = testing::paper_square(3.0);
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+  const FusionOptions options = testing::fusion_options_of(scenario);
+  std::vector<PoseSample> stream = d.measured.pose_stream();
+  size_t left_out = stream.size() / 2;
+  while (stream[left_out].device != 1) ++left_out;
+  stream[left_out].T_W_H =
+      stream[left_out].T_W_H * se3::from_rt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  const PreparedStream prepared(stream, d.T_H1_C, d.T_H2_C, options);
+  size_t next = left_out + 1;
+  while (stream[next].device != 1) ++next;
+  ASSERT_FALSE(prepared.samples()[next].continuous) << "the preparation must see the 5 cm";
+  StreamingFusion with_entries(make_filter("eskf", options), d.T_H1_C, d.T_H2_C, options);
+  StreamingFusion plain(make_filter("eskf", options), d.T_H1_C, d.T_H2_C, options);
+  for (size_t k = 0; k < stream.size(); ++k) {
+    if (k == left_out) continue;
+    const PushResult a = with_entries.push(stream[k], &prepared.samples()[k]);
+    const PushResult b = plain.push(stream[k]);
+    ASSERT_EQ(a.rejection, b.rejection) << "sample " << k;
+    ASSERT_EQ(a.outcome.status, b.outcome.status) << "sample " << k;
+    const CameraEstimate x = with_entries.estimate(stream[k].t_s), y = plain.estimate(stream[k].t_s);
+    ASSERT_EQ(std::memcmp(x.T_W_C.matrix().data(), y.T_W_C.matrix().data(), 16 * sizeof(double)), 0) << k;
+    ASSERT_EQ(std::memcmp(x.covariance.data(), y.covariance.data(), 36 * sizeof(double)), 0) << k;
+  }
+  EXPECT_EQ(with_entries.counters().rejected, plain.counters().rejected);
+  EXPECT_EQ(plain.counters()[Rejection::kDiscontinuous], 0);
 }
 
 TEST(PreparedStream, RefusesOptionsOrTransformsItWasNotMadeFor) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 
 #include "core/fusion/dataset_fusion.h"
@@ -127,6 +128,57 @@ TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
   for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
   expect_equal(at_tracking, offline.at_tracking);
   expect_equal(live.image_estimates(), offline.at_images);
+}
+
+// Samples the content check refuses, stamped ahead (1 s, 0.5 s, 40 ms) as a broken
+// source may send them, arrive between the valid ones, images on time: they carry no time
+// (sample_check.h), so every answer is `fuse`'s on the stream without them, and each is
+// counted. (A node that let them move its clock answered the images of the next second at
+// once, from a past state, and published nothing at the valid samples' stamps.)
+TEST(LiveFusion, RefusedSamplesStampedAheadChangeNoAnswer) {
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+  scenario.durations_s[0] = 6.0;
+  const sim::SimulatedDataset simulated = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+  const Dataset& dataset = simulated.measured;
+  const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "eskf");
+  const std::vector<PoseSample> stream = dataset.pose_stream();
+  std::map<size_t, PoseSample> refused_after;
+  const auto refuse = [&](double where, double ahead_s, auto&& spoil) {
+    const size_t k = static_cast<size_t>(where * static_cast<double>(stream.size()));
+    PoseSample bad = stream[k];
+    bad.t_s += ahead_s;
+    spoil(bad);
+    refused_after[k] = bad;
+  };
+  refuse(0.25, 1.0, [](PoseSample& p) { p.valid = false; });
+  refuse(0.5, 0.5, [](PoseSample& p) { p.device = 3; });
+  refuse(0.75, 0.04, [](PoseSample& p) { p.T_W_H.translation().x() = std::numeric_limits<double>::quiet_NaN(); });
+
+  LiveFusion live(config, calibration);
+  std::map<double, fusion::CameraEstimate> last_at_stamp;
+  size_t next_image = 0;
+  for (size_t i = 0; i < stream.size(); ++i) {
+    if (const auto e = live.on_sample(stream[i])) last_at_stamp[stream[i].t_s] = *e;
+    if (const auto it = refused_after.find(i); it != refused_after.end()) {
+      EXPECT_FALSE(live.on_sample(it->second).has_value()) << "refused sample after " << i;
+    }
+    for (; next_image < dataset.images.size() &&
+           (i + 1 >= stream.size() || dataset.images[next_image].t_s < stream[i + 1].t_s);
+         ++next_image) {
+      live.on_image(dataset.images[next_image].t_s);
+    }
+  }
+  live.finish();
+  std::vector<fusion::CameraEstimate> at_tracking;
+  for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
+  expect_equal(at_tracking, offline.at_tracking);
+  expect_equal(live.image_estimates(), offline.at_images);
+  const fusion::FusionCounters& c = live.counters();
+  EXPECT_EQ(c.received, offline.counters.received + 3);
+  EXPECT_EQ(c[fusion::Rejection::kFlaggedInvalid], offline.counters[fusion::Rejection::kFlaggedInvalid] + 1);
+  EXPECT_EQ(c[fusion::Rejection::kUnknownDevice], offline.counters[fusion::Rejection::kUnknownDevice] + 1);
+  EXPECT_EQ(c[fusion::Rejection::kNonFinite], offline.counters[fusion::Rejection::kNonFinite] + 1);
+  EXPECT_EQ(c.total_rejected(), offline.counters.total_rejected() + 3);
 }
 
 TEST(LiveFusion, WithoutCalibrationCountsButFusesNothing) {
