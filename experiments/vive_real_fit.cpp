@@ -27,6 +27,9 @@
 namespace camstick::experiments {
 namespace {
 
+// NEES: the first seconds are the filters' start-up, not their steady state.
+constexpr double kNeesBurnInS = 5.0;
+
 /// The true controller trajectories of every dataset of the square, simulated once.
 struct SquareTruth {
   std::vector<Trajectory> controller_1, controller_2;
@@ -193,8 +196,12 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   const auto& q = fo.paper_ukf.process_noise_per_s;
   r.paper_ukf_position_q_m2_s = std::min({q[0], q[1], q[2]});
   r.tracking_interval_s = 1.0 / fitted.rates.tracking_hz;
+  r.nees_burn_in_s = kNeesBurnInS;
+  r.fusion_correlation_time_s = fo.controller_noise.correlation_time_s;
+  r.nees_spacing_s = std::max(1.0, 5.0 * r.in_scenario.correlation_time_s);
   std::map<std::string, ViveRealFusionRow> rows;
-  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf", "imu-eskf"};
+  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf", "eskf-gm",
+                                            "imu-eskf"};
   // Every (dataset, filter) run on the pool, then summed in dataset order as one pass would.
   const size_t n_filters = filters.size();
   std::vector<FusionErrors> errors(static_cast<size_t>(fitted.dataset_count) * n_filters);
@@ -217,9 +224,13 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
                                              d.T_H2_C, fo, filter),
                                 d.truth_camera_at_images);
   });
+  std::map<std::string, double> nees_sum;
   for (size_t task = 0; task < errors.size(); ++task) {
     const FusionErrors& e = errors[task];
     ViveRealFusionRow& row = rows[filters[task % n_filters]];
+    const fusion::NeesSummary n = fusion::summarize_nees(e.t_s, e.nees, r.nees_burn_in_s, r.nees_spacing_s);
+    row.nees_samples += n.samples;
+    nees_sum[filters[task % n_filters]] += n.mean * static_cast<double>(n.samples);
     row.filter = filters[task % n_filters];
     row.images += static_cast<long>(fitted_datasets[task / n_filters]->truth_camera_at_images.size());
     row.invalid += e.invalid;
@@ -234,6 +245,10 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
     const double valid = static_cast<double>(row.images - row.invalid);
     row.mean_mm = valid > 0 ? row.mean_mm / valid : std::nan("");
     row.mean_deg = valid > 0 ? row.mean_deg / valid : std::nan("");
+    if (row.nees_samples > 0) {
+      row.nees_mean = nees_sum[filter] / static_cast<double>(row.nees_samples);
+      row.nees_bounds = fusion::chi_square_mean_bounds(6.0, row.nees_samples, 0.95);
+    }
     r.fusion.push_back(row);
   }
   return r;

@@ -11,10 +11,12 @@
 /// the paper's UKF, eskf and imu-eskf) and scored against the truth at the image stamps, beside
 /// the paper's real Table 5 (against its optical camera pose).
 #include <array>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "core/fusion/chi_square.h"
 #include "experiments/common.h"
 #include "experiments/experiment.h"
 #include "sim/noise.h"
@@ -30,12 +32,17 @@ struct ViveRealStatistics {
 };
 
 /// One estimator on vive_real_square: mean translation (mm) and rotation (deg) error at
-/// the image stamps over all datasets, and the images without a valid pose.
+/// the image stamps over all datasets, the images without a valid pose, and the NEES of
+/// its covariance against the truth, pooled over the datasets (each decimated as
+/// ViveRealFitResult::nees_spacing_s says).
 struct ViveRealFusionRow {
   std::string filter;
   double mean_mm = 0, mean_deg = 0;
   long invalid = 0, images = 0;
   std::map<std::string, long> invalid_by_status;  ///< the invalid poses by status (fusion::to_string)
+  long nees_samples = 0;
+  double nees_mean = std::numeric_limits<double>::quiet_NaN();  ///< NaN without samples
+  fusion::MeanBounds nees_bounds;  ///< 95 % bounds of nees_mean for a consistent filter
 };
 
 struct ViveRealFitResult {
@@ -54,6 +61,11 @@ struct ViveRealFitResult {
   /// paper-ukf's smallest position process noise (m^2/s, Q = diag(...) dt) and the
   /// tracking interval (s): between samples its covariance grows by that product.
   double paper_ukf_position_q_m2_s = 0.0, tracking_interval_s = 0.0;
+  /// The NEES samples: after nees_burn_in_s, one every nees_spacing_s (s), five of the
+  /// fitted error's correlation times, so that they are independent.
+  double nees_burn_in_s = 0.0, nees_spacing_s = 0.0;
+  /// The correlation time eskf-gm is given (vive_real_square.yaml's fusion section, s).
+  double fusion_correlation_time_s = 0.0;
 };
 
 ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options);

@@ -75,6 +75,57 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
   return md + "\n";
 }
 
+/// "- *Consistency.* ...": each estimator's NEES against its bounds, in words chosen by
+/// the comparison, and why a filter that takes the correlated error as white is not
+/// consistent on it.
+std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
+  std::vector<std::string> parts;
+  long overconfident_white = 0;  // of the filters that take the error as white
+  const ViveRealFusionRow* gm = nullptr;
+  for (const ViveRealFusionRow& row : r.fusion) {
+    if (row.nees_samples == 0) continue;
+    const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
+    if (row.filter == "eskf-gm") gm = &row;
+    else overconfident_white += above;
+    parts.push_back(fmt::format(
+        "`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
+        above ? "overconfident" : below ? "conservative" : "within its bounds",
+        above ? fmt::format(": its standard deviations understate the error {}x",
+                            cite("nees_sigma_factor_" + row.filter, std::sqrt(row.nees_mean / 6.0), 1))
+              : std::string()));
+  }
+  if (parts.empty()) return "";
+  std::string gm_text;
+  if (gm) {
+    const bool within = gm->nees_mean >= gm->nees_bounds.lower && gm->nees_mean <= gm->nees_bounds.upper;
+    double eskf_mm = std::nan("");
+    for (const ViveRealFusionRow& row : r.fusion) eskf_mm = row.filter == "eskf" ? row.mean_mm : eskf_mm;
+    gm_text = fmt::format(
+        " `eskf-gm` models the error as the Gauss-Markov process it is (a state per controller, "
+        "`correlation_time_s` {} s in the scenario's fusion section{}): its NEES is {}, and its error, {} mm, is {} "
+        "`eskf`'s {} mm.",
+        cite("fusion_correlation_time_s", r.fusion_correlation_time_s, 3),
+        std::abs(r.fusion_correlation_time_s / r.fitted.correlation_time_s - 1.0) <= 0.01
+            ? ", the fit's"
+            : fmt::format(", not the fit's {} s: update it", fixed(r.fitted.correlation_time_s, 3)),
+        within ? "within its bounds" : "outside its bounds too",
+        fixed(gm->mean_mm, 3), compared(gm->mean_mm, eskf_mm, 3), fixed(eskf_mm, 3));
+  }
+  return fmt::format(
+      "- *Consistency.* Mean NEES of the 6-D pose error at the image stamps, after {} s, on samples {} s apart (five "
+      "of the fitted error's correlation times), pooled over the datasets; a consistent filter gives 6: {}. Every "
+      "filter but `eskf-gm` takes a controller's error as white noise of the fitted sigmas (vive_real_square.yaml, "
+      "`fusion: controller_noise`), while the fitted tracker's error is correlated over {} s: averaging successive samples "
+      "does not reduce it as such a filter assumes{}.{}\n",
+      fixed(r.nees_burn_in_s, 0), fixed(r.nees_spacing_s, 1), fmt::join(parts, "; "),
+      fixed(r.in_scenario.correlation_time_s, 3),
+      overconfident_white > 0 ? ", so on such a tracker the covariance they give with each pose "
+                                "(groundtruth_per_image.csv), which its validity is checked against "
+                                "(docs/valid_pose.md), understates its error"
+                              : "",
+      gm_text);
+}
+
 }  // namespace
 
 ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
@@ -160,24 +211,32 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
       "\nFusion on `vive_real_square` (all datasets), error of the camera pose at the image stamps against the truth; "
       "the paper's real {} is against its optical camera pose (which has its own error), mean of its five datasets:\n\n",
       paper::ref(paper::Table::kRealOptical));
-  md += "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg |\n|---|---|---|---|---|---|\n";
+  md += "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg | NEES [bounds] |\n"
+        "|---|---|---|---|---|---|---|\n";
   nlohmann::json fusion = nlohmann::json::array();
   double ours_ukf = 0, ours_eskf = 0, ours_imu = std::nan("");
   long ukf_invalid = 0, ukf_images = 0;
   for (const ViveRealFusionRow& row : r.fusion) {
     fusion.push_back({{"filter", row.filter}, {"mean_mm", row.mean_mm}, {"mean_deg", row.mean_deg},
-                      {"invalid", row.invalid}, {"invalid_by_status", row.invalid_by_status}, {"images", row.images}});
+                      {"invalid", row.invalid}, {"invalid_by_status", row.invalid_by_status}, {"images", row.images},
+                      {"nees", {{"samples", row.nees_samples}, {"mean", row.nees_mean},
+                                {"lower", row.nees_bounds.lower}, {"upper", row.nees_bounds.upper}}}});
     std::string paper_mm = "—", paper_deg = "—";
     if (row.filter == "controller1") paper_mm = fixed(paper_c1), paper_deg = fixed(paper_c1_deg);
     if (row.filter == "controller2") paper_mm = fixed(paper_c2), paper_deg = fixed(paper_c2_deg);
     if (row.filter == "paper-ukf") paper_mm = fixed(paper_ukf), paper_deg = fixed(paper_ukf_deg), ours_ukf = row.mean_mm, ukf_invalid = row.invalid, ukf_images = row.images;
     if (row.filter == "eskf") ours_eskf = row.mean_mm;
     if (row.filter == "imu-eskf") ours_imu = row.mean_mm;
-    md += fmt::format("| {} | {} | {} | {} / {} | {} | {} |\n", row.filter, fixed(row.mean_mm, 3), fixed(row.mean_deg, 4),
-                      row.invalid, row.images, paper_mm, paper_deg);
+    md += fmt::format("| {} | {} | {} | {} / {} | {} | {} | {} |\n", row.filter, fixed(row.mean_mm, 3),
+                      fixed(row.mean_deg, 4), row.invalid, row.images, paper_mm, paper_deg,
+                      row.nees_samples > 0 ? fmt::format("{} [{}, {}]", fixed(row.nees_mean), fixed(row.nees_bounds.lower),
+                                                         fixed(row.nees_bounds.upper))
+                                           : std::string("—"));
   }
   out.json["fusion"] = fusion;
+  out.json["nees_method"] = {{"burn_in_s", r.nees_burn_in_s}, {"spacing_s", r.nees_spacing_s}, {"probability", 0.95}};
   md += invalid_by_status_bullet(r, cite);
+  md += consistency_bullet(r, cite);
   out.json["paper_real_optical_means"] = {{"c1_mm", paper_c1}, {"c2_mm", paper_c2}, {"ukf_mm", paper_ukf},
                                           {"c1_deg", paper_c1_deg}, {"c2_deg", paper_c2_deg}, {"ukf_deg", paper_ukf_deg}};
   md += fmt::format(

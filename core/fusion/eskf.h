@@ -45,6 +45,7 @@ class Eskf : public PoseFilter {
   void assign(const PoseFilter& other) override { *this = static_cast<const Eskf&>(other); }
   bool gates_measurements() const override { return gate_threshold_ < 1e300; }
 
+  const FusionOptions& options() const { return options_; }
   const State& state() const { return x_; }
   const Matrix15& covariance() const { return P_; }
   /// Squared Mahalanobis distance above which a measurement is gated (+inf when off).

@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/fusion/baselines.h"
 #include "core/fusion/eskf.h"
+#include "core/fusion/eskf_gm.h"
 #include "core/fusion/imu_eskf.h"
 #include "core/fusion/paper_ukf.h"
 #include "core/fusion/rl_ukf.h"
@@ -12,13 +13,14 @@
 namespace camstick::fusion {
 
 std::vector<std::string> filter_names() {
-  return {"controller1", "controller2", "average", "paper-ukf", "rl-ukf", "eskf", "imu-eskf"};
+  return {"controller1", "controller2", "average", "paper-ukf", "rl-ukf", "eskf", "eskf-gm", "imu-eskf"};
 }
 
 std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOptions& options) {
   if (name == "paper-ukf") return std::make_unique<PaperUkf>(options);
   if (name == "rl-ukf") return std::make_unique<RlUkf>(options);
   if (name == "eskf") return std::make_unique<Eskf>(options);
+  if (name == "eskf-gm") return std::make_unique<EskfGm>(options);
   if (name == "imu-eskf") return std::make_unique<ImuEskf>(options);
   if (name == "controller1") return std::make_unique<SingleControllerFilter>(1);
   if (name == "controller2") return std::make_unique<SingleControllerFilter>(2);

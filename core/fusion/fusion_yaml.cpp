@@ -39,6 +39,8 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
         c.number_or("rotation_sigma_deg", o.controller_noise.rotation_sigma_rad / kDeg, 1e-9, 90.0) * kDeg;
     o.controller_noise.sample_covariance_scale =
         c.number_or("sample_covariance_scale", o.controller_noise.sample_covariance_scale, 1.0, 1e6);
+    o.controller_noise.correlation_time_s =
+        c.number_or("correlation_time_s", o.controller_noise.correlation_time_s, 0.0, 3600.0);
     c.finish();
   }
   if (m.has("initial_sigma")) {

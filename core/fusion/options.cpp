@@ -22,6 +22,8 @@ void FusionOptions::validate() const {
           controller_noise.translation_sigma_m, "> 0");
   require(finite_positive(controller_noise.rotation_sigma_rad), "controller_noise.rotation_sigma_rad",
           controller_noise.rotation_sigma_rad, "> 0");
+  require(std::isfinite(controller_noise.correlation_time_s) && controller_noise.correlation_time_s >= 0.0,
+          "controller_noise.correlation_time_s", controller_noise.correlation_time_s, ">= 0");
   require(finite_positive(initial_sigma.velocity_m_s), "initial_sigma.velocity_m_s", initial_sigma.velocity_m_s,
           "> 0");
   require(finite_positive(initial_sigma.angular_velocity_rad_s), "initial_sigma.angular_velocity_rad_s",

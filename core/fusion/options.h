@@ -22,6 +22,10 @@ struct ControllerNoise {
   /// scale is the number of samples per independent one (the statistical inefficiency
   /// 1 + 2 sum_k rho_k of the tracker's error, rho_k its autocorrelation at lag k).
   double sample_covariance_scale = 1.0;
+  /// Correlation time of the tracker's pose error (s): 0 for white noise, which every
+  /// filter but eskf-gm assumes; eskf-gm (eskf_gm.h) needs it > 0 and takes the sigmas
+  /// above as the stationary ones of a Gauss-Markov error.
+  double correlation_time_s = 0.0;
 };
 
 /// Standard deviations of the motion states at initialisation (the pose comes from the

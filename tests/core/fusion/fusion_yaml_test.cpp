@@ -86,6 +86,19 @@ TEST(FusionYaml, ReadsTheImuNoiseAndTheSampleCovarianceScale) {
   EXPECT_THROW(parse("fusion:\n  controller_noise: {sample_covariance_scale: 0.5}\n"), InputError);
 }
 
+// The tracker error's correlation time that eskf-gm models: 0 (white) unless given.
+TEST(FusionYaml, ReadsTheTrackerErrorsCorrelationTime) {
+  EXPECT_DOUBLE_EQ(parse("fusion:\n  controller_noise: {correlation_time_s: 0.954}\n").controller_noise.correlation_time_s,
+                   0.954);
+  EXPECT_DOUBLE_EQ(FusionOptions{}.controller_noise.correlation_time_s, 0.0);
+  try {
+    parse("fusion:\n  controller_noise: {correlation_time_s: -1}\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("correlation_time_s"));
+  }
+}
+
 TEST(FusionYaml, ErrorsNameTheFileLineAndKey) {
   try {
     parse("fusion:\n  timeout_s: 0.1\n  eskf:\n    jerk_psd: 1.0\n");

@@ -71,7 +71,8 @@ void expect_same_run(const FusionRun& a, const FusionRun& b, const std::string& 
 TEST(PreparedStream, EveryFilterAndTheSmootherRunAsOnTheStreamItself) {
   const sim::Scenario scenario = testing::paper_square(12.0);
   const sim::SimulatedDataset d = sim::simulate(scenario, 1);
-  const FusionOptions options = testing::fusion_options_of(scenario);
+  FusionOptions options = testing::fusion_options_of(scenario);
+  options.controller_noise.correlation_time_s = 0.5;  // for eskf-gm; the other filters ignore it
   // Tracking stamps with the image stamps between them, as E4 asks.
   std::vector<double> queries = testing::stamps_of(d.truth_camera);
   for (const StampedPose& s : d.truth_camera_at_images) queries.push_back(s.t_s);

@@ -71,6 +71,7 @@ class RefusedSamples : public ::testing::Test {
     scenario_ = testing::paper_square(8.0);
     d_ = sim::simulate(scenario_, 1);
     options_ = testing::fusion_options_of(scenario_);
+    options_.controller_noise.correlation_time_s = 0.5;  // for eskf-gm; the other filters ignore it
     clean_ = d_.measured.pose_stream();
     with_ = with_refused_samples(clean_);
     imu_ = d_.measured.imu_stream();

@@ -1,0 +1,127 @@
+#include "core/fusion/eskf_gm.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/fusion/symmetrize.h"
+#include "core/geometry/so3.h"
+
+namespace camstick::fusion {
+
+namespace {
+constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta;
+}  // namespace
+
+EskfGm::EskfGm(const FusionOptions& options)
+    : motion_(options), tau_s_(options.controller_noise.correlation_time_s) {
+  if (!(tau_s_ > 0.0)) {
+    throw InputError(
+        "filter eskf-gm: fusion: controller_noise: correlation_time_s must be > 0 (the correlation time of the "
+        "tracker's error, s); for a tracker with white noise use eskf");
+  }
+}
+
+void EskfGm::seed(int index, const Matrix6d& sigma) {
+  const int k = kE1 + 6 * index;
+  P_.middleRows<6>(k).setZero();
+  P_.middleCols<6>(k).setZero();
+  P_.block<6, 6>(k, k) = sigma;
+  e_.segment<6>(6 * index).setZero();
+  seeded_[index] = true;
+}
+
+void EskfGm::initialize(const CameraMeasurement& z) {
+  x_ = Eskf::State{};
+  x_.R_W_C = z.T_W_C.linear();
+  x_.p_W = z.T_W_C.translation();
+  P_.setZero();
+  e_.setZero();
+  seeded_ = {false, false};
+  const int i = z.device - 1;
+  seed(i, z.covariance);
+  // The pose starts at the sample, so its error is minus the controller's:
+  // [dp; dtheta] = -M e_i with M = diag(R, I), covariance M Sigma M^T, cross -M Sigma.
+  Matrix6d M = Matrix6d::Identity();
+  M.topLeftCorner<3, 3>() = x_.R_W_C;
+  const int k = kE1 + 6 * i;
+  P_.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
+  P_.block<6, 6>(0, k) = -M * z.covariance;
+  P_.block<6, 6>(k, 0) = P_.block<6, 6>(0, k).transpose();
+  const InitialSigma& s = motion_.options().initial_sigma;
+  P_.block<3, 3>(Eskf::kV, Eskf::kV).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
+  P_.block<3, 3>(Eskf::kOmega, Eskf::kOmega).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
+  P_.block<3, 3>(Eskf::kA, Eskf::kA).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+  t_s_ = z.t_s;
+  initialized_ = true;
+}
+
+void EskfGm::predict(double t_s) {
+  if (!initialized_) return;
+  const double dt = t_s - t_s_;
+  if (!(dt > 0.0)) return;
+  const double a = std::exp(-dt / tau_s_);
+  const Eskf::Matrix15 F = Eskf::transition(x_, dt);
+  const Eskf::Matrix15 P_motion = P_.topLeftCorner<15, 15>();
+  const Eigen::Matrix<double, 15, 12> cross = a * (F * P_.topRightCorner<15, 12>());
+  P_.topLeftCorner<15, 15>() = Eskf::propagate_covariance(x_, P_motion, dt) + motion_.process_noise(dt);
+  P_.topRightCorner<15, 12>() = cross;
+  P_.bottomLeftCorner<12, 15>() = cross.transpose();
+  P_.bottomRightCorner<12, 12>() *= a * a;
+  for (int i = 0; i < 2; ++i) {
+    if (seeded_[i]) P_.block<6, 6>(kE1 + 6 * i, kE1 + 6 * i) += (1.0 - a * a) * sigma_[i];
+  }
+  e_ *= a;
+  x_ = Eskf::propagate(x_, dt);
+  t_s_ = t_s;
+}
+
+UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
+  const int i = z.device - 1;
+  sigma_[i] = z.covariance;
+  if (!initialized_) {
+    initialize(z);
+    return {UpdateOutcome::Status::kInitialized, 0.0};
+  }
+  if (!seeded_[i]) seed(i, z.covariance);
+  const int k = kE1 + 6 * i;
+  const Eigen::Matrix3d& R = x_.R_W_C;
+  const Eigen::Vector3d r_theta = so3::log(R.transpose() * z.T_W_C.linear());
+  Vector6d r;
+  r.head<3>() = z.T_W_C.translation() - x_.p_W - R * e_.segment<3>(6 * i);
+  r.tail<3>() = r_theta - e_.segment<3>(6 * i + 3);
+  // H: the position rows take dp (I) and rho_i (R); the rotation rows take dtheta
+  // (Jl^-1(r_theta)) and phi_i (Jr^-1(r_theta)), the two sides of log(exp(dtheta) exp(phi)).
+  const Eigen::Matrix3d Jl_inv = so3::left_jacobian_inverse(r_theta);
+  const Eigen::Matrix3d Jr_inv = so3::right_jacobian_inverse(r_theta);
+  Eigen::Matrix<double, kN, 6> PHt;
+  PHt.leftCols<3>() = P_.middleCols<3>(kP) + P_.middleCols<3>(k) * R.transpose();
+  PHt.rightCols<3>() = P_.middleCols<3>(kTheta) * Jl_inv.transpose() + P_.middleCols<3>(k + 3) * Jr_inv.transpose();
+  Matrix6d S;
+  S.topRows<3>() = PHt.middleRows<3>(kP) + R * PHt.middleRows<3>(k);
+  S.bottomRows<3>() = Jl_inv * PHt.middleRows<3>(kTheta) + Jr_inv * PHt.middleRows<3>(k + 3);
+  const Eigen::LLT<Matrix6d> llt(S);
+  const double d2 = r.dot(llt.solve(r));
+  if (!(d2 <= motion_.gate_threshold())) return {UpdateOutcome::Status::kGated, d2};
+  const Eigen::Matrix<double, kN, 6> K = llt.solve(PHt.transpose()).transpose();
+  const VectorN dx = K * r;
+  P_ -= K * PHt.transpose();
+  // Reset about the corrected orientation, as eskf: dtheta+ = (I - hat(m)/2) dtheta - m.
+  const Eigen::Matrix3d G = Eigen::Matrix3d::Identity() - 0.5 * so3::hat(dx.segment<3>(kTheta));
+  P_.middleRows<3>(kTheta) = (G * P_.middleRows<3>(kTheta)).eval();
+  P_.middleCols<3>(kTheta) = (P_.middleCols<3>(kTheta) * G.transpose()).eval();
+  symmetrize(P_);
+  x_ = Eskf::boxplus(x_, dx.head<15>());
+  e_ += dx.tail<12>();
+  return {UpdateOutcome::Status::kAccepted, d2};
+}
+
+CameraEstimate EskfGm::estimate(double t_s) const {
+  const double dt = t_s - t_s_;
+  const Eskf::Matrix15 P_motion = P_.topLeftCorner<15, 15>();
+  if (!(dt > 0.0)) return Eskf::to_estimate(t_s, x_, P_motion);
+  return Eskf::to_estimate(t_s, Eskf::propagate(x_, dt),
+                           Eskf::propagate_covariance(x_, P_motion, dt) + motion_.process_noise(dt));
+}
+
+}  // namespace camstick::fusion

@@ -1,0 +1,116 @@
+// eskf-gm (core/fusion/eskf_gm.h) against the truth and against eskf:
+// - on the vive-real tracker (a Gauss-Markov error of 0.95 s, experiments E9), its NEES is
+//   within the 95 % bounds of a consistent filter where eskf's, taking the error as
+//   white, is far above them, and its error is not larger than eskf's;
+// - with a correlation time far below the tracking interval the error is white again,
+//   and eskf-gm gives eskf's answers, up to the Jacobians of the error states
+//   (|r_theta| of a few milliradians: a relative 1e-3 of a correction);
+// - it refuses options without a correlation time.
+#include "core/fusion/eskf_gm.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/fusion/consistency.h"
+#include "core/fusion/filter_registry.h"
+#include "core/fusion/offline_fusion.h"
+#include "tests/core/fusion/fusion_test_support.h"
+
+namespace camstick::fusion {
+namespace {
+
+struct NeesAndError {
+  double nees_sum = 0.0;
+  long nees_samples = 0;
+  double error_sum_m = 0.0;
+  long errors = 0;
+};
+
+/// Pooled NEES (samples `spacing_s` apart after 5 s) and mean translation error of
+/// `filter` over `datasets` runs of `scenario`.
+NeesAndError run_on(const sim::Scenario& scenario, int datasets, const std::string& filter, double spacing_s) {
+  NeesAndError out;
+  const FusionOptions options = testing::fusion_options_of(scenario);
+  for (int k = 1; k <= datasets; ++k) {
+    const sim::SimulatedDataset d = sim::simulate(scenario, k, sim::ImuStreams::kSkip);
+    const FusionRun run = fuse(d.measured.pose_stream(), testing::stamps_of(d.truth_camera), d.T_H1_C, d.T_H2_C,
+                               options, filter);
+    std::vector<double> t, nees;
+    for (size_t i = 0; i < run.estimates.size(); ++i) {
+      const CameraEstimate& e = run.estimates[i];
+      if (!e.valid) continue;
+      t.push_back(e.t_s);
+      nees.push_back(pose_nees(e, d.truth_camera[i].pose));
+      out.error_sum_m += pose_error(d.truth_camera[i].pose, e.T_W_C).translation_m;
+      ++out.errors;
+    }
+    const NeesSummary s = summarize_nees(t, nees, 5.0, spacing_s);
+    out.nees_sum += s.mean * static_cast<double>(s.samples);
+    out.nees_samples += s.samples;
+  }
+  return out;
+}
+
+TEST(EskfGm, IsConsistentOnACorrelatedTrackerErrorWhereEskfIsNot) {
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/vive_real_square.yaml");
+  for (double& d : scenario.durations_s) d = std::min(d, 60.0);
+  const double tau = testing::fusion_options_of(scenario).controller_noise.correlation_time_s;
+  ASSERT_GT(tau, 0.5) << "vive_real_square.yaml carries the fitted correlation time";
+  // Five correlation times apart: independent samples, whose mean a chi-square bounds.
+  const double spacing = 5.0 * tau;
+  const NeesAndError gm = run_on(scenario, 3, "eskf-gm", spacing);
+  const NeesAndError white = run_on(scenario, 3, "eskf", spacing);
+  ASSERT_GE(gm.nees_samples, 30);
+  const MeanBounds bounds = chi_square_mean_bounds(6.0, gm.nees_samples, 0.95);
+  const double gm_nees = gm.nees_sum / gm.nees_samples, white_nees = white.nees_sum / white.nees_samples;
+  std::printf("NEES over %ld samples: eskf-gm %.2f, eskf %.2f, bounds [%.2f, %.2f]\n", gm.nees_samples, gm_nees,
+              white_nees, bounds.lower, bounds.upper);
+  EXPECT_GE(gm_nees, bounds.lower);
+  EXPECT_LE(gm_nees, bounds.upper);
+  EXPECT_GT(white_nees, 4.0 * bounds.upper) << "eskf takes the correlated error as white";
+  EXPECT_LE(gm.error_sum_m / gm.errors, white.error_sum_m / white.errors);
+}
+
+TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
+  const sim::Scenario scenario = testing::paper_square(6.0);
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+  FusionOptions options = testing::fusion_options_of(scenario);
+  options.controller_noise.correlation_time_s = 1e-6;  // exp(-4 ms / tau) = 0: white
+  const std::vector<double> queries = testing::stamps_of(d.truth_camera);
+  const FusionRun gm = fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, "eskf-gm");
+  const FusionRun white = fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, "eskf");
+  ASSERT_EQ(gm.estimates.size(), white.estimates.size());
+  EXPECT_EQ(gm.counters.accepted, white.counters.accepted);
+  double max_m = 0.0, max_rad = 0.0, max_cov = 0.0;
+  long valid = 0;
+  for (size_t i = 0; i < gm.estimates.size(); ++i) {
+    ASSERT_EQ(gm.estimates[i].valid, white.estimates[i].valid) << i;
+    if (!gm.estimates[i].valid) continue;
+    ++valid;
+    const PoseError e = pose_error(white.estimates[i].T_W_C, gm.estimates[i].T_W_C);
+    max_m = std::max(max_m, e.translation_m);
+    max_rad = std::max(max_rad, e.rotation_rad);
+    const Matrix6d& C = white.estimates[i].covariance;
+    max_cov = std::max(max_cov, ((gm.estimates[i].covariance - C).diagonal().array() / C.diagonal().array()).abs().maxCoeff());
+  }
+  EXPECT_GT(valid, static_cast<long>(queries.size()) * 9 / 10);
+  // A relative 1e-3 of a correction of about the noise (1 mm, 0.1 deg), with room for 10.
+  EXPECT_LE(max_m, 1e-5);
+  EXPECT_LE(max_rad, 1e-3 * 0.1 * M_PI / 180.0 * 10.0);
+  EXPECT_LE(max_cov, 1e-2);
+}
+
+TEST(EskfGm, NeedsACorrelationTime) {
+  try {
+    make_filter("eskf-gm", FusionOptions{});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("correlation_time_s"), std::string::npos) << e.what();
+  }
+  FusionOptions o;
+  o.controller_noise.correlation_time_s = 0.5;
+  EXPECT_EQ(make_filter("eskf-gm", o)->name(), "eskf-gm");
+}
+
+}  // namespace
+}  // namespace camstick::fusion
