@@ -85,8 +85,7 @@ void run_fuse(const FuseArgs& args) {
       options.eskf.gate_probability >= 1.0
           ? "none: UNGATED (eskf.gate_probability is 1)"
           : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
-                        fusion::make_filter(args.smooth ? std::string(fusion::kBestFilter) : args.filter, options)
-                                ->gates_measurements()
+                        fusion::make_filter(args.filter, options)->gates_measurements()
                             ? "the filter"
                             : "the fusion driver (the filter has no gate of its own)");
   output.note("gating", gating);
@@ -133,7 +132,7 @@ void setup_fuse(CLI::App& app) {
       ->required();
   sub->add_option("--filter", args->filter,
                   fmt::format("Filter: {} (default {})", fmt::join(fusion::filter_names(), ", "), fusion::kBestFilter));
-  sub->add_flag("--smooth", args->smooth, fmt::format("Offline RTS smoother over {} (uses the future)", fusion::kBestFilter));
+  sub->add_flag("--smooth", args->smooth, "Offline RTS smoother over the filter, eskf or eskf-gm (uses the future)");
   sub->add_option("--out", args->out, "Output directory (default DATASET/fused)");
   sub->add_option("--fusion", args->fusion_file,
                   "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");

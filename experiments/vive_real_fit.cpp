@@ -200,8 +200,9 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   r.fusion_correlation_time_s = fo.controller_noise.correlation_time_s;
   r.nees_spacing_s = std::max(1.0, 5.0 * r.in_scenario.correlation_time_s);
   std::map<std::string, ViveRealFusionRow> rows;
-  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf", "eskf-gm",
-                                            "imu-eskf"};
+  // The causal filters, then the RTS smoother over eskf and over eskf-gm ("rts-" + filter).
+  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf",
+                                            "eskf-gm",     "imu-eskf",    "rts-eskf", "rts-eskf-gm"};
   // Every (dataset, filter) run on the pool, then summed in dataset order as one pass would.
   const size_t n_filters = filters.size();
   std::vector<FusionErrors> errors(static_cast<size_t>(fitted.dataset_count) * n_filters);
@@ -220,9 +221,13 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
                                         fitted.dataset_count, filter));
     std::vector<double> stamps;
     for (const StampedPose& s : d.truth_camera_at_images) stamps.push_back(s.t_s);
-    errors[task] = evaluate_run(fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps, d.T_H1_C,
-                                             d.T_H2_C, fo, filter),
-                                d.truth_camera_at_images);
+    const bool smoother = filter.rfind("rts-", 0) == 0;
+    errors[task] = evaluate_run(
+        smoother ? fusion::smooth(d.measured.pose_stream(), d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C, fo,
+                                  filter.substr(4))
+                 : fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C, fo,
+                                filter),
+        d.truth_camera_at_images);
   });
   std::map<std::string, double> nees_sum;
   for (size_t task = 0; task < errors.size(); ++task) {

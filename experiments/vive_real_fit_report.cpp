@@ -80,12 +80,12 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
 /// consistent on it.
 std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   std::vector<std::string> parts;
-  long overconfident_white = 0;  // of the filters that take the error as white
-  const ViveRealFusionRow* gm = nullptr;
+  long overconfident_white = 0;  // of the estimators that take the error as white
+  std::vector<const ViveRealFusionRow*> modelled;  // eskf-gm and the smoother over it
   for (const ViveRealFusionRow& row : r.fusion) {
     if (row.nees_samples == 0) continue;
     const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
-    if (row.filter == "eskf-gm") gm = &row;
+    if (row.filter.find("eskf-gm") != std::string::npos) modelled.push_back(&row);
     else overconfident_white += above;
     parts.push_back(fmt::format(
         "`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
@@ -96,34 +96,38 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   }
   if (parts.empty()) return "";
   std::string gm_text;
-  if (gm) {
-    const bool within = gm->nees_mean >= gm->nees_bounds.lower && gm->nees_mean <= gm->nees_bounds.upper;
-    double eskf_mm = std::nan("");
-    for (const ViveRealFusionRow& row : r.fusion) eskf_mm = row.filter == "eskf" ? row.mean_mm : eskf_mm;
+  if (!modelled.empty()) {
+    std::vector<std::string> each;
+    for (const ViveRealFusionRow* m : modelled) {
+      const std::string white = m->filter.substr(0, m->filter.size() - 3);  // "rts-eskf-gm" -> "rts-eskf"
+      double white_mm = std::nan("");
+      for (const ViveRealFusionRow& row : r.fusion) white_mm = row.filter == white ? row.mean_mm : white_mm;
+      const bool within = m->nees_mean >= m->nees_bounds.lower && m->nees_mean <= m->nees_bounds.upper;
+      each.push_back(fmt::format("`{}`'s NEES is {}, and its error, {} mm, is {} `{}`'s {} mm", m->filter,
+                                 within ? "within its bounds" : "outside its bounds too", fixed(m->mean_mm, 3),
+                                 compared(m->mean_mm, white_mm, 3), white, fixed(white_mm, 3)));
+    }
     gm_text = fmt::format(
-        " `eskf-gm` models the error as the Gauss-Markov process it is (a state per controller, "
-        "`correlation_time_s` {} s in the scenario's fusion section{}): its NEES is {}, and its error, {} mm, is {} "
-        "`eskf`'s {} mm.",
+        " `eskf-gm` (and the smoother over it) models the error as the Gauss-Markov process it is (a state per "
+        "controller, `correlation_time_s` {} s in the scenario's fusion section{}): {}.",
         cite("fusion_correlation_time_s", r.fusion_correlation_time_s, 3),
         std::abs(r.fusion_correlation_time_s / r.fitted.correlation_time_s - 1.0) <= 0.01
             ? ", the fit's"
             : fmt::format(", not the fit's {} s: update it", fixed(r.fitted.correlation_time_s, 3)),
-        within ? "within its bounds" : "outside its bounds too",
-        fixed(gm->mean_mm, 3), compared(gm->mean_mm, eskf_mm, 3), fixed(eskf_mm, 3));
+        fmt::join(each, "; "));
   }
   return fmt::format(
       "- *Consistency.* Mean NEES of the 6-D pose error at the image stamps, after {} s, on samples {} s apart (five "
-      "of the fitted error's correlation times), pooled over the datasets; a consistent filter gives 6: {}. Every "
-      "filter but `eskf-gm` takes a controller's error as white noise of the fitted sigmas (vive_real_square.yaml, "
-      "`fusion: controller_noise`), while the fitted tracker's error is correlated over {} s: averaging successive samples "
-      "does not reduce it as such a filter assumes{}.{}\n",
-      fixed(r.nees_burn_in_s, 0), fixed(r.nees_spacing_s, 1), fmt::join(parts, "; "),
+      "of the fitted error's correlation times), pooled over the datasets; a consistent filter gives 6: {}.{} Every "
+      "other estimator takes a controller's error as white noise of the fitted sigmas (vive_real_square.yaml, "
+      "`fusion: controller_noise`), while the fitted tracker's error is correlated over {} s: averaging successive "
+      "samples does not reduce it as such a filter assumes{}.\n",
+      fixed(r.nees_burn_in_s, 0), fixed(r.nees_spacing_s, 1), fmt::join(parts, "; "), gm_text,
       fixed(r.in_scenario.correlation_time_s, 3),
       overconfident_white > 0 ? ", so on such a tracker the covariance they give with each pose "
                                 "(groundtruth_per_image.csv), which its validity is checked against "
                                 "(docs/valid_pose.md), understates its error"
-                              : "",
-      gm_text);
+                              : "");
 }
 
 }  // namespace

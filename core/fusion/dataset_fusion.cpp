@@ -63,8 +63,8 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
 
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
                            const std::string& filter_name, bool smooth, const std::string& calibration_name) {
-  if (smooth && filter_name != kBestFilter) {
-    throw InputError(fmt::format("--smooth runs the RTS smoother over '{}'; it cannot smooth '{}'", kBestFilter,
+  if (smooth && filter_name != "eskf" && filter_name != "eskf-gm") {
+    throw InputError(fmt::format("--smooth runs the RTS smoother over eskf or eskf-gm; it cannot smooth '{}'",
                                  filter_name));
   }
   make_filter(filter_name, options);  // InputError for an unknown name, before any work
@@ -108,7 +108,7 @@ DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream,
   std::vector<double> times;
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
-  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, T_H1_C, T_H2_C, options)
+  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, T_H1_C, T_H2_C, options, filter_name)
                                : fuse(stream, imu, times, T_H1_C, T_H2_C, options, filter_name);
   DatasetFusion out;
   out.filter = run.filter;

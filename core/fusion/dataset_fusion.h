@@ -23,8 +23,8 @@ struct DatasetFusion {
   long imu_not_used = 0;  ///< of them, not used (every one, for a filter without IMU)
 };
 
-/// Fuses `dataset` with X_1, X_2 of `calibration`; `smooth` runs the RTS smoother over the
-/// best filter instead of `filter_name` (InputError if both name another filter).
+/// Fuses `dataset` with X_1, X_2 of `calibration` through `filter_name`; `smooth` runs
+/// the RTS smoother over it (eskf or eskf-gm; InputError for another filter).
 /// Before fusing, plausibility (InputError naming the file): both controller files hold
 /// samples, the tracking and image clocks overlap (the message gives both ranges), and
 /// the calibration fits the data (plausibility.h, named `calibration_name`). After it: a
@@ -38,7 +38,7 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
 std::vector<double> tracking_stamps(const std::vector<PoseSample>& stream);
 
 /// The run behind fuse_dataset without its checks: `stream` and `imu` (fuse()'s
-/// arguments) through `filter_name`, or the smoother when `smooth`, answered in one run at
+/// arguments) through `filter_name`, or the smoother over it when `smooth`, answered in one run at
 /// tracking_stamps(stream) and at `image_stamps_s` (s; at_images keeps their order).
 DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                                           const std::vector<double>& image_stamps_s, const Pose& T_H1_C,

@@ -22,29 +22,77 @@ EskfGm::EskfGm(const FusionOptions& options)
   }
 }
 
-void EskfGm::seed(int index, const Matrix6d& sigma) {
-  const int k = kE1 + 6 * index;
-  P_.middleRows<6>(k).setZero();
-  P_.middleCols<6>(k).setZero();
-  P_.block<6, 6>(k, k) = sigma;
-  e_.segment<6>(6 * index).setZero();
-  seeded_[index] = true;
+EskfGm::State EskfGm::propagate(const State& x, double dt) const {
+  State y = x;
+  y.motion = Eskf::propagate(x.motion, dt);
+  y.e *= std::exp(-dt / tau_s_);
+  return y;
+}
+
+EskfGm::MatrixN EskfGm::propagate_covariance(const State& x, const MatrixN& P, double dt, MatrixN* FP) const {
+  const double a = std::exp(-dt / tau_s_);
+  const Eskf::Matrix15 F = Eskf::transition(x.motion, dt);
+  MatrixN out;
+  Eskf::Matrix15 FP_motion;
+  out.topLeftCorner<15, 15>() = Eskf::propagate_covariance(x.motion, P.topLeftCorner<15, 15>(), dt, &FP_motion);
+  const Eigen::Matrix<double, 15, 12> F_cross = F * P.topRightCorner<15, 12>();  // F P_xe
+  out.topRightCorner<15, 12>() = a * F_cross;
+  out.bottomLeftCorner<12, 15>() = out.topRightCorner<15, 12>().transpose();
+  out.bottomRightCorner<12, 12>() = (a * a) * P.bottomRightCorner<12, 12>();
+  if (FP) {
+    // F = diag(F_motion, a I): F P by rows.
+    FP->topLeftCorner<15, 15>() = FP_motion;
+    FP->topRightCorner<15, 12>() = F_cross;
+    FP->bottomRows<12>() = a * P.bottomRows<12>();
+  }
+  return out;
+}
+
+EskfGm::MatrixN EskfGm::process_noise(const State& x, double dt) const {
+  const double a = std::exp(-dt / tau_s_);
+  MatrixN Q = MatrixN::Zero();
+  Q.topLeftCorner<15, 15>() = motion_.process_noise(dt);
+  Q.block<6, 6>(kE1, kE1) = (1.0 - a * a) * x.sigma[0];
+  Q.block<6, 6>(kE2, kE2) = (1.0 - a * a) * x.sigma[1];
+  return Q;
+}
+
+EskfGm::State EskfGm::boxplus(const State& x, const VectorN& dx) {
+  State y = x;
+  y.motion = Eskf::boxplus(x.motion, dx.head<15>());
+  y.e += dx.tail<12>();
+  return y;
+}
+
+EskfGm::VectorN EskfGm::boxminus(const State& a, const State& b) {
+  VectorN d;
+  d.head<15>() = Eskf::boxminus(a.motion, b.motion);
+  d.tail<12>() = a.e - b.e;
+  return d;
+}
+
+CameraEstimate EskfGm::to_estimate(double t_s, const State& x, const MatrixN& P) {
+  return Eskf::to_estimate(t_s, x.motion, P.topLeftCorner<15, 15>());
 }
 
 void EskfGm::initialize(const CameraMeasurement& z) {
-  x_ = Eskf::State{};
-  x_.R_W_C = z.T_W_C.linear();
-  x_.p_W = z.T_W_C.translation();
+  x_ = State{};
+  x_.motion.R_W_C = z.T_W_C.linear();
+  x_.motion.p_W = z.T_W_C.translation();
+  // Both errors start at their stationary covariance, uncorrelated; the other controller's
+  // is this sample's until its own first sample replaces it (update()). Both are states
+  // from the start, so that the smoother sees a Markov transition at every other step.
+  x_.sigma = {z.covariance, z.covariance};
+  seen_ = {false, false};
+  seen_[z.device - 1] = true;
   P_.setZero();
-  e_.setZero();
-  seeded_ = {false, false};
-  const int i = z.device - 1;
-  seed(i, z.covariance);
+  P_.block<6, 6>(kE1, kE1) = z.covariance;
+  P_.block<6, 6>(kE2, kE2) = z.covariance;
   // The pose starts at the sample, so its error is minus the controller's:
   // [dp; dtheta] = -M e_i with M = diag(R, I), covariance M Sigma M^T, cross -M Sigma.
   Matrix6d M = Matrix6d::Identity();
-  M.topLeftCorner<3, 3>() = x_.R_W_C;
-  const int k = kE1 + 6 * i;
+  M.topLeftCorner<3, 3>() = x_.motion.R_W_C;
+  const int k = kE1 + 6 * (z.device - 1);
   P_.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
   P_.block<6, 6>(0, k) = -M * z.covariance;
   P_.block<6, 6>(k, 0) = P_.block<6, 6>(0, k).transpose();
@@ -60,36 +108,32 @@ void EskfGm::predict(double t_s) {
   if (!initialized_) return;
   const double dt = t_s - t_s_;
   if (!(dt > 0.0)) return;
-  const double a = std::exp(-dt / tau_s_);
-  const Eskf::Matrix15 F = Eskf::transition(x_, dt);
-  const Eskf::Matrix15 P_motion = P_.topLeftCorner<15, 15>();
-  const Eigen::Matrix<double, 15, 12> cross = a * (F * P_.topRightCorner<15, 12>());
-  P_.topLeftCorner<15, 15>() = Eskf::propagate_covariance(x_, P_motion, dt) + motion_.process_noise(dt);
-  P_.topRightCorner<15, 12>() = cross;
-  P_.bottomLeftCorner<12, 15>() = cross.transpose();
-  P_.bottomRightCorner<12, 12>() *= a * a;
-  for (int i = 0; i < 2; ++i) {
-    if (seeded_[i]) P_.block<6, 6>(kE1 + 6 * i, kE1 + 6 * i) += (1.0 - a * a) * sigma_[i];
-  }
-  e_ *= a;
-  x_ = Eskf::propagate(x_, dt);
+  P_ = propagate_covariance(x_, P_, dt) + process_noise(x_, dt);
+  x_ = propagate(x_, dt);
   t_s_ = t_s;
 }
 
 UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
-  const int i = z.device - 1;
-  sigma_[i] = z.covariance;
   if (!initialized_) {
     initialize(z);
     return {UpdateOutcome::Status::kInitialized, 0.0};
   }
-  if (!seeded_[i]) seed(i, z.covariance);
-  const int k = kE1 + 6 * i;
-  const Eigen::Matrix3d& R = x_.R_W_C;
+  const int i = z.device - 1, k = kE1 + 6 * i;
+  if (!seen_[i]) {
+    // Its first sample: its error, in no measurement so far, is uncorrelated with the
+    // rest; its prior becomes its own stationary covariance.
+    P_.middleRows<6>(k).setZero();
+    P_.middleCols<6>(k).setZero();
+    P_.block<6, 6>(k, k) = z.covariance;
+    x_.e.segment<6>(6 * i).setZero();
+    x_.sigma[i] = z.covariance;
+    seen_[i] = true;
+  }
+  const Eigen::Matrix3d& R = x_.motion.R_W_C;
   const Eigen::Vector3d r_theta = so3::log(R.transpose() * z.T_W_C.linear());
   Vector6d r;
-  r.head<3>() = z.T_W_C.translation() - x_.p_W - R * e_.segment<3>(6 * i);
-  r.tail<3>() = r_theta - e_.segment<3>(6 * i + 3);
+  r.head<3>() = z.T_W_C.translation() - x_.motion.p_W - R * x_.e.segment<3>(6 * i);
+  r.tail<3>() = r_theta - x_.e.segment<3>(6 * i + 3);
   // H: the position rows take dp (I) and rho_i (R); the rotation rows take dtheta
   // (Jl^-1(r_theta)) and phi_i (Jr^-1(r_theta)), the two sides of log(exp(dtheta) exp(phi)).
   const Eigen::Matrix3d Jl_inv = so3::left_jacobian_inverse(r_theta);
@@ -111,17 +155,17 @@ UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
   P_.middleRows<3>(kTheta) = (G * P_.middleRows<3>(kTheta)).eval();
   P_.middleCols<3>(kTheta) = (P_.middleCols<3>(kTheta) * G.transpose()).eval();
   symmetrize(P_);
-  x_ = Eskf::boxplus(x_, dx.head<15>());
-  e_ += dx.tail<12>();
+  x_ = boxplus(x_, dx);
+  x_.sigma[i] = z.covariance;  // the process noise of this controller's error from now on
   return {UpdateOutcome::Status::kAccepted, d2};
 }
 
 CameraEstimate EskfGm::estimate(double t_s) const {
   const double dt = t_s - t_s_;
+  if (!(dt > 0.0)) return to_estimate(t_s, x_, P_);
   const Eskf::Matrix15 P_motion = P_.topLeftCorner<15, 15>();
-  if (!(dt > 0.0)) return Eskf::to_estimate(t_s, x_, P_motion);
-  return Eskf::to_estimate(t_s, Eskf::propagate(x_, dt),
-                           Eskf::propagate_covariance(x_, P_motion, dt) + motion_.process_noise(dt));
+  return Eskf::to_estimate(t_s, Eskf::propagate(x_.motion, dt),
+                           Eskf::propagate_covariance(x_.motion, P_motion, dt) + motion_.process_noise(dt));
 }
 
 }  // namespace camstick::fusion

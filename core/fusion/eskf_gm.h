@@ -10,10 +10,14 @@
 /// each): the controllers' errors of the camera pose they give, body-frame [rho (m);
 /// phi (rad)] as in T_W_C_meas = T_W_C exp(e_i). Between samples e_i' = a e_i + w with
 /// a = exp(-dt / tau), Cov(w) = (1 - a^2) Sigma_i, Sigma_i the covariance of controller
-/// i's newest sample (CameraMeasurement::covariance); a sample of controller i has the
-/// residual [p_meas - p - R rho_i; log(R^T R_meas) - phi_i] and no white part. The error
-/// states are first order: their products with the pose error are dropped (both are
-/// millimetres and tenths of a degree). Gated as eskf; the estimate is eskf's pose block.
+/// i's newest sample (CameraMeasurement::covariance; until controller i's first sample,
+/// that of the sample the filter started from, and at that first sample e_i restarts
+/// from N(0, Sigma_i)); a sample of controller i has the residual
+/// [p_meas - p - R rho_i; log(R^T R_meas) - phi_i] and no white part. The error states
+/// are first order: their products with the pose error are dropped (both are millimetres
+/// and tenths of a degree). Gated as eskf; the estimate is eskf's pose block. The pieces
+/// of the model are public for the RTS smoother (rts_smoother.h, `--smooth --filter
+/// eskf-gm`), as eskf's are.
 #include <Eigen/Core>
 #include <array>
 
@@ -27,6 +31,14 @@ class EskfGm : public PoseFilter {
   static constexpr int kE1 = 15, kE2 = 21;  ///< offsets of e_1 and e_2
   using VectorN = Eigen::Matrix<double, kN, 1>;
   using MatrixN = Eigen::Matrix<double, kN, kN>;
+  using Matrix = MatrixN;  ///< the smoother's name for the covariance type
+
+  struct State {
+    Eskf::State motion;  ///< eskf's nominal state
+    Eigen::Matrix<double, 12, 1> e = Eigen::Matrix<double, 12, 1>::Zero();  ///< [e_1; e_2]
+    /// Sigma_1, Sigma_2 (m^2, rad^2): the process noise of the errors after this state.
+    std::array<Matrix6d, 2> sigma{Matrix6d::Identity(), Matrix6d::Identity()};
+  };
 
   /// InputError unless options.controller_noise.correlation_time_s > 0.
   explicit EskfGm(const FusionOptions& options);
@@ -42,25 +54,31 @@ class EskfGm : public PoseFilter {
   void assign(const PoseFilter& other) override { *this = static_cast<const EskfGm&>(other); }
   bool gates_measurements() const override { return motion_.gates_measurements(); }
 
-  /// The estimated error of controller `device` (1 or 2), body-frame [rho; phi] of its
-  /// camera pose, and the full error covariance.
-  Vector6d controller_error(int device) const { return e_.segment<6>(6 * (device - 1)); }
+  const State& state() const { return x_; }
   const MatrixN& covariance() const { return P_; }
+  /// The estimated error of controller `device` (1 or 2), body-frame [rho; phi] of its
+  /// camera pose.
+  Vector6d controller_error(int device) const { return x_.e.segment<6>(6 * (device - 1)); }
+
+  /// The pieces of the model over dt (s), for the smoother and the tests: the nominal
+  /// state's propagation, F P F^T (with `FP`, also F P), the process noise after `x`.
+  State propagate(const State& x, double dt) const;
+  MatrixN propagate_covariance(const State& x, const MatrixN& P, double dt, MatrixN* FP = nullptr) const;
+  MatrixN process_noise(const State& x, double dt) const;
+  static State boxplus(const State& x, const VectorN& dx);  ///< keeps x.sigma
+  static VectorN boxminus(const State& a, const State& b);  ///< a [-] b, so b [+] (a [-] b) = a
+  static CameraEstimate to_estimate(double t_s, const State& x, const MatrixN& P);
 
  private:
   void initialize(const CameraMeasurement& z);
-  /// Starts controller i's error at its stationary covariance, uncorrelated with the rest.
-  void seed(int index, const Matrix6d& sigma);
 
   Eskf motion_;  ///< the motion model (process noise, transition) and gate of eskf
   double tau_s_;
   bool initialized_ = false;
   double t_s_ = 0.0;
-  Eskf::State x_;
-  Eigen::Matrix<double, 12, 1> e_ = Eigen::Matrix<double, 12, 1>::Zero();
+  State x_;
   MatrixN P_ = MatrixN::Identity();
-  std::array<bool, 2> seeded_{};
-  std::array<Matrix6d, 2> sigma_{Matrix6d::Identity(), Matrix6d::Identity()};  ///< newest Sigma_i
+  std::array<bool, 2> seen_{};  ///< a sample of controller 1, 2 since the start
 };
 
 }  // namespace camstick::fusion

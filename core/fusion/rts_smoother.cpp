@@ -1,11 +1,16 @@
 #include "core/fusion/rts_smoother.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/fusion/eskf.h"
+#include "core/fusion/eskf_gm.h"
 #include "core/fusion/filter_driver.h"
 #include "core/fusion/plausibility.h"
 #include "core/fusion/symmetrize.h"
@@ -14,22 +19,30 @@
 namespace camstick::fusion {
 namespace {
 
+/// What the two smoothable filters share: Eskf and EskfGm, each with its State, covariance
+/// type and the pieces of its model (propagate, propagate_covariance, process_noise,
+/// boxplus, boxminus, to_estimate).
+template <class Filter>
+using CovarianceOf = std::decay_t<decltype(std::declval<const Filter&>().covariance())>;
+
+template <class Filter>
 struct Node {
   double t_s = 0.0;
-  Eskf::State x;
-  Eskf::Matrix15 P;
+  typename Filter::State x;
+  CovarianceOf<Filter> P;
   bool segment_start = false;  ///< the filter was (re-)initialised here
   bool measured = false;       ///< a measurement was accepted at this stamp
 };
 
 /// Records the filter after each event, one node per distinct stamp.
+template <class Filter>
 class NodeRecorder {
  public:
-  explicit NodeRecorder(std::vector<Node>& nodes) : nodes_(nodes) {}
-  void record(const Eskf& filter, bool measured, bool segment_start) {
+  explicit NodeRecorder(std::vector<Node<Filter>>& nodes) : nodes_(nodes) {}
+  void record(const Filter& filter, bool measured, bool segment_start) {
     if (!filter.initialized()) return;
     if (!nodes_.empty() && nodes_.back().t_s == filter.time_s() && !segment_start) {
-      Node& n = nodes_.back();
+      Node<Filter>& n = nodes_.back();
       n.x = filter.state();
       n.P = filter.covariance();
       n.measured = n.measured || measured;
@@ -39,8 +52,14 @@ class NodeRecorder {
   }
 
  private:
-  std::vector<Node>& nodes_;
+  std::vector<Node<Filter>>& nodes_;
 };
+
+// Eskf's process noise does not depend on the state; EskfGm's does (its errors' sigmas).
+Eskf::Matrix15 process_noise_after(const Eskf& model, const Eskf::State&, double dt) { return model.process_noise(dt); }
+EskfGm::MatrixN process_noise_after(const EskfGm& model, const EskfGm::State& x, double dt) {
+  return model.process_noise(x, dt);
+}
 
 /// The number of distinct stamps among the samples and the (sorted) query times: the
 /// nodes the recorder keeps, but for a second node at the stamp of a re-initialisation.
@@ -60,39 +79,42 @@ size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<
   return count;
 }
 
-void smooth_backward(std::vector<Node>& nodes, const Eskf& model) {
+template <class Filter>
+void smooth_backward(std::vector<Node<Filter>>& nodes, const Filter& model) {
+  using Matrix = CovarianceOf<Filter>;
   for (size_t k = nodes.size() - 1; k-- > 0;) {
-    const Node& next = nodes[k + 1];
+    const Node<Filter>& next = nodes[k + 1];
     if (next.segment_start) continue;
-    Node& n = nodes[k];
+    Node<Filter>& n = nodes[k];
     const double dt = next.t_s - n.t_s;
-    Eskf::Matrix15 FP;
-    const Eskf::Matrix15 P_pred = Eskf::propagate_covariance(n.x, n.P, dt, &FP) + model.process_noise(dt);
+    Matrix FP;
+    const Matrix P_pred = model.propagate_covariance(n.x, n.P, dt, &FP) + process_noise_after(model, n.x, dt);
     // G = P F^T P_pred^-1, i.e. G^T = P_pred^-1 (F P).
-    const Eskf::Matrix15 G = Eigen::LLT<Eskf::Matrix15>(P_pred).solve(FP).transpose();
-    const Eskf::State x_pred = Eskf::propagate(n.x, dt);
+    const Matrix G = Eigen::LLT<Matrix>(P_pred).solve(FP).transpose();
+    const typename Filter::State x_pred = model.propagate(n.x, dt);
     // `next` already holds the smoothed successor.
-    n.x = Eskf::boxplus(n.x, G * Eskf::boxminus(next.x, x_pred));
+    n.x = Filter::boxplus(n.x, G * Filter::boxminus(next.x, x_pred));
     n.P = n.P + G * (next.P - P_pred) * G.transpose();
     symmetrize(n.P);
   }
 }
 
-/// smooth() over `stream`, with `prepared` (one entry per sample) or without (null).
+/// smooth() over `stream` with `Filter`, with `prepared` (one entry per sample) or without (null).
+template <class Filter>
 FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
                         const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                         const FusionOptions& options) {
   if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
     throw InputError("smoother: query times must not decrease");
   }
-  Eskf filter(options);
+  Filter filter(options);
   const CameraMeasurementModel model(T_H1_C, T_H2_C, options.controller_noise);
   FilterDriver driver(filter, model, options);
-  std::vector<Node> nodes;
+  std::vector<Node<Filter>> nodes;
   // One node per distinct stamp: reserving one per sample and query would claim three
-  // times the memory (2 kB a node) for both controllers' samples sharing their stamps.
+  // times the memory (2 kB a node over eskf) for both controllers' samples sharing their stamps.
   nodes.reserve(distinct_stamps(stream, query_times_s));
-  NodeRecorder recorder(nodes);
+  NodeRecorder<Filter> recorder(nodes);
   // Node index answering each query (or none before the first measurement).
   std::vector<long> query_node(query_times_s.size(), -1);
   size_t q = 0;
@@ -128,7 +150,7 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
   for (size_t k = n; k-- > 0;) after[k] = last = nodes[k].measured ? nodes[k].t_s : last;
 
   FusionRun run;
-  run.filter = "rts-eskf";
+  run.filter = "rts-" + filter.name();
   run.counters = driver.counters();
   run.estimates.reserve(query_times_s.size());
   for (size_t i = 0; i < query_times_s.size(); ++i) {
@@ -136,7 +158,7 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
     e.t_s = query_times_s[i];
     const long k = query_node[i];
     if (k >= 0) {
-      e = Eskf::to_estimate(query_times_s[i], nodes[k].x, nodes[k].P);
+      e = Filter::to_estimate(query_times_s[i], nodes[k].x, nodes[k].P);
       const double gap = std::min(e.t_s - before[k], after[k] - e.t_s);
       if (!(gap <= options.timeout_s)) {
         e.valid = false;
@@ -153,19 +175,26 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
 
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
                  const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
-  return smooth_stream(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  return smooth_stream<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
 }
 
 FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options) {
   stream.require_made_for(T_H1_C, T_H2_C, options);
-  return smooth_stream(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
+  return smooth_stream<Eskf>(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
 }
 
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-                 const FusionOptions& options) {
-  FusionRun run = smooth(stream, query_times_s, T_H1_C, T_H2_C, options);
+                 const FusionOptions& options, const std::string& filter_name) {
+  FusionRun run;
+  if (filter_name == "eskf") {
+    run = smooth_stream<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  } else if (filter_name == "eskf-gm") {
+    run = smooth_stream<EskfGm>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  } else {
+    throw InputError(fmt::format("the smoother runs over eskf or eskf-gm; it cannot smooth '{}'", filter_name));
+  }
   run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
   return run;
 }

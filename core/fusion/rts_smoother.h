@@ -1,6 +1,7 @@
 #pragma once
 /// Offline fixed-interval smoother: Rauch–Tung–Striebel over the error-state filter
-/// (eskf.h), for the ground truth of recorded datasets, where the future may be used.
+/// (eskf.h, or eskf_gm.h with the tracker's correlated error as states), for the ground
+/// truth of recorded datasets, where the future may be used.
 /// A forward pass runs the filter through the FilterDriver (same checks, gating and
 /// re-initialisation as live) and keeps its state and covariance at every sample stamp
 /// and every query time; the backward pass combines each with the smoothed successor:
@@ -9,6 +10,7 @@
 /// A re-initialisation starts an independent segment. An estimate is valid when an
 /// accepted measurement lies within timeout_s before or after it. Memory: about 2 KB
 /// per distinct stamp (70 MB for 140 s of two controllers at 250 Hz).
+#include <string>
 #include <vector>
 
 #include "core/fusion/filter.h"
@@ -40,11 +42,12 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
 FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options);
 
-/// The same for a stream with IMU samples, which the smoother (over eskf) does not use:
-/// the run counts every one as received and not used, as fuse() does for a filter
-/// without IMU.
+/// The same over `filter_name`: "eskf" (the smoother above, "rts-eskf") or "eskf-gm"
+/// (eskf_gm.h, for a tracker whose error is correlated in time: "rts-eskf-gm", about
+/// 6.4 KB per distinct stamp); InputError for another. IMU samples are not used: the run
+/// counts every one as received and not used, as fuse() does for a filter without IMU.
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-                 const FusionOptions& options);
+                 const FusionOptions& options, const std::string& filter_name = "eskf");
 
 }  // namespace camstick::fusion

@@ -5,6 +5,8 @@
 // - with a correlation time far below the tracking interval the error is white again,
 //   and eskf-gm gives eskf's answers, up to the Jacobians of the error states
 //   (|r_theta| of a few milliradians: a relative 1e-3 of a correction);
+// - the RTS smoother over it is, likewise, consistent where the smoother over eskf is not,
+//   more accurate than the causal filter, and the smoother over eskf with a white error;
 // - it refuses options without a correlation time.
 #include "core/fusion/eskf_gm.h"
 
@@ -27,14 +29,17 @@ struct NeesAndError {
 };
 
 /// Pooled NEES (samples `spacing_s` apart after 5 s) and mean translation error of
-/// `filter` over `datasets` runs of `scenario`.
+/// `filter` ("rts-" + a filter: the smoother over it) over `datasets` runs of `scenario`.
 NeesAndError run_on(const sim::Scenario& scenario, int datasets, const std::string& filter, double spacing_s) {
   NeesAndError out;
   const FusionOptions options = testing::fusion_options_of(scenario);
   for (int k = 1; k <= datasets; ++k) {
     const sim::SimulatedDataset d = sim::simulate(scenario, k, sim::ImuStreams::kSkip);
-    const FusionRun run = fuse(d.measured.pose_stream(), testing::stamps_of(d.truth_camera), d.T_H1_C, d.T_H2_C,
-                               options, filter);
+    const std::vector<double> stamps = testing::stamps_of(d.truth_camera);
+    const FusionRun run =
+        filter.rfind("rts-", 0) == 0
+            ? smooth(d.measured.pose_stream(), {}, stamps, d.T_H1_C, d.T_H2_C, options, filter.substr(4))
+            : fuse(d.measured.pose_stream(), stamps, d.T_H1_C, d.T_H2_C, options, filter);
     std::vector<double> t, nees;
     for (size_t i = 0; i < run.estimates.size(); ++i) {
       const CameraEstimate& e = run.estimates[i];
@@ -51,24 +56,46 @@ NeesAndError run_on(const sim::Scenario& scenario, int datasets, const std::stri
   return out;
 }
 
-TEST(EskfGm, IsConsistentOnACorrelatedTrackerErrorWhereEskfIsNot) {
+sim::Scenario vive_real(double duration_s) {
   sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/vive_real_square.yaml");
-  for (double& d : scenario.durations_s) d = std::min(d, 60.0);
+  for (double& d : scenario.durations_s) d = std::min(d, duration_s);
+  return scenario;
+}
+
+/// `modelled` (eskf-gm, or the smoother over it) within the 95 % NEES bounds on vive-real,
+/// `white` (the same without the error states) far above them, and not more accurate.
+/// Returns `modelled`'s run.
+NeesAndError expect_consistent_where_white_is_not(const sim::Scenario& scenario, const std::string& modelled,
+                                                  const std::string& white) {
   const double tau = testing::fusion_options_of(scenario).controller_noise.correlation_time_s;
-  ASSERT_GT(tau, 0.5) << "vive_real_square.yaml carries the fitted correlation time";
+  EXPECT_GT(tau, 0.5) << "vive_real_square.yaml carries the fitted correlation time";
   // Five correlation times apart: independent samples, whose mean a chi-square bounds.
   const double spacing = 5.0 * tau;
-  const NeesAndError gm = run_on(scenario, 3, "eskf-gm", spacing);
-  const NeesAndError white = run_on(scenario, 3, "eskf", spacing);
-  ASSERT_GE(gm.nees_samples, 30);
+  const NeesAndError gm = run_on(scenario, 3, modelled, spacing);
+  const NeesAndError w = run_on(scenario, 3, white, spacing);
+  EXPECT_GE(gm.nees_samples, 30);
   const MeanBounds bounds = chi_square_mean_bounds(6.0, gm.nees_samples, 0.95);
-  const double gm_nees = gm.nees_sum / gm.nees_samples, white_nees = white.nees_sum / white.nees_samples;
-  std::printf("NEES over %ld samples: eskf-gm %.2f, eskf %.2f, bounds [%.2f, %.2f]\n", gm.nees_samples, gm_nees,
-              white_nees, bounds.lower, bounds.upper);
-  EXPECT_GE(gm_nees, bounds.lower);
-  EXPECT_LE(gm_nees, bounds.upper);
-  EXPECT_GT(white_nees, 4.0 * bounds.upper) << "eskf takes the correlated error as white";
-  EXPECT_LE(gm.error_sum_m / gm.errors, white.error_sum_m / white.errors);
+  const double gm_nees = gm.nees_sum / gm.nees_samples, white_nees = w.nees_sum / w.nees_samples;
+  std::printf("NEES over %ld samples: %s %.2f, %s %.2f, bounds [%.2f, %.2f]; mean error %.3f / %.3f mm\n",
+              gm.nees_samples, modelled.c_str(), gm_nees, white.c_str(), white_nees, bounds.lower, bounds.upper,
+              1e3 * gm.error_sum_m / gm.errors, 1e3 * w.error_sum_m / w.errors);
+  EXPECT_GE(gm_nees, bounds.lower) << modelled;
+  EXPECT_LE(gm_nees, bounds.upper) << modelled;
+  EXPECT_GT(white_nees, 4.0 * bounds.upper) << white << " takes the correlated error as white";
+  EXPECT_LE(gm.error_sum_m / gm.errors, w.error_sum_m / w.errors) << modelled;
+  return gm;
+}
+
+TEST(EskfGm, IsConsistentOnACorrelatedTrackerErrorWhereEskfIsNot) {
+  expect_consistent_where_white_is_not(vive_real(60.0), "eskf-gm", "eskf");
+}
+
+TEST(EskfGm, TheSmootherOverItIsConsistentWhereTheSmootherOverEskfIsNot) {
+  const sim::Scenario scenario = vive_real(60.0);
+  const NeesAndError smoothed = expect_consistent_where_white_is_not(scenario, "rts-eskf-gm", "rts-eskf");
+  // Offline it uses the future too: below the causal filter's error on the same data.
+  const NeesAndError causal = run_on(scenario, 3, "eskf-gm", 5.0);
+  EXPECT_LT(smoothed.error_sum_m / smoothed.errors, causal.error_sum_m / causal.errors);
 }
 
 TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
@@ -98,6 +125,19 @@ TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
   EXPECT_LE(max_m, 1e-5);
   EXPECT_LE(max_rad, 1e-3 * 0.1 * M_PI / 180.0 * 10.0);
   EXPECT_LE(max_cov, 1e-2);
+  // The smoother over it, likewise against the smoother over eskf.
+  const FusionRun gm_smoothed = smooth(d.measured.pose_stream(), {}, queries, d.T_H1_C, d.T_H2_C, options, "eskf-gm");
+  const FusionRun smoothed = smooth(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options);
+  EXPECT_EQ(gm_smoothed.filter, "rts-eskf-gm");
+  ASSERT_EQ(gm_smoothed.estimates.size(), smoothed.estimates.size());
+  double smoothed_max_m = 0.0;
+  for (size_t i = 0; i < smoothed.estimates.size(); ++i) {
+    ASSERT_EQ(gm_smoothed.estimates[i].valid, smoothed.estimates[i].valid) << i;
+    if (!smoothed.estimates[i].valid) continue;
+    smoothed_max_m =
+        std::max(smoothed_max_m, pose_error(smoothed.estimates[i].T_W_C, gm_smoothed.estimates[i].T_W_C).translation_m);
+  }
+  EXPECT_LE(smoothed_max_m, 1e-5);
 }
 
 TEST(EskfGm, NeedsACorrelationTime) {
@@ -110,6 +150,8 @@ TEST(EskfGm, NeedsACorrelationTime) {
   FusionOptions o;
   o.controller_noise.correlation_time_s = 0.5;
   EXPECT_EQ(make_filter("eskf-gm", o)->name(), "eskf-gm");
+  EXPECT_THROW(smooth({}, {}, {}, Pose::Identity(), Pose::Identity(), FusionOptions{}, "eskf-gm"), InputError);
+  EXPECT_THROW(smooth({}, {}, {}, Pose::Identity(), Pose::Identity(), o, "paper-ukf"), InputError);
 }
 
 }  // namespace

@@ -32,6 +32,32 @@ void expect_equal(const std::vector<fusion::CameraEstimate>& a, const std::vecto
   }
 }
 
+/// Plays `stream` into `live`, each image `lag` samples after the last sample stamped
+/// before it (0: on time), and finishes; returns the last answer at each sample stamp.
+std::vector<fusion::CameraEstimate> play(LiveFusion& live, const std::vector<PoseSample>& stream,
+                                         const std::vector<ImageStamp>& images, size_t lag) {
+  std::map<double, fusion::CameraEstimate> last_at_stamp;
+  size_t next_image = 0;
+  std::vector<std::pair<size_t, double>> due;
+  for (size_t i = 0; i < stream.size(); ++i) {
+    if (const auto e = live.on_sample(stream[i])) last_at_stamp[stream[i].t_s] = *e;
+    for (; next_image < images.size() && (i + 1 >= stream.size() || images[next_image].t_s < stream[i + 1].t_s);
+         ++next_image) {
+      due.push_back({i + lag, images[next_image].t_s});
+    }
+    for (const auto& [when, t] : due) {
+      if (when == i) live.on_image(t);
+    }
+  }
+  for (const auto& [when, t] : due) {
+    if (when >= stream.size()) live.on_image(t);
+  }
+  live.finish();
+  std::vector<fusion::CameraEstimate> at_tracking;
+  for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
+  return at_tracking;
+}
+
 class LiveFusionTest : public ::testing::TestWithParam<size_t> {};
 
 TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
@@ -49,27 +75,7 @@ TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
   const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "eskf");
 
   LiveFusion live(config, calibration);
-  std::map<double, fusion::CameraEstimate> last_at_stamp;
-  size_t next_image = 0;
-  std::vector<std::pair<size_t, double>> due;
-  const size_t lag = GetParam();
-  for (size_t i = 0; i < stream.size(); ++i) {
-    if (const auto e = live.on_sample(stream[i])) last_at_stamp[stream[i].t_s] = *e;
-    while (next_image < dataset.images.size() &&
-           (i + 1 >= stream.size() || dataset.images[next_image].t_s < stream[i + 1].t_s)) {
-      due.push_back({i + lag, dataset.images[next_image++].t_s});
-    }
-    for (const auto& [when, t] : due) {
-      if (when == i) live.on_image(t);
-    }
-  }
-  for (const auto& [when, t] : due) {
-    if (when >= stream.size()) live.on_image(t);
-  }
-  live.finish();
-
-  std::vector<fusion::CameraEstimate> at_tracking;
-  for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
+  const std::vector<fusion::CameraEstimate> at_tracking = play(live, stream, dataset.images, GetParam());
   expect_equal(at_tracking, offline.at_tracking);
   expect_equal(live.image_estimates(), offline.at_images);
   long invalid = 0;
@@ -179,6 +185,24 @@ TEST(LiveFusion, RefusedSamplesStampedAheadChangeNoAnswer) {
   EXPECT_EQ(c[fusion::Rejection::kUnknownDevice], offline.counters[fusion::Rejection::kUnknownDevice] + 1);
   EXPECT_EQ(c[fusion::Rejection::kNonFinite], offline.counters[fusion::Rejection::kNonFinite] + 1);
   EXPECT_EQ(c.total_rejected(), offline.counters.total_rejected() + 3);
+}
+
+// eskf-gm live (the tracker's correlated error as states, on the fitted vive-real
+// tracker), images on time and 40 samples late: `fuse --filter eskf-gm`'s answers.
+TEST(LiveFusion, EskfGmGivesTheOfflineAnswers) {
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/vive_real_square.yaml");
+  scenario.durations_s[0] = 6.0;
+  const sim::SimulatedDataset simulated = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+  const Dataset& dataset = simulated.measured;
+  const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "eskf-gm");
+  const std::vector<PoseSample> stream = dataset.pose_stream();
+  for (const size_t lag : {size_t{0}, size_t{40}}) {
+    LiveFusion live(config, calibration);
+    const std::vector<fusion::CameraEstimate> at_tracking = play(live, stream, dataset.images, lag);
+    expect_equal(at_tracking, offline.at_tracking);
+    expect_equal(live.image_estimates(), offline.at_images);
+    EXPECT_EQ(live.counters().accepted, offline.counters.accepted) << "lag " << lag;
+  }
 }
 
 TEST(LiveFusion, WithoutCalibrationCountsButFusesNothing) {
