@@ -61,8 +61,8 @@ struct ViveRealFitResult {
   /// paper-ukf's smallest position process noise (m^2/s, Q = diag(...) dt) and the
   /// tracking interval (s): between samples its covariance grows by that product.
   double paper_ukf_position_q_m2_s = 0.0, tracking_interval_s = 0.0;
-  /// The NEES samples: after nees_burn_in_s, one every nees_spacing_s (s), five of the
-  /// fitted error's correlation times, so that they are independent.
+  /// The NEES samples: after nees_burn_in_s, one every nees_spacing_s (s): five of the
+  /// scenario tracker's correlation times (at least 1 s), so that they are independent.
   double nees_burn_in_s = 0.0, nees_spacing_s = 0.0;
   /// The correlation time eskf-gm is given (vive_real_square.yaml's fusion section, s).
   double fusion_correlation_time_s = 0.0;

@@ -118,7 +118,7 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   }
   return fmt::format(
       "- *Consistency.* Mean NEES of the 6-D pose error at the image stamps, after {} s, on samples {} s apart (five "
-      "of the fitted error's correlation times), pooled over the datasets; a consistent filter gives 6: {}.{} Every "
+      "correlation times of the scenario's tracker, so independent), pooled over the datasets; a consistent filter gives 6: {}.{} Every "
       "other estimator takes a controller's error as white noise of the fitted sigmas (vive_real_square.yaml, "
       "`fusion: controller_noise`), while the fitted tracker's error is correlated over {} s: averaging successive "
       "samples does not reduce it as such a filter assumes{}.\n",

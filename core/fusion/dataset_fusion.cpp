@@ -26,8 +26,9 @@ void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& 
                        ": no samples (expected the controller's poses; fusing one controller would hide it)");
     }
   }
-  if (!dataset.images.empty() && !stream.empty()) {
-    const double t0 = stream.front().t_s, t1 = stream.back().t_s;
+  const std::vector<double> tracking = tracking_stamps(stream);  // a refused sample's stamp says nothing
+  if (!dataset.images.empty() && !tracking.empty()) {
+    const double t0 = tracking.front(), t1 = tracking.back();
     const double i0 = dataset.images.front().t_s, i1 = dataset.images.back().t_s;
     if (i1 < t0 || i0 > t1) {
       throw InputError(fmt::format(

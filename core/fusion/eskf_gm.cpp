@@ -14,11 +14,18 @@ constexpr int kP = Eskf::kP, kTheta = Eskf::kTheta;
 }  // namespace
 
 EskfGm::EskfGm(const FusionOptions& options)
-    : motion_(options), tau_s_(options.controller_noise.correlation_time_s) {
+    : motion_(options),
+      tau_s_(options.controller_noise.correlation_time_s),
+      white_fraction_(options.controller_noise.white_fraction) {
   if (!(tau_s_ > 0.0)) {
     throw InputError(
         "filter eskf-gm: fusion: controller_noise: correlation_time_s must be > 0 (the correlation time of the "
         "tracker's error, s); for a tracker with white noise use eskf");
+  }
+  if (options.controller_noise.sample_covariance_scale != 1.0) {
+    throw InputError(
+        "filter eskf-gm: fusion: controller_noise: sample_covariance_scale must be 1 (it stands in for the "
+        "correlation of the tracker's error, which eskf-gm models itself: counted twice otherwise)");
   }
 }
 
@@ -80,21 +87,22 @@ void EskfGm::initialize(const CameraMeasurement& z) {
   x_.motion.R_W_C = z.T_W_C.linear();
   x_.motion.p_W = z.T_W_C.translation();
   // Both errors start at their stationary covariance, uncorrelated; the other controller's
-  // is this sample's until its own first sample replaces it (update()). Both are states
-  // from the start, so that the smoother sees a Markov transition at every other step.
-  x_.sigma = {z.covariance, z.covariance};
+  // is this sample's until its own first sample replaces it (update(); only that error's
+  // own estimate before then is not a Markov step for the smoother, not the pose's).
+  const Matrix6d sigma = (1.0 - white_fraction_) * z.covariance;
+  x_.sigma = {sigma, sigma};
   seen_ = {false, false};
   seen_[z.device - 1] = true;
   P_.setZero();
-  P_.block<6, 6>(kE1, kE1) = z.covariance;
-  P_.block<6, 6>(kE2, kE2) = z.covariance;
-  // The pose starts at the sample, so its error is minus the controller's:
-  // [dp; dtheta] = -M e_i with M = diag(R, I), covariance M Sigma M^T, cross -M Sigma.
+  P_.block<6, 6>(kE1, kE1) = sigma;
+  P_.block<6, 6>(kE2, kE2) = sigma;
+  // The pose starts at the sample, so its error is minus the sample's, -M (e_i + w) with
+  // M = diag(R, I): covariance M (Sigma + W) M^T = M covariance M^T, cross -M Sigma.
   Matrix6d M = Matrix6d::Identity();
   M.topLeftCorner<3, 3>() = x_.motion.R_W_C;
   const int k = kE1 + 6 * (z.device - 1);
   P_.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
-  P_.block<6, 6>(0, k) = -M * z.covariance;
+  P_.block<6, 6>(0, k) = -M * sigma;
   P_.block<6, 6>(k, 0) = P_.block<6, 6>(0, k).transpose();
   const InitialSigma& s = motion_.options().initial_sigma;
   P_.block<3, 3>(Eskf::kV, Eskf::kV).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
@@ -119,14 +127,15 @@ UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
     return {UpdateOutcome::Status::kInitialized, 0.0};
   }
   const int i = z.device - 1, k = kE1 + 6 * i;
+  const Matrix6d sigma = (1.0 - white_fraction_) * z.covariance;
   if (!seen_[i]) {
     // Its first sample: its error, in no measurement so far, is uncorrelated with the
     // rest; its prior becomes its own stationary covariance.
     P_.middleRows<6>(k).setZero();
     P_.middleCols<6>(k).setZero();
-    P_.block<6, 6>(k, k) = z.covariance;
+    P_.block<6, 6>(k, k) = sigma;
     x_.e.segment<6>(6 * i).setZero();
-    x_.sigma[i] = z.covariance;
+    x_.sigma[i] = sigma;
     seen_[i] = true;
   }
   const Eigen::Matrix3d& R = x_.motion.R_W_C;
@@ -144,6 +153,12 @@ UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
   Matrix6d S;
   S.topRows<3>() = PHt.middleRows<3>(kP) + R * PHt.middleRows<3>(k);
   S.bottomRows<3>() = Jl_inv * PHt.middleRows<3>(kTheta) + Jr_inv * PHt.middleRows<3>(k + 3);
+  if (white_fraction_ > 0.0) {
+    // The white part in residual coordinates [R rho; phi], as eskf's measurement noise.
+    Matrix6d M = Matrix6d::Identity();
+    M.topLeftCorner<3, 3>() = R;
+    S += white_fraction_ * (M * z.covariance * M.transpose());
+  }
   const Eigen::LLT<Matrix6d> llt(S);
   const double d2 = r.dot(llt.solve(r));
   if (!(d2 <= motion_.gate_threshold())) return {UpdateOutcome::Status::kGated, d2};
@@ -156,7 +171,7 @@ UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
   P_.middleCols<3>(kTheta) = (P_.middleCols<3>(kTheta) * G.transpose()).eval();
   symmetrize(P_);
   x_ = boxplus(x_, dx);
-  x_.sigma[i] = z.covariance;  // the process noise of this controller's error from now on
+  x_.sigma[i] = sigma;  // the process noise of this controller's error from now on
   return {UpdateOutcome::Status::kAccepted, d2};
 }
 

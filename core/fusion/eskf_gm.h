@@ -8,12 +8,13 @@
 /// hundreds); here the averaging is limited to what the correlation allows.
 /// State: eskf's 15-D error state [dp; dtheta; dv; domega; da], then e_1 and e_2 (6-D
 /// each): the controllers' errors of the camera pose they give, body-frame [rho (m);
-/// phi (rad)] as in T_W_C_meas = T_W_C exp(e_i). Between samples e_i' = a e_i + w with
-/// a = exp(-dt / tau), Cov(w) = (1 - a^2) Sigma_i, Sigma_i the covariance of controller
-/// i's newest sample (CameraMeasurement::covariance; until controller i's first sample,
-/// that of the sample the filter started from, and at that first sample e_i restarts
-/// from N(0, Sigma_i)); a sample of controller i has the residual
-/// [p_meas - p - R rho_i; log(R^T R_meas) - phi_i] and no white part. The error states
+/// phi (rad)] as in T_W_C_meas = T_W_C exp(e_i) exp(w). A sample's covariance C
+/// (CameraMeasurement::covariance) is split into the white part W = f C of w and the
+/// stationary Sigma = (1 - f) C of e_i, f = ControllerNoise::white_fraction. Between
+/// samples e_i' = a e_i + q with a = exp(-dt / tau), Cov(q) = (1 - a^2) Sigma_i, Sigma_i
+/// from controller i's newest sample (until its first, from the sample the filter started
+/// from; at that first sample e_i restarts from N(0, Sigma_i)); a sample of controller i
+/// has the residual [p_meas - p - R rho_i; log(R^T R_meas) - phi_i]. The error states
 /// are first order: their products with the pose error are dropped (both are millimetres
 /// and tenths of a degree). Gated as eskf; the estimate is eskf's pose block. The pieces
 /// of the model are public for the RTS smoother (rts_smoother.h, `--smooth --filter
@@ -31,7 +32,6 @@ class EskfGm : public PoseFilter {
   static constexpr int kE1 = 15, kE2 = 21;  ///< offsets of e_1 and e_2
   using VectorN = Eigen::Matrix<double, kN, 1>;
   using MatrixN = Eigen::Matrix<double, kN, kN>;
-  using Matrix = MatrixN;  ///< the smoother's name for the covariance type
 
   struct State {
     Eskf::State motion;  ///< eskf's nominal state
@@ -40,7 +40,8 @@ class EskfGm : public PoseFilter {
     std::array<Matrix6d, 2> sigma{Matrix6d::Identity(), Matrix6d::Identity()};
   };
 
-  /// InputError unless options.controller_noise.correlation_time_s > 0.
+  /// InputError unless options.controller_noise.correlation_time_s > 0, and for a
+  /// sample_covariance_scale other than 1 (a stand-in for the correlation modelled here).
   explicit EskfGm(const FusionOptions& options);
 
   std::string name() const override { return "eskf-gm"; }
@@ -74,6 +75,7 @@ class EskfGm : public PoseFilter {
 
   Eskf motion_;  ///< the motion model (process noise, transition) and gate of eskf
   double tau_s_;
+  double white_fraction_;  ///< of a sample's covariance: W = f covariance, Sigma = (1 - f) covariance
   bool initialized_ = false;
   double t_s_ = 0.0;
   State x_;

@@ -41,6 +41,7 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
         c.number_or("sample_covariance_scale", o.controller_noise.sample_covariance_scale, 1.0, 1e6);
     o.controller_noise.correlation_time_s =
         c.number_or("correlation_time_s", o.controller_noise.correlation_time_s, 0.0, 3600.0);
+    o.controller_noise.white_fraction = c.number_or("white_fraction", o.controller_noise.white_fraction, 0.0, 0.999);
     c.finish();
   }
   if (m.has("initial_sigma")) {

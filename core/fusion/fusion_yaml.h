@@ -1,7 +1,8 @@
 #pragma once
 /// Strict reading of a `fusion:` section (a scenario's, or a file of its own) into
 /// FusionOptions. Keys (all optional; defaults as in options.h; units in the names):
-///   controller_noise: {translation_sigma_m, rotation_sigma_deg, sample_covariance_scale}
+///   controller_noise: {translation_sigma_m, rotation_sigma_deg, sample_covariance_scale,
+///                      correlation_time_s, white_fraction}   (the last two for eskf-gm)
 ///   initial_sigma: {velocity_m_s, angular_velocity_deg_s, acceleration_m_s2}
 ///   timeout_s, reinitialize_after_s, average_max_skew_s, history_size
 ///   max_position_sigma_m, max_rotation_sigma_deg   (validity bound of an estimate)

@@ -24,6 +24,9 @@ void FusionOptions::validate() const {
           controller_noise.rotation_sigma_rad, "> 0");
   require(std::isfinite(controller_noise.correlation_time_s) && controller_noise.correlation_time_s >= 0.0,
           "controller_noise.correlation_time_s", controller_noise.correlation_time_s, ">= 0");
+  require(std::isfinite(controller_noise.white_fraction) && controller_noise.white_fraction >= 0.0 &&
+              controller_noise.white_fraction < 1.0,
+          "controller_noise.white_fraction", controller_noise.white_fraction, "in [0, 1)");
   require(finite_positive(initial_sigma.velocity_m_s), "initial_sigma.velocity_m_s", initial_sigma.velocity_m_s,
           "> 0");
   require(finite_positive(initial_sigma.angular_velocity_rad_s), "initial_sigma.angular_velocity_rad_s",

@@ -24,8 +24,13 @@ struct ControllerNoise {
   double sample_covariance_scale = 1.0;
   /// Correlation time of the tracker's pose error (s): 0 for white noise, which every
   /// filter but eskf-gm assumes; eskf-gm (eskf_gm.h) needs it > 0 and takes the sigmas
-  /// above as the stationary ones of a Gauss-Markov error.
+  /// above as the stationary ones of a Gauss-Markov error plus a white part.
   double correlation_time_s = 0.0;
+  /// For eskf-gm: the fraction of the sample covariance that is white (dimensionless,
+  /// [0, 1)); the rest is the Gauss-Markov error's. A real tracker has both (the drop of
+  /// its error's autocorrelation from lag 0 to lag 1 is this fraction); without a white
+  /// part a correlation time set too long makes the filter refuse most samples.
+  double white_fraction = 0.0;
 };
 
 /// Standard deviations of the motion states at initialisation (the pose comes from the

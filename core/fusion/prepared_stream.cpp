@@ -41,12 +41,12 @@ PreparedStream::PreparedStream(const std::vector<PoseSample>& stream, const Pose
 
 void PreparedStream::require_made_for(const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) const {
   // (The ROS targets build this header as C++17: no defaulted operator== on the options.)
-  static_assert(sizeof(ControllerNoise) == 4 * sizeof(double), "compare every field of ControllerNoise here");
+  static_assert(sizeof(ControllerNoise) == 5 * sizeof(double), "compare every field of ControllerNoise here");
   const ControllerNoise &a = options.controller_noise, &b = options_.controller_noise;
   const bool same = T_H1_C.matrix() == T_H_C_[0].matrix() && T_H2_C.matrix() == T_H_C_[1].matrix() &&
                     a.translation_sigma_m == b.translation_sigma_m && a.rotation_sigma_rad == b.rotation_sigma_rad &&
                     a.sample_covariance_scale == b.sample_covariance_scale &&
-                    a.correlation_time_s == b.correlation_time_s &&
+                    a.correlation_time_s == b.correlation_time_s && a.white_fraction == b.white_fraction &&
                     options.max_speed_m_s == options_.max_speed_m_s &&
                     options.max_angular_speed_rad_s == options_.max_angular_speed_rad_s &&
                     gate_threshold(options) == gate_threshold(options_);

@@ -44,7 +44,7 @@ FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_
 
 /// The same over `filter_name`: "eskf" (the smoother above, "rts-eskf") or "eskf-gm"
 /// (eskf_gm.h, for a tracker whose error is correlated in time: "rts-eskf-gm", about
-/// 6.4 KB per distinct stamp); InputError for another. IMU samples are not used: the run
+/// 6.7 KB per distinct stamp); InputError for another. IMU samples are not used: the run
 /// counts every one as received and not used, as fuse() does for a filter without IMU.
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,

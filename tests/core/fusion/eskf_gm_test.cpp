@@ -16,6 +16,7 @@
 #include "core/fusion/consistency.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
+#include "core/geometry/so3.h"
 #include "tests/core/fusion/fusion_test_support.h"
 
 namespace camstick::fusion {
@@ -138,6 +139,79 @@ TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
         std::max(smoothed_max_m, pose_error(smoothed.estimates[i].T_W_C, gm_smoothed.estimates[i].T_W_C).translation_m);
   }
   EXPECT_LE(smoothed_max_m, 1e-5);
+}
+
+// The covariance propagation's shortcuts (eskf's sparse F P F^T, the errors' scaling)
+// against the dense product with F = diag(eskf's transition, a I), a = exp(-dt / tau).
+TEST(EskfGm, PropagatesTheCovarianceAsTheDenseTransition) {
+  FusionOptions o;
+  o.controller_noise.correlation_time_s = 0.7;
+  const EskfGm filter(o);
+  EskfGm::State x;
+  x.motion.R_W_C = so3::exp(Eigen::Vector3d(0.3, -0.2, 0.5));
+  x.motion.v_W = Eigen::Vector3d(0.1, 0.05, -0.02);
+  x.motion.omega_C = Eigen::Vector3d(0.4, -0.3, 0.2);
+  x.motion.a_W = Eigen::Vector3d(0.2, 0.1, 0.3);
+  const Eigen::Matrix<double, EskfGm::kN, EskfGm::kN> A = Eigen::Matrix<double, EskfGm::kN, EskfGm::kN>::Random();
+  const EskfGm::MatrixN P = A * A.transpose() + EskfGm::MatrixN::Identity();
+  const double dt = 0.004, a = std::exp(-dt / 0.7);
+  EskfGm::MatrixN F = EskfGm::MatrixN::Zero();
+  F.topLeftCorner<15, 15>() = Eskf::transition(x.motion, dt);
+  F.bottomRightCorner<12, 12>() = a * Eigen::Matrix<double, 12, 12>::Identity();
+  EskfGm::MatrixN FP;
+  const EskfGm::MatrixN FPFt = filter.propagate_covariance(x, P, dt, &FP);
+  EXPECT_LE((FP - F * P).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((FPFt - F * P * F.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// The start: the pose begins at the first sample, so its error is minus that sample's;
+// a wrong sign of that correlation shows in the first seconds, which the other tests
+// skip. NEES at 0.5 s and 1.5 s of 20 short runs, of the filter and of the smoother.
+TEST(EskfGm, IsNotOverconfidentFromTheStart) {
+  sim::Scenario scenario = vive_real(2.0);
+  const FusionOptions options = testing::fusion_options_of(scenario);
+  for (const std::string& name : {std::string("eskf-gm"), std::string("rts-eskf-gm")}) {
+    double sum = 0.0;
+    long n = 0;
+    for (int seed = 1; seed <= 20; ++seed) {
+      scenario.seed = 1000 + static_cast<std::uint64_t>(seed);
+      const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+      // The tracking stamps 0.5 s and 1.5 s after the first (250 Hz).
+      const Trajectory truth = {d.truth_camera[125], d.truth_camera[375]};
+      const std::vector<double> queries = testing::stamps_of(truth);
+      const FusionRun run = name == "eskf-gm"
+                                ? fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, name)
+                                : smooth(d.measured.pose_stream(), {}, queries, d.T_H1_C, d.T_H2_C, options, "eskf-gm");
+      for (size_t i = 0; i < queries.size(); ++i) {
+        ASSERT_TRUE(run.estimates[i].valid) << name << " seed " << seed;
+        sum += pose_nees(run.estimates[i], truth[i].pose);
+        ++n;
+      }
+    }
+    const MeanBounds bounds = chi_square_mean_bounds(6.0, n, 0.95);
+    std::printf("%s: NEES at 0.5 s and 1.5 s of 20 runs %.2f, bounds [%.2f, %.2f]\n", name.c_str(), sum / n,
+                bounds.lower, bounds.upper);
+    EXPECT_LE(sum / n, bounds.upper) << name;
+  }
+}
+
+// With a white part in the model, a correlation time five times too long (the tracker's
+// error changes faster than the filter expects) still lets the filter use the samples.
+TEST(EskfGm, AWhitePartMakesItRobustToATooLongCorrelationTime) {
+  const sim::Scenario scenario = vive_real(20.0);
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
+  FusionOptions options = testing::fusion_options_of(scenario);
+  options.controller_noise.correlation_time_s *= 5.0;
+  const std::vector<double> queries = testing::stamps_of(d.truth_camera);
+  for (const double f : {0.0, 0.1}) {
+    options.controller_noise.white_fraction = f;
+    const FusionRun run = fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, "eskf-gm");
+    std::printf("white fraction %.1f: accepted %ld of %ld, re-initialisations %ld\n", f, run.counters.accepted,
+                run.counters.received, run.counters.reinitializations);
+    if (f == 0.0) continue;  // (printed for the contrast: it refuses most samples)
+    EXPECT_GE(run.counters.accepted, run.counters.received * 999 / 1000);
+    EXPECT_EQ(run.counters.reinitializations, 0);
+  }
 }
 
 TEST(EskfGm, NeedsACorrelationTime) {

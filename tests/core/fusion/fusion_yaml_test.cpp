@@ -86,11 +86,13 @@ TEST(FusionYaml, ReadsTheImuNoiseAndTheSampleCovarianceScale) {
   EXPECT_THROW(parse("fusion:\n  controller_noise: {sample_covariance_scale: 0.5}\n"), InputError);
 }
 
-// The tracker error's correlation time that eskf-gm models: 0 (white) unless given.
+// The tracker error's correlation time and white fraction that eskf-gm models: 0 unless given.
 TEST(FusionYaml, ReadsTheTrackerErrorsCorrelationTime) {
   EXPECT_DOUBLE_EQ(parse("fusion:\n  controller_noise: {correlation_time_s: 0.954}\n").controller_noise.correlation_time_s,
                    0.954);
   EXPECT_DOUBLE_EQ(FusionOptions{}.controller_noise.correlation_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(parse("fusion:\n  controller_noise: {white_fraction: 0.1}\n").controller_noise.white_fraction, 0.1);
+  EXPECT_THROW(parse("fusion:\n  controller_noise: {white_fraction: 1}\n"), InputError);
   try {
     parse("fusion:\n  controller_noise: {correlation_time_s: -1}\n");
     FAIL();

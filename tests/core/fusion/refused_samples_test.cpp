@@ -93,8 +93,8 @@ TEST_F(RefusedSamples, AreNoTrackingStamps) {
 
 TEST_F(RefusedSamples, EveryFilterAndTheSmootherAnswerAsWithoutThem) {
   for (const bool smooth : {false, true}) {
-    for (const std::string& name : smooth ? std::vector<std::string>{kBestFilter} : filter_names()) {
-      const std::string label = smooth ? "rts-eskf" : name;
+    for (const std::string& name : smooth ? std::vector<std::string>{"eskf", "eskf-gm"} : filter_names()) {
+      const std::string label = smooth ? "rts-" + name : name;
       const DatasetFusion clean =
           fuse_at_tracking_and_images(clean_, imu_, images_, d_.T_H1_C, d_.T_H2_C, options_, name, smooth);
       const DatasetFusion with =
