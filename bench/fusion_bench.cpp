@@ -26,6 +26,8 @@ const Input& input() {
     scenario.durations_s[0] = 20.0;
     i.dataset = sim::simulate(scenario, 1);
     i.options = fusion::read_fusion_options(scenario.fusion, scenario.file);
+    // For eskf-gm (vive_real_square.yaml's fitted value); the other filters ignore it.
+    i.options.controller_noise.correlation_time_s = 0.954;
     const fusion::CameraMeasurementModel model(i.dataset.T_H1_C, i.dataset.T_H2_C, i.options.controller_noise);
     for (const PoseSample& s : i.dataset.measured.pose_stream()) i.measurements.push_back(model.convert(s));
     return i;
@@ -59,6 +61,7 @@ void BM_FilterStep(benchmark::State& state, const std::string& name) {
 }
 BENCHMARK_CAPTURE(BM_FilterStep, paper_ukf, std::string("paper-ukf"));
 BENCHMARK_CAPTURE(BM_FilterStep, eskf, std::string("eskf"));
+BENCHMARK_CAPTURE(BM_FilterStep, eskf_gm, std::string("eskf-gm"));
 BENCHMARK_CAPTURE(BM_FilterStep, average, std::string("average"));
 
 /// The estimate at an image stamp between two tracking stamps (prediction on a copy).
@@ -99,25 +102,30 @@ BENCHMARK_CAPTURE(BM_Fuse, controller1, std::string("controller1"), false)->Unit
 BENCHMARK_CAPTURE(BM_Fuse, paper_ukf, std::string("paper-ukf"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, rl_ukf, std::string("rl-ukf"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, eskf, std::string("eskf"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, eskf_gm, std::string("eskf-gm"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, imu_eskf, std::string("imu-eskf"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, controller1_prepared, std::string("controller1"), true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, paper_ukf_prepared, std::string("paper-ukf"), true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, eskf_prepared, std::string("eskf"), true)->Unit(benchmark::kMillisecond);
 
 /// The whole smoother (forward pass with checks, backward pass) over 20 s of both
-/// controllers; items = controller samples.
-void BM_Smoother(benchmark::State& state) {
+/// controllers, over eskf or eskf-gm (27 states); items = controller samples.
+void run_smoother(benchmark::State& state, const std::string& filter) {
   const Input& in = input();
   const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
   std::vector<double> stamps;
   for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(fusion::smooth(stream, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options));
+    benchmark::DoNotOptimize(
+        fusion::smooth(stream, {}, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, filter));
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(stream.size()));
   state.SetLabel("items = controller samples");
 }
+void BM_Smoother(benchmark::State& state) { run_smoother(state, "eskf"); }
+void BM_SmootherOverEskfGm(benchmark::State& state) { run_smoother(state, "eskf-gm"); }
 BENCHMARK(BM_Smoother)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmootherOverEskfGm)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace camstick
