@@ -68,6 +68,7 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
   }
   r.rigidity_series = rigidity_series(dataset.controller_1, dataset.controller_2, rigidity_gap);
   r.rigidity = rigidity_statistics(r.rigidity_series);
+  r.tracker_error = error_correlation(r.rigidity_series.t_s, r.rigidity_series.distance_m);
   r.agreement = handeye::camera_agreement(dataset.controller_1, dataset.controller_2, calibration.T_H1_C,
                                           calibration.T_H2_C, sample_options.max_tracking_gap_s);
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/eval/error_correlation.h"
 #include "core/eval/rigidity.h"
 #include "core/eval/statistics.h"
 #include "core/fusion/options.h"
@@ -53,6 +54,9 @@ struct RecordingEvaluation {
   // Table 2
   RigiditySeries rigidity_series;
   RigidityStatistics rigidity;
+  /// The tracker error's correlation in time, from the rigidity distance
+  /// (core/eval/error_correlation.h): eskf-gm's correlation_time_s and white_fraction.
+  ErrorCorrelation tracker_error;
   // Table 4
   handeye::CameraAgreement agreement;
   // Table 5: optical T_W_B T_C_B^-1 against controller 1, controller 2 and fused.

@@ -43,6 +43,25 @@ TimeSeries error_series(const std::string& label, const PoseErrorSeries& e, bool
   return s;
 }
 
+/// What the rigidity distance's autocorrelation says of the tracker's error, and the
+/// fusion options that follow from it.
+std::string tracker_error_paragraph(const ErrorCorrelation& c) {
+  if (c.correlation_time_s == 0.0) {
+    return fmt::format(
+        "Tracker error in time: white (the distance deviation's lag-1 autocorrelation is {}, below {}): the "
+        "white-noise filters' model fits, `eskf` is the filter to use.\n\n",
+        fixed(c.lag1_autocorrelation, 3), fixed(kFitFloor, 1));
+  }
+  return fmt::format(
+      "Tracker error in time: correlated, {} s correlation time with a white fraction of {} (a fit of the "
+      "distance deviation's autocorrelation over {} lags; core/eval/error_correlation.h). The white-noise "
+      "filters understate their covariance on such an error; fuse with `--filter eskf-gm` (or `--smooth --filter "
+      "eskf-gm`) and, in the `fusion:` options, `controller_noise: {{correlation_time_s: {}, white_fraction: {}}}` "
+      "(docs/tracker_models.md).\n\n",
+      fixed(c.correlation_time_s, 3), fixed(c.white_fraction, 3), c.lags_fitted, fixed(c.correlation_time_s, 3),
+      fixed(std::min(c.white_fraction, 0.999), 3));
+}
+
 }  // namespace
 
 std::string evaluation_json(const RecordingEvaluation& r) {
@@ -53,6 +72,12 @@ std::string evaluation_json(const RecordingEvaluation& r) {
   j["rigidity"] = {{"distance", statistics_json(r.rigidity.distance_m, kMm, "mm")},
                    {"angle", statistics_json(r.rigidity.angle_rad, kDeg, "deg")},
                    {"rejected", r.rigidity_series.rejected}};
+  const ErrorCorrelation& c = r.tracker_error;
+  j["tracker_error_correlation"] = {{"correlation_time_s", c.correlation_time_s},
+                                    {"white_fraction", c.white_fraction},
+                                    {"lag1_autocorrelation", c.lag1_autocorrelation},
+                                    {"lags_fitted", c.lags_fitted},
+                                    {"sample_interval_s", c.sample_interval_s}};
   j["camera_agreement"] = {{"translation", statistics_json(r.agreement.translation, kMm, "mm")},
                            {"rotation", statistics_json(r.agreement.rotation, kDeg, "deg")},
                            {"unmatched", r.agreement.unmatched}};
@@ -90,6 +115,7 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   long rigidity_rejected = 0;
   for (const auto& [reason, n] : r.rigidity_series.rejected) rigidity_rejected += n;
   md += fmt::format("Controller-1 samples without a controller-2 partner: {}.\n\n", rigidity_rejected);
+  md += tracker_error_paragraph(r.tracker_error);
   const handeye::CameraAgreement& a = r.agreement;
   md += "## Camera-to-camera agreement through both calibrations (the paper's Table 4)\n\n";
   md += "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] |\n"

@@ -2,6 +2,7 @@
 // datasets, the evaluation of the written and re-loaded dataset gives E1's rigidity,
 // E3's camera agreement and E5's optical-against-tracked numbers (and its errors against
 // the truth). The experiments run here through the registry, as reproduce runs them.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -167,6 +168,37 @@ TEST(EvaluateRecording, WritesMarkdownAndJsonAsOneSet) {
   EXPECT_NE(md.find("Table 4"), std::string::npos);
   EXPECT_NE(md.find("Table 5"), std::string::npos);
   EXPECT_NE(md.find("Against the truth"), std::string::npos);
+}
+
+// The tracker error's correlation through `evaluate` (core/eval/error_correlation.h):
+// white on the paper's noise (use eskf), correlated on the fitted vive-real tracker, with
+// the fusion options eskf-gm needs in the report. 60 s of dataset 1: the estimate's
+// relative standard error is about sqrt(10 tau / 60 s) = 40 %, so the test asks for the
+// verdict and the order of magnitude: within a factor 4 of the fitted value, at least 3
+// standard errors either side.
+TEST(EvaluateRecording, SaysWhetherTheTrackerErrorIsCorrelatedAndWhatEskfGmNeeds) {
+  ReproduceOptions o = short_run();
+  o.max_duration_s = 60.0;
+  testing::TempDir dir;
+  for (const std::string file : {"paper_square.yaml", "vive_real_square.yaml"}) {
+    const Dataset d = written_and_loaded(o, file, dir.path() / file);
+    CalibrationFile calibration;
+    calibration.T_H1_C = d.truth->T_H1_C;
+    calibration.T_H2_C = d.truth->T_H2_C;
+    const RecordingEvaluation r = evaluate(d, calibration);
+    const std::string md = evaluation_markdown(r, {}, "camstick evaluate (test)");
+    if (file == "paper_square.yaml") {
+      EXPECT_EQ(r.tracker_error.correlation_time_s, 0.0);
+      EXPECT_NE(md.find("Tracker error in time: white"), std::string::npos);
+      continue;
+    }
+    const double tau = dataset_fusion_options(d).controller_noise.correlation_time_s;  // the fitted 0.954 s
+    EXPECT_GT(r.tracker_error.correlation_time_s, tau / 4.0);
+    EXPECT_LT(r.tracker_error.correlation_time_s, tau * 4.0);
+    EXPECT_NE(md.find(fmt::format("correlation_time_s: {:.3f}", r.tracker_error.correlation_time_s)), std::string::npos)
+        << md;
+    EXPECT_NE(md.find("--filter eskf-gm"), std::string::npos);
+  }
 }
 
 }  // namespace
