@@ -90,13 +90,7 @@ void run_fuse(const FuseArgs& args) {
                             : "the fusion driver (the filter has no gate of its own)");
   output.note("gating", gating);
   // The covariance is as honest as the filter's model of the tracker (docs/valid_pose.md).
-  const fusion::ControllerNoise& noise = options.controller_noise;
-  const bool correlated = noise.correlation_time_s > 0.0;
-  const bool modelled = args.filter == "eskf-gm";
-  output.note("tracker_error_model",
-              modelled ? fmt::format("Gauss-Markov, correlation time {} s, white fraction {}", noise.correlation_time_s,
-                                     noise.white_fraction)
-                       : std::string("white"));
+  output.note("tracker_error_model", fusion::tracker_error_model(args.filter, options));
   io::write_tum(output.path("camera.tum"), trajectory,
                 fmt::format("fused T_W_C ({}) by '{}' at commit {}, dataset {}, calibration {}", result.filter,
                             invoked_command_line(), git_commit(), args.dataset, args.calibration));
@@ -112,12 +106,8 @@ void run_fuse(const FuseArgs& args) {
                result.imu_received - result.imu_not_used, result.imu_not_used);
   }
   fmt::print("gating: {}\n", gating);
-  if (correlated && !modelled) {
-    fmt::print(stderr,
-               "camstick: warning: the fusion options give the tracker error a correlation time of {} s, but filter "
-               "{} takes it as white: the covariances in groundtruth_per_image.csv understate the error "
-               "(docs/valid_pose.md); --filter eskf-gm models it\n",
-               noise.correlation_time_s, args.filter);
+  if (const std::string warning = fusion::correlated_error_warning(args.filter, options); !warning.empty()) {
+    fmt::print(stderr, "camstick: warning: {}\n", warning);
   }
   fmt::print("trajectory: {} of {} tracking stamps valid -> {}\n", trajectory.size(), result.at_tracking.size(),
              (out / "camera.tum").string());

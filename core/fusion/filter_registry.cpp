@@ -28,6 +28,20 @@ std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOpt
   throw InputError(fmt::format("unknown filter '{}' (expected one of: {})", name, fmt::join(filter_names(), ", ")));
 }
 
+std::string tracker_error_model(const std::string& name, const FusionOptions& options) {
+  if (name != "eskf-gm") return "white";
+  return fmt::format("Gauss-Markov, correlation time {} s, white fraction {}", options.controller_noise.correlation_time_s,
+                     options.controller_noise.white_fraction);
+}
+
+std::string correlated_error_warning(const std::string& name, const FusionOptions& options) {
+  if (!(options.controller_noise.correlation_time_s > 0.0) || name == "eskf-gm") return "";
+  return fmt::format(
+      "the fusion options give the tracker error a correlation time of {} s, but filter {} takes it as white: its "
+      "covariances understate the error (docs/valid_pose.md); filter eskf-gm models it",
+      options.controller_noise.correlation_time_s, name);
+}
+
 const char* to_string(CameraEstimate::Status status) {
   switch (status) {
     case CameraEstimate::Status::kValid: return "valid";

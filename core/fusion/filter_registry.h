@@ -1,7 +1,9 @@
 #pragma once
 /// The filters by name, as `camstick fuse --filter NAME`, the experiments and the
-/// benchmarks ask for them: "paper-ukf" (the paper's UKF), "rl-ukf" (that UKF as robot_localization ran it), "eskf" (the error-state
-/// filter on SO(3), the best causal one), "controller1", "controller2", "average".
+/// benchmarks ask for them: "paper-ukf" (the paper's UKF), "rl-ukf" (that UKF as
+/// robot_localization ran it), "eskf" (the error-state filter on SO(3), the best causal
+/// one on white tracker noise), "eskf-gm" (eskf with the tracker's correlated error as
+/// states), "imu-eskf" (IMU-aided), "controller1", "controller2", "average".
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,5 +21,13 @@ std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOpt
 
 /// Every known name, in report order.
 std::vector<std::string> filter_names();
+
+/// How filter `name` models the tracker's error under `options`, for output manifests:
+/// "white", or "Gauss-Markov, correlation time T s, white fraction F" for eskf-gm.
+std::string tracker_error_model(const std::string& name, const FusionOptions& options);
+
+/// The warning for a filter that takes the tracker's error as white where `options` give
+/// it a correlation time (its covariances then understate the error); empty otherwise.
+std::string correlated_error_warning(const std::string& name, const FusionOptions& options);
 
 }  // namespace camstick::fusion

@@ -323,7 +323,7 @@ std::string LiveNode::summary_yaml() const {
   for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format("{}{}: {}", reasons.empty() ? "" : ", ", reason, n);
   return fmt::format(
       "# camstick node summary (rewritten with the outputs)\n"
-      "filter: {}\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
+      "filter: {}\ntracker_error_model: '{}'\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
       "# the CPUs the node may run on\ncpus: [{}]\n"
       "samples: {{controller_1: {}, controller_2: {}, accepted: {}, not_used: {}, rejected: {}, reinitializations: {}, "
       "divergences: {}}}\nrejected: {{{}}}\n"
@@ -337,7 +337,8 @@ std::string LiveNode::summary_yaml() const {
       "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n"
       "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
       "in_node_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
-      config_.filter, config_.calibration, fusion_.fusing() ? "true" : "false",
+      config_.filter, fusion::tracker_error_model(config_.filter, config_.fusion), config_.calibration,
+      fusion_.fusing() ? "true" : "false",
       origin_ns_ ? std::to_string(*origin_ns_) : "null", fmt::join(allowed_cpus(), ", "),
       fusion_.samples_received(1), fusion_.samples_received(2),
       c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
@@ -509,6 +510,9 @@ int run_live_node(const NodeArguments& arguments) {
     calibration = io::read_calibration(config.calibration);  // malformed: InputError, exit 2
   }
   if (!problem.empty()) std::fprintf(stderr, "camstick node: %s\n", problem.c_str());
+  if (const std::string warning = fusion::correlated_error_warning(config.filter, config.fusion); !warning.empty()) {
+    std::fprintf(stderr, "camstick node: warning: %s\n", warning.c_str());
+  }
   LiveNode node(config, calibration, problem, arguments.command.empty() ? "camstick node" : arguments.command);
   const int code = node.run();
   ros::shutdown();

@@ -237,6 +237,30 @@ TEST(RosNode, WithoutCalibrationSaysSoInOneLineAndInDiagnostics) {
   EXPECT_NE(err.find("camstick node: no calibration file"), std::string::npos) << err;
 }
 
+// A configuration whose fusion options give the tracker error a correlation time: with
+// a white-noise filter the node warns that its covariances understate the error, with
+// eskf-gm it does not; node.yaml names the error model either way.
+TEST(RosNode, WarnsWhenAWhiteNoiseFilterMeetsACorrelatedTrackerError) {
+  for (const std::string filter : {"eskf", "eskf-gm"}) {
+    TempDir tmp;
+    const std::string diagnostics = "/camstick_test/correlated_" + std::string(filter == "eskf" ? "white" : "gm");
+    const pid_t node = start_node(tmp.path(),
+                                  "filter: " + filter + "\nfusion: {controller_noise: {correlation_time_s: 0.5}}\n"
+                                  "diagnostics_topic: " + diagnostics + "\nout_dir: " + (tmp.path() / "out").string() +
+                                      "\n",
+                                  shared_master_environment());
+    std::this_thread::sleep_for(std::chrono::seconds(2));  // started (a margin, not a measurement)
+    ASSERT_EQ(stop_process(node), 0) << slurp(tmp.path() / "stderr");
+    const std::string err = slurp(tmp.path() / "stderr");
+    const bool warned = err.find("camstick node: warning: the fusion options give the tracker error a correlation "
+                                 "time of 0.5 s, but filter eskf") != std::string::npos;
+    EXPECT_EQ(warned, filter == "eskf") << err;
+    const YAML::Node summary = YAML::LoadFile((tmp.path() / "out" / "node.yaml").string());
+    EXPECT_EQ(summary["tracker_error_model"].as<std::string>(),
+              filter == "eskf" ? "white" : "Gauss-Markov, correlation time 0.5 s, white fraction 0");
+  }
+}
+
 TEST(RosNode, FramesThatNeverArriveAreNamedWithTheFramesSeen) {
   TempDir tmp;
   const auto env = shared_master_environment();
