@@ -118,10 +118,10 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   }
   return fmt::format(
       "- *Consistency.* Mean NEES of the 6-D pose error at the image stamps, after {} s, on samples {} s apart (five "
-      "correlation times of the scenario's tracker, so independent), pooled over the datasets; a consistent filter gives 6: {}.{} Every "
-      "other estimator takes a controller's error as white noise of the fitted sigmas (vive_real_square.yaml, "
-      "`fusion: controller_noise`), while the fitted tracker's error is correlated over {} s: averaging successive "
-      "samples does not reduce it as such a filter assumes{}.\n",
+      "correlation times of the scenario's tracker, so independent), pooled over the datasets; a consistent filter "
+      "gives 6: {}.{} Every other estimator takes a controller's error as white noise of the fitted sigmas "
+      "(vive_real_square.yaml, `fusion: controller_noise`), while the fitted tracker's error is correlated over {} s: "
+      "averaging successive samples does not reduce it as such a filter assumes{}.\n",
       fixed(r.nees_burn_in_s, 0), fixed(r.nees_spacing_s, 1), fmt::join(parts, "; "), gm_text,
       fixed(r.in_scenario.correlation_time_s, 3),
       overconfident_white > 0 ? ", so on such a tracker the covariance they give with each pose "
@@ -233,8 +233,8 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
     if (row.filter == "imu-eskf") ours_imu = row.mean_mm;
     md += fmt::format("| {} | {} | {} | {} / {} | {} | {} | {} |\n", row.filter, fixed(row.mean_mm, 3),
                       fixed(row.mean_deg, 4), row.invalid, row.images, paper_mm, paper_deg,
-                      row.nees_samples > 0 ? fmt::format("{} [{}, {}]", fixed(row.nees_mean), fixed(row.nees_bounds.lower),
-                                                         fixed(row.nees_bounds.upper))
+                      row.nees_samples > 0 ? fmt::format("{} [{}, {}]", fixed(row.nees_mean),
+                                                         fixed(row.nees_bounds.lower), fixed(row.nees_bounds.upper))
                                            : std::string("—"));
   }
   out.json["fusion"] = fusion;

@@ -153,18 +153,21 @@ void Eskf::predict(double t_s) {
   t_s_ = t_s;
 }
 
-void Eskf::initialize(const CameraMeasurement& z) {
-  x_ = State{};
-  x_.R_W_C = z.T_W_C.linear();
-  x_.p_W = z.T_W_C.translation();
-  P_.setZero();
+void Eskf::start_from(const CameraMeasurement& z, const InitialSigma& s, State& x, Matrix15& P) {
+  x = State{};
+  x.R_W_C = z.T_W_C.linear();
+  x.p_W = z.T_W_C.translation();
+  P.setZero();
   Matrix6d M = Matrix6d::Identity();
-  M.topLeftCorner<3, 3>() = x_.R_W_C;
-  P_.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
-  const InitialSigma& s = options_.initial_sigma;
-  P_.block<3, 3>(kV, kV).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
-  P_.block<3, 3>(kOmega, kOmega).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
-  P_.block<3, 3>(kA, kA).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+  M.topLeftCorner<3, 3>() = x.R_W_C;
+  P.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
+  P.block<3, 3>(kV, kV).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
+  P.block<3, 3>(kOmega, kOmega).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
+  P.block<3, 3>(kA, kA).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
+}
+
+void Eskf::initialize(const CameraMeasurement& z) {
+  start_from(z, options_.initial_sigma, x_, P_);
   t_s_ = z.t_s;
   initialized_ = true;
 }

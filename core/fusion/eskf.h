@@ -62,6 +62,9 @@ class Eskf : public PoseFilter {
   static Vector15 boxminus(const State& a, const State& b);  ///< a [-] b, so b [+] (a [-] b) = a
   /// The camera pose and its body-frame covariance of a state and error covariance.
   static CameraEstimate to_estimate(double t_s, const State& x, const Matrix15& P);
+  /// The start from a first measurement: the pose at it with its covariance (in error-
+  /// state coordinates), the motion at zero with the initial sigmas (eskf_gm.h starts so too).
+  static void start_from(const CameraMeasurement& z, const InitialSigma& initial, State& x, Matrix15& P);
   /// Overwrites time, state and covariance (the smoother's output).
   void set(double t_s, const State& x, const Matrix15& P);
 

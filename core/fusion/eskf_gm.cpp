@@ -84,8 +84,10 @@ CameraEstimate EskfGm::to_estimate(double t_s, const State& x, const MatrixN& P)
 
 void EskfGm::initialize(const CameraMeasurement& z) {
   x_ = State{};
-  x_.motion.R_W_C = z.T_W_C.linear();
-  x_.motion.p_W = z.T_W_C.translation();
+  P_.setZero();
+  Eskf::Matrix15 P_motion;
+  Eskf::start_from(z, motion_.options().initial_sigma, x_.motion, P_motion);
+  P_.topLeftCorner<15, 15>() = P_motion;
   // Both errors start at their stationary covariance, uncorrelated; the other controller's
   // is this sample's until its own first sample replaces it (update(); only that error's
   // own estimate before then is not a Markov step for the smoother, not the pose's).
@@ -93,21 +95,16 @@ void EskfGm::initialize(const CameraMeasurement& z) {
   x_.sigma = {sigma, sigma};
   seen_ = {false, false};
   seen_[z.device - 1] = true;
-  P_.setZero();
   P_.block<6, 6>(kE1, kE1) = sigma;
   P_.block<6, 6>(kE2, kE2) = sigma;
   // The pose starts at the sample, so its error is minus the sample's, -M (e_i + w) with
-  // M = diag(R, I): covariance M (Sigma + W) M^T = M covariance M^T, cross -M Sigma.
+  // M = diag(R, I): covariance M (Sigma + W) M^T = M covariance M^T (start_from), cross
+  // -M Sigma.
   Matrix6d M = Matrix6d::Identity();
   M.topLeftCorner<3, 3>() = x_.motion.R_W_C;
   const int k = kE1 + 6 * (z.device - 1);
-  P_.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
   P_.block<6, 6>(0, k) = -M * sigma;
   P_.block<6, 6>(k, 0) = P_.block<6, 6>(0, k).transpose();
-  const InitialSigma& s = motion_.options().initial_sigma;
-  P_.block<3, 3>(Eskf::kV, Eskf::kV).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
-  P_.block<3, 3>(Eskf::kOmega, Eskf::kOmega).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
-  P_.block<3, 3>(Eskf::kA, Eskf::kA).diagonal().setConstant(s.acceleration_m_s2 * s.acceleration_m_s2);
   t_s_ = z.t_s;
   initialized_ = true;
 }

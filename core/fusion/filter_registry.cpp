@@ -30,8 +30,9 @@ std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOpt
 
 std::string tracker_error_model(const std::string& name, const FusionOptions& options) {
   if (name != "eskf-gm") return "white";
-  return fmt::format("Gauss-Markov, correlation time {} s, white fraction {}", options.controller_noise.correlation_time_s,
-                     options.controller_noise.white_fraction);
+  const ControllerNoise& noise = options.controller_noise;
+  return fmt::format("Gauss-Markov, correlation time {} s, white fraction {}", noise.correlation_time_s,
+                     noise.white_fraction);
 }
 
 std::string correlated_error_warning(const std::string& name, const FusionOptions& options) {

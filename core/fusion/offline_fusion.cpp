@@ -46,7 +46,7 @@ FusionRun run_offline(const std::vector<PoseSample>& stream, const std::vector<P
     if ((k + 1) % 1024 == 0) system::throw_if_interrupted();
     const PoseSample& sample = stream[k];
     const PreparedSample* entry = prepared ? &(*prepared)[k] : nullptr;
-    if (entry ? !entry->content : carries_time(sample)) {
+    if (carries_time(sample, entry)) {
       push_imu_until(sample.t_s);
       answer_queries_before(sample.t_s);
     }

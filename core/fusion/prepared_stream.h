@@ -28,6 +28,12 @@ struct PreparedSample {
   bool continuous = true;
 };
 
+/// sample_check.h's carries_time, read from `entry` when the sample has one (its content
+/// check is done) and computed otherwise.
+inline bool carries_time(const PoseSample& sample, const PreparedSample* entry) {
+  return entry ? !entry->content : carries_time(sample);
+}
+
 class PreparedStream {
  public:
   /// `stream` (arrival order) must outlive this object unchanged; T_H1_C, T_H2_C as for

@@ -63,15 +63,18 @@ EskfGm::MatrixN process_noise_after(const EskfGm& model, const EskfGm::State& x,
 
 /// The number of distinct stamps among the samples and the (sorted) query times: the
 /// nodes the recorder keeps, but for a second node at the stamp of a re-initialisation.
-size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s) {
+size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
+                       const std::vector<double>& query_times_s) {
   size_t count = 0, q = 0;
   double last = std::numeric_limits<double>::quiet_NaN();
   const auto take = [&](double t_s) {
     if (!(t_s == last)) ++count;
     last = t_s;
   };
-  for (const PoseSample& sample : stream) {
-    if (!carries_time(sample)) continue;  // refused by the content check: no node
+  for (size_t i = 0; i < stream.size(); ++i) {
+    const PoseSample& sample = stream[i];
+    // A sample refused by the content check has no node.
+    if (!carries_time(sample, prepared ? &(*prepared)[i] : nullptr)) continue;
     for (; q < query_times_s.size() && query_times_s[q] < sample.t_s; ++q) take(query_times_s[q]);
     take(sample.t_s);
   }
@@ -113,7 +116,7 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
   std::vector<Node<Filter>> nodes;
   // One node per distinct stamp: reserving one per sample and query would claim three
   // times the memory (2 kB a node over eskf) for both controllers' samples sharing their stamps.
-  nodes.reserve(distinct_stamps(stream, query_times_s));
+  nodes.reserve(distinct_stamps(stream, prepared, query_times_s));
   NodeRecorder<Filter> recorder(nodes);
   // Node index answering each query (or none before the first measurement).
   std::vector<long> query_node(query_times_s.size(), -1);
@@ -130,7 +133,7 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
     if ((i + 1) % 1024 == 0) system::throw_if_interrupted();
     const PoseSample& sample = stream[i];
     const PreparedSample* entry = prepared ? &(*prepared)[i] : nullptr;
-    if (entry ? !entry->content : carries_time(sample)) answer_queries_before(sample.t_s);
+    if (carries_time(sample, entry)) answer_queries_before(sample.t_s);
     const PushResult r = driver.push(sample, entry);
     const bool used = r.used() || r.rejection == Rejection::kOutlier;
     if (used) {

@@ -117,7 +117,8 @@ TEST(FuseCommand, WarnsWhenAWhiteNoiseFilterMeetsACorrelatedTrackerError) {
   };
   const testing::CommandRun white = fuse_with("eskf");
   ASSERT_EQ(white.exit_code, 0) << white.output;
-  EXPECT_THAT(white.output, HasSubstr("camstick: warning: the fusion options give the tracker error a correlation time of 0.954"));
+  EXPECT_THAT(white.output,
+              HasSubstr("camstick: warning: the fusion options give the tracker error a correlation time of 0.954"));
   EXPECT_THAT(io::read_file(ds + "/eskf/manifest.json"), HasSubstr("\"white\""));
   const testing::CommandRun modelled = fuse_with("eskf-gm");
   ASSERT_EQ(modelled.exit_code, 0) << modelled.output;

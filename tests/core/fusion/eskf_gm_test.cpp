@@ -119,7 +119,8 @@ TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
     max_m = std::max(max_m, e.translation_m);
     max_rad = std::max(max_rad, e.rotation_rad);
     const Matrix6d& C = white.estimates[i].covariance;
-    max_cov = std::max(max_cov, ((gm.estimates[i].covariance - C).diagonal().array() / C.diagonal().array()).abs().maxCoeff());
+    const Vector6d relative = (gm.estimates[i].covariance - C).diagonal().array() / C.diagonal().array();
+    max_cov = std::max(max_cov, relative.cwiseAbs().maxCoeff());
   }
   EXPECT_GT(valid, static_cast<long>(queries.size()) * 9 / 10);
   // A relative 1e-3 of a correction of about the noise (1 mm, 0.1 deg), with room for 10.

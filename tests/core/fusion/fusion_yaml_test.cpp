@@ -88,8 +88,8 @@ TEST(FusionYaml, ReadsTheImuNoiseAndTheSampleCovarianceScale) {
 
 // The tracker error's correlation time and white fraction that eskf-gm models: 0 unless given.
 TEST(FusionYaml, ReadsTheTrackerErrorsCorrelationTime) {
-  EXPECT_DOUBLE_EQ(parse("fusion:\n  controller_noise: {correlation_time_s: 0.954}\n").controller_noise.correlation_time_s,
-                   0.954);
+  const FusionOptions o = parse("fusion:\n  controller_noise: {correlation_time_s: 0.954}\n");
+  EXPECT_DOUBLE_EQ(o.controller_noise.correlation_time_s, 0.954);
   EXPECT_DOUBLE_EQ(FusionOptions{}.controller_noise.correlation_time_s, 0.0);
   EXPECT_DOUBLE_EQ(parse("fusion:\n  controller_noise: {white_fraction: 0.1}\n").controller_noise.white_fraction, 0.1);
   EXPECT_THROW(parse("fusion:\n  controller_noise: {white_fraction: 1}\n"), InputError);
