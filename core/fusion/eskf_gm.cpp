@@ -17,16 +17,7 @@ EskfGm::EskfGm(const FusionOptions& options)
     : motion_(options),
       tau_s_(options.controller_noise.correlation_time_s),
       white_fraction_(options.controller_noise.white_fraction) {
-  if (!(tau_s_ > 0.0)) {
-    throw InputError(
-        "filter eskf-gm: fusion: controller_noise: correlation_time_s must be > 0 (the correlation time of the "
-        "tracker's error, s); for a tracker with white noise use eskf");
-  }
-  if (options.controller_noise.sample_covariance_scale != 1.0) {
-    throw InputError(
-        "filter eskf-gm: fusion: controller_noise: sample_covariance_scale must be 1 (it stands in for the "
-        "correlation of the tracker's error, which eskf-gm models itself: counted twice otherwise)");
-  }
+  require_correlated_error_model(options, "eskf-gm");
 }
 
 EskfGm::State EskfGm::propagate(const State& x, double dt) const {

@@ -13,7 +13,7 @@
 namespace camstick::fusion {
 
 std::vector<std::string> filter_names() {
-  return {"controller1", "controller2", "average", "paper-ukf", "rl-ukf", "eskf", "eskf-gm", "imu-eskf"};
+  return {"controller1", "controller2", "average", "paper-ukf", "rl-ukf", "eskf", "eskf-gm", "imu-eskf", "imu-eskf-gm"};
 }
 
 std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOptions& options) {
@@ -22,24 +22,27 @@ std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOpt
   if (name == "eskf") return std::make_unique<Eskf>(options);
   if (name == "eskf-gm") return std::make_unique<EskfGm>(options);
   if (name == "imu-eskf") return std::make_unique<ImuEskf>(options);
+  if (name == "imu-eskf-gm") return std::make_unique<ImuEskfGm>(options);
   if (name == "controller1") return std::make_unique<SingleControllerFilter>(1);
   if (name == "controller2") return std::make_unique<SingleControllerFilter>(2);
   if (name == "average") return std::make_unique<AverageFilter>(options);
   throw InputError(fmt::format("unknown filter '{}' (expected one of: {})", name, fmt::join(filter_names(), ", ")));
 }
 
+bool models_correlated_error(const std::string& name) { return name == "eskf-gm" || name == "imu-eskf-gm"; }
+
 std::string tracker_error_model(const std::string& name, const FusionOptions& options) {
-  if (name != "eskf-gm") return "white";
+  if (!models_correlated_error(name)) return "white";
   const ControllerNoise& noise = options.controller_noise;
   return fmt::format("Gauss-Markov, correlation time {} s, white fraction {}", noise.correlation_time_s,
                      noise.white_fraction);
 }
 
 std::string correlated_error_warning(const std::string& name, const FusionOptions& options) {
-  if (!(options.controller_noise.correlation_time_s > 0.0) || name == "eskf-gm") return "";
+  if (!(options.controller_noise.correlation_time_s > 0.0) || models_correlated_error(name)) return "";
   return fmt::format(
       "the fusion options give the tracker error a correlation time of {} s, but filter {} takes it as white: its "
-      "covariances understate the error (docs/valid_pose.md); filter eskf-gm models it",
+      "covariances understate the error (docs/valid_pose.md); filters eskf-gm and imu-eskf-gm model it",
       options.controller_noise.correlation_time_s, name);
 }
 

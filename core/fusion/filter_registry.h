@@ -3,7 +3,8 @@
 /// benchmarks ask for them: "paper-ukf" (the paper's UKF), "rl-ukf" (that UKF as
 /// robot_localization ran it), "eskf" (the error-state filter on SO(3), the best causal
 /// one on white tracker noise), "eskf-gm" (eskf with the tracker's correlated error as
-/// states), "imu-eskf" (IMU-aided), "controller1", "controller2", "average".
+/// states), "imu-eskf" (IMU-aided), "imu-eskf-gm" (imu-eskf with the correlated error as
+/// states), "controller1", "controller2", "average".
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,8 +23,13 @@ std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOpt
 /// Every known name, in report order.
 std::vector<std::string> filter_names();
 
+/// True for the filters that model the tracker's error as a Gauss-Markov process
+/// (eskf-gm, imu-eskf-gm); the others take it as white.
+bool models_correlated_error(const std::string& name);
+
 /// How filter `name` models the tracker's error under `options`, for output manifests:
-/// "white", or "Gauss-Markov, correlation time T s, white fraction F" for eskf-gm.
+/// "white", or "Gauss-Markov, correlation time T s, white fraction F" for eskf-gm and
+/// imu-eskf-gm.
 std::string tracker_error_model(const std::string& name, const FusionOptions& options);
 
 /// The warning for a filter that takes the tracker's error as white where `options` give

@@ -1,5 +1,7 @@
 #include "core/fusion/imu_eskf.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -57,13 +59,19 @@ ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pos
   return v;
 }
 
-ImuEskf::ImuEskf(const FusionOptions& options)
+template <int K>
+BasicImuEskf<K>::BasicImuEskf(const FusionOptions& options)
     : noise_(options.imu),
-      nav_(options.imu),
+      tau_s_(options.controller_noise.correlation_time_s),
+      white_fraction_(options.controller_noise.white_fraction),
+      nav_(options.imu, tau_s_),
       gate_threshold_(options.eskf.gate_probability >= 1.0 ? 1e300
-                                                           : chi_square_quantile(options.eskf.gate_probability, 6)) {}
+                                                           : chi_square_quantile(options.eskf.gate_probability, 6)) {
+  if constexpr (K > 0) require_correlated_error_model(options, name());
+}
 
-ImuNoise ImuEskf::state_noise() const {
+template <int K>
+ImuNoise BasicImuEskf<K>::state_noise() const {
   if (combined_.empty()) return noise_;
   // The mean of n independent IMUs: each noise and bias term's standard deviation / sqrt(n).
   const double s = 1.0 / std::sqrt(static_cast<double>(combined_.size()));
@@ -77,22 +85,27 @@ ImuNoise ImuEskf::state_noise() const {
   return n;
 }
 
-void ImuEskf::reset() {
+template <int K>
+void BasicImuEskf<K>::reset() {
   // The IMUs and their mounting stay known; the state starts again from the next measurement.
-  nav_ = ImuNavigation(state_noise());
+  nav_ = Navigation(state_noise(), tau_s_);
+  seen_ = {};
 }
 
-void ImuEskf::predict(double t_s) {
+template <int K>
+void BasicImuEskf<K>::predict(double t_s) {
   if (t_s > t_s_) t_s_ = t_s;
   nav_.propagate(t_s);
 }
 
-void ImuEskf::hold(const ImuSample& sample) {
+template <int K>
+void BasicImuEskf<K>::hold(const ImuSample& sample) {
   nav_.set_imu(sample);
   last_imu_ = sample;
 }
 
-ImuSample ImuEskf::virtual_sample(int device) const {
+template <int K>
+ImuSample BasicImuEskf<K>::virtual_sample(int device) const {
   const ImuSample& own = *latest_[device];
   // In V's order, the newest sample of each of V's devices that is recent enough (the
   // arriving device's always).
@@ -112,7 +125,8 @@ ImuSample ImuEskf::virtual_sample(int device) const {
   return v;
 }
 
-bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
+template <int K>
+bool BasicImuEskf<K>::update_imu(const ImuSample& sample, const Pose& T_C_I) {
   if (sample.device < 0 || sample.device > 2) return false;
   latest_[sample.device] = sample;
   T_C_I_[sample.device] = T_C_I;
@@ -133,7 +147,8 @@ bool ImuEskf::update_imu(const ImuSample& sample, const Pose& T_C_I) {
   return true;
 }
 
-void ImuEskf::combine_present_imus() {
+template <int K>
+void BasicImuEskf<K>::combine_present_imus() {
   // Only the devices still sending at the first pose: one that stopped before it would
   // divide V's noise by its count for nothing.
   double newest_s = -std::numeric_limits<double>::infinity();
@@ -158,7 +173,7 @@ void ImuEskf::combine_present_imus() {
   T_C_V_ = mountings[0];
   T_C_V_.translation() = centroid_of(std::span(mountings.data(), devices.size()));
   T_I_C_ = T_C_V_.inverse();
-  nav_ = ImuNavigation(state_noise());
+  nav_ = Navigation(state_noise(), tau_s_);
   // The device whose sample came last renews V's sample (the others' are at most as new).
   int newest = devices[0];
   for (int d : devices) {
@@ -167,50 +182,88 @@ void ImuEskf::combine_present_imus() {
   hold(virtual_sample(newest));
 }
 
-UpdateOutcome ImuEskf::update(const CameraMeasurement& z) {
+template <int K>
+void BasicImuEskf<K>::initialize(const CameraMeasurement& z) {
+  // Two or more IMUs are here: the state follows their virtual IMU V.
+  if (combined_.empty()) combine_present_imus();
+  if constexpr (K > 0) {
+    // Both errors start at this sample's stationary covariance; the other controller's
+    // restarts from its own at its first sample (prepare_measurement).
+    for (int k = 0; k < K; ++k) nav_.set_error_sigma(k, (1.0 - white_fraction_) * z.covariance);
+  }
+  // The camera pose and its covariance, moved to the IMU frame: T_W_I = T_W_C T_C_I.
+  const Pose T_C_I = T_I_C_.inverse();
+  const Matrix6d Ad = se3::adjoint(T_I_C_);
+  nav_.initialize(z.t_s, z.T_W_C * T_C_I, Ad * z.covariance * Ad.transpose());
+  if constexpr (K > 0) {
+    seen_ = {};
+    seen_[z.device - 1] = true;
+    nav_.correlate_start_with_error(z.device - 1, T_I_C_);
+  }
+  if (last_imu_) nav_.set_imu(*last_imu_);
+}
+
+template <int K>
+std::pair<Matrix6d, int> BasicImuEskf<K>::prepare_measurement(const CameraMeasurement& z) {
+  if constexpr (K == 0) {
+    return {z.covariance, Navigation::kNoError};
+  } else {
+    const int k = z.device - 1;
+    if (!seen_[k]) {
+      // Its first sample: its error, in no measurement so far, is uncorrelated with the rest.
+      nav_.restart_error(k, (1.0 - white_fraction_) * z.covariance);
+      seen_[k] = true;
+    }
+    return {white_fraction_ * z.covariance, k};
+  }
+}
+
+template <int K>
+UpdateOutcome BasicImuEskf<K>::update(const CameraMeasurement& z) {
   UpdateOutcome out;
   if (!imu_device_ && combined_.empty()) {
     // A stream without IMU samples cannot drive this filter: say so rather than answer
     // "invalid" for ever (a live stream's first IMU sample comes within milliseconds).
     if (++poses_without_imu_ > kMaxPosesWithoutImu) {
       // No count in the text: reports quote this message, and their numbers come from runs.
-      throw InputError("filter 'imu-eskf' needs IMU samples, and the pose stream came without any");
+      throw InputError(fmt::format("filter '{}' needs IMU samples, and the pose stream came without any", name()));
     }
     out.status = UpdateOutcome::Status::kNotUsed;
     return out;
   }
   t_s_ = std::max(t_s_, z.t_s);
   if (!nav_.initialized()) {
-    // Two or more IMUs are here: the state follows their virtual IMU V.
-    if (combined_.empty()) combine_present_imus();
-    // The camera pose and its covariance, moved to the IMU frame: T_W_I = T_W_C T_C_I.
-    const Pose T_C_I = T_I_C_.inverse();
-    const Matrix6d Ad = se3::adjoint(T_I_C_);
-    nav_.initialize(z.t_s, z.T_W_C * T_C_I, Ad * z.covariance * Ad.transpose());
-    if (last_imu_) nav_.set_imu(*last_imu_);
+    initialize(z);
     out.status = UpdateOutcome::Status::kInitialized;
     return out;
   }
-  out.mahalanobis2 = nav_.mahalanobis2(z.T_W_C, z.covariance, T_I_C_);
+  const auto [white, error] = prepare_measurement(z);
+  out.mahalanobis2 = nav_.mahalanobis2(z.T_W_C, white, T_I_C_, error);
   if (out.mahalanobis2 > gate_threshold_) {
     out.status = UpdateOutcome::Status::kGated;
     return out;
   }
-  nav_.update(z.T_W_C, z.covariance, T_I_C_);
+  nav_.update(z.T_W_C, white, T_I_C_, error);
+  // The process noise of this controller's error from now on.
+  if constexpr (K > 0) nav_.set_error_sigma(error, (1.0 - white_fraction_) * z.covariance);
   out.status = UpdateOutcome::Status::kAccepted;
   return out;
 }
 
-CameraEstimate ImuEskf::estimate(double t_s) const {
+template <int K>
+CameraEstimate BasicImuEskf<K>::estimate(double t_s) const {
   CameraEstimate e;
   e.t_s = t_s;
   if (!nav_.initialized()) return e;
-  const ImuNavigation at = nav_.predicted(t_s);
+  const Navigation at = nav_.predicted(t_s);
   e.T_W_C = at.T_W_I() * T_I_C_;
   e.covariance = at.pose_covariance(T_I_C_);
   e.valid = true;
   e.status = CameraEstimate::Status::kValid;
   return e;
 }
+
+template class BasicImuEskf<0>;
+template class BasicImuEskf<2>;
 
 }  // namespace camstick::fusion

@@ -24,9 +24,20 @@
 /// IMU sample it cannot place the camera and does not initialise; 500 pose samples
 /// without any IMU sample are an InputError (a stream without IMU cannot drive it). IMU
 /// noise densities: FusionOptions::imu (SI units, see imu_navigation.h).
+///
+/// "imu-eskf-gm" (ImuEskfGm) is the same filter for a tracker whose pose error is
+/// correlated in time, as eskf-gm is eskf's (eskf_gm.h): each controller's error of the
+/// camera pose it gives is a 6-D Gauss-Markov state (ImuNavigationGm) of correlation time
+/// ControllerNoise::correlation_time_s (s); a sample's covariance C is split into the white
+/// part f C and the stationary (1 - f) C of its controller's error, f =
+/// ControllerNoise::white_fraction. A controller's error starts at its first sample from
+/// N(0, (1 - f) C), and the pose the filter starts from is correlated with the error of
+/// the controller it came from. A filter that takes such an error as white (imu-eskf)
+/// reports a covariance far below its error (E9).
 #include <array>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/fusion/filter.h"
@@ -53,14 +64,19 @@ Eigen::Vector3d centroid_of(std::span<const Pose> T_C_I);
 /// derivative of the gyro), an error of |alpha| |r| (m/s^2).
 ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pose& T_C_V);
 
-class ImuEskf : public PoseFilter {
+/// kErrorStates: 0 for imu-eskf, 2 (one per controller) for imu-eskf-gm.
+template <int kErrorStates>
+class BasicImuEskf : public PoseFilter {
  public:
+  using Navigation = BasicImuNavigation<kErrorStates>;
   /// Longest age (s) of another IMU's newest sample for V's sample to use it.
   static constexpr double kPairWindow_s = 0.005;
 
-  explicit ImuEskf(const FusionOptions& options);
+  /// For imu-eskf-gm, InputError unless the options give the tracker's error a
+  /// correlation time (require_correlated_error_model).
+  explicit BasicImuEskf(const FusionOptions& options);
 
-  std::string name() const override { return "imu-eskf"; }
+  std::string name() const override { return kErrorStates == 0 ? "imu-eskf" : "imu-eskf-gm"; }
   bool initialized() const override { return nav_.initialized(); }
   double time_s() const override { return t_s_; }
   void predict(double t_s) override;
@@ -68,11 +84,13 @@ class ImuEskf : public PoseFilter {
   CameraEstimate estimate(double t_s) const override;
   bool update_imu(const ImuSample& sample, const Pose& T_C_I) override;
   bool uses_imu() const override { return true; }
+  /// It gates with its own innovation (the driver's gate would not know the error states).
+  bool gates_measurements() const override { return gate_threshold_ < 1e300; }
   void reset() override;
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<ImuEskf>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const ImuEskf&>(other); }
+  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<BasicImuEskf>(*this); }
+  void assign(const PoseFilter& other) override { *this = static_cast<const BasicImuEskf&>(other); }
 
-  const ImuNavigation& navigation() const { return nav_; }
+  const Navigation& navigation() const { return nav_; }
   /// The devices whose virtual IMU the state follows (in the order 1, 2, 0), or none.
   const std::vector<int>& combined_devices() const { return combined_; }
 
@@ -85,9 +103,16 @@ class ImuEskf : public PoseFilter {
   /// Starts following V of every device whose newest sample is within kPairWindow_s of
   /// the newest of all, if two or more are; with one, follows that device alone.
   void combine_present_imus();
+  /// Starts the state from measurement z (the IMU the state follows is chosen).
+  void initialize(const CameraMeasurement& z);
+  /// The white part of z's covariance and z's controller's error state (kNoError without
+  /// error states); at that controller's first sample, its error state restarts.
+  std::pair<Matrix6d, int> prepare_measurement(const CameraMeasurement& z);
 
   ImuNoise noise_;
-  ImuNavigation nav_;
+  double tau_s_;           ///< correlation time of the error states (s)
+  double white_fraction_;  ///< of a sample's covariance, with error states
+  Navigation nav_;
   double gate_threshold_;
   std::optional<int> imu_device_;  ///< one-IMU mode: the device used
   std::vector<int> combined_;      ///< the devices of V (in the order 1, 2, 0), or none
@@ -99,6 +124,10 @@ class ImuEskf : public PoseFilter {
   double t_s_ = 0.0;
   static constexpr long kMaxPosesWithoutImu = 500;
   long poses_without_imu_ = 0;
+  std::array<bool, kErrorStates> seen_{};  ///< a sample of controller 1, 2 since the start
 };
+
+using ImuEskf = BasicImuEskf<0>;
+using ImuEskfGm = BasicImuEskf<2>;
 
 }  // namespace camstick::fusion

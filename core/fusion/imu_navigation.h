@@ -12,7 +12,17 @@
 /// with the IMU densities as process noise (ImuNoise). A pose measurement
 /// T_W_X_meas = T_W_X exp(xi), xi ~ N(0, covariance), gives the residual
 /// log(T_W_X_pred^-1 T_W_X_meas) with Jacobian Ad(T_I_X^-1) [R^T dp; dtheta].
+/// With kErrorStates = K > 0 ("imu-eskf-gm") the error state also holds K 6-D errors e_k
+/// of the pose measurements of K sources (a tracker's controllers), each a first-order
+/// Gauss-Markov process of correlation time tau (s): a measurement of source k is
+/// T_W_X_meas = T_W_X exp(e_k) exp(w), w ~ N(0, covariance_X) white, with the residual
+/// log(T_W_X_pred^-1 T_W_X_meas) - e_k and Jacobian [that of the pose; I at e_k] (first
+/// order: the products of e_k with the pose error, both millimetres and tenths of a
+/// degree, are dropped). Over dt, e_k' = a e_k + q, a = exp(-dt / tau), Cov(q) = (1 - a^2)
+/// Sigma_k, Sigma_k (m^2, rad^2) the stationary covariance set_error_sigma gives.
+/// ImuNavigation (K = 0) is the plain filter.
 #include <Eigen/Core>
+#include <array>
 
 #include "core/geometry/types.h"
 #include "core/stream/imu_sample.h"
@@ -30,11 +40,16 @@ struct ImuNoise {
   double initial_velocity_sigma = 0.1;                                   ///< m/s
 };
 
-class ImuNavigation {
+template <int kErrorStates>
+class BasicImuNavigation {
  public:
-  using Vector15 = Eigen::Matrix<double, 15, 1>;
-  using Matrix15 = Eigen::Matrix<double, 15, 15>;
+  static constexpr int kN = 15 + 6 * kErrorStates;  ///< error-state size
+  using VectorN = Eigen::Matrix<double, kN, 1>;
+  using MatrixN = Eigen::Matrix<double, kN, kN>;
+  using MatrixN6 = Eigen::Matrix<double, kN, 6>;
   static constexpr int kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12;
+  static constexpr int kE = 15;  ///< offset of e_0 (e_k at kE + 6 k)
+  static constexpr int kNoError = -1;  ///< a measurement with no error state
 
   struct State {
     Eigen::Matrix3d R_W_I = Eigen::Matrix3d::Identity();
@@ -42,14 +57,29 @@ class ImuNavigation {
     Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
     Eigen::Vector3d b_g = Eigen::Vector3d::Zero();
     Eigen::Vector3d b_a = Eigen::Vector3d::Zero();
+    Eigen::Matrix<double, 6 * kErrorStates, 1> e = Eigen::Matrix<double, 6 * kErrorStates, 1>::Zero();  ///< [e_0; ...]
   };
 
-  explicit ImuNavigation(const ImuNoise& noise = {}) : noise_(noise) {}
+  /// `error_correlation_time_s`: tau of the error states (s, > 0 when there are any).
+  explicit BasicImuNavigation(const ImuNoise& noise = {}, double error_correlation_time_s = 0.0)
+      : noise_(noise), tau_s_(error_correlation_time_s) {
+    sigma_.fill(Matrix6d::Zero());
+  }
 
   bool initialized() const { return initialized_; }
   double time_s() const { return t_s_; }
-  /// Starts from a pose T_W_I with its body-frame covariance, at rest-velocity unknown.
+  /// Starts from a pose T_W_I with its body-frame covariance, at rest-velocity unknown;
+  /// error states at zero, uncorrelated with the rest, each at its Sigma_k.
   void initialize(double t_s, const Pose& T_W_I, const Matrix6d& covariance_I);
+  /// Sigma_k (m^2, rad^2, body frame of X): the stationary covariance of e_k from now on.
+  void set_error_sigma(int k, const Matrix6d& sigma) { sigma_[k] = sigma; }
+  /// e_k back to N(0, sigma), uncorrelated with the rest (before a source's first
+  /// measurement, which no state has seen), and sigma its Sigma_k from now on.
+  void restart_error(int k, const Matrix6d& sigma);
+  /// Right after initialize from a measurement of source k of X = I T_I_X: the start
+  /// pose's error is minus that measurement's, so it is correlated with e_k (-Sigma_k
+  /// moved to the filter's coordinates).
+  void correlate_start_with_error(int k, const Pose& T_I_X);
   /// Remembers the newest IMU sample (used from its stamp on until the next one).
   void set_imu(const ImuSample& sample) { imu_ = sample; has_imu_ = true; }
   bool has_imu() const { return has_imu_; }
@@ -57,36 +87,45 @@ class ImuNavigation {
   /// before initialisation).
   void propagate(double t_s);
   /// The squared Mahalanobis distance (6 dof) of a measurement of T_W_X, X = I * T_I_X,
-  /// without using it.
-  double mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X) const;
+  /// of source `error` (its error state; kNoError for none), without using it.
+  double mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
+                      int error = kNoError) const;
   /// Corrects the state with a measurement of T_W_X; returns its squared Mahalanobis distance.
-  double update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X);
+  double update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error = kNoError);
 
   Pose T_W_I() const;
   /// Body-frame covariance [rho; phi] of T_W_X = T_W_I T_I_X (m^2, rad^2).
   Matrix6d pose_covariance(const Pose& T_I_X) const;
   /// The state and covariance propagated to t_s on a copy.
-  ImuNavigation predicted(double t_s) const {
-    ImuNavigation copy = *this;
+  BasicImuNavigation predicted(double t_s) const {
+    BasicImuNavigation copy = *this;
     copy.propagate(t_s);
     return copy;
   }
   const State& state() const { return x_; }
-  const Matrix15& covariance() const { return P_; }
+  const MatrixN& covariance() const { return P_; }
 
  private:
-  /// M H^T and H M for the measurement Jacobian H of X = I T_I_X, Ad = Ad(T_I_X^-1).
-  Eigen::Matrix<double, 15, 6> times_jacobian_transpose(const Matrix15& M, const Matrix6d& Ad) const;
-  Matrix6d jacobian_times(const Eigen::Matrix<double, 15, 6>& M, const Matrix6d& Ad) const;
-  Vector6d residual(const Pose& T_W_X, const Pose& T_I_X) const;
+  /// M H^T and H M for the measurement Jacobian H of X = I T_I_X, Ad = Ad(T_I_X^-1), of
+  /// source `error`.
+  MatrixN6 times_jacobian_transpose(const MatrixN& M, const Matrix6d& Ad, int error) const;
+  Matrix6d jacobian_times(const MatrixN6& M, const Matrix6d& Ad, int error) const;
+  Vector6d residual(const Pose& T_W_X, const Pose& T_I_X, int error) const;
 
   ImuNoise noise_;
+  double tau_s_;
+  std::array<Matrix6d, kErrorStates> sigma_{};
   State x_;
-  Matrix15 P_ = Matrix15::Identity();
+  MatrixN P_ = MatrixN::Identity();
   double t_s_ = 0.0;
   bool initialized_ = false;
   ImuSample imu_;
   bool has_imu_ = false;
 };
+
+/// The plain inertial navigation (no measurement error states).
+using ImuNavigation = BasicImuNavigation<0>;
+/// With the errors of a tracker's two controllers as states (imu-eskf-gm).
+using ImuNavigationGm = BasicImuNavigation<2>;
 
 }  // namespace camstick::fusion

@@ -23,10 +23,11 @@ struct ControllerNoise {
   /// 1 + 2 sum_k rho_k of the tracker's error, rho_k its autocorrelation at lag k).
   double sample_covariance_scale = 1.0;
   /// Correlation time of the tracker's pose error (s): 0 for white noise, which every
-  /// filter but eskf-gm assumes; eskf-gm (eskf_gm.h) needs it > 0 and takes the sigmas
-  /// above as the stationary ones of a Gauss-Markov error plus a white part.
+  /// filter but eskf-gm and imu-eskf-gm assumes; those two (eskf_gm.h, imu_eskf.h) need
+  /// it > 0 and take the sigmas above as the stationary ones of a Gauss-Markov error plus
+  /// a white part.
   double correlation_time_s = 0.0;
-  /// For eskf-gm: the fraction of the sample covariance that is white (dimensionless,
+  /// For eskf-gm and imu-eskf-gm: the fraction of the sample covariance that is white (dimensionless,
   /// [0, 1)); the rest is the Gauss-Markov error's. A real tracker has both (the drop of
   /// its error's autocorrelation from lag 0 to lag 1 is this fraction); without a white
   /// part a correlation time set too long makes the filter refuse most samples.
@@ -108,5 +109,11 @@ struct FusionOptions {
   /// Throws InputError "fusion option 'FIELD' is VALUE (expected RULE)".
   void validate() const;
 };
+
+/// For a filter that models the tracker's error as a Gauss-Markov process (eskf-gm,
+/// imu-eskf-gm): InputError naming `filter` unless controller_noise.correlation_time_s
+/// > 0, and for a sample_covariance_scale other than 1 (a stand-in for that correlation,
+/// which would count it twice).
+void require_correlated_error_model(const FusionOptions& options, const std::string& filter);
 
 }  // namespace camstick::fusion

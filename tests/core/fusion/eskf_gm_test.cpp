@@ -7,7 +7,10 @@
 //   (|r_theta| of a few milliradians: a relative 1e-3 of a correction);
 // - the RTS smoother over it is, likewise, consistent where the smoother over eskf is not,
 //   more accurate than the causal filter, and the smoother over eskf with a white error;
-// - it refuses options without a correlation time.
+// - it refuses options without a correlation time;
+// - imu-eskf-gm (imu_eskf.h), imu-eskf with the same error states, is likewise consistent
+//   where imu-eskf is not, gives imu-eskf's answers on a white error, and needs a
+//   correlation time too.
 #include "core/fusion/eskf_gm.h"
 
 #include <gtest/gtest.h>
@@ -29,18 +32,31 @@ struct NeesAndError {
   long errors = 0;
 };
 
+bool uses_imu(const std::string& filter) { return filter.rfind("imu-", 0) == 0; }
+
+/// Filter `filter` ("rts-" + a filter: the smoother over it) on dataset `d` at `queries`,
+/// with the dataset's IMU streams for an IMU-aided filter.
+FusionRun run_filter(const sim::SimulatedDataset& d, const std::vector<double>& queries,
+                     const FusionOptions& options, const std::string& filter) {
+  if (filter.rfind("rts-", 0) == 0) {
+    return smooth(d.measured.pose_stream(), {}, queries, d.T_H1_C, d.T_H2_C, options, filter.substr(4));
+  }
+  return fuse(d.measured.pose_stream(), d.measured.imu_stream(), queries, d.T_H1_C, d.T_H2_C, options, filter);
+}
+
+sim::SimulatedDataset simulate_for(const sim::Scenario& scenario, int dataset, const std::string& filter) {
+  return sim::simulate(scenario, dataset, uses_imu(filter) ? sim::ImuStreams::kSimulate : sim::ImuStreams::kSkip);
+}
+
 /// Pooled NEES (samples `spacing_s` apart after 5 s) and mean translation error of
 /// `filter` ("rts-" + a filter: the smoother over it) over `datasets` runs of `scenario`.
 NeesAndError run_on(const sim::Scenario& scenario, int datasets, const std::string& filter, double spacing_s) {
   NeesAndError out;
   const FusionOptions options = testing::fusion_options_of(scenario);
   for (int k = 1; k <= datasets; ++k) {
-    const sim::SimulatedDataset d = sim::simulate(scenario, k, sim::ImuStreams::kSkip);
+    const sim::SimulatedDataset d = simulate_for(scenario, k, filter);
     const std::vector<double> stamps = testing::stamps_of(d.truth_camera);
-    const FusionRun run =
-        filter.rfind("rts-", 0) == 0
-            ? smooth(d.measured.pose_stream(), {}, stamps, d.T_H1_C, d.T_H2_C, options, filter.substr(4))
-            : fuse(d.measured.pose_stream(), stamps, d.T_H1_C, d.T_H2_C, options, filter);
+    const FusionRun run = run_filter(d, stamps, options, filter);
     std::vector<double> t, nees;
     for (size_t i = 0; i < run.estimates.size(); ++i) {
       const CameraEstimate& e = run.estimates[i];
@@ -168,32 +184,34 @@ TEST(EskfGm, PropagatesTheCovarianceAsTheDenseTransition) {
 // The start: the pose begins at the first sample, so its error is minus that sample's;
 // a wrong sign of that correlation shows in the first seconds, which the other tests
 // skip. NEES at 0.5 s and 1.5 s of 20 short runs, of the filter and of the smoother.
-TEST(EskfGm, IsNotOverconfidentFromTheStart) {
+/// NEES at 0.5 s and 1.5 s of 20 short runs of `filter` on vive-real, below the upper
+/// 95 % bound.
+void expect_not_overconfident_from_the_start(const std::string& filter) {
   sim::Scenario scenario = vive_real(2.0);
   const FusionOptions options = testing::fusion_options_of(scenario);
-  for (const std::string& name : {std::string("eskf-gm"), std::string("rts-eskf-gm")}) {
-    double sum = 0.0;
-    long n = 0;
-    for (int seed = 1; seed <= 20; ++seed) {
-      scenario.seed = 1000 + static_cast<std::uint64_t>(seed);
-      const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
-      // The tracking stamps 0.5 s and 1.5 s after the first (250 Hz).
-      const Trajectory truth = {d.truth_camera[125], d.truth_camera[375]};
-      const std::vector<double> queries = testing::stamps_of(truth);
-      const FusionRun run = name == "eskf-gm"
-                                ? fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, name)
-                                : smooth(d.measured.pose_stream(), {}, queries, d.T_H1_C, d.T_H2_C, options, "eskf-gm");
-      for (size_t i = 0; i < queries.size(); ++i) {
-        ASSERT_TRUE(run.estimates[i].valid) << name << " seed " << seed;
-        sum += pose_nees(run.estimates[i], truth[i].pose);
-        ++n;
-      }
+  double sum = 0.0;
+  long n = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    scenario.seed = 1000 + static_cast<std::uint64_t>(seed);
+    const sim::SimulatedDataset d = simulate_for(scenario, 1, filter);
+    // The tracking stamps 0.5 s and 1.5 s after the first (250 Hz).
+    const Trajectory truth = {d.truth_camera[125], d.truth_camera[375]};
+    const FusionRun run = run_filter(d, testing::stamps_of(truth), options, filter);
+    for (size_t i = 0; i < truth.size(); ++i) {
+      ASSERT_TRUE(run.estimates[i].valid) << filter << " seed " << seed;
+      sum += pose_nees(run.estimates[i], truth[i].pose);
+      ++n;
     }
-    const MeanBounds bounds = chi_square_mean_bounds(6.0, n, 0.95);
-    std::printf("%s: NEES at 0.5 s and 1.5 s of 20 runs %.2f, bounds [%.2f, %.2f]\n", name.c_str(), sum / n,
-                bounds.lower, bounds.upper);
-    EXPECT_LE(sum / n, bounds.upper) << name;
   }
+  const MeanBounds bounds = chi_square_mean_bounds(6.0, n, 0.95);
+  std::printf("%s: NEES at 0.5 s and 1.5 s of 20 runs %.2f, bounds [%.2f, %.2f]\n", filter.c_str(), sum / n,
+              bounds.lower, bounds.upper);
+  EXPECT_LE(sum / n, bounds.upper) << filter;
+}
+
+TEST(EskfGm, IsNotOverconfidentFromTheStart) {
+  expect_not_overconfident_from_the_start("eskf-gm");
+  expect_not_overconfident_from_the_start("rts-eskf-gm");
 }
 
 // With a white part in the model, a correlation time five times too long (the tracker's
@@ -227,6 +245,64 @@ TEST(EskfGm, NeedsACorrelationTime) {
   EXPECT_EQ(make_filter("eskf-gm", o)->name(), "eskf-gm");
   EXPECT_THROW(smooth({}, {}, {}, Pose::Identity(), Pose::Identity(), FusionOptions{}, "eskf-gm"), InputError);
   EXPECT_THROW(smooth({}, {}, {}, Pose::Identity(), Pose::Identity(), o, "paper-ukf"), InputError);
+}
+
+TEST(ImuEskfGm, IsConsistentOnACorrelatedTrackerErrorWhereImuEskfIsNot) {
+  expect_consistent_where_white_is_not(vive_real(60.0), "imu-eskf-gm", "imu-eskf");
+}
+
+TEST(ImuEskfGm, IsNotOverconfidentFromTheStart) { expect_not_overconfident_from_the_start("imu-eskf-gm"); }
+
+// With a correlation time far below the IMU interval (1 ms), each error state is back at
+// N(0, C) at every sample, uncorrelated with the rest: the innovation, its covariance and
+// the correction of the motion states are imu-eskf's, term for term, so the answers are
+// imu-eskf's to rounding.
+TEST(ImuEskfGm, WithAWhiteErrorGivesImuEskfsAnswers) {
+  const sim::Scenario scenario = testing::paper_square(6.0);
+  const sim::SimulatedDataset d = sim::simulate(scenario, 1);
+  FusionOptions options = testing::fusion_options_of(scenario);
+  options.controller_noise.correlation_time_s = 1e-6;  // exp(-1 ms / tau) = 0: white
+  const std::vector<double> queries = testing::stamps_of(d.truth_camera);
+  const FusionRun gm = run_filter(d, queries, options, "imu-eskf-gm");
+  const FusionRun white = run_filter(d, queries, options, "imu-eskf");
+  ASSERT_EQ(gm.estimates.size(), white.estimates.size());
+  EXPECT_EQ(gm.counters.accepted, white.counters.accepted);
+  double max_m = 0.0, max_rad = 0.0, max_cov = 0.0;
+  long valid = 0;
+  for (size_t i = 0; i < gm.estimates.size(); ++i) {
+    ASSERT_EQ(gm.estimates[i].valid, white.estimates[i].valid) << i;
+    if (!gm.estimates[i].valid) continue;
+    ++valid;
+    const PoseError e = pose_error(white.estimates[i].T_W_C, gm.estimates[i].T_W_C);
+    max_m = std::max(max_m, e.translation_m);
+    max_rad = std::max(max_rad, e.rotation_rad);
+    const Matrix6d& C = white.estimates[i].covariance;
+    const Vector6d relative = (gm.estimates[i].covariance - C).diagonal().array() / C.diagonal().array();
+    max_cov = std::max(max_cov, relative.cwiseAbs().maxCoeff());
+  }
+  std::printf("imu-eskf-gm against imu-eskf over %ld estimates: %.3g m, %.3g rad, covariance %.3g relative\n", valid,
+              max_m, max_rad, max_cov);
+  EXPECT_GT(valid, static_cast<long>(queries.size()) * 9 / 10);
+  // Rounding only: a few ulps of the pose (1 m) and of a relative covariance, grown over
+  // 6000 steps of a stable filter; a term of the error states left in would be 1e-4 m.
+  EXPECT_LE(max_m, 1e-9);
+  EXPECT_LE(max_rad, 1e-9);
+  EXPECT_LE(max_cov, 1e-6);
+}
+
+TEST(ImuEskfGm, NeedsACorrelationTime) {
+  try {
+    make_filter("imu-eskf-gm", FusionOptions{});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("correlation_time_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use imu-eskf"), std::string::npos) << e.what();
+  }
+  FusionOptions o;
+  o.controller_noise.correlation_time_s = 0.5;
+  EXPECT_EQ(make_filter("imu-eskf-gm", o)->name(), "imu-eskf-gm");
+  o.controller_noise.sample_covariance_scale = 2.0;
+  EXPECT_THROW(make_filter("imu-eskf-gm", o), InputError);
 }
 
 }  // namespace

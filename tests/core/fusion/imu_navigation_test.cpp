@@ -3,7 +3,9 @@
 // full 15 x 15 transition and the full 6 x 15 measurement Jacobian, built here from their
 // definitions, to rounding. Errors are compared entry by entry on the scale of that entry,
 // sqrt(P_ii P_jj), so that the small bias blocks are held to the same relative precision
-// as the large velocity block.
+// as the large velocity block. The same for ImuNavigationGm, whose transition also
+// scales the two measurement-error states by a = exp(-dt / tau) and whose measurement
+// Jacobian has I at its source's error columns.
 #include "core/fusion/imu_navigation.h"
 
 #include <gtest/gtest.h>
@@ -21,7 +23,7 @@
 namespace camstick::fusion {
 namespace {
 
-using Matrix15 = ImuNavigation::Matrix15;
+using Matrix15 = ImuNavigation::MatrixN;
 constexpr int kP = ImuNavigation::kP, kV = ImuNavigation::kV, kTheta = ImuNavigation::kTheta,
               kBg = ImuNavigation::kBg, kBa = ImuNavigation::kBa;
 
@@ -144,6 +146,121 @@ TEST(ImuNavigation, InnovationPoseCovarianceAndJosephUpdateEqualTheDenseProducts
     const Matrix15 joseph = I_KH * P * I_KH.transpose() + K * R * K.transpose();
     EXPECT_NEAR(nav.update(T_W_X, R, T_I_X), d2, 6 * cond * kEps * d2) << trial;
     EXPECT_LT(scaled_difference(nav.covariance(), joseph), kProductTolerance + 6 * cond * kEps) << trial;
+  }
+}
+
+using MatrixGm = ImuNavigationGm::MatrixN;
+
+/// The error states' stationary covariances: different per source, with cross terms.
+Matrix6d error_sigma(std::mt19937_64& rng) {
+  Eigen::Matrix<double, 6, 6> A;
+  for (int i = 0; i < 36; ++i) A(i / 6, i % 6) = std::normal_distribution<double>(0.0, 1e-3)(rng);
+  return A * A.transpose() + 1e-7 * Matrix6d::Identity();
+}
+
+/// ImuNavigationGm some steps in, measurements of X from both sources, so that P is dense.
+ImuNavigationGm warmed_up_gm(std::mt19937_64& rng, double tau_s, const Pose& T_I_X) {
+  ImuNavigationGm nav(ImuNoise{}, tau_s);
+  nav.set_error_sigma(0, error_sigma(rng));
+  nav.set_error_sigma(1, error_sigma(rng));
+  const Pose T_W_I = se3::from_rt(so3::exp(random_vector(rng, 1.0)), random_vector(rng, 1.0));
+  Matrix6d c = Matrix6d::Identity() * 1e-6;
+  c.bottomRightCorner<3, 3>() *= 0.1;
+  nav.initialize(0.0, T_W_I, c);
+  nav.correlate_start_with_error(0, T_I_X);
+  for (int k = 1; k <= 40; ++k) {
+    ImuSample s;
+    s.t_s = 0.001 * k;
+    s.gyro_rad_s = random_vector(rng, 0.5);
+    s.accel_m_s2 = Eigen::Vector3d(0.0, 0.0, 9.81) + random_vector(rng, 1.0);
+    nav.set_imu(s);
+    nav.propagate(s.t_s);
+    if (k % 4 == 0) {
+      const Pose noisy = nav.T_W_I() * T_I_X * se3::exp((Vector6d() << random_vector(rng, 1e-3), random_vector(rng, 1e-3)).finished());
+      nav.update(noisy, 0.1 * c, T_I_X, (k / 4) % 2);
+    }
+  }
+  return nav;
+}
+
+TEST(ImuNavigationGm, PropagationEqualsTheDenseTransitionProduct) {
+  std::mt19937_64 rng(7);
+  const double tau = 0.6;
+  const Pose T_I_X = se3::from_rt(so3::exp(random_vector(rng, 0.5)), Eigen::Vector3d(0.05, -0.4, 0.9));
+  for (int trial = 0; trial < 5; ++trial) {
+    ImuNavigationGm nav = warmed_up_gm(rng, tau, T_I_X);
+    // New stationary covariances, known here, for the process noise of this step.
+    const Matrix6d sigma0 = error_sigma(rng), sigma1 = error_sigma(rng);
+    nav.set_error_sigma(0, sigma0);
+    nav.set_error_sigma(1, sigma1);
+    const ImuNavigationGm before = nav;
+    ImuSample s;
+    s.t_s = nav.time_s();
+    s.gyro_rad_s = random_vector(rng, 0.5);
+    s.accel_m_s2 = Eigen::Vector3d(0.0, 0.0, 9.81) + random_vector(rng, 1.0);
+    nav.set_imu(s);
+    const double dt = 0.004, a = std::exp(-dt / tau);
+    nav.propagate(nav.time_s() + dt);
+    // The motion block as ImuNavigation's (the test above), then a I on the errors.
+    Matrix15 F15 = Matrix15::Identity();
+    const Eigen::Matrix3d R = before.state().R_W_I;
+    const Eigen::Vector3d omega = s.gyro_rad_s - before.state().b_g, f = s.accel_m_s2 - before.state().b_a;
+    F15.block<3, 3>(kP, kV) = Eigen::Matrix3d::Identity() * dt;
+    F15.block<3, 3>(kP, kTheta) = -0.5 * R * so3::hat(f) * dt * dt;
+    F15.block<3, 3>(kV, kTheta) = -R * so3::hat(f) * dt;
+    F15.block<3, 3>(kV, kBa) = -R * dt;
+    F15.block<3, 3>(kTheta, kTheta) = so3::exp(-omega * dt);
+    F15.block<3, 3>(kTheta, kBg) = -Eigen::Matrix3d::Identity() * dt;
+    MatrixGm F = MatrixGm::Zero();
+    F.topLeftCorner<15, 15>() = F15;
+    F.bottomRightCorner<12, 12>() = a * Eigen::Matrix<double, 12, 12>::Identity();
+    const ImuNoise noise;
+    MatrixGm Q = MatrixGm::Zero();
+    const double sa2 = noise.accel_noise_density * noise.accel_noise_density;
+    Q.block<3, 3>(kP, kP) = sa2 * dt * dt * dt / 3.0 * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kP, kV) = Q.block<3, 3>(kV, kP) = sa2 * dt * dt / 2.0 * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kV, kV) = sa2 * dt * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kTheta, kTheta) = noise.gyro_noise_density * noise.gyro_noise_density * dt * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kBg, kBg) = noise.gyro_bias_walk * noise.gyro_bias_walk * dt * Eigen::Matrix3d::Identity();
+    Q.block<3, 3>(kBa, kBa) = noise.accel_bias_walk * noise.accel_bias_walk * dt * Eigen::Matrix3d::Identity();
+    Q.block<6, 6>(15, 15) = (1.0 - a * a) * sigma0;
+    Q.block<6, 6>(21, 21) = (1.0 - a * a) * sigma1;
+    const MatrixGm expected = F * before.covariance() * F.transpose() + Q;
+    EXPECT_LT(scaled_difference(nav.covariance(), expected), 2 * 27 * kEps) << trial;
+    EXPECT_LT((nav.state().e - a * before.state().e).cwiseAbs().maxCoeff(), 4 * kEps * before.state().e.cwiseAbs().maxCoeff())
+        << trial;
+  }
+}
+
+TEST(ImuNavigationGm, InnovationAndJosephUpdateOfEitherSourceEqualTheDenseProducts) {
+  std::mt19937_64 rng(11);
+  const Pose T_I_X = se3::from_rt(so3::exp(random_vector(rng, 0.5)), random_vector(rng, 0.5));
+  for (int trial = 0; trial < 6; ++trial) {
+    const int source = trial % 2;
+    ImuNavigationGm nav = warmed_up_gm(rng, 0.6, T_I_X);
+    Eigen::Matrix<double, 6, 27> H = Eigen::Matrix<double, 6, 27>::Zero();
+    H.block<6, 3>(0, kP) = se3::adjoint(T_I_X.inverse()).leftCols<3>() * nav.state().R_W_I.transpose();
+    H.block<6, 3>(0, kTheta) = se3::adjoint(T_I_X.inverse()).rightCols<3>();
+    H.block<6, 6>(0, 15 + 6 * source) = Matrix6d::Identity();
+    const MatrixGm P = nav.covariance();
+    Matrix6d W = Matrix6d::Identity() * 4e-7;
+    W.bottomRightCorner<3, 3>() *= 0.25;
+    const Pose T_W_X = nav.T_W_I() * T_I_X * se3::exp((Vector6d() << random_vector(rng, 2e-3), random_vector(rng, 1e-3)).finished());
+    const Vector6d r = se3::log((nav.T_W_I() * T_I_X).inverse() * T_W_X) - nav.state().e.segment<6>(6 * source);
+    const Matrix6d S = H * P * H.transpose() + W;
+    const double d2 = r.dot(S.inverse() * r);
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(S);
+    const double cond = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+    EXPECT_NEAR(nav.mahalanobis2(T_W_X, W, T_I_X, source), d2, 6 * cond * kEps * d2) << trial;
+    const Eigen::Matrix<double, 27, 6> K = P * H.transpose() * S.inverse();
+    const MatrixGm I_KH = MatrixGm::Identity() - K * H;
+    const MatrixGm joseph = I_KH * P * I_KH.transpose() + K * W * K.transpose();
+    const ImuNavigationGm before = nav;
+    EXPECT_NEAR(nav.update(T_W_X, W, T_I_X, source), d2, 6 * cond * kEps * d2) << trial;
+    EXPECT_LT(scaled_difference(nav.covariance(), joseph), 2 * 27 * kEps + 6 * cond * kEps) << trial;
+    const Eigen::Matrix<double, 27, 1> dx = K * r;
+    EXPECT_LT((nav.state().e - before.state().e - dx.tail<12>()).cwiseAbs().maxCoeff(),
+              1e-6 * dx.tail<12>().cwiseAbs().maxCoeff()) << trial;
   }
 }
 
