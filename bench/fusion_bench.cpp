@@ -26,7 +26,7 @@ const Input& input() {
     scenario.durations_s[0] = 20.0;
     i.dataset = sim::simulate(scenario, 1);
     i.options = fusion::read_fusion_options(scenario.fusion, scenario.file);
-    // For eskf-gm (vive_real_square.yaml's fitted value); the other filters ignore it.
+    // For eskf-gm and imu-eskf-gm (vive_real_square.yaml's fitted value); the other filters ignore it.
     i.options.controller_noise.correlation_time_s = 0.954;
     const fusion::CameraMeasurementModel model(i.dataset.T_H1_C, i.dataset.T_H2_C, i.options.controller_noise);
     for (const PoseSample& s : i.dataset.measured.pose_stream()) i.measurements.push_back(model.convert(s));
@@ -81,7 +81,7 @@ BENCHMARK_CAPTURE(BM_EstimateAhead, eskf, std::string("eskf"));
 /// The whole offline fusion (driver checks, filter, an estimate at every tracking stamp)
 /// over 20 s of both controllers, as `camstick fuse` runs it, or over a stream prepared
 /// once (core/fusion/prepared_stream.h) as E4 runs its filters: what the
-/// filter-independent checks cost each run shows as the difference. imu-eskf also reads
+/// filter-independent checks cost each run shows as the difference. imu-eskf(-gm) also reads
 /// the dataset's IMU streams (1 kHz on each controller). Items = tracking stamps.
 void BM_Fuse(benchmark::State& state, const std::string& name, bool prepared) {
   const Input& in = input();
@@ -104,6 +104,7 @@ BENCHMARK_CAPTURE(BM_Fuse, rl_ukf, std::string("rl-ukf"), false)->Unit(benchmark
 BENCHMARK_CAPTURE(BM_Fuse, eskf, std::string("eskf"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, eskf_gm, std::string("eskf-gm"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, imu_eskf, std::string("imu-eskf"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Fuse, imu_eskf_gm, std::string("imu-eskf-gm"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, controller1_prepared, std::string("controller1"), true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, paper_ukf_prepared, std::string("paper-ukf"), true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Fuse, eskf_prepared, std::string("eskf"), true)->Unit(benchmark::kMillisecond);

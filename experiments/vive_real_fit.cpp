@@ -201,8 +201,9 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   r.nees_spacing_s = std::max(1.0, 5.0 * r.in_scenario.correlation_time_s);
   std::map<std::string, ViveRealFusionRow> rows;
   // The causal filters, then the RTS smoother over eskf and over eskf-gm ("rts-" + filter).
-  const std::vector<std::string> filters = {"controller1", "controller2", "average", "paper-ukf", "eskf",
-                                            "eskf-gm",     "imu-eskf",    "rts-eskf", "rts-eskf-gm"};
+  const std::vector<std::string> filters = {"controller1", "controller2", "average",     "paper-ukf",
+                                            "eskf",        "eskf-gm",     "imu-eskf",    "imu-eskf-gm",
+                                            "rts-eskf",    "rts-eskf-gm"};
   // Every (dataset, filter) run on the pool, then summed in dataset order as one pass would.
   const size_t n_filters = filters.size();
   std::vector<FusionErrors> errors(static_cast<size_t>(fitted.dataset_count) * n_filters);

@@ -81,7 +81,7 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
 std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   std::vector<std::string> parts;
   long overconfident_white = 0;  // of the estimators that take the error as white
-  std::vector<const ViveRealFusionRow*> modelled;  // eskf-gm and the smoother over it
+  std::vector<const ViveRealFusionRow*> modelled;  // eskf-gm, imu-eskf-gm, the smoother over eskf-gm
   for (const ViveRealFusionRow& row : r.fusion) {
     if (row.nees_samples == 0) continue;
     const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
@@ -97,8 +97,9 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   if (parts.empty()) return "";
   std::string gm_text;
   if (!modelled.empty()) {
-    std::vector<std::string> each;
+    std::vector<std::string> each, names;
     for (const ViveRealFusionRow* m : modelled) {
+      names.push_back(fmt::format("`{}`", m->filter));
       const std::string white = m->filter.substr(0, m->filter.size() - 3);  // "rts-eskf-gm" -> "rts-eskf"
       double white_mm = std::nan("");
       for (const ViveRealFusionRow& row : r.fusion) white_mm = row.filter == white ? row.mean_mm : white_mm;
@@ -107,9 +108,12 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
                                  within ? "within its bounds" : "outside its bounds too", fixed(m->mean_mm, 3),
                                  compared(m->mean_mm, white_mm, 3), white, fixed(white_mm, 3)));
     }
+    const std::string last = names.back();
+    names.pop_back();
     gm_text = fmt::format(
-        " `eskf-gm` (and the smoother over it) models the error as the Gauss-Markov process it is (a state per "
-        "controller, `correlation_time_s` {} s in the scenario's fusion section{}): {}.",
+        " {} model{} the error as the Gauss-Markov process it is (a state per controller, `correlation_time_s` {} s "
+        "in the scenario's fusion section{}): {}.",
+        names.empty() ? last : fmt::format("{} and {}", fmt::join(names, ", "), last), names.empty() ? "s" : "",
         cite("fusion_correlation_time_s", r.fusion_correlation_time_s, 3),
         std::abs(r.fusion_correlation_time_s / r.fitted.correlation_time_s - 1.0) <= 0.01
             ? ", the fit's"

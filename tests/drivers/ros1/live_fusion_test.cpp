@@ -90,16 +90,16 @@ TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
 // late, answered from the kept past states.
 INSTANTIATE_TEST_SUITE_P(Lags, LiveFusionTest, ::testing::Values(size_t{0}, size_t{40}));
 
-// imu-eskf live: the controllers' IMU samples interleaved with the poses in the order
-// offline fusion merges them (an IMU sample before a pose at the same stamp), images on
-// time: the node's core gives `fuse --filter imu-eskf`'s answers exactly.
-TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
-  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
+// An IMU-aided filter live: the controllers' IMU samples interleaved with the poses in
+// the order offline fusion merges them (an IMU sample before a pose at the same stamp),
+// images on time: the node's core gives `fuse --filter FILTER`'s answers exactly.
+void expect_offline_answers_with_imu(const std::string& scenario_file, const std::string& filter) {
+  sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/" + scenario_file);
   scenario.durations_s[0] = 6.0;
   const sim::SimulatedDataset simulated = sim::simulate(scenario, 1);
   const Dataset& dataset = simulated.measured;
-  ASSERT_FALSE(dataset.imu.empty()) << "paper_square.yaml simulates the controllers' IMUs";
-  const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "imu-eskf");
+  ASSERT_FALSE(dataset.imu.empty()) << scenario_file << " simulates the controllers' IMUs";
+  const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, filter);
 
   LiveFusion live(config, calibration);
   const std::vector<PoseSample> stream = dataset.pose_stream();
@@ -126,14 +126,23 @@ TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
   }
   images_before(1e300);
   live.finish();
-  // imu-eskf combines both controllers' 1000 Hz IMUs; every sample it did not use is counted.
-  EXPECT_GT(imu_used, 5000);
-  EXPECT_EQ(live.imu_received(), static_cast<long>(imu.size()));
-  EXPECT_EQ(live.imu_not_used(), live.imu_received() - imu_used);
+  // It combines both controllers' 1000 Hz IMUs; every sample it did not use is counted.
+  EXPECT_GT(imu_used, 5000) << filter;
+  EXPECT_EQ(live.imu_received(), static_cast<long>(imu.size())) << filter;
+  EXPECT_EQ(live.imu_not_used(), live.imu_received() - imu_used) << filter;
   std::vector<fusion::CameraEstimate> at_tracking;
   for (const auto& [t, e] : last_at_stamp) at_tracking.push_back(e);
   expect_equal(at_tracking, offline.at_tracking);
   expect_equal(live.image_estimates(), offline.at_images);
+}
+
+TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfAnswers) {
+  expect_offline_answers_with_imu("paper_square.yaml", "imu-eskf");
+}
+
+// imu-eskf-gm on the fitted vive-real tracker (its correlated error as states).
+TEST(LiveFusion, ImuSamplesGiveTheOfflineImuEskfGmAnswers) {
+  expect_offline_answers_with_imu("vive_real_square.yaml", "imu-eskf-gm");
 }
 
 // Samples the content check refuses, stamped ahead (1 s, 0.5 s, 40 ms) as a broken
