@@ -222,7 +222,7 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
   md += "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg | NEES [bounds] |\n"
         "|---|---|---|---|---|---|---|\n";
   nlohmann::json fusion = nlohmann::json::array();
-  double ours_ukf = 0, ours_eskf = 0, ours_imu = std::nan("");
+  double ours_ukf = 0, ours_eskf = 0, ours_imu = std::nan(""), ours_imu_gm = std::nan("");
   long ukf_invalid = 0, ukf_images = 0;
   for (const ViveRealFusionRow& row : r.fusion) {
     fusion.push_back({{"filter", row.filter}, {"mean_mm", row.mean_mm}, {"mean_deg", row.mean_deg},
@@ -235,6 +235,7 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
     if (row.filter == "paper-ukf") paper_mm = fixed(paper_ukf), paper_deg = fixed(paper_ukf_deg), ours_ukf = row.mean_mm, ukf_invalid = row.invalid, ukf_images = row.images;
     if (row.filter == "eskf") ours_eskf = row.mean_mm;
     if (row.filter == "imu-eskf") ours_imu = row.mean_mm;
+    if (row.filter == "imu-eskf-gm") ours_imu_gm = row.mean_mm;
     md += fmt::format("| {} | {} | {} | {} / {} | {} | {} | {} |\n", row.filter, fixed(row.mean_mm, 3),
                       fixed(row.mean_deg, 4), row.invalid, row.images, paper_mm, paper_deg,
                       row.nees_samples > 0 ? fmt::format("{} [{}, {}]", fixed(row.nees_mean),
@@ -256,9 +257,15 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
                                           cite.count("paper_ukf_valid_images", ukf_images - ukf_invalid), ukf_images)
                       : "",
       compared(ours_ukf, paper_ukf, 2), fixed(paper_ukf), fixed(ours_eskf, 3),
-      std::isnan(ours_imu) ? std::string()
-                           : fmt::format(" and `imu-eskf`, with the controllers' IMUs, {} mm ({} `eskf`)", fixed(ours_imu, 3),
-                                         compared(ours_imu, ours_eskf, 3)));
+      std::isnan(ours_imu)
+          ? std::string()
+          : fmt::format(" and `imu-eskf`, with the controllers' IMUs, {} mm ({} `eskf`){}", fixed(ours_imu, 3),
+                        compared(ours_imu, ours_eskf, 3),
+                        std::isnan(ours_imu_gm)
+                            ? std::string()
+                            : fmt::format("; `imu-eskf-gm`, which also models the error's correlation, {} mm ({} "
+                                          "`imu-eskf`)",
+                                          fixed(ours_imu_gm, 3), compared(ours_imu_gm, ours_imu, 3))));
   out.markdown = md;
   return out;
 }
