@@ -102,7 +102,7 @@ std::string evaluation_json(const RecordingEvaluation& r) {
 
 std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<std::string>& figures,
                                 const std::string& command_line) {
-  std::string md = fmt::format("# Evaluation of {}\n\nMade by `{}` at commit {}; fused column: filter `{}`.\n\n",
+  std::string md = fmt::format("# Evaluation of {}\n\nMade by `{}` at commit `{}`; fused column: filter `{}`.\n\n",
                                r.dataset, command_line, git_commit(), r.filter);
   const RigidityStatistics& g = r.rigidity;
   md += "## Rigidity of the two controllers (the paper's Table 2)\n\n";

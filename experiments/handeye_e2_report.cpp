@@ -422,7 +422,7 @@ ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
   } else {
     md += "The calibration rejected random sets too (see the table).\n";
   }
-  md += fmt::format("\nCommit {}.\n", git_commit());
+  md += fmt::format("\nCommit `{}`.\n", git_commit());
   result.markdown = md;
   return result;
 }

@@ -185,7 +185,7 @@ ExperimentResult report_handeye_e3(const HandEyeE3Result& r) {
       fixed(paper::kRealCamerasMeanMm), fixed(paper::kRealCamerasMeanDeg),
       r.datasets.empty() ? 0L : r.datasets[0].stamps, square.tracking_hz);
   if (!result.figures.empty()) md += fmt::format("\n![E3 dataset 1]({})\n", result.figures.front());
-  md += fmt::format("\nCommit {}.\n", git_commit());
+  md += fmt::format("\nCommit `{}`.\n", git_commit());
   result.markdown = md;
   return result;
 }

@@ -149,7 +149,7 @@ ExperimentResult report_handeye_e5(const HandEyeE5Result& r) {
       fixed(sums[9] / count), fixed(paper_c1_mm), fixed(paper_c2_mm), fixed(paper_c1_deg), fixed(paper_c2_deg),
       compared(std::min(paper_c1_mm, paper_c2_mm), ours_optical_mm, 2, "below", "above"),
       cite("optical_vs_tracked_mean_mm", ours_optical_mm));
-  md += fmt::format("\nCommit {}.\n", git_commit());
+  md += fmt::format("\nCommit `{}`.\n", git_commit());
   result.markdown = md;
   return result;
 }

@@ -219,7 +219,7 @@ ExperimentResult report_vision_accuracy(const VisionAccuracyResult& r) {
         table_b + "\n";
   md += images_md;
   md += reading_the_tables(rows, result.json["cited"]);
-  md += fmt::format("Commit {}.\n", git_commit());
+  md += fmt::format("Commit `{}`.\n", git_commit());
   result.markdown = md;
   return result;
 }

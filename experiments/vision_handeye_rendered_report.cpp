@@ -252,7 +252,7 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
       fixed(mean("oracle_optical_vs_camera1_mm")), fixed(mean("rendered_optical_vs_camera1_mm")));
   result.json["cited"]["camera_single_oracle_mm"] = c_single_o;
   result.json["cited"]["camera_single_rendered_mm"] = c_single_r;
-  md += fmt::format("Commit {}.\n", git_commit());
+  md += fmt::format("Commit `{}`.\n", git_commit());
   result.markdown = md;
   return result;
 }

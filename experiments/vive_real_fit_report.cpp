@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fusion/filter_registry.h"
 #include "core/units.h"
 #include "experiments/paper_values.h"
 #include "experiments/vive_real_fit.h"
@@ -75,6 +76,11 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
   return md + "\n";
 }
 
+/// The filter under an estimator's name: "rts-eskf-gm" is the smoother over "eskf-gm".
+std::string filter_of(const std::string& estimator) {
+  return estimator.rfind("rts-", 0) == 0 ? estimator.substr(4) : estimator;
+}
+
 /// "- *Consistency.* ...": each estimator's NEES against its bounds, in words chosen by
 /// the comparison, and why a filter that takes the correlated error as white is not
 /// consistent on it.
@@ -85,7 +91,9 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   for (const ViveRealFusionRow& row : r.fusion) {
     if (row.nees_samples == 0) continue;
     const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
-    if (row.filter.find("eskf-gm") != std::string::npos) modelled.push_back(&row);
+    if (fusion::models_correlated_error(filter_of(row.filter))) {
+      modelled.push_back(&row);
+    }
     else overconfident_white += above;
     parts.push_back(fmt::format(
         "`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
@@ -100,7 +108,9 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
     std::vector<std::string> each, names;
     for (const ViveRealFusionRow* m : modelled) {
       names.push_back(fmt::format("`{}`", m->filter));
-      const std::string white = m->filter.substr(0, m->filter.size() - 3);  // "rts-eskf-gm" -> "rts-eskf"
+      // "rts-eskf-gm" -> "rts-eskf": the smoother over the white counterpart.
+      const std::string white = m->filter.substr(0, m->filter.size() - filter_of(m->filter).size()) +
+                                fusion::white_counterpart(filter_of(m->filter));
       double white_mm = std::nan("");
       for (const ViveRealFusionRow& row : r.fusion) white_mm = row.filter == white ? row.mean_mm : white_mm;
       const bool within = m->nees_mean >= m->nees_bounds.lower && m->nees_mean <= m->nees_bounds.upper;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/fusion/chi_square.h"
+#include "core/fusion/error_state_blocks.h"
 #include "core/fusion/symmetrize.h"
 #include "core/geometry/so3.h"
 
@@ -158,8 +159,7 @@ void Eskf::start_from(const CameraMeasurement& z, const InitialSigma& s, State& 
   x.R_W_C = z.T_W_C.linear();
   x.p_W = z.T_W_C.translation();
   P.setZero();
-  Matrix6d M = Matrix6d::Identity();
-  M.topLeftCorner<3, 3>() = x.R_W_C;
+  const Matrix6d M = body_to_filter_error(x.R_W_C);
   P.topLeftCorner<6, 6>() = M * z.covariance * M.transpose();
   P.block<3, 3>(kV, kV).diagonal().setConstant(s.velocity_m_s * s.velocity_m_s);
   P.block<3, 3>(kOmega, kOmega).diagonal().setConstant(s.angular_velocity_rad_s * s.angular_velocity_rad_s);
@@ -186,8 +186,7 @@ UpdateOutcome Eskf::update(const CameraMeasurement& z) {
   PHt.leftCols<3>() = P_.middleCols<3>(kP);
   PHt.rightCols<3>() = P_.middleCols<3>(kTheta).lazyProduct(Jinv.transpose());
   // Measurement noise in residual coordinates: [R rho; phi].
-  Matrix6d M = Matrix6d::Identity();
-  M.topLeftCorner<3, 3>() = x_.R_W_C;
+  const Matrix6d M = body_to_filter_error(x_.R_W_C);
   Matrix6d S;
   S.topRows<3>() = PHt.middleRows<3>(kP);
   S.bottomRows<3>() = Jinv * PHt.middleRows<3>(kTheta);

@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "core/errors.h"
+#include "core/fusion/error_state_blocks.h"
 #include "core/fusion/symmetrize.h"
 #include "core/geometry/so3.h"
 
@@ -17,7 +17,7 @@ EskfGm::EskfGm(const FusionOptions& options)
     : motion_(options),
       tau_s_(options.controller_noise.correlation_time_s),
       white_fraction_(options.controller_noise.white_fraction) {
-  require_correlated_error_model(options, "eskf-gm");
+  require_correlated_error_model(options, "eskf-gm", "eskf");
 }
 
 EskfGm::State EskfGm::propagate(const State& x, double dt) const {
@@ -91,8 +91,7 @@ void EskfGm::initialize(const CameraMeasurement& z) {
   // The pose starts at the sample, so its error is minus the sample's, -M (e_i + w) with
   // M = diag(R, I): covariance M (Sigma + W) M^T = M covariance M^T (start_from), cross
   // -M Sigma.
-  Matrix6d M = Matrix6d::Identity();
-  M.topLeftCorner<3, 3>() = x_.motion.R_W_C;
+  const Matrix6d M = body_to_filter_error(x_.motion.R_W_C);
   const int k = kE1 + 6 * (z.device - 1);
   P_.block<6, 6>(0, k) = -M * sigma;
   P_.block<6, 6>(k, 0) = P_.block<6, 6>(0, k).transpose();
@@ -119,9 +118,7 @@ UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
   if (!seen_[i]) {
     // Its first sample: its error, in no measurement so far, is uncorrelated with the
     // rest; its prior becomes its own stationary covariance.
-    P_.middleRows<6>(k).setZero();
-    P_.middleCols<6>(k).setZero();
-    P_.block<6, 6>(k, k) = sigma;
+    restart_error_block(P_, k, sigma);
     x_.e.segment<6>(6 * i).setZero();
     x_.sigma[i] = sigma;
     seen_[i] = true;
@@ -143,8 +140,7 @@ UpdateOutcome EskfGm::update(const CameraMeasurement& z) {
   S.bottomRows<3>() = Jl_inv * PHt.middleRows<3>(kTheta) + Jr_inv * PHt.middleRows<3>(k + 3);
   if (white_fraction_ > 0.0) {
     // The white part in residual coordinates [R rho; phi], as eskf's measurement noise.
-    Matrix6d M = Matrix6d::Identity();
-    M.topLeftCorner<3, 3>() = R;
+    const Matrix6d M = body_to_filter_error(R);
     S += white_fraction_ * (M * z.covariance * M.transpose());
   }
   const Eigen::LLT<Matrix6d> llt(S);

@@ -29,7 +29,13 @@ std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOpt
   throw InputError(fmt::format("unknown filter '{}' (expected one of: {})", name, fmt::join(filter_names(), ", ")));
 }
 
-bool models_correlated_error(const std::string& name) { return name == "eskf-gm" || name == "imu-eskf-gm"; }
+std::string white_counterpart(const std::string& name) {
+  if (name == "eskf-gm") return "eskf";
+  if (name == "imu-eskf-gm") return "imu-eskf";
+  return "";
+}
+
+bool models_correlated_error(const std::string& name) { return !white_counterpart(name).empty(); }
 
 std::string tracker_error_model(const std::string& name, const FusionOptions& options) {
   if (!models_correlated_error(name)) return "white";

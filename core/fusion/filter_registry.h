@@ -27,6 +27,10 @@ std::vector<std::string> filter_names();
 /// (eskf-gm, imu-eskf-gm); the others take it as white.
 bool models_correlated_error(const std::string& name);
 
+/// The filter that is `name` with the tracker's error taken as white ("eskf" for
+/// "eskf-gm", "imu-eskf" for "imu-eskf-gm"); empty for a filter that models no correlation.
+std::string white_counterpart(const std::string& name);
+
 /// How filter `name` models the tracker's error under `options`, for output manifests:
 /// "white", or "Gauss-Markov, correlation time T s, white fraction F" for eskf-gm and
 /// imu-eskf-gm.

@@ -67,7 +67,7 @@ BasicImuEskf<K>::BasicImuEskf(const FusionOptions& options)
       nav_(options.imu, tau_s_),
       gate_threshold_(options.eskf.gate_probability >= 1.0 ? 1e300
                                                            : chi_square_quantile(options.eskf.gate_probability, 6)) {
-  if constexpr (K > 0) require_correlated_error_model(options, name());
+  if constexpr (K > 0) require_correlated_error_model(options, "imu-eskf-gm", "imu-eskf");
 }
 
 template <int K>
@@ -239,7 +239,7 @@ UpdateOutcome BasicImuEskf<K>::update(const CameraMeasurement& z) {
   }
   const auto [white, error] = prepare_measurement(z);
   out.mahalanobis2 = nav_.mahalanobis2(z.T_W_C, white, T_I_C_, error);
-  if (out.mahalanobis2 > gate_threshold_) {
+  if (!(out.mahalanobis2 <= gate_threshold_)) {  // a NaN distance too
     out.status = UpdateOutcome::Status::kGated;
     return out;
   }

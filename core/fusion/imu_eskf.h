@@ -84,7 +84,8 @@ class BasicImuEskf : public PoseFilter {
   CameraEstimate estimate(double t_s) const override;
   bool update_imu(const ImuSample& sample, const Pose& T_C_I) override;
   bool uses_imu() const override { return true; }
-  /// It gates with its own innovation (the driver's gate would not know the error states).
+  /// It gates with its own innovation: the driver's test once (without error states), the
+  /// only right one with them (the driver's would not know them).
   bool gates_measurements() const override { return gate_threshold_ < 1e300; }
   void reset() override;
   std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<BasicImuEskf>(*this); }

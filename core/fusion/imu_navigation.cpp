@@ -2,23 +2,14 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
+#include "core/fusion/error_state_blocks.h"
 #include "core/fusion/symmetrize.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
 
 namespace camstick::fusion {
-
-namespace {
-
-/// diag(R, I): a body-frame [rho; phi] error to the filter's [dp (W); dtheta].
-Matrix6d to_filter_coordinates(const Eigen::Matrix3d& R_W_I) {
-  Matrix6d M = Matrix6d::Identity();
-  M.topLeftCorner<3, 3>() = R_W_I;
-  return M;
-}
-
-}  // namespace
 
 template <int K>
 void BasicImuNavigation<K>::initialize(double t_s, const Pose& T_W_I, const Matrix6d& covariance_I) {
@@ -26,7 +17,7 @@ void BasicImuNavigation<K>::initialize(double t_s, const Pose& T_W_I, const Matr
   x_.R_W_I = T_W_I.linear();
   x_.p_W = T_W_I.translation();
   P_.setZero();
-  const Matrix6d M = to_filter_coordinates(x_.R_W_I);
+  const Matrix6d M = body_to_filter_error(x_.R_W_I);
   const Matrix6d c = M * covariance_I * M.transpose();
   P_.template block<3, 3>(kP, kP) = c.topLeftCorner<3, 3>();
   P_.template block<3, 3>(kP, kTheta) = c.topRightCorner<3, 3>();
@@ -41,14 +32,24 @@ void BasicImuNavigation<K>::initialize(double t_s, const Pose& T_W_I, const Matr
 }
 
 template <int K>
+void BasicImuNavigation<K>::check_source(int k) {
+  if (k < 0 || k >= K) {
+    throw std::out_of_range("ImuNavigation: no error state " + std::to_string(k) + " (it has " + std::to_string(K) +
+                            ")");
+  }
+}
+
+template <int K>
+void BasicImuNavigation<K>::set_error_sigma(int k, const Matrix6d& sigma) {
+  check_source(k);
+  if constexpr (K > 0) sigma_[static_cast<size_t>(k)] = sigma;
+}
+
+template <int K>
 void BasicImuNavigation<K>::restart_error(int k, const Matrix6d& sigma) {
-  if constexpr (K == 0) {
-    throw std::logic_error("ImuNavigation::restart_error: no error states");
-  } else {
-    const int e = kE + 6 * k;
-    P_.template middleRows<6>(e).setZero();
-    P_.template middleCols<6>(e).setZero();
-    P_.template block<6, 6>(e, e) = sigma;
+  check_source(k);
+  if constexpr (K > 0) {
+    restart_error_block(P_, kE + 6 * k, sigma);
     x_.e.template segment<6>(6 * k).setZero();
     sigma_[k] = sigma;
   }
@@ -56,13 +57,12 @@ void BasicImuNavigation<K>::restart_error(int k, const Matrix6d& sigma) {
 
 template <int K>
 void BasicImuNavigation<K>::correlate_start_with_error(int k, const Pose& T_I_X) {
-  if constexpr (K == 0) {
-    throw std::logic_error("ImuNavigation::correlate_start_with_error: no error states");
-  } else {
+  check_source(k);
+  if constexpr (K > 0) {
     // The start pose is the measurement's, T_W_I = T_W_X_meas T_X_I, so I's body-frame
     // error is -Ad(T_I_X) (e_k + w): its covariance with e_k is -Ad Sigma_k, moved by
     // diag(R, I) to the filter's coordinates.
-    const Matrix6d cross = -to_filter_coordinates(x_.R_W_I) * se3::adjoint(T_I_X) * sigma_[k];
+    const Matrix6d cross = -body_to_filter_error(x_.R_W_I) * se3::adjoint(T_I_X) * sigma_[k];
     const int e = kE + 6 * k;
     P_.template block<3, 6>(kP, e) = cross.topRows<3>();
     P_.template block<3, 6>(kTheta, e) = cross.bottomRows<3>();
@@ -102,11 +102,8 @@ void BasicImuNavigation<K>::propagate(double t_s) {
                                   F_v_ba.lazyProduct(P_.template middleRows<3>(kBa));
   A.template middleRows<3>(kTheta) =
       F_theta_theta.lazyProduct(P_.template middleRows<3>(kTheta)) - dt * P_.template middleRows<3>(kBg);
-  double a = 1.0;
-  if constexpr (K > 0) {
-    a = std::exp(-dt / tau_s_);
-    A.template bottomRows<6 * K>() *= a;
-  }
+  [[maybe_unused]] const double a = K > 0 ? std::exp(-dt / tau_s_) : 1.0;  // the errors' decay
+  if constexpr (K > 0) A.template bottomRows<6 * K>() *= a;
   P_ = A;  // (F P) F^T, by column blocks
   P_.template middleCols<3>(kP) +=
       dt * A.template middleCols<3>(kV) + A.template middleCols<3>(kTheta).lazyProduct(F_p_theta.transpose());
@@ -181,6 +178,7 @@ Vector6d BasicImuNavigation<K>::residual(const Pose& T_W_X, const Pose& T_I_X, i
 template <int K>
 double BasicImuNavigation<K>::mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
                                            int error) const {
+  if (error != kNoError) check_source(error);
   const Matrix6d Ad = se3::adjoint(T_I_X.inverse());
   const Matrix6d S = jacobian_times(times_jacobian_transpose(P_, Ad, error), Ad, error) + covariance_X;
   const Vector6d r = residual(T_W_X, T_I_X, error);
@@ -190,6 +188,7 @@ double BasicImuNavigation<K>::mahalanobis2(const Pose& T_W_X, const Matrix6d& co
 template <int K>
 double BasicImuNavigation<K>::update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
                                      int error) {
+  if (error != kNoError) check_source(error);
   const Matrix6d Ad = se3::adjoint(T_I_X.inverse());
   const MatrixN6 PHt = times_jacobian_transpose(P_, Ad, error);
   const Matrix6d S = jacobian_times(PHt, Ad, error) + covariance_X;

@@ -69,10 +69,13 @@ class BasicImuNavigation {
   bool initialized() const { return initialized_; }
   double time_s() const { return t_s_; }
   /// Starts from a pose T_W_I with its body-frame covariance, at rest-velocity unknown;
-  /// error states at zero, uncorrelated with the rest, each at its Sigma_k.
+  /// error states at zero, uncorrelated with the rest, each at the Sigma_k that
+  /// set_error_sigma gave before the call.
   void initialize(double t_s, const Pose& T_W_I, const Matrix6d& covariance_I);
-  /// Sigma_k (m^2, rad^2, body frame of X): the stationary covariance of e_k from now on.
-  void set_error_sigma(int k, const Matrix6d& sigma) { sigma_[k] = sigma; }
+  /// Sigma_k (m^2, rad^2, body frame of X): the stationary covariance of e_k from now on
+  /// (std::out_of_range for k outside [0, kErrorStates)).
+  void set_error_sigma(int k, const Matrix6d& sigma);
+  /// (This and the next: std::out_of_range for k outside [0, kErrorStates).)
   /// e_k back to N(0, sigma), uncorrelated with the rest (before a source's first
   /// measurement, which no state has seen), and sigma its Sigma_k from now on.
   void restart_error(int k, const Matrix6d& sigma);
@@ -87,7 +90,8 @@ class BasicImuNavigation {
   /// before initialisation).
   void propagate(double t_s);
   /// The squared Mahalanobis distance (6 dof) of a measurement of T_W_X, X = I * T_I_X,
-  /// of source `error` (its error state; kNoError for none), without using it.
+  /// of source `error` (its error state; kNoError for none; std::out_of_range for another
+  /// index outside [0, kErrorStates)), without using it.
   double mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
                       int error = kNoError) const;
   /// Corrects the state with a measurement of T_W_X; returns its squared Mahalanobis distance.
@@ -111,6 +115,8 @@ class BasicImuNavigation {
   MatrixN6 times_jacobian_transpose(const MatrixN& M, const Matrix6d& Ad, int error) const;
   Matrix6d jacobian_times(const MatrixN6& M, const Matrix6d& Ad, int error) const;
   Vector6d residual(const Pose& T_W_X, const Pose& T_I_X, int error) const;
+  /// std::out_of_range unless k is in [0, kErrorStates).
+  static void check_source(int k);
 
   ImuNoise noise_;
   double tau_s_;

@@ -62,12 +62,13 @@ void FusionOptions::validate() const {
           eskf.gate_probability, "in (0, 1]");
 }
 
-void require_correlated_error_model(const FusionOptions& options, const std::string& filter) {
+void require_correlated_error_model(const FusionOptions& options, const std::string& filter,
+                                    const std::string& white_filter) {
   if (!(options.controller_noise.correlation_time_s > 0.0)) {
     throw InputError(fmt::format(
         "filter {}: fusion: controller_noise: correlation_time_s must be > 0 (the correlation time of the "
         "tracker's error, s); for a tracker with white noise use {}",
-        filter, filter.substr(0, filter.size() - 3)));
+        filter, white_filter));
   }
   if (options.controller_noise.sample_covariance_scale != 1.0) {
     throw InputError(fmt::format(

@@ -112,8 +112,10 @@ struct FusionOptions {
 
 /// For a filter that models the tracker's error as a Gauss-Markov process (eskf-gm,
 /// imu-eskf-gm): InputError naming `filter` unless controller_noise.correlation_time_s
-/// > 0, and for a sample_covariance_scale other than 1 (a stand-in for that correlation,
-/// which would count it twice).
-void require_correlated_error_model(const FusionOptions& options, const std::string& filter);
+/// > 0 (the message names `white_filter`, the same filter for a white error), and for a
+/// sample_covariance_scale other than 1 (a stand-in for that correlation, which would
+/// count it twice).
+void require_correlated_error_model(const FusionOptions& options, const std::string& filter,
+                                    const std::string& white_filter);
 
 }  // namespace camstick::fusion

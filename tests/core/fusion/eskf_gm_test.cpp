@@ -283,11 +283,54 @@ TEST(ImuEskfGm, WithAWhiteErrorGivesImuEskfsAnswers) {
   std::printf("imu-eskf-gm against imu-eskf over %ld estimates: %.3g m, %.3g rad, covariance %.3g relative\n", valid,
               max_m, max_rad, max_cov);
   EXPECT_GT(valid, static_cast<long>(queries.size()) * 9 / 10);
-  // Rounding only: a few ulps of the pose (1 m) and of a relative covariance, grown over
-  // 6000 steps of a stable filter; a term of the error states left in would be 1e-4 m.
-  EXPECT_LE(max_m, 1e-9);
-  EXPECT_LE(max_rad, 1e-9);
-  EXPECT_LE(max_cov, 1e-6);
+  // The same arithmetic up to the order of a few sums: rounding of the positions (about
+  // 1 m, ulp 2e-16) carried by a stable filter, 1e-14 m here. A term of the error states
+  // left in (a cross-covariance or a decay not to zero) moves the answers by a fraction of
+  // the correction, about the 1 mm noise: 1e-12 m and a 1e-9 relative covariance lie far
+  // between the two.
+  EXPECT_LE(max_m, 1e-12);
+  EXPECT_LE(max_rad, 1e-12);
+  EXPECT_LE(max_cov, 1e-9);
+}
+
+// Controller 2 lost for 10 s (20 s to 30 s; its error state decays to its stationary
+// prior meanwhile) and back, with a white part in the model: still consistent, and every
+// sample used but the gate's false alarms.
+TEST(ImuEskfGm, IsConsistentThroughAControllersGapWithAWhitePart) {
+  const sim::Scenario scenario = vive_real(60.0);
+  FusionOptions options = testing::fusion_options_of(scenario);
+  options.controller_noise.white_fraction = 0.1;
+  const double spacing = 5.0 * options.controller_noise.correlation_time_s;
+  double nees_sum = 0.0;
+  long nees_samples = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const sim::SimulatedDataset d = simulate_for(scenario, k, "imu-eskf-gm");
+    const double t0 = d.truth_camera.front().t_s;
+    std::vector<PoseSample> stream;
+    for (const PoseSample& p : d.measured.pose_stream()) {
+      if (p.device == 2 && p.t_s >= t0 + 20.0 && p.t_s < t0 + 30.0) continue;
+      stream.push_back(p);
+    }
+    const std::vector<double> stamps = testing::stamps_of(d.truth_camera);
+    const FusionRun run = fuse(stream, d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C, options, "imu-eskf-gm");
+    // The gate's false alarms: 1e-4 of the samples at gate_probability 0.9999, with room.
+    EXPECT_GE(run.counters.accepted, static_cast<long>(stream.size()) * 999 / 1000) << k;
+    std::vector<double> t, nees;
+    for (size_t i = 0; i < run.estimates.size(); ++i) {
+      ASSERT_TRUE(run.estimates[i].valid || run.estimates[i].t_s < t0 + 1.0) << k << " at " << run.estimates[i].t_s;
+      if (!run.estimates[i].valid) continue;
+      t.push_back(run.estimates[i].t_s);
+      nees.push_back(pose_nees(run.estimates[i], d.truth_camera[i].pose));
+    }
+    const NeesSummary summary = summarize_nees(t, nees, 5.0, spacing);
+    nees_sum += summary.mean * static_cast<double>(summary.samples);
+    nees_samples += summary.samples;
+  }
+  const MeanBounds bounds = chi_square_mean_bounds(6.0, nees_samples, 0.95);
+  std::printf("controller 2 lost 20-30 s, white fraction 0.1: NEES %.2f over %ld samples, bounds [%.2f, %.2f]\n",
+              nees_sum / nees_samples, nees_samples, bounds.lower, bounds.upper);
+  EXPECT_GE(nees_sum / nees_samples, bounds.lower);
+  EXPECT_LE(nees_sum / nees_samples, bounds.upper);
 }
 
 TEST(ImuEskfGm, NeedsACorrelationTime) {
