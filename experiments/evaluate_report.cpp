@@ -56,8 +56,8 @@ std::string tracker_error_paragraph(const ErrorCorrelation& c) {
       "Tracker error in time: correlated, {} s correlation time with a white fraction of {} (a fit of the "
       "distance deviation's autocorrelation over {} lags; core/eval/error_correlation.h). The white-noise "
       "filters understate their covariance on such an error; fuse with `--filter eskf-gm` (or `--smooth --filter "
-      "eskf-gm`; with the controllers' IMUs, `--filter imu-eskf-gm`) and, in the `fusion:` options, `controller_noise: {{correlation_time_s: {}, white_fraction: {}}}` "
-      "(docs/tracker_models.md).\n\n",
+      "eskf-gm`; with the controllers' IMUs, `--filter imu-eskf-gm`) and, in the `fusion:` options, "
+      "`controller_noise: {{correlation_time_s: {}, white_fraction: {}}}` (docs/tracker_models.md).\n\n",
       fixed(c.correlation_time_s, 3), fixed(c.white_fraction, 3), c.lags_fitted, fixed(c.correlation_time_s, 3),
       fixed(std::min(c.white_fraction, 0.999), 3));
 }

@@ -115,6 +115,33 @@ TEST(EskfGm, TheSmootherOverItIsConsistentWhereTheSmootherOverEskfIsNot) {
   EXPECT_LT(smoothed.error_sum_m / smoothed.errors, causal.error_sum_m / causal.errors);
 }
 
+/// How far the answers of two runs at the same queries are apart: the largest
+/// translation (m) and rotation (rad) between their poses and relative difference of
+/// their covariances' diagonals; both must agree on which are valid and on the samples
+/// they accepted.
+struct AnswerDifference {
+  double max_m = 0.0, max_rad = 0.0, max_relative_covariance = 0.0;
+  long valid = 0;
+};
+
+AnswerDifference difference_of(const FusionRun& a, const FusionRun& b) {
+  AnswerDifference d;
+  EXPECT_EQ(a.counters.accepted, b.counters.accepted);
+  EXPECT_EQ(a.estimates.size(), b.estimates.size());
+  for (size_t i = 0; i < std::min(a.estimates.size(), b.estimates.size()); ++i) {
+    EXPECT_EQ(a.estimates[i].valid, b.estimates[i].valid) << i;
+    if (!a.estimates[i].valid || !b.estimates[i].valid) continue;
+    ++d.valid;
+    const PoseError e = pose_error(b.estimates[i].T_W_C, a.estimates[i].T_W_C);
+    d.max_m = std::max(d.max_m, e.translation_m);
+    d.max_rad = std::max(d.max_rad, e.rotation_rad);
+    const Matrix6d& C = b.estimates[i].covariance;
+    const Vector6d relative = (a.estimates[i].covariance - C).diagonal().array() / C.diagonal().array();
+    d.max_relative_covariance = std::max(d.max_relative_covariance, relative.cwiseAbs().maxCoeff());
+  }
+  return d;
+}
+
 TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
   const sim::Scenario scenario = testing::paper_square(6.0);
   const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
@@ -123,21 +150,9 @@ TEST(EskfGm, WithAWhiteErrorGivesEskfsAnswers) {
   const std::vector<double> queries = testing::stamps_of(d.truth_camera);
   const FusionRun gm = fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, "eskf-gm");
   const FusionRun white = fuse(d.measured.pose_stream(), queries, d.T_H1_C, d.T_H2_C, options, "eskf");
-  ASSERT_EQ(gm.estimates.size(), white.estimates.size());
-  EXPECT_EQ(gm.counters.accepted, white.counters.accepted);
-  double max_m = 0.0, max_rad = 0.0, max_cov = 0.0;
-  long valid = 0;
-  for (size_t i = 0; i < gm.estimates.size(); ++i) {
-    ASSERT_EQ(gm.estimates[i].valid, white.estimates[i].valid) << i;
-    if (!gm.estimates[i].valid) continue;
-    ++valid;
-    const PoseError e = pose_error(white.estimates[i].T_W_C, gm.estimates[i].T_W_C);
-    max_m = std::max(max_m, e.translation_m);
-    max_rad = std::max(max_rad, e.rotation_rad);
-    const Matrix6d& C = white.estimates[i].covariance;
-    const Vector6d relative = (gm.estimates[i].covariance - C).diagonal().array() / C.diagonal().array();
-    max_cov = std::max(max_cov, relative.cwiseAbs().maxCoeff());
-  }
+  const AnswerDifference diff = difference_of(gm, white);
+  const double max_m = diff.max_m, max_rad = diff.max_rad, max_cov = diff.max_relative_covariance;
+  const long valid = diff.valid;
   EXPECT_GT(valid, static_cast<long>(queries.size()) * 9 / 10);
   // A relative 1e-3 of a correction of about the noise (1 mm, 0.1 deg), with room for 10.
   EXPECT_LE(max_m, 1e-5);
@@ -265,21 +280,9 @@ TEST(ImuEskfGm, WithAWhiteErrorGivesImuEskfsAnswers) {
   const std::vector<double> queries = testing::stamps_of(d.truth_camera);
   const FusionRun gm = run_filter(d, queries, options, "imu-eskf-gm");
   const FusionRun white = run_filter(d, queries, options, "imu-eskf");
-  ASSERT_EQ(gm.estimates.size(), white.estimates.size());
-  EXPECT_EQ(gm.counters.accepted, white.counters.accepted);
-  double max_m = 0.0, max_rad = 0.0, max_cov = 0.0;
-  long valid = 0;
-  for (size_t i = 0; i < gm.estimates.size(); ++i) {
-    ASSERT_EQ(gm.estimates[i].valid, white.estimates[i].valid) << i;
-    if (!gm.estimates[i].valid) continue;
-    ++valid;
-    const PoseError e = pose_error(white.estimates[i].T_W_C, gm.estimates[i].T_W_C);
-    max_m = std::max(max_m, e.translation_m);
-    max_rad = std::max(max_rad, e.rotation_rad);
-    const Matrix6d& C = white.estimates[i].covariance;
-    const Vector6d relative = (gm.estimates[i].covariance - C).diagonal().array() / C.diagonal().array();
-    max_cov = std::max(max_cov, relative.cwiseAbs().maxCoeff());
-  }
+  const AnswerDifference diff = difference_of(gm, white);
+  const double max_m = diff.max_m, max_rad = diff.max_rad, max_cov = diff.max_relative_covariance;
+  const long valid = diff.valid;
   std::printf("imu-eskf-gm against imu-eskf over %ld estimates: %.3g m, %.3g rad, covariance %.3g relative\n", valid,
               max_m, max_rad, max_cov);
   EXPECT_GT(valid, static_cast<long>(queries.size()) * 9 / 10);
