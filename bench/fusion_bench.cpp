@@ -39,9 +39,12 @@ double accepted_fraction(const fusion::FusionRun& run) {
 
 /// The input filter `name` is timed on (see the top of the file).
 const Input& input(const std::string& name) {
+  if (fusion::models_correlated_error(name)) {
+    static const Input correlated = simulated_input("vive_real_square.yaml");
+    return correlated;
+  }
   static const Input white = simulated_input("paper_square.yaml");
-  static const Input correlated = simulated_input("vive_real_square.yaml");
-  return fusion::models_correlated_error(name) ? correlated : white;
+  return white;
 }
 
 /// One iteration = one tracking stamp: predict, then update with controller 1 and 2.

@@ -10,6 +10,7 @@
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
+#include "core/fusion/rts_smoother.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
@@ -137,7 +138,9 @@ void setup_fuse(CLI::App& app) {
       ->required();
   sub->add_option("--filter", args->filter,
                   fmt::format("Filter: {} (default {})", fmt::join(fusion::filter_names(), ", "), fusion::kBestFilter));
-  sub->add_flag("--smooth", args->smooth, "Offline RTS smoother over the filter, eskf or eskf-gm (uses the future)");
+  sub->add_flag("--smooth", args->smooth,
+                fmt::format("Offline RTS smoother over the filter, {} (uses the future)",
+                            fmt::join(fusion::smoothable_filters(), " or ")));
   sub->add_option("--out", args->out, "Output directory (default DATASET/fused)");
   sub->add_option("--fusion", args->fusion_file,
                   "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");

@@ -8,7 +8,8 @@
 /// and max deviation and angle std (Table 2), E3's camera-to-camera mean translation and
 /// rotation with the true hand-eye transforms (Table 4). Residuals are relative. Then the
 /// fitted scenario, vive_real_square.yaml, is fused (single controllers, their average,
-/// the paper's UKF, eskf and imu-eskf) and scored against the truth at the image stamps, beside
+/// the paper's UKF, eskf, eskf-gm, imu-eskf, imu-eskf-gm and the smoother over eskf and
+/// over eskf-gm) and scored against the truth at the image stamps, beside
 /// the paper's real Table 5 (against its optical camera pose).
 #include <array>
 #include <limits>

@@ -91,9 +91,7 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   for (const ViveRealFusionRow& row : r.fusion) {
     if (row.nees_samples == 0) continue;
     const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
-    if (fusion::models_correlated_error(filter_of(row.filter))) {
-      modelled.push_back(&row);
-    }
+    if (fusion::models_correlated_error(filter_of(row.filter))) modelled.push_back(&row);
     else overconfident_white += above;
     parts.push_back(fmt::format(
         "`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
@@ -109,8 +107,8 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
     for (const ViveRealFusionRow* m : modelled) {
       names.push_back(fmt::format("`{}`", m->filter));
       // "rts-eskf-gm" -> "rts-eskf": the smoother over the white counterpart.
-      const std::string white = m->filter.substr(0, m->filter.size() - filter_of(m->filter).size()) +
-                                fusion::white_counterpart(filter_of(m->filter));
+      const std::string white =
+          (m->filter == filter_of(m->filter) ? "" : "rts-") + fusion::white_counterpart(filter_of(m->filter));
       double white_mm = std::nan("");
       for (const ViveRealFusionRow& row : r.fusion) white_mm = row.filter == white ? row.mean_mm : white_mm;
       const bool within = m->nees_mean >= m->nees_bounds.lower && m->nees_mean <= m->nees_bounds.upper;

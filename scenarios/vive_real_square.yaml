@@ -86,8 +86,9 @@ render:
 fusion:
   # Noise assumed for a controller sample: the tracker model above, its translation sigma
   # and its larger (tilt) rotation sigma per axis, propagated to the camera through the
-  # lever arm. The filters take it as white, but for eskf-gm, which models it as the
-  # Gauss-Markov error it is, with the fitted correlation time (E9 shows the difference).
+  # lever arm. The filters take it as white, but for eskf-gm and imu-eskf-gm, which model
+  # it as the Gauss-Markov error it is, with the fitted correlation time (E9 shows the
+  # difference).
   controller_noise: {translation_sigma_m: 0.00079, rotation_sigma_deg: 0.172, correlation_time_s: 0.954}
   # The motion at the first sample is unknown: 0.5 m/s, 30 deg/s and 1 m/s^2 are far above
   # what the hand-held stick does, so the first second is not overconfident.

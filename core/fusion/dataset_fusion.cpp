@@ -8,6 +8,7 @@
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/fusion/plausibility.h"
+#include "core/fusion/rts_smoother.h"
 
 namespace camstick::fusion {
 
@@ -64,9 +65,10 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
 
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
                            const std::string& filter_name, bool smooth, const std::string& calibration_name) {
-  if (smooth && filter_name != "eskf" && filter_name != "eskf-gm") {
-    throw InputError(fmt::format("--smooth runs the RTS smoother over eskf or eskf-gm; it cannot smooth '{}'",
-                                 filter_name));
+  const std::vector<std::string>& smoothable = smoothable_filters();
+  if (smooth && std::find(smoothable.begin(), smoothable.end(), filter_name) == smoothable.end()) {
+    throw InputError(fmt::format("--smooth runs the RTS smoother over {}; it cannot smooth '{}'",
+                                 fmt::join(smoothable, " or "), filter_name));
   }
   make_filter(filter_name, options);  // InputError for an unknown name, before any work
   const std::vector<PoseSample> stream = dataset.pose_stream();

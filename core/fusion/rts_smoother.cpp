@@ -187,6 +187,11 @@ FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_
   return smooth_stream<Eskf>(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
 }
 
+const std::vector<std::string>& smoothable_filters() {
+  static const std::vector<std::string> names = {"eskf", "eskf-gm"};
+  return names;
+}
+
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                  const FusionOptions& options, const std::string& filter_name) {
@@ -196,7 +201,8 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSam
   } else if (filter_name == "eskf-gm") {
     run = smooth_stream<EskfGm>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
   } else {
-    throw InputError(fmt::format("the smoother runs over eskf or eskf-gm; it cannot smooth '{}'", filter_name));
+    throw InputError(fmt::format("the smoother runs over {}; it cannot smooth '{}'",
+                                 fmt::join(smoothable_filters(), " or "), filter_name));
   }
   run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
   return run;

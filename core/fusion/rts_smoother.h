@@ -42,6 +42,9 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
 FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options);
 
+/// The filters the smoother runs over: "eskf", "eskf-gm".
+const std::vector<std::string>& smoothable_filters();
+
 /// The same over `filter_name`: "eskf" (the smoother above, "rts-eskf") or "eskf-gm"
 /// (eskf_gm.h, for a tracker whose error is correlated in time: "rts-eskf-gm", about
 /// 6.7 KB per distinct stamp); InputError for another. IMU samples are not used: the run
