@@ -89,8 +89,10 @@ void RosLive2x250Hz(benchmark::State& state) {
   if (out_text) command += std::string(" CAMSTICK_ROS_BENCH_OUT=") + out_text;
   command += " build/bench/camstick_bench --benchmark_filter=RosLive";
   // report.md, report.json and latency.png appear together (core/io/output_set.h).
-  camstick::io::OutputSet output(results, command, camstick::io::OutputSet::Existing::update);
-  output.add_input(options.scenario);
+  camstick::io::OutputRules rules;
+  rules.existing = camstick::io::ExistingDirectory::update;
+  rules.inputs = {options.scenario};
+  camstick::io::OutputSet output(results, command, rules);
   std::string markdown = report.markdown(command, camstick::git_commit());
   markdown += "\nMachine: " + std::to_string(std::thread::hardware_concurrency()) +
               " hardware threads; /proc/loadavg at the start: " + load_at_start +

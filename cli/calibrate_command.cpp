@@ -6,6 +6,7 @@
 
 #include "core/units.h"
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "cli/set_option.h"
 #include "core/errors.h"
 #include "core/geometry/pose_ops.h"
@@ -14,6 +15,7 @@
 #include "core/handeye/options.h"
 #include "core/handeye/solver.h"
 #include "core/io/dataset_io.h"
+#include "core/io/output_ownership.h"
 #include "core/io/yaml_map.h"
 #include "sim/scenario_overrides.h"
 
@@ -110,25 +112,33 @@ void setup_calibrate(CLI::App& app) {
                   "Take the options from this scenario's calibration: section (default: the dataset's own)");
   const auto& names = handeye::solver_names();
   sub->add_option("--solver", args->solver, "Solver per set")->check(CLI::IsMember(names));
-  sub->add_option("--sets", args->sets, "Number of sets N")->check(CLI::PositiveNumber);
-  sub->add_option("--set-size", args->set_size, "Samples per set M")->check(CLI::PositiveNumber);
+  sub->add_option("--sets", args->sets, "Number of sets N")->check(positive());
+  sub->add_option("--set-size", args->set_size, "Samples per set M")->check(positive());
   sub->add_option("--selection", args->selection, "How sets are drawn")
       ->check(CLI::IsMember({"interleaved", "contiguous", "random"}));
-  sub->add_option("--selection-seed", args->selection_seed, "Seed of random sets")->check(CLI::NonNegativeNumber);
+  sub->add_option("--selection-seed", args->selection_seed, "Seed of random sets")->check(non_negative());
   sub->add_option("--max-gap", args->max_gap_s, "Largest gap between tracking samples around an image (s)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub->add_option("--min-pair-rotation", args->min_pair_rotation_deg,
                   "Drop motion pairs rotating less than this (deg)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   sub->add_flag("--no-joint", args->no_joint, "Skip the joint refinement (write the combination)");
   sub->add_option("--robust-loss", args->robust_loss, "Loss of the joint refinement")
       ->check(CLI::IsMember({"huber", "cauchy", "none"}));
   add_set_option(sub, args->overrides);
   sub->callback([args] {
+    // Refused before any work: a directory, an unwritable place, an input, or a file that
+    // an earlier `calibrate` did not write (its first line says so).
+    const std::string kind = io::output_set_kind(invoked_command_line());
+    std::vector<std::filesystem::path> inputs = {args->dataset};
+    if (!args->scenario.empty()) inputs.push_back(args->scenario);
+    io::check_output_file(args->out, "--out", kind, inputs,
+                          [&](const std::filesystem::path& f) { return io::has_written_by_line(f, kind); });
     const Dataset dataset = io::load_dataset(args->dataset);
     const handeye::CalibrationOptions options = options_from(*args, dataset);
     const handeye::DatasetCalibration result = handeye::calibrate_dataset(dataset, options);
-    handeye::write_handeye_file(args->out, result.calibration, result.samples, result.agreement);
+    handeye::write_handeye_file(args->out, io::written_by_line(kind), result.calibration, result.samples,
+                                result.agreement);
     std::string text = fmt::format("dataset {}: {} target observations, {} + {} controller samples\n", args->dataset,
                                    dataset.target_in_camera.size(), dataset.controller_1.size(),
                                    dataset.controller_2.size());

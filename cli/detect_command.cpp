@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "core/errors.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
@@ -35,7 +36,7 @@ void setup_detect(CLI::App& app) {
   sub->add_flag("--refine-target", args->refine_target,
                 "Refine the markers' relative poses over the images first (writes vision/target_refined.yaml)");
   sub->add_option("--min-markers", args->min_markers, "Fewer markers in an image: no pose (counted)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub->callback([args] {
     const std::filesystem::path dir(args->dataset);
     const Dataset dataset = io::load_dataset(dir);
@@ -64,14 +65,16 @@ void setup_detect(CLI::App& app) {
     // vision/ is one output set: the poses, their covariances and the counts appear together.
     // It may hold a simulation's oracle poses (a plain directory): the update replaces
     // detect's own files, a refined target of an earlier run included, and keeps the rest.
-    io::OutputSet output(dir / "vision", invoked_command_line(), io::OutputSet::Existing::update);
+    io::OutputRules rules;
+    rules.existing = io::ExistingDirectory::update;
+    rules.dataset_subdirectory = "vision";
+    rules.inputs = {dir / "dataset.yaml", dir / "images" / "images.csv"};
+    if (!args->target.empty()) rules.inputs.push_back(args->target);
+    io::OutputSet output(dir / "vision", invoked_command_line(), rules);
     output.keep_existing([](const std::string& relative) {
       return relative != "target_in_camera.tum" && relative != "target_in_camera_covariance.csv" &&
              relative != "detection.yaml" && relative != "target_refined.yaml";
     });
-    output.add_input(dir / "dataset.yaml");
-    output.add_input(dir / "images" / "images.csv");
-    if (!args->target.empty()) output.add_input(args->target);
     const vision::DatasetDetectionReport report =
         vision::detect_dataset(dir, target, *dataset.metadata.camera, options, output.staging());
     output.commit();

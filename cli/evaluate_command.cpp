@@ -27,14 +27,16 @@ void run_evaluate(const EvaluateArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
   fusion::make_filter(args.filter, {});  // an unknown name is bad input before any work
+  const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
+  const std::vector<std::filesystem::path> inputs = {args.dataset, args.calibration};
+  io::check_output_directory(out, io::output_set_kind(invoked_command_line()),
+                             experiments::evaluation_output_rules(inputs));
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
   const experiments::RecordingEvaluation r = experiments::evaluate_recording(
       dataset, calibration, experiments::dataset_fusion_options(dataset),
       handeye::dataset_calibration_options(dataset).samples, settings);
-  const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
-  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(),
-                               {args.dataset, args.calibration});
+  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(), inputs);
   constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
   fmt::print("evaluate: dataset {}, calibration {}, fused with {}\n", args.dataset, args.calibration, r.filter);
   fmt::print("rigidity: distance {:.2f} mm (std {:.2f}), angle {:.2f} deg (std {:.3f}) over {} samples\n",

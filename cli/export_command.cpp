@@ -25,10 +25,27 @@ struct ExportArgs {
   std::string fused;
 };
 
+/// Refuses, before any work, every output that may not be written: a --euroc directory
+/// that is, holds or lies in the dataset or holds files `export` did not write; a --tum or
+/// --bag path that is a directory, lies in the dataset, or is an existing file that
+/// `export` did not write (a TUM file whose first line says so; a bag with /camstick/dataset).
+void check_outputs(const ExportArgs& args, const std::string& kind, const io::OutputRules& euroc_rules) {
+  if (!args.euroc.empty()) io::check_output_directory(args.euroc, kind, euroc_rules, "--euroc");
+  if (!args.tum.empty()) {
+    io::check_output_file(args.tum, "--tum", kind, {args.dataset},
+                          [&](const std::filesystem::path& f) { return io::has_written_by_line(f, kind); });
+  }
+  if (!args.bag.empty()) io::check_output_file(args.bag, "--bag", kind, {args.dataset}, drivers::is_exported_bag);
+}
+
 void run_export(const ExportArgs& args) {
   if (args.euroc.empty() && args.tum.empty() && args.bag.empty()) {
     throw InputError("export: nothing to write (expected --euroc DIR, --tum FILE or --bag OUT.bag)");
   }
+  const std::string kind = io::output_set_kind(invoked_command_line());
+  io::OutputRules euroc_rules;
+  euroc_rules.inputs = {args.dataset};
+  check_outputs(args, kind, euroc_rules);
   const Dataset dataset = io::load_dataset(args.dataset);
   if (!args.bag.empty()) {
     std::filesystem::path fused_path = args.fused;
@@ -47,8 +64,7 @@ void run_export(const ExportArgs& args) {
   fmt::print("ground truth T_W_C at {} image stamps from {}\n", ground_truth.size(), source);
   if (!args.euroc.empty()) {
     // The EuRoC directory is one output set (mav0/ whole, or the earlier one).
-    io::OutputSet output(args.euroc, invoked_command_line());
-    output.add_input(dataset.directory);
+    io::OutputSet output(args.euroc, invoked_command_line(), euroc_rules);
     const drivers::EurocExport e = drivers::export_euroc(dataset, ground_truth, output.staging());
     output.commit();
     fmt::print("euroc -> {}: {} image stamps ({} PNGs copied), {} + {} controller poses, {} ground-truth poses\n",
@@ -57,7 +73,8 @@ void run_export(const ExportArgs& args) {
   }
   if (!args.tum.empty()) {
     io::write_tum(args.tum, ground_truth,
-                  fmt::format("ground truth T_W_C at the image stamps of {}, from {}", args.dataset, source));
+                  fmt::format("{}\nground truth T_W_C at the image stamps of {}, from {}",
+                              io::written_by_text(kind), args.dataset, source));
     fmt::print("tum -> {}: {} poses\n", args.tum, ground_truth.size());
   }
 }

@@ -71,14 +71,17 @@ void run_fuse(const FuseArgs& args) {
   std::string source;
   const fusion::FusionOptions options = load_section_options(args, dataset, source, sim::parse_overrides(args.overrides));
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
-  io::OutputSet output(out, invoked_command_line());  // refuses a foreign --out before any work
+  // Refuses, before any work, an --out that is, holds or lies in an input (DATASET/fused
+  // aside) or holds files `fuse` did not write.
+  io::OutputRules rules;
+  rules.dataset_subdirectory = "fused";
+  rules.inputs = {args.dataset, args.calibration};
+  if (!args.fusion_file.empty()) rules.inputs.push_back(args.fusion_file);
+  io::OutputSet output(out, invoked_command_line(), rules);
   const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
   const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
   // Both files appear together or not at all (core/io/output_set.h), with a manifest that
   // names this command, the commit and the hashes of dataset, calibration and options.
-  output.add_input(args.dataset);
-  output.add_input(args.calibration);
-  if (!args.fusion_file.empty()) output.add_input(args.fusion_file);
   output.note("filter", result.filter);
   output.note("options_from", source);
   // Every filter is gated, by itself or by the shared driver; a disabled gate is said.

@@ -28,8 +28,9 @@ void run_hil_command(drivers::HilOptions options) {
   // that stops early (an error, Ctrl-C) leaves the earlier set as it was.
   const std::string command = invoked_command_line();
   const std::filesystem::path out = options.out_dir;
-  io::OutputSet output(out, command);
-  output.add_input(options.scenario);
+  io::OutputRules rules;
+  rules.inputs = {options.scenario};
+  io::OutputSet output(out, command, rules);
   options.out_dir = output.staging();
   const drivers::HilReport report = drivers::run_hil(options);
   const std::string markdown = report.markdown(command, git_commit());

@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "core/errors.h"
 #include "core/io/dataset_io.h"
+#include "core/io/output_set.h"
 #include "core/version.h"
 #include "drivers/formats/camera_intrinsics.h"
 #include "drivers/formats/euroc.h"
@@ -100,6 +101,12 @@ void import_rosbag(const ImportArgs& args) {
 
 void run_import(const ImportArgs& args) {
   if (ends_with(args.source, ".bag")) return import_rosbag(args);
+  // The dataset is one output set, refused before the recording is read when --out is, holds
+  // or lies in the recording or the camera file, or holds files `import` did not write.
+  io::OutputRules rules;
+  rules.inputs = {args.source};
+  if (!args.camera.empty()) rules.inputs.push_back(args.camera);
+  io::OutputSet output(args.out, invoked_command_line(), rules);
   Dataset d;
   if (ends_with(args.source, ".rec") || ends_with(args.source, ".rec.gz")) {
     d = import_libsurvive(args);
@@ -118,7 +125,8 @@ void run_import(const ImportArgs& args) {
   }
   d.metadata.camstick_version = version();
   d.metadata.commit = git_commit();
-  io::write_dataset(d, args.out, fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
+  io::write_dataset(d, output.staging(), fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
+  output.commit();
   fmt::print("dataset -> {}\n", args.out);
 }
 

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "cli/set_option.h"
+#include "core/io/output_ownership.h"
 #include "core/version.h"
 #include "experiments/regress/regress_baseline.h"
 
@@ -30,7 +32,12 @@ std::string default_bench() {
 void run_regress(const RegressArgs& args) {
   using namespace experiments::regress;
   const std::vector<sim::Override> overrides = sim::parse_overrides(args.overrides);
-  // Read the baseline first: a bad one is bad input before any work.
+  // Read the baseline first: a bad one is bad input before any work; --update replaces
+  // only a baseline (read_baseline refuses any other file) in a place it can write.
+  if (args.update) {
+    io::check_output_file(args.baseline, "--baseline", io::output_set_kind(invoked_command_line()), {},
+                          [](const std::filesystem::path&) { return true; });
+  }
   std::optional<Baseline> baseline;
   if (!args.update || std::filesystem::exists(args.baseline)) baseline = read_baseline(args.baseline);
   fmt::print("accuracy suite ({} seeds per case):\n", kRegressSeeds);
@@ -81,7 +88,7 @@ void setup_regress(CLI::App& app) {
   sub->add_flag("--update", args->update, "Write this run as the new baseline (no verdict)");
   sub->add_flag("--no-speed", args->no_speed, "Accuracy only (what CI runs)");
   sub->add_option("--bench", args->bench, "Benchmark binary (default: bench/camstick_bench of this build)");
-  sub->add_option("--jobs", args->jobs, "Worker threads (default: the cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--jobs", args->jobs, "Worker threads (default: the cores)")->check(positive());
   add_set_option(sub, args->overrides);
   sub->callback([args] { run_regress(*args); });
 }

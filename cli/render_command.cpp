@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "core/io/output_set.h"
 #include "render/dataset_render.h"
 
@@ -22,7 +23,7 @@ void setup_render(CLI::App& app) {
       "render", "Render a simulated dataset's images (images/*.png) from truth/camera_at_images.tum, as the "
                 "target: and render: sections of its scenario describe the scene");
   sub->add_option("dataset", args->dataset, "Dataset directory (from camstick simulate)")->required();
-  sub->add_option("--limit", args->limit, "Render only the first N images")->check(CLI::NonNegativeNumber);
+  sub->add_option("--limit", args->limit, "Render only the first N images")->check(non_negative());
   sub->add_flag("--quiet", args->quiet, "No progress lines");
   sub->callback([args] {
     render::DatasetRenderOptions options;
@@ -35,9 +36,11 @@ void setup_render(CLI::App& app) {
     // images/ is one output set: every rendered image appears at once, beside images.csv
     // and any image not rendered this time (--limit), which the update keeps.
     const std::filesystem::path dataset(args->dataset);
-    io::OutputSet output(dataset / "images", invoked_command_line(), io::OutputSet::Existing::update);
-    output.add_input(dataset / "dataset.yaml");
-    output.add_input(dataset / "truth" / "camera_at_images.tum");
+    io::OutputRules rules;
+    rules.existing = io::ExistingDirectory::update;
+    rules.dataset_subdirectory = "images";
+    rules.inputs = {dataset / "dataset.yaml", dataset / "truth" / "camera_at_images.tum"};
+    io::OutputSet output(dataset / "images", invoked_command_line(), rules);
     const render::DatasetRenderReport report = render::render_dataset(dataset, options, output.staging());
     output.commit();
     fmt::print("{}: {} images rendered, target in view in {}\n", args->dataset, report.images, report.target_in_view);

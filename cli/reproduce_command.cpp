@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "cli/set_option.h"
 #include "experiments/reproduce.h"
 
@@ -32,17 +33,17 @@ void setup_reproduce(CLI::App& app) {
   sub->add_option("--skip", args->skip, "Experiment ids not to run (e.g. E2R, the rendered one); default none")
       ->delimiter(',')
       ->excludes(only);
-  sub->add_option("--seed", args->seed, "Override every scenario's seed")->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", args->seed, "Override every scenario's seed")->check(non_negative());
   sub->add_option("--max-duration", args->options.max_duration_s,
                   "Shorten every dataset to at most this many seconds (quick looks; not for results)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   sub->add_option("--max-datasets", args->options.max_datasets, "At most this many datasets per scenario")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   sub->add_flag("--no-figures", args->no_figures, "Do not draw the PNG figures");
   sub->add_flag("--quiet", args->quiet, "No progress lines, no tables on stdout");
   add_set_option(sub, args->overrides);
   sub->add_option("--jobs", args->options.jobs, "Experiments, and the datasets and cases inside each, run in parallel on this many threads each (default: the cores; the same bytes for any)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub->callback([args] {
     args->options.overrides = sim::parse_overrides(args->overrides);
     args->options.only = std::set<std::string>(args->only.begin(), args->only.end());

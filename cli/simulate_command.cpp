@@ -2,10 +2,15 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "cli/set_option.h"
 #include "core/errors.h"
 #include "sim/scenario_overrides.h"
+#include "core/fusion/fusion_yaml.h"
+#include "core/handeye/options.h"
 #include "core/io/output_set.h"
+#include "core/vision/target_yaml.h"
+#include "render/render_options.h"
 #include "sim/simulator.h"
 
 namespace camstick::cli {
@@ -27,20 +32,28 @@ void setup_simulate(CLI::App& app) {
                   "Output directory (one dataset: DIR itself; several: DIR/dataset_N)")
       ->required();
   sub->add_option("--dataset", args->dataset, "Only this dataset (1-based); default all")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--seed", args->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
+  sub->add_option("--seed", args->seed, "Override the scenario's seed")->check(non_negative());
   add_set_option(sub, args->overrides);
   sub->callback([args] {
     sim::Scenario scenario = sim::load_scenario(args->scenario, sim::parse_overrides(args->overrides));
     if (args->seed >= 0) scenario.seed = static_cast<std::uint64_t>(args->seed);
+    // The sections later stages own are read strictly now, so that a typo under render:
+    // or fusion: is refused before a long simulation, not by `render` naming dataset.yaml.
+    if (scenario.render) render::read_render_options(scenario.render, scenario.source);
+    if (scenario.fusion) fusion::read_fusion_options(scenario.fusion, scenario.source);
+    if (scenario.calibration) handeye::read_calibration_options(scenario.calibration, scenario.source);
+    if (scenario.target) vision::read_target_section(scenario.target, scenario.source);
     if (args->dataset > scenario.dataset_count) {
       throw InputError(fmt::format("--dataset {}: scenario {} has {} datasets", args->dataset,
                                    args->scenario, scenario.dataset_count));
     }
-    // The whole --out is one output set: a reused directory loses its stale fused/,
-    // images and datasets at once, when the new set is complete.
-    io::OutputSet output(args->out, invoked_command_line());
-    output.add_input(args->scenario);
+    // The whole --out is one output set: a reused directory (an earlier `simulate` set)
+    // loses its stale datasets and their fused/, vision/, images/ at once, when the new set
+    // is complete; any other directory is refused before the simulation starts.
+    io::OutputRules rules;
+    rules.inputs = {args->scenario};
+    io::OutputSet output(args->out, invoked_command_line(), rules);
     output.note("seed", std::to_string(scenario.seed));
     const int first = args->dataset > 0 ? args->dataset : 1;
     const int last = args->dataset > 0 ? args->dataset : scenario.dataset_count;

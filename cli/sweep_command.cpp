@@ -4,6 +4,7 @@
 
 
 #include "cli/command.h"
+#include "cli/validators.h"
 #include "cli/set_option.h"
 #include "core/errors.h"
 #include "core/io/relative_path.h"
@@ -42,7 +43,7 @@ void setup_sweep(CLI::App& app) {
   sub->add_option("sweep", args->file, "Sweep YAML file")->required();
   sub->add_option("--out", args->out, "Output directory (default sweep_out/NAME)");
   sub->add_option("--jobs", args->jobs, "Worker threads per rank (default: the cores, shared by the ranks of a node)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub->add_flag("--resume", args->resume, "Keep the finished points of an earlier, interrupted run in --out");
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the PNG plots");
   sub->add_flag("--quiet", args->quiet, "No progress bar");

@@ -28,6 +28,7 @@
 #include "core/handeye/sample.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset.h"
+#include "core/io/output_ownership.h"
 
 namespace camstick::experiments {
 
@@ -90,6 +91,11 @@ std::string evaluation_json(const RecordingEvaluation& evaluation);
 /// The Markdown summary, naming the figures it shows.
 std::string evaluation_markdown(const RecordingEvaluation& evaluation, const std::vector<std::string>& figures,
                                 const std::string& command_line);
+
+/// What the evaluation's output set may replace (`inputs`: dataset directory, calibration
+/// file): its earlier set, outside the inputs but for the dataset's own `evaluation/`
+/// (the default). Check it with io::check_output_directory before the work.
+io::OutputRules evaluation_output_rules(const std::vector<std::filesystem::path>& inputs);
 
 /// Writes evaluation.md, evaluation.json and (when `figures`) the deviation-over-time
 /// figures with their CSV data into `out_dir` as one output set (core/io/output_set.h),

@@ -159,10 +159,16 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   return md;
 }
 
+io::OutputRules evaluation_output_rules(const std::vector<std::filesystem::path>& inputs) {
+  io::OutputRules rules;
+  rules.inputs = inputs;
+  rules.dataset_subdirectory = "evaluation";
+  return rules;
+}
+
 void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvaluation& r, bool figures,
                       const std::string& command_line, const std::vector<std::filesystem::path>& inputs) {
-  io::OutputSet set(out_dir, command_line);
-  for (const std::filesystem::path& input : inputs) set.add_input(input);
+  io::OutputSet set(out_dir, command_line, evaluation_output_rules(inputs));
   set.note("filter", r.filter);
   std::vector<std::string> pngs;
   if (figures) {

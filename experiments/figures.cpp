@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
 #include <iterator>
 #include <stdexcept>
 
@@ -18,9 +22,29 @@ std::string draw_figure(const std::filesystem::path& out_dir, const std::string&
   std::vector<std::string> argv = {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/" + script, csv.string(),
                                    png.string()};
   argv.insert(argv.end(), arguments.begin(), arguments.end());
-  const system::SpawnResult run = system::run_process(system::python_interpreter(CAMSTICK_PYTHON), argv);
-  if (!run.exited_ok()) throw std::runtime_error("figure " + png.string() + " failed (" + run.describe() + ")");
+  run_plot_script(argv, "figure " + png.string());
   return png_name;
+}
+
+void run_plot_script(const std::vector<std::string>& arguments, const std::string& what) {
+  static std::atomic<int> counter{0};
+  const std::filesystem::path errors = std::filesystem::temp_directory_path() /
+                                       fmt::format("camstick_plot_{}_{}.err", ::getpid(), counter++);
+  system::SpawnOptions options;
+  options.stderr_file = errors;
+  const system::SpawnResult run = system::run_process(system::python_interpreter(CAMSTICK_PYTHON), arguments, options);
+  std::string last;
+  {
+    std::ifstream in(errors);
+    for (std::string line; std::getline(in, line);) {
+      if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+    }
+  }
+  std::error_code ignored;
+  std::filesystem::remove(errors, ignored);
+  if (!run.exited_ok()) {
+    throw std::runtime_error(fmt::format("{} failed ({}{}{})", what, run.describe(), last.empty() ? "" : ": ", last));
+  }
 }
 
 std::string plot_error_over_time(const std::filesystem::path& out_dir, const std::string& png_name,

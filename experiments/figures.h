@@ -11,6 +11,12 @@
 
 namespace camstick::experiments {
 
+/// Runs a plot script with /usr/bin/python3 (argument vector, no shell). Its stderr is
+/// kept aside: on a failure (a full disk, a broken matplotlib) the std::runtime_error
+/// names `what` and the script's last error line, instead of a Python traceback on the
+/// user's terminal.
+void run_plot_script(const std::vector<std::string>& arguments, const std::string& what);
+
 /// Writes `csv_text` to out_dir/<png stem>.csv and runs experiments/plots/SCRIPT CSV PNG
 /// ARGUMENTS... (argument vector, no shell); returns png_name. Every figure goes through it.
 std::string draw_figure(const std::filesystem::path& out_dir, const std::string& png_name, const std::string& csv_text,

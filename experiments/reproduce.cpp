@@ -119,9 +119,13 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   require_registered("--only", std::vector<std::string>(options.only.begin(), options.only.end()));
   // The report, its JSON and every figure are one output set (core/io/output_set.h):
   // the experiments write into its temporary directory, and the earlier report stays
-  // whole until the new one is complete. The output directory may hold other files
-  // (results/sweeps/, ...): an update keeps them.
-  io::OutputSet output(options.out_dir, options.command_line, io::OutputSet::Existing::update);
+  // whole until the new one is complete. results/ is shared by design (sweeps/, ros_live/,
+  // baseline.json of regress, reliability.md): the update carries every file it did not
+  // write, untouched, and lists it as kept.
+  io::OutputRules rules;
+  rules.existing = io::ExistingDirectory::update;
+  rules.carry_foreign_files = true;
+  io::OutputSet output(options.out_dir, options.command_line, rules);
   ReproduceOptions staged = options;
   staged.out_dir = output.staging();
   // The datasets and tables several experiments read, made once for this run.

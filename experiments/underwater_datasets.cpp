@@ -17,6 +17,7 @@
 #include "core/io/atomic_file.h"
 #include "core/system/spawn.h"
 #include "core/version.h"
+#include "experiments/figures.h"
 #include "experiments/parallel.h"
 #include "sim/simulator.h"
 
@@ -60,12 +61,10 @@ std::string plot_trajectory(const ReproduceOptions& options, const std::string& 
                    run.estimates[i].t_s, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), (p - q).norm() * units::kMmPerM);
   }
   io::write_file_atomically(csv, text);
-  const system::SpawnResult plot = system::run_process(
-      system::python_interpreter(CAMSTICK_PYTHON),
-      {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/trajectory_top_view.py", csv.string(),
-       (options.out_dir / png).string(),
-       fmt::format("U1: {} (camera per image, smoother; commit {})", name, git_commit())});
-  if (!plot.exited_ok()) throw std::runtime_error("figure " + png + " failed (" + plot.describe() + ")");
+  run_plot_script({std::string(CAMSTICK_SOURCE_DIR) + "/experiments/plots/trajectory_top_view.py", csv.string(),
+                   (options.out_dir / png).string(),
+                   fmt::format("U1: {} (camera per image, smoother; commit {})", name, git_commit())},
+                  "figure " + png);
   return png;
 }
 

@@ -179,6 +179,86 @@ def fuse_case(cam, rep, group, name, dataset, calib, extra, out):
             (valid, invalid, sigma, mm), ok)
 
 
+def snapshot(root):
+    """Every file below root with its bytes (what a refusal must leave as it was)."""
+    files = {}
+    for d, _, names in os.walk(root):
+        for n in names:
+            p = os.path.join(d, n)
+            if os.path.isfile(p) and not os.path.islink(p):
+                files[os.path.relpath(p, root)] = open(p, "rb").read()
+    return files
+
+
+def data_loss_cases(cam, tmp, rep, scen16):
+    """Issue 27, 1: every case that once replaced a user's files with exit 0."""
+    top = os.path.join(tmp, "loss")
+    os.makedirs(top)
+    ds = os.path.join(top, "ds")
+    run(cam, ["simulate", scen16, "--out", ds])
+    calib = os.path.join(ds, "truth/handeye.yaml")
+    copy = os.path.join(top, "R")
+    shutil.copytree(os.path.join(ROOT, "results"), copy)
+    os.symlink(ds, os.path.join(top, "link"))
+    sweep = os.path.join(top, "s.yaml")
+    open(sweep, "w").write("name: quick\nscenario: %s\nset: {datasets.count: 1, datasets.durations_s: [2]}\n"
+                           "seed: 5\nseeds: 1\npipeline: {vision: oracle, fuse: true, filter: eskf}\n"
+                           "axes:\n  - {key: rates.tracking_hz, values: [100]}\nmetrics: [fusion_mm]\n"
+                           % os.path.join(ROOT, "scenarios/paper_square.yaml"))
+    p_dir = os.path.join(top, "P")
+    run(cam, ["sweep", sweep, "--no-plots", "--quiet", "--out", p_dir])
+    open(os.path.join(p_dir, "thesis.tex"), "w").write("\\chapter{Results}\n")
+    os.makedirs(os.path.join(top, "existing_dir"))
+    open(os.path.join(top, "afile"), "w").write("a file")
+
+    def case(name, args, cwd=None):
+        before = snapshot(top)
+        p = subprocess.run([cam] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=cwd)
+        after = snapshot(top)
+        changed = sorted(set(before) ^ set(after) | {k for k in before if k in after and before[k] != after[k]})
+        rep.add("data loss", name, "exit %d: `%s`; files changed or gone: %d" %
+                (p.returncode, message_line(p.stdout), len(changed)), p.returncode == 2 and not changed,
+                ", ".join(changed[:3]))
+    case("`fuse DS --calib C --out DS`", ["fuse", ds, "--calib", calib, "--out", ds])
+    case("`cd DS; fuse . --calib truth/handeye.yaml --out .`", ["fuse", ".", "--calib", "truth/handeye.yaml",
+                                                                "--out", "."], cwd=ds)
+    case("`fuse DS --out LINK` (a symbolic link to DS)", ["fuse", ds, "--calib", calib, "--out",
+                                                          os.path.join(top, "link")])
+    case("`fuse DS --out DS/tracking` (inside the input)", ["fuse", ds, "--calib", calib, "--out",
+                                                             os.path.join(ds, "tracking")])
+    case("`fuse DS --out DS/..` (holds the input)", ["fuse", ds, "--calib", calib, "--out", os.path.join(ds, "..")])
+    case("`export DS --euroc DS`", ["export", ds, "--euroc", ds])
+    case("`simulate S --out R`, R a copy of results/", ["simulate", scen16, "--out", copy])
+    case("`fuse DS --calib C --out R`, R a copy of results/", ["fuse", ds, "--calib", calib, "--out", copy])
+    case("`sweep SWEEP --out P` with P/thesis.tex", ["sweep", sweep, "--no-plots", "--quiet", "--out", p_dir])
+    case("`calibrate DS --out EXISTING_DIR`", ["calibrate", ds, "--out", os.path.join(top, "existing_dir")])
+    case("`export DS --tum DIR`", ["export", ds, "--tum", os.path.join(top, "existing_dir")])
+    case("`fuse DS --out afile/sub`", ["fuse", ds, "--calib", calib, "--out", os.path.join(top, "afile/sub")])
+    # SIGINT at any moment of a single-dataset simulate: the earlier set whole, or the new one.
+    out = os.path.join(top, "sim")
+    old = ["simulate", os.path.join(ROOT, "scenarios/paper_square.yaml"), "--dataset", "1", "--out", out]
+    run(cam, old)
+    counts = {"130": 0, "0": 0, "other": 0}
+    bad = 0
+    for delay in [0.0, 0.05, 0.2, 0.5, 1.0, 1.5]:
+        before = snapshot(out)
+        p = subprocess.Popen([cam] + old + ["--seed", "99"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             text=True)
+        wait_for_handler(p.pid)
+        time.sleep(delay)
+        p.send_signal(signal.SIGINT)
+        p.communicate()
+        counts[str(p.returncode) if p.returncode in (0, 130) else "other"] += 1
+        if p.returncode == 130 and snapshot(out) != before:
+            bad += 1
+        bad += len(temporaries(top))
+        if p.returncode == 0:
+            run(cam, old)
+    rep.add("data loss", "SIGINT to a single-dataset `simulate` 0-1.5 s after its handler is installed",
+            "exit 130: %d, exit 0: %d, other: %d; an earlier set changed by exit 130, or temporaries: %d" %
+            (counts["130"], counts["0"], counts["other"], bad), bad == 0 and counts["other"] == 0 and counts["130"] > 0)
+
+
 def cases(cam, tmp, rep):
     scen16 = short_scenario(tmp, 16)
     base = os.path.join(tmp, "base")
@@ -251,10 +331,9 @@ def cases(cam, tmp, rep):
     reused = os.path.join(tmp, "reused")
     run(cam, ["simulate", scen16, "--out", reused])
     run(cam, ["fuse", reused, "--calib", os.path.join(reused, "truth/handeye.yaml")])
-    open(os.path.join(reused, "images", "stale.png"), "w").write("x")
     code, output = run(cam, ["simulate", scen16, "--out", reused, "--seed", "7"])
-    stale = [p for p in ("fused", "images/stale.png") if os.path.exists(os.path.join(reused, p))]
-    rep.add("mixed outputs", "simulate into a reused --out with fused/ and a PNG",
+    stale = [p for p in ("fused",) if os.path.exists(os.path.join(reused, p))]
+    rep.add("mixed outputs", "simulate into its reused --out with the dataset's own fused/",
             "exit %d; stale left: %s" % (code, ", ".join(stale) or "none"), code == 0 and not stale)
     mine = os.path.join(tmp, "mine")
     os.makedirs(mine)
@@ -262,6 +341,7 @@ def cases(cam, tmp, rep):
     code, output = run(cam, ["simulate", scen16, "--out", mine])
     rep.add("mixed outputs", "simulate --out a non-empty directory that is not an output set",
             "exit %d: `%s`" % (code, message_line(output)), code == 2 and os.path.exists(os.path.join(mine, "notes.txt")))
+    data_loss_cases(cam, tmp, rep, scen16)
 
     # --- valid but wrong
     ident = os.path.join(tmp, "identity.yaml")

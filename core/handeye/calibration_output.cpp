@@ -144,9 +144,9 @@ std::string format_handeye_file(const HandEyeCalibration& c, const SampleSet& sa
   return io::format_calibration(to_calibration_file(c, samples)) + summary_yaml(c, agreement);
 }
 
-void write_handeye_file(const std::filesystem::path& path, const HandEyeCalibration& c, const SampleSet& samples,
-                        const std::optional<CameraAgreement>& agreement) {
-  io::write_file_atomically(path, format_handeye_file(c, samples, agreement));
+void write_handeye_file(const std::filesystem::path& path, const std::string& first_line, const HandEyeCalibration& c,
+                        const SampleSet& samples, const std::optional<CameraAgreement>& agreement) {
+  io::write_file_atomically(path, first_line + "\n" + format_handeye_file(c, samples, agreement));
 }
 
 std::string summary_text(const HandEyeCalibration& c, const SampleSet& samples,

@@ -25,9 +25,11 @@ CalibrationFile to_calibration_file(const HandEyeCalibration& calibration, const
 std::string format_handeye_file(const HandEyeCalibration& calibration, const SampleSet& samples,
                                 const std::optional<CameraAgreement>& agreement);
 
-/// Writes format_handeye_file atomically.
-void write_handeye_file(const std::filesystem::path& path, const HandEyeCalibration& calibration,
-                        const SampleSet& samples, const std::optional<CameraAgreement>& agreement);
+/// Writes `first_line` (a YAML comment: io::written_by_line of the command, by which a
+/// later run knows the file is its own to replace) and format_handeye_file atomically.
+void write_handeye_file(const std::filesystem::path& path, const std::string& first_line,
+                        const HandEyeCalibration& calibration, const SampleSet& samples,
+                        const std::optional<CameraAgreement>& agreement);
 
 /// A human-readable summary (several lines) of the same.
 std::string summary_text(const HandEyeCalibration& calibration, const SampleSet& samples,

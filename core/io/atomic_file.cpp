@@ -79,6 +79,10 @@ void AtomicFileTarget::commit() {
 }
 
 std::string read_file(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path.string() + ": is a directory (expected a file)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open (missing file?)");
   std::ostringstream buffer;

@@ -30,7 +30,8 @@ class AtomicFileTarget {
   bool committed_ = false;
 };
 
-/// Reads a whole file; throws InputError "PATH: cannot open (missing file?)" when absent.
+/// Reads a whole file; throws InputError "PATH: cannot open (missing file?)" when absent and
+/// "PATH: is a directory (expected a file)" for a directory.
 std::string read_file(const std::filesystem::path& path);
 
 }  // namespace camstick::io

@@ -1,6 +1,10 @@
 #include "core/io/calibration_file.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 
 #include "core/io/atomic_file.h"
 #include "core/io/yaml_map.h"
@@ -15,6 +19,20 @@ std::optional<Matrix6d> read_covariance(YamlMap& m, const std::string& key) {
   for (int i = 0; i < 36; ++i) covariance(i / 6, i % 6) = values[i];
   if (!covariance.isApprox(covariance.transpose(), 1e-9)) {
     m.fail(key, "not symmetric", "a symmetric 6x6 covariance, row-major");
+  }
+  // A covariance is positive semi-definite: a negative variance (or eigenvalue, beyond the
+  // rounding of 17 printed digits) would make every gate and NEES on it meaningless.
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(0.5 * (covariance + covariance.transpose()));
+  const double tolerance = 1e-12 * std::max(1.0, covariance.diagonal().cwiseAbs().maxCoeff());
+  for (int i = 0; i < 6; ++i) {
+    if (covariance(i, i) < 0.0) {
+      m.fail(key, fmt::format("variance {} of axis {} is negative", covariance(i, i), i),
+             "a covariance (variances >= 0)");
+    }
+  }
+  if (eigen.eigenvalues().minCoeff() < -tolerance) {
+    m.fail(key, fmt::format("not positive semi-definite (smallest eigenvalue {})", eigen.eigenvalues().minCoeff()),
+           "a covariance (positive semi-definite)");
   }
   return covariance;
 }

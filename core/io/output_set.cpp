@@ -1,10 +1,12 @@
 #include "core/io/output_set.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <stdio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "core/errors.h"
 #include "core/io/file_hash.h"
 #include "core/io/relative_path.h"
+#include "core/system/interrupt.h"
 #include "core/version.h"
 
 namespace camstick::io {
@@ -42,8 +45,10 @@ std::vector<std::string> files_under(const fs::path& root) {
 bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
 /// Removes `.NAME.tmp.PID` siblings whose process is gone (a run killed by SIGKILL or a
-/// power cut cannot clean up after itself; the next run does).
-void remove_abandoned_staging(const fs::path& directory) {
+/// power cut cannot clean up after itself; the next run does). One without a manifest is a
+/// set that was being written; one with a manifest may be the earlier set a killed run had
+/// swapped out, so only the files its manifest accounts for go.
+void remove_abandoned_staging(const fs::path& directory, const OutputRules& rules) {
   const fs::path parent = directory.parent_path().empty() ? fs::path(".") : directory.parent_path();
   const std::string prefix = "." + directory.filename().string() + ".tmp.";
   std::error_code error;
@@ -52,65 +57,33 @@ void remove_abandoned_staging(const fs::path& directory) {
     if (name.rfind(prefix, 0) != 0) continue;
     char* end = nullptr;
     const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
-    if (end && *end == '\0' && !process_alive(pid)) fs::remove_all(entry.path(), error);
+    if (!end || *end != '\0' || process_alive(pid)) continue;
+    if (is_output_set(entry.path())) {
+      remove_accounted(entry.path(), accounted_files(entry.path(), rules));
+    } else {
+      fs::remove_all(entry.path(), error);
+    }
   }
 }
 
 }  // namespace
 
-bool is_output_set(const fs::path& directory) {
-  std::ifstream in(directory / kManifestFile);
-  if (!in) return false;
-  try {
-    const nlohmann::json manifest = nlohmann::json::parse(in);
-    return manifest.is_object() && manifest.value("written_by", "") == "camstick";
-  } catch (const nlohmann::json::exception&) {
-    return false;
-  }
-}
+bool is_output_set(const fs::path& directory) { return read_earlier_set(directory).has_value(); }
 
-std::vector<std::string> output_set_files(const fs::path& directory) {
-  std::vector<std::string> out;
-  std::ifstream in(directory / kManifestFile);
-  if (!in) return out;
-  try {
-    const nlohmann::json manifest = nlohmann::json::parse(in);
-    for (const auto& file : manifest.at("outputs")) out.push_back(file.at("path").get<std::string>());
-  } catch (const nlohmann::json::exception&) {
-    out.clear();
-  }
-  return out;
-}
-
-OutputSet::OutputSet(fs::path directory, std::string command, Existing existing)
-    : directory_(std::move(directory)), command_(std::move(command)), existing_(existing) {
-  if (directory_.empty()) throw InputError("output directory: empty path");
-  // "out/", "." and "a/.." name a directory by its real name, so the sibling is a sibling.
-  directory_ = fs::weakly_canonical(fs::absolute(directory_));
-  if (directory_.filename().empty()) directory_ = directory_.parent_path();
-  if (directory_ == directory_.root_path()) throw InputError("output directory: / cannot be an output set");
-  std::error_code error;
-  if (fs::exists(directory_, error)) {
-    if (!fs::is_directory(directory_)) {
-      throw InputError(directory_.string() + ": exists and is not a directory (expected an output directory)");
-    }
-    const bool empty = fs::is_empty(directory_, error);
-    if (fs::exists(directory_ / ".git")) {
-      throw InputError(directory_.string() + ": is a git work tree; refusing to make it an output set (choose a subdirectory)");
-    }
-    if (existing_ == Existing::replace && !empty && !is_output_set(directory_)) {
-      throw InputError(directory_.string() +
-                       ": exists, is not empty and is not a camstick output set (no manifest.json); refusing to "
-                       "replace it (choose another --out or remove it)");
-    }
-  }
+OutputSet::OutputSet(fs::path directory, std::string command, OutputRules rules)
+    : command_(std::move(command)), kind_(output_set_kind(command_)), rules_(std::move(rules)) {
+  directory_ = check_output_directory(directory, kind_, rules_);
   const fs::path parent = directory_.parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
-  remove_abandoned_staging(directory_);
-  staging_ = (parent.empty() ? fs::path(".") : parent) /
-             ("." + directory_.filename().string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
+  std::error_code error;
+  fs::create_directories(parent, error);
+  if (error) throw std::runtime_error(fmt::format("{}: cannot create: {}", parent.string(), error.message()));
+  remove_abandoned_staging(directory_, rules_);
+  // Hashed before the staging directory exists: it may lie inside an input dataset (fused/).
+  for (const fs::path& input : rules_.inputs) add_input(input);
+  staging_ = parent / ("." + directory_.filename().string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
   fs::remove_all(staging_, error);
-  fs::create_directory(staging_);
+  fs::create_directory(staging_, error);
+  if (error) throw std::runtime_error(fmt::format("{}: cannot create: {}", staging_.string(), error.message()));
 }
 
 OutputSet::~OutputSet() {
@@ -170,22 +143,82 @@ void OutputSet::note(const std::string& key, const std::string& value) { notes_[
 
 void OutputSet::keep_existing(std::function<bool(const std::string&)> keep) { keep_ = std::move(keep); }
 
-void OutputSet::commit() {
-  if (committed_) throw std::logic_error("OutputSet::commit called twice");
-  const bool had_earlier = fs::exists(directory_);
-  // Carry over what an update keeps, as hard links (no copy, same inode, same bytes).
-  if (existing_ == Existing::update && had_earlier) {
-    for (const std::string& relative : files_under(directory_)) {
-      if (relative == kManifestFile || fs::exists(staging_ / relative)) continue;
-      if (keep_ && !keep_(relative)) continue;
-      const fs::path target = path(relative);
-      std::error_code error;
-      fs::create_hard_link(directory_ / relative, target, error);
-      if (error) fs::copy_file(directory_ / relative, target, fs::copy_options::overwrite_existing);
+void OutputSet::carry_earlier_files() {
+  if (rules_.existing != Existing::update || !fs::exists(directory_)) return;
+  // What the earlier set owns, as the check before the work saw it; nested sets and, for
+  // reproduce, files of other programs are carried whatever keep_existing() says.
+  const std::optional<EarlierSet> earlier = read_earlier_set(directory_);
+  const std::set<std::string> own_or_nested = accounted_files(directory_, rules_);
+  std::vector<std::string> nested_prefixes;
+  for (const auto& entry : fs::recursive_directory_iterator(directory_)) {
+    if (entry.is_directory() && !entry.is_symlink() && is_output_set(entry.path())) {
+      nested_prefixes.push_back(entry.path().lexically_relative(directory_).generic_string() + "/");
     }
   }
+  for (const auto& entry : fs::recursive_directory_iterator(directory_)) {
+    if (entry.is_directory() && !entry.is_symlink()) continue;
+    const std::string relative = entry.path().lexically_relative(directory_).generic_string();
+    if (relative == kManifestFile || fs::exists(fs::symlink_status(staging_ / relative))) continue;
+    const bool nested = std::any_of(nested_prefixes.begin(), nested_prefixes.end(),
+                                    [&](const std::string& p) { return relative.rfind(p, 0) == 0; });
+    const bool owned = !nested && own_or_nested.count(relative) &&
+                       !(earlier && earlier->kept.count(relative));
+    if (!owned && !nested && !own_or_nested.count(relative) && !rules_.carry_foreign_files) {
+      continue;  // appeared while the command ran: left where it is (swap_into_place)
+    }
+    if (owned && keep_ && !keep_(relative)) continue;
+    const fs::path target = path(relative);
+    std::error_code error;
+    if (entry.is_symlink()) {
+      fs::copy_symlink(entry.path(), target);
+    } else {
+      fs::create_hard_link(entry.path(), target, error);
+      if (error) fs::copy_file(entry.path(), target, fs::copy_options::overwrite_existing);
+    }
+    if (!owned) carried_unowned_.insert(relative);
+  }
+}
+
+void OutputSet::swap_into_place() {
+  const bool had_earlier = fs::exists(directory_);
+  // Computed before the swap: a file that appears in DIR after this is never deleted.
+  std::set<std::string> removable = had_earlier ? accounted_files(directory_, rules_) : std::set<std::string>{};
+  // What the new set carries is hard-linked into it: the earlier name may go.
+  removable.insert(carried_unowned_.begin(), carried_unowned_.end());
+  system::throw_if_interrupted();  // the last moment at which the earlier set stays
+  const fs::path parent = directory_.parent_path();
+  fs::path earlier;  // where the earlier set is after the swap
+  if (!had_earlier) {
+    fs::rename(staging_, directory_);
+  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, directory_.c_str(), RENAME_EXCHANGE) == 0) {
+    earlier = staging_;
+  } else {
+    // No RENAME_EXCHANGE on this file system: two renames, with a short window in which
+    // DIR is absent (never half-written).
+    earlier = parent / ("." + directory_.filename().string() + ".old." + std::to_string(::getpid()));
+    fs::rename(directory_, earlier);
+    fs::rename(staging_, directory_);
+  }
+  committed_ = true;
+  fsync_path(parent, true);
+  if (earlier.empty()) return;
+  const std::vector<std::string> left = remove_accounted(earlier, removable);
+  if (left.empty()) return;
+  // Files that were not there when the command checked DIR: never deleted, moved aside.
+  const fs::path aside = parent / (directory_.filename().string() + ".left-by-camstick." + std::to_string(::getpid()));
+  std::error_code error;
+  fs::rename(earlier, aside, error);
+  std::fprintf(stderr, "camstick: warning: %s: %zu file(s) appeared while the command ran (first: %s); kept in %s\n",
+               directory_.c_str(), left.size(), left.front().c_str(), (error ? earlier : aside).c_str());
+}
+
+void OutputSet::commit() {
+  if (committed_) throw std::logic_error("OutputSet::commit called twice");
+  system::throw_if_interrupted();
+  carry_earlier_files();
   nlohmann::json manifest;
   manifest["written_by"] = "camstick";
+  manifest["set"] = kind_;
   manifest["command"] = command_;
   manifest["commit"] = git_commit();
   manifest["version"] = version();
@@ -194,13 +227,19 @@ void OutputSet::commit() {
   manifest["inputs"] = inputs;
   for (const auto& [key, value] : notes_) manifest["notes"][key] = value;
   nlohmann::json outputs = nlohmann::json::array();
+  nlohmann::json kept = nlohmann::json::array();
   for (const std::string& relative : files_under(staging_)) {
     if (relative == kManifestFile) continue;
+    if (carried_unowned_.count(relative)) {
+      kept.push_back(relative);
+      continue;
+    }
     outputs.push_back({{"path", relative},
                        {"bytes", static_cast<std::uintmax_t>(fs::file_size(staging_ / relative))},
                        {"sha256", sha256_file_hex(staging_ / relative)}});
   }
   manifest["outputs"] = outputs;
+  if (!kept.empty()) manifest["kept"] = kept;
   write(kManifestFile, manifest.dump(2) + "\n");
 
   for (const auto& entry : fs::recursive_directory_iterator(staging_)) {
@@ -208,24 +247,7 @@ void OutputSet::commit() {
     else if (entry.is_directory()) fsync_path(entry.path(), true);
   }
   fsync_path(staging_, true);
-
-  const fs::path parent = directory_.parent_path().empty() ? fs::path(".") : directory_.parent_path();
-  if (!had_earlier) {
-    fs::rename(staging_, directory_);
-  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, directory_.c_str(), RENAME_EXCHANGE) != 0) {
-    // No RENAME_EXCHANGE on this file system: two renames, with a short window in which
-    // DIR is absent (never half-written).
-    const fs::path old = parent / ("." + directory_.filename().string() + ".old." + std::to_string(::getpid()));
-    fs::rename(directory_, old);
-    fs::rename(staging_, directory_);
-    std::error_code error;
-    fs::remove_all(old, error);
-  } else {
-    std::error_code error;
-    fs::remove_all(staging_, error);  // now the earlier set
-  }
-  committed_ = true;
-  fsync_path(parent, true);
+  swap_into_place();
 }
 
 }  // namespace camstick::io

@@ -8,29 +8,32 @@
 /// deletes the earlier set. A reader therefore sees the complete earlier set or the
 /// complete new one. An OutputSet destroyed without commit() (an exception, a full disk,
 /// Ctrl-C through system::Interrupted) removes its temporary directory. An existing `DIR`
-/// is replaced only when it is empty or is itself an output set (has a camstick
-/// manifest.json): a typo'd --out never deletes a user's directory. docs/output_sets.md
-/// describes the layout and the manifest.
+/// is replaced only when it is empty or is the earlier set of the same command, and an
+/// output that is, holds or lies in an input is refused, all before any work
+/// (core/io/output_ownership.h): camstick never deletes a file it did not write. After the
+/// swap it deletes only the files the earlier set accounts for; a file that appeared in
+/// `DIR` while the command ran is left, and said. docs/output_sets.md describes the layout
+/// and the manifest.
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
+
+#include "core/io/output_ownership.h"
 
 namespace camstick::io {
 
 class OutputSet {
  public:
-  enum class Existing {
-    replace,  ///< the new set replaces DIR whole (stale files disappear)
-    /// DIR may also be a plain directory (no manifest): its files are kept unless the new
-    /// set writes them or keep_existing() says otherwise (reproduce --only updates).
-    update,
-  };
+  using Existing = ExistingDirectory;
 
   /// Prepares the set that will become `directory`; `command` is the command line that
-  /// makes it. Throws InputError when `directory` exists and may not be replaced.
-  OutputSet(std::filesystem::path directory, std::string command, Existing existing = Existing::replace);
+  /// makes it, and its kind (output_set_kind: "camstick fuse") is the set's. Names each of
+  /// `rules.inputs` in the manifest. Throws InputError when `directory` may not become the
+  /// set (check_output_directory), before anything is written.
+  OutputSet(std::filesystem::path directory, std::string command, OutputRules rules = {});
   ~OutputSet();
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -54,17 +57,27 @@ class OutputSet {
   /// A free-form fact for the manifest ("filter": "eskf").
   void note(const std::string& key, const std::string& value);
 
-  /// Existing::update only: called at commit() for every file of the earlier DIR that the
-  /// new set did not write; true keeps it (hard-linked into the new set).
+  /// Existing::update only: called at commit() for every file of the earlier set that the
+  /// new set did not write; true keeps it (hard-linked into the new set). The files of
+  /// nested sets and the files an update carries without owning them are kept whatever
+  /// it says.
   void keep_existing(std::function<bool(const std::string& relative)> keep);
 
-  /// Writes manifest.json, fsyncs and renames the set into place.
+  /// Writes manifest.json, fsyncs and renames the set into place. Throws
+  /// system::Interrupted, leaving the earlier set whole, when a stop was requested before
+  /// the rename.
   void commit();
+
+  /// The set's kind, as its manifest names it ("camstick fuse").
+  const std::string& kind() const { return kind_; }
 
  private:
   std::filesystem::path directory_, staging_;
-  std::string command_;
-  Existing existing_;
+  std::string command_, kind_;
+  OutputRules rules_;
+  std::set<std::string> carried_unowned_;  // relative paths kept without being the set's own
+  void carry_earlier_files();
+  void swap_into_place();
   std::vector<std::pair<std::string, std::string>> inputs_;  // path, sha256
   void add_input_file(const std::filesystem::path& file);
   std::map<std::string, std::string> notes_;
@@ -74,9 +87,6 @@ class OutputSet {
 
 /// True when `directory` holds a manifest.json written by an OutputSet.
 bool is_output_set(const std::filesystem::path& directory);
-
-/// The file names an earlier output set lists in its manifest (empty when none).
-std::vector<std::string> output_set_files(const std::filesystem::path& directory);
 
 /// Name of the file every set carries.
 inline constexpr const char* kManifestFile = "manifest.json";

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/geometry/se3.h"
@@ -39,7 +41,13 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& source_name) {
   try {
-    return YAML::Load(text);
+    // yaml-cpp's Load reads the first document and drops the rest without a word.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw InputError(fmt::format("{}:{}: a second YAML document ('---') (expected one document)", source_name,
+                                   documents[1].Mark().line >= 0 ? documents[1].Mark().line + 1 : 1));
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", source_name,
                                  e.mark.line + 1, e.msg));
@@ -50,7 +58,18 @@ YamlMap YamlMap::parse(const std::string& text, const std::string& source_name) 
   return YamlMap(load_yaml_text(text, source_name), source_name);
 }
 
-YamlMap YamlMap::load_file(const std::string& path) { return parse(read_file(path), path); }
+YamlMap YamlMap::load_file(const std::string& path) {
+  // A YAML file camstick reads (scenario, sweep, calibration, camera, node config) is a few
+  // kB: a huge one is not one of them, and yaml-cpp would take gigabytes to say so.
+  constexpr std::uintmax_t kLargest = 16u << 20;
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (!error && bytes > kLargest) {
+    throw InputError(fmt::format("{}: {:.1f} MB is too large for a YAML input (expected at most {} MB)", path,
+                                 static_cast<double>(bytes) / (1 << 20), kLargest >> 20));
+  }
+  return parse(read_file(path), path);
+}
 
 std::string YamlMap::full_key(const std::string& key) const {
   return prefix_.empty() ? key : prefix_ + "." + key;

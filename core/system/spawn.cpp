@@ -78,6 +78,9 @@ int start_process(const std::filesystem::path& program, const std::vector<std::s
     ::posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, options.stderr_file->c_str(),
                                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
   }
+  if (options.working_directory) {
+    ::posix_spawn_file_actions_addchdir_np(actions.get(), options.working_directory->c_str());
+  }
   SpawnAttributes attributes;
   short flags = POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK;
   if (options.own_process_group) {

@@ -22,6 +22,8 @@ struct SpawnOptions {
   bool stop_on_interrupt = true;
   /// "NAME=value" entries added to (or replacing in) camstick's environment for the child.
   std::vector<std::string> environment;
+  /// The child's working directory (after the output files above are opened); unset: ours.
+  std::optional<std::filesystem::path> working_directory;
 };
 
 struct SpawnResult {

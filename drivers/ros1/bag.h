@@ -65,4 +65,8 @@ BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesys
 /// Writes `dataset` (and `fused`, a T_W_C trajectory, when non-empty) to `out_bag`.
 void export_bag(const Dataset& dataset, const Trajectory& fused, const std::filesystem::path& out_bag);
 
+/// True when `bag` opens as a rosbag that export_bag wrote (it has the /camstick/dataset
+/// topic): the one kind of existing file `export --bag` may replace.
+bool is_exported_bag(const std::filesystem::path& bag);
+
 }  // namespace camstick::drivers

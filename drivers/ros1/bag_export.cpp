@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/String.h>
@@ -87,6 +88,17 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     bag.close();
   }
   target.commit();
+}
+
+bool is_exported_bag(const std::filesystem::path& path) {
+  try {
+    rosbag::Bag bag;
+    bag.open(path.string(), rosbag::bagmode::Read);
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/camstick/dataset"}));
+    return view.size() > 0;
+  } catch (const ros::Exception&) {
+    return false;
+  }
 }
 
 }  // namespace camstick::drivers

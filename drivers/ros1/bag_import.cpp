@@ -246,8 +246,9 @@ BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesys
                             const BagTopics& topics, const std::optional<FisheyeCamera>& camera,
                             const std::string& camera_source,
                             const std::string& command) {
-  io::OutputSet set(out_dir, command);
-  set.add_input(bag);
+  io::OutputRules rules;
+  rules.inputs = {bag};
+  io::OutputSet set(out_dir, command, rules);
   BagImportSummary summary;
   Dataset d = read_bag(bag, topics, summary, set.path("images"));
   if (camera) {

@@ -243,6 +243,22 @@ SweepDefinition read_sweep(const std::string& path) {
     }
   }
 
+  if (d.sampling == Sampling::kGrid) {
+    // Refused by its size before any point is built (5 axes of 100 values would take
+    // 10^10 points and all the memory there is to say so).
+    constexpr double kMostPoints = 100000;
+    double points = 1;
+    std::string sizes;
+    for (const Axis& a : d.axes) {
+      points *= static_cast<double>(a.values.size());
+      sizes += fmt::format("{}{}", sizes.empty() ? "" : " x ", a.values.size());
+    }
+    if (points > kMostPoints) {
+      throw InputError(fmt::format("{}: the grid has {:.0f} points ({}; expected at most {:.0f}: fewer values, or "
+                                   "sampling: {{latin_hypercube: N}})", top.where("axes"), points, sizes, kMostPoints));
+    }
+  }
+
   const YAML::Node metrics = top.raw("metrics");
   if (!metrics.IsSequence() || metrics.size() == 0) top.fail("metrics", "not a non-empty list", "a list of metric names");
   for (const YAML::Node& m : metrics) {

@@ -10,6 +10,7 @@
 #include "core/io/output_set.h"
 #include "core/io/relative_path.h"
 #include "core/system/spawn.h"
+#include "experiments/figures.h"
 #include "experiments/sweep/sweep_metrics.h"
 
 namespace camstick::experiments::sweep {
@@ -423,10 +424,8 @@ std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std
 
   // One output set: the report files appear together; the point files written during
   // the run are kept in it (they are what --resume reads).
-  io::OutputSet set(options.out_dir, options.command_line, io::OutputSet::Existing::update);
+  io::OutputSet set(options.out_dir, options.command_line, sweep_output_rules(sweep));
   set.keep_existing([](const std::string& relative) { return relative.rfind("points/", 0) == 0; });
-  set.add_input(sweep.file);
-  set.add_input(sweep.scenario);
   set.write("results.csv", csv);
   set.write("results.json", json.dump(1) + "\n");
   if (options.plots) {
@@ -434,12 +433,9 @@ std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std
     set.write("plots/effects.csv", effects);
     const bool heat_map = heat.find('\n') + 1 < heat.size();
     if (heat_map) set.write("plots/heat.csv", heat);
-    const auto result = system::run_process(system::python_interpreter(CAMSTICK_PYTHON),
-                                            {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/sweep/plot_sweep.py",
-                                             set.path("plots").string(), sweep.name});
-    if (!result.exited_ok()) {
-      throw std::runtime_error(fmt::format("plots of sweep {} failed (plot_sweep.py: {})", sweep.name, result.describe()));
-    }
+    run_plot_script({std::string(CAMSTICK_SOURCE_DIR) + "/experiments/sweep/plot_sweep.py",
+                     set.path("plots").string(), sweep.name},
+                    fmt::format("plots of sweep {} (plot_sweep.py)", sweep.name));
     for (const std::string& m : sweep.metrics) {
       md += fmt::format("- `plots/{}.png`: {} against each axis (95 % error bars)\n", m, m);
       if (heat_map) md += fmt::format("- `plots/heat_{}.png`: {} over {} and {}\n", m, m, sweep.axes[0].name, sweep.axes[1].name);

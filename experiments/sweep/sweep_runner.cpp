@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
@@ -136,7 +137,19 @@ int default_jobs(int jobs, const MpiRanks& ranks) {
 
 }  // namespace
 
+io::OutputRules sweep_output_rules(const SweepDefinition& sweep) {
+  io::OutputRules rules;
+  rules.existing = io::ExistingDirectory::update;
+  rules.inputs = {sweep.file, sweep.scenario};
+  rules.also_own = [](const std::string& relative) {
+    static const std::regex point_file(R"(points/point_[0-9]{6}\.json(\.tmp\.[0-9]+)?)");
+    return std::regex_match(relative, point_file);
+  };
+  return rules;
+}
+
 SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& options, const MpiRanks& ranks) {
+  io::check_output_directory(options.out_dir, io::output_set_kind(options.command_line), sweep_output_rules(sweep));
   const std::vector<SweepPoint> points = make_points(sweep);
   SweepRunSummary summary;
   summary.points = points.size();

@@ -9,6 +9,8 @@
 /// any job count, rank count or interruption and resume. Ctrl-C (core/system/interrupt.h):
 /// running points finish and are saved, none starts, and system::Interrupted is thrown.
 #include <filesystem>
+
+#include "core/io/output_ownership.h"
 #include <string>
 
 #include "experiments/sweep/mpi_ranks.h"
@@ -30,6 +32,14 @@ struct SweepRunSummary {
   std::filesystem::path summary_path;  ///< DIR/summary.md (rank 0, when complete)
 };
 
+/// Runs the sweep. Before any point is computed, refuses (InputError) an --out that is not
+/// empty and not this sweep's earlier output (sweep_output_rules), on every rank.
 SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& options, const MpiRanks& ranks);
+
+/// What the sweep's output set may replace: an update of its earlier set, whose point files
+/// (points/point_NNNNNN.json, written one by one while it runs, and the temporaries of a
+/// killed run) are its own before any manifest names them; the sweep file and its scenario
+/// are inputs.
+io::OutputRules sweep_output_rules(const SweepDefinition& sweep);
 
 }  // namespace camstick::experiments::sweep

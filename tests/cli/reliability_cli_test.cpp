@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 /// The command of the complete set in `dir`, after checking that every listed file
-/// exists with its hash and that nothing else is there; "" (with a failure) otherwise.
+/// exists with its hash and that nothing else is there (but the files it kept, listed as
+/// such); "" (with a failure) otherwise.
 std::string complete_set_command(const fs::path& dir) {
   const auto manifest = nlohmann::json::parse(io::read_file(dir / io::kManifestFile));
   std::set<std::string> listed = {io::kManifestFile};
@@ -33,6 +34,10 @@ std::string complete_set_command(const fs::path& dir) {
     const std::string path = f["path"];
     listed.insert(path);
     EXPECT_EQ(io::sha256_file_hex(dir / path), f["sha256"]) << path << " is not the file of its set";
+  }
+  // Files an update carried without owning them (another command's set) are listed too.
+  if (manifest.contains("kept")) {
+    for (const auto& f : manifest["kept"]) listed.insert(f.get<std::string>());
   }
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (e.is_regular_file()) {
@@ -139,7 +144,12 @@ TEST(ReliabilityCli, SigintDuringFuseLeavesTheOldOrTheNewSetAndNoTemporary) {
 TEST(ReliabilityCli, SigintDuringReproduceLeavesTheOldOrTheNewReportAndNoTemporary) {
   const testing::TempDir dir;
   const fs::path out = dir.path() / "results";
-  io::write_file_atomically(out / "sweeps/other.md", "another command's file");
+  {
+    // Another command's set inside the results directory: carried, never touched.
+    io::OutputSet other(out / "sweeps/other", "camstick sweep other.yaml");
+    other.write("other.md", "another command's file");
+    other.commit();
+  }
   const std::vector<std::string> run = {"reproduce", "--out", out.string(), "--only", "E1", "--max-duration", "60",
                                         "--max-datasets", "1", "--quiet"};
   int interrupted = 0;
@@ -153,7 +163,7 @@ TEST(ReliabilityCli, SigintDuringReproduceLeavesTheOldOrTheNewReportAndNoTempora
     }
     if (fs::exists(out / io::kManifestFile)) complete_set_command(out);
     else EXPECT_FALSE(fs::exists(out / "paper_sim.md"));  // never a report without its set
-    EXPECT_EQ(io::read_file(out / "sweeps/other.md"), "another command's file");
+    EXPECT_EQ(io::read_file(out / "sweeps/other/other.md"), "another command's file");
     EXPECT_THAT(temporaries(dir.path()), ::testing::IsEmpty()) << delay_ms << " ms";
     fs::remove(dir.path() / "log.txt");
   }
@@ -191,18 +201,51 @@ TEST(ReliabilityCli, SimulateIntoAReusedOutLeavesNothingStale) {
   const std::string scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
   ASSERT_EQ(testing::run_camstick({"simulate", scenario, "--out", out, "--dataset", "1"}).exit_code, 0);
   ASSERT_EQ(testing::run_camstick({"fuse", out, "--calib", out + "/truth/handeye.yaml"}).exit_code, 0);
-  io::write_file_atomically(fs::path(out) / "images/000000.png", "a stale image");
   ASSERT_TRUE(fs::exists(fs::path(out) / "fused/camera.tum"));
+  // The dataset's own fused/ set is derived from it: it goes with the dataset it was made of.
   ASSERT_EQ(testing::run_camstick({"simulate", scenario, "--out", out, "--dataset", "2"}).exit_code, 0);
   EXPECT_FALSE(fs::exists(fs::path(out) / "fused"));
-  EXPECT_FALSE(fs::exists(fs::path(out) / "images/000000.png"));
   EXPECT_THAT(complete_set_command(out), HasSubstr("--dataset 2"));
+  // A file someone put into the set is not simulate's to delete: refused, kept.
+  io::write_file_atomically(fs::path(out) / "images/000000.png", "someone's image");
+  const testing::CommandRun foreign = testing::run_camstick({"simulate", scenario, "--out", out, "--dataset", "1"});
+  EXPECT_EQ(foreign.exit_code, 2);
+  EXPECT_THAT(foreign.output, HasSubstr("holds images/000000.png, which `camstick simulate` did not write"));
+  EXPECT_EQ(io::read_file(fs::path(out) / "images/000000.png"), "someone's image");
   // A directory that is not camstick's is never replaced.
   io::write_file_atomically(dir.path() / "mine/notes.txt", "mine");
   const testing::CommandRun refused = testing::run_camstick({"simulate", scenario, "--out", (dir.path() / "mine").string()});
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_THAT(refused.output, HasSubstr("is not a camstick output set"));
   EXPECT_EQ(io::read_file(dir.path() / "mine/notes.txt"), "mine");
+}
+
+// A single-dataset simulate once ignored SIGINT and committed: at any moment now, the
+// earlier set stays whole (exit 130) or the new one is complete (exit 0, the run was done).
+TEST(ReliabilityCli, SigintAtAnyMomentOfSimulateLeavesTheEarlierSet) {
+  const testing::TempDir dir;
+  const std::string out = (dir.path() / "d").string();
+  const std::string scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
+  const std::vector<std::string> old_run = {"simulate", scenario, "--out", out, "--dataset", "1", "--seed", "1"};
+  ASSERT_EQ(testing::run_camstick(old_run).exit_code, 0);
+  const std::string old_command = complete_set_command(out);
+  std::vector<std::string> new_run = old_run;
+  new_run.back() = "2";
+  int interrupted = 0;
+  for (int delay_ms : {0, 30, 100, 200, 400, 700, 1000, 1500, 2500}) {
+    const Interrupted r = interrupt_after(new_run, std::chrono::milliseconds(delay_ms), dir.path() / "log.txt");
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 130 || r.term_signal == SIGINT) << delay_ms << " ms: " << r.output;
+    const std::string command = complete_set_command(out);
+    if (r.exit_code == 130) {
+      ++interrupted;
+      EXPECT_EQ(command, old_command) << delay_ms << " ms";
+    }
+    EXPECT_TRUE(command == old_command || r.exit_code == 0) << delay_ms << " ms: " << command;
+    EXPECT_THAT(temporaries(dir.path()), ::testing::IsEmpty()) << delay_ms << " ms";
+    fs::remove(dir.path() / "log.txt");
+    if (r.exit_code == 0) ASSERT_EQ(testing::run_camstick(old_run).exit_code, 0);
+  }
+  EXPECT_GT(interrupted, 0) << "no SIGINT arrived while simulate was working: the test did not test";
 }
 
 }  // namespace

@@ -155,8 +155,8 @@ TEST(ScenarioOverrides, CommandsExitTwoWithOneLineNamingTheKey) {
                                           " --set datasets.durations_s=[1] --out " + out);
   ASSERT_EQ(good.exit_code, 0) << good.output;
   EXPECT_THAT(good.output, HasSubstr("51 + 51 controller samples"));
-  const auto calibrate_bad = testing::run_camstick("calibrate " + out + " --out " + out +
-                                                   "/h.yaml --set calibration.set_sizes=3");
+  const auto calibrate_bad = testing::run_camstick("calibrate " + out + " --out " + (dir.path() / "h.yaml").string() +
+                                                   " --set calibration.set_sizes=3");
   EXPECT_EQ(calibrate_bad.exit_code, 2);
   EXPECT_THAT(calibrate_bad.output, HasSubstr("calibration.set_sizes"));
   const auto fuse_bad = testing::run_camstick("fuse " + out + " --calib " + out +

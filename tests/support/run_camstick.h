@@ -21,7 +21,8 @@ struct CommandRun {
 /// Runs the binary of this build with `arguments` (an argument vector, never split or
 /// interpreted) and `environment` ("NAME=value") added; stderr merged into stdout.
 inline CommandRun run_camstick(const std::vector<std::string>& arguments,
-                               const std::vector<std::string>& environment = {}) {
+                               const std::vector<std::string>& environment = {},
+                               const std::optional<std::filesystem::path>& working_directory = std::nullopt) {
   static int counter = 0;
   const std::filesystem::path log = std::filesystem::temp_directory_path() /
                                     ("camstick_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".log");
@@ -29,6 +30,7 @@ inline CommandRun run_camstick(const std::vector<std::string>& arguments,
   options.stdout_file = log;
   options.stderr_to_stdout = true;
   options.environment = environment;
+  options.working_directory = working_directory;
   const system::SpawnResult result = system::run_process(CAMSTICK_BINARY, arguments, options);
   CommandRun r;
   r.exit_code = result.exit_code;

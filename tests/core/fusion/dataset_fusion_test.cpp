@@ -111,22 +111,23 @@ TEST(FuseCommand, WarnsWhenAWhiteNoiseFilterMeetsACorrelatedTrackerError) {
   scenario.durations_s[0] = 6.0;
   sim::write_dataset(sim::simulate(scenario, 1), scenario, dir.path() / "ds");  // with the IMU streams
   const std::string ds = (dir.path() / "ds").string();
+  const auto out = [&](const std::string& filter) { return (dir.path() / filter).string(); };
   const auto fuse_with = [&](const std::string& filter) {
     return testing::run_camstick(
-        {"fuse", ds, "--calib", ds + "/truth/handeye.yaml", "--filter", filter, "--out", ds + "/" + filter});
+        {"fuse", ds, "--calib", ds + "/truth/handeye.yaml", "--filter", filter, "--out", out(filter)});
   };
   for (const std::string white_filter : {"eskf", "imu-eskf"}) {
     const testing::CommandRun white = fuse_with(white_filter);
     ASSERT_EQ(white.exit_code, 0) << white.output;
     EXPECT_THAT(white.output,
                 HasSubstr("camstick: warning: the fusion options give the tracker error a correlation time of 0.954"));
-    EXPECT_THAT(io::read_file(ds + "/" + white_filter + "/manifest.json"), HasSubstr("\"white\""));
+    EXPECT_THAT(io::read_file(out(white_filter) + "/manifest.json"), HasSubstr("\"white\""));
   }
   for (const std::string modelled_filter : {"eskf-gm", "imu-eskf-gm"}) {
     const testing::CommandRun modelled = fuse_with(modelled_filter);
     ASSERT_EQ(modelled.exit_code, 0) << modelled.output;
     EXPECT_THAT(modelled.output, ::testing::Not(HasSubstr("warning")));
-    EXPECT_THAT(io::read_file(ds + "/" + modelled_filter + "/manifest.json"),
+    EXPECT_THAT(io::read_file(out(modelled_filter) + "/manifest.json"),
                 HasSubstr("Gauss-Markov, correlation time 0.954 s"));
   }
 }

@@ -29,7 +29,7 @@ TEST(HandEyeOutput, RoundTripsThroughTheCalibrationFile) {
   const HandEyeCalibration c = calibrate(samples.samples, o);
   const camstick::testing::TempDir dir;
   const auto path = dir.path() / "handeye.yaml";
-  write_handeye_file(path, c, samples, std::nullopt);
+  write_handeye_file(path, "# a comment line", c, samples, std::nullopt);
   const CalibrationFile file = io::read_calibration(path);
   EXPECT_TRUE(file.T_H1_C.isApprox(c.joint->T_H1_C, 1e-15));
   EXPECT_TRUE(file.T_H2_C.isApprox(c.joint->T_H2_C, 1e-15));

@@ -80,13 +80,13 @@ TEST(OutputSet, InputsAreNamedRelativeToTheWorkingDirectoryWhenBelowIt) {
 TEST(OutputSet, AnUnfinishedSetLeavesTheEarlierOneWholeAndNoTemporary) {
   const testing::TempDir dir;
   {
-    OutputSet first(dir.path() / "out", "first");
+    OutputSet first(dir.path() / "out", "camstick test first");
     first.write("a.txt", "old A");
     first.write("b.txt", "old B");
     first.commit();
   }
   try {
-    OutputSet second(dir.path() / "out", "second");
+    OutputSet second(dir.path() / "out", "camstick test second");
     second.write("a.txt", "new A");
     throw std::runtime_error("interrupted half way");
   } catch (const std::runtime_error&) {
@@ -99,13 +99,13 @@ TEST(OutputSet, AnUnfinishedSetLeavesTheEarlierOneWholeAndNoTemporary) {
 TEST(OutputSet, ANewSetReplacesTheEarlierOneWhole) {
   const testing::TempDir dir;
   {
-    OutputSet first(dir.path() / "out", "first");
+    OutputSet first(dir.path() / "out", "camstick test first");
     first.write("stale.png", "old");
     first.write("fused/camera.tum", "old");
     first.commit();
   }
   {
-    OutputSet second(dir.path() / "out", "second");
+    OutputSet second(dir.path() / "out", "camstick test second");
     second.write("dataset.yaml", "new");
     second.commit();
   }
@@ -124,18 +124,63 @@ TEST(OutputSet, RefusesToReplaceADirectoryThatIsNotASet) {
 
 TEST(OutputSet, UpdateKeepsOtherFilesAndDropsWhatTheFilterRefuses) {
   const testing::TempDir dir;
-  write_file_atomically(dir.path() / "results/sweeps/table.md", "someone else's");
-  write_file_atomically(dir.path() / "results/e4_old.png", "stale figure");
-  write_file_atomically(dir.path() / "results/paper_sim.md", "old report");
+  OutputRules update;
+  update.existing = ExistingDirectory::update;
   {
-    OutputSet set(dir.path() / "results", "reproduce", OutputSet::Existing::update);
+    OutputSet earlier(dir.path() / "results", "camstick reproduce --out results", update);
+    earlier.write("e4_old.png", "stale figure");
+    earlier.write("e1.png", "figure of another section");
+    earlier.write("paper_sim.md", "old report");
+    earlier.commit();
+  }
+  {
+    OutputSet set(dir.path() / "results", "camstick reproduce --out results --only E4", update);
     set.write("paper_sim.md", "new report");
     set.keep_existing([](const std::string& relative) { return relative.rfind("e4_", 0) != 0; });
     set.commit();
   }
-  EXPECT_EQ(read_file(dir.path() / "results/sweeps/table.md"), "someone else's");
+  EXPECT_EQ(read_file(dir.path() / "results/e1.png"), "figure of another section");
   EXPECT_EQ(read_file(dir.path() / "results/paper_sim.md"), "new report");
   EXPECT_FALSE(fs::exists(dir.path() / "results/e4_old.png"));
+  EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"results"}));
+}
+
+// reproduce's results/ is shared with other programs: their files are carried, byte for
+// byte and as the same inode, listed as kept, and never dropped by the section filter.
+TEST(OutputSet, AnUpdateThatCarriesForeignFilesKeepsThemAsTheyAre) {
+  const testing::TempDir dir;
+  OutputRules rules;
+  rules.existing = ExistingDirectory::update;
+  rules.carry_foreign_files = true;
+  {
+    OutputSet earlier(dir.path() / "results", "camstick reproduce --out results", rules);
+    earlier.write("paper_sim.md", "old report");
+    earlier.commit();
+  }
+  write_file_atomically(dir.path() / "results/baseline.json", "regress's baseline");
+  write_file_atomically(dir.path() / "results/e4_notes.txt", "a user's notes");
+  {
+    OutputSet sweep(dir.path() / "results/sweeps/fusion", "camstick sweep fusion.yaml");
+    sweep.write("summary.md", "a sweep");
+    sweep.commit();
+  }
+  const auto links = [](const fs::path& p) { return fs::hard_link_count(p); };
+  {
+    OutputSet set(dir.path() / "results", "camstick reproduce --out results", rules);
+    set.write("paper_sim.md", "new report");
+    set.keep_existing([](const std::string& relative) { return relative.rfind("e4_", 0) != 0; });
+    set.commit();
+  }
+  EXPECT_EQ(read_file(dir.path() / "results/baseline.json"), "regress's baseline");
+  EXPECT_EQ(read_file(dir.path() / "results/e4_notes.txt"), "a user's notes");
+  EXPECT_EQ(read_file(dir.path() / "results/sweeps/fusion/summary.md"), "a sweep");
+  EXPECT_EQ(links(dir.path() / "results/baseline.json"), 1u) << "the earlier name is gone, the file is not";
+  const auto manifest = nlohmann::json::parse(read_file(dir.path() / "results/manifest.json"));
+  EXPECT_EQ(manifest["set"], "camstick reproduce");
+  EXPECT_EQ(manifest["kept"], (nlohmann::json{"baseline.json", "e4_notes.txt", "sweeps/fusion/manifest.json",
+                                              "sweeps/fusion/summary.md"}));
+  ASSERT_EQ(manifest["outputs"].size(), 1u);
+  EXPECT_EQ(manifest["outputs"][0]["path"], "paper_sim.md");
   EXPECT_EQ(siblings(dir.path()), (std::vector<std::string>{"results"}));
 }
 
