@@ -48,6 +48,9 @@ struct OutputRules {
   /// kept) instead of refused. reproduce's results/ is shared by design with sweep, hil,
   /// regress, the benchmarks and tools/reliability.py.
   bool carry_foreign_files = false;
+  /// A set that a stop asks for (the live node writes its outputs at shutdown, after
+  /// SIGINT): commit() does not refuse it for the stop flag, as it refuses every other.
+  bool commit_after_stop = false;
   /// Files that belong to this command although no manifest names them yet (the point
   /// files a sweep writes one by one while it runs, before its set is committed).
   std::function<bool(const std::string& relative)> also_own;

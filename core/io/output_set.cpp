@@ -185,7 +185,7 @@ void OutputSet::swap_into_place() {
   std::set<std::string> removable = had_earlier ? accounted_files(directory_, rules_) : std::set<std::string>{};
   // What the new set carries is hard-linked into it: the earlier name may go.
   removable.insert(carried_unowned_.begin(), carried_unowned_.end());
-  system::throw_if_interrupted();  // the last moment at which the earlier set stays
+  if (!rules_.commit_after_stop) system::throw_if_interrupted();  // the last moment the earlier set stays
   const fs::path parent = directory_.parent_path();
   fs::path earlier;  // where the earlier set is after the swap
   if (!had_earlier) {
@@ -214,7 +214,7 @@ void OutputSet::swap_into_place() {
 
 void OutputSet::commit() {
   if (committed_) throw std::logic_error("OutputSet::commit called twice");
-  system::throw_if_interrupted();
+  if (!rules_.commit_after_stop) system::throw_if_interrupted();
   carry_earlier_files();
   nlohmann::json manifest;
   manifest["written_by"] = "camstick";

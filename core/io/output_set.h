@@ -65,7 +65,7 @@ class OutputSet {
 
   /// Writes manifest.json, fsyncs and renames the set into place. Throws
   /// system::Interrupted, leaving the earlier set whole, when a stop was requested before
-  /// the rename.
+  /// the rename (unless OutputRules::commit_after_stop).
   void commit();
 
   /// The set's kind, as its manifest names it ("camstick fuse").

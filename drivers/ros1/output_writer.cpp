@@ -74,7 +74,10 @@ void OutputWriter::run() {
 }
 
 void OutputWriter::write_all() {
-  io::OutputSet set(directory_, command_);
+  // Written at shutdown too: SIGINT asks the node to stop and keep what it fused.
+  io::OutputRules rules;
+  rules.commit_after_stop = true;
+  io::OutputSet set(directory_, command_, rules);
   set.write("camera.tum", tum_);
   if (with_images_) set.write("groundtruth_per_image.csv", csv_);
   if (!summary_.empty()) set.write("node.yaml", summary_);
