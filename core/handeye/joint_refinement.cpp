@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/handeye/ceres_pose.h"
 #include "core/geometry/pose_ops.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
@@ -17,21 +18,7 @@ namespace camstick::handeye {
 namespace {
 
 constexpr double kDegToRad = units::kRadPerDeg;
-using PoseManifold = ceres::ProductManifold<ceres::EuclideanManifold<3>, ceres::EigenQuaternionManifold>;
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
-
-/// A pose as a Ceres parameter block [t (3); q_xyzw (4)].
-struct PoseBlock {
-  double values[7];
-  explicit PoseBlock(const Pose& T) {
-    Eigen::Map<Eigen::Vector3d>{values} = T.translation();
-    Eigen::Map<Eigen::Quaterniond>{values + 3} = Eigen::Quaterniond(T.linear()).normalized();
-  }
-  Pose pose() const {
-    return se3::from_tq(Eigen::Map<const Eigen::Vector3d>(values),
-                        Eigen::Quaterniond(Eigen::Map<const Eigen::Quaterniond>(values + 3)));
-  }
-};
 
 /// e = [t; 2 vec(q)] of T_W_B^-1 T_W_H X T_C_B (in B).
 template <typename T>
@@ -44,12 +31,7 @@ Eigen::Matrix<T, 6, 1> chain_error(const T* X, const T* W_B, const Eigen::Quater
   const Eigen::Matrix<T, 3, 1> t_W_C = q_W_H.cast<T>() * t_H_C + t_W_H.cast<T>();
   const Eigen::Quaternion<T> q_chain = q_W_C * q_C_B.cast<T>();
   const Eigen::Matrix<T, 3, 1> t_chain = q_W_C * t_C_B.cast<T>() + t_W_C;
-  const Eigen::Quaternion<T> q_err = q_W_B.conjugate() * q_chain;
-  Eigen::Matrix<T, 6, 1> e;
-  e.template head<3>() = q_W_B.conjugate() * (t_chain - t_W_B);
-  const T sign = q_err.w() < T(0) ? T(-2) : T(2);
-  e.template tail<3>() = sign * q_err.vec();
-  return e;
+  return small_pose_vector<T>(q_W_B.conjugate() * (t_chain - t_W_B), q_W_B.conjugate() * q_chain);
 }
 
 struct SampleResidual {
@@ -81,13 +63,6 @@ struct SampleResidual {
     return true;
   }
 };
-
-Matrix6d noise_covariance(double translation_sigma_m, double rotation_sigma_rad) {
-  Vector6d variances;
-  variances << Eigen::Vector3d::Constant(translation_sigma_m * translation_sigma_m),
-      Eigen::Vector3d::Constant(rotation_sigma_rad * rotation_sigma_rad);
-  return variances.asDiagonal();
-}
 
 /// L^-1 of the covariance of [e_1; e_2] for one sample at the current estimate.
 Matrix12d whitening(const HandEyeSample& s, const Pose& X_1, const Pose& X_2, const Matrix6d& Sigma_H,
@@ -139,9 +114,9 @@ JointResult refine_jointly(const std::vector<HandEyeSample>& samples, const Pose
   PoseBlock x_1(X_1), x_2(X_2), w_b(mean(T_W_B_seen));
 
   const Matrix6d Sigma_H =
-      noise_covariance(options.tracker_translation_sigma_m, options.tracker_rotation_sigma_deg * kDegToRad);
+      per_axis_covariance(options.tracker_translation_sigma_m, options.tracker_rotation_sigma_deg * kDegToRad);
   const Matrix6d Sigma_B =
-      noise_covariance(options.vision_translation_sigma_m, options.vision_rotation_sigma_deg * kDegToRad);
+      per_axis_covariance(options.vision_translation_sigma_m, options.vision_rotation_sigma_deg * kDegToRad);
 
   std::unique_ptr<ceres::LossFunction> loss;
   if (options.robust_loss == "huber") loss = std::make_unique<ceres::HuberLoss>(options.robust_scale);
@@ -212,15 +187,9 @@ JointResult refine_jointly(const std::vector<HandEyeSample>& samples, const Pose
   }
   Eigen::Matrix<double, 18, 18, Eigen::RowMajor> tangent;
   covariance.GetCovarianceMatrixInTangentSpace(blocks, tangent.data());
-  // Ceres' tangent per pose is [dt in the parent frame; delta] with q' = [cos|d|, sin|d| d/|d|] q,
-  // a rotation by 2 delta in the parent frame; the body-frame [rho; phi] is [R^T dt; 2 R^T delta].
   Eigen::Matrix<double, 18, 18> J = Eigen::Matrix<double, 18, 18>::Zero();
   const Pose poses[3] = {out.T_H1_C, out.T_H2_C, out.T_W_B};
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Matrix3d R_T = poses[k].linear().transpose();
-    J.block<3, 3>(6 * k, 6 * k) = R_T;
-    J.block<3, 3>(6 * k + 3, 6 * k + 3) = 2.0 * R_T;
-  }
+  for (int k = 0; k < 3; ++k) J.block<6, 6>(6 * k, 6 * k) = tangent_to_body(poses[k]);
   out.covariance = out.chi2_per_dof * J * tangent * J.transpose();
   return out;
 }
