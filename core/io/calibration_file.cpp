@@ -54,6 +54,15 @@ CalibrationFile read_calibration(const std::filesystem::path& path) {
   if (m.has("T_W_B")) c.T_W_B = m.pose("T_W_B");
   c.covariance_H1_C = read_covariance(m, "covariance_H1_C");
   c.covariance_H2_C = read_covariance(m, "covariance_H2_C");
+  c.covariance_W_B = read_covariance(m, "covariance_W_B");
+  if (c.covariance_W_B && !c.T_W_B) m.fail("covariance_W_B", "given without T_W_B", "T_W_B beside its covariance");
+  if (m.has("camera_time_offset_s")) c.camera_time_offset_s = m.number("camera_time_offset_s", -1.0, 1.0);
+  if (m.has("camera_time_offset_variance_s2")) {
+    if (!c.camera_time_offset_s) {
+      m.fail("camera_time_offset_variance_s2", "given without camera_time_offset_s", "the offset beside its variance");
+    }
+    c.camera_time_offset_variance_s2 = m.number("camera_time_offset_variance_s2", 0.0, 1.0);
+  }
   if (m.has("samples")) {
     YamlMap samples = m.map("samples");
     c.samples_used = samples.integer("used", 0);
@@ -90,6 +99,11 @@ std::string format_calibration(const CalibrationFile& c) {
   }
   emit_covariance(out, "covariance_H1_C", c.covariance_H1_C);
   emit_covariance(out, "covariance_H2_C", c.covariance_H2_C);
+  emit_covariance(out, "covariance_W_B", c.covariance_W_B);
+  if (c.camera_time_offset_s) out << YAML::Key << "camera_time_offset_s" << YAML::Value << *c.camera_time_offset_s;
+  if (c.camera_time_offset_variance_s2) {
+    out << YAML::Key << "camera_time_offset_variance_s2" << YAML::Value << *c.camera_time_offset_variance_s2;
+  }
   out << YAML::Key << "samples" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "used" << YAML::Value << c.samples_used;
   out << YAML::Key << "rejected" << YAML::Value << c.samples_rejected;

@@ -6,6 +6,9 @@
 ///   T_W_B:  {...}                                       # when the target was estimated
 ///   covariance_H1_C: [36 numbers, row-major, tangent order [rho; phi], m and rad]
 ///   covariance_H2_C: [...]
+///   covariance_W_B: [...]                               # when T_W_B has one
+///   camera_time_offset_s: d                             # image stamp - exposure (s)
+///   camera_time_offset_variance_s2: v                   # its variance (s^2)
 ///   samples: {used: N, rejected: N, reasons: {small_rotation: N, ...}}
 ///   method: "park, 20 sets of 50 ..."                   # free text
 ///   summary: {...}                                      # residuals; not interpreted
@@ -25,6 +28,11 @@ struct CalibrationFile {
   std::optional<Pose> T_W_B;       ///< target in the world, when estimated (m)
   std::optional<Matrix6d> covariance_H1_C;  ///< body-frame [rho; phi] (m^2, rad^2)
   std::optional<Matrix6d> covariance_H2_C;
+  std::optional<Matrix6d> covariance_W_B;   ///< of T_W_B, body-frame [rho; phi] (m^2, rad^2)
+  /// The camera's time offset d: an image stamped t was exposed at t - d on the tracking
+  /// clock (s), when estimated (`camstick refine`), with its variance (s^2).
+  std::optional<double> camera_time_offset_s;
+  std::optional<double> camera_time_offset_variance_s2;
   long samples_used = 0;
   long samples_rejected = 0;
   std::map<std::string, long> rejection_reasons;  ///< reason -> count

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/covariance_csv.h"
 #include "core/io/dataset_io.h"
 #include "core/io/tum.h"
 #include "core/system/interrupt.h"
@@ -17,19 +18,7 @@
 namespace camstick::vision {
 
 std::string format_covariance_csv(const std::vector<std::pair<double, Matrix6d>>& covariances) {
-  std::string out = "t_s";
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) out += fmt::format(",c{}{}", r, c);
-  }
-  out += "\n";
-  for (const auto& [t, C] : covariances) {
-    out += fmt::format("{:.9f}", t);
-    for (int r = 0; r < 6; ++r) {
-      for (int c = 0; c < 6; ++c) out += fmt::format(",{:.9e}", C(r, c));
-    }
-    out += "\n";
-  }
-  return out;
+  return io::format_covariance_csv(covariances);
 }
 
 namespace {

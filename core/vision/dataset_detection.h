@@ -43,7 +43,7 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
                                       const FisheyeCamera& camera, const DatasetDetectionOptions& options,
                                       const std::filesystem::path& vision_directory);
 
-/// The covariance CSV text for stamped 6x6 covariances.
+/// The covariance CSV text for stamped 6x6 covariances (io::format_covariance_csv).
 std::string format_covariance_csv(const std::vector<std::pair<double, Matrix6d>>& covariances);
 
 }  // namespace camstick::vision
