@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/handeye/refine_options.h"
 #include "core/handeye/solver.h"
 
 namespace camstick::handeye {
@@ -49,6 +50,12 @@ CalibrationOptions read_calibration_options(io::YamlMap& m) {
         j.number_or("vision_rotation_sigma_deg", o.joint.vision_rotation_sigma_deg, 1e-9, 90.0);
     o.joint.max_iterations = static_cast<int>(j.integer_or("max_iterations", o.joint.max_iterations, 1, 100000));
     j.finish();
+  }
+  if (m.has("refine")) {
+    // `camstick refine`'s options (refine_options.h): checked here, read there.
+    io::YamlMap refine = m.map("refine");
+    RecordingRefinementOptions unused;
+    read_refine_options(refine, unused);
   }
   m.finish();
   if (o.set_size < o.motion.min_samples) {

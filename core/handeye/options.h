@@ -24,6 +24,7 @@
 ///       vision_translation_sigma_m: 0.001
 ///       vision_rotation_sigma_deg: 0.1
 ///       max_iterations: 100
+///     refine: {...}           # camstick refine's options (refine_options.h)
 #include <yaml-cpp/yaml.h>
 
 #include <string>
