@@ -13,6 +13,7 @@
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/ceres_pose.h"
 #include "core/handeye/gyro_interval.h"
+#include "core/handeye/marginal_covariance.h"
 #include "core/handeye/recording_residuals.h"
 #include "core/stream/trajectory_lookup.h"
 #include "core/system/interrupt.h"
@@ -474,36 +475,38 @@ void fill_statistics(Problem& p, const ceres::Solver::Summary& summary, Recordin
   }
 }
 
+[[noreturn]] void rank_deficient(const Problem& p) {
+  throw DegenerateInputError(fmt::format(
+      "refine: the covariance of X_1, X_2, T_W_B{} is rank deficient, so the recording does not determine them; {}",
+      p.o.estimate_time_offset ? " and the time offset" : "",
+      p.o.estimate_time_offset
+          ? "the time offset needs the camera to move (and change direction) while it sees the target: give it a "
+            "prior (--time-offset-sigma-ms) or keep it (--fix-time-offset)"
+          : "check that the target is seen from more than one pose"));
+}
+
+/// The covariance of [X_1; X_2; T_W_B; d] at the solution, the camera poses and gyro
+/// biases marginalised (marginal_covariance.h: what ceres::Covariance computes, whose
+/// SuiteSparseQR rounds differently from run to run and whose single-threaded Eigen QR took
+/// 870 s and 10 GB for a 10-minute recording), turned into the body frames.
 void fill_covariance(Problem& p, ceres::Problem& problem, RecordingRefinement& out) {
-  ceres::Covariance::Options options;
-  options.algorithm_type = ceres::SPARSE_QR;
-  options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  options.num_threads = 1;
-  ceres::Covariance covariance(options);
-  std::vector<const double*> blocks = {p.X[0].values, p.X[1].values, p.W_B.values};
-  if (p.o.estimate_time_offset) blocks.push_back(&p.d);
-  std::vector<std::pair<const double*, const double*>> pairs;
-  for (size_t a = 0; a < blocks.size(); ++a) {
-    for (size_t b = a; b < blocks.size(); ++b) pairs.emplace_back(blocks[a], blocks[b]);
-  }
-  if (!covariance.Compute(pairs, &problem)) {
-    throw DegenerateInputError(fmt::format(
-        "refine: the covariance of X_1, X_2, T_W_B{} is rank deficient, so the recording does not determine them; "
-        "{}",
-        p.o.estimate_time_offset ? " and the time offset" : "",
-        p.o.estimate_time_offset
-            ? "the time offset needs the camera to move (and change direction) while it sees the target: give it a "
-              "prior (--time-offset-sigma) or keep it fixed (--fix-time-offset)"
-            : "check that the target is seen from more than one pose"));
-  }
+  std::vector<double*> wanted = {p.X[0].values, p.X[1].values, p.W_B.values};
+  if (p.o.estimate_time_offset) wanted.push_back(&p.d);
   const int n = p.o.estimate_time_offset ? 19 : 18;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tangent(n, n);
-  covariance.GetCovarianceMatrixInTangentSpace(blocks, tangent.data());
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
+  std::vector<double*> others;
+  for (Exposure& e : p.exposures) others.push_back(e.camera.values);
+  for (auto& [device, segments] : p.biases) {
+    for (auto& [segment, b] : segments) {
+      if (problem.HasParameterBlock(b.data())) others.push_back(b.data());
+    }
+  }
+  const std::optional<Eigen::MatrixXd> tangent = marginal_covariance(problem, wanted, others);
+  if (!tangent) rank_deficient(p);
+  Eigen::MatrixXd to_body = Eigen::MatrixXd::Zero(n, n);
   const Pose poses[3] = {p.X[0].pose(), p.X[1].pose(), p.W_B.pose()};
-  for (int k = 0; k < 3; ++k) J.block<6, 6>(6 * k, 6 * k) = tangent_to_body(poses[k]);
-  if (n == 19) J(18, 18) = 1.0;
-  const Eigen::MatrixXd body = J * tangent * J.transpose();
+  for (int k = 0; k < 3; ++k) to_body.block<6, 6>(6 * k, 6 * k) = tangent_to_body(poses[k]);
+  if (n == 19) to_body(18, 18) = 1.0;
+  const Eigen::MatrixXd body = to_body * *tangent * to_body.transpose();
   out.covariance.topLeftCorner(n, n) = 0.5 * (body + body.transpose());
 }
 

@@ -57,7 +57,8 @@
 /// Outliers: a first solve with a robust loss; then every target observation and every
 /// controller sample whose whitened squared residual exceeds the chi-square(6) quantile of
 /// gate_probability is removed and counted, and the problem is solved again without the
-/// loss (so the covariance is the Gaussian one, from ceres::Covariance at that optimum).
+/// loss; the covariance is the Gaussian one at that optimum (marginal_covariance.h: J^T J of
+/// the solver's Jacobian, the camera poses and biases marginalised, as ceres::Covariance).
 ///
 /// Memory: the dataset as load_dataset holds it, plus per image a pose block and a few
 /// residual blocks with their Jacobians (a few KB per image: bench/handeye_bench.cpp's
@@ -94,7 +95,10 @@ struct RecordingRefinementOptions {
   TrackerErrorModel tracker;
   GyroNoise gyro;
   bool use_imu = true;               ///< use the gyroscopes given in the observations
-  double gyro_bias_segment_s = 10.0;  ///< the bias is constant over segments this long (s)
+  /// The bias is constant over segments this long (s): its random walk within one (sigma_bw
+  /// sqrt(L), 1e-4 rad/s for L = 1 s with a consumer part) integrates to less than the white
+  /// noise over it (sigma_g sqrt(L), 2.4e-4 rad), so the residuals stay close to white.
+  double gyro_bias_segment_s = 1.0;
   /// Consecutive images farther apart than this are not joined by a gyro residual (s).
   double max_imu_interval_s = 1.0;
   /// Noise of a target observation without a covariance of its own, per axis (m, deg).

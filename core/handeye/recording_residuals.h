@@ -89,16 +89,20 @@ struct ControllerInnovation {
   }
 };
 
-/// The camera pose at time -d from pose i, T_i exp(-d xi) with xi = small(T_a^-1 T_b) /
-/// (t_b - t_a) the body-frame velocity between the poses a and b around i (first order in
-/// d: the motion within d, tens of ms, is smooth).
+/// The camera pose d earlier than pose i, to first order in d: its position moved back
+/// along the world velocity between the poses a and b around i, (t_b - t_a) / (t_b - t_a's
+/// time span), its rotation back by d times the body rate (2 vec(q_a^-1 q_b) / span in a,
+/// turned into i's frame). The motion within d, tens of ms, is smooth.
 template <typename T>
 PoseOf<T> moved_back(const PoseOf<T>& T_i, const PoseOf<T>& T_a, const PoseOf<T>& T_b, double span_s, const T& d) {
-  const Eigen::Matrix<T, 6, 1> xi = small(compose(inverse(T_a), T_b)) / T(span_s);
-  const Eigen::Matrix<T, 3, 1> rotation = -d * xi.template tail<3>();
+  const Eigen::Matrix<T, 3, 1> v_W = (T_b.t - T_a.t) / T(span_s);
+  const Eigen::Quaternion<T> q_a_b = T_a.q.conjugate() * T_b.q;
+  const T sign = q_a_b.w() < T(0) ? T(-2) : T(2);
+  const Eigen::Matrix<T, 3, 1> omega_a = sign * q_a_b.vec() / T(span_s);
+  const Eigen::Matrix<T, 3, 1> rotation = -d * ((T_i.q.conjugate() * T_a.q) * omega_a);
   T q[4];  // w, x, y, z
   ceres::AngleAxisToQuaternion(rotation.data(), q);
-  return compose(T_i, PoseOf<T>{-d * xi.template head<3>(), Eigen::Quaternion<T>(q[0], q[1], q[2], q[3])});
+  return {T_i.t - d * v_W, T_i.q * Eigen::Quaternion<T>(q[0], q[1], q[2], q[3])};
 }
 
 /// A target observation, exposed at t_i - d: r = W small(T_W_B^-1 T_W_C(t_i - d) T_C_B),

@@ -13,7 +13,7 @@
 ///       max_time_offset_change_s: 0.05
 ///       time_offset_prior_sigma_s: 0      # 0: no prior
 ///       use_imu: true
-///       gyro_bias_segment_s: 10
+///       gyro_bias_segment_s: 1
 ///       max_imu_interval_s: 1
 ///       robust_loss: huber                # huber | cauchy | none
 ///       robust_scale: 4.2
