@@ -156,6 +156,46 @@ TEST(CalibrationFile, RoundTrip) {
   EXPECT_EQ(back.samples_used, 1000);
   EXPECT_EQ(back.rejection_reasons, c.rejection_reasons);
   EXPECT_EQ(back.method, c.method);
+  EXPECT_FALSE(back.covariance_W_B || back.camera_time_offset_s || back.camera_time_offset_variance_s2);
+}
+
+// What `refine` adds: T_W_B's covariance and the camera time offset with its variance;
+// each needs the quantity it belongs to.
+TEST(CalibrationFile, TheTargetCovarianceAndTheTimeOffsetRoundTrip) {
+  testing::TempDir dir;
+  std::mt19937_64 rng(43);
+  CalibrationFile c;
+  c.T_W_B = testing::random_pose(rng);
+  Matrix6d cov = Matrix6d::Random();
+  c.covariance_W_B = cov * cov.transpose();
+  c.camera_time_offset_s = 0.0131;
+  c.camera_time_offset_variance_s2 = 4e-6;
+  const auto path = dir.path() / "refined.yaml";
+  io::write_calibration(path, c);
+  const CalibrationFile back = io::read_calibration(path);
+  ASSERT_TRUE(back.covariance_W_B && back.camera_time_offset_s && back.camera_time_offset_variance_s2);
+  EXPECT_LT((*back.covariance_W_B - *c.covariance_W_B).norm(), 1e-14);
+  EXPECT_EQ(*back.camera_time_offset_s, 0.0131);
+  EXPECT_EQ(*back.camera_time_offset_variance_s2, 4e-6);
+  const std::string text = io::read_file(path);
+  const auto refused = [&](const std::string& content) {
+    io::write_file_atomically(path, content);
+    try {
+      io::read_calibration(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string poses = "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n";
+  std::string identity = "[1";
+  for (int i = 1; i < 36; ++i) identity += i % 7 == 0 ? ", 1" : ", 0";
+  identity += "]";
+  EXPECT_THAT(refused(poses + "covariance_W_B: " + identity + "\n"), HasSubstr("'covariance_W_B' is given without T_W_B"));
+  EXPECT_THAT(refused(poses + "camera_time_offset_variance_s2: 1e-6\n"),
+              HasSubstr("'camera_time_offset_variance_s2' is given without camera_time_offset_s"));
+  EXPECT_THAT(refused(poses + "camera_time_offset_s: 2.0\n"), HasSubstr("camera_time_offset_s"));
+  EXPECT_TRUE(refused(text).empty());
 }
 
 }  // namespace
