@@ -66,8 +66,13 @@ std::string counts(const fusion::FusionCounters& c) {
 }
 
 void run_fuse(const FuseArgs& args) {
-  const Dataset dataset = io::load_dataset(args.dataset);
+  Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
+  // A calibration with the camera's time offset d (camstick refine): an image stamped t was
+  // exposed at t - d, where the fusion answers; the files keep the images' own stamps.
+  const std::vector<ImageStamp> image_stamps = dataset.images;
+  const double time_offset_s = calibration.camera_time_offset_s.value_or(0.0);
+  for (ImageStamp& image : dataset.images) image.t_s -= time_offset_s;
   std::string source;
   const fusion::FusionOptions options = load_section_options(args, dataset, source, sim::parse_overrides(args.overrides));
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
@@ -98,7 +103,8 @@ void run_fuse(const FuseArgs& args) {
   io::write_tum(output.path("camera.tum"), trajectory,
                 fmt::format("fused T_W_C ({}) by '{}' at commit {}, dataset {}, calibration {}", result.filter,
                             invoked_command_line(), git_commit(), args.dataset, args.calibration));
-  output.write("groundtruth_per_image.csv", fusion::format_groundtruth_csv(dataset.images, result.at_images));
+  if (calibration.camera_time_offset_s) output.note("camera_time_offset_s", fmt::format("{}", time_offset_s));
+  output.write("groundtruth_per_image.csv", fusion::format_groundtruth_csv(image_stamps, result.at_images));
   output.commit();
   long valid_images = 0;
   for (const fusion::CameraEstimate& e : result.at_images) valid_images += e.valid ? 1 : 0;
@@ -110,6 +116,10 @@ void run_fuse(const FuseArgs& args) {
                result.imu_received - result.imu_not_used, result.imu_not_used);
   }
   fmt::print("gating: {}\n", gating);
+  if (calibration.camera_time_offset_s) {
+    fmt::print("camera time offset: {:.3f} ms from {}: each image fused at its exposure, stamp - offset\n",
+               time_offset_s * 1e3, args.calibration);
+  }
   if (const std::string warning = fusion::correlated_error_warning(args.filter, options); !warning.empty()) {
     fmt::print(stderr, "camstick: warning: {}\n", warning);
   }

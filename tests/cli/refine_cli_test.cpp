@@ -81,6 +81,12 @@ TEST(RefineCommand, WritesARefinedCalibrationThatFuseReads) {
   const testing::CommandRun fuse = testing::run_camstick({"fuse", data.string(), "--calib", out.string(), "--filter",
                                                           "eskf-gm", "--out", (dir.path() / "fused").string()});
   EXPECT_EQ(fuse.exit_code, 0) << fuse.output;
+  EXPECT_THAT(fuse.output, HasSubstr("camera time offset: "));
+  // The ground truth per image keeps the images' own stamps (fused at stamp - offset).
+  const std::string images = io::read_file(data / "images/images.csv");
+  const std::string first_image_stamp = images.substr(images.find('\n') + 1, images.find(',', images.find('\n')) - images.find('\n') - 1);
+  const std::string csv = io::read_file(dir.path() / "fused/groundtruth_per_image.csv");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1, first_image_stamp.size()), first_image_stamp);
 }
 
 TEST(RefineCommand, ARecordingWithoutTargetViewsIsNothingToRefineFrom) {
