@@ -61,8 +61,9 @@
 /// the solver's Jacobian, the camera poses and biases marginalised, as ceres::Covariance).
 ///
 /// Memory: the dataset as load_dataset holds it, plus per image a pose block and a few
-/// residual blocks with their Jacobians (a few KB per image: bench/handeye_bench.cpp's
-/// BM_RefineRecording reports it). Units: m, rad, s throughout.
+/// residual blocks with their Jacobians and the sparse normal equations: it grows with the
+/// recording's images, at most 40 KB each (bench/refine_bench.cpp: 10 minutes, 4620
+/// images, at most 172 MB above the recording's 305 MB). Units: m, rad, s throughout.
 #include <map>
 #include <string>
 #include <vector>
