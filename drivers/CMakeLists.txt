@@ -6,6 +6,11 @@
 #                  drivers/ros1/conversions.h, which only ROS translation units include.
 #   camstick_hil   drivers/hil/*.cpp   the hardware-in-the-loop player and recorder; the only
 #                  driver code that links the simulator (the node itself never needs sim).
+#   camstick_ros2  drivers/ros2/*.cpp  ROS 2 without ROS: CDR, message definitions, MCAP and
+#                  rosbag2 sqlite3 storage (libzstd, liblz4, libsqlite3, zlib's CRC32). C++20,
+#                  no ROS 1 and no DDS.
+#   camstick_ros_conventions  drivers/ros1/covariance_convention.cpp: plain C++ shared by
+#                  the ROS 1 and ROS 2 code (ROS's pose covariance convention).
 #   camstick_drivers  the non-ROS recording formats (drivers/formats/*.cpp, C++20) and the
 #                  link target the CLI uses for all of the above.
 set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "catkin's own test targets are not wanted here" FORCE)
@@ -13,10 +18,24 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2 tf2_ros tf2_msgs geome
   diagnostic_msgs std_msgs)
 
 file(GLOB ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros1/*.cpp)
+set(ROS_CONVENTION_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ros1/covariance_convention.cpp)
+list(REMOVE_ITEM ROS1_SOURCES ${ROS_CONVENTION_SOURCES})
+add_library(camstick_ros_conventions STATIC ${ROS_CONVENTION_SOURCES})
+target_link_libraries(camstick_ros_conventions PUBLIC camstick_core)
 add_library(camstick_ros1 STATIC ${ROS1_SOURCES})
 set_target_properties(camstick_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_ros1 PUBLIC camstick_core PRIVATE ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(camstick_ros1 PUBLIC camstick_core camstick_ros_conventions PRIVATE ${catkin_LIBRARIES} Threads::Threads)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
+file(GLOB ROS2_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros2/*.cpp)
+add_library(camstick_ros2 STATIC ${ROS2_SOURCES})
+target_link_libraries(camstick_ros2 PUBLIC camstick_core camstick_ros_conventions
+  PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 SQLite::SQLite3 ZLIB::ZLIB)
 
 file(GLOB HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/*.cpp)
 add_library(camstick_hil STATIC ${HIL_SOURCES})
@@ -33,9 +52,9 @@ set(CAMSTICK_CATKIN_LIBRARIES ${catkin_LIBRARIES} PARENT_SCOPE)
 file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/formats/*.cpp)
 if(FORMAT_SOURCES)
   add_library(camstick_drivers STATIC ${FORMAT_SOURCES})
-  find_package(ZLIB REQUIRED)  # libsurvive's .rec.gz (Debian zlib1g-dev)
-  target_link_libraries(camstick_drivers PUBLIC camstick_ros1 camstick_hil camstick_core PRIVATE ZLIB::ZLIB)
+  target_link_libraries(camstick_drivers PUBLIC camstick_ros1 camstick_ros2 camstick_hil camstick_core
+    PRIVATE ZLIB::ZLIB)  # ZLIB: libsurvive's .rec.gz (Debian zlib1g-dev)
 else()
   add_library(camstick_drivers INTERFACE)
-  target_link_libraries(camstick_drivers INTERFACE camstick_ros1 camstick_hil camstick_core)
+  target_link_libraries(camstick_drivers INTERFACE camstick_ros1 camstick_ros2 camstick_hil camstick_core)
 endif()
