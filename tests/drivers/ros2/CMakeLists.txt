@@ -4,7 +4,10 @@ file(GLOB ROS2_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test
 add_executable(camstick_ros2_tests ${ROS2_TEST_SOURCES})
 target_include_directories(camstick_ros2_tests PRIVATE ${CMAKE_SOURCE_DIR})
 find_package(SQLite3 REQUIRED)  # fixtures of older rosbag2 schema versions
-target_link_libraries(camstick_ros2_tests PRIVATE camstick_ros2 SQLite::SQLite3 GTest::gtest_main GTest::gmock)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ROS2_TEST_LZ4 REQUIRED IMPORTED_TARGET liblz4)  # an lz4 frame fixture
+target_link_libraries(camstick_ros2_tests PRIVATE camstick_ros2 SQLite::SQLite3 PkgConfig::ROS2_TEST_LZ4
+  nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
 
 # The independent clients (MCAP's and Foxglove's own TypeScript libraries, pinned in
 # js/package-lock.json) are installed into the build tree by `npm ci`; without node and
