@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <charconv>
 
 #include "core/errors.h"
 #include "drivers/ros1/covariance_convention.h"
@@ -28,10 +28,9 @@ Checked<T> accepted(T value) {
 }
 
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;  // shortest exact form
+  return std::string(text, end);
 }
 
 std::optional<Refusal> check_position(double x, double y, double z, const char* field) {
