@@ -23,7 +23,13 @@ packages=(
   libgeometry-msgs-dev libsensor-msgs-dev libdiagnostic-msgs-dev libtf2-msgs-dev catkin ros-core python3-rostopic
   python3-rosbag python3-geometry-msgs python3-sensor-msgs python3-tf2-msgs
   python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin clang-14 libclang-rt-14-dev
+  libsqlite3-dev libzstd-dev liblz4-dev
 )
+# The ROS 2 tests run the MCAP project's and Foxglove's own npm libraries (the build runs
+# `npm ci`): Debian's nodejs and npm, unless a node and npm are installed already.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

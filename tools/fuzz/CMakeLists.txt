@@ -1,8 +1,8 @@
 # The libFuzzer harnesses of the file readers (tests/fuzz/*_fuzz.cpp), a build of its own:
 # clang++-14 with -fsanitize=fuzzer,address over the reader sources only (core/io,
 # core/geometry, core/camera, the scenario loader of sim/, the recording formats of
-# drivers/formats and the rosbag importer of drivers/ros1), as static libraries so that a
-# harness pulls in just the objects it needs. Driven by tools/fuzz/run.sh.
+# drivers/formats, the rosbag importer of drivers/ros1 and the ROS 2 storage of
+# drivers/ros2), as static libraries so that a harness pulls in just the objects it needs. Driven by tools/fuzz/run.sh.
 cmake_minimum_required(VERSION 3.22)
 project(camstick_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -56,12 +56,24 @@ set_target_properties(fuzz_rosbag PROPERTIES CXX_STANDARD 17)
 target_include_directories(fuzz_rosbag SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(fuzz_rosbag PUBLIC fuzz_readers ${catkin_LIBRARIES})
 
+# The ROS 2 storage and serialisation (drivers/ros2: MCAP, CDR, rosbag2 sqlite3), C++20.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(SQLite3 REQUIRED)
+file(GLOB ROS2_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/drivers/ros2/*.cpp)
+add_library(fuzz_ros2 STATIC ${ROS2_SOURCES} ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp)
+target_link_libraries(fuzz_ros2 PUBLIC fuzz_readers PkgConfig::ZSTD PkgConfig::LZ4 SQLite::SQLite3 ZLIB::ZLIB)
+set(ROS2_HARNESSES mcap_fuzz cdr_fuzz rosbag2_sqlite_fuzz rosbag2_metadata_fuzz)
+
 file(GLOB HARNESSES CONFIGURE_DEPENDS ${SOURCE_ROOT}/tests/fuzz/*_fuzz.cpp)
 foreach(harness ${HARNESSES})
   get_filename_component(name ${harness} NAME_WE)
   add_executable(${name} ${harness})
   if(name STREQUAL "rosbag_fuzz")
     target_link_libraries(${name} PRIVATE fuzz_rosbag)
+  elseif(name IN_LIST ROS2_HARNESSES)
+    target_link_libraries(${name} PRIVATE fuzz_ros2)
   else()
     target_link_libraries(${name} PRIVATE fuzz_readers)
   endif()

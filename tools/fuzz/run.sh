@@ -49,6 +49,9 @@ for harness in "$here"/tests/fuzz/*_fuzz.cpp; do
   # A bag's connection headers carry the message definitions: its smallest seed is ~8 kB.
   max_len=8192
   [ "$name" = rosbag ] && max_len=32768
+  # The smallest MCAP seed with its message definitions is ~3 kB, a .db3 of 512-byte pages ~4 kB.
+  [ "$name" = mcap ] && max_len=16384
+  [ "$name" = rosbag2_sqlite ] && max_len=16384
   if "$build/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
       -artifact_prefix="$build/findings/$name-" "$scratch" "$seeds" >"$build/$name.log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$build/$name.log" | grep -o '[0-9]*$' || true)
