@@ -74,9 +74,9 @@ void write_recording(const std::filesystem::path& path, int minutes, McapCompres
 void Ros2McapRead(benchmark::State& state) {
   const int minutes = static_cast<int>(state.range(0));
   const McapCompression compression = state.range(1) == 1 ? McapCompression::kZstd : McapCompression::kNone;
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("camstick_ros2_bench_" + std::to_string(minutes) + "_" +
-                                      std::to_string(state.range(1)) + ".mcap");
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("camstick_ros2_bench_" + std::to_string(minutes) + "_" + std::to_string(state.range(1)) + ".mcap");
   write_recording(path, minutes, compression);
   const double file_bytes = static_cast<double>(std::filesystem::file_size(path));
   std::uint64_t messages = 0;

@@ -25,7 +25,8 @@ target_link_libraries(camstick_ros_conventions PUBLIC camstick_core)
 add_library(camstick_ros1 STATIC ${ROS1_SOURCES})
 set_target_properties(camstick_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_ros1 PUBLIC camstick_core camstick_ros_conventions PRIVATE ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(camstick_ros1 PUBLIC camstick_core camstick_ros_conventions
+  PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)

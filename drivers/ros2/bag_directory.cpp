@@ -79,16 +79,17 @@ BagDirectoryReader::BagDirectoryReader(const fs::path& directory) : directory_(d
       if (ext == ".db3" || ext == ".mcap") found.push_back(e.path());
     }
     if (found.empty()) {
-      throw InputError(directory.string() + ": no metadata.yaml and no .db3 or .mcap file (expected a rosbag2 "
+      throw InputError(directory.string() +
+                       ": no metadata.yaml and no .db3 or .mcap file (expected a rosbag2 "
                        "directory)");
     }
     if (sqlite && mcap) {
-      throw InputError(directory.string() + ": no metadata.yaml and both .db3 and .mcap files (expected one "
+      throw InputError(directory.string() +
+                       ": no metadata.yaml and both .db3 and .mcap files (expected one "
                        "storage)");
     }
-    std::sort(found.begin(), found.end(), [](const fs::path& a, const fs::path& b) {
-      return split_key(a) < split_key(b);
-    });
+    std::sort(found.begin(), found.end(),
+              [](const fs::path& a, const fs::path& b) { return split_key(a) < split_key(b); });
     files_ = found;
     std::string names;
     for (const fs::path& f : files_) names += (names.empty() ? "" : ", ") + f.filename().string();
@@ -149,7 +150,8 @@ std::vector<TopicInfo> BagDirectoryReader::topics() const {
 BagDirectoryWriter::BagDirectoryWriter(const fs::path& directory, BagStorage storage, McapWriterOptions mcap)
     : directory_(directory), storage_(storage) {
   if (fs::exists(directory) && !(fs::is_directory(directory) && fs::is_empty(directory))) {
-    throw InputError(directory.string() + ": exists and is not an empty directory (a rosbag2 directory is "
+    throw InputError(directory.string() +
+                     ": exists and is not an empty directory (a rosbag2 directory is "
                      "written into a new one)");
   }
   fs::create_directories(directory);

@@ -34,8 +34,8 @@ struct BagMetadata {
   std::int64_t starting_time_ns = 0;
   std::uint64_t message_count = 0;
   std::vector<BagTopicInformation> topics;
-  std::string compression_format;  ///< "" or e.g. "zstd"
-  std::string compression_mode;    ///< "", "FILE" or "MESSAGE"
+  std::string compression_format;         ///< "" or e.g. "zstd"
+  std::string compression_mode;           ///< "", "FILE" or "MESSAGE"
   std::vector<BagFileInformation> files;  ///< version >= 5
   std::string ros_distro;                 ///< version >= 8, read only
   std::vector<std::string> warnings;      ///< what reading tolerated (a newer version)

@@ -12,17 +12,28 @@ static_assert(std::endian::native == std::endian::little, "the CDR code assumes 
 std::string_view encapsulation_name(std::uint16_t id) {
   // DDS-XTypes 1.3 table 60 ("RTPS" variants are the ids RTPS carries on the wire).
   switch (id) {
-    case 0x0000: return "CDR_BE";
-    case 0x0001: return "CDR_LE";
-    case 0x0002: return "PL_CDR_BE";
-    case 0x0003: return "PL_CDR_LE";
-    case 0x0006: return "CDR2_BE";
-    case 0x0007: return "CDR2_LE";
-    case 0x0008: return "D_CDR2_BE";
-    case 0x0009: return "D_CDR2_LE";
-    case 0x000a: return "PL_CDR2_BE";
-    case 0x000b: return "PL_CDR2_LE";
-    default: return "unknown";
+    case 0x0000:
+      return "CDR_BE";
+    case 0x0001:
+      return "CDR_LE";
+    case 0x0002:
+      return "PL_CDR_BE";
+    case 0x0003:
+      return "PL_CDR_LE";
+    case 0x0006:
+      return "CDR2_BE";
+    case 0x0007:
+      return "CDR2_LE";
+    case 0x0008:
+      return "D_CDR2_BE";
+    case 0x0009:
+      return "D_CDR2_LE";
+    case 0x000a:
+      return "PL_CDR2_BE";
+    case 0x000b:
+      return "PL_CDR2_LE";
+    default:
+      return "unknown";
   }
 }
 
@@ -33,13 +44,11 @@ CdrReader::CdrReader(std::span<const std::uint8_t> message, std::string_view whe
   }
   const std::uint16_t id = static_cast<std::uint16_t>((message[0] << 8) | message[1]);
   if (id != kCdrBigEndian && id != kCdrLittleEndian) {
-    throw InputError(std::string(where) + ": CDR encapsulation " + std::string(encapsulation_name(id)) + " (0x" +
-                     [&] {
-                       char hex[8];
-                       std::snprintf(hex, sizeof hex, "%04x", id);
-                       return std::string(hex);
-                     }() +
-                     "; expected CDR_LE 0x0001 or CDR_BE 0x0000, the XCDR1 that ROS 2 writes)");
+    throw InputError(std::string(where) + ": CDR encapsulation " + std::string(encapsulation_name(id)) + " (0x" + [&] {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "%04x", id);
+      return std::string(hex);
+    }() + "; expected CDR_LE 0x0001 or CDR_BE 0x0000, the XCDR1 that ROS 2 writes)");
   }
   big_endian_ = id == kCdrBigEndian;
   data_ = message.subspan(4);
@@ -115,8 +124,9 @@ void CdrReader::float64_array(std::string_view field, std::span<double> out) {
   if (out.empty()) return;
   const std::size_t padding = (8 - position_ % 8) % 8;
   if (padding + 8 * out.size() > remaining()) {
-    fail(field, "array of " + std::to_string(out.size()) + " float64 needs " + std::to_string(padding + 8 * out.size()) +
-                    " bytes, the message has " + std::to_string(remaining()) + " left");
+    fail(field, "array of " + std::to_string(out.size()) + " float64 needs " +
+                    std::to_string(padding + 8 * out.size()) + " bytes, the message has " +
+                    std::to_string(remaining()) + " left");
   }
   for (double& value : out) value = primitive<double>(field);
 }

@@ -48,7 +48,7 @@ void lz4_decompress(std::span<const std::uint8_t> in, std::uint64_t size, std::v
     throw std::runtime_error("liblz4: cannot create a decompression context");
   }
   const std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> context(raw,
-                                                                                      &LZ4F_freeDecompressionContext);
+                                                                                     &LZ4F_freeDecompressionContext);
   out.resize(size);
   std::size_t read = 0;
   std::size_t written = 0;
@@ -62,8 +62,7 @@ void lz4_decompress(std::span<const std::uint8_t> in, std::uint64_t size, std::v
     read += in_bytes;
     written += out_bytes;
     if (in_bytes == 0 && out_bytes == 0 && hint != 0) {
-      damaged(where, "lz4 chunk decompresses to more than its uncompressed_size of " + std::to_string(size) +
-                         " bytes");
+      damaged(where, "lz4 chunk decompresses to more than its uncompressed_size of " + std::to_string(size) + " bytes");
     }
   }
   if (written != size || read != in.size()) {

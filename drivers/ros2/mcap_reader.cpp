@@ -138,11 +138,10 @@ bool McapReader::read_record() {
     length = load_u64(prefix + 1);
   }
   if (!prefix_whole || length > size_ - offset_) {
-    const std::string what = prefix_whole ? mcap::opcode_name(opcode) + " record at offset " +
-                                                std::to_string(record_offset) + " declares " + std::to_string(length) +
-                                                " bytes, " + std::to_string(size_ - offset_) + " are left"
-                                          : "the file ends inside the record prefix at offset " +
-                                                std::to_string(record_offset);
+    const std::string what =
+        prefix_whole ? mcap::opcode_name(opcode) + " record at offset " + std::to_string(record_offset) + " declares " +
+                           std::to_string(length) + " bytes, " + std::to_string(size_ - offset_) + " are left"
+                     : "the file ends inside the record prefix at offset " + std::to_string(record_offset);
     if (closed_file_) {
       throw InputError(file_ + ": " + what +
                        " (the file ends with the MCAP magic, so it was closed: this is damage, not a cut recording)");

@@ -107,7 +107,7 @@ class McapReader final : public MessageStream {
   mcap::Header header_;
   std::map<std::uint16_t, mcap::Schema> schemas_;
   std::map<std::uint16_t, ChannelState> channels_;
-  std::map<std::uint16_t, ChannelState> declared_;  ///< from the summary, read at open
+  std::map<std::uint16_t, ChannelState> declared_;        ///< from the summary, read at open
   std::map<std::uint64_t, std::uint64_t> chunk_lengths_;  ///< chunk offset -> record length
   std::map<std::uint16_t, std::uint64_t> messages_per_channel_;
   std::uint64_t messages_read_ = 0;

@@ -87,21 +87,36 @@ std::map<std::uint16_t, std::uint64_t> id_map(Cursor& c, const char* field) {
 
 std::string opcode_name(std::uint8_t opcode) {
   switch (static_cast<Opcode>(opcode)) {
-    case Opcode::kHeader: return "Header";
-    case Opcode::kFooter: return "Footer";
-    case Opcode::kSchema: return "Schema";
-    case Opcode::kChannel: return "Channel";
-    case Opcode::kMessage: return "Message";
-    case Opcode::kChunk: return "Chunk";
-    case Opcode::kMessageIndex: return "Message Index";
-    case Opcode::kChunkIndex: return "Chunk Index";
-    case Opcode::kAttachment: return "Attachment";
-    case Opcode::kAttachmentIndex: return "Attachment Index";
-    case Opcode::kStatistics: return "Statistics";
-    case Opcode::kMetadata: return "Metadata";
-    case Opcode::kMetadataIndex: return "Metadata Index";
-    case Opcode::kSummaryOffset: return "Summary Offset";
-    case Opcode::kDataEnd: return "Data End";
+    case Opcode::kHeader:
+      return "Header";
+    case Opcode::kFooter:
+      return "Footer";
+    case Opcode::kSchema:
+      return "Schema";
+    case Opcode::kChannel:
+      return "Channel";
+    case Opcode::kMessage:
+      return "Message";
+    case Opcode::kChunk:
+      return "Chunk";
+    case Opcode::kMessageIndex:
+      return "Message Index";
+    case Opcode::kChunkIndex:
+      return "Chunk Index";
+    case Opcode::kAttachment:
+      return "Attachment";
+    case Opcode::kAttachmentIndex:
+      return "Attachment Index";
+    case Opcode::kStatistics:
+      return "Statistics";
+    case Opcode::kMetadata:
+      return "Metadata";
+    case Opcode::kMetadataIndex:
+      return "Metadata Index";
+    case Opcode::kSummaryOffset:
+      return "Summary Offset";
+    case Opcode::kDataEnd:
+      return "Data End";
   }
   char hex[16];
   std::snprintf(hex, sizeof hex, "opcode 0x%02x", opcode);

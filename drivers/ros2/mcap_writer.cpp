@@ -15,8 +15,7 @@ McapWriter::McapWriter(const std::filesystem::path& path, McapWriterOptions opti
     : path_(path), options_(std::move(options)) {
   if (options_.library.empty()) options_.library = "camstick " + version();
   if (options_.zstd_level < 1 || options_.zstd_level > 19) {
-    throw InputError("McapWriterOptions::zstd_level = " + std::to_string(options_.zstd_level) +
-                     " (expected 1 to 19)");
+    throw InputError("McapWriterOptions::zstd_level = " + std::to_string(options_.zstd_level) + " (expected 1 to 19)");
   }
   file_ = std::fopen(path.string().c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(path.string() + ": cannot create (" + std::strerror(errno) + ")");

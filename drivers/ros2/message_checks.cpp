@@ -1,8 +1,8 @@
 #include "drivers/ros2/message_checks.h"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
-#include <charconv>
 
 #include "core/errors.h"
 #include "drivers/ros1/covariance_convention.h"
@@ -41,9 +41,9 @@ std::optional<Refusal> check_position(double x, double y, double z, const char* 
 
 Checked<Eigen::Quaterniond> checked_rotation(const msg::Quaternion& q, const char* field) {
   if (!(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w))) {
-    return refused<Eigen::Quaterniond>(refuse("non_finite_orientation", std::string(field) + ": (" + number(q.x) +
-                                                                            ", " + number(q.y) + ", " + number(q.z) +
-                                                                            ", " + number(q.w) + ") (expected finite)"));
+    return refused<Eigen::Quaterniond>(
+        refuse("non_finite_orientation", std::string(field) + ": (" + number(q.x) + ", " + number(q.y) + ", " +
+                                             number(q.z) + ", " + number(q.w) + ") (expected finite)"));
   }
   const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   if (!(std::abs(norm - 1.0) <= kUnitQuaternionTolerance)) {
@@ -82,8 +82,8 @@ Checked<PoseSample> sample_at(const msg::Header& header, const Checked<Pose>& po
 
 Checked<std::int64_t> stamp_ns(const msg::Time& stamp) {
   if (stamp.nanosec >= 1'000'000'000u) {
-    return refused<std::int64_t>(refuse("nanosec_out_of_range", "stamp.nanosec = " + std::to_string(stamp.nanosec) +
-                                                                    " (expected < 1000000000)"));
+    return refused<std::int64_t>(refuse(
+        "nanosec_out_of_range", "stamp.nanosec = " + std::to_string(stamp.nanosec) + " (expected < 1000000000)"));
   }
   return accepted(static_cast<std::int64_t>(stamp.sec) * 1'000'000'000 + stamp.nanosec);
 }
@@ -125,7 +125,8 @@ Checked<PoseSample> sample_from_msg(const msg::PoseWithCovarianceStamped& m, int
   if (!sample) return sample;
   const Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> C(m.pose.covariance.data());
   if (C.isZero(0.0)) return sample;  // ROS's "covariance unknown"
-  if (!C.allFinite()) return refused<PoseSample>(refuse("non_finite_covariance", "pose.covariance: a non-finite element"));
+  if (!C.allFinite())
+    return refused<PoseSample>(refuse("non_finite_covariance", "pose.covariance: a non-finite element"));
   const double scale = std::max(1.0, C.cwiseAbs().maxCoeff());
   if ((C - C.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
     return refused<PoseSample>(refuse("asymmetric_covariance", "pose.covariance: not symmetric (to 1e-9 relative)"));

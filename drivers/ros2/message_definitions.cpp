@@ -28,7 +28,8 @@ constexpr std::array kDefinitions{
     Definition{"geometry_msgs/PoseWithCovariance", "Pose pose\nfloat64[36] covariance\n"},
     Definition{"geometry_msgs/PoseWithCovarianceStamped", "std_msgs/Header header\nPoseWithCovariance pose\n"},
     Definition{"geometry_msgs/Transform", "Vector3 translation\nQuaternion rotation\n"},
-    Definition{"geometry_msgs/TransformStamped", "std_msgs/Header header\nstring child_frame_id\nTransform transform\n"},
+    Definition{"geometry_msgs/TransformStamped",
+               "std_msgs/Header header\nstring child_frame_id\nTransform transform\n"},
     Definition{"tf2_msgs/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"},
     Definition{"sensor_msgs/Imu",
                "std_msgs/Header header\n"
@@ -68,9 +69,9 @@ constexpr std::array kDefinitions{
     Definition{"diagnostic_msgs/DiagnosticArray", "std_msgs/Header header\nDiagnosticStatus[] status\n"},
 };
 
-const std::set<std::string_view> kPrimitives{"bool",   "byte",   "char",  "float32", "float64", "int8",   "uint8",
-                                              "int16", "uint16", "int32", "uint32",  "int64",   "uint64", "string",
-                                              "wstring"};
+const std::set<std::string_view> kPrimitives{"bool",   "byte",  "char",   "float32", "float64",
+                                             "int8",   "uint8", "int16",  "uint16",  "int32",
+                                             "uint32", "int64", "uint64", "string",  "wstring"};
 
 /// "pkg/msg/Type" -> "pkg/Type"; "pkg/Type" unchanged.
 std::string short_name(std::string_view type_name) {
@@ -95,13 +96,11 @@ const Definition* find(std::string_view type_name) {
 std::string_view message_text(std::string_view type_name) {
   const Definition* d = find(type_name);
   if (d == nullptr) {
-    throw InputError("no message definition of '" + std::string(type_name) + "' in camstick (it has " +
-                     [] {
-                       std::string all;
-                       for (const std::string& t : defined_message_types()) all += (all.empty() ? "" : ", ") + t;
-                       return all;
-                     }() +
-                     ")");
+    throw InputError("no message definition of '" + std::string(type_name) + "' in camstick (it has " + [] {
+      std::string all;
+      for (const std::string& t : defined_message_types()) all += (all.empty() ? "" : ", ") + t;
+      return all;
+    }() + ")");
   }
   return d->text;
 }

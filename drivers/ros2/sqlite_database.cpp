@@ -32,7 +32,8 @@ void SqliteDatabase::execute(const char* sql) {
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string message = error != nullptr ? error : "unknown error";
     sqlite3_free(error);
-    if (mode_ == Mode::kCreate) throw std::runtime_error(file_ + ": '" + std::string(sql).substr(0, 60) + "' failed: " + message);
+    if (mode_ == Mode::kCreate)
+      throw std::runtime_error(file_ + ": '" + std::string(sql).substr(0, 60) + "' failed: " + message);
     throw InputError(file_ + ": '" + std::string(sql).substr(0, 60) + "' failed: " + message);
   }
 }
@@ -70,8 +71,7 @@ void SqliteStatement::bind(int index, std::int64_t value) {
   if (sqlite3_bind_int64(statement_, index, value) != SQLITE_OK) db_->fail("cannot bind a value");
 }
 void SqliteStatement::bind(int index, std::string_view text) {
-  if (sqlite3_bind_text(statement_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT) !=
-      SQLITE_OK) {
+  if (sqlite3_bind_text(statement_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT) != SQLITE_OK) {
     db_->fail("cannot bind a text");
   }
 }
@@ -102,8 +102,9 @@ std::int64_t SqliteStatement::integer(int column) const { return sqlite3_column_
 
 std::string SqliteStatement::text(int column) const {
   const unsigned char* t = sqlite3_column_text(statement_, column);
-  return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t),
-                                                     static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)));
+  return t == nullptr ? std::string()
+                      : std::string(reinterpret_cast<const char*>(t),
+                                    static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)));
 }
 
 std::span<const std::uint8_t> SqliteStatement::blob(int column) const {

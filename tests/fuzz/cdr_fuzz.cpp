@@ -16,9 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::span<const std::uint8_t> cdr(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
     const camstick::ros2::DecodedMessage m = camstick::ros2::decode_message(type, cdr, "fuzz");
     const std::vector<std::uint8_t> once = camstick::ros2::encode_message(m);
-    const std::vector<std::uint8_t> twice = camstick::ros2::encode_message(camstick::ros2::decode_message(type, once, "fuzz"));
+    const std::vector<std::uint8_t> twice =
+        camstick::ros2::encode_message(camstick::ros2::decode_message(type, once, "fuzz"));
     if (once != twice) {
-      std::fprintf(stderr, "fuzz finding: %.*s does not re-encode to itself\n", static_cast<int>(type.size()), type.data());
+      std::fprintf(stderr, "fuzz finding: %.*s does not re-encode to itself\n", static_cast<int>(type.size()),
+                   type.data());
       std::abort();
     }
   });

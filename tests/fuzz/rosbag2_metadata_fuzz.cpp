@@ -3,7 +3,6 @@
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return camstick::fuzz::run_one(data, size, [](const std::string& text) {
-    camstick::ros2::parse_bag_metadata(text, "metadata.yaml");
-  });
+  return camstick::fuzz::run_one(
+      data, size, [](const std::string& text) { camstick::ros2::parse_bag_metadata(text, "metadata.yaml"); });
 }

@@ -85,7 +85,8 @@ TEST(BagDirectory, SplitBagsAreReadFileAfterFileAndADirectoryWithoutMetadataWith
   fs::copy_file(tmp.path() / "b" / "b_0.db3", split / "split_1.db3");
   std::ifstream in(tmp.path() / "a" / "metadata.yaml");
   std::string yaml((std::istreambuf_iterator<char>(in)), {});
-  replace_once(yaml, "relative_file_paths:\n    - a_0.db3", "relative_file_paths:\n    - split_0.db3\n    - split_1.db3");
+  replace_once(yaml, "relative_file_paths:\n    - a_0.db3",
+               "relative_file_paths:\n    - split_0.db3\n    - split_1.db3");
   yaml.erase(yaml.find("  files:"));  // a version 4 file list: no per-file statistics
   replace_once(yaml, "version: 5", "version: 4");
   std::ofstream(split / "metadata.yaml") << yaml;

@@ -26,15 +26,19 @@ std::string error_of(F f) {
 
 TEST(CdrReader, LittleEndianHeaderWithStringPaddingBeforeDoubles) {
   // geometry_msgs/PoseStamped {stamp {1, 2}, "w", position (1, 2, 0.5), orientation (0, 0, 0, 1)}
-  const Bytes bytes{0x00, 0x01, 0x00, 0x00,                            // CDR_LE
-                    0x01, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00,    // sec, nanosec (payload 0..7)
-                    0x02, 0x00, 0x00, 0x00, 'w',  0x00,                // frame_id "w" + NUL (8..13)
-                    0x00, 0x00,                                        // padding to 16 for float64
-                    0, 0, 0, 0, 0, 0, 0xF0, 0x3F,                      // x = 1.0
-                    0, 0, 0, 0, 0, 0, 0x00, 0x40,                      // y = 2.0
-                    0, 0, 0, 0, 0, 0, 0xE0, 0x3F,                      // z = 0.5
-                    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,    // qx, qy
-                    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0xF0, 0x3F};  // qz, qw = 1.0
+  // clang-format off
+  const Bytes bytes{0x00, 0x01, 0x00, 0x00,                          // CDR_LE
+                    0x01, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00,  // sec, nanosec (payload 0..7)
+                    0x02, 0x00, 0x00, 0x00, 'w',  0x00,              // frame_id "w" + NUL (8..13)
+                    0x00, 0x00,                                      // padding to 16 for float64
+                    0, 0, 0, 0, 0, 0, 0xF0, 0x3F,                    // x = 1.0
+                    0, 0, 0, 0, 0, 0, 0x00, 0x40,                    // y = 2.0
+                    0, 0, 0, 0, 0, 0, 0xE0, 0x3F,                    // z = 0.5
+                    0, 0, 0, 0, 0, 0, 0, 0,                          // qx = 0
+                    0, 0, 0, 0, 0, 0, 0, 0,                          // qy = 0
+                    0, 0, 0, 0, 0, 0, 0, 0,                          // qz = 0
+                    0, 0, 0, 0, 0, 0, 0xF0, 0x3F};                   // qw = 1.0
+  // clang-format on
   const msg::PoseStamped m = decode_cdr<msg::PoseStamped>(bytes, "test");
   EXPECT_EQ(m.header.stamp.sec, 1);
   EXPECT_EQ(m.header.stamp.nanosec, 2u);
@@ -48,21 +52,22 @@ TEST(CdrReader, LittleEndianHeaderWithStringPaddingBeforeDoubles) {
 
 TEST(CdrReader, BigEndianTransformStamped) {
   // A TFMessage of one transform, big-endian: counts, stamps and doubles most significant byte first.
-  const Bytes bytes{0x00, 0x00, 0x00, 0x00,                            // CDR_BE
-                    0x00, 0x00, 0x00, 0x01,                            // 1 transform (payload 0..3)
-                    0x65, 0x8A, 0x1B, 0x2C, 0x00, 0x00, 0x03, 0xE8,    // sec 1703549740, nanosec 1000 (4..11)
-                    0x00, 0x00, 0x00, 0x02, 'm',  0x00,                // frame_id "m" (12..17)
-                    0x00, 0x00,                                        // padding to 20
-                    0x00, 0x00, 0x00, 0x03, 'c',  '1',  0x00,          // child "c1" (20..26)
-                    0x00,                                              // padding to 32 (payload 27 -> 32: 5 bytes)
-                    0x00, 0x00, 0x00, 0x00,
-                    0x3F, 0xF0, 0, 0, 0, 0, 0, 0,                      // x = 1.0 (32..39)
-                    0xBF, 0xF0, 0, 0, 0, 0, 0, 0,                      // y = -1.0
-                    0x40, 0x00, 0, 0, 0, 0, 0, 0,                      // z = 2.0
-                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0,                      // qx = 0.5
-                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0,                      // qy = 0.5
-                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0,                      // qz = 0.5
-                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0};                     // qw = 0.5
+  // clang-format off
+  const Bytes bytes{0x00, 0x00, 0x00, 0x00,                          // CDR_BE
+                    0x00, 0x00, 0x00, 0x01,                          // 1 transform (payload 0..3)
+                    0x65, 0x8A, 0x1B, 0x2C, 0x00, 0x00, 0x03, 0xE8,  // sec 1703549740, nanosec 1000 (4..11)
+                    0x00, 0x00, 0x00, 0x02, 'm',  0x00,              // frame_id "m" (12..17)
+                    0x00, 0x00,                                      // padding to 20
+                    0x00, 0x00, 0x00, 0x03, 'c',  '1',  0x00,        // child "c1" (20..26)
+                    0x00, 0x00, 0x00, 0x00, 0x00,                    // padding to 32
+                    0x3F, 0xF0, 0, 0, 0, 0, 0, 0,                    // x = 1.0 (32..39)
+                    0xBF, 0xF0, 0, 0, 0, 0, 0, 0,                    // y = -1.0
+                    0x40, 0x00, 0, 0, 0, 0, 0, 0,                    // z = 2.0
+                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0,                    // qx = 0.5
+                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0,                    // qy = 0.5
+                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0,                    // qz = 0.5
+                    0x3F, 0xE0, 0, 0, 0, 0, 0, 0};                   // qw = 0.5
+  // clang-format on
   const msg::TFMessage m = decode_cdr<msg::TFMessage>(bytes, "test");
   ASSERT_EQ(m.transforms.size(), 1u);
   const msg::TransformStamped& t = m.transforms[0];
@@ -92,17 +97,21 @@ TEST(CdrReader, BigEndianAndLittleEndianOfOneMessageDecodeEqual) {
   };
   swap(0, 4);
   swap(4, 4);
-  swap(8, 4);  // frame_id length 4 ("imu\0" at 12..15)
+  swap(8, 4);                                                                   // frame_id length 4 ("imu\0" at 12..15)
   for (std::size_t off = 16; off + 8 <= le.size() - 4; off += 8) swap(off, 8);  // 4 + 9 + 3 + 9 + 3 + 9 doubles
   EXPECT_EQ(decode_cdr<msg::Imu>(be, "be"), imu);
   EXPECT_EQ(decode_cdr<msg::Imu>(le, "le"), imu);
 }
 
 TEST(CdrReader, RefusesOtherEncapsulationsByName) {
-  EXPECT_THAT(error_of([] { decode_cdr<msg::Time>(Bytes{0x00, 0x07, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0}, "m.mcap"); }),
+  EXPECT_THAT(error_of([] {
+                decode_cdr<msg::Time>(Bytes{0x00, 0x07, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0}, "m.mcap");
+              }),
               HasSubstr("m.mcap: CDR encapsulation CDR2_LE (0x0007; expected CDR_LE 0x0001 or CDR_BE 0x0000"));
   EXPECT_THAT(error_of([] { decode_cdr<msg::Time>(Bytes{0x00, 0x03, 0, 0}, "m"); }), HasSubstr("PL_CDR_LE"));
-  EXPECT_THAT(error_of([] { decode_cdr<msg::Time>(Bytes{0x00, 0x01}, "m"); }),
+  EXPECT_THAT(error_of([] {
+                decode_cdr<msg::Time>(Bytes{0x00, 0x01}, "m");
+              }),
               HasSubstr("CDR message of 2 bytes (expected at least the 4-byte encapsulation header)"));
 }
 
@@ -121,7 +130,8 @@ TEST(CdrReader, BadLengthsNameTheFieldAndAllocateNothing) {
   two.transforms.resize(2);
   Bytes cut = encode_cdr(two);
   cut.resize(cut.size() - 20);
-  EXPECT_THAT(error_of([&] { decode_cdr<msg::TFMessage>(cut, "f"); }), HasSubstr("'transforms[1].transform.rotation.y'"));
+  EXPECT_THAT(error_of([&] { decode_cdr<msg::TFMessage>(cut, "f"); }),
+              HasSubstr("'transforms[1].transform.rotation.y'"));
 }
 
 TEST(CdrReader, StringsAndBooleansAreChecked) {

@@ -20,9 +20,15 @@ TEST(CdrWriter, HeaderThenAlignedLittleEndianFields) {
   w.float64(1.0);    // padded to 16
   w.string("hi");    // 24: length 3, "hi\0"
   w.boolean(true);   // 31
-  const Bytes expected{0x00, 0x01, 0x00, 0x00, 7,    0,    0x02, 0x01, 3,    0,    0,    0,   9, 0, 0, 0,
-                       0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0xF0, 0x3F, 3, 0, 0, 0,
-                       'h',  'i',  0,    1};
+  // clang-format off
+  const Bytes expected{0x00, 0x01, 0x00, 0x00,         // CDR_LE
+                       7, 0, 0x02, 0x01,               // uint8, pad, uint16
+                       3, 0, 0, 0,                     // uint32
+                       9, 0, 0, 0, 0, 0, 0, 0,         // uint8, pad to 16
+                       0, 0, 0, 0, 0, 0, 0xF0, 0x3F,   // 1.0
+                       3, 0, 0, 0, 'h', 'i', 0,        // "hi"
+                       1};                             // true
+  // clang-format on
   EXPECT_EQ(w.bytes(), expected);
 }
 

@@ -43,10 +43,10 @@ json read_json(const fs::path& path) {
   return json::parse(in);
 }
 
-#define CAMSTICK_REQUIRE_NODE()                                                                             \
-  if (std::string(CAMSTICK_NODE).empty())                                                                    \
-  GTEST_SKIP() << "node is not installed (tools/quickstart.sh installs Debian's nodejs and npm): the "      \
-                  "independent MCAP/CDR clients cannot run";                                                 \
+#define CAMSTICK_REQUIRE_NODE()                                                                          \
+  if (std::string(CAMSTICK_NODE).empty())                                                                \
+    GTEST_SKIP() << "node is not installed (tools/quickstart.sh installs Debian's nodejs and npm): the " \
+                    "independent MCAP/CDR clients cannot run";                                           \
   ASSERT_TRUE(fs::exists(CAMSTICK_JS_MODULES)) << CAMSTICK_JS_MODULES << " is missing: the build runs npm ci"
 
 TEST(McapIndependentClients, FilesOfTheMcapWriterAndFoxglovesSerializerDecodeExactly) {
@@ -102,8 +102,8 @@ std::vector<std::pair<std::string, DecodedMessage>> export_messages() {
     ImuSample imu{t, 1, {0.1 * i, -0.2, 0.3}, {0.0, 0.01 * i, 9.81}};
     out.emplace_back("/controller_1/imu", imu_msg(imu, origin, "controller_1"));
   }
-  out.emplace_back("/tf_static", msg::TFMessage{{transform_stamped_msg(Pose::Identity(), 0, origin, "world",
-                                                                       "libsurvive_world")}});
+  out.emplace_back("/tf_static",
+                   msg::TFMessage{{transform_stamped_msg(Pose::Identity(), 0, origin, "world", "libsurvive_world")}});
   out.emplace_back("/transform", transform_stamped_msg(Pose::Identity(), 0, origin, "world", "camera"));
   msg::DiagnosticArray diag;
   diag.header = {time_from_ns(origin), ""};
@@ -134,7 +134,9 @@ TEST(McapIndependentClients, CamsticksMcapIsReadByTheMcapReadersAndFoxglovesDese
     std::vector<json> written;
     for (const auto& [topic, m] : messages) {
       writer.write(topic, ++t, encode_message(m));
-      written.push_back({{"topic", topic}, {"type", std::string(type_name_of(m))}, {"log_time", std::to_string(t)},
+      written.push_back({{"topic", topic},
+                         {"type", std::string(type_name_of(m))},
+                         {"log_time", std::to_string(t)},
                          {"value", to_json(m)}});
     }
     writer.close();

@@ -14,8 +14,8 @@
 namespace camstick::ros2 {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Bytes;
+using ::testing::HasSubstr;
 using testing::RawMcap;
 
 const std::string kVector3 = "geometry_msgs/msg/Vector3";
@@ -169,8 +169,7 @@ TEST(McapReader, DamagedChunksBadCrcsAndUnknownCompressionNameTheChunk) {
   bad_data_crc.raw(testing::vector3_message(1, 1, 1.0));
   bad_data_crc.add(mcap::DataEnd{0x12345678});
   bad_data_crc.add(mcap::Footer{0, 0, 0}).raw(Bytes(mcap::kMagic.begin(), mcap::kMagic.end()));
-  EXPECT_THAT(error_reading(bad_data_crc.write(dir.path() / "d.mcap")),
-              HasSubstr("Data End at offset"));
+  EXPECT_THAT(error_reading(bad_data_crc.write(dir.path() / "d.mcap")), HasSubstr("Data End at offset"));
 }
 
 TEST(McapReader, ACutFileDeliversItsCompleteMessagesAndCountsTheBytesLost) {
@@ -209,7 +208,8 @@ TEST(McapReader, ACutFileDeliversItsCompleteMessagesAndCountsTheBytesLost) {
   EXPECT_EQ(reader2.report().bytes_lost, cut2 - chunk_offset);
 
   // Cut inside a record prefix.
-  testing::write_file(dir.path() / "cut3.mcap", Bytes(whole.begin(), whole.begin() + static_cast<long>(offsets[1] + 4)));
+  testing::write_file(dir.path() / "cut3.mcap",
+                      Bytes(whole.begin(), whole.begin() + static_cast<long>(offsets[1] + 4)));
   McapReader reader3(dir.path() / "cut3.mcap");
   EXPECT_EQ(read_all(reader3).size(), 1u);
   EXPECT_EQ(reader3.report().bytes_lost, 4u);
@@ -247,8 +247,7 @@ TEST(McapReader, TheSummaryMustAgreeWithTheData) {
   mcap::Statistics s;
   s.message_count = 2;
   f.add(s).add(mcap::Footer{0, 0, 0}).raw(Bytes(mcap::kMagic.begin(), mcap::kMagic.end()));
-  EXPECT_THAT(error_reading(f.write(dir.path() / "s.mcap")),
-              HasSubstr("Statistics at offset"));
+  EXPECT_THAT(error_reading(f.write(dir.path() / "s.mcap")), HasSubstr("Statistics at offset"));
   EXPECT_THAT(error_reading(f.write(dir.path() / "s.mcap")),
               HasSubstr("message_count 2, the data section holds 1 messages (expected equal)"));
 

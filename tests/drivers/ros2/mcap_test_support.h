@@ -33,8 +33,8 @@ inline Bytes vector3_message(std::uint16_t channel, std::uint64_t t, double x) {
 }
 
 /// A Chunk record holding `records`, compressed by `compression` ("" or "zstd").
-inline Bytes chunk_of(const Bytes& records, std::uint64_t start, std::uint64_t end,
-                      const std::string& compression = "", bool with_crc = true) {
+inline Bytes chunk_of(const Bytes& records, std::uint64_t start, std::uint64_t end, const std::string& compression = "",
+                      bool with_crc = true) {
   Bytes compressed = compression == "zstd" ? mcap::zstd_compress(records, 3) : records;
   mcap::Chunk c;
   c.message_start_time = start;
@@ -72,8 +72,8 @@ class RawMcap {
   }
   Bytes& bytes() { return bytes_; }
   std::filesystem::path write(const std::filesystem::path& path) const {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes_.data()),
-                                                static_cast<std::streamsize>(bytes_.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes_.data()), static_cast<std::streamsize>(bytes_.size()));
     return path;
   }
 
@@ -87,8 +87,8 @@ inline Bytes read_file(const std::filesystem::path& path) {
 }
 
 inline void write_file(const std::filesystem::path& path, const Bytes& b) {
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()),
-                                              static_cast<std::streamsize>(b.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }
 
 }  // namespace camstick::ros2::testing

@@ -38,8 +38,8 @@ std::vector<Written> write_recording(const std::filesystem::path& path, McapWrit
     w.write(topic, t, cdr);
     written.push_back({topic, t, std::move(cdr)});
   };
-  put("/tf_static", origin, encode_cdr(msg::TFMessage{{msg::TransformStamped{{time_from_ns(origin), "world"},
-                                                                             "libsurvive_world", {}}}}));
+  put("/tf_static", origin,
+      encode_cdr(msg::TFMessage{{msg::TransformStamped{{time_from_ns(origin), "world"}, "libsurvive_world", {}}}}));
   for (int i = 0; i < n; ++i) {
     const std::int64_t t = origin + i * 1'000'000;  // 1 kHz
     msg::Imu imu;

@@ -15,8 +15,8 @@ namespace camstick::ros2 {
 namespace {
 
 TEST(MessageChecks, StampsRoundTripToTheNanosecond) {
-  for (std::int64_t ns : {std::int64_t{0}, std::int64_t{1}, std::int64_t{1'703'549'740'123'456'789},
-                          std::int64_t{-1}, std::int64_t{-1'500'000'000}}) {
+  for (std::int64_t ns : {std::int64_t{0}, std::int64_t{1}, std::int64_t{1'703'549'740'123'456'789}, std::int64_t{-1},
+                          std::int64_t{-1'500'000'000}}) {
     const msg::Time t = time_from_ns(ns);
     EXPECT_LT(t.nanosec, 1'000'000'000u);
     EXPECT_EQ(*stamp_ns(t).value, ns);

@@ -14,12 +14,13 @@ const std::string kRule(80, '=');
 TEST(MessageDefinitions, PoseStampedComposesItsDependenciesDepthFirstInSortedOrder) {
   // PoseStamped uses Pose (-> geometry_msgs/Point, geometry_msgs/Quaternion) and std_msgs/Header
   // (-> builtin_interfaces/Time); "geometry_msgs/Pose" sorts before "std_msgs/Header".
-  const std::string expected = "std_msgs/Header header\nPose pose\n\n" + kRule +
-                               "\nMSG: geometry_msgs/Pose\nPoint position\nQuaternion orientation\n\n" + kRule +
-                               "\nMSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n\n" + kRule +
-                               "\nMSG: geometry_msgs/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n\n" +
-                               kRule + "\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n\n" +
-                               kRule + "\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n";
+  const std::string expected =
+      "std_msgs/Header header\nPose pose\n\n" + kRule +
+      "\nMSG: geometry_msgs/Pose\nPoint position\nQuaternion orientation\n\n" + kRule +
+      "\nMSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n\n" + kRule +
+      "\nMSG: geometry_msgs/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n\n" + kRule +
+      "\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n\n" + kRule +
+      "\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n";
   EXPECT_EQ(full_message_definition("geometry_msgs/msg/PoseStamped"), expected);
 }
 

@@ -46,17 +46,28 @@ inline json to_json(const msg::Imu& v) {
           {"linear_acceleration_covariance", v.linear_acceleration_covariance}};
 }
 inline json to_json(const msg::RegionOfInterest& v) {
-  return {{"x_offset", v.x_offset}, {"y_offset", v.y_offset}, {"height", v.height}, {"width", v.width},
+  return {{"x_offset", v.x_offset},
+          {"y_offset", v.y_offset},
+          {"height", v.height},
+          {"width", v.width},
           {"do_rectify", v.do_rectify}};
 }
 inline json to_json(const msg::CameraInfo& v) {
-  return {{"header", to_json(v.header)}, {"height", v.height}, {"width", v.width},
-          {"distortion_model", v.distortion_model}, {"d", v.d}, {"k", v.k}, {"r", v.r}, {"p", v.p},
-          {"binning_x", v.binning_x}, {"binning_y", v.binning_y}, {"roi", to_json(v.roi)}};
+  return {{"header", to_json(v.header)},
+          {"height", v.height},
+          {"width", v.width},
+          {"distortion_model", v.distortion_model},
+          {"d", v.d},
+          {"k", v.k},
+          {"r", v.r},
+          {"p", v.p},
+          {"binning_x", v.binning_x},
+          {"binning_y", v.binning_y},
+          {"roi", to_json(v.roi)}};
 }
 inline json to_json(const msg::Image& v) {
-  return {{"header", to_json(v.header)}, {"height", v.height}, {"width", v.width}, {"encoding", v.encoding},
-          {"is_bigendian", v.is_bigendian}, {"step", v.step}, {"data", v.data}};
+  return {{"header", to_json(v.header)},    {"height", v.height}, {"width", v.width}, {"encoding", v.encoding},
+          {"is_bigendian", v.is_bigendian}, {"step", v.step},     {"data", v.data}};
 }
 inline json to_json(const msg::CompressedImage& v) {
   return {{"header", to_json(v.header)}, {"format", v.format}, {"data", v.data}};
@@ -65,8 +76,8 @@ inline json to_json(const msg::KeyValue& v) { return {{"key", v.key}, {"value", 
 inline json to_json(const msg::DiagnosticStatus& v) {
   json values = json::array();
   for (const auto& kv : v.values) values.push_back(to_json(kv));
-  return {{"level", v.level}, {"name", v.name}, {"message", v.message}, {"hardware_id", v.hardware_id},
-          {"values", values}};
+  return {
+      {"level", v.level}, {"name", v.name}, {"message", v.message}, {"hardware_id", v.hardware_id}, {"values", values}};
 }
 inline json to_json(const msg::DiagnosticArray& v) {
   json status = json::array();

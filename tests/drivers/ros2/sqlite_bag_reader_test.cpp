@@ -31,16 +31,15 @@ std::string vector3_hex(double x) { return hex(encode_cdr(msg::Vector3{x, 0, 0})
 TEST(SqliteBagReader, FoxyLayoutWithoutQosInTimestampOrder) {
   ::camstick::testing::TempDir dir;
   const auto db = dir.path() / "v1.db3";
-  testing::run_sql(db,
-                   "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, "
-                   "serialization_format TEXT NOT NULL);"
-                   "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT "
-                   "NULL, data BLOB NOT NULL);"
-                   "INSERT INTO topics VALUES (1, '/v', 'geometry_msgs/msg/Vector3', 'cdr');" +
-                       testing::insert_message(1, 1, 300, vector3_hex(3)) +
-                       testing::insert_message(2, 1, 100, vector3_hex(1)) +
-                       testing::insert_message(3, 1, 200, vector3_hex(2)) +
-                       testing::insert_message(4, 1, 200, vector3_hex(2.5)));
+  testing::run_sql(
+      db,
+      "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, "
+      "serialization_format TEXT NOT NULL);"
+      "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT "
+      "NULL, data BLOB NOT NULL);"
+      "INSERT INTO topics VALUES (1, '/v', 'geometry_msgs/msg/Vector3', 'cdr');" +
+          testing::insert_message(1, 1, 300, vector3_hex(3)) + testing::insert_message(2, 1, 100, vector3_hex(1)) +
+          testing::insert_message(3, 1, 200, vector3_hex(2)) + testing::insert_message(4, 1, 200, vector3_hex(2.5)));
   SqliteBagReader reader(db);
   EXPECT_EQ(reader.schema_version(), 1);
   std::vector<std::pair<std::int64_t, double>> got;
@@ -100,14 +99,16 @@ TEST(SqliteBagReader, RefusesWhatIsNotARosbag2File) {
 
   const auto no_messages = dir.path() / "none.db3";
   testing::run_sql(no_messages, "CREATE TABLE topics(id INTEGER);");
-  EXPECT_THAT([&] {
-    try {
-      SqliteBagReader r(no_messages);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }(), HasSubstr("no table 'messages'"));
+  EXPECT_THAT(
+      [&] {
+        try {
+          SqliteBagReader r(no_messages);
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("no table 'messages'"));
 
   const auto yaml = dir.path() / "text.db3";
   std::ofstream(yaml) << "this is not a database, it is long enough to have a header of sorts............\n";

@@ -35,7 +35,10 @@ const transform = (ns, parent, child) => ({
   child_frame_id: child,
   transform: { translation: vector(), rotation: unitQuaternion() },
 });
-const covariance = (n) => Array.from({ length: n }, (_, i) => (i % (Math.sqrt(n) + 1) === 0 ? 1e-6 + random() * 1e-7 : 0));
+// A diagonal n x n covariance (row-major).
+const covariance = (n) =>
+  Array.from({ length: n }, (_, i) => (i % (Math.sqrt(n) + 1) === 0 ? 1e-6 + random() * 1e-7 : 0));
+const pose = () => ({ position: vector(), orientation: unitQuaternion() });
 
 function messages() {
   const out = [];
@@ -61,10 +64,10 @@ function messages() {
     }
   }
   const ns = origin + 300000000n;
-  add("/pose", "geometry_msgs/msg/PoseStamped", ns, { header: header(ns, "world"), pose: { position: vector(), orientation: unitQuaternion() } });
+  add("/pose", "geometry_msgs/msg/PoseStamped", ns, { header: header(ns, "world"), pose: pose() });
   add("/pose_cov", "geometry_msgs/msg/PoseWithCovarianceStamped", ns + 1n, {
     header: header(ns, "world"),
-    pose: { pose: { position: vector(), orientation: unitQuaternion() }, covariance: covariance(36) },
+    pose: { pose: pose(), covariance: covariance(36) },
   });
   add("/transform", "geometry_msgs/msg/TransformStamped", ns + 2n, transform(ns, "world", "controller_1"));
   add("/camera_info", "sensor_msgs/msg/CameraInfo", ns + 3n, {
@@ -97,11 +100,17 @@ function messages() {
   add("/diagnostics", "diagnostic_msgs/msg/DiagnosticArray", ns + 6n, {
     header: header(ns, ""),
     status: [
-      { level: 1, name: "camstick: tracking", message: "controller 2 lost", hardware_id: "LHR-1", values: [{ key: "gap_s", value: "0.5" }] },
+      {
+        level: 1,
+        name: "camstick: tracking",
+        message: "controller 2 lost",
+        hardware_id: "LHR-1",
+        values: [{ key: "gap_s", value: "0.5" }],
+      },
       { level: 0, name: "camstick: camera", message: "", hardware_id: "", values: [] },
     ],
   });
-  add("/pose_be", "geometry_msgs/msg/PoseStamped", ns + 7n, { header: header(ns, "w"), pose: { position: vector(), orientation: unitQuaternion() } });
+  add("/pose_be", "geometry_msgs/msg/PoseStamped", ns + 7n, { header: header(ns, "w"), pose: pose() });
   return out;
 }
 
@@ -111,8 +120,8 @@ function bigEndianPoseStamped(m) {
   w.int32(m.header.stamp.sec);
   w.uint32(m.header.stamp.nanosec);
   w.string(m.header.frame_id);
-  for (const v of [m.pose.position.x, m.pose.position.y, m.pose.position.z]) w.float64(v);
-  for (const v of [m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w]) w.float64(v);
+  const { position: p, orientation: q } = m.pose;
+  for (const v of [p.x, p.y, p.z, q.x, q.y, q.z, q.w]) w.float64(v);
   return w.data;
 }
 
@@ -126,12 +135,15 @@ async function writeMcap(file, options, all) {
   for (const m of all) {
     if (!channels.has(m.topic)) {
       const defs = definitionsOf(m.type);
-      const schemaId = await writer.registerSchema({ name: m.type, encoding: "ros2msg", data: Buffer.from(stringify(defs)) });
-      channels.set(m.topic, await writer.registerChannel({ topic: m.topic, schemaId, messageEncoding: "cdr", metadata: new Map() }));
+      const data = Buffer.from(stringify(defs));
+      const schemaId = await writer.registerSchema({ name: m.type, encoding: "ros2msg", data });
+      const channel = { topic: m.topic, schemaId, messageEncoding: "cdr", metadata: new Map() };
+      channels.set(m.topic, await writer.registerChannel(channel));
       serializers.set(m.type, new MessageWriter(defs));
     }
     const data = m.topic === "/pose_be" ? bigEndianPoseStamped(m.value) : serializers.get(m.type).writeMessage(m.value);
-    await writer.addMessage({ channelId: channels.get(m.topic), sequence: 0, logTime: m.log_time, publishTime: m.log_time, data });
+    const channelId = channels.get(m.topic);
+    await writer.addMessage({ channelId, sequence: 0, logTime: m.log_time, publishTime: m.log_time, data });
   }
   await writer.end();
   writeFile(file, writable.bytes());
@@ -152,10 +164,11 @@ async function main() {
     useChunkIndex: false,
     useMessageIndex: false,
   };
-  await writeMcap(path.join(out, "chunked_zstd.mcap"), { useChunks: true, chunkSize: 4096, compressChunk: zstdChunks }, all);
-  await writeMcap(path.join(out, "chunked_lz4.mcap"), { useChunks: true, chunkSize: 4096, compressChunk: lz4Chunks }, all);
+  const chunked = { useChunks: true, chunkSize: 4096 };
+  await writeMcap(path.join(out, "chunked_zstd.mcap"), { ...chunked, compressChunk: zstdChunks }, all);
+  await writeMcap(path.join(out, "chunked_lz4.mcap"), { ...chunked, compressChunk: lz4Chunks }, all);
   await writeMcap(path.join(out, "unchunked.mcap"), { useChunks: false }, all);
-  await writeMcap(path.join(out, "no_summary.mcap"), { useChunks: true, chunkSize: 4096, compressChunk: zstdChunks, ...noSummary }, all);
+  await writeMcap(path.join(out, "no_summary.mcap"), { ...chunked, compressChunk: zstdChunks, ...noSummary }, all);
   writeFile(path.join(out, "expected.json"), toJson({ messages: all }));
 }
 
