@@ -157,6 +157,49 @@ Checked<ImuSample> imu_from_msg(const msg::Imu& m, int device, std::int64_t orig
   return accepted(s);
 }
 
+Checked<FisheyeCamera> camera_from_msg(const msg::CameraInfo& m, double max_incidence_deg) {
+  if (m.distortion_model != "equidistant") {
+    return refused<FisheyeCamera>(refuse(
+        "unsupported_distortion_model",
+        "distortion_model '" + m.distortion_model + "' (expected equidistant, OpenCV's fisheye model camstick uses)"));
+  }
+  if (m.d.size() != 4) {
+    return refused<FisheyeCamera>(
+        refuse("distortion_size", "d has " + std::to_string(m.d.size()) + " coefficients (expected k1 k2 k3 k4)"));
+  }
+  for (double v : m.k) {
+    if (!std::isfinite(v)) return refused<FisheyeCamera>(refuse("non_finite_intrinsics", "k: a non-finite element"));
+  }
+  for (double v : m.d) {
+    if (!std::isfinite(v)) return refused<FisheyeCamera>(refuse("non_finite_intrinsics", "d: a non-finite element"));
+  }
+  if (m.k[1] != 0.0) {
+    return refused<FisheyeCamera>(refuse("camera_skew", "k[1] = " + number(m.k[1]) + " (expected 0: no skew)"));
+  }
+  const bool whole_image = m.roi.width == 0 || (m.roi.x_offset == 0 && m.roi.y_offset == 0 && m.roi.width == m.width &&
+                                                m.roi.height == m.height);
+  if (m.binning_x > 1 || m.binning_y > 1 || !whole_image) {
+    return refused<FisheyeCamera>(refuse("binning_or_roi", "binning " + std::to_string(m.binning_x) + " x " +
+                                                               std::to_string(m.binning_y) +
+                                                               " or a region of interest (expected the full image)"));
+  }
+  FisheyeCamera c;
+  c.width_px = static_cast<int>(std::min<std::uint32_t>(m.width, 1u << 30));
+  c.height_px = static_cast<int>(std::min<std::uint32_t>(m.height, 1u << 30));
+  c.fx_px = m.k[0];
+  c.cx_px = m.k[2];
+  c.fy_px = m.k[4];
+  c.cy_px = m.k[5];
+  for (int i = 0; i < 4; ++i) c.distortion[i] = m.d[i];
+  c.max_incidence_rad = max_incidence_deg * M_PI / 180.0;
+  try {
+    c.validate("CameraInfo");
+  } catch (const InputError& e) {
+    return refused<FisheyeCamera>(refuse("invalid_intrinsics", e.what()));
+  }
+  return accepted(c);
+}
+
 msg::Pose pose_to_msg(const Pose& T) {
   const Eigen::Quaterniond q(T.linear());
   msg::Pose m;
@@ -210,6 +253,20 @@ msg::Imu imu_msg(const ImuSample& sample, std::int64_t origin_ns, const std::str
   m.orientation_covariance[0] = -1.0;
   m.angular_velocity = {sample.gyro_rad_s.x(), sample.gyro_rad_s.y(), sample.gyro_rad_s.z()};
   m.linear_acceleration = {sample.accel_m_s2.x(), sample.accel_m_s2.y(), sample.accel_m_s2.z()};
+  return m;
+}
+
+msg::CameraInfo camera_info_msg(const FisheyeCamera& camera, double t_s, std::int64_t origin_ns,
+                                const std::string& frame_id) {
+  msg::CameraInfo m;
+  m.header = {time_from_ns(ns_at(t_s, origin_ns)), frame_id};
+  m.width = static_cast<std::uint32_t>(camera.width_px);
+  m.height = static_cast<std::uint32_t>(camera.height_px);
+  m.distortion_model = "equidistant";
+  m.d.assign(camera.distortion.begin(), camera.distortion.end());
+  m.k = {camera.fx_px, 0, camera.cx_px, 0, camera.fy_px, camera.cy_px, 0, 0, 1};
+  m.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  m.p = {camera.fx_px, 0, camera.cx_px, 0, 0, camera.fy_px, camera.cy_px, 0, 0, 0, 1, 0};
   return m;
 }
 

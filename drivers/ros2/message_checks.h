@@ -16,13 +16,20 @@
 ///     (core/fusion/sample_check.h). The ROS covariance of [x y z rx ry rz] in the parent
 ///     frame becomes camstick's body-frame [rho; phi] (drivers/ros1/covariance_convention.h);
 ///   - IMU: angular_velocity (rad/s) and linear_acceleration (m/s^2) finite
-///     ("non_finite_imu"); the orientation field is not used (REP 145 allows none).
+///     ("non_finite_imu"); the orientation field is not used (REP 145 allows none);
+///   - CameraInfo -> camstick's FisheyeCamera (OpenCV's fisheye = ROS's "equidistant"
+///     model, d = [k1 k2 k3 k4]): another distortion_model ("unsupported_distortion_model",
+///     e.g. plumb_bob), d not of 4 ("distortion_size"), a non-finite k or d
+///     ("non_finite_intrinsics"), skew k[1] != 0 ("camera_skew"), binning above 1 or a
+///     region of interest other than the whole image ("binning_or_roi"), and intrinsics
+///     that FisheyeCamera::validate refuses ("invalid_intrinsics") are refused.
 /// Times: camstick's t_s is seconds after an origin of integer nanoseconds, so stamps near
 /// 1.7e9 s keep ns resolution; stamp <-> ns conversions are exact.
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "core/camera/fisheye_camera.h"
 #include "core/geometry/types.h"
 #include "core/stream/imu_sample.h"
 #include "core/stream/pose_sample.h"
@@ -62,6 +69,10 @@ Checked<PoseSample> sample_from_msg(const msg::TransformStamped& m, int device, 
 /// An IMU sample of `device` (its IMU frame is that device's frame).
 Checked<ImuSample> imu_from_msg(const msg::Imu& m, int device, std::int64_t origin_ns);
 
+/// The camera of a CameraInfo; max_incidence_deg (deg), which ROS does not store, is
+/// the lens's field-of-view limit.
+Checked<FisheyeCamera> camera_from_msg(const msg::CameraInfo& m, double max_incidence_deg = 90.0);
+
 msg::Pose pose_to_msg(const Pose& T);
 msg::Transform transform_to_msg(const Pose& T);
 /// ns after origin_ns of t_s (s), rounded to the ns.
@@ -78,5 +89,8 @@ msg::TransformStamped transform_stamped_msg(const Pose& T_parent_child, double t
 /// orientation unknown (orientation_covariance[0] = -1, REP 145), other covariances
 /// unknown (zeros).
 msg::Imu imu_msg(const ImuSample& sample, std::int64_t origin_ns, const std::string& frame_id);
+/// `camera` as CameraInfo (distortion_model "equidistant", r = identity, p = [k | 0]).
+msg::CameraInfo camera_info_msg(const FisheyeCamera& camera, double t_s, std::int64_t origin_ns,
+                                const std::string& frame_id);
 
 }  // namespace camstick::ros2

@@ -121,5 +121,34 @@ TEST(MessageChecks, ImuAndTransformSamples) {
   EXPECT_EQ(p.value->t_s, 3.0);
 }
 
+TEST(MessageChecks, CameraInfoOfTheFisheyeModelRoundTripsOthersAreRefused) {
+  FisheyeCamera camera;
+  camera.distortion = {-0.01, 0.002, -0.0003, 0.00004};
+  const msg::CameraInfo m = camera_info_msg(camera, 1.0, 0, "camera");
+  const Checked<FisheyeCamera> back = camera_from_msg(m);
+  ASSERT_TRUE(back) << back.refusal.detail;
+  EXPECT_EQ(back.value->fx_px, camera.fx_px);
+  EXPECT_EQ(back.value->cy_px, camera.cy_px);
+  EXPECT_EQ(back.value->distortion, camera.distortion);
+  EXPECT_EQ(back.value->width_px, camera.width_px);
+
+  msg::CameraInfo plumb_bob = m;
+  plumb_bob.distortion_model = "plumb_bob";
+  plumb_bob.d.push_back(0);
+  EXPECT_EQ(camera_from_msg(plumb_bob).refusal.reason, "unsupported_distortion_model");
+  msg::CameraInfo skew = m;
+  skew.k[1] = 0.5;
+  EXPECT_EQ(camera_from_msg(skew).refusal.reason, "camera_skew");
+  msg::CameraInfo binned = m;
+  binned.binning_x = 2;
+  EXPECT_EQ(camera_from_msg(binned).refusal.reason, "binning_or_roi");
+  msg::CameraInfo nan = m;
+  nan.d[2] = NAN;
+  EXPECT_EQ(camera_from_msg(nan).refusal.reason, "non_finite_intrinsics");
+  msg::CameraInfo no_focal = m;
+  no_focal.k[0] = -1;
+  EXPECT_EQ(camera_from_msg(no_focal).refusal.reason, "invalid_intrinsics");
+}
+
 }  // namespace
 }  // namespace camstick::ros2
