@@ -10,8 +10,9 @@ target_link_libraries(camstick_ros2_tests PRIVATE camstick_ros2 SQLite::SQLite3 
   nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
 
 # The independent clients (MCAP's and Foxglove's own TypeScript libraries, pinned in
-# js/package-lock.json) are installed into the build tree by `npm ci`; without node and
-# npm the tests that need them skip, saying so.
+# js/package-lock.json at versions that run on Debian 12's Node 18: rosmsg2-serialization
+# 2.x, as 3.x asks for Node 20) are installed into the build tree by `npm ci`; without
+# node and npm the tests that need them skip, saying so.
 find_program(CAMSTICK_NODE node)
 find_program(CAMSTICK_NPM npm)
 set(ROS2_JS_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/js)

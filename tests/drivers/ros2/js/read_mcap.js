@@ -14,6 +14,15 @@ const { parse } = require("@foxglove/rosmsg");
 const { MessageReader } = require("@foxglove/rosmsg2-serialization");
 const { toJson, readableOf, writeFile } = require("./common");
 
+/** rosmsg2-serialization 2.x reads builtin_interfaces/Time as {sec, nsec}: named as ROS 2 names it. */
+function rosTimeNames(value) {
+  if (Array.isArray(value)) return value.map(rosTimeNames);
+  if (value === null || typeof value !== "object" || ArrayBuffer.isView(value)) return value;
+  const keys = Object.keys(value);
+  if (keys.length === 2 && "sec" in value && "nsec" in value) return { sec: value.sec, nanosec: value.nsec };
+  return Object.fromEntries(keys.map((k) => [k, rosTimeNames(value[k])]));
+}
+
 async function main() {
   const [file, out] = process.argv.slice(2);
   const bytes = fs.readFileSync(file);
@@ -32,7 +41,7 @@ async function main() {
     const channel = indexed.channelsById.get(m.channelId);
     const schema = indexed.schemasById.get(channel.schemaId);
     if (channel.messageEncoding !== "cdr") throw new Error(`channel ${channel.topic}: ${channel.messageEncoding}`);
-    const value = readers.get(channel.schemaId).readMessage(m.data);
+    const value = rosTimeNames(readers.get(channel.schemaId).readMessage(m.data));
     messages.push({ topic: channel.topic, type: schema.name, log_time: m.logTime, value });
   }
   if (indexed.statistics === undefined || indexed.statistics.messageCount !== BigInt(messages.length)) {
