@@ -3,10 +3,11 @@
 // written by camstick's MCAP writer into a temporary file (not timed), then streamed by
 // the MCAP reader with every message decoded (what an import does). Arguments: recording
 // minutes, chunk compression (0: none, rosbag2's default; 1: zstd). Counters: file MB/s
-// (bytes_per_second), messages/s, the reader's peak resident memory above what it had
-// before opening the file (peak_rss_growth_MB: the kernel's VmHWM, reset before reading)
-// and the file size. Memory that does not grow with the file shows as the same growth for
-// 10 and 60 minutes. Run:
+// (bytes_per_second), CDR MB/s (the messages' bytes, decompressed), messages/s, the
+// process's peak resident memory while reading (peak_rss_MB: the kernel's VmHWM, reset
+// before reading) and its growth above the resident memory before opening the file
+// (peak_rss_growth_MB), the file size. Memory that does not grow with the file shows as
+// the same peak for 10 and 60 minutes. Run:
 //   build/bench/camstick_bench --benchmark_filter=Ros2McapRead
 #include <benchmark/benchmark.h>
 
@@ -80,7 +81,9 @@ void Ros2McapRead(benchmark::State& state) {
   write_recording(path, minutes, compression);
   const double file_bytes = static_cast<double>(std::filesystem::file_size(path));
   std::uint64_t messages = 0;
+  double cdr_bytes = 0;
   long growth_kb = 0;
+  long peak_kb = 0;
   for (auto _ : state) {
     const long before_kb = status_kb("VmRSS");
     reset_peak_rss();
@@ -90,10 +93,12 @@ void Ros2McapRead(benchmark::State& state) {
     while (const BagMessage* m = reader.next()) {
       const DecodedMessage decoded = m->decode();
       if (const auto* i = std::get_if<msg::Imu>(&decoded)) checksum += i->linear_acceleration.z;
+      cdr_bytes += static_cast<double>(m->cdr.size());
       ++n;
     }
     benchmark::DoNotOptimize(checksum);
     messages = n;
+    peak_kb = std::max(peak_kb, status_kb("VmHWM"));
     growth_kb = std::max(growth_kb, status_kb("VmHWM") - before_kb);
   }
   std::filesystem::remove(path);
@@ -102,6 +107,8 @@ void Ros2McapRead(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(messages) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["messages"] = static_cast<double>(messages);
   state.counters["file_MB"] = file_bytes / 1e6;
+  state.counters["cdr_MB_per_s"] = benchmark::Counter(cdr_bytes / 1e6, benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = static_cast<double>(peak_kb) / 1e3;
   state.counters["peak_rss_growth_MB"] = static_cast<double>(growth_kb) / 1e3;
 }
 

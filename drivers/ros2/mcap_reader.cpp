@@ -494,6 +494,9 @@ const BagMessage* McapReader::deliver(const Held& held) {
                      std::to_string(m.publish_time) + " ns (expected below 2^63)");
   }
   const ChannelState& channel = channels_.at(m.channel_id);
+  message_where_ += " on '";
+  message_where_ += channel.channel.topic;
+  message_where_ += "'";
   message_.topic = channel.channel.topic;
   message_.type_name = channel.type_name;
   message_.log_time_ns = static_cast<std::int64_t>(m.log_time);

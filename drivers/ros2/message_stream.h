@@ -26,11 +26,11 @@ struct BagMessage {
   /// When it was published (MCAP publish_time; sqlite3 has none: = log_time_ns).
   std::int64_t publish_time_ns = 0;
   std::span<const std::uint8_t> cdr;  ///< the CDR message, encapsulation header included
-  /// "FILE: Message at offset N" / "FILE: messages row N", for error messages.
+  /// "FILE: Message at offset N on '/tf'" / "FILE: messages row N on '/tf'", for errors.
   std::string_view where;
 
-  /// The message decoded by its type (decoded_message.h); InputError naming where and
-  /// topic for an unknown type or malformed CDR.
+  /// The message decoded by its type (decoded_message.h); InputError naming `where` for an
+  /// unknown type or malformed CDR.
   DecodedMessage decode() const;
 };
 

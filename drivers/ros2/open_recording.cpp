@@ -10,10 +10,7 @@
 
 namespace camstick::ros2 {
 
-DecodedMessage BagMessage::decode() const {
-  const std::string at = std::string(where) + " on '" + std::string(topic) + "'";
-  return decode_message(type_name, cdr, at);
-}
+DecodedMessage BagMessage::decode() const { return decode_message(type_name, cdr, where); }
 
 std::unique_ptr<MessageStream> open_recording(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path)) return std::make_unique<BagDirectoryReader>(path);

@@ -57,6 +57,7 @@ const BagMessage* SqliteBagReader::next() {
     throw InputError(where_ + ": topic_id " + std::to_string(topic_id) + " is in no row of table topics");
   }
   if (time < 0) throw InputError(where_ + ": timestamp " + std::to_string(time) + " ns (expected >= 0)");
+  where_ += " on '" + topic->second.name + "'";
   message_.topic = topic->second.name;
   message_.type_name = topic->second.type_name;
   message_.log_time_ns = time;
