@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "core/errors.h"
@@ -39,15 +40,53 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
   }
 }
 
-YAML::Node load_yaml_text(const std::string& text, const std::string& source_name) {
-  try {
-    // yaml-cpp's Load reads the first document and drops the rest without a word.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw InputError(fmt::format("{}:{}: a second YAML document ('---') (expected one document)", source_name,
-                                   documents[1].Mark().line >= 0 ? documents[1].Mark().line + 1 : 1));
+namespace {
+
+/// The line (1-based) where a second YAML document starts, 0 when there is none: a
+/// document marker ("---" or "..." in column 0, as the YAML spec places them) after
+/// content, or content after an end marker. Found in the text because yaml-cpp's Load
+/// drops every document after the first without a word, and its LoadAll never returns on
+/// some malformed inputs (a lone ",").
+int second_document_line(const std::string& text) {
+  bool content = false, ended = false, started = false;
+  int number = 0;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + begin, end - begin);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    ++number;
+    begin = end + 1;
+    const auto marker = [&](std::string_view m) {
+      return line.substr(0, 3) == m && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    };
+    const std::size_t first = line.find_first_not_of(" \t");
+    const bool blank = first == std::string_view::npos || line[first] == '#';
+    if (marker("---")) {
+      if (content || started || ended) return number;
+      started = true;
+      const std::size_t rest = line.find_first_not_of(" \t", 3);
+      content = rest != std::string_view::npos && line[rest] != '#';
+    } else if (marker("...")) {
+      ended = true;
+    } else if (!blank && !(line[0] == '%' && !content)) {
+      if (ended) return number;
+      content = true;
     }
-    return documents.empty() ? YAML::Node() : documents.front();
+    if (end == text.size()) break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& source_name) {
+  if (const int line = second_document_line(text); line > 0) {
+    throw InputError(fmt::format("{}:{}: a second YAML document (expected one document)", source_name, line));
+  }
+  try {
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: malformed YAML: {} (expected valid YAML)", source_name,
                                  e.mark.line + 1, e.msg));

@@ -37,6 +37,22 @@ TEST(YamlStrictness, DuplicateKeysNameTheSecondOccurrence) {
               HasSubstr("f.yaml:3: duplicate key 'top.x'"));
 }
 
+// yaml-cpp's Load keeps the first document and drops the rest without a word; a second
+// document is refused, naming its line, and a first "---", directives and "..." at the
+// end are one document. Inputs that hang yaml-cpp's LoadAll (a lone ",") come back.
+TEST(YamlStrictness, ASecondDocumentIsRefusedAtItsLine) {
+  EXPECT_THAT(error_of([] { YamlMap::parse("a: 1\n---\nb: 2\n", "f.yaml"); }),
+              HasSubstr("f.yaml:2: a second YAML document (expected one document)"));
+  EXPECT_THAT(error_of([] { YamlMap::parse("---\na: 1\n--- \nb: 2\n", "f.yaml"); }), HasSubstr("f.yaml:3: a second"));
+  EXPECT_THAT(error_of([] { YamlMap::parse("a: 1\n...\nb: 2\n", "f.yaml"); }), HasSubstr("f.yaml:3: a second"));
+  EXPECT_THAT(error_of([] { YamlMap::parse("--- a: 1\r\n---\r\n", "f.yaml"); }), HasSubstr("f.yaml:2: a second"));
+  EXPECT_EQ(error_of([] { YamlMap::parse("%YAML 1.2\n---  # one\na: 1\nb: '---'\nc: |\n  --- not a marker\n...\n",
+                                         "f.yaml"); }),
+            "no error");
+  EXPECT_EQ(error_of([] { YamlMap::parse("# comment\n\n---\na: 1\n", "f.yaml"); }), "no error");
+  EXPECT_THAT(error_of([] { YamlMap::parse(",", "f.yaml"); }), HasSubstr("f.yaml:"));
+}
+
 TEST(YamlStrictness, ListAsKeyIsAnInputError) {
   EXPECT_THAT(error_of([] { YamlMap::parse("[a, b]: 3\n", "f.yaml"); }),
               HasSubstr("f.yaml:1: a key of the document is a list (expected a plain name as key)"));
