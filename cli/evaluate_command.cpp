@@ -1,8 +1,11 @@
-// camstick evaluate DATASET --calib handeye.yaml [--out DIR] [--filter NAME] [--no-figures]:
-// the paper's real-data analysis on any recording (rigidity of the controllers, camera
-// agreement through both calibrations, tracked against optical camera pose; against the
-// truth too on a simulated dataset), as evaluation.md, evaluation.json and figures.
+// camstick evaluate DATASET [--calib handeye.yaml] [--out DIR] [--filter NAME] [--rigidity-gap S]
+// [--no-figures]: the paper's real-data analysis on any recording (rigidity of the
+// controllers; with a calibration also the camera agreement through both calibrations and
+// tracked against optical camera pose; against the truth too when the dataset has one), as
+// evaluation.md, evaluation.json and figures.
 #include <fmt/format.h>
+
+#include <optional>
 
 #include "cli/command.h"
 #include "core/fusion/filter_registry.h"
@@ -20,26 +23,39 @@ struct EvaluateArgs {
   std::string calibration;
   std::string out;
   std::string filter = fusion::kBestFilter;
+  double rigidity_gap_s = 0.0;
   bool no_figures = false;
 };
 
 void run_evaluate(const EvaluateArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
-  const CalibrationFile calibration = io::read_calibration(args.calibration);
+  std::optional<CalibrationFile> calibration;
+  if (!args.calibration.empty()) calibration = io::read_calibration(args.calibration);
   fusion::make_filter(args.filter, {});  // an unknown name is bad input before any work
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
+  settings.rigidity_max_gap_s = args.rigidity_gap_s;
   const experiments::RecordingEvaluation r = experiments::evaluate_recording(
       dataset, calibration, experiments::dataset_fusion_options(dataset),
       handeye::dataset_calibration_options(dataset).samples, settings);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
-  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(),
-                               {args.dataset, args.calibration});
+  std::vector<std::filesystem::path> inputs = {args.dataset};
+  if (!args.calibration.empty()) inputs.push_back(args.calibration);
+  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(), inputs);
   constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
-  fmt::print("evaluate: dataset {}, calibration {}, fused with {}\n", args.dataset, args.calibration, r.filter);
+  fmt::print("evaluate: dataset {}, calibration {}{}\n", args.dataset,
+             args.calibration.empty() ? "none" : args.calibration,
+             r.has_calibration ? ", fused with " + r.filter : "");
+  fmt::print("tracking rate {:.3f} Hz ({}); rigidity gap {:.6f} s ({})\n", r.tracking_hz, r.tracking_rate_source,
+             r.rigidity_max_gap_s, r.rigidity_gap_source);
   fmt::print("rigidity: distance {:.2f} mm (std {:.2f}), angle {:.2f} deg (std {:.3f}) over {} samples\n",
              r.rigidity.distance_m.mean * kMm, r.rigidity.distance_m.std * kMm, r.rigidity.angle_rad.mean * kDeg,
              r.rigidity.angle_rad.std * kDeg, r.rigidity.distance_m.count);
+  for (const auto& [part, reason] : r.left_out) fmt::print("left out: {}: {}\n", part, reason);
+  if (!r.has_calibration) {
+    fmt::print("-> {}\n", out.string());
+    return;
+  }
   fmt::print("camera agreement: {:.2f} mm / {:.3f} deg mean over {} stamps\n", r.agreement.translation.mean * kMm,
              r.agreement.rotation.mean * kDeg, r.agreement.translation.count);
   if (r.has_target_pose) {
@@ -62,8 +78,13 @@ void setup_evaluate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "evaluate", "The paper's real-data analysis of a recording: rigidity, camera agreement, tracked vs optical pose");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
-  sub->add_option("--calib", args->calibration, "Hand-eye calibration YAML (T_H1_C, T_H2_C, T_W_B for Table 5)")
-      ->required();
+  sub->add_option("--calib", args->calibration,
+                  "Hand-eye calibration YAML (T_H1_C, T_H2_C, T_W_B for Table 5); without it only Table 2 (rigidity), "
+                  "which needs none");
+  sub->add_option("--rigidity-gap", args->rigidity_gap_s,
+                  "Table 2: largest gap (s) between the controller-2 samples around a controller-1 stamp (default 1.5 "
+                  "tracking periods; the rate from dataset.yaml, else from the median stamp interval)")
+      ->check(CLI::Range(1e-9, 1e9));
   sub->add_option("--out", args->out, "Output directory (default DATASET/evaluation)");
   sub->add_option("--filter", args->filter,
                   fmt::format("Filter of the fused column: {} (default {})", fmt::join(fusion::filter_names(), ", "),

@@ -40,6 +40,11 @@ Dataset import_libsurvive(const ImportArgs& args) {
     throw InputError(fmt::format("--objects {}: {} names (expected two, e.g. WM0,WM1)", fmt::join(args.objects, ","),
                                  args.objects.size()));
   }
+  if (args.objects[0] == args.objects[1]) {
+    throw InputError(fmt::format("--objects {},{}: {} named twice (expected two different objects, one per "
+                                 "controller, e.g. WM0,WM1)",
+                                 args.objects[0], args.objects[1], args.objects[0]));
+  }
   const drivers::LibsurviveImport recording =
       drivers::read_libsurvive_recording(args.source, {args.objects[0], args.objects[1]});
   Dataset d;
@@ -53,12 +58,35 @@ Dataset import_libsurvive(const ImportArgs& args) {
     kinds += fmt::format(" {}={}", kind, count);
   }
   d.metadata.provenance = {{"recording", args.source},
-                           {"objects", fmt::format("controller_1={}, controller_2={}", args.objects[0], args.objects[1])},
+                           {"objects", fmt::format("controller_1={} ({} lines), controller_2={} ({} lines)",
+                                                   args.objects[0], recording.line_kinds[0], args.objects[1],
+                                                   recording.line_kinds[1])},
                            {"lines", std::to_string(recording.lines)},
                            {"lines_skipped", kinds.empty() ? "none" : kinds.substr(1)}};
-  fmt::print("{}: {} lines; POSE lines imported: {} ({}) + {} ({}); skipped {}:{}\n", args.source, recording.lines,
-             d.controller_1.size(), args.objects[0], d.controller_2.size(), args.objects[1], skipped,
-             kinds.empty() ? " none" : kinds);
+  if (recording.hex_floats) d.metadata.provenance["number_format"] = "hex floats (libsurvive USE_HEX_FLOAT_PRINTF)";
+  fmt::print("{}: {} lines; pose lines imported: {} ({} {}) + {} ({} {}); skipped {}:{}\n", args.source,
+             recording.lines, d.controller_1.size(), args.objects[0], recording.line_kinds[0], d.controller_2.size(),
+             args.objects[1], recording.line_kinds[1], skipped, kinds.empty() ? " none" : kinds);
+  if (recording.hex_floats) {
+    fmt::print("{}: numbers in hex-float form (libsurvive built with USE_HEX_FLOAT_PRINTF, \"%0.6a\": 24 significant "
+               "bits)\n",
+               args.source);
+  }
+  // A killed recorder: what it wrote is imported, and what it lost is said.
+  if (recording.cut_line) {
+    const std::string cut =
+        fmt::format("line {} ({} bytes) has no line end: cut when the recorder stopped, not imported",
+                    recording.cut_line->number, recording.cut_line->bytes);
+    d.metadata.provenance["cut_line"] = cut;
+    fmt::print(stderr, "camstick: warning: {}: {}\n", args.source, cut);
+  }
+  if (!recording.stream_cut.empty()) {
+    const std::string cut = fmt::format("the gzip stream ends early (zlib: {}): imported the {} complete lines before "
+                                        "the cut; the rest of the recording is lost",
+                                        recording.stream_cut, recording.lines);
+    d.metadata.provenance["stream_cut"] = cut;
+    fmt::print(stderr, "camstick: warning: {}: {}\n", args.source, cut);
+  }
   return d;
 }
 
@@ -96,6 +124,22 @@ void import_rosbag(const ImportArgs& args) {
   fmt::print("images: {} from {} ({} PNG written, {} refused: stamp not after the previous)\n", s.images,
              s.camera_topic.empty() ? "no camera topic" : s.camera_topic, s.images_written, s.images_refused);
   fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
+  for (int k = 0; k < 2; ++k) {
+    if (s.tf_paths[k].empty()) continue;
+    std::string reasons;
+    for (const auto& [reason, n] : s.tf_rejected[k]) reasons += fmt::format(", {} {}", n, reason);
+    fmt::print("tf: controller {}: {}; samples without a pose: {}\n", k + 1, s.tf_paths[k],
+               reasons.empty() ? "none" : reasons.substr(2));
+  }
+  for (const auto& [reason, n] : s.tf_ignored) fmt::print("tf: ignored {}: {}\n", reason, n);
+  long refused = 0;
+  for (const auto& [what, n] : s.rejected) refused += n;
+  if (refused > 0) {
+    std::string reasons;
+    for (const auto& [what, n] : s.rejected) reasons += fmt::format("{}{} ({})", reasons.empty() ? "" : "; ", what, n);
+    fmt::print(stderr, "camstick: warning: {}: {} samples refused for their values: {}\n", args.source, refused,
+               reasons);
+  }
 }
 
 void run_import(const ImportArgs& args) {
@@ -105,9 +149,12 @@ void run_import(const ImportArgs& args) {
     d = import_libsurvive(args);
   } else if (std::filesystem::is_directory(std::filesystem::path(args.source) / "mav0")) {
     d = drivers::import_euroc(args.source);
-    fmt::print("{}: EuRoC, {} + {} controller poses, {} images, {} ground-truth poses\n", args.source,
+    fmt::print("{}: EuRoC, {} + {} controller poses, {} images, {} camera ground-truth poses\n", args.source,
                d.controller_1.size(), d.controller_2.size(), d.images.size(),
                d.truth ? d.truth->camera_at_images.size() : 0);
+    if (d.metadata.provenance.count("ground_truth")) {
+      fmt::print("ground truth: {}\n", d.metadata.provenance.at("ground_truth"));
+    }
   } else {
     throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
                                    "or an EuRoC directory with mav0/)");

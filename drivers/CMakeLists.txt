@@ -1,4 +1,8 @@
 # camstick_drivers: the real backends on the same core the simulator feeds.
+#   camstick_tf    drivers/tf/*.cpp    the tf tree (/tf, /tf_static, interpolation) and the
+#                  composition of tracker poses along it: plain C++ on core types, no ROS,
+#                  so that the ROS 1 and ROS 2 imports and nodes share it. C++17, as the
+#                  ROS translation units that include it.
 #   camstick_ros1  drivers/ros1/*.cpp  ROS 1 (roscpp, rosbag, tf2): messages <-> core types,
 #                  the live node, bag import/export. Compiled as C++17: ROS 1 headers do not
 #                  compile as C++20 (std::allocator<void>::rebind in std_msgs/Header.h).
@@ -12,11 +16,16 @@ set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "catkin's own test targets are not want
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs sensor_msgs
   diagnostic_msgs std_msgs)
 
+file(GLOB TF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tf/*.cpp)
+add_library(camstick_tf STATIC ${TF_SOURCES})
+set_target_properties(camstick_tf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(camstick_tf PUBLIC camstick_core)
+
 file(GLOB ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros1/*.cpp)
 add_library(camstick_ros1 STATIC ${ROS1_SOURCES})
 set_target_properties(camstick_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_ros1 PUBLIC camstick_core PRIVATE ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(camstick_ros1 PUBLIC camstick_core camstick_tf PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 file(GLOB HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/*.cpp)
 add_library(camstick_hil STATIC ${HIL_SOURCES})

@@ -1,5 +1,6 @@
 #include "experiments/evaluate_recording.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -49,31 +50,56 @@ void add_error(PoseErrorSeries& series, double t_s, const Pose& reference, const
 
 }  // namespace
 
-RecordingEvaluation evaluate_recording(const Dataset& dataset, const CalibrationFile& calibration,
+RecordingEvaluation evaluate_recording(const Dataset& dataset, const std::optional<CalibrationFile>& calibration_file,
                                        const fusion::FusionOptions& fusion_options,
                                        const handeye::SampleOptions& sample_options, const EvaluateSettings& settings) {
   RecordingEvaluation r;
   r.dataset = dataset.directory.string();
   r.filter = settings.filter.empty() ? fusion::kBestFilter : settings.filter;
-  if (dataset.controller_1.empty() || dataset.controller_2.empty()) {
-    throw InputError(dataset.directory.string() + ": evaluate needs both controllers' tracking (a file is empty)");
+  if (dataset.controller_1.size() < 2 || dataset.controller_2.size() < 2) {
+    throw InputError(dataset.directory.string() + ": evaluate needs both controllers' tracking (a controller has " +
+                     std::to_string(std::min(dataset.controller_1.size(), dataset.controller_2.size())) +
+                     " samples; expected at least 2)");
   }
-  double rigidity_gap = settings.rigidity_max_gap_s;
-  if (!(rigidity_gap > 0.0)) {
-    if (!(dataset.metadata.tracking_hz > 0.0)) {
-      throw InputError((dataset.directory / "dataset.yaml").string() +
-                       ": no tracking rate (expected rates.tracking_hz, or give the rigidity gap)");
+  if (dataset.metadata.tracking_hz > 0.0) {
+    r.tracking_hz = dataset.metadata.tracking_hz;
+    r.tracking_rate_source = "dataset.yaml rates.tracking_hz";
+  } else {
+    // Imports state no rate: the stamps do. The median ignores gaps and dropped samples.
+    std::vector<double> intervals;
+    for (size_t i = 1; i < dataset.controller_1.size(); ++i) {
+      intervals.push_back(dataset.controller_1[i].t_s - dataset.controller_1[i - 1].t_s);
     }
-    rigidity_gap = 1.5 / dataset.metadata.tracking_hz;
+    const double median = compute_statistics(intervals).median;
+    if (!(median > 0.0)) {
+      throw InputError(dataset.directory.string() + ": controller 1's median stamp interval is 0 (expected "
+                                                    "increasing stamps, or rates.tracking_hz in dataset.yaml)");
+    }
+    r.tracking_hz = 1.0 / median;
+    r.tracking_rate_source = fmt::format("median interval of controller 1's {} stamps (dataset.yaml states no rate)",
+                                         dataset.controller_1.size());
   }
-  r.rigidity_series = rigidity_series(dataset.controller_1, dataset.controller_2, rigidity_gap);
+  r.rigidity_max_gap_s = settings.rigidity_max_gap_s > 0.0 ? settings.rigidity_max_gap_s : 1.5 / r.tracking_hz;
+  r.rigidity_gap_source = settings.rigidity_max_gap_s > 0.0 ? "given" : "1.5 tracking periods";
+  r.rigidity_series = rigidity_series(dataset.controller_1, dataset.controller_2, r.rigidity_max_gap_s);
   r.rigidity = rigidity_statistics(r.rigidity_series);
   r.tracker_error = error_correlation(r.rigidity_series.t_s, r.rigidity_series.distance_m);
+  r.has_calibration = calibration_file.has_value();
+  if (!calibration_file) {
+    const std::string reason = "needs a hand-eye calibration (--calib)";
+    r.left_out = {{"Table 4 (camera agreement)", reason},
+                  {"Table 5 (optical against tracked)", reason},
+                  {"fused camera poses", reason}};
+    if (dataset.truth && !dataset.truth->camera_at_images.empty()) r.left_out["errors against the truth"] = reason;
+    return r;
+  }
+  const CalibrationFile& calibration = *calibration_file;
   r.agreement = handeye::camera_agreement(dataset.controller_1, dataset.controller_2, calibration.T_H1_C,
                                           calibration.T_H2_C, sample_options.max_tracking_gap_s);
 
   r.samples = handeye::build_samples(dataset, sample_options);
-  r.has_truth = dataset.truth.has_value();
+  // A truth/ without camera poses (an EuRoC body-frame ground truth) is no camera truth.
+  r.has_truth = dataset.truth && !dataset.truth->camera_at_images.empty();
   std::optional<Pose> T_W_B = calibration.T_W_B;
   r.target_pose_source = "calibration file";
   if (!T_W_B && !r.samples.samples.empty()) {

@@ -10,8 +10,10 @@
 ///     E5 does, experiments/chain_analysis.h), against T_W_Hk X_k of each controller (interpolated at the
 ///     image stamp, as the calibration samples are) and against the fused pose of a
 ///     filter (default: the best causal one).
-/// With truth (a simulated dataset) it adds the errors of the tracked, fused and optical
-/// camera poses against the true camera pose at the images. The same core functions as
+/// With a camera truth (a simulated dataset, or an import that brought one) it adds the
+/// errors of the tracked, fused and optical camera poses against the true camera pose at
+/// the images. Without a calibration only Table 2 is computed (it needs none); the
+/// tables that need one are left out, and left_out says why. The same core functions as
 /// the experiments E1 (rigidity), E3 (camera agreement) and E5 (optical vs tracked).
 /// Lengths in m, angles in rad, times in s; the report converts to mm and deg.
 #include <filesystem>
@@ -44,13 +46,22 @@ struct PoseErrorSeries {
 struct EvaluateSettings {
   std::string filter;  ///< fused column's filter (filter_registry.h); empty = the best causal one
   /// Largest gap between the neighbours of a looked-up controller pose for the rigidity
-  /// analysis (s); 0 = 1.5 tracking periods (the dataset's tracking_hz), as E1 uses.
+  /// analysis (s); 0 = 1.5 tracking periods, as E1 uses: the period of the dataset's
+  /// rates.tracking_hz, or, when it states none (imports), of the median interval
+  /// between controller 1's stamps.
   double rigidity_max_gap_s = 0.0;
 };
 
 struct RecordingEvaluation {
   std::string dataset;  ///< directory evaluated
   std::string filter;   ///< fused column's filter
+  double tracking_hz = 0.0;          ///< the tracking rate used (Hz)
+  std::string tracking_rate_source;  ///< "dataset.yaml rates.tracking_hz", "median interval of ..."
+  double rigidity_max_gap_s = 0.0;   ///< the gap used (s)
+  std::string rigidity_gap_source;   ///< "1.5 tracking periods" or "given"
+  bool has_calibration = false;      ///< Tables 4 and 5 (and the fused and truth columns) computed
+  /// The parts not computed, with the reason (e.g. "Table 4" -> "needs a hand-eye calibration").
+  std::map<std::string, std::string> left_out;
   // Table 2
   RigiditySeries rigidity_series;
   RigidityStatistics rigidity;
@@ -75,9 +86,11 @@ struct RecordingEvaluation {
   PoseErrorSeries truth_vs_fused_tracking;
 };
 
-/// Evaluates `dataset` with `calibration`; `fusion` and `sample_options` are the fusion
-/// and calibration-sample options (those of the dataset's scenario for a simulated one).
-RecordingEvaluation evaluate_recording(const Dataset& dataset, const CalibrationFile& calibration,
+/// Evaluates `dataset` with `calibration` (none: Table 2 only); `fusion` and
+/// `sample_options` are the fusion and calibration-sample options (those of the
+/// dataset's scenario for a simulated one). InputError when a controller has fewer than
+/// two samples.
+RecordingEvaluation evaluate_recording(const Dataset& dataset, const std::optional<CalibrationFile>& calibration,
                                        const fusion::FusionOptions& fusion, const handeye::SampleOptions& sample_options,
                                        const EvaluateSettings& settings);
 

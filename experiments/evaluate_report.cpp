@@ -69,15 +69,20 @@ std::string evaluation_json(const RecordingEvaluation& r) {
   j["dataset"] = r.dataset;
   j["commit"] = git_commit();
   j["filter"] = r.filter;
+  j["tracking_rate"] = {{"hz", r.tracking_hz}, {"source", r.tracking_rate_source}};
   j["rigidity"] = {{"distance", statistics_json(r.rigidity.distance_m, kMm, "mm")},
                    {"angle", statistics_json(r.rigidity.angle_rad, kDeg, "deg")},
-                   {"rejected", r.rigidity_series.rejected}};
+                   {"rejected", r.rigidity_series.rejected},
+                   {"max_gap_s", r.rigidity_max_gap_s},
+                   {"max_gap_source", r.rigidity_gap_source}};
+  if (!r.left_out.empty()) j["left_out"] = r.left_out;
   const ErrorCorrelation& c = r.tracker_error;
   j["tracker_error_correlation"] = {{"correlation_time_s", c.correlation_time_s},
                                     {"white_fraction", c.white_fraction},
                                     {"lag1_autocorrelation", c.lag1_autocorrelation},
                                     {"lags_fitted", c.lags_fitted},
                                     {"sample_interval_s", c.sample_interval_s}};
+  if (!r.has_calibration) return j.dump(2) + "\n";
   j["camera_agreement"] = {{"translation", statistics_json(r.agreement.translation, kMm, "mm")},
                            {"rotation", statistics_json(r.agreement.rotation, kDeg, "deg")},
                            {"unmatched", r.agreement.unmatched}};
@@ -102,8 +107,12 @@ std::string evaluation_json(const RecordingEvaluation& r) {
 
 std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<std::string>& figures,
                                 const std::string& command_line) {
-  std::string md = fmt::format("# Evaluation of {}\n\nMade by `{}` at commit `{}`; fused column: filter `{}`.\n\n",
-                               r.dataset, command_line, git_commit(), r.filter);
+  std::string md = fmt::format("# Evaluation of {}\n\nMade by `{}` at commit `{}`", r.dataset, command_line,
+                               git_commit());
+  md += r.has_calibration ? fmt::format("; fused column: filter `{}`.\n\n", r.filter) : ".\n\n";
+  md += fmt::format("Tracking rate {} Hz ({}); rigidity pairs controller-2 neighbours at most {} s apart ({}).\n\n",
+                    fixed(r.tracking_hz, 3), r.tracking_rate_source, fixed(r.rigidity_max_gap_s, 6),
+                    r.rigidity_gap_source);
   const RigidityStatistics& g = r.rigidity;
   md += "## Rigidity of the two controllers (the paper's Table 2)\n\n";
   md += "| samples | distance mean [mm] | max dev [mm] | std [mm] | angle mean [deg] | max dev [deg] | std [deg] |\n"
@@ -116,6 +125,13 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   for (const auto& [reason, n] : r.rigidity_series.rejected) rigidity_rejected += n;
   md += fmt::format("Controller-1 samples without a controller-2 partner: {}.\n\n", rigidity_rejected);
   md += tracker_error_paragraph(r.tracker_error);
+  if (!r.has_calibration) {
+    md += "## Left out\n\n";
+    for (const auto& [part, reason] : r.left_out) md += fmt::format("- {}: {}.\n", part, reason);
+    md += "\n";
+    for (const std::string& f : figures) md += fmt::format("![{}]({})\n\n", f, f);
+    return md;
+  }
   const handeye::CameraAgreement& a = r.agreement;
   md += "## Camera-to-camera agreement through both calibrations (the paper's Table 4)\n\n";
   md += "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] |\n"
@@ -170,7 +186,7 @@ void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvalu
         set.staging(), "rigidity.png", "controller-to-controller transform (Table 2)",
         {deviation_series("distance deviation [mm]", r.rigidity_series.t_s, r.rigidity_series.distance_m, kMm),
          deviation_series("angle deviation [deg]", r.rigidity_series.t_s, r.rigidity_series.angle_rad, kDeg)}));
-    pngs.push_back(plot_deviation_over_time(
+    if (r.has_calibration) pngs.push_back(plot_deviation_over_time(
         set.staging(), "camera_agreement.png", "camera through controller 1 vs controller 2 (Table 4)",
         {deviation_series("translation deviation [mm]", r.agreement.t_s, r.agreement.translation_m, kMm),
          deviation_series("rotation deviation [deg]", r.agreement.t_s, r.agreement.rotation_rad, kDeg)}));

@@ -369,6 +369,238 @@ def cases(cam, tmp, rep):
     code, output = run(cam, ["import", rec, "--out", os.path.join(tmp, "never_rec")])
     rep.add("bad input", "libsurvive .rec with a malformed POSE line", "exit %d: `%s`" % (code, message_line(output)),
             code == 2 and "bad.rec:3" in message_line(output))
+    recording_cases(cam, tmp, rep)
+
+
+def survive_number(x, hexadecimal=False):
+    """A number as libsurvive's recorder prints it: "%0.6f " (or "%0.6a " with
+    USE_HEX_FLOAT_PRINTF; Python's float.hex, rounded to 6 hex digits, is the same value)."""
+    if not hexadecimal:
+        return "%0.6f " % x
+    m, e = math.frexp(x)  # x = m 2^e, 0.5 <= |m| < 1
+    if x == 0:
+        return "0x0.000000p+0 "
+    mantissa = round(abs(m) * 2 * (1 << 24))  # 1.xxxxxx in 24 fraction bits
+    exponent = e - 1
+    if mantissa >= (2 << 24):
+        mantissa //= 2
+        exponent += 1
+    return "%s0x1.%06xp%+d " % ("-" if x < 0 else "", mantissa - (1 << 24), exponent)
+
+
+def wand_recording(seconds, names=("WM0", "WM1"), kind="POSE", hexadecimal=False):
+    """Lines of two wands on a stick at 250 Hz, as survive_recording.c writes them."""
+    lines = [survive_number(0.0, hexadecimal) + "INFO LOG survive-cli\r\n"]
+    end = "\r\n" if kind == "POSE" else "\n"
+    for i in range(int(seconds * 250)):
+        t = 1.25 + 0.004 * i
+        a = 0.3 * math.sin(0.4 * t)
+        q = (math.cos(a / 2), math.sin(a / 2), 0.0, 0.0)
+        for k, name in enumerate(names):
+            p = (0.5 * math.sin(0.7 * t) + 0.2 * k, 0.3 * math.cos(0.5 * t), 1.0 + 0.05 * t)
+            lines.append(survive_number(t, hexadecimal) + "%s %s " % (name, kind) +
+                         "".join(survive_number(x, hexadecimal) for x in p + q) + end)
+        lines.append(survive_number(t, hexadecimal) + names[0] + " VELOCITY " +
+                     "".join(survive_number(0.0, hexadecimal) for _ in range(6)) + "\r\n")
+    return lines
+
+
+def tum_rows(path):
+    return [l for l in open(path) if l.strip() and not l.startswith("#")]
+
+
+def recording_cases(cam, tmp, rep):
+    """Issue 27 section 2: recordings as real drivers and tools write them."""
+    import gzip
+    import zlib
+
+    def imported(out):
+        return [len(tum_rows(os.path.join(out, "tracking/controller_%d.tum" % k))) for k in (1, 2)]
+
+    # A killed recorder: the last line cut after 5 of its 10 fields, no line end.
+    lines = wand_recording(2.0)
+    cut_line = lines[-3][:len(" ".join(lines[-3].split(" ")[:5])) + 1]
+    killed = os.path.join(tmp, "killed.rec")
+    open(killed, "w", newline="").write("".join(lines[:-3]) + cut_line)
+    out = os.path.join(tmp, "killed_ds")
+    code, output = run(cam, ["import", killed, "--out", out])
+    expected = [sum(1 for l in lines[:-3] if " %s POSE " % n in l) for n in ("WM0", "WM1")]
+    got = imported(out) if code == 0 else None
+    rep.add("recordings", "libsurvive .rec of a killed recorder (last line cut after 5 of 10 fields)",
+            "exit %d: `%s`; poses %s of %s" % (code, message_line(output), got, expected),
+            code == 0 and "has no line end" in output and got == expected)
+
+    # A .rec.gz cut in the middle of its gzip stream (survive-cli writes through zlib).
+    whole = "".join(wand_recording(8.0)).encode()
+    packed = gzip.compress(whole)
+    cut_gz = os.path.join(tmp, "cut.rec.gz")
+    open(cut_gz, "wb").write(packed[:len(packed) // 2])
+    prefix = zlib.decompressobj(16 + zlib.MAX_WBITS).decompress(packed[:len(packed) // 2])
+    complete = prefix[:prefix.rfind(b"\n") + 1].decode().splitlines(True)
+    expected = [sum(1 for l in complete if " %s POSE " % n in l) for n in ("WM0", "WM1")]
+    out = os.path.join(tmp, "cut_gz_ds")
+    code, output = run(cam, ["import", cut_gz, "--out", out])
+    got = imported(out) if code == 0 else None
+    rep.add("recordings", "libsurvive .rec.gz whose gzip stream was cut at half its bytes",
+            "exit %d: `%s`; poses %s of %s (from Python's zlib)" % (code, message_line(output), got, expected),
+            code == 0 and "gzip stream ends early" in output and "%d complete lines" % len(complete) in output
+            and got == expected)
+    crc = bytearray(packed)
+    crc[-8] ^= 0x5A
+    bad_crc = os.path.join(tmp, "crc.rec.gz")
+    open(bad_crc, "wb").write(bytes(crc))
+    code, output = run(cam, ["import", bad_crc, "--out", os.path.join(tmp, "never_crc")])
+    rep.add("recordings", "libsurvive .rec.gz with a wrong CRC in its trailer",
+            "exit %d: `%s`" % (code, message_line(output)), code == 2 and "crc.rec.gz" in message_line(output))
+
+    rec = os.path.join(tmp, "t20.rec")
+    open(rec, "w", newline="").write("".join(wand_recording(0.2, ("T20", "WM1"))))
+    code, output = run(cam, ["import", rec, "--out", os.path.join(tmp, "never_t20"), "--objects", "T20,T20"])
+    rep.add("recordings", "libsurvive `--objects T20,T20`", "exit %d: `%s`" % (code, message_line(output)),
+            code == 2 and "T20 named twice" in message_line(output))
+
+    ext = os.path.join(tmp, "external.rec")
+    open(ext, "w", newline="").write("".join(wand_recording(1.0, ("replay_WM0", "replay_WM1"), "EXTERNAL_POSE")))
+    out = os.path.join(tmp, "external_ds")
+    code, output = run(cam, ["import", ext, "--out", out, "--objects", "replay_WM0,replay_WM1"])
+    got = imported(out) if code == 0 else None
+    rep.add("recordings", "libsurvive objects with only EXTERNAL_POSE lines", "exit %d; poses %s of [250, 250]" %
+            (code, got), code == 0 and got == [250, 250])
+
+    hexrec = os.path.join(tmp, "hex.rec")
+    hex_lines = wand_recording(1.0, hexadecimal=True)
+    open(hexrec, "w", newline="").write("".join(hex_lines))
+    out = os.path.join(tmp, "hex_ds")
+    code, output = run(cam, ["import", hexrec, "--out", out])
+    worst = float("inf")
+    if code == 0:
+        c1 = read_tum(os.path.join(out, "tracking/controller_1.tum"))
+        written = np.array([[float.fromhex(x) for x in l.split()[3:6]] for l in hex_lines if " WM0 POSE " in l])
+        worst = float(np.max(np.abs(c1[:, 1:4] - written)))
+    rep.add("recordings", "libsurvive recording in hex floats (USE_HEX_FLOAT_PRINTF, `%0.6a`)",
+            "exit %d; named: %s; largest position difference to the written values %.1e m" %
+            (code, "hex-float form" in output, worst), code == 0 and "hex-float form" in output and worst < 1e-12)
+
+    # Camera files: OpenVINS' camchain layout ("%YAML:1.0" above Kalibr keys), OpenCV's pinhole.
+    base_rec = os.path.join(tmp, "base.rec")
+    open(base_rec, "w", newline="").write("".join(wand_recording(0.2)))
+    chain = os.path.join(tmp, "kalibr_imucam_chain.yaml")
+    open(chain, "w").write("%YAML:1.0\n\ncam0:\n  T_cam_imu:\n    - [1.0, 0.0, 0.0, 0.04]\n    - [0.0, 1.0, 0.0, 0.0]\n"
+                           "    - [0.0, 0.0, 1.0, 0.0]\n    - [0.0, 0.0, 0.0, 1.0]\n  cam_overlaps: []\n"
+                           "  camera_model: pinhole\n  distortion_coeffs: [0.0035, 0.0007, -0.0021, 0.0002]\n"
+                           "  distortion_model: equidistant\n  intrinsics: [190.98, 190.97, 254.93, 256.90]\n"
+                           "  resolution: [512, 512]\n  rostopic: /cam0/image_raw\n")
+    code, output = run(cam, ["import", base_rec, "--out", os.path.join(tmp, "chain_ds"), "--camera", chain])
+    rep.add("recordings", "Kalibr camchain starting with `%YAML:1.0` (OpenVINS)", "exit %d; format: %s" %
+            (code, "kalibr camchain cam0" in output), code == 0 and "kalibr camchain cam0" in output)
+    pinhole = os.path.join(tmp, "pinhole.yml")
+    open(pinhole, "w").write("%YAML:1.0\n---\nimage_width: 1600\nimage_height: 1200\nfisheye_model: 0\n"
+                             "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+                             "   data: [ 655.5, 0., 799.1, 0., 655.7, 600.2, 0., 0., 1. ]\n"
+                             "distortion_coefficients: !!opencv-matrix\n   rows: 4\n   cols: 1\n   dt: d\n"
+                             "   data: [ -0.28, 0.07, 0.0002, 0.00002 ]\n")
+    code, output = run(cam, ["import", base_rec, "--out", os.path.join(tmp, "never_pinhole"), "--camera", pinhole])
+    rep.add("recordings", "OpenCV FileStorage with `fisheye_model: 0` and 4 coefficients",
+            "exit %d: `%s`" % (code, message_line(output)), code == 2 and "fisheye_model" in message_line(output))
+
+    # evaluate on an import that states no rate, without a calibration.
+    code, output = run(cam, ["evaluate", os.path.join(tmp, "killed_ds"), "--no-figures"])
+    rep.add("recordings", "evaluate a libsurvive import (no rates.tracking_hz) without --calib",
+            "exit %d; %s" % (code, "; ".join(l for l in output.splitlines()
+                                             if l.startswith(("tracking rate", "rigidity:")))),
+            code == 0 and "median interval" in output and "left out" in output)
+
+    # EuRoC: a body-frame ground truth without cam0/sensor.yaml, and a header-only pose sensor.
+    euroc = os.path.join(tmp, "euroc", "mav0")
+    header = "#timestamp [ns],p_RS_R_x [m],p_RS_R_y [m],p_RS_R_z [m],q_RS_w [],q_RS_x [],q_RS_y [],q_RS_z []\n"
+    for name, rows in (("controller_1", 100), ("controller_2", 100), ("state_groundtruth_estimate0", 200)):
+        os.makedirs(os.path.join(euroc, name))
+        with open(os.path.join(euroc, name, "data.csv"), "w") as f:
+            f.write(header)
+            for i in range(rows):
+                f.write("%d,%.9f,0,1,1,0,0,0%s\n" % (1403636579000000000 + i * (10000000 if rows == 100 else 5000000),
+                                                     0.01 * i, ",0,0,0,0,0,0,0,0,0" if rows == 200 else ""))
+    out = os.path.join(tmp, "euroc_ds")
+    code, output = run(cam, ["import", os.path.dirname(euroc), "--out", out])
+    body = os.path.exists(os.path.join(out, "truth/body_groundtruth.tum"))
+    camera = os.path.exists(os.path.join(out, "truth/camera_at_images.tum"))
+    rep.add("recordings", "EuRoC body-frame ground truth without cam0/sensor.yaml",
+            "exit %d; body truth kept: %s; stored as camera truth: %s" % (code, body, camera),
+            code == 0 and body and not camera)
+    code, output = run(cam, ["export", out, "--tum", os.path.join(tmp, "euroc_gt.tum")])
+    rep.add("recordings", "export --tum of that import (no camera truth)", "exit %d: `%s`" %
+            (code, message_line(output)), code == 2 and "no camera truth" in message_line(output))
+    open(os.path.join(euroc, "controller_1", "data.csv"), "w").write(header)
+    code, output = run(cam, ["import", os.path.dirname(euroc), "--out", os.path.join(tmp, "never_euroc")])
+    rep.add("recordings", "EuRoC `controller_1/data.csv` with only its header",
+            "exit %d: `%s`" % (code, message_line(output)),
+            code == 2 and "controller_1/data.csv" in message_line(output))
+
+    bag_cases(cam, tmp, rep)
+
+
+def bag_cases(cam, tmp, rep):
+    """Rosbags: 16 bytes of 0xff in the middle, and a tracker below a tf chain."""
+    seed = open(os.path.join(ROOT, "tests/fuzz/corpus/rosbag/two_controllers.bag"), "rb").read()
+    middle = len(seed) // 2
+    damaged = os.path.join(tmp, "ff.bag")
+    open(damaged, "wb").write(seed[:middle] + b"\xff" * 16 + seed[middle + 16:])
+    out = os.path.join(tmp, "ff_ds")
+    code, output = run(cam, ["import", damaged, "--out", out])
+    nan = code == 0 and any("nan" in open(os.path.join(out, "tracking/controller_%d.tum" % k)).read() for k in (1, 2))
+    rep.add("recordings", "rosbag with 16 bytes of 0xff in the middle", "exit %d: `%s`; NaN written: %s" %
+            (code, message_line(output), nan),
+            (code == 2 and "ff.bag" in message_line(output)) or (code == 0 and not nan))
+
+    try:
+        import rosbag
+        import rospy
+        from geometry_msgs.msg import TransformStamped
+        from tf2_msgs.msg import TFMessage
+    except ImportError as e:
+        rep.add("recordings", "rosbag with a tf chain", "not run: %s (python3-rosbag)" % e, False)
+        return
+
+    def transform(stamp_ns, parent, child, p, q):
+        t = TransformStamped()
+        t.header.stamp = rospy.Time(stamp_ns // 1000000000, stamp_ns % 1000000000)
+        t.header.frame_id, t.child_frame_id = parent, child
+        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = p
+        t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w = q
+        return t
+
+    def matrix(p, q):
+        m = np.eye(4)
+        m[:3, :3] = quat_to_matrix(np.array(q))
+        m[:3, 3] = p
+        return m
+
+    chain = os.path.join(tmp, "chain.bag")
+    t0 = 1700000000 * 1000000000
+    statics = [("world", "odom", (1.0, 2.0, 0.0), (0.0, 0.0, 0.3826834323650898, 0.9238795325112867)),
+               ("base_footprint", "base_link", (0.1, 0.0, 0.3), (0.0, 0.0, 0.0, 1.0))]
+    expected = []
+    with rosbag.Bag(chain, "w") as bag:
+        bag.write("/tf_static", TFMessage([transform(t0, *s) for s in statics]), rospy.Time(t0 // 1000000000))
+        for i in range(150):
+            ns = t0 + i * 20000000
+            yaw = 0.01 * i
+            footprint = ((0.02 * i, 0.0, 0.0), (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)))
+            hand = ((0.5, 0.1 * math.sin(0.05 * i), 1.2), (0.0, 0.0, 0.0, 1.0))
+            msg = TFMessage([transform(ns, "odom", "base_footprint", *footprint),
+                             transform(ns, "world", "controller_2", *hand)])
+            bag.write("/tf", msg, rospy.Time(ns // 1000000000, ns % 1000000000))
+            expected.append(matrix(*statics[0][2:]) @ matrix(*footprint) @ matrix(*statics[1][2:]))
+    out = os.path.join(tmp, "chain_ds")
+    code, output = run(cam, ["import", chain, "--out", out, "--controller-frames", "base_link,controller_2"])
+    worst = float("inf")
+    if code == 0:
+        rows = read_tum(os.path.join(out, "tracking/controller_1.tum"))
+        if len(rows) == len(expected):
+            worst = max(float(np.max(np.abs(matrix(r[1:4], r[4:8]) - e))) for r, e in zip(rows, expected))
+    rep.add("recordings", "rosbag: tracker base_link below odom -> base_footprint (/tf) and /tf_static",
+            "exit %d; largest difference to numpy's composition of the chain %.1e" % (code, worst),
+            code == 0 and worst < 1e-9)
 
 
 if __name__ == "__main__":

@@ -2,14 +2,20 @@
 /// Camera intrinsics from the files other calibration tools write, as camstick's
 /// FisheyeCamera (OpenCV's fisheye model = Kalibr's pinhole + equidistant):
 ///   - camstick's camera YAML (core/io/camera_yaml.h): width_px, fx_px, ..., distortion;
-///   - a Kalibr camchain (camchain.yaml): `cam0: {camera_model: pinhole,
-///     distortion_model: equidistant, intrinsics: [fu, fv, pu, pv], distortion_coeffs:
-///     [k1, k2, k3, k4], resolution: [width, height], ...}`;
-///   - OpenCV FileStorage YAML (`%YAML:1.0`, `camera_matrix` and
-///     `distortion_coefficients` as `!!opencv-matrix`, `image_width`, `image_height`), as
-///     cv::fisheye::calibrate's results are usually saved.
-/// The format is recognised from the content. Every error is an InputError naming file,
-/// line and key; other camera or distortion models are refused by name.
+///   - a Kalibr camchain (camchain.yaml, camchain-imucam.yaml, and OpenVINS'
+///     kalibr_imucam_chain.yaml, which starts with "%YAML:1.0"): `cam0: {camera_model:
+///     pinhole, distortion_model: equidistant, intrinsics: [fu, fv, pu, pv],
+///     distortion_coeffs: [k1, k2, k3, k4], resolution: [width, height], ...}`;
+///   - OpenCV FileStorage YAML (`camera_matrix` and `distortion_coefficients` as
+///     `!!opencv-matrix`, `image_width`, `image_height`), as cv::fisheye::calibrate's
+///     results are usually saved, and ROS's camera_calibration_parsers YAML (the same keys,
+///     `distortion_model: equidistant`).
+/// The format is recognised from the keys, never from a `%YAML:1.0` line (OpenCV and
+/// OpenVINS both write one; it is blanked before parsing). Models camstick does not have
+/// are refused by name: Kalibr's radtan, fov, omni, ds, eucm, ...; OpenCV's pinhole model
+/// (`fisheye_model: 0`, `distortion_model: plumb_bob`), even with 4 coefficients. An
+/// OpenCV file with neither key and 4 coefficients is read as the fisheye model, and
+/// IntrinsicsRead::format says so. Every error is an InputError naming file, line and key.
 #include <filesystem>
 #include <string>
 
@@ -17,7 +23,7 @@
 
 namespace camstick::drivers {
 
-/// What the file was ("camstick", "kalibr camchain cam0", "opencv filestorage").
+/// What the file was ("camstick", "kalibr camchain cam0", "opencv filestorage, fisheye_model: 1", ...).
 struct IntrinsicsRead {
   FisheyeCamera camera;
   std::string format;

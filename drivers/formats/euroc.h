@@ -2,6 +2,8 @@
 /// The EuRoC MAV dataset layout (ASL format) for a camstick dataset:
 ///   mav0/cam0/data.csv                        #timestamp [ns],filename
 ///   mav0/cam0/data/*.png                      the images, when the dataset has them
+///   mav0/cam0/sensor.yaml                     T_BS = identity: the body frame of the
+///                                             export is the camera frame
 ///   mav0/state_groundtruth_estimate0/data.csv ground truth T_W_C at the image stamps:
 ///     #timestamp [ns], p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [],
 ///     q_RS_y [], q_RS_z [], v_RS_R_x [m s^-1], ... , b_a_RS_S_z [m s^-2]  (EuRoC's 17
@@ -28,14 +30,21 @@ EurocExport export_euroc(const Dataset& dataset, const Trajectory& ground_truth,
 
 /// Reads an EuRoC directory written by export_euroc (or any with cam0 and two pose
 /// sensors named controller_1 and controller_2) as a dataset: tracking from the
-/// controllers, images from cam0, the ground truth into truth/camera_at_images.tum.
-/// Stamps above 1e15 ns (absolute times) are kept relative to the first whole second,
-/// which becomes time_origin_ns.
+/// controllers (InputError when a file holds no pose), images from cam0. The ground
+/// truth, state_groundtruth_estimate0, is EuRoC's body frame S (the IMU) in the world,
+/// T_W_S: with mav0/cam0/sensor.yaml's T_BS (the camera's pose in the body frame) it is
+/// converted to the camera truth T_W_C = T_W_S T_BS at the image stamps
+/// (truth/camera_at_images.tum: the rows at image stamps, else interpolated between rows
+/// at most two median intervals apart); without it, it is kept as what it is,
+/// truth/body_groundtruth.tum, and the dataset has no camera truth. provenance
+/// ground_truth says which. Stamps above 1e15 ns (absolute times) are kept relative to
+/// the first whole second, which becomes time_origin_ns.
 Dataset import_euroc(const std::filesystem::path& dir);
 
 /// Ground truth T_W_C at the image stamps for export: the valid rows of
-/// fused/groundtruth_per_image.csv when present, else (simulated datasets) the truth at
-/// the images. `source` says which was used. InputError when there is neither.
+/// fused/groundtruth_per_image.csv when present, else the camera truth at the images (a
+/// simulated dataset's, or one an import brought). `source` says which was used.
+/// InputError when there is neither.
 Trajectory ground_truth_at_images(const Dataset& dataset, std::string& source);
 
 }  // namespace camstick::drivers

@@ -25,8 +25,10 @@
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/bag_structure.h"
 #include "drivers/ros1/conversions.h"
+#include "drivers/ros1/decoded_values.h"
 #include "drivers/ros1/image_conversion.h"
 #include "drivers/ros1/message_bounds.h"
+#include "drivers/tf/tf_tracker_stream.h"
 
 namespace camstick::drivers {
 namespace {
@@ -50,8 +52,6 @@ boost::shared_ptr<M> checked_instance(const rosbag::MessageInstance& m, const st
   return message;
 }
 
-std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
-
 struct NsPose {
   std::int64_t ns;
   Pose pose;
@@ -61,6 +61,20 @@ std::string list_topics(const std::map<std::string, std::string>& topics) {
   std::string out;
   for (const auto& [topic, type] : topics) out += fmt::format("{}{} [{}]", out.empty() ? "" : ", ", topic, type);
   return out.empty() ? "no topics" : out;
+}
+
+/// A used topic's message whose connection names its type but not its definition's
+/// md5sum: a damaged connection record (librosbag would not decode it).
+constexpr const char* kNotItsType = "its connection's md5sum is not that of its type";
+
+/// The message's decoding failed: bad input naming the message (librosbag's and
+/// roscpp's exceptions say only what overran).
+[[noreturn]] void throw_damaged_message(const std::filesystem::path& path, const rosbag::MessageInstance& m,
+                                        long index, const std::string& what) {
+  throw InputError(fmt::format("{}: message {} on {} ({}, received at {:.9f} s) is damaged: {} (expected a "
+                               "complete {} message)",
+                               path.string(), index, m.getTopic(), m.getDataType(), m.getTime().toSec(), what,
+                               m.getDataType()));
 }
 
 Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& topics, BagImportSummary& summary,
@@ -85,6 +99,7 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
     }
   };
   std::vector<std::string> used;
+  std::optional<TfTrackerStream> tf_stream;
   if (topics.controller_topics) {
     for (const std::string& t : *topics.controller_topics) {
       require(t, {"geometry_msgs/PoseStamped", "geometry_msgs/PoseWithCovarianceStamped"});
@@ -93,6 +108,15 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
   } else {
     require("/tf", {"tf2_msgs/TFMessage"});
     used.push_back("/tf");
+    if (types.count("/tf_static")) {
+      require("/tf_static", {"tf2_msgs/TFMessage"});
+      used.push_back("/tf_static");
+    }
+    TfTrackerStream::Options o;
+    o.target_frame = topics.world_frame;
+    o.tracker_frames = {topics.controller_frames[0], topics.controller_frames[1]};
+    o.window_ns = topics.tf_window_ns;
+    tf_stream.emplace(o);
   }
   std::string camera = topics.camera_topic;
   if (camera.empty()) {
@@ -110,59 +134,114 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
   std::array<std::vector<NsPose>, 2> samples;
   std::vector<std::int64_t> image_ns;
   std::vector<boost::shared_ptr<const sensor_msgs::Image>> images;
-  std::set<std::string> frames_seen;
   std::optional<std::int64_t> carried_origin;
   std::string carried_yaml;
+  const auto take_tf = [&] {
+    for (const TrackerPose& p : tf_stream->take_ready()) samples[p.tracker].push_back({p.stamp_ns, p.T_target_tracker});
+  };
   {
     rosbag::View view(bag);
+    long index = 0;
     for (const rosbag::MessageInstance& m : view) {
+      ++index;
       const std::string& topic = m.getTopic();
       if (std::find(used.begin(), used.end(), topic) == used.end()) {
         ++summary.other_messages[topic];
         continue;
       }
-      if (topic == kDatasetTopic) {
-        const auto text = m.instantiate<std_msgs::String>();
-        if (!text) throw InputError(fmt::format("{}: {} is not a std_msgs/String message", path.string(), kDatasetTopic));
-        io::YamlMap carried = io::YamlMap::parse(text->data, path.string() + " (" + kDatasetTopic + ")");
-        carried_origin = carried.integer("time_origin_ns", 0);
-        carried_yaml = carried.string("dataset_yaml");
-        carried.finish();
-      } else if (topic == camera) {
-        if (auto image = checked_instance<sensor_msgs::Image>(m, path)) {
-          image_ns.push_back(to_ns(image->header.stamp));
-          images.push_back(image);
-        } else if (auto info = checked_instance<sensor_msgs::CameraInfo>(m, path)) {
-          image_ns.push_back(to_ns(info->header.stamp));
-        }
-      } else if (topics.controller_topics) {
-        const int k = topic == (*topics.controller_topics)[0] ? 0 : 1;
-        if (auto p = m.instantiate<geometry_msgs::PoseStamped>()) {
-          samples[k].push_back({to_ns(p->header.stamp), pose_from_msg(p->pose)});
-        } else if (auto pc = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
-          samples[k].push_back({to_ns(pc->header.stamp), pose_from_msg(pc->pose.pose)});
-        }
-      } else if (auto tf = checked_instance<tf2_msgs::TFMessage>(m, path)) {
-        for (const geometry_msgs::TransformStamped& t : tf->transforms) {
-          const std::string parent = strip_slash(t.header.frame_id), child = strip_slash(t.child_frame_id);
-          if (frames_seen.size() < 64) frames_seen.insert(parent + " -> " + child);
-          if (parent != topics.world_frame) continue;
-          for (int k = 0; k < 2; ++k) {
-            if (child == topics.controller_frames[k]) samples[k].push_back({to_ns(t.header.stamp), pose_from_msg(t.transform)});
+      const auto refuse = [&](const std::string& what, const std::string& problem) {
+        ++summary.rejected[what + ": " + problem];
+      };
+      try {
+        if (topic == kDatasetTopic) {
+          const auto text = m.instantiate<std_msgs::String>();
+          if (!text) {
+            throw InputError(fmt::format("{}: {} is not a std_msgs/String message", path.string(), kDatasetTopic));
           }
+          io::YamlMap carried = io::YamlMap::parse(text->data, path.string() + " (" + kDatasetTopic + ")");
+          carried_origin = carried.integer("time_origin_ns", 0);
+          carried_yaml = carried.string("dataset_yaml");
+          carried.finish();
+        } else if (topic == camera) {
+          const auto image = checked_instance<sensor_msgs::Image>(m, path);
+          const auto info = image ? nullptr : checked_instance<sensor_msgs::CameraInfo>(m, path);
+          if (!image && !info) throw_damaged_message(path, m, index, kNotItsType);
+          const ros::Time& stamp = image ? image->header.stamp : info->header.stamp;
+          if (const std::string problem = stamp_problem(stamp, false); !problem.empty()) {
+            refuse(topic, problem);
+            continue;
+          }
+          image_ns.push_back(to_ns(stamp));
+          if (image) images.push_back(image);
+        } else if (topics.controller_topics) {
+          const int k = topic == (*topics.controller_topics)[0] ? 0 : 1;
+          const auto p = checked_instance<geometry_msgs::PoseStamped>(m, path);
+          const auto pc = p ? nullptr : checked_instance<geometry_msgs::PoseWithCovarianceStamped>(m, path);
+          if (!p && !pc) throw_damaged_message(path, m, index, kNotItsType);
+          const ros::Time& stamp = p ? p->header.stamp : pc->header.stamp;
+          const CheckedPose pose = checked_pose(p ? p->pose : pc->pose.pose);
+          const std::string problem = stamp_problem(stamp, false);
+          if (!problem.empty() || !pose.ok()) {
+            refuse(topic, problem.empty() ? pose.problem : problem);
+            continue;
+          }
+          samples[k].push_back({to_ns(stamp), pose.T});
+        } else {
+          const auto tf = checked_instance<tf2_msgs::TFMessage>(m, path);
+          if (!tf) throw_damaged_message(path, m, index, kNotItsType);
+          const bool is_static = topic == "/tf_static";
+          for (const geometry_msgs::TransformStamped& t : tf->transforms) {
+            const std::string edge = fmt::format("{} {} -> {}", topic, normalized_frame(t.header.frame_id),
+                                                 normalized_frame(t.child_frame_id));
+            // A static transform holds for all time: its stamp is not used.
+            const std::string problem = stamp_problem(t.header.stamp, is_static);
+            const CheckedPose pose = checked_pose(t.transform);
+            if (!problem.empty() || !pose.ok()) {
+              refuse(edge, problem.empty() ? pose.problem : problem);
+              continue;
+            }
+            const StampedTransform st{to_ns(t.header.stamp), t.header.frame_id, t.child_frame_id, pose.T};
+            try {
+              if (is_static) tf_stream->add_static(st);
+              else tf_stream->add_dynamic(st);
+            } catch (const InputError& e) {
+              throw InputError(fmt::format("{}: message {} on {} at {:.9f} s: {}", path.string(), index, topic,
+                                           m.getTime().toSec(), e.what()));
+            }
+          }
+          take_tf();
         }
+      } catch (const ros::Exception& e) {
+        throw_damaged_message(path, m, index, e.what());
       }
     }
+  }
+  if (tf_stream) {
+    try {
+      tf_stream->finish();
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", path.string(), e.what()));
+    }
+    take_tf();
+    for (int k = 0; k < 2; ++k) {
+      summary.tf_rejected[k] = tf_stream->rejected(k);
+      summary.tf_paths[k] = tf_stream->path_text(k);
+    }
+    summary.tf_ignored = tf_stream->ignored();
   }
   for (int k = 0; k < 2; ++k) {
     if (!samples[k].empty()) continue;
     if (topics.controller_topics) {
-      throw InputError(fmt::format("{}: topic {} has no messages", path.string(), (*topics.controller_topics)[k]));
+      throw InputError(fmt::format("{}: topic {} has no usable messages{}", path.string(), (*topics.controller_topics)[k],
+                                   summary.rejected.empty() ? "" : " (every one refused for its values)"));
     }
-    std::string seen;
-    for (const std::string& f : frames_seen) seen += (seen.empty() ? "" : ", ") + f;
-    throw InputError(fmt::format("{}: no tf {} -> {} in /tf (frames in the bag: {})", path.string(), topics.world_frame,
-                                 topics.controller_frames[k], seen.empty() ? "none" : seen));
+    std::string reasons;
+    for (const auto& [reason, n] : summary.tf_rejected[k]) {
+      reasons += fmt::format("{}{} {}", reasons.empty() ? "" : ", ", n, reason);
+    }
+    throw InputError(fmt::format("{}: no pose of {} in {} from tf (path {}; samples without a pose: {})", path.string(),
+                                 topics.controller_frames[k], topics.world_frame, summary.tf_paths[k],
+                                 reasons.empty() ? "none" : reasons));
   }
   // The origin: the one a camstick export carried, else the whole second of the first stamp.
   std::int64_t first = samples[0].front().ns;
@@ -216,8 +295,7 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
                                                  : 0.0;
     const std::string source = topics.controller_topics
                                    ? fmt::format("topics {}, {}", (*topics.controller_topics)[0], (*topics.controller_topics)[1])
-                                   : fmt::format("tf {} -> {}, {}", topics.world_frame, topics.controller_frames[0],
-                                                 topics.controller_frames[1]);
+                                   : fmt::format("tf {}; {}", summary.tf_paths[0], summary.tf_paths[1]);
     // Times are s since time_origin_ns (the bag's first used stamp).
     d.metadata.source = "rosbag";
     d.metadata.time_origin_ns = origin;

@@ -152,8 +152,8 @@ TEST(ImportExport, MalformedRecordingLinesAreNamed) {
   io::write_file_atomically(rec, "0.1 WM0 POSE 0 0 0 1 0 0 0\r\n0.2 T20 POSE 0 0 0 1 0 0 0\r\n");
   r = run("import " + rec.string() + " --out " + (dir.path() / "o").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("no POSE line of object 'WM1' (expected --objects to name two of the objects with "
-                                  "POSE lines: T20 (1) WM0 (1))"));
+  EXPECT_THAT(r.output, HasSubstr("no POSE or EXTERNAL_POSE line of object 'WM1' (expected --objects to name two of "
+                                  "the objects with pose lines: T20 POSE (1) WM0 POSE (1))"));
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "o/dataset.yaml"));
 }
 

@@ -34,7 +34,7 @@ set(SANITIZE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=u
 file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/core/io/*.cpp ${SOURCE_ROOT}/core/geometry/*.cpp
   ${SOURCE_ROOT}/core/camera/*.cpp ${SOURCE_ROOT}/sim/world/*.cpp ${SOURCE_ROOT}/sim/lighthouse/*.cpp
   ${SOURCE_ROOT}/sim/imu/*.cpp ${SOURCE_ROOT}/core/fusion/*.cpp ${SOURCE_ROOT}/core/stream/*.cpp
-  ${SOURCE_ROOT}/core/system/*.cpp ${SOURCE_ROOT}/drivers/formats/*.cpp)
+  ${SOURCE_ROOT}/core/system/*.cpp ${SOURCE_ROOT}/drivers/formats/*.cpp ${SOURCE_ROOT}/drivers/tf/*.cpp)
 # version.cpp needs the generated commit header of the main build: a fixed one here.
 file(WRITE ${CMAKE_BINARY_DIR}/generated/camstick_commit.h "#pragma once\n#define CAMSTICK_GIT_COMMIT \"fuzz\"\n")
 add_library(fuzz_readers STATIC ${READER_SOURCES} ${SOURCE_ROOT}/core/version.cpp
@@ -51,7 +51,8 @@ target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt ${Open
 # The rosbag importer: C++17, as in the main build (ROS 1 headers are not C++20).
 add_library(fuzz_rosbag STATIC ${SOURCE_ROOT}/drivers/ros1/bag_import.cpp ${SOURCE_ROOT}/drivers/ros1/conversions.cpp
   ${SOURCE_ROOT}/drivers/ros1/image_conversion.cpp ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp
-  ${SOURCE_ROOT}/drivers/ros1/bag_structure.cpp ${SOURCE_ROOT}/drivers/ros1/message_bounds.cpp)
+  ${SOURCE_ROOT}/drivers/ros1/bag_structure.cpp ${SOURCE_ROOT}/drivers/ros1/message_bounds.cpp
+  ${SOURCE_ROOT}/drivers/ros1/decoded_values.cpp)
 set_target_properties(fuzz_rosbag PROPERTIES CXX_STANDARD 17)
 target_include_directories(fuzz_rosbag SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(fuzz_rosbag PUBLIC fuzz_readers ${catkin_LIBRARIES})

@@ -1,5 +1,6 @@
 // `camstick import` / `camstick export` on rosbags, run as users run them: a bag without
-// the expected topics exits 2 with one line listing what it has; export then import gives
+// the expected topics exits 2 with one line listing what it has; NaN samples are refused
+// and counted; export then import gives
 // the dataset back; a bag recorded as vive_ros publishes evaluates like the dataset it
 // came from.
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -52,6 +54,38 @@ TEST(BagCli, BagWithoutTheTopicsExitsTwoListingWhatItHas) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("no topic /tf (the bag has: /chatter [std_msgs/String])"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(tmp.path() / "ds/dataset.yaml"));
+}
+
+// A driver that lost tracking publishes NaN: the import refuses those samples, says how
+// many on stderr, and writes only finite poses.
+TEST(BagCli, NanSamplesAreRefusedCountedAndNeverWritten) {
+  TempDir tmp;
+  {
+    rosbag::Bag bag((tmp.path() / "lost.bag").string(), rosbag::bagmode::Write);
+    for (int i = 0; i < 10; ++i) {
+      tf2_msgs::TFMessage tf;
+      for (int k = 1; k <= 2; ++k) {
+        auto t = transform_stamped_msg(Pose::Identity(), 0.004 * i, 1700000000LL * 1000000000LL, "world",
+                                       "controller_" + std::to_string(k));
+        if (k == 1 && (i == 3 || i == 4)) t.transform.translation.x = std::nan("");
+        if (k == 2 && i == 6) t.transform.rotation.w = 0.5;  // a quaternion that is no rotation
+        tf.transforms.push_back(t);
+      }
+      bag.write("/tf", stamp_at(0.004 * i, 1700000000LL * 1000000000LL), tf);
+    }
+  }
+  std::string err;
+  const std::vector<std::string> args = {"import", (tmp.path() / "lost.bag").string(), "--out",
+                                         (tmp.path() / "ds").string()};
+  ASSERT_EQ(run(args, tmp.path(), &err), 0) << err;
+  EXPECT_NE(err.find("lost.bag: 3 samples refused for their values: /tf world -> controller_1: non-finite translation "
+                     "(2); /tf world -> controller_2: quaternion norm not 1 (beyond 1e-3) (1)"),
+            std::string::npos) << err;
+  const std::string c1 = io::read_file(tmp.path() / "ds/tracking/controller_1.tum");
+  EXPECT_EQ(c1.find("nan"), std::string::npos);
+  const Dataset d = io::load_dataset(tmp.path() / "ds");
+  EXPECT_EQ(d.controller_1.size(), 8u);
+  EXPECT_EQ(d.controller_2.size(), 9u);
 }
 
 TEST(BagCli, ExportThenImportGivesTheDatasetBack) {
