@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Re-measures issue 12 by running the camstick binary on every bad input, fault and
-interruption of the issue, and writes results/reliability.md:
+interruption of the issue (and issue 27's recordings as real drivers and tools write
+them), and writes results/reliability.md:
 
     tools/reliability.py [--camstick build/cli/camstick] [--out results/reliability.md]
 
@@ -490,7 +491,7 @@ def recording_cases(cam, tmp, rep):
                            "  camera_model: pinhole\n  distortion_coeffs: [0.0035, 0.0007, -0.0021, 0.0002]\n"
                            "  distortion_model: equidistant\n  intrinsics: [190.98, 190.97, 254.93, 256.90]\n"
                            "  resolution: [512, 512]\n  rostopic: /cam0/image_raw\n")
-    code, output = run(cam, ["import", base_rec, "--out", os.path.join(tmp, "chain_ds"), "--camera", chain])
+    code, output = run(cam, ["import", base_rec, "--out", os.path.join(tmp, "camchain_ds"), "--camera", chain])
     rep.add("recordings", "Kalibr camchain starting with `%YAML:1.0` (OpenVINS)", "exit %d; format: %s" %
             (code, "kalibr camchain cam0" in output), code == 0 and "kalibr camchain cam0" in output)
     pinhole = os.path.join(tmp, "pinhole.yml")
@@ -599,7 +600,8 @@ def bag_cases(cam, tmp, rep):
         if len(rows) == len(expected):
             worst = max(float(np.max(np.abs(matrix(r[1:4], r[4:8]) - e))) for r, e in zip(rows, expected))
     rep.add("recordings", "rosbag: tracker base_link below odom -> base_footprint (/tf) and /tf_static",
-            "exit %d; largest difference to numpy's composition of the chain %.1e" % (code, worst),
+            "exit %d%s; largest difference to numpy's composition of the chain %.1e" %
+            (code, "" if code == 0 else ": `%s`" % message_line(output), worst),
             code == 0 and worst < 1e-9)
 
 

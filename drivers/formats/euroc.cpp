@@ -176,8 +176,8 @@ namespace {
 /// state_groundtruth_estimate0 is the pose of EuRoC's body frame (its IMU) in the world,
 /// T_W_S, at its own stamps. With cam0/sensor.yaml's T_BS (the camera in the body frame)
 /// it becomes the camera truth T_W_C = T_W_S T_BS at the image stamps: the rows
-/// themselves when they are at image stamps (camstick's exports), else interpolated
-/// between rows at most two median row intervals apart. Without T_BS it stays what it
+/// themselves when they are at image stamps (camstick's exports), else T_W_S
+/// interpolated between rows at most two median row intervals apart, times T_BS. Without T_BS it stays what it
 /// is: truth/body_groundtruth.tum, not camera truth.
 void store_ground_truth(Dataset& d, const std::vector<std::pair<std::int64_t, Pose>>& rows,
                         const std::filesystem::path& mav0, const std::function<double(std::int64_t)>& t) {
@@ -197,8 +197,11 @@ void store_ground_truth(Dataset& d, const std::vector<std::pair<std::int64_t, Po
     return;
   }
   const Pose T_B_C = read_sensor_T_BS(sensor);
-  Trajectory camera;
-  for (const auto& [ns, pose] : rows) camera.push_back({t(ns), pose * T_B_C});
+  Trajectory body, camera;
+  for (const auto& [ns, pose] : rows) {
+    body.push_back({t(ns), pose});
+    camera.push_back({t(ns), pose * T_B_C});
+  }
   std::set<std::int64_t> image_ns;
   for (const ImageStamp& image : d.images) image_ns.insert(io::ns_from_seconds(image.t_s));
   bool at_images = true;
@@ -211,12 +214,14 @@ void store_ground_truth(Dataset& d, const std::vector<std::pair<std::int64_t, Po
                     rows.size());
   } else {
     std::vector<double> intervals;
-    for (size_t i = 1; i < camera.size(); ++i) intervals.push_back(camera[i].t_s - camera[i - 1].t_s);
+    for (size_t i = 1; i < body.size(); ++i) intervals.push_back(body[i].t_s - body[i - 1].t_s);
     const double max_gap_s = intervals.empty() ? 0.0 : 2.0 * compute_statistics(intervals).median;
     long without = 0;
     for (const ImageStamp& image : d.images) {
-      const Lookup l = pose_at(camera, image.t_s, max_gap_s);
-      if (l.ok()) truth.camera_at_images.push_back({image.t_s, l.T});
+      // The measured frame is interpolated, then carried to the camera: the camera's own
+      // path is not linear between the rows when the body turns.
+      const Lookup l = pose_at(body, image.t_s, max_gap_s);
+      if (l.ok()) truth.camera_at_images.push_back({image.t_s, l.T * T_B_C});
       else ++without;
     }
     d.metadata.provenance["ground_truth"] =

@@ -34,8 +34,8 @@ EurocExport export_euroc(const Dataset& dataset, const Trajectory& ground_truth,
 /// truth, state_groundtruth_estimate0, is EuRoC's body frame S (the IMU) in the world,
 /// T_W_S: with mav0/cam0/sensor.yaml's T_BS (the camera's pose in the body frame) it is
 /// converted to the camera truth T_W_C = T_W_S T_BS at the image stamps
-/// (truth/camera_at_images.tum: the rows at image stamps, else interpolated between rows
-/// at most two median intervals apart); without it, it is kept as what it is,
+/// (truth/camera_at_images.tum: the rows at image stamps, else T_W_S interpolated between
+/// rows at most two median intervals apart, times T_BS); without it, it is kept as it is,
 /// truth/body_groundtruth.tum, and the dataset has no camera truth. provenance
 /// ground_truth says which. Stamps above 1e15 ns (absolute times) are kept relative to
 /// the first whole second, which becomes time_origin_ns.

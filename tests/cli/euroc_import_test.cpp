@@ -163,7 +163,7 @@ TEST(EurocImport, ADamagedExtrinsicIsNamed) {
   io::write_file_atomically(yaml, text);
   const CommandRun c = run({"import", (dir.path() / "euroc").string(), "--out", (dir.path() / "d").string()});
   EXPECT_EQ(c.exit_code, 2) << c.output;
-  EXPECT_THAT(c.output, HasSubstr("cam0/sensor.yaml:7: key 'T_BS' is not a rigid transform"));
+  EXPECT_THAT(c.output, HasSubstr("cam0/sensor.yaml:8: key 'T_BS' is not a rigid transform"));
 }
 
 }  // namespace

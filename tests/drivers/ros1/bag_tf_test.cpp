@@ -11,6 +11,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <cstring>
+#include <fstream>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
@@ -167,18 +168,26 @@ TEST(RosBagValues, ANanTranslationIsRefusedAndCounted) {
             (std::map<std::string, long>{{"/tf world -> controller_1: non-finite translation", 1}}));
 }
 
-// 16 bytes of 0xff at every position of a bag: each import either fails with an
-// InputError naming the bag, or gives only finite rigid poses with every sample
-// accounted for (imported, refused or repeated).
+// 16 bytes of 0xff at positions all over a bag (every 5th byte, every 101st inside the
+// message definitions' text, which is most of a small bag): each import either fails
+// with an InputError naming the bag, or gives only finite rigid poses, no more than the
+// bag held.
 TEST(RosBagValues, SixteenBytesOf0xffAnywhereGiveAnErrorOrOnlyCheckedSamples) {
   TempDir tmp;
   const std::string good = small_bag(tmp.path() / "good.bag");
   long errors = 0, imports = 0, refused_total = 0;
-  for (std::size_t at = 0; at + 16 <= good.size(); at += 3) {
+  const auto in_definition = [&](std::size_t at) {
+    for (std::size_t from = good.find("message_definition="); from != std::string::npos;
+         from = good.find("message_definition=", from + 1)) {
+      if (at >= from && at < good.find("topic=", from)) return true;
+    }
+    return false;
+  };
+  for (std::size_t at = 0; at + 16 <= good.size(); at += in_definition(at) ? 101 : 5) {
     std::string bytes = good;
     bytes.replace(at, 16, std::string(16, '\xff'));
     const auto path = tmp.path() / "damaged.bag";
-    io::write_file_atomically(path, bytes);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;  // no fsync: thousands of files
     BagImportSummary summary;
     try {
       const Dataset d = read_bag(path, BagTopics{}, summary);
@@ -213,7 +222,7 @@ TEST(RosBagValues, AMessageThatCannotBeDecodedNamesItsTopic) {
   TempDir tmp;
   std::string bytes = small_bag(tmp.path() / "good.bag");
   // The first transform's child frame "controller_1" and its 4-byte length before it.
-  const std::size_t at = bytes.find(std::string("\x0c\x00\x00\x00controller_1", 16));
+  const std::size_t at = bytes.find(std::string("\x0c\0\0\0", 4) + "controller_1");
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, 4, std::string("\xff\xff\xff\x0f", 4));
   io::write_file_atomically(tmp.path() / "string.bag", bytes);

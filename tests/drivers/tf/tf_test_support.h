@@ -4,6 +4,7 @@
 // error between two poses.
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2/buffer_core.h>
+#include <tf2/exceptions.h>
 
 #include <optional>
 #include <random>
