@@ -32,15 +32,17 @@ void run_evaluate(const EvaluateArgs& args) {
   std::optional<CalibrationFile> calibration;
   if (!args.calibration.empty()) calibration = io::read_calibration(args.calibration);
   fusion::make_filter(args.filter, {});  // an unknown name is bad input before any work
+  const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
+  std::vector<std::filesystem::path> inputs = {args.dataset};
+  if (!args.calibration.empty()) inputs.push_back(args.calibration);  // --calib is optional
+  io::check_output_directory(out, io::output_set_kind(invoked_command_line()),
+                             experiments::evaluation_output_rules(inputs));
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
   settings.rigidity_max_gap_s = args.rigidity_gap_s;
   const experiments::RecordingEvaluation r = experiments::evaluate_recording(
       dataset, calibration, experiments::dataset_fusion_options(dataset),
       handeye::dataset_calibration_options(dataset).samples, settings);
-  const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
-  std::vector<std::filesystem::path> inputs = {args.dataset};
-  if (!args.calibration.empty()) inputs.push_back(args.calibration);
   experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(), inputs);
   constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
   fmt::print("evaluate: dataset {}, calibration {}{}\n", args.dataset,
