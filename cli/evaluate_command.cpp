@@ -26,7 +26,7 @@ struct EvaluateArgs {
 void run_evaluate(const EvaluateArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
-  fusion::make_filter(args.filter, {});  // an unknown name is bad input before any work
+  fusion::filter_descriptor(args.filter);  // an unknown name is bad input before any work
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
   const experiments::RecordingEvaluation r = experiments::evaluate_recording(

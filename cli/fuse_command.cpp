@@ -86,7 +86,7 @@ void run_fuse(const FuseArgs& args) {
       options.eskf.gate_probability >= 1.0
           ? "none: UNGATED (eskf.gate_probability is 1)"
           : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
-                        fusion::make_filter(args.filter, options)->gates_measurements()
+                        fusion::filter_descriptor(args.filter).gates_itself
                             ? "the filter"
                             : "the fusion driver (the filter has no gate of its own)");
   output.note("gating", gating);

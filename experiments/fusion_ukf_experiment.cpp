@@ -18,6 +18,7 @@
 #include "core/fusion/offline_fusion.h"
 #include "core/units.h"
 #include "core/version.h"
+#include "experiments/estimators.h"
 #include "experiments/fusion_evaluation.h"
 #include "experiments/parallel.h"
 #include "sim/simulator.h"
@@ -122,14 +123,13 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     // then every other registered filter in the registry's order, the paper's UKF with our
     // process noise beside it, and the smoother after the best filter.
     std::vector<Row> rows;
-    for (const char* name : {"controller1", "controller2", "average"}) {
+    for (const std::string& name : baseline_filters()) {
       rows.push_back({name, name, evaluate_run(run(name, fo, stamps), d.truth_camera), false});
     }
     // The best filter answers the tracking and the image stamps in one run.
     const MergedQueries tracking_and_images = merge_queries({stamps, image_stamps});
     fusion::FusionRun best_run, best_images_run, smoother_images_run;
-    for (const std::string& name : fusion::filter_names()) {
-      if (name == "controller1" || name == "controller2" || name == "average") continue;
+    for (const std::string& name : compared_filters()) {
       fusion::FusionRun filter_run;
       try {
         if (name == best) {

@@ -154,8 +154,8 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
       result.rows.push_back(score("consumer_imu", filter, true, fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter),
                                   d.truth_camera, nan, nan));
     }
-    result.rows.push_back(score("consumer_imu", "rts-eskf", false,
-                                fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo), d.truth_camera, nan, nan));
+    const fusion::FusionRun smoothed = fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo);
+    result.rows.push_back(score("consumer_imu", smoothed.filter, false, smoothed, d.truth_camera, nan, nan));
   }
 
   // 2. The same motion and tracker noise with an IMU ten times quieter (simulated and
@@ -203,7 +203,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
       curves.push_back(error_series(filter, run, d.truth_camera));
     }
     const fusion::FusionRun smoothed = fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo);
-    result.rows.push_back(score("lighthouse_occlusion", "rts-eskf", false, smoothed, d.truth_camera, from, to));
+    result.rows.push_back(score("lighthouse_occlusion", smoothed.filter, false, smoothed, d.truth_camera, from, to));
     curves.push_back(error_series("RTS smoother over eskf", smoothed, d.truth_camera));
     if (options.figures) {
       result.figures.push_back(plot_error_over_time(

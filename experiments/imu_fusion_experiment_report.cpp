@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/fusion/rts_smoother.h"
 #include "experiments/imu_fusion_experiment.h"
 
 namespace camstick::experiments {
@@ -106,7 +107,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
 
   const ImuFusionRow& eskf = row_of(r, "consumer_imu", "eskf");
   const ImuFusionRow& imu = row_of(r, "consumer_imu", "imu-eskf");
-  const ImuFusionRow& smoother = row_of(r, "consumer_imu", "rts-eskf");
+  const ImuFusionRow& smoother = row_of(r, "consumer_imu", fusion::smoother_name("eskf"));
   const ImuFusionRow& quiet = row_of(r, "low_noise_imu", "imu-eskf");
   md += fmt::format(
       "- *The paper's noise.* With a consumer IMU on each controller (gyroscope {} deg/s/sqrt(Hz), accelerometer {} "

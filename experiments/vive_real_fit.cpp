@@ -18,6 +18,7 @@
 #include "core/io/yaml_map.h"
 #include "core/system/interrupt.h"
 #include "core/units.h"
+#include "experiments/estimators.h"
 #include "experiments/fusion_evaluation.h"
 #include "experiments/common.h"
 #include "experiments/paper_values.h"
@@ -200,10 +201,8 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   r.fusion_correlation_time_s = fo.controller_noise.correlation_time_s;
   r.nees_spacing_s = std::max(1.0, 5.0 * r.in_scenario.correlation_time_s);
   std::map<std::string, ViveRealFusionRow> rows;
-  // The causal filters, then the RTS smoother over eskf and over eskf-gm ("rts-" + filter).
-  const std::vector<std::string> filters = {"controller1", "controller2", "average",     "paper-ukf",
-                                            "eskf",        "eskf-gm",     "imu-eskf",    "imu-eskf-gm",
-                                            "rts-eskf",    "rts-eskf-gm"};
+  // The causal filters, then the RTS smoother over each smoothable one.
+  const std::vector<std::string> filters = vive_real_estimators();
   // Every (dataset, filter) run on the pool, then summed in dataset order as one pass would.
   const size_t n_filters = filters.size();
   std::vector<FusionErrors> errors(static_cast<size_t>(fitted.dataset_count) * n_filters);
@@ -222,13 +221,9 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
                                         fitted.dataset_count, filter));
     std::vector<double> stamps;
     for (const StampedPose& s : d.truth_camera_at_images) stamps.push_back(s.t_s);
-    const bool smoother = filter.rfind("rts-", 0) == 0;
-    errors[task] = evaluate_run(
-        smoother ? fusion::smooth(d.measured.pose_stream(), d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C, fo,
-                                  filter.substr(4))
-                 : fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C, fo,
-                                filter),
-        d.truth_camera_at_images);
+    errors[task] = evaluate_run(fusion::run_estimator(fusion::Estimator::parse(filter), d.measured.pose_stream(),
+                                                      d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C, fo),
+                                d.truth_camera_at_images);
   });
   std::map<std::string, double> nees_sum;
   for (size_t task = 0; task < errors.size(); ++task) {

@@ -76,11 +76,6 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
   return md + "\n";
 }
 
-/// The filter under an estimator's name: "rts-eskf-gm" is the smoother over "eskf-gm".
-std::string filter_of(const std::string& estimator) {
-  return estimator.rfind("rts-", 0) == 0 ? estimator.substr(4) : estimator;
-}
-
 /// "- *Consistency.* ...": each estimator's NEES against its bounds, in words chosen by
 /// the comparison, and why a filter that takes the correlated error as white is not
 /// consistent on it.
@@ -91,7 +86,7 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   for (const ViveRealFusionRow& row : r.fusion) {
     if (row.nees_samples == 0) continue;
     const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
-    if (fusion::models_correlated_error(filter_of(row.filter))) modelled.push_back(&row);
+    if (fusion::models_correlated_error(fusion::Estimator::parse(row.filter).filter)) modelled.push_back(&row);
     else overconfident_white += above;
     parts.push_back(fmt::format(
         "`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
@@ -107,8 +102,9 @@ std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
     for (const ViveRealFusionRow* m : modelled) {
       names.push_back(fmt::format("`{}`", m->filter));
       // "rts-eskf-gm" -> "rts-eskf": the smoother over the white counterpart.
-      const std::string white =
-          (m->filter == filter_of(m->filter) ? "" : "rts-") + fusion::white_counterpart(filter_of(m->filter));
+      fusion::Estimator white_estimator = fusion::Estimator::parse(m->filter);
+      white_estimator.filter = fusion::white_counterpart(white_estimator.filter);
+      const std::string white = white_estimator.name();
       double white_mm = std::nan("");
       for (const ViveRealFusionRow& row : r.fusion) white_mm = row.filter == white ? row.mean_mm : white_mm;
       const bool within = m->nees_mean >= m->nees_bounds.lower && m->nees_mean <= m->nees_bounds.upper;

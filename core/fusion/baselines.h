@@ -15,7 +15,7 @@
 
 namespace camstick::fusion {
 
-class SingleControllerFilter : public PoseFilter {
+class SingleControllerFilter : public CopyablePoseFilter<SingleControllerFilter> {
  public:
   explicit SingleControllerFilter(int device) : device_(device) {}
   std::string name() const override { return device_ == 1 ? "controller1" : "controller2"; }
@@ -27,8 +27,6 @@ class SingleControllerFilter : public PoseFilter {
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
   void reset() override { last_.reset(); }
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<SingleControllerFilter>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const SingleControllerFilter&>(other); }
 
  private:
   int device_;
@@ -36,7 +34,7 @@ class SingleControllerFilter : public PoseFilter {
   std::optional<CameraMeasurement> last_;
 };
 
-class AverageFilter : public PoseFilter {
+class AverageFilter : public CopyablePoseFilter<AverageFilter> {
  public:
   explicit AverageFilter(const FusionOptions& options) : max_skew_s_(options.average_max_skew_s) {}
   std::string name() const override { return "average"; }
@@ -48,8 +46,6 @@ class AverageFilter : public PoseFilter {
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
   void reset() override { last_ = {}; }
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<AverageFilter>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const AverageFilter&>(other); }
 
  private:
   double max_skew_s_;

@@ -65,12 +65,12 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
 
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
                            const std::string& filter_name, bool smooth, const std::string& calibration_name) {
-  const std::vector<std::string>& smoothable = smoothable_filters();
-  if (smooth && std::find(smoothable.begin(), smoothable.end(), filter_name) == smoothable.end()) {
+  // An unknown name, or one the smoother cannot run over, is bad input before any work.
+  if (smooth && !filter_descriptor(filter_name).smoother) {
     throw InputError(fmt::format("--smooth runs the RTS smoother over {}; it cannot smooth '{}'",
-                                 fmt::join(smoothable, " or "), filter_name));
+                                 fmt::join(smoothable_filters(), " or "), filter_name));
   }
-  make_filter(filter_name, options);  // InputError for an unknown name, before any work
+  make_filter(filter_name, options);  // InputError for options the filter cannot run with
   const std::vector<PoseSample> stream = dataset.pose_stream();
   check_before_fusing(dataset, stream, calibration, options, calibration_name);
   std::vector<double> image_stamps_s;
@@ -111,8 +111,7 @@ DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream,
   std::vector<double> times;
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
-  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, T_H1_C, T_H2_C, options, filter_name)
-                               : fuse(stream, imu, times, T_H1_C, T_H2_C, options, filter_name);
+  const FusionRun run = run_estimator({filter_name, smooth}, stream, imu, times, T_H1_C, T_H2_C, options);
   DatasetFusion out;
   out.filter = run.filter;
   out.counters = run.counters;

@@ -1,7 +1,7 @@
 #pragma once
 /// A dataset directory through the fusion, as `camstick fuse` runs it: the controllers'
 /// pose stream with the calibration's hand-eye transforms (and the dataset's IMU streams
-/// for a filter that uses them, "imu-eskf"), through one causal filter or
+/// for a filter that takes them, filter_registry.h uses_imu), through one causal filter or
 /// the RTS smoother, answered at every tracking stamp (the fused camera trajectory) and
 /// at every image stamp (the ground truth per image, written as groundtruth_csv.h says).
 #include <string>

@@ -17,7 +17,7 @@
 
 namespace camstick::fusion {
 
-class Eskf : public PoseFilter {
+class Eskf : public TimedPoseFilter<Eskf> {
  public:
   using Vector15 = Eigen::Matrix<double, 15, 1>;
   using Matrix15 = Eigen::Matrix<double, 15, 15>;
@@ -35,19 +35,11 @@ class Eskf : public PoseFilter {
   explicit Eskf(const FusionOptions& options);
 
   std::string name() const override { return "eskf"; }
-  bool initialized() const override { return initialized_; }
-  double time_s() const override { return t_s_; }
   void predict(double t_s) override;
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
-  void reset() override { initialized_ = false; }
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<Eskf>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const Eskf&>(other); }
-  bool gates_measurements() const override { return gate_threshold_ < 1e300; }
 
   const FusionOptions& options() const { return options_; }
-  const State& state() const { return x_; }
-  const Matrix15& covariance() const { return P_; }
   /// Squared Mahalanobis distance above which a measurement is gated (+inf when off).
   double gate_threshold() const { return gate_threshold_; }
 
@@ -69,12 +61,11 @@ class Eskf : public PoseFilter {
   void set(double t_s, const State& x, const Matrix15& P);
 
  private:
+  friend class TimedPoseFilter<Eskf>;  // its state() and covariance() read x_ and P_
   void initialize(const CameraMeasurement& z);
 
   FusionOptions options_;
   double gate_threshold_;
-  bool initialized_ = false;
-  double t_s_ = 0.0;
   State x_;
   Matrix15 P_ = Matrix15::Identity();
 };

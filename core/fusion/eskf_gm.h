@@ -26,7 +26,7 @@
 
 namespace camstick::fusion {
 
-class EskfGm : public PoseFilter {
+class EskfGm : public TimedPoseFilter<EskfGm> {
  public:
   static constexpr int kN = 27;  ///< error-state size
   static constexpr int kE1 = 15, kE2 = 21;  ///< offsets of e_1 and e_2
@@ -45,18 +45,10 @@ class EskfGm : public PoseFilter {
   explicit EskfGm(const FusionOptions& options);
 
   std::string name() const override { return "eskf-gm"; }
-  bool initialized() const override { return initialized_; }
-  double time_s() const override { return t_s_; }
   void predict(double t_s) override;
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
-  void reset() override { initialized_ = false; }
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<EskfGm>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const EskfGm&>(other); }
-  bool gates_measurements() const override { return motion_.gates_measurements(); }
 
-  const State& state() const { return x_; }
-  const MatrixN& covariance() const { return P_; }
   /// The estimated error of controller `device` (1 or 2), body-frame [rho; phi] of its
   /// camera pose.
   Vector6d controller_error(int device) const { return x_.e.segment<6>(6 * (device - 1)); }
@@ -71,13 +63,12 @@ class EskfGm : public PoseFilter {
   static CameraEstimate to_estimate(double t_s, const State& x, const MatrixN& P);
 
  private:
+  friend class TimedPoseFilter<EskfGm>;  // its state() and covariance() read x_ and P_
   void initialize(const CameraMeasurement& z);
 
   Eskf motion_;  ///< the motion model (process noise, transition) and gate of eskf
   double tau_s_;
   double white_fraction_;  ///< of a sample's covariance: W = f covariance, Sigma = (1 - f) covariance
-  bool initialized_ = false;
-  double t_s_ = 0.0;
   State x_;
   MatrixN P_ = MatrixN::Identity();
   std::array<bool, 2> seen_{};  ///< a sample of controller 1, 2 since the start

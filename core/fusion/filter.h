@@ -1,7 +1,8 @@
 #pragma once
-/// The interface every camera-pose filter implements (the paper's UKF, the error-state
-/// filter, the single-controller and average baselines), so that the streaming fusion,
-/// `camstick fuse`, the experiments and the benchmarks drive them the same way:
+/// The interface every camera-pose filter implements (every entry of the filter table,
+/// filter_registry.h: the baselines, the paper's UKF and its robot_localization form, the
+/// error-state filters with and without IMU and correlated-error states), so that the
+/// streaming fusion, `camstick fuse`, the experiments and the benchmarks drive them the same way:
 ///   predict(t) once per new stamp, update(z) for each camera measurement at that stamp,
 ///   estimate(t) for the camera pose T_W_C at any t >= time_s() (predicted on a copy).
 /// Filters are value-like: clone() allocates once, assign() copies state without
@@ -53,20 +54,44 @@ class PoseFilter {
   /// are left to the caller (the filter does not know the timeout); they say kValid.
   virtual CameraEstimate estimate(double t_s) const = 0;
   /// Uses an IMU sample stamped >= time_s() (the caller predicted to it); T_C_I is the
-  /// IMU's pose in the camera frame. Filters without IMU input ignore it and return false.
+  /// IMU's pose in the camera frame. Only a filter whose descriptor says uses_imu
+  /// (filter_registry.h) is given one; the others ignore it and return false.
   virtual bool update_imu(const ImuSample& sample, const Pose& T_C_I) { return false; }
-  /// True for a filter that takes IMU samples; the others never see one, so a dataset's
-  /// IMU stream changes nothing of their results.
-  virtual bool uses_imu() const { return false; }
   /// Back to the uninitialised state.
   virtual void reset() = 0;
   virtual std::unique_ptr<PoseFilter> clone() const = 0;
   /// Copies the state of `other`, which must be of the same type; allocates nothing.
   virtual void assign(const PoseFilter& other) = 0;
-  /// True when update() gates its measurements itself (kGated). The shared driver
-  /// (filter_driver.h) gates every other filter with the same chi-square test on the
-  /// innovation against estimate(), so a new filter is gated without writing a gate.
-  virtual bool gates_measurements() const { return false; }
+};
+
+/// clone() and assign() of a filter class `Derived` (which derives from this), written once.
+template <class Derived>
+class CopyablePoseFilter : public PoseFilter {
+ public:
+  std::unique_ptr<PoseFilter> clone() const override {
+    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+  }
+  void assign(const PoseFilter& other) override {
+    static_cast<Derived&>(*this) = static_cast<const Derived&>(other);
+  }
+};
+
+/// The state time and initialised flag most filters keep, with the members of PoseFilter
+/// that only read or clear them, and the readers of `Derived`'s state x_ and its error
+/// covariance P_ (for the smoother and the tests; Derived befriends this class). Derived
+/// implements name, predict, update and estimate.
+template <class Derived>
+class TimedPoseFilter : public CopyablePoseFilter<Derived> {
+ public:
+  bool initialized() const override { return initialized_; }
+  double time_s() const override { return t_s_; }
+  void reset() override { initialized_ = false; }
+  const auto& state() const { return static_cast<const Derived&>(*this).x_; }
+  const auto& covariance() const { return static_cast<const Derived&>(*this).P_; }
+
+ protected:
+  bool initialized_ = false;
+  double t_s_ = 0.0;  ///< time of the state (s)
 };
 
 }  // namespace camstick::fusion

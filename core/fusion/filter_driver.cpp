@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/fusion/baselines.h"
+#include "core/fusion/filter_registry.h"
 #include "core/fusion/plausibility.h"
 #include "core/fusion/prepared_stream.h"
 
@@ -16,6 +16,9 @@ FilterDriver::FilterDriver(PoseFilter& filter, const CameraMeasurementModel& mod
       gate_threshold_(gate_threshold(options)),
       default_covariance_(controller_covariance(options.controller_noise)) {
   options_.validate();
+  const FilterDescriptor& descriptor = filter_descriptor(filter.name());
+  holds_last_measurement_ = descriptor.role == FilterRole::kBaseline;
+  filter_gates_itself_ = descriptor.gates_itself && options.eskf.gate_probability < 1.0;
 }
 
 bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {
@@ -30,9 +33,7 @@ bool FilterDriver::passes_driver_gate(const CameraMeasurement& z) const {
   Matrix6d allowance = Matrix6d::Zero();
   // The baselines hold their last measurement (no motion model, a covariance that does
   // not grow with time): only for them the gate must allow for the stick's motion.
-  const bool holds_last_measurement = dynamic_cast<const SingleControllerFilter*>(&filter_) != nullptr ||
-                                      dynamic_cast<const AverageFilter*>(&filter_) != nullptr;
-  if (!holds_last_measurement) {
+  if (!holds_last_measurement_) {
     return agreement_mahalanobis2(predicted.T_W_C, predicted.covariance, z.T_W_C, z.covariance) <= gate_threshold_;
   }
   // Capped at the agreement window: a longer gap is a resumption, which needs the other
@@ -99,7 +100,7 @@ PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* pr
   if (first_gated_s_ && !confirmed_by_other(z)) {
     return reject(Rejection::kOutlier);
   }
-  if (filter_.initialized() && !filter_.gates_measurements()) {
+  if (filter_.initialized() && !filter_gates_itself_) {
     ++counters_.driver_gated_checks;
     if (!passes_driver_gate(z)) {
       result.outcome = {UpdateOutcome::Status::kGated, 0.0};

@@ -5,8 +5,8 @@
 /// and update, outlier counting, and re-initialisation when every measurement for
 /// reinitialize_after_s was gated (then the state, not the data, is wrong).
 /// The plausibility rules live here so that every filter gets them (plausibility.h):
-/// - a filter without its own gate (gates_measurements() false: paper-ukf, average,
-///   the single-controller baselines, any new filter) is gated by the driver: chi-square
+/// - a filter without its own gate (its descriptor's gates_itself false, filter_registry.h:
+///   paper-ukf, rl-ukf, the baselines, any new filter) is gated by the driver: chi-square
 ///   (eskf.gate_probability, 6 dof) on the innovation against its estimate, with room for
 ///   the motion since the last accepted sample (max_speed_m_s, max_angular_speed_rad_s);
 /// - every sample must be continuous with the same controller's previous one: within
@@ -68,6 +68,8 @@ class FilterDriver {
   double last_accepted_s_ = -1e300;
   std::optional<double> first_gated_s_;  ///< first outlier since the last accepted sample
   double gate_threshold_;
+  bool holds_last_measurement_ = false;  ///< a baseline (filter_registry.h FilterRole::kBaseline)
+  bool filter_gates_itself_ = false;     ///< its own gate is on: the driver's is not applied
   Matrix6d default_covariance_;  ///< the profile's, for samples without their own
   std::array<std::optional<CameraMeasurement>, 2> latest_;  ///< newest admitted measurement per controller
   std::array<std::optional<PoseSample>, 2> previous_sample_;  ///< newest admitted sample per controller

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/errors.h"
 #include "core/fusion/baselines.h"
 #include "core/fusion/eskf.h"
@@ -11,31 +13,133 @@
 #include "core/fusion/rl_ukf.h"
 
 namespace camstick::fusion {
+namespace {
 
-std::vector<std::string> filter_names() {
-  return {"controller1", "controller2", "average", "paper-ukf", "rl-ukf", "eskf", "eskf-gm", "imu-eskf", "imu-eskf-gm"};
+template <class Filter>
+std::unique_ptr<PoseFilter> made_with_options(const FusionOptions& options) {
+  return std::make_unique<Filter>(options);
 }
 
-std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOptions& options) {
-  if (name == "paper-ukf") return std::make_unique<PaperUkf>(options);
-  if (name == "rl-ukf") return std::make_unique<RlUkf>(options);
-  if (name == "eskf") return std::make_unique<Eskf>(options);
-  if (name == "eskf-gm") return std::make_unique<EskfGm>(options);
-  if (name == "imu-eskf") return std::make_unique<ImuEskf>(options);
-  if (name == "imu-eskf-gm") return std::make_unique<ImuEskfGm>(options);
-  if (name == "controller1") return std::make_unique<SingleControllerFilter>(1);
-  if (name == "controller2") return std::make_unique<SingleControllerFilter>(2);
-  if (name == "average") return std::make_unique<AverageFilter>(options);
+/// The built-in filters, in report order: one entry each.
+std::deque<FilterDescriptor> built_in_filters() {
+  using Role = FilterRole;
+  using Error = TrackerErrorModel;
+  return {
+      {.name = "controller1",
+       .description = "the camera pose from controller 1 alone (its newest sample through X_1)",
+       .make = [](const FusionOptions&) { return std::make_unique<SingleControllerFilter>(1); },
+       .role = Role::kBaseline},
+      {.name = "controller2",
+       .description = "the camera pose from controller 2 alone (its newest sample through X_2)",
+       .make = [](const FusionOptions&) { return std::make_unique<SingleControllerFilter>(2); },
+       .role = Role::kBaseline},
+      {.name = "average",
+       .description = "the average of both controllers' camera poses, sample by sample",
+       .make = made_with_options<AverageFilter>,
+       .role = Role::kBaseline},
+      {.name = "paper-ukf",
+       .description = "the paper's UKF (15 states, constant acceleration)",
+       .make = made_with_options<PaperUkf>},
+      {.name = "rl-ukf",
+       .description = "the paper's UKF as robot_localization ran it (two pose inputs per step)",
+       .make = made_with_options<RlUkf>,
+       .role = Role::kReconstruction},
+      {.name = "eskf",
+       .description = "the error-state filter on SO(3), the best causal one on white tracker noise",
+       .make = made_with_options<Eskf>,
+       .gates_itself = true,
+       .smoother = &smooth_over<Eskf>},
+      {.name = "eskf-gm",
+       .description = "eskf with each controller's correlated error as Gauss-Markov states",
+       .make = made_with_options<EskfGm>,
+       .gates_itself = true,
+       .error_model = Error::kGaussMarkov,
+       .white_counterpart = "eskf",
+       .smoother = &smooth_over<EskfGm>},
+      // The IMU filters gate with their own innovation: the driver's test once (without
+      // error states), the only right one with them (the driver's would not know them).
+      {.name = "imu-eskf",
+       .description = "the error-state filter propagated with the IMU samples",
+       .make = made_with_options<ImuEskf>,
+       .uses_imu = true,
+       .gates_itself = true},
+      {.name = "imu-eskf-gm",
+       .description = "imu-eskf with each controller's correlated error as Gauss-Markov states",
+       .make = made_with_options<ImuEskfGm>,
+       .uses_imu = true,
+       .gates_itself = true,
+       .error_model = Error::kGaussMarkov,
+       .white_counterpart = "imu-eskf"},
+  };
+}
+
+/// The table: the built-in filters, then the registered ones.
+struct Table {
+  std::deque<FilterDescriptor> filters = built_in_filters();
+  size_t built_in = filters.size();
+};
+
+Table& registry() {
+  static Table table;
+  return table;
+}
+
+std::deque<FilterDescriptor>& table() { return registry().filters; }
+
+const FilterDescriptor* find(const std::string& name) {
+  for (const FilterDescriptor& d : table()) {
+    if (d.name == name) return &d;
+  }
+  return nullptr;
+}
+
+/// "a", "a and b", "a, b and c".
+std::string listed(const std::vector<std::string>& names) {
+  if (names.size() < 2) return names.empty() ? "" : names.front();
+  return fmt::format("{} and {}", fmt::join(names.begin(), names.end() - 1, ", "), names.back());
+}
+
+}  // namespace
+
+const std::deque<FilterDescriptor>& filter_descriptors() { return table(); }
+
+const FilterDescriptor& filter_descriptor(const std::string& name) {
+  if (const FilterDescriptor* d = find(name)) return *d;
   throw InputError(fmt::format("unknown filter '{}' (expected one of: {})", name, fmt::join(filter_names(), ", ")));
 }
 
-std::string white_counterpart(const std::string& name) {
-  if (name == "eskf-gm") return "eskf";
-  if (name == "imu-eskf-gm") return "imu-eskf";
-  return "";
+void register_filter(FilterDescriptor descriptor) {
+  if (descriptor.name.empty() || !descriptor.make) {
+    throw InputError(fmt::format("filter registration '{}': a name and a factory are required", descriptor.name));
+  }
+  if (find(descriptor.name)) throw InputError(fmt::format("filter '{}' is registered already", descriptor.name));
+  table().push_back(std::move(descriptor));
 }
 
-bool models_correlated_error(const std::string& name) { return !white_counterpart(name).empty(); }
+void unregister_filter(const std::string& name) {
+  std::deque<FilterDescriptor>& filters = table();
+  const auto it = std::find_if(filters.begin(), filters.end(), [&](const FilterDescriptor& d) { return d.name == name; });
+  if (it == filters.end() || it < filters.begin() + static_cast<long>(registry().built_in)) {
+    throw InputError(fmt::format("filter '{}' was not registered with register_filter", name));
+  }
+  filters.erase(it);
+}
+
+std::unique_ptr<PoseFilter> make_filter(const std::string& name, const FusionOptions& options) {
+  return filter_descriptor(name).make(options);
+}
+
+std::vector<std::string> filter_names() {
+  std::vector<std::string> names;
+  for (const FilterDescriptor& d : table()) names.push_back(d.name);
+  return names;
+}
+
+bool models_correlated_error(const std::string& name) {
+  return filter_descriptor(name).error_model == TrackerErrorModel::kGaussMarkov;
+}
+
+std::string white_counterpart(const std::string& name) { return filter_descriptor(name).white_counterpart; }
 
 std::string tracker_error_model(const std::string& name, const FusionOptions& options) {
   if (!models_correlated_error(name)) return "white";
@@ -46,10 +150,14 @@ std::string tracker_error_model(const std::string& name, const FusionOptions& op
 
 std::string correlated_error_warning(const std::string& name, const FusionOptions& options) {
   if (!(options.controller_noise.correlation_time_s > 0.0) || models_correlated_error(name)) return "";
+  std::vector<std::string> modelling;
+  for (const FilterDescriptor& d : table()) {
+    if (d.error_model == TrackerErrorModel::kGaussMarkov) modelling.push_back(d.name);
+  }
   return fmt::format(
       "the fusion options give the tracker error a correlation time of {} s, but filter {} takes it as white: its "
-      "covariances understate the error (docs/valid_pose.md); filters eskf-gm and imu-eskf-gm model it",
-      options.controller_noise.correlation_time_s, name);
+      "covariances understate the error (docs/valid_pose.md); filters {} model it",
+      options.controller_noise.correlation_time_s, name, listed(modelling));
 }
 
 const char* to_string(CameraEstimate::Status status) {

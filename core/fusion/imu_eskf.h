@@ -66,7 +66,7 @@ ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pos
 
 /// kErrorStates: 0 for imu-eskf, 2 (one per controller) for imu-eskf-gm.
 template <int kErrorStates>
-class BasicImuEskf : public PoseFilter {
+class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
  public:
   using Navigation = BasicImuNavigation<kErrorStates>;
   /// Longest age (s) of another IMU's newest sample for V's sample to use it.
@@ -83,13 +83,7 @@ class BasicImuEskf : public PoseFilter {
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
   bool update_imu(const ImuSample& sample, const Pose& T_C_I) override;
-  bool uses_imu() const override { return true; }
-  /// It gates with its own innovation: the driver's test once (without error states), the
-  /// only right one with them (the driver's would not know them).
-  bool gates_measurements() const override { return gate_threshold_ < 1e300; }
   void reset() override;
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<BasicImuEskf>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const BasicImuEskf&>(other); }
 
   const Navigation& navigation() const { return nav_; }
   /// The devices whose virtual IMU the state follows (in the order 1, 2, 0), or none.

@@ -1,10 +1,11 @@
 #pragma once
 /// A recorded (or simulated) pose stream through a causal filter, answering queries at
-/// given times as a live run would: each query time t is answered once every sample
-/// stamped at or before t has been pushed (and before any later one), so the answer uses
-/// exactly the data up to t. A sample the content check refuses carries no time
-/// (sample_check.h's carries_time): the answers are those of the stream without it, and
-/// only the counters see it. The library call behind `camstick fuse` and the experiments.
+/// given times as a live run would, in the order of the causal ordering rule
+/// (causal_order.h): each query time t is answered once every sample stamped at or before t
+/// has been pushed (and before any later one), so the answer uses exactly the data up to t;
+/// a sample the content check refuses carries no time: the answers are those of the stream
+/// without it, and only the counters see it. The library call behind `camstick fuse` and
+/// the experiments.
 #include <string>
 #include <vector>
 
@@ -21,7 +22,8 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>&
 
 /// The same with IMU samples (time order, any devices; see StreamingFusion::push) merged
 /// into the stream by stamp, an IMU sample before a pose sample at the same stamp: for
-/// the IMU-aided filter ("imu-eskf"); other filters ignore them.
+/// the filters that take IMU samples (imu-eskf, imu-eskf-gm: filter_registry.h uses_imu);
+/// the other filters ignore them.
 FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                const FusionOptions& options, const std::string& filter_name);
@@ -32,5 +34,11 @@ FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<ImuSampl
 FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu,
                const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                const FusionOptions& options, const std::string& filter_name);
+
+/// fuse() over the estimator's filter, or smooth() (rts_smoother.h) over it when the
+/// estimator is smoothed: the run behind every estimator name of the reports.
+FusionRun run_estimator(const Estimator& estimator, const std::vector<PoseSample>& stream,
+                        const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
+                        const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options);
 
 }  // namespace camstick::fusion

@@ -68,7 +68,7 @@ struct EskfOptions {
 
 struct FusionOptions {
   ControllerNoise controller_noise;
-  /// IMU noise the "imu-eskf" filter assumes (imu_navigation.h).
+  /// IMU noise the IMU filters (imu-eskf, imu-eskf-gm) assume (imu_navigation.h).
   ImuNoise imu;
   InitialSigma initial_sigma;
   /// An estimate more than this after the last accepted measurement is flagged invalid
@@ -100,7 +100,7 @@ struct FusionOptions {
   /// The fastest a hand-held stick moves, per axis (m/s, rad/s). Every controller sample
   /// must lie within this motion (as one standard deviation) of the same controller's
   /// previous sample (else "discontinuous"); the driver's gate for filters without their
-  /// own (filter.h gates_measurements()) also allows it since the last accepted measurement.
+  /// own (filter_registry.h gates_itself) also allows it since the last accepted measurement.
   double max_speed_m_s = 1.5;
   double max_angular_speed_rad_s = 2.0 * 3.14159265358979323846;
   PaperUkfOptions paper_ukf;

@@ -24,7 +24,7 @@
 
 namespace camstick::fusion {
 
-class PaperUkf : public PoseFilter {
+class PaperUkf : public TimedPoseFilter<PaperUkf> {
  public:
   static constexpr int kN = 15;
   static constexpr int kSigma = 2 * kN + 1;
@@ -35,17 +35,10 @@ class PaperUkf : public PoseFilter {
   explicit PaperUkf(const FusionOptions& options);
 
   std::string name() const override { return "paper-ukf"; }
-  bool initialized() const override { return initialized_; }
-  double time_s() const override { return t_s_; }
   void predict(double t_s) override;
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
-  void reset() override { initialized_ = false; }
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<PaperUkf>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const PaperUkf&>(other); }
 
-  const Vector15& state() const { return x_; }
-  const Matrix15& covariance() const { return P_; }
   /// Weights of the mean and of the covariance, sigma point 0 first.
   const Eigen::Matrix<double, kSigma, 1>& mean_weights() const { return wm_; }
   const Eigen::Matrix<double, kSigma, 1>& covariance_weights() const { return wc_; }
@@ -63,13 +56,12 @@ class PaperUkf : public PoseFilter {
                             Matrix15& P);
 
  private:
+  friend class TimedPoseFilter<PaperUkf>;  // its state() and covariance() read x_ and P_
   bool draw_sigma_points(const Vector15& x, const Matrix15& P, SigmaPoints& X) const;
 
   FusionOptions options_;
   Eigen::Matrix<double, kSigma, 1> wm_, wc_;
   double spread_ = 1.0;  ///< n + lambda
-  bool initialized_ = false;
-  double t_s_ = 0.0;
   Vector15 x_ = Vector15::Zero();
   Matrix15 P_ = Matrix15::Identity();
 };

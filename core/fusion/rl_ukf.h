@@ -35,7 +35,7 @@
 
 namespace camstick::fusion {
 
-class RlUkf : public PoseFilter {
+class RlUkf : public TimedPoseFilter<RlUkf> {
  public:
   static constexpr int kN = PaperUkf::kN;
   using Vector15 = PaperUkf::Vector15;
@@ -45,8 +45,6 @@ class RlUkf : public PoseFilter {
   explicit RlUkf(const FusionOptions& options);
 
   std::string name() const override { return "rl-ukf"; }
-  bool initialized() const override { return initialized_; }
-  double time_s() const override { return t_s_; }
   void predict(double t_s) override;
   /// One robot_localization correction with this measurement.
   UpdateOutcome update(const CameraMeasurement& z) override;
@@ -55,24 +53,18 @@ class RlUkf : public PoseFilter {
   /// both poses. Each must come from a distinct controller; the filter must be initialised.
   UpdateOutcome update_jointly(const std::vector<CameraMeasurement>& measurements);
   CameraEstimate estimate(double t_s) const override;
-  void reset() override { initialized_ = false; }
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<RlUkf>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const RlUkf&>(other); }
 
-  const Vector15& state() const { return x_; }
-  const Matrix15& covariance() const { return P_; }
   /// True between a predict and the first correction after it: the kept sigma points
   /// (without that step's process noise) are what the next correction uses.
   bool reuses_predicted_sigma_points() const { return sigma_points_from_predict_; }
 
  private:
+  friend class TimedPoseFilter<RlUkf>;  // its state() and covariance() read x_ and P_
   UpdateOutcome correct(const Eigen::VectorXd& z, const Eigen::MatrixXd& R, int rows);
 
   FusionOptions options_;
   PaperUkf model_;  ///< motion model, measurement vector, sigma points and weights
-  bool initialized_ = false;
   bool sigma_points_from_predict_ = false;
-  double t_s_ = 0.0;
   Vector15 x_ = Vector15::Zero();
   Matrix15 P_ = Matrix15::Identity();
   SigmaPoints X_ = SigmaPoints::Zero();

@@ -9,12 +9,13 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/fusion/causal_order.h"
 #include "core/fusion/eskf.h"
 #include "core/fusion/eskf_gm.h"
 #include "core/fusion/filter_driver.h"
+#include "core/fusion/filter_registry.h"
 #include "core/fusion/plausibility.h"
 #include "core/fusion/symmetrize.h"
-#include "core/system/interrupt.h"
 
 namespace camstick::fusion {
 namespace {
@@ -65,20 +66,19 @@ EskfGm::MatrixN process_noise_after(const EskfGm& model, const EskfGm::State& x,
 /// nodes the recorder keeps, but for a second node at the stamp of a re-initialisation.
 size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
                        const std::vector<double>& query_times_s) {
-  size_t count = 0, q = 0;
+  size_t count = 0;
   double last = std::numeric_limits<double>::quiet_NaN();
   const auto take = [&](double t_s) {
     if (!(t_s == last)) ++count;
     last = t_s;
   };
-  for (size_t i = 0; i < stream.size(); ++i) {
-    const PoseSample& sample = stream[i];
-    // A sample refused by the content check has no node.
-    if (!carries_time(sample, prepared ? &(*prepared)[i] : nullptr)) continue;
-    for (; q < query_times_s.size() && query_times_s[q] < sample.t_s; ++q) take(query_times_s[q]);
-    take(sample.t_s);
-  }
-  for (; q < query_times_s.size(); ++q) take(query_times_s[q]);
+  visit_in_causal_order(
+      stream, prepared, {}, query_times_s,
+      [&](size_t i) {
+        // A sample refused by the content check has no node.
+        if (carries_time(stream[i], prepared ? &(*prepared)[i] : nullptr)) take(stream[i].t_s);
+      },
+      [](size_t) {}, [&](size_t q) { take(query_times_s[q]); });
   return count;
 }
 
@@ -102,9 +102,10 @@ void smooth_backward(std::vector<Node<Filter>>& nodes, const Filter& model) {
   }
 }
 
-/// smooth() over `stream` with `Filter`, with `prepared` (one entry per sample) or without (null).
+}  // namespace
+
 template <class Filter>
-FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
+FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
                         const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                         const FusionOptions& options) {
   if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
@@ -120,28 +121,20 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
   NodeRecorder<Filter> recorder(nodes);
   // Node index answering each query (or none before the first measurement).
   std::vector<long> query_node(query_times_s.size(), -1);
-  size_t q = 0;
-  const auto answer_queries_before = [&](double t_s) {
-    for (; q < query_times_s.size() && query_times_s[q] < t_s; ++q) {
-      if (!filter.initialized()) continue;
-      driver.advance(query_times_s[q]);
-      recorder.record(filter, false, false);
-      query_node[q] = static_cast<long>(nodes.size()) - 1;
-    }
+  const auto answer = [&](size_t q) {
+    if (!filter.initialized()) return;
+    driver.advance(query_times_s[q]);
+    recorder.record(filter, false, false);
+    query_node[q] = static_cast<long>(nodes.size()) - 1;
   };
-  for (size_t i = 0; i < stream.size(); ++i) {
-    if ((i + 1) % 1024 == 0) system::throw_if_interrupted();
-    const PoseSample& sample = stream[i];
-    const PreparedSample* entry = prepared ? &(*prepared)[i] : nullptr;
-    if (carries_time(sample, entry)) answer_queries_before(sample.t_s);
-    const PushResult r = driver.push(sample, entry);
-    const bool used = r.used() || r.rejection == Rejection::kOutlier;
-    if (used) {
+  const auto push = [&](size_t i) {
+    const PushResult r = driver.push(stream[i], prepared ? &(*prepared)[i] : nullptr);
+    if (r.used() || r.rejection == Rejection::kOutlier) {
       const bool segment_start = r.reinitialized || r.outcome.status == UpdateOutcome::Status::kInitialized;
       recorder.record(filter, !r.rejection, segment_start);
     }
-  }
-  answer_queries_before(std::numeric_limits<double>::infinity());
+  };
+  visit_in_causal_order(stream, prepared, {}, query_times_s, push, [](size_t) {}, answer);
   if (!nodes.empty()) smooth_backward(nodes, filter);  // nothing accepted: every query stays invalid
 
   // Nearest accepted measurement before and after each node, for validity.
@@ -153,7 +146,7 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
   for (size_t k = n; k-- > 0;) after[k] = last = nodes[k].measured ? nodes[k].t_s : last;
 
   FusionRun run;
-  run.filter = "rts-" + filter.name();
+  run.filter = smoother_name(filter.name());
   run.counters = driver.counters();
   run.estimates.reserve(query_times_s.size());
   for (size_t i = 0; i < query_times_s.size(); ++i) {
@@ -174,38 +167,60 @@ FusionRun smooth_stream(const std::vector<PoseSample>& stream, const std::vector
   return run;
 }
 
-}  // namespace
+template FusionRun smooth_over<Eskf>(const std::vector<PoseSample>&, const std::vector<PreparedSample>*,
+                                     const std::vector<double>&, const Pose&, const Pose&, const FusionOptions&);
+template FusionRun smooth_over<EskfGm>(const std::vector<PoseSample>&, const std::vector<PreparedSample>*,
+                                       const std::vector<double>&, const Pose&, const Pose&, const FusionOptions&);
 
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
                  const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
-  return smooth_stream<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  return smooth_over<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
 }
 
 FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options) {
   stream.require_made_for(T_H1_C, T_H2_C, options);
-  return smooth_stream<Eskf>(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
+  return smooth_over<Eskf>(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
 }
 
-const std::vector<std::string>& smoothable_filters() {
-  static const std::vector<std::string> names = {"eskf", "eskf-gm"};
+std::vector<std::string> smoothable_filters() {
+  std::vector<std::string> names;
+  for (const FilterDescriptor& d : filter_descriptors()) {
+    if (d.smoother) names.push_back(d.name);
+  }
   return names;
 }
+
+namespace {
+
+Smoother smoother_of(const std::string& filter_name) {
+  const FilterDescriptor& filter = filter_descriptor(filter_name);  // InputError: unknown filter
+  if (!filter.smoother) {
+    throw InputError(fmt::format("the smoother runs over {}; it cannot smooth '{}'",
+                                 fmt::join(smoothable_filters(), " or "), filter_name));
+  }
+  return filter.smoother;
+}
+
+}  // namespace
 
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                  const FusionOptions& options, const std::string& filter_name) {
-  FusionRun run;
-  if (filter_name == "eskf") {
-    run = smooth_stream<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
-  } else if (filter_name == "eskf-gm") {
-    run = smooth_stream<EskfGm>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
-  } else {
-    throw InputError(fmt::format("the smoother runs over {}; it cannot smooth '{}'",
-                                 fmt::join(smoothable_filters(), " or "), filter_name));
-  }
+  FusionRun run = smoother_of(filter_name)(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  run.filter = smoother_name(filter_name);
   run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
   return run;
 }
+
+std::string smoother_name(const std::string& filter_name) { return kSmootherPrefix + filter_name; }
+
+Estimator Estimator::parse(const std::string& name) {
+  const size_t prefix = std::string(kSmootherPrefix).size();
+  if (name.rfind(kSmootherPrefix, 0) == 0) return {name.substr(prefix), true};
+  return {name, false};
+}
+
+std::string Estimator::name() const { return smoothed ? smoother_name(filter) : filter; }
 
 }  // namespace camstick::fusion

@@ -23,7 +23,7 @@
 namespace camstick::fusion {
 
 struct FusionRun {
-  std::string filter;                     ///< name of the filter ("eskf", "rts-eskf", ...)
+  std::string filter;                     ///< name of the estimator ("eskf", "rts-eskf", ...: Estimator)
   std::vector<CameraEstimate> estimates;  ///< one per query time, in order
   FusionCounters counters;
   long imu_received = 0;  ///< IMU samples given to the run (offline fuse with an IMU stream)
@@ -42,15 +42,40 @@ FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double
 FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options);
 
-/// The filters the smoother runs over: "eskf", "eskf-gm".
-const std::vector<std::string>& smoothable_filters();
+/// The smoother over the filter type `Filter`, with `prepared` (one entry per sample of
+/// `stream`) or without (null). Instantiated in rts_smoother.cpp for the filters with the
+/// model pieces it needs (Eskf, EskfGm: State, covariance(), propagate,
+/// propagate_covariance, process_noise, boxplus, boxminus, to_estimate); the entry of a
+/// smoothable filter in the filter table (filter_registry.h) names it.
+template <class Filter>
+FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
+                      const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+                      const FusionOptions& options);
 
-/// The same over `filter_name`: "eskf" (the smoother above, "rts-eskf") or "eskf-gm"
-/// (eskf_gm.h, for a tracker whose error is correlated in time: "rts-eskf-gm", about
-/// 6.7 KB per distinct stamp); InputError for another. IMU samples are not used: the run
-/// counts every one as received and not used, as fuse() does for a filter without IMU.
+/// The filters of the filter table the smoother runs over (those with a smoother), in its order.
+std::vector<std::string> smoothable_filters();
+
+/// The same over filter `filter_name` (a smoothable one, InputError for another): "eskf"
+/// (the smoother above) or "eskf-gm" (eskf_gm.h, for a tracker whose error is correlated in
+/// time, about 6.7 KB per distinct stamp). The run is named smoother_name(filter_name).
+/// IMU samples are not used: the run counts every one as received and not used, as fuse()
+/// does for a filter without IMU.
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                  const FusionOptions& options, const std::string& filter_name = "eskf");
+
+/// What the name of a smoothed run starts with.
+inline const char* const kSmootherPrefix = "rts-";
+/// The name of the smoother's run over `filter_name`: "rts-eskf" for "eskf".
+std::string smoother_name(const std::string& filter_name);
+
+/// An estimator of the reports: a filter, or the smoother over it.
+struct Estimator {
+  std::string filter;     ///< the filter (filter_registry.h)
+  bool smoothed = false;  ///< the RTS smoother over it
+  /// "rts-eskf-gm" -> {"eskf-gm", true}; "eskf" -> {"eskf", false}.
+  static Estimator parse(const std::string& name);
+  std::string name() const;  ///< the inverse of parse
+};
 
 }  // namespace camstick::fusion

@@ -1,5 +1,6 @@
 #include "core/fusion/streaming_fusion.h"
 
+#include "core/fusion/filter_registry.h"
 #include "core/fusion/plausibility.h"
 
 namespace camstick::fusion {
@@ -9,7 +10,8 @@ StreamingFusion::StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose&
     : options_(options),
       filter_(std::move(filter)),
       model_(T_H1_C, T_H2_C, options.controller_noise),
-      driver_(*filter_, model_, options_) {
+      driver_(*filter_, model_, options_),
+      uses_imu_(filter_descriptor(filter_->name()).uses_imu) {
   history_.resize(static_cast<size_t>(options_.history_size));
   for (Snapshot& s : history_) s.filter = filter_->clone();
 }
@@ -22,7 +24,7 @@ PushResult StreamingFusion::push(const PoseSample& sample, const PreparedSample*
 
 bool StreamingFusion::push(const ImuSample& sample) {
   // The filter's time only moves forward; an IMU sample older than it is out of order.
-  if (!filter_->uses_imu() || (filter_->initialized() && sample.t_s < filter_->time_s()) || sample.device < 0 ||
+  if (!uses_imu_ || (filter_->initialized() && sample.t_s < filter_->time_s()) || sample.device < 0 ||
       sample.device > 2) {
     ++imu_not_used_;
     return false;

@@ -30,7 +30,7 @@ class StreamingFusion {
   PushResult push(const PoseSample& sample, const PreparedSample* prepared = nullptr);
   /// An IMU sample (device 0 beside the camera, 1 or 2 on a controller), in time order
   /// with the pose samples. Returns false when it was not used: out of order, or a filter
-  /// without IMU input (counted in imu_not_used()).
+  /// without IMU input (its descriptor's uses_imu; counted in imu_not_used()).
   bool push(const ImuSample& sample);
   long imu_not_used() const { return imu_not_used_; }
   /// The camera pose at t_s (s).
@@ -51,6 +51,7 @@ class StreamingFusion {
   std::unique_ptr<PoseFilter> filter_;
   CameraMeasurementModel model_;
   FilterDriver driver_;
+  bool uses_imu_;  ///< the filter's descriptor says it takes IMU samples (filter_registry.h)
   std::vector<Snapshot> history_;  ///< ring buffer, allocated once
   size_t history_next_ = 0, history_count_ = 0;
   long imu_not_used_ = 0;

@@ -6,7 +6,10 @@ add_executable(camstick_ros_tests ${ROS_TEST_SOURCES})
 set_target_properties(camstick_ros_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_include_directories(camstick_ros_tests SYSTEM PRIVATE ${CAMSTICK_CATKIN_INCLUDE_DIRS})
-target_link_libraries(camstick_ros_tests PRIVATE camstick_drivers ${CAMSTICK_CATKIN_LIBRARIES} GTest::gtest GTest::gmock)
+# camstick_commands and camstick_experiments (object libraries, linked directly): the
+# program's commands, which filter_registration_test.cpp runs in this process.
+target_link_libraries(camstick_ros_tests PRIVATE camstick_commands camstick_experiments camstick_drivers
+  ${CAMSTICK_CATKIN_LIBRARIES} GTest::gtest GTest::gmock)
 target_compile_definitions(camstick_ros_tests PRIVATE CAMSTICK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CAMSTICK_BINARY="$<TARGET_FILE:camstick>")
 add_dependencies(camstick_ros_tests camstick)
