@@ -58,7 +58,8 @@ void setup_hil(CLI::App& app) {
   sub->add_option("--merge-max-wait", options->merge_max_wait_s,
                   "The node's merge_max_wait_s in s when IMU topics are played (default 0.2; the node's own default is 0.02)");
   sub->add_option("--filter", options->filter,
-                  "The node's filter (default eskf); imu-eskf also plays the scenario's IMU streams as sensor_msgs/Imu");
+                  "The node's filter (default eskf); imu-eskf and imu-eskf-gm also play the scenario's IMU streams as "
+                  "sensor_msgs/Imu");
   sub->add_option("--cpu", options->cpu,
                   "Pin the player and the node under test to this CPU (default -1: no pinning); see docs/ros_node.md, Latency");
   auto lead_ms = std::make_shared<double>(0.0);

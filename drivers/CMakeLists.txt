@@ -1,30 +1,47 @@
 # camstick_drivers: the real backends on the same core the simulator feeds.
+#   camstick_live  drivers/live/*.cpp  the middleware-free part of every live node and HIL:
+#                  the live fusion core (LiveFusion, the causal ordering rule's live side),
+#                  the connection merge, the node's configuration and summary files, the
+#                  output writer, latency histograms, child processes. The ROS 1 and the
+#                  ROS 2 node link it; no ROS type. C++17, as the ROS units that include it.
 #   camstick_ros1  drivers/ros1/*.cpp  ROS 1 (roscpp, rosbag, tf2): messages <-> core types,
 #                  the live node, bag import/export. Compiled as C++17: ROS 1 headers do not
 #                  compile as C++20 (std::allocator<void>::rebind in std_msgs/Header.h).
 #                  Its public headers are plain C++ (no ROS type), except
 #                  drivers/ros1/conversions.h, which only ROS translation units include.
-#   camstick_hil   drivers/hil/*.cpp   the hardware-in-the-loop player and recorder; the only
-#                  driver code that links the simulator (the node itself never needs sim).
+#   camstick_hil   drivers/hil/*.cpp   the hardware-in-the-loop steps no middleware is part of
+#                  (drivers/hil/hil_steps.h) and its report; the only driver code that links
+#                  the simulator (the node itself never needs sim).
+#   camstick_hil_ros1  drivers/hil/ros1/*.cpp  the HIL's ROS 1 player, recorder and client.
 #   camstick_drivers  the non-ROS recording formats (drivers/formats/*.cpp, C++20) and the
 #                  link target the CLI uses for all of the above.
 set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "catkin's own test targets are not wanted here" FORCE)
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs sensor_msgs
   diagnostic_msgs std_msgs)
 
+file(GLOB LIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live/*.cpp)
+add_library(camstick_live STATIC ${LIVE_SOURCES})
+set_target_properties(camstick_live PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(camstick_live PUBLIC camstick_core PRIVATE Threads::Threads)
+
 file(GLOB ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros1/*.cpp)
 add_library(camstick_ros1 STATIC ${ROS1_SOURCES})
 set_target_properties(camstick_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_ros1 PUBLIC camstick_core PRIVATE ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(camstick_ros1 PUBLIC camstick_live camstick_core PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 file(GLOB HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/*.cpp)
 add_library(camstick_hil STATIC ${HIL_SOURCES})
 set_target_properties(camstick_hil PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_include_directories(camstick_hil SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_hil PUBLIC camstick_ros1 camstick_sim PRIVATE ${catkin_LIBRARIES} Threads::Threads
+target_link_libraries(camstick_hil PUBLIC camstick_live camstick_sim PRIVATE Threads::Threads
   nlohmann_json::nlohmann_json)
 target_compile_definitions(camstick_hil PRIVATE CAMSTICK_PYTHON="${CAMSTICK_PYTHON}" CAMSTICK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB HIL_ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/ros1/*.cpp)
+add_library(camstick_hil_ros1 STATIC ${HIL_ROS1_SOURCES})
+set_target_properties(camstick_hil_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(camstick_hil_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(camstick_hil_ros1 PUBLIC camstick_hil camstick_ros1 PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 # ROS include directories and libraries for the C++17 test binary of tests/drivers.
 set(CAMSTICK_CATKIN_INCLUDE_DIRS ${catkin_INCLUDE_DIRS} PARENT_SCOPE)
@@ -34,8 +51,8 @@ file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/formats/*
 if(FORMAT_SOURCES)
   add_library(camstick_drivers STATIC ${FORMAT_SOURCES})
   find_package(ZLIB REQUIRED)  # libsurvive's .rec.gz (Debian zlib1g-dev)
-  target_link_libraries(camstick_drivers PUBLIC camstick_ros1 camstick_hil camstick_core PRIVATE ZLIB::ZLIB)
+  target_link_libraries(camstick_drivers PUBLIC camstick_ros1 camstick_hil_ros1 camstick_core PRIVATE ZLIB::ZLIB)
 else()
   add_library(camstick_drivers INTERFACE)
-  target_link_libraries(camstick_drivers INTERFACE camstick_ros1 camstick_hil camstick_core)
+  target_link_libraries(camstick_drivers INTERFACE camstick_ros1 camstick_hil_ros1 camstick_core)
 endif()

@@ -95,4 +95,43 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
   return o;
 }
 
+YAML::Node fusion_options_yaml(const FusionOptions& o) {
+  YAML::Node n(YAML::NodeType::Map);
+  const ControllerNoise& c = o.controller_noise;
+  n["controller_noise"]["translation_sigma_m"] = c.translation_sigma_m;
+  n["controller_noise"]["rotation_sigma_deg"] = c.rotation_sigma_rad / kDeg;
+  n["controller_noise"]["sample_covariance_scale"] = c.sample_covariance_scale;
+  n["controller_noise"]["correlation_time_s"] = c.correlation_time_s;
+  n["controller_noise"]["white_fraction"] = c.white_fraction;
+  n["initial_sigma"]["velocity_m_s"] = o.initial_sigma.velocity_m_s;
+  n["initial_sigma"]["angular_velocity_deg_s"] = o.initial_sigma.angular_velocity_rad_s / kDeg;
+  n["initial_sigma"]["acceleration_m_s2"] = o.initial_sigma.acceleration_m_s2;
+  n["timeout_s"] = o.timeout_s;
+  n["reinitialize_after_s"] = o.reinitialize_after_s;
+  n["average_max_skew_s"] = o.average_max_skew_s;
+  n["history_size"] = o.history_size;
+  n["max_position_sigma_m"] = o.max_position_sigma_m;
+  n["max_rotation_sigma_deg"] = o.max_rotation_sigma_rad / kDeg;
+  n["agreement_window_s"] = o.agreement_window_s;
+  n["max_speed_m_s"] = o.max_speed_m_s;
+  n["max_angular_speed_deg_s"] = o.max_angular_speed_rad_s / kDeg;
+  n["paper_ukf"]["alpha"] = o.paper_ukf.alpha;
+  n["paper_ukf"]["beta"] = o.paper_ukf.beta;
+  n["paper_ukf"]["kappa"] = o.paper_ukf.kappa;
+  for (const double q : o.paper_ukf.process_noise_per_s) n["paper_ukf"]["process_noise_per_s"].push_back(q);
+  n["paper_ukf"]["process_noise_per_s"].SetStyle(YAML::EmitterStyle::Flow);
+  n["eskf"]["jerk_psd_m2_s5"] = o.eskf.jerk_psd_m2_s5;
+  n["eskf"]["angular_acceleration_psd_rad2_s3"] = o.eskf.angular_acceleration_psd_rad2_s3;
+  n["eskf"]["gate_probability"] = o.eskf.gate_probability;
+  const ImuNoise& i = o.imu;
+  n["imu"]["gyro_noise_density_deg_s_sqrt_hz"] = i.gyro_noise_density / kDeg;
+  n["imu"]["gyro_bias_walk_deg_s2_sqrt_hz"] = i.gyro_bias_walk / kDeg;
+  n["imu"]["gyro_initial_bias_deg_s"] = i.initial_gyro_bias_sigma / kDeg;
+  n["imu"]["accel_noise_density_m_s2_sqrt_hz"] = i.accel_noise_density;
+  n["imu"]["accel_bias_walk_m_s3_sqrt_hz"] = i.accel_bias_walk;
+  n["imu"]["accel_initial_bias_m_s2"] = i.initial_accel_bias_sigma;
+  n["imu"]["initial_velocity_m_s"] = i.initial_velocity_sigma;
+  return n;
+}
+
 }  // namespace camstick::fusion

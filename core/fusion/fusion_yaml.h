@@ -12,7 +12,7 @@
 ///   imu: {gyro_noise_density_deg_s_sqrt_hz, gyro_bias_walk_deg_s2_sqrt_hz,
 ///         gyro_initial_bias_deg_s, accel_noise_density_m_s2_sqrt_hz,
 ///         accel_bias_walk_m_s3_sqrt_hz, accel_initial_bias_m_s2, initial_velocity_m_s}
-///         (the IMU noise "imu-eskf" assumes; the first six are the keys of a scenario's
+///         (the IMU noise imu-eskf and imu-eskf-gm assume; the first six are the keys of a scenario's
 ///         `imu:` section, so a filter can be given the simulated IMU's own values)
 /// An unknown key or a bad value is an InputError "FILE:LINE: key 'fusion.x' ...".
 #include <yaml-cpp/yaml.h>
@@ -28,6 +28,11 @@ namespace camstick::fusion {
 /// dotted key of the section, e.g. "fusion") name the place in messages.
 FusionOptions read_fusion_options(const YAML::Node& node, const std::string& file,
                                   const std::string& prefix = "fusion");
+
+/// The `fusion:` mapping of `options`, every key above (doubles to 17 digits; the `_deg`
+/// keys converted): read_fusion_options reads it back to the same options but for the last
+/// bit of an angle. The one writer of the section (the HIL writes the node's through it).
+YAML::Node fusion_options_yaml(const FusionOptions& options);
 
 /// The six IMU noise keys above from `m` (defaults: `defaults`; the caller finishes `m`):
 /// the one reader of these keys, which the simulator's IMU section uses too.

@@ -9,11 +9,15 @@
 /// (`camstick fuse`'s library call) on exactly the samples played. Faults of
 /// sim/fault_injection can be injected into the played stream; by default a controller
 /// disappears mid-run and both disappear for a while, and come back. Plain C++ interface.
+/// The run's steps that no middleware is part of are drivers/hil/hil_steps.h; the ROS 1
+/// player, recorder and client are drivers/hil/ros1/.
+#include <filesystem>
 #include <functional>
 #include <map>
-#include <filesystem>
 #include <string>
 #include <vector>
+
+#include "drivers/live/latency_histogram.h"
 
 namespace camstick::drivers {
 
@@ -28,7 +32,7 @@ struct HilOptions {
   /// The default outage: controller 2 gone over [0.4, 0.5) of the duration, both
   /// controllers over [0.7 D, 0.7 D + 0.3 s).
   bool outage = true;
-  /// The node's filter (any registered one). An IMU-aided one (imu-eskf) also gets the
+  /// The node's filter (any registered one). One that takes IMU samples (imu-eskf, imu-eskf-gm) also gets the
   /// scenario's IMU streams, played as sensor_msgs/Imu on /controller_<d>/imu.
   std::string filter = "eskf";
   /// The node's merge_max_wait_s (s) when IMU topics are played. Longer than the node's
@@ -55,11 +59,6 @@ struct HilOptions {
   std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
   bool plot = true;              ///< latency figure via /usr/bin/python3 matplotlib
   std::function<void(const std::string&)> progress;  ///< progress lines (may be empty)
-};
-
-struct LatencySummary {
-  long count = 0;
-  double p50_ms = 0, p99_ms = 0, max_ms = 0;
 };
 
 struct HilReport {
@@ -118,28 +117,12 @@ struct HilReport {
 /// fails (no master, node does not come up).
 HilReport run_hil(const HilOptions& options);
 
-/// This process's own ROS client (player, recorder, tests), started once per process on
-/// `master_uri` (std::runtime_error for a second, different URI).
-void start_ros_client(const std::string& master_uri);
-
-/// The node's diagnostics as they arrive, for tests.
+/// The node's diagnostics as they arrive (drivers/hil/ros1/ros_client.h listens).
 struct DiagnosticRecord {
-  double wall_s = 0;
-  int level = 0;  ///< 0 OK, 1 WARN, 2 ERROR
+  double wall_s = 0;  ///< when it arrived (wall clock, s)
+  int level = 0;      ///< 0 OK, 1 WARN, 2 ERROR
   std::string message;
   std::map<std::string, std::string> values;
-};
-class DiagnosticsListener {
- public:
-  explicit DiagnosticsListener(const std::string& topic = "/diagnostics");
-  ~DiagnosticsListener();
-  /// Waits up to timeout_s for a record that `match` accepts; returns it, or nullptr.
-  bool wait_for(const std::function<bool(const DiagnosticRecord&)>& match, double timeout_s, DiagnosticRecord* found);
-  std::vector<DiagnosticRecord> records() const;
-
- private:
-  struct Impl;
-  Impl* impl_;
 };
 
 }  // namespace camstick::drivers

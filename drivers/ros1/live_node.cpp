@@ -32,11 +32,12 @@
 #include "core/system/interrupt.h"
 #include "core/io/calibration_file.h"
 #include "drivers/ros1/conversions.h"
-#include "drivers/ros1/latency_histogram.h"
-#include "drivers/ros1/live_fusion.h"
-#include "drivers/ros1/output_writer.h"
-#include "drivers/ros1/process.h"
-#include "drivers/ros1/stamp_order_merge.h"
+#include "drivers/live/latency_histogram.h"
+#include "drivers/live/live_fusion.h"
+#include "drivers/live/node_summary.h"
+#include "drivers/live/output_writer.h"
+#include "drivers/live/process.h"
+#include "drivers/live/stamp_order_merge.h"
 
 namespace camstick::drivers {
 namespace {
@@ -47,7 +48,7 @@ int pose_streams(const NodeConfig& config) { return config.input == NodeConfig::
 /// IMU topics go through the merge only for a filter that uses them (the others only count
 /// them, and must not hold poses back for them).
 int imu_streams(const NodeConfig& config) {
-  return fusion::make_filter(config.filter, config.fusion)->uses_imu() ? config.imu_topic_count() : 0;
+  return fusion::filter_descriptor(config.filter).uses_imu ? config.imu_topic_count() : 0;
 }
 
 /// The merge's and the in-node latency's clock: steady (a wall-clock step must not hold
@@ -121,7 +122,7 @@ class LiveNode {
   void ensure_origin(const ros::Time& stamp);
   void check_inputs(double now_wall_s);
   void publish_diagnostics(bool stale);
-  std::string summary_yaml() const;
+  NodeSummary summary() const;
   void hand_over();
 
   NodeConfig config_;
@@ -317,40 +318,41 @@ void LiveNode::publish_diagnostics(bool stale) {
   diagnostics_pub_.publish(array);
 }
 
-std::string LiveNode::summary_yaml() const {
+NodeSummary LiveNode::summary() const {
   const fusion::FusionCounters& c = fusion_.counters();
-  std::string reasons;
-  for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format("{}{}: {}", reasons.empty() ? "" : ", ", reason, n);
-  return fmt::format(
-      "# camstick node summary (rewritten with the outputs)\n"
-      "filter: {}\ntracker_error_model: '{}'\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
-      "# the CPUs the node may run on\ncpus: [{}]\n"
-      "samples: {{controller_1: {}, controller_2: {}, accepted: {}, not_used: {}, rejected: {}, reinitializations: {}, "
-      "divergences: {}}}\nrejected: {{{}}}\n"
-      "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
-      "images: {{received: {}, refused_not_increasing: {}, answered: {}, valid: {}}}\n"
-      "imu: {{received: {}, not_used: {}}}\n"
-      "# samples the connection merge released after merge_max_wait_s, and after one fuse reads after them\n"
-      "merge_timed_out: {}\nmerge_misordered: {}\n"
-      "latency_max_ms: {:.3f}\n"
-      "# stamp -> publish over the whole run (10 us bins)\n"
-      "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n"
-      "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
-      "in_node_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
-      config_.filter, fusion::tracker_error_model(config_.filter, config_.fusion), config_.calibration,
-      fusion_.fusing() ? "true" : "false",
-      origin_ns_ ? std::to_string(*origin_ns_) : "null", fmt::join(allowed_cpus(), ", "),
-      fusion_.samples_received(1), fusion_.samples_received(2),
-      c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
-      fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
-      fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),
-      fusion_.imu_not_used(), merge_.timed_out(), merge_.misordered(), 1e3 * latency_max_total_s_,
-      latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s(),
-      in_node_run_.count(), 1e3 * in_node_run_.quantile(0.5), 1e3 * in_node_run_.quantile(0.99), 1e3 * in_node_run_.max_s());
+  NodeSummary s;
+  s.filter = config_.filter;
+  s.tracker_error_model = fusion::tracker_error_model(config_.filter, config_.fusion);
+  s.calibration = config_.calibration;
+  s.fusing = fusion_.fusing();
+  s.time_origin_ns = origin_ns_;
+  s.cpus = allowed_cpus();
+  for (int k = 0; k < 2; ++k) s.samples_received[k] = fusion_.samples_received(k + 1);
+  s.accepted = c.accepted;
+  s.not_used = c.not_used;
+  s.rejected = c.total_rejected();
+  s.reinitializations = c.reinitializations;
+  s.divergences = c.divergences;
+  s.rejected_by_reason = c.rejected_by_reason();
+  s.estimates_valid = fusion_.estimates_valid();
+  s.estimates_invalid = fusion_.estimates_invalid();
+  s.published = published_;
+  s.images_received = fusion_.images_received();
+  s.images_refused_not_increasing = fusion_.images_refused();
+  s.images_answered = fusion_.images_answered();
+  s.images_valid = fusion_.images_valid();
+  s.imu_received = fusion_.imu_received();
+  s.imu_not_used = fusion_.imu_not_used();
+  s.merge_timed_out = merge_.timed_out();
+  s.merge_misordered = merge_.misordered();
+  s.latency_max_ms = 1e3 * latency_max_total_s_;
+  s.latency = latency_run_.summary();
+  s.in_node = in_node_run_.summary();
+  return s;
 }
 
 void LiveNode::hand_over() {
-  if (writer_) writer_->hand_over(fusion_.take_tum_lines(), fusion_.take_csv_rows(), summary_yaml());
+  if (writer_) writer_->hand_over(fusion_.take_tum_lines(), fusion_.take_csv_rows(), summary().to_yaml());
 }
 
 void LiveNode::start_io() {

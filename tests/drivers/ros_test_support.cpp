@@ -6,7 +6,9 @@
 #include <memory>
 
 #include "drivers/hil/hil.h"
-#include "drivers/ros1/process.h"
+#include "drivers/hil/ros1/ros_client.h"
+#include "drivers/live/process.h"
+#include "drivers/ros1/ros_master.h"
 
 namespace camstick::testing {
 namespace {

@@ -17,7 +17,7 @@
 #include "core/io/dataset_io.h"
 #include "drivers/ros1/conversions.h"
 #include "core/io/dataset.h"
-#include "drivers/ros1/process.h"
+#include "drivers/live/process.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
 #include "tests/support/temp_dir.h"

@@ -24,8 +24,10 @@
 #include "sim/scenario.h"
 #include "sim/simulator.h"
 #include "drivers/hil/hil.h"
+#include "drivers/hil/ros1/ros_client.h"
 #include "drivers/ros1/conversions.h"
-#include "drivers/ros1/process.h"
+#include "drivers/live/process.h"
+#include "drivers/ros1/ros_master.h"
 #include "tests/drivers/ros_test_support.h"
 #include "tests/support/temp_dir.h"
 

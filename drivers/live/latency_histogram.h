@@ -6,6 +6,12 @@
 
 namespace camstick::drivers {
 
+/// Percentiles of a set of latencies (ms) and how many there were.
+struct LatencySummary {
+  long count = 0;
+  double p50_ms = 0, p99_ms = 0, max_ms = 0;
+};
+
 class LatencyHistogram {
  public:
   static constexpr double kBinS = 10e-6;  ///< bin width (s)
@@ -18,6 +24,8 @@ class LatencyHistogram {
   /// is in the last bin, or when the edge is beyond it); 0 when empty.
   double quantile(double q) const;
   double max_s() const { return max_s_; }
+  /// count, p50, p99 and max in ms, as node.yaml states them.
+  LatencySummary summary() const;
 
  private:
   std::vector<long> bins_ = std::vector<long>(kBins, 0);

@@ -1,4 +1,4 @@
-#include "drivers/ros1/output_writer.h"
+#include "drivers/live/output_writer.h"
 
 #include <sys/resource.h>
 #include <sys/syscall.h>

@@ -1,8 +1,9 @@
 #pragma once
-/// Child processes for the ROS tooling (roscore, the node under test), through
+/// Child processes of the drivers (a ROS master, the node under test of a HIL), through
 /// core/system/spawn.h: an argument vector (never a shell string), each child in a process
 /// group of its own so that it and its children (roscore starts rosmaster and rosout) are
-/// stopped together by its id; and a roscore of our own on a free port. Plain C++.
+/// stopped together by its id; the CPUs this process may run on; free TCP ports on the
+/// loopback. Middleware-free: the ROS 1 and ROS 2 drivers share it.
 #include <sys/types.h>
 
 #include <filesystem>
@@ -29,28 +30,5 @@ std::vector<int> allowed_cpus();
 int free_tcp_port();
 /// True when something accepts TCP connections on localhost:port.
 bool port_accepts(int port);
-
-/// A roscore of our own on a free port, ROS_HOME in a fresh temporary directory; the
-/// destructor stops it (by its process group id).
-class RosMasterProcess {
- public:
-  /// Starts it and waits until it answers (InputError-free: std::runtime_error after
-  /// timeout_s, with the end of its log).
-  explicit RosMasterProcess(double timeout_s = 30.0);
-  ~RosMasterProcess();
-  RosMasterProcess(const RosMasterProcess&) = delete;
-  RosMasterProcess& operator=(const RosMasterProcess&) = delete;
-
-  const std::string& uri() const { return uri_; }
-  /// ROS_MASTER_URI, ROS_HOSTNAME=localhost and ROS_HOME for the children that use it.
-  std::map<std::string, std::string> environment() const;
-  /// Stops it now (the destructor then does nothing).
-  void stop();
-
- private:
-  std::filesystem::path home_;
-  std::string uri_;
-  pid_t pid_ = -1;
-};
 
 }  // namespace camstick::drivers

@@ -1,4 +1,4 @@
-#include "drivers/ros1/stamp_order_merge.h"
+#include "drivers/live/stamp_order_merge.h"
 
 #include <fmt/format.h>
 

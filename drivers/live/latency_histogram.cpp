@@ -1,4 +1,4 @@
-#include "drivers/ros1/latency_histogram.h"
+#include "drivers/live/latency_histogram.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +22,10 @@ double LatencyHistogram::quantile(double q) const {
     if (cumulative >= rank) return k == kBins - 1 ? max_s_ : std::min(max_s_, (k + 1) * kBinS);
   }
   return max_s_;
+}
+
+LatencySummary LatencyHistogram::summary() const {
+  return {count_, 1e3 * quantile(0.5), 1e3 * quantile(0.99), 1e3 * max_s_};
 }
 
 }  // namespace camstick::drivers

@@ -1,7 +1,7 @@
 // The live node's fusion core against `camstick fuse`'s library call on the same samples:
 // samples and image stamps in arrival order (images on time, and images arriving late,
 // after later samples) must give the offline answers exactly.
-#include "drivers/ros1/live_fusion.h"
+#include "drivers/live/live_fusion.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include "sim/fault_injection.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
-#include "tests/drivers/ros1/live_fusion_support.h"
+#include "tests/drivers/live/live_fusion_support.h"
 
 namespace camstick::drivers {
 namespace {

@@ -1,7 +1,7 @@
 // The whole-run latency histogram against the exact order statistics of the same draws:
 // its quantiles are the upper edge of the bin of the exact one (at most one 10 us bin
 // above it, never below), its maximum exact.
-#include "drivers/ros1/latency_histogram.h"
+#include "drivers/live/latency_histogram.h"
 
 #include <gtest/gtest.h>
 

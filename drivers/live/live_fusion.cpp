@@ -1,4 +1,4 @@
-#include "drivers/ros1/live_fusion.h"
+#include "drivers/live/live_fusion.h"
 
 #include <fmt/format.h>
 
@@ -21,15 +21,11 @@ const fusion::FusionCounters& LiveFusion::counters() const { return fusion_ ? fu
 std::optional<fusion::CameraEstimate> LiveFusion::on_sample(const PoseSample& sample) {
   if (sample.device == 1 || sample.device == 2) ++received_[sample.device - 1];
   if (!fusion_) return std::nullopt;
-  // A sample the content check refuses carries no time (sample_check.h): counted by the
-  // fusion, and nothing else, as offline.
-  if (!fusion::carries_time(sample)) {
-    fusion_->push(sample);
-    return std::nullopt;
-  }
-  // Offline, an image time is answered before the first sample stamped after it.
-  answer_images_before(sample.t_s);
+  // The images due before it (core/fusion/causal_order.h: none for a sample the content
+  // check refuses, which is counted by the fusion and changes nothing else, as offline).
+  pending_.before_sample(sample, nullptr, [this](size_t) { answer_next_pending(); });
   fusion_->push(sample);
+  if (!fusion::carries_time(sample)) return std::nullopt;
   if (!(sample.t_s >= newest_s_)) return std::nullopt;  // older (or NaN) stamp: `fuse` has no query there
   if (sample.t_s > newest_s_) close_stamp();
   newest_s_ = sample.t_s;
@@ -48,8 +44,7 @@ std::optional<fusion::CameraEstimate> LiveFusion::on_sample(const PoseSample& sa
 bool LiveFusion::on_imu(const ImuSample& sample) {
   ++imu_received_;
   if (!fusion_) return false;
-  // Offline, an image time is answered before the first IMU sample stamped after it too.
-  answer_images_before(sample.t_s);
+  pending_.before_imu(sample.t_s, [this](size_t) { answer_next_pending(); });
   return fusion_->push(sample);
 }
 
@@ -69,26 +64,20 @@ void LiveFusion::on_image(double stamp_s) {
   }
   newest_image_s_ = stamp_s;
   const ImageStamp image{stamp_s, fmt::format("{:06d}.png", images_received_ - images_refused_ - 1)};
-  if (!fusion_) {
-    pending_images_.push_back(image);  // kept for the count; answered invalid at finish
+  // An image that arrives after a sample stamped after it is answered at once, from the
+  // kept past states; without calibration every image waits (answered invalid at finish).
+  if (fusion_ && stamp_s - config_.time_offset_s < newest_s_) {
+    answer(image);
     return;
   }
-  if (stamp_s - config_.time_offset_s < newest_s_) {
-    answer(image);
-  } else {
-    pending_images_.push_back(image);
-  }
+  pending_images_.push_back(image);
+  pending_.add(stamp_s - config_.time_offset_s);
 }
 
-void LiveFusion::answer_images_before(double t_s) {
-  while (pending_first_ < pending_images_.size() &&
-         pending_images_[pending_first_].t_s - config_.time_offset_s < t_s) {
-    answer(pending_images_[pending_first_++]);
-  }
-  if (pending_first_ == pending_images_.size()) {
-    pending_images_.clear();
-    pending_first_ = 0;
-  }
+void LiveFusion::answer_next_pending() {
+  // The rule releases the waiting images one by one, in the order they came.
+  answer(pending_images_.front());
+  pending_images_.pop_front();
 }
 
 void LiveFusion::answer(const ImageStamp& image) {
@@ -103,9 +92,7 @@ void LiveFusion::answer(const ImageStamp& image) {
 }
 
 void LiveFusion::finish() {
-  for (; pending_first_ < pending_images_.size(); ++pending_first_) answer(pending_images_[pending_first_]);
-  pending_images_.clear();
-  pending_first_ = 0;
+  pending_.finish([this](size_t) { answer_next_pending(); });
   close_stamp();
 }
 

@@ -9,24 +9,27 @@
 ///   estimate at that stamp (the node publishes it when valid; at a stamp shared by both
 ///   controllers the later message's answer supersedes the earlier one, as `fuse`'s
 ///   answer at that stamp uses both);
-/// - an image stamped at or after the newest sample is answered when the first later
-///   sample arrives (before it is pushed) or at finish(); an image that arrives late is
+/// - an image stamped at or after the newest sample waits for the causal ordering rule
+///   (core/fusion/causal_order.h, the one offline `fuse` follows): answered before the first
+///   later sample or IMU sample is pushed, or at finish(); an image that arrives late is
 ///   answered at once from the kept past states. Either way the state used is the one
 ///   after every sample up to the image time, as offline.
 /// Without a calibration nothing is fused; samples and images are still counted.
 /// Its outputs are the text of camera.tum and groundtruth_per_image.csv, in
 /// dataset_fusion.h's formats, handed out incrementally. Times: s since the node's origin.
 #include <array>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/fusion/causal_order.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/streaming_fusion.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset.h"
-#include "drivers/ros1/node_config.h"
+#include "drivers/live/node_config.h"
 
 namespace camstick::drivers {
 
@@ -73,7 +76,7 @@ class LiveFusion {
   const std::vector<fusion::CameraEstimate>& image_estimates() const { return image_estimates_; }
 
  private:
-  void answer_images_before(double t_s);
+  void answer_next_pending();
   void answer(const ImageStamp& image);
   void close_stamp();
 
@@ -86,8 +89,8 @@ class LiveFusion {
   const char* last_status_ = "not_initialized";
   double newest_s_ = -1e300;
   double newest_image_s_ = -1e300;
-  std::vector<ImageStamp> pending_images_;  ///< waiting for a later sample, in stamp order
-  size_t pending_first_ = 0;
+  std::deque<ImageStamp> pending_images_;  ///< waiting for a later sample, in stamp order
+  fusion::CausalQueries pending_;          ///< their times (stamp - time offset), as the rule releases them
   std::vector<ImageStamp> answered_images_;
   std::vector<fusion::CameraEstimate> image_estimates_;
   std::optional<fusion::CameraEstimate> open_stamp_;  ///< newest stamp's answer, until a later stamp

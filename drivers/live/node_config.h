@@ -1,5 +1,5 @@
 #pragma once
-/// The configuration of the live node (`camstick node`, drivers/ros1/live_node.h), read
+/// The configuration of a live node (`camstick node`, drivers/ros1/live_node.h), read
 /// from a YAML file and/or the node's private ROS parameters (same keys; a private
 /// parameter overrides the file's key). Every key is optional except `calibration`
 /// (without it the node runs, fuses nothing and says so in its diagnostics). Unknown and
@@ -26,8 +26,8 @@ struct NodeConfig {
   std::array<std::string, 2> controller_frames = {"controller_1", "controller_2"};
   /// Pose topics of controller 1 and 2 (input pose / pose_with_covariance).
   std::array<std::string, 2> controller_topics = {"controller_1/pose", "controller_2/pose"};
-  /// sensor_msgs/Imu topics of controller 1 and 2 (empty: none), for the filter imu-eskf
-  /// (the other filters do not use them).
+  /// sensor_msgs/Imu topics of controller 1 and 2 (empty: none), for the filters that take
+  /// IMU samples (imu-eskf, imu-eskf-gm; the other filters only count them).
   std::array<std::string, 2> imu_topics = {"", ""};
   std::string camera_topic;  ///< empty: no images (no groundtruth_per_image.csv)
   CameraKind camera_kind = CameraKind::kCameraInfo;
@@ -58,6 +58,12 @@ struct NodeConfig {
 
   /// How many of imu_topics are set.
   int imu_topic_count() const;
+  /// fusion.history_size when the file does not set it: about 2 s of past states.
+  long default_history_size() const;
+
+  /// The configuration file of these fields, every key (the HIL writes its node's through
+  /// it); from_yaml reads it back to the same configuration (fusion: fusion_yaml.h).
+  std::string to_yaml() const;
 
   /// The fields named by the mapping `node`; `source` names the file in messages.
   static NodeConfig from_yaml(const YAML::Node& node, const std::string& source);

@@ -6,7 +6,7 @@
 
 #include "core/fusion/dataset_fusion.h"
 #include "core/io/calibration_file.h"
-#include "drivers/ros1/node_config.h"
+#include "drivers/live/node_config.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
 

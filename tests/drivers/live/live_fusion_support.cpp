@@ -1,4 +1,4 @@
-#include "tests/drivers/ros1/live_fusion_support.h"
+#include "tests/drivers/live/live_fusion_support.h"
 
 #include "core/fusion/fusion_yaml.h"
 
@@ -8,7 +8,7 @@ LiveFusionCase live_fusion_case(const sim::Scenario& scenario, const sim::Simula
                                 const Dataset& dataset, const std::string& filter) {
   LiveFusionCase c;
   c.config.filter = filter;
-  c.config.fusion = fusion::read_fusion_options(scenario.fusion, scenario.file);
+  c.config.fusion = scenario.fusion_options;
   c.config.fusion.history_size = 500;
   c.calibration.T_H1_C = simulated.T_H1_C;
   c.calibration.T_H2_C = simulated.T_H2_C;

@@ -2,7 +2,7 @@
 // reads the same samples (offline_fusion.h: poses in their order, each IMU sample before
 // the first pose stamped at or after it), for arrivals interleaved at random as separate
 // TCP connections deliver them, and the node's fusion core behind it against fuse.
-#include "drivers/ros1/stamp_order_merge.h"
+#include "drivers/live/stamp_order_merge.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/geometry/pose_ops.h"
-#include "drivers/ros1/live_fusion.h"
+#include "drivers/live/live_fusion.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
-#include "tests/drivers/ros1/live_fusion_support.h"
+#include "tests/drivers/live/live_fusion_support.h"
 
 namespace camstick::drivers {
 namespace {

@@ -1,4 +1,4 @@
-#include "drivers/ros1/node_config.h"
+#include "drivers/live/node_config.h"
 
 #include <algorithm>
 
@@ -12,13 +12,17 @@
 namespace camstick::drivers {
 namespace {
 
-std::array<std::string, 2> two_strings(io::YamlMap& map, const std::string& key, std::array<std::string, 2> fallback) {
+/// Two names (controller 1, controller 2); `may_be_empty`: an empty one says "none".
+std::array<std::string, 2> two_strings(io::YamlMap& map, const std::string& key, std::array<std::string, 2> fallback,
+                                       bool may_be_empty = false) {
   if (!map.has(key)) return fallback;
   const YAML::Node node = map.raw(key);
   if (!node.IsSequence() || node.size() != 2) map.fail(key, YAML::Dump(node), "a list of two names [controller 1, controller 2]");
   std::array<std::string, 2> out;
   for (int k = 0; k < 2; ++k) {
-    if (!node[k].IsScalar() || node[k].Scalar().empty()) map.fail(key, YAML::Dump(node), "two non-empty names");
+    if (!node[k].IsScalar() || (node[k].Scalar().empty() && !may_be_empty)) {
+      map.fail(key, YAML::Dump(node), "two non-empty names");
+    }
     out[k] = node[k].Scalar();
   }
   return out;
@@ -36,7 +40,7 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.world_frame = map.string_or("world_frame", c.world_frame);
   c.controller_frames = two_strings(map, "controller_frames", c.controller_frames);
   c.controller_topics = two_strings(map, "controller_topics", c.controller_topics);
-  c.imu_topics = two_strings(map, "imu_topics", c.imu_topics);
+  c.imu_topics = two_strings(map, "imu_topics", c.imu_topics, true);
   c.camera_topic = map.string_or("camera_topic", c.camera_topic);
   if (map.has("camera_type")) {
     c.camera_kind = map.choice("camera_type", {"image", "camera_info"}) == "image" ? CameraKind::kImage
@@ -70,15 +74,51 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.merge_max_wait_s = map.number_or("merge_max_wait_s", c.merge_max_wait_s, 1e-4, 10.0);
   c.queue_size = static_cast<int>(map.integer_or("queue_size", c.queue_size, 1, 1000000));
   map.finish();
-  if (!history_given) {
-    // Late images are answered from past states: keep about 2 s of them unless told
-    // otherwise. A state is kept per pose stamp (250 Hz; both controllers' samples of a
-    // stamp share one) and per IMU sample (up to 1000 Hz per topic, the consumer parts
-    // camstick simulates).
-    c.fusion.history_size = 2 * (250 + 1000 * c.imu_topic_count());
-  }
-  fusion::make_filter(c.filter, c.fusion);  // InputError naming the known filters
+  if (!history_given) c.fusion.history_size = c.default_history_size();
+  fusion::make_filter(c.filter, c.fusion);  // InputError naming the known filters, or options it cannot run with
   return c;
+}
+
+long NodeConfig::default_history_size() const {
+  // Late images are answered from past states: about 2 s of them. A state is kept per pose
+  // stamp (250 Hz; both controllers' samples of a stamp share one) and per IMU sample (up to
+  // 1000 Hz per topic, the consumer parts camstick simulates).
+  return 2 * (250 + 1000 * imu_topic_count());
+}
+
+std::string NodeConfig::to_yaml() const {
+  YAML::Emitter out;
+  const auto pair = [&](const char* key, const std::array<std::string, 2>& v) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << YAML::EndSeq;
+  };
+  out << YAML::BeginMap;
+  out << YAML::Key << "input" << YAML::Value
+      << (input == Input::kTf ? "tf" : input == Input::kPoseStamped ? "pose" : "pose_with_covariance");
+  out << YAML::Key << "world_frame" << YAML::Value << world_frame;
+  pair("controller_frames", controller_frames);
+  pair("controller_topics", controller_topics);
+  pair("imu_topics", imu_topics);
+  out << YAML::Key << "camera_topic" << YAML::Value << camera_topic;
+  out << YAML::Key << "camera_type" << YAML::Value << (camera_kind == CameraKind::kImage ? "image" : "camera_info");
+  out << YAML::Key << "calibration" << YAML::Value << calibration;
+  out << YAML::Key << "filter" << YAML::Value << filter;
+  out << YAML::Key << "fusion" << YAML::Value << fusion::fusion_options_yaml(fusion);
+  out << YAML::Key << "time_offset_s" << YAML::Value << time_offset_s;
+  out << YAML::Key << "time_origin_s" << YAML::Value;
+  if (time_origin_s) out << *time_origin_s;
+  else out << "first";
+  out << YAML::Key << "camera_frame" << YAML::Value << camera_frame;
+  out << YAML::Key << "output_topic" << YAML::Value << output_topic;
+  out << YAML::Key << "publish_tf" << YAML::Value << publish_tf;
+  out << YAML::Key << "diagnostics_topic" << YAML::Value << diagnostics_topic;
+  out << YAML::Key << "diagnostics_period_s" << YAML::Value << diagnostics_period_s;
+  out << YAML::Key << "out_dir" << YAML::Value << out_dir;
+  out << YAML::Key << "write_period_s" << YAML::Value << write_period_s;
+  out << YAML::Key << "input_wait_s" << YAML::Value << input_wait_s;
+  out << YAML::Key << "merge_max_wait_s" << YAML::Value << merge_max_wait_s;
+  out << YAML::Key << "queue_size" << YAML::Value << queue_size;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 int NodeConfig::imu_topic_count() const {

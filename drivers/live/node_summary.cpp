@@ -1,0 +1,105 @@
+#include "drivers/live/node_summary.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/io/yaml_map.h"
+
+namespace camstick::drivers {
+namespace {
+
+std::string latency_yaml(const LatencySummary& l) {
+  return fmt::format("{{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}", l.count, l.p50_ms, l.p99_ms, l.max_ms);
+}
+
+LatencySummary read_latency(io::YamlMap m) {
+  LatencySummary l;
+  l.count = m.integer("count", 0);
+  l.p50_ms = m.number("p50", 0.0);
+  l.p99_ms = m.number("p99", 0.0);
+  l.max_ms = m.number("max", 0.0);
+  m.finish();
+  return l;
+}
+
+}  // namespace
+
+std::string NodeSummary::to_yaml() const {
+  std::string reasons;
+  for (const auto& [reason, n] : rejected_by_reason) {
+    reasons += fmt::format("{}{}: {}", reasons.empty() ? "" : ", ", reason, n);
+  }
+  return fmt::format(
+      "# camstick node summary (rewritten with the outputs)\n"
+      "filter: {}\ntracker_error_model: '{}'\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
+      "# the CPUs the node may run on\ncpus: [{}]\n"
+      "samples: {{controller_1: {}, controller_2: {}, accepted: {}, not_used: {}, rejected: {}, reinitializations: {}, "
+      "divergences: {}}}\nrejected: {{{}}}\n"
+      "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
+      "images: {{received: {}, refused_not_increasing: {}, answered: {}, valid: {}}}\n"
+      "imu: {{received: {}, not_used: {}}}\n"
+      "# samples the connection merge released after merge_max_wait_s, and after one fuse reads after them\n"
+      "merge_timed_out: {}\nmerge_misordered: {}\n"
+      "latency_max_ms: {:.3f}\n"
+      "# stamp -> publish over the whole run (10 us bins)\n"
+      "latency_ms: {}\n"
+      "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
+      "in_node_ms: {}\n",
+      filter, tracker_error_model, calibration, fusing ? "true" : "false",
+      time_origin_ns ? std::to_string(*time_origin_ns) : "null", fmt::join(cpus, ", "), samples_received[0],
+      samples_received[1], accepted, not_used, rejected, reinitializations, divergences, reasons, estimates_valid,
+      estimates_invalid, published, images_received, images_refused_not_increasing, images_answered, images_valid,
+      imu_received, imu_not_used, merge_timed_out, merge_misordered, latency_max_ms, latency_yaml(latency),
+      latency_yaml(in_node));
+}
+
+NodeSummary NodeSummary::parse(const std::string& text, const std::string& source) {
+  io::YamlMap m = io::YamlMap::parse(text, source);
+  NodeSummary s;
+  s.filter = m.string("filter");
+  s.tracker_error_model = m.string("tracker_error_model");
+  s.calibration = m.string("calibration");
+  s.fusing = m.boolean("fusing");
+  const YAML::Node origin = m.raw("time_origin_ns");
+  if (!origin.IsNull()) s.time_origin_ns = m.integer("time_origin_ns");
+  for (const double cpu : m.numbers("cpus", -1, 0.0)) s.cpus.push_back(static_cast<int>(cpu));
+  io::YamlMap samples = m.map("samples");
+  s.samples_received[0] = samples.integer("controller_1", 0);
+  s.samples_received[1] = samples.integer("controller_2", 0);
+  s.accepted = samples.integer("accepted", 0);
+  s.not_used = samples.integer("not_used", 0);
+  s.rejected = samples.integer("rejected", 0);
+  s.reinitializations = samples.integer("reinitializations", 0);
+  s.divergences = samples.integer("divergences", 0);
+  samples.finish();
+  io::YamlMap rejected = m.map("rejected");
+  for (const auto& entry : rejected.node()) {
+    const std::string reason = entry.first.as<std::string>();
+    s.rejected_by_reason[reason] = rejected.integer(reason, 0);
+  }
+  rejected.finish();
+  io::YamlMap estimates = m.map("estimates");
+  s.estimates_valid = estimates.integer("valid", 0);
+  s.estimates_invalid = estimates.integer("invalid", 0);
+  s.published = estimates.integer("published", 0);
+  estimates.finish();
+  io::YamlMap images = m.map("images");
+  s.images_received = images.integer("received", 0);
+  s.images_refused_not_increasing = images.integer("refused_not_increasing", 0);
+  s.images_answered = images.integer("answered", 0);
+  s.images_valid = images.integer("valid", 0);
+  images.finish();
+  io::YamlMap imu = m.map("imu");
+  s.imu_received = imu.integer("received", 0);
+  s.imu_not_used = imu.integer("not_used", 0);
+  imu.finish();
+  s.merge_timed_out = m.integer("merge_timed_out", 0);
+  s.merge_misordered = m.integer("merge_misordered", 0);
+  s.latency_max_ms = m.number("latency_max_ms", 0.0);
+  s.latency = read_latency(m.map("latency_ms"));
+  s.in_node = read_latency(m.map("in_node_ms"));
+  m.finish();
+  return s;
+}
+
+}  // namespace camstick::drivers
