@@ -7,6 +7,8 @@
 #include "core/io/output_set.h"
 #include "core/io/yaml_map.h"
 #include "core/vision/dataset_detection.h"
+#include "core/io/counts_text.h"
+#include "core/io/vision_files.h"
 #include "core/vision/target_yaml.h"
 #include "render/render_options.h"
 
@@ -75,10 +77,8 @@ void setup_detect(CLI::App& app) {
     const vision::DatasetDetectionReport report =
         vision::detect_dataset(dir, target, *dataset.metadata.camera, options, output.staging());
     output.commit();
-    std::string skipped;
-    for (const auto& [reason, count] : report.skipped) skipped += fmt::format(" {}={}", reason, count);
-    fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped:{}\n", args->dataset,
-               report.detected, report.images, report.corner_rms_px.median, skipped.empty() ? " none" : skipped);
+    fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped: {}\n", args->dataset,
+               report.detected, report.images, report.corner_rms_px.median, io::counts_text(report.skipped));
     if (report.refinement) {
       fmt::print("target refined over {} images: corner RMS {:.3f} px -> {:.3f} px (vision/target_refined.yaml)\n",
                  report.refinement->images_used, report.refinement->rms_px_before, report.refinement->rms_px_after);

@@ -9,6 +9,7 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/version.h"
 #include "drivers/formats/camera_intrinsics.h"
@@ -47,18 +48,14 @@ Dataset import_libsurvive(const ImportArgs& args) {
   d.controller_1 = recording.controllers[0];
   d.controller_2 = recording.controllers[1];
   long skipped = 0;
-  std::string kinds;
-  for (const auto& [kind, count] : recording.skipped) {
-    skipped += count;
-    kinds += fmt::format(" {}={}", kind, count);
-  }
+  for (const auto& [kind, count] : recording.skipped) skipped += count;
+  const std::string kinds = io::counts_text(recording.skipped);
   d.metadata.provenance = {{"recording", args.source},
                            {"objects", fmt::format("controller_1={}, controller_2={}", args.objects[0], args.objects[1])},
                            {"lines", std::to_string(recording.lines)},
-                           {"lines_skipped", kinds.empty() ? "none" : kinds.substr(1)}};
-  fmt::print("{}: {} lines; POSE lines imported: {} ({}) + {} ({}); skipped {}:{}\n", args.source, recording.lines,
-             d.controller_1.size(), args.objects[0], d.controller_2.size(), args.objects[1], skipped,
-             kinds.empty() ? " none" : kinds);
+                           {"lines_skipped", kinds}};
+  fmt::print("{}: {} lines; POSE lines imported: {} ({}) + {} ({}); skipped {}: {}\n", args.source, recording.lines,
+             d.controller_1.size(), args.objects[0], d.controller_2.size(), args.objects[1], skipped, kinds);
   return d;
 }
 
@@ -88,14 +85,13 @@ void import_rosbag(const ImportArgs& args) {
   const drivers::BagImportSummary s = drivers::import_bag(
       args.source, args.out, topics, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
       intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line());
-  std::string others;
-  for (const auto& [topic, n] : s.other_messages) others += fmt::format("{}{} ({})", others.empty() ? "" : ", ", topic, n);
+  const std::string others = io::counts_text(s.other_messages);
   fmt::print("import: {} -> {} (time origin {} ns)\n", args.source, args.out, s.time_origin_ns);
   fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
              s.samples[1], s.repeated_or_older[0], s.repeated_or_older[1]);
   fmt::print("images: {} from {} ({} PNG written, {} refused: stamp not after the previous)\n", s.images,
              s.camera_topic.empty() ? "no camera topic" : s.camera_topic, s.images_written, s.images_refused);
-  fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
+  fmt::print("other topics, not used: {}\n", others);
 }
 
 void run_import(const ImportArgs& args) {

@@ -4,6 +4,7 @@
 #include "cli/command.h"
 #include "cli/set_option.h"
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "sim/scenario_overrides.h"
 #include "core/io/output_set.h"
 #include "sim/simulator.h"
@@ -55,7 +56,7 @@ void setup_simulate(CLI::App& app) {
                  "observations; not delivered:{}\n",
                  index, dir.string(), dataset.duration_s, dataset.measured.controller_1.size(),
                  dataset.measured.controller_2.size(), dataset.measured.images.size(),
-                 dataset.measured.target_in_camera.size(), dropped.empty() ? " none" : dropped);
+                 dataset.measured.target_in_camera.size(), io::counts_text(dataset.not_delivered));
     }
     output.commit();
   });

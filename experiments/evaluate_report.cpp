@@ -7,6 +7,7 @@
 
 #include "core/io/output_set.h"
 #include "core/units.h"
+#include "core/io/counts_text.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/evaluate_recording.h"
@@ -129,10 +130,10 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   md += "## Tracked against optical camera pose (the paper's Table 5)\n\n";
   long images_rejected = 0;
   for (const auto& [reason, n] : r.samples.rejected) images_rejected += n;
-  md += fmt::format("Images compared: {}; images without a usable sample: {}", r.samples.samples.size(),
-                    images_rejected);
-  for (const auto& [reason, n] : r.samples.rejected) md += fmt::format(", {} {}", reason, n);
-  md += fmt::format("; images where the fused pose was not valid: {}.\n\n", r.fused_invalid_at_images);
+  md += fmt::format(
+      "Images compared: {}; images without a usable sample: {} ({}); images where the fused pose was not valid: "
+      "{}.\n\n",
+      r.samples.samples.size(), images_rejected, io::counts_text(r.samples.rejected), r.fused_invalid_at_images);
   if (r.has_target_pose) {
     md += fmt::format("T_W_B from the {}.\n\n", r.target_pose_source == "chain"
                                                    ? "chain of every compared image (the calibration file has none)"

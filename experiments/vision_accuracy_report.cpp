@@ -2,6 +2,7 @@
 // angle and turbidity, the example images, and the trends read from the tables.
 #include <fmt/format.h>
 
+#include "core/io/counts_text.h"
 #include "core/version.h"
 #include "experiments/paper_values.h"
 #include "experiments/vision_accuracy.h"
@@ -37,11 +38,7 @@ nlohmann::json cell_json(const VisionCell& c) {
 }
 
 /// "none" or "reason n; ..." for the views without a pose.
-std::string rejections(const VisionCell& c) {
-  std::string text;
-  for (const auto& [reason, n] : c.skipped) text += fmt::format("{}{} {}", text.empty() ? "" : "; ", reason, n);
-  return text.empty() ? "none" : text;
-}
+std::string rejections(const VisionCell& c) { return io::counts_text(c.skipped); }
 
 std::string cell_cells(const VisionCell& c) {
   if (c.views == 0) return "| 0 | - | - | - | - | - |";

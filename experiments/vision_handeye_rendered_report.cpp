@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "core/io/counts_text.h"
 #include "core/version.h"
 #include "experiments/paper_values.h"
 #include "experiments/vision_handeye_rendered.h"
@@ -93,7 +94,7 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
     std::string skipped;
     for (const auto& [reason, n] : r.skipped) skipped += fmt::format("{} {}; ", reason, n);
     detection_rows += fmt::format("| {} | {} | {} | {} | {} / {} | {} / {} | {} |\n", index, r.images,
-                                  r.detected, skipped.empty() ? "none" : skipped, fixed(r.target_in_camera_error_mean_mm, 3),
+                                  r.detected, io::counts_text(r.skipped), fixed(r.target_in_camera_error_mean_mm, 3),
                                   fixed(r.target_in_camera_error_max_mm, 3), fixed(r.target_in_camera_error_mean_deg, 4), fixed(r.target_in_camera_error_max_deg, 4),
                                   fixed(r.corner_error_rms_median_px, 3));
     const auto cell = [&](const char* stem, bool mm) {

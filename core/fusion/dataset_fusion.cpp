@@ -9,6 +9,7 @@
 #include "core/fusion/offline_fusion.h"
 #include "core/fusion/plausibility.h"
 #include "core/fusion/rts_smoother.h"
+#include "core/io/counts_text.h"
 
 namespace camstick::fusion {
 
@@ -53,12 +54,8 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
     }
   }
   if (unused.empty()) return;
-  std::string reasons;
-  for (const auto& [reason, n] : counters.rejected_by_reason()) {
-    if (n > 0) reasons += fmt::format(" {}={}", reason, n);
-  }
-  throw InputError(fmt::format("{} (rejected:{}; expected controllers the filter can trust)", fmt::join(unused, "; "),
-                               reasons));
+  throw InputError(fmt::format("{} (rejected: {}; expected controllers the filter can trust)",
+                               fmt::join(unused, "; "), io::counts_text(counters.rejected_by_reason())));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/io/atomic_file.h"
+#include "core/io/counts_text.h"
 #include "core/io/yaml_map.h"
 
 namespace camstick::handeye {
@@ -153,9 +154,8 @@ std::string summary_text(const HandEyeCalibration& c, const SampleSet& samples,
                          const std::optional<CameraAgreement>& agreement) {
   const CalibrationFile file = to_calibration_file(c, samples);
   std::string text = fmt::format("method: {}\n", file.method);
-  text += fmt::format("samples: {} used, {} rejected", file.samples_used, file.samples_rejected);
-  for (const auto& [reason, count] : file.rejection_reasons) text += fmt::format(", {} {}", reason, count);
-  text += "\n";
+  text += fmt::format("samples: {} used, {} rejected ({})\n", file.samples_used, file.samples_rejected,
+                      io::counts_text(file.rejection_reasons));
   for (int k = 0; k < 2; ++k) {
     const ControllerCalibration& cc = c.controllers[static_cast<size_t>(k)];
     text += fmt::format("controller {}: {} pairs used, {} dropped (rotation < {} deg); singles spread {:.3f} mm, "

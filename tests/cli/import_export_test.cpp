@@ -112,7 +112,7 @@ TEST(ImportExport, LibsurviveRecordingImportsTheSamePoses) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const long n = static_cast<long>(d.controller_1.size());
   // Every line not imported is counted by kind.
-  EXPECT_THAT(r.output, HasSubstr(fmt::format("skipped {}: INFO=1 LH_POSE=1 OPTION=1 POSE of T20={} VELOCITY={}",
+  EXPECT_THAT(r.output, HasSubstr(fmt::format("skipped {}: INFO 1; LH_POSE 1; OPTION 1; POSE of T20 {}; VELOCITY {}",
                                               3 + (n + 9) / 10 + n, (n + 9) / 10, n)));
   const Dataset back = io::load_dataset(dir.path() / "r");
   EXPECT_EQ(back.metadata.source, "libsurvive");

@@ -91,8 +91,8 @@ TEST(FuseCommand, WritesTheTrajectoryAndTheGroundTruthPerImage) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string& text = run.output;
   EXPECT_THAT(text, HasSubstr("filter rts-eskf"));
-  EXPECT_THAT(text, HasSubstr("out_of_order=0"));
-  EXPECT_THAT(text, HasSubstr("outlier="));
+  EXPECT_THAT(text, HasSubstr("out_of_order 0"));
+  EXPECT_THAT(text, HasSubstr("outlier "));
   const Trajectory trajectory = io::read_tum(out + "/camera.tum");
   EXPECT_EQ(trajectory.size(), 2001u);  // 8 s at 250 Hz
   EXPECT_THAT(io::read_file(out + "/groundtruth_per_image.csv"), HasSubstr("000000.png"));
