@@ -27,7 +27,7 @@ Input simulated_input(const std::string& scenario_file) {
   sim::Scenario scenario = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/" + scenario_file);
   scenario.durations_s[0] = 20.0;
   i.dataset = sim::simulate(scenario, 1);
-  i.options = fusion::read_fusion_options(scenario.fusion, scenario.file);
+  i.options = scenario.fusion_options;
   const fusion::CameraMeasurementModel model(i.dataset.T_H1_C, i.dataset.T_H2_C, i.options.controller_noise);
   for (const PoseSample& s : i.dataset.measured.pose_stream()) i.measurements.push_back(model.convert(s));
   return i;

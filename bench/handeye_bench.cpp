@@ -30,7 +30,7 @@ const Input& input() {
     const sim::Scenario scenario =
         sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_handeye.yaml");
     const sim::SimulatedDataset d = sim::simulate(scenario, 1);
-    i.options = handeye::read_calibration_options(scenario.calibration, scenario.file);
+    i.options = scenario.calibration_options;
     i.samples = handeye::build_samples(d.measured, i.options.samples).samples;
     i.sets = handeye::select_sets(static_cast<long>(i.samples.size()), i.options);
     handeye::CalibrationOptions no_joint = i.options;

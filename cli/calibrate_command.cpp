@@ -7,6 +7,7 @@
 #include "core/units.h"
 #include "cli/command.h"
 #include "cli/set_option.h"
+#include "core/config/options_resolver.h"
 #include "core/errors.h"
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/calibrate_dataset.h"
@@ -15,7 +16,6 @@
 #include "core/handeye/solver.h"
 #include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
-#include "sim/scenario_overrides.h"
 
 namespace camstick::cli {
 namespace {
@@ -36,36 +36,13 @@ struct CalibrateArgs {
   std::vector<std::string> overrides;
 };
 
-/// The `calibration:` section of the dataset's embedded scenario (null when it has none).
-YAML::Node embedded_calibration(const Dataset& dataset) {
-  return dataset.metadata.scenario ? dataset.metadata.scenario->section("calibration") : YAML::Node();
-}
-
-handeye::CalibrationOptions options_from(const CalibrateArgs& args, const Dataset& dataset) {
-  handeye::CalibrationOptions o;
-  const std::vector<sim::Override> overrides = sim::parse_overrides(args.overrides);
-  if (!overrides.empty()) {
-    // --set changes the section the options come from, then the strict reader checks it.
-    const std::string source =
-        args.scenario.empty() ? (dataset.directory / "dataset.yaml").string() + " (embedded scenario)" : args.scenario;
-    const YAML::Node section =
-        args.scenario.empty() ? embedded_calibration(dataset)
-                              : (io::YamlMap::load_file(args.scenario).has("calibration")
-                                     ? io::YamlMap::load_file(args.scenario).raw("calibration")
-                                     : YAML::Node());
-    const std::string name = sim::overridden_source_name(source, overrides);
-    try {
-      o = handeye::read_calibration_options(sim::overridden_section(section, "calibration", overrides, name), name);
-    } catch (const InputError& e) {
-      throw sim::located_at_override(e, name, overrides);
-    }
-  } else if (!args.scenario.empty()) {
-    io::YamlMap scenario = io::YamlMap::load_file(args.scenario);
-    o = handeye::read_calibration_options(scenario.has("calibration") ? scenario.raw("calibration") : YAML::Node(),
-                                          args.scenario);
-  } else {
-    o = handeye::dataset_calibration_options(dataset);
-  }
+/// --scenario FILE, else the dataset's embedded scenario, else the defaults; then --set;
+/// then the options of the command line. `source` says where the first ones came from.
+handeye::CalibrationOptions options_from(const CalibrateArgs& args, const Dataset& dataset, std::string& source) {
+  config::ResolvedOptions<handeye::CalibrationOptions> resolved =
+      config::resolve_calibration_options({args.scenario, config::parse_overrides(args.overrides)}, dataset);
+  source = resolved.source;
+  handeye::CalibrationOptions& o = resolved.options;
   if (!args.solver.empty()) o.solver = args.solver;
   if (args.sets > 0) o.set_count = args.sets;
   if (args.set_size > 0) o.set_size = args.set_size;
@@ -126,12 +103,14 @@ void setup_calibrate(CLI::App& app) {
   add_set_option(sub, args->overrides);
   sub->callback([args] {
     const Dataset dataset = io::load_dataset(args->dataset);
-    const handeye::CalibrationOptions options = options_from(*args, dataset);
+    std::string source;
+    const handeye::CalibrationOptions options = options_from(*args, dataset, source);
     const handeye::DatasetCalibration result = handeye::calibrate_dataset(dataset, options);
     handeye::write_handeye_file(args->out, result.calibration, result.samples, result.agreement);
-    std::string text = fmt::format("dataset {}: {} target observations, {} + {} controller samples\n", args->dataset,
-                                   dataset.target_in_camera.size(), dataset.controller_1.size(),
-                                   dataset.controller_2.size());
+    std::string text = fmt::format(
+        "dataset {}: {} target observations, {} + {} controller samples; calibration options from {}\n",
+        args->dataset, dataset.target_in_camera.size(), dataset.controller_1.size(), dataset.controller_2.size(),
+        source);
     text += handeye::summary_text(result.calibration, result.samples, result.agreement);
     if (dataset.truth) text += truth_lines(result.calibration, *dataset.truth);
     text += fmt::format("wrote {}\n", args->out);

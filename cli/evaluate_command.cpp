@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "core/config/options_resolver.h"
 #include "core/fusion/filter_registry.h"
-#include "core/handeye/calibrate_dataset.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset_io.h"
 #include "core/units.h"
@@ -29,9 +29,10 @@ void run_evaluate(const EvaluateArgs& args) {
   fusion::filter_descriptor(args.filter);  // an unknown name is bad input before any work
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
+  // The options of the dataset's embedded scenario, else the defaults.
   const experiments::RecordingEvaluation r = experiments::evaluate_recording(
-      dataset, calibration, experiments::dataset_fusion_options(dataset),
-      handeye::dataset_calibration_options(dataset).samples, settings);
+      dataset, calibration, config::resolve_fusion_options({}, dataset).options,
+      config::resolve_calibration_options({}, dataset).options.samples, settings);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
   experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(),
                                {args.dataset, args.calibration});

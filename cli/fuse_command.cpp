@@ -2,24 +2,23 @@
 // [--fusion FILE]: the fused camera trajectory (TUM) and the ground truth per image
 // (groundtruth_per_image.csv), with a summary of every rejected sample by reason.
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "cli/command.h"
 #include "cli/set_option.h"
+#include "core/config/options_resolver.h"
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
-#include "core/fusion/fusion_yaml.h"
 #include "core/fusion/rts_smoother.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
+#include "core/io/counts_text.h"
 #include "core/io/output_set.h"
 #include "core/version.h"
 #include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "core/io/tum.h"
-#include "sim/scenario_overrides.h"
 
 namespace camstick::cli {
 namespace {
@@ -34,42 +33,18 @@ struct FuseArgs {
   std::vector<std::string> overrides;
 };
 
-/// The fusion options: --fusion FILE (its top-level `fusion:` mapping), else the
-/// `fusion:` section of the scenario a simulated dataset.yaml embeds, else the defaults.
-fusion::FusionOptions load_section_options(const FuseArgs& args, const Dataset& dataset, std::string& source,
-                                           const std::vector<sim::Override>& overrides) {
-  // --set changes the section before the strict reader sees it (only fusion.* keys).
-  const auto read = [&](const YAML::Node& section, const std::string& where) {
-    source = sim::overridden_source_name(where, overrides);
-    try {
-      return fusion::read_fusion_options(sim::overridden_section(section, "fusion", overrides, source), source);
-    } catch (const InputError& e) {
-      throw sim::located_at_override(e, source, overrides);
-    }
-  };
-  if (!args.fusion_file.empty()) {
-    const YAML::Node root = io::YamlMap::load_file(args.fusion_file).node();
-    if (!root["fusion"]) throw InputError(args.fusion_file + ": no 'fusion' mapping (expected fusion options)");
-    return read(root["fusion"], args.fusion_file);
-  }
-  const auto& scenario = dataset.metadata.scenario;
-  if (scenario && scenario->section("fusion")) return read(scenario->section("fusion"), scenario->source + " (scenario)");
-  return read(YAML::Node(), "built-in defaults");
-}
-
 std::string counts(const fusion::FusionCounters& c) {
-  std::string reasons;
-  for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format(" {}={}", reason, n);
   return fmt::format("received {}, accepted {}, not used {}, rejected {} ({}), re-initialisations {}, divergences {}",
-                     c.received, c.accepted, c.not_used, c.total_rejected(), reasons.substr(1), c.reinitializations,
-                     c.divergences);
+                     c.received, c.accepted, c.not_used, c.total_rejected(), io::counts_text(c.rejected_by_reason()),
+                     c.reinitializations, c.divergences);
 }
 
 void run_fuse(const FuseArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
-  std::string source;
-  const fusion::FusionOptions options = load_section_options(args, dataset, source, sim::parse_overrides(args.overrides));
+  // --fusion FILE, else the dataset's embedded scenario, else the defaults; then --set.
+  const auto [options, source] =
+      config::resolve_fusion_options({args.fusion_file, config::parse_overrides(args.overrides)}, dataset);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
   io::OutputSet output(out, invoked_command_line());  // refuses a foreign --out before any work
   const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);

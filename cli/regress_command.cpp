@@ -29,7 +29,7 @@ std::string default_bench() {
 
 void run_regress(const RegressArgs& args) {
   using namespace experiments::regress;
-  const std::vector<sim::Override> overrides = sim::parse_overrides(args.overrides);
+  const std::vector<config::Override> overrides = config::parse_overrides(args.overrides);
   // Read the baseline first: a bad one is bad input before any work.
   std::optional<Baseline> baseline;
   if (!args.update || std::filesystem::exists(args.baseline)) baseline = read_baseline(args.baseline);

@@ -44,7 +44,7 @@ void setup_reproduce(CLI::App& app) {
   sub->add_option("--jobs", args->options.jobs, "Experiments, and the datasets and cases inside each, run in parallel on this many threads each (default: the cores; the same bytes for any)")
       ->check(CLI::PositiveNumber);
   sub->callback([args] {
-    args->options.overrides = sim::parse_overrides(args->overrides);
+    args->options.overrides = config::parse_overrides(args->overrides);
     args->options.only = std::set<std::string>(args->only.begin(), args->only.end());
     if (!args->skip.empty()) args->options.only = experiments::all_but(args->skip);
     if (args->seed >= 0) args->options.seed = static_cast<std::uint64_t>(args->seed);

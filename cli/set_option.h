@@ -1,7 +1,7 @@
 #pragma once
 /// The `--set key.path=value` option (repeatable) that simulate, reproduce, calibrate,
 /// fuse and sweep share: a change to one scenario key, checked by the scenario's strict
-/// reader (sim/scenario_overrides.h).
+/// reader (core/config/overrides.h).
 #include <CLI/CLI.hpp>
 
 #include <string>

@@ -32,7 +32,7 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--seed", args->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
   add_set_option(sub, args->overrides);
   sub->callback([args] {
-    sim::Scenario scenario = sim::load_scenario(args->scenario, sim::parse_overrides(args->overrides));
+    sim::Scenario scenario = sim::load_scenario(args->scenario, config::parse_overrides(args->overrides));
     if (args->seed >= 0) scenario.seed = static_cast<std::uint64_t>(args->seed);
     if (args->dataset > scenario.dataset_count) {
       throw InputError(fmt::format("--dataset {}: scenario {} has {} datasets", args->dataset,
@@ -50,10 +50,8 @@ void setup_simulate(CLI::App& app) {
       const std::filesystem::path dir = std::filesystem::path(args->out) / relative;
       const sim::SimulatedDataset dataset = sim::simulate(scenario, index);
       sim::write_dataset(dataset, scenario, output.staging() / relative);
-      std::string dropped;
-      for (const auto& [reason, count] : dataset.not_delivered) dropped += fmt::format(" {}={}", reason, count);
       fmt::print("dataset {} -> {}: {:.1f} s, {} + {} controller samples, {} images, {} target "
-                 "observations; not delivered:{}\n",
+                 "observations; not delivered: {}\n",
                  index, dir.string(), dataset.duration_s, dataset.measured.controller_1.size(),
                  dataset.measured.controller_2.size(), dataset.measured.images.size(),
                  dataset.measured.target_in_camera.size(), io::counts_text(dataset.not_delivered));

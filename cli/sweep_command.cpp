@@ -59,7 +59,7 @@ void run_sweep_command(const SweepArgs& args_in) {
     experiments::sweep::SweepDefinition sweep = experiments::sweep::read_sweep(args->file);
     if (!args->overrides.empty()) {
       // --set changes the base scenario of every point, before the axes.
-      std::vector<sim::Override> extra = sim::parse_overrides(args->overrides);
+      std::vector<config::Override> extra = config::parse_overrides(args->overrides);
       sweep.fixed.insert(sweep.fixed.end(), extra.begin(), extra.end());
       sweep.text += "\n# --set " + fmt::format("{}", fmt::join(args->overrides, " --set "));
       for (const auto& point : experiments::sweep::make_points(sweep)) experiments::sweep::check_point(sweep, point);

@@ -12,6 +12,7 @@
 #include "experiments/run_cache.h"
 #include "core/units.h"
 #include "sim/noise.h"
+#include "sim/scenario_overrides.h"
 
 namespace camstick::experiments {
 
@@ -31,7 +32,7 @@ sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::stri
 std::string scenario_options_key(const ReproduceOptions& options) {
   std::string key = fmt::format("{}|{}|{}|{}", options.scenario_dir.string(), options.seed ? std::to_string(*options.seed) : "-",
                                 options.max_duration_s, options.max_datasets);
-  for (const sim::Override& o : options.overrides) key += "|" + o.key + "=" + o.value;
+  for (const config::Override& o : options.overrides) key += "|" + o.key + "=" + o.value;
   return key;
 }
 

@@ -9,7 +9,6 @@
 #include "core/stream/trajectory_lookup.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
-#include "core/fusion/fusion_yaml.h"
 #include "core/geometry/pose_ops.h"
 #include "experiments/chain_analysis.h"
 
@@ -24,12 +23,6 @@ void PoseErrorSeries::add(double t, double translation, double rotation) {
 void PoseErrorSeries::finish() {
   translation = compute_statistics(translation_m);
   rotation = compute_statistics(rotation_rad);
-}
-
-fusion::FusionOptions dataset_fusion_options(const Dataset& dataset) {
-  const auto& scenario = dataset.metadata.scenario;
-  if (!scenario || !scenario->section("fusion")) return {};
-  return fusion::read_fusion_options(scenario->section("fusion"), scenario->source + " (scenario)");
 }
 
 namespace {

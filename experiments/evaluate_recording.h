@@ -81,10 +81,6 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
                                        const fusion::FusionOptions& fusion, const handeye::SampleOptions& sample_options,
                                        const EvaluateSettings& settings);
 
-/// The fusion options of the `fusion:` section of the scenario embedded in dataset.yaml,
-/// or the defaults (InputError naming dataset.yaml on a bad section).
-fusion::FusionOptions dataset_fusion_options(const Dataset& dataset);
-
 /// The JSON summary (mm and deg, keys with unit suffixes).
 std::string evaluation_json(const RecordingEvaluation& evaluation);
 /// The Markdown summary, naming the figures it shows.

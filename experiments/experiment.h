@@ -3,7 +3,7 @@
 /// ablations). Each is a run step that returns a plain struct of numbers (declared in the
 /// experiment's header) and a report step that turns that struct alone into the section's
 /// JSON and Markdown; it registers both with CAMSTICK_REGISTER_RUN_AND_REPORT. reproduce runs
-/// them in id order and assembles paper_sim.md / paper_sim.json as DESIGN.md specifies:
+/// them in id order and assembles paper_sim.md / paper_sim.json as docs/architecture.md states:
 /// each experiment's JSON object holds "datasets" (one object per dataset, "id" from 1,
 /// keys in snake case with a unit suffix) and "paper" (the paper's values, same keys).
 #include <cstdint>
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_overrides.h"
+#include "core/config/overrides.h"
 
 namespace camstick::experiments {
 
@@ -35,7 +35,7 @@ struct ReproduceOptions {
   bool figures = true;   ///< write PNG figures (needs /usr/bin/python3 with matplotlib)
   bool progress = true;  ///< progress lines on stderr
   std::string command_line;  ///< the command that started the run, for the report
-  std::vector<sim::Override> overrides;  ///< --set: applied to every scenario before it is read
+  std::vector<config::Override> overrides;  ///< --set: applied to every scenario before it is read
   /// Experiments, and the datasets inside an experiment, run in parallel on this many
   /// threads each (0: the cores); same bytes for any.
   int jobs = 0;

@@ -72,8 +72,4 @@ double expected_gaussian_norm(const Eigen::Matrix3d& covariance) {
   return 2.0 * std::sqrt(2.0 / M_PI) * sum / kPoints;
 }
 
-fusion::FusionOptions fusion_options(const sim::Scenario& scenario) {
-  return fusion::read_fusion_options(scenario.fusion, scenario.file, "fusion");
-}
-
 }  // namespace camstick::experiments

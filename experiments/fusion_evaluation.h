@@ -53,7 +53,4 @@ MergedQueries merge_queries(const std::vector<std::vector<double>>& sets_s);
 /// measurement with that covariance.
 double expected_gaussian_norm(const Eigen::Matrix3d& covariance);
 
-/// The scenario's `fusion:` section as options (defaults when absent).
-fusion::FusionOptions fusion_options(const sim::Scenario& scenario);
-
 }  // namespace camstick::experiments

@@ -96,7 +96,7 @@ double predicted_offset_std_s(const sim::Motion& motion, const sim::Scenario& sc
 FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
   const sim::Scenario handeye = load_scenario_for(options, "paper_handeye.yaml");
-  const fusion::FusionOptions square_fusion = fusion_options(square);
+  const fusion::FusionOptions square_fusion = square.fusion_options;
   FusionSyncResult result;
   result.square = scenario_facts(square);
   result.handeye = scenario_facts(handeye);
@@ -120,7 +120,7 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     sim::simulate_images(s, index, *motion, images);
     const Trajectory& observed = images.measured.target_in_camera;
     sync::TimeOffsetOptions o;
-    o.smoothing = fusion_options(s);
+    o.smoothing = s.fusion_options;
     const sync::TimeOffsetEstimate e = sync::estimate_time_offset(tracking->measured.controller_1, observed, o);
     io::YamlMap vision(s.vision.params, s.vision.file, s.vision.prefix);
     const double vision_sigma_rad = vision.number_or("rotation_sigma_deg", 0.1) / units::kDegPerRad;

@@ -76,7 +76,7 @@ TimeSeries decimated(const std::string& label, const FusionErrors& e, const std:
 
 FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   const sim::Scenario scenario = load_scenario_for(options, "paper_square.yaml");
-  const fusion::FusionOptions fo = fusion_options(scenario);
+  const fusion::FusionOptions fo = scenario.fusion_options;
   const fusion::FusionOptions tuned = tuned_paper_ukf(fo);
   FusionUkfResult result;
   result.scenario = scenario_facts(scenario);

@@ -50,7 +50,7 @@ DatasetTruth truth_of(const sim::SimulatedDataset& d) {
 
 HandEyeE2Result run_handeye_e2(const ReproduceOptions& options) {
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
-  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
+  const handeye::CalibrationOptions configured = scenario.calibration_options;
   HandEyeE2Result result;
   result.scenario = scenario_facts(scenario);
   result.solver = configured.solver;

@@ -38,7 +38,7 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
   const sim::Scenario handeye = load_scenario_for(options, "paper_handeye.yaml");
   const handeye::CalibrationOptions calibration_options =
-      handeye::read_calibration_options(handeye.calibration, handeye.source);
+      handeye.calibration_options;
   const double max_gap_s = calibration_options.samples.max_tracking_gap_s;
   const auto noise = sim::make_tracker_noise(square)->gaussian();
   HandEyeE3Result result;

@@ -48,7 +48,7 @@ Matrix6d gaussian(double translation_sigma_m, double rotation_sigma_rad) {
 HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
   const handeye::CalibrationOptions calibration_options =
-      handeye::read_calibration_options(scenario.calibration, scenario.source);
+      scenario.calibration_options;
   const auto tracker = sim::make_tracker_noise(scenario)->gaussian();
   io::YamlMap vision_map(scenario.vision.params, scenario.vision.file, scenario.vision.prefix);
   const sim::GaussianPoseNoise vision = sim::read_gaussian_pose_noise(vision_map);

@@ -25,7 +25,7 @@ constexpr double kNoiseReduction = 10.0;  // the better IMU of the second case
 constexpr double kPredictionSpacing_s = 0.1;  // between two covariance predictions of the error
 
 sim::Scenario load_dataset_1(const ReproduceOptions& options, const std::string& file,
-                             const std::vector<sim::Override>& extra) {
+                             const std::vector<config::Override>& extra) {
   ReproduceOptions o = options;
   o.max_datasets = 1;
   o.overrides.insert(o.overrides.end(), extra.begin(), extra.end());
@@ -128,7 +128,7 @@ ImuFusionRow imu_eskf_on_dataset_1(const std::string& case_key, const sim::Scena
   const double nan = std::numeric_limits<double>::quiet_NaN();
   return score(case_key, "imu-eskf", true,
                fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps_of(d.truth_camera), d.T_H1_C,
-                            d.T_H2_C, fusion_options(scenario), "imu-eskf"),
+                            d.T_H2_C, scenario.fusion_options, "imu-eskf"),
                d.truth_camera, nan, nan);
 }
 
@@ -149,7 +149,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
     const auto stream = d.measured.pose_stream();
     const auto imu = d.measured.imu_stream();
     const auto stamps = stamps_of(d.truth_camera);
-    const fusion::FusionOptions fo = fusion_options(consumer);
+    const fusion::FusionOptions fo = consumer.fusion_options;
     for (const char* filter : {"eskf", "imu-eskf"}) {
       result.rows.push_back(score("consumer_imu", filter, true, fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter),
                                   d.truth_camera, nan, nan));
@@ -195,7 +195,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
     const auto stream = d.measured.pose_stream();
     const auto imu = d.measured.imu_stream();
     const auto stamps = stamps_of(d.truth_camera);
-    const fusion::FusionOptions fo = fusion_options(lighthouse);
+    const fusion::FusionOptions fo = lighthouse.fusion_options;
     std::vector<TimeSeries> curves;
     for (const char* filter : {"eskf", "imu-eskf"}) {
       const fusion::FusionRun run = fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter);

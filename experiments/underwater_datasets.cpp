@@ -76,7 +76,7 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
   // The fusion parameters of the paper scenario: same tracker, same filter tuning.
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
   result.square = scenario_facts(square);
-  const fusion::FusionOptions fusion_options = fusion::read_fusion_options(square.fusion, square.source);
+  const fusion::FusionOptions fusion_options = square.fusion_options;
   // The two scenarios on the pool (ReproduceOptions::jobs), each filling its own slot.
   const std::vector<std::string> files = {"underwater_lawnmower.yaml", "underwater_free_scan.yaml"};
   result.scenario_files.resize(files.size());

@@ -90,7 +90,7 @@ RenderedDataset rendered_dataset(const ReproduceOptions& options, const sim::Sce
   r.simulated = sim::simulate(scenario, index);
   const render::RenderScene scene = render::make_render_scene(scenario);
   r.vision = render_and_detect(r.simulated, scenario, detector_options_for(scene), options, "E2R");
-  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
+  const handeye::CalibrationOptions configured = scenario.calibration_options;
   const long usable = static_cast<long>(handeye::build_samples(r.vision.measured, configured.samples).samples.size());
   r.table = run_handeye_table(r.vision.measured, truth_of(r.simulated), fit_options_to_samples(configured, usable));
   return r;
@@ -101,9 +101,9 @@ RenderedDataset rendered_dataset(const ReproduceOptions& options, const sim::Sce
 RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& options) {
   const sim::Scenario oracle_scenario = load_scenario_for(options, "paper_handeye.yaml");
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye_rendered.yaml");
-  const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
+  const handeye::CalibrationOptions configured = scenario.calibration_options;
   const handeye::CalibrationOptions oracle_configured =
-      handeye::read_calibration_options(oracle_scenario.calibration, oracle_scenario.source);
+      oracle_scenario.calibration_options;
   RenderedHandEyeResult result;
   result.scenario = scenario_facts(scenario);
   result.oracle_name = oracle_scenario.name;

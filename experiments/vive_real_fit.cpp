@@ -191,7 +191,7 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   r.at_scenario = statistics_on(truth, r.in_scenario, options.jobs);
 
   // The fusion on the fitted scenario, at the image stamps, as the paper's Table 5 is.
-  const fusion::FusionOptions fo = fusion_options(fitted);
+  const fusion::FusionOptions fo = fitted.fusion_options;
   r.max_position_sigma_m = fo.max_position_sigma_m;
   r.max_rotation_sigma_rad = fo.max_rotation_sigma_rad;
   const auto& q = fo.paper_ukf.process_noise_per_s;

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/fusion/fusion_yaml.h"
+#include "core/handeye/options.h"
 #include "core/io/atomic_file.h"
 #include "core/io/camera_yaml.h"
 #include "core/io/yaml_map.h"
@@ -87,6 +89,8 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& source_n
     if (top.has(key)) *slot = top.raw(key);
   }
   top.finish();
+  s.calibration_options = handeye::read_calibration_options(s.calibration, s.source);
+  s.fusion_options = fusion::read_fusion_options(s.fusion, s.source);
   // Fail fast: build what the sections describe once, so that a bad motion or noise
   // section is reported at load time, not minutes into a run.
   make_motion(s, dataset_seed(s.seed, 1));

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "core/camera/fisheye_camera.h"
+#include "core/fusion/options.h"
 #include "core/geometry/types.h"
+#include "core/handeye/procedure.h"
 
 namespace camstick::sim {
 
@@ -60,6 +62,10 @@ struct Scenario {
   FisheyeCamera camera;
   YAML::Node calibration;  ///< hand-eye options (core/handeye), may be null
   YAML::Node fusion;       ///< filter options (core/fusion), may be null
+  /// The two sections read once, at load, by their owners' readers (defaults when absent):
+  /// what every experiment and the HIL take.
+  handeye::CalibrationOptions calibration_options;
+  fusion::FusionOptions fusion_options;
   YAML::Node render;       ///< renderer options (render/), may be null
   YAML::Node target;       ///< target geometry (markers, dictionary), may be null
   YAML::Node world;        ///< Bullet scene of the tracker (sim/world/world_config.h), may be null

@@ -258,10 +258,8 @@ Dataset dataset_to_write(const SimulatedDataset& d, const Scenario& scenario) {
 }
 
 void validate_embedded_sections(const Scenario& scenario) {
-  // parse_scenario keeps these sections raw for their owners; read them here, so that a bad
-  // fusion, calibration or target section fails `simulate`, not a later `fuse`.
-  handeye::read_calibration_options(scenario.calibration, scenario.source);
-  fusion::read_fusion_options(scenario.fusion, scenario.source);
+  // parse_scenario reads the calibration and fusion sections; the target is kept raw for
+  // the vision stage: read it here, so that a bad one fails `simulate`, not a later `detect`.
   if (scenario.target && !scenario.target.IsNull()) vision::read_target_section(scenario.target, scenario.source);
 }
 

@@ -80,11 +80,11 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
 /// "simulation", the scenario embedded) and the truth.
 Dataset dataset_to_write(const SimulatedDataset& dataset, const Scenario& scenario);
 
-/// InputError naming the scenario file, line and key when a section the simulator keeps
-/// raw for a later stage (calibration, fusion, target) is malformed.
+/// InputError naming the scenario file, line and key when the section the simulator keeps
+/// raw for a later stage (target) is malformed (calibration and fusion are read at load).
 void validate_embedded_sections(const Scenario& scenario);
 
-/// Writes the dataset directory of DESIGN.md through io::write_dataset (every file
+/// Writes the dataset directory (docs/dataset_format.md) through io::write_dataset (every file
 /// atomically): dataset.yaml, tracking/, vision/, images/images.csv and truth/. The
 /// scenario's sections are validated first (validate_embedded_sections).
 void write_dataset(const SimulatedDataset& dataset, const Scenario& scenario,

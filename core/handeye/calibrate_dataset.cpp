@@ -5,13 +5,6 @@
 
 namespace camstick::handeye {
 
-CalibrationOptions dataset_calibration_options(const Dataset& dataset) {
-  // The embedded scenario was parsed (with dataset.yaml's lines) when the dataset loaded.
-  const auto& scenario = dataset.metadata.scenario;
-  if (!scenario || !scenario->section("calibration")) return CalibrationOptions{};
-  return read_calibration_options(scenario->section("calibration"), scenario->source);
-}
-
 DatasetCalibration calibrate_dataset(const Dataset& dataset, const CalibrationOptions& options) {
   options.validate();
   DatasetCalibration out;

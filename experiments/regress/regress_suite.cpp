@@ -17,7 +17,7 @@ namespace {
 
 struct Case {
   std::string name, what, scenario;
-  std::vector<sim::Override> overrides;
+  std::vector<config::Override> overrides;
   sweep::Pipeline pipeline;
   std::vector<std::string> metrics;
 };
@@ -38,14 +38,14 @@ sweep::Pipeline calibration_pipeline() {
 /// The suite. Short runs (20 s square, 40 s hand-eye motion) keep it within seconds; the
 /// quantities are E1-E6's, not their paper-length values.
 std::vector<Case> cases() {
-  const std::vector<sim::Override> square20 = {{"datasets.count", "1"}, {"datasets.durations_s", "[20]"}};
-  const auto with = [](std::vector<sim::Override> base, std::vector<sim::Override> more) {
+  const std::vector<config::Override> square20 = {{"datasets.count", "1"}, {"datasets.durations_s", "[20]"}};
+  const auto with = [](std::vector<config::Override> base, std::vector<config::Override> more) {
     base.insert(base.end(), more.begin(), more.end());
     return base;
   };
-  const std::vector<sim::Override> handeye40 = {{"datasets.count", "1"}, {"datasets.durations_s", "[40]"},
+  const std::vector<config::Override> handeye40 = {{"datasets.count", "1"}, {"datasets.durations_s", "[40]"},
                                                 {"calibration.set_count", "10"}, {"calibration.set_size", "25"}};
-  const std::vector<sim::Override> noise2 = {
+  const std::vector<config::Override> noise2 = {
       {"tracker_noise.translation_sigma_m", "0.002"}, {"tracker_noise.rotation_sigma_deg", "0.2"},
       {"vision.translation_sigma_m", "0.002"}, {"vision.rotation_sigma_deg", "0.2"},
       {"calibration.joint_refinement.tracker_translation_sigma_m", "0.002"},
@@ -80,7 +80,7 @@ std::vector<std::string> accuracy_case_descriptions() {
   return out;
 }
 
-AccuracyResult run_accuracy_suite(const std::vector<sim::Override>& overrides, int jobs) {
+AccuracyResult run_accuracy_suite(const std::vector<config::Override>& overrides, int jobs) {
   const std::vector<Case> all = cases();
   std::vector<sweep::SweepDefinition> definitions;
   std::vector<sweep::SweepPoint> points;

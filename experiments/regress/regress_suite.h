@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_overrides.h"
+#include "core/config/overrides.h"
 
 namespace camstick::experiments::regress {
 
@@ -29,7 +29,7 @@ inline constexpr int kRegressSeeds = 3;
 
 /// Runs every case with kRegressSeeds seeds on `jobs` threads; `overrides` apply to every
 /// case's scenario (to inject a change, e.g. fusion.eskf.jerk_psd_m2_s5).
-AccuracyResult run_accuracy_suite(const std::vector<sim::Override>& overrides, int jobs);
+AccuracyResult run_accuracy_suite(const std::vector<config::Override>& overrides, int jobs);
 
 /// One line per case: what it runs, for the report.
 std::vector<std::string> accuracy_case_descriptions();

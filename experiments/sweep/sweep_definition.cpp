@@ -207,7 +207,7 @@ SweepDefinition read_sweep(const std::string& path) {
       arguments.push_back(key + "=" + e.c_str());
     }
     set.finish();
-    d.fixed = sim::parse_overrides(arguments);
+    d.fixed = config::parse_overrides(arguments);
   }
   d.seed = static_cast<std::uint64_t>(top.integer("seed", 0));
   d.seeds = static_cast<int>(top.integer("seeds", 1, 1000));

@@ -2,7 +2,7 @@
 /// A sweep file (YAML, read strictly): a base scenario, fixed overrides, axes over dotted
 /// scenario keys, how points are drawn from the axes, seeds per point, the pipeline run at
 /// each point and the metrics collected. A point is a function of (base scenario + its
-/// overrides, seed, code): see DESIGN.md.
+/// overrides, seed, code): see docs/architecture.md.
 ///
 /// ```yaml
 /// name: handeye_sets
@@ -36,7 +36,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sim/scenario_overrides.h"
+#include "core/config/overrides.h"
 
 namespace camstick::experiments::sweep {
 
@@ -85,7 +85,7 @@ struct SweepDefinition {
   std::string text;                ///< its text (the fingerprint of every point)
   std::string name, question;
   std::filesystem::path scenario;  ///< base scenario path
-  std::vector<sim::Override> fixed;  ///< `set:` overrides
+  std::vector<config::Override> fixed;  ///< `set:` overrides
   std::uint64_t seed = 1;
   int seeds = 1;
   bool common_seeds = true;        ///< seed_mode common: run s of every point uses the same seed

@@ -53,7 +53,7 @@ void fuse(const sim::SimulatedDataset& d, const Dataset& measured, const sim::Sc
     X_2 = c.X(2);
   }
   std::vector<PoseSample> stream = measured.pose_stream();
-  fusion::FusionOptions options = fusion_options(scenario);
+  fusion::FusionOptions options = scenario.fusion_options;
   if (p.controllers == 1) {
     // Controller 1 alone: no other controller exists to confirm a start (filter_driver.h),
     // as for any one-device stream; the continuity and gate checks still apply.
@@ -106,7 +106,7 @@ RunOutcome run_point(const SweepDefinition& sweep, const SweepPoint& point, std:
     truth.T_H1_C = d.T_H1_C;
     truth.T_H2_C = d.T_H2_C;
     truth.T_W_B = d.T_W_B;
-    const handeye::CalibrationOptions configured = handeye::read_calibration_options(scenario.calibration, scenario.source);
+    const handeye::CalibrationOptions configured = scenario.calibration_options;
     const long usable = static_cast<long>(handeye::build_samples(measured, configured.samples).samples.size());
     out.handeye = run_handeye_table(measured, truth, fit_options_to_samples(configured, usable));
   }

@@ -98,7 +98,7 @@ std::string scaled(const YAML::Node& base, const Axis& axis, const std::string& 
 
 YAML::Node base_document(const SweepDefinition& sweep) {
   const std::string text = io::read_file(sweep.scenario);
-  return YAML::Load(sim::overridden_text(text, sweep.fixed, sweep.scenario.string()));
+  return YAML::Load(config::overridden_text(text, sweep.fixed, sweep.scenario.string()));
 }
 
 SweepPoint build_point(const SweepDefinition& sweep, const YAML::Node& base, std::size_t index,
@@ -124,7 +124,7 @@ SweepPoint build_point(const SweepDefinition& sweep, const YAML::Node& base, std
         text = number_text(std::stod(value) * axis.factors[k]);
       }
       // An axis key set by `set:` as well is the axis' (the later override wins).
-      std::erase_if(p.overrides, [&](const sim::Override& o) { return o.key == key; });
+      std::erase_if(p.overrides, [&](const config::Override& o) { return o.key == key; });
       p.overrides.push_back({key, text});
     }
   }
@@ -183,8 +183,8 @@ std::uint64_t run_seed(const SweepDefinition& sweep, std::size_t point_index, in
 }
 
 sim::Scenario point_scenario(const SweepDefinition& sweep, const SweepPoint& point, std::uint64_t seed) {
-  std::vector<sim::Override> overrides = point.overrides;
-  std::erase_if(overrides, [](const sim::Override& o) { return o.key == "seed"; });
+  std::vector<config::Override> overrides = point.overrides;
+  std::erase_if(overrides, [](const config::Override& o) { return o.key == "seed"; });
   overrides.push_back({"seed", std::to_string(seed)});
   return sim::load_scenario(sweep.scenario.string(), overrides);
 }

@@ -15,7 +15,7 @@ namespace camstick::experiments::sweep {
 struct SweepPoint {
   std::size_t index = 0;              ///< 0-based, the order of the results
   std::vector<std::string> values;    ///< one per axis, as YAML scalar text
-  std::vector<sim::Override> overrides;  ///< fixed overrides, then the axes' scenario keys
+  std::vector<config::Override> overrides;  ///< fixed overrides, then the axes' scenario keys
   Pipeline pipeline;                  ///< the sweep's pipeline with the axes' pipeline.* settings
 };
 

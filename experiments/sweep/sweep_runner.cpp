@@ -27,7 +27,7 @@ using Json = nlohmann::ordered_json;
 std::string fingerprint(const SweepDefinition& sweep, const SweepPoint& point) {
   // FNV-1a 64 over everything a point's result depends on.
   std::string text = sweep.text + '\0' + io::read_file(sweep.scenario) + '\0' + git_commit();
-  for (const sim::Override& o : point.overrides) text += '\0' + o.key + '=' + o.value;
+  for (const config::Override& o : point.overrides) text += '\0' + o.key + '=' + o.value;
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (const unsigned char c : text) {
     h ^= c;

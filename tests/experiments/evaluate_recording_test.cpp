@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/config/options_resolver.h"
 #include "core/io/dataset_io.h"
 #include "core/handeye/calibrate_dataset.h"
 #include "core/handeye/combination.h"
@@ -48,8 +49,8 @@ Dataset written_and_loaded(const ReproduceOptions& o, const std::string& scenari
 }
 
 RecordingEvaluation evaluate(const Dataset& dataset, const CalibrationFile& calibration) {
-  return evaluate_recording(dataset, calibration, dataset_fusion_options(dataset),
-                            handeye::dataset_calibration_options(dataset).samples, {});
+  return evaluate_recording(dataset, calibration, config::resolve_fusion_options({}, dataset).options,
+                            config::resolve_calibration_options({}, dataset).options.samples, {});
 }
 
 // The files hold every pose to 17 significant digits and stamps to 1 ns; a stamp moved
@@ -106,7 +107,7 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   // E5 estimates T_W_B from the chain of every sample; a calibration file carries the
   // T_W_B its calibration estimated. Hand evaluate the one E5 used.
   const handeye::SampleSet samples =
-      handeye::build_samples(simulated.measured, handeye::dataset_calibration_options(dataset).samples);
+      handeye::build_samples(simulated.measured, config::resolve_calibration_options({}, dataset).options.samples);
   std::vector<Pose> chain;
   for (const handeye::HandEyeSample& s : samples.samples) {
     chain.push_back(s.T_W_H1 * calibration.T_H1_C * s.T_C_B);
@@ -192,7 +193,7 @@ TEST(EvaluateRecording, SaysWhetherTheTrackerErrorIsCorrelatedAndWhatEskfGmNeeds
       EXPECT_NE(md.find("Tracker error in time: white"), std::string::npos);
       continue;
     }
-    const double tau = dataset_fusion_options(d).controller_noise.correlation_time_s;  // the fitted 0.954 s
+    const double tau = config::resolve_fusion_options({}, d).options.controller_noise.correlation_time_s;  // the fitted 0.954 s
     EXPECT_GT(r.tracker_error.correlation_time_s, tau / 4.0);
     EXPECT_LT(r.tracker_error.correlation_time_s, tau * 4.0);
     EXPECT_NE(md.find(fmt::format("correlation_time_s: {:.3f}", r.tracker_error.correlation_time_s)), std::string::npos)

@@ -23,7 +23,7 @@ TEST(MergedQueries, EachSetGetsTheAnswersOfItsOwnRunToTheBit) {
   text = testing::replaced(text, "count: 5", "count: 1");
   const sim::Scenario scenario = sim::parse_scenario(text, "paper_square.yaml");
   const sim::SimulatedDataset d = sim::simulate(scenario, 1, sim::ImuStreams::kSkip);
-  const fusion::FusionOptions options = fusion_options(scenario);
+  const fusion::FusionOptions options = scenario.fusion_options;
   std::vector<double> tracking, images, shifted;
   for (const StampedPose& s : d.truth_camera) tracking.push_back(s.t_s);
   for (const StampedPose& s : d.truth_camera_at_images) {

@@ -18,6 +18,8 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
+using config::overridden_section;
+using config::parse_overrides;
 
 const std::string kSquare = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
 
@@ -93,9 +95,8 @@ TEST(ScenarioOverrides, ErrorsElsewhereKeepTheLineOfTheFile) {
   const int line = 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
   const std::string path = (dir.path() / "typo.yaml").string();
   io::write_file_atomically(path, text);
-  const Scenario s = load_scenario(path, parse_overrides({"seed=3"}));
   try {
-    validate_embedded_sections(s);
+    load_scenario(path, parse_overrides({"seed=3"}));  // the fusion section is read at load
     FAIL() << "the typo was accepted";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr(path + " --set seed=3:" + std::to_string(line) + ": unknown key 'fusion.tmeout_s'"));

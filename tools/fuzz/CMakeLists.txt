@@ -34,7 +34,9 @@ set(SANITIZE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=u
 file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/core/io/*.cpp ${SOURCE_ROOT}/core/geometry/*.cpp
   ${SOURCE_ROOT}/core/camera/*.cpp ${SOURCE_ROOT}/sim/world/*.cpp ${SOURCE_ROOT}/sim/lighthouse/*.cpp
   ${SOURCE_ROOT}/sim/imu/*.cpp ${SOURCE_ROOT}/core/fusion/*.cpp ${SOURCE_ROOT}/core/stream/*.cpp
-  ${SOURCE_ROOT}/core/system/*.cpp ${SOURCE_ROOT}/drivers/formats/*.cpp)
+  ${SOURCE_ROOT}/core/system/*.cpp ${SOURCE_ROOT}/drivers/formats/*.cpp
+  # the scenario reader reads its calibration: section with core/handeye's reader
+  ${SOURCE_ROOT}/core/handeye/*.cpp ${SOURCE_ROOT}/core/eval/*.cpp)
 # version.cpp needs the generated commit header of the main build: a fixed one here.
 file(WRITE ${CMAKE_BINARY_DIR}/generated/camstick_commit.h "#pragma once\n#define CAMSTICK_GIT_COMMIT \"fuzz\"\n")
 add_library(fuzz_readers STATIC ${READER_SOURCES} ${SOURCE_ROOT}/core/version.cpp

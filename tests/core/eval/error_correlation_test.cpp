@@ -78,7 +78,7 @@ TEST(ErrorCorrelation, FindsTheVivesCorrelationTimeInTheRigiditySeries) {
   const sim::Scenario scenario =
       sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/vive_real_square.yaml");
   // The fusion section carries the tracker's fitted value (E9 checks they agree).
-  const double tau = fusion::read_fusion_options(scenario.fusion, scenario.file).controller_noise.correlation_time_s;
+  const double tau = scenario.fusion_options.controller_noise.correlation_time_s;
   const ErrorCorrelation c = from_rigidity("vive_real_square.yaml", 5);
   // Five datasets of 112-138 s: the mean's standard error is sqrt(10 tau / 112 s) / sqrt(5).
   const double se = std::sqrt(10.0 * tau / 112.0) / std::sqrt(5.0);

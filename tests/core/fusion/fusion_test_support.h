@@ -20,7 +20,7 @@ inline sim::Scenario paper_square(double duration_s) {
 }
 
 inline fusion::FusionOptions fusion_options_of(const sim::Scenario& s) {
-  return fusion::read_fusion_options(s.fusion, s.file);
+  return s.fusion_options;
 }
 
 inline std::vector<double> stamps_of(const Trajectory& trajectory) {

@@ -17,7 +17,7 @@ FusionOptions parse(const std::string& text) {
 
 TEST(FusionYaml, ReadsThePaperScenarioSection) {
   const sim::Scenario s = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");
-  const FusionOptions o = read_fusion_options(s.fusion, s.file);
+  const FusionOptions o = s.fusion_options;
   EXPECT_DOUBLE_EQ(o.controller_noise.translation_sigma_m, 0.001);
   EXPECT_NEAR(o.controller_noise.rotation_sigma_rad, 0.1 * M_PI / 180.0, 1e-15);
   EXPECT_DOUBLE_EQ(o.timeout_s, 0.1);

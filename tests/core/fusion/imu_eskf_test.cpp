@@ -101,7 +101,7 @@ TEST(ImuEskfVirtualImu, TheMeanOfThreeImusIsTheImuAtTheirCentroidAndMovesToAnyV)
 
 TEST(ImuEskfVirtualImu, RunsOnThePairExactlyWhenBothControllerImusStream) {
   const Stick stick;
-  const FusionOptions options = read_fusion_options(stick.scenario.fusion, stick.scenario.source);
+  const FusionOptions options = stick.scenario.fusion_options;
   CameraMeasurement z;
   z.t_s = 0.0;
   z.covariance = 1e-6 * Matrix6d::Identity();

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdio>
 
+#include "core/config/options_resolver.h"
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
@@ -71,7 +72,7 @@ TEST(CalibrateCommand, CalibratesAShortDataset) {
   ASSERT_TRUE(loaded.truth && file.T_W_B && file.covariance_H1_C && file.covariance_H2_C);
   EXPECT_EQ(file.samples_used, 231);
   const DatasetCalibration direct = calibrate_dataset(loaded, [&] {
-    CalibrationOptions o = dataset_calibration_options(loaded);
+    CalibrationOptions o = config::resolve_calibration_options({}, loaded).options;
     o.set_count = 4;
     return o;
   }());

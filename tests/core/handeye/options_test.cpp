@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/config/options_resolver.h"
 #include "core/errors.h"
 #include "core/handeye/calibrate_dataset.h"
 #include "core/io/dataset_io.h"
@@ -86,7 +87,7 @@ TEST(HandEyeOptions, ComeFromTheDatasetsEmbeddedScenario) {
   d.directory = "/data/run1";
   const auto with = [&](const std::string& text) {
     d.metadata = io::parse_metadata(text, "/data/run1/dataset.yaml");
-    return dataset_calibration_options(d);
+    return config::resolve_calibration_options({}, d).options;
   };
   EXPECT_EQ(with("source: simulation\nscenario: |\n  name: x\n  calibration:\n    set_count: 3\n").set_count, 3);
   EXPECT_EQ(with("source: recording\n").set_count, 20);

@@ -89,14 +89,12 @@ TEST(YamlStrictness, FusionUnknownKeyListsEveryKey) {
   EXPECT_THAT(non_scalar, HasSubstr("f.yaml:2: key 'fusion.timeout_s' is not a scalar (expected a number)"));
 }
 
-// A fusion section only `fuse` read used to pass `simulate`: it is validated when the
-// dataset is written.
-TEST(YamlStrictness, EmbeddedSectionsAreValidatedWhenWritten) {
+// A fusion section only `fuse` read used to pass `simulate`: it is read with the scenario.
+TEST(YamlStrictness, EmbeddedSectionsAreValidatedWhenLoaded) {
   const std::string text =
       testing::replaced(testing::scenario_text("paper_square.yaml"), "timeout_s: 0.1", "timeout: 0.1");
-  const sim::Scenario scenario = sim::parse_scenario(text, "s.yaml");
-  EXPECT_THAT(error_of([&] { sim::validate_embedded_sections(scenario); }),
-              HasSubstr("unknown key 'fusion.timeout'"));
+  EXPECT_THAT(error_of([&] { sim::parse_scenario(text, "s.yaml"); }), HasSubstr("s.yaml:"));
+  EXPECT_THAT(error_of([&] { sim::parse_scenario(text, "s.yaml"); }), HasSubstr("unknown key 'fusion.timeout'"));
 }
 
 }  // namespace

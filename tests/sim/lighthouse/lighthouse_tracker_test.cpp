@@ -33,7 +33,7 @@ struct FusedRun {
 };
 
 FusedRun fuse(const SimulatedDataset& d, const Scenario& s, const std::string& filter) {
-  const fusion::FusionOptions options = fusion::read_fusion_options(s.fusion, s.file);
+  const fusion::FusionOptions options = s.fusion_options;
   fusion::StreamingFusion f(fusion::make_filter(filter, options), d.T_H1_C, d.T_H2_C, options);
   FusedRun out;
   const std::vector<PoseSample> delivered = d.delivered_samples();
@@ -79,7 +79,7 @@ TEST(LighthouseTracker, UnknownBodyInTheWorldIsAnInputErrorAtLoad) {
 TEST(LighthouseTracker, LossOfBothControllersIsInvalidAfterTheTimeout) {
   const Scenario s = short_run(6.0, "[{controller: 1, from_s: 3.0, to_s: 5.0}, {controller: 2, from_s: 3.0, to_s: 5.0}]");
   const SimulatedDataset d = simulate(s, 1);
-  const fusion::FusionOptions options = fusion::read_fusion_options(s.fusion, s.file);
+  const fusion::FusionOptions options = s.fusion_options;
   const FusedRun run = fuse(d, s, "eskf");
   // The trackers keep delivering IMU poses for lost_after_s (0.5 s) after the last fix,
   // then stop; the fusion is invalid from timeout_s after the last accepted sample.
@@ -157,7 +157,7 @@ double statistical_inefficiency(const std::vector<double>& x, int max_lag) {
 TEST(LighthouseTracker, ErrorsAreCorrelatedAtLeastAsTheScaleAssumes) {
   const Scenario s = short_run(30.0);
   const SimulatedDataset d = simulate(s, 1);
-  const double scale = fusion::read_fusion_options(s.fusion, s.file).controller_noise.sample_covariance_scale;
+  const double scale = s.fusion_options.controller_noise.sample_covariance_scale;
   double sum_g = 0.0;
   int components = 0;
   for (int device = 1; device <= 2; ++device) {
