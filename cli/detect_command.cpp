@@ -1,14 +1,16 @@
 // camstick detect DATASET: T_C_B from the dataset's images (ArUco target pipeline).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli/command.h"
 #include "core/errors.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
-#include "core/io/yaml_map.h"
-#include "core/vision/dataset_detection.h"
 #include "core/io/counts_text.h"
 #include "core/io/vision_files.h"
+#include "core/io/yaml_map.h"
+#include "core/vision/dataset_detection.h"
 #include "core/vision/target_yaml.h"
 #include "render/render_options.h"
 
@@ -68,14 +70,15 @@ void setup_detect(CLI::App& app) {
     // detect's own files, a refined target of an earlier run included, and keeps the rest.
     io::OutputSet output(dir / "vision", invoked_command_line(), io::OutputSet::Existing::update);
     output.keep_existing([](const std::string& relative) {
-      return relative != "target_in_camera.tum" && relative != "target_in_camera_covariance.csv" &&
-             relative != "detection.yaml" && relative != "target_refined.yaml";
+      const std::vector<std::string>& written = io::vision_file_names();
+      return std::find(written.begin(), written.end(), relative) == written.end();
     });
     output.add_input(dir / "dataset.yaml");
     output.add_input(dir / "images" / "images.csv");
     if (!args->target.empty()) output.add_input(args->target);
     const vision::DatasetDetectionReport report =
-        vision::detect_dataset(dir, target, *dataset.metadata.camera, options, output.staging());
+        vision::detect_dataset(dataset, target, *dataset.metadata.camera, options);
+    io::write_vision_files(report.files, output.staging());
     output.commit();
     fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped: {}\n", args->dataset,
                report.detected, report.images, report.corner_rms_px.median, io::counts_text(report.skipped));

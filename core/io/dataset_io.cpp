@@ -13,6 +13,7 @@
 #include "core/io/camera_yaml.h"
 #include "core/io/imu_csv.h"
 #include "core/io/text_input.h"
+#include "core/io/vision_files.h"
 #include "core/io/yaml_map.h"
 
 namespace camstick {
@@ -273,7 +274,7 @@ DatasetTruth read_truth(const std::filesystem::path& truth_dir) {
   truth.camera = read_optional_tum(truth_dir / "camera.tum");
   truth.camera_at_images = read_optional_tum(truth_dir / "camera_at_images.tum");
   if (std::filesystem::exists(truth_dir / "handeye.yaml")) {
-    // The calibration file of DESIGN.md, holding the true X_1, X_2 and T_W_B.
+    // The calibration file (docs/files.md), holding the true X_1, X_2 and T_W_B.
     const CalibrationFile handeye = read_calibration(truth_dir / "handeye.yaml");
     truth.T_H1_C = handeye.T_H1_C;
     truth.T_H2_C = handeye.T_H2_C;
@@ -350,7 +351,7 @@ Dataset load_dataset(const std::filesystem::path& directory) {
   d.metadata = parse_metadata(read_file(metadata_path), metadata_path.string());
   d.controller_1 = read_tum(directory / "tracking/controller_1.tum");
   d.controller_2 = read_tum(directory / "tracking/controller_2.tum");
-  d.target_in_camera = read_optional_tum(directory / "vision/target_in_camera.tum");
+  d.target_in_camera = load_vision_files(directory / "vision").target_in_camera;
   const auto images_path = directory / "images/images.csv";
   if (std::filesystem::exists(images_path)) d.images = parse_images_csv(read_file(images_path), images_path.string());
   d.imu = read_imu_streams(directory / "tracking");
@@ -365,7 +366,10 @@ void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std
   write_tum(dir / "tracking/controller_1.tum", d.controller_1, "measured T_W_H1; " + origin);
   write_tum(dir / "tracking/controller_2.tum", d.controller_2, "measured T_W_H2; " + origin);
   if (!d.target_in_camera.empty() || std::filesystem::exists(dir / "vision/target_in_camera.tum")) {
-    write_tum(dir / "vision/target_in_camera.tum", d.target_in_camera, "measured T_C_B; " + origin);
+    VisionFiles vision;
+    vision.target_in_camera = d.target_in_camera;
+    vision.target_in_camera_header = "measured T_C_B; " + origin;
+    write_vision_files(vision, dir / "vision");
   }
   for (const auto& [device, samples] : d.imu) {
     write_file_atomically(dir / fmt::format("tracking/imu_{}.csv", device),

@@ -3,69 +3,21 @@
 #include <limits>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/errors.h"
-#include "core/io/atomic_file.h"
-#include "core/io/dataset_io.h"
-#include "core/io/tum.h"
+#include "core/io/counts_text.h"
 #include "core/system/interrupt.h"
 #include "core/vision/target_yaml.h"
 
 namespace camstick::vision {
 
-std::string format_covariance_csv(const std::vector<std::pair<double, Matrix6d>>& covariances) {
-  std::string out = "t_s";
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) out += fmt::format(",c{}{}", r, c);
-  }
-  out += "\n";
-  for (const auto& [t, C] : covariances) {
-    out += fmt::format("{:.9f}", t);
-    for (int r = 0; r < 6; ++r) {
-      for (int c = 0; c < 6; ++c) out += fmt::format(",{:.9e}", C(r, c));
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-namespace {
-
-std::string report_yaml(const DatasetDetectionReport& report, bool refined) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "images" << YAML::Value << report.images;
-  out << YAML::Key << "detected" << YAML::Value << report.detected;
-  out << YAML::Key << "skipped" << YAML::Value << YAML::BeginMap;
-  for (const auto& [reason, count] : report.skipped) out << YAML::Key << reason << YAML::Value << count;
-  out << YAML::EndMap;
-  out << YAML::Key << "corner_rms_px" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "mean" << YAML::Value << report.corner_rms_px.mean;
-  out << YAML::Key << "median" << YAML::Value << report.corner_rms_px.median;
-  out << YAML::Key << "max" << YAML::Value << report.corner_rms_px.max;
-  out << YAML::EndMap;
-  out << YAML::Key << "target" << YAML::Value << (refined ? "refined (vision/target_refined.yaml)" : "as given");
-  if (report.refinement) {
-    out << YAML::Key << "refinement" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "images_used" << YAML::Value << report.refinement->images_used;
-    out << YAML::Key << "rms_px_before" << YAML::Value << report.refinement->rms_px_before;
-    out << YAML::Key << "rms_px_after" << YAML::Value << report.refinement->rms_px_after;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
-}
-
-}  // namespace
-
-DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, const TargetModel& target,
-                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options,
-                                      const std::filesystem::path& vision_directory) {
+DatasetDetectionReport detect_dataset(const Dataset& dataset, const TargetModel& target, const FisheyeCamera& camera,
+                                      const DatasetDetectionOptions& options) {
+  const std::filesystem::path& directory = dataset.directory;
   const auto csv = directory / "images" / "images.csv";
-  const std::vector<ImageStamp> stamps = io::parse_images_csv(io::read_file(csv), csv.string());
+  const std::vector<ImageStamp>& stamps = dataset.images;
   if (stamps.empty()) throw InputError(csv.string() + ": lists no images (expected at least one image to detect in)");
   const TargetDetector detector(target, camera, options.detection);
 
@@ -103,12 +55,11 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
     report.refinement = refine_target(images, target, camera, options.refinement);
     used = report.refinement->target;
     for (FrameDetection& f : frames) f.board = estimate_board_pose(f.markers, used, camera, options.detection.board);
-    io::write_file_atomically(
-        vision_directory / "target_refined.yaml",
+    report.files.refined_target_yaml =
         format_target_yaml(used, fmt::format("target refined over {} images of {} (camstick detect --refine-target); "
                                              "corner RMS {:.3f} px before, {:.3f} px after",
                                              report.refinement->images_used, directory.string(),
-                                             report.refinement->rms_px_before, report.refinement->rms_px_after)));
+                                             report.refinement->rms_px_before, report.refinement->rms_px_after));
   }
 
   Trajectory poses;
@@ -127,17 +78,29 @@ DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, co
   report.detected = static_cast<long>(poses.size());
   report.corner_rms_px = compute_statistics(rms);
   if (poses.empty()) {
-    std::string reasons;
-    for (const auto& [reason, count] : report.skipped) reasons += fmt::format(" {}={}", reason, count);
-    throw InputError(fmt::format("{}: the target was found in none of the {} images (skipped:{}; expected the target "
-                                 "in view of at least one image)",
-                                 directory.string(), report.images, reasons));
+    throw InputError(fmt::format("{}: the target was found in none of the {} images (skipped: {}; expected the "
+                                 "target in view of at least one image)",
+                                 directory.string(), report.images, io::counts_text(report.skipped)));
   }
-  io::write_tum(vision_directory / "target_in_camera.tum", poses,
-                fmt::format("T_C_B from images (camstick detect, dictionary {}, {} of {} images)", used.dictionary,
-                            report.detected, report.images));
-  io::write_file_atomically(vision_directory / "target_in_camera_covariance.csv", format_covariance_csv(covariances));
-  io::write_file_atomically(vision_directory / "detection.yaml", report_yaml(report, options.refine_target));
+  report.files.target_in_camera_header = fmt::format(
+      "T_C_B from images (camstick detect, dictionary {}, {} of {} images)", used.dictionary, report.detected,
+      report.images);
+  report.files.target_in_camera = std::move(poses);
+  report.files.covariances = std::move(covariances);
+  io::DetectionCounts counts;
+  counts.images = report.images;
+  counts.detected = report.detected;
+  counts.skipped = report.skipped;
+  counts.corner_rms_px_mean = report.corner_rms_px.mean;
+  counts.corner_rms_px_median = report.corner_rms_px.median;
+  counts.corner_rms_px_max = report.corner_rms_px.max;
+  counts.target_refined = options.refine_target;
+  if (report.refinement) {
+    counts.refinement = io::DetectionCounts::Refinement{report.refinement->images_used,
+                                                        report.refinement->rms_px_before,
+                                                        report.refinement->rms_px_after};
+  }
+  report.files.detection = counts;
   return report;
 }
 

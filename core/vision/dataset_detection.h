@@ -1,14 +1,9 @@
 #pragma once
-/// `camstick detect`: the target pose T_C_B in every image of a dataset directory
-/// (images/images.csv and its PNGs, simulated or recorded alike). Writes
-///   vision/target_in_camera.tum             T_C_B per image with a pose (TUM; m)
-///   vision/target_in_camera_covariance.csv  t_s and the 36 row-major entries of each
-///                                           pose's covariance ([rho (m); phi (rad)] of
-///                                           T_C_B * Exp(.))
-///   vision/detection.yaml                   counts: images, detected, skipped by reason,
-///                                           corner RMS statistics
-///   vision/target_refined.yaml              the refined target, when asked
-/// Every frame without a pose is counted under its reason; none is dropped silently.
+/// `camstick detect`: the target pose T_C_B in every image of a dataset (its images and
+/// their PNGs, simulated or recorded alike), as the contents of vision/
+/// (core/io/vision_files.h, which writes them): the poses, their covariances, the counts
+/// and, when asked, the refined target. Every frame without a pose is counted under its
+/// reason; none is dropped silently.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -16,6 +11,8 @@
 
 #include "core/camera/fisheye_camera.h"
 #include "core/eval/statistics.h"
+#include "core/io/dataset.h"
+#include "core/io/vision_files.h"
 #include "core/vision/target_detector.h"
 #include "core/vision/target_refinement.h"
 
@@ -28,22 +25,17 @@ struct DatasetDetectionOptions {
 };
 
 struct DatasetDetectionReport {
+  io::VisionFiles files;  ///< what vision/ holds after the detection
   long images = 0, detected = 0;
   std::map<std::string, long> skipped;  ///< frames without a pose, by reason
   Statistics corner_rms_px;             ///< over the frames with a pose
   std::optional<TargetRefinement> refinement;
 };
 
-/// Runs the pipeline over the images of the dataset `directory` and writes the files above
-/// into `vision_directory` (the CLI passes the staging directory of the dataset's vision/
-/// output set, core/io/output_set.h, so that they appear together). InputError for a
+/// Runs the pipeline over the images of `dataset` (its images/ PNGs). InputError for a
 /// missing or unreadable image, an image whose size is not the camera's, a dataset
 /// without images, or a target seen in none of them.
-DatasetDetectionReport detect_dataset(const std::filesystem::path& directory, const TargetModel& target,
-                                      const FisheyeCamera& camera, const DatasetDetectionOptions& options,
-                                      const std::filesystem::path& vision_directory);
-
-/// The covariance CSV text for stamped 6x6 covariances.
-std::string format_covariance_csv(const std::vector<std::pair<double, Matrix6d>>& covariances);
+DatasetDetectionReport detect_dataset(const Dataset& dataset, const TargetModel& target, const FisheyeCamera& camera,
+                                      const DatasetDetectionOptions& options);
 
 }  // namespace camstick::vision
