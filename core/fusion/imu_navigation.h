@@ -2,8 +2,8 @@
 /// Inertial navigation of one rigid body with an error-state Kalman filter: the IMU
 /// (frame I) propagates the state, pose measurements of a frame X rigidly attached at
 /// T_I_X correct it. This is what a tracker does inside (its optical poses corrected by
-/// the IMU between sweeps) and what the "imu-eskf" camera filter does with the
-/// controllers' poses.
+/// the IMU between sweeps) and what the IMU camera filters ("imu-eskf", "imu-eskf-gm")
+/// do with the controllers' poses.
 /// Nominal state: R_W_I, p_W (I's origin, m), v_W (m/s), gyro bias b_g (rad/s),
 /// accelerometer bias b_a (m/s^2). Error state (15-D): [dp (W); dv (W); dtheta (body,
 /// R_true = R exp(dtheta)); db_g; db_a]. Propagation integrates omega - b_g and

@@ -1,9 +1,9 @@
 #pragma once
-/// What a calibration run hands on: the calibration file of DESIGN.md (written through
+/// What a calibration run hands on: the calibration file of docs/files.md (written through
 /// io::format_calibration, so readers see exactly that format) followed by a `summary`
 /// mapping (solver, sets, motion pairs, spreads, joint refinement fit, camera
 /// agreement), and the same summary as text for the terminal. Lengths are written in
-/// metres in the DESIGN.md keys and in mm / deg in the summary, as the keys say.
+/// metres in the calibration file's keys and in mm / deg in the summary, as the keys say.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@
 
 namespace camstick::handeye {
 
-/// The DESIGN.md content: final X_1, X_2 (joint refinement when run, else the
+/// The calibration file's content: final X_1, X_2 (joint refinement when run, else the
 /// combination), T_W_B and covariances when available, samples used and rejected by
 /// reason (sample rejections of `samples`, plus samples in no set when the joint
 /// refinement did not run).

@@ -1,5 +1,5 @@
 #pragma once
-/// The hand-eye calibration file of DESIGN.md, written by `camstick calibrate` and read
+/// The hand-eye calibration file (docs/files.md), written by `camstick calibrate` and read
 /// by `camstick fuse` and the drivers:
 ///   T_H1_C: {t: [x, y, z], q_xyzw: [qx, qy, qz, qw]}   # metres
 ///   T_H2_C: {...}

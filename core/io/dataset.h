@@ -1,5 +1,5 @@
 #pragma once
-/// The dataset directory of DESIGN.md (docs/dataset_format.md), as data:
+/// The dataset directory (docs/dataset_format.md), as data:
 ///   dataset.yaml                  metadata (DatasetMetadata: source, rates, camera, stick,
 ///                                 simulation facts, the embedded scenario)
 ///   tracking/controller_1.tum     measured T_W_H1 at the tracking rate

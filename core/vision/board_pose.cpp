@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/camera/fisheye_projection.h"
+#include "core/vision/least_squares.h"
 #include "core/vision/pose_perturbation.h"
 
 namespace camstick::vision {
@@ -173,13 +174,7 @@ BoardPoseResult fit_once(const std::vector<MarkerObservation>& observations, con
     solver.parameter_tolerance = 1e-12;
     solver.gradient_tolerance = 1e-14;
     solver.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver, &problem, &summary);
-    // Converged to rounding, LM may shrink its region until steps turn invalid and report
-    // FAILURE; the parameters then hold the last successful step, which is the solution.
-    const bool usable = summary.IsSolutionUsable() ||
-                        (std::isfinite(summary.final_cost) && summary.final_cost <= summary.initial_cost);
-    if (!usable) {
+    if (!solve_usable(solver, problem)) {
       result.rejection = "pose_failed";
       return result;
     }

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/camera/fisheye_projection.h"
+#include "core/vision/least_squares.h"
 #include "core/vision/pose_perturbation.h"
 
 namespace camstick::vision {
@@ -134,11 +135,7 @@ TargetRefinement refine_target(const std::vector<RefinementImage>& images, const
     solver.parameter_tolerance = 1e-12;
     solver.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
-    ceres::Solve(solver, &problem, &summary);
-    // See board_pose.cpp: a FAILURE after convergence to rounding still holds the solution.
-    const bool usable = summary.IsSolutionUsable() ||
-                        (std::isfinite(summary.final_cost) && summary.final_cost <= summary.initial_cost);
-    if (!usable) {
+    if (!solve_usable(solver, problem, &summary)) {
       throw DegenerateInputError("target refinement: the least-squares problem did not converge (" +
                                  summary.message + ")");
     }

@@ -117,7 +117,7 @@ TEST(Dataset, TruthWithOnlySomeFilesLoads) {
   EXPECT_TRUE(back.truth->controller_1.empty());
   EXPECT_FALSE(back.truth->has_handeye);
   EXPECT_FALSE(back.truth->has_target);
-  // The true T_W_B lives in truth/handeye.yaml beside X_1 and X_2 (DESIGN.md).
+  // The true T_W_B lives in truth/handeye.yaml beside X_1 and X_2 (docs/dataset_format.md).
   std::mt19937_64 rng(5);
   truth.T_H1_C = testing::random_pose(rng);
   truth.T_H2_C = testing::random_pose(rng);
