@@ -72,6 +72,66 @@ TimeSeries decimated(const std::string& label, const FusionErrors& e, const std:
   return s;
 }
 
+/// The closed forms of the raw measurements into `row`: the camera covariance of each
+/// controller (lever-arm propagation), of the average, (C1 + C2) / 4, and of the
+/// information-weighted combination, what a filter that follows every sample reaches:
+/// (C1^-1 + C2^-1)^-1.
+void set_closed_forms(const sim::SimulatedDataset& d, const fusion::FusionOptions& fo, FusionUkfRow& row) {
+  const Matrix6d C1 = fusion::propagate_to_camera(d.T_H1_C, fusion::controller_covariance(fo.controller_noise));
+  const Matrix6d C2 = fusion::propagate_to_camera(d.T_H2_C, fusion::controller_covariance(fo.controller_noise));
+  const Matrix6d Ca = 0.25 * (C1 + C2);
+  const Matrix6d Cw = (C1.inverse() + C2.inverse()).inverse();
+  const auto closed_mm = [](const Matrix6d& C) {
+    return expected_gaussian_norm(C.topLeftCorner<3, 3>()) * units::kMmPerM;
+  };
+  const auto closed_deg = [](const Matrix6d& C) {
+    return expected_gaussian_norm(C.bottomRightCorner<3, 3>()) * units::kDegPerRad;
+  };
+  row.closed_form_controller1_mm = closed_mm(C1);
+  row.closed_form_controller2_mm = closed_mm(C2);
+  row.closed_form_average_mm = closed_mm(Ca);
+  row.closed_form_weighted_average_mm = closed_mm(Cw);
+  row.closed_form_controller1_deg = closed_deg(C1);
+  row.closed_form_controller2_deg = closed_deg(C2);
+  row.closed_form_average_deg = closed_deg(Ca);
+  row.closed_form_weighted_average_deg = closed_deg(Cw);
+}
+
+/// E4's figure of dataset `index`: the paper's UKF, the best filter and the smoother
+/// against the truth; the figure's path.
+std::string plot_figure(const ReproduceOptions& options, const sim::Scenario& scenario, const std::string& best,
+                        int index, const FusionErrors& ukf, const FusionErrors& eskf, const FusionErrors& rts) {
+  const size_t step = std::max<size_t>(1, static_cast<size_t>(std::lround(scenario.rates.tracking_hz / 25.0)));
+  return plot_deviation_over_time(
+      options.out_dir, fmt::format("e4_fusion_dataset{}.png", index),
+      fmt::format("E4: camera pose error vs truth, dataset {} ({}, commit {})", index, scenario.name, git_commit()),
+      {decimated("paper UKF [mm]", ukf, ukf.translation_m, units::kMmPerM, step),
+       decimated("paper UKF [deg]", ukf, ukf.rotation_rad, units::kDegPerRad, step),
+       decimated(best + " [mm]", eskf, eskf.translation_m, units::kMmPerM, step),
+       decimated(best + " [deg]", eskf, eskf.rotation_rad, units::kDegPerRad, step),
+       decimated("RTS smoother [mm]", rts, rts.translation_m, units::kMmPerM, step),
+       decimated("RTS smoother [deg]", rts, rts.rotation_rad, units::kDegPerRad, step)});
+}
+
+/// One point of the process-noise sweep: the best filter on dataset 1 with the spectral
+/// densities of `fo` times fj (jerk) and fa (angular acceleration).
+ProcessNoisePoint sweep_point(const ReproduceOptions& options, const fusion::FusionOptions& fo,
+                              const std::string& best, double fj, double fa) {
+  progress(options, "E4",
+           fmt::format("process-noise sweep on dataset 1: jerk x{:g}, angular acceleration x{:g}", fj, fa));
+  const std::shared_ptr<const sim::SimulatedDataset> d1 = default_dataset(options, "paper_square.yaml", 1);
+  std::vector<double> stamps1;
+  for (const StampedPose& s : d1->truth_camera) stamps1.push_back(s.t_s);
+  fusion::FusionOptions o = fo;
+  o.eskf.jerk_psd_m2_s5 *= fj;
+  o.eskf.angular_acceleration_psd_rad2_s3 *= fa;
+  const FusionErrors e = evaluate_run(fusion::fuse(d1->measured.pose_stream(), stamps1, d1->T_H1_C, d1->T_H2_C, o, best),
+                                      d1->truth_camera);
+  return {fj, fa, o.eskf.jerk_psd_m2_s5, o.eskf.angular_acceleration_psd_rad2_s3,
+          e.translation_mean_m * units::kMmPerM, e.rotation_mean_rad * units::kDegPerRad,
+          fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing)};
+}
+
 }  // namespace
 
 FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
@@ -80,15 +140,7 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   const fusion::FusionOptions tuned = tuned_paper_ukf(fo);
   FusionUkfResult result;
   result.scenario = scenario_facts(scenario);
-  result.settings = {fo.eskf.jerk_psd_m2_s5,
-                     fo.eskf.angular_acceleration_psd_rad2_s3,
-                     fo.eskf.gate_probability,
-                     fo.paper_ukf.alpha,
-                     fo.paper_ukf.beta,
-                     fo.paper_ukf.kappa,
-                     fo.paper_ukf.process_noise_per_s,
-                     fo.controller_noise.translation_sigma_m,
-                     fo.controller_noise.rotation_sigma_rad};
+  result.options = fo;
   result.nees_burn_in_s = kNeesBurnIn;
   result.nees_spacing_s = kNeesSpacing;
   const std::string best = fusion::kBestFilter;
@@ -170,31 +222,13 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     const FusionErrors best_images = evaluate_run(best_images_run, d.truth_camera_at_images);
     const FusionErrors smoother_images = evaluate_run(smoother_images_run, d.truth_camera_at_images);
 
-    // Closed form of the raw measurements: the camera covariance of each controller
-    // (lever-arm propagation) and of the average, (C1 + C2) / 4.
-    const Matrix6d C1 = fusion::propagate_to_camera(d.T_H1_C, fusion::controller_covariance(fo.controller_noise));
-    const Matrix6d C2 = fusion::propagate_to_camera(d.T_H2_C, fusion::controller_covariance(fo.controller_noise));
-    const Matrix6d Ca = 0.25 * (C1 + C2);
-    // The information-weighted combination of the two, what a filter that follows every
-    // sample reaches: (C1^-1 + C2^-1)^-1.
-    const Matrix6d Cw = (C1.inverse() + C2.inverse()).inverse();
-    const auto closed_mm = [](const Matrix6d& C) { return expected_gaussian_norm(C.topLeftCorner<3, 3>()) * units::kMmPerM; };
-    const auto closed_deg = [](const Matrix6d& C) { return expected_gaussian_norm(C.bottomRightCorner<3, 3>()) * units::kDegPerRad; };
-
     FusionUkfRow& row = result.datasets[static_cast<size_t>(index - 1)];
     row.id = index;
     row.duration_s = d.duration_s;
     row.samples = static_cast<long>(stamps.size());
     row.images = static_cast<long>(image_stamps.size());
     for (const Row& r : rows) row.columns.push_back(column_of(r));
-    row.closed_form_controller1_mm = closed_mm(C1);
-    row.closed_form_controller2_mm = closed_mm(C2);
-    row.closed_form_average_mm = closed_mm(Ca);
-    row.closed_form_weighted_average_mm = closed_mm(Cw);
-    row.closed_form_controller1_deg = closed_deg(C1);
-    row.closed_form_controller2_deg = closed_deg(C2);
-    row.closed_form_average_deg = closed_deg(Ca);
-    row.closed_form_weighted_average_deg = closed_deg(Cw);
+    set_closed_forms(d, fo, row);
     row.best_filter_at_images_mm = best_images.translation_mean_m * units::kMmPerM;
     row.best_filter_at_images_deg = best_images.rotation_mean_rad * units::kDegPerRad;
     row.smoother_at_images_mm = smoother_images.translation_mean_m * units::kMmPerM;
@@ -203,19 +237,9 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
     row.best_filter_rejected = best_run.counters.rejected_by_reason();
 
     if (index == figure_dataset && options.figures) {
-      const FusionErrors& ukf = row_of("paper_ukf").errors;
-      const FusionErrors& eskf = row_of(key_of(best)).errors;
-      const FusionErrors& rts = row_of("smoother").errors;
-      const size_t step = std::max<size_t>(1, static_cast<size_t>(std::lround(scenario.rates.tracking_hz / 25.0)));
-      figures[static_cast<size_t>(index - 1)] = plot_deviation_over_time(
-          options.out_dir, fmt::format("e4_fusion_dataset{}.png", index),
-          fmt::format("E4: camera pose error vs truth, dataset {} ({}, commit {})", index, scenario.name, git_commit()),
-          {decimated("paper UKF [mm]", ukf, ukf.translation_m, units::kMmPerM, step),
-           decimated("paper UKF [deg]", ukf, ukf.rotation_rad, units::kDegPerRad, step),
-           decimated(best + " [mm]", eskf, eskf.translation_m, units::kMmPerM, step),
-           decimated(best + " [deg]", eskf, eskf.rotation_rad, units::kDegPerRad, step),
-           decimated("RTS smoother [mm]", rts, rts.translation_m, units::kMmPerM, step),
-           decimated("RTS smoother [deg]", rts, rts.rotation_rad, units::kDegPerRad, step)});
+      figures[static_cast<size_t>(index - 1)] =
+          plot_figure(options, scenario, best, index, row_of("paper_ukf").errors, row_of(key_of(best)).errors,
+                      row_of("smoother").errors);
     }
   });
 
@@ -232,19 +256,8 @@ FusionUkfResult run_fusion_ukf(const ReproduceOptions& options) {
   const size_t centre = one * factors.size() + one;
   for (size_t k = 0; k < result.process_noise_sweep.size(); ++k) tasks.push_back([&, k] {
     if (k == centre) return;
-    const double fj = factors[k / factors.size()], fa = factors[k % factors.size()];
-    progress(options, "E4", fmt::format("process-noise sweep on dataset 1: jerk x{:g}, angular acceleration x{:g}", fj, fa));
-    const std::shared_ptr<const sim::SimulatedDataset> d1 = default_dataset(options, "paper_square.yaml", 1);
-    std::vector<double> stamps1;
-    for (const StampedPose& s : d1->truth_camera) stamps1.push_back(s.t_s);
-    fusion::FusionOptions o = fo;
-    o.eskf.jerk_psd_m2_s5 *= fj;
-    o.eskf.angular_acceleration_psd_rad2_s3 *= fa;
-    const FusionErrors e =
-        evaluate_run(fusion::fuse(d1->measured.pose_stream(), stamps1, d1->T_H1_C, d1->T_H2_C, o, best), d1->truth_camera);
-    result.process_noise_sweep[k] = {fj, fa, o.eskf.jerk_psd_m2_s5, o.eskf.angular_acceleration_psd_rad2_s3,
-                                     e.translation_mean_m * units::kMmPerM, e.rotation_mean_rad * units::kDegPerRad,
-                                     fusion::summarize_nees(e.t_s, e.nees, kNeesBurnIn, kNeesSpacing)};
+    result.process_noise_sweep[k] =
+        sweep_point(options, fo, best, factors[k / factors.size()], factors[k % factors.size()]);
   });
   parallel_for(tasks.size(), options.jobs, [&](size_t i) { tasks[i](); });
   const auto& columns = result.datasets[0].columns;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/fusion/consistency.h"
+#include "core/fusion/options.h"
 #include "experiments/common.h"
 #include "experiments/experiment.h"
 
@@ -57,24 +58,13 @@ struct ProcessNoisePoint {
   fusion::NeesSummary nees;
 };
 
-/// The fusion settings of the scenario the prose and the JSON cite: the error-state
-/// filter's spectral densities (m^2/s^5, rad^2/s^3) and gate probability, the paper UKF's
-/// sigma-point parameters and process noise (state units per s), the controller noise per
-/// axis (m, rad).
-struct FusionSettings {
-  double eskf_jerk_psd_m2_s5 = 0, eskf_angular_acceleration_psd_rad2_s3 = 0, eskf_gate_probability = 0;
-  double paper_ukf_alpha = 0, paper_ukf_beta = 0, paper_ukf_kappa = 0;
-  std::array<double, 15> paper_ukf_process_noise_per_s{};
-  double controller_noise_translation_sigma_m = 0, controller_noise_rotation_sigma_rad = 0;
-};
-
 /// What E4 measured: the scenario's facts and fusion settings, the best causal filter's
 /// name, the registered filters that could not run (name -> why), the camera's lever below
 /// controller 1 (m), the NEES method (burn-in and spacing, s), one row per dataset, the
 /// sweep (its factor and points) and the figure written with the dataset it shows.
 struct FusionUkfResult {
   ScenarioFacts scenario;
-  FusionSettings settings;
+  fusion::FusionOptions options;  ///< the scenario's fusion options, which the prose and the JSON cite
   std::string best_filter;
   std::string best_filter_key;  ///< its JSON key ("paper-ukf" -> "paper_ukf")
   std::map<std::string, std::string> unavailable_filters;

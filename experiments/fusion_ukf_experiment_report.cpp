@@ -6,9 +6,17 @@
 
 #include "core/units.h"
 #include "experiments/fusion_ukf_experiment.h"
+#include "experiments/json_rows.h"
 #include "experiments/paper_values.h"
 
 namespace camstick::experiments {
+
+// The row's fields (the columns, one per estimator, go in under their keys).
+CAMSTICK_JSON_ROW(FusionUkfRow, id, duration_s, samples, images, closed_form_controller1_mm, closed_form_controller2_mm,
+                  closed_form_average_mm, closed_form_weighted_average_mm, closed_form_controller1_deg,
+                  closed_form_controller2_deg, closed_form_average_deg, closed_form_weighted_average_deg,
+                  best_filter_at_images_mm, best_filter_at_images_deg, smoother_at_images_mm, smoother_at_images_deg,
+                  best_filter_outliers, best_filter_rejected)
 namespace {
 
 using paper::kSimUkfDeg;
@@ -26,18 +34,19 @@ const FusionColumn& column_of(const FusionUkfRow& row, const std::string& key) {
   throw std::logic_error("E4: no column " + key);
 }
 
-}  // namespace
 
-ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
+/// The rows of every dataset (JSON and the tables' lines), their means and the NEES counts.
+struct DatasetTables {
+  nlohmann::json datasets, mean;
+  std::string mm_rows, deg_rows, nees_rows;
+  std::map<std::string, long> nees_within, nees_below;  ///< datasets with the NEES inside / below its bounds
+  std::vector<std::string> column_labels, column_keys, nees_labels;
+};
+
+DatasetTables dataset_tables(const FusionUkfResult& r) {
   const ScenarioFacts& scenario = r.scenario;
-  const FusionSettings& fo = r.settings;
   const std::string& best = r.best_filter;
   const std::string& best_key = r.best_filter_key;
-  const int figure_dataset = r.figure_dataset;
-  ExperimentResult result;
-  result.scenarios = {scenario.file};
-  result.figures = r.figures;
-
   nlohmann::json datasets = nlohmann::json::array();
   std::string mm_rows, deg_rows, nees_rows;
   std::map<std::string, double> sums;
@@ -46,10 +55,7 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
   for (const FusionUkfRow& d : r.datasets) {
     const int index = d.id;
     const std::vector<FusionColumn>& rows = d.columns;
-    nlohmann::json row;
-    row["id"] = index;
-    row["duration_s"] = d.duration_s;
-    row["samples"] = d.samples;
+    nlohmann::json row = d;  // the fields; the columns' keys follow
     row["best_filter"] = best;
     if (column_labels.empty()) {
       for (size_t k = 2; k < rows.size(); ++k) {
@@ -71,25 +77,10 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
       sums[c.key + "_mm"] += c.mean_mm;
       sums[c.key + "_deg"] += c.mean_deg;
     }
-    row["closed_form_controller1_mm"] = d.closed_form_controller1_mm;
-    row["closed_form_controller2_mm"] = d.closed_form_controller2_mm;
     sums["closed_form_controller1_mm"] += d.closed_form_controller1_mm;
     sums["closed_form_controller2_mm"] += d.closed_form_controller2_mm;
-    row["closed_form_average_mm"] = d.closed_form_average_mm;
-    row["closed_form_weighted_average_mm"] = d.closed_form_weighted_average_mm;
-    row["closed_form_weighted_average_deg"] = d.closed_form_weighted_average_deg;
     sums["closed_form_weighted_average_mm"] += d.closed_form_weighted_average_mm;
     sums["closed_form_weighted_average_deg"] += d.closed_form_weighted_average_deg;
-    row["closed_form_controller1_deg"] = d.closed_form_controller1_deg;
-    row["closed_form_controller2_deg"] = d.closed_form_controller2_deg;
-    row["closed_form_average_deg"] = d.closed_form_average_deg;
-    row["best_filter_at_images_mm"] = d.best_filter_at_images_mm;
-    row["best_filter_at_images_deg"] = d.best_filter_at_images_deg;
-    row["smoother_at_images_mm"] = d.smoother_at_images_mm;
-    row["smoother_at_images_deg"] = d.smoother_at_images_deg;
-    row["images"] = d.images;
-    row["best_filter_outliers"] = d.best_filter_outliers;
-    row["best_filter_rejected"] = d.best_filter_rejected;
     std::string nees_cells;
     for (const FusionColumn& c : rows) {
       if (!c.has_nees) continue;
@@ -128,13 +119,26 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
   const double count = scenario.dataset_count;
   nlohmann::json mean;
   for (const auto& [key, sum] : sums) mean[key] = sum / count;
+  return {std::move(datasets), std::move(mean), std::move(mm_rows), std::move(deg_rows), std::move(nees_rows),
+          std::move(nees_within), std::move(nees_below), std::move(column_labels), std::move(column_keys),
+          std::move(nees_labels)};
+}
 
+/// The process-noise sweep: its JSON, its table's lines, and the errors and NEES off the middle.
+struct SweepTable {
+  nlohmann::json sweep;
+  std::string sweep_rows;
+  double mid_mm = 0.0, worst_low = 0.0, worst_high = 0.0;  ///< relative error growth off the middle
+  double low_nees_max = 0.0, high_nees_min = 1e300;       ///< NEES off the middle
+  fusion::NeesSummary mid_nees;
+};
+
+SweepTable sweep_table(const FusionUkfResult& r) {
   nlohmann::json sweep = nlohmann::json::array();
   std::string sweep_rows;
   double mid_mm = 0.0, worst_low = 0.0, worst_high = 0.0;  // relative error growth off the middle
   double low_nees_max = 0.0, high_nees_min = 1e300;       // NEES off the middle
   fusion::NeesSummary mid_nees;
-  const double kSweepFactor = r.sweep_factor;
   for (const ProcessNoisePoint& p : r.process_noise_sweep) {
     const fusion::NeesSummary& n = p.nees;
     sweep.push_back({{"jerk_psd_m2_s5", p.jerk_psd_m2_s5},
@@ -156,31 +160,21 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
                               p.angular_acceleration_psd_rad2_s3, fixed(p.mean_mm, 3), fixed(p.mean_deg, 4),
                               fixed(n.mean), fixed(n.bounds.lower), fixed(n.bounds.upper));
   }
+  return {std::move(sweep), std::move(sweep_rows), mid_mm, worst_low, worst_high, low_nees_max, high_nees_min,
+          mid_nees};
+}
 
-  result.json["datasets"] = datasets;
-  result.json["mean"] = mean;
-  result.json["best_filter"] = best;
-  result.json["filters"] = column_labels;
-  result.json["unavailable_filters"] = r.unavailable_filters;
-  result.json["paper"] = {{"paper_ukf_mm", kSimUkfMm}, {"paper_ukf_deg", kSimUkfDeg}};
-  result.json["paper_real"] = paper::values_json()["real_optical_mm"]["rows"];
-  result.json["process_noise_sweep"] = sweep;
-  result.json["process_noise_sweep_factor"] = kSweepFactor;
-  result.json["nees_method"] = {{"burn_in_s", r.nees_burn_in_s}, {"spacing_s", r.nees_spacing_s}, {"probability", 0.95},
-                                {"dof", 6}};
-  result.json["nees_within_datasets"] = nees_within;
-  result.json["nees_below_datasets"] = nees_below;
-  result.json["options"] = {{"eskf_jerk_psd_m2_s5", fo.eskf_jerk_psd_m2_s5},
-                            {"eskf_angular_acceleration_psd_rad2_s3", fo.eskf_angular_acceleration_psd_rad2_s3},
-                            {"eskf_gate_probability", fo.eskf_gate_probability},
-                            {"paper_ukf_alpha", fo.paper_ukf_alpha}, {"paper_ukf_beta", fo.paper_ukf_beta},
-                            {"paper_ukf_kappa", fo.paper_ukf_kappa},
-                            {"paper_ukf_process_noise_per_s", fo.paper_ukf_process_noise_per_s}};
-  result.json["scenario"] = scenario_json(scenario);
-  Cited cite(result.json["cited"]);
-
-  const auto m = [&](const std::string& key) { return mean[key].get<double>(); };
-  const auto has = [&](const std::string& key) { return mean.contains(key); };
+/// The tables of the section: errors in mm and deg, NEES, the sweep.
+std::string tables_markdown(const FusionUkfResult& r, const DatasetTables& t, const SweepTable& s) {
+  const ScenarioFacts& scenario = r.scenario;
+  const std::string& best = r.best_filter;
+  const std::string& best_key = r.best_filter_key;
+  const std::vector<std::string> &column_labels = t.column_labels, &column_keys = t.column_keys,
+                                 &nees_labels = t.nees_labels;
+  const std::string &mm_rows = t.mm_rows, &deg_rows = t.deg_rows, &nees_rows = t.nees_rows;
+  const std::string& sweep_rows = s.sweep_rows;
+  std::map<std::string, long> nees_within = t.nees_within;
+  const auto m = [&](const std::string& key) { return t.mean.at(key).get<double>(); };
   std::string md;
   md += fmt::format(
       "Scenario `{}`: {} datasets of {} s, tracking at {:g} Hz, tracker noise `{}`; perfect hand-eye (the true "
@@ -234,12 +228,28 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
                     "| jerk PSD (m^2/s^5) | angular acceleration PSD (rad^2/s^3) | mm | deg | NEES [bounds] |\n"
                     "|---|---|---|---|---|\n", best);
   md += sweep_rows + "\n";
+  return md;
+}
 
+/// "**Why ours and the paper's differ, and what each filter shows.**"
+std::string discussion_markdown(const FusionUkfResult& r, const DatasetTables& t, const SweepTable& s, Cited& cite) {
+  const ScenarioFacts& scenario = r.scenario;
+  const std::string& best = r.best_filter;
+  const std::string& best_key = r.best_filter_key;
+  const fusion::FusionOptions& fo = r.options;
+  const auto m = [&](const std::string& key) { return t.mean.at(key).get<double>(); };
+  const auto has = [&](const std::string& key) { return t.mean.contains(key); };
+  std::map<std::string, long> nees_within = t.nees_within, nees_below = t.nees_below;
+  const double kSweepFactor = r.sweep_factor;
+  const double mid_mm = s.mid_mm, worst_low = s.worst_low, worst_high = s.worst_high;
+  const double low_nees_max = s.low_nees_max, high_nees_min = s.high_nees_min;
+  const fusion::NeesSummary& mid_nees = s.mid_nees;
+  std::string md;
   md += "**Why ours and the paper's differ, and what each filter shows.**\n\n";
   // Single controllers: the lever and the rotation noise's swing of the camera.
   const double lever_m = r.lever_m;
-  const double sigma_rot_deg = fo.controller_noise_rotation_sigma_rad * units::kDegPerRad;
-  const double sigma_t_mm = fo.controller_noise_translation_sigma_m * units::kMmPerM;
+  const double sigma_rot_deg = fo.controller_noise.rotation_sigma_rad * units::kDegPerRad;
+  const double sigma_t_mm = fo.controller_noise.translation_sigma_m * units::kMmPerM;
   const double single_mm = 0.5 * (m("controller1_mm") + m("controller2_mm"));
   const double closed_single_mm = 0.5 * (m("closed_form_controller1_mm") + m("closed_form_controller2_mm"));
   md += fmt::format(
@@ -249,7 +259,7 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
       "two camera poses ({} mm, E3) is {}x that single error; two independent errors of that size give sqrt(2) = "
       "{}x.\n",
       cite("lever_m", lever_m), sigma_rot_deg,
-      cite("rotation_swing_mm", fo.controller_noise_rotation_sigma_rad * lever_m * units::kMmPerM),
+      cite("rotation_swing_mm", fo.controller_noise.rotation_sigma_rad * lever_m * units::kMmPerM),
       sigma_t_mm, cite("single_controller_mm", single_mm), cite("closed_form_single_controller_mm", closed_single_mm),
       fixed(paper::kSimCamerasMeanMm), cite("paper_cameras_over_single", paper::kSimCamerasMeanMm / single_mm),
       cite("sqrt2", std::sqrt(2.0)));
@@ -271,7 +281,7 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
           ? ": the paper's UKF smoothed the rotation over time but did not fuse the positions as well as their "
             "average would"
           : "",
-      paper::ref(paper::Section::kUkf), fo.paper_ukf_process_noise_per_s[0], fixed(m("paper_ukf_mm")),
+      paper::ref(paper::Section::kUkf), fo.paper_ukf.process_noise_per_s[0], fixed(m("paper_ukf_mm")),
       fixed(m("paper_ukf_deg"), 3), compared(m("paper_ukf_mm"), m("closed_form_weighted_average_mm"), 2),
       fixed(m("closed_form_weighted_average_mm")), fixed(m("closed_form_weighted_average_deg"), 3));
   if (has("rl_ukf_mm")) {
@@ -312,7 +322,7 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
       fixed(m("paper_ukf_tuned_mm"), 3) == fixed(m("best_filter_mm"), 3) ? "equal to" : "against", best,
       fixed(m("best_filter_mm"), 3), fixed(m("best_filter_deg"), 4),
       cite("average_over_best", m("average_mm") / m("best_filter_mm"), 1), best,
-      cite("gate_percent", 100.0 * fo.eskf_gate_probability, 2), cite("paper_over_best", kSimUkfMm / m("best_filter_mm"), 1),
+      cite("gate_percent", 100.0 * fo.eskf.gate_probability, 2), cite("paper_over_best", kSimUkfMm / m("best_filter_mm"), 1),
       fixed(kSimUkfMm));
   const bool mid_within = mid_nees.within;
   md += fmt::format(
@@ -341,6 +351,48 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
       "- *The real system* (the paper's {}: {} mm, {} deg for its UKF against the optical camera pose) includes "
       "hand-eye, vision and drift errors that a perfect-hand-eye simulation does not have.\n",
       paper::ref(paper::Table::kRealOptical), fixed(paper::kRealUkfMeanMm), fixed(paper::kRealUkfMeanDeg));
+  return md;
+}
+
+}  // namespace
+
+ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
+  const ScenarioFacts& scenario = r.scenario;
+  const fusion::FusionOptions& fo = r.options;
+  const std::string& best = r.best_filter;
+  const int figure_dataset = r.figure_dataset;
+  ExperimentResult result;
+  result.scenarios = {scenario.file};
+  result.figures = r.figures;
+  const DatasetTables tables = dataset_tables(r);
+  const SweepTable sweep_of = sweep_table(r);
+  const nlohmann::json &datasets = tables.datasets, &mean = tables.mean, &sweep = sweep_of.sweep;
+  const std::vector<std::string>& column_labels = tables.column_labels;
+  const std::map<std::string, long> &nees_within = tables.nees_within, &nees_below = tables.nees_below;
+  const double kSweepFactor = r.sweep_factor;
+  result.json["datasets"] = datasets;
+  result.json["mean"] = mean;
+  result.json["best_filter"] = best;
+  result.json["filters"] = column_labels;
+  result.json["unavailable_filters"] = r.unavailable_filters;
+  result.json["paper"] = {{"paper_ukf_mm", kSimUkfMm}, {"paper_ukf_deg", kSimUkfDeg}};
+  result.json["paper_real"] = paper::values_json()["real_optical_mm"]["rows"];
+  result.json["process_noise_sweep"] = sweep;
+  result.json["process_noise_sweep_factor"] = kSweepFactor;
+  result.json["nees_method"] = {{"burn_in_s", r.nees_burn_in_s}, {"spacing_s", r.nees_spacing_s}, {"probability", 0.95},
+                                {"dof", 6}};
+  result.json["nees_within_datasets"] = nees_within;
+  result.json["nees_below_datasets"] = nees_below;
+  result.json["options"] = {{"eskf_jerk_psd_m2_s5", fo.eskf.jerk_psd_m2_s5},
+                            {"eskf_angular_acceleration_psd_rad2_s3", fo.eskf.angular_acceleration_psd_rad2_s3},
+                            {"eskf_gate_probability", fo.eskf.gate_probability},
+                            {"paper_ukf_alpha", fo.paper_ukf.alpha}, {"paper_ukf_beta", fo.paper_ukf.beta},
+                            {"paper_ukf_kappa", fo.paper_ukf.kappa},
+                            {"paper_ukf_process_noise_per_s", fo.paper_ukf.process_noise_per_s}};
+  result.json["scenario"] = scenario_json(scenario);
+  Cited cite(result.json["cited"]);
+  std::string md = tables_markdown(r, tables, sweep_of);
+  md += discussion_markdown(r, tables, sweep_of, cite);
   if (!result.figures.empty()) md += fmt::format("\n![E4 dataset {}]({})\n", figure_dataset, result.figures.front());
   result.markdown = md;
   return result;

@@ -59,13 +59,21 @@ std::string variant_row(const HandEyeVariant& v) {
                      fixed(t.camera_combined_rad[1] * units::kDegPerRad, 3));
 }
 
-}  // namespace
 
-ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
+/// The dataset tables and their sums, which the prose reads.
+struct DatasetTables {
+  std::string rows_mm, rows_deg;
+  std::vector<double> sums_mm, sums_deg;
+  double sum_target_mm = 0, sum_target_deg = 0, sum_sigma_mm[2] = {0, 0}, sum_sigma_deg[2] = {0, 0}, sum_chi2 = 0;
+  int used_sets = 0, used_size = 0;
+  long used_samples = 0;
+  double count = 0;
+  nlohmann::json paper_json, means;
+};
+
+/// The tables of every dataset, the paper's values and the means, into `result`'s JSON.
+DatasetTables dataset_tables(const HandEyeE2Result& r, ExperimentResult& result) {
   const ScenarioFacts& scenario = r.scenario;
-  ExperimentResult result;
-  result.scenarios = {scenario.file};
-
   nlohmann::json datasets = nlohmann::json::array();
   std::string rows_mm, rows_deg;
   std::vector<double> sums_mm(std::size(kQuantities), 0.0), sums_deg(std::size(kQuantities), 0.0);
@@ -144,7 +152,33 @@ ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
   means["joint_sigma_camera2_deg"] = sum_sigma_deg[1] / count;
   means["joint_chi2_per_dof"] = sum_chi2 / count;
   result.json["mean"] = means;
+  DatasetTables t;
+  t.rows_mm = std::move(rows_mm);
+  t.rows_deg = std::move(rows_deg);
+  t.sums_mm = std::move(sums_mm);
+  t.sums_deg = std::move(sums_deg);
+  t.sum_target_mm = sum_target_mm;
+  t.sum_target_deg = sum_target_deg;
+  for (int c = 0; c < 2; ++c) t.sum_sigma_mm[c] = sum_sigma_mm[c], t.sum_sigma_deg[c] = sum_sigma_deg[c];
+  t.sum_chi2 = sum_chi2;
+  t.used_sets = used_sets;
+  t.used_size = used_size;
+  t.used_samples = used_samples;
+  t.count = count;
+  t.paper_json = std::move(paper_json);
+  t.means = std::move(means);
+  return t;
+}
 
+/// The variants of dataset 1: every solver, the set selections, the motion's amplitude.
+struct VariantTables {
+  std::string solver_rows, selection_rows, amplitude_rows;
+  nlohmann::json solvers_json;
+  std::vector<double> amplitude_singles_mm;  ///< per amplitude, the mean single error of both controllers
+};
+
+/// The variant tables, into `result`'s JSON too.
+VariantTables variant_tables(const HandEyeE2Result& r, ExperimentResult& result) {
   // Every solver, the set selections and the motion's amplitude on dataset 1.
   std::string solver_rows;
   nlohmann::json solvers_json;
@@ -184,21 +218,28 @@ ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
                                                  {"camera_single_mm", amplitude_singles_mm.back()}});
   }
   result.json["solvers_dataset1"] = solvers_json;
+  return {std::move(solver_rows), std::move(selection_rows), std::move(amplitude_rows), std::move(solvers_json),
+          std::move(amplitude_singles_mm)};
+}
 
-  // The numbers the prose cites.
-  const auto mean_of = [&](const char* key) { return means[key].get<double>(); };
-  const auto paper_of = [&](const char* key) { return paper_json[key].get<double>(); };
-  const double sqrt_n = std::sqrt(static_cast<double>(used_sets));
+/// The tables of the section: ours in mm and deg, the paper's, the means side by side, the
+/// joint refinement, the variants.
+std::string tables_markdown(const HandEyeE2Result& r, const DatasetTables& t, const VariantTables& v, Cited& cite) {
+  const ScenarioFacts& scenario = r.scenario;
+  const std::string &rows_mm = t.rows_mm, &rows_deg = t.rows_deg;
+  const std::vector<double>&sums_mm = t.sums_mm, &sums_deg = t.sums_deg;
+  const double count = t.count, sum_target_mm = t.sum_target_mm, sum_target_deg = t.sum_target_deg;
+  const double(&sum_sigma_mm)[2] = t.sum_sigma_mm;
+  const double(&sum_sigma_deg)[2] = t.sum_sigma_deg;
+  const double sum_chi2 = t.sum_chi2;
+  const int used_sets = t.used_sets, used_size = t.used_size;
+  const long used_samples = t.used_samples;
+  const auto mean_of = [&](const char* key) { return t.means.at(key).get<double>(); };
+  const auto paper_of = [&](const char* key) { return t.paper_json.at(key).get<double>(); };
   const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-
-  result.json["scenario"] = scenario_json(scenario);
   const bool tracker = scenario.tracker_noise_sigma_m && scenario.tracker_noise_sigma_rad;
-  result.json["vision_noise_mm"] = r.vision_noise_mm;
-  result.json["vision_noise_deg"] = r.vision_noise_deg;
-  result.json["used_samples"] = used_samples;
-  result.json["used_sets"] = used_sets;
-  result.json["used_set_size"] = used_size;
-  Cited cite(result.json["cited"]);
+  const std::string &solver_rows = v.solver_rows, &selection_rows = v.selection_rows,
+                    &amplitude_rows = v.amplitude_rows;
   std::string md;
   md += fmt::format(
       "Scenario `{}`: {} datasets of {} s at {:g} Hz images, {} usable samples in all; tracker noise {} mm and "
@@ -316,6 +357,24 @@ ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
                     "|---|---|---|---|---|---|---|---|---|\n",
                     r.solver) +
         amplitude_rows;
+  return md;
+}
+
+/// "**Why ours and the paper's differ.**": the combination's factor, the single errors, the
+/// solver, the joint refinement, the set selection; the scenario's amplitude into `json`.
+std::string discussion_markdown(const HandEyeE2Result& r, const DatasetTables& t, const VariantTables& v,
+                                Cited& cite, nlohmann::json& json) {
+  const ScenarioFacts& scenario = r.scenario;
+  const std::vector<double>&sums_mm = t.sums_mm, &sums_deg = t.sums_deg;
+  const double count = t.count, sum_chi2 = t.sum_chi2;
+  const int used_sets = t.used_sets, used_size = t.used_size;
+  const auto paper_of = [&](const char* key) { return t.paper_json.at(key).get<double>(); };
+  const double sqrt_n = std::sqrt(static_cast<double>(used_sets));
+  const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  const std::vector<double>& amplitudes_deg = r.amplitudes_deg;
+  const std::vector<double>& amplitude_singles_mm = v.amplitude_singles_mm;
+  const nlohmann::json& solvers_json = v.solvers_json;
+  std::string md;
   // Which amplitudes bracket the paper's single error (mean of both controllers, mm).
   const double paper_single_mm = 0.5 * (paper_of("camera1_single_mm") + paper_of("camera2_single_mm"));
   std::string bracket = "none of the amplitudes tried brackets it";
@@ -335,7 +394,7 @@ ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
                                             fixed(amplitude_singles_mm[a]));
     }
   }
-  result.json["scenario_amplitude_deg"] = scenario_amplitude;
+  json["scenario_amplitude_deg"] = scenario_amplitude;
   const auto solver_value = [&](const char* solver, const char* key) {
     return solvers_json.contains(solver) ? solvers_json[solver][key].get<double>() : 0.0;
   };
@@ -423,6 +482,26 @@ ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
     md += "The calibration rejected random sets too (see the table).\n";
   }
   md += fmt::format("\nCommit `{}`.\n", git_commit());
+  return md;
+}
+
+}  // namespace
+
+ExperimentResult report_handeye_e2(const HandEyeE2Result& r) {
+  const ScenarioFacts& scenario = r.scenario;
+  ExperimentResult result;
+  result.scenarios = {scenario.file};
+  const DatasetTables tables = dataset_tables(r, result);
+  const VariantTables variants = variant_tables(r, result);
+  result.json["scenario"] = scenario_json(scenario);
+  result.json["vision_noise_mm"] = r.vision_noise_mm;
+  result.json["vision_noise_deg"] = r.vision_noise_deg;
+  result.json["used_samples"] = tables.used_samples;
+  result.json["used_sets"] = tables.used_sets;
+  result.json["used_set_size"] = tables.used_size;
+  Cited cite(result.json["cited"]);
+  std::string md = tables_markdown(r, tables, variants, cite);
+  md += discussion_markdown(r, tables, variants, cite, result.json);
   result.markdown = md;
   return result;
 }

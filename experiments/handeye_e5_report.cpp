@@ -6,37 +6,17 @@
 
 #include "core/version.h"
 #include "experiments/handeye_e5.h"
+#include "experiments/json_rows.h"
 #include "experiments/paper_values.h"
 
 namespace camstick::experiments {
-namespace {
 
-nlohmann::json row_json(const HandEyeE5Row& r) {
-  nlohmann::json row;
-  row["id"] = r.id;
-  row["calibrated_on_dataset"] = r.calibrated_on_dataset;
-  row["samples"] = r.samples;
-  row["rejected"] = r.rejected;
-  row["target_chain_mm"] = r.target_chain_mm;
-  row["target_chain_deg"] = r.target_chain_deg;
-  row["optical_vs_camera1_mm"] = r.optical_vs_camera1_mm;
-  row["optical_vs_camera1_deg"] = r.optical_vs_camera1_deg;
-  row["optical_vs_camera2_mm"] = r.optical_vs_camera2_mm;
-  row["optical_vs_camera2_deg"] = r.optical_vs_camera2_deg;
-  row["optical_vs_camera1_rms_mm"] = r.optical_vs_camera1_rms_mm;
-  row["optical_vs_camera2_rms_mm"] = r.optical_vs_camera2_rms_mm;
-  row["predicted_optical_vs_camera1_rms_mm"] = r.predicted_optical_vs_camera1_rms_mm;
-  row["predicted_optical_vs_camera2_rms_mm"] = r.predicted_optical_vs_camera2_rms_mm;
-  row["optical_vs_truth_mm"] = r.optical_vs_truth_mm;
-  row["optical_vs_truth_deg"] = r.optical_vs_truth_deg;
-  row["camera1_vs_truth_mm"] = r.camera1_vs_truth_mm;
-  row["camera1_vs_truth_deg"] = r.camera1_vs_truth_deg;
-  row["camera2_vs_truth_mm"] = r.camera2_vs_truth_mm;
-  row["camera2_vs_truth_deg"] = r.camera2_vs_truth_deg;
-  return row;
-}
-
-}  // namespace
+CAMSTICK_JSON_ROW(HandEyeE5Row, id, calibrated_on_dataset, samples, rejected, target_chain_mm, target_chain_deg,
+                  optical_vs_camera1_mm, optical_vs_camera1_deg, optical_vs_camera2_mm, optical_vs_camera2_deg,
+                  optical_vs_camera1_rms_mm, optical_vs_camera2_rms_mm, predicted_optical_vs_camera1_rms_mm,
+                  predicted_optical_vs_camera2_rms_mm, optical_vs_truth_mm, optical_vs_truth_deg, camera1_vs_truth_mm,
+                  camera1_vs_truth_deg, camera2_vs_truth_mm, camera2_vs_truth_deg)
+namespace {}  // namespace
 
 ExperimentResult report_handeye_e5(const HandEyeE5Result& r) {
   const ScenarioFacts& scenario = r.scenario;
@@ -47,19 +27,19 @@ ExperimentResult report_handeye_e5(const HandEyeE5Result& r) {
   std::string rows;
   double sums[10] = {0};
   for (const HandEyeE5Row& row : r.datasets) {
-    const double values[10] = {row.target_chain_mm,       row.target_chain_deg,       row.optical_vs_camera1_mm,
+    const double values[10] = {row.target_chain_mm,        row.target_chain_deg,      row.optical_vs_camera1_mm,
                                row.optical_vs_camera1_deg, row.optical_vs_camera2_mm, row.optical_vs_camera2_deg,
                                row.optical_vs_truth_mm,    row.optical_vs_truth_deg,  row.camera1_vs_truth_mm,
                                row.camera2_vs_truth_mm};
     for (int q = 0; q < 10; ++q) sums[q] += values[q];
-    datasets.push_back(row_json(row));
-    rows += fmt::format("| {} | {} | {} | {} / {} | {} / {} ({} / {}) | {} / {} ({} / {}) | {} / {} | {} / {} | {} / {} |\n",
-                        row.id, row.calibrated_on_dataset, row.samples, fixed(values[0]), fixed(values[1], 3),
-                        fixed(values[2]), fixed(values[3], 3), fixed(row.optical_vs_camera1_rms_mm),
-                        fixed(row.predicted_optical_vs_camera1_rms_mm), fixed(values[4]), fixed(values[5], 3),
-                        fixed(row.optical_vs_camera2_rms_mm), fixed(row.predicted_optical_vs_camera2_rms_mm),
-                        fixed(values[6]), fixed(values[7], 3), fixed(values[8]), fixed(row.camera1_vs_truth_deg, 3),
-                        fixed(values[9]), fixed(row.camera2_vs_truth_deg, 3));
+    datasets.push_back(nlohmann::json(row));
+    rows += fmt::format(
+        "| {} | {} | {} | {} / {} | {} / {} ({} / {}) | {} / {} ({} / {}) | {} / {} | {} / {} | {} / {} |\n", row.id,
+        row.calibrated_on_dataset, row.samples, fixed(values[0]), fixed(values[1], 3), fixed(values[2]),
+        fixed(values[3], 3), fixed(row.optical_vs_camera1_rms_mm), fixed(row.predicted_optical_vs_camera1_rms_mm),
+        fixed(values[4]), fixed(values[5], 3), fixed(row.optical_vs_camera2_rms_mm),
+        fixed(row.predicted_optical_vs_camera2_rms_mm), fixed(values[6]), fixed(values[7], 3), fixed(values[8]),
+        fixed(row.camera1_vs_truth_deg, 3), fixed(values[9]), fixed(row.camera2_vs_truth_deg, 3));
   }
   const double count = scenario.dataset_count;
   result.json["datasets"] = datasets;
@@ -83,11 +63,11 @@ ExperimentResult report_handeye_e5(const HandEyeE5Result& r) {
   result.json["scenario"] = scenario_json(scenario);
   result.json["vision_noise_mm"] = r.vision_noise_mm;
   result.json["vision_noise_deg"] = r.vision_noise_deg;
-  result.json["mean"] = {{"target_chain_mm", sums[0] / count}, {"target_chain_deg", sums[1] / count},
+  result.json["mean"] = {{"target_chain_mm", sums[0] / count},       {"target_chain_deg", sums[1] / count},
                          {"optical_vs_camera1_mm", sums[2] / count}, {"optical_vs_camera1_deg", sums[3] / count},
                          {"optical_vs_camera2_mm", sums[4] / count}, {"optical_vs_camera2_deg", sums[5] / count},
-                         {"optical_vs_truth_mm", sums[6] / count}, {"optical_vs_truth_deg", sums[7] / count},
-                         {"camera1_vs_truth_mm", sums[8] / count}, {"camera2_vs_truth_mm", sums[9] / count}};
+                         {"optical_vs_truth_mm", sums[6] / count},   {"optical_vs_truth_deg", sums[7] / count},
+                         {"camera1_vs_truth_mm", sums[8] / count},   {"camera2_vs_truth_mm", sums[9] / count}};
   Cited cite(result.json["cited"]);
 
   std::string md;
@@ -102,10 +82,11 @@ ExperimentResult report_handeye_e5(const HandEyeE5Result& r) {
       "moved into the camera frame).\n\n",
       scenario.name, scenario.dataset_count, r.procedure.solver, r.procedure.set_count, r.procedure.set_size,
       paper::ref(paper::Section::kFilterAnalysis));
-  md += "| dataset | calibrated on | samples | T_W_B vs truth | optical vs camera 1 (RMS / predicted) | optical vs "
-        "camera 2 (RMS / predicted) | optical vs truth | camera 1 vs truth | camera 2 vs truth |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" +
-        rows;
+  md +=
+      "| dataset | calibrated on | samples | T_W_B vs truth | optical vs camera 1 (RMS / predicted) | optical vs "
+      "camera 2 (RMS / predicted) | optical vs truth | camera 1 vs truth | camera 2 vs truth |\n"
+      "|---|---|---|---|---|---|---|---|---|\n" +
+      rows;
   md += fmt::format("| **mean** | | | **{} / {}** | **{} / {}** | **{} / {}** | **{} / {}** | {} | {} |\n\n",
                     fixed(sums[0] / count), fixed(sums[1] / count, 3), fixed(sums[2] / count),
                     fixed(sums[3] / count, 3), fixed(sums[4] / count), fixed(sums[5] / count, 3),
@@ -143,10 +124,10 @@ ExperimentResult report_handeye_e5(const HandEyeE5Result& r) {
       fixed(paper_c1_mm), fixed(paper_c2_mm), fixed(paper_c1_deg), fixed(paper_c2_deg), fixed(sums[0] / count),
       fixed(sums[1] / count, 3), cite.count("chain_poses_dataset1", r.datasets.empty() ? 0 : 2 * r.datasets[0].samples),
       fixed(sums[2] / count), fixed(sums[3] / count, 3), fixed(sums[4] / count), fixed(sums[5] / count, 3),
-      r.vision_noise_mm, r.vision_noise_deg,
-      cite("range_min_m", r.range_min_m, 1), cite("range_max_m", r.range_max_m, 1), cite("lever_m", r.lever_m, 1),
-      fixed(optical_truth_mm), compared(optical_truth_mm, tracked_truth_mm, 2), fixed(sums[8] / count),
-      fixed(sums[9] / count), fixed(paper_c1_mm), fixed(paper_c2_mm), fixed(paper_c1_deg), fixed(paper_c2_deg),
+      r.vision_noise_mm, r.vision_noise_deg, cite("range_min_m", r.range_min_m, 1),
+      cite("range_max_m", r.range_max_m, 1), cite("lever_m", r.lever_m, 1), fixed(optical_truth_mm),
+      compared(optical_truth_mm, tracked_truth_mm, 2), fixed(sums[8] / count), fixed(sums[9] / count),
+      fixed(paper_c1_mm), fixed(paper_c2_mm), fixed(paper_c1_deg), fixed(paper_c2_deg),
       compared(std::min(paper_c1_mm, paper_c2_mm), ours_optical_mm, 2, "below", "above"),
       cite("optical_vs_tracked_mean_mm", ours_optical_mm));
   md += fmt::format("\nCommit `{}`.\n", git_commit());

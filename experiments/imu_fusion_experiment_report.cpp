@@ -32,13 +32,8 @@ std::string factor(Cited& cite, const std::string& key, double a, double b) {
   return cite(key, below ? b / a : a / b, 2) + "x " + (below ? "below" : "above");
 }
 
-}  // namespace
-
-ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
-  ExperimentResult out;
-  out.id = "E8";
-  out.scenarios = r.scenario_files;
-  out.figures = r.figures;
+/// The cases: key, label, scenario, duration, IMU noise and the occlusion when there is one.
+nlohmann::json cases_json(const ImuFusionResult& r) {
   nlohmann::json cases = nlohmann::json::array();
   for (const ImuFusionCase& c : r.cases) {
     nlohmann::json j = {{"key", c.key},
@@ -53,6 +48,17 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     }
     cases.push_back(j);
   }
+  return cases;
+}
+
+}  // namespace
+
+ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
+  ExperimentResult out;
+  out.id = "E8";
+  out.scenarios = r.scenario_files;
+  out.figures = r.figures;
+  const nlohmann::json cases = cases_json(r);
   nlohmann::json rows = nlohmann::json::array();
   std::string table;
   for (const ImuFusionRow& row : r.rows) {

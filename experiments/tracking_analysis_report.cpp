@@ -5,11 +5,18 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "experiments/json_rows.h"
 #include "experiments/paper_values.h"
 #include "experiments/tracking_analysis.h"
 #include "core/eval/statistics.h"
 
 namespace camstick::experiments {
+
+CAMSTICK_JSON_ROW(TrackingAnalysisRow, id, samples, duration_s, distance_mean_mm, distance_max_dev_mm, distance_std_mm,
+                  angle_mean_deg, angle_max_dev_deg, angle_std_deg, angle_unfolded_std_deg, angle_folded_samples,
+                  predicted_distance_std_mm, predicted_angle_std_deg, predicted_distance_max_dev_mm,
+                  predicted_angle_max_dev_deg, rejected)
+
 namespace {
 
 using paper::kSimTrackingMaxDevDeg;
@@ -29,117 +36,26 @@ double samples_for_expected_max(double max_dev, double sigma) {
   return std::pow(10.0, 0.5 * (lo + hi));
 }
 
+/// A dataset's row, with the true transform of the run beside it.
 nlohmann::json row_json(const TrackingAnalysisRow& r, const TrackingAnalysisResult& result) {
-  nlohmann::json row;
-  row["id"] = r.id;
-  row["samples"] = r.samples;
-  row["duration_s"] = r.duration_s;
-  row["distance_mean_mm"] = r.distance_mean_mm;
-  row["distance_max_dev_mm"] = r.distance_max_dev_mm;
-  row["distance_std_mm"] = r.distance_std_mm;
-  row["angle_mean_deg"] = r.angle_mean_deg;
-  row["angle_max_dev_deg"] = r.angle_max_dev_deg;
-  row["angle_std_deg"] = r.angle_std_deg;
-  row["angle_unfolded_std_deg"] = r.angle_unfolded_std_deg;
-  row["angle_folded_samples"] = r.angle_folded_samples;
+  nlohmann::json row = r;
   row["true_distance_mm"] = result.true_distance_mm;
   row["true_angle_deg"] = result.true_angle_deg;
-  if (r.predicted_distance_std_mm) {
-    row["predicted_distance_std_mm"] = *r.predicted_distance_std_mm;
-    row["predicted_angle_std_deg"] = *r.predicted_angle_std_deg;
-    row["predicted_distance_max_dev_mm"] = *r.predicted_distance_max_dev_mm;
-    row["predicted_angle_max_dev_deg"] = *r.predicted_angle_max_dev_deg;
-  }
-  row["rejected"] = r.rejected;
   return row;
 }
 
-}  // namespace
-
-ExperimentResult report_tracking_analysis(const TrackingAnalysisResult& r) {
+/// "**Why ours and the paper's differ.**": the closed forms against ours and the paper's,
+/// the maximum deviation's sample count, the fold near 180 deg, the mean distance.
+/// mean_std_mm, mean_std_deg: the means over the datasets; total_folded: folded samples.
+std::string why_ours_differ(const TrackingAnalysisResult& r, double mean_std_mm, double mean_std_deg,
+                            long total_folded, Cited& cite) {
   const ScenarioFacts& scenario = r.scenario;
   const std::optional<double>& sigma_m = scenario.tracker_noise_sigma_m;
   const std::optional<double>& sigma_rad = scenario.tracker_noise_sigma_rad;
   const bool noise = sigma_m && sigma_rad;
   const double true_distance_mm = r.true_distance_mm, true_angle_deg = r.true_angle_deg;
-  ExperimentResult result;
-  result.scenarios = {scenario.file};
-  result.figures = r.figures;
-
-  nlohmann::json datasets = nlohmann::json::array();
-  std::string distance_rows, angle_rows;
-  double sum_std_mm = 0, sum_max_mm = 0, sum_std_deg = 0, sum_max_deg = 0, sum_pred_max_mm = 0;
-  long total_folded = 0;
-  for (const TrackingAnalysisRow& row : r.datasets) {
-    datasets.push_back(row_json(row, r));
-    total_folded += row.angle_folded_samples;
-    if (noise) sum_pred_max_mm += *row.predicted_distance_max_dev_mm;
-    sum_std_mm += row.distance_std_mm;
-    sum_max_mm += row.distance_max_dev_mm;
-    sum_std_deg += row.angle_std_deg;
-    sum_max_deg += row.angle_max_dev_deg;
-
-    const int index = row.id;
-    const paper::TrackingRow* paper = index <= 5 ? &paper::kRealTracking[index - 1] : nullptr;
-    const auto paper_cell = [&](double v) { return paper ? fixed(v) : std::string("—"); };
-    distance_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, row.samples,
-                                 fixed(row.distance_mean_mm), fixed(row.distance_max_dev_mm),
-                                 fixed(row.distance_std_mm),
-                                 noise ? fixed(*row.predicted_distance_max_dev_mm) : "—",
-                                 noise ? fixed(*row.predicted_distance_std_mm) : "—",
-                                 paper_cell(paper ? paper->max_dev_mm : 0), paper_cell(paper ? paper->std_mm : 0));
-    angle_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, fixed(row.angle_mean_deg),
-                              fixed(row.angle_max_dev_deg, 3), fixed(row.angle_std_deg, 3),
-                              fixed(row.angle_unfolded_std_deg, 3), row.angle_folded_samples,
-                              noise ? fixed(*row.predicted_angle_std_deg, 3) : "—",
-                              paper_cell(paper ? paper->max_dev_deg : 0), paper_cell(paper ? paper->std_deg : 0));
-  }
-  const double count = scenario.dataset_count;
-  nlohmann::json paper;
-  paper["distance_max_dev_mm"] = kSimTrackingMaxDevMm;
-  paper["distance_std_mm"] = kSimTrackingStdMm;
-  paper["angle_max_dev_deg"] = kSimTrackingMaxDevDeg;
-  paper["angle_std_deg"] = kSimTrackingStdDeg;
-  nlohmann::json paper_real = paper::values_json()["real_tracking"]["rows"];
-  result.json["datasets"] = datasets;
-  result.json["paper"] = paper;
-  result.json["paper_real"] = paper_real;
-  const double mean_std_mm = sum_std_mm / count, mean_max_mm = sum_max_mm / count;
-  const double mean_std_deg = sum_std_deg / count, mean_max_deg = sum_max_deg / count;
-  result.json["mean"] = {{"distance_std_mm", mean_std_mm}, {"distance_max_dev_mm", mean_max_mm},
-                         {"angle_std_deg", mean_std_deg}, {"angle_max_dev_deg", mean_max_deg}};
-  result.json["scenario"] = scenario_json(scenario);
-  result.json["mean"]["angle_folded_samples"] = total_folded;
-  result.json["true_distance_mm"] = true_distance_mm;
-  result.json["true_angle_deg"] = true_angle_deg;
   const long n1 = r.datasets.at(0).samples;
-  Cited cite(result.json["cited"]);
-
   std::string md;
-  md += fmt::format(
-      "Scenario `{}`: {} datasets of {} s, tracking at {:g} Hz (a choice: the paper does not state its "
-      "simulation rate), tracker noise `{}` ({} mm and {} deg per axis, a body-frame perturbation). "
-      "True controller-to-controller transform: {:.2f} mm, {:.2f} deg.\n\n",
-      scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.tracking_hz,
-      scenario.tracker_noise_kind, noise ? fmt::format("{:g}", *sigma_m * units::kMmPerM) : "-",
-      noise ? fmt::format("{:g}", *sigma_rad * units::kDegPerRad) : "-", true_distance_mm, true_angle_deg);
-  md += fmt::format("Distance between the controllers |t_H1_H2| (mm); closed form: sigma = sqrt(2) x per-axis noise, "
-        "E[max] for n Gaussian samples; paper columns: the paper's real table ({}; its simulated table is "
-        "not printed, only means, {}).\n\n", paper::ref(paper::Table::kRealTracking),
-        paper::ref(paper::Section::kTrackingAnalysis)) +
-        "| dataset | samples | mean | max dev | std | closed-form E[max dev] | closed-form std | paper real max dev | paper real std |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" + distance_rows;
-  md += fmt::format("| **mean** | | | **{}** | **{}** | {} | | paper sim: **{}** | paper sim: **{}** |\n\n",
-                    fixed(mean_max_mm), fixed(mean_std_mm), fixed(sum_pred_max_mm / count), fixed(kSimTrackingMaxDevMm),
-                    fixed(kSimTrackingStdMm));
-  md += "Rotation angle of R_H1_H2 (deg), folded to [0, 180]; `unfolded std` is the std of the true angle "
-        "plus the error along the true axis, `folded` the samples whose angle the fold reflected.\n\n"
-        "| dataset | mean | max dev | std | unfolded std | folded | closed-form std | paper real max dev | paper real std |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" + angle_rows;
-  md += fmt::format("| **mean** | | **{}** | **{}** | | {} | | paper sim: **{}** | paper sim: **{}** |\n\n",
-                    fixed(mean_max_deg, 3), fixed(mean_std_deg, 3), total_folded, fixed(kSimTrackingMaxDevDeg),
-                    fixed(kSimTrackingStdDeg));
-
   md += "**Why ours and the paper's differ.**\n\n";
   if (noise) {
     const double sigma_mm = *sigma_m * units::kMmPerM;
@@ -210,6 +126,95 @@ ExperimentResult report_tracking_analysis(const TrackingAnalysisResult& r) {
         true_distance_mm, fixed(paper::mean_of(paper::kRealTracking, &paper::TrackingRow::mean_mm)),
         cite("rotation_noise_distance_bias_mm", *sigma_rad * *sigma_rad * r.true_distance_m * units::kMmPerM, 4));
   }
+  return md;
+}
+
+}  // namespace
+
+ExperimentResult report_tracking_analysis(const TrackingAnalysisResult& r) {
+  const ScenarioFacts& scenario = r.scenario;
+  const std::optional<double>& sigma_m = scenario.tracker_noise_sigma_m;
+  const std::optional<double>& sigma_rad = scenario.tracker_noise_sigma_rad;
+  const bool noise = sigma_m && sigma_rad;
+  const double true_distance_mm = r.true_distance_mm, true_angle_deg = r.true_angle_deg;
+  ExperimentResult result;
+  result.scenarios = {scenario.file};
+  result.figures = r.figures;
+
+  nlohmann::json datasets = nlohmann::json::array();
+  std::string distance_rows, angle_rows;
+  double sum_std_mm = 0, sum_max_mm = 0, sum_std_deg = 0, sum_max_deg = 0, sum_pred_max_mm = 0;
+  long total_folded = 0;
+  for (const TrackingAnalysisRow& row : r.datasets) {
+    datasets.push_back(row_json(row, r));
+    total_folded += row.angle_folded_samples;
+    if (noise) sum_pred_max_mm += *row.predicted_distance_max_dev_mm;
+    sum_std_mm += row.distance_std_mm;
+    sum_max_mm += row.distance_max_dev_mm;
+    sum_std_deg += row.angle_std_deg;
+    sum_max_deg += row.angle_max_dev_deg;
+
+    const int index = row.id;
+    const paper::TrackingRow* paper = index <= 5 ? &paper::kRealTracking[index - 1] : nullptr;
+    const auto paper_cell = [&](double v) { return paper ? fixed(v) : std::string("—"); };
+    distance_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, row.samples,
+                                 fixed(row.distance_mean_mm), fixed(row.distance_max_dev_mm),
+                                 fixed(row.distance_std_mm),
+                                 noise ? fixed(*row.predicted_distance_max_dev_mm) : "—",
+                                 noise ? fixed(*row.predicted_distance_std_mm) : "—",
+                                 paper_cell(paper ? paper->max_dev_mm : 0), paper_cell(paper ? paper->std_mm : 0));
+    angle_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, fixed(row.angle_mean_deg),
+                              fixed(row.angle_max_dev_deg, 3), fixed(row.angle_std_deg, 3),
+                              fixed(row.angle_unfolded_std_deg, 3), row.angle_folded_samples,
+                              noise ? fixed(*row.predicted_angle_std_deg, 3) : "—",
+                              paper_cell(paper ? paper->max_dev_deg : 0), paper_cell(paper ? paper->std_deg : 0));
+  }
+  const double count = scenario.dataset_count;
+  nlohmann::json paper;
+  paper["distance_max_dev_mm"] = kSimTrackingMaxDevMm;
+  paper["distance_std_mm"] = kSimTrackingStdMm;
+  paper["angle_max_dev_deg"] = kSimTrackingMaxDevDeg;
+  paper["angle_std_deg"] = kSimTrackingStdDeg;
+  nlohmann::json paper_real = paper::values_json()["real_tracking"]["rows"];
+  result.json["datasets"] = datasets;
+  result.json["paper"] = paper;
+  result.json["paper_real"] = paper_real;
+  const double mean_std_mm = sum_std_mm / count, mean_max_mm = sum_max_mm / count;
+  const double mean_std_deg = sum_std_deg / count, mean_max_deg = sum_max_deg / count;
+  result.json["mean"] = {{"distance_std_mm", mean_std_mm}, {"distance_max_dev_mm", mean_max_mm},
+                         {"angle_std_deg", mean_std_deg}, {"angle_max_dev_deg", mean_max_deg}};
+  result.json["scenario"] = scenario_json(scenario);
+  result.json["mean"]["angle_folded_samples"] = total_folded;
+  result.json["true_distance_mm"] = true_distance_mm;
+  result.json["true_angle_deg"] = true_angle_deg;
+  Cited cite(result.json["cited"]);
+
+  std::string md;
+  md += fmt::format(
+      "Scenario `{}`: {} datasets of {} s, tracking at {:g} Hz (a choice: the paper does not state its "
+      "simulation rate), tracker noise `{}` ({} mm and {} deg per axis, a body-frame perturbation). "
+      "True controller-to-controller transform: {:.2f} mm, {:.2f} deg.\n\n",
+      scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.tracking_hz,
+      scenario.tracker_noise_kind, noise ? fmt::format("{:g}", *sigma_m * units::kMmPerM) : "-",
+      noise ? fmt::format("{:g}", *sigma_rad * units::kDegPerRad) : "-", true_distance_mm, true_angle_deg);
+  md += fmt::format("Distance between the controllers |t_H1_H2| (mm); closed form: sigma = sqrt(2) x per-axis noise, "
+        "E[max] for n Gaussian samples; paper columns: the paper's real table ({}; its simulated table is "
+        "not printed, only means, {}).\n\n", paper::ref(paper::Table::kRealTracking),
+        paper::ref(paper::Section::kTrackingAnalysis)) +
+        "| dataset | samples | mean | max dev | std | closed-form E[max dev] | closed-form std | paper real max dev | paper real std |\n"
+        "|---|---|---|---|---|---|---|---|---|\n" + distance_rows;
+  md += fmt::format("| **mean** | | | **{}** | **{}** | {} | | paper sim: **{}** | paper sim: **{}** |\n\n",
+                    fixed(mean_max_mm), fixed(mean_std_mm), fixed(sum_pred_max_mm / count), fixed(kSimTrackingMaxDevMm),
+                    fixed(kSimTrackingStdMm));
+  md += "Rotation angle of R_H1_H2 (deg), folded to [0, 180]; `unfolded std` is the std of the true angle "
+        "plus the error along the true axis, `folded` the samples whose angle the fold reflected.\n\n"
+        "| dataset | mean | max dev | std | unfolded std | folded | closed-form std | paper real max dev | paper real std |\n"
+        "|---|---|---|---|---|---|---|---|---|\n" + angle_rows;
+  md += fmt::format("| **mean** | | **{}** | **{}** | | {} | | paper sim: **{}** | paper sim: **{}** |\n\n",
+                    fixed(mean_max_deg, 3), fixed(mean_std_deg, 3), total_folded, fixed(kSimTrackingMaxDevDeg),
+                    fixed(kSimTrackingStdDeg));
+
+  md += why_ours_differ(r, mean_std_mm, mean_std_deg, total_folded, cite);
   if (!result.figures.empty()) md += fmt::format("\n![E1 dataset 1]({})\n", result.figures.front());
   result.markdown = md;
   return result;

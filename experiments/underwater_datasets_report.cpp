@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 
 #include "core/units.h"
+#include "experiments/json_rows.h"
 #include "experiments/paper_values.h"
 #include "experiments/underwater_datasets.h"
 
 namespace camstick::experiments {
+
+CAMSTICK_JSON_ROW(UnderwaterRow, id, scenario, images, duration_s, eskf_mean_mm, eskf_max_mm, eskf_mean_deg,
+                  smoother_mean_mm, smoother_max_mm, smoother_mean_deg, invalid_images)
 
 ExperimentResult report_underwater(const UnderwaterResult& r) {
   const ScenarioFacts& square = r.square;
@@ -17,19 +21,7 @@ ExperimentResult report_underwater(const UnderwaterResult& r) {
   std::string rows;
   double causal_sum_mm = 0.0, smoothed_sum_mm = 0.0;
   for (const UnderwaterRow& d : r.datasets) {
-    nlohmann::json row;
-    row["id"] = d.id;
-    row["scenario"] = d.scenario;
-    row["images"] = d.images;
-    row["duration_s"] = d.duration_s;
-    row["eskf_mean_mm"] = d.eskf_mean_mm;
-    row["eskf_max_mm"] = d.eskf_max_mm;
-    row["eskf_mean_deg"] = d.eskf_mean_deg;
-    row["smoother_mean_mm"] = d.smoother_mean_mm;
-    row["smoother_max_mm"] = d.smoother_max_mm;
-    row["smoother_mean_deg"] = d.smoother_mean_deg;
-    row["invalid_images"] = d.invalid_images;
-    datasets.push_back(row);
+    datasets.push_back(nlohmann::json(d));
     causal_sum_mm += d.eskf_mean_mm;
     smoothed_sum_mm += d.smoother_mean_mm;
     rows += fmt::format("| {} | {} | {:.0f} | {} / {} | {} | {} / {} | {} | {} |\n", d.scenario, d.images,

@@ -4,27 +4,23 @@
 
 #include "core/io/counts_text.h"
 #include "core/version.h"
+#include "experiments/json_rows.h"
 #include "experiments/paper_values.h"
 #include "experiments/vision_accuracy.h"
 
 namespace camstick::experiments {
+
+// The fields every cell has (a cell of each part adds its own).
+CAMSTICK_JSON_ROW(VisionCell, id, part, water, distance_m, exposure, views, detected, skipped, translation_mean_mm,
+                  translation_max_mm, rotation_mean_deg, rotation_max_deg, corner_rms_mean_px)
 namespace {
 
+/// A cell's row: its fields, what follows from them, and the fields of its part.
 nlohmann::json cell_json(const VisionCell& c) {
-  nlohmann::json row = {{"views", c.views},
-                        {"detected", c.detected},
-                        {"detection_rate", c.views > 0 ? static_cast<double>(c.detected) / c.views : 0.0},
-                        {"skipped", c.skipped},
-                        {"translation_mean_mm", c.translation_mean_mm},
-                        {"translation_max_mm", c.translation_max_mm},
-                        {"rotation_mean_deg", c.rotation_mean_deg},
-                        {"rotation_max_deg", c.rotation_max_deg},
-                        {"corner_rms_mean_px", c.corner_rms_mean_px},
-                        {"with_pose_percent", c.views > 0 ? 100.0 * static_cast<double>(c.detected) / c.views : 0.0},
-                        {"rejected", c.views - c.detected}};
-  row["id"] = c.id;
-  row["part"] = c.part;
-  row["water"] = c.water;
+  nlohmann::json row = c;
+  row["detection_rate"] = c.views > 0 ? static_cast<double>(c.detected) / c.views : 0.0;
+  row["with_pose_percent"] = c.views > 0 ? 100.0 * static_cast<double>(c.detected) / c.views : 0.0;
+  row["rejected"] = c.views - c.detected;
   if (c.part == "distance_angle") {
     row["view_angle_deg"] = c.view_angle_deg;
   } else {
@@ -32,8 +28,6 @@ nlohmann::json cell_json(const VisionCell& c) {
     row["scattering_green_per_m"] = c.scattering_green_per_m;
     row["attenuation_green_per_m"] = c.attenuation_green_per_m;
   }
-  row["distance_m"] = c.distance_m;
-  row["exposure"] = c.exposure;
   return row;
 }
 

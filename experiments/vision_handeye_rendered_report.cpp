@@ -39,14 +39,16 @@ double value_rad(const HandEyeTable& t, const char* stem) {
 const char* kStems[] = {"handeye_single", "handeye_combined", "handeye_joint",   "camera1_single", "camera1_combined",
                         "camera1_joint",  "camera2_single",   "camera2_combined", "camera2_joint"};
 
-}  // namespace
+/// The tables of both modes per dataset, their sums and the paper's means.
+struct RenderedTables {
+  nlohmann::json datasets, paper_json;
+  std::string detection_rows, table_rows_mm, table_rows_deg, chain_rows;
+  std::map<std::string, double> sums;
+};
 
-ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res) {
+RenderedTables tables_of(const RenderedHandEyeResult& res) {
   const ScenarioFacts& scenario = res.scenario;
   const int count = scenario.dataset_count;
-  ExperimentResult result;
-  result.scenarios = {res.oracle_file, scenario.file};
-
   nlohmann::json datasets = nlohmann::json::array();
   std::string detection_rows, table_rows_mm, table_rows_deg, chain_rows;
   std::map<std::string, double> sums;
@@ -91,8 +93,6 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
       }
     }
     datasets.push_back(row);
-    std::string skipped;
-    for (const auto& [reason, n] : r.skipped) skipped += fmt::format("{} {}; ", reason, n);
     detection_rows += fmt::format("| {} | {} | {} | {} | {} / {} | {} / {} | {} |\n", index, r.images,
                                   r.detected, io::counts_text(r.skipped), fixed(r.target_in_camera_error_mean_mm, 3),
                                   fixed(r.target_in_camera_error_max_mm, 3), fixed(r.target_in_camera_error_mean_deg, 4), fixed(r.target_in_camera_error_max_deg, 4),
@@ -133,24 +133,24 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
       paper_json[fmt::format("{}_{}_deg", mode, stem)] = deg;
     }
   }
-  result.json["datasets"] = datasets;
-  result.json["paper"] = paper_json;
-  result.json["mean"] = sums;
+  return {std::move(datasets), std::move(paper_json), std::move(detection_rows), std::move(table_rows_mm),
+          std::move(table_rows_deg), std::move(chain_rows), std::move(sums)};
+}
 
+/// The section's prose and tables from the tables; the numbers it cites into `json`.
+std::string rendered_markdown(const RenderedHandEyeResult& res, const RenderedTables& t, nlohmann::json& json) {
+  const ScenarioFacts& scenario = res.scenario;
+  const int count = scenario.dataset_count;
+  const std::string &detection_rows = t.detection_rows, &table_rows_mm = t.table_rows_mm,
+                    &table_rows_deg = t.table_rows_deg, &chain_rows = t.chain_rows;
+  const nlohmann::json &datasets = t.datasets, &paper_json = t.paper_json;
+  std::map<std::string, double> sums = t.sums;  // mean() of a key the run has not is 0, as before
   const auto mean = [&](const std::string& key) { return sums[key]; };
   const auto pair_cell = [&](const std::string& stem, bool mm) {
     const std::string unit = mm ? "mm" : "deg";
     return fmt::format("**{} / {}**", fixed(mean("oracle_" + stem + "_" + unit), mm ? 2 : 3),
                        fixed(mean("rendered_" + stem + "_" + unit), mm ? 2 : 3));
   };
-  result.json["scenario"] = scenario_json(scenario);
-  result.json["render"] = {{"supersampling", res.supersampling},
-                           {"sensor_noise_sigma", res.sensor_noise_sigma}};
-  result.json["calibration"] = {{"set_count", res.procedure.set_count}, {"set_size", res.procedure.set_size}};
-  result.json["detection_mean"] = {{"translation_mean_mm", res.detection_translation_mean_mm},
-                                   {"translation_max_mm", res.detection_translation_max_mm},
-                                   {"rotation_mean_deg", res.detection_rotation_mean_deg},
-                                   {"rotation_max_deg", res.detection_rotation_max_deg}};
   std::string md;
   md += fmt::format(
       "Scenario `{}` beside `{}` (E2's oracle mode): the same {} datasets of {} s (seed {}, the same motion and "
@@ -188,12 +188,12 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
   md += fmt::format(
       "The paper (simulated, oracle-like noise on T_C_B): eps_TF {} -> {} mm, eps_C1 {} -> {} mm, eps_C2 {} -> {} mm "
       "(single -> optimised, mean of its five datasets).\n\n",
-      fixed(paper_json["oracle_handeye_single_mm"].get<double>()),
-      fixed(paper_json["oracle_handeye_combined_mm"].get<double>()),
-      fixed(paper_json["oracle_camera1_single_mm"].get<double>()),
-      fixed(paper_json["oracle_camera1_combined_mm"].get<double>()),
-      fixed(paper_json["oracle_camera2_single_mm"].get<double>()),
-      fixed(paper_json["oracle_camera2_combined_mm"].get<double>()));
+      fixed(paper_json.at("oracle_handeye_single_mm").get<double>()),
+      fixed(paper_json.at("oracle_handeye_combined_mm").get<double>()),
+      fixed(paper_json.at("oracle_camera1_single_mm").get<double>()),
+      fixed(paper_json.at("oracle_camera1_combined_mm").get<double>()),
+      fixed(paper_json.at("oracle_camera2_single_mm").get<double>()),
+      fixed(paper_json.at("oracle_camera2_combined_mm").get<double>()));
   md += "E5's chain in both modes, oracle / rendered, mean translation error (mm): T_W_B from all chain poses "
         "with the next dataset's combined calibration, the optical camera pose T_W_B T_C_B^-1 against the "
         "tracked ones, and against the truth:\n\n| dataset | calibrated on | T_W_B vs truth | optical vs camera 1 | "
@@ -207,8 +207,8 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
   double tf_difference_mm = 0.0;
   for (const auto& row : datasets) {
     for (const char* stem : {"handeye_single", "handeye_combined"}) {
-      tf_difference_mm = std::max(tf_difference_mm, std::abs(row[fmt::format("oracle_{}_mm", stem)].get<double>() -
-                                                             row[fmt::format("rendered_{}_mm", stem)].get<double>()));
+      tf_difference_mm = std::max(tf_difference_mm, std::abs(row.at(fmt::format("oracle_{}_mm", stem)).get<double>() -
+                                                             row.at(fmt::format("rendered_{}_mm", stem)).get<double>()));
     }
   }
   const double c_single_o = 0.5 * (mean("oracle_camera1_single_mm") + mean("oracle_camera2_single_mm"));
@@ -218,9 +218,9 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
   const double maxwell_mean = 2.0 * std::sqrt(2.0 / M_PI);
   const double oracle_norm_mm = maxwell_mean * res.oracle_vision_sigma_m * units::kMmPerM;
   const double oracle_norm_deg = maxwell_mean * res.oracle_vision_sigma_rad * units::kDegPerRad;
-  Cited cite(result.json["cited"]);
-  result.json["oracle_vision_noise_mm"] = res.oracle_vision_sigma_m * units::kMmPerM;
-  result.json["oracle_vision_noise_deg"] = res.oracle_vision_sigma_rad * units::kDegPerRad;
+  Cited cite(json["cited"]);
+  json["oracle_vision_noise_mm"] = res.oracle_vision_sigma_m * units::kMmPerM;
+  json["oracle_vision_noise_deg"] = res.oracle_vision_sigma_rad * units::kDegPerRad;
   const double factor_oracle =
       mean("oracle_camera1_combined_mm") > 0 ? mean("oracle_camera1_single_mm") / mean("oracle_camera1_combined_mm") : 0.0;
   const double factor_rendered = mean("rendered_camera1_combined_mm") > 0
@@ -251,10 +251,31 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
       fixed(c_single_r), factor_oracle, factor_rendered, cite("tf_mode_difference_mm", tf_difference_mm, 3),
       fixed(mean("oracle_optical_vs_truth_mm")), fixed(mean("rendered_optical_vs_truth_mm")),
       fixed(mean("oracle_optical_vs_camera1_mm")), fixed(mean("rendered_optical_vs_camera1_mm")));
-  result.json["cited"]["camera_single_oracle_mm"] = c_single_o;
-  result.json["cited"]["camera_single_rendered_mm"] = c_single_r;
+  json["cited"]["camera_single_oracle_mm"] = c_single_o;
+  json["cited"]["camera_single_rendered_mm"] = c_single_r;
   md += fmt::format("Commit `{}`.\n", git_commit());
-  result.markdown = md;
+  return md;
+}
+
+}  // namespace
+
+ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res) {
+  const ScenarioFacts& scenario = res.scenario;
+  ExperimentResult result;
+  result.scenarios = {res.oracle_file, scenario.file};
+  const RenderedTables tables = tables_of(res);
+  result.json["datasets"] = tables.datasets;
+  result.json["paper"] = tables.paper_json;
+  result.json["mean"] = tables.sums;
+  result.json["scenario"] = scenario_json(scenario);
+  result.json["render"] = {{"supersampling", res.supersampling},
+                           {"sensor_noise_sigma", res.sensor_noise_sigma}};
+  result.json["calibration"] = {{"set_count", res.procedure.set_count}, {"set_size", res.procedure.set_size}};
+  result.json["detection_mean"] = {{"translation_mean_mm", res.detection_translation_mean_mm},
+                                   {"translation_max_mm", res.detection_translation_max_mm},
+                                   {"rotation_mean_deg", res.detection_rotation_mean_deg},
+                                   {"rotation_max_deg", res.detection_rotation_max_deg}};
+  result.markdown = rendered_markdown(res, tables, result.json);
   return result;
 }
 
