@@ -27,15 +27,18 @@ void run_evaluate(const EvaluateArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
   fusion::filter_descriptor(args.filter);  // an unknown name is bad input before any work
+  const std::filesystem::path out =
+      args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
+  const std::vector<std::filesystem::path> inputs = {args.dataset, args.calibration};
+  io::check_output_directory(out, io::output_set_kind(invoked_command_line()),
+                             experiments::evaluation_output_rules(inputs));
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
   // The options of the dataset's embedded scenario, else the defaults.
-  const experiments::RecordingEvaluation r = experiments::evaluate_recording(
-      dataset, calibration, config::resolve_fusion_options({}, dataset).options,
-      config::resolve_calibration_options({}, dataset).options.samples, settings);
-  const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
-  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(),
-                               {args.dataset, args.calibration});
+  const experiments::RecordingEvaluation r =
+      experiments::evaluate_recording(dataset, calibration, config::resolve_fusion_options({}, dataset).options,
+                                      config::resolve_calibration_options({}, dataset).options.samples, settings);
+  experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(), inputs);
   constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
   fmt::print("evaluate: dataset {}, calibration {}, fused with {}\n", args.dataset, args.calibration, r.filter);
   fmt::print("rigidity: distance {:.2f} mm (std {:.2f}), angle {:.2f} deg (std {:.3f}) over {} samples\n",
@@ -44,10 +47,11 @@ void run_evaluate(const EvaluateArgs& args) {
   fmt::print("camera agreement: {:.2f} mm / {:.3f} deg mean over {} stamps\n", r.agreement.translation.mean * kMm,
              r.agreement.rotation.mean * kDeg, r.agreement.translation.count);
   if (r.has_target_pose) {
-    fmt::print("optical vs tracked over {} images (T_W_B from the {}): controller 1 {:.2f} mm, controller 2 {:.2f} mm, "
-               "fused {:.2f} mm\n",
-               r.samples.samples.size(), r.target_pose_source, r.optical_vs_camera[0].translation.mean * kMm,
-               r.optical_vs_camera[1].translation.mean * kMm, r.optical_vs_fused.translation.mean * kMm);
+    fmt::print(
+        "optical vs tracked over {} images (T_W_B from the {}): controller 1 {:.2f} mm, controller 2 {:.2f} mm, "
+        "fused {:.2f} mm\n",
+        r.samples.samples.size(), r.target_pose_source, r.optical_vs_camera[0].translation.mean * kMm,
+        r.optical_vs_camera[1].translation.mean * kMm, r.optical_vs_fused.translation.mean * kMm);
   } else {
     fmt::print("optical vs tracked: skipped, no image with a target pose\n");
   }
