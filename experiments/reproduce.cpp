@@ -6,8 +6,8 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <fstream>
+#include <mutex>
 #include <set>
 
 #include "core/errors.h"
@@ -70,7 +70,8 @@ std::map<std::string, EarlierSection> earlier_sections(const std::filesystem::pa
     if (!section.markdown.empty() && section.markdown.back() == '\n') section.markdown.pop_back();
     section.json = json[id];
     if (json.contains("sections") && json["sections"].contains(id)) section.provenance = json["sections"][id];
-    else section.provenance = {{"command", json.value("command", "unknown")}, {"commit", json.value("commit", "unknown")}};
+    else
+      section.provenance = {{"command", json.value("command", "unknown")}, {"commit", json.value("commit", "unknown")}};
     out[id] = std::move(section);
   }
   return out;
@@ -113,6 +114,30 @@ std::set<std::string> all_but(const std::vector<std::string>& skip) {
   if (rest.empty()) throw InputError("--skip: leaves no experiment to run");
   return rest;
 }
+
+namespace {
+
+/// timings.json and timings.md of this run into `output`: the experiments' wall times
+/// (s), the others' from `previous` when --only ran some of them.
+void write_timings(const ReproduceOptions& options, const ReproduceTimings& previous,
+                   const std::vector<std::string>& ids, const std::vector<double>& seconds, double wall_s,
+                   io::OutputSet& output) {
+  ReproduceTimings timings;
+  timings.command = options.command_line;
+  timings.commit = git_commit();
+  timings.jobs = pool_jobs(options.jobs);
+  timings.wall_s = wall_s;
+  for (const auto& [id, t] : previous.experiments) {
+    // --only keeps the others'
+    if (!options.only.empty() && registered_experiments().count(id)) timings.experiments[id] = t;
+  }
+  for (size_t i = 0; i < ids.size(); ++i)
+    timings.experiments[ids[i]] = {seconds[i], options.command_line, git_commit()};
+  output.write("timings.json", timings.json());
+  output.write("timings.md", timings.markdown());
+}
+
+}  // namespace
 
 ReproduceSummary reproduce(const ReproduceOptions& options) {
   const auto& experiments = registered_experiments();
@@ -175,9 +200,10 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
       ++finished;
       const double elapsed = seconds_since(started);
       experiment_seconds[i] = seconds_since(experiment_started);
-      progress(options, entry.id,
-               fmt::format("done in {:.1f} s | {}/{} experiments | elapsed {} | ETA {}", experiment_seconds[i], finished,
-                           selected.size(), clock_text(elapsed), clock_text(eta.finished(entry.id, elapsed))));
+      progress(
+          options, entry.id,
+          fmt::format("done in {:.1f} s | {}/{} experiments | elapsed {} | ETA {}", experiment_seconds[i], finished,
+                      selected.size(), clock_text(elapsed), clock_text(eta.finished(entry.id, elapsed))));
     }
     result.id = entry.id;
     result.title = entry.title;
@@ -206,16 +232,17 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
       "External Pose-Tracking System for Underwater Cameras\", PFG {}. Every table puts our "
       "value beside the paper's and says why they differ.\n\n",
       options.command_line, git_commit(), version(),
-      options.seed ? std::to_string(*options.seed) : "from each scenario",
-      fmt::join(scenario_files, ", "), paper::kPublicationYear);
+      options.seed ? std::to_string(*options.seed) : "from each scenario", fmt::join(scenario_files, ", "),
+      paper::kPublicationYear);
   // --only: the sections of the other experiments come from the earlier report, in id
   // order, each with the command and commit that made it.
   std::map<std::string, const ExperimentResult*> fresh;
   for (const auto& r : summary.results) fresh[r.id] = &r;
   std::vector<std::string> kept;
   for (const auto& [id, section] : earlier) {
-    if (!fresh.count(id)) kept.push_back(fmt::format("{} (`{}` at `{}`)", id, section.provenance.value("command", "?"),
-                                                     section.provenance.value("commit", "?")));
+    if (!fresh.count(id))
+      kept.push_back(fmt::format("{} (`{}` at `{}`)", id, section.provenance.value("command", "?"),
+                                 section.provenance.value("commit", "?")));
   }
   if (!kept.empty()) {
     markdown += fmt::format("Sections kept from earlier runs (this run made only {}): {}.\n\n",
@@ -241,19 +268,7 @@ ReproduceSummary reproduce(const ReproduceOptions& options) {
   output.write("paper_sim.md", markdown);
   output.write("paper_sim.json", json.dump(2) + "\n");
   // The times (not in paper_sim.*: those are a function of scenario, seed and code).
-  ReproduceTimings timings;
-  timings.command = options.command_line;
-  timings.commit = git_commit();
-  timings.jobs = pool_jobs(options.jobs);
-  timings.wall_s = seconds_since(started);
-  for (const auto& [id, t] : previous_timings.experiments) {
-    if (!options.only.empty() && experiments.count(id)) timings.experiments[id] = t;  // --only keeps the others'
-  }
-  for (size_t i = 0; i < selected.size(); ++i) {
-    timings.experiments[selected[i]->id] = {experiment_seconds[i], options.command_line, git_commit()};
-  }
-  output.write("timings.json", timings.json());
-  output.write("timings.md", timings.markdown());
+  write_timings(options, previous_timings, selected_ids, experiment_seconds, seconds_since(started), output);
   // Figures of the rerun experiments are replaced (a stale one is dropped); every other
   // file of the directory stays.
   output.keep_existing([&](const std::string& relative) {

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <utility>
+#include <vector>
+
 #include "core/io/yaml_map.h"
 
 namespace camstick::drivers {
@@ -63,36 +66,35 @@ NodeSummary NodeSummary::parse(const std::string& text, const std::string& sourc
   const YAML::Node origin = m.raw("time_origin_ns");
   if (!origin.IsNull()) s.time_origin_ns = m.integer("time_origin_ns");
   for (const double cpu : m.numbers("cpus", -1, 0.0)) s.cpus.push_back(static_cast<int>(cpu));
-  io::YamlMap samples = m.map("samples");
-  s.samples_received[0] = samples.integer("controller_1", 0);
-  s.samples_received[1] = samples.integer("controller_2", 0);
-  s.accepted = samples.integer("accepted", 0);
-  s.not_used = samples.integer("not_used", 0);
-  s.rejected = samples.integer("rejected", 0);
-  s.reinitializations = samples.integer("reinitializations", 0);
-  s.divergences = samples.integer("divergences", 0);
-  samples.finish();
+  // The counts, mapping by mapping: (mapping, key, field).
+  using Counts = std::vector<std::pair<const char*, long*>>;
+  const std::pair<const char*, Counts> counts[] = {
+      {"samples",
+       {{"controller_1", &s.samples_received[0]},
+        {"controller_2", &s.samples_received[1]},
+        {"accepted", &s.accepted},
+        {"not_used", &s.not_used},
+        {"rejected", &s.rejected},
+        {"reinitializations", &s.reinitializations},
+        {"divergences", &s.divergences}}},
+      {"estimates", {{"valid", &s.estimates_valid}, {"invalid", &s.estimates_invalid}, {"published", &s.published}}},
+      {"images",
+       {{"received", &s.images_received},
+        {"refused_not_increasing", &s.images_refused_not_increasing},
+        {"answered", &s.images_answered},
+        {"valid", &s.images_valid}}},
+      {"imu", {{"received", &s.imu_received}, {"not_used", &s.imu_not_used}}}};
+  for (const auto& [name, fields] : counts) {
+    io::YamlMap section = m.map(name);
+    for (const auto& [key, field] : fields) *field = section.integer(key, 0);
+    section.finish();
+  }
   io::YamlMap rejected = m.map("rejected");
   for (const auto& entry : rejected.node()) {
     const std::string reason = entry.first.as<std::string>();
     s.rejected_by_reason[reason] = rejected.integer(reason, 0);
   }
   rejected.finish();
-  io::YamlMap estimates = m.map("estimates");
-  s.estimates_valid = estimates.integer("valid", 0);
-  s.estimates_invalid = estimates.integer("invalid", 0);
-  s.published = estimates.integer("published", 0);
-  estimates.finish();
-  io::YamlMap images = m.map("images");
-  s.images_received = images.integer("received", 0);
-  s.images_refused_not_increasing = images.integer("refused_not_increasing", 0);
-  s.images_answered = images.integer("answered", 0);
-  s.images_valid = images.integer("valid", 0);
-  images.finish();
-  io::YamlMap imu = m.map("imu");
-  s.imu_received = imu.integer("received", 0);
-  s.imu_not_used = imu.integer("not_used", 0);
-  imu.finish();
   s.merge_timed_out = m.integer("merge_timed_out", 0);
   s.merge_misordered = m.integer("merge_misordered", 0);
   s.latency_max_ms = m.number("latency_max_ms", 0.0);

@@ -6,10 +6,10 @@
 #include <map>
 
 #include "core/io/atomic_file.h"
-#include "core/version.h"
 #include "core/io/output_set.h"
 #include "core/io/relative_path.h"
 #include "core/system/spawn.h"
+#include "core/version.h"
 #include "experiments/figures.h"
 #include "experiments/sweep/sweep_metrics.h"
 
@@ -71,7 +71,8 @@ struct Context {
   const std::vector<SweepPoint>& points;
   const Table& table;
   std::size_t metric_index(const std::string& name) const {
-    return static_cast<std::size_t>(std::find(sweep.metrics.begin(), sweep.metrics.end(), name) - sweep.metrics.begin());
+    return static_cast<std::size_t>(std::find(sweep.metrics.begin(), sweep.metrics.end(), name) -
+                                    sweep.metrics.begin());
   }
   std::size_t axis_index(const std::string& name) const {
     for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
@@ -163,10 +164,11 @@ std::string finding_text(const Context& c, const Finding& f) {
       return fmt::format("No point{} has {} below {}{} with its 95 % interval ({} points tried).", scope, f.metric,
                          num(f.below), unit, candidates.size());
     }
-    return fmt::format("{} of {} points{} have {} below {}{} with their whole 95 % interval; the one with the "
-                       "smallest {} ({}) is {}: {}.",
-                       reaching, candidates.size(), scope, f.metric, num(f.below), unit, cost_name, num(cheapest_cost),
-                       c.label(c.points[*cheapest], all_axes), interval_text(cheapest_i, unit));
+    return fmt::format(
+        "{} of {} points{} have {} below {}{} with their whole 95 % interval; the one with the "
+        "smallest {} ({}) is {}: {}.",
+        reaching, candidates.size(), scope, f.metric, num(f.below), unit, cost_name, num(cheapest_cost),
+        c.label(c.points[*cheapest], all_axes), interval_text(cheapest_i, unit));
   }
   // reference: the groups over the axes named in `at`, averaged over the other axes.
   std::vector<std::size_t> at_axes;
@@ -210,7 +212,8 @@ std::string effect_text(const Context& c, std::size_t axis, std::size_t m) {
   if (means.size() >= 2 && std::isfinite(means.front()) && std::isfinite(means.back()) && means.front() != 0.0) {
     change = fmt::format("; {:+.0f} % from the first to the last value", 100.0 * (means.back() / means.front() - 1.0));
   }
-  return fmt::format("{}{} over {}: {}{}.", metric, unit_suffix(metric).empty() ? "" : " [" + unit_suffix(metric).substr(1) + "]",
+  return fmt::format("{}{} over {}: {}{}.", metric,
+                     unit_suffix(metric).empty() ? "" : " [" + unit_suffix(metric).substr(1) + "]",
                      c.sweep.axes[axis].name, fmt::join(parts, ", "), change);
 }
 
@@ -268,10 +271,101 @@ Interval interval95(const std::vector<double>& values) {
   return out;
 }
 
+namespace {
+
+/// results.json: the sweep, then every point with its runs and the summary of each metric.
+Json results_json(const SweepDefinition& sweep, const std::vector<SweepPoint>& points,
+                  const std::vector<Json>& documents, const Table& table, const std::string& command_line,
+                  const std::string& commit, const std::string& relative) {
+  const std::size_t metrics = sweep.metrics.size();
+  Json json;
+  json["sweep"] = sweep.name;
+  json["question"] = sweep.question;
+  json["command"] = command_line;
+  json["commit"] = commit;
+  json["scenario"] = relative;
+  json["seeds"] = sweep.seeds;
+  json["seed_mode"] = sweep.common_seeds ? "common" : "per_point";
+  json["pipeline"] = pipeline_text(sweep.pipeline);
+  Json axes = Json::array();
+  for (const Axis& a : sweep.axes) {
+    axes.push_back({{"name", a.name}, {"keys", a.keys}, {"mode", a.mode == AxisMode::kScale ? "scale" : "set"}});
+  }
+  json["axes"] = axes;
+  Json metric_list = Json::array();
+  for (const std::string& m : sweep.metrics) {
+    const MetricInfo& info = *find_metric(m);
+    metric_list.push_back({{"name", m}, {"unit", info.unit}, {"description", info.description}});
+  }
+  json["metrics"] = metric_list;
+  Json point_list = Json::array();
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    Json doc = documents[p];
+    doc.erase("sweep");
+    doc.erase("fingerprint");
+    Json stats = Json::object();
+    for (std::size_t m = 0; m < metrics; ++m) {
+      const Interval i = interval95(table[p][m]);
+      const auto j = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+      stats[sweep.metrics[m]] = {
+          {"n", i.n}, {"mean", j(i.mean)}, {"std", j(i.std)}, {"ci95_low", j(i.low)}, {"ci95_high", j(i.high)}};
+    }
+    doc["summary"] = stats;
+    point_list.push_back(std::move(doc));
+  }
+  json["points"] = point_list;
+
+  return json;
+}
+
+/// The plots' data: plots/effects.csv (per axis value: grid group means, else every point)
+/// and plots/heat.csv (the first two axes of a grid; only the header otherwise).
+std::pair<std::string, std::string> plot_data(const Context& c, const Table& table) {
+  const SweepDefinition& sweep = c.sweep;
+  const std::vector<SweepPoint>& points = c.points;
+  const std::size_t metrics = sweep.metrics.size();
+  std::string effects = "metric,unit,axis,numeric,logarithmic,value,mean,low,high\n";
+  std::vector<std::size_t> all(points.size());
+  for (std::size_t p = 0; p < all.size(); ++p) all[p] = p;
+  for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
+    const Axis& axis = sweep.axes[a];
+    const auto groups =
+        sweep.sampling == Sampling::kGrid ? groups_by(c, {a}, all) : std::vector<std::vector<std::size_t>>();
+    for (std::size_t m = 0; m < metrics; ++m) {
+      const auto row = [&](const std::vector<std::size_t>& g) {
+        const Interval i = group_interval(table, g, m, sweep.seeds);
+        effects += fmt::format("{},{},{},{},{},{},{},{},{}\n", sweep.metrics[m], find_metric(sweep.metrics[m])->unit,
+                               axis.name, axis.numeric ? 1 : 0, axis.logarithmic ? 1 : 0, points[g.front()].values[a],
+                               csv_number(i.mean), csv_number(i.low), csv_number(i.high));
+      };
+      if (sweep.sampling == Sampling::kGrid) {
+        for (const auto& g : groups) row(g);
+      } else {
+        for (std::size_t p : all) row({p});
+      }
+    }
+  }
+  std::string heat = "metric,x_axis,y_axis,x,y,mean\n";
+  if (sweep.sampling == Sampling::kGrid && sweep.axes.size() >= 2) {
+    for (const auto& g : groups_by(c, {0, 1}, all)) {
+      for (std::size_t m = 0; m < metrics; ++m) {
+        heat += fmt::format("{},{},{},{},{},{}\n", sweep.metrics[m], sweep.axes[0].name, sweep.axes[1].name,
+                            points[g.front()].values[0], points[g.front()].values[1],
+                            csv_number(group_interval(table, g, m, sweep.seeds).mean));
+      }
+    }
+  }
+
+  return {effects, heat};
+}
+
+}  // namespace
+
 std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std::vector<SweepPoint>& points,
                                          const std::vector<Json>& documents, const SweepOptions& options) {
   const std::size_t metrics = sweep.metrics.size();
-  Table table(points.size(), std::vector<std::vector<double>>(metrics, std::vector<double>(static_cast<size_t>(sweep.seeds))));
+  Table table(points.size(),
+              std::vector<std::vector<double>>(metrics, std::vector<double>(static_cast<size_t>(sweep.seeds))));
   for (std::size_t p = 0; p < points.size(); ++p) {
     const Json& runs = documents[p].at("runs");
     for (std::size_t s = 0; s < runs.size(); ++s) {
@@ -302,42 +396,7 @@ std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std
   }
 
   // JSON: the sweep, then every point with its runs and summary.
-  Json json;
-  json["sweep"] = sweep.name;
-  json["question"] = sweep.question;
-  json["command"] = options.command_line;
-  json["commit"] = commit;
-  json["scenario"] = relative;
-  json["seeds"] = sweep.seeds;
-  json["seed_mode"] = sweep.common_seeds ? "common" : "per_point";
-  json["pipeline"] = pipeline_text(sweep.pipeline);
-  Json axes = Json::array();
-  for (const Axis& a : sweep.axes) {
-    axes.push_back({{"name", a.name}, {"keys", a.keys}, {"mode", a.mode == AxisMode::kScale ? "scale" : "set"}});
-  }
-  json["axes"] = axes;
-  Json metric_list = Json::array();
-  for (const std::string& m : sweep.metrics) {
-    const MetricInfo& info = *find_metric(m);
-    metric_list.push_back({{"name", m}, {"unit", info.unit}, {"description", info.description}});
-  }
-  json["metrics"] = metric_list;
-  Json point_list = Json::array();
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    Json doc = documents[p];
-    doc.erase("sweep");
-    doc.erase("fingerprint");
-    Json stats = Json::object();
-    for (std::size_t m = 0; m < metrics; ++m) {
-      const Interval i = interval95(table[p][m]);
-      const auto j = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-      stats[sweep.metrics[m]] = {{"n", i.n}, {"mean", j(i.mean)}, {"std", j(i.std)}, {"ci95_low", j(i.low)},
-                                 {"ci95_high", j(i.high)}};
-    }
-    doc["summary"] = stats;
-    point_list.push_back(std::move(doc));
-  }
-  json["points"] = point_list;
+  const Json json = results_json(sweep, points, documents, table, options.command_line, commit, relative);
 
   // Markdown.
   std::string md = fmt::format("# Sweep {}\n\n", sweep.name);
@@ -351,14 +410,15 @@ std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std
       options.command_line, commit, version(), relative,
       fixed.empty() ? "" : fmt::format(" with {}", fmt::join(fixed, ", ")), pipeline_text(sweep.pipeline),
       points.size(), points.size() == 1 ? "" : "s",
-      sweep.sampling == Sampling::kGrid ? "grid"
+      sweep.sampling == Sampling::kGrid     ? "grid"
       : sweep.sampling == Sampling::kRandom ? fmt::format("random sampling, seed {}", sweep.seed)
-                                           : fmt::format("Latin-hypercube sampling, seed {}", sweep.seed),
+                                            : fmt::format("Latin-hypercube sampling, seed {}", sweep.seed),
       sweep.seeds, sweep.seeds == 1 ? "" : "s",
       sweep.common_seeds ? "common seeds: run k of every point uses the same seed" : "seeds per point");
-  md += "Intervals are 95 % Student-t intervals over the seeds (mean +- t(0.975, n-1) s / sqrt(n)); with several "
-        "axes, a value 'at' an axis value is the mean over the points of the other axes, its interval over the "
-        "seeds of that mean.\n\n";
+  md +=
+      "Intervals are 95 % Student-t intervals over the seeds (mean +- t(0.975, n-1) s / sqrt(n)); with several "
+      "axes, a value 'at' an axis value is the mean over the points of the other axes, its interval over the "
+      "seeds of that mean.\n\n";
   if (!sweep.findings.empty()) {
     md += "## Findings\n\n";
     for (const Finding& f : sweep.findings) md += "- " + finding_text(c, f) + "\n";
@@ -390,37 +450,7 @@ std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std
   }
 
   // Plot data: per axis value (grid: group means; sampled: every point) and the heat map.
-  std::string effects = "metric,unit,axis,numeric,logarithmic,value,mean,low,high\n";
-  std::vector<std::size_t> all(points.size());
-  for (std::size_t p = 0; p < all.size(); ++p) all[p] = p;
-  for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
-    const Axis& axis = sweep.axes[a];
-    const auto groups = sweep.sampling == Sampling::kGrid ? groups_by(c, {a}, all)
-                                                          : std::vector<std::vector<std::size_t>>();
-    for (std::size_t m = 0; m < metrics; ++m) {
-      const auto row = [&](const std::vector<std::size_t>& g) {
-        const Interval i = group_interval(table, g, m, sweep.seeds);
-        effects += fmt::format("{},{},{},{},{},{},{},{},{}\n", sweep.metrics[m], find_metric(sweep.metrics[m])->unit,
-                               axis.name, axis.numeric ? 1 : 0, axis.logarithmic ? 1 : 0, points[g.front()].values[a],
-                               csv_number(i.mean), csv_number(i.low), csv_number(i.high));
-      };
-      if (sweep.sampling == Sampling::kGrid) {
-        for (const auto& g : groups) row(g);
-      } else {
-        for (std::size_t p : all) row({p});
-      }
-    }
-  }
-  std::string heat = "metric,x_axis,y_axis,x,y,mean\n";
-  if (sweep.sampling == Sampling::kGrid && sweep.axes.size() >= 2) {
-    for (const auto& g : groups_by(c, {0, 1}, all)) {
-      for (std::size_t m = 0; m < metrics; ++m) {
-        heat += fmt::format("{},{},{},{},{},{}\n", sweep.metrics[m], sweep.axes[0].name, sweep.axes[1].name,
-                            points[g.front()].values[0], points[g.front()].values[1],
-                            csv_number(group_interval(table, g, m, sweep.seeds).mean));
-      }
-    }
-  }
+  const auto [effects, heat] = plot_data(c, table);
 
   // One output set: the report files appear together; the point files written during
   // the run are kept in it (they are what --resume reads).
@@ -433,12 +463,13 @@ std::filesystem::path write_sweep_report(const SweepDefinition& sweep, const std
     set.write("plots/effects.csv", effects);
     const bool heat_map = heat.find('\n') + 1 < heat.size();
     if (heat_map) set.write("plots/heat.csv", heat);
-    run_plot_script({std::string(CAMSTICK_SOURCE_DIR) + "/experiments/sweep/plot_sweep.py",
-                     set.path("plots").string(), sweep.name},
-                    fmt::format("plots of sweep {} (plot_sweep.py)", sweep.name));
+    run_plot_script(
+        {std::string(CAMSTICK_SOURCE_DIR) + "/experiments/sweep/plot_sweep.py", set.path("plots").string(), sweep.name},
+        fmt::format("plots of sweep {} (plot_sweep.py)", sweep.name));
     for (const std::string& m : sweep.metrics) {
       md += fmt::format("- `plots/{}.png`: {} against each axis (95 % error bars)\n", m, m);
-      if (heat_map) md += fmt::format("- `plots/heat_{}.png`: {} over {} and {}\n", m, m, sweep.axes[0].name, sweep.axes[1].name);
+      if (heat_map)
+        md += fmt::format("- `plots/heat_{}.png`: {} over {} and {}\n", m, m, sweep.axes[0].name, sweep.axes[1].name);
     }
   }
   set.write("summary.md", md);
