@@ -102,7 +102,8 @@ void BM_TsaiOursVsOpenCv(benchmark::State& state) {
     }
     const auto t1 = std::chrono::steady_clock::now();
     for (const SetPoses& s : sets) {
-      for (int k = 0; k < 2; ++k) benchmark::DoNotOptimize(handeye::solve_handeye(s.T_W_H[k], s.T_C_B, "tsai", all_pairs));
+      for (int k = 0; k < 2; ++k)
+        benchmark::DoNotOptimize(handeye::solve_handeye(s.T_W_H[k], s.T_C_B, "tsai", all_pairs));
     }
     const auto t2 = std::chrono::steady_clock::now();
     opencv_s += std::chrono::duration<double>(t1 - t0).count();

@@ -6,9 +6,9 @@
 #include "cli/command.h"
 #include "cli/validators.h"
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
-#include "core/io/counts_text.h"
 #include "core/io/vision_files.h"
 #include "core/io/yaml_map.h"
 #include "core/vision/dataset_detection.h"
@@ -28,9 +28,10 @@ struct DetectArgs {
 
 void setup_detect(CLI::App& app) {
   auto args = std::make_shared<DetectArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "detect", "Detect the three-marker target in a dataset's images and write vision/target_in_camera.tum, "
-                "its covariances and vision/detection.yaml");
+  CLI::App* sub =
+      app.add_subcommand("detect",
+                         "Detect the three-marker target in a dataset's images and write vision/target_in_camera.tum, "
+                         "its covariances and vision/detection.yaml");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
   sub->add_option("--target", args->target,
                   "Target YAML (core/vision/target_yaml.h); default: the target: section of the dataset's scenario");

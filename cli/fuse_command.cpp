@@ -14,11 +14,11 @@
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
 #include "core/io/counts_text.h"
-#include "core/io/output_set.h"
-#include "core/version.h"
 #include "core/io/dataset_io.h"
-#include "core/io/yaml_map.h"
+#include "core/io/output_set.h"
 #include "core/io/tum.h"
+#include "core/io/yaml_map.h"
+#include "core/version.h"
 
 namespace camstick::cli {
 namespace {
@@ -53,20 +53,20 @@ void run_fuse(const FuseArgs& args) {
   rules.inputs = {args.dataset, args.calibration};
   if (!args.fusion_file.empty()) rules.inputs.push_back(args.fusion_file);
   io::OutputSet output(out, invoked_command_line(), rules);
-  const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
+  const fusion::DatasetFusion result =
+      fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
   const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
   // Both files appear together or not at all (core/io/output_set.h), with a manifest that
   // names this command, the commit and the hashes of dataset, calibration and options.
   output.note("filter", result.filter);
   output.note("options_from", source);
   // Every filter is gated, by itself or by the shared driver; a disabled gate is said.
-  const std::string gating =
-      options.eskf.gate_probability >= 1.0
-          ? "none: UNGATED (eskf.gate_probability is 1)"
-          : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
-                        fusion::filter_descriptor(args.filter).gates_itself
-                            ? "the filter"
-                            : "the fusion driver (the filter has no gate of its own)");
+  const std::string gating = options.eskf.gate_probability >= 1.0
+                                 ? "none: UNGATED (eskf.gate_probability is 1)"
+                                 : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
+                                               fusion::filter_descriptor(args.filter).gates_itself
+                                                   ? "the filter"
+                                                   : "the fusion driver (the filter has no gate of its own)");
   output.note("gating", gating);
   // The covariance is as honest as the filter's model of the tracker (docs/valid_pose.md).
   output.note("tracker_error_model", fusion::tracker_error_model(args.filter, options));
@@ -101,8 +101,8 @@ void run_fuse(const FuseArgs& args) {
       sum_t += e.translation_m;
       sum_r += e.rotation_rad;
     }
-    fmt::print("truth (simulated dataset): mean error at the images {:.3f} mm, {:.4f} deg\n", 1e3 * sum_t / valid_images,
-               180.0 / M_PI * sum_r / valid_images);
+    fmt::print("truth (simulated dataset): mean error at the images {:.3f} mm, {:.4f} deg\n",
+               1e3 * sum_t / valid_images, 180.0 / M_PI * sum_r / valid_images);
   }
 }
 
@@ -111,8 +111,9 @@ void setup_fuse(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "fuse", "Fuse both controllers into the camera pose: fused trajectory (TUM) and ground truth per image (CSV)");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
-  sub->add_option("--calib", args->calibration,
-                  "Hand-eye calibration YAML (T_H1_C, T_H2_C; a simulated dataset's truth/handeye.yaml is the perfect one)")
+  sub->add_option(
+         "--calib", args->calibration,
+         "Hand-eye calibration YAML (T_H1_C, T_H2_C; a simulated dataset's truth/handeye.yaml is the perfect one)")
       ->required();
   sub->add_option("--filter", args->filter,
                   fmt::format("Filter: {} (default {})", fmt::join(fusion::filter_names(), ", "), fusion::kBestFilter));
@@ -120,8 +121,9 @@ void setup_fuse(CLI::App& app) {
                 fmt::format("Offline RTS smoother over the filter, {} (uses the future)",
                             fmt::join(fusion::smoothable_filters(), " or ")));
   sub->add_option("--out", args->out, "Output directory (default DATASET/fused)");
-  sub->add_option("--fusion", args->fusion_file,
-                  "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");
+  sub->add_option(
+      "--fusion", args->fusion_file,
+      "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");
   add_set_option(sub, args->overrides);
   sub->callback([args] { run_fuse(*args); });
 }

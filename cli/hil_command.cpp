@@ -21,8 +21,8 @@ namespace {
 void run_hil_command(drivers::HilOptions options) {
   const auto start = std::chrono::steady_clock::now();
   options.progress = [start](const std::string& line) {
-    fmt::print(stderr, "[{:6.1f} s] {}\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-               line);
+    fmt::print(stderr, "[{:6.1f} s] {}\n",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), line);
   };
   // The report, latencies, figure and the node's own outputs appear as one set; a run
   // that stops early (an error, Ctrl-C) leaves the earlier set as it was.
@@ -47,8 +47,9 @@ void setup_hil(CLI::App& app) {
   auto out = std::make_shared<std::string>("hil_out");
   auto no_outage = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand(
-      "hil", "Hardware in the loop: a simulated run played onto a real roscore into `camstick node`, checked against "
-             "the truth and `camstick fuse`");
+      "hil",
+      "Hardware in the loop: a simulated run played onto a real roscore into `camstick node`, checked against "
+      "the truth and `camstick fuse`");
   sub->add_option("scenario", options->scenario, "Scenario file (e.g. scenarios/paper_square.yaml)")->required();
   sub->add_option("--duration", options->duration_s, "Played duration in s of scenario time (default 20)");
   sub->add_option("--rate-factor", options->rate_factor, "Wall-clock speed factor (default 1: real time)");
@@ -56,13 +57,15 @@ void setup_hil(CLI::App& app) {
                   "Faults kind:device:args (device 0 = both): dropout:D:T0:T1, jump:D:T0:T1:DX_M, reorder:D:P, "
                   "repeat:D:P, nan:D:P, invalid:D:P, quaternion:D:P:NORM");
   sub->add_option("--dataset", options->dataset, "Dataset of the scenario (default 1)");
-  sub->add_option("--merge-max-wait", options->merge_max_wait_s,
-                  "The node's merge_max_wait_s in s when IMU topics are played (default 0.2; the node's own default is 0.02)");
+  sub->add_option(
+      "--merge-max-wait", options->merge_max_wait_s,
+      "The node's merge_max_wait_s in s when IMU topics are played (default 0.2; the node's own default is 0.02)");
   sub->add_option("--filter", options->filter,
                   "The node's filter (default eskf); imu-eskf and imu-eskf-gm also play the scenario's IMU streams as "
                   "sensor_msgs/Imu");
-  sub->add_option("--cpu", options->cpu,
-                  "Pin the player and the node under test to this CPU (default -1: no pinning); see docs/ros_node.md, Latency");
+  sub->add_option(
+      "--cpu", options->cpu,
+      "Pin the player and the node under test to this CPU (default -1: no pinning); see docs/ros_node.md, Latency");
   auto lead_ms = std::make_shared<double>(0.0);
   sub->add_option("--player-lead", *lead_ms,
                   "The player wakes this many ms before each message and waits actively for its time (default 0; "

@@ -51,10 +51,11 @@ Dataset import_libsurvive(const ImportArgs& args) {
   long skipped = 0;
   for (const auto& [kind, count] : recording.skipped) skipped += count;
   const std::string kinds = io::counts_text(recording.skipped);
-  d.metadata.provenance = {{"recording", args.source},
-                           {"objects", fmt::format("controller_1={}, controller_2={}", args.objects[0], args.objects[1])},
-                           {"lines", std::to_string(recording.lines)},
-                           {"lines_skipped", kinds}};
+  d.metadata.provenance = {
+      {"recording", args.source},
+      {"objects", fmt::format("controller_1={}, controller_2={}", args.objects[0], args.objects[1])},
+      {"lines", std::to_string(recording.lines)},
+      {"lines_skipped", kinds}};
   fmt::print("{}: {} lines; POSE lines imported: {} ({}) + {} ({}); skipped {}: {}\n", args.source, recording.lines,
              d.controller_1.size(), args.objects[0], d.controller_2.size(), args.objects[1], skipped, kinds);
   return d;
@@ -112,8 +113,9 @@ void run_import(const ImportArgs& args) {
                d.controller_1.size(), d.controller_2.size(), d.images.size(),
                d.truth ? d.truth->camera_at_images.size() : 0);
   } else {
-    throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
-                                   "or an EuRoC directory with mav0/)");
+    throw InputError(args.source +
+                     ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
+                     "or an EuRoC directory with mav0/)");
   }
   if (const auto intrinsics = intrinsics_of(args)) {
     d.metadata.camera = intrinsics->camera;
@@ -121,15 +123,17 @@ void run_import(const ImportArgs& args) {
   }
   d.metadata.camstick_version = version();
   d.metadata.commit = git_commit();
-  io::write_dataset(d, output.staging(), fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
+  io::write_dataset(d, output.staging(),
+                    fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
   output.commit();
   fmt::print("dataset -> {}\n", args.out);
 }
 
 void setup_import(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
-  CLI::App* sub = app.add_subcommand("import", "Import a recording (rosbag, libsurvive .rec/.rec.gz, EuRoC directory) "
-                                               "as a dataset directory");
+  CLI::App* sub = app.add_subcommand("import",
+                                     "Import a recording (rosbag, libsurvive .rec/.rec.gz, EuRoC directory) "
+                                     "as a dataset directory");
   sub->add_option("source", args->source, "Recording: FILE.bag, FILE.rec, FILE.rec.gz or an EuRoC directory")
       ->required();
   sub->add_option("--out", args->out, "Dataset directory to write")->required();
@@ -144,10 +148,12 @@ void setup_import(CLI::App& app) {
   sub->add_option("--world-frame", args->world_frame,
                   "rosbag: tf parent of the controllers (default world; vive_ros: world_vive)");
   sub->add_option("--controller-frames", args->controller_frames, "rosbag: tf child frames of controller 1 and 2")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->add_option("--controller-topics", args->controller_topics,
                   "rosbag: PoseStamped / PoseWithCovarianceStamped topics of controller 1 and 2 (instead of tf)")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->add_option("--camera-topic", args->camera_topic,
                   "rosbag: Image or CameraInfo topic (default /camera/image_raw, else /camera/camera_info)");
   sub->callback([args] { run_import(*args); });

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "cli/command.h"
-#include "cli/validators.h"
 #include "cli/set_option.h"
+#include "cli/validators.h"
 #include "experiments/reproduce.h"
 
 namespace camstick::cli {
@@ -23,8 +23,9 @@ struct ReproduceArgs {
 void setup_reproduce(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
   args->options.scenario_dir = std::filesystem::path(CAMSTICK_SOURCE_DIR) / "scenarios";
-  CLI::App* sub = app.add_subcommand(
-      "reproduce", "Run the paper's simulated experiments (E1-E6) and the extensions (U1, vision) and write paper_sim.md/.json and figures");
+  CLI::App* sub = app.add_subcommand("reproduce",
+                                     "Run the paper's simulated experiments (E1-E6) and the extensions (U1, vision) "
+                                     "and write paper_sim.md/.json and figures");
   sub->add_option("--out", args->options.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--scenario-dir", args->options.scenario_dir, "Directory of the default scenarios")
       ->capture_default_str();
@@ -42,7 +43,9 @@ void setup_reproduce(CLI::App& app) {
   sub->add_flag("--no-figures", args->no_figures, "Do not draw the PNG figures");
   sub->add_flag("--quiet", args->quiet, "No progress lines, no tables on stdout");
   add_set_option(sub, args->overrides);
-  sub->add_option("--jobs", args->options.jobs, "Experiments, and the datasets and cases inside each, run in parallel on this many threads each (default: the cores; the same bytes for any)")
+  sub->add_option("--jobs", args->options.jobs,
+                  "Experiments, and the datasets and cases inside each, run in parallel on this many threads each "
+                  "(default: the cores; the same bytes for any)")
       ->check(positive());
   sub->callback([args] {
     args->options.overrides = config::parse_overrides(args->overrides);

@@ -2,10 +2,9 @@
 // parameter sweep on the worker pool, split over the ranks under mpirun.
 #include <fmt/format.h>
 
-
 #include "cli/command.h"
-#include "cli/validators.h"
 #include "cli/set_option.h"
+#include "cli/validators.h"
 #include "core/errors.h"
 #include "core/io/relative_path.h"
 #include "experiments/sweep/mpi_ranks.h"
@@ -37,9 +36,10 @@ void run_sweep_command(const SweepArgs& args);
 
 void setup_sweep(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "sweep", "Run a parameter sweep (scenarios/sweeps/*.yaml): CSV, JSON, Markdown summary and plots; "
-               "threads with --jobs, ranks with mpirun");
+  CLI::App* sub =
+      app.add_subcommand("sweep",
+                         "Run a parameter sweep (scenarios/sweeps/*.yaml): CSV, JSON, Markdown summary and plots; "
+                         "threads with --jobs, ranks with mpirun");
   sub->add_option("sweep", args->file, "Sweep YAML file")->required();
   sub->add_option("--out", args->out, "Output directory (default sweep_out/NAME)");
   sub->add_option("--jobs", args->jobs, "Worker threads per rank (default: the cores, shared by the ranks of a node)")
@@ -66,7 +66,8 @@ void run_sweep_command(const SweepArgs& args_in) {
       for (const auto& point : experiments::sweep::make_points(sweep)) experiments::sweep::check_point(sweep, point);
     }
     experiments::sweep::SweepOptions options;
-    options.out_dir = args->out.empty() ? std::filesystem::path("sweep_out") / sweep.name : std::filesystem::path(args->out);
+    options.out_dir =
+        args->out.empty() ? std::filesystem::path("sweep_out") / sweep.name : std::filesystem::path(args->out);
     options.jobs = args->jobs;
     options.resume = args->resume;
     options.plots = !args->no_plots;

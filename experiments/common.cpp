@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 #include "core/io/relative_path.h"
+#include "core/units.h"
 #include "experiments/figures.h"
 #include "experiments/run_cache.h"
-#include "core/units.h"
 #include "sim/noise.h"
 #include "sim/scenario_overrides.h"
 
@@ -30,14 +30,15 @@ sim::Scenario load_scenario_for(const ReproduceOptions& options, const std::stri
 }
 
 std::string scenario_options_key(const ReproduceOptions& options) {
-  std::string key = fmt::format("{}|{}|{}|{}", options.scenario_dir.string(), options.seed ? std::to_string(*options.seed) : "-",
-                                options.max_duration_s, options.max_datasets);
+  std::string key =
+      fmt::format("{}|{}|{}|{}", options.scenario_dir.string(), options.seed ? std::to_string(*options.seed) : "-",
+                  options.max_duration_s, options.max_datasets);
   for (const config::Override& o : options.overrides) key += "|" + o.key + "=" + o.value;
   return key;
 }
 
 std::shared_ptr<const sim::SimulatedDataset> default_dataset(const ReproduceOptions& options,
-                                                            const std::string& file_name, int index) {
+                                                             const std::string& file_name, int index) {
   const auto make = [&] { return sim::simulate(load_scenario_for(options, file_name), index); };
   if (!options.cache) return std::make_shared<const sim::SimulatedDataset>(make());
   return options.cache->datasets.get(fmt::format("{}|{}|{}", scenario_options_key(options), file_name, index), make);
@@ -102,8 +103,8 @@ nlohmann::json scenario_json(const ScenarioFacts& scenario) {
   return j;
 }
 
-TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s,
-                            const std::vector<double>& values, double scale) {
+TimeSeries deviation_series(const std::string& label, const std::vector<double>& t_s, const std::vector<double>& values,
+                            double scale) {
   TimeSeries series{label, t_s, {}};
   double mean = 0.0;
   for (double v : values) mean += v;

@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/stream/trajectory_lookup.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
 #include "core/geometry/pose_ops.h"
+#include "core/stream/trajectory_lookup.h"
 #include "experiments/chain_analysis.h"
 
 namespace camstick::experiments {
@@ -103,9 +103,9 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const Calibration
       if (truth.ok()) add_error(r.truth_vs_fused_tracking, e.t_s, truth.T, e.T_W_C);
     }
   }
-  for (PoseErrorSeries* series : {&r.truth_vs_fused_tracking, &r.optical_vs_camera[0], &r.optical_vs_camera[1], &r.optical_vs_fused,
-                                  &r.truth_vs_camera[0], &r.truth_vs_camera[1], &r.truth_vs_fused,
-                                  &r.truth_vs_optical}) {
+  for (PoseErrorSeries* series :
+       {&r.truth_vs_fused_tracking, &r.optical_vs_camera[0], &r.optical_vs_camera[1], &r.optical_vs_fused,
+        &r.truth_vs_camera[0], &r.truth_vs_camera[1], &r.truth_vs_fused, &r.truth_vs_optical}) {
     series->finish();
   }
   return r;

@@ -64,9 +64,9 @@ struct RecordingEvaluation {
   handeye::SampleSet samples;  ///< the images compared (and those rejected, by reason)
   PoseErrorSeries optical_vs_camera[2];
   PoseErrorSeries optical_vs_fused;
-  long fused_invalid_at_images = 0;  ///< samples where the fused pose was not valid
+  long fused_invalid_at_images = 0;             ///< samples where the fused pose was not valid
   std::map<std::string, long> fusion_rejected;  ///< samples the fusion refused, by reason
-  bool has_target_pose = false;  ///< a T_W_B was available (else no Table 5)
+  bool has_target_pose = false;                 ///< a T_W_B was available (else no Table 5)
   /// "calibration file" or "chain" (estimated from the images' chain poses, as E5).
   std::string target_pose_source;
   // With truth: errors against the true camera pose at the compared images.
@@ -79,8 +79,8 @@ struct RecordingEvaluation {
 /// Evaluates `dataset` with `calibration`; `fusion` and `sample_options` are the fusion
 /// and calibration-sample options (those of the dataset's scenario for a simulated one).
 RecordingEvaluation evaluate_recording(const Dataset& dataset, const CalibrationFile& calibration,
-                                       const fusion::FusionOptions& fusion, const handeye::SampleOptions& sample_options,
-                                       const EvaluateSettings& settings);
+                                       const fusion::FusionOptions& fusion,
+                                       const handeye::SampleOptions& sample_options, const EvaluateSettings& settings);
 
 /// The JSON summary (mm and deg, keys with unit suffixes).
 std::string evaluation_json(const RecordingEvaluation& evaluation);

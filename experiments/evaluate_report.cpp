@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/io/counts_text.h"
 #include "core/io/output_set.h"
 #include "core/units.h"
-#include "core/io/counts_text.h"
 #include "core/version.h"
 #include "experiments/common.h"
 #include "experiments/evaluate_recording.h"
@@ -107,8 +107,9 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
                                r.dataset, command_line, git_commit(), r.filter);
   const RigidityStatistics& g = r.rigidity;
   md += "## Rigidity of the two controllers (the paper's Table 2)\n\n";
-  md += "| samples | distance mean [mm] | max dev [mm] | std [mm] | angle mean [deg] | max dev [deg] | std [deg] |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "| samples | distance mean [mm] | max dev [mm] | std [mm] | angle mean [deg] | max dev [deg] | std [deg] |\n"
+      "|---|---|---|---|---|---|---|\n";
   md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n\n", g.distance_m.count, fixed(g.distance_m.mean * kMm),
                     fixed(g.distance_m.max_deviation * kMm), fixed(g.distance_m.std * kMm),
                     fixed(g.angle_rad.mean * kDeg), fixed(g.angle_rad.max_deviation * kDeg, 3),
@@ -119,8 +120,10 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   md += tracker_error_paragraph(r.tracker_error);
   const handeye::CameraAgreement& a = r.agreement;
   md += "## Camera-to-camera agreement through both calibrations (the paper's Table 4)\n\n";
-  md += "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] "
+      "|\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n\n", a.translation.count,
                     fixed(a.translation.mean * kMm), fixed(a.translation.max * kMm),
                     fixed(a.translation.max_deviation * kMm), fixed(a.translation.std * kMm),
@@ -136,9 +139,11 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
       r.samples.samples.size(), images_rejected, io::counts_text(r.samples.rejected), r.fused_invalid_at_images);
   if (r.has_target_pose) {
     md += fmt::format("T_W_B from the {}.\n\n", r.target_pose_source == "chain"
-                                                   ? "chain of every compared image (the calibration file has none)"
-                                                   : "calibration file");
-    md += "| against the optical pose | images | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
+                                                    ? "chain of every compared image (the calibration file has none)"
+                                                    : "calibration file");
+    md +=
+        "| against the optical pose | images | mean [mm] | std [mm] | mean [deg] | std [deg] "
+        "|\n|---|---|---|---|---|---|\n";
     md += error_row("controller 1", r.optical_vs_camera[0]);
     md += error_row("controller 2", r.optical_vs_camera[1]);
     md += error_row("fused (" + r.filter + ")", r.optical_vs_fused);
@@ -148,7 +153,9 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   }
   if (r.has_truth) {
     md += "## Against the truth (simulated dataset)\n\n";
-    md += "| against the true camera pose | poses | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
+    md +=
+        "| against the true camera pose | poses | mean [mm] | std [mm] | mean [deg] | std [deg] "
+        "|\n|---|---|---|---|---|---|\n";
     md += error_row("controller 1, at the images", r.truth_vs_camera[0]);
     md += error_row("controller 2, at the images", r.truth_vs_camera[1]);
     md += error_row("fused, at the images", r.truth_vs_fused);
@@ -182,11 +189,11 @@ void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvalu
         {deviation_series("translation deviation [mm]", r.agreement.t_s, r.agreement.translation_m, kMm),
          deviation_series("rotation deviation [deg]", r.agreement.t_s, r.agreement.rotation_rad, kDeg)}));
     if (r.has_target_pose && r.optical_vs_camera[0].translation.count > 1) {
-      pngs.push_back(plot_deviation_over_time(
-          set.staging(), "optical_vs_tracked.png", "tracked against optical camera pose (Table 5)",
-          {error_series("controller 1 [mm]", r.optical_vs_camera[0], true),
-           error_series("controller 2 [mm]", r.optical_vs_camera[1], true),
-           error_series("fused [mm]", r.optical_vs_fused, true)}));
+      pngs.push_back(plot_deviation_over_time(set.staging(), "optical_vs_tracked.png",
+                                              "tracked against optical camera pose (Table 5)",
+                                              {error_series("controller 1 [mm]", r.optical_vs_camera[0], true),
+                                               error_series("controller 2 [mm]", r.optical_vs_camera[1], true),
+                                               error_series("fused [mm]", r.optical_vs_fused, true)}));
     }
   }
   set.write("evaluation.json", evaluation_json(r));

@@ -25,16 +25,16 @@ class RunCache;  // experiments/run_cache.h
 
 struct ReproduceOptions {
   std::filesystem::path scenario_dir = "scenarios";  ///< where the default scenarios live
-  std::filesystem::path out_dir = "results";          ///< report, JSON, figures
-  std::optional<std::uint64_t> seed;  ///< overrides every scenario's seed when set
-  std::set<std::string> only;         ///< experiment ids to run; empty = all
+  std::filesystem::path out_dir = "results";         ///< report, JSON, figures
+  std::optional<std::uint64_t> seed;                 ///< overrides every scenario's seed when set
+  std::set<std::string> only;                        ///< experiment ids to run; empty = all
   /// Shortens every dataset to at most this many seconds (0 = as in the scenario); for
   /// tests and quick looks, never for the committed results.
   double max_duration_s = 0.0;
-  int max_datasets = 0;  ///< at most this many datasets per scenario (0 = all)
-  bool figures = true;   ///< write PNG figures (needs /usr/bin/python3 with matplotlib)
-  bool progress = true;  ///< progress lines on stderr
-  std::string command_line;  ///< the command that started the run, for the report
+  int max_datasets = 0;                     ///< at most this many datasets per scenario (0 = all)
+  bool figures = true;                      ///< write PNG figures (needs /usr/bin/python3 with matplotlib)
+  bool progress = true;                     ///< progress lines on stderr
+  std::string command_line;                 ///< the command that started the run, for the report
   std::vector<config::Override> overrides;  ///< --set: applied to every scenario before it is read
   /// Experiments, and the datasets inside an experiment, run in parallel on this many
   /// threads each (0: the cores); same bytes for any.
@@ -45,10 +45,10 @@ struct ReproduceOptions {
 };
 
 struct ExperimentResult {
-  std::string id;     ///< "E1"
-  std::string title;  ///< one line
-  nlohmann::json json;      ///< {"datasets": [...], "paper": {...}, ...}
-  std::string markdown;     ///< the experiment's section of paper_sim.md
+  std::string id;                      ///< "E1"
+  std::string title;                   ///< one line
+  nlohmann::json json;                 ///< {"datasets": [...], "paper": {...}, ...}
+  std::string markdown;                ///< the experiment's section of paper_sim.md
   std::vector<std::string> scenarios;  ///< scenario files used
   std::vector<std::string> figures;    ///< PNG files written (relative to out_dir)
 };
@@ -71,8 +71,8 @@ struct ExperimentRegistrar {
 /// Registers an experiment made of a run step, `XResult run(const ReproduceOptions&)`,
 /// which simulates and computes, and a report step, `ExperimentResult report(const XResult&)`,
 /// which turns the numbers into the section's JSON and Markdown: it runs report(run(options)).
-#define CAMSTICK_REGISTER_RUN_AND_REPORT(id, title, run, report)                             \
-  static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##run(      \
+#define CAMSTICK_REGISTER_RUN_AND_REPORT(id, title, run, report)                       \
+  static const ::camstick::experiments::ExperimentRegistrar camstick_experiment_##run( \
       id, title, [](const ::camstick::experiments::ReproduceOptions& options) { return report(run(options)); })
 
 }  // namespace camstick::experiments

@@ -42,7 +42,8 @@ MergedQueries merge_queries(const std::vector<std::vector<double>>& sets_s) {
   for (;;) {
     size_t pick = sets_s.size();
     for (size_t k = 0; k < sets_s.size(); ++k) {
-      if (next[k] < sets_s[k].size() && (pick == sets_s.size() || sets_s[k][next[k]] < sets_s[pick][next[pick]])) pick = k;
+      if (next[k] < sets_s[k].size() && (pick == sets_s.size() || sets_s[k][next[k]] < sets_s[pick][next[pick]]))
+        pick = k;
     }
     if (pick == sets_s.size()) return merged;
     merged.times_s.push_back(sets_s[pick][next[pick]++]);
@@ -51,7 +52,8 @@ MergedQueries merge_queries(const std::vector<std::vector<double>>& sets_s) {
 }
 
 std::vector<fusion::FusionRun> MergedQueries::split(const fusion::FusionRun& run) const {
-  if (run.estimates.size() != times_s.size()) throw std::invalid_argument("MergedQueries::split: one estimate per query");
+  if (run.estimates.size() != times_s.size())
+    throw std::invalid_argument("MergedQueries::split: one estimate per query");
   std::vector<fusion::FusionRun> parts(set_count, fusion::FusionRun{run.filter, {}, run.counters});
   for (size_t i = 0; i < times_s.size(); ++i) parts[set[i]].estimates.push_back(run.estimates[i]);
   return parts;

@@ -8,14 +8,14 @@
 
 #include <cmath>
 
-#include "core/units.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/geometry/so3.h"
 #include "core/io/yaml_map.h"
 #include "core/sync/time_offset.h"
-#include "experiments/paper_values.h"
+#include "core/units.h"
 #include "experiments/fusion_evaluation.h"
+#include "experiments/paper_values.h"
 #include "experiments/parallel.h"
 #include "sim/motion.h"
 #include "sim/simulator.h"
@@ -128,8 +128,8 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     const double error = e.offset_s - kInjected[k];
     z2[k] = (error / e.std_s) * (error / e.std_s);
     const double hand_eye_error_deg = so3::angle(e.R_H_C.transpose() * tracking->T_H1_C.linear()) * units::kDegPerRad;
-    result.offset_estimation[k] = {index, kInjected[k], e.offset_s, error, e.std_s, predicted, e.images_used,
-                                   e.residual_rms_rad, hand_eye_error_deg};
+    result.offset_estimation[k] = {index,         kInjected[k],       e.offset_s,        error, e.std_s, predicted,
+                                   e.images_used, e.residual_rms_rad, hand_eye_error_deg};
   });
   double sum_z2 = 0.0;
   for (const double z : z2) sum_z2 += z;
@@ -161,7 +161,9 @@ FusionSyncResult run_fusion_sync(const ReproduceOptions& options) {
     const double stick_speed = sim::mean_speed(*motion, d0.duration_s);
     const Displacement at10 = displacement(*motion, shifted, d0.truth_camera_at_images, 0.0, offset_s);
     std::vector<double> few_ms;
-    for (double ms : {1.0, 2.0, 3.0}) few_ms.push_back(displacement(*motion, shifted, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
+    for (double ms : {1.0, 2.0, 3.0})
+      few_ms.push_back(
+          displacement(*motion, shifted, d0.truth_camera_at_images, 0.0, ms / units::kMsPerS).mean_error_m);
     std::vector<double> stamps0, stamps1, corrected;
     for (const ImageStamp& im : d0.measured.images) stamps0.push_back(im.t_s);
     for (const StampedPose& im : truth1) {

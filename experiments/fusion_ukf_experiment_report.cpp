@@ -23,8 +23,13 @@ using paper::kSimUkfDeg;
 using paper::kSimUkfMm;
 
 nlohmann::json nees_json(const fusion::NeesSummary& n) {
-  return {{"mean", n.mean}, {"lower", n.bounds.lower}, {"upper", n.bounds.upper}, {"within", n.within},
-          {"samples", n.samples}, {"all_mean", n.all_mean}, {"fraction_below_95", n.fraction_below}};
+  return {{"mean", n.mean},
+          {"lower", n.bounds.lower},
+          {"upper", n.bounds.upper},
+          {"within", n.within},
+          {"samples", n.samples},
+          {"all_mean", n.all_mean},
+          {"fraction_below_95", n.fraction_below}};
 }
 
 const FusionColumn& column_of(const FusionUkfRow& row, const std::string& key) {
@@ -33,7 +38,6 @@ const FusionColumn& column_of(const FusionUkfRow& row, const std::string& key) {
   }
   throw std::logic_error("E4: no column " + key);
 }
-
 
 /// The rows of every dataset (JSON and the tables' lines), their means and the NEES counts.
 struct DatasetTables {
@@ -102,11 +106,10 @@ DatasetTables dataset_tables(const FusionUkfResult& r) {
     const auto table_row = [&](bool mm) {
       const auto v = [&](const FusionColumn& c) { return mm ? fixed(c.mean_mm) : fixed(c.mean_deg, 3); };
       const auto cf = [&](double closed_mm, double closed_deg) { return mm ? fixed(closed_mm) : fixed(closed_deg, 3); };
-      std::string line = fmt::format(
-          "| {} | {} ({}) | {} ({}) | {} |", index, v(rows[0]),
-          cf(d.closed_form_controller1_mm, d.closed_form_controller1_deg), v(rows[1]),
-          cf(d.closed_form_controller2_mm, d.closed_form_controller2_deg),
-          cf(d.closed_form_average_mm, d.closed_form_average_deg));
+      std::string line = fmt::format("| {} | {} ({}) | {} ({}) | {} |", index, v(rows[0]),
+                                     cf(d.closed_form_controller1_mm, d.closed_form_controller1_deg), v(rows[1]),
+                                     cf(d.closed_form_controller2_mm, d.closed_form_controller2_deg),
+                                     cf(d.closed_form_average_mm, d.closed_form_average_deg));
       for (size_t k = 2; k < rows.size(); ++k) line += fmt::format(" {} |", v(rows[k]));
       line += fmt::format(" {} | ", mm ? fixed(d.best_filter_at_images_mm) : fixed(d.best_filter_at_images_deg, 3));
       if (!paper_mm) return line + "— |\n";
@@ -119,9 +122,9 @@ DatasetTables dataset_tables(const FusionUkfResult& r) {
   const double count = scenario.dataset_count;
   nlohmann::json mean;
   for (const auto& [key, sum] : sums) mean[key] = sum / count;
-  return {std::move(datasets), std::move(mean), std::move(mm_rows), std::move(deg_rows), std::move(nees_rows),
-          std::move(nees_within), std::move(nees_below), std::move(column_labels), std::move(column_keys),
-          std::move(nees_labels)};
+  return {std::move(datasets),    std::move(mean),        std::move(mm_rows),    std::move(deg_rows),
+          std::move(nees_rows),   std::move(nees_within), std::move(nees_below), std::move(column_labels),
+          std::move(column_keys), std::move(nees_labels)};
 }
 
 /// The process-noise sweep: its JSON, its table's lines, and the errors and NEES off the middle.
@@ -129,7 +132,7 @@ struct SweepTable {
   nlohmann::json sweep;
   std::string sweep_rows;
   double mid_mm = 0.0, worst_low = 0.0, worst_high = 0.0;  ///< relative error growth off the middle
-  double low_nees_max = 0.0, high_nees_min = 1e300;       ///< NEES off the middle
+  double low_nees_max = 0.0, high_nees_min = 1e300;        ///< NEES off the middle
   fusion::NeesSummary mid_nees;
 };
 
@@ -137,13 +140,14 @@ SweepTable sweep_table(const FusionUkfResult& r) {
   nlohmann::json sweep = nlohmann::json::array();
   std::string sweep_rows;
   double mid_mm = 0.0, worst_low = 0.0, worst_high = 0.0;  // relative error growth off the middle
-  double low_nees_max = 0.0, high_nees_min = 1e300;       // NEES off the middle
+  double low_nees_max = 0.0, high_nees_min = 1e300;        // NEES off the middle
   fusion::NeesSummary mid_nees;
   for (const ProcessNoisePoint& p : r.process_noise_sweep) {
     const fusion::NeesSummary& n = p.nees;
     sweep.push_back({{"jerk_psd_m2_s5", p.jerk_psd_m2_s5},
                      {"angular_acceleration_psd_rad2_s3", p.angular_acceleration_psd_rad2_s3},
-                     {"best_filter_mm", p.mean_mm}, {"best_filter_deg", p.mean_deg},
+                     {"best_filter_mm", p.mean_mm},
+                     {"best_filter_deg", p.mean_deg},
                      {"nees", nees_json(n)}});
     const double mm = p.mean_mm;
     if (p.jerk_factor == 1.0 && p.angular_acceleration_factor == 1.0) {
@@ -160,8 +164,8 @@ SweepTable sweep_table(const FusionUkfResult& r) {
                               p.angular_acceleration_psd_rad2_s3, fixed(p.mean_mm, 3), fixed(p.mean_deg, 4),
                               fixed(n.mean), fixed(n.bounds.lower), fixed(n.bounds.upper));
   }
-  return {std::move(sweep), std::move(sweep_rows), mid_mm, worst_low, worst_high, low_nees_max, high_nees_min,
-          mid_nees};
+  return {std::move(sweep), std::move(sweep_rows), mid_mm,        worst_low,
+          worst_high,       low_nees_max,          high_nees_min, mid_nees};
 }
 
 /// The tables of the section: errors in mm and deg, NEES, the sweep.
@@ -169,8 +173,8 @@ std::string tables_markdown(const FusionUkfResult& r, const DatasetTables& t, co
   const ScenarioFacts& scenario = r.scenario;
   const std::string& best = r.best_filter;
   const std::string& best_key = r.best_filter_key;
-  const std::vector<std::string> &column_labels = t.column_labels, &column_keys = t.column_keys,
-                                 &nees_labels = t.nees_labels;
+  const std::vector<std::string>&column_labels = t.column_labels, &column_keys = t.column_keys,
+        &nees_labels = t.nees_labels;
   const std::string &mm_rows = t.mm_rows, &deg_rows = t.deg_rows, &nees_rows = t.nees_rows;
   const std::string& sweep_rows = s.sweep_rows;
   std::map<std::string, long> nees_within = t.nees_within;
@@ -185,7 +189,8 @@ std::string tables_markdown(const FusionUkfResult& r, const DatasetTables& t, co
       "of core/fusion/filter_registry.h that this dataset can drive{}. Paper: its simulated UKF ({} mm, {} deg, a "
       "mean over datasets, {}) and its real {} (C1 / C2 / UKF against the optical camera pose).\n\n",
       scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.tracking_hz,
-      scenario.tracker_noise_kind, [&] {
+      scenario.tracker_noise_kind,
+      [&] {
         std::string text;
         for (const auto& [name, why] : r.unavailable_filters) text += fmt::format("; `{}` cannot: {}", name, why);
         return text;
@@ -224,9 +229,11 @@ std::string tables_markdown(const FusionUkfResult& r, const DatasetTables& t, co
       "95 % point of chi-square(6) (0.95 when consistent). {} of {} datasets have the {} NEES within its bounds.\n\n",
       r.nees_spacing_s, r.nees_burn_in_s, nees_within[best_key], scenario.dataset_count, best);
   md += nees_header + "\n" + nees_rule + "\n" + nees_rows + "\n";
-  md += fmt::format("Process-noise sweep of {} on dataset 1 (the scenario's values in the middle row):\n\n"
-                    "| jerk PSD (m^2/s^5) | angular acceleration PSD (rad^2/s^3) | mm | deg | NEES [bounds] |\n"
-                    "|---|---|---|---|---|\n", best);
+  md += fmt::format(
+      "Process-noise sweep of {} on dataset 1 (the scenario's values in the middle row):\n\n"
+      "| jerk PSD (m^2/s^5) | angular acceleration PSD (rad^2/s^3) | mm | deg | NEES [bounds] |\n"
+      "|---|---|---|---|---|\n",
+      best);
   md += sweep_rows + "\n";
   return md;
 }
@@ -259,8 +266,8 @@ std::string discussion_markdown(const FusionUkfResult& r, const DatasetTables& t
       "two camera poses ({} mm, E3) is {}x that single error; two independent errors of that size give sqrt(2) = "
       "{}x.\n",
       cite("lever_m", lever_m), sigma_rot_deg,
-      cite("rotation_swing_mm", fo.controller_noise.rotation_sigma_rad * lever_m * units::kMmPerM),
-      sigma_t_mm, cite("single_controller_mm", single_mm), cite("closed_form_single_controller_mm", closed_single_mm),
+      cite("rotation_swing_mm", fo.controller_noise.rotation_sigma_rad * lever_m * units::kMmPerM), sigma_t_mm,
+      cite("single_controller_mm", single_mm), cite("closed_form_single_controller_mm", closed_single_mm),
       fixed(paper::kSimCamerasMeanMm), cite("paper_cameras_over_single", paper::kSimCamerasMeanMm / single_mm),
       cite("sqrt2", std::sqrt(2.0)));
   // The paper's UKF number against the simple estimators.
@@ -275,8 +282,8 @@ std::string discussion_markdown(const FusionUkfResult& r, const DatasetTables& t
       "position), and the lever-arm covariances: it reaches {} mm / {} deg, {} the closed form of the "
       "information-weighted combination of the two controllers ({} mm / {} deg).\n",
       fixed(kSimUkfMm), fixed(kSimUkfDeg), cite("paper_ukf_vs_single_percent", std::abs(below_single), 0),
-      below_single >= 0 ? "below" : "above", worse_than_average_mm ? "worse than" : "better than", fixed(m("average_mm")),
-      compared(kSimUkfDeg, m("average_deg"), 3), fixed(m("average_deg"), 3),
+      below_single >= 0 ? "below" : "above", worse_than_average_mm ? "worse than" : "better than",
+      fixed(m("average_mm")), compared(kSimUkfDeg, m("average_deg"), 3), fixed(m("average_deg"), 3),
       worse_than_average_mm && better_than_average_deg
           ? ": the paper's UKF smoothed the rotation over time but did not fuse the positions as well as their "
             "average would"
@@ -303,14 +310,14 @@ std::string discussion_markdown(const FusionUkfResult& r, const DatasetTables& t
         same_mm ? "equal to the printed digits" : compared(rl_mm, kSimUkfMm, 2),
         cite("rl_ukf_vs_paper_percent_mm", 100.0 * (rl_mm / kSimUkfMm - 1.0), 0),
         same_deg ? "equal to the printed digits" : compared(rl_deg, kSimUkfDeg, 2),
-        cite("rl_ukf_vs_paper_percent_deg", 100.0 * (rl_deg / kSimUkfDeg - 1.0), 0), nearest,
-        fixed(m(nearest + "_mm")),
+        cite("rl_ukf_vs_paper_percent_deg", 100.0 * (rl_deg / kSimUkfDeg - 1.0), 0), nearest, fixed(m(nearest + "_mm")),
         nearest == "controller2" ? ": the second correction overwrites the first, so the estimate follows the second "
                                    "controller and the first one's information is lost"
                                  : "");
   } else {
-    md += "- *The paper's UKF as robot_localization ran it* (`rl-ukf`) is not in this build's filter registry, so "
-          "this report cannot say whether it reproduces the paper's number.\n";
+    md +=
+        "- *The paper's UKF as robot_localization ran it* (`rl-ukf`) is not in this build's filter registry, so "
+        "this report cannot say whether it reproduces the paper's number.\n";
   }
   md += fmt::format(
       "- *Structure or tuning?* The same UKF with our filter's process noise (white jerk, white angular "
@@ -322,8 +329,8 @@ std::string discussion_markdown(const FusionUkfResult& r, const DatasetTables& t
       fixed(m("paper_ukf_tuned_mm"), 3) == fixed(m("best_filter_mm"), 3) ? "equal to" : "against", best,
       fixed(m("best_filter_mm"), 3), fixed(m("best_filter_deg"), 4),
       cite("average_over_best", m("average_mm") / m("best_filter_mm"), 1), best,
-      cite("gate_percent", 100.0 * fo.eskf.gate_probability, 2), cite("paper_over_best", kSimUkfMm / m("best_filter_mm"), 1),
-      fixed(kSimUkfMm));
+      cite("gate_percent", 100.0 * fo.eskf.gate_probability, 2),
+      cite("paper_over_best", kSimUkfMm / m("best_filter_mm"), 1), fixed(kSimUkfMm));
   const bool mid_within = mid_nees.within;
   md += fmt::format(
       "- *Process noise choice.* In the sweep, {:g} times less noise in either spectral density raises the error by "
@@ -339,8 +346,9 @@ std::string discussion_markdown(const FusionUkfResult& r, const DatasetTables& t
       "- *Smoother.* The RTS smoother uses the samples after each stamp as well: {} mm / {} deg, {}x below the "
       "causal filter; the ground truth per image of a recording should be taken from it. Its NEES is within its "
       "bounds on {} and below them (conservative) on {} of {} datasets.\n",
-      fixed(m("smoother_mm"), 3), fixed(m("smoother_deg"), 4), cite("best_over_smoother", m("best_filter_mm") / m("smoother_mm"), 1),
-      nees_within["smoother"], nees_below["smoother"], scenario.dataset_count);
+      fixed(m("smoother_mm"), 3), fixed(m("smoother_deg"), 4),
+      cite("best_over_smoother", m("best_filter_mm") / m("smoother_mm"), 1), nees_within["smoother"],
+      nees_below["smoother"], scenario.dataset_count);
   const double at_images_mm = r.datasets.at(0).best_filter_at_images_mm;
   const double at_stamps_mm = column_of(r.datasets.at(0), best_key).mean_mm;
   md += fmt::format(
@@ -368,7 +376,7 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
   const SweepTable sweep_of = sweep_table(r);
   const nlohmann::json &datasets = tables.datasets, &mean = tables.mean, &sweep = sweep_of.sweep;
   const std::vector<std::string>& column_labels = tables.column_labels;
-  const std::map<std::string, long> &nees_within = tables.nees_within, &nees_below = tables.nees_below;
+  const std::map<std::string, long>&nees_within = tables.nees_within, &nees_below = tables.nees_below;
   const double kSweepFactor = r.sweep_factor;
   result.json["datasets"] = datasets;
   result.json["mean"] = mean;
@@ -379,14 +387,15 @@ ExperimentResult report_fusion_ukf(const FusionUkfResult& r) {
   result.json["paper_real"] = paper::values_json()["real_optical_mm"]["rows"];
   result.json["process_noise_sweep"] = sweep;
   result.json["process_noise_sweep_factor"] = kSweepFactor;
-  result.json["nees_method"] = {{"burn_in_s", r.nees_burn_in_s}, {"spacing_s", r.nees_spacing_s}, {"probability", 0.95},
-                                {"dof", 6}};
+  result.json["nees_method"] = {
+      {"burn_in_s", r.nees_burn_in_s}, {"spacing_s", r.nees_spacing_s}, {"probability", 0.95}, {"dof", 6}};
   result.json["nees_within_datasets"] = nees_within;
   result.json["nees_below_datasets"] = nees_below;
   result.json["options"] = {{"eskf_jerk_psd_m2_s5", fo.eskf.jerk_psd_m2_s5},
                             {"eskf_angular_acceleration_psd_rad2_s3", fo.eskf.angular_acceleration_psd_rad2_s3},
                             {"eskf_gate_probability", fo.eskf.gate_probability},
-                            {"paper_ukf_alpha", fo.paper_ukf.alpha}, {"paper_ukf_beta", fo.paper_ukf.beta},
+                            {"paper_ukf_alpha", fo.paper_ukf.alpha},
+                            {"paper_ukf_beta", fo.paper_ukf.beta},
                             {"paper_ukf_kappa", fo.paper_ukf.kappa},
                             {"paper_ukf_process_noise_per_s", fo.paper_ukf.process_noise_per_s}};
   result.json["scenario"] = scenario_json(scenario);

@@ -14,8 +14,8 @@
 #include "core/geometry/so3.h"
 #include "core/handeye/options.h"
 #include "core/handeye/solver.h"
-#include "core/units.h"
 #include "core/io/yaml_map.h"
+#include "core/units.h"
 #include "experiments/fusion_evaluation.h"
 #include "experiments/parallel.h"
 #include "sim/noise.h"
@@ -95,7 +95,8 @@ HandEyeE2Result run_handeye_e2(const ReproduceOptions& options) {
     tasks.push_back([&, selection] {
       handeye::CalibrationOptions o = base;
       o.set_selection = selection;
-      const HandEyeVariant v = run_variant(fmt::format("{} sets", handeye::to_string(selection)), d1.measured, truth1, o);
+      const HandEyeVariant v =
+          run_variant(fmt::format("{} sets", handeye::to_string(selection)), d1.measured, truth1, o);
       (selection == handeye::SetSelection::kContiguous ? result.contiguous_selection : result.random_selection) = v;
     });
   }
@@ -118,8 +119,8 @@ HandEyeE2Result run_handeye_e2(const ReproduceOptions& options) {
     });
   }
   tasks.push_back([&] {
-    result.scenario_selection = run_variant(fmt::format("{} sets (the scenario's)", handeye::to_string(base.set_selection)),
-                                            d1.measured, truth1, base);
+    result.scenario_selection = run_variant(
+        fmt::format("{} sets (the scenario's)", handeye::to_string(base.set_selection)), d1.measured, truth1, base);
   });
   parallel_for(tasks.size(), options.jobs, [&](size_t i) { tasks[i](); });
   result.base_set_selection = handeye::to_string(base.set_selection);

@@ -52,13 +52,13 @@ double paper_mean(double paper::HandEyeRow::*column, const paper::HandEyeRow (&r
 std::string variant_row(const HandEyeVariant& v) {
   if (!v.ok) return fmt::format("| {} | fails: {} | | | | | | | |\n", v.label, v.error);
   const HandEyeTable& t = v.table;
-  return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", v.label, fixed(t.camera_single_m[0] * units::kMmPerM),
-                     fixed(t.camera_combined_m[0] * units::kMmPerM), fixed(t.camera_single_rad[0] * units::kDegPerRad, 3),
-                     fixed(t.camera_combined_rad[0] * units::kDegPerRad, 3), fixed(t.camera_single_m[1] * units::kMmPerM),
-                     fixed(t.camera_combined_m[1] * units::kMmPerM), fixed(t.camera_single_rad[1] * units::kDegPerRad, 3),
-                     fixed(t.camera_combined_rad[1] * units::kDegPerRad, 3));
+  return fmt::format(
+      "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", v.label, fixed(t.camera_single_m[0] * units::kMmPerM),
+      fixed(t.camera_combined_m[0] * units::kMmPerM), fixed(t.camera_single_rad[0] * units::kDegPerRad, 3),
+      fixed(t.camera_combined_rad[0] * units::kDegPerRad, 3), fixed(t.camera_single_m[1] * units::kMmPerM),
+      fixed(t.camera_combined_m[1] * units::kMmPerM), fixed(t.camera_single_rad[1] * units::kDegPerRad, 3),
+      fixed(t.camera_combined_rad[1] * units::kDegPerRad, 3));
 }
-
 
 /// The dataset tables and their sums, which the prose reads.
 struct DatasetTables {
@@ -213,9 +213,10 @@ VariantTables variant_tables(const HandEyeE2Result& r, ExperimentResult& result)
   for (size_t a = 0; a < r.amplitudes.size(); ++a) {
     const HandEyeVariant& v = r.amplitudes[a];
     amplitude_rows += variant_row(v);
-    amplitude_singles_mm.push_back(v.ok ? 0.5 * (v.table.camera_single_m[0] + v.table.camera_single_m[1]) * units::kMmPerM : 0.0);
-    result.json["amplitude_dataset1"].push_back({{"amplitude_deg", amplitudes_deg[a]}, {"ok", v.ok},
-                                                 {"camera_single_mm", amplitude_singles_mm.back()}});
+    amplitude_singles_mm.push_back(
+        v.ok ? 0.5 * (v.table.camera_single_m[0] + v.table.camera_single_m[1]) * units::kMmPerM : 0.0);
+    result.json["amplitude_dataset1"].push_back(
+        {{"amplitude_deg", amplitudes_deg[a]}, {"ok", v.ok}, {"camera_single_mm", amplitude_singles_mm.back()}});
   }
   result.json["solvers_dataset1"] = solvers_json;
   return {std::move(solver_rows), std::move(selection_rows), std::move(amplitude_rows), std::move(solvers_json),
@@ -248,12 +249,11 @@ std::string tables_markdown(const HandEyeE2Result& r, const DatasetTables& t, co
       "the true pose with that noise; the rendered pipeline replaces it later). Procedure: solver `{}`, "
       "{} sets of {} samples ({} over the whole recording), equal-weight Ceres combination per controller, "
       "then the joint refinement of X_1, X_2 and T_W_B over all samples (robust {} loss).\n\n",
-      scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.camera_hz,
-      used_samples, tracker ? fmt::format("{:g}", *scenario.tracker_noise_sigma_m * units::kMmPerM) : "-",
-      tracker ? fmt::format("{:g}", *scenario.tracker_noise_sigma_rad * units::kDegPerRad) : "-",
-      r.vision_noise_mm, r.vision_noise_deg, paper::kNoiseMm,
-      paper::kNoiseDeg, paper::ref(paper::Section::kHandEyeAnalysis), r.solver, used_sets, used_size, r.set_selection,
-      r.robust_loss);
+      scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.camera_hz, used_samples,
+      tracker ? fmt::format("{:g}", *scenario.tracker_noise_sigma_m * units::kMmPerM) : "-",
+      tracker ? fmt::format("{:g}", *scenario.tracker_noise_sigma_rad * units::kDegPerRad) : "-", r.vision_noise_mm,
+      r.vision_noise_deg, paper::kNoiseMm, paper::kNoiseDeg, paper::ref(paper::Section::kHandEyeAnalysis), r.solver,
+      used_sets, used_size, r.set_selection, r.robust_loss);
   // The paper's own table on the order of eps_TF and eps_C, over all five datasets.
   int tf_below_both = 0;
   for (const paper::HandEyeRow& r : paper::kSimHandEyeMm) {
@@ -287,18 +287,21 @@ std::string tables_markdown(const HandEyeE2Result& r, const DatasetTables& t, co
       compared(p_tf, p_c1, 2), fixed(p_c1), compared(p_tf, p_c2, 2), fixed(p_c2), fixed(ours_tf),
       compared(ours_tf, ours_c1, 2), fixed(ours_c1), compared(ours_tf, ours_c2, 2), fixed(ours_c2),
       cite("tracker_noise_at_camera_mm", tracker_at_camera_mm), fixed(p_op_lo), fixed(p_op_hi));
-  md += "Ours, mm (single = mean over the sets, combined = the Ceres combination, joint = the joint "
-        "refinement):\n\n"
-        "| dataset | samples | sets | TF single | TF combined | TF joint | C1 single | C1 combined | C1 joint | "
-        "C2 single | C2 combined | C2 joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
-        rows_mm;
-  md += fmt::format("| **mean** | | | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** |\n\n",
-                    fixed(sums_mm[0] / count), fixed(sums_mm[1] / count), fixed(sums_mm[2] / count),
-                    fixed(sums_mm[3] / count), fixed(sums_mm[4] / count), fixed(sums_mm[5] / count),
-                    fixed(sums_mm[6] / count), fixed(sums_mm[7] / count), fixed(sums_mm[8] / count));
-  md += "Ours, deg:\n\n| dataset | TF single | TF combined | TF joint | C1 single | C1 combined | C1 joint | "
-        "C2 single | C2 combined | C2 joint |\n|---|---|---|---|---|---|---|---|---|---|\n" +
-        rows_deg;
+  md +=
+      "Ours, mm (single = mean over the sets, combined = the Ceres combination, joint = the joint "
+      "refinement):\n\n"
+      "| dataset | samples | sets | TF single | TF combined | TF joint | C1 single | C1 combined | C1 joint | "
+      "C2 single | C2 combined | C2 joint |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
+      rows_mm;
+  md += fmt::format(
+      "| **mean** | | | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** |\n\n",
+      fixed(sums_mm[0] / count), fixed(sums_mm[1] / count), fixed(sums_mm[2] / count), fixed(sums_mm[3] / count),
+      fixed(sums_mm[4] / count), fixed(sums_mm[5] / count), fixed(sums_mm[6] / count), fixed(sums_mm[7] / count),
+      fixed(sums_mm[8] / count));
+  md +=
+      "Ours, deg:\n\n| dataset | TF single | TF combined | TF joint | C1 single | C1 combined | C1 joint | "
+      "C2 single | C2 combined | C2 joint |\n|---|---|---|---|---|---|---|---|---|---|\n" +
+      rows_deg;
   md += fmt::format("| **mean** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** | **{}** |\n\n",
                     fixed(sums_deg[0] / count, 3), fixed(sums_deg[1] / count, 3), fixed(sums_deg[2] / count, 3),
                     fixed(sums_deg[3] / count, 3), fixed(sums_deg[4] / count, 3), fixed(sums_deg[5] / count, 3),
@@ -316,9 +319,10 @@ std::string tables_markdown(const HandEyeE2Result& r, const DatasetTables& t, co
                       fixed(b.tf_single), fixed(b.tf_op), fixed(b.c1_single), fixed(b.c1_op), fixed(b.c2_single),
                       fixed(b.c2_op));
   }
-  md += "\nMeans side by side (ours over our datasets, the paper's over its five):\n\n"
-        "| quantity | ours single | ours combined | ours joint | ours single/combined | paper single | paper op | "
-        "paper single/op |\n|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "\nMeans side by side (ours over our datasets, the paper's over its five):\n\n"
+      "| quantity | ours single | ours combined | ours joint | ours single/combined | paper single | paper op | "
+      "paper single/op |\n|---|---|---|---|---|---|---|---|\n";
   const char* stems[] = {"handeye", "camera1", "camera2"};
   const char* names[] = {"eps_TF", "eps_C1", "eps_C2"};
   for (int s = 0; s < 3; ++s) {
@@ -329,10 +333,10 @@ std::string tables_markdown(const HandEyeE2Result& r, const DatasetTables& t, co
       const double joint = mean_of(fmt::format("{}_joint_{}", stems[s], unit).c_str());
       const double p_single = paper_of(fmt::format("{}_single_{}", stems[s], unit).c_str());
       const double p_op = paper_of(fmt::format("{}_combined_{}", stems[s], unit).c_str());
-      md += fmt::format("| {} [{}] | {} | {} | {} | {:.1f}x | {} | {} | {:.1f}x |\n", names[s], unit,
-                        fixed(single, decimals), fixed(combined, decimals), fixed(joint, decimals),
-                        ratio(single, combined), fixed(p_single, decimals), fixed(p_op, decimals),
-                        ratio(p_single, p_op));
+      md +=
+          fmt::format("| {} [{}] | {} | {} | {} | {:.1f}x | {} | {} | {:.1f}x |\n", names[s], unit,
+                      fixed(single, decimals), fixed(combined, decimals), fixed(joint, decimals),
+                      ratio(single, combined), fixed(p_single, decimals), fixed(p_op, decimals), ratio(p_single, p_op));
     }
   }
   md += fmt::format(
@@ -342,28 +346,31 @@ std::string tables_markdown(const HandEyeE2Result& r, const DatasetTables& t, co
       fixed(sum_target_mm / count), fixed(sum_target_deg / count, 3), fixed(sum_sigma_mm[0] / count, 3),
       fixed(sum_sigma_deg[0] / count, 4), fixed(sum_sigma_mm[1] / count, 3), fixed(sum_sigma_deg[1] / count, 4),
       fixed(sum_chi2 / count, 3));
-  md += "Every solver on dataset 1 (same sets, no joint refinement), camera-pose errors:\n\n"
-        "| solver | C1 single [mm] | C1 combined [mm] | C1 single [deg] | C1 combined [deg] | C2 single [mm] | "
-        "C2 combined [mm] | C2 single [deg] | C2 combined [deg] |\n|---|---|---|---|---|---|---|---|---|\n" +
-        solver_rows;
-  md += fmt::format("\nSet selection (solver `{}`, dataset 1):\n\n| sets | C1 single [mm] | C1 combined [mm] | "
-                    "C1 single [deg] | C1 combined [deg] | C2 single [mm] | C2 combined [mm] | C2 single [deg] | "
-                    "C2 combined [deg] |\n|---|---|---|---|---|---|---|---|---|\n",
-                    r.solver) +
+  md +=
+      "Every solver on dataset 1 (same sets, no joint refinement), camera-pose errors:\n\n"
+      "| solver | C1 single [mm] | C1 combined [mm] | C1 single [deg] | C1 combined [deg] | C2 single [mm] | "
+      "C2 combined [mm] | C2 single [deg] | C2 combined [deg] |\n|---|---|---|---|---|---|---|---|---|\n" +
+      solver_rows;
+  md += fmt::format(
+            "\nSet selection (solver `{}`, dataset 1):\n\n| sets | C1 single [mm] | C1 combined [mm] | "
+            "C1 single [deg] | C1 combined [deg] | C2 single [mm] | C2 combined [mm] | C2 single [deg] | "
+            "C2 combined [deg] |\n|---|---|---|---|---|---|---|---|---|\n",
+            r.solver) +
         variant_row(r.scenario_selection) + selection_rows;
-  md += fmt::format("\nAmplitude of the calibration motion (azimuth, elevation and roll alike; dataset 1, solver "
-                    "`{}`):\n\n| motion | C1 single [mm] | C1 combined [mm] | C1 single [deg] | C1 combined [deg] | "
-                    "C2 single [mm] | C2 combined [mm] | C2 single [deg] | C2 combined [deg] |\n"
-                    "|---|---|---|---|---|---|---|---|---|\n",
-                    r.solver) +
+  md += fmt::format(
+            "\nAmplitude of the calibration motion (azimuth, elevation and roll alike; dataset 1, solver "
+            "`{}`):\n\n| motion | C1 single [mm] | C1 combined [mm] | C1 single [deg] | C1 combined [deg] | "
+            "C2 single [mm] | C2 combined [mm] | C2 single [deg] | C2 combined [deg] |\n"
+            "|---|---|---|---|---|---|---|---|---|\n",
+            r.solver) +
         amplitude_rows;
   return md;
 }
 
 /// "**Why ours and the paper's differ.**": the combination's factor, the single errors, the
 /// solver, the joint refinement, the set selection; the scenario's amplitude into `json`.
-std::string discussion_markdown(const HandEyeE2Result& r, const DatasetTables& t, const VariantTables& v,
-                                Cited& cite, nlohmann::json& json) {
+std::string discussion_markdown(const HandEyeE2Result& r, const DatasetTables& t, const VariantTables& v, Cited& cite,
+                                nlohmann::json& json) {
   const ScenarioFacts& scenario = r.scenario;
   const std::vector<double>&sums_mm = t.sums_mm, &sums_deg = t.sums_deg;
   const double count = t.count, sum_chi2 = t.sum_chi2;
@@ -390,8 +397,8 @@ std::string discussion_markdown(const HandEyeE2Result& r, const DatasetTables& t
   std::string scenario_amplitude_text = "the scenario's amplitude is not among those tried";
   for (size_t a = 0; a < amplitudes_deg.size(); ++a) {
     if (amplitudes_deg[a] == scenario_amplitude && amplitude_singles_mm[a] > 0) {
-      scenario_amplitude_text = fmt::format("the scenario's +-{:g} deg about three axes gives {} mm", scenario_amplitude,
-                                            fixed(amplitude_singles_mm[a]));
+      scenario_amplitude_text = fmt::format("the scenario's +-{:g} deg about three axes gives {} mm",
+                                            scenario_amplitude, fixed(amplitude_singles_mm[a]));
     }
   }
   json["scenario_amplitude_deg"] = scenario_amplitude;

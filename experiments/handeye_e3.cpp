@@ -37,8 +37,7 @@ std::pair<double, double> predicted_rms(const Pose& X_1, const Pose& X_2, const 
 HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
   const sim::Scenario handeye = load_scenario_for(options, "paper_handeye.yaml");
-  const handeye::CalibrationOptions calibration_options =
-      handeye.calibration_options;
+  const handeye::CalibrationOptions calibration_options = handeye.calibration_options;
   const double max_gap_s = calibration_options.samples.max_tracking_gap_s;
   const auto noise = sim::make_tracker_noise(square)->gaussian();
   HandEyeE3Result result;
@@ -51,8 +50,9 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
   parallel_for(result.datasets.size(), options.jobs, [&](size_t slot) {
     const int index = static_cast<int>(slot) + 1;
     const int calibrated_on = (index - 1) % handeye.dataset_count + 1;
-    progress(options, "E3", fmt::format("dataset {}/{} (calibration of paper_handeye dataset {})", index,
-                                        square.dataset_count, calibrated_on));
+    progress(options, "E3",
+             fmt::format("dataset {}/{} (calibration of paper_handeye dataset {})", index, square.dataset_count,
+                         calibrated_on));
     const std::shared_ptr<const HandEyeTable> table = paper_handeye_table(options, calibrated_on);
     const handeye::HandEyeCalibration& c = *table->calibration;
     const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_square.yaml", index);
@@ -61,8 +61,8 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
     if (index == 1) result.lever_m = d.T_H1_C.translation().norm();
     const auto& c1 = d.measured.controller_1;
     const auto& c2 = d.measured.controller_2;
-    const handeye::CameraAgreement combined = handeye::camera_agreement(
-        c1, c2, c.controllers[0].combined.T, c.controllers[1].combined.T, max_gap_s);
+    const handeye::CameraAgreement combined =
+        handeye::camera_agreement(c1, c2, c.controllers[0].combined.T, c.controllers[1].combined.T, max_gap_s);
     const handeye::CameraAgreement truth = handeye::camera_agreement(c1, c2, d.T_H1_C, d.T_H2_C, max_gap_s);
     std::optional<handeye::CameraAgreement> joint;
     if (c.joint) joint = handeye::camera_agreement(c1, c2, c.joint->T_H1_C, c.joint->T_H2_C, max_gap_s);
@@ -96,11 +96,11 @@ HandEyeE3Result run_handeye_e3(const ReproduceOptions& options) {
     if (index == 1 && options.figures) {
       const TimeSeries distance =
           deviation_series("distance deviation [mm]", combined.t_s, combined.translation_m, units::kMmPerM);
-      const TimeSeries angle = deviation_series("rotation deviation [deg]", combined.t_s, combined.rotation_rad, units::kDegPerRad);
+      const TimeSeries angle =
+          deviation_series("rotation deviation [deg]", combined.t_s, combined.rotation_rad, units::kDegPerRad);
       result.figures.push_back(plot_deviation_over_time(
           options.out_dir, "e3_cams_dataset1.png",
-          fmt::format("E3: camera via controller 1 vs 2, dataset 1 ({}, {})", square.name,
-                      git_commit()),
+          fmt::format("E3: camera via controller 1 vs 2, dataset 1 ({}, {})", square.name, git_commit()),
           {distance, angle}));
     }
   });

@@ -47,8 +47,7 @@ Matrix6d gaussian(double translation_sigma_m, double rotation_sigma_rad) {
 
 HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
-  const handeye::CalibrationOptions calibration_options =
-      scenario.calibration_options;
+  const handeye::CalibrationOptions calibration_options = scenario.calibration_options;
   const auto tracker = sim::make_tracker_noise(scenario)->gaussian();
   io::YamlMap vision_map(scenario.vision.params, scenario.vision.file, scenario.vision.prefix);
   const sim::GaussianPoseNoise vision = sim::read_gaussian_pose_noise(vision_map);
@@ -65,8 +64,8 @@ HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
   parallel_for(count, options.jobs, [&](size_t slot) {
     const int index = static_cast<int>(slot) + 1;
     const int calibrated_on = index % scenario.dataset_count + 1;
-    progress(options, "E5", fmt::format("dataset {}/{} (calibration of dataset {})", index, scenario.dataset_count,
-                                        calibrated_on));
+    progress(options, "E5",
+             fmt::format("dataset {}/{} (calibration of dataset {})", index, scenario.dataset_count, calibrated_on));
     const std::shared_ptr<const HandEyeTable> table = paper_handeye_table(options, calibrated_on);
     const Pose X[2] = {table->calibration->controllers[0].combined.T, table->calibration->controllers[1].combined.T};
     const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_handeye.yaml", index);
@@ -87,8 +86,8 @@ HandEyeE5Result run_handeye_e5(const ReproduceOptions& options) {
       optical_vs[k].rad = chain.optical_vs_tracked_rad[k];
     }
     double predicted_sq[2] = {0, 0};
-    const Matrix6d Sigma_H = tracker ? gaussian(tracker->translation_sigma_m, tracker->rotation_sigma_rad)
-                                     : Matrix6d::Zero();
+    const Matrix6d Sigma_H =
+        tracker ? gaussian(tracker->translation_sigma_m, tracker->rotation_sigma_rad) : Matrix6d::Zero();
     const Matrix6d Sigma_B = gaussian(vision.translation_sigma_m, vision.rotation_sigma_rad);
     for (const handeye::HandEyeSample& s : samples.samples) {
       const Lookup truth = pose_at(d.truth_camera_at_images, s.t_s, 1e-6);

@@ -99,8 +99,7 @@ std::shared_ptr<const HandEyeTable> paper_handeye_table(const ReproduceOptions& 
     truth.T_H2_C = d->T_H2_C;
     truth.T_W_B = d->T_W_B;
     const sim::Scenario scenario = load_scenario_for(options, "paper_handeye.yaml");
-    const handeye::CalibrationOptions configured =
-        scenario.calibration_options;
+    const handeye::CalibrationOptions configured = scenario.calibration_options;
     const long usable = static_cast<long>(handeye::build_samples(d->measured, configured.samples).samples.size());
     return run_handeye_table(d->measured, truth, fit_options_to_samples(configured, usable));
   };

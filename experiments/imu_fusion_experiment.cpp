@@ -19,9 +19,9 @@
 namespace camstick::experiments {
 namespace {
 
-constexpr double kBurnIn_s = 5.0;      // the filters' start-up transient (as E4)
-constexpr double kOcclusion_s = 2.0;   // the length of the cover over controller 1
-constexpr double kNoiseReduction = 10.0;  // the better IMU of the second case
+constexpr double kBurnIn_s = 5.0;             // the filters' start-up transient (as E4)
+constexpr double kOcclusion_s = 2.0;          // the length of the cover over controller 1
+constexpr double kNoiseReduction = 10.0;      // the better IMU of the second case
 constexpr double kPredictionSpacing_s = 0.1;  // between two covariance predictions of the error
 
 sim::Scenario load_dataset_1(const ReproduceOptions& options, const std::string& file,
@@ -151,8 +151,9 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
     const auto stamps = stamps_of(d.truth_camera);
     const fusion::FusionOptions fo = consumer.fusion_options;
     for (const char* filter : {"eskf", "imu-eskf"}) {
-      result.rows.push_back(score("consumer_imu", filter, true, fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter),
-                                  d.truth_camera, nan, nan));
+      result.rows.push_back(score("consumer_imu", filter, true,
+                                  fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter), d.truth_camera,
+                                  nan, nan));
     }
     const fusion::FusionRun smoothed = fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo);
     result.rows.push_back(score("consumer_imu", smoothed.filter, false, smoothed, d.truth_camera, nan, nan));
@@ -165,9 +166,9 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
   const std::string quiet_keys =
       fmt::format("gyro_noise_density_deg_s_sqrt_hz: {:.17g}, accel_noise_density_m_s2_sqrt_hz: {:.17g}",
                   c1.gyro_noise_deg_s_sqrt_hz / kNoiseReduction, c1.accel_noise_m_s2_sqrt_hz / kNoiseReduction);
-  const sim::Scenario better = load_dataset_1(
-      options, "paper_square.yaml",
-      {{"imu", "{devices: [1, 2], " + quiet_keys + "}"}, {"fusion.imu", "{" + quiet_keys + "}"}});
+  const sim::Scenario better =
+      load_dataset_1(options, "paper_square.yaml",
+                     {{"imu", "{devices: [1, 2], " + quiet_keys + "}"}, {"fusion.imu", "{" + quiet_keys + "}"}});
   result.cases.push_back(case_of("low_noise_imu", "paper noise, IMUs with 10x less noise", better));
   result.rows.push_back(imu_eskf_on_dataset_1("low_noise_imu", better));
 
@@ -182,9 +183,9 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
   progress(options, "E8", "lighthouse_square with controller 1 covered");
   const double duration = load_dataset_1(options, "lighthouse_square.yaml", {}).durations_s.front();
   const double from = std::round(0.4 * duration * 10.0) / 10.0, to = from + kOcclusion_s;
-  const sim::Scenario lighthouse = load_dataset_1(
-      options, "lighthouse_square.yaml",
-      {{"world.covers", fmt::format("[{{controller: 1, from_s: {:.1f}, to_s: {:.1f}}}]", from, to)}});
+  const sim::Scenario lighthouse =
+      load_dataset_1(options, "lighthouse_square.yaml",
+                     {{"world.covers", fmt::format("[{{controller: 1, from_s: {:.1f}, to_s: {:.1f}}}]", from, to)}});
   result.scenario_files.push_back(lighthouse.file);
   ImuFusionCase c3 = case_of("lighthouse_occlusion", "lighthouse tracker, controller 1 covered", lighthouse);
   c3.occlusion_from_s = from;

@@ -87,10 +87,10 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     }
     table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter,
                          row.causal ? "" : " (offline)", fixed(row.translation_mean_mm, 3),
-                         cell(row.predicted_translation_mean_mm, 3),
-                         fixed(row.translation_max_mm, 2), fixed(row.rotation_mean_deg, 4),
-                         cell(row.occluded_translation_mean_mm, 3), cell(row.occluded_translation_max_mm, 2), row.invalid,
-                         row.stamps, fixed(row.nees_mean, 2), fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
+                         cell(row.predicted_translation_mean_mm, 3), fixed(row.translation_max_mm, 2),
+                         fixed(row.rotation_mean_deg, 4), cell(row.occluded_translation_mean_mm, 3),
+                         cell(row.occluded_translation_max_mm, 2), row.invalid, row.stamps, fixed(row.nees_mean, 2),
+                         fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
   }
   out.json["cases"] = cases;
   out.json["rows"] = rows;
@@ -107,9 +107,12 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       "`eskf` has no IMU; the smoother runs offline over `eskf`. NEES: samples 1 s apart, 95 % "
       "bounds of the mean.\n\n",
       cite("burn_in_s", r.burn_in_s, 0));
-  md += "| case | filter | mean mm | predicted mean mm | max mm | mean deg | occluded mean mm | occluded max mm | invalid / "
-        "stamps | NEES [bounds] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n" + table + "\n";
+  md +=
+      "| case | filter | mean mm | predicted mean mm | max mm | mean deg | occluded mean mm | occluded max mm | "
+      "invalid / "
+      "stamps | NEES [bounds] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n" +
+      table + "\n";
 
   const ImuFusionRow& eskf = row_of(r, "consumer_imu", "eskf");
   const ImuFusionRow& imu = row_of(r, "consumer_imu", "imu-eskf");
@@ -131,16 +134,18 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
   const bool imu_consistent = imu.nees_mean >= imu.nees_lower && imu.nees_mean <= imu.nees_upper;
   md += fmt::format(
       "- *What the sensors allow.* `imu-eskf`'s own covariance predicts a mean error of {} mm with the consumer IMU "
-      "(\"predicted mean\": E|e| of its position covariance every 0.1 s over the same run), {} the {} mm it has, and {} mm with "
+      "(\"predicted mean\": E|e| of its position covariance every 0.1 s over the same run), {} the {} mm it has, and "
+      "{} mm with "
       "the quieter IMU ({} mm measured); its NEES with the consumer IMU, {}, is {} its bounds.{}\n",
       fixed(imu.predicted_translation_mean_mm, 3),
       compared(imu.predicted_translation_mean_mm, imu.translation_mean_mm, 3, "below", "above"),
-      fixed(imu.translation_mean_mm, 3), fixed(quiet.predicted_translation_mean_mm, 3), fixed(quiet.translation_mean_mm, 3),
-      fixed(imu.nees_mean, 2), imu_consistent ? "within" : "outside",
-      imu_consistent ? " With the simulation's noise model in the filter and a covariance that matches its error, it is "
-                       "(to first order) the Kalman filter of what it is given, the two controllers' IMUs and poses: a "
-                       "lower error needs more information (quieter IMUs, or more of them), not another tuning."
-                     : "");
+      fixed(imu.translation_mean_mm, 3), fixed(quiet.predicted_translation_mean_mm, 3),
+      fixed(quiet.translation_mean_mm, 3), fixed(imu.nees_mean, 2), imu_consistent ? "within" : "outside",
+      imu_consistent
+          ? " With the simulation's noise model in the filter and a covariance that matches its error, it is "
+            "(to first order) the Kalman filter of what it is given, the two controllers' IMUs and poses: a "
+            "lower error needs more information (quieter IMUs, or more of them), not another tuning."
+          : "");
 
   const ImuFusionRow& third = row_of(r, "camera_imu", "imu-eskf");
   md += fmt::format(
@@ -178,17 +183,19 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     }
     const bool over = row.nees_mean > row.nees_upper;
     if (over && row.case_key == "lighthouse_occlusion" && row.filter == "imu-eskf") ++overconfident_with_tracker_imu;
-    outside.push_back(fmt::format("`{}` on \"{}\" ({})", row.filter, row.case_key, over ? "overconfident" : "conservative"));
+    outside.push_back(
+        fmt::format("`{}` on \"{}\" ({})", row.filter, row.case_key, over ? "overconfident" : "conservative"));
   }
-  md += fmt::format("- *Consistency.* {} of {} runs have their mean NEES within its bounds{}.{}\n",
-                    cite.count("nees_within_runs", within), cite.count("runs", static_cast<long>(r.rows.size())),
-                    outside.empty() ? "" : fmt::format("; outside: {}", fmt::join(outside, ", ")),
-                    overconfident_with_tracker_imu
-                        ? " The lighthouse tracker already fuses the controller's IMU into the poses it delivers "
-                          "(sim/lighthouse/lighthouse_tracker.h), so `imu-eskf` given the same IMU counts those samples "
-                          "twice: a likely cause of its overconfidence there, which a filter fed the optical fixes "
-                          "alone would not have."
-                        : "");
+  md +=
+      fmt::format("- *Consistency.* {} of {} runs have their mean NEES within its bounds{}.{}\n",
+                  cite.count("nees_within_runs", within), cite.count("runs", static_cast<long>(r.rows.size())),
+                  outside.empty() ? "" : fmt::format("; outside: {}", fmt::join(outside, ", ")),
+                  overconfident_with_tracker_imu
+                      ? " The lighthouse tracker already fuses the controller's IMU into the poses it delivers "
+                        "(sim/lighthouse/lighthouse_tracker.h), so `imu-eskf` given the same IMU counts those samples "
+                        "twice: a likely cause of its overconfidence there, which a filter fed the optical fixes "
+                        "alone would not have."
+                      : "");
   if (!out.figures.empty()) md += fmt::format("\n![E8 occlusion]({})\n", out.figures.front());
   out.markdown = md;
   return out;

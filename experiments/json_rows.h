@@ -27,7 +27,7 @@ void put(nlohmann::json& row, const char* key, const std::optional<T>& value) {
 #define CAMSTICK_JSON_ROW_FIELD(field) ::camstick::experiments::json_rows::put(json_row, #field, row.field);
 
 /// Defines to_json for `Type` over its listed fields (in Type's namespace).
-#define CAMSTICK_JSON_ROW(Type, ...)                                    \
-  inline void to_json(nlohmann::json& json_row, const Type& row) {      \
+#define CAMSTICK_JSON_ROW(Type, ...)                                                \
+  inline void to_json(nlohmann::json& json_row, const Type& row) {                  \
     NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(CAMSTICK_JSON_ROW_FIELD, __VA_ARGS__)) \
   }

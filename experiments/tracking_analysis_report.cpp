@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "core/eval/statistics.h"
 #include "core/units.h"
 #include "experiments/json_rows.h"
 #include "experiments/paper_values.h"
 #include "experiments/tracking_analysis.h"
-#include "core/eval/statistics.h"
 
 namespace camstick::experiments {
 
@@ -47,8 +47,8 @@ nlohmann::json row_json(const TrackingAnalysisRow& r, const TrackingAnalysisResu
 /// "**Why ours and the paper's differ.**": the closed forms against ours and the paper's,
 /// the maximum deviation's sample count, the fold near 180 deg, the mean distance.
 /// mean_std_mm, mean_std_deg: the means over the datasets; total_folded: folded samples.
-std::string why_ours_differ(const TrackingAnalysisResult& r, double mean_std_mm, double mean_std_deg,
-                            long total_folded, Cited& cite) {
+std::string why_ours_differ(const TrackingAnalysisResult& r, double mean_std_mm, double mean_std_deg, long total_folded,
+                            Cited& cite) {
   const ScenarioFacts& scenario = r.scenario;
   const std::optional<double>& sigma_m = scenario.tracker_noise_sigma_m;
   const std::optional<double>& sigma_rad = scenario.tracker_noise_sigma_rad;
@@ -68,8 +68,7 @@ std::string why_ours_differ(const TrackingAnalysisResult& r, double mean_std_mm,
         "between the controllers; H1's rotation noise moves H2 perpendicular to u and drops out), so its std is "
         "sqrt(2) x {:g} mm = {} mm; ours is {} mm ({:+.1f} %). The angle error is the component of phi_2 - R^T phi_1 "
         "along the rotation axis: sqrt(2) x {:g} deg = {} deg; ours {} deg.",
-        sigma_mm, cite("closed_form_std_mm", pred_std_mm, 3), fixed(mean_std_mm, 3),
-        std_vs_closed_percent, sigma_deg,
+        sigma_mm, cite("closed_form_std_mm", pred_std_mm, 3), fixed(mean_std_mm, 3), std_vs_closed_percent, sigma_deg,
         cite("closed_form_std_deg", pred_std_deg, 3), fixed(mean_std_deg, 3));
     // The paper's simulated std against the closed form of the noise it states.
     const double paper_pred_mm = std::sqrt(2.0) * paper::kNoiseMm, paper_pred_deg = std::sqrt(2.0) * paper::kNoiseDeg;
@@ -79,7 +78,8 @@ std::string why_ours_differ(const TrackingAnalysisResult& r, double mean_std_mm,
     md += fmt::format(
         " The paper's simulated {} mm / {} deg are {} % / {} % {} the closed forms of the noise it states "
         "({:g} mm, {:g} deg per axis: {} mm / {} deg){}\n",
-        fixed(kSimTrackingStdMm), fixed(kSimTrackingStdDeg), cite("paper_std_below_closed_form_percent_mm", std::abs(below_mm), 0),
+        fixed(kSimTrackingStdMm), fixed(kSimTrackingStdDeg),
+        cite("paper_std_below_closed_form_percent_mm", std::abs(below_mm), 0),
         cite("paper_std_below_closed_form_percent_deg", std::abs(below_deg), 0), paper_below ? "below" : "off",
         paper::kNoiseMm, paper::kNoiseDeg, cite("paper_closed_form_std_mm", paper_pred_mm, 3),
         cite("paper_closed_form_std_deg", paper_pred_deg, 3),
@@ -159,15 +159,14 @@ ExperimentResult report_tracking_analysis(const TrackingAnalysisResult& r) {
     const auto paper_cell = [&](double v) { return paper ? fixed(v) : std::string("—"); };
     distance_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, row.samples,
                                  fixed(row.distance_mean_mm), fixed(row.distance_max_dev_mm),
-                                 fixed(row.distance_std_mm),
-                                 noise ? fixed(*row.predicted_distance_max_dev_mm) : "—",
+                                 fixed(row.distance_std_mm), noise ? fixed(*row.predicted_distance_max_dev_mm) : "—",
                                  noise ? fixed(*row.predicted_distance_std_mm) : "—",
                                  paper_cell(paper ? paper->max_dev_mm : 0), paper_cell(paper ? paper->std_mm : 0));
-    angle_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, fixed(row.angle_mean_deg),
-                              fixed(row.angle_max_dev_deg, 3), fixed(row.angle_std_deg, 3),
-                              fixed(row.angle_unfolded_std_deg, 3), row.angle_folded_samples,
-                              noise ? fixed(*row.predicted_angle_std_deg, 3) : "—",
-                              paper_cell(paper ? paper->max_dev_deg : 0), paper_cell(paper ? paper->std_deg : 0));
+    angle_rows +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", index, fixed(row.angle_mean_deg),
+                    fixed(row.angle_max_dev_deg, 3), fixed(row.angle_std_deg, 3), fixed(row.angle_unfolded_std_deg, 3),
+                    row.angle_folded_samples, noise ? fixed(*row.predicted_angle_std_deg, 3) : "—",
+                    paper_cell(paper ? paper->max_dev_deg : 0), paper_cell(paper ? paper->std_deg : 0));
   }
   const double count = scenario.dataset_count;
   nlohmann::json paper;
@@ -181,8 +180,10 @@ ExperimentResult report_tracking_analysis(const TrackingAnalysisResult& r) {
   result.json["paper_real"] = paper_real;
   const double mean_std_mm = sum_std_mm / count, mean_max_mm = sum_max_mm / count;
   const double mean_std_deg = sum_std_deg / count, mean_max_deg = sum_max_deg / count;
-  result.json["mean"] = {{"distance_std_mm", mean_std_mm}, {"distance_max_dev_mm", mean_max_mm},
-                         {"angle_std_deg", mean_std_deg}, {"angle_max_dev_deg", mean_max_deg}};
+  result.json["mean"] = {{"distance_std_mm", mean_std_mm},
+                         {"distance_max_dev_mm", mean_max_mm},
+                         {"angle_std_deg", mean_std_deg},
+                         {"angle_max_dev_deg", mean_max_deg}};
   result.json["scenario"] = scenario_json(scenario);
   result.json["mean"]["angle_folded_samples"] = total_folded;
   result.json["true_distance_mm"] = true_distance_mm;
@@ -197,19 +198,25 @@ ExperimentResult report_tracking_analysis(const TrackingAnalysisResult& r) {
       scenario.name, scenario.dataset_count, fmt::join(scenario.durations_s, "/"), scenario.tracking_hz,
       scenario.tracker_noise_kind, noise ? fmt::format("{:g}", *sigma_m * units::kMmPerM) : "-",
       noise ? fmt::format("{:g}", *sigma_rad * units::kDegPerRad) : "-", true_distance_mm, true_angle_deg);
-  md += fmt::format("Distance between the controllers |t_H1_H2| (mm); closed form: sigma = sqrt(2) x per-axis noise, "
-        "E[max] for n Gaussian samples; paper columns: the paper's real table ({}; its simulated table is "
-        "not printed, only means, {}).\n\n", paper::ref(paper::Table::kRealTracking),
-        paper::ref(paper::Section::kTrackingAnalysis)) +
-        "| dataset | samples | mean | max dev | std | closed-form E[max dev] | closed-form std | paper real max dev | paper real std |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" + distance_rows;
+  md += fmt::format(
+            "Distance between the controllers |t_H1_H2| (mm); closed form: sigma = sqrt(2) x per-axis noise, "
+            "E[max] for n Gaussian samples; paper columns: the paper's real table ({}; its simulated table is "
+            "not printed, only means, {}).\n\n",
+            paper::ref(paper::Table::kRealTracking), paper::ref(paper::Section::kTrackingAnalysis)) +
+        "| dataset | samples | mean | max dev | std | closed-form E[max dev] | closed-form std | paper real max dev | "
+        "paper real std |\n"
+        "|---|---|---|---|---|---|---|---|---|\n" +
+        distance_rows;
   md += fmt::format("| **mean** | | | **{}** | **{}** | {} | | paper sim: **{}** | paper sim: **{}** |\n\n",
                     fixed(mean_max_mm), fixed(mean_std_mm), fixed(sum_pred_max_mm / count), fixed(kSimTrackingMaxDevMm),
                     fixed(kSimTrackingStdMm));
-  md += "Rotation angle of R_H1_H2 (deg), folded to [0, 180]; `unfolded std` is the std of the true angle "
-        "plus the error along the true axis, `folded` the samples whose angle the fold reflected.\n\n"
-        "| dataset | mean | max dev | std | unfolded std | folded | closed-form std | paper real max dev | paper real std |\n"
-        "|---|---|---|---|---|---|---|---|---|\n" + angle_rows;
+  md +=
+      "Rotation angle of R_H1_H2 (deg), folded to [0, 180]; `unfolded std` is the std of the true angle "
+      "plus the error along the true axis, `folded` the samples whose angle the fold reflected.\n\n"
+      "| dataset | mean | max dev | std | unfolded std | folded | closed-form std | paper real max dev | paper real "
+      "std |\n"
+      "|---|---|---|---|---|---|---|---|---|\n" +
+      angle_rows;
   md += fmt::format("| **mean** | | **{}** | **{}** | | {} | | paper sim: **{}** | paper sim: **{}** |\n\n",
                     fixed(mean_max_deg, 3), fixed(mean_std_deg, 3), total_folded, fixed(kSimTrackingMaxDevDeg),
                     fixed(kSimTrackingStdDeg));

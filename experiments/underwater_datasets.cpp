@@ -8,7 +8,6 @@
 
 #include <cmath>
 
-#include "core/units.h"
 #include "core/eval/statistics.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/offline_fusion.h"
@@ -16,6 +15,7 @@
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/system/spawn.h"
+#include "core/units.h"
 #include "core/version.h"
 #include "experiments/figures.h"
 #include "experiments/parallel.h"
@@ -23,7 +23,6 @@
 
 namespace camstick::experiments {
 namespace {
-
 
 struct PerImageErrors {
   Statistics translation_mm, rotation_deg;
@@ -48,8 +47,8 @@ PerImageErrors score(const fusion::FusionRun& run, const Trajectory& truth_at_im
   return out;
 }
 
-std::string plot_trajectory(const ReproduceOptions& options, const std::string& name,
-                            const sim::SimulatedDataset& d, const fusion::FusionRun& run) {
+std::string plot_trajectory(const ReproduceOptions& options, const std::string& name, const sim::SimulatedDataset& d,
+                            const fusion::FusionRun& run) {
   const std::string png = fmt::format("u1_{}_trajectory.png", name);
   const auto csv = options.out_dir / fmt::format("u1_{}_trajectory.csv", name);
   std::string text = "t_s,x_true,y_true,z_true,x_est,y_est,z_est,error_mm\n";
@@ -113,7 +112,8 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
   return result;
 }
 
-CAMSTICK_REGISTER_RUN_AND_REPORT("U1", "Underwater datasets: ground truth per image along a lawn-mower survey and a free scan",
-                                 run_underwater, report_underwater);
+CAMSTICK_REGISTER_RUN_AND_REPORT(
+    "U1", "Underwater datasets: ground truth per image along a lawn-mower survey and a free scan", run_underwater,
+    report_underwater);
 
 }  // namespace camstick::experiments

@@ -24,10 +24,10 @@ ExperimentResult report_underwater(const UnderwaterResult& r) {
     datasets.push_back(nlohmann::json(d));
     causal_sum_mm += d.eskf_mean_mm;
     smoothed_sum_mm += d.smoother_mean_mm;
-    rows += fmt::format("| {} | {} | {:.0f} | {} / {} | {} | {} / {} | {} | {} |\n", d.scenario, d.images,
-                        d.duration_s, fixed(d.eskf_mean_mm), fixed(d.eskf_max_mm), fixed(d.eskf_mean_deg, 3),
-                        fixed(d.smoother_mean_mm), fixed(d.smoother_max_mm), fixed(d.smoother_mean_deg, 3),
-                        d.invalid_images);
+    rows +=
+        fmt::format("| {} | {} | {:.0f} | {} / {} | {} | {} / {} | {} | {} |\n", d.scenario, d.images, d.duration_s,
+                    fixed(d.eskf_mean_mm), fixed(d.eskf_max_mm), fixed(d.eskf_mean_deg, 3), fixed(d.smoother_mean_mm),
+                    fixed(d.smoother_max_mm), fixed(d.smoother_mean_deg, 3), d.invalid_images);
   }
   result.json["datasets"] = datasets;
   result.json["paper"] = nlohmann::json::object();  // the paper gives images, not errors, for these
@@ -49,14 +49,18 @@ ExperimentResult report_underwater(const UnderwaterResult& r) {
       tracker ? fmt::format("{:g} mm / {:g} deg", *square.tracker_noise_sigma_m * units::kMmPerM,
                             *square.tracker_noise_sigma_rad * units::kDegPerRad)
               : std::string("`" + square.tracker_noise_kind + "`"));
-  md += "| scenario | images | duration [s] | eskf mean / max [mm] | eskf mean [deg] | smoother mean / max [mm] | smoother mean [deg] | invalid images |\n"
-        "|---|---|---|---|---|---|---|---|\n" + rows;
-  md += fmt::format("\nThe motions are our choices (the paper shows the lawn-mower trajectory in its {}a but "
-                    "gives no dimensions): see the scenario files. The causal filter's largest error is on `{}` "
-                    "({} mm). The smoother, using the future, divides the causal filter's mean error by {}.\n",
-                    paper::ref(paper::Figure::kUnderwaterExperiment), r.datasets.at(worst).scenario,
-                    fixed(r.datasets.at(worst).eskf_max_mm),
-                    cite("causal_over_smoother", smoothed_sum_mm > 0 ? causal_sum_mm / smoothed_sum_mm : 0.0, 1));
+  md +=
+      "| scenario | images | duration [s] | eskf mean / max [mm] | eskf mean [deg] | smoother mean / max [mm] | "
+      "smoother mean [deg] | invalid images |\n"
+      "|---|---|---|---|---|---|---|---|\n" +
+      rows;
+  md += fmt::format(
+      "\nThe motions are our choices (the paper shows the lawn-mower trajectory in its {}a but "
+      "gives no dimensions): see the scenario files. The causal filter's largest error is on `{}` "
+      "({} mm). The smoother, using the future, divides the causal filter's mean error by {}.\n",
+      paper::ref(paper::Figure::kUnderwaterExperiment), r.datasets.at(worst).scenario,
+      fixed(r.datasets.at(worst).eskf_max_mm),
+      cite("causal_over_smoother", smoothed_sum_mm > 0 ? causal_sum_mm / smoothed_sum_mm : 0.0, 1));
   for (const std::string& png : result.figures) md += fmt::format("\n![{}]({})\n", png, png);
   result.markdown = md;
   return result;

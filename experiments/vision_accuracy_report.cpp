@@ -37,9 +37,9 @@ std::string rejections(const VisionCell& c) { return io::counts_text(c.skipped);
 std::string cell_cells(const VisionCell& c) {
   if (c.views == 0) return "| 0 | - | - | - | - | - |";
   if (c.detected == 0) return fmt::format("| {} | 0 % | {} | - | - | - |", c.views, rejections(c));
-  return fmt::format("| {} | {:.0f} % | {} | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views, rejections(c),
-                     fixed(c.translation_mean_mm, 3), fixed(c.translation_max_mm, 3), fixed(c.rotation_mean_deg, 4),
-                     fixed(c.rotation_max_deg, 4), fixed(c.corner_rms_mean_px, 3));
+  return fmt::format("| {} | {:.0f} % | {} | {} / {} | {} / {} | {} |", c.views, 100.0 * c.detected / c.views,
+                     rejections(c), fixed(c.translation_mean_mm, 3), fixed(c.translation_max_mm, 3),
+                     fixed(c.rotation_mean_deg, 4), fixed(c.rotation_max_deg, 4), fixed(c.corner_rms_mean_px, 3));
 }
 
 /// "grows" when the values increase at every step, "falls" when they decrease at every
@@ -85,9 +85,8 @@ std::string reading_the_tables(const nlohmann::json& rows, nlohmann::json& cited
   md += " In clear water, over distance:";
   for (const auto& [angle, cells] : by_angle) {
     if (cells.size() < 2) continue;
-    md += fmt::format(" at {:g} deg ({}) the translation error {} and the rotation error {};", angle,
-                      axis(cells, " m"), trend(series(cells, "translation_mean_mm"), 3),
-                      trend(series(cells, "rotation_mean_deg"), 4));
+    md += fmt::format(" at {:g} deg ({}) the translation error {} and the rotation error {};", angle, axis(cells, " m"),
+                      trend(series(cells, "translation_mean_mm"), 3), trend(series(cells, "rotation_mean_deg"), 4));
   }
   md += " over the viewing angle:";
   for (const auto& [distance, cells] : by_distance) {
@@ -119,8 +118,10 @@ std::string reading_the_tables(const nlohmann::json& rows, nlohmann::json& cited
   }
   cited["views_without_pose_clear"] = rejected_clear;
   cited["views_without_pose_turbid"] = rejected_turbid;
-  md += fmt::format(" Views without a pose (each counted by its reason in the tables): {} in clear water, {} in the "
-                    "dyed water", rejected_clear, rejected_turbid);
+  md += fmt::format(
+      " Views without a pose (each counted by its reason in the tables): {} in clear water, {} in the "
+      "dyed water",
+      rejected_clear, rejected_turbid);
   for (const auto& [d, scale] : first_loss) md += fmt::format("; at {:g} m the first from b scale {:g} on", d, scale);
   md += ".";
   // The worst accepted pose: what the pose gates let through.
@@ -132,13 +133,12 @@ std::string reading_the_tables(const nlohmann::json& rows, nlohmann::json& cited
     }
   }
   if (worst) {
-    md += fmt::format(" The largest error of an accepted pose is {} mm / {} deg ({} water, {:g} m{}).",
-                      fixed((*worst)["translation_max_mm"].get<double>(), 3),
-                      fixed((*worst)["rotation_max_deg"].get<double>(), 4), (*worst)["water"].get<std::string>(),
-                      (*worst)["distance_m"].get<double>(),
-                      worst->contains("view_angle_deg")
-                          ? fmt::format(", {:g} deg", (*worst)["view_angle_deg"].get<double>())
-                          : fmt::format(", b scale {:g}", (*worst)["scattering_scale"].get<double>()));
+    md += fmt::format(
+        " The largest error of an accepted pose is {} mm / {} deg ({} water, {:g} m{}).",
+        fixed((*worst)["translation_max_mm"].get<double>(), 3), fixed((*worst)["rotation_max_deg"].get<double>(), 4),
+        (*worst)["water"].get<std::string>(), (*worst)["distance_m"].get<double>(),
+        worst->contains("view_angle_deg") ? fmt::format(", {:g} deg", (*worst)["view_angle_deg"].get<double>())
+                                          : fmt::format(", b scale {:g}", (*worst)["scattering_scale"].get<double>()));
   }
   return md + "\n\n";
 }
@@ -174,12 +174,20 @@ ExperimentResult report_vision_accuracy(const VisionAccuracyResult& r) {
 
   std::string images_md;
   if (!result.figures.empty()) {
-    images_md = fmt::format("Example images ({:g} m on the corner's diagonal, exposed as in (b), without sensor "
-                            "noise, sRGB for viewing, {} px wide): in air ", r.probe_distance_m, r.example_width_px) +
-                "(`" + result.figures.at(0) + "`), clear water (`" + result.figures.at(1) + "`), and the dyed, "
-                "scattering water under the lamps above (`" + result.figures.at(2) + "`), the co-moving lights "
-                "alone (`" + result.figures.at(3) + "`) and both (`" + result.figures.at(4) + "`), as in the "
-                "paper's " + paper::ref(paper::Figure::kUnderwaterDataset) + ".\n\n";
+    images_md = fmt::format(
+                    "Example images ({:g} m on the corner's diagonal, exposed as in (b), without sensor "
+                    "noise, sRGB for viewing, {} px wide): in air ",
+                    r.probe_distance_m, r.example_width_px) +
+                "(`" + result.figures.at(0) + "`), clear water (`" + result.figures.at(1) +
+                "`), and the dyed, "
+                "scattering water under the lamps above (`" +
+                result.figures.at(2) +
+                "`), the co-moving lights "
+                "alone (`" +
+                result.figures.at(3) + "`) and both (`" + result.figures.at(4) +
+                "`), as in the "
+                "paper's " +
+                paper::ref(paper::Figure::kUnderwaterDataset) + ".\n\n";
   }
 
   std::string md;
@@ -193,21 +201,25 @@ ExperimentResult report_vision_accuracy(const VisionAccuracyResult& r) {
       "The paper has no such table; it states that the markers are hard to use in its turbid water, which "
       "is why it tracks from above the water.\n\n",
       clear.name, r.turbid_name, clear.image_width_px, clear.image_height_px, r.min_markers);
-  md += "(a) Over distance and viewing angle (angle between the view direction and the corner's diagonal; "
-        "views outside the tank or behind a face are left out), clear water, exposure " + fixed(r.clear_exposure) +
-        " (set as in (b)):\n\n| distance [m] | angle [deg] | "
-        "views | with pose | without pose (reason) | translation [mm] | rotation [deg] | corner error [px] |\n"
-        "|---|---|---|---|---|---|---|---|\n" +
-        table_a + "\n";
-  md += "(b) Over turbidity: the dyed water's scattering coefficient b scaled (x1 = the `dyed_scattering` "
-        "preset), absorption kept, so c = a + b; views " + fmt::format("{:g}", r.turbidity_view_angle_deg) +
-        " deg off the diagonal; exposure set per water so that the brightest " +
-        fmt::format("{:g} % of a probe view ({:g} m) sit at {:g} %", 100.0 * r.exposure_top_fraction,
-                    r.probe_distance_m, 100.0 * r.exposure_target_level) +
-        " of full scale:\n\n| b scale | b / c green [1/m] | "
-        "exposure | distance [m] | views | with pose | without pose (reason) | translation [mm] | rotation [deg] | "
-        "corner error [px] |\n|---|---|---|---|---|---|---|---|---|---|\n" +
-        table_b + "\n";
+  md +=
+      "(a) Over distance and viewing angle (angle between the view direction and the corner's diagonal; "
+      "views outside the tank or behind a face are left out), clear water, exposure " +
+      fixed(r.clear_exposure) +
+      " (set as in (b)):\n\n| distance [m] | angle [deg] | "
+      "views | with pose | without pose (reason) | translation [mm] | rotation [deg] | corner error [px] |\n"
+      "|---|---|---|---|---|---|---|---|\n" +
+      table_a + "\n";
+  md +=
+      "(b) Over turbidity: the dyed water's scattering coefficient b scaled (x1 = the `dyed_scattering` "
+      "preset), absorption kept, so c = a + b; views " +
+      fmt::format("{:g}", r.turbidity_view_angle_deg) +
+      " deg off the diagonal; exposure set per water so that the brightest " +
+      fmt::format("{:g} % of a probe view ({:g} m) sit at {:g} %", 100.0 * r.exposure_top_fraction, r.probe_distance_m,
+                  100.0 * r.exposure_target_level) +
+      " of full scale:\n\n| b scale | b / c green [1/m] | "
+      "exposure | distance [m] | views | with pose | without pose (reason) | translation [mm] | rotation [deg] | "
+      "corner error [px] |\n|---|---|---|---|---|---|---|---|---|---|\n" +
+      table_b + "\n";
   md += images_md;
   md += reading_the_tables(rows, result.json["cited"]);
   md += fmt::format("Commit `{}`.\n", git_commit());

@@ -11,22 +11,21 @@
 #include <cmath>
 #include <mutex>
 
-#include "core/units.h"
 #include "core/eval/statistics.h"
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/combination.h"
 #include "core/handeye/options.h"
 #include "core/handeye/sample.h"
-#include "core/stream/trajectory_lookup.h"
 #include "core/io/yaml_map.h"
-#include "sim/noise.h"
+#include "core/stream/trajectory_lookup.h"
+#include "core/units.h"
 #include "experiments/parallel.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
+#include "sim/noise.h"
 
 namespace camstick::experiments {
 namespace {
-
 
 DatasetTruth truth_of(const sim::SimulatedDataset& d) {
   DatasetTruth truth;
@@ -38,7 +37,7 @@ DatasetTruth truth_of(const sim::SimulatedDataset& d) {
 }
 
 ChainErrors chain_errors(const Dataset& measured, const sim::SimulatedDataset& d, const HandEyeTable& calibration,
-                   const handeye::SampleOptions& sample_options) {
+                         const handeye::SampleOptions& sample_options) {
   const Pose X[2] = {calibration.calibration->controllers[0].combined.T,
                      calibration.calibration->controllers[1].combined.T};
   const handeye::SampleSet samples = handeye::build_samples(measured, sample_options);
@@ -102,8 +101,7 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
   const sim::Scenario oracle_scenario = load_scenario_for(options, "paper_handeye.yaml");
   const sim::Scenario scenario = load_scenario_for(options, "paper_handeye_rendered.yaml");
   const handeye::CalibrationOptions configured = scenario.calibration_options;
-  const handeye::CalibrationOptions oracle_configured =
-      oracle_scenario.calibration_options;
+  const handeye::CalibrationOptions oracle_configured = oracle_scenario.calibration_options;
   RenderedHandEyeResult result;
   result.scenario = scenario_facts(scenario);
   result.oracle_name = oracle_scenario.name;
@@ -112,7 +110,8 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
   result.supersampling = scene.options.supersampling;
   result.sensor_noise_sigma = scene.options.sensor.noise_sigma;
   result.procedure = {configured.solver, configured.set_count, configured.set_size};
-  io::YamlMap oracle_vision_map(oracle_scenario.vision.params, oracle_scenario.vision.file, oracle_scenario.vision.prefix);
+  io::YamlMap oracle_vision_map(oracle_scenario.vision.params, oracle_scenario.vision.file,
+                                oracle_scenario.vision.prefix);
   const sim::GaussianPoseNoise oracle_vision = sim::read_gaussian_pose_noise(oracle_vision_map);
   result.oracle_vision_sigma_m = oracle_vision.translation_sigma_m;
   result.oracle_vision_sigma_rad = oracle_vision.rotation_sigma_rad;
@@ -137,11 +136,11 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
     RenderedHandEyeRow row;
     row.id = index;
     row.calibrated_on = calibrated_on;
-    row.chain_rendered = chain_errors(r.vision.measured, r.simulated, rendered[static_cast<size_t>(calibrated_on - 1)].table,
-                                      configured.samples);
+    row.chain_rendered = chain_errors(r.vision.measured, r.simulated,
+                                      rendered[static_cast<size_t>(calibrated_on - 1)].table, configured.samples);
     const sim::SimulatedDataset& oracle_dataset = *oracle[static_cast<size_t>(index - 1)];
-    row.chain_oracle = chain_errors(oracle_dataset.measured, oracle_dataset, *paper_handeye_table(options, calibrated_on),
-                                    oracle_configured.samples);
+    row.chain_oracle = chain_errors(oracle_dataset.measured, oracle_dataset,
+                                    *paper_handeye_table(options, calibrated_on), oracle_configured.samples);
     const Statistics e_m = compute_statistics(r.vision.error_m), e_rad = compute_statistics(r.vision.error_rad);
     const Statistics rms = compute_statistics(r.vision.corner_rms_px);
     row.images = r.vision.images;
@@ -170,7 +169,8 @@ RenderedHandEyeResult run_vision_handeye_rendered(const ReproduceOptions& option
   return result;
 }
 
-CAMSTICK_REGISTER_RUN_AND_REPORT("E2R", "Hand-eye calibration with T_C_B from rendered and detected images, beside oracle mode",
-                                 run_vision_handeye_rendered, report_vision_handeye_rendered);
+CAMSTICK_REGISTER_RUN_AND_REPORT(
+    "E2R", "Hand-eye calibration with T_C_B from rendered and detected images, beside oracle mode",
+    run_vision_handeye_rendered, report_vision_handeye_rendered);
 
 }  // namespace camstick::experiments

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/units.h"
 #include "core/io/counts_text.h"
+#include "core/units.h"
 #include "core/version.h"
 #include "experiments/paper_values.h"
 #include "experiments/vision_handeye_rendered.h"
@@ -36,7 +36,7 @@ double value_rad(const HandEyeTable& t, const char* stem) {
   return t.camera_joint_rad[c];
 }
 
-const char* kStems[] = {"handeye_single", "handeye_combined", "handeye_joint",   "camera1_single", "camera1_combined",
+const char* kStems[] = {"handeye_single", "handeye_combined", "handeye_joint",    "camera1_single", "camera1_combined",
                         "camera1_joint",  "camera2_single",   "camera2_combined", "camera2_joint"};
 
 /// The tables of both modes per dataset, their sums and the paper's means.
@@ -83,38 +83,46 @@ RenderedTables tables_of(const RenderedHandEyeResult& res) {
     }
     for (const auto& [mode, c] : {std::pair{"oracle", &chain_o}, std::pair{"rendered", &chain_r}}) {
       const std::pair<const char*, double> values[] = {
-          {"target_chain_mm", c->target_m * units::kMmPerM},        {"target_chain_deg", c->target_rad * units::kDegPerRad},
-          {"optical_vs_camera1_mm", c->optical_vs_m[0] * units::kMmPerM}, {"optical_vs_camera1_deg", c->optical_vs_rad[0] * units::kDegPerRad},
-          {"optical_vs_camera2_mm", c->optical_vs_m[1] * units::kMmPerM}, {"optical_vs_camera2_deg", c->optical_vs_rad[1] * units::kDegPerRad},
-          {"optical_vs_truth_mm", c->optical_truth_m * units::kMmPerM},   {"optical_vs_truth_deg", c->optical_truth_rad * units::kDegPerRad}};
+          {"target_chain_mm", c->target_m * units::kMmPerM},
+          {"target_chain_deg", c->target_rad * units::kDegPerRad},
+          {"optical_vs_camera1_mm", c->optical_vs_m[0] * units::kMmPerM},
+          {"optical_vs_camera1_deg", c->optical_vs_rad[0] * units::kDegPerRad},
+          {"optical_vs_camera2_mm", c->optical_vs_m[1] * units::kMmPerM},
+          {"optical_vs_camera2_deg", c->optical_vs_rad[1] * units::kDegPerRad},
+          {"optical_vs_truth_mm", c->optical_truth_m * units::kMmPerM},
+          {"optical_vs_truth_deg", c->optical_truth_rad * units::kDegPerRad}};
       for (const auto& [key, v] : values) {
         row[fmt::format("{}_{}", mode, key)] = v;
         sums[fmt::format("{}_{}", mode, key)] += v / count;
       }
     }
     datasets.push_back(row);
-    detection_rows += fmt::format("| {} | {} | {} | {} | {} / {} | {} / {} | {} |\n", index, r.images,
-                                  r.detected, io::counts_text(r.skipped), fixed(r.target_in_camera_error_mean_mm, 3),
-                                  fixed(r.target_in_camera_error_max_mm, 3), fixed(r.target_in_camera_error_mean_deg, 4), fixed(r.target_in_camera_error_max_deg, 4),
-                                  fixed(r.corner_error_rms_median_px, 3));
+    detection_rows +=
+        fmt::format("| {} | {} | {} | {} | {} / {} | {} / {} | {} |\n", index, r.images, r.detected,
+                    io::counts_text(r.skipped), fixed(r.target_in_camera_error_mean_mm, 3),
+                    fixed(r.target_in_camera_error_max_mm, 3), fixed(r.target_in_camera_error_mean_deg, 4),
+                    fixed(r.target_in_camera_error_max_deg, 4), fixed(r.corner_error_rms_median_px, 3));
     const auto cell = [&](const char* stem, bool mm) {
       const double a = mm ? value_m(o, stem) * units::kMmPerM : value_rad(o, stem) * units::kDegPerRad;
-      const double b = mm ? value_m(r.rendered, stem) * units::kMmPerM : value_rad(r.rendered, stem) * units::kDegPerRad;
+      const double b =
+          mm ? value_m(r.rendered, stem) * units::kMmPerM : value_rad(r.rendered, stem) * units::kDegPerRad;
       return fmt::format("{} / {}", fixed(a, mm ? 2 : 3), fixed(b, mm ? 2 : 3));
     };
-    table_rows_mm += fmt::format("| {} | {} / {} | {} | {} | {} | {} | {} | {} | {} |\n", index, o.samples, r.rendered.samples,
-                                 cell("handeye_single", true), cell("handeye_combined", true),
-                                 cell("camera1_single", true), cell("camera1_combined", true), cell("camera1_joint", true),
-                                 cell("camera2_single", true), cell("camera2_combined", true));
-    table_rows_deg += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", index, cell("handeye_single", false),
-                                  cell("handeye_combined", false), cell("camera1_single", false),
-                                  cell("camera1_combined", false), cell("camera1_joint", false),
-                                  cell("camera2_single", false), cell("camera2_combined", false));
-    chain_rows += fmt::format("| {} | {} | {} / {} | {} / {} | {} / {} | {} / {} |\n", index, calibrated_on,
-                              fixed(chain_o.target_m * units::kMmPerM), fixed(chain_r.target_m * units::kMmPerM),
-                              fixed(chain_o.optical_vs_m[0] * units::kMmPerM), fixed(chain_r.optical_vs_m[0] * units::kMmPerM),
-                              fixed(chain_o.optical_vs_m[1] * units::kMmPerM), fixed(chain_r.optical_vs_m[1] * units::kMmPerM),
-                              fixed(chain_o.optical_truth_m * units::kMmPerM), fixed(chain_r.optical_truth_m * units::kMmPerM));
+    table_rows_mm +=
+        fmt::format("| {} | {} / {} | {} | {} | {} | {} | {} | {} | {} |\n", index, o.samples, r.rendered.samples,
+                    cell("handeye_single", true), cell("handeye_combined", true), cell("camera1_single", true),
+                    cell("camera1_combined", true), cell("camera1_joint", true), cell("camera2_single", true),
+                    cell("camera2_combined", true));
+    table_rows_deg +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", index, cell("handeye_single", false),
+                    cell("handeye_combined", false), cell("camera1_single", false), cell("camera1_combined", false),
+                    cell("camera1_joint", false), cell("camera2_single", false), cell("camera2_combined", false));
+    chain_rows +=
+        fmt::format("| {} | {} | {} / {} | {} / {} | {} / {} | {} / {} |\n", index, calibrated_on,
+                    fixed(chain_o.target_m * units::kMmPerM), fixed(chain_r.target_m * units::kMmPerM),
+                    fixed(chain_o.optical_vs_m[0] * units::kMmPerM), fixed(chain_r.optical_vs_m[0] * units::kMmPerM),
+                    fixed(chain_o.optical_vs_m[1] * units::kMmPerM), fixed(chain_r.optical_vs_m[1] * units::kMmPerM),
+                    fixed(chain_o.optical_truth_m * units::kMmPerM), fixed(chain_r.optical_truth_m * units::kMmPerM));
   }
 
   nlohmann::json paper_json;
@@ -133,8 +141,9 @@ RenderedTables tables_of(const RenderedHandEyeResult& res) {
       paper_json[fmt::format("{}_{}_deg", mode, stem)] = deg;
     }
   }
-  return {std::move(datasets), std::move(paper_json), std::move(detection_rows), std::move(table_rows_mm),
-          std::move(table_rows_deg), std::move(chain_rows), std::move(sums)};
+  return {std::move(datasets),      std::move(paper_json),     std::move(detection_rows),
+          std::move(table_rows_mm), std::move(table_rows_deg), std::move(chain_rows),
+          std::move(sums)};
 }
 
 /// The section's prose and tables from the tables; the numbers it cites into `json`.
@@ -163,24 +172,25 @@ std::string rendered_markdown(const RenderedHandEyeResult& res, const RenderedTa
       "`calibration:` section). Speeds are in the benchmarks (bench/render_bench.cpp, bench/vision_bench.cpp), "
       "not here: a report is a function of scenario, seed and code.\n\n",
       scenario.name, res.oracle_name, count, fmt::join(scenario.durations_s, "/"), scenario.seed,
-      scenario.image_width_px, scenario.image_height_px, res.supersampling,
-      res.supersampling,
-      res.sensor_noise_sigma, res.procedure.solver, res.procedure.set_count,
-      res.procedure.set_size);
-  md += "Detection (T_C_B error against the truth, mean / max; corner error = RMS distance of the detected "
-        "corners from the projection of the true ones):\n\n| dataset | images | with pose | without pose (reason) | "
-        "T_C_B error [mm] | T_C_B error [deg] | corner error median [px] |\n|---|---|---|---|---|---|---|\n" +
-        detection_rows + "\n";
-  md += "E2 in both modes, oracle / rendered (mm):\n\n| dataset | samples | TF single | TF combined | C1 single | "
-        "C1 combined | C1 joint | C2 single | C2 combined |\n|---|---|---|---|---|---|---|---|---|\n" +
-        table_rows_mm;
+      scenario.image_width_px, scenario.image_height_px, res.supersampling, res.supersampling, res.sensor_noise_sigma,
+      res.procedure.solver, res.procedure.set_count, res.procedure.set_size);
+  md +=
+      "Detection (T_C_B error against the truth, mean / max; corner error = RMS distance of the detected "
+      "corners from the projection of the true ones):\n\n| dataset | images | with pose | without pose (reason) | "
+      "T_C_B error [mm] | T_C_B error [deg] | corner error median [px] |\n|---|---|---|---|---|---|---|\n" +
+      detection_rows + "\n";
+  md +=
+      "E2 in both modes, oracle / rendered (mm):\n\n| dataset | samples | TF single | TF combined | C1 single | "
+      "C1 combined | C1 joint | C2 single | C2 combined |\n|---|---|---|---|---|---|---|---|---|\n" +
+      table_rows_mm;
   md += fmt::format("| **mean** | | {} | {} | {} | {} | {} | {} | {} |\n\n", pair_cell("handeye_single", true),
                     pair_cell("handeye_combined", true), pair_cell("camera1_single", true),
                     pair_cell("camera1_combined", true), pair_cell("camera1_joint", true),
                     pair_cell("camera2_single", true), pair_cell("camera2_combined", true));
-  md += "Oracle / rendered (deg):\n\n| dataset | TF single | TF combined | C1 single | C1 combined | C1 joint | "
-        "C2 single | C2 combined |\n|---|---|---|---|---|---|---|---|\n" +
-        table_rows_deg;
+  md +=
+      "Oracle / rendered (deg):\n\n| dataset | TF single | TF combined | C1 single | C1 combined | C1 joint | "
+      "C2 single | C2 combined |\n|---|---|---|---|---|---|---|---|\n" +
+      table_rows_deg;
   md += fmt::format("| **mean** | {} | {} | {} | {} | {} | {} | {} |\n\n", pair_cell("handeye_single", false),
                     pair_cell("handeye_combined", false), pair_cell("camera1_single", false),
                     pair_cell("camera1_combined", false), pair_cell("camera1_joint", false),
@@ -194,11 +204,12 @@ std::string rendered_markdown(const RenderedHandEyeResult& res, const RenderedTa
       fixed(paper_json.at("oracle_camera1_combined_mm").get<double>()),
       fixed(paper_json.at("oracle_camera2_single_mm").get<double>()),
       fixed(paper_json.at("oracle_camera2_combined_mm").get<double>()));
-  md += "E5's chain in both modes, oracle / rendered, mean translation error (mm): T_W_B from all chain poses "
-        "with the next dataset's combined calibration, the optical camera pose T_W_B T_C_B^-1 against the "
-        "tracked ones, and against the truth:\n\n| dataset | calibrated on | T_W_B vs truth | optical vs camera 1 | "
-        "optical vs camera 2 | optical vs truth |\n|---|---|---|---|---|---|\n" +
-        chain_rows;
+  md +=
+      "E5's chain in both modes, oracle / rendered, mean translation error (mm): T_W_B from all chain poses "
+      "with the next dataset's combined calibration, the optical camera pose T_W_B T_C_B^-1 against the "
+      "tracked ones, and against the truth:\n\n| dataset | calibrated on | T_W_B vs truth | optical vs camera 1 | "
+      "optical vs camera 2 | optical vs truth |\n|---|---|---|---|---|---|\n" +
+      chain_rows;
   md += fmt::format("| **mean** | | **{} / {}** | **{} / {}** | **{} / {}** | **{} / {}** |\n\n",
                     fixed(mean("oracle_target_chain_mm")), fixed(mean("rendered_target_chain_mm")),
                     fixed(mean("oracle_optical_vs_camera1_mm")), fixed(mean("rendered_optical_vs_camera1_mm")),
@@ -207,8 +218,9 @@ std::string rendered_markdown(const RenderedHandEyeResult& res, const RenderedTa
   double tf_difference_mm = 0.0;
   for (const auto& row : datasets) {
     for (const char* stem : {"handeye_single", "handeye_combined"}) {
-      tf_difference_mm = std::max(tf_difference_mm, std::abs(row.at(fmt::format("oracle_{}_mm", stem)).get<double>() -
-                                                             row.at(fmt::format("rendered_{}_mm", stem)).get<double>()));
+      tf_difference_mm =
+          std::max(tf_difference_mm, std::abs(row.at(fmt::format("oracle_{}_mm", stem)).get<double>() -
+                                              row.at(fmt::format("rendered_{}_mm", stem)).get<double>()));
     }
   }
   const double c_single_o = 0.5 * (mean("oracle_camera1_single_mm") + mean("oracle_camera2_single_mm"));
@@ -221,8 +233,9 @@ std::string rendered_markdown(const RenderedHandEyeResult& res, const RenderedTa
   Cited cite(json["cited"]);
   json["oracle_vision_noise_mm"] = res.oracle_vision_sigma_m * units::kMmPerM;
   json["oracle_vision_noise_deg"] = res.oracle_vision_sigma_rad * units::kDegPerRad;
-  const double factor_oracle =
-      mean("oracle_camera1_combined_mm") > 0 ? mean("oracle_camera1_single_mm") / mean("oracle_camera1_combined_mm") : 0.0;
+  const double factor_oracle = mean("oracle_camera1_combined_mm") > 0
+                                   ? mean("oracle_camera1_single_mm") / mean("oracle_camera1_combined_mm")
+                                   : 0.0;
   const double factor_rendered = mean("rendered_camera1_combined_mm") > 0
                                      ? mean("rendered_camera1_single_mm") / mean("rendered_camera1_combined_mm")
                                      : 0.0;
@@ -243,7 +256,8 @@ std::string rendered_markdown(const RenderedHandEyeResult& res, const RenderedTa
       "vs camera 1 from {} mm to {} mm, the rest being the tracked side (controller noise through the lever).\n\n",
       fixed(res.detection_translation_mean_mm, 3), fixed(res.detection_rotation_mean_deg, 4),
       fixed(res.detection_translation_max_mm, 3), fixed(res.detection_rotation_max_deg, 3),
-      cite("oracle_over_detected_translation", res.detection_translation_mean_mm > 0 ? oracle_norm_mm / res.detection_translation_mean_mm : 0.0, 0),
+      cite("oracle_over_detected_translation",
+           res.detection_translation_mean_mm > 0 ? oracle_norm_mm / res.detection_translation_mean_mm : 0.0, 0),
       res.detection_translation_mean_mm < oracle_norm_mm ? "below" : "above",
       res.oracle_vision_sigma_m * units::kMmPerM, res.oracle_vision_sigma_rad * units::kDegPerRad,
       cite("oracle_norm_mm", oracle_norm_mm, 1), cite("oracle_norm_deg", oracle_norm_deg, 2),
@@ -268,8 +282,7 @@ ExperimentResult report_vision_handeye_rendered(const RenderedHandEyeResult& res
   result.json["paper"] = tables.paper_json;
   result.json["mean"] = tables.sums;
   result.json["scenario"] = scenario_json(scenario);
-  result.json["render"] = {{"supersampling", res.supersampling},
-                           {"sensor_noise_sigma", res.sensor_noise_sigma}};
+  result.json["render"] = {{"supersampling", res.supersampling}, {"sensor_noise_sigma", res.sensor_noise_sigma}};
   result.json["calibration"] = {{"set_count", res.procedure.set_count}, {"set_size", res.procedure.set_size}};
   result.json["detection_mean"] = {{"translation_mean_mm", res.detection_translation_mean_mm},
                                    {"translation_max_mm", res.detection_translation_max_mm},

@@ -18,9 +18,9 @@
 #include "core/io/yaml_map.h"
 #include "core/system/interrupt.h"
 #include "core/units.h"
+#include "experiments/common.h"
 #include "experiments/estimators.h"
 #include "experiments/fusion_evaluation.h"
-#include "experiments/common.h"
 #include "experiments/paper_values.h"
 #include "experiments/parallel.h"
 #include "sim/simulator.h"
@@ -39,7 +39,8 @@ struct SquareTruth {
   double tracking_hz = 0;
 };
 
-SquareTruth square_truth(const std::vector<std::shared_ptr<const sim::SimulatedDataset>>& datasets, double tracking_hz) {
+SquareTruth square_truth(const std::vector<std::shared_ptr<const sim::SimulatedDataset>>& datasets,
+                         double tracking_hz) {
   SquareTruth t;
   for (const auto& d : datasets) {
     t.controller_1.push_back(d->truth_controller_1);
@@ -141,7 +142,8 @@ sim::CorrelatedPoseNoise scenario_profile(const sim::Scenario& s) {
 ViveRealStatistics vive_real_statistics(const sim::Scenario& square, const sim::CorrelatedPoseNoise& noise) {
   std::vector<std::shared_ptr<const sim::SimulatedDataset>> datasets;
   for (int index = 1; index <= square.dataset_count; ++index) {
-    datasets.push_back(std::make_shared<const sim::SimulatedDataset>(sim::simulate(square, index, sim::ImuStreams::kSkip)));
+    datasets.push_back(
+        std::make_shared<const sim::SimulatedDataset>(sim::simulate(square, index, sim::ImuStreams::kSkip)));
   }
   return statistics_on(square_truth(datasets, square.rates.tracking_hz), noise, 1);
 }
@@ -151,7 +153,8 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   const sim::Scenario square = load_scenario_for(options, "paper_square.yaml");
   const sim::Scenario fitted = load_scenario_for(options, "vive_real_square.yaml");
   if (fitted.tracker_noise.kind != "vive-real") {
-    throw InputError(fitted.file + ": tracker_noise.profile '" + fitted.tracker_noise.kind + "' (expected 'vive-real')");
+    throw InputError(fitted.file + ": tracker_noise.profile '" + fitted.tracker_noise.kind +
+                     "' (expected 'vive-real')");
   }
   r.square_file = square.file;
   r.fitted_file = fitted.file;
@@ -173,7 +176,8 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   progress(options, "E9", "least-squares fit of the four parameters");
   ceres::Problem problem;
   problem.AddResidualBlock(
-      new ceres::NumericDiffCostFunction<FitCost, ceres::CENTRAL, 5, 4>(new FitCost{&truth, r.target, options.jobs}), nullptr, x);
+      new ceres::NumericDiffCostFunction<FitCost, ceres::CENTRAL, 5, 4>(new FitCost{&truth, r.target, options.jobs}),
+      nullptr, x);
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = 40;
@@ -217,8 +221,9 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   parallel_for(errors.size(), options.jobs, [&](size_t task) {
     const sim::SimulatedDataset& d = *fitted_datasets[task / n_filters];
     const std::string& filter = filters[task % n_filters];
-    progress(options, "E9", fmt::format("fusion on {} dataset {}/{}: {}", fitted.name, task / n_filters + 1,
-                                        fitted.dataset_count, filter));
+    progress(
+        options, "E9",
+        fmt::format("fusion on {} dataset {}/{}: {}", fitted.name, task / n_filters + 1, fitted.dataset_count, filter));
     std::vector<double> stamps;
     for (const StampedPose& s : d.truth_camera_at_images) stamps.push_back(s.t_s);
     errors[task] = evaluate_run(fusion::run_estimator(fusion::Estimator::parse(filter), d.measured.pose_stream(),
@@ -255,7 +260,8 @@ ViveRealFitResult run_vive_real_fit(const ReproduceOptions& options) {
   return r;
 }
 
-CAMSTICK_REGISTER_RUN_AND_REPORT("E9", "The vive-real tracker noise fitted to the paper's real tables, and the fusion on it",
+CAMSTICK_REGISTER_RUN_AND_REPORT("E9",
+                                 "The vive-real tracker noise fitted to the paper's real tables, and the fusion on it",
                                  run_vive_real_fit, report_vive_real_fit);
 
 }  // namespace camstick::experiments

@@ -54,7 +54,8 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
   std::string md = fmt::format("\n- *Invalid poses, by status.* {}.", fmt::join(parts, "; "));
   if (statuses.count("uncertain")) {
     md += fmt::format(
-        " `uncertain`: the pose's covariance exceeds the validity bounds, a position sigma of {} mm or a rotation sigma of "
+        " `uncertain`: the pose's covariance exceeds the validity bounds, a position sigma of {} mm or a rotation "
+        "sigma of "
         "{} deg per axis (docs/valid_pose.md).",
         cite("max_position_sigma_mm", r.max_position_sigma_m * units::kMmPerM, 0),
         cite("max_rotation_sigma_deg", r.max_rotation_sigma_rad * units::kDegPerRad, 0));
@@ -70,8 +71,8 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
         "m^2/s on each position axis) adds to its position variance over the time since the last sample: over a whole "
         "tracking interval ({} ms) a sigma of {} mm alone, {} the bound's {} mm.",
         cite("paper_ukf_position_q_m2_s", r.paper_ukf_position_q_m2_s, 3),
-        cite("tracking_interval_ms", r.tracking_interval_s * units::kMsPerS, 0), cite("paper_ukf_interval_sigma_mm", added_mm, 1),
-        compared(added_mm, bound_mm, 1), fixed(bound_mm, 0));
+        cite("tracking_interval_ms", r.tracking_interval_s * units::kMsPerS, 0),
+        cite("paper_ukf_interval_sigma_mm", added_mm, 1), compared(added_mm, bound_mm, 1), fixed(bound_mm, 0));
   }
   return md + "\n";
 }
@@ -81,19 +82,21 @@ std::string invalid_by_status_bullet(const ViveRealFitResult& r, Cited& cite) {
 /// consistent on it.
 std::string consistency_bullet(const ViveRealFitResult& r, Cited& cite) {
   std::vector<std::string> parts;
-  long overconfident_white = 0;  // of the estimators that take the error as white
+  long overconfident_white = 0;                    // of the estimators that take the error as white
   std::vector<const ViveRealFusionRow*> modelled;  // eskf-gm, imu-eskf-gm, the smoother over eskf-gm
   for (const ViveRealFusionRow& row : r.fusion) {
     if (row.nees_samples == 0) continue;
     const bool above = row.nees_mean > row.nees_bounds.upper, below = row.nees_mean < row.nees_bounds.lower;
     if (fusion::models_correlated_error(fusion::Estimator::parse(row.filter).filter)) modelled.push_back(&row);
     else overconfident_white += above;
-    parts.push_back(fmt::format(
-        "`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
-        above ? "overconfident" : below ? "conservative" : "within its bounds",
-        above ? fmt::format(": its standard deviations understate the error {}x",
-                            cite("nees_sigma_factor_" + row.filter, std::sqrt(row.nees_mean / 6.0), 1))
-              : std::string()));
+    parts.push_back(
+        fmt::format("`{}` {} ({}{})", row.filter, cite("nees_" + row.filter, row.nees_mean, 2),
+                    above   ? "overconfident"
+                    : below ? "conservative"
+                            : "within its bounds",
+                    above ? fmt::format(": its standard deviations understate the error {}x",
+                                        cite("nees_sigma_factor_" + row.filter, std::sqrt(row.nees_mean / 6.0), 1))
+                          : std::string()));
   }
   if (parts.empty()) return "";
   std::string gm_text;
@@ -163,8 +166,9 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
       "relative to the paper's mean; the acceptance band is ±{} %.\n\n",
       r.iterations, r.converged ? "converged" : "stopped before convergence", paper::ref(paper::Table::kRealTracking),
       paper::ref(paper::Table::kRealCameras), r.datasets, cite("tolerance_percent", 100 * kTolerance, 0));
-  md += "| statistic | paper real (range) | paper real mean | at the start | fitted | residual | within ±20 % | "
-        "vive_real_square.yaml |\n|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "| statistic | paper real (range) | paper real mean | at the start | fitted | residual | within ±20 % | "
+      "vive_real_square.yaml |\n|---|---|---|---|---|---|---|---|\n";
   int within = 0;
   std::vector<std::string> outside;
   for (int i = 0; i < 5; ++i) {
@@ -173,9 +177,9 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
     within += ok;
     if (!ok) outside.push_back(kLabels[i]);
     const int d = i == 2 || i == 4 ? 3 : 2;
-    md += fmt::format("| {} | {}–{} | {} | {} | {} | {:+.1f} % | {} | {} |\n", kLabels[i], fixed(r.target_min.values[i], 2),
-                      fixed(r.target_max.values[i], 2), fixed(r.target.values[i], d), fixed(r.at_start.values[i], d),
-                      fixed(r.at_fit.values[i], d), 100 * residual, ok ? "yes" : "no",
+    md += fmt::format("| {} | {}–{} | {} | {} | {} | {:+.1f} % | {} | {} |\n", kLabels[i],
+                      fixed(r.target_min.values[i], 2), fixed(r.target_max.values[i], 2), fixed(r.target.values[i], d),
+                      fixed(r.at_start.values[i], d), fixed(r.at_fit.values[i], d), 100 * residual, ok ? "yes" : "no",
                       fixed(r.at_scenario.values[i], d));
     out.json["residual_percent"][ViveRealStatistics::kKeys[i]] = 100 * residual;
   }
@@ -221,22 +225,33 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
   }
   md += fmt::format(
       "\nFusion on `vive_real_square` (all datasets), error of the camera pose at the image stamps against the truth; "
-      "the paper's real {} is against its optical camera pose (which has its own error), mean of its five datasets:\n\n",
+      "the paper's real {} is against its optical camera pose (which has its own error), mean of its five "
+      "datasets:\n\n",
       paper::ref(paper::Table::kRealOptical));
-  md += "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg | NEES [bounds] |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "| estimator | ours mm | ours deg | invalid / images | paper real mm | paper real deg | NEES [bounds] |\n"
+      "|---|---|---|---|---|---|---|\n";
   nlohmann::json fusion = nlohmann::json::array();
   double ours_ukf = 0, ours_eskf = 0, ours_imu = std::nan(""), ours_imu_gm = std::nan("");
   long ukf_invalid = 0, ukf_images = 0;
   for (const ViveRealFusionRow& row : r.fusion) {
-    fusion.push_back({{"filter", row.filter}, {"mean_mm", row.mean_mm}, {"mean_deg", row.mean_deg},
-                      {"invalid", row.invalid}, {"invalid_by_status", row.invalid_by_status}, {"images", row.images},
-                      {"nees", {{"samples", row.nees_samples}, {"mean", row.nees_mean},
-                                {"lower", row.nees_bounds.lower}, {"upper", row.nees_bounds.upper}}}});
+    fusion.push_back({{"filter", row.filter},
+                      {"mean_mm", row.mean_mm},
+                      {"mean_deg", row.mean_deg},
+                      {"invalid", row.invalid},
+                      {"invalid_by_status", row.invalid_by_status},
+                      {"images", row.images},
+                      {"nees",
+                       {{"samples", row.nees_samples},
+                        {"mean", row.nees_mean},
+                        {"lower", row.nees_bounds.lower},
+                        {"upper", row.nees_bounds.upper}}}});
     std::string paper_mm = "—", paper_deg = "—";
     if (row.filter == "controller1") paper_mm = fixed(paper_c1), paper_deg = fixed(paper_c1_deg);
     if (row.filter == "controller2") paper_mm = fixed(paper_c2), paper_deg = fixed(paper_c2_deg);
-    if (row.filter == "paper-ukf") paper_mm = fixed(paper_ukf), paper_deg = fixed(paper_ukf_deg), ours_ukf = row.mean_mm, ukf_invalid = row.invalid, ukf_images = row.images;
+    if (row.filter == "paper-ukf")
+      paper_mm = fixed(paper_ukf), paper_deg = fixed(paper_ukf_deg), ours_ukf = row.mean_mm, ukf_invalid = row.invalid,
+      ukf_images = row.images;
     if (row.filter == "eskf") ours_eskf = row.mean_mm;
     if (row.filter == "imu-eskf") ours_imu = row.mean_mm;
     if (row.filter == "imu-eskf-gm") ours_imu_gm = row.mean_mm;
@@ -250,15 +265,16 @@ ExperimentResult report_vive_real_fit(const ViveRealFitResult& r) {
   out.json["nees_method"] = {{"burn_in_s", r.nees_burn_in_s}, {"spacing_s", r.nees_spacing_s}, {"probability", 0.95}};
   md += invalid_by_status_bullet(r, cite);
   md += consistency_bullet(r, cite);
-  out.json["paper_real_optical_means"] = {{"c1_mm", paper_c1}, {"c2_mm", paper_c2}, {"ukf_mm", paper_ukf},
-                                          {"c1_deg", paper_c1_deg}, {"c2_deg", paper_c2_deg}, {"ukf_deg", paper_ukf_deg}};
+  out.json["paper_real_optical_means"] = {{"c1_mm", paper_c1},      {"c2_mm", paper_c2},
+                                          {"ukf_mm", paper_ukf},    {"c1_deg", paper_c1_deg},
+                                          {"c2_deg", paper_c2_deg}, {"ukf_deg", paper_ukf_deg}};
   md += fmt::format(
       "\n- *Against the paper's real UKF.* Our `paper-ukf` on the fitted tracker is {} mm against the truth{}, {} the "
       "paper's real {} mm against its optical pose; `eskf` gives {} mm{}. The paper's column also holds the optical "
       "pose's own error and the calibration's, which ours does not.\n",
       fixed(ours_ukf, 3),
       ukf_invalid > 0 ? fmt::format(" over the {} of {} images where it gives a valid pose",
-                                          cite.count("paper_ukf_valid_images", ukf_images - ukf_invalid), ukf_images)
+                                    cite.count("paper_ukf_valid_images", ukf_images - ukf_invalid), ukf_images)
                       : "",
       compared(ours_ukf, paper_ukf, 2), fixed(paper_ukf), fixed(ours_eskf, 3),
       std::isnan(ours_imu)

@@ -76,16 +76,15 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& source_n
   s.stick.T_S_C = stick.pose("T_S_C");
   stick.finish();
 
-  s.motion = read_section(top, "motion", "type",
-                          {"square", "handeye", "lawnmower", "free_scan", "static"});
+  s.motion = read_section(top, "motion", "type", {"square", "handeye", "lawnmower", "free_scan", "static"});
   s.tracker_noise = read_section(top, "tracker_noise", "profile", {});
   s.vision = read_section(top, "vision", "profile", {"none", "oracle", "rendered"});
   s.T_W_B = top.pose("T_W_B");
   s.camera = io::read_camera(top.map("camera"));
 
-  for (auto [key, slot] : {std::pair{"calibration", &s.calibration}, std::pair{"fusion", &s.fusion},
-                           std::pair{"render", &s.render}, std::pair{"target", &s.target},
-                           std::pair{"world", &s.world}, std::pair{"imu", &s.imu}}) {
+  for (auto [key, slot] :
+       {std::pair{"calibration", &s.calibration}, std::pair{"fusion", &s.fusion}, std::pair{"render", &s.render},
+        std::pair{"target", &s.target}, std::pair{"world", &s.world}, std::pair{"imu", &s.imu}}) {
     if (top.has(key)) *slot = top.raw(key);
   }
   top.finish();

@@ -26,8 +26,8 @@ struct StickGeometry {
 };
 
 struct Rates {
-  double tracking_hz = 250.0;  ///< controller pose rate (Hz)
-  double camera_hz = 7.7;      ///< image rate (Hz)
+  double tracking_hz = 250.0;    ///< controller pose rate (Hz)
+  double camera_hz = 7.7;        ///< image rate (Hz)
   double camera_jitter_s = 0.0;  ///< std of the image timestamp jitter (s)
   /// Offset of the image stamps from the true exposure times (s): stamp = true + offset.
   double camera_time_offset_s = 0.0;
@@ -43,7 +43,7 @@ struct Section {
 };
 
 struct Scenario {
-  std::string file;         ///< path it was loaded from
+  std::string file;  ///< path it was loaded from
   /// The name in messages about its sections: the file, or "FILE --set k=v ..." when
   /// overridden (line numbers then count in the overridden text, which dataset.yaml keeps).
   std::string source;
@@ -55,9 +55,9 @@ struct Scenario {
   std::vector<double> durations_s;  ///< one per dataset (s)
   Rates rates;
   StickGeometry stick;
-  Section motion;        ///< see sim/motion.h for the types
-  Section tracker_noise; ///< see sim/noise.h for the profiles
-  Section vision;        ///< T_C_B source: none | oracle | rendered
+  Section motion;                 ///< see sim/motion.h for the types
+  Section tracker_noise;          ///< see sim/noise.h for the profiles
+  Section vision;                 ///< T_C_B source: none | oracle | rendered
   Pose T_W_B = Pose::Identity();  ///< calibration target in the world (m)
   FisheyeCamera camera;
   YAML::Node calibration;  ///< hand-eye options (core/handeye), may be null
@@ -66,10 +66,10 @@ struct Scenario {
   /// what every experiment and the HIL take.
   handeye::CalibrationOptions calibration_options;
   fusion::FusionOptions fusion_options;
-  YAML::Node render;       ///< renderer options (render/), may be null
-  YAML::Node target;       ///< target geometry (markers, dictionary), may be null
-  YAML::Node world;        ///< Bullet scene of the tracker (sim/world/world_config.h), may be null
-  YAML::Node imu;          ///< simulated IMUs (sim/imu/imu_config.h), may be null
+  YAML::Node render;  ///< renderer options (render/), may be null
+  YAML::Node target;  ///< target geometry (markers, dictionary), may be null
+  YAML::Node world;   ///< Bullet scene of the tracker (sim/world/world_config.h), may be null
+  YAML::Node imu;     ///< simulated IMUs (sim/imu/imu_config.h), may be null
 };
 
 /// Loads and validates a scenario file (InputError on any bad input).

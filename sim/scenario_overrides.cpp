@@ -9,9 +9,9 @@
 namespace camstick::sim {
 
 using config::apply_overrides;
-using config::Override;
 using config::overridden_source_name;
 using config::overridden_text;
+using config::Override;
 
 namespace {
 

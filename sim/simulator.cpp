@@ -13,8 +13,8 @@
 #include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "core/system/interrupt.h"
-#include "core/vision/target_yaml.h"
 #include "core/version.h"
+#include "core/vision/target_yaml.h"
 #include "sim/imu/imu_config.h"
 #include "sim/noise.h"
 #include "sim/random_streams.h"
@@ -64,8 +64,8 @@ namespace {
 
 void check_dataset_index(const Scenario& scenario, int index) {
   if (index < 1 || index > scenario.dataset_count) {
-    throw InputError(fmt::format("{}: dataset {} does not exist (expected 1..{})", scenario.file, index,
-                                 scenario.dataset_count));
+    throw InputError(
+        fmt::format("{}: dataset {} does not exist (expected 1..{})", scenario.file, index, scenario.dataset_count));
   }
 }
 
@@ -80,8 +80,8 @@ std::vector<ImageTime> image_times(const Scenario& scenario, int index, long* no
   std::vector<ImageTime> out;
   // The first exposure half an interval in, so that every image has tracking around it.
   for (long i = 0;; ++i) {
-    const double t_true = (static_cast<double>(i) + 0.5) * interval +
-                          scenario.rates.camera_jitter_s * standard_normal(jitter);
+    const double t_true =
+        (static_cast<double>(i) + 0.5) * interval + scenario.rates.camera_jitter_s * standard_normal(jitter);
     if (t_true > duration_s - 0.5 * interval) break;
     const double t_stamp = t_true + scenario.rates.camera_time_offset_s;
     if (!out.empty() && !(t_stamp > out.back().stamp_s)) {
@@ -208,11 +208,11 @@ std::string kinematics_csv(const SimulatedDataset& d, const Scenario& scenario) 
   std::string out = "t_s,vx_W,vy_W,vz_W,ax_W,ay_W,az_W,wx_C,wy_C,wz_C,alphax_C,alphay_C,alphaz_C\n";
   for (size_t i = 0; i < stamps.size(); ++i) {
     const Kinematics k = grid.at(static_cast<long>(i));
-    fmt::format_to(std::back_inserter(out), "{:.9f},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
+    fmt::format_to(std::back_inserter(out),
+                   "{:.9f},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},"
                    "{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n",
-                   stamps[i].t_s, k.v_W.x(), k.v_W.y(), k.v_W.z(), k.a_W.x(), k.a_W.y(), k.a_W.z(),
-                   k.omega_F.x(), k.omega_F.y(), k.omega_F.z(), k.alpha_F.x(), k.alpha_F.y(),
-                   k.alpha_F.z());
+                   stamps[i].t_s, k.v_W.x(), k.v_W.y(), k.v_W.z(), k.a_W.x(), k.a_W.y(), k.a_W.z(), k.omega_F.x(),
+                   k.omega_F.y(), k.omega_F.z(), k.alpha_F.x(), k.alpha_F.y(), k.alpha_F.z());
   }
   return out;
 }
@@ -263,12 +263,10 @@ void validate_embedded_sections(const Scenario& scenario) {
   if (scenario.target && !scenario.target.IsNull()) vision::read_target_section(scenario.target, scenario.source);
 }
 
-void write_dataset(const SimulatedDataset& d, const Scenario& scenario,
-                   const std::filesystem::path& dir) {
+void write_dataset(const SimulatedDataset& d, const Scenario& scenario, const std::filesystem::path& dir) {
   validate_embedded_sections(scenario);
-  const std::string origin = fmt::format("camstick {} ({}), scenario {}, dataset {}, seed {}",
-                                         version(), git_commit(), scenario.name,
-                                         d.index, d.seed);
+  const std::string origin = fmt::format("camstick {} ({}), scenario {}, dataset {}, seed {}", version(), git_commit(),
+                                         scenario.name, d.index, d.seed);
   io::write_dataset(dataset_to_write(d, scenario), dir, origin);
 }
 

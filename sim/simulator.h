@@ -20,8 +20,8 @@
 namespace camstick::sim {
 
 struct SimulatedDataset {
-  int index = 1;                    ///< 1-based dataset number within the scenario
-  std::uint64_t seed = 0;           ///< dataset seed (sim::dataset_seed)
+  int index = 1;           ///< 1-based dataset number within the scenario
+  std::uint64_t seed = 0;  ///< dataset seed (sim::dataset_seed)
   double duration_s = 0.0;
   /// What a driver would deliver: both controllers' measured samples in time order
   /// (device 1 before device 2 at equal stamps), images, target observations and the
@@ -33,9 +33,7 @@ struct SimulatedDataset {
   /// (hundreds of MB fewer for the paper's datasets): read them with delivered_samples().
   std::vector<PoseSample> delivered;
   /// The delivered valid samples: `delivered`, or measured's pose stream when it is empty.
-  std::vector<PoseSample> delivered_samples() const {
-    return delivered.empty() ? measured.pose_stream() : delivered;
-  }
+  std::vector<PoseSample> delivered_samples() const { return delivered.empty() ? measured.pose_stream() : delivered; }
   /// Truth at the tracking stamps: T_W_S, T_W_H1, T_W_H2, T_W_C.
   Trajectory truth_stick, truth_controller_1, truth_controller_2, truth_camera;
   /// Truth at the true exposure times of the images: T_W_C and T_C_B.
@@ -87,7 +85,6 @@ void validate_embedded_sections(const Scenario& scenario);
 /// Writes the dataset directory (docs/dataset_format.md) through io::write_dataset (every file
 /// atomically): dataset.yaml, tracking/, vision/, images/images.csv and truth/. The
 /// scenario's sections are validated first (validate_embedded_sections).
-void write_dataset(const SimulatedDataset& dataset, const Scenario& scenario,
-                   const std::filesystem::path& directory);
+void write_dataset(const SimulatedDataset& dataset, const Scenario& scenario, const std::filesystem::path& directory);
 
 }  // namespace camstick::sim

@@ -60,9 +60,9 @@ ResolvedOptions<Options> resolve(const std::string& name, const OptionsRequest& 
 }  // namespace
 
 ResolvedOptions<fusion::FusionOptions> resolve_fusion_options(const OptionsRequest& request, const Dataset& dataset) {
-  return resolve<fusion::FusionOptions>("fusion", request, dataset, [](const YAML::Node& node, const std::string& file) {
-    return fusion::read_fusion_options(node, file);
-  });
+  return resolve<fusion::FusionOptions>(
+      "fusion", request, dataset,
+      [](const YAML::Node& node, const std::string& file) { return fusion::read_fusion_options(node, file); });
 }
 
 ResolvedOptions<handeye::CalibrationOptions> resolve_calibration_options(const OptionsRequest& request,

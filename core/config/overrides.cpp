@@ -36,9 +36,10 @@ YAML::Node parse_value(const std::string& key, const std::string& text) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("--set {}={}: the value is not valid YAML: {} (expected a scalar or a flow "
-                                 "sequence such as [1, 2])",
-                                 key, text, e.msg));
+    throw InputError(
+        fmt::format("--set {}={}: the value is not valid YAML: {} (expected a scalar or a flow "
+                    "sequence such as [1, 2])",
+                    key, text, e.msg));
   }
 }
 
@@ -51,7 +52,8 @@ Override parse_override(const std::string& argument) {
   }
   Override o{argument.substr(0, equals), argument.substr(equals + 1)};
   for (const std::string& part : split_path(o.key)) {
-    if (part.empty()) throw InputError(fmt::format("--set {}: empty part in key '{}' (expected a.b.c)", argument, o.key));
+    if (part.empty())
+      throw InputError(fmt::format("--set {}: empty part in key '{}' (expected a.b.c)", argument, o.key));
   }
   parse_value(o.key, o.value);  // reject malformed YAML now, before any work
   return o;
@@ -83,9 +85,10 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides, c
       const bool last = i + 1 == parts.size();
       if (node.IsSequence()) {
         if (!is_index(part) || std::stoul(part) >= node.size()) {
-          throw InputError(fmt::format("{}: --set {}: key '{}' is a sequence of {} elements (expected an index "
-                                       "0..{} after it, found '{}')",
-                                       source_name, o.key, walked, node.size(), node.size() - 1, part));
+          throw InputError(
+              fmt::format("{}: --set {}: key '{}' is a sequence of {} elements (expected an index "
+                          "0..{} after it, found '{}')",
+                          source_name, o.key, walked, node.size(), node.size() - 1, part));
         }
         const size_t index = std::stoul(part);
         if (last) {
@@ -121,8 +124,8 @@ std::string overridden_text(const std::string& text, const std::vector<Override>
                             const std::string& source_name) {
   if (overrides.empty()) return text;
   YAML::Node root = io::load_yaml_text(text, source_name);
-  if (!root.IsMap()) throw InputError(fmt::format("{}: the document is not a mapping (expected 'key: value' lines)",
-                                                  source_name));
+  if (!root.IsMap())
+    throw InputError(fmt::format("{}: the document is not a mapping (expected 'key: value' lines)", source_name));
   apply_overrides(root, overrides, source_name);
   YAML::Emitter out;
   out << root;
@@ -155,9 +158,10 @@ YAML::Node overridden_section(const YAML::Node& section, const std::string& sect
   if (overrides.empty()) return section;
   for (const Override& o : overrides) {
     if (o.key.rfind(section_name + ".", 0) != 0) {
-      throw InputError(fmt::format("--set {}={}: this command reads only the '{}' section (expected a key "
-                                   "'{}.something')",
-                                   o.key, o.value, section_name, section_name));
+      throw InputError(
+          fmt::format("--set {}={}: this command reads only the '{}' section (expected a key "
+                      "'{}.something')",
+                      o.key, o.value, section_name, section_name));
     }
   }
   YAML::Node root(YAML::NodeType::Map);

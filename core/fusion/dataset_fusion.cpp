@@ -54,8 +54,8 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
     }
   }
   if (unused.empty()) return;
-  throw InputError(fmt::format("{} (rejected: {}; expected controllers the filter can trust)",
-                               fmt::join(unused, "; "), io::counts_text(counters.rejected_by_reason())));
+  throw InputError(fmt::format("{} (rejected: {}; expected controllers the filter can trust)", fmt::join(unused, "; "),
+                               io::counts_text(counters.rejected_by_reason())));
 }
 
 }  // namespace

@@ -15,9 +15,9 @@
 namespace camstick::fusion {
 
 struct DatasetFusion {
-  std::string filter;                          ///< "eskf", "rts-eskf", ...
-  std::vector<CameraEstimate> at_tracking;     ///< one per distinct tracking stamp
-  std::vector<CameraEstimate> at_images;       ///< one per dataset.images entry
+  std::string filter;                       ///< "eskf", "rts-eskf", ...
+  std::vector<CameraEstimate> at_tracking;  ///< one per distinct tracking stamp
+  std::vector<CameraEstimate> at_images;    ///< one per dataset.images entry
   FusionCounters counters;
   long imu_received = 0;  ///< the dataset's IMU samples given to the filter
   long imu_not_used = 0;  ///< of them, not used (every one, for a filter without IMU)

@@ -28,13 +28,13 @@ namespace camstick::fusion {
 
 class EskfGm : public TimedPoseFilter<EskfGm> {
  public:
-  static constexpr int kN = 27;  ///< error-state size
+  static constexpr int kN = 27;             ///< error-state size
   static constexpr int kE1 = 15, kE2 = 21;  ///< offsets of e_1 and e_2
   using VectorN = Eigen::Matrix<double, kN, 1>;
   using MatrixN = Eigen::Matrix<double, kN, kN>;
 
   struct State {
-    Eskf::State motion;  ///< eskf's nominal state
+    Eskf::State motion;                                                     ///< eskf's nominal state
     Eigen::Matrix<double, 12, 1> e = Eigen::Matrix<double, 12, 1>::Zero();  ///< [e_1; e_2]
     /// Sigma_1, Sigma_2 (m^2, rad^2): the process noise of the errors after this state.
     std::array<Matrix6d, 2> sigma{Matrix6d::Identity(), Matrix6d::Identity()};

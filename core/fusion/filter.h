@@ -71,9 +71,7 @@ class CopyablePoseFilter : public PoseFilter {
   std::unique_ptr<PoseFilter> clone() const override {
     return std::make_unique<Derived>(static_cast<const Derived&>(*this));
   }
-  void assign(const PoseFilter& other) override {
-    static_cast<Derived&>(*this) = static_cast<const Derived&>(other);
-  }
+  void assign(const PoseFilter& other) override { static_cast<Derived&>(*this) = static_cast<const Derived&>(other); }
 };
 
 /// The state time and initialised flag most filters keep, with the members of PoseFilter

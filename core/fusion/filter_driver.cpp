@@ -70,8 +70,8 @@ PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* pr
   // admitted; a query time that moved this driver's order check (the smoother advances it)
   // can make this driver's previous admitted sample another one.
   long& previous_index = previous_index_[sample.device - 1];
-  const bool continuous = prepared && previous_index == prepared->previous ? prepared->continuous
-                                                                             : continuous_with_previous(sample);
+  const bool continuous =
+      prepared && previous_index == prepared->previous ? prepared->continuous : continuous_with_previous(sample);
   previous_index = prepared ? prepared->index : kNotPrepared;
   previous_sample_[sample.device - 1] = sample;
   const auto reject = [&](Rejection reason) {
@@ -126,8 +126,7 @@ PushResult FilterDriver::push(const PoseSample& sample, const PreparedSample* pr
       ++counters_.reinitializations;
       break;
     case UpdateOutcome::Status::kInitialized:
-    case UpdateOutcome::Status::kAccepted:
-      break;
+    case UpdateOutcome::Status::kAccepted: break;
   }
   ++counters_.accepted;
   ++counters_.accepted_by_device[z.device - 1];

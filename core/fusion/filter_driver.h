@@ -68,10 +68,10 @@ class FilterDriver {
   double last_accepted_s_ = -1e300;
   std::optional<double> first_gated_s_;  ///< first outlier since the last accepted sample
   double gate_threshold_;
-  bool holds_last_measurement_ = false;  ///< a baseline (filter_registry.h FilterRole::kBaseline)
-  bool filter_gates_itself_ = false;     ///< its own gate is on: the driver's is not applied
-  Matrix6d default_covariance_;  ///< the profile's, for samples without their own
-  std::array<std::optional<CameraMeasurement>, 2> latest_;  ///< newest admitted measurement per controller
+  bool holds_last_measurement_ = false;                       ///< a baseline (filter_registry.h FilterRole::kBaseline)
+  bool filter_gates_itself_ = false;                          ///< its own gate is on: the driver's is not applied
+  Matrix6d default_covariance_;                               ///< the profile's, for samples without their own
+  std::array<std::optional<CameraMeasurement>, 2> latest_;    ///< newest admitted measurement per controller
   std::array<std::optional<PoseSample>, 2> previous_sample_;  ///< newest admitted sample per controller
   /// Its position in the prepared stream (-1 before the first; kNotPrepared when it came
   /// without an entry, so that no prepared continuity is taken against it).

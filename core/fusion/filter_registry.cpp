@@ -118,7 +118,8 @@ void register_filter(FilterDescriptor descriptor) {
 
 void unregister_filter(const std::string& name) {
   std::deque<FilterDescriptor>& filters = table();
-  const auto it = std::find_if(filters.begin(), filters.end(), [&](const FilterDescriptor& d) { return d.name == name; });
+  const auto it =
+      std::find_if(filters.begin(), filters.end(), [&](const FilterDescriptor& d) { return d.name == name; });
   if (it == filters.end() || it < filters.begin() + static_cast<long>(registry().built_in)) {
     throw InputError(fmt::format("filter '{}' was not registered with register_filter", name));
   }

@@ -1,5 +1,5 @@
-#include "core/units.h"
 #include "core/fusion/fusion_yaml.h"
+#include "core/units.h"
 
 #include <cmath>
 
@@ -49,8 +49,7 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
     o.initial_sigma.velocity_m_s = s.number_or("velocity_m_s", o.initial_sigma.velocity_m_s, 1e-9, 100.0);
     o.initial_sigma.angular_velocity_rad_s =
         s.number_or("angular_velocity_deg_s", o.initial_sigma.angular_velocity_rad_s / kDeg, 1e-9, 1e5) * kDeg;
-    o.initial_sigma.acceleration_m_s2 =
-        s.number_or("acceleration_m_s2", o.initial_sigma.acceleration_m_s2, 1e-9, 1e4);
+    o.initial_sigma.acceleration_m_s2 = s.number_or("acceleration_m_s2", o.initial_sigma.acceleration_m_s2, 1e-9, 1e4);
     s.finish();
   }
   o.timeout_s = m.number_or("timeout_s", o.timeout_s, 1e-6, 1e6);

@@ -109,12 +109,12 @@ class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
   double white_fraction_;  ///< of a sample's covariance, with error states
   Navigation nav_;
   double gate_threshold_;
-  std::optional<int> imu_device_;  ///< one-IMU mode: the device used
-  std::vector<int> combined_;      ///< the devices of V (in the order 1, 2, 0), or none
+  std::optional<int> imu_device_;                   ///< one-IMU mode: the device used
+  std::vector<int> combined_;                       ///< the devices of V (in the order 1, 2, 0), or none
   std::array<std::optional<ImuSample>, 3> latest_;  ///< newest sample of devices 0, 1, 2
   std::array<Pose, 3> T_C_I_ = {Pose::Identity(), Pose::Identity(), Pose::Identity()};  ///< their mountings
-  Pose T_C_V_ = Pose::Identity();  ///< V in the camera frame (combined mode)
-  Pose T_I_C_ = Pose::Identity();  ///< the state's IMU (a device, or V) to the camera
+  Pose T_C_V_ = Pose::Identity();      ///< V in the camera frame (combined mode)
+  Pose T_I_C_ = Pose::Identity();      ///< the state's IMU (a device, or V) to the camera
   std::optional<ImuSample> last_imu_;  ///< the sample the state's IMU holds
   double t_s_ = 0.0;
   static constexpr long kMaxPosesWithoutImu = 500;

@@ -31,13 +31,13 @@ namespace camstick::fusion {
 
 /// Continuous-time IMU noise the filter assumes (see sim/imu/imu_model.h for the units).
 struct ImuNoise {
-  double gyro_noise_density = 0.014 * 3.14159265358979323846 / 180.0;  ///< rad/s/sqrt(Hz)
-  double gyro_bias_walk = 1e-4;                                          ///< rad/s^2/sqrt(Hz)
-  double accel_noise_density = 1.5e-3;                                   ///< m/s^2/sqrt(Hz)
-  double accel_bias_walk = 2e-4;                                         ///< m/s^3/sqrt(Hz)
-  double initial_gyro_bias_sigma = 0.2 * 3.14159265358979323846 / 180.0; ///< rad/s
-  double initial_accel_bias_sigma = 0.02;                                ///< m/s^2
-  double initial_velocity_sigma = 0.1;                                   ///< m/s
+  double gyro_noise_density = 0.014 * 3.14159265358979323846 / 180.0;     ///< rad/s/sqrt(Hz)
+  double gyro_bias_walk = 1e-4;                                           ///< rad/s^2/sqrt(Hz)
+  double accel_noise_density = 1.5e-3;                                    ///< m/s^2/sqrt(Hz)
+  double accel_bias_walk = 2e-4;                                          ///< m/s^3/sqrt(Hz)
+  double initial_gyro_bias_sigma = 0.2 * 3.14159265358979323846 / 180.0;  ///< rad/s
+  double initial_accel_bias_sigma = 0.02;                                 ///< m/s^2
+  double initial_velocity_sigma = 0.1;                                    ///< m/s
 };
 
 template <int kErrorStates>
@@ -48,7 +48,7 @@ class BasicImuNavigation {
   using MatrixN = Eigen::Matrix<double, kN, kN>;
   using MatrixN6 = Eigen::Matrix<double, kN, 6>;
   static constexpr int kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12;
-  static constexpr int kE = 15;  ///< offset of e_0 (e_k at kE + 6 k)
+  static constexpr int kE = 15;        ///< offset of e_0 (e_k at kE + 6 k)
   static constexpr int kNoError = -1;  ///< a measurement with no error state
 
   struct State {
@@ -84,7 +84,10 @@ class BasicImuNavigation {
   /// moved to the filter's coordinates).
   void correlate_start_with_error(int k, const Pose& T_I_X);
   /// Remembers the newest IMU sample (used from its stamp on until the next one).
-  void set_imu(const ImuSample& sample) { imu_ = sample; has_imu_ = true; }
+  void set_imu(const ImuSample& sample) {
+    imu_ = sample;
+    has_imu_ = true;
+  }
   bool has_imu() const { return has_imu_; }
   /// Propagates to t_s >= time_s() with the held IMU sample (a no-op without one or
   /// before initialisation).
@@ -92,8 +95,7 @@ class BasicImuNavigation {
   /// The squared Mahalanobis distance (6 dof) of a measurement of T_W_X, X = I * T_I_X,
   /// of source `error` (its error state; kNoError for none; std::out_of_range for another
   /// index outside [0, kErrorStates)), without using it.
-  double mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
-                      int error = kNoError) const;
+  double mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error = kNoError) const;
   /// Corrects the state with a measurement of T_W_X; returns its squared Mahalanobis distance.
   double update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error = kNoError);
 

@@ -9,9 +9,8 @@
 
 namespace camstick::fusion {
 
-FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
-               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options,
-               const std::string& filter_name) {
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+               const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name) {
   return fuse(stream, {}, query_times_s, T_H1_C, T_H2_C, options, filter_name);
 }
 
@@ -57,8 +56,8 @@ FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu,
 }
 
 FusionRun run_estimator(const Estimator& estimator, const std::vector<PoseSample>& stream,
-                        const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
-                        const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
+                        const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                        const Pose& T_H2_C, const FusionOptions& options) {
   if (estimator.smoothed) return smooth(stream, imu, query_times_s, T_H1_C, T_H2_C, options, estimator.filter);
   return fuse(stream, imu, query_times_s, T_H1_C, T_H2_C, options, estimator.filter);
 }

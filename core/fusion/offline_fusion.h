@@ -16,9 +16,8 @@ namespace camstick::fusion {
 
 /// Runs filter `filter_name` (filter_registry.h) over `stream` (arrival order) and returns
 /// the camera pose at each of the non-decreasing `query_times_s` (InputError otherwise).
-FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
-               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options,
-               const std::string& filter_name);
+FusionRun fuse(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+               const Pose& T_H2_C, const FusionOptions& options, const std::string& filter_name);
 
 /// The same with IMU samples (time order, any devices; see StreamingFusion::push) merged
 /// into the stream by stamp, an IMU sample before a pose sample at the same stamp: for
@@ -38,7 +37,7 @@ FusionRun fuse(const PreparedStream& stream, const std::vector<ImuSample>& imu,
 /// fuse() over the estimator's filter, or smooth() (rts_smoother.h) over it when the
 /// estimator is smoothed: the run behind every estimator name of the reports.
 FusionRun run_estimator(const Estimator& estimator, const std::vector<PoseSample>& stream,
-                        const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
-                        const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options);
+                        const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                        const Pose& T_H2_C, const FusionOptions& options);
 
 }  // namespace camstick::fusion

@@ -14,7 +14,7 @@ namespace camstick::fusion {
 /// Per-axis standard deviations of a controller pose sample as a body-frame
 /// perturbation T_meas = T_true * exp([rho; phi]) (the tracker model of sim/noise.h).
 struct ControllerNoise {
-  double translation_sigma_m = 0.001;                  ///< per axis (m)
+  double translation_sigma_m = 0.001;                                ///< per axis (m)
   double rotation_sigma_rad = 0.1 * 3.14159265358979323846 / 180.0;  ///< per axis (rad)
   /// Multiplies the covariance a sample carries itself (dimensionless, >= 1). A tracker's
   /// poses at its output rate are its own filter's state, correlated from sample to
@@ -51,15 +51,15 @@ struct PaperUkfOptions {
   double alpha = 1e-3;
   double beta = 2.0;
   double kappa = 0.0;
-  std::array<double, 15> process_noise_per_s = {0.05,   0.05,   0.06,  0.0075, 0.0075, 0.015, 0.025, 0.025,
-                                                0.04,   0.01,   0.01,  0.02,   0.01,   0.01,  0.015};
+  std::array<double, 15> process_noise_per_s = {0.05, 0.05, 0.06, 0.0075, 0.0075, 0.015, 0.025, 0.025,
+                                                0.04, 0.01, 0.01, 0.02,   0.01,   0.01,  0.015};
 };
 
 /// The error-state Kalman filter on SO(3) (eskf.h): constant acceleration driven by
 /// white jerk, constant angular velocity driven by white angular acceleration, and
 /// chi-square gating of each camera-pose measurement (6 degrees of freedom).
 struct EskfOptions {
-  double jerk_psd_m2_s5 = 1e-4;                  ///< white-jerk power spectral density (m^2/s^5)
+  double jerk_psd_m2_s5 = 1e-4;                    ///< white-jerk power spectral density (m^2/s^5)
   double angular_acceleration_psd_rad2_s3 = 1e-4;  ///< (rad^2/s^3)
   /// Probability mass of chi-square(6) kept by the gate: a measurement whose squared
   /// Mahalanobis innovation exceeds its quantile is rejected as an outlier. 1 disables.

@@ -106,8 +106,8 @@ void smooth_backward(std::vector<Node<Filter>>& nodes, const Filter& model) {
 
 template <class Filter>
 FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
-                        const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-                        const FusionOptions& options) {
+                      const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+                      const FusionOptions& options) {
   if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
     throw InputError("smoother: query times must not decrease");
   }
@@ -134,7 +134,8 @@ FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<P
       recorder.record(filter, !r.rejection, segment_start);
     }
   };
-  visit_in_causal_order(stream, prepared, {}, query_times_s, push, [](size_t) {}, answer);
+  visit_in_causal_order(
+      stream, prepared, {}, query_times_s, push, [](size_t) {}, answer);
   if (!nodes.empty()) smooth_backward(nodes, filter);  // nothing accepted: every query stays invalid
 
   // Nearest accepted measurement before and after each node, for validity.
@@ -172,8 +173,8 @@ template FusionRun smooth_over<Eskf>(const std::vector<PoseSample>&, const std::
 template FusionRun smooth_over<EskfGm>(const std::vector<PoseSample>&, const std::vector<PreparedSample>*,
                                        const std::vector<double>&, const Pose&, const Pose&, const FusionOptions&);
 
-FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
-                 const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options) {
+FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                 const Pose& T_H2_C, const FusionOptions& options) {
   return smooth_over<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
 }
 

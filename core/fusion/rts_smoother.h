@@ -33,8 +33,8 @@ struct FusionRun {
 /// Smooths `stream` (in arrival order; faults are counted like the live filter counts
 /// them) and returns the camera pose at each of the non-decreasing `query_times_s`
 /// (InputError otherwise). T_H1_C, T_H2_C: the hand-eye transforms (m).
-FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s,
-                 const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options);
+FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                 const Pose& T_H2_C, const FusionOptions& options);
 
 /// The same over a stream prepared once for several runs (prepared_stream.h), with the
 /// same results bit for bit; std::invalid_argument when `options` or the transforms are

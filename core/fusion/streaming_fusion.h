@@ -51,7 +51,7 @@ class StreamingFusion {
   std::unique_ptr<PoseFilter> filter_;
   CameraMeasurementModel model_;
   FilterDriver driver_;
-  bool uses_imu_;  ///< the filter's descriptor says it takes IMU samples (filter_registry.h)
+  bool uses_imu_;                  ///< the filter's descriptor says it takes IMU samples (filter_registry.h)
   std::vector<Snapshot> history_;  ///< ring buffer, allocated once
   size_t history_next_ = 0, history_count_ = 0;
   long imu_not_used_ = 0;

@@ -1,5 +1,5 @@
-#include "core/units.h"
 #include "core/handeye/calibration_output.h"
+#include "core/units.h"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -17,8 +17,8 @@ namespace {
 constexpr double kRadToDeg = units::kDegPerRad;
 
 std::string method_text(const HandEyeCalibration& c) {
-  std::string text = fmt::format("{}, {} sets of {} ({}), Ceres combination", c.options.solver,
-                                 c.options.set_count, c.options.set_size,
+  std::string text = fmt::format("{}, {} sets of {} ({}), Ceres combination", c.options.solver, c.options.set_count,
+                                 c.options.set_size,
                                  c.overlapping_sets ? fmt::format("overlapping random sets: only {} samples", c.samples)
                                                     : to_string(c.options.set_selection));
   if (c.joint) {
@@ -158,18 +158,20 @@ std::string summary_text(const HandEyeCalibration& c, const SampleSet& samples,
                       io::counts_text(file.rejection_reasons));
   for (int k = 0; k < 2; ++k) {
     const ControllerCalibration& cc = c.controllers[static_cast<size_t>(k)];
-    text += fmt::format("controller {}: {} pairs used, {} dropped (rotation < {} deg); singles spread {:.3f} mm, "
-                        "{:.4f} deg\n",
-                        k + 1, cc.pairs_used, cc.pairs_small_rotation, c.options.motion.min_pair_rotation_deg,
-                        cc.combined.translation_spread_m * 1e3, cc.combined.rotation_spread_rad * kRadToDeg);
+    text += fmt::format(
+        "controller {}: {} pairs used, {} dropped (rotation < {} deg); singles spread {:.3f} mm, "
+        "{:.4f} deg\n",
+        k + 1, cc.pairs_used, cc.pairs_small_rotation, c.options.motion.min_pair_rotation_deg,
+        cc.combined.translation_spread_m * 1e3, cc.combined.rotation_spread_rad * kRadToDeg);
     text += fmt::format("  combined X_{}: {}\n", k + 1, pose_text(cc.combined.T));
     if (c.joint) {
       const auto s = sigmas(k == 0 ? c.joint->covariance_H1_C() : c.joint->covariance_H2_C());
       text += fmt::format("  joint    X_{}: {}\n", k + 1, pose_text(k == 0 ? c.joint->T_H1_C : c.joint->T_H2_C));
-      text += fmt::format("  joint 1-sigma: [{:.3f}, {:.3f}, {:.3f}] mm, [{:.4f}, {:.4f}, {:.4f}] deg; rms residual "
-                          "{:.3f} mm, {:.4f} deg\n",
-                          s[0], s[1], s[2], s[3], s[4], s[5], c.joint->rms_translation_m[k] * 1e3,
-                          c.joint->rms_rotation_rad[k] * kRadToDeg);
+      text += fmt::format(
+          "  joint 1-sigma: [{:.3f}, {:.3f}, {:.3f}] mm, [{:.4f}, {:.4f}, {:.4f}] deg; rms residual "
+          "{:.3f} mm, {:.4f} deg\n",
+          s[0], s[1], s[2], s[3], s[4], s[5], c.joint->rms_translation_m[k] * 1e3,
+          c.joint->rms_rotation_rad[k] * kRadToDeg);
     }
   }
   if (c.joint) {
@@ -179,12 +181,12 @@ std::string summary_text(const HandEyeCalibration& c, const SampleSet& samples,
     text += fmt::format("  T_W_B: {}\n", pose_text(c.joint->T_W_B));
   }
   if (agreement) {
-    text += fmt::format("camera poses through controller 1 vs 2 (T_C1_C2 over {} tracking stamps, {} unmatched): "
-                        "mean {:.3f} mm / {:.4f} deg, max {:.3f} mm / {:.4f} deg, std {:.3f} mm / {:.4f} deg\n",
-                        agreement->translation.count, agreement->unmatched, agreement->translation.mean * 1e3,
-                        agreement->rotation.mean * kRadToDeg, agreement->translation.max * 1e3,
-                        agreement->rotation.max * kRadToDeg, agreement->translation.std * 1e3,
-                        agreement->rotation.std * kRadToDeg);
+    text += fmt::format(
+        "camera poses through controller 1 vs 2 (T_C1_C2 over {} tracking stamps, {} unmatched): "
+        "mean {:.3f} mm / {:.4f} deg, max {:.3f} mm / {:.4f} deg, std {:.3f} mm / {:.4f} deg\n",
+        agreement->translation.count, agreement->unmatched, agreement->translation.mean * 1e3,
+        agreement->rotation.mean * kRadToDeg, agreement->translation.max * 1e3, agreement->rotation.max * kRadToDeg,
+        agreement->translation.std * 1e3, agreement->rotation.std * kRadToDeg);
   }
   return text;
 }

@@ -20,15 +20,15 @@
 namespace camstick {
 
 struct CalibrationFile {
-  Pose T_H1_C = Pose::Identity();  ///< X_1 (m)
-  Pose T_H2_C = Pose::Identity();  ///< X_2 (m)
-  std::optional<Pose> T_W_B;       ///< target in the world, when estimated (m)
+  Pose T_H1_C = Pose::Identity();           ///< X_1 (m)
+  Pose T_H2_C = Pose::Identity();           ///< X_2 (m)
+  std::optional<Pose> T_W_B;                ///< target in the world, when estimated (m)
   std::optional<Matrix6d> covariance_H1_C;  ///< body-frame [rho; phi] (m^2, rad^2)
   std::optional<Matrix6d> covariance_H2_C;
   long samples_used = 0;
   long samples_rejected = 0;
   std::map<std::string, long> rejection_reasons;  ///< reason -> count
-  std::string method;  ///< solver that produced it (free text)
+  std::string method;                             ///< solver that produced it (free text)
 };
 
 namespace io {

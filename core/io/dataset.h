@@ -38,10 +38,10 @@ struct ImageStamp {
 /// poses were (identity otherwise).
 struct DatasetTruth {
   Trajectory controller_1, controller_2, camera, camera_at_images;  ///< T_W_H1, T_W_H2, T_W_C
-  Pose T_H1_C = Pose::Identity(), T_H2_C = Pose::Identity();  ///< X_1, X_2 (m)
-  Pose T_W_B = Pose::Identity();  ///< the target in the world (m)
-  bool has_handeye = false;       ///< X_1 and X_2 were given
-  bool has_target = false;        ///< T_W_B was given
+  Pose T_H1_C = Pose::Identity(), T_H2_C = Pose::Identity();        ///< X_1, X_2 (m)
+  Pose T_W_B = Pose::Identity();                                    ///< the target in the world (m)
+  bool has_handeye = false;                                         ///< X_1 and X_2 were given
+  bool has_target = false;                                          ///< T_W_B was given
   /// Further files of truth/ a producer writes verbatim (name -> content), e.g. the
   /// simulator's camera_kinematics.csv; not read back.
   std::map<std::string, std::string> extra_files;
@@ -78,14 +78,14 @@ struct SimulationInfo {
 
 /// dataset.yaml, typed. Only `source` is required; every producer fills what it knows.
 struct DatasetMetadata {
-  std::string source = "recording";  ///< "simulation", "libsurvive", "rosbag", "euroc", ...
+  std::string source = "recording";      ///< "simulation", "libsurvive", "rosbag", "euroc", ...
   std::string camstick_version, commit;  ///< of the program that wrote the dataset
   /// The dataset's times t_s are seconds since this instant (ns; e.g. the Unix time of a
   /// recording's first sample, so exports can restore absolute stamps). 0 when the times
   /// are absolute already or simulated.
   std::int64_t time_origin_ns = 0;
   double tracking_hz = 0.0, camera_hz = 0.0;  ///< nominal rates (Hz), 0 when not known
-  std::optional<FisheyeCamera> camera;         ///< intrinsics, when known
+  std::optional<FisheyeCamera> camera;        ///< intrinsics, when known
   std::optional<StickDesign> stick;
   std::optional<SimulationInfo> simulation;
   std::optional<EmbeddedScenario> scenario;

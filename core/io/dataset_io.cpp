@@ -65,9 +65,10 @@ std::vector<ImageStamp> parse_images_csv(const std::string& raw_text, const std:
       } else if (line == "#timestamp [ns],filename") {
         nanoseconds = true;
       } else {
-        throw InputError(fmt::format("{}:{}: header '{}' (expected 'timestamp_s,file', 'timestamp,file' or "
-                                     "'#timestamp [ns],filename')",
-                                     source_name, l.number, line));
+        throw InputError(
+            fmt::format("{}:{}: header '{}' (expected 'timestamp_s,file', 'timestamp,file' or "
+                        "'#timestamp [ns],filename')",
+                        source_name, l.number, line));
       }
       header_seen = true;
       continue;
@@ -89,14 +90,14 @@ std::vector<ImageStamp> parse_images_csv(const std::string& raw_text, const std:
     } else {
       const auto value = parse_number(stamp);
       if (!value || !std::isfinite(*value)) {
-        throw InputError(fmt::format("{}:{}: timestamp '{}' (expected a finite number of seconds)", source_name,
-                                     l.number, stamp));
+        throw InputError(
+            fmt::format("{}:{}: timestamp '{}' (expected a finite number of seconds)", source_name, l.number, stamp));
       }
       t = *value;
     }
     if (!images.empty() && !(t > images.back().t_s)) {
-      throw InputError(fmt::format("{}:{}: timestamp {:.9f} after {:.9f} (expected strictly increasing)",
-                                   source_name, l.number, t, images.back().t_s));
+      throw InputError(fmt::format("{}:{}: timestamp {:.9f} after {:.9f} (expected strictly increasing)", source_name,
+                                   l.number, t, images.back().t_s));
     }
     const std::string file = trim(line.substr(comma + 1));
     if (file.empty()) {

@@ -36,12 +36,12 @@ struct DetectionCounts {
 };
 
 struct VisionFiles {
-  Trajectory target_in_camera;         ///< T_C_B per image with a pose
+  Trajectory target_in_camera;          ///< T_C_B per image with a pose
   std::string target_in_camera_header;  ///< the TUM file's header comment (who made the poses)
   /// Stamp (s) and covariance of each pose; empty when the source gives none (the
   /// simulator's oracle): then no covariance file.
   std::vector<std::pair<double, Matrix6d>> covariances;
-  std::optional<DetectionCounts> detection;  ///< detection.yaml (detect's)
+  std::optional<DetectionCounts> detection;        ///< detection.yaml (detect's)
   std::optional<std::string> refined_target_yaml;  ///< target_refined.yaml text
 };
 

@@ -10,16 +10,18 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "core/errors.h"
 #include "core/camera/fisheye_projection.h"
+#include "core/errors.h"
 #include "core/vision/least_squares.h"
 #include "core/vision/pose_perturbation.h"
 
 namespace camstick::vision {
 
 void BoardPoseOptions::validate(const std::string& context) const {
-  if (min_markers < 1) throw InputError(fmt::format("{}: board.min_markers is {} (expected >= 1)", context, min_markers));
-  if (!(max_rms_px > 0.0)) throw InputError(fmt::format("{}: board.max_rms_px is {} (expected > 0)", context, max_rms_px));
+  if (min_markers < 1)
+    throw InputError(fmt::format("{}: board.min_markers is {} (expected >= 1)", context, min_markers));
+  if (!(max_rms_px > 0.0))
+    throw InputError(fmt::format("{}: board.max_rms_px is {} (expected > 0)", context, max_rms_px));
   if (!(max_marker_incidence_deg > 0.0 && max_marker_incidence_deg <= 90.0)) {
     throw InputError(fmt::format("{}: board.max_marker_incidence_deg is {} (expected in (0, 90])", context,
                                  max_marker_incidence_deg));
@@ -28,15 +30,16 @@ void BoardPoseOptions::validate(const std::string& context) const {
     throw InputError(fmt::format("{}: board.marker_outlier_px is {} (expected >= 0)", context, marker_outlier_px));
   }
   if (!(max_translation_sigma_m > 0.0)) {
-    throw InputError(fmt::format("{}: board.max_translation_sigma_m is {} (expected > 0)", context,
-                                 max_translation_sigma_m));
+    throw InputError(
+        fmt::format("{}: board.max_translation_sigma_m is {} (expected > 0)", context, max_translation_sigma_m));
   }
   if (!(max_rotation_sigma_deg > 0.0)) {
-    throw InputError(fmt::format("{}: board.max_rotation_sigma_deg is {} (expected > 0)", context,
-                                 max_rotation_sigma_deg));
+    throw InputError(
+        fmt::format("{}: board.max_rotation_sigma_deg is {} (expected > 0)", context, max_rotation_sigma_deg));
   }
   if (!(corner_sigma_floor_px >= 0.0)) {
-    throw InputError(fmt::format("{}: board.corner_sigma_floor_px is {} (expected >= 0)", context, corner_sigma_floor_px));
+    throw InputError(
+        fmt::format("{}: board.corner_sigma_floor_px is {} (expected >= 0)", context, corner_sigma_floor_px));
   }
 }
 
@@ -107,8 +110,7 @@ std::optional<Pose> initial_pose(const std::vector<Correspondence>& points, cons
 void add_residuals(ceres::Problem& problem, const std::vector<Correspondence>& points, const FisheyeCamera& camera,
                    const Pose& T0, double* delta) {
   for (const Correspondence& c : points) {
-    auto* cost = new ceres::AutoDiffCostFunction<CornerResidual, 2, 6>(
-        new CornerResidual{&camera, T0, c.p_B, c.uv});
+    auto* cost = new ceres::AutoDiffCostFunction<CornerResidual, 2, 6>(new CornerResidual{&camera, T0, c.p_B, c.uv});
     problem.AddResidualBlock(cost, nullptr, delta);
   }
 }
@@ -268,7 +270,8 @@ BoardPoseResult estimate_board_pose(const std::vector<MarkerObservation>& observ
     double steepest = options.max_marker_incidence_deg * M_PI / 180.0;
     for (const int id : result.pose->marker_ids) {
       const Pose T_C_M = result.pose->T_C_B * target.find(id)->T_B_M;
-      const double incidence = std::acos(std::clamp(-T_C_M.linear().col(2).dot(T_C_M.translation().normalized()), -1.0, 1.0));
+      const double incidence =
+          std::acos(std::clamp(-T_C_M.linear().col(2).dot(T_C_M.translation().normalized()), -1.0, 1.0));
       if (incidence > steepest) grazing = id, steepest = incidence;
     }
     if (grazing >= 0) {

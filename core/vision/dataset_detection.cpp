@@ -32,7 +32,8 @@ DatasetDetectionReport detect_dataset(const Dataset& dataset, const TargetModel&
                                    path.string(), csv.string()));
     }
     const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-    if (gray.empty()) throw InputError(path.string() + ": not a readable image (expected PNG or another OpenCV format)");
+    if (gray.empty())
+      throw InputError(path.string() + ": not a readable image (expected PNG or another OpenCV format)");
     frames.push_back(detector.detect({gray.cols, gray.rows, gray.data, gray.step}, path.string()));
   }
   report.images = static_cast<long>(stamps.size());
@@ -78,13 +79,14 @@ DatasetDetectionReport detect_dataset(const Dataset& dataset, const TargetModel&
   report.detected = static_cast<long>(poses.size());
   report.corner_rms_px = compute_statistics(rms);
   if (poses.empty()) {
-    throw InputError(fmt::format("{}: the target was found in none of the {} images (skipped: {}; expected the "
-                                 "target in view of at least one image)",
-                                 directory.string(), report.images, io::counts_text(report.skipped)));
+    throw InputError(
+        fmt::format("{}: the target was found in none of the {} images (skipped: {}; expected the "
+                    "target in view of at least one image)",
+                    directory.string(), report.images, io::counts_text(report.skipped)));
   }
-  report.files.target_in_camera_header = fmt::format(
-      "T_C_B from images (camstick detect, dictionary {}, {} of {} images)", used.dictionary, report.detected,
-      report.images);
+  report.files.target_in_camera_header =
+      fmt::format("T_C_B from images (camstick detect, dictionary {}, {} of {} images)", used.dictionary,
+                  report.detected, report.images);
   report.files.target_in_camera = std::move(poses);
   report.files.covariances = std::move(covariances);
   io::DetectionCounts counts;
@@ -96,9 +98,8 @@ DatasetDetectionReport detect_dataset(const Dataset& dataset, const TargetModel&
   counts.corner_rms_px_max = report.corner_rms_px.max;
   counts.target_refined = options.refine_target;
   if (report.refinement) {
-    counts.refinement = io::DetectionCounts::Refinement{report.refinement->images_used,
-                                                        report.refinement->rms_px_before,
-                                                        report.refinement->rms_px_after};
+    counts.refinement = io::DetectionCounts::Refinement{
+        report.refinement->images_used, report.refinement->rms_px_before, report.refinement->rms_px_after};
   }
   report.files.detection = counts;
   return report;

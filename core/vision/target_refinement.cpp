@@ -6,16 +6,18 @@
 
 #include <cmath>
 
-#include "core/errors.h"
 #include "core/camera/fisheye_projection.h"
+#include "core/errors.h"
 #include "core/vision/least_squares.h"
 #include "core/vision/pose_perturbation.h"
 
 namespace camstick::vision {
 
 void TargetRefinementOptions::validate(const std::string& context) const {
-  if (max_images < 1) throw InputError(fmt::format("{}: refinement.max_images is {} (expected >= 1)", context, max_images));
-  if (min_images < 1) throw InputError(fmt::format("{}: refinement.min_images is {} (expected >= 1)", context, min_images));
+  if (max_images < 1)
+    throw InputError(fmt::format("{}: refinement.max_images is {} (expected >= 1)", context, max_images));
+  if (min_images < 1)
+    throw InputError(fmt::format("{}: refinement.min_images is {} (expected >= 1)", context, min_images));
 }
 
 namespace {
@@ -94,8 +96,8 @@ TargetRefinement refine_target(const std::vector<RefinementImage>& images, const
   target.validate("target refinement");
   const int reference = options.reference_marker >= 0 ? options.reference_marker : target.markers.front().id;
   if (!target.find(reference)) {
-    throw InputError(fmt::format("target refinement: refinement.reference_marker {} is not a marker of the target",
-                                 reference));
+    throw InputError(
+        fmt::format("target refinement: refinement.reference_marker {} is not a marker of the target", reference));
   }
   std::vector<const RefinementImage*> usable;
   for (const RefinementImage& image : images) {
@@ -104,9 +106,10 @@ TargetRefinement refine_target(const std::vector<RefinementImage>& images, const
     if (known >= 2) usable.push_back(&image);
   }
   if (static_cast<int>(usable.size()) < options.min_images) {
-    throw DegenerateInputError(fmt::format("target refinement: {} of {} images show two or more target markers "
-                                           "(expected at least {} to relate the markers)",
-                                           usable.size(), images.size(), options.min_images));
+    throw DegenerateInputError(
+        fmt::format("target refinement: {} of {} images show two or more target markers "
+                    "(expected at least {} to relate the markers)",
+                    usable.size(), images.size(), options.min_images));
   }
   std::vector<const RefinementImage*> used;
   const size_t count = std::min(usable.size(), static_cast<size_t>(options.max_images));
@@ -136,8 +139,8 @@ TargetRefinement refine_target(const std::vector<RefinementImage>& images, const
     solver.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
     if (!solve_usable(solver, problem, &summary)) {
-      throw DegenerateInputError("target refinement: the least-squares problem did not converge (" +
-                                 summary.message + ")");
+      throw DegenerateInputError("target refinement: the least-squares problem did not converge (" + summary.message +
+                                 ")");
     }
     for (size_t i = 0; i < used.size(); ++i) T_C_B[i] = apply(T_C_B[i], blocks.images[i]);
     for (auto& [id, pose] : T_B_M) pose = apply(pose, blocks.markers[id]);
@@ -150,8 +153,8 @@ TargetRefinement refine_target(const std::vector<RefinementImage>& images, const
   ceres::Problem problem;
   build(problem, blocks, used, T_C_B, T_B_M, target, camera, reference);
   const int parameters = 6 * (static_cast<int>(used.size()) + static_cast<int>(T_B_M.size()) - 1);
-  const double s2 = out.rms_px_after * out.rms_px_after * 0.5 * residual_count /
-                    std::max(1, residual_count - parameters);
+  const double s2 =
+      out.rms_px_after * out.rms_px_after * 0.5 * residual_count / std::max(1, residual_count - parameters);
   ceres::Covariance::Options covariance_options;
   ceres::Covariance covariance(covariance_options);
   std::vector<std::pair<const double*, const double*>> pairs;

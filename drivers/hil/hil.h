@@ -22,10 +22,10 @@
 namespace camstick::drivers {
 
 struct HilOptions {
-  std::string scenario;          ///< scenario file
-  int dataset = 1;               ///< 1-based dataset of the scenario
-  double duration_s = 20.0;      ///< played duration (s of the scenario's time)
-  double rate_factor = 1.0;      ///< wall-clock speed (2: twice as fast); stamps stay the scenario's
+  std::string scenario;      ///< scenario file
+  int dataset = 1;           ///< 1-based dataset of the scenario
+  double duration_s = 20.0;  ///< played duration (s of the scenario's time)
+  double rate_factor = 1.0;  ///< wall-clock speed (2: twice as fast); stamps stay the scenario's
   /// Faults, each "kind:device:args" (device 0: both): dropout:D:T0:T1, jump:D:T0:T1:DX_M,
   /// reorder:D:P, repeat:D:P, nan:D:P, invalid:D:P, quaternion:D:P:NORM (P a probability).
   std::vector<std::string> faults;
@@ -52,12 +52,12 @@ struct HilOptions {
   /// factor 1; with IMU topics (1 ms apart) or a faster rate factor, a lead of the events'
   /// spacing or more keeps the player waiting actively (and yielding) all the time.
   double player_lead_s = 0.0;
-  std::string master_uri;        ///< use this master; empty: start a roscore of our own
+  std::string master_uri;  ///< use this master; empty: start a roscore of our own
   /// The camstick program; empty: the launcher `camstick` beside this process's
   /// executable, else that executable.
   std::string node_binary;
-  std::filesystem::path out_dir; ///< report, latencies, the node's outputs (node/)
-  bool plot = true;              ///< latency figure via /usr/bin/python3 matplotlib
+  std::filesystem::path out_dir;                     ///< report, latencies, the node's outputs (node/)
+  bool plot = true;                                  ///< latency figure via /usr/bin/python3 matplotlib
   std::function<void(const std::string&)> progress;  ///< progress lines (may be empty)
 };
 
@@ -65,19 +65,19 @@ struct HilReport {
   std::string scenario;
   double duration_s = 0, rate_factor = 1;
   std::vector<std::string> faults;
-  std::map<std::string, long> injected;   ///< fault kind -> samples changed
+  std::map<std::string, long> injected;  ///< fault kind -> samples changed
   std::string filter;
-  double merge_max_wait_s = 0;            ///< the node's, when IMU topics were played (else 0)
-  int cpu = -1;                           ///< the CPU the player and the node ran on (-1: any)
-  std::vector<int> node_cpus;             ///< the CPUs the node says it may run on
-  double player_lead_s = 0;               ///< the player's active wait before each message (s)
-  long played[2] = {0, 0};                ///< samples published per controller
+  double merge_max_wait_s = 0;  ///< the node's, when IMU topics were played (else 0)
+  int cpu = -1;                 ///< the CPU the player and the node ran on (-1: any)
+  std::vector<int> node_cpus;   ///< the CPUs the node says it may run on
+  double player_lead_s = 0;     ///< the player's active wait before each message (s)
+  long played[2] = {0, 0};      ///< samples published per controller
   long imu_played = 0, node_imu_received = 0, node_imu_not_used = 0;
-  long node_merge_timed_out = 0;          ///< samples the node's connection merge released after its wait
-  long node_merge_misordered = 0;         ///< ... and after a sample fuse reads after them
-  long node_received[2] = {0, 0};         ///< what the node counted
-  long dropped = 0;                       ///< played - received, both controllers
-  long node_out_of_order = 0;             ///< the node's out_of_order rejections
+  long node_merge_timed_out = 0;              ///< samples the node's connection merge released after its wait
+  long node_merge_misordered = 0;             ///< ... and after a sample fuse reads after them
+  long node_received[2] = {0, 0};             ///< what the node counted
+  long dropped = 0;                           ///< played - received, both controllers
+  long node_out_of_order = 0;                 ///< the node's out_of_order rejections
   std::map<std::string, long> node_rejected;  ///< by reason
   long fused_published = 0, fused_recorded = 0, fused_reordered = 0;
   long images_played = 0, images_answered = 0, images_valid = 0;
@@ -101,8 +101,8 @@ struct HilReport {
   LatencySummary player_late;
   // Outage behaviour (when options.outage).
   long one_controller_window_published = 0, one_controller_window_expected = 0;
-  double invalid_after_s = -1;  ///< wall s from the last sample before the outage to "invalid" in diagnostics
-  double recovery_after_s = -1; ///< wall s from the first sample after the outage to a fused pose
+  double invalid_after_s = -1;   ///< wall s from the last sample before the outage to "invalid" in diagnostics
+  double recovery_after_s = -1;  ///< wall s from the first sample after the outage to a fused pose
   long outage_images = 0, outage_images_invalid = 0;
   double timeout_s = 0;
   bool passed = false;

@@ -35,23 +35,25 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| images compared, max difference (m / rad) | {}, {:.3g} / {:.3g} |\n"
       "| error against truth at the images, mean / max | {:.3f} / {:.3f} mm, {:.4f} / {:.4f} deg |\n"
       "| latency publish -> fused received: p50 / p99 / max (n) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n"
-      "| latency in the node, message stamp -> fused publish: p50 / p99 / max (n, whole run) | {:.3f} / {:.3f} / {:.3f} ms ({}) |\n"
-      "| of it, the player's wake-up: sample published after its scheduled time, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n"
+      "| latency in the node, message stamp -> fused publish: p50 / p99 / max (n, whole run) | {:.3f} / {:.3f} / "
+      "{:.3f} ms ({}) |\n"
+      "| of it, the player's wake-up: sample published after its scheduled time, p50 / p99 / max | {:.3f} / {:.3f} / "
+      "{:.3f} ms |\n"
       "| of it, the node's own part: callback -> fused publish, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
-      verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text,
-      filter, cpu >= 0 ? fmt::format("CPU {}", cpu) : std::string("no CPU (the scheduler's choice)"),
+      verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text, filter,
+      cpu >= 0 ? fmt::format("CPU {}", cpu) : std::string("no CPU (the scheduler's choice)"),
       player_lead_s > 0 ? fmt::format("to {:.2f} ms before its time, then an active wait", 1e3 * player_lead_s)
                         : std::string("to its time"),
       played[0], played[1], node_received[0], node_received[1], imu_played, node_imu_received, node_imu_not_used,
       merge_max_wait_s > 0 ? fmt::format("wait {} s", merge_max_wait_s) : std::string("one connection: nothing held"),
-      node_merge_timed_out, node_merge_misordered, dropped, rejected,
-      fused_published, fused_recorded, fused_reordered, images_played, images_answered, images_valid, offline_call,
-      equality_compared, equality_max_translation_m, equality_max_rotation_rad, equality_mismatched_validity,
-      equality_images_mismatched_validity, equality_images_compared, equality_images_max_translation_m,
-      equality_images_max_rotation_rad, truth_mean_translation_mm, truth_max_translation_mm, truth_mean_rotation_deg,
-      truth_max_rotation_deg, latency.p50_ms, latency.p99_ms, latency.max_ms, latency.count, node_latency.p50_ms,
-      node_latency.p99_ms, node_latency.max_ms, node_latency.count, player_late.p50_ms, player_late.p99_ms,
-      player_late.max_ms, node_in_node.p50_ms, node_in_node.p99_ms, node_in_node.max_ms);
+      node_merge_timed_out, node_merge_misordered, dropped, rejected, fused_published, fused_recorded, fused_reordered,
+      images_played, images_answered, images_valid, offline_call, equality_compared, equality_max_translation_m,
+      equality_max_rotation_rad, equality_mismatched_validity, equality_images_mismatched_validity,
+      equality_images_compared, equality_images_max_translation_m, equality_images_max_rotation_rad,
+      truth_mean_translation_mm, truth_max_translation_mm, truth_mean_rotation_deg, truth_max_rotation_deg,
+      latency.p50_ms, latency.p99_ms, latency.max_ms, latency.count, node_latency.p50_ms, node_latency.p99_ms,
+      node_latency.max_ms, node_latency.count, player_late.p50_ms, player_late.p99_ms, player_late.max_ms,
+      node_in_node.p50_ms, node_in_node.p99_ms, node_in_node.max_ms);
   if (invalid_after_s >= 0 || recovery_after_s >= 0 || one_controller_window_expected > 0) {
     out += fmt::format(
         "| controller 2 gone: fused poses published / stamps | {} / {} |\n"
@@ -103,14 +105,23 @@ std::string HilReport::json(const std::string& command, const std::string& commi
                    {"images_max_translation_m", equality_images_max_translation_m},
                    {"images_max_rotation_rad", equality_images_max_rotation_rad},
                    {"images_validity_mismatches", equality_images_mismatched_validity}};
-  j["truth"] = {{"mean_translation_mm", truth_mean_translation_mm}, {"max_translation_mm", truth_max_translation_mm},
-                {"mean_rotation_deg", truth_mean_rotation_deg}, {"max_rotation_deg", truth_max_rotation_deg}};
-  j["latency_ms"] = {{"p50", latency.p50_ms}, {"p99", latency.p99_ms}, {"max", latency.max_ms}, {"count", latency.count}};
-  j["node_latency_ms"] = {{"p50", node_latency.p50_ms}, {"p99", node_latency.p99_ms}, {"max", node_latency.max_ms},
+  j["truth"] = {{"mean_translation_mm", truth_mean_translation_mm},
+                {"max_translation_mm", truth_max_translation_mm},
+                {"mean_rotation_deg", truth_mean_rotation_deg},
+                {"max_rotation_deg", truth_max_rotation_deg}};
+  j["latency_ms"] = {
+      {"p50", latency.p50_ms}, {"p99", latency.p99_ms}, {"max", latency.max_ms}, {"count", latency.count}};
+  j["node_latency_ms"] = {{"p50", node_latency.p50_ms},
+                          {"p99", node_latency.p99_ms},
+                          {"max", node_latency.max_ms},
                           {"count", node_latency.count}};
-  j["node_in_node_ms"] = {{"p50", node_in_node.p50_ms}, {"p99", node_in_node.p99_ms}, {"max", node_in_node.max_ms},
+  j["node_in_node_ms"] = {{"p50", node_in_node.p50_ms},
+                          {"p99", node_in_node.p99_ms},
+                          {"max", node_in_node.max_ms},
                           {"count", node_in_node.count}};
-  j["player_late_ms"] = {{"p50", player_late.p50_ms}, {"p99", player_late.p99_ms}, {"max", player_late.max_ms},
+  j["player_late_ms"] = {{"p50", player_late.p50_ms},
+                         {"p99", player_late.p99_ms},
+                         {"max", player_late.max_ms},
                          {"count", player_late.count}};
   j["outage"] = {{"one_controller_published", one_controller_window_published},
                  {"one_controller_stamps", one_controller_window_expected},

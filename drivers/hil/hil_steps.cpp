@@ -150,8 +150,8 @@ SimulatedRun simulate(const HilOptions& options) {
   run.scenario.durations_s[options.dataset - 1] = options.duration_s;
   run.fusion = run.scenario.fusion_options;
   if (options.progress) {
-    options.progress(fmt::format("hil: simulating {} s of {} (dataset {})", options.duration_s, run.scenario.name,
-                                 options.dataset));
+    options.progress(
+        fmt::format("hil: simulating {} s of {} (dataset {})", options.duration_s, run.scenario.name, options.dataset));
   }
   run.simulated = sim::simulate(run.scenario, options.dataset);
   return run;
@@ -161,7 +161,8 @@ OutageWindows OutageWindows::of(double duration_s) {
   return {0.4 * duration_s, 0.5 * duration_s, 0.7 * duration_s, 0.7 * duration_s + 0.3};
 }
 
-std::pair<std::string, long> inject_fault(std::vector<PoseSample>& stream, const std::string& spec, std::uint64_t seed) {
+std::pair<std::string, long> inject_fault(std::vector<PoseSample>& stream, const std::string& spec,
+                                          std::uint64_t seed) {
   const std::vector<std::string> f = split(spec, ':');
   const auto need = [&](size_t n, const char* form) {
     if (f.size() != n) throw InputError(fmt::format("--inject '{}' (expected {})", spec, form));
@@ -252,7 +253,8 @@ NodeConfig node_config(const HilOptions& options, const SimulatedRun& run, const
   c.out_dir = node_out.string();
   c.write_period_s = 5.0;
   if (!input.imu_devices.empty()) {
-    for (int d = 1; d <= 2; ++d) c.imu_topics[d - 1] = input.imu_devices.count(d) ? fmt::format("/controller_{}/imu", d) : "";
+    for (int d = 1; d <= 2; ++d)
+      c.imu_topics[d - 1] = input.imu_devices.count(d) ? fmt::format("/controller_{}/imu", d) : "";
     c.merge_max_wait_s = options.merge_max_wait_s;
   }
   c.fusion = run.fusion;
@@ -306,9 +308,15 @@ std::vector<PlayEvent> play_order(const PlayedInput& input) {
   using Kind = PlayEvent::Kind;
   fusion::visit_in_causal_order(
       input.stream, nullptr, input.imu, image_times_s,
-      [&](size_t k) { events.push_back({input.stream[k].t_s, Kind::kSample, k}); },
-      [&](size_t i) { events.push_back({input.imu[i].t_s, Kind::kImu, i}); },
-      [&](size_t q) { events.push_back({input.images[q].t_s, Kind::kImage, q}); });
+      [&](size_t k) {
+        events.push_back({input.stream[k].t_s, Kind::kSample, k});
+      },
+      [&](size_t i) {
+        events.push_back({input.imu[i].t_s, Kind::kImu, i});
+      },
+      [&](size_t q) {
+        events.push_back({input.images[q].t_s, Kind::kImage, q});
+      });
   return events;
 }
 
@@ -372,7 +380,8 @@ void take_node_summary(const NodeSummary& summary, const std::vector<RecordedPos
   report.node_out_of_order = report.node_rejected["out_of_order"];
   report.fused_published = summary.published;
   report.fused_recorded = static_cast<long>(recorded.size());
-  for (size_t k = 1; k < recorded.size(); ++k) report.fused_reordered += recorded[k].stamp_ns < recorded[k - 1].stamp_ns;
+  for (size_t k = 1; k < recorded.size(); ++k)
+    report.fused_reordered += recorded[k].stamp_ns < recorded[k - 1].stamp_ns;
   report.images_answered = summary.images_answered;
   report.images_valid = summary.images_valid;
   report.node_imu_received = summary.imu_received;
@@ -493,8 +502,8 @@ std::vector<double> latency(const std::vector<RecordedPose>& recorded, const Pla
 }
 
 void outage(const PlayedInput& input, const PlayLog& log, const std::vector<RecordedPose>& recorded,
-            const std::vector<DiagnosticRecord>& diagnostics, const std::filesystem::path& node_out,
-            double timeout_s, HilReport& report) {
+            const std::vector<DiagnosticRecord>& diagnostics, const std::filesystem::path& node_out, double timeout_s,
+            HilReport& report) {
   const OutageWindows& w = input.outage;
   std::set<std::int64_t> stamps_in_a, published;
   for (const PoseSample& s : input.stream) {
@@ -569,13 +578,13 @@ void plot_latency(const HilOptions& options, const SimulatedRun& run, const std:
                   HilReport& report) {
   system::SpawnOptions spawn;
   spawn.stderr_file = out / "plot.stderr";
-  const system::SpawnResult plotted = system::run_process(
-      system::python_interpreter(CAMSTICK_PYTHON),
-      {std::string(CAMSTICK_SOURCE_DIR) + "/drivers/hil/plot_latency.py", (out / "latency.csv").string(),
-       (out / "latency.png").string(),
-       fmt::format("camstick hil {}: {} s at 2 x {} Hz, rate factor {}", run.scenario.name, options.duration_s,
-                   run.scenario.rates.tracking_hz, options.rate_factor)},
-      spawn);
+  const system::SpawnResult plotted =
+      system::run_process(system::python_interpreter(CAMSTICK_PYTHON),
+                          {std::string(CAMSTICK_SOURCE_DIR) + "/drivers/hil/plot_latency.py",
+                           (out / "latency.csv").string(), (out / "latency.png").string(),
+                           fmt::format("camstick hil {}: {} s at 2 x {} Hz, rate factor {}", run.scenario.name,
+                                       options.duration_s, run.scenario.rates.tracking_hz, options.rate_factor)},
+                          spawn);
   if (!plotted.exited_ok()) {
     report.failures.push_back("the latency plot failed: " + read_text(out / "plot.stderr"));
     report.passed = false;

@@ -52,7 +52,7 @@ struct OutageWindows {
 struct PlayedInput {
   std::vector<PoseSample> stream;  ///< in arrival order (reordered faults stay reordered)
   std::vector<ImageStamp> images;
-  std::vector<ImuSample> imu;      ///< devices 1 and 2 only
+  std::vector<ImuSample> imu;  ///< devices 1 and 2 only
   std::set<int> imu_devices;
   std::map<std::string, long> injected;  ///< fault kind -> samples changed
   /// Only removals and jumps were injected: the stream is still a dataset's, and the
@@ -141,8 +141,7 @@ OfflineReference offline_reference(const PlayedInput& input, const CalibrationFi
 /// The node's answers against the offline ones: the live messages and camera.tum stamp by
 /// stamp, groundtruth_per_image.csv image by image (and against the truth at the images).
 void compare(const OfflineReference& offline, const std::vector<RecordedPose>& recorded,
-             const std::filesystem::path& node_out, const SimulatedRun& run, std::int64_t origin_ns,
-             HilReport& report);
+             const std::filesystem::path& node_out, const SimulatedRun& run, std::int64_t origin_ns, HilReport& report);
 
 /// 10. Latency: input published -> fused message received (the k-th message of a stamp
 /// against the k-th sample played at that stamp), written to out/latency.csv; the player's
@@ -153,8 +152,8 @@ std::vector<double> latency(const std::vector<RecordedPose>& recorded, const Pla
 /// 11. The outage's behaviour: fused poses on one controller, 'invalid' in the
 /// diagnostics, the recovery, the images of the outage.
 void outage(const PlayedInput& input, const PlayLog& log, const std::vector<RecordedPose>& recorded,
-            const std::vector<DiagnosticRecord>& diagnostics, const std::filesystem::path& node_out,
-            double timeout_s, HilReport& report);
+            const std::vector<DiagnosticRecord>& diagnostics, const std::filesystem::path& node_out, double timeout_s,
+            HilReport& report);
 
 /// 12. The checks: report.failures and report.passed.
 void verdict(const HilOptions& options, HilReport& report);

@@ -17,7 +17,8 @@ std::array<std::string, 2> two_strings(io::YamlMap& map, const std::string& key,
                                        bool may_be_empty = false) {
   if (!map.has(key)) return fallback;
   const YAML::Node node = map.raw(key);
-  if (!node.IsSequence() || node.size() != 2) map.fail(key, YAML::Dump(node), "a list of two names [controller 1, controller 2]");
+  if (!node.IsSequence() || node.size() != 2)
+    map.fail(key, YAML::Dump(node), "a list of two names [controller 1, controller 2]");
   std::array<std::string, 2> out;
   for (int k = 0; k < 2; ++k) {
     if (!node[k].IsScalar() || (node[k].Scalar().empty() && !may_be_empty)) {
@@ -43,8 +44,8 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.imu_topics = two_strings(map, "imu_topics", c.imu_topics, true);
   c.camera_topic = map.string_or("camera_topic", c.camera_topic);
   if (map.has("camera_type")) {
-    c.camera_kind = map.choice("camera_type", {"image", "camera_info"}) == "image" ? CameraKind::kImage
-                                                                                  : CameraKind::kCameraInfo;
+    c.camera_kind =
+        map.choice("camera_type", {"image", "camera_info"}) == "image" ? CameraKind::kImage : CameraKind::kCameraInfo;
   }
   c.calibration = map.string_or("calibration", c.calibration);
   c.filter = map.string_or("filter", c.filter);
@@ -93,7 +94,9 @@ std::string NodeConfig::to_yaml() const {
   };
   out << YAML::BeginMap;
   out << YAML::Key << "input" << YAML::Value
-      << (input == Input::kTf ? "tf" : input == Input::kPoseStamped ? "pose" : "pose_with_covariance");
+      << (input == Input::kTf            ? "tf"
+          : input == Input::kPoseStamped ? "pose"
+                                         : "pose_with_covariance");
   out << YAML::Key << "world_frame" << YAML::Value << world_frame;
   pair("controller_frames", controller_frames);
   pair("controller_topics", controller_topics);
@@ -122,7 +125,8 @@ std::string NodeConfig::to_yaml() const {
 }
 
 int NodeConfig::imu_topic_count() const {
-  return static_cast<int>(std::count_if(imu_topics.begin(), imu_topics.end(), [](const std::string& t) { return !t.empty(); }));
+  return static_cast<int>(
+      std::count_if(imu_topics.begin(), imu_topics.end(), [](const std::string& t) { return !t.empty(); }));
 }
 
 NodeConfig NodeConfig::load(const std::string& file, const YAML::Node& overrides, const std::string& overrides_source) {

@@ -31,7 +31,7 @@ struct NodeConfig {
   std::array<std::string, 2> imu_topics = {"", ""};
   std::string camera_topic;  ///< empty: no images (no groundtruth_per_image.csv)
   CameraKind camera_kind = CameraKind::kCameraInfo;
-  std::string calibration;   ///< path of the file `camstick calibrate` writes
+  std::string calibration;  ///< path of the file `camstick calibrate` writes
   std::string filter = "eskf";
   fusion::FusionOptions fusion;  ///< the `fusion:` mapping (core/fusion/fusion_yaml.h)
   /// image stamp = exposure time + offset (core/sync/time_offset.h): images are fused at
@@ -40,12 +40,12 @@ struct NodeConfig {
   /// ROS time (integer s) that camstick's t = 0 s is; nullopt: the whole second of the
   /// first message received. All outputs are in seconds since this origin.
   std::optional<std::int64_t> time_origin_s;
-  std::string camera_frame = "camera";          ///< tf child of the fused camera
+  std::string camera_frame = "camera";                ///< tf child of the fused camera
   std::string output_topic = "camstick/camera_pose";  ///< PoseWithCovarianceStamped
   bool publish_tf = true;
   std::string diagnostics_topic = "/diagnostics";
   double diagnostics_period_s = 1.0;
-  std::string out_dir;        ///< empty: no files
+  std::string out_dir;           ///< empty: no files
   double write_period_s = 10.0;  ///< incremental (atomic) rewrites of the output files (s)
   /// Wall time (s) after start, or after the last sample of a controller, at which the
   /// node says the controller's frames or topic do not arrive.

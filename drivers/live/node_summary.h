@@ -14,9 +14,9 @@ namespace camstick::drivers {
 
 struct NodeSummary {
   std::string filter;
-  std::string tracker_error_model;  ///< filter_registry.h tracker_error_model
-  std::string calibration;          ///< the calibration file's path
-  bool fusing = false;              ///< false without a calibration
+  std::string tracker_error_model;             ///< filter_registry.h tracker_error_model
+  std::string calibration;                     ///< the calibration file's path
+  bool fusing = false;                         ///< false without a calibration
   std::optional<std::int64_t> time_origin_ns;  ///< the origin of every output time; none before the first message
   std::vector<int> cpus;                       ///< the CPUs the node may run on
   long samples_received[2] = {0, 0};           ///< per controller
@@ -28,9 +28,9 @@ struct NodeSummary {
   /// Samples the connection merge released after merge_max_wait_s, and after one that
   /// fuse reads after them.
   long merge_timed_out = 0, merge_misordered = 0;
-  double latency_max_ms = 0;   ///< the largest latency of any diagnostics window
-  LatencySummary latency;      ///< message stamp -> fused publish over the whole run (10 us bins)
-  LatencySummary in_node;      ///< of it, the node's part: the message's callback -> publish
+  double latency_max_ms = 0;  ///< the largest latency of any diagnostics window
+  LatencySummary latency;     ///< message stamp -> fused publish over the whole run (10 us bins)
+  LatencySummary in_node;     ///< of it, the node's part: the message's callback -> publish
 
   /// The node.yaml text.
   std::string to_yaml() const;

@@ -13,11 +13,11 @@ constexpr double kNever = -std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-StampOrderMerge::StampOrderMerge(int pose_streams, int imu_streams, double max_wait_s)
-    : max_wait_s_(max_wait_s) {
+StampOrderMerge::StampOrderMerge(int pose_streams, int imu_streams, double max_wait_s) : max_wait_s_(max_wait_s) {
   if (pose_streams < 1 || pose_streams > 2 || imu_streams < 0 || imu_streams > 3 || !(max_wait_s > 0.0)) {
-    throw std::invalid_argument(fmt::format("StampOrderMerge: {} pose and {} IMU streams, max wait {} s (expected 1-2, 0-3, > 0)",
-                                            pose_streams, imu_streams, max_wait_s));
+    throw std::invalid_argument(
+        fmt::format("StampOrderMerge: {} pose and {} IMU streams, max wait {} s (expected 1-2, 0-3, > 0)", pose_streams,
+                    imu_streams, max_wait_s));
   }
   const size_t n = static_cast<size_t>(pose_streams + imu_streams);
   queues_.resize(n);
@@ -41,7 +41,8 @@ StampOrderMerge::Key StampOrderMerge::key_of(const Item& item) {
 }
 
 void StampOrderMerge::push(int stream, const Item& item, double arrival_s) {
-  if (stream < 0 || stream >= streams()) throw std::invalid_argument(fmt::format("StampOrderMerge: no stream {}", stream));
+  if (stream < 0 || stream >= streams())
+    throw std::invalid_argument(fmt::format("StampOrderMerge: no stream {}", stream));
   if (!started_) {
     // A stream that has not delivered yet counts as live for max_wait_s from the start.
     started_ = true;
@@ -73,7 +74,7 @@ int StampOrderMerge::next_stream() const {
 bool StampOrderMerge::others_have_passed(int stream, const Key& key, double now_s) const {
   for (size_t o = 0; o < queues_.size(); ++o) {
     if (static_cast<int>(o) == stream || !queues_[o].empty()) continue;  // a held head goes after this one
-    if (now_s - last_arrival_s_[o] >= max_wait_s_) continue;  // silent: holds nothing back
+    if (now_s - last_arrival_s_[o] >= max_wait_s_) continue;             // silent: holds nothing back
     // Its next item has a stamp after its newest (IMU streams rise strictly; at an equal
     // stamp a pose goes after an IMU sample), so it goes after `key` once newest >= key.
     if (!(newest_t_s_[o] >= key.t_s)) return false;

@@ -53,9 +53,9 @@ class StampOrderMerge {
   std::vector<Released> release_all();
 
   int streams() const { return static_cast<int>(queues_.size()); }
-  long timed_out() const { return timed_out_; }  ///< items released because they waited max_wait_s
+  long timed_out() const { return timed_out_; }    ///< items released because they waited max_wait_s
   long misordered() const { return misordered_; }  ///< items released after one fuse reads after them
-  std::size_t held() const;                      ///< items waiting now
+  std::size_t held() const;                        ///< items waiting now
 
  private:
   /// Where an item goes in fuse's order: stamp (NaN first), IMU before pose, device.
@@ -73,8 +73,8 @@ class StampOrderMerge {
 
   double max_wait_s_;
   std::vector<std::deque<Released>> queues_;
-  std::vector<double> newest_t_s_;        ///< per stream: the last finite stamp delivered (-inf before)
-  std::vector<double> last_arrival_s_;     ///< per stream (the first push's time before its first item)
+  std::vector<double> newest_t_s_;      ///< per stream: the last finite stamp delivered (-inf before)
+  std::vector<double> last_arrival_s_;  ///< per stream (the first push's time before its first item)
   /// Bookkeeping of misordered(): the greatest key released, and per stream its own.
   void count_release(int stream, const Key& key);
   std::optional<Key> greatest_released_;

@@ -13,10 +13,10 @@
 #include <tf2_msgs/TFMessage.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
-#include <algorithm>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <atomic>
 #include <chrono>
@@ -29,15 +29,15 @@
 
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
-#include "core/system/interrupt.h"
 #include "core/io/calibration_file.h"
-#include "drivers/ros1/conversions.h"
+#include "core/system/interrupt.h"
 #include "drivers/live/latency_histogram.h"
 #include "drivers/live/live_fusion.h"
 #include "drivers/live/node_summary.h"
 #include "drivers/live/output_writer.h"
 #include "drivers/live/process.h"
 #include "drivers/live/stamp_order_merge.h"
+#include "drivers/ros1/conversions.h"
 
 namespace camstick::drivers {
 namespace {
@@ -57,7 +57,9 @@ double steady_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
+std::string strip_slash(const std::string& frame) {
+  return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+}
 
 /// ROS parameters (XML-RPC values) as YAML, so that the file and the parameters go
 /// through the same strict reader.
@@ -153,7 +155,8 @@ class LiveNode {
 
 void LiveNode::ensure_origin(const ros::Time& stamp) {
   if (origin_ns_) return;
-  origin_ns_ = config_.time_origin_s ? *config_.time_origin_s * 1000000000LL : static_cast<std::int64_t>(stamp.sec) * 1000000000LL;
+  origin_ns_ = config_.time_origin_s ? *config_.time_origin_s * 1000000000LL
+                                     : static_cast<std::int64_t>(stamp.sec) * 1000000000LL;
 }
 
 void LiveNode::on_tf(const tf2_msgs::TFMessage::ConstPtr& msg) {
@@ -194,8 +197,8 @@ void LiveNode::process(const std::vector<StampOrderMerge::Released>& items) {
 void LiveNode::on_sample(const PoseSample& sample, double arrival_steady_s) {
   const std::optional<fusion::CameraEstimate> estimate = fusion_.on_sample(sample);
   if (!estimate || !estimate->valid) return;
-  pose_pub_.publish(pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_,
-                                             config_.world_frame));
+  pose_pub_.publish(
+      pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_, config_.world_frame));
   const ros::Time stamp = stamp_at(sample.t_s, *origin_ns_);
   const std::int64_t ns = to_ns(stamp);
   if (config_.publish_tf && ns > last_tf_ns_) {
@@ -254,8 +257,9 @@ void LiveNode::publish_diagnostics(bool stale) {
   for (int k = 0; k < 2; ++k) {
     if (reported_missing_[k]) {
       missing += fmt::format("{}no input for controller {} ({})", missing.empty() ? "" : "; ", k + 1,
-                             config_.input == NodeConfig::Input::kTf ? config_.world_frame + " -> " + config_.controller_frames[k]
-                                                                     : config_.controller_topics[k]);
+                             config_.input == NodeConfig::Input::kTf
+                                 ? config_.world_frame + " -> " + config_.controller_frames[k]
+                                 : config_.controller_topics[k]);
     }
   }
   if (!fusion_.fusing()) {
@@ -266,7 +270,8 @@ void LiveNode::publish_diagnostics(bool stale) {
     status.message = missing;
   } else if (stale) {
     status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    status.message = fmt::format("camera pose invalid: no controller sample for more than {} s (fusion.timeout_s)", config_.fusion.timeout_s);
+    status.message = fmt::format("camera pose invalid: no controller sample for more than {} s (fusion.timeout_s)",
+                                 config_.fusion.timeout_s);
   } else if (!missing.empty()) {
     status.level = diagnostic_msgs::DiagnosticStatus::WARN;
     status.message = missing;
@@ -281,7 +286,8 @@ void LiveNode::publish_diagnostics(bool stale) {
     status.values.push_back(kv);
   };
   const fusion::FusionCounters& c = fusion_.counters();
-  add("valid", stale || !fusion_.fusing() ? "false" : (std::string(fusion_.last_status()) == "valid" ? "true" : "false"));
+  add("valid",
+      stale || !fusion_.fusing() ? "false" : (std::string(fusion_.last_status()) == "valid" ? "true" : "false"));
   add("status", stale ? "timed_out" : fusion_.last_status());
   for (int k = 0; k < 2; ++k) {
     add(fmt::format("controller_{}_rate_hz", k + 1), fmt::format("{:.1f}", window_received_[k] / window));
@@ -390,27 +396,29 @@ void LiveNode::start_io() {
   const bool merge_imu = merge_.streams() > pose_streams(config_);
   for (int k = 0, stream = pose_streams(config_); k < 2; ++k) {
     if (config_.imu_topics[k].empty()) continue;
-    subscribers_.push_back(nh_.subscribe<sensor_msgs::Imu>(
-        config_.imu_topics[k], q,
-        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k, stream = merge_imu ? stream : -1](const auto& m) {
-          ensure_origin(m->header.stamp);
-          receive(stream, imu_from_msg(*m, k + 1, *origin_ns_));
-        }),
-        ros::VoidConstPtr(), hints));
+    subscribers_.push_back(
+        nh_.subscribe<sensor_msgs::Imu>(config_.imu_topics[k], q,
+                                        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>(
+                                            [this, k, stream = merge_imu ? stream : -1](const auto& m) {
+                                              ensure_origin(m->header.stamp);
+                                              receive(stream, imu_from_msg(*m, k + 1, *origin_ns_));
+                                            }),
+                                        ros::VoidConstPtr(), hints));
     ++stream;
   }
   if (!config_.camera_topic.empty()) {
     if (config_.camera_kind == NodeConfig::CameraKind::kImage) {
       subscribers_.push_back(nh_.subscribe<sensor_msgs::Image>(
-          config_.camera_topic, q,
-          boost::function<void(const sensor_msgs::Image::ConstPtr&)>([this](const auto& m) { on_camera(m->header.stamp); }),
+          config_.camera_topic, q, boost::function<void(const sensor_msgs::Image::ConstPtr&)>([this](const auto& m) {
+            on_camera(m->header.stamp);
+          }),
           ros::VoidConstPtr(), hints));
     } else {
-      subscribers_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
-          config_.camera_topic, q,
-          boost::function<void(const sensor_msgs::CameraInfo::ConstPtr&)>(
-              [this](const auto& m) { on_camera(m->header.stamp); }),
-          ros::VoidConstPtr(), hints));
+      subscribers_.push_back(
+          nh_.subscribe<sensor_msgs::CameraInfo>(config_.camera_topic, q,
+                                                 boost::function<void(const sensor_msgs::CameraInfo::ConstPtr&)>(
+                                                     [this](const auto& m) { on_camera(m->header.stamp); }),
+                                                 ros::VoidConstPtr(), hints));
     }
   }
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(config_.output_topic, q);
@@ -419,8 +427,9 @@ void LiveNode::start_io() {
   if (!config_.out_dir.empty()) {
     writer_ = std::make_unique<OutputWriter>(
         config_.out_dir, command_,
-        io::format_tum({}, fmt::format("fused T_W_C ({}), camstick node, calibration {}; t in s since time_origin_ns of node.yaml",
-                                       config_.filter, config_.calibration)),
+        io::format_tum(
+            {}, fmt::format("fused T_W_C ({}), camstick node, calibration {}; t in s since time_origin_ns of node.yaml",
+                            config_.filter, config_.calibration)),
         LiveFusion::csv_header(), !config_.camera_topic.empty(), config_.write_period_s);
   }
 }
@@ -472,7 +481,8 @@ int LiveNode::run() {
   if (writer_) writer_->stop();
   if (master_lost) {
     throw std::runtime_error(fmt::format("camstick node: lost the ROS master at {}; outputs written{}; exiting",
-                                         ros::master::getURI(), config_.out_dir.empty() ? "" : " to " + config_.out_dir));
+                                         ros::master::getURI(),
+                                         config_.out_dir.empty() ? "" : " to " + config_.out_dir));
   }
   publish_diagnostics(stale_);
   return 0;
@@ -489,9 +499,12 @@ int run_live_node(const NodeArguments& arguments) {
   // Ctrl-C and SIGTERM reach camstick's stop flag (core/system/interrupt.h), not roscpp's
   // handler: one way to stop, polled by the loop, which then writes the outputs.
   ros::init(argc, argv.data(), "camstick", ros::init_options::NoRosout | ros::init_options::NoSigintHandler);
-  if (argc > 1) throw InputError(fmt::format("camstick node: argument '{}' is not a ROS remapping (expected name:=value)", argv[1]));
+  if (argc > 1)
+    throw InputError(
+        fmt::format("camstick node: argument '{}' is not a ROS remapping (expected name:=value)", argv[1]));
   if (!ros::master::check()) {
-    throw std::runtime_error(fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));
+    throw std::runtime_error(
+        fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));
   }
   ros::start();
   YAML::Node overrides;
@@ -500,8 +513,8 @@ int run_live_node(const NodeArguments& arguments) {
       private_params.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
     overrides = to_yaml(private_params);
   }
-  const NodeConfig config = NodeConfig::load(arguments.config_file, overrides,
-                                             "ROS parameters of " + ros::this_node::getName());
+  const NodeConfig config =
+      NodeConfig::load(arguments.config_file, overrides, "ROS parameters of " + ros::this_node::getName());
   std::optional<CalibrationFile> calibration;
   std::string problem;
   if (config.calibration.empty()) {

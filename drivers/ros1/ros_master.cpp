@@ -15,7 +15,8 @@ namespace camstick::drivers {
 
 RosMasterProcess::RosMasterProcess(double timeout_s) {
   std::random_device random;
-  home_ = std::filesystem::temp_directory_path() / ("camstick_ros_" + std::to_string(::getpid()) + "_" + std::to_string(random()));
+  home_ = std::filesystem::temp_directory_path() /
+          ("camstick_ros_" + std::to_string(::getpid()) + "_" + std::to_string(random()));
   std::filesystem::create_directories(home_);
   const int port = free_tcp_port();
   uri_ = "http://localhost:" + std::to_string(port);
@@ -41,7 +42,9 @@ RosMasterProcess::~RosMasterProcess() {
 }
 
 std::map<std::string, std::string> RosMasterProcess::environment() const {
-  return {{"ROS_MASTER_URI", uri_}, {"ROS_HOSTNAME", "localhost"}, {"ROS_HOME", home_.string()},
+  return {{"ROS_MASTER_URI", uri_},
+          {"ROS_HOSTNAME", "localhost"},
+          {"ROS_HOME", home_.string()},
           {"ROS_LOG_DIR", (home_ / "log").string()}};
 }
 

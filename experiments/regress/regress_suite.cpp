@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.h"
-#include "experiments/parallel.h"
 #include "core/system/spawn.h"
+#include "experiments/parallel.h"
 #include "experiments/sweep/sweep_pipeline.h"
 
 namespace camstick::experiments::regress {
@@ -43,32 +43,56 @@ std::vector<Case> cases() {
     base.insert(base.end(), more.begin(), more.end());
     return base;
   };
-  const std::vector<config::Override> handeye40 = {{"datasets.count", "1"}, {"datasets.durations_s", "[40]"},
-                                                {"calibration.set_count", "10"}, {"calibration.set_size", "25"}};
-  const std::vector<config::Override> noise2 = {
-      {"tracker_noise.translation_sigma_m", "0.002"}, {"tracker_noise.rotation_sigma_deg", "0.2"},
-      {"vision.translation_sigma_m", "0.002"}, {"vision.rotation_sigma_deg", "0.2"},
-      {"calibration.joint_refinement.tracker_translation_sigma_m", "0.002"},
-      {"calibration.joint_refinement.tracker_rotation_sigma_deg", "0.2"},
-      {"calibration.joint_refinement.vision_translation_sigma_m", "0.002"},
-      {"calibration.joint_refinement.vision_rotation_sigma_deg", "0.2"}};
+  const std::vector<config::Override> handeye40 = {{"datasets.count", "1"},
+                                                   {"datasets.durations_s", "[40]"},
+                                                   {"calibration.set_count", "10"},
+                                                   {"calibration.set_size", "25"}};
+  const std::vector<config::Override> noise2 = {{"tracker_noise.translation_sigma_m", "0.002"},
+                                                {"tracker_noise.rotation_sigma_deg", "0.2"},
+                                                {"vision.translation_sigma_m", "0.002"},
+                                                {"vision.rotation_sigma_deg", "0.2"},
+                                                {"calibration.joint_refinement.tracker_translation_sigma_m", "0.002"},
+                                                {"calibration.joint_refinement.tracker_rotation_sigma_deg", "0.2"},
+                                                {"calibration.joint_refinement.vision_translation_sigma_m", "0.002"},
+                                                {"calibration.joint_refinement.vision_rotation_sigma_deg", "0.2"}};
   return {
-      {"E1_E3_E4", "paper_square 20 s, ESKF, true X_i: controller distance std (E1), camera agreement (E3), fused error (E4)",
-       "paper_square.yaml", square20, fusion_pipeline("eskf"),
+      {"E1_E3_E4",
+       "paper_square 20 s, ESKF, true X_i: controller distance std (E1), camera agreement (E3), fused error (E4)",
+       "paper_square.yaml",
+       square20,
+       fusion_pipeline("eskf"),
        {"controller_distance_std_mm", "camera_agreement_mm", "fusion_mm", "fusion_deg"}},
-      {"E4_paper_ukf", "paper_square 20 s, the paper's UKF: fused error (E4)", "paper_square.yaml", square20,
-       fusion_pipeline("paper-ukf"), {"fusion_mm", "fusion_deg"}},
-      {"E2_E3_E5", "paper_handeye 40 s, 10 x 25: combination and joint refinement (E2), agreement (E3), T_W_B (E5)",
-       "paper_handeye.yaml", handeye40, calibration_pipeline(),
+      {"E4_paper_ukf",
+       "paper_square 20 s, the paper's UKF: fused error (E4)",
+       "paper_square.yaml",
+       square20,
+       fusion_pipeline("paper-ukf"),
+       {"fusion_mm", "fusion_deg"}},
+      {"E2_E3_E5",
+       "paper_handeye 40 s, 10 x 25: combination and joint refinement (E2), agreement (E3), T_W_B (E5)",
+       "paper_handeye.yaml",
+       handeye40,
+       calibration_pipeline(),
        {"handeye_combined_mm", "handeye_combined_deg", "handeye_joint_mm", "handeye_joint_deg", "camera_agreement_mm",
         "target_joint_mm"}},
-      {"E6", "paper_square 20 s, images stamped 13 ms (10 % of a frame) late: error at the images (E6)",
-       "paper_square.yaml", with(square20, {{"rates.camera_time_offset_s", "0.013"}}), fusion_pipeline("eskf"),
+      {"E6",
+       "paper_square 20 s, images stamped 13 ms (10 % of a frame) late: error at the images (E6)",
+       "paper_square.yaml",
+       with(square20, {{"rates.camera_time_offset_s", "0.013"}}),
+       fusion_pipeline("eskf"),
        {"fusion_at_images_mm"}},
-      {"G_lawnmower", "generalisation: underwater lawn-mower 20 s, ESKF with the default options",
-       "underwater_lawnmower.yaml", square20, fusion_pipeline("eskf"), {"fusion_mm", "fusion_deg"}},
-      {"G_handeye_noise2", "generalisation: hand-eye at twice the paper's noise, 40 s, 10 x 25", "paper_handeye.yaml",
-       with(handeye40, noise2), calibration_pipeline(), {"handeye_combined_mm", "handeye_joint_mm"}},
+      {"G_lawnmower",
+       "generalisation: underwater lawn-mower 20 s, ESKF with the default options",
+       "underwater_lawnmower.yaml",
+       square20,
+       fusion_pipeline("eskf"),
+       {"fusion_mm", "fusion_deg"}},
+      {"G_handeye_noise2",
+       "generalisation: hand-eye at twice the paper's noise, 40 s, 10 x 25",
+       "paper_handeye.yaml",
+       with(handeye40, noise2),
+       calibration_pipeline(),
+       {"handeye_combined_mm", "handeye_joint_mm"}},
   };
 }
 
@@ -125,19 +149,21 @@ AccuracyResult run_accuracy_suite(const std::vector<config::Override>& overrides
 }
 
 std::string speed_filter() {
-  return fmt::format("^({}|BM_Se3Exp|BM_Se3Log|BM_FilterStep/eskf|BM_FilterStep/paper_ukf|BM_SimulateSquareTwoControllers|"
-                     "BM_BoardPose)$",
-                     kReferenceBenchmark);
+  return fmt::format(
+      "^({}|BM_Se3Exp|BM_Se3Log|BM_FilterStep/eskf|BM_FilterStep/paper_ukf|BM_SimulateSquareTwoControllers|"
+      "BM_BoardPose)$",
+      kReferenceBenchmark);
 }
 
 std::vector<std::string> speed_benchmark_arguments() {
   return {"--benchmark_filter=" + speed_filter(), "--benchmark_min_time=0.05",
-          "--benchmark_repetitions=" + std::to_string(kSpeedRepetitions), "--benchmark_enable_random_interleaving=true"};
+          "--benchmark_repetitions=" + std::to_string(kSpeedRepetitions),
+          "--benchmark_enable_random_interleaving=true"};
 }
 
 SpeedResult run_speed_suite(const std::string& bench_binary) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / fmt::format("camstick_regress_bench_{}.json", static_cast<long>(::getpid()));
+  const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                    fmt::format("camstick_regress_bench_{}.json", static_cast<long>(::getpid()));
   // The JSON goes to --benchmark_out, not through a redirected stdout: system::run_process
   // opens its stdout_file with O_CLOEXEC, so the child would lose it at exec.
   std::vector<std::string> arguments = speed_benchmark_arguments();

@@ -15,7 +15,7 @@ namespace camstick::experiments::regress {
 /// The mean, spread and values over the seeds of one quantity ("E4.fusion_mm").
 struct Quantity {
   std::string unit;
-  std::vector<double> values;  ///< one per seed, in seed order
+  std::vector<double> values;    ///< one per seed, in seed order
   double mean = 0.0, std = 0.0;  ///< sample std (n - 1)
 };
 
@@ -35,10 +35,10 @@ AccuracyResult run_accuracy_suite(const std::vector<config::Override>& overrides
 std::vector<std::string> accuracy_case_descriptions();
 
 struct SpeedResult {
-  std::string reference;               ///< the reference benchmark's name
-  double reference_ns = 0.0;           ///< its time per iteration (ns, CPU time)
-  std::map<std::string, double> ns;    ///< each benchmark's CPU time per iteration (ns)
-  std::map<std::string, double> ratio; ///< ns / reference_ns
+  std::string reference;                ///< the reference benchmark's name
+  double reference_ns = 0.0;            ///< its time per iteration (ns, CPU time)
+  std::map<std::string, double> ns;     ///< each benchmark's CPU time per iteration (ns)
+  std::map<std::string, double> ratio;  ///< ns / reference_ns
 };
 
 /// The benchmarks of the speed part (a regex for --benchmark_filter) and the reference.

@@ -129,7 +129,8 @@ Finding read_finding(io::YamlMap& f, const SweepDefinition& d) {
     const YAML::Node cost = f.raw("cost");
     if (!cost.IsSequence() || cost.size() == 0) f.fail("cost", "not a non-empty list", "a list of axis names");
     for (const YAML::Node& c : cost) {
-      if (!c.IsScalar() || !is_axis(c.Scalar())) f.fail("cost", "'" + (c.IsScalar() ? c.Scalar() : "?") + "'", "axis names");
+      if (!c.IsScalar() || !is_axis(c.Scalar()))
+        f.fail("cost", "'" + (c.IsScalar() ? c.Scalar() : "?") + "'", "axis names");
       out.cost.push_back(c.Scalar());
     }
   }
@@ -174,7 +175,8 @@ void set_pipeline_field(Pipeline& p, const std::string& field, const YAML::Node&
     p.fuse = boolean();
   } else if (field == "filter") {
     const auto names = fusion::filter_names();
-    if (std::find(names.begin(), names.end(), text) == names.end()) fail(fmt::format("one of {}", fmt::join(names, ", ")));
+    if (std::find(names.begin(), names.end(), text) == names.end())
+      fail(fmt::format("one of {}", fmt::join(names, ", ")));
     p.filter = text;
   } else if (field == "fuse_calibration") {
     if (text != "truth" && text != "estimated") fail("truth or estimated");
@@ -183,9 +185,10 @@ void set_pipeline_field(Pipeline& p, const std::string& field, const YAML::Node&
     if (text != "1" && text != "2") fail("1 or 2");
     p.controllers = text == "1" ? 1 : 2;
   } else {
-    throw InputError(fmt::format("{}: unknown pipeline setting '{}' (expected one of vision, calibrate, fuse, "
-                                 "filter, fuse_calibration, controllers)",
-                                 where, field));
+    throw InputError(
+        fmt::format("{}: unknown pipeline setting '{}' (expected one of vision, calibrate, fuse, "
+                    "filter, fuse_calibration, controllers)",
+                    where, field));
   }
 }
 
@@ -225,7 +228,8 @@ SweepDefinition read_sweep(const std::string& path) {
   for (io::YamlMap& axis : top.maps("axes")) d.axes.push_back(read_axis(axis));
   std::set<std::string> names;
   for (const Axis& a : d.axes) {
-    if (!names.insert(a.name).second) throw InputError(fmt::format("{}: axis name '{}' twice (expected distinct)", a.where, a.name));
+    if (!names.insert(a.name).second)
+      throw InputError(fmt::format("{}: axis name '{}' twice (expected distinct)", a.where, a.name));
   }
 
   if (top.has("sampling")) {
@@ -254,13 +258,16 @@ SweepDefinition read_sweep(const std::string& path) {
       sizes += fmt::format("{}{}", sizes.empty() ? "" : " x ", a.values.size());
     }
     if (points > kMostPoints) {
-      throw InputError(fmt::format("{}: the grid has {:.0f} points ({}; expected at most {:.0f}: fewer values, or "
-                                   "sampling: {{latin_hypercube: N}})", top.where("axes"), points, sizes, kMostPoints));
+      throw InputError(
+          fmt::format("{}: the grid has {:.0f} points ({}; expected at most {:.0f}: fewer values, or "
+                      "sampling: {{latin_hypercube: N}})",
+                      top.where("axes"), points, sizes, kMostPoints));
     }
   }
 
   const YAML::Node metrics = top.raw("metrics");
-  if (!metrics.IsSequence() || metrics.size() == 0) top.fail("metrics", "not a non-empty list", "a list of metric names");
+  if (!metrics.IsSequence() || metrics.size() == 0)
+    top.fail("metrics", "not a non-empty list", "a list of metric names");
   for (const YAML::Node& m : metrics) {
     const std::string name = m.IsScalar() ? m.Scalar() : "";
     const MetricInfo* info = find_metric(name);

@@ -47,52 +47,52 @@ enum class AxisMode {
 };
 
 struct Axis {
-  std::string name;               ///< column name (defaults to the only key)
+  std::string name;  ///< column name (defaults to the only key)
   AxisMode mode = AxisMode::kSet;
-  std::vector<std::string> keys;  ///< dotted scenario keys, or pipeline.<setting>
-  std::vector<double> factors;    ///< one per key (kSet with numbers); 1 by default
-  std::vector<YAML::Node> values; ///< the axis' values (scalars), in order
-  bool numeric = true;            ///< every value is a number
-  bool continuous = false;        ///< from a range: random sampling draws inside [lo, hi]
-  bool logarithmic = false;       ///< log_range: random sampling is log-uniform
-  double lo = 0.0, hi = 0.0;      ///< the range's ends (continuous axes)
-  std::string where;              ///< "FILE:LINE: axis 'name'" for messages
+  std::vector<std::string> keys;   ///< dotted scenario keys, or pipeline.<setting>
+  std::vector<double> factors;     ///< one per key (kSet with numbers); 1 by default
+  std::vector<YAML::Node> values;  ///< the axis' values (scalars), in order
+  bool numeric = true;             ///< every value is a number
+  bool continuous = false;         ///< from a range: random sampling draws inside [lo, hi]
+  bool logarithmic = false;        ///< log_range: random sampling is log-uniform
+  double lo = 0.0, hi = 0.0;       ///< the range's ends (continuous axes)
+  std::string where;               ///< "FILE:LINE: axis 'name'" for messages
 };
 
 enum class Sampling { kGrid, kRandom, kLatinHypercube };
 
 /// The pipeline of a point; every field can also be an axis (key pipeline.<field>).
 struct Pipeline {
-  std::string vision = "oracle";   ///< oracle (the scenario's T_C_B noise) | rendered (render + detect)
-  bool calibrate = false;          ///< hand-eye calibration (core/handeye) and its errors
-  bool fuse = false;               ///< fusion (core/fusion) and its errors
-  std::string filter = "eskf";     ///< filter name (core/fusion/filter_registry.h)
+  std::string vision = "oracle";           ///< oracle (the scenario's T_C_B noise) | rendered (render + detect)
+  bool calibrate = false;                  ///< hand-eye calibration (core/handeye) and its errors
+  bool fuse = false;                       ///< fusion (core/fusion) and its errors
+  std::string filter = "eskf";             ///< filter name (core/fusion/filter_registry.h)
   std::string fuse_calibration = "truth";  ///< truth | estimated (the joint refinement's X_1, X_2)
-  int controllers = 2;             ///< 1: only controller 1's samples reach the filter; 2: both
+  int controllers = 2;                     ///< 1: only controller 1's samples reach the filter; 2: both
 };
 
 struct Finding {
-  std::string kind;                ///< best | threshold | reference
+  std::string kind;  ///< best | threshold | reference
   std::string metric;
-  double below = 0.0;              ///< threshold: the target value of the metric
-  std::vector<std::string> cost;   ///< threshold: axes whose product is the cost to minimise
+  double below = 0.0;                                      ///< threshold: the target value of the metric
+  std::vector<std::string> cost;                           ///< threshold: axes whose product is the cost to minimise
   std::vector<std::pair<std::string, std::string>> at;     ///< reference: axis values compared
   std::vector<std::pair<std::string, std::string>> where;  ///< only points with these axis values
 };
 
 struct SweepDefinition {
-  std::string file;                ///< the sweep file
-  std::string text;                ///< its text (the fingerprint of every point)
+  std::string file;  ///< the sweep file
+  std::string text;  ///< its text (the fingerprint of every point)
   std::string name, question;
-  std::filesystem::path scenario;  ///< base scenario path
+  std::filesystem::path scenario;       ///< base scenario path
   std::vector<config::Override> fixed;  ///< `set:` overrides
   std::uint64_t seed = 1;
   int seeds = 1;
-  bool common_seeds = true;        ///< seed_mode common: run s of every point uses the same seed
+  bool common_seeds = true;  ///< seed_mode common: run s of every point uses the same seed
   Pipeline pipeline;
   std::vector<Axis> axes;
   Sampling sampling = Sampling::kGrid;
-  int sample_count = 0;            ///< random / latin_hypercube
+  int sample_count = 0;  ///< random / latin_hypercube
   std::vector<std::string> metrics;
   std::vector<Finding> findings;
 };

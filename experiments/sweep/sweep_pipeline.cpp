@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/fusion/offline_fusion.h"
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/options.h"
-#include "core/fusion/offline_fusion.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
 #include "sim/simulator.h"
@@ -44,8 +44,8 @@ void score_controllers(const Dataset& measured, const Pose& X_1, const Pose& X_2
   }
 }
 
-void fuse(const sim::SimulatedDataset& d, const Dataset& measured, const sim::Scenario& scenario,
-          const Pipeline& p, RunOutcome& out) {
+void fuse(const sim::SimulatedDataset& d, const Dataset& measured, const sim::Scenario& scenario, const Pipeline& p,
+          RunOutcome& out) {
   Pose X_1 = d.T_H1_C, X_2 = d.T_H2_C;
   if (p.fuse_calibration == "estimated") {
     const auto& c = *out.handeye->calibration;

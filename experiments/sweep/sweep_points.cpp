@@ -45,7 +45,8 @@ std::string axis_value_at(const Axis& axis, double u) {
                                       : axis.lo + u * (axis.hi - axis.lo);
     return number_text(v);
   }
-  const auto i = std::min(axis.values.size() - 1, static_cast<std::size_t>(u * static_cast<double>(axis.values.size())));
+  const auto i =
+      std::min(axis.values.size() - 1, static_cast<std::size_t>(u * static_cast<double>(axis.values.size())));
   return axis.values[i].Scalar();
 }
 
@@ -81,8 +82,8 @@ std::string scaled(const YAML::Node& base, const Axis& axis, const std::string& 
     try {
       return n.as<double>();
     } catch (const YAML::Exception&) {
-      throw InputError(fmt::format("{}: scale key '{}' is not a number in the base scenario (expected numbers)",
-                                   axis.where, key));
+      throw InputError(
+          fmt::format("{}: scale key '{}' is not a number in the base scenario (expected numbers)", axis.where, key));
     }
   };
   if (node && node.IsScalar()) return number_text(number(node) * factor);
@@ -91,9 +92,10 @@ std::string scaled(const YAML::Node& base, const Axis& axis, const std::string& 
     for (const YAML::Node& n : node) parts.push_back(number_text(number(n) * factor));
     return fmt::format("[{}]", fmt::join(parts, ", "));
   }
-  throw InputError(fmt::format("{}: scale key '{}' is not in the base scenario (expected a key with a value to "
-                               "multiply)",
-                               axis.where, key));
+  throw InputError(
+      fmt::format("{}: scale key '{}' is not in the base scenario (expected a key with a value to "
+                  "multiply)",
+                  axis.where, key));
 }
 
 YAML::Node base_document(const SweepDefinition& sweep) {
@@ -164,7 +166,8 @@ std::vector<SweepPoint> make_points(const SweepDefinition& sweep) {
       std::vector<size_t> strata(n);
       std::iota(strata.begin(), strata.end(), 0);
       for (size_t i = n; i-- > 1;) std::swap(strata[i], strata[static_cast<size_t>(uniform.next() * (i + 1))]);
-      for (size_t i = 0; i < n; ++i) u[a][i] = (static_cast<double>(strata[i]) + uniform.next()) / static_cast<double>(n);
+      for (size_t i = 0; i < n; ++i)
+        u[a][i] = (static_cast<double>(strata[i]) + uniform.next()) / static_cast<double>(n);
     }
   }
   for (size_t i = 0; i < n; ++i) {
@@ -196,8 +199,9 @@ void check_point(const SweepDefinition& sweep, const SweepPoint& point) {
     const sim::Scenario scenario = point_scenario(sweep, point, run_seed(sweep, point.index, 0));
     if (point.pipeline.vision == "rendered") render::make_render_scene(scenario);
     if (point.pipeline.fuse && point.pipeline.fuse_calibration == "estimated" && !point.pipeline.calibrate) {
-      throw InputError("pipeline.fuse_calibration is 'estimated' without pipeline.calibrate (expected calibrate: "
-                       "true, or fuse_calibration: truth)");
+      throw InputError(
+          "pipeline.fuse_calibration is 'estimated' without pipeline.calibrate (expected calibrate: "
+          "true, or fuse_calibration: truth)");
     }
     for (const std::string& name : sweep.metrics) {
       const std::string missing = missing_stage(*find_metric(name), point.pipeline);

@@ -13,10 +13,10 @@
 namespace camstick::experiments::sweep {
 
 struct SweepPoint {
-  std::size_t index = 0;              ///< 0-based, the order of the results
-  std::vector<std::string> values;    ///< one per axis, as YAML scalar text
+  std::size_t index = 0;                    ///< 0-based, the order of the results
+  std::vector<std::string> values;          ///< one per axis, as YAML scalar text
   std::vector<config::Override> overrides;  ///< fixed overrides, then the axes' scenario keys
-  Pipeline pipeline;                  ///< the sweep's pipeline with the axes' pipeline.* settings
+  Pipeline pipeline;                        ///< the sweep's pipeline with the axes' pipeline.* settings
 };
 
 /// Every point, in result order: grid (the last axis varies fastest), or sample_count

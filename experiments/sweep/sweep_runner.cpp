@@ -4,13 +4,13 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
-#include <regex>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
@@ -50,7 +50,8 @@ Json point_document(const SweepDefinition& sweep, const SweepPoint& point, const
   doc["fingerprint"] = print;
   doc["index"] = point.index;
   Json values = Json::object();
-  for (size_t a = 0; a < sweep.axes.size(); ++a) values[sweep.axes[a].name] = value_json(sweep.axes[a], point.values[a]);
+  for (size_t a = 0; a < sweep.axes.size(); ++a)
+    values[sweep.axes[a].name] = value_json(sweep.axes[a], point.values[a]);
   doc["values"] = values;
   Json runs = Json::array();
   for (int s = 0; s < sweep.seeds; ++s) {
@@ -90,8 +91,13 @@ std::string clock_text(double seconds) {
 class ProgressBar {
  public:
   ProgressBar(bool enabled, std::string name, std::size_t total, std::size_t resumed, const MpiRanks& ranks)
-      : enabled_(enabled), name_(std::move(name)), total_(total), done_(resumed), resumed_(resumed),
-        tty_(isatty(2) == 1), rank_(ranks.size() > 1 ? fmt::format(" rank {}/{}", ranks.rank(), ranks.size()) : ""),
+      : enabled_(enabled),
+        name_(std::move(name)),
+        total_(total),
+        done_(resumed),
+        resumed_(resumed),
+        tty_(isatty(2) == 1),
+        rank_(ranks.size() > 1 ? fmt::format(" rank {}/{}", ranks.rank(), ranks.size()) : ""),
         start_(std::chrono::steady_clock::now()) {
     print();
   }
@@ -109,10 +115,12 @@ class ProgressBar {
     if (!enabled_) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const std::size_t computed = done_ - resumed_;
-    const double eta = computed > 0 ? elapsed / static_cast<double>(computed) * static_cast<double>(total_ - done_) : NAN;
+    const double eta =
+        computed > 0 ? elapsed / static_cast<double>(computed) * static_cast<double>(total_ - done_) : NAN;
     const int width = 30;
     const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
-    const std::string bar = std::string(static_cast<size_t>(filled), '#') + std::string(static_cast<size_t>(width - filled), '.');
+    const std::string bar =
+        std::string(static_cast<size_t>(filled), '#') + std::string(static_cast<size_t>(width - filled), '.');
     std::fprintf(stderr, "%s[sweep %s%s] [%s] %zu/%zu points (%zu resumed) | elapsed %s | ETA %s%s", tty_ ? "\r" : "",
                  name_.c_str(), rank_.c_str(), bar.c_str(), done_, total_, resumed_, clock_text(elapsed).c_str(),
                  done_ == total_ ? "0:00" : clock_text(eta).c_str(), tty_ ? "" : "\n");
@@ -156,7 +164,8 @@ SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& opti
 
   // This rank's points; finished ones are read back when resuming.
   std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(ranks.rank()); i < points.size(); i += static_cast<std::size_t>(ranks.size())) {
+  for (std::size_t i = static_cast<std::size_t>(ranks.rank()); i < points.size();
+       i += static_cast<std::size_t>(ranks.size())) {
     mine.push_back(i);
   }
   std::vector<std::optional<Json>> documents(mine.size());
@@ -195,7 +204,9 @@ SweepRunSummary run_sweep(const SweepDefinition& sweep, const SweepOptions& opti
   // will not come.
   const int state = ranks.max_over_ranks(!failure.empty() ? 2 : interrupted ? 1 : 0);
   if (!failure.empty()) throw std::runtime_error(failure);
-  if (state == 2) throw std::runtime_error(fmt::format("another rank failed (rank {} of {} stopped too)", ranks.rank(), ranks.size()));
+  if (state == 2)
+    throw std::runtime_error(
+        fmt::format("another rank failed (rank {} of {} stopped too)", ranks.rank(), ranks.size()));
   if (state == 1) {
     if (ranks.root()) {
       std::fprintf(stderr, "camstick: sweep %s stopped: the finished points are in %s; run again with --resume\n",

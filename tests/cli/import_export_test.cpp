@@ -20,8 +20,8 @@
 namespace camstick {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CommandRun;
+using ::testing::HasSubstr;
 
 CommandRun run(const std::string& arguments) { return testing::run_camstick(arguments); }
 
@@ -32,8 +32,7 @@ std::filesystem::path simulate(const testing::TempDir& dir) {
   s = testing::replaced(s, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [4]");
   const auto scenario = dir.path() / "scenario.yaml";
   io::write_file_atomically(scenario, s);
-  const CommandRun r = run("simulate " + scenario.string() + " --out " + (dir.path() / "d").string() +
-                           " --dataset 1");
+  const CommandRun r = run("simulate " + scenario.string() + " --out " + (dir.path() / "d").string() + " --dataset 1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return dir.path() / "d";
 }
@@ -55,8 +54,8 @@ void expect_same(const Trajectory& a, const Trajectory& b, double tolerance, con
 TEST(ImportExport, DatasetToEurocAndBackIsExact) {
   const testing::TempDir dir;
   const auto dataset = simulate(dir);
-  const CommandRun out = run("export " + dataset.string() + " --euroc " + (dir.path() / "euroc").string() +
-                             " --tum " + (dir.path() / "gt.tum").string());
+  const CommandRun out = run("export " + dataset.string() + " --euroc " + (dir.path() / "euroc").string() + " --tum " +
+                             (dir.path() / "gt.tum").string());
   ASSERT_EQ(out.exit_code, 0) << out.output;
   // No fuse has run: the ground truth is the simulated truth, and the output says so.
   EXPECT_THAT(out.output, HasSubstr("from the simulated truth"));
@@ -134,8 +133,9 @@ TEST(ImportExport, LibsurviveRecordingImportsTheSamePoses) {
 TEST(ImportExport, MalformedRecordingLinesAreNamed) {
   const testing::TempDir dir;
   const auto rec = dir.path() / "bad.rec";
-  io::write_file_atomically(rec, "0.1 WM0 POSE 0 0 0 1 0 0 0\r\n0.2 WM1 POSE 0 0 0 1 0 0 0\r\n"
-                                 "0.3 WM0 POSE 0 0 x 1 0 0 0\r\n");
+  io::write_file_atomically(rec,
+                            "0.1 WM0 POSE 0 0 0 1 0 0 0\r\n0.2 WM1 POSE 0 0 0 1 0 0 0\r\n"
+                            "0.3 WM0 POSE 0 0 x 1 0 0 0\r\n");
   CommandRun r = run("import " + rec.string() + " --out " + (dir.path() / "o").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("bad.rec:3: field 6 is 'x' (expected a finite number)"));
@@ -192,8 +192,8 @@ TEST(ImportExport, CameraIntrinsicsFromKalibrAndOpenCv) {
   }
   // Another distortion model is refused by name, with its line.
   io::write_file_atomically(kalibr, testing::replaced(io::read_file(kalibr), "equidistant", "radtan"));
-  const CommandRun bad = run("import " + rec.string() + " --out " + (dir.path() / "x").string() + " --camera " +
-                             kalibr.string());
+  const CommandRun bad =
+      run("import " + rec.string() + " --out " + (dir.path() / "x").string() + " --camera " + kalibr.string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_THAT(bad.output, HasSubstr("camchain.yaml:3: key 'cam0.distortion_model' is 'radtan' (expected one of: "
                                     "equidistant)"));

@@ -8,13 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config/options_resolver.h"
-#include "core/io/dataset_io.h"
 #include "core/handeye/calibrate_dataset.h"
 #include "core/handeye/combination.h"
 #include "core/io/atomic_file.h"
-#include "core/units.h"
 #include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
+#include "core/units.h"
 #include "experiments/common.h"
 #include "experiments/evaluate_recording.h"
 #include "experiments/handeye_experiment.h"
@@ -123,7 +123,8 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   EXPECT_NEAR(r.optical_vs_camera[0].rotation.mean * kDeg, e5.at("optical_vs_camera1_deg").get<double>(), kTolerance);
   EXPECT_NEAR(r.optical_vs_camera[1].translation.mean * kMm, e5.at("optical_vs_camera2_mm").get<double>(), kTolerance);
   EXPECT_NEAR(r.optical_vs_camera[1].rotation.mean * kDeg, e5.at("optical_vs_camera2_deg").get<double>(), kTolerance);
-  EXPECT_NEAR(r.optical_vs_camera[0].translation.rmse * kMm, e5.at("optical_vs_camera1_rms_mm").get<double>(), kTolerance);
+  EXPECT_NEAR(r.optical_vs_camera[0].translation.rmse * kMm, e5.at("optical_vs_camera1_rms_mm").get<double>(),
+              kTolerance);
   ASSERT_TRUE(r.has_truth);
   EXPECT_NEAR(r.truth_vs_optical.translation.mean * kMm, e5.at("optical_vs_truth_mm").get<double>(), kTolerance);
   EXPECT_NEAR(r.truth_vs_camera[0].translation.mean * kMm, e5.at("camera1_vs_truth_mm").get<double>(), kTolerance);
@@ -132,8 +133,8 @@ TEST(EvaluateRecording, GivesTheOpticalAgainstTrackedNumbersOfE5) {
   // truth than either controller (it averages both).
   EXPECT_EQ(r.fused_invalid_at_images, 0);
   EXPECT_EQ(r.optical_vs_fused.translation.count, r.optical_vs_camera[0].translation.count);
-  EXPECT_LT(r.truth_vs_fused.translation.mean, std::min(r.truth_vs_camera[0].translation.mean,
-                                                        r.truth_vs_camera[1].translation.mean));
+  EXPECT_LT(r.truth_vs_fused.translation.mean,
+            std::min(r.truth_vs_camera[0].translation.mean, r.truth_vs_camera[1].translation.mean));
   // Without a T_W_B in the file, evaluate estimates it from the chain as E5 does: the same
   // numbers (the same function on the same samples).
   calibration.T_W_B.reset();
@@ -193,7 +194,8 @@ TEST(EvaluateRecording, SaysWhetherTheTrackerErrorIsCorrelatedAndWhatEskfGmNeeds
       EXPECT_NE(md.find("Tracker error in time: white"), std::string::npos);
       continue;
     }
-    const double tau = config::resolve_fusion_options({}, d).options.controller_noise.correlation_time_s;  // the fitted 0.954 s
+    const double tau =
+        config::resolve_fusion_options({}, d).options.controller_noise.correlation_time_s;  // the fitted 0.954 s
     EXPECT_GT(r.tracker_error.correlation_time_s, tau / 4.0);
     EXPECT_LT(r.tracker_error.correlation_time_s, tau * 4.0);
     EXPECT_NE(md.find(fmt::format("correlation_time_s: {:.3f}", r.tracker_error.correlation_time_s)), std::string::npos)

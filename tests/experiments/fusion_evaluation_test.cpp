@@ -35,11 +35,12 @@ TEST(MergedQueries, EachSetGetsTheAnswersOfItsOwnRunToTheBit) {
   const MergedQueries merged = merge_queries(sets);
   ASSERT_EQ(merged.times_s.size(), tracking.size() + 3 * images.size());
   EXPECT_TRUE(std::is_sorted(merged.times_s.begin(), merged.times_s.end()));
-  const std::vector<fusion::FusionRun> parts = merged.split(
-      fusion::fuse(d.measured.pose_stream(), merged.times_s, d.T_H1_C, d.T_H2_C, options, "eskf"));
+  const std::vector<fusion::FusionRun> parts =
+      merged.split(fusion::fuse(d.measured.pose_stream(), merged.times_s, d.T_H1_C, d.T_H2_C, options, "eskf"));
   ASSERT_EQ(parts.size(), sets.size());
   for (size_t k = 0; k < sets.size(); ++k) {
-    const fusion::FusionRun alone = fusion::fuse(d.measured.pose_stream(), sets[k], d.T_H1_C, d.T_H2_C, options, "eskf");
+    const fusion::FusionRun alone =
+        fusion::fuse(d.measured.pose_stream(), sets[k], d.T_H1_C, d.T_H2_C, options, "eskf");
     ASSERT_EQ(parts[k].estimates.size(), alone.estimates.size()) << k;
     EXPECT_EQ(parts[k].counters.received, alone.counters.received);
     EXPECT_EQ(parts[k].counters.accepted, alone.counters.accepted);
@@ -55,8 +56,8 @@ TEST(MergedQueries, EachSetGetsTheAnswersOfItsOwnRunToTheBit) {
 
 TEST(EvaluateRun, CountsEveryInvalidEstimateUnderItsStatusAndScoresOnlyTheValidOnes) {
   using Status = fusion::CameraEstimate::Status;
-  const std::vector<Status> statuses = {Status::kValid,    Status::kUncertain, Status::kTimedOut,
-                                        Status::kUncertain, Status::kValid,    Status::kNotInitialized};
+  const std::vector<Status> statuses = {Status::kValid,     Status::kUncertain, Status::kTimedOut,
+                                        Status::kUncertain, Status::kValid,     Status::kNotInitialized};
   fusion::FusionRun run;
   Trajectory truth;
   for (size_t i = 0; i < statuses.size(); ++i) {

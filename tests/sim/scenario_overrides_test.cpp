@@ -16,10 +16,10 @@
 namespace camstick::sim {
 namespace {
 
-using ::testing::HasSubstr;
-using ::testing::Not;
 using config::overridden_section;
 using config::parse_overrides;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kSquare = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
 
@@ -33,9 +33,9 @@ std::string load_error(const std::vector<std::string>& sets) {
 }
 
 TEST(ScenarioOverrides, SetScalarsSequencesIndicesAndOptionalKeys) {
-  const Scenario s = load_scenario(kSquare, parse_overrides({"rates.tracking_hz=120", "datasets.durations_s=[3]",
-                                                             "datasets.count=2", "stick.T_S_C.t.2=-0.8",
-                                                             "rates.camera_jitter_s=0.001", "seed=7"}));
+  const Scenario s =
+      load_scenario(kSquare, parse_overrides({"rates.tracking_hz=120", "datasets.durations_s=[3]", "datasets.count=2",
+                                              "stick.T_S_C.t.2=-0.8", "rates.camera_jitter_s=0.001", "seed=7"}));
   EXPECT_EQ(s.rates.tracking_hz, 120.0);
   EXPECT_EQ(s.dataset_count, 2);
   EXPECT_EQ(s.durations_s, (std::vector<double>{3.0, 3.0}));
@@ -52,8 +52,8 @@ TEST(ScenarioOverrides, SetScalarsSequencesIndicesAndOptionalKeys) {
 
 TEST(ScenarioOverrides, GiveTheSameRunAsTheEditedFile) {
   // Independent route: the file's text edited by hand, through the plain reader.
-  std::string edited = testing::replaced(testing::scenario_text("paper_square.yaml"), "tracking_hz: 250",
-                                         "tracking_hz: 100");
+  std::string edited =
+      testing::replaced(testing::scenario_text("paper_square.yaml"), "tracking_hz: 250", "tracking_hz: 100");
   edited = testing::replaced(edited, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [2.0]");
   edited = testing::replaced(edited, "count: 5", "count: 1");
   const Scenario by_hand = parse_scenario(edited, "edited.yaml");
@@ -99,14 +99,15 @@ TEST(ScenarioOverrides, ErrorsElsewhereKeepTheLineOfTheFile) {
     load_scenario(path, parse_overrides({"seed=3"}));  // the fusion section is read at load
     FAIL() << "the typo was accepted";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(path + " --set seed=3:" + std::to_string(line) + ": unknown key 'fusion.tmeout_s'"));
+    EXPECT_THAT(e.what(),
+                HasSubstr(path + " --set seed=3:" + std::to_string(line) + ": unknown key 'fusion.tmeout_s'"));
   }
 }
 
 TEST(ScenarioOverrides, SectionOverridesStayInTheirSection) {
   YAML::Node section = YAML::Load("{set_count: 20, set_size: 50}");
-  const YAML::Node changed = overridden_section(section, "calibration", parse_overrides({"calibration.set_size=10"}),
-                                                "x.yaml");
+  const YAML::Node changed =
+      overridden_section(section, "calibration", parse_overrides({"calibration.set_size=10"}), "x.yaml");
   EXPECT_EQ(changed["set_size"].as<int>(), 10);
   EXPECT_EQ(section["set_size"].as<int>(), 50);  // a copy: the source is unchanged
   EXPECT_THROW(overridden_section(section, "calibration", parse_overrides({"rates.tracking_hz=1"}), "x.yaml"),
@@ -133,7 +134,7 @@ TEST(ScenarioOverrides, AnErrorAboutAnOverriddenKeyNamesTheSetArgument) {
     load_scenario(file, parse_overrides({"datasets.count=1"}));  // durations_s keeps its five entries
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("--set datasets.count=1:"));   // the source name lists the overrides
+    EXPECT_THAT(e.what(), HasSubstr("--set datasets.count=1:"));  // the source name lists the overrides
     EXPECT_THAT(e.what(), HasSubstr("key 'datasets.durations_s'"));
     EXPECT_THAT(e.what(), ::testing::Not(HasSubstr(": --set datasets.count=1: key")));
   }
@@ -142,13 +143,13 @@ TEST(ScenarioOverrides, AnErrorAboutAnOverriddenKeyNamesTheSetArgument) {
 TEST(ScenarioOverrides, CommandsExitTwoWithOneLineNamingTheKey) {
   const testing::TempDir dir;
   const std::string out = (dir.path() / "d").string();
-  const auto simulate_bad = testing::run_camstick("simulate " + kSquare + " --out " + out +
-                                                  " --set rates.tracking_hz=-1");
+  const auto simulate_bad =
+      testing::run_camstick("simulate " + kSquare + " --out " + out + " --set rates.tracking_hz=-1");
   EXPECT_EQ(simulate_bad.exit_code, 2);
   EXPECT_THAT(simulate_bad.output, HasSubstr("rates.tracking_hz"));
   EXPECT_EQ(std::count(simulate_bad.output.begin(), simulate_bad.output.end(), '\n'), 1);
-  const auto reproduce_bad = testing::run_camstick("reproduce --only E1 --no-figures --quiet --out " + out +
-                                                   " --set rates.no_such_key=1");
+  const auto reproduce_bad =
+      testing::run_camstick("reproduce --only E1 --no-figures --quiet --out " + out + " --set rates.no_such_key=1");
   EXPECT_EQ(reproduce_bad.exit_code, 2);
   EXPECT_THAT(reproduce_bad.output, HasSubstr("rates.no_such_key"));
   // A good override is used: a 1 s dataset at 50 Hz has 51 samples per controller.
@@ -160,8 +161,8 @@ TEST(ScenarioOverrides, CommandsExitTwoWithOneLineNamingTheKey) {
                                                    " --set calibration.set_sizes=3");
   EXPECT_EQ(calibrate_bad.exit_code, 2);
   EXPECT_THAT(calibrate_bad.output, HasSubstr("calibration.set_sizes"));
-  const auto fuse_bad = testing::run_camstick("fuse " + out + " --calib " + out +
-                                              "/truth/handeye.yaml --set rates.tracking_hz=1");
+  const auto fuse_bad =
+      testing::run_camstick("fuse " + out + " --calib " + out + "/truth/handeye.yaml --set rates.tracking_hz=1");
   EXPECT_EQ(fuse_bad.exit_code, 2);
   EXPECT_THAT(fuse_bad.output, HasSubstr("only the 'fusion' section"));
   const auto fuse_bad_value = testing::run_camstick("fuse " + out + " --calib " + out +

@@ -105,7 +105,8 @@ class Recorder {
 class RosPublishers {
  public:
   explicit RosPublishers(const std::set<int>& imu_devices) {
-    for (const int d : imu_devices) imu_[d] = nh_.advertise<sensor_msgs::Imu>(fmt::format("/controller_{}/imu", d), 10000);
+    for (const int d : imu_devices)
+      imu_[d] = nh_.advertise<sensor_msgs::Imu>(fmt::format("/controller_{}/imu", d), 10000);
   }
   bool connected() const {
     if (tf_.getNumSubscribers() < 1 || camera_.getNumSubscribers() < 1) return false;
@@ -295,8 +296,7 @@ HilReport run_hil(const HilOptions& options) {
   guard.running = false;
   const std::vector<hil::RecordedPose> recorded = recorder.stop();
   if (node_status != 0) {
-    throw std::runtime_error(
-        fmt::format("the node under test exited with {}: {}", node_status, hil::node_stderr(out)));
+    throw std::runtime_error(fmt::format("the node under test exited with {}: {}", node_status, hil::node_stderr(out)));
   }
 
   const auto summary_file = node_out / "node.yaml";

@@ -99,7 +99,8 @@ TEST(FuseCommand, WritesTheTrajectoryAndTheGroundTruthPerImage) {
   const testing::CommandRun bad =
       testing::run_camstick({"fuse", ds, "--calib", ds + "/truth/handeye.yaml", "--filter", "kalman"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_THAT(bad.output, HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, "));
+  EXPECT_THAT(bad.output,
+              HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, "));
 }
 
 // On a tracker whose fusion options say its error is correlated (vive_real_square.yaml),

@@ -19,9 +19,7 @@ inline sim::Scenario paper_square(double duration_s) {
   return s;
 }
 
-inline fusion::FusionOptions fusion_options_of(const sim::Scenario& s) {
-  return s.fusion_options;
-}
+inline fusion::FusionOptions fusion_options_of(const sim::Scenario& s) { return s.fusion_options; }
 
 inline std::vector<double> stamps_of(const Trajectory& trajectory) {
   std::vector<double> t;

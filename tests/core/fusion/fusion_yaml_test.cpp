@@ -11,9 +11,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-FusionOptions parse(const std::string& text) {
-  return read_fusion_options(YAML::Load(text)["fusion"], "test.yaml");
-}
+FusionOptions parse(const std::string& text) { return read_fusion_options(YAML::Load(text)["fusion"], "test.yaml"); }
 
 TEST(FusionYaml, ReadsThePaperScenarioSection) {
   const sim::Scenario s = sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml");

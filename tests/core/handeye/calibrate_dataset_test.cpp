@@ -5,9 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/support/run_camstick.h"
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include "tests/support/run_camstick.h"
 
 #include <array>
 #include <cstdio>
@@ -15,8 +15,8 @@
 #include "core/config/options_resolver.h"
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
-#include "core/io/dataset_io.h"
 #include "core/io/calibration_file.h"
+#include "core/io/dataset_io.h"
 #include "sim/simulator.h"
 #include "tests/support/scenario_text.h"
 #include "tests/support/temp_dir.h"
@@ -94,8 +94,8 @@ TEST(CalibrateCommand, PureTranslationExitsTwoSayingWhatMotionIsMissing) {
     text = camstick::testing::replaced(text, key, std::string(key).substr(0, std::string(key).find(':')) + ": 0.0");
   }
   const auto dataset = simulated_dataset(dir, text, "translation");
-  const CommandRun r = run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() +
-                           " --sets 4");
+  const CommandRun r =
+      run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() + " --sets 4");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("set 1 of 4, controller 1: the motion is a pure translation"));
   EXPECT_THAT(r.output, HasSubstr("rotate the camera about at least two non-parallel axes"));
@@ -107,8 +107,8 @@ TEST(CalibrateCommand, RollOnlyExitsTwoNamingTheSingleAxis) {
   text = camstick::testing::replaced(text, "azimuth_amplitude_deg: 20.0", "azimuth_amplitude_deg: 0.0");
   text = camstick::testing::replaced(text, "elevation_amplitude_deg: 20.0", "elevation_amplitude_deg: 0.0");
   const auto dataset = simulated_dataset(dir, text, "roll");
-  const CommandRun r = run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() +
-                           " --sets 4");
+  const CommandRun r =
+      run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() + " --sets 4");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("rotation about one axis only"));
 }

@@ -72,7 +72,8 @@ TEST(HandEyeOptions, RejectsAnUnknownKey) {
 }
 
 TEST(HandEyeOptions, RejectsBadValues) {
-  EXPECT_THAT(error_of("calibration:\n  solver: tsia\n"), HasSubstr("key 'calibration.solver' is 'tsia' (expected one of:"));
+  EXPECT_THAT(error_of("calibration:\n  solver: tsia\n"),
+              HasSubstr("key 'calibration.solver' is 'tsia' (expected one of:"));
   EXPECT_THAT(error_of("calibration:\n  set_size: 2\n"), HasSubstr("key 'calibration.set_size' is 2"));
   EXPECT_THAT(error_of("calibration:\n  min_pair_rotation_deg: -1\n"),
               HasSubstr("key 'calibration.min_pair_rotation_deg' is -1 (expected in [0, 90])"));

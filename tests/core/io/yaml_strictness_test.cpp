@@ -63,12 +63,15 @@ TEST(YamlStrictness, CalibrationFileRefusesUnknownDuplicateAndNonScalarKeys) {
   const std::string good = read_file(path);
   write_file_atomically(path, good + "T_H1_c: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("unknown key 'T_H1_c' (expected one of: T_H1_C, "
-                                                                    "T_H2_C, T_W_B, covariance_H1_C"));
+                                                                   "T_H2_C, T_W_B, covariance_H1_C"));
   write_file_atomically(path, good + "T_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("duplicate key 'T_H2_C'"));
-  write_file_atomically(path, "T_H1_C: {t: [0, [0], 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
+  write_file_atomically(
+      path, "T_H1_C: {t: [0, [0], 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("handeye.yaml:1: key 'T_H1_C.t'"));
-  write_file_atomically(path, "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nmethod: [a]\n");
+  write_file_atomically(
+      path,
+      "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nmethod: [a]\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("handeye.yaml:3: key 'method' is not a scalar"));
 }
 

@@ -48,14 +48,16 @@ TEST(HilSteps, InjectPlaysTheOutageAndTheFaults) {
   }
   EXPECT_TRUE(in.imu.empty());  // eskf takes no IMU samples
   std::vector<PoseSample> stream = in.stream;
-  EXPECT_THAT([&] {
-    try {
-      inject_fault(stream, "jump:1:2", 1);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }(), HasSubstr("expected jump:DEVICE:T0_S:T1_S:DX_M"));
+  EXPECT_THAT(
+      [&] {
+        try {
+          inject_fault(stream, "jump:1:2", 1);
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("expected jump:DEVICE:T0_S:T1_S:DX_M"));
   EXPECT_THROW(inject_fault(stream, "melt:1:0.5", 1), InputError);
   EXPECT_EQ(inject_fault(stream, "reorder:2:0", 1).second, 0);
 }

@@ -13,9 +13,9 @@
 namespace camstick::drivers::testing {
 
 struct LiveFusionCase {
-  NodeConfig config;  ///< `filter`, the scenario's `fusion:` and 500 past states for late images
-  CalibrationFile calibration;     ///< the simulation's true T_H1_C, T_H2_C
-  fusion::DatasetFusion offline;   ///< fuse_dataset on `dataset` with both
+  NodeConfig config;              ///< `filter`, the scenario's `fusion:` and 500 past states for late images
+  CalibrationFile calibration;    ///< the simulation's true T_H1_C, T_H2_C
+  fusion::DatasetFusion offline;  ///< fuse_dataset on `dataset` with both
 };
 
 LiveFusionCase live_fusion_case(const sim::Scenario& scenario, const sim::SimulatedDataset& simulated,

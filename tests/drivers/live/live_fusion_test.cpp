@@ -70,7 +70,8 @@ TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
   sim::inject_dropout(stream, 0, 3.0, 3.3);
   dataset.controller_1.clear();
   dataset.controller_2.clear();
-  for (const PoseSample& s : stream) (s.device == 1 ? dataset.controller_1 : dataset.controller_2).push_back({s.t_s, s.T_W_H});
+  for (const PoseSample& s : stream)
+    (s.device == 1 ? dataset.controller_1 : dataset.controller_2).push_back({s.t_s, s.T_W_H});
 
   const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "eskf");
 

@@ -118,7 +118,8 @@ TEST(StampOrderMerge, LiveFusionBehindItGivesTheOfflineImuEskfAnswers) {
   size_t next_image = 0;
   for (const Arrival& a : in) {
     // The camera's stamps on a connection of their own, 2 ms after the exposure.
-    for (; next_image < d.measured.images.size() && d.measured.images[next_image].t_s + 0.002 <= a.wall_s; ++next_image) {
+    for (; next_image < d.measured.images.size() && d.measured.images[next_image].t_s + 0.002 <= a.wall_s;
+         ++next_image) {
       live.on_image(d.measured.images[next_image].t_s);
     }
     merge.push(a.stream, a.item, a.wall_s);
@@ -216,11 +217,12 @@ TEST(StampOrderMerge, AReorderedPoseGoesOutWhereFuseReadsIt) {
   merge.push(0, pose(0.008), 0.0080);
   merge.push(1, imu_at(0.008), 0.0081);
   take(0.0081);
-  const std::vector<Tag> expected = {{0, 1, 0.004}, {1, 1, 0.004}, {1, 1, 0.002}, {0, 1, 0.005}, {0, 1, 0.008}, {1, 1, 0.008}};
+  const std::vector<Tag> expected = {{0, 1, 0.004}, {1, 1, 0.004}, {1, 1, 0.002},
+                                     {0, 1, 0.005}, {0, 1, 0.008}, {1, 1, 0.008}};
   EXPECT_EQ(out, expected);
   EXPECT_EQ(merge.misordered(), 0);  // the late pose is where fuse reads it
-  const std::vector<Tag> offline = offline_order({pose(0.004), pose(0.002), pose(0.008)},
-                                                 {imu_at(0.004), imu_at(0.005), imu_at(0.008)});
+  const std::vector<Tag> offline =
+      offline_order({pose(0.004), pose(0.002), pose(0.008)}, {imu_at(0.004), imu_at(0.005), imu_at(0.008)});
   EXPECT_EQ(offline, expected);
 }
 

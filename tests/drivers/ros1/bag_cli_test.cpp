@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "core/io/atomic_file.h"
-#include "core/io/dataset_io.h"
-#include "drivers/ros1/conversions.h"
 #include "core/io/dataset.h"
+#include "core/io/dataset_io.h"
 #include "drivers/live/process.h"
+#include "drivers/ros1/conversions.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
 #include "tests/support/temp_dir.h"
@@ -48,7 +48,8 @@ TEST(BagCli, BagWithoutTheTopicsExitsTwoListingWhatItHas) {
     bag.write("/chatter", ros::Time(5, 0), s);
   }
   std::string err;
-  EXPECT_EQ(run({"import", (tmp.path() / "other.bag").string(), "--out", (tmp.path() / "ds").string()}, tmp.path(), &err), 2);
+  EXPECT_EQ(
+      run({"import", (tmp.path() / "other.bag").string(), "--out", (tmp.path() / "ds").string()}, tmp.path(), &err), 2);
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("no topic /tf (the bag has: /chatter [std_msgs/String])"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(tmp.path() / "ds/dataset.yaml"));
@@ -60,9 +61,11 @@ TEST(BagCli, ExportThenImportGivesTheDatasetBack) {
   scenario.durations_s[0] = 2.0;
   sim::write_dataset(sim::simulate(scenario, 1), scenario, tmp.path() / "sim");
   std::string err;
-  ASSERT_EQ(run({"export", (tmp.path() / "sim").string(), "--bag", (tmp.path() / "sim.bag").string()}, tmp.path(), &err), 0)
+  ASSERT_EQ(
+      run({"export", (tmp.path() / "sim").string(), "--bag", (tmp.path() / "sim.bag").string()}, tmp.path(), &err), 0)
       << err;
-  ASSERT_EQ(run({"import", (tmp.path() / "sim.bag").string(), "--out", (tmp.path() / "back").string()}, tmp.path(), &err), 0)
+  ASSERT_EQ(
+      run({"import", (tmp.path() / "sim.bag").string(), "--out", (tmp.path() / "back").string()}, tmp.path(), &err), 0)
       << err;
   const Dataset a = io::load_dataset(tmp.path() / "sim"), b = io::load_dataset(tmp.path() / "back");
   ASSERT_EQ(a.controller_2.size(), b.controller_2.size());
@@ -86,7 +89,7 @@ TEST(BagCli, EvaluateRunsOnABagRecordedAsViveRosPublishes) {
   sim::write_dataset(simulated, scenario, tmp.path() / "sim");
   const std::int64_t origin_ns = 1700000000LL * 1000000000LL;
   {
-    rosbag::Bag bag(( tmp.path() / "recording.bag").string(), rosbag::bagmode::Write);
+    rosbag::Bag bag((tmp.path() / "recording.bag").string(), rosbag::bagmode::Write);
     for (const PoseSample& sample : simulated.measured.pose_stream()) {
       tf2_msgs::TFMessage tf;
       tf.transforms.push_back(transform_stamped_msg(sample.T_W_H, sample.t_s, origin_ns, "world",
@@ -100,12 +103,15 @@ TEST(BagCli, EvaluateRunsOnABagRecordedAsViveRosPublishes) {
     }
   }
   std::string err;
-  ASSERT_EQ(run({"import", (tmp.path() / "recording.bag").string(), "--out", (tmp.path() / "ds").string()}, tmp.path(),
-                &err), 0) << err;
+  ASSERT_EQ(
+      run({"import", (tmp.path() / "recording.bag").string(), "--out", (tmp.path() / "ds").string()}, tmp.path(), &err),
+      0)
+      << err;
   const std::string calibration = (tmp.path() / "sim/truth/handeye.yaml").string();
   for (const char* name : {"sim", "ds"}) {
     ASSERT_EQ(run({"evaluate", (tmp.path() / name).string(), "--calib", calibration, "--no-figures"}, tmp.path(), &err),
-              0) << name << ": " << err;
+              0)
+        << name << ": " << err;
   }
   const auto json = [&](const char* name) {
     return nlohmann::json::parse(io::read_file(tmp.path() / name / "evaluation" / "evaluation.json"));
@@ -113,7 +119,8 @@ TEST(BagCli, EvaluateRunsOnABagRecordedAsViveRosPublishes) {
   const nlohmann::json a = json("sim"), b = json("ds");
   for (const char* key : {"mean_mm", "std_mm", "max_dev_mm"}) {
     EXPECT_NEAR(a.at("rigidity").at("distance").at(key).get<double>(),
-                b.at("rigidity").at("distance").at(key).get<double>(), 1e-6) << key;
+                b.at("rigidity").at("distance").at(key).get<double>(), 1e-6)
+        << key;
   }
   EXPECT_NEAR(a.at("camera_agreement").at("translation").at("mean_mm").get<double>(),
               b.at("camera_agreement").at("translation").at("mean_mm").get<double>(), 1e-6);

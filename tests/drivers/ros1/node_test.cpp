@@ -2,17 +2,17 @@
 // equality with `camstick fuse` on the same samples through the hardware-in-the-loop
 // player, and the bad inputs: no calibration, frames that never arrive, a bad key, and
 // the master going away.
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <sensor_msgs/Image.h>
 #include <tf2_msgs/TFMessage.h>
 #include <yaml-cpp/yaml.h>
 
+#include <sched.h>
 #include <fstream>
 #include <sstream>
 #include <thread>
-#include <sched.h>
 
 #include "core/errors.h"
 #include "core/fusion/camera_measurement.h"
@@ -21,13 +21,13 @@
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
-#include "sim/scenario.h"
-#include "sim/simulator.h"
 #include "drivers/hil/hil.h"
 #include "drivers/hil/ros1/ros_client.h"
-#include "drivers/ros1/conversions.h"
 #include "drivers/live/process.h"
+#include "drivers/ros1/conversions.h"
 #include "drivers/ros1/ros_master.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
 #include "tests/drivers/ros_test_support.h"
 #include "tests/support/temp_dir.h"
 
@@ -161,18 +161,22 @@ TEST(RosNode, PoseWithCovarianceTopicsAndAnImageTopicAgreeWithOfflineFusion) {
                                 "input: pose_with_covariance\n"
                                 "controller_topics: [/camstick_test/c1/pose, /camstick_test/c2/pose]\n"
                                 "camera_topic: /camstick_test/image_raw\ncamera_type: image\n"
-                                "calibration: " + (tmp.path() / "handeye.yaml").string() + "\n"
-                                "time_origin_s: 1000\npublish_tf: false\n"
-                                // Longer than a loaded CI machine delays one connection against
-                                // the other (the default trades order for latency at 20 ms).
-                                "merge_max_wait_s: 0.5\n"
-                                "output_topic: /camstick_test/camera_pose\n"
-                                "diagnostics_topic: /camstick_test/pose_topics_diagnostics\n"
-                                "out_dir: " + (tmp.path() / "out").string() + "\n",
+                                "calibration: " +
+                                    (tmp.path() / "handeye.yaml").string() +
+                                    "\n"
+                                    "time_origin_s: 1000\npublish_tf: false\n"
+                                    // Longer than a loaded CI machine delays one connection against
+                                    // the other (the default trades order for latency at 20 ms).
+                                    "merge_max_wait_s: 0.5\n"
+                                    "output_topic: /camstick_test/camera_pose\n"
+                                    "diagnostics_topic: /camstick_test/pose_topics_diagnostics\n"
+                                    "out_dir: " +
+                                    (tmp.path() / "out").string() + "\n",
                                 shared_master_environment());
   ros::NodeHandle nh;
-  std::array<ros::Publisher, 2> pose = {nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/camstick_test/c1/pose", 4000),
-                                        nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/camstick_test/c2/pose", 4000)};
+  std::array<ros::Publisher, 2> pose = {
+      nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/camstick_test/c1/pose", 4000),
+      nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/camstick_test/c2/pose", 4000)};
   ros::Publisher image = nh.advertise<sensor_msgs::Image>("/camstick_test/image_raw", 1000);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while ((pose[0].getNumSubscribers() == 0 || pose[1].getNumSubscribers() == 0 || image.getNumSubscribers() == 0) &&
@@ -247,15 +251,17 @@ TEST(RosNode, WarnsWhenAWhiteNoiseFilterMeetsACorrelatedTrackerError) {
     TempDir tmp;
     const std::string diagnostics = "/camstick_test/correlated_" + std::string(filter == "eskf" ? "white" : "gm");
     const pid_t node = start_node(tmp.path(),
-                                  "filter: " + filter + "\nfusion: {controller_noise: {correlation_time_s: 0.5}}\n"
-                                  "diagnostics_topic: " + diagnostics + "\nout_dir: " + (tmp.path() / "out").string() +
-                                      "\n",
+                                  "filter: " + filter +
+                                      "\nfusion: {controller_noise: {correlation_time_s: 0.5}}\n"
+                                      "diagnostics_topic: " +
+                                      diagnostics + "\nout_dir: " + (tmp.path() / "out").string() + "\n",
                                   shared_master_environment());
     std::this_thread::sleep_for(std::chrono::seconds(2));  // started (a margin, not a measurement)
     ASSERT_EQ(stop_process(node), 0) << slurp(tmp.path() / "stderr");
     const std::string err = slurp(tmp.path() / "stderr");
-    const bool warned = err.find("camstick node: warning: the fusion options give the tracker error a correlation "
-                                 "time of 0.5 s, but filter eskf") != std::string::npos;
+    const bool warned = err.find(
+                            "camstick node: warning: the fusion options give the tracker error a correlation "
+                            "time of 0.5 s, but filter eskf") != std::string::npos;
     EXPECT_EQ(warned, filter == "eskf") << err;
     const YAML::Node summary = YAML::LoadFile((tmp.path() / "out" / "node.yaml").string());
     EXPECT_EQ(summary["tracker_error_model"].as<std::string>(),
@@ -282,11 +288,14 @@ TEST(RosNode, FramesThatNeverArriveAreNamedWithTheFramesSeen) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   tf2_msgs::TFMessage other;
-  other.transforms.push_back(transform_stamped_msg(Pose::Identity(), 0.0, to_ns(ros::Time::now()), "world", "some_tracker"));
+  other.transforms.push_back(
+      transform_stamped_msg(Pose::Identity(), 0.0, to_ns(ros::Time::now()), "world", "some_tracker"));
   tf.publish(other);
   DiagnosticRecord found;
   const bool seen = diagnostics.wait_for(
-      [](const DiagnosticRecord& r) { return r.level == 2 && r.message.find("no input for controller 2") != std::string::npos; },
+      [](const DiagnosticRecord& r) {
+        return r.level == 2 && r.message.find("no input for controller 2") != std::string::npos;
+      },
       20.0, &found);
   EXPECT_EQ(stop_process(node), 0);
   ASSERT_TRUE(seen);
@@ -309,10 +318,10 @@ TEST(RosNode, LosingTheMasterWritesTheOutputsAndExitsOne) {
   RosMasterProcess master;  // its own, to be taken away
   CalibrationFile calibration;
   io::write_calibration(tmp.path() / "handeye.yaml", calibration);
-  const pid_t node = start_node(tmp.path(),
-                                "calibration: " + (tmp.path() / "handeye.yaml").string() + "\nout_dir: " +
-                                    (tmp.path() / "out").string() + "\n",
-                                master.environment());
+  const pid_t node = start_node(
+      tmp.path(),
+      "calibration: " + (tmp.path() / "handeye.yaml").string() + "\nout_dir: " + (tmp.path() / "out").string() + "\n",
+      master.environment());
   // Up once it has written its first (empty) output set, which follows its registration.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!std::filesystem::exists(tmp.path() / "out/camera.tum") && std::chrono::steady_clock::now() < deadline &&

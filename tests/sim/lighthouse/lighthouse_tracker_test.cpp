@@ -77,7 +77,8 @@ TEST(LighthouseTracker, UnknownBodyInTheWorldIsAnInputErrorAtLoad) {
 }
 
 TEST(LighthouseTracker, LossOfBothControllersIsInvalidAfterTheTimeout) {
-  const Scenario s = short_run(6.0, "[{controller: 1, from_s: 3.0, to_s: 5.0}, {controller: 2, from_s: 3.0, to_s: 5.0}]");
+  const Scenario s =
+      short_run(6.0, "[{controller: 1, from_s: 3.0, to_s: 5.0}, {controller: 2, from_s: 3.0, to_s: 5.0}]");
   const SimulatedDataset d = simulate(s, 1);
   const fusion::FusionOptions options = s.fusion_options;
   const FusedRun run = fuse(d, s, "eskf");
