@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
@@ -54,8 +55,11 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
     }
   }
   if (unused.empty()) return;
+  // The reasons that refused something: the error's one line names what went wrong.
+  std::map<std::string, long> refused = counters.rejected_by_reason();
+  std::erase_if(refused, [](const auto& entry) { return entry.second == 0; });
   throw InputError(fmt::format("{} (rejected: {}; expected controllers the filter can trust)", fmt::join(unused, "; "),
-                               io::counts_text(counters.rejected_by_reason())));
+                               io::counts_text(refused)));
 }
 
 }  // namespace

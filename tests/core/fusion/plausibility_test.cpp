@@ -114,7 +114,7 @@ TEST(Plausibility, ControllerWithEverySampleRejectedIsAnError) {
     FAIL() << "a controller with every sample rejected was accepted";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("tracking/controller_2.tum: none of its 1001 samples was used"));
-    EXPECT_THAT(e.what(), HasSubstr("non_finite="));
+    EXPECT_THAT(e.what(), HasSubstr("(rejected: non_finite 1001; unconfirmed 1001;"));
   }
 }
 
