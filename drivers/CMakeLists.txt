@@ -4,6 +4,10 @@
 #                  the connection merge, the node's configuration and summary files, the
 #                  output writer, latency histograms, child processes. The ROS 1 and the
 #                  ROS 2 node link it; no ROS type. C++17, as the ROS units that include it.
+#   camstick_tf    drivers/tf/*.cpp    the tf tree (/tf, /tf_static, interpolation) and the
+#                  composition of tracker poses along it: plain C++ on core types, no ROS,
+#                  so that the ROS 1 and ROS 2 imports and nodes share it. C++17, as the
+#                  ROS translation units that include it.
 #   camstick_ros1  drivers/ros1/*.cpp  ROS 1 (roscpp, rosbag, tf2): messages <-> core types,
 #                  the live node, bag import/export. Compiled as C++17: ROS 1 headers do not
 #                  compile as C++20 (std::allocator<void>::rebind in std_msgs/Header.h).
@@ -28,6 +32,10 @@ file(GLOB LIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live/*.cpp)
 add_library(camstick_live STATIC ${LIVE_SOURCES})
 set_target_properties(camstick_live PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(camstick_live PUBLIC camstick_core PRIVATE Threads::Threads)
+file(GLOB TF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tf/*.cpp)
+add_library(camstick_tf STATIC ${TF_SOURCES})
+set_target_properties(camstick_tf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(camstick_tf PUBLIC camstick_core)
 
 file(GLOB ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros1/*.cpp)
 set(ROS_CONVENTION_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ros1/covariance_convention.cpp)
@@ -37,7 +45,7 @@ target_link_libraries(camstick_ros_conventions PUBLIC camstick_core)
 add_library(camstick_ros1 STATIC ${ROS1_SOURCES})
 set_target_properties(camstick_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_ros1 PUBLIC camstick_live camstick_core camstick_ros_conventions
+target_link_libraries(camstick_ros1 PUBLIC camstick_live camstick_core camstick_ros_conventions camstick_tf
   PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 find_package(PkgConfig REQUIRED)
