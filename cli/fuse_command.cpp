@@ -2,24 +2,23 @@
 // [--fusion FILE]: the fused camera trajectory (TUM) and the ground truth per image
 // (groundtruth_per_image.csv), with a summary of every rejected sample by reason.
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "cli/command.h"
 #include "cli/set_option.h"
+#include "core/config/options_resolver.h"
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
-#include "core/fusion/fusion_yaml.h"
 #include "core/fusion/rts_smoother.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
-#include "core/io/output_set.h"
-#include "core/version.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
-#include "core/io/yaml_map.h"
+#include "core/io/output_set.h"
 #include "core/io/tum.h"
-#include "sim/scenario_overrides.h"
+#include "core/io/yaml_map.h"
+#include "core/version.h"
 
 namespace camstick::cli {
 namespace {
@@ -34,42 +33,18 @@ struct FuseArgs {
   std::vector<std::string> overrides;
 };
 
-/// The fusion options: --fusion FILE (its top-level `fusion:` mapping), else the
-/// `fusion:` section of the scenario a simulated dataset.yaml embeds, else the defaults.
-fusion::FusionOptions load_section_options(const FuseArgs& args, const Dataset& dataset, std::string& source,
-                                           const std::vector<sim::Override>& overrides) {
-  // --set changes the section before the strict reader sees it (only fusion.* keys).
-  const auto read = [&](const YAML::Node& section, const std::string& where) {
-    source = sim::overridden_source_name(where, overrides);
-    try {
-      return fusion::read_fusion_options(sim::overridden_section(section, "fusion", overrides, source), source);
-    } catch (const InputError& e) {
-      throw sim::located_at_override(e, source, overrides);
-    }
-  };
-  if (!args.fusion_file.empty()) {
-    const YAML::Node root = io::YamlMap::load_file(args.fusion_file).node();
-    if (!root["fusion"]) throw InputError(args.fusion_file + ": no 'fusion' mapping (expected fusion options)");
-    return read(root["fusion"], args.fusion_file);
-  }
-  const auto& scenario = dataset.metadata.scenario;
-  if (scenario && scenario->section("fusion")) return read(scenario->section("fusion"), scenario->source + " (scenario)");
-  return read(YAML::Node(), "built-in defaults");
-}
-
 std::string counts(const fusion::FusionCounters& c) {
-  std::string reasons;
-  for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format(" {}={}", reason, n);
   return fmt::format("received {}, accepted {}, not used {}, rejected {} ({}), re-initialisations {}, divergences {}",
-                     c.received, c.accepted, c.not_used, c.total_rejected(), reasons.substr(1), c.reinitializations,
-                     c.divergences);
+                     c.received, c.accepted, c.not_used, c.total_rejected(), io::counts_text(c.rejected_by_reason()),
+                     c.reinitializations, c.divergences);
 }
 
 void run_fuse(const FuseArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
-  std::string source;
-  const fusion::FusionOptions options = load_section_options(args, dataset, source, sim::parse_overrides(args.overrides));
+  // --fusion FILE, else the dataset's embedded scenario, else the defaults; then --set.
+  const auto [options, source] =
+      config::resolve_fusion_options({args.fusion_file, config::parse_overrides(args.overrides)}, dataset);
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "fused" : std::filesystem::path(args.out);
   // Refuses, before any work, an --out that is, holds or lies in an input (DATASET/fused
   // aside) or holds files `fuse` did not write.
@@ -78,20 +53,20 @@ void run_fuse(const FuseArgs& args) {
   rules.inputs = {args.dataset, args.calibration};
   if (!args.fusion_file.empty()) rules.inputs.push_back(args.fusion_file);
   io::OutputSet output(out, invoked_command_line(), rules);
-  const fusion::DatasetFusion result = fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
+  const fusion::DatasetFusion result =
+      fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
   const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
   // Both files appear together or not at all (core/io/output_set.h), with a manifest that
   // names this command, the commit and the hashes of dataset, calibration and options.
   output.note("filter", result.filter);
   output.note("options_from", source);
   // Every filter is gated, by itself or by the shared driver; a disabled gate is said.
-  const std::string gating =
-      options.eskf.gate_probability >= 1.0
-          ? "none: UNGATED (eskf.gate_probability is 1)"
-          : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
-                        fusion::make_filter(args.filter, options)->gates_measurements()
-                            ? "the filter"
-                            : "the fusion driver (the filter has no gate of its own)");
+  const std::string gating = options.eskf.gate_probability >= 1.0
+                                 ? "none: UNGATED (eskf.gate_probability is 1)"
+                                 : fmt::format("chi-square(6) at {} by {}", options.eskf.gate_probability,
+                                               fusion::filter_descriptor(args.filter).gates_itself
+                                                   ? "the filter"
+                                                   : "the fusion driver (the filter has no gate of its own)");
   output.note("gating", gating);
   // The covariance is as honest as the filter's model of the tracker (docs/valid_pose.md).
   output.note("tracker_error_model", fusion::tracker_error_model(args.filter, options));
@@ -126,8 +101,8 @@ void run_fuse(const FuseArgs& args) {
       sum_t += e.translation_m;
       sum_r += e.rotation_rad;
     }
-    fmt::print("truth (simulated dataset): mean error at the images {:.3f} mm, {:.4f} deg\n", 1e3 * sum_t / valid_images,
-               180.0 / M_PI * sum_r / valid_images);
+    fmt::print("truth (simulated dataset): mean error at the images {:.3f} mm, {:.4f} deg\n",
+               1e3 * sum_t / valid_images, 180.0 / M_PI * sum_r / valid_images);
   }
 }
 
@@ -136,8 +111,9 @@ void setup_fuse(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "fuse", "Fuse both controllers into the camera pose: fused trajectory (TUM) and ground truth per image (CSV)");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
-  sub->add_option("--calib", args->calibration,
-                  "Hand-eye calibration YAML (T_H1_C, T_H2_C; a simulated dataset's truth/handeye.yaml is the perfect one)")
+  sub->add_option(
+         "--calib", args->calibration,
+         "Hand-eye calibration YAML (T_H1_C, T_H2_C; a simulated dataset's truth/handeye.yaml is the perfect one)")
       ->required();
   sub->add_option("--filter", args->filter,
                   fmt::format("Filter: {} (default {})", fmt::join(fusion::filter_names(), ", "), fusion::kBestFilter));
@@ -145,8 +121,9 @@ void setup_fuse(CLI::App& app) {
                 fmt::format("Offline RTS smoother over the filter, {} (uses the future)",
                             fmt::join(fusion::smoothable_filters(), " or ")));
   sub->add_option("--out", args->out, "Output directory (default DATASET/fused)");
-  sub->add_option("--fusion", args->fusion_file,
-                  "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");
+  sub->add_option(
+      "--fusion", args->fusion_file,
+      "YAML file with a 'fusion:' section (e.g. a scenario); default: the dataset's scenario, else built-in");
   add_set_option(sub, args->overrides);
   sub->callback([args] { run_fuse(*args); });
 }

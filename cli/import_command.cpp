@@ -9,6 +9,7 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
 #include "core/version.h"
@@ -53,21 +54,18 @@ Dataset import_libsurvive(const ImportArgs& args) {
   d.controller_1 = recording.controllers[0];
   d.controller_2 = recording.controllers[1];
   long skipped = 0;
-  std::string kinds;
-  for (const auto& [kind, count] : recording.skipped) {
-    skipped += count;
-    kinds += fmt::format(" {}={}", kind, count);
-  }
+  for (const auto& [kind, count] : recording.skipped) skipped += count;
+  const std::string kinds = io::counts_text(recording.skipped);
   d.metadata.provenance = {{"recording", args.source},
                            {"objects", fmt::format("controller_1={} ({} lines), controller_2={} ({} lines)",
                                                    args.objects[0], recording.line_kinds[0], args.objects[1],
                                                    recording.line_kinds[1])},
                            {"lines", std::to_string(recording.lines)},
-                           {"lines_skipped", kinds.empty() ? "none" : kinds.substr(1)}};
+                           {"lines_skipped", kinds}};
   if (recording.hex_floats) d.metadata.provenance["number_format"] = "hex floats (libsurvive USE_HEX_FLOAT_PRINTF)";
-  fmt::print("{}: {} lines; pose lines imported: {} ({} {}) + {} ({} {}); skipped {}:{}\n", args.source,
+  fmt::print("{}: {} lines; pose lines imported: {} ({} {}) + {} ({} {}); skipped {}: {}\n", args.source,
              recording.lines, d.controller_1.size(), args.objects[0], recording.line_kinds[0], d.controller_2.size(),
-             args.objects[1], recording.line_kinds[1], skipped, kinds.empty() ? " none" : kinds);
+             args.objects[1], recording.line_kinds[1], skipped, kinds);
   if (recording.hex_floats) {
     fmt::print("{}: numbers in hex-float form (libsurvive built with USE_HEX_FLOAT_PRINTF, \"%0.6a\": 24 significant "
                "bits)\n",
@@ -117,8 +115,7 @@ void import_rosbag(const ImportArgs& args) {
   const drivers::BagImportSummary s = drivers::import_bag(
       args.source, args.out, topics, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
       intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line());
-  std::string others;
-  for (const auto& [topic, n] : s.other_messages) others += fmt::format("{}{} ({})", others.empty() ? "" : ", ", topic, n);
+  const std::string others = io::counts_text(s.other_messages);
   fmt::print("import: {} -> {} (time origin {} ns)\n", args.source, args.out, s.time_origin_ns);
   fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
              s.samples[1], s.repeated_or_older[0], s.repeated_or_older[1]);
@@ -127,19 +124,15 @@ void import_rosbag(const ImportArgs& args) {
   fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
   for (int k = 0; k < 2; ++k) {
     if (s.tf_paths[k].empty()) continue;
-    std::string reasons;
-    for (const auto& [reason, n] : s.tf_rejected[k]) reasons += fmt::format(", {} {}", n, reason);
     fmt::print("tf: controller {}: {}; samples without a pose: {}\n", k + 1, s.tf_paths[k],
-               reasons.empty() ? "none" : reasons.substr(2));
+               io::counts_text(s.tf_rejected[k]));
   }
   for (const auto& [reason, n] : s.tf_ignored) fmt::print("tf: ignored {}: {}\n", reason, n);
   long refused = 0;
   for (const auto& [what, n] : s.rejected) refused += n;
   if (refused > 0) {
-    std::string reasons;
-    for (const auto& [what, n] : s.rejected) reasons += fmt::format("{}{} ({})", reasons.empty() ? "" : "; ", what, n);
     fmt::print(stderr, "camstick: warning: {}: {} samples refused for their values: {}\n", args.source, refused,
-               reasons);
+               io::counts_text(s.rejected));
   }
 }
 
@@ -163,8 +156,9 @@ void run_import(const ImportArgs& args) {
       fmt::print("ground truth: {}\n", d.metadata.provenance.at("ground_truth"));
     }
   } else {
-    throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
-                                   "or an EuRoC directory with mav0/)");
+    throw InputError(args.source +
+                     ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
+                     "or an EuRoC directory with mav0/)");
   }
   if (const auto intrinsics = intrinsics_of(args)) {
     d.metadata.camera = intrinsics->camera;
@@ -172,15 +166,17 @@ void run_import(const ImportArgs& args) {
   }
   d.metadata.camstick_version = version();
   d.metadata.commit = git_commit();
-  io::write_dataset(d, output.staging(), fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
+  io::write_dataset(d, output.staging(),
+                    fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
   output.commit();
   fmt::print("dataset -> {}\n", args.out);
 }
 
 void setup_import(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
-  CLI::App* sub = app.add_subcommand("import", "Import a recording (rosbag, libsurvive .rec/.rec.gz, EuRoC directory) "
-                                               "as a dataset directory");
+  CLI::App* sub = app.add_subcommand("import",
+                                     "Import a recording (rosbag, libsurvive .rec/.rec.gz, EuRoC directory) "
+                                     "as a dataset directory");
   sub->add_option("source", args->source, "Recording: FILE.bag, FILE.rec, FILE.rec.gz or an EuRoC directory")
       ->required();
   sub->add_option("--out", args->out, "Dataset directory to write")->required();
@@ -195,10 +191,12 @@ void setup_import(CLI::App& app) {
   sub->add_option("--world-frame", args->world_frame,
                   "rosbag: tf parent of the controllers (default world; vive_ros: world_vive)");
   sub->add_option("--controller-frames", args->controller_frames, "rosbag: tf child frames of controller 1 and 2")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->add_option("--controller-topics", args->controller_topics,
                   "rosbag: PoseStamped / PoseWithCovarianceStamped topics of controller 1 and 2 (instead of tf)")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->add_option("--camera-topic", args->camera_topic,
                   "rosbag: Image or CameraInfo topic (default /camera/image_raw, else /camera/camera_info)");
   sub->callback([args] { run_import(*args); });

@@ -45,7 +45,8 @@ std::string axis_value_at(const Axis& axis, double u) {
                                       : axis.lo + u * (axis.hi - axis.lo);
     return number_text(v);
   }
-  const auto i = std::min(axis.values.size() - 1, static_cast<std::size_t>(u * static_cast<double>(axis.values.size())));
+  const auto i =
+      std::min(axis.values.size() - 1, static_cast<std::size_t>(u * static_cast<double>(axis.values.size())));
   return axis.values[i].Scalar();
 }
 
@@ -81,8 +82,8 @@ std::string scaled(const YAML::Node& base, const Axis& axis, const std::string& 
     try {
       return n.as<double>();
     } catch (const YAML::Exception&) {
-      throw InputError(fmt::format("{}: scale key '{}' is not a number in the base scenario (expected numbers)",
-                                   axis.where, key));
+      throw InputError(
+          fmt::format("{}: scale key '{}' is not a number in the base scenario (expected numbers)", axis.where, key));
     }
   };
   if (node && node.IsScalar()) return number_text(number(node) * factor);
@@ -91,14 +92,15 @@ std::string scaled(const YAML::Node& base, const Axis& axis, const std::string& 
     for (const YAML::Node& n : node) parts.push_back(number_text(number(n) * factor));
     return fmt::format("[{}]", fmt::join(parts, ", "));
   }
-  throw InputError(fmt::format("{}: scale key '{}' is not in the base scenario (expected a key with a value to "
-                               "multiply)",
-                               axis.where, key));
+  throw InputError(
+      fmt::format("{}: scale key '{}' is not in the base scenario (expected a key with a value to "
+                  "multiply)",
+                  axis.where, key));
 }
 
 YAML::Node base_document(const SweepDefinition& sweep) {
   const std::string text = io::read_file(sweep.scenario);
-  return YAML::Load(sim::overridden_text(text, sweep.fixed, sweep.scenario.string()));
+  return YAML::Load(config::overridden_text(text, sweep.fixed, sweep.scenario.string()));
 }
 
 SweepPoint build_point(const SweepDefinition& sweep, const YAML::Node& base, std::size_t index,
@@ -124,7 +126,7 @@ SweepPoint build_point(const SweepDefinition& sweep, const YAML::Node& base, std
         text = number_text(std::stod(value) * axis.factors[k]);
       }
       // An axis key set by `set:` as well is the axis' (the later override wins).
-      std::erase_if(p.overrides, [&](const sim::Override& o) { return o.key == key; });
+      std::erase_if(p.overrides, [&](const config::Override& o) { return o.key == key; });
       p.overrides.push_back({key, text});
     }
   }
@@ -164,7 +166,8 @@ std::vector<SweepPoint> make_points(const SweepDefinition& sweep) {
       std::vector<size_t> strata(n);
       std::iota(strata.begin(), strata.end(), 0);
       for (size_t i = n; i-- > 1;) std::swap(strata[i], strata[static_cast<size_t>(uniform.next() * (i + 1))]);
-      for (size_t i = 0; i < n; ++i) u[a][i] = (static_cast<double>(strata[i]) + uniform.next()) / static_cast<double>(n);
+      for (size_t i = 0; i < n; ++i)
+        u[a][i] = (static_cast<double>(strata[i]) + uniform.next()) / static_cast<double>(n);
     }
   }
   for (size_t i = 0; i < n; ++i) {
@@ -183,8 +186,8 @@ std::uint64_t run_seed(const SweepDefinition& sweep, std::size_t point_index, in
 }
 
 sim::Scenario point_scenario(const SweepDefinition& sweep, const SweepPoint& point, std::uint64_t seed) {
-  std::vector<sim::Override> overrides = point.overrides;
-  std::erase_if(overrides, [](const sim::Override& o) { return o.key == "seed"; });
+  std::vector<config::Override> overrides = point.overrides;
+  std::erase_if(overrides, [](const config::Override& o) { return o.key == "seed"; });
   overrides.push_back({"seed", std::to_string(seed)});
   return sim::load_scenario(sweep.scenario.string(), overrides);
 }
@@ -196,8 +199,9 @@ void check_point(const SweepDefinition& sweep, const SweepPoint& point) {
     const sim::Scenario scenario = point_scenario(sweep, point, run_seed(sweep, point.index, 0));
     if (point.pipeline.vision == "rendered") render::make_render_scene(scenario);
     if (point.pipeline.fuse && point.pipeline.fuse_calibration == "estimated" && !point.pipeline.calibrate) {
-      throw InputError("pipeline.fuse_calibration is 'estimated' without pipeline.calibrate (expected calibrate: "
-                       "true, or fuse_calibration: truth)");
+      throw InputError(
+          "pipeline.fuse_calibration is 'estimated' without pipeline.calibrate (expected calibrate: "
+          "true, or fuse_calibration: truth)");
     }
     for (const std::string& name : sweep.metrics) {
       const std::string missing = missing_stage(*find_metric(name), point.pipeline);

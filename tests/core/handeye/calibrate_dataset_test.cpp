@@ -5,17 +5,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/support/run_camstick.h"
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include "tests/support/run_camstick.h"
 
 #include <array>
 #include <cstdio>
 
+#include "core/config/options_resolver.h"
 #include "core/geometry/se3.h"
 #include "core/io/atomic_file.h"
-#include "core/io/dataset_io.h"
 #include "core/io/calibration_file.h"
+#include "core/io/dataset_io.h"
 #include "sim/simulator.h"
 #include "tests/support/scenario_text.h"
 #include "tests/support/temp_dir.h"
@@ -71,7 +72,7 @@ TEST(CalibrateCommand, CalibratesAShortDataset) {
   ASSERT_TRUE(loaded.truth && file.T_W_B && file.covariance_H1_C && file.covariance_H2_C);
   EXPECT_EQ(file.samples_used, 231);
   const DatasetCalibration direct = calibrate_dataset(loaded, [&] {
-    CalibrationOptions o = dataset_calibration_options(loaded);
+    CalibrationOptions o = config::resolve_calibration_options({}, loaded).options;
     o.set_count = 4;
     return o;
   }());
@@ -93,8 +94,8 @@ TEST(CalibrateCommand, PureTranslationExitsTwoSayingWhatMotionIsMissing) {
     text = camstick::testing::replaced(text, key, std::string(key).substr(0, std::string(key).find(':')) + ": 0.0");
   }
   const auto dataset = simulated_dataset(dir, text, "translation");
-  const CommandRun r = run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() +
-                           " --sets 4");
+  const CommandRun r =
+      run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() + " --sets 4");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("set 1 of 4, controller 1: the motion is a pure translation"));
   EXPECT_THAT(r.output, HasSubstr("rotate the camera about at least two non-parallel axes"));
@@ -106,8 +107,8 @@ TEST(CalibrateCommand, RollOnlyExitsTwoNamingTheSingleAxis) {
   text = camstick::testing::replaced(text, "azimuth_amplitude_deg: 20.0", "azimuth_amplitude_deg: 0.0");
   text = camstick::testing::replaced(text, "elevation_amplitude_deg: 20.0", "elevation_amplitude_deg: 0.0");
   const auto dataset = simulated_dataset(dir, text, "roll");
-  const CommandRun r = run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() +
-                           " --sets 4");
+  const CommandRun r =
+      run("calibrate " + dataset.string() + " --out " + (dir.path() / "x.yaml").string() + " --sets 4");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("rotation about one axis only"));
 }
