@@ -375,6 +375,43 @@ def cases(cam, tmp, rep):
     fuse_case(cam, rep, "valid but wrong", "the same, smoother (--smooth)", gap, calib, ["--smooth"],
               os.path.join(tmp, "o_gap_smooth"))
 
+    def small_jump_in_gap(d):
+        c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
+        c2 = read_tum(os.path.join(d, "tracking/controller_2.tum"))
+        c2 = c2[(c2[:, 0] < 3.0) | (c2[:, 0] >= 13.0)]
+        c1[(c1[:, 0] >= 8.0) & (c1[:, 0] < 10.0), 3] += 0.01
+        write_tum(os.path.join(d, "tracking/controller_1.tum"), c1)
+        write_tum(os.path.join(d, "tracking/controller_2.tum"), c2)
+    small = variant("gap_small", small_jump_in_gap)
+    for f in ["eskf", "paper-ukf", "average", "controller1"]:
+        fuse_case(cam, rep, "valid but wrong", "controller 2 missing 3-13 s, 1 cm jump of controller 1 at 8-10 s, %s" % f,
+                  small, calib, ["--filter", f], os.path.join(tmp, "o_small_" + f))
+
+    def ramp_in_gap(d):
+        c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
+        c2 = read_tum(os.path.join(d, "tracking/controller_2.tum"))
+        c2 = c2[(c2[:, 0] < 3.0) | (c2[:, 0] >= 13.0)]
+        ramp = (c1[:, 0] >= 8.0) & (c1[:, 0] < 13.0)
+        c1[ramp, 3] += 0.05 * (c1[ramp, 0] - 8.0) / 5.0
+        write_tum(os.path.join(d, "tracking/controller_1.tum"), c1)
+        write_tum(os.path.join(d, "tracking/controller_2.tum"), c2)
+    ramped = variant("gap_ramp", ramp_in_gap)
+    for f in ["eskf", "paper-ukf", "average"]:
+        fuse_case(cam, rep, "valid but wrong", "controller 2 missing 3-13 s, controller 1 ramping 5 cm over 8-13 s, %s" % f,
+                  ramped, calib, ["--filter", f], os.path.join(tmp, "o_ramp_" + f))
+
+    def jump_both(d):
+        c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
+        c1[(c1[:, 0] >= 3.0) & (c1[:, 0] < 5.0), 3] += 0.03
+        write_tum(os.path.join(d, "tracking/controller_1.tum"), c1)
+    both = variant("jump3", jump_both)
+    for f in ["average", "paper-ukf", "eskf"]:
+        fuse_case(cam, rep, "valid but wrong", "3 cm jump of controller 1 for 2 s, both present, %s" % f, both, calib,
+                  ["--filter", f], os.path.join(tmp, "o_jump3_" + f))
+    for f in ["controller1", "controller2"]:
+        fuse_case(cam, rep, "baselines", "fuse --filter %s (the other controller unused by design)" % f, base, calib,
+                  ["--filter", f], os.path.join(tmp, "o_base_" + f))
+
     def big_jump(d):
         c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
         jump = (c1[:, 0] >= 3.0) & (c1[:, 0] < 5.0)

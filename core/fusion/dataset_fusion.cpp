@@ -45,12 +45,14 @@ void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& 
                                  dataset.directory.string());
 }
 
-void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) {
+void check_after_fusing(const Dataset& dataset, const FusionCounters& counters, const FilterDescriptor& filter) {
   // Both are named when both are unused: one bad controller leaves the other unconfirmed.
+  // A single-controller baseline leaves the other one unused by design.
   std::vector<std::string> unused;
   for (int device = 1; device <= 2; ++device) {
+    if (filter.single_device != 0 && filter.single_device != device) continue;
     const long received = counters.received_by_device[device - 1];
-    if (received > 0 && counters.accepted_by_device[device - 1] == 0 && counters.not_used < received) {
+    if (received > 0 && counters.accepted_by_device[device - 1] == 0) {
       unused.push_back(fmt::format("{}: none of its {} samples was used", controller_file(dataset, device), received));
     }
   }
@@ -79,7 +81,7 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   for (const ImageStamp& image : dataset.images) image_stamps_s.push_back(image.t_s);
   DatasetFusion out = fuse_at_tracking_and_images(stream, dataset.imu_stream(), image_stamps_s, calibration.T_H1_C,
                                                   calibration.T_H2_C, options, filter_name, smooth);
-  check_after_fusing(dataset, out.counters);
+  check_after_fusing(dataset, out.counters, filter_descriptor(filter_name));
   return out;
 }
 

@@ -25,7 +25,16 @@ struct CameraEstimate {
   /// longer than the timeout (see status).
   bool valid = false;
   /// kUncertain: the covariance is not finite or exceeds the bounds of FusionOptions.
-  enum class Status { kValid, kNotInitialized, kTimedOut, kBeyondHistory, kUncertain } status = Status::kNotInitialized;
+  /// kImplausible: a filter without a gate of its own disagrees with the motion-model
+  /// check every filter's pose passes (streaming_fusion.h).
+  enum class Status {
+    kValid,
+    kNotInitialized,
+    kTimedOut,
+    kBeyondHistory,
+    kUncertain,
+    kImplausible
+  } status = Status::kNotInitialized;
 };
 
 const char* to_string(CameraEstimate::Status status);

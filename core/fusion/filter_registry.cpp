@@ -28,11 +28,13 @@ std::deque<FilterDescriptor> built_in_filters() {
       {.name = "controller1",
        .description = "the camera pose from controller 1 alone (its newest sample through X_1)",
        .make = [](const FusionOptions&) { return std::make_unique<SingleControllerFilter>(1); },
-       .role = Role::kBaseline},
+       .role = Role::kBaseline,
+       .single_device = 1},
       {.name = "controller2",
        .description = "the camera pose from controller 2 alone (its newest sample through X_2)",
        .make = [](const FusionOptions&) { return std::make_unique<SingleControllerFilter>(2); },
-       .role = Role::kBaseline},
+       .role = Role::kBaseline,
+       .single_device = 2},
       {.name = "average",
        .description = "the average of both controllers' camera poses, sample by sample",
        .make = made_with_options<AverageFilter>,
@@ -168,6 +170,7 @@ const char* to_string(CameraEstimate::Status status) {
     case CameraEstimate::Status::kTimedOut: return "timed_out";
     case CameraEstimate::Status::kBeyondHistory: return "beyond_history";
     case CameraEstimate::Status::kUncertain: return "uncertain";
+    case CameraEstimate::Status::kImplausible: return "implausible";
   }
   return "unknown";
 }

@@ -47,6 +47,9 @@ struct FilterDescriptor {
   /// Makes the filter (InputError for options it cannot run with).
   std::function<std::unique_ptr<PoseFilter>(const FusionOptions&)> make{};
   FilterRole role = FilterRole::kEstimator;
+  /// A filter of one controller (1 or 2): it leaves the other's samples unused, so an
+  /// unused other controller is no error. 0: it uses both.
+  int single_device = 0;
   /// It takes IMU samples (PoseFilter::update_imu); the others never see one, so a
   /// dataset's IMU stream changes nothing of their results.
   bool uses_imu = false;

@@ -1,5 +1,7 @@
 #include "core/fusion/streaming_fusion.h"
 
+#include <cmath>
+
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/plausibility.h"
 
@@ -11,12 +13,22 @@ StreamingFusion::StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose&
       filter_(std::move(filter)),
       model_(T_H1_C, T_H2_C, options.controller_noise),
       driver_(*filter_, model_, options_),
-      uses_imu_(filter_descriptor(filter_->name()).uses_imu) {
+      uses_imu_(filter_descriptor(filter_->name()).uses_imu),
+      gate_threshold_(gate_threshold(options)) {
   history_.resize(static_cast<size_t>(options_.history_size));
   for (Snapshot& s : history_) s.filter = filter_->clone();
+  // With gating off (gate probability 1) no pose is checked, the reference's included.
+  const FilterDescriptor& reference = filter_descriptor(kBestFilter);
+  if (!filter_descriptor(filter_->name()).gates_itself && std::isfinite(gate_threshold_) &&
+      filter_->name() != reference.name) {
+    reference_ = std::make_unique<StreamingFusion>(reference.make(options), T_H1_C, T_H2_C, options);
+  }
 }
 
 PushResult StreamingFusion::push(const PoseSample& sample, const PreparedSample* prepared) {
+  // The reference takes every sample under its own checks. A prepared entry depends on the
+  // sample, the transforms and the options only, so it serves both drivers.
+  if (reference_) reference_->push(sample, prepared);
   const PushResult result = driver_.push(sample, prepared);
   if (!result.rejection || result.rejection == Rejection::kOutlier) remember();
   return result;
@@ -67,15 +79,25 @@ CameraEstimate StreamingFusion::checked(CameraEstimate e, double last_accepted_s
   return e;
 }
 
+CameraEstimate StreamingFusion::plausible(CameraEstimate e) const {
+  if (!reference_ || !e.valid) return e;
+  const CameraEstimate r = reference_->estimate(e.t_s);
+  if (!r.valid || agreement_mahalanobis2(e.T_W_C, e.covariance, r.T_W_C, r.covariance) > gate_threshold_) {
+    e.valid = false;
+    e.status = CameraEstimate::Status::kImplausible;
+  }
+  return e;
+}
+
 CameraEstimate StreamingFusion::estimate(double t_s) const {
   CameraEstimate none;
   none.t_s = t_s;
   if (!filter_->initialized()) return none;
-  if (t_s >= filter_->time_s()) return checked(filter_->estimate(t_s), driver_.last_accepted_s());
+  if (t_s >= filter_->time_s()) return plausible(checked(filter_->estimate(t_s), driver_.last_accepted_s()));
   // Newest kept state at or before t_s.
   for (size_t k = 1; k <= history_count_; ++k) {
     const Snapshot& s = history_[(history_next_ + history_.size() - k) % history_.size()];
-    if (s.filter->time_s() <= t_s) return checked(s.filter->estimate(t_s), s.last_accepted_s);
+    if (s.filter->time_s() <= t_s) return plausible(checked(s.filter->estimate(t_s), s.last_accepted_s));
   }
   none.status = CameraEstimate::Status::kBeyondHistory;
   return none;

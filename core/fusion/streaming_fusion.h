@@ -9,7 +9,15 @@
 /// - flagged invalid (status says why) before the first sample, further than
 ///   options.timeout_s from the last accepted measurement (the pose is then the bare
 ///   prediction: never use it), older than the history, or with a covariance that is not
-///   finite or exceeds options.max_position_sigma_m / max_rotation_sigma_rad.
+///   finite or exceeds options.max_position_sigma_m / max_rotation_sigma_rad;
+/// - flagged implausible, for a filter without a gate of its own (its descriptor's
+///   gates_itself false: the baselines, paper-ukf, rl-ukf), when the reference filter
+///   (kBestFilter, eskf, run on the same samples with its own gate) has no valid pose at
+///   that time or disagrees with the filter's pose beyond the gate (agreement under the
+///   sum of both covariances). Such filters hold or average measurements without a model
+///   of the motion, so a controller's jump or ramp that passes the driver's gate moves
+///   their pose by centimetres at millimetre sigmas; eskf refuses it. So every filter's
+///   valid pose has passed the same motion-model check (docs/valid_pose.md).
 /// Rejected samples are counted by reason (counters()).
 #include <memory>
 #include <vector>
@@ -37,6 +45,8 @@ class StreamingFusion {
   CameraEstimate estimate(double t_s) const;
 
   const FusionCounters& counters() const { return driver_.counters(); }
+  /// Whether this fusion checks its poses against the reference filter (see above).
+  bool checked_against_reference() const { return reference_ != nullptr; }
   const PoseFilter& filter() const { return *filter_; }
 
  private:
@@ -46,6 +56,7 @@ class StreamingFusion {
   };
   void remember();
   CameraEstimate checked(CameraEstimate e, double last_accepted_s) const;
+  CameraEstimate plausible(CameraEstimate e) const;
 
   FusionOptions options_;
   std::unique_ptr<PoseFilter> filter_;
@@ -55,6 +66,8 @@ class StreamingFusion {
   std::vector<Snapshot> history_;  ///< ring buffer, allocated once
   size_t history_next_ = 0, history_count_ = 0;
   long imu_not_used_ = 0;
+  std::unique_ptr<StreamingFusion> reference_;  ///< the motion-model check; null for a filter with its own gate
+  double gate_threshold_;
 };
 
 }  // namespace camstick::fusion

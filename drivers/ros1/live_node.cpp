@@ -30,6 +30,7 @@
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
 #include "core/io/calibration_file.h"
+#include "drivers/live/node_calibration.h"
 #include "core/system/interrupt.h"
 #include "drivers/live/latency_histogram.h"
 #include "drivers/live/live_fusion.h"
@@ -490,6 +491,9 @@ int LiveNode::run() {
 
 }  // namespace
 
+/// How long the start waits for the ROS master (s).
+constexpr double kMasterWaitS = 2.0;
+
 int run_live_node(const NodeArguments& arguments) {
   std::vector<std::string> args = {"camstick_node"};
   args.insert(args.end(), arguments.ros_args.begin(), arguments.ros_args.end());
@@ -498,6 +502,9 @@ int run_live_node(const NodeArguments& arguments) {
   int argc = static_cast<int>(argv.size());
   // Ctrl-C and SIGTERM reach camstick's stop flag (core/system/interrupt.h), not roscpp's
   // handler: one way to stop, polled by the loop, which then writes the outputs.
+  // ros::init sets `_param:=value` arguments on the master and, by default, waits for it
+  // for ever: a bounded wait lets the check below say "no ROS master" instead of a hang.
+  ros::master::setRetryTimeout(ros::WallDuration(kMasterWaitS));
   ros::init(argc, argv.data(), "camstick", ros::init_options::NoRosout | ros::init_options::NoSigintHandler);
   if (argc > 1)
     throw InputError(
@@ -506,6 +513,7 @@ int run_live_node(const NodeArguments& arguments) {
     throw std::runtime_error(
         fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));
   }
+  ros::master::setRetryTimeout(ros::WallDuration(0));  // 0: wait as roscpp does, the master is up
   ros::start();
   YAML::Node overrides;
   XmlRpc::XmlRpcValue private_params;
@@ -515,15 +523,10 @@ int run_live_node(const NodeArguments& arguments) {
   }
   const NodeConfig config =
       NodeConfig::load(arguments.config_file, overrides, "ROS parameters of " + ros::this_node::getName());
-  std::optional<CalibrationFile> calibration;
-  std::string problem;
-  if (config.calibration.empty()) {
-    problem = "no calibration file (parameter 'calibration'): not fusing";
-  } else if (!std::filesystem::exists(config.calibration)) {
-    problem = fmt::format("calibration file {} does not exist: not fusing", config.calibration);
-  } else {
-    calibration = io::read_calibration(config.calibration);  // malformed: InputError, exit 2
-  }
+  const NodeCalibration loaded = load_node_calibration(
+      config, arguments.config_file.empty() ? "ROS parameters of " + ros::this_node::getName() : arguments.config_file);
+  const std::optional<CalibrationFile>& calibration = loaded.calibration;
+  const std::string& problem = loaded.problem;
   if (!problem.empty()) std::fprintf(stderr, "camstick node: %s\n", problem.c_str());
   if (const std::string warning = fusion::correlated_error_warning(config.filter, config.fusion); !warning.empty()) {
     std::fprintf(stderr, "camstick node: warning: %s\n", warning.c_str());

@@ -3,9 +3,10 @@
 // 5 sigma of the truth. 5 sigma per axis of the estimate's own covariance: for a
 // consistent filter a 5-sigma excursion has probability 6e-7 per axis and image, so over
 // the ~100 images x 6 axes of a run a failure means a confident wrong pose, not bad luck.
-#include "core/io/dataset_io.h"
 #include "core/fusion/plausibility.h"
+#include "core/io/dataset_io.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 #include "core/errors.h"
 #include "core/fusion/dataset_fusion.h"
+#include "core/fusion/filter_registry.h"
 #include "core/geometry/se3.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset.h"
@@ -175,6 +177,79 @@ TEST(Plausibility, FiftyCentimetreJumpIsGatedForEveryFilter) {
   }
 }
 
+// Faults the driver's gate lets through, because they are small against the motion it
+// allows between samples (issue 27, 3): a 2-3 cm jump of one controller with both present,
+// and with controller 2 missing a 1 cm jump. A filter without a motion model of its own
+// (the baselines, paper-ukf, rl-ukf) followed them at millimetre sigmas; every filter's
+// valid pose must pass the same motion-model check (streaming_fusion.h), so none may lie
+// beyond 5 sigma of the truth.
+Dataset jumped(const testing::TempDir& dir, double jump_m, bool controller_2_missing) {
+  Dataset ds = simulated(dir, 16.0);
+  if (controller_2_missing) {
+    Trajectory kept;
+    for (const StampedPose& s : ds.controller_2) {
+      if (s.t_s < 3.0 || s.t_s >= 13.0) kept.push_back(s);
+    }
+    ds.controller_2 = kept;
+  }
+  for (StampedPose& s : ds.controller_1) {
+    if (s.t_s >= 8.0 && s.t_s < 10.0) s.pose.translation().z() += jump_m;
+  }
+  return ds;
+}
+
+TEST(Plausibility, SmallJumpsNeverGiveAConfidentWrongPoseForAnyFilter) {
+  struct Case {
+    double jump_m;
+    bool controller_2_missing;
+  };
+  for (const Case c : {Case{0.02, false}, Case{0.03, false}, Case{0.01, true}}) {
+    const testing::TempDir dir;
+    const Dataset ds = jumped(dir, c.jump_m, c.controller_2_missing);
+    for (const FilterDescriptor& filter : filter_descriptors()) {
+      // No IMU stream in the dataset, and no correlation time in the options.
+      if (filter.uses_imu || filter.error_model == TrackerErrorModel::kGaussMarkov) continue;
+      const std::string label =
+          fmt::format("{}, {} m jump{}", filter.name, c.jump_m, c.controller_2_missing ? ", controller 2 missing" : "");
+      const DatasetFusion r = fuse_dataset(ds, perfect(ds), FusionOptions{}, filter.name, false);
+      const long valid = valid_and_within_5_sigma(ds, r, label);
+      EXPECT_GT(valid, 0) << label;  // the images away from the fault stay valid
+    }
+  }
+}
+
+// The check that makes those poses invalid says so by name, and only for the filters
+// without a gate of their own.
+TEST(Plausibility, PosesThatFailTheMotionModelCheckAreImplausible) {
+  const testing::TempDir dir;
+  const Dataset ds = jumped(dir, 0.01, true);
+  for (const char* name : {"average", "controller1", "eskf"}) {
+    const DatasetFusion r = fuse_dataset(ds, perfect(ds), FusionOptions{}, name, false);
+    long implausible = 0;
+    for (const CameraEstimate& e : r.at_images) implausible += e.status == CameraEstimate::Status::kImplausible;
+    if (filter_descriptor(name).gates_itself) {
+      EXPECT_EQ(implausible, 0) << name;
+    } else {
+      EXPECT_GT(implausible, 0) << name;
+    }
+  }
+}
+
+// The single-controller baselines from the command line: the other controller is unused
+// by design, not an error (issue 27, 3: they always exited 2).
+TEST(Plausibility, SingleControllerBaselinesRunFromTheCommand) {
+  const testing::TempDir dir;
+  const Dataset ds = simulated(dir, 4.0);
+  for (const char* name : {"controller1", "controller2"}) {
+    const auto out = dir.path() / name;
+    const testing::CommandRun r =
+        testing::run_camstick({"fuse", ds.directory.string(), "--calib", (ds.directory / "truth/handeye.yaml").string(),
+                               "--filter", name, "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    EXPECT_TRUE(std::filesystem::exists(out / "groundtruth_per_image.csv")) << name;
+  }
+}
+
 TEST(Plausibility, EstimateBeyondTheCovarianceBoundIsInvalid) {
   FusionOptions o;
   CameraEstimate e;
@@ -201,8 +276,7 @@ TEST(Plausibility, FuseCommandRefusesAnIdentityCalibration) {
   CalibrationFile identity;
   const auto calibration = dir.path() / "identity.yaml";
   io::write_calibration(calibration, identity);
-  const testing::CommandRun r =
-      testing::run_camstick({"fuse", ds.directory.string(), "--calib", calibration.string()});
+  const testing::CommandRun r = testing::run_camstick({"fuse", ds.directory.string(), "--calib", calibration.string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("camstick: error: " + calibration.string() + ": does not fit"));
   EXPECT_FALSE(std::filesystem::exists(ds.directory / "fused"));

@@ -313,6 +313,35 @@ TEST(RosNode, UnknownKeyExitsTwoNamingIt) {
   EXPECT_NE(err.find("filtr"), std::string::npos) << err;
 }
 
+// A calibration path with a typo is bad input at start (issue 27, 3: the node ran on,
+// "not fusing").
+TEST(RosNode, ACalibrationPathThatDoesNotExistExitsTwoNamingIt) {
+  TempDir tmp;
+  const std::string missing = (tmp.path() / "handeye_typo.yaml").string();
+  const pid_t node = start_node(tmp.path(), "calibration: " + missing + "\n", shared_master_environment());
+  EXPECT_EQ(wait_process(node, 30.0), 2);
+  const std::string err = slurp(tmp.path() / "stderr");
+  EXPECT_NE(err.find("calibration: " + missing + " is not a file"), std::string::npos) << err;
+}
+
+// A private parameter (`_filter:=eskf`) and no master: one line and exit 1 after the
+// bounded wait, not a node retrying for ever (issue 27, 3). The wait is bounded here by
+// the test's own deadline, far above the node's 2 s.
+TEST(RosNode, APrivateParameterWithoutAMasterSaysSoAndExits) {
+  TempDir tmp;
+  std::ofstream(tmp.path() / "node.yaml") << "filter: eskf\n";
+  // A port nothing listens on: no master.
+  const pid_t node = spawn_process({CAMSTICK_BINARY, "node", "--config", (tmp.path() / "node.yaml").string(),
+                                    "_filter:=eskf"},
+                                   {{"ROS_MASTER_URI", "http://127.0.0.1:1/"}}, tmp.path() / "stdout",
+                                   tmp.path() / "stderr");
+  const int code = wait_process(node, 60.0);
+  if (code == -1) stop_process(node);
+  EXPECT_EQ(code, 1);
+  const std::string err = slurp(tmp.path() / "stderr");
+  EXPECT_NE(err.find("no ROS master at http://127.0.0.1:1/"), std::string::npos) << err;
+}
+
 TEST(RosNode, LosingTheMasterWritesTheOutputsAndExitsOne) {
   TempDir tmp;
   RosMasterProcess master;  // its own, to be taken away
