@@ -30,7 +30,7 @@ const Input& input() {
     const sim::Scenario scenario =
         sim::load_scenario(std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_handeye.yaml");
     const sim::SimulatedDataset d = sim::simulate(scenario, 1);
-    i.options = handeye::read_calibration_options(scenario.calibration, scenario.file);
+    i.options = scenario.calibration_options;
     i.samples = handeye::build_samples(d.measured, i.options.samples).samples;
     i.sets = handeye::select_sets(static_cast<long>(i.samples.size()), i.options);
     handeye::CalibrationOptions no_joint = i.options;
@@ -102,7 +102,8 @@ void BM_TsaiOursVsOpenCv(benchmark::State& state) {
     }
     const auto t1 = std::chrono::steady_clock::now();
     for (const SetPoses& s : sets) {
-      for (int k = 0; k < 2; ++k) benchmark::DoNotOptimize(handeye::solve_handeye(s.T_W_H[k], s.T_C_B, "tsai", all_pairs));
+      for (int k = 0; k < 2; ++k)
+        benchmark::DoNotOptimize(handeye::solve_handeye(s.T_W_H[k], s.T_C_B, "tsai", all_pairs));
     }
     const auto t2 = std::chrono::steady_clock::now();
     opencv_s += std::chrono::duration<double>(t1 - t0).count();

@@ -1,11 +1,15 @@
 // camstick detect DATASET: T_C_B from the dataset's images (ArUco target pipeline).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli/command.h"
 #include "cli/validators.h"
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
+#include "core/io/vision_files.h"
 #include "core/io/yaml_map.h"
 #include "core/vision/dataset_detection.h"
 #include "core/vision/target_yaml.h"
@@ -24,9 +28,10 @@ struct DetectArgs {
 
 void setup_detect(CLI::App& app) {
   auto args = std::make_shared<DetectArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "detect", "Detect the three-marker target in a dataset's images and write vision/target_in_camera.tum, "
-                "its covariances and vision/detection.yaml");
+  CLI::App* sub =
+      app.add_subcommand("detect",
+                         "Detect the three-marker target in a dataset's images and write vision/target_in_camera.tum, "
+                         "its covariances and vision/detection.yaml");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
   sub->add_option("--target", args->target,
                   "Target YAML (core/vision/target_yaml.h); default: the target: section of the dataset's scenario");
@@ -72,16 +77,15 @@ void setup_detect(CLI::App& app) {
     if (!args->target.empty()) rules.inputs.push_back(args->target);
     io::OutputSet output(dir / "vision", invoked_command_line(), rules);
     output.keep_existing([](const std::string& relative) {
-      return relative != "target_in_camera.tum" && relative != "target_in_camera_covariance.csv" &&
-             relative != "detection.yaml" && relative != "target_refined.yaml";
+      const std::vector<std::string>& written = io::vision_file_names();
+      return std::find(written.begin(), written.end(), relative) == written.end();
     });
     const vision::DatasetDetectionReport report =
-        vision::detect_dataset(dir, target, *dataset.metadata.camera, options, output.staging());
+        vision::detect_dataset(dataset, target, *dataset.metadata.camera, options);
+    io::write_vision_files(report.files, output.staging());
     output.commit();
-    std::string skipped;
-    for (const auto& [reason, count] : report.skipped) skipped += fmt::format(" {}={}", reason, count);
-    fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped:{}\n", args->dataset,
-               report.detected, report.images, report.corner_rms_px.median, skipped.empty() ? " none" : skipped);
+    fmt::print("{}: target pose in {} of {} images (corner RMS median {:.3f} px); skipped: {}\n", args->dataset,
+               report.detected, report.images, report.corner_rms_px.median, io::counts_text(report.skipped));
     if (report.refinement) {
       fmt::print("target refined over {} images: corner RMS {:.3f} px -> {:.3f} px (vision/target_refined.yaml)\n",
                  report.refinement->images_used, report.refinement->rms_px_before, report.refinement->rms_px_after);

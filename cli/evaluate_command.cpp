@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "cli/command.h"
+#include "core/config/options_resolver.h"
 #include "core/fusion/filter_registry.h"
-#include "core/handeye/calibrate_dataset.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset_io.h"
 #include "core/units.h"
@@ -31,7 +31,7 @@ void run_evaluate(const EvaluateArgs& args) {
   const Dataset dataset = io::load_dataset(args.dataset);
   std::optional<CalibrationFile> calibration;
   if (!args.calibration.empty()) calibration = io::read_calibration(args.calibration);
-  fusion::make_filter(args.filter, {});  // an unknown name is bad input before any work
+  fusion::filter_descriptor(args.filter);  // an unknown name is bad input before any work
   const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
   std::vector<std::filesystem::path> inputs = {args.dataset};
   if (!args.calibration.empty()) inputs.push_back(args.calibration);  // --calib is optional
@@ -40,9 +40,10 @@ void run_evaluate(const EvaluateArgs& args) {
   experiments::EvaluateSettings settings;
   settings.filter = args.filter;
   settings.rigidity_max_gap_s = args.rigidity_gap_s;
-  const experiments::RecordingEvaluation r = experiments::evaluate_recording(
-      dataset, calibration, experiments::dataset_fusion_options(dataset),
-      handeye::dataset_calibration_options(dataset).samples, settings);
+  // The options of the dataset's embedded scenario, else the defaults.
+  const experiments::RecordingEvaluation r =
+      experiments::evaluate_recording(dataset, calibration, config::resolve_fusion_options({}, dataset).options,
+                                      config::resolve_calibration_options({}, dataset).options.samples, settings);
   experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(), inputs);
   constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
   fmt::print("evaluate: dataset {}, calibration {}{}\n", args.dataset,
@@ -61,10 +62,11 @@ void run_evaluate(const EvaluateArgs& args) {
   fmt::print("camera agreement: {:.2f} mm / {:.3f} deg mean over {} stamps\n", r.agreement.translation.mean * kMm,
              r.agreement.rotation.mean * kDeg, r.agreement.translation.count);
   if (r.has_target_pose) {
-    fmt::print("optical vs tracked over {} images (T_W_B from the {}): controller 1 {:.2f} mm, controller 2 {:.2f} mm, "
-               "fused {:.2f} mm\n",
-               r.samples.samples.size(), r.target_pose_source, r.optical_vs_camera[0].translation.mean * kMm,
-               r.optical_vs_camera[1].translation.mean * kMm, r.optical_vs_fused.translation.mean * kMm);
+    fmt::print(
+        "optical vs tracked over {} images (T_W_B from the {}): controller 1 {:.2f} mm, controller 2 {:.2f} mm, "
+        "fused {:.2f} mm\n",
+        r.samples.samples.size(), r.target_pose_source, r.optical_vs_camera[0].translation.mean * kMm,
+        r.optical_vs_camera[1].translation.mean * kMm, r.optical_vs_fused.translation.mean * kMm);
   } else {
     fmt::print("optical vs tracked: skipped, no image with a target pose\n");
   }

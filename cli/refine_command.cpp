@@ -8,14 +8,13 @@
 #include "cli/command.h"
 #include "cli/validators.h"
 #include "core/errors.h"
-#include "core/fusion/fusion_yaml.h"
+#include "core/config/options_resolver.h"
 #include "core/geometry/pose_ops.h"
 #include "core/handeye/refine_dataset.h"
 #include "core/io/atomic_file.h"
 #include "core/io/calibration_file.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_ownership.h"
-#include "core/io/yaml_map.h"
 #include "core/units.h"
 
 namespace camstick::cli {
@@ -31,24 +30,6 @@ struct RefineArgs {
   bool fix_time_offset = false;
   bool no_imu = false;
 };
-
-/// The fusion options the tracker's error model comes from: --fusion FILE, else the
-/// dataset's scenario, else the built-in defaults (as `fuse` takes them).
-fusion::FusionOptions fusion_options(const RefineArgs& args, const Dataset& dataset, std::string& source) {
-  if (!args.fusion_file.empty()) {
-    const YAML::Node root = io::YamlMap::load_file(args.fusion_file).node();
-    if (!root["fusion"]) throw InputError(args.fusion_file + ": no 'fusion' mapping (expected fusion options)");
-    source = args.fusion_file;
-    return fusion::read_fusion_options(root["fusion"], source);
-  }
-  const auto& scenario = dataset.metadata.scenario;
-  if (scenario && scenario->section("fusion")) {
-    source = scenario->source + " (scenario)";
-    return fusion::read_fusion_options(scenario->section("fusion"), source);
-  }
-  source = "built-in defaults";
-  return fusion::FusionOptions{};
-}
 
 std::string truth_lines(const handeye::RecordingRefinement& r, const handeye::RefinementPrior& prior,
                         const DatasetTruth& truth) {
@@ -81,8 +62,9 @@ void run_refine(const RefineArgs& args) {
                         [&](const std::filesystem::path& f) { return io::has_written_by_line(f, kind); });
   const Dataset dataset = io::load_dataset(args.dataset);
   const CalibrationFile calibration = io::read_calibration(args.calibration);
-  std::string fusion_source;
-  const fusion::FusionOptions fusion = fusion_options(args, dataset, fusion_source);
+  // The tracker's error model: --fusion FILE, else the dataset's scenario, else the
+  // defaults, as `fuse` takes them (core/config/options_resolver.h).
+  const auto [fusion, fusion_source] = config::resolve_fusion_options({args.fusion_file, {}}, dataset);
   handeye::RecordingRefinementOptions options = handeye::dataset_refinement_options(dataset, fusion, fusion_source);
   if (args.fix_time_offset) options.estimate_time_offset = false;
   if (args.time_offset_sigma_ms > 0.0) options.time_offset_prior_sigma_s = args.time_offset_sigma_ms / units::kMsPerS;

@@ -1,4 +1,9 @@
 # camstick_drivers: the real backends on the same core the simulator feeds.
+#   camstick_live  drivers/live/*.cpp  the middleware-free part of every live node and HIL:
+#                  the live fusion core (LiveFusion, the causal ordering rule's live side),
+#                  the connection merge, the node's configuration and summary files, the
+#                  output writer, latency histograms, child processes. The ROS 1 and the
+#                  ROS 2 node link it; no ROS type. C++17, as the ROS units that include it.
 #   camstick_tf    drivers/tf/*.cpp    the tf tree (/tf, /tf_static, interpolation) and the
 #                  composition of tracker poses along it: plain C++ on core types, no ROS,
 #                  so that the ROS 1 and ROS 2 imports and nodes share it. C++17, as the
@@ -8,8 +13,10 @@
 #                  compile as C++20 (std::allocator<void>::rebind in std_msgs/Header.h).
 #                  Its public headers are plain C++ (no ROS type), except
 #                  drivers/ros1/conversions.h, which only ROS translation units include.
-#   camstick_hil   drivers/hil/*.cpp   the hardware-in-the-loop player and recorder; the only
-#                  driver code that links the simulator (the node itself never needs sim).
+#   camstick_hil   drivers/hil/*.cpp   the hardware-in-the-loop steps no middleware is part of
+#                  (drivers/hil/hil_steps.h) and its report; the only driver code that links
+#                  the simulator (the node itself never needs sim).
+#   camstick_hil_ros1  drivers/hil/ros1/*.cpp  the HIL's ROS 1 player, recorder and client.
 #   camstick_ros2  drivers/ros2/*.cpp  ROS 2 without ROS: CDR, message definitions, MCAP and
 #                  rosbag2 sqlite3 storage (libzstd, liblz4, libsqlite3, zlib's CRC32). C++20,
 #                  no ROS 1 and no DDS.
@@ -21,6 +28,10 @@ set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "catkin's own test targets are not want
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs sensor_msgs
   diagnostic_msgs std_msgs)
 
+file(GLOB LIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live/*.cpp)
+add_library(camstick_live STATIC ${LIVE_SOURCES})
+set_target_properties(camstick_live PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(camstick_live PUBLIC camstick_core PRIVATE Threads::Threads)
 file(GLOB TF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tf/*.cpp)
 add_library(camstick_tf STATIC ${TF_SOURCES})
 set_target_properties(camstick_tf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
@@ -34,7 +45,7 @@ target_link_libraries(camstick_ros_conventions PUBLIC camstick_core)
 add_library(camstick_ros1 STATIC ${ROS1_SOURCES})
 set_target_properties(camstick_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_ros1 PUBLIC camstick_core camstick_ros_conventions camstick_tf
+target_link_libraries(camstick_ros1 PUBLIC camstick_live camstick_core camstick_ros_conventions camstick_tf
   PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 find_package(PkgConfig REQUIRED)
@@ -50,10 +61,15 @@ target_link_libraries(camstick_ros2 PUBLIC camstick_core camstick_ros_convention
 file(GLOB HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/*.cpp)
 add_library(camstick_hil STATIC ${HIL_SOURCES})
 set_target_properties(camstick_hil PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_include_directories(camstick_hil SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(camstick_hil PUBLIC camstick_ros1 camstick_sim PRIVATE ${catkin_LIBRARIES} Threads::Threads
+target_link_libraries(camstick_hil PUBLIC camstick_live camstick_sim PRIVATE Threads::Threads
   nlohmann_json::nlohmann_json)
 target_compile_definitions(camstick_hil PRIVATE CAMSTICK_PYTHON="${CAMSTICK_PYTHON}" CAMSTICK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB HIL_ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/ros1/*.cpp)
+add_library(camstick_hil_ros1 STATIC ${HIL_ROS1_SOURCES})
+set_target_properties(camstick_hil_ros1 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(camstick_hil_ros1 SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(camstick_hil_ros1 PUBLIC camstick_hil camstick_ros1 PRIVATE ${catkin_LIBRARIES} Threads::Threads)
 
 # ROS include directories and libraries for the C++17 test binary of tests/drivers.
 set(CAMSTICK_CATKIN_INCLUDE_DIRS ${catkin_INCLUDE_DIRS} PARENT_SCOPE)
@@ -62,9 +78,9 @@ set(CAMSTICK_CATKIN_LIBRARIES ${catkin_LIBRARIES} PARENT_SCOPE)
 file(GLOB FORMAT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/formats/*.cpp)
 if(FORMAT_SOURCES)
   add_library(camstick_drivers STATIC ${FORMAT_SOURCES})
-  target_link_libraries(camstick_drivers PUBLIC camstick_ros1 camstick_ros2 camstick_hil camstick_core
+  target_link_libraries(camstick_drivers PUBLIC camstick_ros1 camstick_ros2 camstick_hil_ros1 camstick_core
     PRIVATE ZLIB::ZLIB)  # ZLIB: libsurvive's .rec.gz (Debian zlib1g-dev)
 else()
   add_library(camstick_drivers INTERFACE)
-  target_link_libraries(camstick_drivers INTERFACE camstick_ros1 camstick_ros2 camstick_hil camstick_core)
+  target_link_libraries(camstick_drivers INTERFACE camstick_ros1 camstick_ros2 camstick_hil_ros1 camstick_core)
 endif()

@@ -7,11 +7,10 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "core/stream/trajectory_lookup.h"
 #include "core/fusion/dataset_fusion.h"
 #include "core/fusion/filter_registry.h"
-#include "core/fusion/fusion_yaml.h"
 #include "core/geometry/pose_ops.h"
+#include "core/stream/trajectory_lookup.h"
 #include "experiments/chain_analysis.h"
 
 namespace camstick::experiments {
@@ -25,12 +24,6 @@ void PoseErrorSeries::add(double t, double translation, double rotation) {
 void PoseErrorSeries::finish() {
   translation = compute_statistics(translation_m);
   rotation = compute_statistics(rotation_rad);
-}
-
-fusion::FusionOptions dataset_fusion_options(const Dataset& dataset) {
-  const auto& scenario = dataset.metadata.scenario;
-  if (!scenario || !scenario->section("fusion")) return {};
-  return fusion::read_fusion_options(scenario->section("fusion"), scenario->source + " (scenario)");
 }
 
 namespace {
@@ -136,9 +129,9 @@ RecordingEvaluation evaluate_recording(const Dataset& dataset, const std::option
       if (truth.ok()) add_error(r.truth_vs_fused_tracking, e.t_s, truth.T, e.T_W_C);
     }
   }
-  for (PoseErrorSeries* series : {&r.truth_vs_fused_tracking, &r.optical_vs_camera[0], &r.optical_vs_camera[1], &r.optical_vs_fused,
-                                  &r.truth_vs_camera[0], &r.truth_vs_camera[1], &r.truth_vs_fused,
-                                  &r.truth_vs_optical}) {
+  for (PoseErrorSeries* series :
+       {&r.truth_vs_fused_tracking, &r.optical_vs_camera[0], &r.optical_vs_camera[1], &r.optical_vs_fused,
+        &r.truth_vs_camera[0], &r.truth_vs_camera[1], &r.truth_vs_fused, &r.truth_vs_optical}) {
     series->finish();
   }
   return r;

@@ -158,7 +158,7 @@ RefineRow refine_one(const ReproduceOptions& options, const RefineCase& c, const
   prior.covariance_H1_C = stated_covariance(delta_1);
   prior.covariance_H2_C = stated_covariance(delta_2);
   prior.time_offset_s = 0.0;
-  const fusion::FusionOptions fo = fusion_options(scenario);
+  const fusion::FusionOptions& fo = scenario.fusion_options;
   handeye::RecordingRefinementOptions ro = handeye::read_refine_options(scenario.calibration, scenario.file);
   handeye::apply_fusion_noise(fo, scenario.file, ro);
   handeye::RecordingObservations in;

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/fusion/plausibility.h"
 #include "core/fusion/rts_smoother.h"
+#include "core/io/counts_text.h"
 
 namespace camstick::fusion {
 
@@ -43,34 +45,35 @@ void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& 
                                  dataset.directory.string());
 }
 
-void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) {
+void check_after_fusing(const Dataset& dataset, const FusionCounters& counters, const FilterDescriptor& filter) {
   // Both are named when both are unused: one bad controller leaves the other unconfirmed.
+  // A single-controller baseline leaves the other one unused by design.
   std::vector<std::string> unused;
   for (int device = 1; device <= 2; ++device) {
+    if (filter.single_device != 0 && filter.single_device != device) continue;
     const long received = counters.received_by_device[device - 1];
-    if (received > 0 && counters.accepted_by_device[device - 1] == 0 && counters.not_used < received) {
+    if (received > 0 && counters.accepted_by_device[device - 1] == 0) {
       unused.push_back(fmt::format("{}: none of its {} samples was used", controller_file(dataset, device), received));
     }
   }
   if (unused.empty()) return;
-  std::string reasons;
-  for (const auto& [reason, n] : counters.rejected_by_reason()) {
-    if (n > 0) reasons += fmt::format(" {}={}", reason, n);
-  }
-  throw InputError(fmt::format("{} (rejected:{}; expected controllers the filter can trust)", fmt::join(unused, "; "),
-                               reasons));
+  // The reasons that refused something: the error's one line names what went wrong.
+  std::map<std::string, long> refused = counters.rejected_by_reason();
+  std::erase_if(refused, [](const auto& entry) { return entry.second == 0; });
+  throw InputError(fmt::format("{} (rejected: {}; expected controllers the filter can trust)", fmt::join(unused, "; "),
+                               io::counts_text(refused)));
 }
 
 }  // namespace
 
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
                            const std::string& filter_name, bool smooth, const std::string& calibration_name) {
-  const std::vector<std::string>& smoothable = smoothable_filters();
-  if (smooth && std::find(smoothable.begin(), smoothable.end(), filter_name) == smoothable.end()) {
+  // An unknown name, or one the smoother cannot run over, is bad input before any work.
+  if (smooth && !filter_descriptor(filter_name).smoother) {
     throw InputError(fmt::format("--smooth runs the RTS smoother over {}; it cannot smooth '{}'",
-                                 fmt::join(smoothable, " or "), filter_name));
+                                 fmt::join(smoothable_filters(), " or "), filter_name));
   }
-  make_filter(filter_name, options);  // InputError for an unknown name, before any work
+  make_filter(filter_name, options);  // InputError for options the filter cannot run with
   const std::vector<PoseSample> stream = dataset.pose_stream();
   check_before_fusing(dataset, stream, calibration, options, calibration_name);
   std::vector<double> image_stamps_s;
@@ -78,7 +81,7 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   for (const ImageStamp& image : dataset.images) image_stamps_s.push_back(image.t_s);
   DatasetFusion out = fuse_at_tracking_and_images(stream, dataset.imu_stream(), image_stamps_s, calibration.T_H1_C,
                                                   calibration.T_H2_C, options, filter_name, smooth);
-  check_after_fusing(dataset, out.counters);
+  check_after_fusing(dataset, out.counters, filter_descriptor(filter_name));
   return out;
 }
 
@@ -111,8 +114,7 @@ DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream,
   std::vector<double> times;
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
-  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, T_H1_C, T_H2_C, options, filter_name)
-                               : fuse(stream, imu, times, T_H1_C, T_H2_C, options, filter_name);
+  const FusionRun run = run_estimator({filter_name, smooth}, stream, imu, times, T_H1_C, T_H2_C, options);
   DatasetFusion out;
   out.filter = run.filter;
   out.counters = run.counters;

@@ -66,7 +66,7 @@ ImuSample moved_imu_sample(const ImuSample& sample, const Pose& T_C_I, const Pos
 
 /// kErrorStates: 0 for imu-eskf, 2 (one per controller) for imu-eskf-gm.
 template <int kErrorStates>
-class BasicImuEskf : public PoseFilter {
+class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
  public:
   using Navigation = BasicImuNavigation<kErrorStates>;
   /// Longest age (s) of another IMU's newest sample for V's sample to use it.
@@ -83,13 +83,7 @@ class BasicImuEskf : public PoseFilter {
   UpdateOutcome update(const CameraMeasurement& z) override;
   CameraEstimate estimate(double t_s) const override;
   bool update_imu(const ImuSample& sample, const Pose& T_C_I) override;
-  bool uses_imu() const override { return true; }
-  /// It gates with its own innovation: the driver's test once (without error states), the
-  /// only right one with them (the driver's would not know them).
-  bool gates_measurements() const override { return gate_threshold_ < 1e300; }
   void reset() override;
-  std::unique_ptr<PoseFilter> clone() const override { return std::make_unique<BasicImuEskf>(*this); }
-  void assign(const PoseFilter& other) override { *this = static_cast<const BasicImuEskf&>(other); }
 
   const Navigation& navigation() const { return nav_; }
   /// The devices whose virtual IMU the state follows (in the order 1, 2, 0), or none.
@@ -115,12 +109,12 @@ class BasicImuEskf : public PoseFilter {
   double white_fraction_;  ///< of a sample's covariance, with error states
   Navigation nav_;
   double gate_threshold_;
-  std::optional<int> imu_device_;  ///< one-IMU mode: the device used
-  std::vector<int> combined_;      ///< the devices of V (in the order 1, 2, 0), or none
+  std::optional<int> imu_device_;                   ///< one-IMU mode: the device used
+  std::vector<int> combined_;                       ///< the devices of V (in the order 1, 2, 0), or none
   std::array<std::optional<ImuSample>, 3> latest_;  ///< newest sample of devices 0, 1, 2
   std::array<Pose, 3> T_C_I_ = {Pose::Identity(), Pose::Identity(), Pose::Identity()};  ///< their mountings
-  Pose T_C_V_ = Pose::Identity();  ///< V in the camera frame (combined mode)
-  Pose T_I_C_ = Pose::Identity();  ///< the state's IMU (a device, or V) to the camera
+  Pose T_C_V_ = Pose::Identity();      ///< V in the camera frame (combined mode)
+  Pose T_I_C_ = Pose::Identity();      ///< the state's IMU (a device, or V) to the camera
   std::optional<ImuSample> last_imu_;  ///< the sample the state's IMU holds
   double t_s_ = 0.0;
   static constexpr long kMaxPosesWithoutImu = 500;

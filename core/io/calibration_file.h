@@ -1,5 +1,5 @@
 #pragma once
-/// The hand-eye calibration file of DESIGN.md, written by `camstick calibrate` and read
+/// The hand-eye calibration file (docs/files.md), written by `camstick calibrate` and read
 /// by `camstick fuse` and the drivers:
 ///   T_H1_C: {t: [x, y, z], q_xyzw: [qx, qy, qz, qw]}   # metres
 ///   T_H2_C: {...}
@@ -23,9 +23,9 @@
 namespace camstick {
 
 struct CalibrationFile {
-  Pose T_H1_C = Pose::Identity();  ///< X_1 (m)
-  Pose T_H2_C = Pose::Identity();  ///< X_2 (m)
-  std::optional<Pose> T_W_B;       ///< target in the world, when estimated (m)
+  Pose T_H1_C = Pose::Identity();           ///< X_1 (m)
+  Pose T_H2_C = Pose::Identity();           ///< X_2 (m)
+  std::optional<Pose> T_W_B;                ///< target in the world, when estimated (m)
   std::optional<Matrix6d> covariance_H1_C;  ///< body-frame [rho; phi] (m^2, rad^2)
   std::optional<Matrix6d> covariance_H2_C;
   std::optional<Matrix6d> covariance_W_B;   ///< of T_W_B, body-frame [rho; phi] (m^2, rad^2)
@@ -36,7 +36,7 @@ struct CalibrationFile {
   long samples_used = 0;
   long samples_rejected = 0;
   std::map<std::string, long> rejection_reasons;  ///< reason -> count
-  std::string method;  ///< solver that produced it (free text)
+  std::string method;                             ///< solver that produced it (free text)
 };
 
 namespace io {

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_overrides.h"
+#include "core/config/overrides.h"
 
 namespace camstick::experiments::regress {
 
 /// The mean, spread and values over the seeds of one quantity ("E4.fusion_mm").
 struct Quantity {
   std::string unit;
-  std::vector<double> values;  ///< one per seed, in seed order
+  std::vector<double> values;    ///< one per seed, in seed order
   double mean = 0.0, std = 0.0;  ///< sample std (n - 1)
 };
 
@@ -29,16 +29,16 @@ inline constexpr int kRegressSeeds = 3;
 
 /// Runs every case with kRegressSeeds seeds on `jobs` threads; `overrides` apply to every
 /// case's scenario (to inject a change, e.g. fusion.eskf.jerk_psd_m2_s5).
-AccuracyResult run_accuracy_suite(const std::vector<sim::Override>& overrides, int jobs);
+AccuracyResult run_accuracy_suite(const std::vector<config::Override>& overrides, int jobs);
 
 /// One line per case: what it runs, for the report.
 std::vector<std::string> accuracy_case_descriptions();
 
 struct SpeedResult {
-  std::string reference;               ///< the reference benchmark's name
-  double reference_ns = 0.0;           ///< its time per iteration (ns, CPU time)
-  std::map<std::string, double> ns;    ///< each benchmark's CPU time per iteration (ns)
-  std::map<std::string, double> ratio; ///< ns / reference_ns
+  std::string reference;                ///< the reference benchmark's name
+  double reference_ns = 0.0;            ///< its time per iteration (ns, CPU time)
+  std::map<std::string, double> ns;     ///< each benchmark's CPU time per iteration (ns)
+  std::map<std::string, double> ratio;  ///< ns / reference_ns
 };
 
 /// The benchmarks of the speed part (a regex for --benchmark_filter) and the reference.

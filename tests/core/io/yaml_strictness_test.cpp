@@ -83,9 +83,12 @@ TEST(YamlStrictness, CalibrationFileRefusesUnknownDuplicateAndNonScalarKeys) {
                                                                     "camera_time_offset_variance_s2, covariance_H1_C"));
   write_file_atomically(path, good + "T_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("duplicate key 'T_H2_C'"));
-  write_file_atomically(path, "T_H1_C: {t: [0, [0], 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
+  write_file_atomically(
+      path, "T_H1_C: {t: [0, [0], 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("handeye.yaml:1: key 'T_H1_C.t'"));
-  write_file_atomically(path, "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nmethod: [a]\n");
+  write_file_atomically(
+      path,
+      "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nmethod: [a]\n");
   EXPECT_THAT(error_of([&] { read_calibration(path); }), HasSubstr("handeye.yaml:3: key 'method' is not a scalar"));
 }
 
@@ -106,14 +109,12 @@ TEST(YamlStrictness, FusionUnknownKeyListsEveryKey) {
   EXPECT_THAT(non_scalar, HasSubstr("f.yaml:2: key 'fusion.timeout_s' is not a scalar (expected a number)"));
 }
 
-// A fusion section only `fuse` read used to pass `simulate`: it is validated when the
-// dataset is written.
-TEST(YamlStrictness, EmbeddedSectionsAreValidatedWhenWritten) {
+// A fusion section only `fuse` read used to pass `simulate`: it is read with the scenario.
+TEST(YamlStrictness, EmbeddedSectionsAreValidatedWhenLoaded) {
   const std::string text =
       testing::replaced(testing::scenario_text("paper_square.yaml"), "timeout_s: 0.1", "timeout: 0.1");
-  const sim::Scenario scenario = sim::parse_scenario(text, "s.yaml");
-  EXPECT_THAT(error_of([&] { sim::validate_embedded_sections(scenario); }),
-              HasSubstr("unknown key 'fusion.timeout'"));
+  EXPECT_THAT(error_of([&] { sim::parse_scenario(text, "s.yaml"); }), HasSubstr("s.yaml:"));
+  EXPECT_THAT(error_of([&] { sim::parse_scenario(text, "s.yaml"); }), HasSubstr("unknown key 'fusion.timeout'"));
 }
 
 }  // namespace
