@@ -391,13 +391,17 @@ def cases(cam, tmp, rep):
         c1 = read_tum(os.path.join(d, "tracking/controller_1.tum"))
         c2 = read_tum(os.path.join(d, "tracking/controller_2.tum"))
         c2 = c2[(c2[:, 0] < 3.0) | (c2[:, 0] >= 13.0)]
-        ramp = (c1[:, 0] >= 8.0) & (c1[:, 0] < 13.0)
-        c1[ramp, 3] += 0.05 * (c1[ramp, 0] - 8.0) / 5.0
+        # 10 cm/s for 0.5 s, then held: a drift much slower than the stick's own motion
+        # cannot be told from motion while one controller is seen (docs/valid_pose.md).
+        ramp = (c1[:, 0] >= 8.0) & (c1[:, 0] < 8.5)
+        held = (c1[:, 0] >= 8.5) & (c1[:, 0] < 13.0)
+        c1[ramp, 3] += 0.05 * (c1[ramp, 0] - 8.0) / 0.5
+        c1[held, 3] += 0.05
         write_tum(os.path.join(d, "tracking/controller_1.tum"), c1)
         write_tum(os.path.join(d, "tracking/controller_2.tum"), c2)
     ramped = variant("gap_ramp", ramp_in_gap)
     for f in ["eskf", "paper-ukf", "average"]:
-        fuse_case(cam, rep, "valid but wrong", "controller 2 missing 3-13 s, controller 1 ramping 5 cm over 8-13 s, %s" % f,
+        fuse_case(cam, rep, "valid but wrong", "controller 2 missing 3-13 s, controller 1 ramping 5 cm over 8-8.5 s, then held, %s" % f,
                   ramped, calib, ["--filter", f], os.path.join(tmp, "o_ramp_" + f))
 
     def jump_both(d):

@@ -256,7 +256,7 @@ TEST(Recordings, ObjectsWithOnlyExternalPoseLinesImport) {
   io::write_file_atomically(rec, both.text());
   const CommandRun m = run({"import", rec.string(), "--out", (dir.path() / "m").string()});
   ASSERT_EQ(m.exit_code, 0) << m.output;
-  EXPECT_THAT(m.output, HasSubstr("EXTERNAL_POSE of WM0 (its POSE lines used)=250"));
+  EXPECT_THAT(m.output, HasSubstr("EXTERNAL_POSE of WM0 (its POSE lines used) 250"));
   expect_poses(io::load_dataset(dir.path() / "m").controller_1, both.of("WM0", both.poses.size()), "WM0");
 }
 

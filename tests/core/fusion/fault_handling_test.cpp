@@ -133,7 +133,9 @@ TEST_F(FaultHandling, OutOfOrderRepeatedNanNonUnitAndFlaggedSamplesAreCountedExa
 }
 
 // A jump of one controller (2 cm and 1 deg for 0.5 s): every jumped sample is gated, the
-// camera pose stays consistent. The paper's UKF, which has no gate, is pulled away.
+// camera pose stays consistent. The paper's UKF, which has no gate of its own, is pulled
+// away; the motion-model check every filter's pose passes (streaming_fusion.h) marks those
+// poses implausible, so none of its valid poses is inconsistent either.
 TEST_F(FaultHandling, AJumpOfOneControllerIsGatedAsAnOutlier) {
   std::vector<PoseSample> s = stream();
   Vector6d jump;
@@ -157,7 +159,12 @@ TEST_F(FaultHandling, AJumpOfOneControllerIsGatedAsAnOutlier) {
   const FusionRun eskf = run(s);
   EXPECT_LT(max_nees(eskf, 10.0, 10.5), kNeesMax);
   const FusionRun ukf = run(s, "paper-ukf");
-  EXPECT_GT(max_nees(ukf, 10.0, 10.5), kNeesMax);
+  EXPECT_LT(max_nees(ukf, 10.0, 10.5), kNeesMax);
+  long implausible = 0;
+  for (const CameraEstimate& e : ukf.estimates) {
+    implausible += e.t_s >= 10.0 && e.t_s < 10.5 && e.status == CameraEstimate::Status::kImplausible;
+  }
+  EXPECT_GT(implausible, 0);
 }
 
 // The world frame jumps for good (the tracking system re-localised, 5 cm): every sample
