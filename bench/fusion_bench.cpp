@@ -130,15 +130,17 @@ BENCHMARK_CAPTURE(BM_Fuse, paper_ukf_prepared, std::string("paper-ukf"), true)->
 BENCHMARK_CAPTURE(BM_Fuse, eskf_prepared, std::string("eskf"), true)->Unit(benchmark::kMillisecond);
 
 /// The whole smoother (forward pass with checks, backward pass) over 20 s of both
-/// controllers, over eskf or eskf-gm (27 states); items = controller samples.
+/// controllers, over eskf, eskf-gm (27 states) or imu-eskf (15 states, with both
+/// controllers' 1 kHz IMUs); items = controller samples.
 void run_smoother(benchmark::State& state, const std::string& filter) {
   const Input& in = input(filter);
   const std::vector<PoseSample> stream = in.dataset.measured.pose_stream();
+  const std::vector<ImuSample> imu = in.dataset.measured.imu_stream();
   std::vector<double> stamps;
   for (const StampedPose& s : in.dataset.truth_camera) stamps.push_back(s.t_s);
   fusion::FusionRun run;
   for (auto _ : state) {
-    run = fusion::smooth(stream, {}, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, filter);
+    run = fusion::smooth(stream, imu, stamps, in.dataset.T_H1_C, in.dataset.T_H2_C, in.options, filter);
     benchmark::DoNotOptimize(run);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(stream.size()));
@@ -147,8 +149,10 @@ void run_smoother(benchmark::State& state, const std::string& filter) {
 }
 void BM_Smoother(benchmark::State& state) { run_smoother(state, "eskf"); }
 void BM_SmootherOverEskfGm(benchmark::State& state) { run_smoother(state, "eskf-gm"); }
+void BM_SmootherOverImuEskf(benchmark::State& state) { run_smoother(state, "imu-eskf"); }
 BENCHMARK(BM_Smoother)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmootherOverEskfGm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmootherOverImuEskf)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace camstick

@@ -19,6 +19,21 @@ FilterDriver::FilterDriver(PoseFilter& filter, const CameraMeasurementModel& mod
   const FilterDescriptor& descriptor = filter_descriptor(filter.name());
   holds_last_measurement_ = descriptor.role == FilterRole::kBaseline;
   filter_gates_itself_ = descriptor.gates_itself && options.eskf.gate_probability < 1.0;
+  uses_imu_ = descriptor.uses_imu;
+}
+
+FilterDriver::ImuPush FilterDriver::push(const ImuSample& sample) {
+  // The filter's time only moves forward; an IMU sample older than it is out of order.
+  if (!uses_imu_ || (filter_.initialized() && sample.t_s < filter_.time_s()) || sample.device < 0 ||
+      sample.device > 2) {
+    ++imu_not_used_;
+    return ImuPush::kRefused;
+  }
+  const Pose T_C_I = sample.device == 0 ? Pose::Identity() : model_.T_H_C(sample.device).inverse();
+  filter_.predict(sample.t_s);
+  if (filter_.update_imu(sample, T_C_I)) return ImuPush::kUsed;
+  ++imu_not_used_;
+  return ImuPush::kNotUsed;
 }
 
 bool FilterDriver::confirmed_by_other(const CameraMeasurement& z) const {

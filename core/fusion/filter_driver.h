@@ -47,6 +47,17 @@ class FilterDriver {
   /// `prepared`: the sample's entry in a PreparedStream of the samples being pushed, to
   /// skip the work it holds (the same decisions as without it); or null.
   PushResult push(const PoseSample& sample, const PreparedSample* prepared = nullptr);
+  /// An IMU sample (device 0 beside the camera, 1 or 2 on a controller), in time order
+  /// with the pose samples: predicts the filter to its stamp and gives it the sample with
+  /// the IMU's mounting T_C_I (the inverse of the device's hand-eye transform, the
+  /// identity for device 0). Every sample but a used one is counted in imu_not_used().
+  enum class ImuPush {
+    kRefused,  ///< the filter never saw it: out of order, no such device, or a filter without IMU input
+    kNotUsed,  ///< the filter was predicted to it and did not use it (PoseFilter::update_imu)
+    kUsed,
+  };
+  ImuPush push(const ImuSample& sample);
+  long imu_not_used() const { return imu_not_used_; }
   /// Predicts the filter to t_s (a query time) when t_s is later than its state; later
   /// samples stamped before t_s are then out of order.
   void advance(double t_s);
@@ -70,6 +81,8 @@ class FilterDriver {
   double gate_threshold_;
   bool holds_last_measurement_ = false;                       ///< a baseline (filter_registry.h FilterRole::kBaseline)
   bool filter_gates_itself_ = false;                          ///< its own gate is on: the driver's is not applied
+  bool uses_imu_ = false;                                     ///< its descriptor says it takes IMU samples
+  long imu_not_used_ = 0;
   Matrix6d default_covariance_;                               ///< the profile's, for samples without their own
   std::array<std::optional<CameraMeasurement>, 2> latest_;    ///< newest admitted measurement per controller
   std::array<std::optional<PoseSample>, 2> previous_sample_;  ///< newest admitted sample per controller

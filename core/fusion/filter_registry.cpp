@@ -62,14 +62,16 @@ std::deque<FilterDescriptor> built_in_filters() {
        .description = "the error-state filter propagated with the IMU samples",
        .make = made_with_options<ImuEskf>,
        .uses_imu = true,
-       .gates_itself = true},
+       .gates_itself = true,
+       .smoother = &smooth_over<ImuEskf>},
       {.name = "imu-eskf-gm",
        .description = "imu-eskf with each controller's correlated error as Gauss-Markov states",
        .make = made_with_options<ImuEskfGm>,
        .uses_imu = true,
        .gates_itself = true,
        .error_model = Error::kGaussMarkov,
-       .white_counterpart = "imu-eskf"},
+       .white_counterpart = "imu-eskf",
+       .smoother = &smooth_over<ImuEskfGm>},
   };
 }
 

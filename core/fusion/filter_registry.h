@@ -36,10 +36,11 @@ enum class TrackerErrorModel {
 };
 
 /// The RTS smoother over one filter (rts_smoother.h smooth_over): `stream` in arrival order,
-/// `prepared` null or one entry per sample, non-decreasing `query_times_s` (s).
+/// `prepared` null or one entry per sample, `imu` in time order, non-decreasing
+/// `query_times_s` (s).
 using Smoother = FusionRun (*)(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
-                               const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-                               const FusionOptions& options);
+                               const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
+                               const Pose& T_H1_C, const Pose& T_H2_C, const FusionOptions& options);
 
 struct FilterDescriptor {
   std::string name{};         ///< `--filter NAME`, and what the filter's name() returns

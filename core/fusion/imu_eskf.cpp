@@ -95,7 +95,7 @@ void BasicImuEskf<K>::reset() {
 template <int K>
 void BasicImuEskf<K>::predict(double t_s) {
   if (t_s > t_s_) t_s_ = t_s;
-  nav_.propagate(t_s);
+  nav_.propagate(t_s, transition_);
 }
 
 template <int K>
@@ -211,7 +211,7 @@ std::pair<Matrix6d, int> BasicImuEskf<K>::prepare_measurement(const CameraMeasur
     const int k = z.device - 1;
     if (!seen_[k]) {
       // Its first sample: its error, in no measurement so far, is uncorrelated with the rest.
-      nav_.restart_error(k, (1.0 - white_fraction_) * z.covariance);
+      nav_.restart_error(k, (1.0 - white_fraction_) * z.covariance, transition_);
       seen_[k] = true;
     }
     return {white_fraction_ * z.covariance, k};
@@ -243,7 +243,7 @@ UpdateOutcome BasicImuEskf<K>::update(const CameraMeasurement& z) {
     out.status = UpdateOutcome::Status::kGated;
     return out;
   }
-  nav_.update(z.T_W_C, white, T_I_C_, error);
+  nav_.update(z.T_W_C, white, T_I_C_, error, transition_);
   // The process noise of this controller's error from now on.
   if constexpr (K > 0) nav_.set_error_sigma(error, (1.0 - white_fraction_) * z.covariance);
   out.status = UpdateOutcome::Status::kAccepted;

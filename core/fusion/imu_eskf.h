@@ -86,6 +86,12 @@ class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
   void reset() override;
 
   const Navigation& navigation() const { return nav_; }
+  /// The IMU frame the state follows (a device's, or V) to the camera: T_W_C = T_W_I T_I_C.
+  const Pose& T_I_C() const { return T_I_C_; }
+  /// Keeps the chain the RTS smoother runs back over in `transition` (rts_smoother.h),
+  /// which must outlive the filter's use; null stops it. A copy of the filter writes to the same
+  /// record: record only on a filter that is not copied.
+  void record_transitions(typename Navigation::Transition* transition) { transition_ = transition; }
   /// The devices whose virtual IMU the state follows (in the order 1, 2, 0), or none.
   const std::vector<int>& combined_devices() const { return combined_; }
 
@@ -120,6 +126,7 @@ class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
   static constexpr long kMaxPosesWithoutImu = 500;
   long poses_without_imu_ = 0;
   std::array<bool, kErrorStates> seen_{};  ///< a sample of controller 1, 2 since the start
+  typename Navigation::Transition* transition_ = nullptr;  ///< the smoother's record, or none
 };
 
 using ImuEskf = BasicImuEskf<0>;

@@ -46,12 +46,22 @@ void BasicImuNavigation<K>::set_error_sigma(int k, const Matrix6d& sigma) {
 }
 
 template <int K>
-void BasicImuNavigation<K>::restart_error(int k, const Matrix6d& sigma) {
+void BasicImuNavigation<K>::restart_error(int k, const Matrix6d& sigma, Transition* transition) {
   check_source(k);
   if constexpr (K > 0) {
     restart_error_block(P_, kE + 6 * k, sigma);
     x_.e.template segment<6>(6 * k).setZero();
     sigma_[k] = sigma;
+    if (transition) {
+      // The new e_k depends on nothing before: a transition with zero rows and Sigma_k as noise.
+      transition->Phi.template middleRows<6>(kE + 6 * k).setZero();
+      transition->restarted[k] = true;
+      transition->restart_sigma[k] = sigma;
+      if (transition->corrected) {  // after the kept prior: the prior restarts too
+        restart_error_block(transition->P_prior, kE + 6 * k, sigma);
+        transition->x_prior.e.template segment<6>(6 * k).setZero();
+      }
+    }
   }
 }
 
@@ -72,7 +82,23 @@ void BasicImuNavigation<K>::correlate_start_with_error(int k, const Pose& T_I_X)
 }
 
 template <int K>
-void BasicImuNavigation<K>::propagate(double t_s) {
+auto BasicImuNavigation<K>::transition_times(const MatrixN& M, double dt, const Eigen::Matrix3d& F_p_theta,
+                                             const Eigen::Matrix3d& F_v_theta, const Eigen::Matrix3d& F_v_ba,
+                                             const Eigen::Matrix3d& F_theta_theta, [[maybe_unused]] double a)
+    -> MatrixN {
+  MatrixN A = M;  // F M, by row blocks
+  A.template middleRows<3>(kP) +=
+      dt * M.template middleRows<3>(kV) + F_p_theta.lazyProduct(M.template middleRows<3>(kTheta));
+  A.template middleRows<3>(kV) += F_v_theta.lazyProduct(M.template middleRows<3>(kTheta)) +
+                                  F_v_ba.lazyProduct(M.template middleRows<3>(kBa));
+  A.template middleRows<3>(kTheta) =
+      F_theta_theta.lazyProduct(M.template middleRows<3>(kTheta)) - dt * M.template middleRows<3>(kBg);
+  if constexpr (K > 0) A.template bottomRows<6 * K>() *= a;
+  return A;
+}
+
+template <int K>
+void BasicImuNavigation<K>::propagate(double t_s, Transition* transition) {
   if (!initialized_ || !has_imu_ || !(t_s > t_s_)) {
     if (initialized_ && t_s > t_s_) t_s_ = t_s;  // without an IMU sample nothing moves
     return;
@@ -95,15 +121,9 @@ void BasicImuNavigation<K>::propagate(double t_s) {
   const Eigen::Matrix3d Rf = R * so3::hat(f);
   const Eigen::Matrix3d F_p_theta = -0.5 * dt * dt * Rf, F_v_theta = -dt * Rf, F_v_ba = -dt * R;
   const Eigen::Matrix3d F_theta_theta = so3::exp(-omega * dt);  // F_p_v = dt I, F_theta_bg = -dt I
-  MatrixN A = P_;  // F P, by row blocks
-  A.template middleRows<3>(kP) +=
-      dt * P_.template middleRows<3>(kV) + F_p_theta.lazyProduct(P_.template middleRows<3>(kTheta));
-  A.template middleRows<3>(kV) += F_v_theta.lazyProduct(P_.template middleRows<3>(kTheta)) +
-                                  F_v_ba.lazyProduct(P_.template middleRows<3>(kBa));
-  A.template middleRows<3>(kTheta) =
-      F_theta_theta.lazyProduct(P_.template middleRows<3>(kTheta)) - dt * P_.template middleRows<3>(kBg);
-  [[maybe_unused]] const double a = K > 0 ? std::exp(-dt / tau_s_) : 1.0;  // the errors' decay
-  if constexpr (K > 0) A.template bottomRows<6 * K>() *= a;
+  const double a = K > 0 ? std::exp(-dt / tau_s_) : 1.0;  // the errors' decay
+  const MatrixN A = transition_times(P_, dt, F_p_theta, F_v_theta, F_v_ba, F_theta_theta, a);  // F P
+  if (transition) transition->Phi = transition_times(transition->Phi, dt, F_p_theta, F_v_theta, F_v_ba, F_theta_theta, a);
   P_ = A;  // (F P) F^T, by column blocks
   P_.template middleCols<3>(kP) +=
       dt * A.template middleCols<3>(kV) + A.template middleCols<3>(kTheta).lazyProduct(F_p_theta.transpose());
@@ -187,8 +207,13 @@ double BasicImuNavigation<K>::mahalanobis2(const Pose& T_W_X, const Matrix6d& co
 
 template <int K>
 double BasicImuNavigation<K>::update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
-                                     int error) {
+                                     int error, Transition* transition) {
   if (error != kNoError) check_source(error);
+  if (transition && !transition->corrected) {
+    transition->x_prior = x_;
+    transition->P_prior = P_;
+    transition->corrected = true;
+  }
   const Matrix6d Ad = se3::adjoint(T_I_X.inverse());
   const MatrixN6 PHt = times_jacobian_transpose(P_, Ad, error);
   const Matrix6d S = jacobian_times(PHt, Ad, error) + covariance_X;
@@ -201,13 +226,7 @@ double BasicImuNavigation<K>::update(const Pose& T_W_X, const Matrix6d& covarian
   // the state before the correction, so P is updated first.
   const MatrixN A = P_ - K_gain.lazyProduct(PHt.transpose());
   P_ = A - (times_jacobian_transpose(A, Ad, error) - K_gain.lazyProduct(covariance_X)).lazyProduct(K_gain.transpose());
-  const VectorN dx = K_gain * r;
-  x_.p_W += dx.template segment<3>(kP);
-  x_.v_W += dx.template segment<3>(kV);
-  x_.R_W_I = so3::project_to_rotation(x_.R_W_I * so3::exp(dx.template segment<3>(kTheta)));
-  x_.b_g += dx.template segment<3>(kBg);
-  x_.b_a += dx.template segment<3>(kBa);
-  if constexpr (K > 0) x_.e += dx.template tail<6 * K>();
+  x_ = boxplus(x_, K_gain * r);
   symmetrize(P_);
   return d2;
 }
@@ -216,6 +235,38 @@ template <int K>
 Matrix6d BasicImuNavigation<K>::pose_covariance(const Pose& T_I_X) const {
   const Matrix6d Ad = se3::adjoint(T_I_X.inverse());
   return jacobian_times(times_jacobian_transpose(P_, Ad, kNoError), Ad, kNoError);
+}
+
+template <int K>
+void BasicImuNavigation<K>::restore(double t_s, const State& x, const MatrixN& P) {
+  x_ = x;
+  P_ = P;
+  t_s_ = t_s;
+  initialized_ = true;
+}
+
+template <int K>
+auto BasicImuNavigation<K>::boxplus(const State& x, const VectorN& dx) -> State {
+  State out = x;
+  out.p_W += dx.template segment<3>(kP);
+  out.v_W += dx.template segment<3>(kV);
+  out.R_W_I = so3::project_to_rotation(x.R_W_I * so3::exp(dx.template segment<3>(kTheta)));
+  out.b_g += dx.template segment<3>(kBg);
+  out.b_a += dx.template segment<3>(kBa);
+  if constexpr (K > 0) out.e += dx.template tail<6 * K>();
+  return out;
+}
+
+template <int K>
+auto BasicImuNavigation<K>::boxminus(const State& a, const State& b) -> VectorN {
+  VectorN dx;
+  dx.template segment<3>(kP) = a.p_W - b.p_W;
+  dx.template segment<3>(kV) = a.v_W - b.v_W;
+  dx.template segment<3>(kTheta) = so3::log(b.R_W_I.transpose() * a.R_W_I);
+  dx.template segment<3>(kBg) = a.b_g - b.b_g;
+  dx.template segment<3>(kBa) = a.b_a - b.b_a;
+  if constexpr (K > 0) dx.template tail<6 * K>() = a.e - b.e;
+  return dx;
 }
 
 template class BasicImuNavigation<0>;

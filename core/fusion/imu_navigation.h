@@ -21,6 +21,9 @@
 /// degree, are dropped). Over dt, e_k' = a e_k + q, a = exp(-dt / tau), Cov(q) = (1 - a^2)
 /// Sigma_k, Sigma_k (m^2, rad^2) the stationary covariance set_error_sigma gives.
 /// ImuNavigation (K = 0) is the plain filter.
+/// For the RTS smoother (rts_smoother.h), propagate, update and restart_error can keep a
+/// Transition: the error transition over the steps since its mark, composed step by step,
+/// and the state just before the first correction since then.
 #include <Eigen/Core>
 #include <array>
 
@@ -60,6 +63,25 @@ class BasicImuNavigation {
     Eigen::Matrix<double, 6 * kErrorStates, 1> e = Eigen::Matrix<double, 6 * kErrorStates, 1>::Zero();  ///< [e_0; ...]
   };
 
+  /// What the smoother needs of the chain between two of its nodes (rts_smoother.h): the
+  /// IMU propagation steps since mark() as one error transition Phi (x_err' = Phi x_err +
+  /// noise, the product of every step's F), and the prior the first correction since
+  /// mark() started from. A restarted error state k (restart_error) enters the chain anew:
+  /// its rows of Phi are zero, and restarted[k] says so with the Sigma_k it restarted at.
+  struct Transition {
+    MatrixN Phi = MatrixN::Identity();
+    bool corrected = false;  ///< update() came since mark(); x_prior, P_prior hold its prior
+    State x_prior;
+    MatrixN P_prior = MatrixN::Zero();
+    std::array<bool, kErrorStates> restarted{};
+    std::array<Matrix6d, kErrorStates> restart_sigma{};
+    void mark() {
+      Phi.setIdentity();
+      corrected = false;
+      restarted = {};
+    }
+  };
+
   /// `error_correlation_time_s`: tau of the error states (s, > 0 when there are any).
   explicit BasicImuNavigation(const ImuNoise& noise = {}, double error_correlation_time_s = 0.0)
       : noise_(noise), tau_s_(error_correlation_time_s) {
@@ -78,7 +100,8 @@ class BasicImuNavigation {
   /// (This and the next: std::out_of_range for k outside [0, kErrorStates).)
   /// e_k back to N(0, sigma), uncorrelated with the rest (before a source's first
   /// measurement, which no state has seen), and sigma its Sigma_k from now on.
-  void restart_error(int k, const Matrix6d& sigma);
+  /// `transition`: the smoother's record of the chain (null: none).
+  void restart_error(int k, const Matrix6d& sigma, Transition* transition = nullptr);
   /// Right after initialize from a measurement of source k of X = I T_I_X: the start
   /// pose's error is minus that measurement's, so it is correlated with e_k (-Sigma_k
   /// moved to the filter's coordinates).
@@ -90,14 +113,16 @@ class BasicImuNavigation {
   }
   bool has_imu() const { return has_imu_; }
   /// Propagates to t_s >= time_s() with the held IMU sample (a no-op without one or
-  /// before initialisation).
-  void propagate(double t_s);
+  /// before initialisation); the step's transition is composed into `transition` (when given).
+  void propagate(double t_s, Transition* transition = nullptr);
   /// The squared Mahalanobis distance (6 dof) of a measurement of T_W_X, X = I * T_I_X,
   /// of source `error` (its error state; kNoError for none; std::out_of_range for another
   /// index outside [0, kErrorStates)), without using it.
   double mahalanobis2(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error = kNoError) const;
-  /// Corrects the state with a measurement of T_W_X; returns its squared Mahalanobis distance.
-  double update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error = kNoError);
+  /// Corrects the state with a measurement of T_W_X; returns its squared Mahalanobis
+  /// distance. The first correction since `transition`'s mark keeps its prior there.
+  double update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error = kNoError,
+                Transition* transition = nullptr);
 
   Pose T_W_I() const;
   /// Body-frame covariance [rho; phi] of T_W_X = T_W_I T_I_X (m^2, rad^2).
@@ -110,10 +135,22 @@ class BasicImuNavigation {
   }
   const State& state() const { return x_; }
   const MatrixN& covariance() const { return P_; }
+  /// Sets the state and its covariance at t_s (a smoothed one, to read its pose from);
+  /// the held IMU sample and the noise stay.
+  void restore(double t_s, const State& x, const MatrixN& P);
+  /// The true state x [+] dx for an error dx in the order above (dtheta in the body frame).
+  static State boxplus(const State& x, const VectorN& dx);
+  /// The error dx with b [+] dx = a.
+  static VectorN boxminus(const State& a, const State& b);
 
  private:
   /// M H^T and H M for the measurement Jacobian H of X = I T_I_X, Ad = Ad(T_I_X^-1), of
   /// source `error`.
+  /// F M for the transition F of one propagation step (its non-zero blocks, dt and the
+  /// errors' decay a): the row operations F applies.
+  static MatrixN transition_times(const MatrixN& M, double dt, const Eigen::Matrix3d& F_p_theta,
+                                  const Eigen::Matrix3d& F_v_theta, const Eigen::Matrix3d& F_v_ba,
+                                  const Eigen::Matrix3d& F_theta_theta, double a);
   MatrixN6 times_jacobian_transpose(const MatrixN& M, const Matrix6d& Ad, int error) const;
   Matrix6d jacobian_times(const MatrixN6& M, const Matrix6d& Ad, int error) const;
   Vector6d residual(const Pose& T_W_X, const Pose& T_I_X, int error) const;

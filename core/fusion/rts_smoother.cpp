@@ -9,20 +9,18 @@
 #include <utility>
 
 #include "core/errors.h"
-#include "core/fusion/causal_order.h"
 #include "core/fusion/eskf.h"
 #include "core/fusion/eskf_gm.h"
-#include "core/fusion/filter_driver.h"
 #include "core/fusion/filter_registry.h"
-#include "core/fusion/plausibility.h"
+#include "core/fusion/smoother_pass.h"
 #include "core/fusion/symmetrize.h"
 
 namespace camstick::fusion {
 namespace {
 
-/// What the two smoothable filters share: Eskf and EskfGm, each with its State, covariance
-/// type and the pieces of its model (propagate, propagate_covariance, process_noise,
-/// boxplus, boxminus, to_estimate).
+/// What the pose-only smoothable filters share: Eskf and EskfGm, each with its State,
+/// covariance type and the pieces of its model (propagate, propagate_covariance,
+/// process_noise, boxplus, boxminus, to_estimate).
 template <class Filter>
 using CovarianceOf = std::decay_t<decltype(std::declval<const Filter&>().covariance())>;
 
@@ -35,11 +33,12 @@ struct Node {
   bool measured = false;       ///< a measurement was accepted at this stamp
 };
 
-/// Records the filter after each event, one node per distinct stamp.
+/// The nodes of a pose-only filter: its state and covariance after each event, one node
+/// per distinct stamp; the backward pass recomputes each step's prediction from the model.
 template <class Filter>
-class NodeRecorder {
+class EskfNodes {
  public:
-  explicit NodeRecorder(std::vector<Node<Filter>>& nodes) : nodes_(nodes) {}
+  EskfNodes(Filter&, size_t reserve) { nodes_.reserve(reserve); }
   void record(const Filter& filter, bool measured, bool segment_start) {
     if (!filter.initialized()) return;
     if (!nodes_.empty() && nodes_.back().t_s == filter.time_s() && !segment_start) {
@@ -51,9 +50,14 @@ class NodeRecorder {
     }
     nodes_.push_back({filter.time_s(), filter.state(), filter.covariance(), segment_start, measured});
   }
+  size_t size() const { return nodes_.size(); }
+  double t_s(size_t k) const { return nodes_[k].t_s; }
+  bool measured(size_t k) const { return nodes_[k].measured; }
+  CameraEstimate estimate(size_t k, double t_s) const { return Filter::to_estimate(t_s, nodes_[k].x, nodes_[k].P); }
+  void smooth_backward(const Filter& model);
 
  private:
-  std::vector<Node<Filter>>& nodes_;
+  std::vector<Node<Filter>> nodes_;
 };
 
 // Eskf's process noise does not depend on the state; EskfGm's does (its errors' sigmas).
@@ -62,29 +66,10 @@ EskfGm::MatrixN process_noise_after(const EskfGm& model, const EskfGm::State& x,
   return model.process_noise(x, dt);
 }
 
-/// The number of distinct stamps among the samples and the (sorted) query times: the
-/// nodes the recorder keeps, but for a second node at the stamp of a re-initialisation.
-size_t distinct_stamps(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
-                       const std::vector<double>& query_times_s) {
-  size_t count = 0;
-  double last = std::numeric_limits<double>::quiet_NaN();
-  const auto take = [&](double t_s) {
-    if (!(t_s == last)) ++count;
-    last = t_s;
-  };
-  visit_in_causal_order(
-      stream, prepared, {}, query_times_s,
-      [&](size_t i) {
-        // A sample refused by the content check has no node.
-        if (carries_time(stream[i], prepared ? &(*prepared)[i] : nullptr)) take(stream[i].t_s);
-      },
-      [](size_t) {}, [&](size_t q) { take(query_times_s[q]); });
-  return count;
-}
-
 template <class Filter>
-void smooth_backward(std::vector<Node<Filter>>& nodes, const Filter& model) {
+void EskfNodes<Filter>::smooth_backward(const Filter& model) {
   using Matrix = CovarianceOf<Filter>;
+  std::vector<Node<Filter>>& nodes = nodes_;
   for (size_t k = nodes.size() - 1; k-- > 0;) {
     const Node<Filter>& next = nodes[k + 1];
     if (next.segment_start) continue;
@@ -106,82 +91,28 @@ void smooth_backward(std::vector<Node<Filter>>& nodes, const Filter& model) {
 
 template <class Filter>
 FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
-                      const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-                      const FusionOptions& options) {
-  if (!std::is_sorted(query_times_s.begin(), query_times_s.end())) {
-    throw InputError("smoother: query times must not decrease");
-  }
-  Filter filter(options);
-  const CameraMeasurementModel model(T_H1_C, T_H2_C, options.controller_noise);
-  FilterDriver driver(filter, model, options);
-  std::vector<Node<Filter>> nodes;
-  // One node per distinct stamp: reserving one per sample and query would claim three
-  // times the memory (2 kB a node over eskf) for both controllers' samples sharing their stamps.
-  nodes.reserve(distinct_stamps(stream, prepared, query_times_s));
-  NodeRecorder<Filter> recorder(nodes);
-  // Node index answering each query (or none before the first measurement).
-  std::vector<long> query_node(query_times_s.size(), -1);
-  const auto answer = [&](size_t q) {
-    if (!filter.initialized()) return;
-    driver.advance(query_times_s[q]);
-    recorder.record(filter, false, false);
-    query_node[q] = static_cast<long>(nodes.size()) - 1;
-  };
-  const auto push = [&](size_t i) {
-    const PushResult r = driver.push(stream[i], prepared ? &(*prepared)[i] : nullptr);
-    if (r.used() || r.rejection == Rejection::kOutlier) {
-      const bool segment_start = r.reinitialized || r.outcome.status == UpdateOutcome::Status::kInitialized;
-      recorder.record(filter, !r.rejection, segment_start);
-    }
-  };
-  visit_in_causal_order(
-      stream, prepared, {}, query_times_s, push, [](size_t) {}, answer);
-  if (!nodes.empty()) smooth_backward(nodes, filter);  // nothing accepted: every query stays invalid
-
-  // Nearest accepted measurement before and after each node, for validity.
-  const size_t n = nodes.size();
-  std::vector<double> before(n), after(n);
-  double last = -std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < n; ++k) before[k] = last = nodes[k].measured ? nodes[k].t_s : last;
-  last = std::numeric_limits<double>::infinity();
-  for (size_t k = n; k-- > 0;) after[k] = last = nodes[k].measured ? nodes[k].t_s : last;
-
-  FusionRun run;
-  run.filter = smoother_name(filter.name());
-  run.counters = driver.counters();
-  run.estimates.reserve(query_times_s.size());
-  for (size_t i = 0; i < query_times_s.size(); ++i) {
-    CameraEstimate e;
-    e.t_s = query_times_s[i];
-    const long k = query_node[i];
-    if (k >= 0) {
-      e = Filter::to_estimate(query_times_s[i], nodes[k].x, nodes[k].P);
-      const double gap = std::min(e.t_s - before[k], after[k] - e.t_s);
-      if (!(gap <= options.timeout_s)) {
-        e.valid = false;
-        e.status = CameraEstimate::Status::kTimedOut;
-      }
-      apply_validity_bounds(e, options);
-    }
-    run.estimates.push_back(e);
-  }
-  return run;
+                      const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                      const Pose& T_H2_C, const FusionOptions& options) {
+  return smoother_pass::smooth<Filter, EskfNodes<Filter>>(stream, prepared, imu, query_times_s, T_H1_C, T_H2_C,
+                                                          options, false);
 }
 
 template FusionRun smooth_over<Eskf>(const std::vector<PoseSample>&, const std::vector<PreparedSample>*,
-                                     const std::vector<double>&, const Pose&, const Pose&, const FusionOptions&);
+                                     const std::vector<ImuSample>&, const std::vector<double>&, const Pose&,
+                                     const Pose&, const FusionOptions&);
 template FusionRun smooth_over<EskfGm>(const std::vector<PoseSample>&, const std::vector<PreparedSample>*,
-                                       const std::vector<double>&, const Pose&, const Pose&, const FusionOptions&);
+                                       const std::vector<ImuSample>&, const std::vector<double>&, const Pose&,
+                                       const Pose&, const FusionOptions&);
 
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options) {
-  return smooth_over<Eskf>(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  return smooth_over<Eskf>(stream, nullptr, {}, query_times_s, T_H1_C, T_H2_C, options);
 }
 
 FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                  const Pose& T_H2_C, const FusionOptions& options) {
   stream.require_made_for(T_H1_C, T_H2_C, options);
-  return smooth_over<Eskf>(stream.stream(), &stream.samples(), query_times_s, T_H1_C, T_H2_C, options);
+  return smooth_over<Eskf>(stream.stream(), &stream.samples(), {}, query_times_s, T_H1_C, T_H2_C, options);
 }
 
 std::vector<std::string> smoothable_filters() {
@@ -208,9 +139,8 @@ Smoother smoother_of(const std::string& filter_name) {
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                  const FusionOptions& options, const std::string& filter_name) {
-  FusionRun run = smoother_of(filter_name)(stream, nullptr, query_times_s, T_H1_C, T_H2_C, options);
+  FusionRun run = smoother_of(filter_name)(stream, nullptr, imu, query_times_s, T_H1_C, T_H2_C, options);
   run.filter = smoother_name(filter_name);
-  run.imu_received = run.imu_not_used = static_cast<long>(imu.size());
   return run;
 }
 

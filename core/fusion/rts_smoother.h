@@ -1,15 +1,23 @@
 #pragma once
-/// Offline fixed-interval smoother: Rauch–Tung–Striebel over the error-state filter
-/// (eskf.h, or eskf_gm.h with the tracker's correlated error as states), for the ground
-/// truth of recorded datasets, where the future may be used.
+/// Offline fixed-interval smoother: Rauch–Tung–Striebel over the error-state filters, for
+/// the ground truth of recorded datasets, where the future may be used: over eskf (eskf.h)
+/// or eskf-gm (eskf_gm.h, the tracker's correlated error as states), and over the
+/// IMU-aided imu-eskf and imu-eskf-gm (imu_eskf.h), whose chain runs through every IMU
+/// propagation step.
 /// A forward pass runs the filter through the FilterDriver (same checks, gating and
-/// re-initialisation as live) and keeps its state and covariance at every sample stamp
-/// and every query time; the backward pass combines each with the smoothed successor:
-///   G = P_k F^T (F P_k F^T + Q)^-1,  x_k^s = x_k [+] G (x_{k+1}^s [-] f(x_k)),
-///   P_k^s = P_k + G (P_{k+1}^s - P_{k+1|k}) G^T.
-/// A re-initialisation starts an independent segment. An estimate is valid when an
-/// accepted measurement lies within timeout_s before or after it. Memory: about 2 KB
-/// per distinct stamp (70 MB for 140 s of two controllers at 250 Hz).
+/// re-initialisation as live, the IMU samples in the causal order of causal_order.h) and
+/// keeps its state and covariance at every sample stamp and every query time; the
+/// backward pass combines each with the smoothed successor:
+///   G = P_k F^T P_{k+1|k}^-1,  x_k^s = x_k [+] G (x_{k+1}^s [-] x_{k+1|k}),
+///   P_k^s = P_k + G (P_{k+1}^s - P_{k+1|k}) G^T,
+/// with F, x_{k+1|k} = f(x_k) and P_{k+1|k} = F P_k F^T + Q recomputed from the model for
+/// eskf and eskf-gm; for the IMU filters F is the product of the transitions of the IMU
+/// steps between the two nodes and x_{k+1|k}, P_{k+1|k} the filter's own prediction,
+/// both kept by the forward pass (imu_navigation.h Transition). A re-initialisation
+/// starts an independent segment. An estimate is valid when an accepted measurement
+/// lies within timeout_s before or after it. Memory per distinct stamp: about 2 KB over
+/// eskf (70 MB for 140 s of two controllers at 250 Hz), 6.7 KB over eskf-gm, 5.6 KB over
+/// imu-eskf and 18 KB over imu-eskf-gm (the transition and the prediction are kept too).
 #include <string>
 #include <vector>
 
@@ -43,23 +51,38 @@ FusionRun smooth(const PreparedStream& stream, const std::vector<double>& query_
                  const Pose& T_H2_C, const FusionOptions& options);
 
 /// The smoother over the filter type `Filter`, with `prepared` (one entry per sample of
-/// `stream`) or without (null). Instantiated in rts_smoother.cpp for the filters with the
-/// model pieces it needs (Eskf, EskfGm: State, covariance(), propagate,
-/// propagate_covariance, process_noise, boxplus, boxminus, to_estimate); the entry of a
-/// smoothable filter in the filter table (filter_registry.h) names it.
+/// `stream`) or without (null), and the IMU samples `imu` (time order; used by the IMU
+/// filters, counted as received and not used by the others). Instantiated in
+/// rts_smoother.cpp for Eskf and EskfGm (State, covariance(), propagate,
+/// propagate_covariance, process_noise, boxplus, boxminus, to_estimate) and specialised
+/// in imu_smoother.cpp for ImuEskf and ImuEskfGm; the entry of a smoothable filter in the
+/// filter table (filter_registry.h) names it.
 template <class Filter>
 FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
-                      const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
-                      const FusionOptions& options);
+                      const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                      const Pose& T_H2_C, const FusionOptions& options);
+
+template <int kErrorStates>
+class BasicImuEskf;  // imu_eskf.h
+template <>
+FusionRun smooth_over<BasicImuEskf<0>>(const std::vector<PoseSample>& stream,
+                                       const std::vector<PreparedSample>* prepared, const std::vector<ImuSample>& imu,
+                                       const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                                       const Pose& T_H2_C, const FusionOptions& options);
+template <>
+FusionRun smooth_over<BasicImuEskf<2>>(const std::vector<PoseSample>& stream,
+                                       const std::vector<PreparedSample>* prepared, const std::vector<ImuSample>& imu,
+                                       const std::vector<double>& query_times_s, const Pose& T_H1_C,
+                                       const Pose& T_H2_C, const FusionOptions& options);
 
 /// The filters of the filter table the smoother runs over (those with a smoother), in its order.
 std::vector<std::string> smoothable_filters();
 
 /// The same over filter `filter_name` (a smoothable one, InputError for another): "eskf"
-/// (the smoother above) or "eskf-gm" (eskf_gm.h, for a tracker whose error is correlated in
-/// time, about 6.7 KB per distinct stamp). The run is named smoother_name(filter_name).
-/// IMU samples are not used: the run counts every one as received and not used, as fuse()
-/// does for a filter without IMU.
+/// (the smoother above), "eskf-gm" (for a tracker whose error is correlated in time),
+/// "imu-eskf" or "imu-eskf-gm" (with the IMU samples). The run is named
+/// smoother_name(filter_name). A filter without IMU uses none of `imu`: the run counts
+/// every one as received and not used, as fuse() does.
 FusionRun smooth(const std::vector<PoseSample>& stream, const std::vector<ImuSample>& imu,
                  const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
                  const FusionOptions& options, const std::string& filter_name = "eskf");

@@ -1,6 +1,5 @@
 #include "core/fusion/streaming_fusion.h"
 
-#include "core/fusion/filter_registry.h"
 #include "core/fusion/plausibility.h"
 
 namespace camstick::fusion {
@@ -10,8 +9,7 @@ StreamingFusion::StreamingFusion(std::unique_ptr<PoseFilter> filter, const Pose&
     : options_(options),
       filter_(std::move(filter)),
       model_(T_H1_C, T_H2_C, options.controller_noise),
-      driver_(*filter_, model_, options_),
-      uses_imu_(filter_descriptor(filter_->name()).uses_imu) {
+      driver_(*filter_, model_, options_) {
   history_.resize(static_cast<size_t>(options_.history_size));
   for (Snapshot& s : history_) s.filter = filter_->clone();
 }
@@ -23,21 +21,13 @@ PushResult StreamingFusion::push(const PoseSample& sample, const PreparedSample*
 }
 
 bool StreamingFusion::push(const ImuSample& sample) {
-  // The filter's time only moves forward; an IMU sample older than it is out of order.
-  if (!uses_imu_ || (filter_->initialized() && sample.t_s < filter_->time_s()) || sample.device < 0 ||
-      sample.device > 2) {
-    ++imu_not_used_;
-    return false;
-  }
-  const Pose T_C_I = sample.device == 0 ? Pose::Identity() : model_.T_H_C(sample.device).inverse();
-  filter_->predict(sample.t_s);
-  const bool used = filter_->update_imu(sample, T_C_I);
-  if (!used) ++imu_not_used_;
+  const FilterDriver::ImuPush result = driver_.push(sample);
+  if (result == FilterDriver::ImuPush::kRefused) return false;
   // The state moved (the prediction to the sample's time, and its update when used): a
   // past query between it and the next pose sample must see it, as offline (where the
   // query is answered before the next sample).
   remember();
-  return used;
+  return result == FilterDriver::ImuPush::kUsed;
 }
 
 void StreamingFusion::remember() {

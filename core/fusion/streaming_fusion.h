@@ -32,7 +32,7 @@ class StreamingFusion {
   /// with the pose samples. Returns false when it was not used: out of order, or a filter
   /// without IMU input (its descriptor's uses_imu; counted in imu_not_used()).
   bool push(const ImuSample& sample);
-  long imu_not_used() const { return imu_not_used_; }
+  long imu_not_used() const { return driver_.imu_not_used(); }
   /// The camera pose at t_s (s).
   CameraEstimate estimate(double t_s) const;
 
@@ -51,10 +51,8 @@ class StreamingFusion {
   std::unique_ptr<PoseFilter> filter_;
   CameraMeasurementModel model_;
   FilterDriver driver_;
-  bool uses_imu_;                  ///< the filter's descriptor says it takes IMU samples (filter_registry.h)
   std::vector<Snapshot> history_;  ///< ring buffer, allocated once
   size_t history_next_ = 0, history_count_ = 0;
-  long imu_not_used_ = 0;
 };
 
 }  // namespace camstick::fusion
