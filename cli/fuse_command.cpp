@@ -59,6 +59,7 @@ void run_fuse(const FuseArgs& args) {
   // Both files appear together or not at all (core/io/output_set.h), with a manifest that
   // names this command, the commit and the hashes of dataset, calibration and options.
   output.note("filter", result.filter);
+  output.note("pose_stream", result.pose_source);
   output.note("options_from", source);
   // Every filter is gated, by itself or by the shared driver; a disabled gate is said.
   const std::string gating = options.eskf.gate_probability >= 1.0
@@ -79,7 +80,7 @@ void run_fuse(const FuseArgs& args) {
   for (const fusion::CameraEstimate& e : result.at_images) valid_images += e.valid ? 1 : 0;
   fmt::print("fuse: dataset {}, filter {}, calibration {}, options from {}\n", args.dataset, result.filter,
              args.calibration, source);
-  fmt::print("samples: {}\n", counts(result.counters));
+  fmt::print("samples ({}): {}\n", result.pose_source, counts(result.counters));
   if (result.imu_received > 0) {
     fmt::print("IMU samples: received {}, used {}, not used {}\n", result.imu_received,
                result.imu_received - result.imu_not_used, result.imu_not_used);

@@ -71,6 +71,11 @@ class TrackerNoiseModel {
   /// Called once before the first measure() of a dataset; models that only perturb the
   /// given pose ignore it (InputError when the context contradicts the model).
   virtual void attach(const NoiseContext& context) {}
+  /// A tracker that fuses an IMU into the poses measure() returns (`lighthouse`) also
+  /// solves poses from its optical data alone: the ones solved since the last call, in
+  /// time order, stamped at the time each refers to, with their covariance (the dataset's
+  /// tracking/optical_<d>.csv). Empty for the other models.
+  virtual std::vector<PoseSample> take_optical_fixes() { return {}; }
 };
 
 /// Builds a model from its section (params read strictly; finish() is called by the registry).

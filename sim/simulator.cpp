@@ -160,7 +160,12 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
     out.truth_camera.push_back({t, T_W_S * scenario.stick.T_S_C});
     for (int device = 1; device <= 2; ++device) {
       PoseSample truth{t, device, device == 1 ? T_W_H1 : T_W_H2, std::nullopt, true};
-      auto measured = device == 1 ? noise_1->measure(truth, streams_1) : noise_2->measure(truth, streams_2);
+      TrackerNoiseModel& noise = device == 1 ? *noise_1 : *noise_2;
+      auto measured = noise.measure(truth, device == 1 ? streams_1 : streams_2);
+      for (PoseSample& fix : noise.take_optical_fixes()) {
+        fix.device = device;
+        out.measured.optical_fixes[device].push_back(std::move(fix));
+      }
       if (!measured) {
         ++out.not_delivered[fmt::format("controller_{}_dropout", device)];
       } else if (!measured->valid) {

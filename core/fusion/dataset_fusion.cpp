@@ -20,6 +20,12 @@ std::string controller_file(const Dataset& dataset, int device) {
   return (dataset.directory / fmt::format("tracking/controller_{}.tum", device)).string();
 }
 
+/// The file a controller's fused samples came from.
+std::string source_file(const Dataset& dataset, int device, bool optical_fixes) {
+  return optical_fixes ? (dataset.directory / fmt::format("tracking/optical_{}.csv", device)).string()
+                       : controller_file(dataset, device);
+}
+
 void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& stream,
                          const CalibrationFile& calibration, const FusionOptions& options,
                          const std::string& calibration_name) {
@@ -45,13 +51,14 @@ void check_before_fusing(const Dataset& dataset, const std::vector<PoseSample>& 
                                  dataset.directory.string());
 }
 
-void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) {
+void check_after_fusing(const Dataset& dataset, const FusionCounters& counters, bool optical_fixes) {
   // Both are named when both are unused: one bad controller leaves the other unconfirmed.
   std::vector<std::string> unused;
   for (int device = 1; device <= 2; ++device) {
     const long received = counters.received_by_device[device - 1];
     if (received > 0 && counters.accepted_by_device[device - 1] == 0 && counters.not_used < received) {
-      unused.push_back(fmt::format("{}: none of its {} samples was used", controller_file(dataset, device), received));
+      unused.push_back(
+          fmt::format("{}: none of its {} samples was used", source_file(dataset, device, optical_fixes), received));
     }
   }
   if (unused.empty()) return;
@@ -72,15 +79,38 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
                                  fmt::join(smoothable_filters(), " or "), filter_name));
   }
   make_filter(filter_name, options);  // InputError for options the filter cannot run with
-  const std::vector<PoseSample> stream = dataset.pose_stream();
-  check_before_fusing(dataset, stream, calibration, options, calibration_name);
+  const FusionInput input = fusion_input(dataset, filter_name, options);
+  check_before_fusing(dataset, input.stream, calibration, input.options, calibration_name);
   std::vector<double> image_stamps_s;
   image_stamps_s.reserve(dataset.images.size());
   for (const ImageStamp& image : dataset.images) image_stamps_s.push_back(image.t_s);
-  DatasetFusion out = fuse_at_tracking_and_images(stream, dataset.imu_stream(), image_stamps_s, calibration.T_H1_C,
-                                                  calibration.T_H2_C, options, filter_name, smooth);
-  check_after_fusing(dataset, out.counters);
+  DatasetFusion out = fuse_at_tracking_and_images(input.stream, dataset.imu_stream(), image_stamps_s,
+                                                  calibration.T_H1_C, calibration.T_H2_C, input.options, filter_name,
+                                                  smooth);
+  out.pose_source = input.source();
+  check_after_fusing(dataset, out.counters, input.optical_fixes);
   return out;
+}
+
+FusionInput fusion_input(const Dataset& dataset, const std::string& filter_name, const FusionOptions& options) {
+  FusionInput input;
+  input.options = options;
+  if (!filter_descriptor(filter_name).uses_imu || dataset.optical_fixes.empty()) {
+    input.stream = dataset.pose_stream();
+    return input;
+  }
+  for (int device = 1; device <= 2; ++device) {
+    if (!dataset.optical_fixes.count(device)) {
+      throw InputError(fmt::format(
+          "{}: missing (expected the optical fixes of both controllers, as of controller {}: filter {} takes the "
+          "IMU, which the other controller's poses already hold)",
+          (dataset.directory / fmt::format("tracking/optical_{}.csv", device)).string(), 3 - device, filter_name));
+    }
+  }
+  input.stream = dataset.optical_fix_stream();
+  input.options.controller_noise.sample_covariance_scale = 1.0;
+  input.optical_fixes = true;
+  return input;
 }
 
 std::vector<double> tracking_stamps(const std::vector<PoseSample>& stream) {

@@ -14,8 +14,29 @@
 
 namespace camstick::fusion {
 
+/// The pose samples a filter fuses from a dataset, and the options it fuses them with.
+/// A filter that takes the IMU (filter_registry.h uses_imu) fuses the tracker's optical
+/// fixes (tracking/optical_<d>.csv) when the dataset has them: the controllers' poses of a
+/// tracker that fuses its IMU already hold the IMU samples the filter takes, which would
+/// count them twice. The fixes come at the solver's covariance: sample_covariance_scale
+/// (which allows for the correlation in time of a tracker's fused poses) is 1 for them.
+/// Every other filter, and every dataset without fixes, fuses the controllers' poses.
+struct FusionInput {
+  std::vector<PoseSample> stream;  ///< arrival order
+  FusionOptions options;
+  bool optical_fixes = false;  ///< the stream is the optical fixes
+  /// What the stream is, for outputs: "controller poses" or "optical fixes".
+  const char* source() const { return optical_fixes ? "optical fixes" : "controller poses"; }
+};
+
+/// The input of filter `filter_name` (InputError for an unknown one) from `dataset` under
+/// `options`; InputError naming the missing file when the dataset has the optical fixes
+/// of one controller only (the other's poses would still hold its IMU).
+FusionInput fusion_input(const Dataset& dataset, const std::string& filter_name, const FusionOptions& options);
+
 struct DatasetFusion {
   std::string filter;                       ///< "eskf", "rts-eskf", ...
+  std::string pose_source;                  ///< FusionInput::source() of what was fused
   std::vector<CameraEstimate> at_tracking;  ///< one per distinct tracking stamp
   std::vector<CameraEstimate> at_images;    ///< one per dataset.images entry
   FusionCounters counters;
@@ -23,8 +44,9 @@ struct DatasetFusion {
   long imu_not_used = 0;  ///< of them, not used (every one, for a filter without IMU)
 };
 
-/// Fuses `dataset` with X_1, X_2 of `calibration` through `filter_name`; `smooth` runs
-/// the RTS smoother over it (eskf or eskf-gm; InputError for another filter).
+/// Fuses `dataset` (its fusion_input) with X_1, X_2 of `calibration` through
+/// `filter_name`; `smooth` runs the RTS smoother over it (a smoothable filter,
+/// filter_registry.h; InputError for another).
 /// Before fusing, plausibility (InputError naming the file): both controller files hold
 /// samples, the tracking and image clocks overlap (the message gives both ranges), and
 /// the calibration fits the data (plausibility.h, named `calibration_name`). After it: a

@@ -5,6 +5,9 @@
 ///   tracking/controller_1.tum     measured T_W_H1 at the tracking rate
 ///   tracking/controller_2.tum     measured T_W_H2
 ///   tracking/imu_<d>.csv          optional IMU stream of device d (imu_csv.h)
+///   tracking/optical_<d>.csv      optional optical-only fixes of controller d with their
+///                                 covariance, from a tracker that fuses its IMU into
+///                                 controller_<d>.tum (optical_fix_csv.h)
 ///   vision/target_in_camera.tum   T_C_B per image in which the target was found
 ///   images/images.csv             image timestamps (s) and file names (PNG optional)
 ///   truth/                        simulation only, each part optional: controller_1.tum,
@@ -102,6 +105,9 @@ struct Dataset {
   /// IMU streams by device (0 beside the camera, 1 and 2 on the controllers), each in
   /// time order; empty when the dataset has none.
   std::map<int, std::vector<ImuSample>> imu;
+  /// The tracker's optical fixes by controller (1, 2), each in time order with its
+  /// covariance; empty when the tracker gave none (optical_fix_csv.h).
+  std::map<int, std::vector<PoseSample>> optical_fixes;
   std::vector<ImageStamp> images;
   std::optional<DatasetTruth> truth;
 
@@ -111,6 +117,9 @@ struct Dataset {
   /// Every IMU sample in time order (lower device first at equal stamps), the form
   /// fusion::fuse takes.
   std::vector<ImuSample> imu_stream() const;
+  /// Both controllers' optical fixes merged in time order (device 1 first at equal
+  /// stamps), with their covariances; empty without any.
+  std::vector<PoseSample> optical_fix_stream() const;
 };
 
 }  // namespace camstick

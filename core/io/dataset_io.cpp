@@ -12,6 +12,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/camera_yaml.h"
 #include "core/io/imu_csv.h"
+#include "core/io/optical_fix_csv.h"
 #include "core/io/text_input.h"
 #include "core/io/vision_files.h"
 #include "core/io/yaml_map.h"
@@ -36,6 +37,14 @@ std::vector<ImuSample> Dataset::imu_stream() const {
   for (const auto& [device, samples] : imu) stream.insert(stream.end(), samples.begin(), samples.end());
   // Stable: the map's order puts the lower device first at equal stamps.
   std::stable_sort(stream.begin(), stream.end(), [](const ImuSample& a, const ImuSample& b) { return a.t_s < b.t_s; });
+  return stream;
+}
+
+std::vector<PoseSample> Dataset::optical_fix_stream() const {
+  std::vector<PoseSample> stream;
+  for (const auto& [device, fixes] : optical_fixes) stream.insert(stream.end(), fixes.begin(), fixes.end());
+  // Stable: the map's order puts device 1 first at equal stamps, as pose_stream() does.
+  std::stable_sort(stream.begin(), stream.end(), [](const PoseSample& a, const PoseSample& b) { return a.t_s < b.t_s; });
   return stream;
 }
 
@@ -340,6 +349,23 @@ std::map<int, std::vector<ImuSample>> read_imu_streams(const std::filesystem::pa
   return streams;
 }
 
+/// tracking/optical_<d>.csv for the controllers 1, 2; any other optical_*.csv is an error.
+std::map<int, std::vector<PoseSample>> read_optical_fixes(const std::filesystem::path& tracking_dir) {
+  std::map<int, std::vector<PoseSample>> fixes;
+  if (!std::filesystem::is_directory(tracking_dir)) return fixes;
+  for (const auto& entry : std::filesystem::directory_iterator(tracking_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("optical_", 0) != 0 || entry.path().extension() != ".csv") continue;
+    const std::string device = name.substr(8, name.size() - 12);
+    if (device != "1" && device != "2") {
+      throw InputError(entry.path().string() +
+                       ": unknown optical-fix stream (expected optical_1.csv or optical_2.csv)");
+    }
+    fixes[device[0] - '0'] = parse_optical_fix_csv(read_file(entry.path()), device[0] - '0', entry.path().string());
+  }
+  return fixes;
+}
+
 }  // namespace
 
 Dataset load_dataset(const std::filesystem::path& directory) {
@@ -356,6 +382,7 @@ Dataset load_dataset(const std::filesystem::path& directory) {
   const auto images_path = directory / "images/images.csv";
   if (std::filesystem::exists(images_path)) d.images = parse_images_csv(read_file(images_path), images_path.string());
   d.imu = read_imu_streams(directory / "tracking");
+  d.optical_fixes = read_optical_fixes(directory / "tracking");
   if (std::filesystem::is_directory(directory / "truth")) d.truth = read_truth(directory / "truth");
   return d;
 }
@@ -375,6 +402,11 @@ void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std
   for (const auto& [device, samples] : d.imu) {
     write_file_atomically(dir / fmt::format("tracking/imu_{}.csv", device),
                           format_imu_csv(samples, fmt::format("IMU of device {}; {}", device, origin)));
+  }
+  for (const auto& [device, fixes] : d.optical_fixes) {
+    write_file_atomically(
+        dir / fmt::format("tracking/optical_{}.csv", device),
+        format_optical_fix_csv(fixes, fmt::format("optical fixes of controller {} (T_W_H{}); {}", device, device, origin)));
   }
   if (!d.images.empty()) write_file_atomically(dir / "images/images.csv", format_images_csv(d.images));
   if (d.truth) write_truth(*d.truth, dir / "truth", origin);

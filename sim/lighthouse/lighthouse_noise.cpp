@@ -35,6 +35,10 @@ class LighthouseNoise : public TrackerNoiseModel {
     return out;
   }
 
+  std::vector<PoseSample> take_optical_fixes() override {
+    return tracker_ ? tracker_->take_optical_fixes() : std::vector<PoseSample>{};
+  }
+
  private:
   TrackerOptions options_;
   std::unique_ptr<LighthouseTracker> tracker_;

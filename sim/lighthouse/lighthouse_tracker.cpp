@@ -95,6 +95,10 @@ void LighthouseTracker::run_cycle(long cycle) {
   const SolveResult r = solve_pose(hits_, options_.constellation, scene_.config().base_stations, initial,
                                    options_.sweep.angle_sigma_rad(), options_.solver, motion);
   bool fused = false;
+  // A first lock's sweeps are taken as simultaneous, an error its covariance leaves out:
+  // only the motion-compensated solutions are offered as fixes (the others counted).
+  if (r.solution && tracking) optical_fixes_.push_back({t_fix, device_, r.solution->T_W_H, r.solution->covariance, true});
+  if (r.solution && !tracking) ++counts_.uncompensated_solutions;
   if (!r.solution) {
     ++counts_.failures[to_string(r.failure)];
   } else if (!tracking) {

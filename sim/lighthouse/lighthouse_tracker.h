@@ -10,10 +10,16 @@
 /// with the IMU samples since then re-applied (a delayed measurement, causal).
 /// Acquisition is not modelled: the first lock and a re-lock after a loss start the
 /// solver at the true pose; every other solve starts at the filter's prediction.
+/// Besides its fused poses it gives every optical solution (take_optical_fixes), as
+/// libsurvive can publish its optical-only poses: a filter that takes the controller's
+/// IMU itself must fuse these, or it counts the IMU twice. They are independent from fix
+/// to fix but for the IMU's share in them: the motion within one cycle and the solver's
+/// starting point come from the tracker's IMU filter.
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/fusion/imu_navigation.h"
@@ -41,6 +47,9 @@ struct TrackerOptions {
 struct TrackerCounts {
   VisibilityCounts visibility;
   long cycles = 0, fixes = 0, gated = 0;
+  /// Solutions of a first lock or re-lock (the sweeps taken as simultaneous): fused, but
+  /// not offered as optical fixes (take_optical_fixes).
+  long uncompensated_solutions = 0;
   std::map<std::string, long> failures;  ///< solve failures by reason
   std::vector<long> diodes_seen_per_station;
 };
@@ -54,6 +63,13 @@ class LighthouseTracker {
   /// The tracker's output at t_s (increasing): the pose with its covariance, valid while
   /// a fix is recent; nullopt before the first fix.
   std::optional<PoseSample> output(double t_s);
+
+  /// The optical solutions since the last call, in time order: stamped at their fix time
+  /// (the mean of the cycle's slot times, before output() returns the cycle's end), with
+  /// the solver's covariance (pose_solver.h), `valid`, device this tracker's. Every
+  /// solution the solver accepted while tracking, also one the tracker's own gate then
+  /// refused; not those of a first lock (TrackerCounts::uncompensated_solutions).
+  std::vector<PoseSample> take_optical_fixes() { return std::exchange(optical_fixes_, {}); }
 
   const TrackerCounts& counts() const { return counts_; }
   /// Time of the last optical fix (s), -inf before the first.
@@ -80,6 +96,7 @@ class LighthouseTracker {
   double last_fix_s_ = -1e300;
   TrackerCounts counts_;
   std::vector<SweepHit> hits_;
+  std::vector<PoseSample> optical_fixes_;  ///< solved since the last take_optical_fixes()
 };
 
 /// Checks that every station sees at least one diode of controller `device` at one of
