@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/fusion/consistency.h"
+#include "core/fusion/dataset_fusion.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/geometry/pose_ops.h"
 #include "core/units.h"
@@ -122,14 +123,33 @@ ImuFusionCase case_of(const std::string& key, const std::string& label, const si
   return c;
 }
 
+/// `estimator` (a filter, or the smoother over one) on dataset `d` with the input the
+/// fusion gives it (fusion_input: the optical fixes for an IMU-aided filter when the
+/// tracker gave them), scored at every tracking stamp; the run in `*run` when given.
+ImuFusionRow run_scored(const std::string& case_key, const std::string& estimator, const sim::SimulatedDataset& d,
+                        const fusion::FusionOptions& options, double occluded_from_s, double occluded_to_s,
+                        fusion::FusionRun* run = nullptr) {
+  const fusion::Estimator e = fusion::Estimator::parse(estimator);
+  const fusion::FusionInput input = fusion::fusion_input(d.measured, e.filter, options);
+  fusion::FusionRun r = fusion::run_estimator(e, input.stream, d.measured.imu_stream(), stamps_of(d.truth_camera),
+                                              d.T_H1_C, d.T_H2_C, input.options);
+  ImuFusionRow row = score(case_key, estimator, !e.smoothed, r, d.truth_camera, occluded_from_s, occluded_to_s);
+  row.poses = input.source();
+  if (run) *run = std::move(r);
+  return row;
+}
+
 /// imu-eskf on dataset 1 of `scenario`, scored at every tracking stamp (no occlusion).
 ImuFusionRow imu_eskf_on_dataset_1(const std::string& case_key, const sim::Scenario& scenario) {
   const sim::SimulatedDataset d = sim::simulate(scenario, 1);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  return score(case_key, "imu-eskf", true,
-               fusion::fuse(d.measured.pose_stream(), d.measured.imu_stream(), stamps_of(d.truth_camera), d.T_H1_C,
-                            d.T_H2_C, scenario.fusion_options, "imu-eskf"),
-               d.truth_camera, nan, nan);
+  return run_scored(case_key, "imu-eskf", d, scenario.fusion_options, nan, nan);
+}
+
+/// The estimators of the consumer-IMU and lighthouse cases: the causal filters without and
+/// with IMU, then the smoother over each.
+std::vector<std::string> compared_estimators() {
+  return {"eskf", "imu-eskf", fusion::smoother_name("eskf"), fusion::smoother_name("imu-eskf")};
 }
 
 }  // namespace
@@ -146,17 +166,9 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
   result.cases.push_back(case_of("consumer_imu", "paper noise, consumer IMUs", consumer));
   {
     const sim::SimulatedDataset d = sim::simulate(consumer, 1);
-    const auto stream = d.measured.pose_stream();
-    const auto imu = d.measured.imu_stream();
-    const auto stamps = stamps_of(d.truth_camera);
-    const fusion::FusionOptions fo = consumer.fusion_options;
-    for (const char* filter : {"eskf", "imu-eskf"}) {
-      result.rows.push_back(score("consumer_imu", filter, true,
-                                  fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter), d.truth_camera,
-                                  nan, nan));
+    for (const std::string& estimator : compared_estimators()) {
+      result.rows.push_back(run_scored("consumer_imu", estimator, d, consumer.fusion_options, nan, nan));
     }
-    const fusion::FusionRun smoothed = fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo);
-    result.rows.push_back(score("consumer_imu", smoothed.filter, false, smoothed, d.truth_camera, nan, nan));
   }
 
   // 2. The same motion and tracker noise with an IMU ten times quieter (simulated and
@@ -193,19 +205,15 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
   result.cases.push_back(c3);
   {
     const sim::SimulatedDataset d = sim::simulate(lighthouse, 1);
-    const auto stream = d.measured.pose_stream();
-    const auto imu = d.measured.imu_stream();
-    const auto stamps = stamps_of(d.truth_camera);
-    const fusion::FusionOptions fo = lighthouse.fusion_options;
     std::vector<TimeSeries> curves;
-    for (const char* filter : {"eskf", "imu-eskf"}) {
-      const fusion::FusionRun run = fusion::fuse(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo, filter);
-      result.rows.push_back(score("lighthouse_occlusion", filter, true, run, d.truth_camera, from, to));
-      curves.push_back(error_series(filter, run, d.truth_camera));
+    for (const std::string& estimator : compared_estimators()) {
+      fusion::FusionRun run;
+      result.rows.push_back(
+          run_scored("lighthouse_occlusion", estimator, d, lighthouse.fusion_options, from, to, &run));
+      const fusion::Estimator e = fusion::Estimator::parse(estimator);
+      curves.push_back(
+          error_series(e.smoothed ? "RTS smoother over " + e.filter : e.filter, run, d.truth_camera));
     }
-    const fusion::FusionRun smoothed = fusion::smooth(stream, imu, stamps, d.T_H1_C, d.T_H2_C, fo);
-    result.rows.push_back(score("lighthouse_occlusion", smoothed.filter, false, smoothed, d.truth_camera, from, to));
-    curves.push_back(error_series("RTS smoother over eskf", smoothed, d.truth_camera));
     if (options.figures) {
       result.figures.push_back(plot_error_over_time(
           options.out_dir, "e8_imu_occlusion.png",

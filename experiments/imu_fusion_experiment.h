@@ -7,7 +7,9 @@
 ///   - lighthouse_square.yaml (the physical tracker) with controller 1 covered by the
 ///     operator's hand for 2 s, so the fusion runs on controller 2 and the IMU alone.
 /// Filters: eskf (no IMU), imu-eskf (both controllers' IMUs, as one at their midpoint),
-/// and the RTS smoother over eskf (offline). The report step writes the table, the sentences and the figure.
+/// and the RTS smoother over each (offline). On the lighthouse tracker, whose poses already
+/// hold the controllers' IMUs, imu-eskf and its smoother fuse the tracker's optical fixes
+/// (fusion::fusion_input). The report step writes the table, the sentences and the figure.
 #include <limits>
 #include <string>
 #include <vector>
@@ -24,8 +26,11 @@ namespace camstick::experiments {
 /// (consistency.h: samples 1 s apart after the burn-in, 95 % bounds of the mean).
 struct ImuFusionRow {
   std::string case_key;  ///< "consumer_imu", "low_noise_imu", "camera_imu", "lighthouse_occlusion"
-  std::string filter;    ///< "eskf", "imu-eskf", "rts-eskf"
+  std::string filter;    ///< "eskf", "imu-eskf", "rts-eskf", "rts-imu-eskf"
   bool causal = true;    ///< false for the smoother
+  /// What it fused (fusion::FusionInput::source): the controllers' poses, or the tracker's
+  /// optical fixes (an IMU-aided filter on the lighthouse tracker).
+  std::string poses = "controller poses";
   double translation_mean_mm = 0, translation_max_mm = 0, rotation_mean_deg = 0;
   double occluded_translation_mean_mm = std::numeric_limits<double>::quiet_NaN();
   double occluded_translation_max_mm = std::numeric_limits<double>::quiet_NaN();

@@ -65,6 +65,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     nlohmann::json j = {{"case", row.case_key},
                         {"filter", row.filter},
                         {"causal", row.causal},
+                        {"poses", row.poses},
                         {"translation_mean_mm", row.translation_mean_mm},
                         {"translation_max_mm", row.translation_max_mm},
                         {"rotation_mean_deg", row.rotation_mean_deg},
@@ -85,8 +86,12 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     for (const ImuFusionCase& c : r.cases) {
       if (c.key == row.case_key) label = c.label;
     }
+    const std::string notes = row.causal && row.poses == "controller poses" ? ""
+                              : fmt::format(" ({}{}{})", row.causal ? "" : "offline",
+                                            !row.causal && row.poses != "controller poses" ? ", " : "",
+                                            row.poses != "controller poses" ? row.poses : "");
     table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter,
-                         row.causal ? "" : " (offline)", fixed(row.translation_mean_mm, 3),
+                         notes, fixed(row.translation_mean_mm, 3),
                          cell(row.predicted_translation_mean_mm, 3), fixed(row.translation_max_mm, 2),
                          fixed(row.rotation_mean_deg, 4), cell(row.occluded_translation_mean_mm, 3),
                          cell(row.occluded_translation_max_mm, 2), row.invalid, row.stamps, fixed(row.nees_mean, 2),
@@ -104,8 +109,10 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       "burn-in. `imu-eskf` propagates with the mean of the IMUs a case has (both controllers', `tracking/imu_1.csv`, "
       "`imu_2.csv`; in one case also the camera's, `imu_0.csv`), a virtual IMU at the centroid of their origins whose "
       "noise variance is one IMU's divided by their number, and corrects with both controllers' poses; "
-      "`eskf` has no IMU; the smoother runs offline over `eskf`. NEES: samples 1 s apart, 95 % "
-      "bounds of the mean.\n\n",
+      "`eskf` has no IMU; the smoothers run offline over `eskf` and over `imu-eskf` (through every IMU step). On the "
+      "lighthouse tracker, whose poses already hold the controllers' IMUs, `imu-eskf` and its smoother fuse the "
+      "tracker's optical fixes with their covariance (`tracking/optical_<d>.csv`), so each IMU is counted once. "
+      "NEES: samples 1 s apart, 95 % bounds of the mean.\n\n",
       cite("burn_in_s", r.burn_in_s, 0));
   md +=
       "| case | filter | mean mm | predicted mean mm | max mm | mean deg | occluded mean mm | occluded max mm | "
@@ -117,6 +124,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
   const ImuFusionRow& eskf = row_of(r, "consumer_imu", "eskf");
   const ImuFusionRow& imu = row_of(r, "consumer_imu", "imu-eskf");
   const ImuFusionRow& smoother = row_of(r, "consumer_imu", fusion::smoother_name("eskf"));
+  const ImuFusionRow& imu_smoother = row_of(r, "consumer_imu", fusion::smoother_name("imu-eskf"));
   const ImuFusionRow& quiet = row_of(r, "low_noise_imu", "imu-eskf");
   md += fmt::format(
       "- *The paper's noise.* With a consumer IMU on each controller (gyroscope {} deg/s/sqrt(Hz), accelerometer {} "
@@ -131,6 +139,26 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       factor(cite, "smoother_vs_imu_factor", smoother.translation_mean_mm, imu.translation_mean_mm),
       fixed(quiet.translation_mean_mm, 3),
       factor(cite, "quiet_vs_consumer_factor", quiet.translation_mean_mm, imu.translation_mean_mm));
+  const bool imu_smoother_consistent =
+      imu_smoother.nees_mean >= imu_smoother.nees_lower && imu_smoother.nees_mean <= imu_smoother.nees_upper;
+  md += fmt::format(
+      "- *Offline, with the IMUs.* The smoother over `imu-eskf` gives {} mm / {} deg, {} `rts-eskf`'s {} mm and {} "
+      "the causal `imu-eskf`'s; its covariance predicts {} mm, and its NEES, {}, is {} its bounds [{}, {}].{}\n",
+      fixed(imu_smoother.translation_mean_mm, 3), fixed(imu_smoother.rotation_mean_deg, 4),
+      factor(cite, "imu_smoother_vs_smoother_factor", imu_smoother.translation_mean_mm, smoother.translation_mean_mm),
+      fixed(smoother.translation_mean_mm, 3),
+      factor(cite, "imu_smoother_vs_imu_factor", imu_smoother.translation_mean_mm, imu.translation_mean_mm),
+      fixed(imu_smoother.predicted_translation_mean_mm, 3), fixed(imu_smoother.nees_mean, 2),
+      imu_smoother_consistent ? "within" : "outside", fixed(imu_smoother.nees_lower, 2),
+      fixed(imu_smoother.nees_upper, 2),
+      // Within 10 %: the two models carry about the same information about the motion.
+      std::abs(imu_smoother.predicted_translation_mean_mm / smoother.predicted_translation_mean_mm - 1.0) <= 0.1
+          ? fmt::format(" The two smoothers' own covariances predict about the same error ({} mm without IMU): the "
+                        "consumer IMUs, taken as the motion's input with their noise, tell the smoother about as "
+                        "much of the motion between the poses as `eskf`'s white-jerk motion model does, and "
+                        "`imu-eskf` has no motion model of its own to add to them.",
+                        fixed(smoother.predicted_translation_mean_mm, 3))
+          : std::string());
   const bool imu_consistent = imu.nees_mean >= imu.nees_lower && imu.nees_mean <= imu.nees_upper;
   md += fmt::format(
       "- *What the sensors allow.* `imu-eskf`'s own covariance predicts a mean error of {} mm with the consumer IMU "
@@ -174,7 +202,7 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
         compared(lh_imu.occluded_translation_mean_mm, lh_eskf.occluded_translation_mean_mm, 3), lh_eskf.invalid,
         lh_imu.invalid);
   }
-  long within = 0, overconfident_with_tracker_imu = 0;
+  long within = 0, overconfident_on_fused_poses = 0;
   std::vector<std::string> outside;
   for (const ImuFusionRow& row : r.rows) {
     if (row.nees_mean >= row.nees_lower && row.nees_mean <= row.nees_upper) {
@@ -182,20 +210,22 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
       continue;
     }
     const bool over = row.nees_mean > row.nees_upper;
-    if (over && row.case_key == "lighthouse_occlusion" && row.filter == "imu-eskf") ++overconfident_with_tracker_imu;
+    if (over && row.case_key == "lighthouse_occlusion" && row.poses == "controller poses") {
+      ++overconfident_on_fused_poses;
+    }
     outside.push_back(
         fmt::format("`{}` on \"{}\" ({})", row.filter, row.case_key, over ? "overconfident" : "conservative"));
   }
-  md +=
-      fmt::format("- *Consistency.* {} of {} runs have their mean NEES within its bounds{}.{}\n",
-                  cite.count("nees_within_runs", within), cite.count("runs", static_cast<long>(r.rows.size())),
-                  outside.empty() ? "" : fmt::format("; outside: {}", fmt::join(outside, ", ")),
-                  overconfident_with_tracker_imu
-                      ? " The lighthouse tracker already fuses the controller's IMU into the poses it delivers "
-                        "(sim/lighthouse/lighthouse_tracker.h), so `imu-eskf` given the same IMU counts those samples "
-                        "twice: a likely cause of its overconfidence there, which a filter fed the optical fixes "
-                        "alone would not have."
-                      : "");
+  md += fmt::format(
+      "- *Consistency.* {} of {} runs have their mean NEES within its bounds{}.{}\n",
+      cite.count("nees_within_runs", within), cite.count("runs", static_cast<long>(r.rows.size())),
+      outside.empty() ? "" : fmt::format("; outside: {}", fmt::join(outside, ", ")),
+      overconfident_on_fused_poses
+          ? " On the lighthouse tracker the pose-only filters fuse the tracker's poses, the state of its own IMU "
+            "filter: their errors are correlated from sample to sample (sim/lighthouse/lighthouse_tracker.h), which "
+            "a filter that takes each sample as independent does not model, the smoother the least (it uses every "
+            "sample on both sides)."
+          : "");
   if (!out.figures.empty()) md += fmt::format("\n![E8 occlusion]({})\n", out.figures.front());
   out.markdown = md;
   return out;

@@ -1,7 +1,7 @@
 // U1's run step: a lawn-mower survey and a free 3D scan, each about 2000 images, with the
 // ground-truth pose per image that the system delivers (causal filter and the offline
-// smoother, perfect hand-eye) scored against the simulator's truth; and the trajectory
-// figures.
+// smoother over it, perfect hand-eye, the IMUs when the scenario has them) scored against
+// the simulator's truth; and the trajectory figures.
 #include "experiments/underwater_datasets.h"
 
 #include <fmt/format.h>
@@ -9,6 +9,8 @@
 #include <cmath>
 
 #include "core/eval/statistics.h"
+#include "core/fusion/dataset_fusion.h"
+#include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/fusion/rts_smoother.h"
@@ -19,6 +21,7 @@
 #include "core/version.h"
 #include "experiments/figures.h"
 #include "experiments/parallel.h"
+#include "sim/imu/imu_config.h"
 #include "sim/simulator.h"
 
 namespace camstick::experiments {
@@ -87,19 +90,26 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
     const sim::SimulatedDataset d = sim::simulate(scenario, 1);
     std::vector<double> image_times;
     for (const ImageStamp& image : d.measured.images) image_times.push_back(image.t_s);
-    const auto stream = d.measured.pose_stream();
-    const fusion::FusionRun causal = fusion::fuse(stream, image_times, d.T_H1_C, d.T_H2_C, fusion_options, "eskf");
-    const fusion::FusionRun smoothed = fusion::smooth(stream, image_times, d.T_H1_C, d.T_H2_C, fusion_options);
+    // The ground truth of a recording: the smoother over the best filter its sensors allow.
+    const std::string filter = sim::imu::imu_config(scenario).devices.empty() ? fusion::kBestFilter : "imu-eskf";
+    const fusion::FusionInput input = fusion::fusion_input(d.measured, filter, fusion_options);
+    const auto imu = d.measured.imu_stream();
+    const fusion::FusionRun causal = fusion::run_estimator({filter, false}, input.stream, imu, image_times, d.T_H1_C,
+                                                           d.T_H2_C, input.options);
+    const fusion::FusionRun smoothed = fusion::run_estimator({filter, true}, input.stream, imu, image_times, d.T_H1_C,
+                                                             d.T_H2_C, input.options);
     const PerImageErrors c = score(causal, d.truth_camera_at_images);
     const PerImageErrors s = score(smoothed, d.truth_camera_at_images);
     UnderwaterRow& row = result.datasets[slot];
     row.id = static_cast<int>(slot) + 1;
     row.scenario = scenario.name;
+    row.filter = causal.filter;
+    row.smoother = smoothed.filter;
     row.images = static_cast<long>(image_times.size());
     row.duration_s = d.duration_s;
-    row.eskf_mean_mm = c.translation_mm.mean;
-    row.eskf_max_mm = c.translation_mm.max;
-    row.eskf_mean_deg = c.rotation_deg.mean;
+    row.causal_mean_mm = c.translation_mm.mean;
+    row.causal_max_mm = c.translation_mm.max;
+    row.causal_mean_deg = c.rotation_deg.mean;
     row.smoother_mean_mm = s.translation_mm.mean;
     row.smoother_max_mm = s.translation_mm.max;
     row.smoother_mean_deg = s.rotation_deg.mean;

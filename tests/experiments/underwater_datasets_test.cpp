@@ -21,11 +21,14 @@ TEST(UnderwaterDatasets, EveryImageGetsAPoseAndTheSmootherBeatsTheFilter) {
     // i = 0 .. 230, so 231 images, none invalid.
     EXPECT_EQ(row.at("images").get<long>(), 231);
     EXPECT_EQ(row.at("invalid_images").get<long>(), 0);
+    // The underwater scenarios have no IMU: the pose-only filter and its smoother.
+    EXPECT_EQ(row.at("filter").get<std::string>(), "eskf");
+    EXPECT_EQ(row.at("smoother").get<std::string>(), "rts-eskf");
     // A single controller's camera pose errs by 2.6 mm on average here (E4's closed
     // form); fusing both at 250 Hz must do far better, and smoothing better still.
-    EXPECT_LT(row.at("eskf_mean_mm").get<double>(), 0.5 * 2.63);
-    EXPECT_LT(row.at("smoother_mean_mm").get<double>(), row.at("eskf_mean_mm").get<double>());
-    EXPECT_LT(row.at("smoother_mean_deg").get<double>(), row.at("eskf_mean_deg").get<double>());
+    EXPECT_LT(row.at("causal_mean_mm").get<double>(), 0.5 * 2.63);
+    EXPECT_LT(row.at("smoother_mean_mm").get<double>(), row.at("causal_mean_mm").get<double>());
+    EXPECT_LT(row.at("smoother_mean_deg").get<double>(), row.at("causal_mean_deg").get<double>());
   }
 }
 
