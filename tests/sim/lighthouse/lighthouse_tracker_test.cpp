@@ -5,6 +5,8 @@
 
 #include "core/errors.h"
 #include "core/fusion/consistency.h"
+#include "core/fusion/dataset_fusion.h"
+#include "core/fusion/offline_fusion.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
 #include "core/fusion/streaming_fusion.h"
@@ -214,6 +216,69 @@ TEST(LighthouseTracker, FusionThroughATwoSecondOcclusionOfOneControllerStaysVali
   const fusion::NeesSummary occluded = fusion::summarize_nees(t_occluded, nees_occluded, 12.0, 0.1);
   ASSERT_GE(occluded.samples, 19);
   EXPECT_LE(occluded.mean, occluded.bounds.upper) << "overconfident through the occlusion";
+}
+
+// The optical fixes the tracker delivers beside its fused poses (tracking/optical_<d>.csv):
+// each stamped at the time it refers to, with an honest covariance. Their NEES against
+// the true controller pose at that time: chi-square(6), every fix counted (independent
+// from fix to fix but for the IMU's small share in the motion within a cycle).
+TEST(LighthouseTracker, OpticalFixesAreHonestAtTheirOwnStamps) {
+  const Scenario s = short_run(20.0);
+  const SimulatedDataset d = simulate(s, 1);
+  const auto motion = make_motion(s, d.seed);
+  for (int device = 1; device <= 2; ++device) {
+    const std::vector<PoseSample>& fixes = d.measured.optical_fixes.at(device);
+    // Two stations, four sweeps of 1/120 s a cycle: a fix every 1/30 s.
+    ASSERT_GT(fixes.size(), static_cast<size_t>(0.9 * 30.0 * 20.0)) << device;
+    const Pose T_S_H = device == 1 ? s.stick.T_S_H1 : s.stick.T_S_H2;
+    std::vector<double> t, nees;
+    for (const PoseSample& f : fixes) {
+      ASSERT_EQ(f.device, device);
+      ASSERT_TRUE(f.covariance);
+      fusion::CameraEstimate e;
+      e.t_s = f.t_s;
+      e.T_W_C = f.T_W_H;
+      e.covariance = *f.covariance;
+      t.push_back(f.t_s);
+      nees.push_back(fusion::pose_nees(e, motion->T_W_S(f.t_s) * T_S_H));
+    }
+    const fusion::NeesSummary n = fusion::summarize_nees(t, nees, 1.0, 0.0);
+    EXPECT_TRUE(n.within) << "controller " << device << ": mean NEES " << n.mean << " outside [" << n.bounds.lower
+                          << ", " << n.bounds.upper << "] over " << n.samples << " fixes";
+  }
+}
+
+// The IMU-aided filter and its smoother fed what a real system gives them: the tracker's
+// optical fixes (fusion_input), so the controllers' IMUs are counted once. Through a 2 s
+// cover of controller 1 (12-14 s of 30 s), the camera pose stays valid and the NEES
+// (1 s apart after 2 s) is within its 95 % bounds for both.
+TEST(LighthouseTracker, ImuAidedFusionOfTheOpticalFixesIsConsistent) {
+  const Scenario s = short_run(30.0, "[{controller: 1, from_s: 12.0, to_s: 14.0}]");
+  const SimulatedDataset d = simulate(s, 1);
+  std::vector<double> stamps;
+  for (const StampedPose& p : d.truth_camera) stamps.push_back(p.t_s);
+  const fusion::FusionInput input = fusion::fusion_input(d.measured, "imu-eskf", s.fusion_options);
+  ASSERT_TRUE(input.optical_fixes);
+  for (const bool smoothed : {false, true}) {
+    const fusion::FusionRun run = fusion::run_estimator({"imu-eskf", smoothed}, input.stream,
+                                                        d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C,
+                                                        input.options);
+    EXPECT_EQ(run.imu_not_used, 0);
+    std::vector<double> t, nees;
+    for (size_t k = 0; k < run.estimates.size(); ++k) {
+      const fusion::CameraEstimate& e = run.estimates[k];
+      if (e.t_s <= 2.0) continue;
+      EXPECT_TRUE(e.valid) << run.filter << " at " << e.t_s;
+      if (!e.valid) continue;
+      t.push_back(e.t_s);
+      nees.push_back(fusion::pose_nees(e, d.truth_camera[k].pose));
+    }
+    const fusion::NeesSummary n = fusion::summarize_nees(t, nees, 2.0, 1.0);
+    std::printf("%s on the optical fixes: NEES %.2f [%.2f, %.2f] over %ld\n", run.filter.c_str(), n.mean,
+                n.bounds.lower, n.bounds.upper, n.samples);
+    EXPECT_TRUE(n.within) << run.filter << ": mean NEES " << n.mean << " outside [" << n.bounds.lower << ", "
+                          << n.bounds.upper << "] over " << n.samples;
+  }
 }
 
 }  // namespace
