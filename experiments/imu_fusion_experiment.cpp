@@ -211,8 +211,7 @@ ImuFusionResult run_imu_fusion(const ReproduceOptions& options) {
       result.rows.push_back(
           run_scored("lighthouse_occlusion", estimator, d, lighthouse.fusion_options, from, to, &run));
       const fusion::Estimator e = fusion::Estimator::parse(estimator);
-      curves.push_back(
-          error_series(e.smoothed ? "RTS smoother over " + e.filter : e.filter, run, d.truth_camera));
+      curves.push_back(error_series(e.smoothed ? "RTS smoother over " + e.filter : e.filter, run, d.truth_camera));
     }
     if (options.figures) {
       result.figures.push_back(plot_error_over_time(

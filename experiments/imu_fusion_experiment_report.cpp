@@ -86,16 +86,17 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
     for (const ImuFusionCase& c : r.cases) {
       if (c.key == row.case_key) label = c.label;
     }
-    const std::string notes = row.causal && row.poses == "controller poses" ? ""
-                              : fmt::format(" ({}{}{})", row.causal ? "" : "offline",
-                                            !row.causal && row.poses != "controller poses" ? ", " : "",
-                                            row.poses != "controller poses" ? row.poses : "");
-    table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter,
-                         notes, fixed(row.translation_mean_mm, 3),
-                         cell(row.predicted_translation_mean_mm, 3), fixed(row.translation_max_mm, 2),
-                         fixed(row.rotation_mean_deg, 4), cell(row.occluded_translation_mean_mm, 3),
-                         cell(row.occluded_translation_max_mm, 2), row.invalid, row.stamps, fixed(row.nees_mean, 2),
-                         fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
+    const std::string notes = row.causal && row.poses == "controller poses"
+                                  ? ""
+                                  : fmt::format(" ({}{}{})", row.causal ? "" : "offline",
+                                                !row.causal && row.poses != "controller poses" ? ", " : "",
+                                                row.poses != "controller poses" ? row.poses : "");
+    table +=
+        fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} / {} | {} [{}, {}] |\n", label, row.filter, notes,
+                    fixed(row.translation_mean_mm, 3), cell(row.predicted_translation_mean_mm, 3),
+                    fixed(row.translation_max_mm, 2), fixed(row.rotation_mean_deg, 4),
+                    cell(row.occluded_translation_mean_mm, 3), cell(row.occluded_translation_max_mm, 2), row.invalid,
+                    row.stamps, fixed(row.nees_mean, 2), fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
   }
   out.json["cases"] = cases;
   out.json["rows"] = rows;

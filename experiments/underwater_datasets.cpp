@@ -94,10 +94,10 @@ UnderwaterResult run_underwater(const ReproduceOptions& options) {
     const std::string filter = sim::imu::imu_config(scenario).devices.empty() ? fusion::kBestFilter : "imu-eskf";
     const fusion::FusionInput input = fusion::fusion_input(d.measured, filter, fusion_options);
     const auto imu = d.measured.imu_stream();
-    const fusion::FusionRun causal = fusion::run_estimator({filter, false}, input.stream, imu, image_times, d.T_H1_C,
-                                                           d.T_H2_C, input.options);
-    const fusion::FusionRun smoothed = fusion::run_estimator({filter, true}, input.stream, imu, image_times, d.T_H1_C,
-                                                             d.T_H2_C, input.options);
+    const fusion::FusionRun causal =
+        fusion::run_estimator({filter, false}, input.stream, imu, image_times, d.T_H1_C, d.T_H2_C, input.options);
+    const fusion::FusionRun smoothed =
+        fusion::run_estimator({filter, true}, input.stream, imu, image_times, d.T_H1_C, d.T_H2_C, input.options);
     const PerImageErrors c = score(causal, d.truth_camera_at_images);
     const PerImageErrors s = score(smoothed, d.truth_camera_at_images);
     UnderwaterRow& row = result.datasets[slot];

@@ -24,11 +24,10 @@ ExperimentResult report_underwater(const UnderwaterResult& r) {
     datasets.push_back(nlohmann::json(d));
     causal_sum_mm += d.causal_mean_mm;
     smoothed_sum_mm += d.smoother_mean_mm;
-    rows +=
-        fmt::format("| {} | {} | {:.0f} | `{}` | {} / {} | {} | `{}` | {} / {} | {} | {} |\n", d.scenario, d.images,
-                    d.duration_s, d.filter, fixed(d.causal_mean_mm), fixed(d.causal_max_mm),
-                    fixed(d.causal_mean_deg, 3), d.smoother, fixed(d.smoother_mean_mm), fixed(d.smoother_max_mm),
-                    fixed(d.smoother_mean_deg, 3), d.invalid_images);
+    rows += fmt::format("| {} | {} | {:.0f} | `{}` | {} / {} | {} | `{}` | {} / {} | {} | {} |\n", d.scenario, d.images,
+                        d.duration_s, d.filter, fixed(d.causal_mean_mm), fixed(d.causal_max_mm),
+                        fixed(d.causal_mean_deg, 3), d.smoother, fixed(d.smoother_mean_mm), fixed(d.smoother_max_mm),
+                        fixed(d.smoother_mean_deg, 3), d.invalid_images);
   }
   result.json["datasets"] = datasets;
   result.json["paper"] = nlohmann::json::object();  // the paper gives images, not errors, for these

@@ -84,9 +84,9 @@ DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibr
   std::vector<double> image_stamps_s;
   image_stamps_s.reserve(dataset.images.size());
   for (const ImageStamp& image : dataset.images) image_stamps_s.push_back(image.t_s);
-  DatasetFusion out = fuse_at_tracking_and_images(input.stream, dataset.imu_stream(), image_stamps_s,
-                                                  calibration.T_H1_C, calibration.T_H2_C, input.options, filter_name,
-                                                  smooth);
+  DatasetFusion out =
+      fuse_at_tracking_and_images(input.stream, dataset.imu_stream(), image_stamps_s, calibration.T_H1_C,
+                                  calibration.T_H2_C, input.options, filter_name, smooth);
   out.pose_source = input.source();
   check_after_fusing(dataset, out.counters, input.optical_fixes);
   return out;

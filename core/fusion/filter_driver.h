@@ -79,9 +79,9 @@ class FilterDriver {
   double last_accepted_s_ = -1e300;
   std::optional<double> first_gated_s_;  ///< first outlier since the last accepted sample
   double gate_threshold_;
-  bool holds_last_measurement_ = false;                       ///< a baseline (filter_registry.h FilterRole::kBaseline)
-  bool filter_gates_itself_ = false;                          ///< its own gate is on: the driver's is not applied
-  bool uses_imu_ = false;                                     ///< its descriptor says it takes IMU samples
+  bool holds_last_measurement_ = false;  ///< a baseline (filter_registry.h FilterRole::kBaseline)
+  bool filter_gates_itself_ = false;     ///< its own gate is on: the driver's is not applied
+  bool uses_imu_ = false;                ///< its descriptor says it takes IMU samples
   long imu_not_used_ = 0;
   Matrix6d default_covariance_;                               ///< the profile's, for samples without their own
   std::array<std::optional<CameraMeasurement>, 2> latest_;    ///< newest admitted measurement per controller

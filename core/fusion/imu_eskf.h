@@ -125,7 +125,7 @@ class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
   double t_s_ = 0.0;
   static constexpr long kMaxPosesWithoutImu = 500;
   long poses_without_imu_ = 0;
-  std::array<bool, kErrorStates> seen_{};  ///< a sample of controller 1, 2 since the start
+  std::array<bool, kErrorStates> seen_{};                  ///< a sample of controller 1, 2 since the start
   typename Navigation::Transition* transition_ = nullptr;  ///< the smoother's record, or none
 };
 

@@ -89,8 +89,8 @@ auto BasicImuNavigation<K>::transition_times(const MatrixN& M, double dt, const 
   MatrixN A = M;  // F M, by row blocks
   A.template middleRows<3>(kP) +=
       dt * M.template middleRows<3>(kV) + F_p_theta.lazyProduct(M.template middleRows<3>(kTheta));
-  A.template middleRows<3>(kV) += F_v_theta.lazyProduct(M.template middleRows<3>(kTheta)) +
-                                  F_v_ba.lazyProduct(M.template middleRows<3>(kBa));
+  A.template middleRows<3>(kV) +=
+      F_v_theta.lazyProduct(M.template middleRows<3>(kTheta)) + F_v_ba.lazyProduct(M.template middleRows<3>(kBa));
   A.template middleRows<3>(kTheta) =
       F_theta_theta.lazyProduct(M.template middleRows<3>(kTheta)) - dt * M.template middleRows<3>(kBg);
   if constexpr (K > 0) A.template bottomRows<6 * K>() *= a;
@@ -121,16 +121,17 @@ void BasicImuNavigation<K>::propagate(double t_s, Transition* transition) {
   const Eigen::Matrix3d Rf = R * so3::hat(f);
   const Eigen::Matrix3d F_p_theta = -0.5 * dt * dt * Rf, F_v_theta = -dt * Rf, F_v_ba = -dt * R;
   const Eigen::Matrix3d F_theta_theta = so3::exp(-omega * dt);  // F_p_v = dt I, F_theta_bg = -dt I
-  const double a = K > 0 ? std::exp(-dt / tau_s_) : 1.0;  // the errors' decay
+  const double a = K > 0 ? std::exp(-dt / tau_s_) : 1.0;        // the errors' decay
   const MatrixN A = transition_times(P_, dt, F_p_theta, F_v_theta, F_v_ba, F_theta_theta, a);  // F P
-  if (transition) transition->Phi = transition_times(transition->Phi, dt, F_p_theta, F_v_theta, F_v_ba, F_theta_theta, a);
+  if (transition)
+    transition->Phi = transition_times(transition->Phi, dt, F_p_theta, F_v_theta, F_v_ba, F_theta_theta, a);
   P_ = A;  // (F P) F^T, by column blocks
   P_.template middleCols<3>(kP) +=
       dt * A.template middleCols<3>(kV) + A.template middleCols<3>(kTheta).lazyProduct(F_p_theta.transpose());
   P_.template middleCols<3>(kV) += A.template middleCols<3>(kTheta).lazyProduct(F_v_theta.transpose()) +
                                    A.template middleCols<3>(kBa).lazyProduct(F_v_ba.transpose());
-  P_.template middleCols<3>(kTheta) = A.template middleCols<3>(kTheta).lazyProduct(F_theta_theta.transpose()) -
-                                      dt * A.template middleCols<3>(kBg);
+  P_.template middleCols<3>(kTheta) =
+      A.template middleCols<3>(kTheta).lazyProduct(F_theta_theta.transpose()) - dt * A.template middleCols<3>(kBg);
   // Q: the velocity random walk integrated into position (the exact white-acceleration
   // blocks), the angle random walk and the biases' random walks.
   const double sa2 = std::pow(noise_.accel_noise_density, 2), sg2 = std::pow(noise_.gyro_noise_density, 2);
@@ -206,8 +207,8 @@ double BasicImuNavigation<K>::mahalanobis2(const Pose& T_W_X, const Matrix6d& co
 }
 
 template <int K>
-double BasicImuNavigation<K>::update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X,
-                                     int error, Transition* transition) {
+double BasicImuNavigation<K>::update(const Pose& T_W_X, const Matrix6d& covariance_X, const Pose& T_I_X, int error,
+                                     Transition* transition) {
   if (error != kNoError) check_source(error);
   if (transition && !transition->corrected) {
     transition->x_prior = x_;

@@ -93,8 +93,8 @@ template <class Filter>
 FusionRun smooth_over(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
                       const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, const Pose& T_H1_C,
                       const Pose& T_H2_C, const FusionOptions& options) {
-  return smoother_pass::smooth<Filter, EskfNodes<Filter>>(stream, prepared, imu, query_times_s, T_H1_C, T_H2_C,
-                                                          options, false);
+  return smoother_pass::smooth<Filter, EskfNodes<Filter>>(stream, prepared, imu, query_times_s, T_H1_C, T_H2_C, options,
+                                                          false);
 }
 
 template FusionRun smooth_over<Eskf>(const std::vector<PoseSample>&, const std::vector<PreparedSample>*,

@@ -67,13 +67,13 @@ class BasicImuEskf;  // imu_eskf.h
 template <>
 FusionRun smooth_over<BasicImuEskf<0>>(const std::vector<PoseSample>& stream,
                                        const std::vector<PreparedSample>* prepared, const std::vector<ImuSample>& imu,
-                                       const std::vector<double>& query_times_s, const Pose& T_H1_C,
-                                       const Pose& T_H2_C, const FusionOptions& options);
+                                       const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+                                       const FusionOptions& options);
 template <>
 FusionRun smooth_over<BasicImuEskf<2>>(const std::vector<PoseSample>& stream,
                                        const std::vector<PreparedSample>* prepared, const std::vector<ImuSample>& imu,
-                                       const std::vector<double>& query_times_s, const Pose& T_H1_C,
-                                       const Pose& T_H2_C, const FusionOptions& options);
+                                       const std::vector<double>& query_times_s, const Pose& T_H1_C, const Pose& T_H2_C,
+                                       const FusionOptions& options);
 
 /// The filters of the filter table the smoother runs over (those with a smoother), in its order.
 std::vector<std::string> smoothable_filters();

@@ -44,7 +44,8 @@ std::vector<PoseSample> Dataset::optical_fix_stream() const {
   std::vector<PoseSample> stream;
   for (const auto& [device, fixes] : optical_fixes) stream.insert(stream.end(), fixes.begin(), fixes.end());
   // Stable: the map's order puts device 1 first at equal stamps, as pose_stream() does.
-  std::stable_sort(stream.begin(), stream.end(), [](const PoseSample& a, const PoseSample& b) { return a.t_s < b.t_s; });
+  std::stable_sort(stream.begin(), stream.end(),
+                   [](const PoseSample& a, const PoseSample& b) { return a.t_s < b.t_s; });
   return stream;
 }
 
@@ -404,9 +405,9 @@ void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std
                           format_imu_csv(samples, fmt::format("IMU of device {}; {}", device, origin)));
   }
   for (const auto& [device, fixes] : d.optical_fixes) {
-    write_file_atomically(
-        dir / fmt::format("tracking/optical_{}.csv", device),
-        format_optical_fix_csv(fixes, fmt::format("optical fixes of controller {} (T_W_H{}); {}", device, device, origin)));
+    write_file_atomically(dir / fmt::format("tracking/optical_{}.csv", device),
+                          format_optical_fix_csv(fixes, fmt::format("optical fixes of controller {} (T_W_H{}); {}",
+                                                                    device, device, origin)));
   }
   if (!d.images.empty()) write_file_atomically(dir / "images/images.csv", format_images_csv(d.images));
   if (d.truth) write_truth(*d.truth, dir / "truth", origin);

@@ -15,8 +15,8 @@
 namespace camstick::io {
 namespace {
 
-constexpr int kPoseFields = 8;                  // t_s, position, quaternion
-constexpr int kFields = kPoseFields + 21;       // and the covariance's upper triangle
+constexpr int kPoseFields = 8;             // t_s, position, quaternion
+constexpr int kFields = kPoseFields + 21;  // and the covariance's upper triangle
 
 std::string header() {
   std::string h = "t_s,x_m,y_m,z_m,qx,qy,qz,qw";

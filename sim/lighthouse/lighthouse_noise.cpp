@@ -54,9 +54,9 @@ TrackerOptions read_tracker_options(io::YamlMap& params) {
   o.sweep.max_incidence_rad = params.number_or("max_incidence_deg", 80.0, 1.0, 90.0) * kDeg;
   o.lost_after_s = params.number_or("lost_after_s", o.lost_after_s, 0.0, 60.0);
   if (params.has("constellation")) {
-    o.constellation = parse_constellation(params.raw("constellation"), params.file(),
-                                          params.prefix().empty() ? "constellation" : params.prefix() + ".constellation",
-                                          "the controllers");
+    o.constellation = parse_constellation(
+        params.raw("constellation"), params.file(),
+        params.prefix().empty() ? "constellation" : params.prefix() + ".constellation", "the controllers");
   }
   return o;
 }
@@ -67,7 +67,8 @@ std::unique_ptr<TrackerNoiseModel> make_lighthouse_noise(io::YamlMap& params) {
 
 TrackerOptions tracker_options(const Scenario& s) {
   if (s.tracker_noise.kind != "lighthouse") {
-    throw InputError(fmt::format("{}: tracker_noise.profile '{}' (expected 'lighthouse')", s.file, s.tracker_noise.kind));
+    throw InputError(
+        fmt::format("{}: tracker_noise.profile '{}' (expected 'lighthouse')", s.file, s.tracker_noise.kind));
   }
   io::YamlMap params(s.tracker_noise.params, s.tracker_noise.file, s.tracker_noise.prefix);
   params.string("profile");

@@ -23,8 +23,8 @@ fusion::ImuNoise filter_noise(const imu::ImuParameters& p) {
 }  // namespace
 
 LighthouseTracker::LighthouseTracker(const world::WorldConfig& world, const world::StickFrames& stick,
-                                     const Pose& T_W_B, const Motion& motion, int device,
-                                     const TrackerOptions& options, std::uint64_t dataset_seed)
+                                     const Pose& T_W_B, const Motion& motion, int device, const TrackerOptions& options,
+                                     std::uint64_t dataset_seed)
     : motion_(motion),
       device_(device),
       options_(options),
@@ -97,7 +97,8 @@ void LighthouseTracker::run_cycle(long cycle) {
   bool fused = false;
   // A first lock's sweeps are taken as simultaneous, an error its covariance leaves out:
   // only the motion-compensated solutions are offered as fixes (the others counted).
-  if (r.solution && tracking) optical_fixes_.push_back({t_fix, device_, r.solution->T_W_H, r.solution->covariance, true});
+  if (r.solution && tracking)
+    optical_fixes_.push_back({t_fix, device_, r.solution->T_W_H, r.solution->covariance, true});
   if (r.solution && !tracking) ++counts_.uncompensated_solutions;
   if (!r.solution) {
     ++counts_.failures[to_string(r.failure)];
@@ -187,9 +188,10 @@ void check_stations_see(const world::WorldConfig& world, const world::StickFrame
       }
     }
     if (!seen) {
-      throw InputError(fmt::format("{}: base station '{}' sees no diode of controller {} at any of {} poses along "
-                                   "the motion (expected it to face the tracked volume: check position_W and look_at_W)",
-                                   file, world.base_stations[s].name, device, samples));
+      throw InputError(
+          fmt::format("{}: base station '{}' sees no diode of controller {} at any of {} poses along "
+                      "the motion (expected it to face the tracked volume: check position_W and look_at_W)",
+                      file, world.base_stations[s].name, device, samples));
     }
   }
 }

@@ -87,10 +87,10 @@ class LighthouseTracker {
   world::Scene scene_;
   imu::ImuModel imu_;
   std::mt19937_64 jitter_;
-  fusion::ImuNavigation fixed_;            ///< the filter at the last fix
-  fusion::ImuNavigation current_;          ///< fixed_ through every IMU sample since
-  std::vector<ImuSample> since_fix_;       ///< IMU samples after fixed_'s time
-  std::optional<ImuSample> last_folded_;   ///< the newest sample already in fixed_
+  fusion::ImuNavigation fixed_;           ///< the filter at the last fix
+  fusion::ImuNavigation current_;         ///< fixed_ through every IMU sample since
+  std::vector<ImuSample> since_fix_;      ///< IMU samples after fixed_'s time
+  std::optional<ImuSample> last_folded_;  ///< the newest sample already in fixed_
   long next_imu_ = 0, next_cycle_ = 0;
   double gate_threshold_;
   double last_fix_s_ = -1e300;

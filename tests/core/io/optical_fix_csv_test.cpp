@@ -49,7 +49,9 @@ std::string header() {
 }
 
 /// One line with pose (t, identity) and the covariance's upper triangle `upper` (21 values).
-std::string line(double t_s, const std::string& upper) { return std::to_string(t_s) + ",0,0,0,0,0,0,1," + upper + "\n"; }
+std::string line(double t_s, const std::string& upper) {
+  return std::to_string(t_s) + ",0,0,0,0,0,0,1," + upper + "\n";
+}
 
 std::string diagonal_upper(double d) {
   std::string s;
@@ -87,7 +89,8 @@ TEST(OpticalFixCsv, ReadsBomCrlfPlusSignsAndComments) {
 TEST(OpticalFixCsv, BadInputNamesFileLineAndWhatWasExpected) {
   EXPECT_THAT(error_of("t_s,x_m\n"), HasSubstr("optical_1.csv:1: header 't_s,x_m'"));
   EXPECT_THAT(error_of(""), HasSubstr("optical_1.csv:1: no header"));
-  EXPECT_THAT(error_of(header() + "0.1,0,0,0,0,0,0,1\n"), HasSubstr("optical_1.csv:2: '0.1,0,0,0,0,0,0,1' (expected 29"));
+  EXPECT_THAT(error_of(header() + "0.1,0,0,0,0,0,0,1\n"),
+              HasSubstr("optical_1.csv:2: '0.1,0,0,0,0,0,0,1' (expected 29"));
   EXPECT_THAT(error_of(header() + "0.1,0,0,x,0,0,0,1," + diagonal_upper(1e-6) + "\n"),
               HasSubstr("optical_1.csv:2: field 4 'x' (expected a finite number)"));
   EXPECT_THAT(error_of(header() + "0.1,0,0,0,0,0,0,1.1," + diagonal_upper(1e-6) + "\n"),
@@ -131,7 +134,8 @@ TEST(DatasetOpticalFixes, ADatasetWithoutThemLoadsAsBeforeAndAnUnknownStreamIsAn
     io::load_dataset(dir.path());
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("optical_0.csv: unknown optical-fix stream (expected optical_1.csv or optical_2.csv)"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("optical_0.csv: unknown optical-fix stream (expected optical_1.csv or optical_2.csv)"));
   }
 }
 

@@ -6,9 +6,9 @@
 #include "core/errors.h"
 #include "core/fusion/consistency.h"
 #include "core/fusion/dataset_fusion.h"
-#include "core/fusion/offline_fusion.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/fusion_yaml.h"
+#include "core/fusion/offline_fusion.h"
 #include "core/fusion/streaming_fusion.h"
 #include "core/geometry/se3.h"
 #include "sim/scenario.h"
@@ -260,9 +260,8 @@ TEST(LighthouseTracker, ImuAidedFusionOfTheOpticalFixesIsConsistent) {
   const fusion::FusionInput input = fusion::fusion_input(d.measured, "imu-eskf", s.fusion_options);
   ASSERT_TRUE(input.optical_fixes);
   for (const bool smoothed : {false, true}) {
-    const fusion::FusionRun run = fusion::run_estimator({"imu-eskf", smoothed}, input.stream,
-                                                        d.measured.imu_stream(), stamps, d.T_H1_C, d.T_H2_C,
-                                                        input.options);
+    const fusion::FusionRun run = fusion::run_estimator({"imu-eskf", smoothed}, input.stream, d.measured.imu_stream(),
+                                                        stamps, d.T_H1_C, d.T_H2_C, input.options);
     EXPECT_EQ(run.imu_not_used, 0);
     std::vector<double> t, nees;
     for (size_t k = 0; k < run.estimates.size(); ++k) {
