@@ -61,6 +61,20 @@ TEST(ImuFusionExperiment, TheImuHelpsOnThePapersNoiseAndTheOcclusionKeepsAValidP
     EXPECT_EQ(row.invalid, 0) << filter;
     EXPECT_FALSE(std::isnan(row.occluded_translation_mean_mm)) << filter;
   }
+  // On the lighthouse tracker the IMU-aided filter and its smoother fuse the optical
+  // fixes, so the controllers' IMUs are counted once: their NEES (1 s apart after the
+  // burn-in) within the bounds E8 computes, every IMU sample used.
+  for (const char* filter : {"imu-eskf", "rts-imu-eskf"}) {
+    const ImuFusionRow& row = find(r, "lighthouse_occlusion", filter);
+    EXPECT_EQ(row.poses, "optical fixes") << filter;
+    EXPECT_EQ(row.imu_not_used, 0) << filter;
+    EXPECT_EQ(row.invalid, 0) << filter;
+    EXPECT_GE(row.nees_mean, row.nees_lower) << filter;
+    EXPECT_LE(row.nees_mean, row.nees_upper) << filter;
+  }
+  EXPECT_EQ(find(r, "lighthouse_occlusion", "eskf").poses, "controller poses");
+  // The smoother over imu-eskf uses every IMU sample on the paper's noise too.
+  EXPECT_EQ(find(r, "consumer_imu", "rts-imu-eskf").imu_not_used, 0);
   // The report states the table's numbers and passes the number check's input shape.
   const ExperimentResult report = report_imu_fusion(r);
   EXPECT_EQ(report.json["rows"].size(), r.rows.size());

@@ -46,9 +46,9 @@ void expect_equal_at_the_last_stamp(const sim::Scenario& scenario, const std::st
   EXPECT_LT((f.covariance - s.covariance).norm(), 1e-12 * f.covariance.norm()) << filter;
   // A second before it, the future has reduced the covariance.
   const size_t earlier = causal.estimates.size() - 251;
-  EXPECT_LT(smoothed.estimates[earlier].covariance.topLeftCorner<3, 3>().trace(),
-            causal.estimates[earlier].covariance.topLeftCorner<3, 3>().trace())
-      << filter;
+  const double smoothed_trace = smoothed.estimates[earlier].covariance.topLeftCorner<3, 3>().trace();
+  const double causal_trace = causal.estimates[earlier].covariance.topLeftCorner<3, 3>().trace();
+  EXPECT_LT(smoothed_trace, causal_trace) << filter;
 }
 
 TEST(ImuSmoother, EqualsTheForwardFilterAtTheLastStamp) {
