@@ -104,9 +104,9 @@ SeedResult run_seed(const sim::Scenario& scenario, int index) {
 // Dataset 1 of paper_square under six seeds, 25 s each (its consumer IMUs, its fusion options untouched).
 // Error: the paired differences filter - smoother per dataset, whose mean must exceed
 // three standard errors of their spread (a one-sided test at about 99 %, from the runs
-// themselves). NEES: 6 x 10 values 2 s apart (beyond the smoothing's correlation time
+// themselves). NEES: 6 x 11 values 2 s apart (beyond the smoothing's correlation time
 // of a few tenths of a second at these noises), their mean within the 99 % chi-square
-// bounds of 60 independent chi-square(6) values.
+// bounds of 66 independent chi-square(6) values.
 TEST(ImuSmoother, BeatsTheCausalFilterAndIsConsistentOverSeeds) {
   constexpr int kSeeds = 6;
   std::vector<double> differences, nees;
