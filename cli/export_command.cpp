@@ -1,10 +1,14 @@
-// camstick export DATASET --euroc DIR | --tum FILE | --bag OUT.bag: a dataset in the
-// layouts SLAM benchmarks and ROS read. --bag (drivers/ros1/bag.h) carries both controllers
+// camstick export DATASET --euroc DIR | --tum FILE | --bag OUT.bag | --mcap OUT.mcap |
+// --rosbag2 DIR: a dataset in the layouts SLAM benchmarks, ROS 1 and ROS 2 read (--mcap and
+// --rosbag2: drivers/ros2/recording_export.h, what Foxglove and `ros2 bag play` open). --bag (drivers/ros1/bag.h) carries both controllers
 // as tf and PoseStamped, the fused camera trajectory, the image stamps and PNG images: what
 // `camstick import` reads back exactly. The ground truth exported is T_W_C at the image stamps: the valid rows
 // of fused/groundtruth_per_image.csv (what `camstick fuse` computed) when present, else the
 // simulated truth; the output says which.
 #include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
 
 #include "cli/command.h"
 #include "core/errors.h"
@@ -13,6 +17,7 @@
 #include "core/io/tum.h"
 #include "drivers/formats/euroc.h"
 #include "drivers/ros1/bag.h"
+#include "drivers/ros2/recording_export.h"
 
 namespace camstick::cli {
 namespace {
@@ -22,6 +27,8 @@ struct ExportArgs {
   std::string euroc;
   std::string tum;
   std::string bag;
+  std::string mcap;
+  std::string rosbag2;
   std::string fused;
 };
 
@@ -36,11 +43,46 @@ void check_outputs(const ExportArgs& args, const std::string& kind, const io::Ou
                           [&](const std::filesystem::path& f) { return io::has_written_by_line(f, kind); });
   }
   if (!args.bag.empty()) io::check_output_file(args.bag, "--bag", kind, {args.dataset}, drivers::is_exported_bag);
+  if (!args.mcap.empty()) io::check_output_file(args.mcap, "--mcap", kind, {args.dataset}, ros2::is_exported_mcap);
+  if (!args.rosbag2.empty()) io::check_output_directory(args.rosbag2, kind, euroc_rules, "--rosbag2");
+}
+
+std::string topic_counts(const ros2::RecordingExportSummary& s) {
+  std::string out;
+  for (const auto& [topic, n] : s.messages) out += fmt::format("{}{} ({})", out.empty() ? "" : ", ", topic, n);
+  return out;
+}
+
+/// --mcap and --rosbag2, with progress on stderr every 2 s.
+void export_ros2(const ExportArgs& args, const Dataset& dataset) {
+  const ros2::FusedOutputs fused = ros2::read_fused_outputs(dataset, args.fused);
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  const auto progress = [start, last](double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::seconds(2)) return;
+    *last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    fmt::print(stderr, "export: {:.0f} % written, {:.0f} s elapsed, ETA {:.0f} s\n", 100 * fraction, elapsed,
+               fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0);
+  };
+  const std::string fused_text = fmt::format("fused: {} camera poses, {} per-image rows", fused.camera.size(),
+                                             fused.per_image.size());
+  if (!args.mcap.empty()) {
+    const ros2::RecordingExportSummary s = ros2::export_mcap(dataset, fused, args.mcap, progress);
+    fmt::print("mcap -> {}: {}; {}\n", args.mcap, topic_counts(s), fused_text);
+  }
+  if (!args.rosbag2.empty()) {
+    const ros2::RecordingExportSummary s =
+        ros2::export_rosbag2(dataset, fused, args.rosbag2, invoked_command_line(), progress);
+    fmt::print("rosbag2 -> {} (sqlite3): {}; {}\n", args.rosbag2, topic_counts(s), fused_text);
+  }
 }
 
 void run_export(const ExportArgs& args) {
-  if (args.euroc.empty() && args.tum.empty() && args.bag.empty()) {
-    throw InputError("export: nothing to write (expected --euroc DIR, --tum FILE or --bag OUT.bag)");
+  if (args.euroc.empty() && args.tum.empty() && args.bag.empty() && args.mcap.empty() && args.rosbag2.empty()) {
+    throw InputError(
+        "export: nothing to write (expected --euroc DIR, --tum FILE, --bag OUT.bag, --mcap OUT.mcap or --rosbag2 DIR)");
   }
   const std::string kind = io::output_set_kind(invoked_command_line());
   io::OutputRules euroc_rules;
@@ -57,8 +99,9 @@ void run_export(const ExportArgs& args) {
     fmt::print("bag -> {}: {} + {} controller samples, {} images, fused {}\n", args.bag, dataset.controller_1.size(),
                dataset.controller_2.size(), dataset.images.size(),
                fused_path.empty() ? std::string("none") : fmt::format("{} poses from {}", fused.size(), fused_path.string()));
-    if (args.euroc.empty() && args.tum.empty()) return;
   }
+  if (!args.mcap.empty() || !args.rosbag2.empty()) export_ros2(args, dataset);
+  if (args.euroc.empty() && args.tum.empty()) return;
   std::string source;
   const Trajectory ground_truth = drivers::ground_truth_at_images(dataset, source);
   fmt::print("ground truth T_W_C at {} image stamps from {}\n", ground_truth.size(), source);
@@ -81,13 +124,18 @@ void run_export(const ExportArgs& args) {
 
 void setup_export(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
-  CLI::App* sub = app.add_subcommand("export", "Export a dataset as EuRoC, as TUM ground truth at the image stamps, or as a rosbag");
+  CLI::App* sub = app.add_subcommand(
+      "export", "Export a dataset as EuRoC, as TUM ground truth at the image stamps, as a rosbag, MCAP or rosbag2");
   sub->add_option("dataset", args->dataset, "Dataset directory")->required();
   sub->add_option("--euroc", args->euroc, "EuRoC directory to write (mav0/...)");
   sub->add_option("--tum", args->tum, "TUM file of the ground truth T_W_C at the image stamps");
   sub->add_option("--bag", args->bag, "Rosbag to write (tf, pose topics, fused pose, camera stamps and images)");
+  sub->add_option("--mcap", args->mcap,
+                  "ROS 2 MCAP file to write (tf, pose topics, IMUs, CameraInfo, images, the fused pose with covariance)");
+  sub->add_option("--rosbag2", args->rosbag2, "rosbag2 directory to write (sqlite3 storage, metadata.yaml), as --mcap");
   sub->add_option("--fused", args->fused,
-                  "--bag: fused T_W_C trajectory (TUM; default DATASET/fused/camera.tum when present)");
+                  "--bag, --mcap, --rosbag2: fused T_W_C trajectory (TUM; default DATASET/fused/camera.tum when "
+                  "present)");
   sub->callback([args] { run_export(*args); });
 }
 

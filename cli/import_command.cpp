@@ -5,7 +5,15 @@
 //   DIR with mav0/    EuRoC layout written by `camstick export --euroc`
 //   *.bag             rosbag: controllers from tf or pose topics, camera topic stamps and
 //                     images (drivers/ros1/bag.h)
+//   *.mcap, *.db3,    ROS 2 recording (MCAP, rosbag2 sqlite3, a rosbag2 directory):
+//   rosbag2 DIR       controllers from tf or pose topics, IMUs, camera stamps, images and
+//                     intrinsics (drivers/ros2/recording_import.h)
+// --preset NAME --trackers SERIAL1,SERIAL2 names the topics and frames of a tracking
+// driver (drivers/tf/tracker_presets.h), for ROS 1 and ROS 2 recordings alike.
 #include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
 
 #include "cli/command.h"
 #include "core/errors.h"
@@ -16,6 +24,8 @@
 #include "drivers/formats/euroc.h"
 #include "drivers/formats/libsurvive_recording.h"
 #include "drivers/ros1/bag.h"
+#include "drivers/ros2/recording_import.h"
+#include "drivers/tf/tracker_presets.h"
 
 namespace camstick::cli {
 namespace {
@@ -29,7 +39,13 @@ struct ImportArgs {
   double max_incidence_deg = 90.0;
   // rosbag topics
   std::string world_frame = "world", camera_topic;
+  bool world_frame_given = false;
   std::vector<std::string> controller_frames, controller_topics;
+  std::string preset;
+  std::vector<std::string> trackers;
+  // ROS 2
+  std::vector<std::string> imu_topics;
+  std::string camera_info_topic;
 };
 
 bool ends_with(const std::string& text, const std::string& tail) {
@@ -107,10 +123,41 @@ std::optional<drivers::IntrinsicsRead> intrinsics_of(const ImportArgs& args) {
 }
 
 /// A rosbag is written by drivers/ros1 as one output set (images as PNG included).
+/// The tracker frames and world frame a preset names, unless the options name them.
+struct ResolvedNames {
+  std::string world_frame;
+  std::optional<std::array<std::string, 2>> tracker_frames;
+  std::optional<drivers::TrackerNames> preset;
+};
+
+ResolvedNames resolve_names(const ImportArgs& args) {
+  ResolvedNames out;
+  out.world_frame = args.world_frame;
+  if (args.preset.empty()) {
+    if (!args.trackers.empty()) throw InputError("--trackers needs --preset (the driver whose frames they name)");
+    if (!args.controller_frames.empty()) out.tracker_frames = two(args.controller_frames, "--controller-frames");
+    return out;
+  }
+  if (!args.controller_frames.empty()) {
+    throw InputError(fmt::format("--preset {} and --controller-frames: give one of them (the preset names the frames "
+                                 "from --trackers)",
+                                 args.preset));
+  }
+  out.preset = drivers::resolve_tracker_preset(args.preset, args.trackers);
+  if (!args.world_frame_given) out.world_frame = out.preset->world_frame;
+  out.tracker_frames = out.preset->tracker_frames;
+  return out;
+}
+
 void import_rosbag(const ImportArgs& args) {
   drivers::BagTopics topics;
-  topics.world_frame = args.world_frame;
-  if (!args.controller_frames.empty()) topics.controller_frames = two(args.controller_frames, "--controller-frames");
+  const ResolvedNames names = resolve_names(args);
+  topics.world_frame = names.world_frame;
+  if (names.tracker_frames) topics.controller_frames = *names.tracker_frames;
+  if (!args.imu_topics.empty() || !args.camera_info_topic.empty()) {
+    throw InputError("--imu-topics and --camera-info-topic are read from ROS 2 recordings only (the ROS 1 import reads "
+                     "the controllers and the camera topic)");
+  }
   if (!args.controller_topics.empty()) topics.controller_topics = two(args.controller_topics, "--controller-topics");
   topics.camera_topic = args.camera_topic;
   const auto intrinsics = intrinsics_of(args);
@@ -143,8 +190,104 @@ void import_rosbag(const ImportArgs& args) {
   }
 }
 
+/// "TOPIC" or "TOPIC@FRAME_ID" of --imu-topics as the IMU of controller `device`.
+ros2::ImuSource imu_source(const std::string& text, int device) {
+  const std::size_t at = text.find('@');
+  ros2::ImuSource s;
+  s.device = device;
+  s.topic = text.substr(0, at);
+  if (at != std::string::npos) s.frame_id = text.substr(at + 1);
+  if (s.topic.empty() || (at != std::string::npos && s.frame_id.empty())) {
+    throw InputError(fmt::format("--imu-topics {}: expected TOPIC or TOPIC@FRAME_ID", text));
+  }
+  return s;
+}
+
+/// Progress of a long import on stderr: every 2 s, with the time left.
+std::function<void(double)> progress_printer(const std::string& what) {
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  return [what, start, last](double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    if (fraction < 0 || now - *last < std::chrono::seconds(2)) return;
+    *last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    fmt::print(stderr, "{}: {:.0f} % read, {:.0f} s elapsed, ETA {:.0f} s\n", what, 100.0 * fraction, elapsed, eta);
+  };
+}
+
+void import_ros2(const ImportArgs& args) {
+  ros2::RecordingImportOptions options;
+  const ResolvedNames names = resolve_names(args);
+  options.world_frame = names.world_frame;
+  if (names.tracker_frames) options.tracker_frames = *names.tracker_frames;
+  if (!args.controller_topics.empty()) options.controller_topics = two(args.controller_topics, "--controller-topics");
+  if (!args.imu_topics.empty()) {
+    const std::array<std::string, 2> topics = two(args.imu_topics, "--imu-topics");
+    options.imus = std::vector<ros2::ImuSource>{imu_source(topics[0], 1), imu_source(topics[1], 2)};
+  } else if (names.preset && !names.preset->imu_topics[0].empty()) {
+    options.imus = std::vector<ros2::ImuSource>{};
+    for (int k = 0; k < 2; ++k) {
+      options.imus->push_back({k + 1, names.preset->imu_topics[k], names.preset->imu_frames[k]});
+    }
+  }
+  options.camera_topic = args.camera_topic;
+  options.camera_info_topic = args.camera_info_topic;
+  options.max_incidence_deg = args.max_incidence_deg;
+  options.progress = progress_printer("import " + args.source);
+  const auto intrinsics = intrinsics_of(args);
+  std::vector<std::filesystem::path> inputs;
+  if (!args.camera.empty()) inputs.push_back(args.camera);
+  const ros2::RecordingImportSummary s = ros2::import_recording(
+      args.source, args.out, options, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
+      intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line(), inputs);
+  fmt::print("import: {} ({}, {} messages) -> {} (time origin {} ns{})\n", args.source, s.storage, s.messages,
+             args.out, s.time_origin_ns, s.carried_dataset ? "; dataset.yaml carried by a camstick export" : "");
+  fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
+             s.samples[1], s.out_of_order[0], s.out_of_order[1]);
+  for (int k = 0; k < 2; ++k) {
+    if (s.tf_paths[k].empty()) continue;
+    std::string reasons;
+    for (const auto& [reason, n] : s.tf_rejected[k]) reasons += fmt::format(", {} {}", n, reason);
+    fmt::print("tf: controller {}: {}; samples without a pose: {}\n", k + 1, s.tf_paths[k],
+               reasons.empty() ? "none" : reasons.substr(2));
+  }
+  for (const auto& [reason, n] : s.tf_ignored) fmt::print("tf: ignored {}: {}\n", reason, n);
+  for (const auto& [device, n] : s.imu_samples) {
+    fmt::print("imu {}: {} samples from {} (refused, stamp not after the previous: {})\n", device, n,
+               s.imu_topics.count(device) ? s.imu_topics.at(device) : "?", s.imu_out_of_order.at(device));
+  }
+  fmt::print("images: {} from {} ({} PNG written, {} refused: stamp not after the previous); intrinsics: {}\n",
+             s.images, s.camera_topic.empty() ? "no camera topic" : s.camera_topic, s.images_written,
+             s.images_out_of_order, s.intrinsics.empty() ? (s.carried_dataset ? "carried" : "none") : s.intrinsics);
+  std::string others;
+  for (const auto& [topic, n] : s.other_messages) others += fmt::format("{}{} ({})", others.empty() ? "" : ", ", topic, n);
+  fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
+  for (const std::string& w : s.warnings) fmt::print(stderr, "camstick: warning: {}\n", w);
+  long refused = 0;
+  std::string reasons;
+  for (const auto& [what, n] : s.refused) {
+    refused += n;
+    reasons += fmt::format("{}{} ({})", reasons.empty() ? "" : "; ", what, n);
+  }
+  if (refused > 0) {
+    fmt::print(stderr, "camstick: warning: {}: {} samples refused for their values: {}\n", args.source, refused,
+               reasons);
+  }
+}
+
 void run_import(const ImportArgs& args) {
   if (ends_with(args.source, ".bag")) return import_rosbag(args);
+  if (!std::filesystem::is_directory(std::filesystem::path(args.source) / "mav0") &&
+      ros2::is_ros2_recording(args.source)) {
+    return import_ros2(args);
+  }
+  if (!args.preset.empty() || !args.trackers.empty()) {
+    throw InputError(fmt::format("{}: --preset and --trackers name ROS topics and frames (expected a rosbag, an "
+                                 "MCAP file, a .db3 or a rosbag2 directory)",
+                                 args.source));
+  }
   // The dataset is one output set, refused before the recording is read when --out is, holds
   // or lies in the recording or the camera file, or holds files `import` did not write.
   io::OutputRules rules;
@@ -163,8 +306,8 @@ void run_import(const ImportArgs& args) {
       fmt::print("ground truth: {}\n", d.metadata.provenance.at("ground_truth"));
     }
   } else {
-    throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a libsurvive .rec or .rec.gz, "
-                                   "or an EuRoC directory with mav0/)");
+    throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a ROS 2 .mcap, .db3 or rosbag2 "
+                                   "directory, a libsurvive .rec or .rec.gz, or an EuRoC directory with mav0/)");
   }
   if (const auto intrinsics = intrinsics_of(args)) {
     d.metadata.camera = intrinsics->camera;
@@ -179,9 +322,11 @@ void run_import(const ImportArgs& args) {
 
 void setup_import(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
-  CLI::App* sub = app.add_subcommand("import", "Import a recording (rosbag, libsurvive .rec/.rec.gz, EuRoC directory) "
-                                               "as a dataset directory");
-  sub->add_option("source", args->source, "Recording: FILE.bag, FILE.rec, FILE.rec.gz or an EuRoC directory")
+  CLI::App* sub = app.add_subcommand("import", "Import a recording (rosbag, ROS 2 MCAP / rosbag2, libsurvive "
+                                               ".rec/.rec.gz, EuRoC directory) as a dataset directory");
+  sub->add_option("source", args->source,
+                  "Recording: FILE.bag, FILE.mcap, FILE.db3, a rosbag2 directory, FILE.rec, FILE.rec.gz or an EuRoC "
+                  "directory")
       ->required();
   sub->add_option("--out", args->out, "Dataset directory to write")->required();
   sub->add_option("--objects", args->objects, "libsurvive objects of controller 1 and 2 (default WM0,WM1)")
@@ -190,17 +335,36 @@ void setup_import(CLI::App& app) {
                   "Camera intrinsics: camstick camera YAML, Kalibr camchain or OpenCV FileStorage fisheye YAML");
   sub->add_option("--camera-name", args->camera_name, "Camera of a Kalibr camchain (default cam0)");
   sub->add_option("--max-incidence-deg", args->max_incidence_deg,
-                  "Largest incidence angle the lens sees (deg), which Kalibr and OpenCV do not store (default 90)")
+                  "Largest incidence angle the lens sees (deg), which Kalibr, OpenCV and CameraInfo do not store "
+                  "(default 90)")
       ->check(CLI::Range(1.0, 179.0));
-  sub->add_option("--world-frame", args->world_frame,
-                  "rosbag: tf parent of the controllers (default world; vive_ros: world_vive)");
-  sub->add_option("--controller-frames", args->controller_frames, "rosbag: tf child frames of controller 1 and 2")
+  sub->add_option("--preset", args->preset,
+                  "ROS: the tracking driver whose frames and topics to read (" + drivers::tracker_preset_names() +
+                      "; docs/ros2_bags.md)");
+  sub->add_option("--trackers", args->trackers, "ROS, with --preset: the serials of controller 1 and 2")
+      ->delimiter(',');
+  sub->add_option_function<std::string>(
+      "--world-frame",
+      [args](const std::string& frame) {
+        args->world_frame = frame;
+        args->world_frame_given = true;
+      },
+      "ROS: tf frame the controllers' poses are composed in (default world, or the preset's)");
+  sub->add_option("--controller-frames", args->controller_frames, "ROS: tf frames of controller 1 and 2")
       ->delimiter(',')->expected(2);
   sub->add_option("--controller-topics", args->controller_topics,
-                  "rosbag: PoseStamped / PoseWithCovarianceStamped topics of controller 1 and 2 (instead of tf)")
+                  "ROS: PoseStamped / PoseWithCovarianceStamped (ROS 2 also TransformStamped) topics of controller 1 "
+                  "and 2 (instead of tf)")
       ->delimiter(',')->expected(2);
   sub->add_option("--camera-topic", args->camera_topic,
-                  "rosbag: Image or CameraInfo topic (default /camera/image_raw, else /camera/camera_info)");
+                  "ROS: Image, CompressedImage (ROS 2) or CameraInfo topic (default /camera/image_raw/compressed, "
+                  "/camera/image_raw or /camera/camera_info, the first present)");
+  sub->add_option("--camera-info-topic", args->camera_info_topic,
+                  "ROS 2: CameraInfo topic of the intrinsics (default /camera/camera_info when present)");
+  sub->add_option("--imu-topics", args->imu_topics,
+                  "ROS 2: sensor_msgs/Imu topics of controller 1 and 2, each TOPIC or TOPIC@FRAME_ID (default: the "
+                  "preset's, else /controller_1/imu, /controller_2/imu and /camera/imu when present)")
+      ->delimiter(',')->expected(2);
   sub->callback([args] { run_import(*args); });
 }
 

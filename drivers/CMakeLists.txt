@@ -13,8 +13,10 @@
 #   camstick_ros2  drivers/ros2/*.cpp  ROS 2 without ROS: CDR, message definitions, MCAP and
 #                  rosbag2 sqlite3 storage (libzstd, liblz4, libsqlite3, zlib's CRC32). C++20,
 #                  no ROS 1 and no DDS.
-#   camstick_ros_conventions  drivers/ros1/covariance_convention.cpp: plain C++ shared by
-#                  the ROS 1 and ROS 2 code (ROS's pose covariance convention).
+#   camstick_ros_conventions  drivers/ros1/covariance_convention.cpp, image_layout.cpp,
+#                  carried_dataset.cpp: plain C++ shared by the ROS 1 and ROS 2 code (ROS's
+#                  pose covariance convention, Image pixel layouts, the dataset an export
+#                  carries).
 #   camstick_drivers  the non-ROS recording formats (drivers/formats/*.cpp, C++20) and the
 #                  link target the CLI uses for all of the above.
 set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "catkin's own test targets are not wanted here" FORCE)
@@ -27,7 +29,8 @@ set_target_properties(camstick_tf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIR
 target_link_libraries(camstick_tf PUBLIC camstick_core)
 
 file(GLOB ROS1_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros1/*.cpp)
-set(ROS_CONVENTION_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ros1/covariance_convention.cpp)
+set(ROS_CONVENTION_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ros1/covariance_convention.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ros1/image_layout.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ros1/carried_dataset.cpp)
 list(REMOVE_ITEM ROS1_SOURCES ${ROS_CONVENTION_SOURCES})
 add_library(camstick_ros_conventions STATIC ${ROS_CONVENTION_SOURCES})
 target_link_libraries(camstick_ros_conventions PUBLIC camstick_core)
@@ -44,7 +47,7 @@ find_package(SQLite3 REQUIRED)
 find_package(ZLIB REQUIRED)
 file(GLOB ROS2_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros2/*.cpp)
 add_library(camstick_ros2 STATIC ${ROS2_SOURCES})
-target_link_libraries(camstick_ros2 PUBLIC camstick_core camstick_ros_conventions
+target_link_libraries(camstick_ros2 PUBLIC camstick_core camstick_ros_conventions camstick_tf
   PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 SQLite::SQLite3 ZLIB::ZLIB)
 
 file(GLOB HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hil/*.cpp)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <cmath>
 #include <sstream>
 
@@ -109,9 +110,15 @@ std::vector<ImageStamp> parse_images_csv(const std::string& raw_text, const std:
   return images;
 }
 
+std::string format_images_csv_header() { return "timestamp_s,file\n"; }
+
+void append_images_csv_line(std::string& out, const ImageStamp& image) {
+  fmt::format_to(std::back_inserter(out), "{:.9f},{}\n", image.t_s, image.file);
+}
+
 std::string format_images_csv(const std::vector<ImageStamp>& images) {
-  std::string out = "timestamp_s,file\n";
-  for (const ImageStamp& image : images) out += fmt::format("{:.9f},{}\n", image.t_s, image.file);
+  std::string out = format_images_csv_header();
+  for (const ImageStamp& image : images) append_images_csv_line(out, image);
   return out;
 }
 
@@ -358,10 +365,16 @@ Dataset load_dataset(const std::filesystem::path& directory) {
   return d;
 }
 
-void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std::string& origin) {
+void write_dataset_yaml(const DatasetMetadata& metadata, const std::filesystem::path& dir) {
   // Validated when written: dataset.yaml (its embedded scenario included) must load back.
-  const std::string metadata = format_metadata(d.metadata);
-  parse_metadata(metadata, (dir / "dataset.yaml").string());
+  const std::string text = format_metadata(metadata);
+  parse_metadata(text, (dir / "dataset.yaml").string());
+  write_file_atomically(dir / "dataset.yaml", text);
+}
+
+void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std::string& origin) {
+  // Validated before anything is written: dataset.yaml must load back.
+  parse_metadata(format_metadata(d.metadata), (dir / "dataset.yaml").string());
   write_tum(dir / "tracking/controller_1.tum", d.controller_1, "measured T_W_H1; " + origin);
   write_tum(dir / "tracking/controller_2.tum", d.controller_2, "measured T_W_H2; " + origin);
   if (!d.target_in_camera.empty() || std::filesystem::exists(dir / "vision/target_in_camera.tum")) {
@@ -374,7 +387,7 @@ void write_dataset(const Dataset& d, const std::filesystem::path& dir, const std
   if (!d.images.empty()) write_file_atomically(dir / "images/images.csv", format_images_csv(d.images));
   if (d.truth) write_truth(*d.truth, dir / "truth", origin);
   // Last: a dataset.yaml names a directory whose other files are complete.
-  write_file_atomically(dir / "dataset.yaml", metadata);
+  write_dataset_yaml(d.metadata, dir);
 }
 
 }  // namespace io

@@ -34,5 +34,12 @@ DatasetMetadata parse_metadata(const std::string& text, const std::string& sourc
 std::vector<ImageStamp> parse_images_csv(const std::string& text, const std::string& source_name);
 /// images.csv in camstick's own header `timestamp_s,file`, stamps to the ns.
 std::string format_images_csv(const std::vector<ImageStamp>& images);
+/// Its header line, and one image's line (for a writer that streams: stream_file_writer.h).
+std::string format_images_csv_header();
+void append_images_csv_line(std::string& out, const ImageStamp& image);
+
+/// Writes DIR/dataset.yaml atomically after checking that it loads back (as write_dataset
+/// does last): for a producer that streams the other files itself (an import).
+void write_dataset_yaml(const DatasetMetadata& metadata, const std::filesystem::path& directory);
 
 }  // namespace camstick::io

@@ -14,14 +14,18 @@ constexpr const char* kHeader = "t_s,gyro_x_rad_s,gyro_y_rad_s,gyro_z_rad_s,acce
 constexpr int kFields = 7;
 }  // namespace
 
+std::string format_imu_csv_header(const std::string& origin) { return "# " + origin + "\n" + kHeader + "\n"; }
+
+void append_imu_csv_line(std::string& out, const ImuSample& s) {
+  fmt::format_to(std::back_inserter(out), "{:.9f},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n", s.t_s,
+                 s.gyro_rad_s.x(), s.gyro_rad_s.y(), s.gyro_rad_s.z(), s.accel_m_s2.x(), s.accel_m_s2.y(),
+                 s.accel_m_s2.z());
+}
+
 std::string format_imu_csv(const std::vector<ImuSample>& samples, const std::string& origin) {
-  std::string out = "# " + origin + "\n" + kHeader + "\n";
+  std::string out = format_imu_csv_header(origin);
   out.reserve(out.size() + samples.size() * 110);
-  for (const ImuSample& s : samples) {
-    fmt::format_to(std::back_inserter(out), "{:.9f},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n", s.t_s,
-                   s.gyro_rad_s.x(), s.gyro_rad_s.y(), s.gyro_rad_s.z(), s.accel_m_s2.x(), s.accel_m_s2.y(),
-                   s.accel_m_s2.z());
-  }
+  for (const ImuSample& s : samples) append_imu_csv_line(out, s);
   return out;
 }
 

@@ -16,6 +16,11 @@ namespace camstick::io {
 
 /// The file's text; `origin` goes into the leading comment line.
 std::string format_imu_csv(const std::vector<ImuSample>& samples, const std::string& origin);
+/// The lines before the first sample (the comment naming `origin`, the column header).
+std::string format_imu_csv_header(const std::string& origin);
+/// Appends one sample line as format_imu_csv writes it (t_s with 9 decimals, 12
+/// significant digits).
+void append_imu_csv_line(std::string& out, const ImuSample& sample);
 
 /// The samples of `text`, each with `device` (InputError "SOURCE:LINE: ..." on a bad
 /// header, a field that is not a finite number, a wrong field count or a stamp that does

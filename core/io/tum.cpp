@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "core/errors.h"
@@ -57,23 +58,31 @@ Trajectory read_tum(const std::filesystem::path& path) {
   return parse_tum(read_file(path), path.string());
 }
 
-std::string format_tum(const Trajectory& trajectory, const std::string& header_comment) {
+std::string format_tum_header(const std::string& header_comment) {
   std::string out;
-  out.reserve(trajectory.size() * 120 + header_comment.size() + 64);
   if (!header_comment.empty()) {
     std::istringstream lines(header_comment);
     for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
   }
   out += "# t tx ty tz qx qy qz qw\n";
-  for (const StampedPose& sample : trajectory) {
-    Eigen::Quaterniond q(sample.pose.linear());
-    q.normalize();
-    // One sign for the quaternion, so that identical rotations give identical files.
-    if (q.w() < 0.0) q.coeffs() *= -1.0;
-    const Eigen::Vector3d& t = sample.pose.translation();
-    fmt::format_to(std::back_inserter(out), "{:.9f} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n",
-                   sample.t_s, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
-  }
+  return out;
+}
+
+void append_tum_line(std::string& out, const StampedPose& sample) {
+  Eigen::Quaterniond q(sample.pose.linear());
+  q.normalize();
+  // One sign for the quaternion, so that identical rotations give identical files.
+  if (q.w() < 0.0) q.coeffs() *= -1.0;
+  const Eigen::Vector3d& t = sample.pose.translation();
+  fmt::format_to(std::back_inserter(out), "{:.9f} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n",
+                 sample.t_s, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+}
+
+std::string format_tum(const Trajectory& trajectory, const std::string& header_comment) {
+  std::string out;
+  out.reserve(trajectory.size() * 120 + header_comment.size() + 64);
+  out += format_tum_header(header_comment);
+  for (const StampedPose& sample : trajectory) append_tum_line(out, sample);
   return out;
 }
 

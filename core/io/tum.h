@@ -36,6 +36,12 @@ Trajectory parse_tum(const std::string& text, const std::string& source_name);
 Trajectory read_tum(const std::filesystem::path& path);
 /// Formats a trajectory as TUM text, with an optional '#' header comment.
 std::string format_tum(const Trajectory& trajectory, const std::string& header_comment = "");
+/// The lines before the first pose: each line of `header_comment` as a '#' comment, then
+/// the column line (what format_tum starts with).
+std::string format_tum_header(const std::string& header_comment);
+/// Appends one pose line as format_tum writes it (t with 9 decimals, 17 significant digits,
+/// the quaternion normalised with qw >= 0).
+void append_tum_line(std::string& out, const StampedPose& sample);
 /// Writes a TUM file atomically; throws InputError if timestamps do not increase.
 void write_tum(const std::filesystem::path& path, const Trajectory& trajectory,
                const std::string& header_comment = "");

@@ -6,7 +6,6 @@
 #include <sensor_msgs/Image.h>
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
-#include <yaml-cpp/yaml.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -15,6 +14,7 @@
 #include "core/io/dataset_io.h"
 #include "core/system/interrupt.h"
 #include "drivers/ros1/bag.h"
+#include "drivers/ros1/carried_dataset.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/image_conversion.h"
 
@@ -48,11 +48,8 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     bag.open(target.path().string(), rosbag::bagmode::Write);
     // The first line carries the origin; the rest is dataset.yaml byte for byte.
     std_msgs::String carried;
-    YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "time_origin_ns" << YAML::Value << origin << YAML::Key << "dataset_yaml"
-      << YAML::Value << YAML::Literal << io::format_metadata(dataset.metadata) << YAML::EndMap;
-    carried.data = e.c_str();
-    bag.write("/camstick/dataset", stamp_at(first, origin), carried);
+    carried.data = format_carried_dataset(origin, dataset.metadata);
+    bag.write(kCarriedDatasetTopic, stamp_at(first, origin), carried);
     for (const PoseSample& s : dataset.pose_stream()) {
       if (s.device == 1) system::throw_if_interrupted();
       const std::string frame = fmt::format("controller_{}", s.device);
@@ -94,7 +91,7 @@ bool is_exported_bag(const std::filesystem::path& path) {
   try {
     rosbag::Bag bag;
     bag.open(path.string(), rosbag::bagmode::Read);
-    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/camstick/dataset"}));
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{kCarriedDatasetTopic}));
     return view.size() > 0;
   } catch (const ros::Exception&) {
     return false;

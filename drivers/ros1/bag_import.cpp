@@ -7,7 +7,6 @@
 #include <sensor_msgs/Image.h>
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
@@ -21,9 +20,9 @@
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
-#include "core/io/yaml_map.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/bag_structure.h"
+#include "drivers/ros1/carried_dataset.h"
 #include "drivers/ros1/conversions.h"
 #include "drivers/ros1/decoded_values.h"
 #include "drivers/ros1/image_conversion.h"
@@ -33,7 +32,7 @@
 namespace camstick::drivers {
 namespace {
 
-constexpr const char* kDatasetTopic = "/camstick/dataset";
+constexpr const char* kDatasetTopic = kCarriedDatasetTopic;
 
 /// The message as M, or null when it is another type; its array lengths are checked
 /// first (message_bounds.h), since roscpp would allocate whatever a damaged count says.
@@ -158,10 +157,9 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
           if (!text) {
             throw InputError(fmt::format("{}: {} is not a std_msgs/String message", path.string(), kDatasetTopic));
           }
-          io::YamlMap carried = io::YamlMap::parse(text->data, path.string() + " (" + kDatasetTopic + ")");
-          carried_origin = carried.integer("time_origin_ns", 0);
-          carried_yaml = carried.string("dataset_yaml");
-          carried.finish();
+          const CarriedDataset carried = parse_carried_dataset(text->data, path.string() + " (" + kDatasetTopic + ")");
+          carried_origin = carried.time_origin_ns;
+          carried_yaml = carried.dataset_yaml;
         } else if (topic == camera) {
           const auto image = checked_instance<sensor_msgs::Image>(m, path);
           const auto info = image ? nullptr : checked_instance<sensor_msgs::CameraInfo>(m, path);

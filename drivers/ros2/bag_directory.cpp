@@ -96,6 +96,23 @@ BagDirectoryReader::BagDirectoryReader(const fs::path& directory) : directory_(d
     report_.warnings.push_back(directory.string() +
                                ": no metadata.yaml (the recorder did not finish?): reading the files it has: " + names);
   }
+  for (const fs::path& f : files_) {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(f, error);
+    sizes_.push_back(error ? 0 : size);
+  }
+}
+
+double BagDirectoryReader::fraction_read() const {
+  double total = 0, done = 0;
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    const double size = static_cast<double>(sizes_[i]);
+    total += size;
+    const bool finished = i + 1 < next_file_ || (i + 1 == next_file_ && !current_);
+    if (finished) done += size;
+    if (i + 1 == next_file_ && current_) done += size * std::max(0.0, current_->fraction_read());
+  }
+  return total > 0 ? done / total : 1.0;
 }
 
 std::unique_ptr<MessageStream> BagDirectoryReader::open_file(const fs::path& file) const {
@@ -147,7 +164,8 @@ std::vector<TopicInfo> BagDirectoryReader::topics() const {
   return out;
 }
 
-BagDirectoryWriter::BagDirectoryWriter(const fs::path& directory, BagStorage storage, McapWriterOptions mcap)
+BagDirectoryWriter::BagDirectoryWriter(const fs::path& directory, BagStorage storage, McapWriterOptions mcap,
+                                       std::string bag_name)
     : directory_(directory), storage_(storage) {
   if (fs::exists(directory) && !(fs::is_directory(directory) && fs::is_empty(directory))) {
     throw InputError(directory.string() +
@@ -155,7 +173,8 @@ BagDirectoryWriter::BagDirectoryWriter(const fs::path& directory, BagStorage sto
                      "written into a new one)");
   }
   fs::create_directories(directory);
-  std::string name = directory.filename().string();
+  std::string name = std::move(bag_name);
+  if (name.empty()) name = directory.filename().string();
   if (name.empty()) name = directory.parent_path().filename().string();
   const std::string file = name + "_0" + (storage == BagStorage::kSqlite3 ? ".db3" : ".mcap");
   metadata_.storage_identifier = storage == BagStorage::kSqlite3 ? "sqlite3" : "mcap";

@@ -26,6 +26,8 @@ class BagDirectoryReader final : public MessageStream {
   const BagMessage* next() override;
   std::vector<TopicInfo> topics() const override;
   const StreamReport& report() const override { return report_; }
+  /// By the files' sizes: those read, and the fraction of the one being read.
+  double fraction_read() const override;
   /// The files read, in order.
   const std::vector<std::filesystem::path>& files() const { return files_; }
   /// metadata.yaml when the directory has one.
@@ -39,6 +41,7 @@ class BagDirectoryReader final : public MessageStream {
   std::optional<BagMetadata> metadata_;
   std::vector<std::filesystem::path> files_;
   std::size_t next_file_ = 0;
+  std::vector<std::uintmax_t> sizes_;
   std::unique_ptr<MessageStream> current_;
   std::vector<TopicInfo> seen_topics_;
   StreamReport report_;
@@ -47,11 +50,14 @@ class BagDirectoryReader final : public MessageStream {
 enum class BagStorage { kSqlite3, kMcap };
 
 /// Writes a rosbag2 directory `directory` (created; InputError if it exists and is not
-/// empty): one storage file DIRNAME_0.db3 (or .mcap) and, on close(), metadata.yaml
+/// empty): one storage file NAME_0.db3 (or .mcap) and, on close(), metadata.yaml
 /// (version 5) with the per-topic and per-file counts and times `ros2 bag info` shows.
+/// NAME is `bag_name`, or the directory's own name when empty (ros2 bag record -o NAME);
+/// a bag written into a staging directory that is renamed later passes its final name.
 class BagDirectoryWriter final : public BagWriter {
  public:
-  BagDirectoryWriter(const std::filesystem::path& directory, BagStorage storage, McapWriterOptions mcap = {});
+  BagDirectoryWriter(const std::filesystem::path& directory, BagStorage storage, McapWriterOptions mcap = {},
+                     std::string bag_name = "");
   ~BagDirectoryWriter() override;
 
   void add_topic(const TopicSpec& topic) override;

@@ -12,7 +12,7 @@
 namespace camstick::ros2 {
 
 using DecodedMessage =
-    std::variant<msg::Time, msg::Header, msg::Vector3, msg::Point, msg::Quaternion, msg::Pose, msg::PoseStamped,
+    std::variant<msg::Time, msg::Header, msg::String, msg::Vector3, msg::Point, msg::Quaternion, msg::Pose, msg::PoseStamped,
                  msg::PoseWithCovariance, msg::PoseWithCovarianceStamped, msg::Transform, msg::TransformStamped,
                  msg::TFMessage, msg::Imu, msg::RegionOfInterest, msg::CameraInfo, msg::Image, msg::CompressedImage,
                  msg::KeyValue, msg::DiagnosticStatus, msg::DiagnosticArray>;

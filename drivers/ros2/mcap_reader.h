@@ -53,6 +53,9 @@ class McapReader final : public MessageStream {
   const BagMessage* next() override;
   std::vector<TopicInfo> topics() const override;
   const StreamReport& report() const override { return report_; }
+  double fraction_read() const override {
+    return size_ > 0 ? static_cast<double>(offset_) / static_cast<double>(size_) : 1.0;
+  }
 
   const mcap::Header& header() const { return header_; }
   /// True once the Footer and closing magic were read.

@@ -117,6 +117,7 @@ std::vector<std::uint8_t> encode_cdr(const T& value) {
   template std::vector<std::uint8_t> encode_cdr<msg::TYPE>(const msg::TYPE& value);
 CAMSTICK_ROS2_CODEC(Time)
 CAMSTICK_ROS2_CODEC(Header)
+CAMSTICK_ROS2_CODEC(String)
 CAMSTICK_ROS2_CODEC(Vector3)
 CAMSTICK_ROS2_CODEC(Point)
 CAMSTICK_ROS2_CODEC(Quaternion)

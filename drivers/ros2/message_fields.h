@@ -26,6 +26,10 @@ void fields(F& f, M& m) {
   f("stamp", m.stamp);
   f("frame_id", m.frame_id);
 }
+template <typename F, message_of<msg::String> M>
+void fields(F& f, M& m) {
+  f("data", m.data);
+}
 template <typename F, typename M>
 requires message_of<M, msg::Vector3> || message_of<M, msg::Point>
 void fields(F& f, M& m) {

@@ -65,6 +65,9 @@ class MessageStream {
   /// The topics declared so far (an MCAP file without summary declares them as it goes).
   virtual std::vector<TopicInfo> topics() const = 0;
   virtual const StreamReport& report() const = 0;
+  /// How much of the recording has been read, 0..1 (for progress and an ETA): MCAP by
+  /// bytes, sqlite3 by rows; < 0 when unknown.
+  virtual double fraction_read() const { return -1.0; }
 };
 
 /// A topic to write: each gets its type's full definition (message_definitions.h).

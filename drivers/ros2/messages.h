@@ -27,6 +27,12 @@ struct Header {
   bool operator==(const Header&) const = default;
 };
 
+struct String {  ///< std_msgs/String: one UTF-8 text (camstick carries its dataset.yaml in one)
+  static constexpr std::string_view kTypeName = "std_msgs/msg/String";
+  std::string data;
+  bool operator==(const String&) const = default;
+};
+
 struct Vector3 {
   static constexpr std::string_view kTypeName = "geometry_msgs/msg/Vector3";
   double x = 0, y = 0, z = 0;

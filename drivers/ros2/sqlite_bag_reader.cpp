@@ -1,5 +1,7 @@
 #include "drivers/ros2/sqlite_bag_reader.h"
 
+#include <algorithm>
+
 #include "core/errors.h"
 
 namespace camstick::ros2 {
@@ -42,6 +44,10 @@ SqliteBagReader::SqliteBagReader(const std::filesystem::path& path) : file_(path
     if (auto d = definitions.find(t.type_name); d != definitions.end()) t.message_definition = d->second;
     topics_[topics.integer(0)] = std::move(t);
   }
+  {
+    SqliteStatement rows = db_->prepare("SELECT MAX(id) FROM messages");
+    if (rows.step() && !rows.is_null(0)) max_row_ = rows.integer(0);
+  }
   messages_ = std::make_unique<SqliteStatement>(
       db_->prepare("SELECT id, topic_id, timestamp, data FROM messages ORDER BY timestamp, id"));
 }
@@ -68,6 +74,11 @@ const BagMessage* SqliteBagReader::next() {
   last_time_ = time;
   ++report_.messages;
   return &message_;
+}
+
+double SqliteBagReader::fraction_read() const {
+  if (max_row_ <= 0) return 1.0;
+  return std::min(1.0, static_cast<double>(report_.messages) / static_cast<double>(max_row_));
 }
 
 std::vector<TopicInfo> SqliteBagReader::topics() const {

@@ -25,6 +25,8 @@ class SqliteBagReader final : public MessageStream {
   const BagMessage* next() override;
   std::vector<TopicInfo> topics() const override;
   const StreamReport& report() const override { return report_; }
+  /// Rows delivered over the largest row id (rosbag2 numbers its rows from 1).
+  double fraction_read() const override;
   /// The schema version: from the schema table (3+), else 2 or 1 by the columns.
   int schema_version() const { return schema_version_; }
 
@@ -37,6 +39,7 @@ class SqliteBagReader final : public MessageStream {
   BagMessage message_;
   std::string where_;
   std::int64_t last_time_ = INT64_MIN;
+  std::int64_t max_row_ = 0;
   StreamReport report_;
 };
 

@@ -8,6 +8,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ROS2_TEST_LZ4 REQUIRED IMPORTED_TARGET liblz4)  # an lz4 frame fixture
 target_link_libraries(camstick_ros2_tests PRIVATE camstick_ros2 SQLite::SQLite3 PkgConfig::ROS2_TEST_LZ4
   nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
+# The import and export as users run them (recording_cli_test.cpp).
+target_compile_definitions(camstick_ros2_tests PRIVATE CAMSTICK_BINARY="$<TARGET_FILE:camstick>")
+add_dependencies(camstick_ros2_tests camstick)
 
 # The independent clients (MCAP's and Foxglove's own TypeScript libraries, pinned in
 # js/package-lock.json at versions that run on Debian 12's Node 18: rosmsg2-serialization

@@ -10,11 +10,11 @@
 
 #include <fstream>
 
-#include "core/system/spawn.h"
 #include "drivers/ros2/mcap_reader.h"
 #include "drivers/ros2/mcap_writer.h"
 #include "drivers/ros2/message_checks.h"
 #include "drivers/ros2/message_codec.h"
+#include "tests/drivers/ros2/node_support.h"
 #include "tests/drivers/ros2/ros2_json_support.h"
 #include "tests/support/temp_dir.h"
 
@@ -25,29 +25,8 @@ namespace fs = std::filesystem;
 using testing::json;
 using testing::to_json;
 
-/// Runs a script of js/ with node; the skip reason when node is absent.
-std::string run_node(const std::string& script, const std::vector<std::string>& arguments, const fs::path& log) {
-  std::vector<std::string> argv{std::string(CAMSTICK_JS_SCRIPTS) + "/" + script};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  system::SpawnOptions options;
-  options.stderr_file = log;
-  options.environment = {std::string("NODE_PATH=") + CAMSTICK_JS_MODULES};
-  const system::SpawnResult r = system::run_process(CAMSTICK_NODE, argv, options);
-  std::ifstream in(log);
-  const std::string errors((std::istreambuf_iterator<char>(in)), {});
-  return r.exited_ok() ? "" : script + " " + r.describe() + ": " + errors;
-}
-
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
-
-#define CAMSTICK_REQUIRE_NODE()                                                                          \
-  if (std::string(CAMSTICK_NODE).empty())                                                                \
-    GTEST_SKIP() << "node is not installed (tools/quickstart.sh installs Debian's nodejs and npm): the " \
-                    "independent MCAP/CDR clients cannot run";                                           \
-  ASSERT_TRUE(fs::exists(CAMSTICK_JS_MODULES)) << CAMSTICK_JS_MODULES << " is missing: the build runs npm ci"
+using testing::read_json;
+using testing::run_node;
 
 TEST(McapIndependentClients, FilesOfTheMcapWriterAndFoxglovesSerializerDecodeExactly) {
   CAMSTICK_REQUIRE_NODE();

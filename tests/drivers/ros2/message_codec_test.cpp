@@ -46,6 +46,7 @@ std::vector<DecodedMessage> samples() {
                  {msg::DiagnosticStatus::kOk, "camstick: calibration", "", "", {}}};
   return {msg::Time{-5, 999999999},
           header("frame with spaces and ü"),
+          msg::String{"time_origin_ns: 1\ndataset_yaml: |\n  source: simulation\n"},
           msg::Vector3{1e300, -0.0, 5e-324},
           msg::Point{1, 2, 3},
           msg::Quaternion{0.1, 0.2, 0.3, 0.9},
