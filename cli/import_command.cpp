@@ -229,7 +229,7 @@ void import_ros2(const ImportArgs& args) {
   } else if (names.preset && !names.preset->imu_topics[0].empty()) {
     options.imus = std::vector<ros2::ImuSource>{};
     for (int k = 0; k < 2; ++k) {
-      options.imus->push_back({k + 1, names.preset->imu_topics[k], names.preset->imu_frames[k]});
+      options.imus->push_back({k + 1, names.preset->imu_topics[k], names.preset->imu_frames[k], false});
     }
   }
   options.camera_topic = args.camera_topic;
@@ -257,6 +257,9 @@ void import_ros2(const ImportArgs& args) {
   for (const auto& [device, n] : s.imu_samples) {
     fmt::print("imu {}: {} samples from {} (refused, stamp not after the previous: {})\n", device, n,
                s.imu_topics.count(device) ? s.imu_topics.at(device) : "?", s.imu_out_of_order.at(device));
+  }
+  for (const auto& [device, topic] : s.imus_without_samples) {
+    fmt::print("imu {}: no samples on {} (not recorded?)\n", device, topic);
   }
   fmt::print("images: {} from {} ({} PNG written, {} refused: stamp not after the previous); intrinsics: {}\n",
              s.images, s.camera_topic.empty() ? "no camera topic" : s.camera_topic, s.images_written,

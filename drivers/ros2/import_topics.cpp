@@ -58,7 +58,9 @@ std::vector<std::string> ImportTopics::required() const {
     out.push_back("/tf");
   }
   if (imus_named_) {
-    for (const ImuSource& s : imus_) out.push_back(s.topic);
+    for (const ImuSource& s : imus_) {
+      if (s.required) out.push_back(s.topic);
+    }
   }
   if (!options_.camera_topic.empty()) out.push_back(options_.camera_topic);
   if (!options_.camera_info_topic.empty()) out.push_back(options_.camera_info_topic);

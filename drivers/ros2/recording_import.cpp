@@ -393,8 +393,11 @@ RecordingImportSummary import_recording(const fs::path& recording, const fs::pat
     summary.imu_out_of_order[device] = sink.refused();
   }
   for (const ImuSource& s : importer.topics().imus()) {
+    const std::string name = s.frame_id.empty() ? s.topic : fmt::format("{} [frame {}]", s.topic, s.frame_id);
     if (importer.imus().count(s.device)) {
-      summary.imu_topics[s.device] = s.frame_id.empty() ? s.topic : fmt::format("{} [frame {}]", s.topic, s.frame_id);
+      summary.imu_topics[s.device] = name;
+    } else if (options.imus) {
+      summary.imus_without_samples[s.device] = name;
     }
   }
   summary.images = importer.images().written();

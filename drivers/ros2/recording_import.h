@@ -40,11 +40,15 @@ namespace camstick::ros2 {
 /// One IMU to import: the sensor_msgs/msg/Imu messages on `topic` whose header.frame_id is
 /// `frame_id` (any when empty), as device `device` (1, 2: the controllers; 0: the camera).
 /// Their values are taken in the frame they are published in (the dataset's IMU frame of
-/// device d is H_d: a recording's IMU frame is not rotated into it).
+/// device d is H_d: a recording's IMU frame is not rotated into it). A `required` topic
+/// must be in the recording (one the user named); a preset's is imported when present,
+/// since a driver's IMU topic is often not recorded (libsurvive_ros2's launch file
+/// records /tf and /tf_static only).
 struct ImuSource {
   int device = 1;
   std::string topic;
   std::string frame_id;
+  bool required = true;
 };
 
 struct RecordingImportOptions {
@@ -77,6 +81,8 @@ struct RecordingImportSummary {
   std::map<int, long> imu_samples;     ///< by device
   std::map<int, long> imu_out_of_order;
   std::map<int, std::string> imu_topics;  ///< "TOPIC [frame F]" by device
+  /// The IMUs asked for that gave no sample ("TOPIC [frame F]" by device).
+  std::map<int, std::string> imus_without_samples;
   long images = 0, images_written = 0, images_out_of_order = 0;
   std::string camera_topic, camera_info_topic;
   std::string intrinsics;  ///< where the camera intrinsics came from ("" none)

@@ -12,6 +12,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
 #include "drivers/ros2/mcap_records.h"
+#include "drivers/ros2/recording_export.h"
 #include "tests/drivers/ros2/dataset_fixture.h"
 #include "tests/drivers/ros2/mcap_test_support.h"
 #include "tests/drivers/ros2/recording_fixture.h"
@@ -132,6 +133,8 @@ TEST(Ros2Cli, APresetAndTwoSerialsImportALibsurviveRos2Recording) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("tf: controller 1: world -> libsurvive_world -> LHR-A"), std::string::npos) << r.output;
   EXPECT_EQ(io::load_dataset(out).controller_1.size(), 250u);
+  // The launch file's `record` takes /tf and /tf_static only: the preset's IMU topic is optional, and said missing.
+  EXPECT_NE(r.output.find("imu 1: no samples on /libsurvive/imu [frame LHR-A_imu]"), std::string::npos) << r.output;
   // No serials: the preset says what it needs.
   const CommandRun no_serials = run_camstick(
       {"import", (tmp.path() / "run.mcap").string(), "--out", (tmp.path() / "ds2").string(), "--preset", "libsurvive_ros2"});

@@ -111,7 +111,8 @@ TEST(RecordingIndependentClients, CamsticksExportIsReadByTheMcapReadersToTheData
       const json& q = t["transform"]["rotation"];
       const Eigen::Quaterniond rotation(q["w"].get<double>(), q["x"].get<double>(), q["y"].get<double>(),
                                         q["z"].get<double>());
-      EXPECT_LT((rotation.toRotationMatrix() - p.pose.linear()).cwiseAbs().maxCoeff(), 1e-15);
+      // The matrix went through a quaternion: a few ulp of rounding.
+      EXPECT_LT((rotation.toRotationMatrix() - p.pose.linear()).cwiseAbs().maxCoeff(), 1e-14);
     }
     if (m["type"] == "sensor_msgs/msg/Imu") {
       const int device = topic == "/camera/imu" ? 0 : topic == "/controller_1/imu" ? 1 : 2;

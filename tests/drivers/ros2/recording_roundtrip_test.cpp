@@ -6,6 +6,7 @@
 
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_set.h"
 #include "drivers/ros2/bag_directory.h"
 #include "drivers/ros2/mcap_reader.h"
 #include "drivers/ros2/message_checks.h"
@@ -54,7 +55,9 @@ void expect_same_dataset(const fs::path& original_dir, const fs::path& imported_
     EXPECT_EQ(a.images[k].file, b.images[k].file) << k;
     const fs::path png_a = original_dir / "images" / a.images[k].file, png_b = imported_dir / "images" / b.images[k].file;
     ASSERT_EQ(fs::exists(png_a), fs::exists(png_b)) << k;
-    if (fs::exists(png_a)) EXPECT_EQ(io::read_file(png_a), io::read_file(png_b)) << k;
+    if (fs::exists(png_a)) {
+      EXPECT_EQ(io::read_file(png_a), io::read_file(png_b)) << k;
+    }
   }
 }
 
