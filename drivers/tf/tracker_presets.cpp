@@ -16,9 +16,9 @@ const std::vector<TrackerPreset>& tracker_presets() {
        "frame_id serial + \"_imu\" on imu_topic) and launch/libsurvive_ros2.launch.py (tracking_frame "
        "libsurvive_world, imu_topic imu in namespace libsurvive), commit 87c2406"},
       {"libsurvive_ros", "ROS 1", "libsurvive's ROS 1 publisher (github.com/cntools/libsurvive tools/ros_publisher)",
-       "world", "{serial}", {}, "/libsurvive/{serial_}/imu", "{serial}_imu",
-       "tools/ros_publisher/main.cc (libsurvive_world -> serial and serial -> serial_imu on /tf, IMU on "
-       "libsurvive/<serial with _>/imu)"},
+       "libsurvive_world", "{serial}", {}, "/imu", "{serial}_imu",
+       "tools/ros_publisher/main.cc, commit 104cc6c (libsurvive_world -> serial and serial -> serial_imu on /tf; "
+       "every device's IMU on \"imu\" of the node's global NodeHandle, frame_id serial + \"_imu\")"},
       {"vive_ros", "ROS 1", "vive_ros, SteamVR controllers (github.com/robosavvy/vive_ros)", "world_vive",
        "controller_{serial_}", {}, "", "",
        "src/vive_node.cpp (world_vive -> \"controller_\" + serial with '-' -> '_' on /tf), commit 0b55e8f"},

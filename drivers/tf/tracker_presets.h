@@ -5,9 +5,9 @@
 /// the ROS 1 bag import and the ROS 2 import (docs/ros2_bags.md lists it with the driver
 /// source each name was taken from). Plain C++, no ROS.
 ///
-/// A name pattern holds `{serial}` (the serial as given, "LHR-0DFD3E1E") or `{serial_}`
-/// (its '-' replaced by '_', as vive_ros and libsurvive's ROS 1 publisher name their
-/// frames and namespaces: "LHR_0DFD3E1E").
+/// A name pattern holds `{serial}` (the serial as given, "LHR-0DFD3E1E"), `{serial_}`
+/// (its '-' replaced by '_', as vive_ros names its frames: "LHR_0DFD3E1E") or `{k}` (the
+/// controller's number, 1 or 2, for camstick's own names).
 #include <array>
 #include <optional>
 #include <string>

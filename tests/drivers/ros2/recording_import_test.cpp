@@ -361,7 +361,8 @@ TEST(TrackerPresets, NamesAndRefusals) {
   EXPECT_EQ(v.tracker_frames[0], "controller_LHR_1F2A3B4C");
   EXPECT_EQ(v.imu_topics[0], "");
   const drivers::TrackerNames l = drivers::resolve_tracker_preset("libsurvive_ros", {"LHR-1", "LHR-2"});
-  EXPECT_EQ(l.imu_topics[1], "/libsurvive/LHR_2/imu");
+  EXPECT_EQ(l.world_frame, "libsurvive_world");
+  EXPECT_EQ(l.imu_topics[1], "/imu");
   EXPECT_EQ(l.imu_frames[1], "LHR-2_imu");
   const drivers::TrackerNames c = drivers::resolve_tracker_preset("camstick", {});
   EXPECT_EQ(c.tracker_frames[1], "controller_2");
