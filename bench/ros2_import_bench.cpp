@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 struct ImportRun {
   int minutes = 0;
   std::string compression;
-  double file_mb = 0, seconds = 0, peak_rss_mb = 0;
+  double file_mb = 0, message_mb = 0, seconds = 0, peak_rss_mb = 0;
   long long messages = 0;
 };
 
@@ -45,7 +45,7 @@ ImportRun import_once(const fs::path& work, int minutes, camstick::ros2::McapCom
   r.compression = compression == camstick::ros2::McapCompression::kZstd ? "zstd" : "none";
   const fs::path file = work / fmt::format("libsurvive_{}min_{}.mcap", minutes, r.compression);
   const fs::path out = work / fmt::format("ds_{}min_{}", minutes, r.compression);
-  camstick::bench::write_libsurvive_recording(file, minutes, compression);
+  r.message_mb = static_cast<double>(camstick::bench::write_libsurvive_recording(file, minutes, compression)) / 1e6;
   r.file_mb = static_cast<double>(fs::file_size(file)) / 1e6;
   camstick::system::SpawnOptions options;
   options.stdout_file = work / "import.log";
@@ -107,6 +107,7 @@ void Ros2ImportScale(benchmark::State& state) {
   for (const ImportRun& r : runs) {
     const std::string key = fmt::format("{}min_{}", r.minutes, r.compression);
     state.counters["MB_per_s_" + key] = r.file_mb / r.seconds;
+    state.counters["message_MB_per_s_" + key] = r.message_mb / r.seconds;
     state.counters["peak_rss_MB_" + key] = r.peak_rss_mb;
   }
   std::string command;
@@ -117,12 +118,16 @@ void Ros2ImportScale(benchmark::State& state) {
       "# camstick import of a long ROS 2 recording\n\nCommand: `{}`  \nCommit: {}\n\n"
       "Each row: `camstick import FILE.mcap --out DIR --preset libsurvive_ros2 --trackers LHR-1,LHR-2` on an MCAP "
       "file of 2 x 250 Hz tf2_msgs/TFMessage and 2 x 1 kHz sensor_msgs/Imu (bench/ros2_recording.h), the program "
-      "started as a user starts it; peak resident memory is the process's ru_maxrss (wait4).\n\n"
-      "| minutes | chunks | file (MB) | messages | wall (s) | MB/s | peak RSS (MB) |\n|---|---|---|---|---|---|---|\n",
+      "started as a user starts it; peak resident memory is the process's ru_maxrss (wait4), about 120 MB of it the "
+      "program's shared libraries (`camstick --help` alone). MB/s: the file's bytes per second of wall time; "
+      "message MB/s: the messages' CDR bytes (what zstd chunks hold once decompressed) per second.\n\n"
+      "| minutes | chunks | file (MB) | messages | message data (MB) | wall (s) | MB/s | message MB/s | peak RSS (MB) |\n"
+      "|---|---|---|---|---|---|---|---|---|\n",
       command, camstick::git_commit());
   for (const ImportRun& r : runs) {
-    md += fmt::format("| {} | {} | {:.0f} | {} | {:.1f} | {:.0f} | {:.1f} |\n", r.minutes, r.compression, r.file_mb,
-                      r.messages, r.seconds, r.file_mb / r.seconds, r.peak_rss_mb);
+    md += fmt::format("| {} | {} | {:.0f} | {} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.1f} |\n", r.minutes,
+                      r.compression, r.file_mb, r.messages, r.message_mb, r.seconds, r.file_mb / r.seconds,
+                      r.message_mb / r.seconds, r.peak_rss_mb);
   }
   md += fmt::format("\nMachine: {} hardware threads; /proc/loadavg at the end: {}", std::thread::hardware_concurrency(),
                     camstick::io::read_file("/proc/loadavg"));
