@@ -343,7 +343,7 @@ void setup_import(CLI::App& app) {
       ->check(CLI::Range(1.0, 179.0));
   sub->add_option("--preset", args->preset,
                   "ROS: the tracking driver whose frames and topics to read (" + drivers::tracker_preset_names() +
-                      "; docs/ros2_bags.md)");
+                      "; docs/ros2_recordings.md)");
   sub->add_option("--trackers", args->trackers, "ROS, with --preset: the serials of controller 1 and 2")
       ->delimiter(',');
   sub->add_option_function<std::string>(

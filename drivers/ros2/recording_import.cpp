@@ -341,6 +341,31 @@ double rate_hz(long samples, std::int64_t first_ns, std::int64_t last_ns) {
                                            : 0.0;
 }
 
+/// Streams that start more than this far apart are on different clocks (libsurvive_ros2's
+/// device time beside a camera's ROS time): no fusion of them is meaningful as recorded.
+constexpr std::int64_t kClockMismatchNs = 1'000'000'000'000;
+
+/// The warning when the streams' first stamps lie that far apart, else "".
+std::string clock_mismatch(const Importer& importer) {
+  std::vector<std::pair<std::string, std::int64_t>> starts;
+  for (int k = 0; k < 2; ++k) {
+    if (importer.poses()[k].written() > 0) starts.emplace_back(fmt::format("controller {}", k + 1),
+                                                                importer.poses()[k].first_ns());
+  }
+  for (const auto& [device, sink] : importer.imus()) {
+    if (sink.written() > 0) starts.emplace_back(fmt::format("IMU {}", device), sink.first_ns());
+  }
+  if (importer.images().written() > 0) starts.emplace_back("the camera", importer.images().first_ns());
+  if (starts.size() < 2) return "";
+  const auto [lo, hi] = std::minmax_element(starts.begin(), starts.end(),
+                                            [](const auto& a, const auto& b) { return a.second < b.second; });
+  if (hi->second - lo->second <= kClockMismatchNs) return "";
+  return fmt::format(
+      "{} starts at {} ns and {} at {} ns, {:.0f} s apart: stamped by different clocks (libsurvive_ros2 stamps with "
+      "the device's time since the driver started); their samples cannot be fused as recorded",
+      lo->first, lo->second, hi->first, hi->second, 1e-9 * static_cast<double>(hi->second - lo->second));
+}
+
 }  // namespace
 
 bool is_ros2_recording(const fs::path& path) {
@@ -400,6 +425,8 @@ RecordingImportSummary import_recording(const fs::path& recording, const fs::pat
       summary.imus_without_samples[s.device] = name;
     }
   }
+  const std::string clocks = clock_mismatch(importer);
+  if (!clocks.empty()) summary.warnings.push_back(file + ": " + clocks);
   summary.images = importer.images().written();
   summary.images_out_of_order = importer.images().refused();
   summary.camera_topic = importer.topics().camera_topic();
@@ -435,6 +462,7 @@ RecordingImportSummary import_recording(const fs::path& recording, const fs::pat
     }
     if (!summary.camera_topic.empty()) metadata.provenance["camera_topic"] = summary.camera_topic;
     if (!summary.refused.empty()) metadata.provenance["refused"] = reasons_text(summary.refused);
+    if (!clocks.empty()) metadata.provenance["clocks"] = clocks;
     if (summary.bytes_lost > 0) {
       metadata.provenance["cut"] = fmt::format("{} bytes lost at the end (recorder killed?)", summary.bytes_lost);
     }

@@ -2,7 +2,7 @@
 /// The tf frames and topics that the usual tracking drivers publish, so that a recording's
 /// import needs only the driver's name and the trackers' serials
 /// (`camstick import BAG --preset libsurvive_ros2 --trackers LHR-1,LHR-2`). One table for
-/// the ROS 1 bag import and the ROS 2 import (docs/ros2_bags.md lists it with the driver
+/// the ROS 1 bag import and the ROS 2 import (docs/ros2_recordings.md lists it with the driver
 /// source each name was taken from). Plain C++, no ROS.
 ///
 /// A name pattern holds `{serial}` (the serial as given, "LHR-0DFD3E1E"), `{serial_}`

@@ -126,7 +126,28 @@ TEST(Ros2Import, ALibsurviveRos2RecordingGivesTheComposedPosesAndEachTrackersImu
   EXPECT_EQ(s.other_messages.at("/libsurvive/cfg [diagnostic_msgs/msg/KeyValue]"), 1);
   EXPECT_EQ(s.tf_paths[0], "world -> libsurvive_world -> LHR-0DFD3E1E");
   EXPECT_TRUE(s.refused.empty());
+  EXPECT_TRUE(s.warnings.empty());
   EXPECT_EQ(d.metadata.provenance.at("imu_1"), "/libsurvive/imu [frame LHR-0DFD3E1E_imu] (in the frame it is published in)");
+}
+
+TEST(Ros2Import, StreamsOfTwoClocksAreWarnedOf) {
+  // libsurvive_ros2's device time (12.3 s) beside a camera stamped with the ROS clock (1.7e9 s).
+  TempDir tmp;
+  LibsurviveRecording r;
+  for (int i = 0; i < 5; ++i) {
+    msg::CameraInfo info;
+    info.header = {time_from_ns(kWall + std::int64_t{i} * 100'000'000), "camera"};
+    r.messages.push_back({"/camera/camera_info", kWall + std::int64_t{i} * 100'000'000 + 1, info});
+  }
+  testing::write_mcap(tmp.path() / "run.mcap", r.messages);
+  const RecordingImportSummary s = import_recording(tmp.path() / "run.mcap", tmp.path() / "ds", libsurvive_options());
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("IMU 1 starts at 12345678901 ns and the camera at 1718000000000000000 ns"),
+            std::string::npos)
+      << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("different clocks"), std::string::npos) << s.warnings[0];
+  EXPECT_EQ(io::load_dataset(tmp.path() / "ds").metadata.provenance.count("clocks"), 1u);
+  EXPECT_EQ(s.images, 5);
 }
 
 TEST(Ros2Import, WithoutTheWorldTransformTheErrorNamesTheFramesAndTopicsSeen) {
