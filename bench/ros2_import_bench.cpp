@@ -51,10 +51,10 @@ ImportRun import_once(const fs::path& work, int minutes, camstick::ros2::McapCom
   options.stdout_file = work / "import.log";
   options.stderr_to_stdout = true;
   const auto start = std::chrono::steady_clock::now();
-  const int pid = camstick::system::start_process(CAMSTICK_BINARY,
-                                                  {"import", file.string(), "--out", out.string(), "--preset",
-                                                   "libsurvive_ros2", "--trackers", "LHR-1,LHR-2"},
-                                                  options);
+  const int pid = camstick::system::start_process(
+      CAMSTICK_BINARY,
+      {"import", file.string(), "--out", out.string(), "--preset", "libsurvive_ros2", "--trackers", "LHR-1,LHR-2"},
+      options);
   int status = 0;
   rusage usage{};
   if (::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -121,7 +121,8 @@ void Ros2ImportScale(benchmark::State& state) {
       "started as a user starts it; peak resident memory is the process's ru_maxrss (wait4), about 120 MB of it the "
       "program's shared libraries (`camstick --help` alone). MB/s: the file's bytes per second of wall time; "
       "message MB/s: the messages' CDR bytes (what zstd chunks hold once decompressed) per second.\n\n"
-      "| minutes | chunks | file (MB) | messages | message data (MB) | wall (s) | MB/s | message MB/s | peak RSS (MB) |\n"
+      "| minutes | chunks | file (MB) | messages | message data (MB) | wall (s) | MB/s | message MB/s | peak RSS (MB) "
+      "|\n"
       "|---|---|---|---|---|---|---|---|---|\n",
       command, camstick::git_commit());
   for (const ImportRun& r : runs) {

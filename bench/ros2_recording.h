@@ -18,7 +18,7 @@
 namespace camstick::bench {
 
 inline std::uint64_t write_libsurvive_recording(const std::filesystem::path& path, int minutes,
-                                       ros2::McapCompression compression) {
+                                                ros2::McapCompression compression) {
   using namespace camstick::ros2;
   McapWriterOptions options;
   options.compression = compression;

@@ -1,9 +1,10 @@
 // camstick export DATASET --euroc DIR | --tum FILE | --bag OUT.bag | --mcap OUT.mcap |
 // --rosbag2 DIR: a dataset in the layouts SLAM benchmarks, ROS 1 and ROS 2 read (--mcap and
-// --rosbag2: drivers/ros2/recording_export.h, what Foxglove and `ros2 bag play` open). --bag (drivers/ros1/bag.h) carries both controllers
-// as tf and PoseStamped, the fused camera trajectory, the image stamps and PNG images: what
-// `camstick import` reads back exactly. The ground truth exported is T_W_C at the image stamps: the valid rows
-// of fused/groundtruth_per_image.csv (what `camstick fuse` computed) when present, else the
+// --rosbag2: drivers/ros2/recording_export.h, what Foxglove and `ros2 bag play` open).
+// --bag (drivers/ros1/bag.h) carries both controllers as tf and PoseStamped, the fused
+// camera trajectory, the image stamps and PNG images: what `camstick import` reads back
+// exactly. The ground truth exported is T_W_C at the image stamps: the valid rows of
+// fused/groundtruth_per_image.csv (what `camstick fuse` computed) when present, else the
 // simulated truth; the output says which.
 #include <fmt/format.h>
 
@@ -66,8 +67,8 @@ void export_ros2(const ExportArgs& args, const Dataset& dataset) {
     fmt::print(stderr, "export: {:.0f} % written, {:.0f} s elapsed, ETA {:.0f} s\n", 100 * fraction, elapsed,
                fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0);
   };
-  const std::string fused_text = fmt::format("fused: {} camera poses, {} per-image rows", fused.camera.size(),
-                                             fused.per_image.size());
+  const std::string fused_text =
+      fmt::format("fused: {} camera poses, {} per-image rows", fused.camera.size(), fused.per_image.size());
   if (!args.mcap.empty()) {
     const ros2::RecordingExportSummary s = ros2::export_mcap(dataset, fused, args.mcap, progress);
     fmt::print("mcap -> {}: {}; {}\n", args.mcap, topic_counts(s), fused_text);
@@ -96,9 +97,10 @@ void run_export(const ExportArgs& args) {
     }
     const Trajectory fused = fused_path.empty() ? Trajectory{} : io::read_tum(fused_path);
     drivers::export_bag(dataset, fused, args.bag);
-    fmt::print("bag -> {}: {} + {} controller samples, {} images, fused {}\n", args.bag, dataset.controller_1.size(),
-               dataset.controller_2.size(), dataset.images.size(),
-               fused_path.empty() ? std::string("none") : fmt::format("{} poses from {}", fused.size(), fused_path.string()));
+    fmt::print(
+        "bag -> {}: {} + {} controller samples, {} images, fused {}\n", args.bag, dataset.controller_1.size(),
+        dataset.controller_2.size(), dataset.images.size(),
+        fused_path.empty() ? std::string("none") : fmt::format("{} poses from {}", fused.size(), fused_path.string()));
   }
   if (!args.mcap.empty() || !args.rosbag2.empty()) export_ros2(args, dataset);
   if (args.euroc.empty() && args.tum.empty()) return;
@@ -116,8 +118,8 @@ void run_export(const ExportArgs& args) {
   }
   if (!args.tum.empty()) {
     io::write_tum(args.tum, ground_truth,
-                  fmt::format("{}\nground truth T_W_C at the image stamps of {}, from {}",
-                              io::written_by_text(kind), args.dataset, source));
+                  fmt::format("{}\nground truth T_W_C at the image stamps of {}, from {}", io::written_by_text(kind),
+                              args.dataset, source));
     fmt::print("tum -> {}: {} poses\n", args.tum, ground_truth.size());
   }
 }
@@ -130,8 +132,9 @@ void setup_export(CLI::App& app) {
   sub->add_option("--euroc", args->euroc, "EuRoC directory to write (mav0/...)");
   sub->add_option("--tum", args->tum, "TUM file of the ground truth T_W_C at the image stamps");
   sub->add_option("--bag", args->bag, "Rosbag to write (tf, pose topics, fused pose, camera stamps and images)");
-  sub->add_option("--mcap", args->mcap,
-                  "ROS 2 MCAP file to write (tf, pose topics, IMUs, CameraInfo, images, the fused pose with covariance)");
+  sub->add_option(
+      "--mcap", args->mcap,
+      "ROS 2 MCAP file to write (tf, pose topics, IMUs, CameraInfo, images, the fused pose with covariance)");
   sub->add_option("--rosbag2", args->rosbag2, "rosbag2 directory to write (sqlite3 storage, metadata.yaml), as --mcap");
   sub->add_option("--fused", args->fused,
                   "--bag, --mcap, --rosbag2: fused T_W_C trajectory (TUM; default DATASET/fused/camera.tum when "

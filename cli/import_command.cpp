@@ -17,6 +17,7 @@
 
 #include "cli/command.h"
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
 #include "core/version.h"
@@ -58,9 +59,10 @@ Dataset import_libsurvive(const ImportArgs& args) {
                                  args.objects.size()));
   }
   if (args.objects[0] == args.objects[1]) {
-    throw InputError(fmt::format("--objects {},{}: {} named twice (expected two different objects, one per "
-                                 "controller, e.g. WM0,WM1)",
-                                 args.objects[0], args.objects[1], args.objects[0]));
+    throw InputError(
+        fmt::format("--objects {},{}: {} named twice (expected two different objects, one per "
+                    "controller, e.g. WM0,WM1)",
+                    args.objects[0], args.objects[1], args.objects[0]));
   }
   const drivers::LibsurviveImport recording =
       drivers::read_libsurvive_recording(args.source, {args.objects[0], args.objects[1]});
@@ -69,25 +71,23 @@ Dataset import_libsurvive(const ImportArgs& args) {
   d.controller_1 = recording.controllers[0];
   d.controller_2 = recording.controllers[1];
   long skipped = 0;
-  std::string kinds;
-  for (const auto& [kind, count] : recording.skipped) {
-    skipped += count;
-    kinds += fmt::format(" {}={}", kind, count);
-  }
-  d.metadata.provenance = {{"recording", args.source},
-                           {"objects", fmt::format("controller_1={} ({} lines), controller_2={} ({} lines)",
-                                                   args.objects[0], recording.line_kinds[0], args.objects[1],
-                                                   recording.line_kinds[1])},
-                           {"lines", std::to_string(recording.lines)},
-                           {"lines_skipped", kinds.empty() ? "none" : kinds.substr(1)}};
+  for (const auto& [kind, count] : recording.skipped) skipped += count;
+  const std::string kinds = io::counts_text(recording.skipped);
+  d.metadata.provenance = {
+      {"recording", args.source},
+      {"objects", fmt::format("controller_1={} ({} lines), controller_2={} ({} lines)", args.objects[0],
+                              recording.line_kinds[0], args.objects[1], recording.line_kinds[1])},
+      {"lines", std::to_string(recording.lines)},
+      {"lines_skipped", kinds}};
   if (recording.hex_floats) d.metadata.provenance["number_format"] = "hex floats (libsurvive USE_HEX_FLOAT_PRINTF)";
-  fmt::print("{}: {} lines; pose lines imported: {} ({} {}) + {} ({} {}); skipped {}:{}\n", args.source,
+  fmt::print("{}: {} lines; pose lines imported: {} ({} {}) + {} ({} {}); skipped {}: {}\n", args.source,
              recording.lines, d.controller_1.size(), args.objects[0], recording.line_kinds[0], d.controller_2.size(),
-             args.objects[1], recording.line_kinds[1], skipped, kinds.empty() ? " none" : kinds);
+             args.objects[1], recording.line_kinds[1], skipped, kinds);
   if (recording.hex_floats) {
-    fmt::print("{}: numbers in hex-float form (libsurvive built with USE_HEX_FLOAT_PRINTF, \"%0.6a\": 24 significant "
-               "bits)\n",
-               args.source);
+    fmt::print(
+        "{}: numbers in hex-float form (libsurvive built with USE_HEX_FLOAT_PRINTF, \"%0.6a\": 24 significant "
+        "bits)\n",
+        args.source);
   }
   // A killed recorder: what it wrote is imported, and what it lost is said.
   if (recording.cut_line) {
@@ -98,9 +98,10 @@ Dataset import_libsurvive(const ImportArgs& args) {
     fmt::print(stderr, "camstick: warning: {}: {}\n", args.source, cut);
   }
   if (!recording.stream_cut.empty()) {
-    const std::string cut = fmt::format("the gzip stream ends early (zlib: {}): imported the {} complete lines before "
-                                        "the cut; the rest of the recording is lost",
-                                        recording.stream_cut, recording.lines);
+    const std::string cut = fmt::format(
+        "the gzip stream ends early (zlib: {}): imported the {} complete lines before "
+        "the cut; the rest of the recording is lost",
+        recording.stream_cut, recording.lines);
     d.metadata.provenance["stream_cut"] = cut;
     fmt::print(stderr, "camstick: warning: {}: {}\n", args.source, cut);
   }
@@ -122,7 +123,6 @@ std::optional<drivers::IntrinsicsRead> intrinsics_of(const ImportArgs& args) {
   return intrinsics;
 }
 
-/// A rosbag is written by drivers/ros1 as one output set (images as PNG included).
 /// The tracker frames and world frame a preset names, unless the options name them.
 struct ResolvedNames {
   std::string world_frame;
@@ -139,9 +139,10 @@ ResolvedNames resolve_names(const ImportArgs& args) {
     return out;
   }
   if (!args.controller_frames.empty()) {
-    throw InputError(fmt::format("--preset {} and --controller-frames: give one of them (the preset names the frames "
-                                 "from --trackers)",
-                                 args.preset));
+    throw InputError(
+        fmt::format("--preset {} and --controller-frames: give one of them (the preset names the frames "
+                    "from --trackers)",
+                    args.preset));
   }
   out.preset = drivers::resolve_tracker_preset(args.preset, args.trackers);
   if (!args.world_frame_given) out.world_frame = out.preset->world_frame;
@@ -149,14 +150,16 @@ ResolvedNames resolve_names(const ImportArgs& args) {
   return out;
 }
 
+/// A rosbag is written by drivers/ros1 as one output set (images as PNG included).
 void import_rosbag(const ImportArgs& args) {
   drivers::BagTopics topics;
   const ResolvedNames names = resolve_names(args);
   topics.world_frame = names.world_frame;
   if (names.tracker_frames) topics.controller_frames = *names.tracker_frames;
   if (!args.imu_topics.empty() || !args.camera_info_topic.empty()) {
-    throw InputError("--imu-topics and --camera-info-topic are read from ROS 2 recordings only (the ROS 1 import reads "
-                     "the controllers and the camera topic)");
+    throw InputError(
+        "--imu-topics and --camera-info-topic are read from ROS 2 recordings only (the ROS 1 import reads "
+        "the controllers and the camera topic)");
   }
   if (!args.controller_topics.empty()) topics.controller_topics = two(args.controller_topics, "--controller-topics");
   topics.camera_topic = args.camera_topic;
@@ -164,8 +167,7 @@ void import_rosbag(const ImportArgs& args) {
   const drivers::BagImportSummary s = drivers::import_bag(
       args.source, args.out, topics, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
       intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line());
-  std::string others;
-  for (const auto& [topic, n] : s.other_messages) others += fmt::format("{}{} ({})", others.empty() ? "" : ", ", topic, n);
+  const std::string others = io::counts_text(s.other_messages);
   fmt::print("import: {} -> {} (time origin {} ns)\n", args.source, args.out, s.time_origin_ns);
   fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
              s.samples[1], s.repeated_or_older[0], s.repeated_or_older[1]);
@@ -174,19 +176,15 @@ void import_rosbag(const ImportArgs& args) {
   fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
   for (int k = 0; k < 2; ++k) {
     if (s.tf_paths[k].empty()) continue;
-    std::string reasons;
-    for (const auto& [reason, n] : s.tf_rejected[k]) reasons += fmt::format(", {} {}", n, reason);
     fmt::print("tf: controller {}: {}; samples without a pose: {}\n", k + 1, s.tf_paths[k],
-               reasons.empty() ? "none" : reasons.substr(2));
+               io::counts_text(s.tf_rejected[k]));
   }
   for (const auto& [reason, n] : s.tf_ignored) fmt::print("tf: ignored {}: {}\n", reason, n);
   long refused = 0;
   for (const auto& [what, n] : s.rejected) refused += n;
   if (refused > 0) {
-    std::string reasons;
-    for (const auto& [what, n] : s.rejected) reasons += fmt::format("{}{} ({})", reasons.empty() ? "" : "; ", what, n);
     fmt::print(stderr, "camstick: warning: {}: {} samples refused for their values: {}\n", args.source, refused,
-               reasons);
+               io::counts_text(s.rejected));
   }
 }
 
@@ -242,16 +240,14 @@ void import_ros2(const ImportArgs& args) {
   const ros2::RecordingImportSummary s = ros2::import_recording(
       args.source, args.out, options, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
       intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line(), inputs);
-  fmt::print("import: {} ({}, {} messages) -> {} (time origin {} ns{})\n", args.source, s.storage, s.messages,
-             args.out, s.time_origin_ns, s.carried_dataset ? "; dataset.yaml carried by a camstick export" : "");
+  fmt::print("import: {} ({}, {} messages) -> {} (time origin {} ns{})\n", args.source, s.storage, s.messages, args.out,
+             s.time_origin_ns, s.carried_dataset ? "; dataset.yaml carried by a camstick export" : "");
   fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
              s.samples[1], s.out_of_order[0], s.out_of_order[1]);
   for (int k = 0; k < 2; ++k) {
     if (s.tf_paths[k].empty()) continue;
-    std::string reasons;
-    for (const auto& [reason, n] : s.tf_rejected[k]) reasons += fmt::format(", {} {}", n, reason);
     fmt::print("tf: controller {}: {}; samples without a pose: {}\n", k + 1, s.tf_paths[k],
-               reasons.empty() ? "none" : reasons.substr(2));
+               io::counts_text(s.tf_rejected[k]));
   }
   for (const auto& [reason, n] : s.tf_ignored) fmt::print("tf: ignored {}: {}\n", reason, n);
   for (const auto& [device, n] : s.imu_samples) {
@@ -264,19 +260,13 @@ void import_ros2(const ImportArgs& args) {
   fmt::print("images: {} from {} ({} PNG written, {} refused: stamp not after the previous); intrinsics: {}\n",
              s.images, s.camera_topic.empty() ? "no camera topic" : s.camera_topic, s.images_written,
              s.images_out_of_order, s.intrinsics.empty() ? (s.carried_dataset ? "carried" : "none") : s.intrinsics);
-  std::string others;
-  for (const auto& [topic, n] : s.other_messages) others += fmt::format("{}{} ({})", others.empty() ? "" : ", ", topic, n);
-  fmt::print("other topics, not used: {}\n", others.empty() ? "none" : others);
+  fmt::print("other topics, not used: {}\n", io::counts_text(s.other_messages));
   for (const std::string& w : s.warnings) fmt::print(stderr, "camstick: warning: {}\n", w);
   long refused = 0;
-  std::string reasons;
-  for (const auto& [what, n] : s.refused) {
-    refused += n;
-    reasons += fmt::format("{}{} ({})", reasons.empty() ? "" : "; ", what, n);
-  }
+  for (const auto& [what, n] : s.refused) refused += n;
   if (refused > 0) {
     fmt::print(stderr, "camstick: warning: {}: {} samples refused for their values: {}\n", args.source, refused,
-               reasons);
+               io::counts_text(s.refused));
   }
 }
 
@@ -287,9 +277,10 @@ void run_import(const ImportArgs& args) {
     return import_ros2(args);
   }
   if (!args.preset.empty() || !args.trackers.empty()) {
-    throw InputError(fmt::format("{}: --preset and --trackers name ROS topics and frames (expected a rosbag, an "
-                                 "MCAP file, a .db3 or a rosbag2 directory)",
-                                 args.source));
+    throw InputError(
+        fmt::format("{}: --preset and --trackers name ROS topics and frames (expected a rosbag, an "
+                    "MCAP file, a .db3 or a rosbag2 directory)",
+                    args.source));
   }
   // The dataset is one output set, refused before the recording is read when --out is, holds
   // or lies in the recording or the camera file, or holds files `import` did not write.
@@ -309,8 +300,9 @@ void run_import(const ImportArgs& args) {
       fmt::print("ground truth: {}\n", d.metadata.provenance.at("ground_truth"));
     }
   } else {
-    throw InputError(args.source + ": unknown recording (expected a rosbag .bag, a ROS 2 .mcap, .db3 or rosbag2 "
-                                   "directory, a libsurvive .rec or .rec.gz, or an EuRoC directory with mav0/)");
+    throw InputError(args.source +
+                     ": unknown recording (expected a rosbag .bag, a ROS 2 .mcap, .db3 or rosbag2 "
+                     "directory, a libsurvive .rec or .rec.gz, or an EuRoC directory with mav0/)");
   }
   if (const auto intrinsics = intrinsics_of(args)) {
     d.metadata.camera = intrinsics->camera;
@@ -318,15 +310,17 @@ void run_import(const ImportArgs& args) {
   }
   d.metadata.camstick_version = version();
   d.metadata.commit = git_commit();
-  io::write_dataset(d, output.staging(), fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
+  io::write_dataset(d, output.staging(),
+                    fmt::format("camstick {} ({}) import {}", version(), git_commit(), args.source));
   output.commit();
   fmt::print("dataset -> {}\n", args.out);
 }
 
 void setup_import(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
-  CLI::App* sub = app.add_subcommand("import", "Import a recording (rosbag, ROS 2 MCAP / rosbag2, libsurvive "
-                                               ".rec/.rec.gz, EuRoC directory) as a dataset directory");
+  CLI::App* sub = app.add_subcommand("import",
+                                     "Import a recording (rosbag, ROS 2 MCAP / rosbag2, libsurvive "
+                                     ".rec/.rec.gz, EuRoC directory) as a dataset directory");
   sub->add_option("source", args->source,
                   "Recording: FILE.bag, FILE.mcap, FILE.db3, a rosbag2 directory, FILE.rec, FILE.rec.gz or an EuRoC "
                   "directory")
@@ -354,11 +348,13 @@ void setup_import(CLI::App& app) {
       },
       "ROS: tf frame the controllers' poses are composed in (default world, or the preset's)");
   sub->add_option("--controller-frames", args->controller_frames, "ROS: tf frames of controller 1 and 2")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->add_option("--controller-topics", args->controller_topics,
                   "ROS: PoseStamped / PoseWithCovarianceStamped (ROS 2 also TransformStamped) topics of controller 1 "
                   "and 2 (instead of tf)")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->add_option("--camera-topic", args->camera_topic,
                   "ROS: Image, CompressedImage (ROS 2) or CameraInfo topic (default /camera/image_raw/compressed, "
                   "/camera/image_raw or /camera/camera_info, the first present)");
@@ -367,7 +363,8 @@ void setup_import(CLI::App& app) {
   sub->add_option("--imu-topics", args->imu_topics,
                   "ROS 2: sensor_msgs/Imu topics of controller 1 and 2, each TOPIC or TOPIC@FRAME_ID (default: the "
                   "preset's, else /controller_1/imu, /controller_2/imu and /camera/imu when present)")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')
+      ->expected(2);
   sub->callback([args] { run_import(*args); });
 }
 

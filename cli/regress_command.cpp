@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include "cli/command.h"
-#include "cli/validators.h"
 #include "cli/set_option.h"
+#include "cli/validators.h"
 #include "core/io/output_ownership.h"
 #include "core/version.h"
 #include "experiments/regress/regress_baseline.h"
@@ -31,7 +31,7 @@ std::string default_bench() {
 
 void run_regress(const RegressArgs& args) {
   using namespace experiments::regress;
-  const std::vector<sim::Override> overrides = sim::parse_overrides(args.overrides);
+  const std::vector<config::Override> overrides = config::parse_overrides(args.overrides);
   // Read the baseline first: a bad one is bad input before any work; --update replaces
   // only a baseline (read_baseline refuses any other file) in a place it can write.
   if (args.update) {
@@ -71,8 +71,8 @@ void run_regress(const RegressArgs& args) {
     return;
   }
   if (comparison.regressions > 0) {
-    fmt::print("{} regression{} against {} (commit {})\n", comparison.regressions, comparison.regressions == 1 ? "" : "s",
-               args.baseline, baseline->commit);
+    fmt::print("{} regression{} against {} (commit {})\n", comparison.regressions,
+               comparison.regressions == 1 ? "" : "s", args.baseline, baseline->commit);
     std::fflush(stdout);
     std::exit(1);
   }
@@ -82,8 +82,9 @@ void run_regress(const RegressArgs& args) {
 void setup_regress(CLI::App& app) {
   auto args = std::make_shared<RegressArgs>();
   CLI::App* sub = app.add_subcommand(
-      "regress", "Regression benchmark: quick accuracy suite (E1-E6 and generalisation cases) and a benchmark subset "
-                 "against a baseline; exit 1 on a regression");
+      "regress",
+      "Regression benchmark: quick accuracy suite (E1-E6 and generalisation cases) and a benchmark subset "
+      "against a baseline; exit 1 on a regression");
   sub->add_option("--baseline", args->baseline, "Baseline JSON")->capture_default_str();
   sub->add_flag("--update", args->update, "Write this run as the new baseline (no verdict)");
   sub->add_flag("--no-speed", args->no_speed, "Accuracy only (what CI runs)");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/io/counts_text.h"
 #include "core/io/output_set.h"
 #include "core/units.h"
 #include "core/version.h"
@@ -115,8 +116,9 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
                     r.rigidity_gap_source);
   const RigidityStatistics& g = r.rigidity;
   md += "## Rigidity of the two controllers (the paper's Table 2)\n\n";
-  md += "| samples | distance mean [mm] | max dev [mm] | std [mm] | angle mean [deg] | max dev [deg] | std [deg] |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "| samples | distance mean [mm] | max dev [mm] | std [mm] | angle mean [deg] | max dev [deg] | std [deg] |\n"
+      "|---|---|---|---|---|---|---|\n";
   md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n\n", g.distance_m.count, fixed(g.distance_m.mean * kMm),
                     fixed(g.distance_m.max_deviation * kMm), fixed(g.distance_m.std * kMm),
                     fixed(g.angle_rad.mean * kDeg), fixed(g.angle_rad.max_deviation * kDeg, 3),
@@ -134,8 +136,10 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   }
   const handeye::CameraAgreement& a = r.agreement;
   md += "## Camera-to-camera agreement through both calibrations (the paper's Table 4)\n\n";
-  md += "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "| stamps | mean [mm] | max [mm] | max dev [mm] | std [mm] | mean [deg] | max [deg] | max dev [deg] | std [deg] "
+      "|\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n\n", a.translation.count,
                     fixed(a.translation.mean * kMm), fixed(a.translation.max * kMm),
                     fixed(a.translation.max_deviation * kMm), fixed(a.translation.std * kMm),
@@ -145,15 +149,17 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   md += "## Tracked against optical camera pose (the paper's Table 5)\n\n";
   long images_rejected = 0;
   for (const auto& [reason, n] : r.samples.rejected) images_rejected += n;
-  md += fmt::format("Images compared: {}; images without a usable sample: {}", r.samples.samples.size(),
-                    images_rejected);
-  for (const auto& [reason, n] : r.samples.rejected) md += fmt::format(", {} {}", reason, n);
-  md += fmt::format("; images where the fused pose was not valid: {}.\n\n", r.fused_invalid_at_images);
+  md += fmt::format(
+      "Images compared: {}; images without a usable sample: {} ({}); images where the fused pose was not valid: "
+      "{}.\n\n",
+      r.samples.samples.size(), images_rejected, io::counts_text(r.samples.rejected), r.fused_invalid_at_images);
   if (r.has_target_pose) {
     md += fmt::format("T_W_B from the {}.\n\n", r.target_pose_source == "chain"
-                                                   ? "chain of every compared image (the calibration file has none)"
-                                                   : "calibration file");
-    md += "| against the optical pose | images | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
+                                                    ? "chain of every compared image (the calibration file has none)"
+                                                    : "calibration file");
+    md +=
+        "| against the optical pose | images | mean [mm] | std [mm] | mean [deg] | std [deg] "
+        "|\n|---|---|---|---|---|---|\n";
     md += error_row("controller 1", r.optical_vs_camera[0]);
     md += error_row("controller 2", r.optical_vs_camera[1]);
     md += error_row("fused (" + r.filter + ")", r.optical_vs_fused);
@@ -163,7 +169,9 @@ std::string evaluation_markdown(const RecordingEvaluation& r, const std::vector<
   }
   if (r.has_truth) {
     md += "## Against the truth (simulated dataset)\n\n";
-    md += "| against the true camera pose | poses | mean [mm] | std [mm] | mean [deg] | std [deg] |\n|---|---|---|---|---|---|\n";
+    md +=
+        "| against the true camera pose | poses | mean [mm] | std [mm] | mean [deg] | std [deg] "
+        "|\n|---|---|---|---|---|---|\n";
     md += error_row("controller 1, at the images", r.truth_vs_camera[0]);
     md += error_row("controller 2, at the images", r.truth_vs_camera[1]);
     md += error_row("fused, at the images", r.truth_vs_fused);
@@ -197,11 +205,11 @@ void write_evaluation(const std::filesystem::path& out_dir, const RecordingEvalu
         {deviation_series("translation deviation [mm]", r.agreement.t_s, r.agreement.translation_m, kMm),
          deviation_series("rotation deviation [deg]", r.agreement.t_s, r.agreement.rotation_rad, kDeg)}));
     if (r.has_target_pose && r.optical_vs_camera[0].translation.count > 1) {
-      pngs.push_back(plot_deviation_over_time(
-          set.staging(), "optical_vs_tracked.png", "tracked against optical camera pose (Table 5)",
-          {error_series("controller 1 [mm]", r.optical_vs_camera[0], true),
-           error_series("controller 2 [mm]", r.optical_vs_camera[1], true),
-           error_series("fused [mm]", r.optical_vs_fused, true)}));
+      pngs.push_back(plot_deviation_over_time(set.staging(), "optical_vs_tracked.png",
+                                              "tracked against optical camera pose (Table 5)",
+                                              {error_series("controller 1 [mm]", r.optical_vs_camera[0], true),
+                                               error_series("controller 2 [mm]", r.optical_vs_camera[1], true),
+                                               error_series("fused [mm]", r.optical_vs_fused, true)}));
     }
   }
   set.write("evaluation.json", evaluation_json(r));

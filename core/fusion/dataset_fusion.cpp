@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
 #include "core/fusion/offline_fusion.h"
 #include "core/fusion/plausibility.h"
 #include "core/fusion/rts_smoother.h"
+#include "core/io/counts_text.h"
 
 namespace camstick::fusion {
 
@@ -53,24 +55,23 @@ void check_after_fusing(const Dataset& dataset, const FusionCounters& counters) 
     }
   }
   if (unused.empty()) return;
-  std::string reasons;
-  for (const auto& [reason, n] : counters.rejected_by_reason()) {
-    if (n > 0) reasons += fmt::format(" {}={}", reason, n);
-  }
-  throw InputError(fmt::format("{} (rejected:{}; expected controllers the filter can trust)", fmt::join(unused, "; "),
-                               reasons));
+  // The reasons that refused something: the error's one line names what went wrong.
+  std::map<std::string, long> refused = counters.rejected_by_reason();
+  std::erase_if(refused, [](const auto& entry) { return entry.second == 0; });
+  throw InputError(fmt::format("{} (rejected: {}; expected controllers the filter can trust)", fmt::join(unused, "; "),
+                               io::counts_text(refused)));
 }
 
 }  // namespace
 
 DatasetFusion fuse_dataset(const Dataset& dataset, const CalibrationFile& calibration, const FusionOptions& options,
                            const std::string& filter_name, bool smooth, const std::string& calibration_name) {
-  const std::vector<std::string>& smoothable = smoothable_filters();
-  if (smooth && std::find(smoothable.begin(), smoothable.end(), filter_name) == smoothable.end()) {
+  // An unknown name, or one the smoother cannot run over, is bad input before any work.
+  if (smooth && !filter_descriptor(filter_name).smoother) {
     throw InputError(fmt::format("--smooth runs the RTS smoother over {}; it cannot smooth '{}'",
-                                 fmt::join(smoothable, " or "), filter_name));
+                                 fmt::join(smoothable_filters(), " or "), filter_name));
   }
-  make_filter(filter_name, options);  // InputError for an unknown name, before any work
+  make_filter(filter_name, options);  // InputError for options the filter cannot run with
   const std::vector<PoseSample> stream = dataset.pose_stream();
   check_before_fusing(dataset, stream, calibration, options, calibration_name);
   std::vector<double> image_stamps_s;
@@ -111,8 +112,7 @@ DatasetFusion fuse_at_tracking_and_images(const std::vector<PoseSample>& stream,
   std::vector<double> times;
   times.reserve(queries.size());
   for (const Query& q : queries) times.push_back(q.t_s);
-  const FusionRun run = smooth ? fusion::smooth(stream, imu, times, T_H1_C, T_H2_C, options, filter_name)
-                               : fuse(stream, imu, times, T_H1_C, T_H2_C, options, filter_name);
+  const FusionRun run = run_estimator({filter_name, smooth}, stream, imu, times, T_H1_C, T_H2_C, options);
   DatasetFusion out;
   out.filter = run.filter;
   out.counters = run.counters;

@@ -43,8 +43,7 @@ std::string format_tum_header(const std::string& header_comment);
 /// the quaternion normalised with qw >= 0).
 void append_tum_line(std::string& out, const StampedPose& sample);
 /// Writes a TUM file atomically; throws InputError if timestamps do not increase.
-void write_tum(const std::filesystem::path& path, const Trajectory& trajectory,
-               const std::string& header_comment = "");
+void write_tum(const std::filesystem::path& path, const Trajectory& trajectory, const std::string& header_comment = "");
 
 }  // namespace io
 }  // namespace camstick

@@ -42,9 +42,9 @@ boost::shared_ptr<M> checked_instance(const rosbag::MessageInstance& m, const st
   std::vector<std::uint8_t> bytes(m.size());
   ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
   m.write(out);
-  check_message_array_lengths(m.getDataType(), bytes.data(), bytes.size(),
-                              fmt::format("{}: {} message on {} at {} s", bag.string(), m.getDataType(), m.getTopic(),
-                                          m.getTime().toSec()));
+  check_message_array_lengths(
+      m.getDataType(), bytes.data(), bytes.size(),
+      fmt::format("{}: {} message on {} at {} s", bag.string(), m.getDataType(), m.getTopic(), m.getTime().toSec()));
   auto message = boost::make_shared<M>();
   ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
   ros::serialization::deserialize(in, *message);
@@ -68,12 +68,12 @@ constexpr const char* kNotItsType = "its connection's md5sum is not that of its 
 
 /// The message's decoding failed: bad input naming the message (librosbag's and
 /// roscpp's exceptions say only what overran).
-[[noreturn]] void throw_damaged_message(const std::filesystem::path& path, const rosbag::MessageInstance& m,
-                                        long index, const std::string& what) {
-  throw InputError(fmt::format("{}: message {} on {} ({}, received at {:.9f} s) is damaged: {} (expected a "
-                               "complete {} message)",
-                               path.string(), index, m.getTopic(), m.getDataType(), m.getTime().toSec(), what,
-                               m.getDataType()));
+[[noreturn]] void throw_damaged_message(const std::filesystem::path& path, const rosbag::MessageInstance& m, long index,
+                                        const std::string& what) {
+  throw InputError(
+      fmt::format("{}: message {} on {} ({}, received at {:.9f} s) is damaged: {} (expected a "
+                  "complete {} message)",
+                  path.string(), index, m.getTopic(), m.getDataType(), m.getTime().toSec(), what, m.getDataType()));
 }
 
 Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& topics, BagImportSummary& summary,
@@ -230,7 +230,8 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
   for (int k = 0; k < 2; ++k) {
     if (!samples[k].empty()) continue;
     if (topics.controller_topics) {
-      throw InputError(fmt::format("{}: topic {} has no usable messages{}", path.string(), (*topics.controller_topics)[k],
+      throw InputError(fmt::format("{}: topic {} has no usable messages{}", path.string(),
+                                   (*topics.controller_topics)[k],
                                    summary.rejected.empty() ? "" : " (every one refused for its values)"));
     }
     std::string reasons;
@@ -243,14 +244,16 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
   }
   // The origin: the one a camstick export carried, else the whole second of the first stamp.
   std::int64_t first = samples[0].front().ns;
-  for (const auto& s : samples) for (const NsPose& p : s) first = std::min(first, p.ns);
+  for (const auto& s : samples)
+    for (const NsPose& p : s) first = std::min(first, p.ns);
   for (std::int64_t ns : image_ns) first = std::min(first, ns);
   const std::int64_t origin = carried_origin ? *carried_origin : first / 1000000000LL * 1000000000LL;
   summary.time_origin_ns = origin;
 
   Dataset d;
   for (int k = 0; k < 2; ++k) {
-    std::stable_sort(samples[k].begin(), samples[k].end(), [](const NsPose& a, const NsPose& b) { return a.ns < b.ns; });
+    std::stable_sort(samples[k].begin(), samples[k].end(),
+                     [](const NsPose& a, const NsPose& b) { return a.ns < b.ns; });
     Trajectory& out = k == 0 ? d.controller_1 : d.controller_2;
     std::int64_t previous = 0;
     for (const NsPose& s : samples[k]) {
@@ -288,12 +291,13 @@ Dataset read_bag_messages(const std::filesystem::path& path, const BagTopics& to
     const auto rate = [](const Trajectory& t) {
       return t.size() > 1 ? static_cast<double>(t.size() - 1) / (t.back().t_s - t.front().t_s) : 0.0;
     };
-    const double camera_hz = d.images.size() > 1 ? static_cast<double>(d.images.size() - 1) /
-                                                       (d.images.back().t_s - d.images.front().t_s)
-                                                 : 0.0;
-    const std::string source = topics.controller_topics
-                                   ? fmt::format("topics {}, {}", (*topics.controller_topics)[0], (*topics.controller_topics)[1])
-                                   : fmt::format("tf {}; {}", summary.tf_paths[0], summary.tf_paths[1]);
+    const double camera_hz =
+        d.images.size() > 1 ? static_cast<double>(d.images.size() - 1) / (d.images.back().t_s - d.images.front().t_s)
+                            : 0.0;
+    const std::string source =
+        topics.controller_topics
+            ? fmt::format("topics {}, {}", (*topics.controller_topics)[0], (*topics.controller_topics)[1])
+            : fmt::format("tf {}; {}", summary.tf_paths[0], summary.tf_paths[1]);
     // Times are s since time_origin_ns (the bag's first used stamp).
     d.metadata.source = "rosbag";
     d.metadata.time_origin_ns = origin;
@@ -320,8 +324,7 @@ Dataset read_bag(const std::filesystem::path& path, const BagTopics& topics, Bag
 
 BagImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& out_dir,
                             const BagTopics& topics, const std::optional<FisheyeCamera>& camera,
-                            const std::string& camera_source,
-                            const std::string& command) {
+                            const std::string& camera_source, const std::string& command) {
   io::OutputRules rules;
   rules.inputs = {bag};
   io::OutputSet set(out_dir, command, rules);

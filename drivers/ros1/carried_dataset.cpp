@@ -9,8 +9,8 @@ namespace camstick::drivers {
 
 std::string format_carried_dataset(std::int64_t time_origin_ns, const DatasetMetadata& metadata) {
   YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "time_origin_ns" << YAML::Value << time_origin_ns << YAML::Key
-    << "dataset_yaml" << YAML::Value << YAML::Literal << io::format_metadata(metadata) << YAML::EndMap;
+  e << YAML::BeginMap << YAML::Key << "time_origin_ns" << YAML::Value << time_origin_ns << YAML::Key << "dataset_yaml"
+    << YAML::Value << YAML::Literal << io::format_metadata(metadata) << YAML::EndMap;
   return e.c_str();
 }
 

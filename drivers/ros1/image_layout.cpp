@@ -32,9 +32,10 @@ cv::Mat image_pixels_to_mat(const ImagePixels& image, const std::string& where) 
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * CV_ELEM_SIZE(type);
   if (image.width == 0 || image.height == 0 || image.width > (1u << 20) || image.height > (1u << 20) ||
       image.step < row_bytes || image.size < static_cast<std::size_t>(image.step) * image.height) {
-    throw InputError(fmt::format("{}: image {}x{} with step {} and {} bytes (expected step >= {} and step x height "
-                                 "bytes)",
-                                 where, image.width, image.height, image.step, image.size, row_bytes));
+    throw InputError(
+        fmt::format("{}: image {}x{} with step {} and {} bytes (expected step >= {} and step x height "
+                    "bytes)",
+                    where, image.width, image.height, image.step, image.size, row_bytes));
   }
   const cv::Mat view(static_cast<int>(image.height), static_cast<int>(image.width), type,
                      const_cast<std::uint8_t*>(image.data), image.step);

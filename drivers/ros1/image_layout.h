@@ -12,7 +12,7 @@ namespace camstick::drivers {
 
 /// A view of an Image message's fields (the bytes are not copied).
 struct ImagePixels {
-  std::string encoding;  ///< sensor_msgs/image_encodings: "mono8", "rgb8", ...
+  std::string encoding;                 ///< sensor_msgs/image_encodings: "mono8", "rgb8", ...
   std::uint32_t width = 0, height = 0;  ///< px
   std::uint32_t step = 0;               ///< bytes per row
   bool is_bigendian = false;

@@ -13,10 +13,10 @@
 #include <tf2_msgs/TFMessage.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
-#include <algorithm>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <atomic>
 #include <chrono>
@@ -29,14 +29,15 @@
 
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
-#include "core/system/interrupt.h"
 #include "core/io/calibration_file.h"
+#include "core/system/interrupt.h"
+#include "drivers/live/latency_histogram.h"
+#include "drivers/live/live_fusion.h"
+#include "drivers/live/node_summary.h"
+#include "drivers/live/output_writer.h"
+#include "drivers/live/process.h"
+#include "drivers/live/stamp_order_merge.h"
 #include "drivers/ros1/conversions.h"
-#include "drivers/ros1/latency_histogram.h"
-#include "drivers/ros1/live_fusion.h"
-#include "drivers/ros1/output_writer.h"
-#include "drivers/ros1/process.h"
-#include "drivers/ros1/stamp_order_merge.h"
 
 namespace camstick::drivers {
 namespace {
@@ -47,7 +48,7 @@ int pose_streams(const NodeConfig& config) { return config.input == NodeConfig::
 /// IMU topics go through the merge only for a filter that uses them (the others only count
 /// them, and must not hold poses back for them).
 int imu_streams(const NodeConfig& config) {
-  return fusion::make_filter(config.filter, config.fusion)->uses_imu() ? config.imu_topic_count() : 0;
+  return fusion::filter_descriptor(config.filter).uses_imu ? config.imu_topic_count() : 0;
 }
 
 /// The merge's and the in-node latency's clock: steady (a wall-clock step must not hold
@@ -56,7 +57,9 @@ double steady_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::string strip_slash(const std::string& frame) { return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame; }
+std::string strip_slash(const std::string& frame) {
+  return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+}
 
 /// ROS parameters (XML-RPC values) as YAML, so that the file and the parameters go
 /// through the same strict reader.
@@ -121,7 +124,7 @@ class LiveNode {
   void ensure_origin(const ros::Time& stamp);
   void check_inputs(double now_wall_s);
   void publish_diagnostics(bool stale);
-  std::string summary_yaml() const;
+  NodeSummary summary() const;
   void hand_over();
 
   NodeConfig config_;
@@ -152,7 +155,8 @@ class LiveNode {
 
 void LiveNode::ensure_origin(const ros::Time& stamp) {
   if (origin_ns_) return;
-  origin_ns_ = config_.time_origin_s ? *config_.time_origin_s * 1000000000LL : static_cast<std::int64_t>(stamp.sec) * 1000000000LL;
+  origin_ns_ = config_.time_origin_s ? *config_.time_origin_s * 1000000000LL
+                                     : static_cast<std::int64_t>(stamp.sec) * 1000000000LL;
 }
 
 void LiveNode::on_tf(const tf2_msgs::TFMessage::ConstPtr& msg) {
@@ -193,8 +197,8 @@ void LiveNode::process(const std::vector<StampOrderMerge::Released>& items) {
 void LiveNode::on_sample(const PoseSample& sample, double arrival_steady_s) {
   const std::optional<fusion::CameraEstimate> estimate = fusion_.on_sample(sample);
   if (!estimate || !estimate->valid) return;
-  pose_pub_.publish(pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_,
-                                             config_.world_frame));
+  pose_pub_.publish(
+      pose_with_covariance_msg(estimate->T_W_C, estimate->covariance, estimate->t_s, *origin_ns_, config_.world_frame));
   const ros::Time stamp = stamp_at(sample.t_s, *origin_ns_);
   const std::int64_t ns = to_ns(stamp);
   if (config_.publish_tf && ns > last_tf_ns_) {
@@ -253,8 +257,9 @@ void LiveNode::publish_diagnostics(bool stale) {
   for (int k = 0; k < 2; ++k) {
     if (reported_missing_[k]) {
       missing += fmt::format("{}no input for controller {} ({})", missing.empty() ? "" : "; ", k + 1,
-                             config_.input == NodeConfig::Input::kTf ? config_.world_frame + " -> " + config_.controller_frames[k]
-                                                                     : config_.controller_topics[k]);
+                             config_.input == NodeConfig::Input::kTf
+                                 ? config_.world_frame + " -> " + config_.controller_frames[k]
+                                 : config_.controller_topics[k]);
     }
   }
   if (!fusion_.fusing()) {
@@ -265,7 +270,8 @@ void LiveNode::publish_diagnostics(bool stale) {
     status.message = missing;
   } else if (stale) {
     status.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    status.message = fmt::format("camera pose invalid: no controller sample for more than {} s (fusion.timeout_s)", config_.fusion.timeout_s);
+    status.message = fmt::format("camera pose invalid: no controller sample for more than {} s (fusion.timeout_s)",
+                                 config_.fusion.timeout_s);
   } else if (!missing.empty()) {
     status.level = diagnostic_msgs::DiagnosticStatus::WARN;
     status.message = missing;
@@ -280,7 +286,8 @@ void LiveNode::publish_diagnostics(bool stale) {
     status.values.push_back(kv);
   };
   const fusion::FusionCounters& c = fusion_.counters();
-  add("valid", stale || !fusion_.fusing() ? "false" : (std::string(fusion_.last_status()) == "valid" ? "true" : "false"));
+  add("valid",
+      stale || !fusion_.fusing() ? "false" : (std::string(fusion_.last_status()) == "valid" ? "true" : "false"));
   add("status", stale ? "timed_out" : fusion_.last_status());
   for (int k = 0; k < 2; ++k) {
     add(fmt::format("controller_{}_rate_hz", k + 1), fmt::format("{:.1f}", window_received_[k] / window));
@@ -317,40 +324,41 @@ void LiveNode::publish_diagnostics(bool stale) {
   diagnostics_pub_.publish(array);
 }
 
-std::string LiveNode::summary_yaml() const {
+NodeSummary LiveNode::summary() const {
   const fusion::FusionCounters& c = fusion_.counters();
-  std::string reasons;
-  for (const auto& [reason, n] : c.rejected_by_reason()) reasons += fmt::format("{}{}: {}", reasons.empty() ? "" : ", ", reason, n);
-  return fmt::format(
-      "# camstick node summary (rewritten with the outputs)\n"
-      "filter: {}\ntracker_error_model: '{}'\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
-      "# the CPUs the node may run on\ncpus: [{}]\n"
-      "samples: {{controller_1: {}, controller_2: {}, accepted: {}, not_used: {}, rejected: {}, reinitializations: {}, "
-      "divergences: {}}}\nrejected: {{{}}}\n"
-      "estimates: {{valid: {}, invalid: {}, published: {}}}\n"
-      "images: {{received: {}, refused_not_increasing: {}, answered: {}, valid: {}}}\n"
-      "imu: {{received: {}, not_used: {}}}\n"
-      "# samples the connection merge released after merge_max_wait_s, and after one fuse reads after them\n"
-      "merge_timed_out: {}\nmerge_misordered: {}\n"
-      "latency_max_ms: {:.3f}\n"
-      "# stamp -> publish over the whole run (10 us bins)\n"
-      "latency_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n"
-      "# of it, the node's part: the message's callback -> publish (10 us bins)\n"
-      "in_node_ms: {{count: {}, p50: {:.3f}, p99: {:.3f}, max: {:.3f}}}\n",
-      config_.filter, fusion::tracker_error_model(config_.filter, config_.fusion), config_.calibration,
-      fusion_.fusing() ? "true" : "false",
-      origin_ns_ ? std::to_string(*origin_ns_) : "null", fmt::join(allowed_cpus(), ", "),
-      fusion_.samples_received(1), fusion_.samples_received(2),
-      c.accepted, c.not_used, c.total_rejected(), c.reinitializations, c.divergences, reasons,
-      fusion_.estimates_valid(), fusion_.estimates_invalid(), published_, fusion_.images_received(),
-      fusion_.images_refused(), fusion_.images_answered(), fusion_.images_valid(), fusion_.imu_received(),
-      fusion_.imu_not_used(), merge_.timed_out(), merge_.misordered(), 1e3 * latency_max_total_s_,
-      latency_run_.count(), 1e3 * latency_run_.quantile(0.5), 1e3 * latency_run_.quantile(0.99), 1e3 * latency_run_.max_s(),
-      in_node_run_.count(), 1e3 * in_node_run_.quantile(0.5), 1e3 * in_node_run_.quantile(0.99), 1e3 * in_node_run_.max_s());
+  NodeSummary s;
+  s.filter = config_.filter;
+  s.tracker_error_model = fusion::tracker_error_model(config_.filter, config_.fusion);
+  s.calibration = config_.calibration;
+  s.fusing = fusion_.fusing();
+  s.time_origin_ns = origin_ns_;
+  s.cpus = allowed_cpus();
+  for (int k = 0; k < 2; ++k) s.samples_received[k] = fusion_.samples_received(k + 1);
+  s.accepted = c.accepted;
+  s.not_used = c.not_used;
+  s.rejected = c.total_rejected();
+  s.reinitializations = c.reinitializations;
+  s.divergences = c.divergences;
+  s.rejected_by_reason = c.rejected_by_reason();
+  s.estimates_valid = fusion_.estimates_valid();
+  s.estimates_invalid = fusion_.estimates_invalid();
+  s.published = published_;
+  s.images_received = fusion_.images_received();
+  s.images_refused_not_increasing = fusion_.images_refused();
+  s.images_answered = fusion_.images_answered();
+  s.images_valid = fusion_.images_valid();
+  s.imu_received = fusion_.imu_received();
+  s.imu_not_used = fusion_.imu_not_used();
+  s.merge_timed_out = merge_.timed_out();
+  s.merge_misordered = merge_.misordered();
+  s.latency_max_ms = 1e3 * latency_max_total_s_;
+  s.latency = latency_run_.summary();
+  s.in_node = in_node_run_.summary();
+  return s;
 }
 
 void LiveNode::hand_over() {
-  if (writer_) writer_->hand_over(fusion_.take_tum_lines(), fusion_.take_csv_rows(), summary_yaml());
+  if (writer_) writer_->hand_over(fusion_.take_tum_lines(), fusion_.take_csv_rows(), summary().to_yaml());
 }
 
 void LiveNode::start_io() {
@@ -388,27 +396,29 @@ void LiveNode::start_io() {
   const bool merge_imu = merge_.streams() > pose_streams(config_);
   for (int k = 0, stream = pose_streams(config_); k < 2; ++k) {
     if (config_.imu_topics[k].empty()) continue;
-    subscribers_.push_back(nh_.subscribe<sensor_msgs::Imu>(
-        config_.imu_topics[k], q,
-        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([this, k, stream = merge_imu ? stream : -1](const auto& m) {
-          ensure_origin(m->header.stamp);
-          receive(stream, imu_from_msg(*m, k + 1, *origin_ns_));
-        }),
-        ros::VoidConstPtr(), hints));
+    subscribers_.push_back(
+        nh_.subscribe<sensor_msgs::Imu>(config_.imu_topics[k], q,
+                                        boost::function<void(const sensor_msgs::Imu::ConstPtr&)>(
+                                            [this, k, stream = merge_imu ? stream : -1](const auto& m) {
+                                              ensure_origin(m->header.stamp);
+                                              receive(stream, imu_from_msg(*m, k + 1, *origin_ns_));
+                                            }),
+                                        ros::VoidConstPtr(), hints));
     ++stream;
   }
   if (!config_.camera_topic.empty()) {
     if (config_.camera_kind == NodeConfig::CameraKind::kImage) {
       subscribers_.push_back(nh_.subscribe<sensor_msgs::Image>(
-          config_.camera_topic, q,
-          boost::function<void(const sensor_msgs::Image::ConstPtr&)>([this](const auto& m) { on_camera(m->header.stamp); }),
+          config_.camera_topic, q, boost::function<void(const sensor_msgs::Image::ConstPtr&)>([this](const auto& m) {
+            on_camera(m->header.stamp);
+          }),
           ros::VoidConstPtr(), hints));
     } else {
-      subscribers_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
-          config_.camera_topic, q,
-          boost::function<void(const sensor_msgs::CameraInfo::ConstPtr&)>(
-              [this](const auto& m) { on_camera(m->header.stamp); }),
-          ros::VoidConstPtr(), hints));
+      subscribers_.push_back(
+          nh_.subscribe<sensor_msgs::CameraInfo>(config_.camera_topic, q,
+                                                 boost::function<void(const sensor_msgs::CameraInfo::ConstPtr&)>(
+                                                     [this](const auto& m) { on_camera(m->header.stamp); }),
+                                                 ros::VoidConstPtr(), hints));
     }
   }
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(config_.output_topic, q);
@@ -417,8 +427,9 @@ void LiveNode::start_io() {
   if (!config_.out_dir.empty()) {
     writer_ = std::make_unique<OutputWriter>(
         config_.out_dir, command_,
-        io::format_tum({}, fmt::format("fused T_W_C ({}), camstick node, calibration {}; t in s since time_origin_ns of node.yaml",
-                                       config_.filter, config_.calibration)),
+        io::format_tum(
+            {}, fmt::format("fused T_W_C ({}), camstick node, calibration {}; t in s since time_origin_ns of node.yaml",
+                            config_.filter, config_.calibration)),
         LiveFusion::csv_header(), !config_.camera_topic.empty(), config_.write_period_s);
   }
 }
@@ -470,7 +481,8 @@ int LiveNode::run() {
   if (writer_) writer_->stop();
   if (master_lost) {
     throw std::runtime_error(fmt::format("camstick node: lost the ROS master at {}; outputs written{}; exiting",
-                                         ros::master::getURI(), config_.out_dir.empty() ? "" : " to " + config_.out_dir));
+                                         ros::master::getURI(),
+                                         config_.out_dir.empty() ? "" : " to " + config_.out_dir));
   }
   publish_diagnostics(stale_);
   return 0;
@@ -487,9 +499,12 @@ int run_live_node(const NodeArguments& arguments) {
   // Ctrl-C and SIGTERM reach camstick's stop flag (core/system/interrupt.h), not roscpp's
   // handler: one way to stop, polled by the loop, which then writes the outputs.
   ros::init(argc, argv.data(), "camstick", ros::init_options::NoRosout | ros::init_options::NoSigintHandler);
-  if (argc > 1) throw InputError(fmt::format("camstick node: argument '{}' is not a ROS remapping (expected name:=value)", argv[1]));
+  if (argc > 1)
+    throw InputError(
+        fmt::format("camstick node: argument '{}' is not a ROS remapping (expected name:=value)", argv[1]));
   if (!ros::master::check()) {
-    throw std::runtime_error(fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));
+    throw std::runtime_error(
+        fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));
   }
   ros::start();
   YAML::Node overrides;
@@ -498,8 +513,8 @@ int run_live_node(const NodeArguments& arguments) {
       private_params.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
     overrides = to_yaml(private_params);
   }
-  const NodeConfig config = NodeConfig::load(arguments.config_file, overrides,
-                                             "ROS parameters of " + ros::this_node::getName());
+  const NodeConfig config =
+      NodeConfig::load(arguments.config_file, overrides, "ROS parameters of " + ros::this_node::getName());
   std::optional<CalibrationFile> calibration;
   std::string problem;
   if (config.calibration.empty()) {

@@ -12,10 +12,10 @@
 namespace camstick::ros2 {
 
 using DecodedMessage =
-    std::variant<msg::Time, msg::Header, msg::String, msg::Vector3, msg::Point, msg::Quaternion, msg::Pose, msg::PoseStamped,
-                 msg::PoseWithCovariance, msg::PoseWithCovarianceStamped, msg::Transform, msg::TransformStamped,
-                 msg::TFMessage, msg::Imu, msg::RegionOfInterest, msg::CameraInfo, msg::Image, msg::CompressedImage,
-                 msg::KeyValue, msg::DiagnosticStatus, msg::DiagnosticArray>;
+    std::variant<msg::Time, msg::Header, msg::String, msg::Vector3, msg::Point, msg::Quaternion, msg::Pose,
+                 msg::PoseStamped, msg::PoseWithCovariance, msg::PoseWithCovarianceStamped, msg::Transform,
+                 msg::TransformStamped, msg::TFMessage, msg::Imu, msg::RegionOfInterest, msg::CameraInfo, msg::Image,
+                 msg::CompressedImage, msg::KeyValue, msg::DiagnosticStatus, msg::DiagnosticArray>;
 
 /// Whether decode_message() knows `type_name` ("tf2_msgs/msg/TFMessage").
 bool is_decodable_type(std::string_view type_name);

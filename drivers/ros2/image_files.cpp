@@ -52,9 +52,10 @@ void write_image_png(const msg::CompressedImage& image, const std::filesystem::p
   }
   const cv::Mat decoded = cv::imdecode(image.data, cv::IMREAD_UNCHANGED);
   if (decoded.empty()) {
-    throw InputError(fmt::format("{}: CompressedImage data ({} bytes) does not decode as {} (expected a complete "
-                                 "{} image)",
-                                 where, image.data.size(), codec, codec));
+    throw InputError(
+        fmt::format("{}: CompressedImage data ({} bytes) does not decode as {} (expected a complete "
+                    "{} image)",
+                    where, image.data.size(), codec, codec));
   }
   if (codec == "png") {
     write_bytes(image.data, png);  // the recorded PNG itself: the same bytes, the same pixels

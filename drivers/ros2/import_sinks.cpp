@@ -19,9 +19,10 @@ std::int64_t whole_second_at_or_before(std::int64_t ns) {
 
 void TimeOrigin::set_carried(std::int64_t origin_ns, const std::string& where) {
   if (fixed_ && origin_ns != origin_ns_) {
-    throw InputError(fmt::format("{}: the carried dataset comes after samples were written with time origin {} ns "
-                                 "(expected it before them, as camstick's export writes it)",
-                                 where, origin_ns_));
+    throw InputError(
+        fmt::format("{}: the carried dataset comes after samples were written with time origin {} ns "
+                    "(expected it before them, as camstick's export writes it)",
+                    where, origin_ns_));
   }
   origin_ns_ = origin_ns;
   fixed_ = true;
@@ -46,7 +47,9 @@ PoseSink make_pose_sink(const std::filesystem::path& staging, int controller, co
   const std::string comment = fmt::format("measured T_W_H{}; {}", controller, origin_text);
   return PoseSink(
       window_ns, origin, [file, comment] { return std::make_unique<io::TumStreamWriter>(file, comment); },
-      [](io::TumStreamWriter& w, double t_s, Pose&& T) { w.add({t_s, T}); });
+      [](io::TumStreamWriter& w, double t_s, Pose&& T) {
+        w.add({t_s, T});
+      });
 }
 
 ImuSink make_imu_sink(const std::filesystem::path& staging, int device, const std::string& origin_text,
@@ -64,7 +67,9 @@ ImageSink make_image_sink(const std::filesystem::path& staging, std::int64_t win
   const std::filesystem::path images = staging / "images";
   return ImageSink(
       window_ns, origin, [images] { return std::make_unique<io::ImagesCsvStreamWriter>(images / "images.csv"); },
-      [](io::ImagesCsvStreamWriter& w, double t_s, std::string&& file) { w.add({t_s, file}); },
+      [](io::ImagesCsvStreamWriter& w, double t_s, std::string&& file) {
+        w.add({t_s, file});
+      },
       [images](std::string&& file) {
         std::error_code ignored;
         std::filesystem::remove(images / file, ignored);

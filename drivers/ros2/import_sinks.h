@@ -56,7 +56,10 @@ class OrderedSink {
   using Refuse = std::function<void(Sample&&)>;
 
   OrderedSink(std::int64_t window_ns, TimeOrigin& origin, Open open, Write write, Refuse refuse = {})
-      : buffer_(window_ns), origin_(origin), open_(std::move(open)), write_(std::move(write)),
+      : buffer_(window_ns),
+        origin_(origin),
+        open_(std::move(open)),
+        write_(std::move(write)),
         refuse_(std::move(refuse)) {}
 
   void push(std::int64_t stamp_ns, Sample sample) {

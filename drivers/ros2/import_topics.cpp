@@ -41,7 +41,8 @@ ImportTopics::ImportTopics(const RecordingImportOptions& options, std::string fi
   }
   for (const ImuSource& s : imus_) {
     if (s.device < 0 || s.device > 2) {
-      throw InputError(fmt::format("IMU device {} on {} (expected 0 camera, 1 or 2 the controllers)", s.device, s.topic));
+      throw InputError(
+          fmt::format("IMU device {} on {} (expected 0 camera, 1 or 2 the controllers)", s.device, s.topic));
     }
     if (s.topic.empty()) throw InputError(fmt::format("IMU of device {}: no topic", s.device));
   }
@@ -76,8 +77,7 @@ void ImportTopics::check_seen(const std::vector<TopicInfo>& topics) const {
   for (const std::string& topic : required()) {
     if (has_topic(topics, topic)) continue;
     const std::string hint = topic == "/tf" ? " (expected the trackers on tf, or --controller-topics)" : "";
-    throw InputError(
-        fmt::format("{}: no topic {}{} (the recording has: {})", file_, topic, hint, list_topics(topics)));
+    throw InputError(fmt::format("{}: no topic {}{} (the recording has: {})", file_, topic, hint, list_topics(topics)));
   }
 }
 
@@ -102,9 +102,9 @@ TopicUse ImportTopics::decide(std::string_view topic, std::string_view type, con
   if (options_.controller_topics) {
     for (int k = 0; k < 2; ++k) {
       if ((*options_.controller_topics)[k] != topic) continue;
-      expect_type(topic, type,
-                  {msg::PoseStamped::kTypeName, msg::PoseWithCovarianceStamped::kTypeName,
-                   msg::TransformStamped::kTypeName});
+      expect_type(
+          topic, type,
+          {msg::PoseStamped::kTypeName, msg::PoseWithCovarianceStamped::kTypeName, msg::TransformStamped::kTypeName});
       use.role = TopicRole::kPose;
       use.controller = k;
       return use;
@@ -118,8 +118,8 @@ TopicUse ImportTopics::decide(std::string_view topic, std::string_view type, con
     use.role = TopicRole::kImu;
     return use;
   }
-  if (!camera_decided_ && std::find(kCameraCandidates.begin(), kCameraCandidates.end(), topic) !=
-                              kCameraCandidates.end()) {
+  if (!camera_decided_ &&
+      std::find(kCameraCandidates.begin(), kCameraCandidates.end(), topic) != kCameraCandidates.end()) {
     // The most preferred candidate among the topics declared so far (and this one).
     std::vector<TopicInfo> known = stream.topics();
     known.push_back({std::string(topic), std::string(type), "", "", "", ""});

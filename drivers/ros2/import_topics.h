@@ -19,9 +19,9 @@ enum class TopicRole { kOther, kTf, kTfStatic, kPose, kImu, kCamera, kCameraInfo
 
 struct TopicUse {
   TopicRole role = TopicRole::kOther;
-  int controller = 0;                ///< kPose: 0 or 1
-  std::vector<std::size_t> imus;     ///< kImu: indexes into ImportTopics::imus()
-  bool camera_info_too = false;      ///< kCamera: a CameraInfo topic that also gives the intrinsics
+  int controller = 0;             ///< kPose: 0 or 1
+  std::vector<std::size_t> imus;  ///< kImu: indexes into ImportTopics::imus()
+  bool camera_info_too = false;   ///< kCamera: a CameraInfo topic that also gives the intrinsics
 };
 
 /// "/tf [tf2_msgs/msg/TFMessage], /imu [sensor_msgs/msg/Imu]" ("no topics" when empty).

@@ -1,5 +1,7 @@
 #include "drivers/ros2/mcap_reader.h"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -249,7 +251,7 @@ void McapReader::handle(std::uint8_t opcode, std::uint64_t record_offset,
     case mcap::Opcode::kChunk: {
       if (in_summary_) throw InputError(at + ": a Chunk in the summary section (expected it before Data End)");
       const mcap::Chunk chunk = mcap::parse_chunk(*content, at);
-      chunk_lengths_[record_offset] = mcap::kRecordPrefixBytes + content->size();
+      chunk_lengths_.emplace_back(record_offset, mcap::kRecordPrefixBytes + content->size());
       staged_ = Staged::kChunk;
       staged_content_ = std::move(content);
       staged_offset_ = record_offset;
@@ -271,11 +273,8 @@ void McapReader::handle(std::uint8_t opcode, std::uint64_t record_offset,
       summary_crc_ = 0;
       return;
     }
-    case mcap::Opcode::kFooter:
-      finish_footer(*content, at);
-      return;
-    default:
-      return;
+    case mcap::Opcode::kFooter: finish_footer(*content, at); return;
+    default: return;
   }
 }
 
@@ -325,16 +324,14 @@ void McapReader::add_channel(mcap::Channel channel, const std::string& at) {
 void McapReader::check_summary_record(std::uint8_t opcode, std::span<const std::uint8_t> content,
                                       const std::string& at) {
   switch (static_cast<mcap::Opcode>(opcode)) {
-    case mcap::Opcode::kSchema:
-      add_schema(mcap::parse_schema(content, at), at);
-      return;
-    case mcap::Opcode::kChannel:
-      add_channel(mcap::parse_channel(content, at), at);
-      return;
+    case mcap::Opcode::kSchema: add_schema(mcap::parse_schema(content, at), at); return;
+    case mcap::Opcode::kChannel: add_channel(mcap::parse_channel(content, at), at); return;
     case mcap::Opcode::kChunkIndex: {
       const mcap::ChunkIndex ci = mcap::parse_chunk_index(content, at);
-      const auto chunk = chunk_lengths_.find(ci.chunk_start_offset);
-      if (chunk == chunk_lengths_.end() || chunk->second != ci.chunk_length) {
+      const auto chunk = std::lower_bound(chunk_lengths_.begin(), chunk_lengths_.end(),
+                                          std::make_pair(ci.chunk_start_offset, std::uint64_t{0}),
+                                          [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (chunk == chunk_lengths_.end() || chunk->first != ci.chunk_start_offset || chunk->second != ci.chunk_length) {
         throw InputError(at + ": points to a Chunk of " + std::to_string(ci.chunk_length) + " bytes at offset " +
                          std::to_string(ci.chunk_start_offset) +
                          ", the data section has none there (expected the offset and length of a Chunk record)");
@@ -361,14 +358,9 @@ void McapReader::check_summary_record(std::uint8_t opcode, std::span<const std::
       }
       return;
     }
-    case mcap::Opcode::kMetadataIndex:
-      mcap::parse_metadata_index(content, at);
-      return;
-    case mcap::Opcode::kSummaryOffset:
-      mcap::parse_summary_offset(content, at);
-      return;
-    default:
-      return;
+    case mcap::Opcode::kMetadataIndex: mcap::parse_metadata_index(content, at); return;
+    case mcap::Opcode::kSummaryOffset: mcap::parse_summary_offset(content, at); return;
+    default: return;
   }
 }
 
@@ -451,12 +443,8 @@ void McapReader::load_chunk() {
     const std::span<const std::uint8_t> content = records.subspan(pos + mcap::kRecordPrefixBytes, length);
     const auto inner = [&](const char* record) { return at + ", " + record + " at offset " + std::to_string(pos); };
     switch (static_cast<mcap::Opcode>(op)) {
-      case mcap::Opcode::kSchema:
-        add_schema(mcap::parse_schema(content, inner("Schema")), inner("Schema"));
-        break;
-      case mcap::Opcode::kChannel:
-        add_channel(mcap::parse_channel(content, inner("Channel")), inner("Channel"));
-        break;
+      case mcap::Opcode::kSchema: add_schema(mcap::parse_schema(content, inner("Schema")), inner("Schema")); break;
+      case mcap::Opcode::kChannel: add_channel(mcap::parse_channel(content, inner("Channel")), inner("Channel")); break;
       case mcap::Opcode::kMessage: {
         const mcap::Message m = mcap::parse_message(content, inner("Message"));
         if (channels_.count(m.channel_id) == 0) {
@@ -469,8 +457,7 @@ void McapReader::load_chunk() {
                         static_cast<std::size_t>(length), staged_offset_, pos, true});
         break;
       }
-      default:
-        break;  // other and unknown records inside a chunk are skipped
+      default: break;  // other and unknown records inside a chunk are skipped
     }
     pos += mcap::kRecordPrefixBytes + length;
   }

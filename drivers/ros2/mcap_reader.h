@@ -32,6 +32,7 @@
 #include <memory>
 #include <queue>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "drivers/ros2/mcap_records.h"
@@ -110,8 +111,10 @@ class McapReader final : public MessageStream {
   mcap::Header header_;
   std::map<std::uint16_t, mcap::Schema> schemas_;
   std::map<std::uint16_t, ChannelState> channels_;
-  std::map<std::uint16_t, ChannelState> declared_;        ///< from the summary, read at open
-  std::map<std::uint64_t, std::uint64_t> chunk_lengths_;  ///< chunk offset -> record length
+  std::map<std::uint16_t, ChannelState> declared_;  ///< from the summary, read at open
+  /// (chunk offset, record length) of every chunk read, in file order (so sorted): the one
+  /// state that grows with the file, 16 bytes per chunk, to check the summary's Chunk Indexes.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> chunk_lengths_;
   std::map<std::uint16_t, std::uint64_t> messages_per_channel_;
   std::uint64_t messages_read_ = 0;
   std::uint32_t attachments_read_ = 0;

@@ -74,9 +74,10 @@ class Exporter {
     if (next.empty()) throw InputError(d_.directory.string() + ": nothing to export");
     const std::int64_t first_ns = next.top().ns;
     if (first_ns < 1) {
-      throw InputError(fmt::format("{}: a stamp before the ROS time origin ({} ns; the dataset's time origin is {} "
-                                   "ns)",
-                                   d_.directory.string(), first_ns, origin_));
+      throw InputError(
+          fmt::format("{}: a stamp before the ROS time origin ({} ns; the dataset's time origin is {} "
+                      "ns)",
+                      d_.directory.string(), first_ns, origin_));
     }
     // The dataset first: an import reads it before any sample.
     write(drivers::kCarriedDatasetTopic, first_ns,
@@ -115,16 +116,16 @@ class Exporter {
     const std::string pose_topic = fmt::format("/camstick/{}/pose", frame);
     topic("/tf", msg::TFMessage::kTypeName);
     topic(pose_topic, msg::PoseStamped::kTypeName);
-    sources_.push_back({10 + device, t.size(), [&t, this](std::size_t i) { return ns(t[i].t_s); },
-                        [&t, frame, this](std::size_t i) {
-                          write("/tf", ns(t[i].t_s),
-                                encode_cdr(msg::TFMessage{{transform_stamped_msg(t[i].pose, t[i].t_s, origin_, kWorld,
-                                                                                 frame)}}));
-                        }});
+    sources_.push_back(
+        {10 + device, t.size(), [&t, this](std::size_t i) { return ns(t[i].t_s); },
+         [&t, frame, this](std::size_t i) {
+           write("/tf", ns(t[i].t_s),
+                 encode_cdr(msg::TFMessage{{transform_stamped_msg(t[i].pose, t[i].t_s, origin_, kWorld, frame)}}));
+         }});
     sources_.push_back({20 + device, t.size(), [&t, this](std::size_t i) { return ns(t[i].t_s); },
                         [&t, pose_topic, this](std::size_t i) {
-                          write(pose_topic, ns(t[i].t_s), encode_cdr(pose_stamped_msg(t[i].pose, t[i].t_s, origin_,
-                                                                                      kWorld)));
+                          write(pose_topic, ns(t[i].t_s),
+                                encode_cdr(pose_stamped_msg(t[i].pose, t[i].t_s, origin_, kWorld)));
                         }});
   }
 
@@ -147,12 +148,12 @@ class Exporter {
     if (!fused_.camera.empty()) {
       topic("/tf", msg::TFMessage::kTypeName);
       const Trajectory& t = fused_.camera;
-      sources_.push_back({60, t.size(), [&t, this](std::size_t i) { return ns(t[i].t_s); },
-                          [&t, this](std::size_t i) {
-                            write("/tf", ns(t[i].t_s),
-                                  encode_cdr(msg::TFMessage{{transform_stamped_msg(t[i].pose, t[i].t_s, origin_,
-                                                                                   kWorld, "camera")}}));
-                          }});
+      sources_.push_back(
+          {60, t.size(), [&t, this](std::size_t i) { return ns(t[i].t_s); },
+           [&t, this](std::size_t i) {
+             write("/tf", ns(t[i].t_s),
+                   encode_cdr(msg::TFMessage{{transform_stamped_msg(t[i].pose, t[i].t_s, origin_, kWorld, "camera")}}));
+           }});
     }
     for (const fusion::GroundTruthRow& row : fused_.per_image) {
       if (row.valid) valid_rows_.push_back(&row);

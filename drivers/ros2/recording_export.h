@@ -4,16 +4,21 @@
 /// message definition, message_definitions.h), and that `camstick import` turns back into
 /// the same dataset (stamps to the ns, poses to 1e-9):
 ///
-/// | topic | type | what |
-/// |---|---|---|
-/// | /camstick/dataset | std_msgs/msg/String | dataset.yaml and the time origin (drivers/ros1/carried_dataset.h), first |
-/// | /tf | tf2_msgs/msg/TFMessage | world -> controller_1, world -> controller_2 per sample; world -> camera at the fused poses |
-/// | /camstick/controller_1/pose, _2/pose | geometry_msgs/msg/PoseStamped | the same controller samples |
-/// | /controller_1/imu, /controller_2/imu, /camera/imu | sensor_msgs/msg/Imu | tracking/imu_<d>.csv (frames controller_1, controller_2, camera) |
-/// | /camera/camera_info | sensor_msgs/msg/CameraInfo | at each image stamp: the intrinsics (equidistant), or zeros when the dataset has none |
-/// | /camera/image_raw/compressed | sensor_msgs/msg/CompressedImage | the PNG of each image, byte for byte (format "png") |
-/// | /camstick/image_file | std_msgs/msg/String | each image's file name, just before it |
-/// | /camstick/camera_pose | geometry_msgs/msg/PoseWithCovarianceStamped | fused/groundtruth_per_image.csv's valid rows: T_world_camera with its covariance |
+///   /camstick/dataset (std_msgs/msg/String): dataset.yaml and the time origin
+///     (drivers/ros1/carried_dataset.h), first;
+///   /tf (tf2_msgs/msg/TFMessage): world -> controller_1, world -> controller_2 per sample,
+///     world -> camera at the fused poses;
+///   /camstick/controller_1/pose, _2/pose (geometry_msgs/msg/PoseStamped): the same samples;
+///   /controller_1/imu, /controller_2/imu, /camera/imu (sensor_msgs/msg/Imu):
+///     tracking/imu_<d>.csv (frames controller_1, controller_2, camera);
+///   /camera/camera_info (sensor_msgs/msg/CameraInfo): at each image stamp, the intrinsics
+///     (equidistant), or zeros when the dataset has none;
+///   /camera/image_raw/compressed (sensor_msgs/msg/CompressedImage): each image's PNG, byte
+///     for byte (format "png");
+///   /camstick/image_file (std_msgs/msg/String): each image's file name, just before it;
+///   /camstick/camera_pose (geometry_msgs/msg/PoseWithCovarianceStamped): the valid rows of
+///     fused/groundtruth_per_image.csv, T_world_camera with its covariance.
+/// docs/ros2_recordings.md shows the same as a table.
 ///
 /// Header stamps and log times are time_origin_ns + round(t_s * 1e9) (the origin 1 s when
 /// the dataset has none, as ROS time 0 means "not set"); messages are written in log-time
@@ -33,7 +38,7 @@ namespace camstick::ros2 {
 
 /// What the dataset adds besides its own directory: camstick fuse's results.
 struct FusedOutputs {
-  Trajectory camera;                             ///< fused/camera.tum, T_W_C (empty: none)
+  Trajectory camera;                              ///< fused/camera.tum, T_W_C (empty: none)
   std::vector<fusion::GroundTruthRow> per_image;  ///< fused/groundtruth_per_image.csv (empty: none)
 };
 

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "core/errors.h"
+#include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
 #include "core/system/interrupt.h"
@@ -105,20 +106,13 @@ class Importer {
   void handle(const BagMessage& m, const MessageStream& stream) {
     const TopicUse& use = topics_.use(m.topic, m.type_name, stream);
     switch (use.role) {
-      case TopicRole::kOther:
-        count(summary_.other_messages, fmt::format("{} [{}]", m.topic, m.type_name));
-        return;
+      case TopicRole::kOther: count(summary_.other_messages, fmt::format("{} [{}]", m.topic, m.type_name)); return;
       case TopicRole::kTf:
-      case TopicRole::kTfStatic:
-        return tf_message(m, use.role == TopicRole::kTfStatic);
-      case TopicRole::kPose:
-        return pose_message(m, use.controller);
-      case TopicRole::kImu:
-        return imu_message(m, use);
-      case TopicRole::kCamera:
-        return camera_message(m, use.camera_info_too);
-      case TopicRole::kCameraInfo:
-        return camera_info(std::get<msg::CameraInfo>(m.decode()), m.topic);
+      case TopicRole::kTfStatic: return tf_message(m, use.role == TopicRole::kTfStatic);
+      case TopicRole::kPose: return pose_message(m, use.controller);
+      case TopicRole::kImu: return imu_message(m, use);
+      case TopicRole::kCamera: return camera_message(m, use.camera_info_too);
+      case TopicRole::kCameraInfo: return camera_info(std::get<msg::CameraInfo>(m.decode()), m.topic);
       case TopicRole::kCarriedDataset: {
         const std::string where = std::string(m.where);
         carried_ = drivers::parse_carried_dataset(std::get<msg::String>(m.decode()).data, where);
@@ -126,19 +120,22 @@ class Importer {
         return;
       }
       case TopicRole::kImageFile: {
-        // A camstick export names each image just before it, at its stamp.
-        carried_names_[m.log_time_ns] = std::get<msg::String>(m.decode()).data;
+        // A camstick export names each image at its stamp, before its pixels (when it has
+        // a PNG): images.csv is these names, whether or not their pixels follow.
+        std::string name = std::get<msg::String>(m.decode()).data;
+        carried_names_[m.log_time_ns] = name;
         while (!carried_names_.empty() && carried_names_.begin()->first < m.log_time_ns - options_.window_ns) {
           carried_names_.erase(carried_names_.begin());
         }
+        if (carried_) images_.push(m.log_time_ns, std::move(name));
         return;
       }
     }
   }
 
   void refuse(std::string_view topic, const std::string& what, const std::string& reason) {
-    count(summary_.refused, what.empty() ? fmt::format("{}: {}", topic, reason)
-                                         : fmt::format("{} [{}]: {}", topic, what, reason));
+    count(summary_.refused,
+          what.empty() ? fmt::format("{}: {}", topic, reason) : fmt::format("{} [{}]: {}", topic, what, reason));
   }
 
   /// The stamp of a sample's header in ns, or the refusal (invalid nanosec, or zero: ROS's "not set").
@@ -221,8 +218,8 @@ class Importer {
       }
       imu_sink(source.device).push(*ns, ImuReading{sample.value->gyro_rad_s, sample.value->accel_m_s2});
     }
-    if (!used) count(summary_.other_messages, fmt::format("{} [frame_id {}, no tracker's IMU]", m.topic,
-                                                          imu.header.frame_id));
+    if (!used)
+      count(summary_.other_messages, fmt::format("{} [frame_id {}, no tracker's IMU]", m.topic, imu.header.frame_id));
   }
 
   ImuSink& imu_sink(int device) {
@@ -250,13 +247,18 @@ class Importer {
     if (const auto carried = carried_names_.find(*ns); carried != carried_names_.end()) {
       name = carried->second;
       carried_names_.erase(carried);
+    } else if (carried_) {
+      throw InputError(
+          fmt::format("{}: an image at {} ns without its /camstick/image_file name (expected one at the "
+                      "same stamp before it, as camstick's export writes)",
+                      m.where, *ns));
     }
     const auto* info = std::get_if<msg::CameraInfo>(&decoded);
     if (info == nullptr) {
       const fs::path png = staging_ / "images" / name;
       if (name.find('/') != std::string::npos || name.find("..") != std::string::npos || fs::exists(png)) {
-        throw InputError(fmt::format("{}: image file name '{}' is used twice or is not a plain file name", m.where,
-                                     name));
+        throw InputError(
+            fmt::format("{}: image file name '{}' is used twice or is not a plain file name", m.where, name));
       }
       fs::create_directories(png.parent_path());
       if (const auto* image = std::get_if<msg::Image>(&decoded)) write_image_png(*image, png, std::string(m.where));
@@ -267,7 +269,7 @@ class Importer {
     } else if (camera_info_too) {
       camera_info(*info, m.topic);
     }
-    images_.push(*ns, std::move(name));
+    if (!carried_) images_.push(*ns, std::move(name));  // a camstick export lists them on /camstick/image_file
   }
 
   void camera_info(const msg::CameraInfo& info, std::string_view topic) {
@@ -298,7 +300,8 @@ class Importer {
       try {
         tf_->finish();
       } catch (const InputError& e) {
-        throw InputError(fmt::format("{}: {}; the recording's topics: {}", file_, e.what(), list_topics(stream.topics())));
+        throw InputError(
+            fmt::format("{}: {}; the recording's topics: {}", file_, e.what(), list_topics(stream.topics())));
       }
       take_tf();
       for (int k = 0; k < 2; ++k) {
@@ -330,15 +333,10 @@ class Importer {
   bool camera_given_ = false;
 };
 
-std::string reasons_text(const std::map<std::string, long>& counts) {
-  std::string out;
-  for (const auto& [reason, n] : counts) out += fmt::format("{}{} ({})", out.empty() ? "" : "; ", reason, n);
-  return out;
-}
-
 double rate_hz(long samples, std::int64_t first_ns, std::int64_t last_ns) {
-  return samples > 1 && last_ns > first_ns ? static_cast<double>(samples - 1) / (1e-9 * static_cast<double>(last_ns - first_ns))
-                                           : 0.0;
+  return samples > 1 && last_ns > first_ns
+             ? static_cast<double>(samples - 1) / (1e-9 * static_cast<double>(last_ns - first_ns))
+             : 0.0;
 }
 
 /// Streams that start more than this far apart are on different clocks (libsurvive_ros2's
@@ -349,8 +347,8 @@ constexpr std::int64_t kClockMismatchNs = 1'000'000'000'000;
 std::string clock_mismatch(const Importer& importer) {
   std::vector<std::pair<std::string, std::int64_t>> starts;
   for (int k = 0; k < 2; ++k) {
-    if (importer.poses()[k].written() > 0) starts.emplace_back(fmt::format("controller {}", k + 1),
-                                                                importer.poses()[k].first_ns());
+    if (importer.poses()[k].written() > 0)
+      starts.emplace_back(fmt::format("controller {}", k + 1), importer.poses()[k].first_ns());
   }
   for (const auto& [device, sink] : importer.imus()) {
     if (sink.written() > 0) starts.emplace_back(fmt::format("IMU {}", device), sink.first_ns());
@@ -406,12 +404,13 @@ RecordingImportSummary import_recording(const fs::path& recording, const fs::pat
     summary.out_of_order[k] = p.refused();
     if (p.written() > 0) continue;
     if (options.controller_topics) {
-      throw InputError(fmt::format("{}: topic {} has no usable messages{}", file, (*options.controller_topics)[k],
-                                   summary.refused.empty() ? "" : " (refused: " + reasons_text(summary.refused) + ")"));
+      throw InputError(
+          fmt::format("{}: topic {} has no usable messages{}", file, (*options.controller_topics)[k],
+                      summary.refused.empty() ? "" : " (refused: " + io::counts_text(summary.refused) + ")"));
     }
     throw InputError(fmt::format("{}: no pose of {} in {} from tf (path {}; samples without a pose: {})", file,
                                  options.tracker_frames[k], options.world_frame, summary.tf_paths[k],
-                                 summary.tf_rejected[k].empty() ? "none" : reasons_text(summary.tf_rejected[k])));
+                                 io::counts_text(summary.tf_rejected[k])));
   }
   for (const auto& [device, sink] : importer.imus()) {
     summary.imu_samples[device] = sink.written();
@@ -457,11 +456,10 @@ RecordingImportSummary import_recording(const fs::path& recording, const fs::pat
             ? fmt::format("topics {}, {}", (*options.controller_topics)[0], (*options.controller_topics)[1])
             : fmt::format("tf {}; {}", summary.tf_paths[0], summary.tf_paths[1]);
     for (const auto& [device, topic] : summary.imu_topics) {
-      metadata.provenance[fmt::format("imu_{}", device)] =
-          fmt::format("{} (in the frame it is published in)", topic);
+      metadata.provenance[fmt::format("imu_{}", device)] = fmt::format("{} (in the frame it is published in)", topic);
     }
     if (!summary.camera_topic.empty()) metadata.provenance["camera_topic"] = summary.camera_topic;
-    if (!summary.refused.empty()) metadata.provenance["refused"] = reasons_text(summary.refused);
+    if (!summary.refused.empty()) metadata.provenance["refused"] = io::counts_text(summary.refused);
     if (!clocks.empty()) metadata.provenance["clocks"] = clocks;
     if (summary.bytes_lost > 0) {
       metadata.provenance["cut"] = fmt::format("{} bytes lost at the end (recorder killed?)", summary.bytes_lost);
@@ -471,10 +469,10 @@ RecordingImportSummary import_recording(const fs::path& recording, const fs::pat
       summary.intrinsics = camera_source;
     } else if (importer.info_camera()) {
       metadata.camera = *importer.info_camera();
-      summary.intrinsics = fmt::format("{} (CameraInfo, max incidence {} deg as given)", summary.camera_info_topic.empty()
-                                                                                            ? summary.camera_topic
-                                                                                            : summary.camera_info_topic,
-                                       options.max_incidence_deg);
+      summary.intrinsics =
+          fmt::format("{} (CameraInfo, max incidence {} deg as given)",
+                      summary.camera_info_topic.empty() ? summary.camera_topic : summary.camera_info_topic,
+                      options.max_incidence_deg);
     }
     if (!summary.intrinsics.empty()) metadata.provenance["camera"] = summary.intrinsics;
   }

@@ -88,7 +88,7 @@ struct RecordingImportSummary {
   std::string intrinsics;  ///< where the camera intrinsics came from ("" none)
   /// Samples refused for their values, by "topic [what]: reason" (message_checks.h reasons).
   std::map<std::string, long> refused;
-  std::map<std::string, long> other_messages;  ///< messages of topics not used, by "topic [type]"
+  std::map<std::string, long> other_messages;              ///< messages of topics not used, by "topic [type]"
   std::array<std::map<std::string, long>, 2> tf_rejected;  ///< TfTrackerStream::rejected
   std::array<std::string, 2> tf_paths;
   std::map<std::string, long> tf_ignored;

@@ -16,15 +16,15 @@
 namespace camstick::drivers {
 
 struct TrackerPreset {
-  std::string name;         ///< "libsurvive_ros2"
-  std::string ros_version;  ///< "ROS 2" or "ROS 1"
-  std::string driver;       ///< what publishes it, e.g. "libsurvive_ros2 (asymingt/libsurvive_ros2)"
-  std::string world_frame;  ///< the tf frame the poses are composed in
+  std::string name;           ///< "libsurvive_ros2"
+  std::string ros_version;    ///< "ROS 2" or "ROS 1"
+  std::string driver;         ///< what publishes it, e.g. "libsurvive_ros2 (asymingt/libsurvive_ros2)"
+  std::string world_frame;    ///< the tf frame the poses are composed in
   std::string tracker_frame;  ///< pattern of a tracker's tf frame, "{serial}"; fixed names when no {serial}
   std::array<std::string, 2> fixed_trackers;  ///< the frames when tracker_frame has no pattern
-  std::string imu_topic;      ///< pattern of a tracker's IMU topic ("" when the driver publishes none)
-  std::string imu_frame;      ///< pattern of the IMU messages' header.frame_id on it ("" any)
-  std::string source;         ///< where in the driver's code the names are (for the docs)
+  std::string imu_topic;                      ///< pattern of a tracker's IMU topic ("" when the driver publishes none)
+  std::string imu_frame;                      ///< pattern of the IMU messages' header.frame_id on it ("" any)
+  std::string source;                         ///< where in the driver's code the names are (for the docs)
 };
 
 /// Every preset, in the order the help and the docs list them.

@@ -91,15 +91,16 @@ TEST(FuseCommand, WritesTheTrajectoryAndTheGroundTruthPerImage) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string& text = run.output;
   EXPECT_THAT(text, HasSubstr("filter rts-eskf"));
-  EXPECT_THAT(text, HasSubstr("out_of_order=0"));
-  EXPECT_THAT(text, HasSubstr("outlier="));
+  EXPECT_THAT(text, HasSubstr("out_of_order 0"));
+  EXPECT_THAT(text, HasSubstr("outlier "));
   const Trajectory trajectory = io::read_tum(out + "/camera.tum");
   EXPECT_EQ(trajectory.size(), 2001u);  // 8 s at 250 Hz
   EXPECT_THAT(io::read_file(out + "/groundtruth_per_image.csv"), HasSubstr("000000.png"));
   const testing::CommandRun bad =
       testing::run_camstick({"fuse", ds, "--calib", ds + "/truth/handeye.yaml", "--filter", "kalman"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_THAT(bad.output, HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, "));
+  EXPECT_THAT(bad.output,
+              HasSubstr("unknown filter 'kalman' (expected one of: controller1, controller2, average, paper-ukf, "));
 }
 
 // On a tracker whose fusion options say its error is correlated (vive_real_square.yaml),

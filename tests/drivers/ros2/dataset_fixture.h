@@ -21,6 +21,7 @@ struct FixtureOptions {
   double duration_s = 2.0;
   int images = 12;
   bool pngs = true;
+  int png_missing_every = 0;  ///< > 0: every n-th image (from the second) has no PNG
   bool camera = true;
   bool fused = true;
   std::int64_t time_origin_ns = 1'703'549'740'123'456'789;
@@ -29,7 +30,8 @@ struct FixtureOptions {
 inline Pose fixture_pose(double t, int device) {
   Pose T = Pose::Identity();
   const double s = device == 1 ? 1.0 : -0.7;
-  T.translation() = Eigen::Vector3d(0.4 * std::sin(0.9 * t) + 0.1 * device, 0.3 * std::cos(1.3 * t * s), 1.1 + 0.05 * t);
+  T.translation() =
+      Eigen::Vector3d(0.4 * std::sin(0.9 * t) + 0.1 * device, 0.3 * std::cos(1.3 * t * s), 1.1 + 0.05 * t);
   T.linear() = (Eigen::AngleAxisd(0.8 * std::sin(t) * s, Eigen::Vector3d(1, 2, 3).normalized()) *
                 Eigen::AngleAxisd(2.5 + device, Eigen::Vector3d::UnitZ()))
                    .toRotationMatrix();
@@ -86,6 +88,7 @@ inline std::filesystem::path write_fixture_dataset(const std::filesystem::path& 
   io::write_dataset(d, dir, "test fixture");
   if (o.pngs) {
     for (int i = 0; i < o.images; ++i) {
+      if (o.png_missing_every > 0 && i % o.png_missing_every == 1) continue;
       cv::Mat image(12, 16, CV_8UC3);
       for (int r = 0; r < image.rows; ++r) {
         for (int c = 0; c < image.cols; ++c) image.at<cv::Vec3b>(r, c) = cv::Vec3b(i * 20, r * 20, c * 15);
@@ -94,7 +97,8 @@ inline std::filesystem::path write_fixture_dataset(const std::filesystem::path& 
     }
   }
   if (o.fused) {
-    io::write_file_atomically(dir / "fused/groundtruth_per_image.csv", fusion::format_groundtruth_csv(d.images, estimates));
+    io::write_file_atomically(dir / "fused/groundtruth_per_image.csv",
+                              fusion::format_groundtruth_csv(d.images, estimates));
     Trajectory camera;
     for (std::size_t i = 0; i < d.controller_1.size(); i += 5) {
       camera.push_back({d.controller_1[i].t_s, d.controller_1[i].pose * fixture_pose(0.3, 2)});

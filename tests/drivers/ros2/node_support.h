@@ -39,4 +39,5 @@ inline nlohmann::json read_json(const std::filesystem::path& path) {
   if (std::string(CAMSTICK_NODE).empty())                                                                \
     GTEST_SKIP() << "node is not installed (tools/quickstart.sh installs Debian's nodejs and npm): the " \
                     "independent MCAP/CDR clients cannot run";                                           \
-  ASSERT_TRUE(std::filesystem::exists(CAMSTICK_JS_MODULES)) << CAMSTICK_JS_MODULES << " is missing: the build runs npm ci"
+  ASSERT_TRUE(std::filesystem::exists(CAMSTICK_JS_MODULES))                                              \
+      << CAMSTICK_JS_MODULES << " is missing: the build runs npm ci"

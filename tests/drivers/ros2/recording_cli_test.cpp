@@ -136,8 +136,8 @@ TEST(Ros2Cli, APresetAndTwoSerialsImportALibsurviveRos2Recording) {
   // The launch file's `record` takes /tf and /tf_static only: the preset's IMU topic is optional, and said missing.
   EXPECT_NE(r.output.find("imu 1: no samples on /libsurvive/imu [frame LHR-A_imu]"), std::string::npos) << r.output;
   // No serials: the preset says what it needs.
-  const CommandRun no_serials = run_camstick(
-      {"import", (tmp.path() / "run.mcap").string(), "--out", (tmp.path() / "ds2").string(), "--preset", "libsurvive_ros2"});
+  const CommandRun no_serials = run_camstick({"import", (tmp.path() / "run.mcap").string(), "--out",
+                                              (tmp.path() / "ds2").string(), "--preset", "libsurvive_ros2"});
   expect_refused(no_serials, tmp.path() / "ds2", {"--preset libsurvive_ros2 needs --trackers SERIAL1,SERIAL2"});
 }
 
@@ -146,8 +146,9 @@ TEST(Ros2Cli, ATfTreeWithoutAPathToATrackerNamesTheFramesSeen) {
   std::vector<testing::Recorded> m;
   for (int i = 0; i < 50; ++i) {
     const std::int64_t t = 3'000'000'000 + std::int64_t{i} * 4'000'000;
-    m.push_back({"/tf", t, msg::TFMessage{{testing::transform(t, "libsurvive_world", "LHR-A", Pose::Identity()),
-                                           testing::transform(t, "odom", "LHR-B", Pose::Identity())}}});
+    m.push_back({"/tf", t,
+                 msg::TFMessage{{testing::transform(t, "libsurvive_world", "LHR-A", Pose::Identity()),
+                                 testing::transform(t, "odom", "LHR-B", Pose::Identity())}}});
   }
   testing::write_mcap(tmp.path() / "run.mcap", m);
   const fs::path out = tmp.path() / "ds";

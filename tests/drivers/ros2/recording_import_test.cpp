@@ -29,7 +29,7 @@ using testing::Recorded;
 using testing::transform;
 
 constexpr std::int64_t kWall = 1'718'000'000'000'000'000;  // receive times (the recorder's clock)
-constexpr std::int64_t kDevice = 12'345'678'901;            // libsurvive's stamps: device time, 12.3 s
+constexpr std::int64_t kDevice = 12'345'678'901;           // libsurvive's stamps: device time, 12.3 s
 
 std::string error_of(const std::function<void()>& f) {
   try {
@@ -49,19 +49,22 @@ Pose tracker_pose(int k, std::int64_t t_ns) {
 /// 1 s of libsurvive_ros2: /tf at 250 Hz per tracker, /tf_static, /libsurvive/imu at 1 kHz
 /// per device (three devices, two of them the trackers), /libsurvive/cfg.
 struct LibsurviveRecording {
-  Pose T_world_lsw = pose_of({0.5, -1.0, 2.0}, Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(0, 0.6, 0.8))));
+  Pose T_world_lsw =
+      pose_of({0.5, -1.0, 2.0}, Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(0, 0.6, 0.8))));
   std::vector<Recorded> messages;
   std::array<std::vector<std::pair<std::int64_t, Pose>>, 2> expected;  ///< T_world_tracker by stamp
   std::array<std::vector<std::pair<std::int64_t, msg::Imu>>, 2> imu;
 
   explicit LibsurviveRecording(bool with_world = true) {
     const std::array<std::string, 2> serial = {"LHR-0DFD3E1E", "LHR-8B1A2C3D"};
-    messages.push_back({"/tf_static", kWall,
-                        msg::TFMessage{{transform(kDevice, "libsurvive_world", "LHB-1", pose_of({2, 0, 2}, {1, 0, 0, 0})),
-                                        transform(kDevice, "libsurvive_world", "LHB-2", pose_of({-2, 0, 2}, {0, 0, 0, 1}))}}});
+    messages.push_back(
+        {"/tf_static", kWall,
+         msg::TFMessage{{transform(kDevice, "libsurvive_world", "LHB-1", pose_of({2, 0, 2}, {1, 0, 0, 0})),
+                         transform(kDevice, "libsurvive_world", "LHB-2", pose_of({-2, 0, 2}, {0, 0, 0, 1}))}}});
     if (with_world) {
-      messages.push_back({"/tf_static", kWall + 5,
-                          msg::TFMessage{{transform(1'718'000'000'000'000'000, "world", "libsurvive_world", T_world_lsw)}}});
+      messages.push_back(
+          {"/tf_static", kWall + 5,
+           msg::TFMessage{{transform(1'718'000'000'000'000'000, "world", "libsurvive_world", T_world_lsw)}}});
     }
     messages.push_back({"/libsurvive/cfg", kWall + 7, msg::KeyValue{"LHR-0DFD3E1E", "{\"v\":\"0\"}"}});
     for (int i = 0; i < 1000; ++i) {
@@ -91,7 +94,8 @@ RecordingImportOptions libsurvive_options() {
   RecordingImportOptions o;
   o.world_frame = names.world_frame;
   o.tracker_frames = names.tracker_frames;
-  o.imus = std::vector<ImuSource>{{1, names.imu_topics[0], names.imu_frames[0]}, {2, names.imu_topics[1], names.imu_frames[1]}};
+  o.imus = std::vector<ImuSource>{{1, names.imu_topics[0], names.imu_frames[0]},
+                                  {2, names.imu_topics[1], names.imu_frames[1]}};
   return o;
 }
 
@@ -127,7 +131,8 @@ TEST(Ros2Import, ALibsurviveRos2RecordingGivesTheComposedPosesAndEachTrackersImu
   EXPECT_EQ(s.tf_paths[0], "world -> libsurvive_world -> LHR-0DFD3E1E");
   EXPECT_TRUE(s.refused.empty());
   EXPECT_TRUE(s.warnings.empty());
-  EXPECT_EQ(d.metadata.provenance.at("imu_1"), "/libsurvive/imu [frame LHR-0DFD3E1E_imu] (in the frame it is published in)");
+  EXPECT_EQ(d.metadata.provenance.at("imu_1"),
+            "/libsurvive/imu [frame LHR-0DFD3E1E_imu] (in the frame it is published in)");
 }
 
 TEST(Ros2Import, StreamsOfTwoClocksAreWarnedOf) {
@@ -196,7 +201,7 @@ TEST(Ros2Import, RefusedValuesAreCountedByReasonAndNeverWritten) {
   EXPECT_EQ(d.controller_1.size(), 38u);
   EXPECT_EQ(d.controller_2.size(), 38u);
   EXPECT_EQ(d.imu.at(1).size(), 39u);
-  EXPECT_NE(d.metadata.provenance.at("refused").find("non_finite_imu (1)"), std::string::npos);
+  EXPECT_NE(d.metadata.provenance.at("refused").find("non_finite_imu 1"), std::string::npos);
 }
 
 TEST(Ros2Import, StampsOutOfOrderWithinTheWindowArePutBackAndOlderOnesRefused) {
@@ -205,13 +210,15 @@ TEST(Ros2Import, StampsOutOfOrderWithinTheWindowArePutBackAndOlderOnesRefused) {
   const Pose T = pose_of({0, 0, 1}, {1, 0, 0, 0});
   std::vector<std::int64_t> stamps;
   for (int i = 0; i < 300; ++i) stamps.push_back(kWall + std::int64_t{i} * 10'000'000);
-  std::swap(stamps[10], stamps[11]);   // neighbours swapped: put back
-  std::swap(stamps[20], stamps[60]);   // 0.4 s late: within a 1 s window, put back
+  std::swap(stamps[10], stamps[11]);    // neighbours swapped: put back
+  std::swap(stamps[20], stamps[60]);    // 0.4 s late: within a 1 s window, put back
   stamps.push_back(kWall + 5'000'000);  // 3 s after its time: refused
   stamps.push_back(stamps[30]);         // a repeat: refused
   for (std::size_t i = 0; i < stamps.size(); ++i) {
-    m.push_back({"/pose1", kWall + std::int64_t(i), msg::PoseStamped{{time_from_ns(stamps[i]), "world"}, pose_to_msg(T)}});
-    m.push_back({"/pose2", kWall + std::int64_t(i), msg::PoseStamped{{time_from_ns(stamps[i] + 1), "world"}, pose_to_msg(T)}});
+    m.push_back(
+        {"/pose1", kWall + std::int64_t(i), msg::PoseStamped{{time_from_ns(stamps[i]), "world"}, pose_to_msg(T)}});
+    m.push_back(
+        {"/pose2", kWall + std::int64_t(i), msg::PoseStamped{{time_from_ns(stamps[i] + 1), "world"}, pose_to_msg(T)}});
   }
   testing::write_mcap(tmp.path() / "run.mcap", m);
   RecordingImportOptions o;
@@ -240,7 +247,8 @@ TEST(Ros2Import, CameraInfoGivesTheIntrinsicsAndImagesBecomeThePixelsThatWentIn)
   camera.distortion = {0.01, 0.002, -0.0003, 0.00004};
   for (int i = 0; i < 30; ++i) {
     const std::int64_t t = kWall + std::int64_t{i} * 4'000'000;
-    m.push_back({"/tf", t, msg::TFMessage{{transform(t, "world", "controller_1", T), transform(t, "world", "controller_2", T)}}});
+    m.push_back({"/tf", t,
+                 msg::TFMessage{{transform(t, "world", "controller_1", T), transform(t, "world", "controller_2", T)}}});
     if (i % 10 != 5) continue;
     msg::Image image{{time_from_ns(t), "camera"}, 3, 4, "rgb8", 0, 12, {}};
     for (int b = 0; b < 36; ++b) image.data.push_back(static_cast<std::uint8_t>(b * 7 + i));
@@ -292,7 +300,9 @@ TEST(Ros2Import, CompressedImagesArePngsAsRecordedOrDecodedJpegs) {
     std::vector<Recorded> m;
     for (int i = 0; i < 10; ++i) {
       const std::int64_t t = kWall + std::int64_t{i} * 4'000'000;
-      m.push_back({"/tf", t, msg::TFMessage{{transform(t, "world", "controller_1", T), transform(t, "world", "controller_2", T)}}});
+      m.push_back(
+          {"/tf", t,
+           msg::TFMessage{{transform(t, "world", "controller_1", T), transform(t, "world", "controller_2", T)}}});
       if (i == 4) {
         m.push_back({"/camera/image_raw/compressed", t,
                      msg::CompressedImage{{time_from_ns(t), "camera"}, format, format == "png" ? png : jpeg}});
@@ -388,11 +398,15 @@ TEST(TrackerPresets, NamesAndRefusals) {
   const drivers::TrackerNames c = drivers::resolve_tracker_preset("camstick", {});
   EXPECT_EQ(c.tracker_frames[1], "controller_2");
   EXPECT_EQ(c.imu_topics[1], "/controller_2/imu");
-  EXPECT_NE(error_of([] { drivers::resolve_tracker_preset("libsurvive_ros2", {"LHR-1"}); }).find("--trackers SERIAL1,SERIAL2"),
+  EXPECT_NE(error_of([] {
+              drivers::resolve_tracker_preset("libsurvive_ros2", {"LHR-1"});
+            }).find("--trackers SERIAL1,SERIAL2"),
             std::string::npos);
   EXPECT_NE(error_of([] { drivers::resolve_tracker_preset("steamvr", {}); }).find("camstick, libsurvive_ros2"),
             std::string::npos);
-  EXPECT_NE(error_of([] { drivers::resolve_tracker_preset("libsurvive_ros2", {"A", "A"}); }).find("twice"),
+  EXPECT_NE(error_of([] {
+              drivers::resolve_tracker_preset("libsurvive_ros2", {"A", "A"});
+            }).find("twice"),
             std::string::npos);
 }
 

@@ -53,7 +53,8 @@ void expect_same_dataset(const fs::path& original_dir, const fs::path& imported_
   for (std::size_t k = 0; k < a.images.size(); ++k) {
     EXPECT_EQ(ns(a.images[k].t_s), ns(b.images[k].t_s)) << k;
     EXPECT_EQ(a.images[k].file, b.images[k].file) << k;
-    const fs::path png_a = original_dir / "images" / a.images[k].file, png_b = imported_dir / "images" / b.images[k].file;
+    const fs::path png_a = original_dir / "images" / a.images[k].file,
+                   png_b = imported_dir / "images" / b.images[k].file;
     ASSERT_EQ(fs::exists(png_a), fs::exists(png_b)) << k;
     if (fs::exists(png_a)) {
       EXPECT_EQ(io::read_file(png_a), io::read_file(png_b)) << k;
@@ -113,6 +114,20 @@ TEST(Ros2RoundTrip, WithoutPngsTheImageStampsTravelAsCameraInfo) {
   EXPECT_EQ(s.camera_topic, "/camera/camera_info");
   EXPECT_EQ(s.time_origin_ns, 1'000'000'000);
   EXPECT_EQ(s.images_written, 0);
+  expect_same_dataset(original, tmp.path() / "imported");
+}
+
+TEST(Ros2RoundTrip, ImagesWithoutAPngKeepTheirStampsAndNames) {
+  TempDir tmp;
+  testing::FixtureOptions o;
+  o.png_missing_every = 3;
+  const fs::path original = testing::write_fixture_dataset(tmp.path() / "original", o);
+  const Dataset d = io::load_dataset(original);
+  const RecordingExportSummary e = export_mcap(d, {}, tmp.path() / "run.mcap");
+  EXPECT_EQ(e.images_with_pixels, 8);
+  const RecordingImportSummary s = import_recording(tmp.path() / "run.mcap", tmp.path() / "imported", {});
+  EXPECT_EQ(s.images, 12);
+  EXPECT_EQ(s.images_written, 8);
   expect_same_dataset(original, tmp.path() / "imported");
 }
 

@@ -1,7 +1,7 @@
 // The live node's fusion core against `camstick fuse`'s library call on the same samples:
 // samples and image stamps in arrival order (images on time, and images arriving late,
 // after later samples) must give the offline answers exactly.
-#include "drivers/ros1/live_fusion.h"
+#include "drivers/live/live_fusion.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include "sim/fault_injection.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
-#include "tests/drivers/ros1/live_fusion_support.h"
+#include "tests/drivers/live/live_fusion_support.h"
 
 namespace camstick::drivers {
 namespace {
@@ -70,7 +70,8 @@ TEST_P(LiveFusionTest, AnswersEqualTheOfflineFusion) {
   sim::inject_dropout(stream, 0, 3.0, 3.3);
   dataset.controller_1.clear();
   dataset.controller_2.clear();
-  for (const PoseSample& s : stream) (s.device == 1 ? dataset.controller_1 : dataset.controller_2).push_back({s.t_s, s.T_W_H});
+  for (const PoseSample& s : stream)
+    (s.device == 1 ? dataset.controller_1 : dataset.controller_2).push_back({s.t_s, s.T_W_H});
 
   const auto [config, calibration, offline] = testing::live_fusion_case(scenario, simulated, dataset, "eskf");
 
