@@ -81,7 +81,8 @@ TEST(BagCli, NanSamplesAreRefusedCountedAndNeverWritten) {
   ASSERT_EQ(run(args, tmp.path(), &err), 0) << err;
   EXPECT_NE(err.find("lost.bag: 3 samples refused for their values: /tf world -> controller_1: non-finite translation "
                      "2; /tf world -> controller_2: quaternion norm not 1 (beyond 1e-3) 1"),
-            std::string::npos) << err;
+            std::string::npos)
+      << err;
   const std::string c1 = io::read_file(tmp.path() / "ds/tracking/controller_1.tum");
   EXPECT_EQ(c1.find("nan"), std::string::npos);
   const Dataset d = io::load_dataset(tmp.path() / "ds");
@@ -161,6 +162,40 @@ TEST(BagCli, EvaluateRunsOnABagRecordedAsViveRosPublishes) {
   EXPECT_GT(b.at("rigidity").at("distance").at("std_mm").get<double>(), 0.0);
   EXPECT_TRUE(a.contains("truth"));   // the simulated dataset carries its truth
   EXPECT_FALSE(b.contains("truth"));  // a recording has none
+}
+
+TEST(BagCli, TheVivePresetAndTwoSerialsNameVivesFrames) {
+  // vive_ros: world_vive -> "controller_" + the serial with '-' as '_', the preset table
+  // the ROS 2 import shares (drivers/tf/tracker_presets.h).
+  TempDir tmp;
+  const std::int64_t origin_ns = 1700000000LL * 1000000000LL;
+  {
+    rosbag::Bag bag((tmp.path() / "vive.bag").string(), rosbag::bagmode::Write);
+    for (int i = 0; i < 100; ++i) {
+      Pose T = Pose::Identity();
+      T.translation() = Eigen::Vector3d(0.01 * i, 0.5, 1.0);
+      tf2_msgs::TFMessage tf;
+      tf.transforms.push_back(transform_stamped_msg(T, 0.004 * i, origin_ns, "world_vive",
+                                                    i % 2 ? "controller_LHR_5D6E7F80" : "controller_LHR_1F2A3B4C"));
+      bag.write("/tf", stamp_at(0.004 * i, origin_ns), tf);
+    }
+  }
+  std::string err;
+  ASSERT_EQ(run({"import", (tmp.path() / "vive.bag").string(), "--out", (tmp.path() / "ds").string(), "--preset",
+                 "vive_ros", "--trackers", "LHR-1F2A3B4C,LHR-5D6E7F80"},
+                tmp.path(), &err),
+            0)
+      << err;
+  const Dataset d = io::load_dataset(tmp.path() / "ds");
+  ASSERT_EQ(d.controller_1.size(), 50u);
+  ASSERT_EQ(d.controller_2.size(), 50u);
+  EXPECT_NEAR(d.controller_2[0].pose.translation().x(), 0.01, 1e-12);
+  // Without the serials the preset says what it needs.
+  EXPECT_EQ(run({"import", (tmp.path() / "vive.bag").string(), "--out", (tmp.path() / "ds2").string(), "--preset",
+                 "vive_ros"},
+                tmp.path(), &err),
+            2);
+  EXPECT_NE(err.find("--preset vive_ros needs --trackers SERIAL1,SERIAL2"), std::string::npos) << err;
 }
 
 // export --bag writes a temporary beside the bag and renames it when whole: an export that
