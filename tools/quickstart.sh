@@ -24,6 +24,7 @@ packages=(
   python3-rosbag python3-geometry-msgs python3-sensor-msgs python3-tf2-msgs
   python3-matplotlib python3-numpy libopenmpi-dev openmpi-bin clang-14 libclang-rt-14-dev
   libsqlite3-dev libzstd-dev liblz4-dev
+  cyclonedds-dev cyclonedds-tools libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless iproute2
 )
 # The ROS 2 tests run the MCAP project's and Foxglove's own npm libraries (the build runs
 # `npm ci`): Debian's nodejs and npm, unless a node and npm are installed already.

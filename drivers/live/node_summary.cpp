@@ -28,10 +28,11 @@ LatencySummary read_latency(io::YamlMap m) {
 }  // namespace
 
 std::string NodeSummary::to_yaml() const {
-  std::string reasons;
-  for (const auto& [reason, n] : rejected_by_reason) {
-    reasons += fmt::format("{}{}: {}", reasons.empty() ? "" : ", ", reason, n);
-  }
+  const auto counts = [](const std::map<std::string, long>& by_reason) {
+    std::string text;
+    for (const auto& [reason, n] : by_reason) text += fmt::format("{}{}: {}", text.empty() ? "" : ", ", reason, n);
+    return text;
+  };
   return fmt::format(
       "# camstick node summary (rewritten with the outputs)\n"
       "filter: {}\ntracker_error_model: '{}'\ncalibration: '{}'\nfusing: {}\ntime_origin_ns: {}\n"
@@ -43,6 +44,7 @@ std::string NodeSummary::to_yaml() const {
       "imu: {{received: {}, not_used: {}}}\n"
       "# samples the connection merge released after merge_max_wait_s, and after one fuse reads after them\n"
       "merge_timed_out: {}\nmerge_misordered: {}\n"
+      "# input messages refused before the fusion, by reason\nmessages_refused: {{{}}}\n"
       "latency_max_ms: {:.3f}\n"
       "# stamp -> publish over the whole run (10 us bins)\n"
       "latency_ms: {}\n"
@@ -50,10 +52,10 @@ std::string NodeSummary::to_yaml() const {
       "in_node_ms: {}\n",
       filter, tracker_error_model, calibration, fusing ? "true" : "false",
       time_origin_ns ? std::to_string(*time_origin_ns) : "null", fmt::join(cpus, ", "), samples_received[0],
-      samples_received[1], accepted, not_used, rejected, reinitializations, divergences, reasons, estimates_valid,
-      estimates_invalid, published, images_received, images_refused_not_increasing, images_answered, images_valid,
-      imu_received, imu_not_used, merge_timed_out, merge_misordered, latency_max_ms, latency_yaml(latency),
-      latency_yaml(in_node));
+      samples_received[1], accepted, not_used, rejected, reinitializations, divergences, counts(rejected_by_reason),
+      estimates_valid, estimates_invalid, published, images_received, images_refused_not_increasing, images_answered,
+      images_valid, imu_received, imu_not_used, merge_timed_out, merge_misordered, counts(messages_refused),
+      latency_max_ms, latency_yaml(latency), latency_yaml(in_node));
 }
 
 NodeSummary NodeSummary::parse(const std::string& text, const std::string& source) {
@@ -97,6 +99,14 @@ NodeSummary NodeSummary::parse(const std::string& text, const std::string& sourc
   rejected.finish();
   s.merge_timed_out = m.integer("merge_timed_out", 0);
   s.merge_misordered = m.integer("merge_misordered", 0);
+  if (m.has("messages_refused")) {
+    io::YamlMap refused = m.map("messages_refused");
+    for (const auto& entry : refused.node()) {
+      const std::string reason = entry.first.as<std::string>();
+      s.messages_refused[reason] = refused.integer(reason, 0);
+    }
+    refused.finish();
+  }
   s.latency_max_ms = m.number("latency_max_ms", 0.0);
   s.latency = read_latency(m.map("latency_ms"));
   s.in_node = read_latency(m.map("in_node_ms"));

@@ -28,6 +28,9 @@ struct NodeSummary {
   /// Samples the connection merge released after merge_max_wait_s, and after one that
   /// fuse reads after them.
   long merge_timed_out = 0, merge_misordered = 0;
+  /// Input messages refused before the fusion, by reason (the ROS 2 node's message checks,
+  /// drivers/ros2/message_checks.h: a stamp out of range, a non-finite value, ...).
+  std::map<std::string, long> messages_refused;
   double latency_max_ms = 0;  ///< the largest latency of any diagnostics window
   LatencySummary latency;     ///< message stamp -> fused publish over the whole run (10 us bins)
   LatencySummary in_node;     ///< of it, the node's part: the message's callback -> publish
