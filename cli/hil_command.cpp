@@ -1,5 +1,5 @@
 // camstick hil SCENARIO [--duration S] [--rate-factor F] [--inject FAULT ...] [--out DIR]
-// [--master URI] [--dataset N] [--filter NAME] [--no-outage] [--cpu N] [--player-lead MS]:
+// [--master URI] [--dataset N] [--filter NAME] [--no-outage] [--cpu N] [--player-lead MS] [--ros2 [--domain D]]:
 // hardware in the loop (drivers/hil/hil.h). A simulated dataset is played onto a real ROS
 // master in real time as a Vive driver publishes it, into `camstick node`; the report says
 // how it compares with the truth and with `camstick fuse` on the same samples, its
@@ -32,7 +32,7 @@ void run_hil_command(drivers::HilOptions options) {
   rules.inputs = {options.scenario};
   io::OutputSet output(out, command, rules);
   options.out_dir = output.staging();
-  const drivers::HilReport report = drivers::run_hil(options);
+  const drivers::HilReport report = options.ros2 ? drivers::run_hil_ros2(options) : drivers::run_hil(options);
   const std::string markdown = report.markdown(command, git_commit());
   output.write("report.md", markdown);
   output.write("report.json", report.json(command, git_commit()));
@@ -72,6 +72,11 @@ void setup_hil(CLI::App& app) {
                   "at most 4), so its own wake-up stays out of the latency");
   sub->add_flag("--no-outage", *no_outage, "Do not make the controllers disappear mid-run");
   sub->add_option("--master", options->master_uri, "Use this ROS master (default: start a roscore on a free port)");
+  sub->add_flag("--ros2", options->ros2,
+                "Over ROS 2: a Fast DDS player as libsurvive_ros2 publishes, `camstick node --ros2` on Cyclone DDS, "
+                "a Fast DDS recorder, all on the loopback (docs/ros2_node.md)");
+  sub->add_option("--domain", options->domain_id,
+                  "With --ros2: the DDS domain (ROS_DOMAIN_ID) of the run (default: 100 + process id % 100)");
   sub->add_option("--out", *out, "Output directory (default hil_out)");
   sub->callback([options, out, no_outage, lead_ms] {
     options->out_dir = *out;

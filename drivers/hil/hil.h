@@ -53,6 +53,10 @@ struct HilOptions {
   /// spacing or more keeps the player waiting actively (and yielding) all the time.
   double player_lead_s = 0.0;
   std::string master_uri;  ///< use this master; empty: start a roscore of our own
+  /// Over ROS 2 instead (run_hil_ros2): the player and recorder on Fast DDS, the node on
+  /// Cyclone DDS, everything on the loopback, in DDS domain `domain_id`.
+  bool ros2 = false;
+  int domain_id = -1;  ///< ROS 2 only; -1: one from this process's id (in 100..199)
   /// The camstick program; empty: the launcher `camstick` beside this process's
   /// executable, else that executable.
   std::string node_binary;
@@ -63,6 +67,10 @@ struct HilOptions {
 
 struct HilReport {
   std::string scenario;
+  /// What was played onto what, one sentence part for the report.
+  std::string played_onto =
+      "onto a real ROS master (tf world -> controller_1/2, one message per controller and sample; image stamps as "
+      "CameraInfo; the IMU samples as sensor_msgs/Imu when the filter uses them) into `camstick node`";
   double duration_s = 0, rate_factor = 1;
   std::vector<std::string> faults;
   std::map<std::string, long> injected;  ///< fault kind -> samples changed
@@ -116,6 +124,11 @@ struct HilReport {
 /// Runs the loop; throws InputError for bad options, std::runtime_error when the ROS side
 /// fails (no master, node does not come up).
 HilReport run_hil(const HilOptions& options);
+/// The same over ROS 2 (drivers/hil/ros2/): the simulated Vive played as libsurvive_ros2
+/// publishes it (libsurvive_world -> one tf frame per tracker serial, a static world ->
+/// libsurvive_world on /tf_static) from this process on Fast DDS, into `camstick node
+/// --ros2` on Cyclone DDS, recorded on Fast DDS; the same steps and checks.
+HilReport run_hil_ros2(const HilOptions& options);
 
 /// The node's diagnostics as they arrive (drivers/hil/ros1/ros_client.h listens).
 struct DiagnosticRecord {

@@ -13,9 +13,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
   const std::string faults_text = io::counts_text(injected), rejected = io::counts_text(node_rejected);
   std::string out = fmt::format(
       "# camstick hil: {}\n\nCommand: `{}`  \nCommit: {}\n\n"
-      "Played {} s of `{}` at rate factor {} onto a real ROS master (tf world -> controller_1/2, one message per "
-      "controller and sample; image stamps as CameraInfo; the IMU samples as sensor_msgs/Imu when the filter uses "
-      "them) into `camstick node`.\n\n"
+      "Played {} s of `{}` at rate factor {} {}.\n\n"
       "| quantity | value |\n|---|---|\n"
       "| injected (samples changed) | {} |\n"
       "| filter of the node | {} |\n"
@@ -40,7 +38,7 @@ std::string HilReport::markdown(const std::string& command, const std::string& c
       "| of it, the player's wake-up: sample published after its scheduled time, p50 / p99 / max | {:.3f} / {:.3f} / "
       "{:.3f} ms |\n"
       "| of it, the node's own part: callback -> fused publish, p50 / p99 / max | {:.3f} / {:.3f} / {:.3f} ms |\n",
-      verdict_word(), command, commit, duration_s, scenario, rate_factor, faults_text, filter,
+      verdict_word(), command, commit, duration_s, scenario, rate_factor, played_onto, faults_text, filter,
       cpu >= 0 ? fmt::format("CPU {}", cpu) : std::string("no CPU (the scheduler's choice)"),
       player_lead_s > 0 ? fmt::format("to {:.2f} ms before its time, then an active wait", 1e3 * player_lead_s)
                         : std::string("to its time"),

@@ -113,7 +113,7 @@ void LiveNodeCore::note_tf_frame(const std::string& parent, const std::string& c
   if (frames_seen_.size() < 64) frames_seen_.insert(parent + "->" + child);
 }
 
-void LiveNodeCore::refuse_message(const std::string& reason) { ++messages_refused_[reason]; }
+void LiveNodeCore::refuse_message(const std::string& reason, long count) { messages_refused_[reason] += count; }
 
 void LiveNodeCore::receive(int stream, const StampOrderMerge::Item& item) {
   if (const auto* sample = std::get_if<PoseSample>(&item)) {

@@ -86,8 +86,8 @@ class LiveNodeCore {
   void receive(int stream, const StampOrderMerge::Item& item);
   /// A camera stamp (ns).
   void on_image(std::int64_t stamp_ns);
-  /// An input message refused before the fusion (message checks), by reason.
-  void refuse_message(const std::string& reason);
+  /// Input messages refused before the fusion (message checks), by reason.
+  void refuse_message(const std::string& reason, long count = 1);
 
   /// Opens the output writer (InputError for an out_dir that may not be replaced).
   void start();

@@ -44,8 +44,10 @@ NodeConfig NodeConfig::from_yaml(const YAML::Node& node, const std::string& sour
   c.imu_topics = two_strings(map, "imu_topics", c.imu_topics, true);
   c.camera_topic = map.string_or("camera_topic", c.camera_topic);
   if (map.has("camera_type")) {
-    c.camera_kind =
-        map.choice("camera_type", {"image", "camera_info"}) == "image" ? CameraKind::kImage : CameraKind::kCameraInfo;
+    const std::string kind = map.choice("camera_type", {"image", "compressed_image", "camera_info"});
+    c.camera_kind = kind == "image"              ? CameraKind::kImage
+                    : kind == "compressed_image" ? CameraKind::kCompressedImage
+                                                 : CameraKind::kCameraInfo;
   }
   c.calibration = map.string_or("calibration", c.calibration);
   c.filter = map.string_or("filter", c.filter);
@@ -102,7 +104,10 @@ std::string NodeConfig::to_yaml() const {
   pair("controller_topics", controller_topics);
   pair("imu_topics", imu_topics);
   out << YAML::Key << "camera_topic" << YAML::Value << camera_topic;
-  out << YAML::Key << "camera_type" << YAML::Value << (camera_kind == CameraKind::kImage ? "image" : "camera_info");
+  out << YAML::Key << "camera_type" << YAML::Value
+      << (camera_kind == CameraKind::kImage             ? "image"
+          : camera_kind == CameraKind::kCompressedImage ? "compressed_image"
+                                                        : "camera_info");
   out << YAML::Key << "calibration" << YAML::Value << calibration;
   out << YAML::Key << "filter" << YAML::Value << filter;
   out << YAML::Key << "fusion" << YAML::Value << fusion::fusion_options_yaml(fusion);

@@ -18,7 +18,7 @@ namespace camstick::drivers {
 
 struct NodeConfig {
   enum class Input { kTf, kPoseStamped, kPoseWithCovariance };
-  enum class CameraKind { kImage, kCameraInfo };
+  enum class CameraKind { kImage, kCompressedImage, kCameraInfo };
 
   Input input = Input::kTf;
   std::string world_frame = "world";  ///< tf parent of the controllers, and of the camera output
@@ -30,7 +30,7 @@ struct NodeConfig {
   /// IMU samples (imu-eskf, imu-eskf-gm; the other filters only count them).
   std::array<std::string, 2> imu_topics = {"", ""};
   std::string camera_topic;  ///< empty: no images (no groundtruth_per_image.csv)
-  CameraKind camera_kind = CameraKind::kCameraInfo;
+  CameraKind camera_kind = CameraKind::kCameraInfo;  ///< which message's header stamps an image
   std::string calibration;  ///< path of the file `camstick calibrate` writes
   std::string filter = "eskf";
   fusion::FusionOptions fusion;  ///< the `fusion:` mapping (core/fusion/fusion_yaml.h)

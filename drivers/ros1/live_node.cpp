@@ -9,6 +9,7 @@
 #include <ros/master.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <tf2_msgs/TFMessage.h>
 #include <xmlrpcpp/XmlRpcValue.h>
@@ -164,7 +165,13 @@ void LiveNode::start_io() {
                                         ros::VoidConstPtr(), hints));
   }
   if (!config_.camera_topic.empty()) {
-    if (config_.camera_kind == NodeConfig::CameraKind::kImage) {
+    if (config_.camera_kind == NodeConfig::CameraKind::kCompressedImage) {
+      subscribers_.push_back(nh_.subscribe<sensor_msgs::CompressedImage>(
+          config_.camera_topic, q,
+          boost::function<void(const sensor_msgs::CompressedImage::ConstPtr&)>(
+              [this](const auto& m) { core_.on_image(to_ns(m->header.stamp)); }),
+          ros::VoidConstPtr(), hints));
+    } else if (config_.camera_kind == NodeConfig::CameraKind::kImage) {
       subscribers_.push_back(nh_.subscribe<sensor_msgs::Image>(
           config_.camera_topic, q, boost::function<void(const sensor_msgs::Image::ConstPtr&)>([this](const auto& m) {
             core_.on_image(to_ns(m->header.stamp));

@@ -19,6 +19,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/system/interrupt.h"
+#include "drivers/hil/hil_process.h"
 #include "drivers/hil/hil_steps.h"
 #include "drivers/hil/ros1/ros_client.h"
 #include "drivers/live/process.h"
@@ -30,43 +31,6 @@ namespace {
 
 std::mutex g_client_mutex;
 std::string g_client_uri;
-
-/// Pins the calling thread to `cpu` (-1: nothing) for its life; the affinity it had is
-/// restored at the end (the caller may be a test process).
-class PinnedThread {
- public:
-  explicit PinnedThread(int cpu) {
-    if (cpu < 0) return;
-    if (sched_getaffinity(0, sizeof previous_cpus_, &previous_cpus_) != 0) {
-      throw std::runtime_error(fmt::format("hil: reading the CPU affinity failed: {}", std::strerror(errno)));
-    }
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cpu, &one);
-    if (sched_setaffinity(0, sizeof one, &one) != 0) {
-      throw std::runtime_error(fmt::format("hil: pinning to CPU {} failed: {}", cpu, std::strerror(errno)));
-    }
-    pinned_ = true;
-  }
-  ~PinnedThread() {
-    if (pinned_) sched_setaffinity(0, sizeof previous_cpus_, &previous_cpus_);
-  }
-  PinnedThread(const PinnedThread&) = delete;
-  PinnedThread& operator=(const PinnedThread&) = delete;
-
- private:
-  cpu_set_t previous_cpus_;
-  bool pinned_ = false;
-};
-
-/// Stops the node under test when the run ends early.
-struct NodeGuard {
-  pid_t pid;
-  bool running = true;
-  ~NodeGuard() {
-    if (running) stop_process(pid, 5.0);
-  }
-};
 
 /// The fused poses the node publishes, as they arrive.
 class Recorder {
