@@ -253,6 +253,7 @@ void LiveNodeCore::publish_diagnostics(bool stale) {
   latency_window_s_.clear();
   window_received_ = {0, 0};
   window_start_wall_s_ = now;
+  transport_.add_diagnostic_values(status);
   transport_.publish_diagnostics(status);
 }
 

@@ -49,6 +49,8 @@ class LiveNodeTransport {
   /// tf world_frame -> camera_frame at `stamp_ns` (called once per stamp at most).
   virtual void publish_tf(const fusion::CameraEstimate& estimate, std::int64_t stamp_ns) = 0;
   virtual void publish_diagnostics(const DiagnosticReport& report) = 0;
+  /// Values of the middleware's own to add to the diagnostics (e.g. the ROS 2 tf paths).
+  virtual void add_diagnostic_values(DiagnosticReport&) {}
 };
 
 /// The calibration a node starts with: the file of `calibration`, or why there is none.

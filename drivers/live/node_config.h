@@ -29,9 +29,9 @@ struct NodeConfig {
   /// sensor_msgs/Imu topics of controller 1 and 2 (empty: none), for the filters that take
   /// IMU samples (imu-eskf, imu-eskf-gm; the other filters only count them).
   std::array<std::string, 2> imu_topics = {"", ""};
-  std::string camera_topic;  ///< empty: no images (no groundtruth_per_image.csv)
+  std::string camera_topic;                          ///< empty: no images (no groundtruth_per_image.csv)
   CameraKind camera_kind = CameraKind::kCameraInfo;  ///< which message's header stamps an image
-  std::string calibration;  ///< path of the file `camstick calibrate` writes
+  std::string calibration;                           ///< path of the file `camstick calibrate` writes
   std::string filter = "eskf";
   fusion::FusionOptions fusion;  ///< the `fusion:` mapping (core/fusion/fusion_yaml.h)
   /// image stamp = exposure time + offset (core/sync/time_offset.h): images are fused at

@@ -14,12 +14,20 @@
 namespace camstick::ros2 {
 namespace {
 
-const std::map<std::string, std::string> kPrimitiveIdl{
-    {"bool", "boolean"},         {"byte", "octet"},    {"char", "octet"},
-    {"uint8", "octet"},          {"int8", "char"},     {"int16", "short"},
-    {"uint16", "unsigned short"}, {"int32", "long"},    {"uint32", "unsigned long"},
-    {"int64", "long long"},      {"uint64", "unsigned long long"}, {"float32", "float"},
-    {"float64", "double"},       {"string", "string"}};
+const std::map<std::string, std::string> kPrimitiveIdl{{"bool", "boolean"},
+                                                       {"byte", "octet"},
+                                                       {"char", "octet"},
+                                                       {"uint8", "octet"},
+                                                       {"int8", "char"},
+                                                       {"int16", "short"},
+                                                       {"uint16", "unsigned short"},
+                                                       {"int32", "long"},
+                                                       {"uint32", "unsigned long"},
+                                                       {"int64", "long long"},
+                                                       {"uint64", "unsigned long long"},
+                                                       {"float32", "float"},
+                                                       {"float64", "double"},
+                                                       {"string", "string"}};
 
 /// "pkg/Type" of a field type in package `package`, or the IDL of a primitive.
 std::string idl_type(const std::string& type, const std::string& package) {
@@ -50,12 +58,13 @@ std::string struct_idl(const std::string& name) {
       fields += fmt::format("        {} {};\n", idl, field_name);
     } else {
       const std::string size = field_type.substr(bracket + 1, field_type.size() - bracket - 2);
-      if (size.empty() || size.rfind("<=", 0) == 0) fields += fmt::format("        sequence<{}> {};\n", idl, field_name);
+      if (size.empty() || size.rfind("<=", 0) == 0)
+        fields += fmt::format("        sequence<{}> {};\n", idl, field_name);
       else fields += fmt::format("        {} {}[{}];\n", idl, field_name, size);
     }
   }
-  return fmt::format("module {} {{ module msg {{ module dds_ {{\n      struct {}_ {{\n{}      }};\n}}; }}; }};\n", package,
-                     type, fields);
+  return fmt::format("module {} {{ module msg {{ module dds_ {{\n      struct {}_ {{\n{}      }};\n}}; }}; }};\n",
+                     package, type, fields);
 }
 
 }  // namespace

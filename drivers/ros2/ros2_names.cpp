@@ -32,9 +32,10 @@ std::string dds_topic_name(std::string_view ros_topic) {
   }();
   if (relative.empty() || relative.find("//") != std::string::npos || relative.back() == '/' || bad_char ||
       std::isdigit(static_cast<unsigned char>(relative[0]))) {
-    throw InputError(fmt::format("'{}' is not a ROS 2 topic name (expected e.g. /tf or camstick/camera_pose: "
-                                 "letters, digits, '_', '/' separators)",
-                                 name));
+    throw InputError(
+        fmt::format("'{}' is not a ROS 2 topic name (expected e.g. /tf or camstick/camera_pose: "
+                    "letters, digits, '_', '/' separators)",
+                    name));
   }
   return "rt/" + relative;
 }

@@ -82,6 +82,14 @@ class Recorder {
     std::lock_guard<std::mutex> lock(mutex_);
     return diagnostic_records_;
   }
+  bool has_tf_static() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const DiagnosticRecord& r : diagnostic_records_) {
+      const auto it = r.values.find("tf_static_received");
+      if (it != r.values.end() && it->second != "0") return true;
+    }
+    return false;
+  }
   long undecodable() {
     std::lock_guard<std::mutex> lock(mutex_);
     return undecodable_;
@@ -198,8 +206,8 @@ HilReport run_hil_ros2(const HilOptions& options) {
   const NodeConfig config = NodeConfig::load((out / "node.yaml").string(), YAML::Node(), "");
   report.timeout_s = config.fusion.timeout_s;
   const int domain = hil_domain(options);
-  const std::map<std::string, std::string> environment = {
-      {"ROS_DOMAIN_ID", std::to_string(domain)}, {"CYCLONEDDS_URI", ros2::dds::cyclone_loopback_config()}};
+  const std::map<std::string, std::string> environment = {{"ROS_DOMAIN_ID", std::to_string(domain)},
+                                                          {"CYCLONEDDS_URI", ros2::dds::cyclone_loopback_config()}};
 
   const PinnedThread pinned_player(options.cpu);
   ros2::fastdds::Participant participant(domain);
@@ -211,7 +219,16 @@ HilReport run_hil_ros2(const HilOptions& options) {
   const pid_t node = hil::spawn_node(program, out, environment, {"--ros2"});
   NodeGuard guard{node};
   wait_until_connected(node, guard, players, recorder, out);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the static transform's delivery
+  // The node's /tf_static reader gets the sample of before its match as historical data,
+  // which Fast DDS may send only at its next heartbeat (up to 3 s): once more, now matched.
+  players.publish_static();
+  // Play once the node's diagnostics say it has the static transform (its tf path).
+  const double static_deadline = hil::wall_now() + 10.0;
+  while (!recorder.has_tf_static()) {
+    if (hil::wall_now() > static_deadline) throw std::runtime_error("the node under test got no /tf_static in 10 s");
+    system::throw_if_interrupted();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 
   const hil::PlayLog log = hil::play(options, input, hil::play_order(input), players.publisher(), report);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

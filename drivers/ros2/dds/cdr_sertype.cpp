@@ -101,9 +101,9 @@ size_t print(const ddsi_sertype*, const ddsi_serdata* d, char* buf, size_t size)
 
 void get_keyhash(const ddsi_serdata*, ddsi_keyhash* buf, bool) { std::memset(buf, 0, sizeof *buf); }
 
-const ddsi_serdata_ops kSerdataOps = {eqkey,   get_size,   from_ser,     from_ser_iov, from_keyhash,
-                                      from_sample, to_ser, to_ser_ref,   to_ser_unref, to_sample,
-                                      to_untyped,  untyped_to_sample, free_serdata, print, get_keyhash};
+const ddsi_serdata_ops kSerdataOps = {
+    eqkey,        get_size,  from_ser,   from_ser_iov,      from_keyhash, from_sample, to_ser,     to_ser_ref,
+    to_ser_unref, to_sample, to_untyped, untyped_to_sample, free_serdata, print,       get_keyhash};
 
 // ---- sertype operations: samples are Bytes ----
 
@@ -144,9 +144,9 @@ bool serialize_into(const ddsi_sertype*, const void* sample, void* buffer, size_
   return true;
 }
 
-const ddsi_sertype_ops kSertypeOps = {ddsi_sertype_v0, nullptr,         free_sertype, zero_samples, realloc_samples,
-                                      free_samples,    equal,           hash,         nullptr,      nullptr,
-                                      nullptr,         nullptr,         serialized_size, serialize_into};
+const ddsi_sertype_ops kSertypeOps = {
+    ddsi_sertype_v0, nullptr, free_sertype, zero_samples, realloc_samples, free_samples,  equal, hash,
+    nullptr,         nullptr, nullptr,      nullptr,      serialized_size, serialize_into};
 
 }  // namespace
 

@@ -1,5 +1,9 @@
 #include "drivers/ros2/fastdds/fastdds_participant.h"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fmt/format.h>
+#include <ros2_messagesPubSubTypes.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -10,10 +14,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-#include <fmt/format.h>
-#include <ros2_messagesPubSubTypes.h>
 
 #include <map>
 #include <mutex>
@@ -73,7 +73,8 @@ std::string locator_text(const rtps::Locator_t& locator) {
 template <typename Qos>
 void apply(const QosProfile& profile, Qos& qos) {
   qos.reliability().kind = profile.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = profile.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  qos.durability().kind =
+      profile.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = profile.depth;
   qos.data_sharing().off();
@@ -172,10 +173,13 @@ template <typename M>
 Publisher<M>::Publisher(Participant& participant, std::string_view ros_topic, const QosProfile& profile)
     : impl_(std::make_unique<Impl>()) {
   impl_->participant = &participant.impl();
-  fdds::Topic* topic = impl_->participant->topic(
-      dds_topic_name(ros_topic), fdds::TypeSupport(new typename Generated<M>::PubSub()));
+  fdds::Topic* topic =
+      impl_->participant->topic(dds_topic_name(ros_topic), fdds::TypeSupport(new typename Generated<M>::PubSub()));
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   apply(profile, qos);
+  // A sample a reader missed while its side of the match was not complete is resent at
+  // the next heartbeat: every 100 ms instead of Fast DDS's 3 s.
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
   impl_->writer = impl_->participant->publisher->create_datawriter(topic, qos);
   if (impl_->writer == nullptr) throw std::runtime_error("Fast DDS: creating a writer of " + std::string(ros_topic));
 }
@@ -219,8 +223,8 @@ Subscription<M>::Subscription(Participant& participant, std::string_view ros_top
     : impl_(std::make_unique<Impl>()) {
   impl_->participant = &participant.impl();
   impl_->on_message = std::move(on_message);
-  fdds::Topic* topic = impl_->participant->topic(
-      dds_topic_name(ros_topic), fdds::TypeSupport(new typename Generated<M>::PubSub()));
+  fdds::Topic* topic =
+      impl_->participant->topic(dds_topic_name(ros_topic), fdds::TypeSupport(new typename Generated<M>::PubSub()));
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   apply(profile, qos);
   impl_->reader = impl_->participant->subscriber->create_datareader(topic, qos, impl_.get());

@@ -129,8 +129,12 @@ inline gen::sn::Imu_ to_dds(const msg::Imu& m) {
   return g;
 }
 inline msg::Imu from_dds(const gen::sn::Imu_& g) {
-  return {from_dds(g.header()),           from_dds(g.orientation()),         g.orientation_covariance(),
-          from_dds(g.angular_velocity()), g.angular_velocity_covariance(),   from_dds(g.linear_acceleration()),
+  return {from_dds(g.header()),
+          from_dds(g.orientation()),
+          g.orientation_covariance(),
+          from_dds(g.angular_velocity()),
+          g.angular_velocity_covariance(),
+          from_dds(g.linear_acceleration()),
           g.linear_acceleration_covariance()};
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -41,8 +42,8 @@ class Ros2Node : public LiveNodeTransport {
       : config_(config),
         participant_(domain_id),
         core_(config, calibration, std::move(command), *this),
-        tf_stream_(TfTrackerStream::Options{config.world_frame,
-                                            {config.controller_frames[0], config.controller_frames[1]}}) {}
+        tf_stream_(
+            TfTrackerStream::Options{config.world_frame, {config.controller_frames[0], config.controller_frames[1]}}) {}
 
   int run();
 
@@ -55,6 +56,14 @@ class Ros2Node : public LiveNodeTransport {
     tf.transforms.push_back(
         ros2::transform_stamped_msg(estimate.T_W_C, 0.0, stamp_ns, config_.world_frame, config_.camera_frame));
     tf_writer_->write(tf);
+  }
+  void add_diagnostic_values(DiagnosticReport& report) override {
+    if (config_.input != NodeConfig::Input::kTf) return;
+    report.values.emplace_back("tf_static_received", std::to_string(tf_static_received_));
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string path = tf_stream_.path_text(k);
+      report.values.emplace_back(fmt::format("controller_{}_tf_path", k + 1), path.empty() ? "none yet" : path);
+    }
   }
   void publish_diagnostics(const DiagnosticReport& report) override {
     msg::DiagnosticArray array;
@@ -93,13 +102,14 @@ class Ros2Node : public LiveNodeTransport {
   std::unique_ptr<Writer<msg::DiagnosticArray>> diagnostics_writer_;
   std::set<std::string> reasons_said_;
   long tf_not_composed_ = 0;
+  long tf_static_received_ = 0;
 };
 
 void Ros2Node::refuse(const std::string& topic, const ros2::Refusal& refusal) {
   core_.refuse_message(refusal.reason);
   if (reasons_said_.insert(refusal.reason).second) {
-    std::fprintf(stderr, "camstick node: refused a message on %s: %s (counted as messages_refused.%s)\n",
-                 topic.c_str(), refusal.detail.c_str(), refusal.reason.c_str());
+    std::fprintf(stderr, "camstick node: refused a message on %s: %s (counted as messages_refused.%s)\n", topic.c_str(),
+                 refusal.detail.c_str(), refusal.reason.c_str());
   }
 }
 
@@ -147,6 +157,7 @@ void Ros2Node::on_tf(const msg::TFMessage& message, bool is_static) {
     }
     const StampedTransform transform{*stamp, parent, child, *pose.value};
     try {
+      if (is_static) ++tf_static_received_;
       if (is_static) tf_stream_.add_static(transform);
       else if (tf_stream_.add_dynamic(transform) != TfAdded::kInserted) core_.refuse_message("tf_repeated_or_old");
     } catch (const InputError& e) {
@@ -158,7 +169,13 @@ void Ros2Node::on_tf(const msg::TFMessage& message, bool is_static) {
 }
 
 void Ros2Node::pass_composed_poses() {
-  for (const TrackerPose& p : tf_stream_.take_ready()) {
+  // Poses that waited for their path (a /tf_static that came after the first /tf) come out
+  // together, tracker by tracker: into fuse's (stamp, device) order first.
+  std::vector<TrackerPose> ready = tf_stream_.take_ready();
+  std::stable_sort(ready.begin(), ready.end(), [](const TrackerPose& a, const TrackerPose& b) {
+    return a.stamp_ns != b.stamp_ns ? a.stamp_ns < b.stamp_ns : a.tracker < b.tracker;
+  });
+  for (const TrackerPose& p : ready) {
     PoseSample sample;
     sample.t_s = core_.seconds_at(p.stamp_ns);
     sample.device = static_cast<int>(p.tracker) + 1;
@@ -223,7 +240,7 @@ void Ros2Node::start_io() {
     }
   }
   pose_writer_ = std::make_unique<Writer<msg::PoseWithCovarianceStamped>>(participant_, config_.output_topic,
-                                                                           ros2::QosProfile{q, true, false});
+                                                                          ros2::QosProfile{q, true, false});
   if (config_.publish_tf) {
     tf_writer_ = std::make_unique<Writer<msg::TFMessage>>(participant_, "/tf", ros2::QosProfile{100, true, false});
   }
@@ -259,8 +276,7 @@ int run_ros2_node(const Ros2NodeArguments& arguments) {
   for (const std::string& topic : {config.output_topic, config.diagnostics_topic}) ros2::dds::dds_topic_name(topic);
   const NodeCalibration calibration =
       load_node_calibration(config, arguments.config_file.empty() ? "camstick node" : arguments.config_file, true);
-  Ros2Node node(config, calibration, arguments.command.empty() ? "camstick node --ros2" : arguments.command,
-                domain_id);
+  Ros2Node node(config, calibration, arguments.command.empty() ? "camstick node --ros2" : arguments.command, domain_id);
   return node.run();
 }
 
