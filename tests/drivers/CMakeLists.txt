@@ -5,6 +5,7 @@ file(GLOB_RECURSE ROS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 # tests/drivers/ros2 has no ROS 1 (C++20): a binary of its own (tests/drivers/ros2/CMakeLists.txt).
 list(FILTER ROS_TEST_SOURCES EXCLUDE REGEX "/tests/drivers/ros2/")
 add_subdirectory(ros2)
+add_subdirectory(ros2/node)
 add_executable(camstick_ros_tests ${ROS_TEST_SOURCES})
 set_target_properties(camstick_ros_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_include_directories(camstick_ros_tests PRIVATE ${CMAKE_SOURCE_DIR})
