@@ -10,6 +10,11 @@
 // CAMSTICK_ROS_BENCH_OUT (default results/ros_live of the source tree), each stating the
 // command and commit. Run:
 //   build/bench/camstick_bench --benchmark_filter=RosLive
+// Ros2Live is the same over ROS 2 (`camstick hil --ros2`: a Fast DDS player as
+// libsurvive_ros2 publishes, the node on Cyclone DDS) at the paper's rates with the IMUs:
+// 2 x 250 Hz tf and 2 x 1 kHz sensor_msgs/Imu into imu-eskf, DDS domain 199, results in
+// results/ros2_live; the same CAMSTICK_ROS_BENCH_* variables. Run:
+//   build/bench/camstick_bench --benchmark_filter=Ros2Live
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -32,12 +37,21 @@ double number_from_environment(const char* name, double fallback) {
   return text ? std::atof(text) : fallback;
 }
 
-void RosLive2x250Hz(benchmark::State& state) {
+/// What differs between the ROS 1 and the ROS 2 live benchmark.
+struct LiveSetup {
+  bool ros2 = false;
+  std::string filter = "eskf";
+  std::string results_dir;  ///< under the source tree
+  std::string benchmark_filter;
+};
+
+void run_live(benchmark::State& state, const LiveSetup& setup) {
   const double duration_s = number_from_environment("CAMSTICK_ROS_BENCH_DURATION_S", 600.0);
   const int cpu = static_cast<int>(number_from_environment("CAMSTICK_ROS_BENCH_CPU", 1.0));
   const double lead_ms = number_from_environment("CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS", 2.0);
   const char* out_text = std::getenv("CAMSTICK_ROS_BENCH_OUT");
-  const std::filesystem::path results = out_text ? out_text : std::string(CAMSTICK_SOURCE_DIR) + "/results/ros_live";
+  const std::filesystem::path results =
+      out_text ? out_text : std::string(CAMSTICK_SOURCE_DIR) + "/" + setup.results_dir;
   std::random_device random;
   const std::filesystem::path work =
       std::filesystem::temp_directory_path() / ("camstick_ros_bench_" + std::to_string(random()));
@@ -52,6 +66,9 @@ void RosLive2x250Hz(benchmark::State& state) {
   options.scenario = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/paper_square.yaml";
   options.duration_s = duration_s;
   options.outage = false;  // steady state: both controllers throughout
+  options.filter = setup.filter;
+  options.ros2 = setup.ros2;
+  if (setup.ros2) options.domain_id = 199;
   options.cpu = cpu;
   options.player_lead_s = 1e-3 * lead_ms;
   options.node_binary = CAMSTICK_BINARY;
@@ -65,7 +82,7 @@ void RosLive2x250Hz(benchmark::State& state) {
   camstick::system::install_interrupt_handlers();
   for (auto _ : state) {
     try {
-      report = camstick::drivers::run_hil(options);
+      report = setup.ros2 ? camstick::drivers::run_hil_ros2(options) : camstick::drivers::run_hil(options);
       camstick::system::throw_if_interrupted();
     } catch (const std::exception& e) {
       state.SkipWithError(e.what());
@@ -83,11 +100,12 @@ void RosLive2x250Hz(benchmark::State& state) {
   state.counters["player_late_p99_ms"] = report.player_late.p99_ms;
   state.counters["equality_max_m"] = report.equality_max_translation_m;
   state.counters["node_latency_p99_ms"] = report.node_latency.p99_ms;
+  state.counters["imu_dropped"] = static_cast<double>(report.imu_played - report.node_imu_received);
   std::string command = "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s));
   if (cpu != 1) command += " CAMSTICK_ROS_BENCH_CPU=" + std::to_string(cpu);
   if (lead_ms != 2.0) command += fmt::format(" CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS={}", lead_ms);
   if (out_text) command += std::string(" CAMSTICK_ROS_BENCH_OUT=") + out_text;
-  command += " build/bench/camstick_bench --benchmark_filter=RosLive";
+  command += " build/bench/camstick_bench --benchmark_filter=" + setup.benchmark_filter;
   // report.md, report.json and latency.png appear together (core/io/output_set.h).
   camstick::io::OutputRules rules;
   rules.existing = camstick::io::ExistingDirectory::update;
@@ -106,6 +124,13 @@ void RosLive2x250Hz(benchmark::State& state) {
   output.commit();
 }
 
+void RosLive2x250Hz(benchmark::State& state) { run_live(state, {false, "eskf", "results/ros_live", "RosLive"}); }
+
+void Ros2Live2x250Hz2x1kHzImu(benchmark::State& state) {
+  run_live(state, {true, "imu-eskf", "results/ros2_live", "Ros2Live"});
+}
+
 }  // namespace
 
 BENCHMARK(RosLive2x250Hz)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(Ros2Live2x250Hz2x1kHzImu)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);

@@ -90,6 +90,9 @@ add_custom_command(OUTPUT ${ROS2_IDL_DIR}/ros2_messages.idl ${ROS2_FASTDDS_GENER
   COMMAND ${CAMSTICK_FASTDDSGEN} -replace -d ${ROS2_IDL_DIR} ${ROS2_IDL_DIR}/ros2_messages.idl
   DEPENDS camstick_ros2_idl
   COMMENT "ROS 2 message IDL from the message definitions; Fast DDS types from it (fastddsgen)")
+# The IDL for others (idlc's Cyclone C types in the tests): a target to depend on.
+add_custom_target(camstick_ros2_idl_file DEPENDS ${ROS2_IDL_DIR}/ros2_messages.idl)
+set(CAMSTICK_ROS2_IDL ${ROS2_IDL_DIR}/ros2_messages.idl CACHE INTERNAL "the generated ROS 2 message IDL")
 file(GLOB ROS2_FASTDDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros2/fastdds/*.cpp)
 add_library(camstick_ros2_fastdds STATIC ${ROS2_FASTDDS_SOURCES} ${ROS2_FASTDDS_GENERATED})
 target_include_directories(camstick_ros2_fastdds SYSTEM PRIVATE ${ROS2_IDL_DIR})

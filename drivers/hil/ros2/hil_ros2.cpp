@@ -82,11 +82,17 @@ class Recorder {
     std::lock_guard<std::mutex> lock(mutex_);
     return diagnostic_records_;
   }
-  bool has_tf_static() {
+  /// The node's diagnostics say that each of its inputs has a publisher it is matched with
+  /// (Fast DDS may know the node's readers well before the node knows the player's writers)
+  /// and that it has the static transform.
+  bool node_has_its_inputs() {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const DiagnosticRecord& r : diagnostic_records_) {
-      const auto it = r.values.find("tf_static_received");
-      if (it != r.values.end() && it->second != "0") return true;
+      bool all = r.values.count("tf_static_received") != 0 && r.values.at("tf_static_received") != "0";
+      for (const auto& [key, value] : r.values) {
+        if (key.rfind("publishers_", 0) == 0 && value == "0") all = false;
+      }
+      if (all) return true;
     }
     return false;
   }
@@ -222,10 +228,14 @@ HilReport run_hil_ros2(const HilOptions& options) {
   // The node's /tf_static reader gets the sample of before its match as historical data,
   // which Fast DDS may send only at its next heartbeat (up to 3 s): once more, now matched.
   players.publish_static();
-  // Play once the node's diagnostics say it has the static transform (its tf path).
-  const double static_deadline = hil::wall_now() + 10.0;
-  while (!recorder.has_tf_static()) {
-    if (hil::wall_now() > static_deadline) throw std::runtime_error("the node under test got no /tf_static in 10 s");
+  // Play once the node's diagnostics say it has a publisher on each input and the static
+  // transform (its tf path).
+  const double inputs_deadline = hil::wall_now() + 15.0;
+  while (!recorder.node_has_its_inputs()) {
+    if (hil::wall_now() > inputs_deadline) {
+      throw std::runtime_error("the node under test did not match the player's topics and /tf_static in 15 s: " +
+                               hil::node_stderr(out));
+    }
     system::throw_if_interrupted();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

@@ -95,6 +95,8 @@ CdrReader::CdrReader(const Participant& participant, std::string_view ros_topic,
   struct ddsi_sertype* type = nullptr;
   topic_ = create_topic(participant, topic_name_, ros_type, &type);
   dds_qos_t* qos = qos_of(profile);
+  // Nothing the participant writes is its own input (the node's /tf output on its /tf reader).
+  dds_qset_ignorelocal(qos, DDS_IGNORELOCAL_PARTICIPANT);
   reader_ = dds_create_reader(participant.handle(), topic_, qos, nullptr);
   dds_delete_qos(qos);
   checked(reader_, "creating a reader of " + topic_name_);

@@ -69,6 +69,7 @@ class CdrWriter {
 };
 
 /// A reader of one topic, of CDR bytes of type `ros_type`; take() hands out what arrived.
+/// It ignores the writers of its own participant (rmw's ignore_local_publications).
 class CdrReader {
  public:
   CdrReader(const Participant& participant, std::string_view ros_topic, std::string_view ros_type,

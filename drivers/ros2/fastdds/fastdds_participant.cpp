@@ -6,6 +6,7 @@
 #include <ros2_messagesPubSubTypes.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -63,6 +64,12 @@ struct Generated<msg::DiagnosticArray> {
   using PubSub = gen::dm::DiagnosticArray_PubSubType;
 };
 
+std::string locator_text(const rtps::Locator_t& locator) {
+  std::ostringstream text;
+  text << locator;
+  return text.str();
+}
+
 template <typename Qos>
 void apply(const QosProfile& profile, Qos& qos) {
   qos.reliability().kind = profile.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
@@ -75,12 +82,27 @@ void apply(const QosProfile& profile, Qos& qos) {
 
 }  // namespace
 
-struct Participant::Impl {
+struct Participant::Impl : fdds::DomainParticipantListener {
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   std::mutex mutex;
   std::map<std::string, fdds::Topic*> topics;
+  std::map<std::string, DiscoveredParticipant> discovered;
+
+  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
+    DiscoveredParticipant p;
+    std::ostringstream guid;
+    guid << info.info.m_guid.guidPrefix;
+    p.guid_prefix = guid.str();
+    for (const rtps::RemoteLocatorList* list : {&info.info.metatraffic_locators, &info.info.default_locators}) {
+      for (const rtps::Locator_t& l : list->unicast) p.unicast_locators.push_back(locator_text(l));
+      for (const rtps::Locator_t& l : list->multicast) p.multicast_locators.push_back(locator_text(l));
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    discovered[p.guid_prefix] = p;
+  }
 
   /// The topic of `dds_name` with the type of `type` (registered once per participant).
   fdds::Topic* topic(const std::string& dds_name, fdds::TypeSupport type) {
@@ -97,8 +119,9 @@ struct Participant::Impl {
 Participant::Participant(int domain_id) : impl_(std::make_unique<Impl>()) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name("camstick_fastdds");
-  // The loopback only: no shared memory or default UDP transport, multicast avoided,
-  // discovery by unicast to 127.0.0.1 (participant ids 0..29 on that host).
+  // The loopback only: no shared memory or default UDP transport, the one UDPv4 transport
+  // on 127.0.0.1 (so every locator is there), multicast avoided, discovery by unicast to
+  // 127.0.0.1 (participant ids 0..29 on that host).
   qos.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.push_back("127.0.0.1");
@@ -111,8 +134,8 @@ Participant::Participant(int domain_id) : impl_(std::make_unique<Impl>()) {
   qos.wire_protocol().builtin.avoid_builtin_multicast = true;
   const std::string user_data = "enclave=/;";
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
-  impl_->participant =
-      fdds::DomainParticipantFactory::get_instance()->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
+  impl_->participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
+      static_cast<fdds::DomainId_t>(domain_id), qos, impl_.get(), fdds::StatusMask::none());
   if (impl_->participant == nullptr) {
     throw std::runtime_error(fmt::format("Fast DDS: creating a participant in domain {} failed", domain_id));
   }
@@ -127,6 +150,13 @@ Participant::~Participant() {
   if (impl_->participant == nullptr) return;
   impl_->participant->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+}
+
+std::vector<DiscoveredParticipant> Participant::discovered() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<DiscoveredParticipant> out;
+  for (const auto& [guid, p] : impl_->discovered) out.push_back(p);
+  return out;
 }
 
 template <typename M>

@@ -22,6 +22,13 @@
 
 namespace camstick::ros2::fastdds {
 
+/// A remote participant as this one discovered it: its locators, "UDPv4:[127.0.0.1]:7410".
+struct DiscoveredParticipant {
+  std::string guid_prefix;
+  std::vector<std::string> unicast_locators;    ///< metatraffic and default
+  std::vector<std::string> multicast_locators;  ///< metatraffic and default
+};
+
 class Participant {
  public:
   /// std::runtime_error when Fast DDS cannot create it.
@@ -29,6 +36,9 @@ class Participant {
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
+  /// Every participant discovered so far (the Cyclone node's among them), with the
+  /// locators it announced.
+  std::vector<DiscoveredParticipant> discovered() const;
 
   struct Impl;
   Impl& impl() { return *impl_; }

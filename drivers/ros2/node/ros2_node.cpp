@@ -58,6 +58,11 @@ class Ros2Node : public LiveNodeTransport {
     tf_writer_->write(tf);
   }
   void add_diagnostic_values(DiagnosticReport& report) override {
+    // Whether each input has a publisher the node is matched with ("is my driver there?").
+    for (const Input& input : inputs_) {
+      report.values.emplace_back("publishers_" + input.reader->topic(),
+                                 std::to_string(input.reader->matched_writers()));
+    }
     if (config_.input != NodeConfig::Input::kTf) return;
     report.values.emplace_back("tf_static_received", std::to_string(tf_static_received_));
     for (std::size_t k = 0; k < 2; ++k) {

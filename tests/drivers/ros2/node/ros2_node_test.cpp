@@ -14,6 +14,7 @@
 #include "drivers/ros2/dds/loopback_config.h"
 #include "drivers/ros2/fastdds/fastdds_participant.h"
 #include "drivers/ros2/message_checks.h"
+#include "tests/drivers/ros2/node/node_test_support.h"
 #include "tests/support/temp_dir.h"
 
 namespace camstick::drivers {
@@ -111,7 +112,7 @@ TEST(Ros2Node, BadConfigurationExitsTwoNamingTheKey) {
     EXPECT_EQ(wait_process(node, 30.0), 2) << c.config;
     EXPECT_NE(read_text(tmp.path() / "stderr").find(c.expected), std::string::npos) << read_text(tmp.path() / "stderr");
   }
-  std::ofstream(tmp.path() / "node.yaml") << "";
+  std::ofstream(tmp.path() / "node.yaml") << "diagnostics_period_s: 1.0\n";
   std::map<std::string, std::string> env = dds_environment(153);
   env["ROS_DOMAIN_ID"] = "300";
   const pid_t node = spawn_process({CAMSTICK_BINARY, "node", "--ros2", "--config", (tmp.path() / "node.yaml").string()},
@@ -138,8 +139,8 @@ TEST(Ros2Node, SigintWritesTheFilesAsOneSetAndExitsZero) {
 /// Publishes `count` tf samples of controller 1 (world -> controller_1 directly) in `domain`.
 void publish_tf(ros2::fastdds::Participant& participant, int count, std::int64_t first_ns) {
   ros2::fastdds::Publisher<msg::TFMessage> tf(participant, "/tf", {100, true, false});
+  ASSERT_TRUE(testing::wait_for_node_publishers(participant, {"rt/tf"}, 20.0));
   ASSERT_TRUE(wait_until([&] { return tf.matched() >= 1; }, 20.0));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   for (int i = 0; i < count; ++i) {
     msg::TFMessage m;
     m.transforms.push_back(ros2::transform_stamped_msg(Pose::Identity(), 0.004 * i, first_ns, "world", "controller_1"));
@@ -154,7 +155,7 @@ void publish_tf(ros2::fastdds::Participant& participant, int count, std::int64_t
 TEST(Ros2Node, TwoDomainsDoNotSeeEachOther) {
   TempDir tmp;
   const std::filesystem::path out = tmp.path() / "out";
-  const pid_t node = spawn_node(tmp.path(), "out_dir: " + out.string() + "\n", 155);
+  const pid_t node = spawn_node(tmp.path(), "out_dir: " + out.string() + "\ndiagnostics_period_s: 0.1\n", 155);
   {
     ros2::fastdds::Participant other(156);
     ros2::fastdds::Publisher<msg::TFMessage> tf(other, "/tf", {100, true, false});
@@ -173,6 +174,28 @@ TEST(Ros2Node, TwoDomainsDoNotSeeEachOther) {
   const NodeSummary summary = NodeSummary::parse(read_text(out / "node.yaml"), "node.yaml");
   EXPECT_EQ(summary.samples_received[0], 30);
   EXPECT_EQ(*summary.time_origin_ns, 1'700'000'001'000'000'000);
+}
+
+// Nothing leaves the loopback: the node's participant (Cyclone with the loopback
+// configuration) and camstick's Fast DDS participants announce unicast locators on
+// 127.0.0.1 only and no multicast locator; an observer on Fast DDS discovers both.
+TEST(Ros2Node, ParticipantsAnnounceLoopbackLocatorsOnly) {
+  TempDir tmp;
+  const pid_t node = spawn_node(tmp.path(), "diagnostics_period_s: 1.0\n", 157);
+  ros2::fastdds::Participant observer(157);
+  {
+    ros2::fastdds::Participant fastdds_peer(157);
+    ASSERT_TRUE(wait_until([&] { return observer.discovered().size() >= 2; }, 20.0))
+        << observer.discovered().size() << " participants discovered; " << read_text(tmp.path() / "stderr");
+  }
+  EXPECT_EQ(stop_process(node, 20.0), 0);
+  const std::vector<ros2::fastdds::DiscoveredParticipant> seen = observer.discovered();
+  ASSERT_EQ(seen.size(), 2u);
+  for (const ros2::fastdds::DiscoveredParticipant& p : seen) {
+    EXPECT_FALSE(p.unicast_locators.empty()) << p.guid_prefix;
+    for (const std::string& l : p.unicast_locators) EXPECT_NE(l.find("[127.0.0.1]"), std::string::npos) << l;
+    EXPECT_TRUE(p.multicast_locators.empty()) << p.guid_prefix << " " << p.multicast_locators.front();
+  }
 }
 
 }  // namespace
