@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "core/errors.h"
 #include "core/fusion/causal_order.h"
@@ -296,6 +297,23 @@ pid_t spawn_node(const std::string& program, const std::filesystem::path& out,
 }
 
 std::string node_stderr(const std::filesystem::path& out) { return read_text(out / "node.stderr"); }
+
+void wait_for_node(NodeGuard& guard, const std::function<bool()>& ready, double timeout_s, const std::string& what,
+                   const std::filesystem::path& out) {
+  const double deadline = wall_now() + timeout_s;
+  while (!ready()) {
+    if (wait_process(guard.pid, 0.0) != -1) {
+      guard.running = false;
+      throw std::runtime_error("the node under test exited before it could " + what + ": " + node_stderr(out));
+    }
+    if (wall_now() > deadline) {
+      throw std::runtime_error(
+          fmt::format("the node under test did not {} within {} s: {}", what, timeout_s, node_stderr(out)));
+    }
+    system::throw_if_interrupted();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
 
 std::vector<PlayEvent> play_order(const PlayedInput& input) {
   // Arrival order is the stream's order (reordered faults stay reordered), with the images

@@ -20,6 +20,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/dataset.h"
 #include "drivers/hil/hil.h"
+#include "drivers/hil/hil_process.h"
 #include "drivers/live/node_config.h"
 #include "drivers/live/node_summary.h"
 #include "sim/scenario.h"
@@ -83,6 +84,12 @@ pid_t spawn_node(const std::string& program, const std::filesystem::path& out,
                  const std::vector<std::string>& extra_arguments);
 /// The end of the node's stderr, for error messages ("" when there is none).
 std::string node_stderr(const std::filesystem::path& out);
+/// Waits until `ready()` (polled every 20 ms) for up to timeout_s: std::runtime_error
+/// "the node under test did not WHAT within T s" when the time runs out, or with the
+/// node's stderr when the node exits first (the guard then knows it stopped); Ctrl-C
+/// ends the wait (system::throw_if_interrupted).
+void wait_for_node(NodeGuard& guard, const std::function<bool()>& ready, double timeout_s, const std::string& what,
+                   const std::filesystem::path& out);
 
 /// 6. The events played, in the order of the causal ordering rule (core/fusion/causal_order.h).
 struct PlayEvent {

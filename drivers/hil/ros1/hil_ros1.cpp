@@ -121,21 +121,6 @@ std::map<std::string, std::string> master_environment(const HilOptions& options,
   return master->environment();
 }
 
-/// Waits up to 30 s until the node under test has connected to every topic.
-void wait_until_connected(pid_t node, NodeGuard& guard, const RosPublishers& publishers, const Recorder& recorder,
-                          const std::filesystem::path& out) {
-  const double up_deadline = hil::wall_now() + 30.0;
-  while (!publishers.connected() || !recorder.connected()) {
-    if (wait_process(node, 0.0) != -1) {
-      guard.running = false;
-      throw std::runtime_error("the node under test exited before it connected: " + hil::node_stderr(out));
-    }
-    if (hil::wall_now() > up_deadline) throw std::runtime_error("the node under test did not connect within 30 s");
-    system::throw_if_interrupted();
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
-
 }  // namespace
 
 void start_ros_client(const std::string& master_uri) {
@@ -251,7 +236,8 @@ HilReport run_hil(const HilOptions& options) {
   if (options.progress) options.progress("hil: starting the node under test: " + program + " node");
   const pid_t node = hil::spawn_node(program, out, environment, {"__name:=camstick_hil_node"});
   NodeGuard guard{node};
-  wait_until_connected(node, guard, publishers, recorder, out);
+  hil::wait_for_node(
+      guard, [&] { return publishers.connected() && recorder.connected(); }, 30.0, "connect", out);
 
   const hil::PlayLog log = hil::play(options, input, hil::play_order(input), publishers.publisher(), report);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

@@ -165,20 +165,6 @@ class Players {
   std::map<int, std::unique_ptr<Publisher<msg::Imu>>> imu_;
 };
 
-void wait_until_connected(pid_t node, NodeGuard& guard, const Players& players, const Recorder& recorder,
-                          const std::filesystem::path& out) {
-  const double up_deadline = hil::wall_now() + 30.0;
-  while (!players.connected() || !recorder.connected()) {
-    if (wait_process(node, 0.0) != -1) {
-      guard.running = false;
-      throw std::runtime_error("the node under test exited before it connected: " + hil::node_stderr(out));
-    }
-    if (hil::wall_now() > up_deadline) throw std::runtime_error("the node under test did not connect within 30 s");
-    system::throw_if_interrupted();
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
-
 }  // namespace
 
 HilReport run_hil_ros2(const HilOptions& options) {
@@ -224,21 +210,16 @@ HilReport run_hil_ros2(const HilOptions& options) {
   if (options.progress) options.progress(fmt::format("hil: starting the node under test: {} node --ros2", program));
   const pid_t node = hil::spawn_node(program, out, environment, {"--ros2"});
   NodeGuard guard{node};
-  wait_until_connected(node, guard, players, recorder, out);
+  hil::wait_for_node(
+      guard, [&] { return players.connected() && recorder.connected(); }, 30.0, "connect", out);
   // The node's /tf_static reader gets the sample of before its match as historical data,
   // which Fast DDS may send only at its next heartbeat (up to 3 s): once more, now matched.
   players.publish_static();
   // Play once the node's diagnostics say it has a publisher on each input and the static
   // transform (its tf path).
-  const double inputs_deadline = hil::wall_now() + 15.0;
-  while (!recorder.node_has_its_inputs()) {
-    if (hil::wall_now() > inputs_deadline) {
-      throw std::runtime_error("the node under test did not match the player's topics and /tf_static in 15 s: " +
-                               hil::node_stderr(out));
-    }
-    system::throw_if_interrupted();
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  hil::wait_for_node(
+      guard, [&] { return recorder.node_has_its_inputs(); }, 15.0,
+      "match the player's topics and get /tf_static (its diagnostics)", out);
 
   const hil::PlayLog log = hil::play(options, input, hil::play_order(input), players.publisher(), report);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

@@ -27,20 +27,8 @@ namespace {
 namespace msg = ros2::msg;
 using camstick::testing::TempDir;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-template <typename Predicate>
-bool wait_until(Predicate done, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
+using testing::read_text;
+using testing::wait_until;
 
 /// The controllers' (and, with an identity hand-eye, the camera's) pose in the world.
 Pose stationary_pose() {

@@ -1,6 +1,10 @@
 #pragma once
-// What the ROS 2 node tests share: waiting for the node to see a publisher.
+// What the ROS 2 node tests share: reading a file, waiting for a condition, waiting for the
+// node to see a publisher.
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -9,6 +13,22 @@
 #include "drivers/ros2/fastdds/fastdds_participant.h"
 
 namespace camstick::drivers::testing {
+
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Polls `done` every 20 ms for up to timeout_s.
+template <typename Predicate>
+bool wait_until(Predicate done, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
 
 /// Waits up to timeout_s until the node's diagnostics (read on `participant`) say that it is
 /// matched with a publisher on each of `dds_topics` ("rt/tf"): Fast DDS may know the node's

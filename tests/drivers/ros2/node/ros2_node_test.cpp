@@ -34,20 +34,8 @@ pid_t spawn_node(const std::filesystem::path& dir, const std::string& config_tex
                        dds_environment(domain), dir / "stdout", dir / "stderr");
 }
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-template <typename Predicate>
-bool wait_until(Predicate done, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
+using testing::read_text;
+using testing::wait_until;
 
 HilOptions hil_options(const std::filesystem::path& out, int domain) {
   HilOptions options;
