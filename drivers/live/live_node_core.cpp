@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 
-#include "core/errors.h"
 #include "core/fusion/filter_registry.h"
 #include "core/io/tum.h"
 #include "drivers/live/process.h"
@@ -55,26 +53,11 @@ double live_wall_now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-NodeCalibration load_node_calibration(const NodeConfig& config, const std::string& source, bool missing_file_is_error) {
-  NodeCalibration result;
-  if (config.calibration.empty()) {
-    result.problem = "no calibration file (parameter 'calibration'): not fusing";
-  } else if (!std::filesystem::exists(config.calibration)) {
-    if (missing_file_is_error) {
-      throw InputError(
-          fmt::format("{}: key 'calibration': the file {} does not exist (expected the file "
-                      "`camstick calibrate` writes)",
-                      source, config.calibration));
-    }
-    result.problem = fmt::format("calibration file {} does not exist: not fusing", config.calibration);
-  } else {
-    result.calibration = io::read_calibration(config.calibration);  // malformed: InputError, exit 2
-  }
-  if (!result.problem.empty()) std::fprintf(stderr, "camstick node: %s\n", result.problem.c_str());
+void print_start_notes(const NodeConfig& config, const NodeCalibration& calibration) {
+  if (!calibration.problem.empty()) std::fprintf(stderr, "camstick node: %s\n", calibration.problem.c_str());
   if (const std::string warning = fusion::correlated_error_warning(config.filter, config.fusion); !warning.empty()) {
     std::fprintf(stderr, "camstick node: warning: %s\n", warning.c_str());
   }
-  return result;
 }
 
 LiveNodeCore::LiveNodeCore(const NodeConfig& config, const NodeCalibration& calibration, std::string command,

@@ -23,6 +23,7 @@
 #include "core/io/calibration_file.h"
 #include "drivers/live/latency_histogram.h"
 #include "drivers/live/live_fusion.h"
+#include "drivers/live/node_calibration.h"
 #include "drivers/live/node_config.h"
 #include "drivers/live/node_summary.h"
 #include "drivers/live/output_writer.h"
@@ -53,16 +54,9 @@ class LiveNodeTransport {
   virtual void add_diagnostic_values(DiagnosticReport&) {}
 };
 
-/// The calibration a node starts with: the file of `calibration`, or why there is none.
-struct NodeCalibration {
-  std::optional<CalibrationFile> calibration;
-  std::string problem;  ///< empty when fusing: the diagnostics' ERROR message otherwise
-};
-/// Reads config.calibration (a malformed file: InputError). Without the key the node runs
-/// without fusing; a named file that does not exist is an InputError naming the key when
-/// `missing_file_is_error`, else a problem (the ROS 1 node's behaviour). Prints the
-/// problem and the correlated-error warning of the filter (filter_registry.h) on stderr.
-NodeCalibration load_node_calibration(const NodeConfig& config, const std::string& source, bool missing_file_is_error);
+/// Says on stderr, at a node's start, why it does not fuse (calibration.problem) and the
+/// filter's warning about a correlated tracker error (filter_registry.h), when there are.
+void print_start_notes(const NodeConfig& config, const NodeCalibration& calibration);
 
 /// The wall clock (s, CLOCK_REALTIME): drivers stamp with it.
 double live_wall_now_s();

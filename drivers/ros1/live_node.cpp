@@ -31,6 +31,7 @@
 #include "core/errors.h"
 #include "core/system/interrupt.h"
 #include "drivers/live/live_node_core.h"
+#include "drivers/live/node_calibration.h"
 #include "drivers/ros1/conversions.h"
 
 namespace camstick::drivers {
@@ -227,6 +228,9 @@ int LiveNode::run() {
 
 }  // namespace
 
+/// How long the start waits for the ROS master (s).
+constexpr double kMasterWaitS = 2.0;
+
 int run_live_node(const NodeArguments& arguments) {
   std::vector<std::string> args = {"camstick_node"};
   args.insert(args.end(), arguments.ros_args.begin(), arguments.ros_args.end());
@@ -235,6 +239,9 @@ int run_live_node(const NodeArguments& arguments) {
   int argc = static_cast<int>(argv.size());
   // Ctrl-C and SIGTERM reach camstick's stop flag (core/system/interrupt.h), not roscpp's
   // handler: one way to stop, polled by the loop, which then writes the outputs.
+  // ros::init sets `_param:=value` arguments on the master and, by default, waits for it
+  // for ever: a bounded wait lets the check below say "no ROS master" instead of a hang.
+  ros::master::setRetryTimeout(ros::WallDuration(kMasterWaitS));
   ros::init(argc, argv.data(), "camstick", ros::init_options::NoRosout | ros::init_options::NoSigintHandler);
   if (argc > 1)
     throw InputError(
@@ -243,6 +250,7 @@ int run_live_node(const NodeArguments& arguments) {
     throw std::runtime_error(
         fmt::format("camstick node: no ROS master at {} (start roscore first)", ros::master::getURI()));
   }
+  ros::master::setRetryTimeout(ros::WallDuration(0));  // 0: wait as roscpp does, the master is up
   ros::start();
   YAML::Node overrides;
   XmlRpc::XmlRpcValue private_params;
@@ -252,7 +260,9 @@ int run_live_node(const NodeArguments& arguments) {
   }
   const NodeConfig config =
       NodeConfig::load(arguments.config_file, overrides, "ROS parameters of " + ros::this_node::getName());
-  const NodeCalibration calibration = load_node_calibration(config, arguments.config_file, false);
+  const NodeCalibration calibration = load_node_calibration(
+      config, arguments.config_file.empty() ? "ROS parameters of " + ros::this_node::getName() : arguments.config_file);
+  print_start_notes(config, calibration);
   LiveNode node(config, calibration, arguments.command.empty() ? "camstick node" : arguments.command);
   const int code = node.run();
   ros::shutdown();

@@ -280,7 +280,8 @@ int run_ros2_node(const Ros2NodeArguments& arguments) {
   // Topic names are checked before anything starts.
   for (const std::string& topic : {config.output_topic, config.diagnostics_topic}) ros2::dds::dds_topic_name(topic);
   const NodeCalibration calibration =
-      load_node_calibration(config, arguments.config_file.empty() ? "camstick node" : arguments.config_file, true);
+      load_node_calibration(config, arguments.config_file.empty() ? "camstick node --ros2" : arguments.config_file);
+  print_start_notes(config, calibration);
   Ros2Node node(config, calibration, arguments.command.empty() ? "camstick node --ros2" : arguments.command, domain_id);
   return node.run();
 }
