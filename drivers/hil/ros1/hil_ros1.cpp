@@ -19,6 +19,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/system/interrupt.h"
+#include "drivers/hil/hil_process.h"
 #include "drivers/hil/hil_steps.h"
 #include "drivers/hil/ros1/ros_client.h"
 #include "drivers/live/process.h"
@@ -30,43 +31,6 @@ namespace {
 
 std::mutex g_client_mutex;
 std::string g_client_uri;
-
-/// Pins the calling thread to `cpu` (-1: nothing) for its life; the affinity it had is
-/// restored at the end (the caller may be a test process).
-class PinnedThread {
- public:
-  explicit PinnedThread(int cpu) {
-    if (cpu < 0) return;
-    if (sched_getaffinity(0, sizeof previous_cpus_, &previous_cpus_) != 0) {
-      throw std::runtime_error(fmt::format("hil: reading the CPU affinity failed: {}", std::strerror(errno)));
-    }
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cpu, &one);
-    if (sched_setaffinity(0, sizeof one, &one) != 0) {
-      throw std::runtime_error(fmt::format("hil: pinning to CPU {} failed: {}", cpu, std::strerror(errno)));
-    }
-    pinned_ = true;
-  }
-  ~PinnedThread() {
-    if (pinned_) sched_setaffinity(0, sizeof previous_cpus_, &previous_cpus_);
-  }
-  PinnedThread(const PinnedThread&) = delete;
-  PinnedThread& operator=(const PinnedThread&) = delete;
-
- private:
-  cpu_set_t previous_cpus_;
-  bool pinned_ = false;
-};
-
-/// Stops the node under test when the run ends early.
-struct NodeGuard {
-  pid_t pid;
-  bool running = true;
-  ~NodeGuard() {
-    if (running) stop_process(pid, 5.0);
-  }
-};
 
 /// The fused poses the node publishes, as they arrive.
 class Recorder {
@@ -155,21 +119,6 @@ std::map<std::string, std::string> master_environment(const HilOptions& options,
   master = std::make_unique<RosMasterProcess>();
   uri = master->uri();
   return master->environment();
-}
-
-/// Waits up to 30 s until the node under test has connected to every topic.
-void wait_until_connected(pid_t node, NodeGuard& guard, const RosPublishers& publishers, const Recorder& recorder,
-                          const std::filesystem::path& out) {
-  const double up_deadline = hil::wall_now() + 30.0;
-  while (!publishers.connected() || !recorder.connected()) {
-    if (wait_process(node, 0.0) != -1) {
-      guard.running = false;
-      throw std::runtime_error("the node under test exited before it connected: " + hil::node_stderr(out));
-    }
-    if (hil::wall_now() > up_deadline) throw std::runtime_error("the node under test did not connect within 30 s");
-    system::throw_if_interrupted();
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
 }
 
 }  // namespace
@@ -287,7 +236,8 @@ HilReport run_hil(const HilOptions& options) {
   if (options.progress) options.progress("hil: starting the node under test: " + program + " node");
   const pid_t node = hil::spawn_node(program, out, environment, {"__name:=camstick_hil_node"});
   NodeGuard guard{node};
-  wait_until_connected(node, guard, publishers, recorder, out);
+  hil::wait_for_node(
+      guard, [&] { return publishers.connected() && recorder.connected(); }, 30.0, "connect", out);
 
   const hil::PlayLog log = hil::play(options, input, hil::play_order(input), publishers.publisher(), report);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
