@@ -8,8 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/glcorearb.h>
+#include <GL/osmesa.h>
 
 #include "core/geometry/look_at.h"
 #include "render/fisheye_renderer.h"
@@ -38,7 +38,8 @@ void render_scene(benchmark::State& state, const std::string& file, int supersam
   render::FisheyeRenderer renderer(s.camera, scene);
   int i = 0;
   for (auto _ : state) {
-    const render::ImageView v = renderer.render(view(s.T_W_B, 0.4 + 0.01 * (i % 40), 0.01 * i), static_cast<std::uint32_t>(i));
+    const render::ImageView v =
+        renderer.render(view(s.T_W_B, 0.4 + 0.01 * (i % 40), 0.01 * i), static_cast<std::uint32_t>(i));
     benchmark::DoNotOptimize(v.bgra[(v.height / 2 * v.width + v.width / 2) * 4]);
     ++i;
   }
@@ -46,12 +47,20 @@ void render_scene(benchmark::State& state, const std::string& file, int supersam
 }
 
 // In air under room light (paper_handeye_rendered.yaml, E2R's images).
-BENCHMARK_CAPTURE(render_scene, in_air_1x1, "paper_handeye_rendered.yaml", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(render_scene, in_air_3x3, "paper_handeye_rendered.yaml", 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(render_scene, in_air_1x1, "paper_handeye_rendered.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(render_scene, in_air_3x3, "paper_handeye_rendered.yaml", 3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // Clear water, sun, textured seabed (vision_accuracy.yaml).
-BENCHMARK_CAPTURE(render_scene, clear_water_seabed_3x3, "vision_accuracy.yaml", 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(render_scene, clear_water_seabed_3x3, "vision_accuracy.yaml", 3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // Dyed, scattering water, sun and two co-moving lights with backscatter, seabed.
-BENCHMARK_CAPTURE(render_scene, turbid_mixed_lights_3x3, "vision_turbid.yaml", 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(render_scene, turbid_mixed_lights_3x3, "vision_turbid.yaml", 3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The floor: one full-screen textured triangle, 1600 x 1200, into the same kind of buffer.
 void BM_PlainTexturedFrame(benchmark::State& state) {
@@ -101,8 +110,8 @@ void geometry(benchmark::State& state, bool interpolated) {
     for (const vision::MarkerPlacement& m : scene.target.markers) {
       const int face = m.face == vision::Face::xy ? 0 : m.face == vision::Face::yz ? 1 : 2;
       for (const Eigen::Vector3d& p_B : scene.target.corners_B(m)) {
-        const auto rendered = render::locate_plate_point(
-            g, face, (vision::face_rotation(*m.face).transpose() * p_B).head<2>());
+        const auto rendered =
+            render::locate_plate_point(g, face, (vision::face_rotation(*m.face).transpose() * p_B).head<2>());
         const auto expected = s.camera.project(T_C_B * p_B);
         if (rendered && expected) max_error = std::max(max_error, (*rendered - *expected).norm());
       }

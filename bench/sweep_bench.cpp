@@ -35,10 +35,11 @@ void BM_SweepPointsPerSecond(benchmark::State& state) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "camstick_sweep_bench";
   const std::string file = (dir / "bench.yaml").string();
   camstick::io::write_file_atomically(
-      file, std::string("name: bench\nscenario: ") + CAMSTICK_SOURCE_DIR +
-                "/scenarios/paper_square.yaml\nset: {datasets.count: 1, datasets.durations_s: [8]}\nseed: 1\nseeds: 1\n"
-                "pipeline: {fuse: true, filter: eskf}\naxes:\n  - {key: rates.tracking_hz, values: [100, 150, 200, 250]}\n"
-                "  - {key: rates.camera_hz, values: [5, 6, 7, 8]}\nmetrics: [fusion_mm]\n");
+      file,
+      std::string("name: bench\nscenario: ") + CAMSTICK_SOURCE_DIR +
+          "/scenarios/paper_square.yaml\nset: {datasets.count: 1, datasets.durations_s: [8]}\nseed: 1\nseeds: 1\n"
+          "pipeline: {fuse: true, filter: eskf}\naxes:\n  - {key: rates.tracking_hz, values: [100, 150, 200, 250]}\n"
+          "  - {key: rates.camera_hz, values: [5, 6, 7, 8]}\nmetrics: [fusion_mm]\n");
   const sweep::SweepDefinition definition = sweep::read_sweep(file);
   const auto points = sweep::make_points(definition);
   const int jobs = static_cast<int>(state.range(0));

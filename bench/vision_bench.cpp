@@ -18,7 +18,8 @@ namespace {
 
 Pose view(const Pose& T_W_B, double distance_m, double azimuth_rad, double roll_rad) {
   const Eigen::Vector3d aim = T_W_B * Eigen::Vector3d(0.06, 0.06, 0.06);
-  const Eigen::Vector3d dir(std::cos(0.6) * std::cos(azimuth_rad), std::cos(0.6) * std::sin(azimuth_rad), std::sin(0.6));
+  const Eigen::Vector3d dir(std::cos(0.6) * std::cos(azimuth_rad), std::cos(0.6) * std::sin(azimuth_rad),
+                            std::sin(0.6));
   const Eigen::Vector3d eye = aim + T_W_B.linear() * (distance_m * dir);
   return look_at(eye, aim, roll_rad);
 }
@@ -36,8 +37,8 @@ const Fixture& fixture() {
     x.scene = render::make_render_scene(x.scenario);
     render::FisheyeRenderer renderer(x.scenario.camera, x.scene);
     for (int i = 0; i < 20; ++i) {
-      const render::ImageView v =
-          renderer.render(view(x.scenario.T_W_B, 0.4 + 0.015 * i, 0.55 + 0.025 * i, 0.3 * i), static_cast<std::uint32_t>(i));
+      const render::ImageView v = renderer.render(view(x.scenario.T_W_B, 0.4 + 0.015 * i, 0.55 + 0.025 * i, 0.3 * i),
+                                                  static_cast<std::uint32_t>(i));
       cv::Mat gray;
       cv::cvtColor(cv::Mat(v.height, v.width, CV_8UC4, const_cast<std::uint8_t*>(v.bgra)), gray, cv::COLOR_BGRA2GRAY);
       x.images.push_back(gray);

@@ -32,7 +32,8 @@ void run_evaluate(const EvaluateArgs& args) {
   std::optional<CalibrationFile> calibration;
   if (!args.calibration.empty()) calibration = io::read_calibration(args.calibration);
   fusion::filter_descriptor(args.filter);  // an unknown name is bad input before any work
-  const std::filesystem::path out = args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
+  const std::filesystem::path out =
+      args.out.empty() ? dataset.directory / "evaluation" : std::filesystem::path(args.out);
   std::vector<std::filesystem::path> inputs = {args.dataset};
   if (!args.calibration.empty()) inputs.push_back(args.calibration);  // --calib is optional
   io::check_output_directory(out, io::output_set_kind(invoked_command_line()),
@@ -47,8 +48,7 @@ void run_evaluate(const EvaluateArgs& args) {
   experiments::write_evaluation(out, r, !args.no_figures, invoked_command_line(), inputs);
   constexpr double kMm = units::kMmPerM, kDeg = units::kDegPerRad;
   fmt::print("evaluate: dataset {}, calibration {}{}\n", args.dataset,
-             args.calibration.empty() ? "none" : args.calibration,
-             r.has_calibration ? ", fused with " + r.filter : "");
+             args.calibration.empty() ? "none" : args.calibration, r.has_calibration ? ", fused with " + r.filter : "");
   fmt::print("tracking rate {:.3f} Hz ({}); rigidity gap {:.6f} s ({})\n", r.tracking_hz, r.tracking_rate_source,
              r.rigidity_max_gap_s, r.rigidity_gap_source);
   fmt::print("rigidity: distance {:.2f} mm (std {:.2f}), angle {:.2f} deg (std {:.3f}) over {} samples\n",

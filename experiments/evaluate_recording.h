@@ -54,8 +54,8 @@ struct EvaluateSettings {
 };
 
 struct RecordingEvaluation {
-  std::string dataset;  ///< directory evaluated
-  std::string filter;   ///< fused column's filter
+  std::string dataset;               ///< directory evaluated
+  std::string filter;                ///< fused column's filter
   double tracking_hz = 0.0;          ///< the tracking rate used (Hz)
   std::string tracking_rate_source;  ///< "dataset.yaml rates.tracking_hz", "median interval of ..."
   double rigidity_max_gap_s = 0.0;   ///< the gap used (s)
@@ -92,8 +92,8 @@ struct RecordingEvaluation {
 /// dataset's scenario for a simulated one). InputError when a controller has fewer than
 /// two samples.
 RecordingEvaluation evaluate_recording(const Dataset& dataset, const std::optional<CalibrationFile>& calibration,
-                                       const fusion::FusionOptions& fusion, const handeye::SampleOptions& sample_options,
-                                       const EvaluateSettings& settings);
+                                       const fusion::FusionOptions& fusion,
+                                       const handeye::SampleOptions& sample_options, const EvaluateSettings& settings);
 
 /// The JSON summary (mm and deg, keys with unit suffixes).
 std::string evaluation_json(const RecordingEvaluation& evaluation);

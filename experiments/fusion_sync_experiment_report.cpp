@@ -30,15 +30,20 @@ ExperimentResult report_fusion_sync(const FusionSyncResult& r) {
   nlohmann::json estimates = nlohmann::json::array();
   std::string estimate_rows;
   for (const OffsetEstimateRow& e : r.offset_estimation) {
-    estimates.push_back({{"dataset", e.dataset}, {"injected_offset_ms", e.injected_offset_s * units::kMsPerS},
-                         {"estimated_offset_ms", e.estimated_offset_s * units::kMsPerS}, {"error_ms", e.error_s * units::kMsPerS},
-                         {"std_ms", e.std_s * units::kMsPerS}, {"predicted_std_ms", e.predicted_std_s * units::kMsPerS},
-                         {"images", e.images}, {"residual_rms_deg", e.residual_rms_rad * units::kDegPerRad},
+    estimates.push_back({{"dataset", e.dataset},
+                         {"injected_offset_ms", e.injected_offset_s * units::kMsPerS},
+                         {"estimated_offset_ms", e.estimated_offset_s * units::kMsPerS},
+                         {"error_ms", e.error_s * units::kMsPerS},
+                         {"std_ms", e.std_s * units::kMsPerS},
+                         {"predicted_std_ms", e.predicted_std_s * units::kMsPerS},
+                         {"images", e.images},
+                         {"residual_rms_deg", e.residual_rms_rad * units::kDegPerRad},
                          {"hand_eye_rotation_error_deg", e.hand_eye_rotation_error_deg}});
-    estimate_rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", e.dataset,
-                                 fixed(e.injected_offset_s * units::kMsPerS, 2), fixed(e.estimated_offset_s * units::kMsPerS, 2),
-                                 fixed(e.error_s * units::kMsPerS, 2), fixed(e.std_s * units::kMsPerS, 2),
-                                 fixed(e.predicted_std_s * units::kMsPerS, 2), e.images, fixed(e.hand_eye_rotation_error_deg, 3));
+    estimate_rows +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", e.dataset,
+                    fixed(e.injected_offset_s * units::kMsPerS, 2), fixed(e.estimated_offset_s * units::kMsPerS, 2),
+                    fixed(e.error_s * units::kMsPerS, 2), fixed(e.std_s * units::kMsPerS, 2),
+                    fixed(e.predicted_std_s * units::kMsPerS, 2), e.images, fixed(e.hand_eye_rotation_error_deg, 3));
   }
   const double z_rms = r.offset_estimation_z_rms;
 
@@ -49,9 +54,13 @@ ExperimentResult report_fusion_sync(const FusionSyncResult& r) {
     sum_error += d.position_error_m;
     sum_speed += d.camera_speed_m_s;
     sum_stick += d.stick_speed_m_s;
-    datasets.push_back({{"id", d.id}, {"frame_rate_hz", square.camera_hz}, {"offset_ms", offset_s * units::kMsPerS},
-                        {"offset_fraction", kPaperFraction}, {"stick_speed_mm_s", d.stick_speed_m_s * units::kMmPerM},
-                        {"camera_speed_mm_s", d.camera_speed_m_s * units::kMmPerM}, {"position_error_mm", d.position_error_m * units::kMmPerM},
+    datasets.push_back({{"id", d.id},
+                        {"frame_rate_hz", square.camera_hz},
+                        {"offset_ms", offset_s * units::kMsPerS},
+                        {"offset_fraction", kPaperFraction},
+                        {"stick_speed_mm_s", d.stick_speed_m_s * units::kMmPerM},
+                        {"camera_speed_mm_s", d.camera_speed_m_s * units::kMmPerM},
+                        {"position_error_mm", d.position_error_m * units::kMmPerM},
                         {"speed_times_offset_mm", d.stick_speed_m_s * offset_s * units::kMmPerM},
                         {"position_error_1ms_mm", d.position_error_1ms_m * units::kMmPerM},
                         {"position_error_2ms_mm", d.position_error_2ms_m * units::kMmPerM},
@@ -60,21 +69,25 @@ ExperimentResult report_fusion_sync(const FusionSyncResult& r) {
                         {"fused_with_offset_mm", d.fused_with_offset_m * units::kMmPerM},
                         {"fused_corrected_mm", d.fused_corrected_m * units::kMmPerM},
                         {"correction_ms", ten_percent_estimate_s * units::kMsPerS}});
-    rows += fmt::format("| {} | {} | {} | {} | {} | {} / {} / {} | {} | {} | {} |\n", d.id,
-                        fixed(d.stick_speed_m_s * units::kMmPerM, 1), fixed(d.camera_speed_m_s * units::kMmPerM, 1),
-                        fixed(d.stick_speed_m_s * offset_s * units::kMmPerM, 3), fixed(d.position_error_m * units::kMmPerM, 3),
-                        fixed(d.position_error_1ms_m * units::kMmPerM, 3), fixed(d.position_error_2ms_m * units::kMmPerM, 3),
-                        fixed(d.position_error_3ms_m * units::kMmPerM, 3), fixed(d.fused_no_offset_m * units::kMmPerM, 3),
-                        fixed(d.fused_with_offset_m * units::kMmPerM, 3), fixed(d.fused_corrected_m * units::kMmPerM, 3));
+    rows += fmt::format(
+        "| {} | {} | {} | {} | {} | {} / {} / {} | {} | {} | {} |\n", d.id,
+        fixed(d.stick_speed_m_s * units::kMmPerM, 1), fixed(d.camera_speed_m_s * units::kMmPerM, 1),
+        fixed(d.stick_speed_m_s * offset_s * units::kMmPerM, 3), fixed(d.position_error_m * units::kMmPerM, 3),
+        fixed(d.position_error_1ms_m * units::kMmPerM, 3), fixed(d.position_error_2ms_m * units::kMmPerM, 3),
+        fixed(d.position_error_3ms_m * units::kMmPerM, 3), fixed(d.fused_no_offset_m * units::kMmPerM, 3),
+        fixed(d.fused_with_offset_m * units::kMmPerM, 3), fixed(d.fused_corrected_m * units::kMmPerM, 3));
   }
   const double count = square.dataset_count;
   result.json["datasets"] = datasets;
   result.json["offset_estimation"] = estimates;
   result.json["offset_estimation_z_rms"] = z_rms;
-  result.json["mean"] = {{"position_error_mm", sum_error / count * units::kMmPerM}, {"camera_speed_mm_s", sum_speed / count * units::kMmPerM},
+  result.json["mean"] = {{"position_error_mm", sum_error / count * units::kMmPerM},
+                         {"camera_speed_mm_s", sum_speed / count * units::kMmPerM},
                          {"stick_speed_mm_s", sum_stick / count * units::kMmPerM}};
-  result.json["paper"] = {{"position_error_mm", kPaperErrorMm}, {"stick_speed_mm_s", kPaperSpeedMmS},
-                          {"frame_rate_hz", kPaperFrameHz}, {"offset_fraction", kPaperFraction},
+  result.json["paper"] = {{"position_error_mm", kPaperErrorMm},
+                          {"stick_speed_mm_s", kPaperSpeedMmS},
+                          {"frame_rate_hz", kPaperFrameHz},
+                          {"offset_fraction", kPaperFraction},
                           {"offset_ms", kPaperFraction / kPaperFrameHz * units::kMsPerS},
                           {"remaining_position_error_max_mm", kPaperRemainingMm}};
 
@@ -87,7 +100,8 @@ ExperimentResult report_fusion_sync(const FusionSyncResult& r) {
   std::string md;
   md += fmt::format(
       "Part 1, scenario `{}`: an image stamp {} ms ({:g} % of the {:.1f} ms frame interval at {:g} Hz, the paper's "
-      "example in {}) after the true exposure. `speed x offset` is the paper's calculation with the stick's mean speed; `displacement` is the "
+      "example in {}) after the true exposure. `speed x offset` is the paper's calculation with the stick's mean "
+      "speed; `displacement` is the "
       "camera's true mean displacement over the offset from our simulated motion (the camera, {} m from the "
       "controllers, also moves with the stick's rotations); `fused` is the mean error of {} at the image stamps "
       "against the true pose at the exposure, without the offset, with it, and with the stamps corrected by the "
@@ -99,15 +113,17 @@ ExperimentResult report_fusion_sync(const FusionSyncResult& r) {
       square.camera_hz, paper::ref(paper::Section::kFilterAnalysis), cite("lever_m", lever_m, 1), fusion::kBestFilter,
       fixed(ten_percent_estimate_s * units::kMsPerS, 2));
   md += rows;
-  md += fmt::format("| **mean** | {} | {} | paper: **{}** at {} mm/s | **{}** | paper: below {} for a few ms | | | |\n\n",
-                    fixed(sum_stick / count * units::kMmPerM, 1), fixed(sum_speed / count * units::kMmPerM, 1), fixed(kPaperErrorMm),
-                    fixed(kPaperSpeedMmS, 1), fixed(sum_error / count * units::kMmPerM, 3), fixed(kPaperRemainingMm, 1));
+  md += fmt::format(
+      "| **mean** | {} | {} | paper: **{}** at {} mm/s | **{}** | paper: below {} for a few ms | | | |\n\n",
+      fixed(sum_stick / count * units::kMmPerM, 1), fixed(sum_speed / count * units::kMmPerM, 1), fixed(kPaperErrorMm),
+      fixed(kPaperSpeedMmS, 1), fixed(sum_error / count * units::kMmPerM, 3), fixed(kPaperRemainingMm, 1));
   md += fmt::format(
       "Part 2, scenario `{}`: the offset estimated from a calibration recording (the controller 1 stream and T_C_B "
       "of every image with the target in view), one injected offset per dataset. `std` is the estimator's own "
       "standard error (residual variance over the cost's curvature), `predicted` the a priori one "
       "(vision noise / sqrt(sum |omega_C - mean|^2) over the images); the hand-eye rotation is a by-product.\n\n"
-      "| dataset | injected (ms) | estimated (ms) | error (ms) | std (ms) | predicted std (ms) | images | hand-eye rotation error (deg) |\n"
+      "| dataset | injected (ms) | estimated (ms) | error (ms) | std (ms) | predicted std (ms) | images | hand-eye "
+      "rotation error (deg) |\n"
       "|---|---|---|---|---|---|---|---|\n",
       r.handeye.name);
   md += estimate_rows;
@@ -135,12 +151,13 @@ ExperimentResult report_fusion_sync(const FusionSyncResult& r) {
       "this implies for each recording. The tracking is smoothed first (RTS, zero phase, so no timing bias): with the "
       "raw samples, the controller noise interpolated at the shifted stamps changes with the shift, which makes the "
       "cost rough.\n",
-      z_rms, fixed(kPaperErrorMm), fixed(kPaperSpeedMmS, 1), cite("paper_offset_ms", kPaperFraction / kPaperFrameHz * units::kMsPerS, 1),
+      z_rms, fixed(kPaperErrorMm), fixed(kPaperSpeedMmS, 1),
+      cite("paper_offset_ms", kPaperFraction / kPaperFrameHz * units::kMsPerS, 1),
       cite("paper_product_mm", paper_product_mm, 3), fixed(stick_mm_s, 1), compared(stick_mm_s, kPaperSpeedMmS, 1),
-      cite("our_product_mm", stick_mm_s * offset_s, 3), fixed(sum_speed / count * units::kMmPerM, 1),
-      fixed(lever_m, 1), fixed(sum_error / count * units::kMmPerM, 3),
-      fixed(first.fused_with_offset_m * units::kMmPerM, 3), fixed(first.fused_no_offset_m * units::kMmPerM, 3),
-      fixed(first.fused_corrected_m * units::kMmPerM, 3), fixed(kPaperRemainingMm, 1), fixed(e1, 3), fixed(e3, 3),
+      cite("our_product_mm", stick_mm_s * offset_s, 3), fixed(sum_speed / count * units::kMmPerM, 1), fixed(lever_m, 1),
+      fixed(sum_error / count * units::kMmPerM, 3), fixed(first.fused_with_offset_m * units::kMmPerM, 3),
+      fixed(first.fused_no_offset_m * units::kMmPerM, 3), fixed(first.fused_corrected_m * units::kMmPerM, 3),
+      fixed(kPaperRemainingMm, 1), fixed(e1, 3), fixed(e3, 3),
       cite("paper_bound_holds_up_to_ms", kPaperRemainingMm / e1, 0));
   result.markdown = md;
   return result;

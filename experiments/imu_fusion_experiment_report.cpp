@@ -51,16 +51,8 @@ nlohmann::json cases_json(const ImuFusionResult& r) {
   return cases;
 }
 
-}  // namespace
-
-ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
-  ExperimentResult out;
-  out.id = "E8";
-  out.scenarios = r.scenario_files;
-  out.figures = r.figures;
-  const nlohmann::json cases = cases_json(r);
-  nlohmann::json rows = nlohmann::json::array();
-  std::string table;
+/// The rows as JSON and as the table's Markdown lines.
+void add_rows(const ImuFusionResult& r, nlohmann::json& rows, std::string& table) {
   for (const ImuFusionRow& row : r.rows) {
     nlohmann::json j = {{"case", row.case_key},
                         {"filter", row.filter},
@@ -98,30 +90,12 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
                     cell(row.occluded_translation_mean_mm, 3), cell(row.occluded_translation_max_mm, 2), row.invalid,
                     row.stamps, fixed(row.nees_mean, 2), fixed(row.nees_lower, 2), fixed(row.nees_upper, 2));
   }
-  out.json["cases"] = cases;
-  out.json["rows"] = rows;
-  out.json["burn_in_s"] = r.burn_in_s;
-  Cited cite(out.json["cited"]);
+}
 
+/// The bullets on the sensors: the paper's noise, the smoother with the IMUs, what the sensors allow, a third IMU.
+std::string sensor_bullets(const ImuFusionResult& r, Cited& cite) {
   const ImuFusionCase& consumer = case_of(r, "consumer_imu");
-  const ImuFusionCase& occlusion = case_of(r, "lighthouse_occlusion");
-  std::string md = fmt::format(
-      "Dataset 1 of each case; errors of the camera pose against the truth at every tracking stamp after a {} s "
-      "burn-in. `imu-eskf` propagates with the mean of the IMUs a case has (both controllers', `tracking/imu_1.csv`, "
-      "`imu_2.csv`; in one case also the camera's, `imu_0.csv`), a virtual IMU at the centroid of their origins whose "
-      "noise variance is one IMU's divided by their number, and corrects with both controllers' poses; "
-      "`eskf` has no IMU; the smoothers run offline over `eskf` and over `imu-eskf` (through every IMU step). On the "
-      "lighthouse tracker, whose poses already hold the controllers' IMUs, `imu-eskf` and its smoother fuse the "
-      "tracker's optical fixes with their covariance (`tracking/optical_<d>.csv`), so each IMU is counted once. "
-      "NEES: samples 1 s apart, 95 % bounds of the mean.\n\n",
-      cite("burn_in_s", r.burn_in_s, 0));
-  md +=
-      "| case | filter | mean mm | predicted mean mm | max mm | mean deg | occluded mean mm | occluded max mm | "
-      "invalid / "
-      "stamps | NEES [bounds] |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n" +
-      table + "\n";
-
+  std::string md;
   const ImuFusionRow& eskf = row_of(r, "consumer_imu", "eskf");
   const ImuFusionRow& imu = row_of(r, "consumer_imu", "imu-eskf");
   const ImuFusionRow& smoother = row_of(r, "consumer_imu", fusion::smoother_name("eskf"));
@@ -187,6 +161,13 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
           ? "it used every sample of the three IMUs"
           : "it left " + cite.count("camera_imu_not_used", third.imu_not_used) + " IMU samples unused");
 
+  return md;
+}
+
+/// The bullets on the tracker: through an occlusion, and every run's consistency.
+std::string tracker_bullets(const ImuFusionResult& r, Cited& cite) {
+  const ImuFusionCase& occlusion = case_of(r, "lighthouse_occlusion");
+  std::string md;
   const ImuFusionRow& lh_eskf = row_of(r, "lighthouse_occlusion", "eskf");
   const ImuFusionRow& lh_imu = row_of(r, "lighthouse_occlusion", "imu-eskf");
   if (!std::isnan(lh_eskf.occluded_translation_mean_mm) && !std::isnan(lh_imu.occluded_translation_mean_mm)) {
@@ -227,6 +208,44 @@ ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
             "a filter that takes each sample as independent does not model, the smoother the least (it uses every "
             "sample on both sides)."
           : "");
+  return md;
+}
+
+}  // namespace
+
+ExperimentResult report_imu_fusion(const ImuFusionResult& r) {
+  ExperimentResult out;
+  out.id = "E8";
+  out.scenarios = r.scenario_files;
+  out.figures = r.figures;
+  const nlohmann::json cases = cases_json(r);
+  nlohmann::json rows = nlohmann::json::array();
+  std::string table;
+  add_rows(r, rows, table);
+  out.json["cases"] = cases;
+  out.json["rows"] = rows;
+  out.json["burn_in_s"] = r.burn_in_s;
+  Cited cite(out.json["cited"]);
+
+  std::string md = fmt::format(
+      "Dataset 1 of each case; errors of the camera pose against the truth at every tracking stamp after a {} s "
+      "burn-in. `imu-eskf` propagates with the mean of the IMUs a case has (both controllers', `tracking/imu_1.csv`, "
+      "`imu_2.csv`; in one case also the camera's, `imu_0.csv`), a virtual IMU at the centroid of their origins whose "
+      "noise variance is one IMU's divided by their number, and corrects with both controllers' poses; "
+      "`eskf` has no IMU; the smoothers run offline over `eskf` and over `imu-eskf` (through every IMU step). On the "
+      "lighthouse tracker, whose poses already hold the controllers' IMUs, `imu-eskf` and its smoother fuse the "
+      "tracker's optical fixes with their covariance (`tracking/optical_<d>.csv`), so each IMU is counted once. "
+      "NEES: samples 1 s apart, 95 % bounds of the mean.\n\n",
+      cite("burn_in_s", r.burn_in_s, 0));
+  md +=
+      "| case | filter | mean mm | predicted mean mm | max mm | mean deg | occluded mean mm | occluded max mm | "
+      "invalid / "
+      "stamps | NEES [bounds] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n" +
+      table + "\n";
+
+  md += sensor_bullets(r, cite);
+  md += tracker_bullets(r, cite);
   if (!out.figures.empty()) md += fmt::format("\n![E8 occlusion]({})\n", out.figures.front());
   out.markdown = md;
   return out;

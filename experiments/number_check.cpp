@@ -31,7 +31,8 @@ class KnownNumbers {
     if (exponent) {
       const double t = std::stod(token);
       for (double v : values_) {
-        if (std::abs(v - t) <= 5e-3 * std::abs(t) || (percent && std::abs(100 * v - t) <= 5e-3 * std::abs(t))) return true;
+        if (std::abs(v - t) <= 5e-3 * std::abs(t) || (percent && std::abs(100 * v - t) <= 5e-3 * std::abs(t)))
+          return true;
       }
       return false;
     }
@@ -93,7 +94,8 @@ std::vector<ReportViolation> unexplained_numbers(const std::string& markdown, co
       const size_t begin = static_cast<size_t>(it->position()), end = begin + static_cast<size_t>(it->length());
       const auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
       if (begin > 0 && (name_char(text[begin - 1]) || text[begin - 1] == '.')) continue;
-      if (end < text.size() && name_char(text[end]) && !(text[end] == 'x' && (end + 1 == text.size() || !name_char(text[end + 1])))) {
+      if (end < text.size() && name_char(text[end]) &&
+          !(text[end] == 'x' && (end + 1 == text.size() || !name_char(text[end + 1])))) {
         continue;
       }
       size_t after = end;

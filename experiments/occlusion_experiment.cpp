@@ -33,17 +33,18 @@ struct LayoutSpec {
 /// paper's field of view; z defaults to the paper's 2.3 m.
 std::string station(const std::string& name, double x, double y, double z = 2.3) {
   return fmt::format(
-      "{{name: {}, position_W: [{:.1f}, {:.1f}, {:.1f}], look_at_W: [0.0, 0.0, 1.0], fov_deg: [150.0, 110.0]}}", name, x,
-      y, z);
+      "{{name: {}, position_W: [{:.1f}, {:.1f}, {:.1f}], look_at_W: [0.0, 0.0, 1.0], fov_deg: [150.0, 110.0]}}", name,
+      x, y, z);
 }
 
 std::vector<LayoutSpec> layouts() {
   return {{"scenario's layout (far side)", ""},
-          {"both behind the operator", "[" + station("near_left", -2.1, 1.6) + ", " + station("near_right", 2.1, 1.6) + "]"},
+          {"both behind the operator",
+           "[" + station("near_left", -2.1, 1.6) + ", " + station("near_right", 2.1, 1.6) + "]"},
           {"diagonal", "[" + station("far_left", -2.1, -1.6) + ", " + station("near_right", 2.1, 1.6) + "]"},
           {"one station", "[" + station("far_left", -2.1, -1.6) + "]"},
-          {"both behind the operator, low", "[" + station("near_left_low", -2.1, 1.6, 1.5) + ", " +
-                                                station("near_right_low", 2.1, 1.6, 1.5) + "]"},
+          {"both behind the operator, low",
+           "[" + station("near_left_low", -2.1, 1.6, 1.5) + ", " + station("near_right_low", 2.1, 1.6, 1.5) + "]"},
           {"one station behind the operator, low", "[" + station("near_centre_low", 0.0, 1.6, 1.5) + "]"}};
 }
 
@@ -92,7 +93,8 @@ ControllerOutages outages_of(const sim::SimulatedDataset& d, int device, std::ve
 
 /// Per grid cell: the diodes of the worse-seen controller that the stations see (summed
 /// over stations), and in `fixable` whether every station sees >= min_diodes of both.
-std::vector<MapCell> coverage_map(const sim::Scenario& s, const sim::Motion& motion, std::vector<int>& stations_seeing) {
+std::vector<MapCell> coverage_map(const sim::Scenario& s, const sim::Motion& motion,
+                                  std::vector<int>& stations_seeing) {
   const sim::world::WorldConfig world = sim::lighthouse::scenario_world(s);
   const sim::lighthouse::TrackerOptions options = sim::lighthouse::tracker_options(s);
   const sim::world::StickFrames stick = sim::lighthouse::stick_frames(s);
@@ -117,8 +119,8 @@ std::vector<MapCell> coverage_map(const sim::Scenario& s, const sim::Motion& mot
           int seen = 0;
           for (const sim::lighthouse::Diode& diode : options.constellation.diodes) {
             if (sim::lighthouse::diode_visibility(scene, station, T_W_H * diode.p_H, T_W_H.linear() * diode.n_H,
-                                                  options.sweep.max_incidence_rad,
-                                                  scene.controller_body(device)) == sim::lighthouse::Visibility::kSeen) {
+                                                  options.sweep.max_incidence_rad, scene.controller_body(device)) ==
+                sim::lighthouse::Visibility::kSeen) {
               ++seen;
             }
           }
@@ -153,11 +155,13 @@ OcclusionResult run_occlusion(const ReproduceOptions& options) {
     result.min_diodes = sim::lighthouse::tracker_options(s).solver.min_diodes;
     LayoutOutcome layout;
     layout.name = spec.name;
-    for (const auto& station : sim::lighthouse::scenario_world(s).base_stations) layout.stations_W.push_back(station.position_W);
+    for (const auto& station : sim::lighthouse::scenario_world(s).base_stations)
+      layout.stations_W.push_back(station.position_W);
     try {
       const sim::SimulatedDataset d = sim::simulate(s, 1, sim::ImuStreams::kSkip);
       std::vector<bool> lost[2];
-      for (int device = 1; device <= 2; ++device) layout.controller[device - 1] = outages_of(d, device, lost[device - 1]);
+      for (int device = 1; device <= 2; ++device)
+        layout.controller[device - 1] = outages_of(d, device, lost[device - 1]);
       long both = 0;
       for (size_t k = 0; k < lost[0].size(); ++k) both += lost[0][k] && lost[1][k];
       layout.both_lost_percent = lost[0].empty() ? 0.0 : 100.0 * both / static_cast<double>(lost[0].size());
@@ -194,15 +198,15 @@ OcclusionResult run_occlusion(const ReproduceOptions& options) {
     if (!maps.empty()) {
       result.figures.push_back(plot_layout_maps(
           options.out_dir, "e7_occlusion_map.png",
-          fmt::format("E7: diodes of the worse-seen controller in view (lighthouse_square, commit {})",
-                      git_commit()),
+          fmt::format("E7: diodes of the worse-seen controller in view (lighthouse_square, commit {})", git_commit()),
           "diodes seen", most, maps));
     }
   }
   return result;
 }
 
-CAMSTICK_REGISTER_RUN_AND_REPORT("E7", "Occlusion: how often and how long each controller is lost, per base-station layout",
+CAMSTICK_REGISTER_RUN_AND_REPORT("E7",
+                                 "Occlusion: how often and how long each controller is lost, per base-station layout",
                                  run_occlusion, report_occlusion);
 
 }  // namespace camstick::experiments

@@ -42,8 +42,8 @@ ExperimentResult report_occlusion(const OcclusionResult& r) {
     };
     table += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} / {} |\n", l.name, l.stations_W.size(),
                          controller(l.controller[0]), controller(l.controller[1]), fixed(l.both_lost_percent, 1),
-                         fixed(l.map_full_coverage_percent, 0), fixed(l.map_blind_percent, 0), fixed(l.map_min_diodes, 0),
-                         fixed(l.map_mean_diodes, 1));
+                         fixed(l.map_full_coverage_percent, 0), fixed(l.map_blind_percent, 0),
+                         fixed(l.map_min_diodes, 0), fixed(l.map_mean_diodes, 1));
   }
   out.json["layouts"] = layouts;
   out.json["duration_s"] = r.duration_s;
@@ -52,13 +52,20 @@ ExperimentResult report_occlusion(const OcclusionResult& r) {
   Cited cite(out.json["cited"]);
   std::string md = fmt::format(
       "Dataset 1 of `lighthouse_square` ({} s of the square), the operator walking with the stick on the tank's near "
-      "side; only the base stations change. A controller is lost at a tracking stamp when its tracker delivers no valid "
+      "side; only the base stations change. A controller is lost at a tracking stamp when its tracker delivers no "
+      "valid "
       "pose there (counted from its first fix). The map places the stick at the square's height and attitude on a {} m "
-      "grid across the tank; per cell it counts the stations that see at least {} diodes (the solver's minimum) of both "
+      "grid across the tank; per cell it counts the stations that see at least {} diodes (the solver's minimum) of "
+      "both "
       "controllers, and the diodes of the worse-seen controller in view of all stations (the figure).\n\n",
-      cite("duration_s", r.duration_s, 0), cite("grid_step_m", r.grid_step_m, 1), cite.count("min_diodes", r.min_diodes));
-  md += "| layout | stations | controller 1 lost / outages / longest | controller 2 lost / outages / longest | both lost % | "
-        "map: all stations see both % | map: none sees % | map: min / mean diodes |\n|---|---|---|---|---|---|---|---|\n" + table + "\n";
+      cite("duration_s", r.duration_s, 0), cite("grid_step_m", r.grid_step_m, 1),
+      cite.count("min_diodes", r.min_diodes));
+  md +=
+      "| layout | stations | controller 1 lost / outages / longest | controller 2 lost / outages / longest | both lost "
+      "% | "
+      "map: all stations see both % | map: none sees % | map: min / mean diodes "
+      "|\n|---|---|---|---|---|---|---|---|\n" +
+      table + "\n";
   const LayoutOutcome& own = r.layouts.front();
   if (own.refused.empty()) {
     const double worst = std::max(own.controller[0].lost_percent, own.controller[1].lost_percent);

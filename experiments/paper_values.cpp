@@ -64,12 +64,13 @@ const std::vector<Reference>& figures() {
 }
 
 const std::vector<Reference>& sections() {
-  static const std::vector<Reference> s = {{0, "Sec. 3.8", "", "Unscented Kalman Filter"},
-                                           {0, "Sec. 4.1", "", "Analysis of VR Tracking System"},
-                                           {0, "Sec. 4.2", "", "Analysis of Hand-Eye Calibration"},
-                                           {0, "Sec. 4.3", "", "Analysis of Filtering (UKF)"},
-                                           {0, "Sec. 4", "", "Evaluation"},
-                                           {0, "Sec. 6.1", "", "Future Application: Record Underwater Validation Datasets"}};
+  static const std::vector<Reference> s = {
+      {0, "Sec. 3.8", "", "Unscented Kalman Filter"},
+      {0, "Sec. 4.1", "", "Analysis of VR Tracking System"},
+      {0, "Sec. 4.2", "", "Analysis of Hand-Eye Calibration"},
+      {0, "Sec. 4.3", "", "Analysis of Filtering (UKF)"},
+      {0, "Sec. 4", "", "Evaluation"},
+      {0, "Sec. 6.1", "", "Future Application: Record Underwater Validation Datasets"}};
   return s;
 }
 
@@ -100,19 +101,22 @@ nlohmann::json values_json() {
   using CR = CamerasRow;
   using OR = OpticalRow;
   const std::vector<std::pair<std::string, double TR::*>> tracking = {
-      {"mean_mm", &TR::mean_mm}, {"max_dev_mm", &TR::max_dev_mm}, {"std_mm", &TR::std_mm},
+      {"mean_mm", &TR::mean_mm},   {"max_dev_mm", &TR::max_dev_mm},   {"std_mm", &TR::std_mm},
       {"mean_deg", &TR::mean_deg}, {"max_dev_deg", &TR::max_dev_deg}, {"std_deg", &TR::std_deg}};
   const std::vector<std::pair<std::string, double HR::*>> handeye = {
-      {"tf_single", &HR::tf_single}, {"tf_op", &HR::tf_op}, {"c1_single", &HR::c1_single},
+      {"tf_single", &HR::tf_single}, {"tf_op", &HR::tf_op},         {"c1_single", &HR::c1_single},
       {"c1_op", &HR::c1_op},         {"c2_single", &HR::c2_single}, {"c2_op", &HR::c2_op}};
   const std::vector<std::pair<std::string, double CR::*>> cameras = {
       {"mean", &CR::mean}, {"max_dev", &CR::max_dev}, {"std", &CR::std}};
-  const std::vector<std::pair<std::string, double OR::*>> optical = {{"c1", &OR::c1}, {"c2", &OR::c2}, {"ukf", &OR::ukf}};
+  const std::vector<std::pair<std::string, double OR::*>> optical = {
+      {"c1", &OR::c1}, {"c2", &OR::c2}, {"ukf", &OR::ukf}};
   nlohmann::json j;
   j["publication_year"] = kPublicationYear;
   j["real_tracking"] = rows_json(kRealTracking, tracking);
-  j["sim_tracking"] = {{"max_dev_mm", kSimTrackingMaxDevMm}, {"std_mm", kSimTrackingStdMm},
-                       {"max_dev_deg", kSimTrackingMaxDevDeg}, {"std_deg", kSimTrackingStdDeg}};
+  j["sim_tracking"] = {{"max_dev_mm", kSimTrackingMaxDevMm},
+                       {"std_mm", kSimTrackingStdMm},
+                       {"max_dev_deg", kSimTrackingMaxDevDeg},
+                       {"std_deg", kSimTrackingStdDeg}};
   j["sim_noise"] = {{"per_axis_mm", kNoiseMm}, {"per_axis_deg", kNoiseDeg}};
   j["handeye_optimization_factor"] = kHandEyeOptimizationFactor;
   j["handeye_sets"] = {{"count", kHandEyeSetCount}, {"size", kHandEyeSetSize}};
@@ -126,8 +130,10 @@ nlohmann::json values_json() {
   j["real_optical_deg"] = rows_json(kRealOpticalDeg, optical);
   j["real_ukf"] = {{"mean_mm", kRealUkfMeanMm}, {"mean_deg", kRealUkfMeanDeg}};
   j["sim_ukf"] = {{"mean_mm", kSimUkfMm}, {"mean_deg", kSimUkfDeg}};
-  j["sync"] = {{"mean_speed_mm_s", kMeanSpeedMmPerS}, {"camera_rate_hz", kCameraRateHz},
-               {"offset_percent_of_frame", 100.0 * kSyncOffsetFraction}, {"error_mm", kSyncErrorMm},
+  j["sync"] = {{"mean_speed_mm_s", kMeanSpeedMmPerS},
+               {"camera_rate_hz", kCameraRateHz},
+               {"offset_percent_of_frame", 100.0 * kSyncOffsetFraction},
+               {"error_mm", kSyncErrorMm},
                {"residual_error_mm", kResidualSyncErrorMm}};
   j["stick"] = {{"lever_m", kLeverM}};
   j["camera"] = {{"width_px", kImageWidthPx}, {"height_px", kImageHeightPx}};

@@ -144,8 +144,8 @@ void set_error(const Pose& truth, const Pose& estimate, double& mm, double& deg)
 RefineRow refine_one(const ReproduceOptions& options, const RefineCase& c, const Table4Perturbation& p, int index,
                      double two_sigma_nees) {
   ReproduceOptions o = options;
-  o.overrides.push_back({"motion.rotation_amplitude_deg",
-                         fmt::format("[{}]", fmt::join(c.rotation_amplitude_deg, ", "))});
+  o.overrides.push_back(
+      {"motion.rotation_amplitude_deg", fmt::format("[{}]", fmt::join(c.rotation_amplitude_deg, ", "))});
   // A scenario of its own per task (yaml-cpp nodes are not safe to read from two threads).
   const sim::Scenario scenario = load_scenario_for(o, kScenario);
   progress(options, "E10", fmt::format("{} dataset {}/{}", c.key, index, scenario.dataset_count));
@@ -231,7 +231,8 @@ RefineRow refine_one(const ReproduceOptions& options, const RefineCase& c, const
 double mean_norm_3d(double b, double s) {
   const double l = b / s;
   if (l < 1e-8) return 2.0 * s * std::sqrt(2.0 / std::numbers::pi);
-  return s * (std::sqrt(2.0 / std::numbers::pi) * std::exp(-0.5 * l * l) + (l + 1.0 / l) * std::erf(l / std::sqrt(2.0)));
+  return s *
+         (std::sqrt(2.0 / std::numbers::pi) * std::exp(-0.5 * l * l) + (l + 1.0 / l) * std::erf(l / std::sqrt(2.0)));
 }
 
 Table4Perturbation table4_perturbation() {
@@ -269,7 +270,8 @@ RefineExperimentResult run_refine_experiment(const ReproduceOptions& options) {
   return result;
 }
 
-CAMSTICK_REGISTER_RUN_AND_REPORT("E10", "Calibration refined from the recording itself, from the error the paper's real tables imply",
-                                 run_refine_experiment, report_refine_experiment);
+CAMSTICK_REGISTER_RUN_AND_REPORT(
+    "E10", "Calibration refined from the recording itself, from the error the paper's real tables imply",
+    run_refine_experiment, report_refine_experiment);
 
 }  // namespace camstick::experiments

@@ -112,11 +112,11 @@ CaseSummary summarize(const RefineExperimentResult& r, const std::string& key) {
     s.expected_within += row.expected_within_two_sigma;
   }
   const double n = s.datasets > 0 ? static_cast<double>(s.datasets) : std::nan("");
-  for (double* v : {&s.x1_start_mm, &s.x1_refined_mm, &s.x2_start_mm, &s.x2_refined_mm, &s.x1_start_deg,
-                    &s.x1_refined_deg, &s.x2_start_deg, &s.x2_refined_deg, &s.relative_start_mm,
-                    &s.relative_refined_mm, &s.common_start_mm, &s.common_refined_mm, &s.predicted_mm,
-                    &s.measured_mm, &s.fused_true_mm, &s.fused_start_mm, &s.fused_refined_mm, &s.offset_abs_z,
-                    &s.offset_sigma_ms, &s.nees_mean}) {
+  for (double* v :
+       {&s.x1_start_mm,     &s.x1_refined_mm,     &s.x2_start_mm,    &s.x2_refined_mm,     &s.x1_start_deg,
+        &s.x1_refined_deg,  &s.x2_start_deg,      &s.x2_refined_deg, &s.relative_start_mm, &s.relative_refined_mm,
+        &s.common_start_mm, &s.common_refined_mm, &s.predicted_mm,   &s.measured_mm,       &s.fused_true_mm,
+        &s.fused_start_mm,  &s.fused_refined_mm,  &s.offset_abs_z,   &s.offset_sigma_ms,   &s.nees_mean}) {
     *v /= n;
   }
   return s;
@@ -170,9 +170,12 @@ ExperimentResult report_refine_experiment(const RefineExperimentResult& r) {
   out.json["filter"] = r.filter;
   out.json["two_sigma_nees"] = r.two_sigma_nees;
   out.json["time_offset_ms"] = r.time_offset_ms;
-  out.json["perturbation"] = {{"tracker_sigma_mm", p.tracker_sigma_mm},   {"tracker_sigma_deg", p.tracker_sigma_deg},
-                              {"relative_mm", p.relative_mm},             {"relative_deg", p.relative_deg},
-                              {"per_controller_mm", p.per_controller_mm}, {"per_controller_deg", p.per_controller_deg}};
+  out.json["perturbation"] = {{"tracker_sigma_mm", p.tracker_sigma_mm},
+                              {"tracker_sigma_deg", p.tracker_sigma_deg},
+                              {"relative_mm", p.relative_mm},
+                              {"relative_deg", p.relative_deg},
+                              {"per_controller_mm", p.per_controller_mm},
+                              {"per_controller_deg", p.per_controller_deg}};
   out.json["paper"] = {{"sim_cameras_mean_mm", p.sim_mean_mm},
                        {"real_cameras_mean_mm", p.real_mean_mm},
                        {"sim_cameras_mean_deg", p.sim_mean_deg},
@@ -203,10 +206,11 @@ ExperimentResult report_refine_experiment(const RefineExperimentResult& r) {
       cite("tracker_sigma_mm", p.tracker_sigma_mm, 2), cite("tracker_sigma_deg", p.tracker_sigma_deg, 3),
       cite("relative_mm", p.relative_mm, 2), cite("relative_deg", p.relative_deg, 3),
       cite("per_controller_mm", p.per_controller_mm, 2), cite("per_controller_deg", p.per_controller_deg, 3), table4);
-  md += "| case | dataset | views / images | X_1 mm (deg) | X_2 mm (deg) | NEES X_1, X_2 | X_2 - X_1 mm | common mm | "
-        "T_W_B mm | offset ms | fused mm: true / start / refined |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n" +
-        table + "\n";
+  md +=
+      "| case | dataset | views / images | X_1 mm (deg) | X_2 mm (deg) | NEES X_1, X_2 | X_2 - X_1 mm | common mm | "
+      "T_W_B mm | offset ms | fused mm: true / start / refined |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n" +
+      table + "\n";
 
   for (const RefineCase& c : r.cases) {
     const CaseSummary s = summarize(r, c.key);
@@ -219,7 +223,8 @@ ExperimentResult report_refine_experiment(const RefineExperimentResult& r) {
         "camera-to-camera deviation sees, X_2 - X_1, falls from {} mm to {} mm; the common part from {} mm to {} mm. "
         "The refined covariance predicts a mean translation error of {} mm, measured {} mm. The fused camera at the "
         "images: {} mm with the start, {} mm refined, {} mm with the true calibration (lower than the start's on {} "
-        "of {} datasets): the refinement removes {} % of the start's excess over the true calibration's. The time offset lies {} of its sigmas ({} ms) from the truth on average.\n",
+        "of {} datasets): the refinement removes {} % of the start's excess over the true calibration's. The time "
+        "offset lies {} of its sigmas ({} ms) from the truth on average.\n",
         c.label, fmt::join(c.rotation_amplitude_deg, "/"), fixed(r.two_sigma_nees, 2),
         cite.count(k + "within_two_sigma", s.within_two_sigma), cite.count(k + "datasets", s.datasets),
         cite(k + "expected_within", s.expected_within, 1), cite(k + "nees_mean", s.nees_mean, 2),
@@ -228,11 +233,12 @@ ExperimentResult report_refine_experiment(const RefineExperimentResult& r) {
         cite(k + "x1_start_deg", s.x1_start_deg, 3), cite(k + "x1_refined_deg", s.x1_refined_deg, 3),
         cite(k + "x2_start_mm", s.x2_start_mm, 2), cite(k + "x2_refined_mm", s.x2_refined_mm, 2),
         cite(k + "x2_start_deg", s.x2_start_deg, 3), cite(k + "x2_refined_deg", s.x2_refined_deg, 3),
-        cite(k + "relative_start_mm", s.relative_start_mm, 2), cite(k + "relative_refined_mm", s.relative_refined_mm, 2),
-        cite(k + "common_start_mm", s.common_start_mm, 2), cite(k + "common_refined_mm", s.common_refined_mm, 2),
-        cite(k + "predicted_mm", s.predicted_mm, 2), cite(k + "measured_mm", s.measured_mm, 2),
-        cite(k + "fused_start_mm", s.fused_start_mm, 2), cite(k + "fused_refined_mm", s.fused_refined_mm, 2),
-        cite(k + "fused_true_mm", s.fused_true_mm, 2), cite.count(k + "fused_lower", s.fused_lower), s.datasets,
+        cite(k + "relative_start_mm", s.relative_start_mm, 2),
+        cite(k + "relative_refined_mm", s.relative_refined_mm, 2), cite(k + "common_start_mm", s.common_start_mm, 2),
+        cite(k + "common_refined_mm", s.common_refined_mm, 2), cite(k + "predicted_mm", s.predicted_mm, 2),
+        cite(k + "measured_mm", s.measured_mm, 2), cite(k + "fused_start_mm", s.fused_start_mm, 2),
+        cite(k + "fused_refined_mm", s.fused_refined_mm, 2), cite(k + "fused_true_mm", s.fused_true_mm, 2),
+        cite.count(k + "fused_lower", s.fused_lower), s.datasets,
         cite(k + "fused_excess_removed_percent",
              100.0 * (s.fused_start_mm - s.fused_refined_mm) / (s.fused_start_mm - s.fused_true_mm), 0),
         cite(k + "offset_abs_z", s.offset_abs_z, 2), cite(k + "offset_sigma_ms", s.offset_sigma_ms, 1));

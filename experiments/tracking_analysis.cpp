@@ -34,8 +34,8 @@ TrackingAnalysisResult run_tracking_analysis(const ReproduceOptions& options) {
     progress(options, "E1", fmt::format("dataset {}/{}", index, scenario.dataset_count));
     const std::shared_ptr<const sim::SimulatedDataset> dataset = default_dataset(options, "paper_square.yaml", index);
     const sim::SimulatedDataset& d = *dataset;
-    const RigiditySeries series = rigidity_series(d.measured.controller_1, d.measured.controller_2,
-                                                  1.5 / scenario.rates.tracking_hz);
+    const RigiditySeries series =
+        rigidity_series(d.measured.controller_1, d.measured.controller_2, 1.5 / scenario.rates.tracking_hz);
     const RigidityStatistics stats = rigidity_statistics(series);
     const long n = stats.distance_m.count;
 
@@ -72,12 +72,13 @@ TrackingAnalysisResult run_tracking_analysis(const ReproduceOptions& options) {
     row.rejected = series.rejected;
 
     if (index == 1 && options.figures) {
-      const TimeSeries distance = deviation_series("distance deviation [mm]", series.t_s, series.distance_m, units::kMmPerM);
-      const TimeSeries angle = deviation_series("angle deviation [deg]", series.t_s, series.angle_rad, units::kDegPerRad);
+      const TimeSeries distance =
+          deviation_series("distance deviation [mm]", series.t_s, series.distance_m, units::kMmPerM);
+      const TimeSeries angle =
+          deviation_series("angle deviation [deg]", series.t_s, series.angle_rad, units::kDegPerRad);
       result.figures.push_back(plot_deviation_over_time(
           options.out_dir, "e1_tracking_dataset1.png",
-          fmt::format("E1: controller-to-controller transform, dataset 1 ({}, commit {})", scenario.name,
-                      git_commit()),
+          fmt::format("E1: controller-to-controller transform, dataset 1 ({}, commit {})", scenario.name, git_commit()),
           {distance, angle}));
     }
   });

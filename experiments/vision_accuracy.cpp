@@ -10,11 +10,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/units.h"
 #include "core/eval/statistics.h"
 #include "core/geometry/look_at.h"
 #include "core/geometry/pose_ops.h"
 #include "core/io/atomic_file.h"
+#include "core/units.h"
 #include "core/vision/target_detector.h"
 #include "experiments/vision_common.h"
 #include "render/scenario_scene.h"
@@ -143,7 +143,6 @@ std::string example_image(const std::filesystem::path& out_dir, const std::strin
   return file;
 }
 
-
 }  // namespace
 
 VisionAccuracyResult run_vision_accuracy(const ReproduceOptions& options, const VisionAccuracyConfig& config) {
@@ -175,8 +174,8 @@ VisionAccuracyResult run_vision_accuracy(const ReproduceOptions& options, const 
     for (const double angle : config.view_angles_deg) {
       progress(options, "V1", fmt::format("clear water, {:g} m, {:g} deg off the diagonal", distance, angle));
       Cell cell;
-      measure(clear_renderer, clear_detector, clear, views(clear, clear_scene, distance, angle / units::kDegPerRad,
-                                                           config.views_per_cell, rng),
+      measure(clear_renderer, clear_detector, clear,
+              views(clear, clear_scene, distance, angle / units::kDegPerRad, config.views_per_cell, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
       VisionCell row = cell_of(cell);
       row.id = ++id;
@@ -203,7 +202,8 @@ VisionAccuracyResult run_vision_accuracy(const ReproduceOptions& options, const 
     for (const double distance : config.turbidity_distances_m) {
       progress(options, "V1", fmt::format("dyed water, scattering x{:g}, {:g} m", scale, distance));
       Cell cell;
-      measure(renderer, detector, turbid, views(turbid, scene, distance, kTurbidityViewAngleDeg * units::kRadPerDeg, config.turbidity_views, rng),
+      measure(renderer, detector, turbid,
+              views(turbid, scene, distance, kTurbidityViewAngleDeg * units::kRadPerDeg, config.turbidity_views, rng),
               static_cast<std::uint32_t>(id * 1000), cell);
       VisionCell row = cell_of(cell);
       row.id = ++id;

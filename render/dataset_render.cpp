@@ -48,9 +48,10 @@ long count_target_in_view(const FisheyeCamera& camera, const RenderScene& scene,
 void require_target_in_view(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C,
                             const std::string& where) {
   if (count_target_in_view(camera, scene, T_W_C) > 0) return;
-  throw InputError(fmt::format("{}: the target (T_W_B) is in view in none of the {} images (expected the camera to "
-                               "see at least one marker; check T_W_B and the motion)",
-                               where, T_W_C.size()));
+  throw InputError(
+      fmt::format("{}: the target (T_W_B) is in view in none of the {} images (expected the camera to "
+                  "see at least one marker; check T_W_B and the motion)",
+                  where, T_W_C.size()));
 }
 
 void render_views(const FisheyeCamera& camera, const RenderScene& scene, const std::vector<Pose>& T_W_C,
@@ -88,8 +89,9 @@ DatasetRenderReport render_dataset(const std::filesystem::path& directory, const
   }
   for (size_t i = 0; i < truth.size(); ++i) {
     if (std::abs(truth[i].t_s - dataset.images[i].t_s) > 1e-6) {
-      throw InputError(fmt::format("{}: image {} is stamped {:.6f} s but its true pose {:.6f} s (expected equal stamps)",
-                                   directory.string(), dataset.images[i].file, dataset.images[i].t_s, truth[i].t_s));
+      throw InputError(
+          fmt::format("{}: image {} is stamped {:.6f} s but its true pose {:.6f} s (expected equal stamps)",
+                      directory.string(), dataset.images[i].file, dataset.images[i].t_s, truth[i].t_s));
     }
   }
   const FisheyeCamera camera = dataset.metadata.camera ? *dataset.metadata.camera : scenario.camera;

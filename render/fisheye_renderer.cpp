@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/glcorearb.h>
+#include <GL/osmesa.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -132,8 +132,9 @@ void FisheyeRenderer::State::set_static_uniforms(GLuint p) const {
   glUniform1f(glGetUniformLocation(p, "u_max_theta"), static_cast<float>(camera.max_incidence_rad));
   glUniform2f(glGetUniformLocation(p, "u_size"), static_cast<float>(camera.width_px),
               static_cast<float>(camera.height_px));
-  set3(p, "u_tank", Eigen::Vector3f(0.5f * static_cast<float>(o.tank.size_m.x()),
-                                    0.5f * static_cast<float>(o.tank.size_m.y()), static_cast<float>(o.tank.size_m.z())));
+  set3(p, "u_tank",
+       Eigen::Vector3f(0.5f * static_cast<float>(o.tank.size_m.x()), 0.5f * static_cast<float>(o.tank.size_m.y()),
+                       static_cast<float>(o.tank.size_m.z())));
   glUniform1f(glGetUniformLocation(p, "u_level"), static_cast<float>(o.tank.water_level_m));
   set3(p, "u_c", o.water.attenuation_per_m.cast<float>());
   set3(p, "u_b", o.water.scattering_per_m.cast<float>());
@@ -180,13 +181,15 @@ FisheyeRenderer::FisheyeRenderer(const FisheyeCamera& camera, const RenderScene&
   int bits = 0;
   for (const vision::MarkerPlacement& marker : scene.target.markers) {
     if (!marker.face) {
-      throw InputError(fmt::format("renderer: target marker {} has no face (expected face: xy|yz|zx to draw it)", marker.id));
+      throw InputError(
+          fmt::format("renderer: target marker {} has no face (expected face: xy|yz|zx to draw it)", marker.id));
     }
     const Eigen::Matrix3d R_B_F = vision::face_rotation(*marker.face);
     if ((marker.T_B_M.linear() - R_B_F).norm() > 1e-9) {
-      throw InputError(fmt::format("renderer: target marker {} is not aligned with its {} face (expected the face's "
-                                   "axes, as on the drawing)",
-                                   marker.id, vision::face_name(*marker.face)));
+      throw InputError(
+          fmt::format("renderer: target marker {} is not aligned with its {} face (expected the face's "
+                      "axes, as on the drawing)",
+                      marker.id, vision::face_name(*marker.face)));
     }
     SurfaceDraw& plate = s.surfaces[s.surfaces.size() - 3 + face_index(*marker.face)];
     if (static_cast<int>(plate.markers.size()) == kMaxMarkersPerFace) {
@@ -206,8 +209,8 @@ FisheyeRenderer::FisheyeRenderer(const FisheyeCamera& camera, const RenderScene&
 
   for (SurfaceDraw& d : s.surfaces) {
     const bool plate = d.surface.kind == PlanarSurface::Kind::plate;
-    const SurfaceMesh mesh = make_surface_mesh(d.surface, plate ? kPlateCellM : kTankCellM,
-                                               plate ? kPlateMarginM : kTankMarginM);
+    const SurfaceMesh mesh =
+        make_surface_mesh(d.surface, plate ? kPlateCellM : kTankCellM, plate ? kPlateMarginM : kTankMarginM);
     glGenVertexArrays(1, &d.vao);
     glBindVertexArray(d.vao);
     glGenBuffers(1, &d.vbo);
@@ -311,8 +314,8 @@ void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpo
   const Pose T_C_W = T_W_C.inverse();
   const Eigen::Vector3d p_W_C = T_W_C.translation();
   const Eigen::Vector3d half(0.5 * o.tank.size_m.x(), 0.5 * o.tank.size_m.y(), o.tank.water_level_m);
-  const bool camera_in_water = std::abs(p_W_C.x()) < half.x() && std::abs(p_W_C.y()) < half.y() &&
-                               p_W_C.z() > 0.0 && p_W_C.z() < half.z();
+  const bool camera_in_water =
+      std::abs(p_W_C.x()) < half.x() && std::abs(p_W_C.y()) < half.y() && p_W_C.z() > 0.0 && p_W_C.z() < half.z();
   const auto set_frame = [&](GLuint p) {
     glUseProgram(p);
     set_mat3(p, "u_R_C_W", T_C_W.linear());
@@ -360,14 +363,16 @@ void FisheyeRenderer::State::draw(const Pose& T_W_C, bool geometry, bool interpo
     set3(p, "u_n_W", d.surface.T_W_P.linear().col(2).cast<float>());
     const Eigen::Vector4f bounds = d.surface.bounds.cast<float>();
     glUniform4fv(glGetUniformLocation(p, "u_bounds"), 1, bounds.data());
-    const float code = plate ? static_cast<float>(d.surface.face)
-                             : d.surface.kind == PlanarSurface::Kind::floor ? -2.0f : -3.0f;
+    const float code = plate                                          ? static_cast<float>(d.surface.face)
+                       : d.surface.kind == PlanarSurface::Kind::floor ? -2.0f
+                                                                      : -3.0f;
     glUniform1f(glGetUniformLocation(p, "u_code"), code);
     set3(p, "u_albedo", plate ? kWhite : d.surface.kind == PlanarSurface::Kind::floor ? kFloor : kWall);
     if (plate) {
       glUniform1i(glGetUniformLocation(p, "u_marker_count"), static_cast<int>(d.markers.size()));
       for (size_t m = 0; m < d.markers.size(); ++m) {
-        glUniform2fv(glGetUniformLocation(p, fmt::format("u_marker_center[{}]", m).c_str()), 1, d.markers[m].center.data());
+        glUniform2fv(glGetUniformLocation(p, fmt::format("u_marker_center[{}]", m).c_str()), 1,
+                     d.markers[m].center.data());
         glUniform2ui(glGetUniformLocation(p, fmt::format("u_marker_code[{}]", m).c_str()), d.markers[m].code[0],
                      d.markers[m].code[1]);
       }

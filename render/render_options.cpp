@@ -114,8 +114,8 @@ RenderOptions read_render_options(const YAML::Node& node, const std::string& fil
   }
   if (m.has("target_build_error")) {
     io::YamlMap errors = m.map("target_build_error");
-    for (auto [name, face] : {std::pair{"xy", vision::Face::xy}, std::pair{"yz", vision::Face::yz},
-                              std::pair{"zx", vision::Face::zx}}) {
+    for (auto [name, face] :
+         {std::pair{"xy", vision::Face::xy}, std::pair{"yz", vision::Face::yz}, std::pair{"zx", vision::Face::zx}}) {
       if (errors.has(name)) o.target_build_error[face] = errors.pose(name);
     }
     errors.finish();
@@ -129,12 +129,14 @@ void RenderOptions::validate(const std::string& context) const {
   const auto fail = [&](const std::string& field, const std::string& what) {
     throw InputError(fmt::format("{}: render.{} {}", context, field, what));
   };
-  if (supersampling < 1 || supersampling > 8) fail("supersampling", fmt::format("is {} (expected 1..8)", supersampling));
+  if (supersampling < 1 || supersampling > 8)
+    fail("supersampling", fmt::format("is {} (expected 1..8)", supersampling));
   if (!(tank.size_m.minCoeff() > 0.0)) fail("tank.size_m", "has a non-positive extent (expected > 0)");
   if (!(tank.water_level_m >= 0.0 && tank.water_level_m <= tank.size_m.z())) {
     fail("tank.water_level_m", fmt::format("is {} (expected in [0, depth {}])", tank.water_level_m, tank.size_m.z()));
   }
-  if (static_cast<int>(lights.size()) > kMaxLights) fail("lights", fmt::format("has {} entries (expected at most {})", lights.size(), kMaxLights));
+  if (static_cast<int>(lights.size()) > kMaxLights)
+    fail("lights", fmt::format("has {} entries (expected at most {})", lights.size(), kMaxLights));
   if (!(sensor.exposure > 0.0)) fail("sensor.exposure", fmt::format("is {} (expected > 0)", sensor.exposure));
   if (sensor.encoding != "srgb" && sensor.encoding != "linear") {
     fail("sensor.encoding", fmt::format("is '{}' (expected srgb or linear)", sensor.encoding));

@@ -15,8 +15,8 @@ std::uint64_t mix64(std::uint64_t z) {
 /// Uniform in [0, 1) at lattice point (i, j) of `octave`.
 double lattice(std::int64_t i, std::int64_t j, int octave, std::uint64_t seed) {
   const std::uint64_t h = mix64(seed ^ mix64(static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ULL ^
-                                             mix64(static_cast<std::uint64_t>(j) + 0x632BE59BD9B4E019ULL *
-                                                                                       static_cast<std::uint64_t>(octave + 1))));
+                                             mix64(static_cast<std::uint64_t>(j) +
+                                                   0x632BE59BD9B4E019ULL * static_cast<std::uint64_t>(octave + 1))));
   return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
@@ -33,8 +33,8 @@ double value_noise(double x, double y, int octave, std::uint64_t seed) {
 
 }  // namespace
 
-SeabedTexture make_seabed_texture(int width, int height, double size_x_m, double size_y_m,
-                                  double feature_size_m, std::uint64_t seed) {
+SeabedTexture make_seabed_texture(int width, int height, double size_x_m, double size_y_m, double feature_size_m,
+                                  std::uint64_t seed) {
   SeabedTexture tex;
   tex.width = width;
   tex.height = height;

@@ -13,7 +13,8 @@
 
 namespace camstick::fusion {
 
-std::string format_groundtruth_csv(const std::vector<ImageStamp>& images, const std::vector<CameraEstimate>& estimates) {
+std::string format_groundtruth_csv(const std::vector<ImageStamp>& images,
+                                   const std::vector<CameraEstimate>& estimates) {
   if (images.size() != estimates.size()) throw std::invalid_argument("format_groundtruth_csv: one estimate per image");
   std::string out = "timestamp_s,image,tx,ty,tz,qx,qy,qz,qw";
   for (int r = 0; r < 6; ++r) {
@@ -57,7 +58,8 @@ std::vector<std::string> split_fields(const std::string& line) {
 std::vector<GroundTruthRow> parse_groundtruth_csv(const std::string& text, const std::string& source) {
   std::vector<GroundTruthRow> rows;
   std::map<std::string, size_t> column;
-  std::vector<std::string> names = {"timestamp_s", "image", "tx", "ty", "tz", "qx", "qy", "qz", "qw", "valid", "status"};
+  std::vector<std::string> names = {"timestamp_s", "image", "tx", "ty",    "tz",    "qx",
+                                    "qy",          "qz",    "qw", "valid", "status"};
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c < 6; ++c) names.push_back(fmt::format("c{}{}", r, c));
   }
@@ -69,9 +71,10 @@ std::vector<GroundTruthRow> parse_groundtruth_csv(const std::string& text, const
       for (size_t i = 0; i < fields.size(); ++i) column[fields[i]] = i;
       for (const std::string& name : names) {
         if (!column.count(name)) {
-          throw InputError(fmt::format("{}:{}: no column '{}' (expected the header of camstick fuse: timestamp_s,image,"
-                                       "tx,ty,tz,qx,qy,qz,qw,c00..c55,valid,status)",
-                                       source, line.number, name));
+          throw InputError(
+              fmt::format("{}:{}: no column '{}' (expected the header of camstick fuse: timestamp_s,image,"
+                          "tx,ty,tz,qx,qy,qz,qw,c00..c55,valid,status)",
+                          source, line.number, name));
         }
       }
       continue;

@@ -6,11 +6,11 @@
 /// controller (xi_H) and on the target observation (xi_B),
 /// e_k ~= Ad((X_k T_C_B)^-1) xi_H,k + xi_B, so the two controllers' residuals of one sample
 /// share xi_B; both are whitened together (12 x 12, from the stated noise sigmas at the
-/// initial estimate, the controller part scaled by the sample's interpolation variance), so the cost is a chi-square and the covariance of the result is
-/// meaningful. Ceres with ProductManifold<EuclideanManifold<3>, EigenQuaternionManifold>
-/// per pose, a robust loss on each sample, and ceres::Covariance for the 18 x 18
-/// covariance of [X_1; X_2; T_W_B], each in its own body frame, tangent [rho (m); phi (rad)],
-/// scaled by the a-posteriori variance factor chi2 / dof.
+/// initial estimate, the controller part scaled by the sample's interpolation variance), so the cost is a chi-square
+/// and the covariance of the result is meaningful. Ceres with ProductManifold<EuclideanManifold<3>,
+/// EigenQuaternionManifold> per pose, a robust loss on each sample, and ceres::Covariance for the 18 x 18 covariance of
+/// [X_1; X_2; T_W_B], each in its own body frame, tangent [rho (m); phi (rad)], scaled by the a-posteriori variance
+/// factor chi2 / dof.
 #include <string>
 #include <vector>
 

@@ -48,9 +48,9 @@ void check_non_negative(const char* field, double value) {
 /// One image (or observation) stamp with its camera pose block.
 struct Exposure {
   double t_stamp = 0.0;
-  int observation = -1;  ///< index into target_in_camera, -1 without one
-  bool measured[2] = {false, false};  ///< controller k has a pose at the stamp
-  r::PoseOf<double> T_W_H[2];         ///< the controllers interpolated to the stamp
+  int observation = -1;                        ///< index into target_in_camera, -1 without one
+  bool measured[2] = {false, false};           ///< controller k has a pose at the stamp
+  r::PoseOf<double> T_W_H[2];                  ///< the controllers interpolated to the stamp
   double interpolation_scale[2] = {1.0, 1.0};  ///< (1 - a)^2 + a^2 for a white error
   PoseBlock camera{Pose::Identity()};
 };
@@ -61,8 +61,8 @@ struct Problem {
   const RefinementPrior& prior;
   const RecordingRefinementOptions& o;
   std::vector<Exposure> exposures;
-  std::vector<bool> target_active;             ///< per exposure (with an observation)
-  std::vector<bool> controller_active[2];      ///< per exposure
+  std::vector<bool> target_active;         ///< per exposure (with an observation)
+  std::vector<bool> controller_active[2];  ///< per exposure
   PoseBlock X[2] = {PoseBlock(Pose::Identity()), PoseBlock(Pose::Identity())};
   PoseBlock W_B{Pose::Identity()};
   double d = 0.0;
@@ -89,7 +89,6 @@ struct Problem {
     w << Eigen::Vector3d::Constant(1.0 / s_t), Eigen::Vector3d::Constant(1.0 / s_r);
     return w;
   }
-
 };
 
 /// Builds the exposures, their initial camera poses and T_W_B (counting what is left out).
@@ -177,9 +176,10 @@ void make_exposures(Problem& p) {
 Matrix6d whitening_of(const Matrix6d& covariance, const std::string& what) {
   const Eigen::LLT<Matrix6d> llt(0.5 * (covariance + covariance.transpose()));
   if (llt.info() != Eigen::Success || !covariance.allFinite()) {
-    throw InputError(fmt::format("refine: the covariance of {} is not positive definite (expected a prior with a "
-                                 "positive variance on every axis)",
-                                 what));
+    throw InputError(
+        fmt::format("refine: the covariance of {} is not positive definite (expected a prior with a "
+                    "positive variance on every axis)",
+                    what));
   }
   return llt.matrixL().solve(Matrix6d::Identity());
 }
@@ -204,8 +204,8 @@ MotionSpan motion_around(const Problem& p, size_t i) {
 /// The target residual of pose i (`whitening` applied), at the current values.
 Vector6d target_residual(Problem& p, size_t i, const Matrix6d& whitening) {
   const Exposure& e = p.exposures[i];
-  const r::TargetObservation t{r::pose_of((*p.in.target_in_camera)[static_cast<size_t>(e.observation)].pose),
-                               whitening, 0.0};
+  const r::TargetObservation t{r::pose_of((*p.in.target_in_camera)[static_cast<size_t>(e.observation)].pose), whitening,
+                               0.0};
   const MotionSpan m = motion_around(p, i);
   Vector6d residual;
   if (m.a < 0) {
@@ -220,7 +220,7 @@ Vector6d target_residual(Problem& p, size_t i, const Matrix6d& whitening) {
     spanned(a.camera.values, e.camera.values, b.camera.values, p.W_B.values, &p.d, residual.data());
   } else {
     r::TargetObservationAtEnd{spanned, m.a == static_cast<long>(i)}(a.camera.values, b.camera.values, p.W_B.values,
-                                                                     &p.d, residual.data());
+                                                                    &p.d, residual.data());
   }
   return residual;
 }
@@ -232,9 +232,9 @@ void add_target(Problem& p, ceres::Problem& problem, ceres::LossFunction* loss, 
                                whitening_of(p.target_covariance(obs), "a target observation"), 0.0};
   const MotionSpan m = motion_around(p, i);
   if (m.a < 0) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<r::TargetObservationStill, 6, 7, 7>(
-                                 new r::TargetObservationStill{t}),
-                             loss, e.camera.values, p.W_B.values);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<r::TargetObservationStill, 6, 7, 7>(new r::TargetObservationStill{t}), loss,
+        e.camera.values, p.W_B.values);
     ++p.target_without_motion;
     return;
   }
@@ -243,9 +243,9 @@ void add_target(Problem& p, ceres::Problem& problem, ceres::LossFunction* loss, 
   r::TargetObservation spanned = t;
   spanned.span_s = b.t_stamp - a.t_stamp;
   if (m.a < static_cast<long>(i) && static_cast<long>(i) < m.b) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<r::TargetObservation, 6, 7, 7, 7, 7, 1>(
-                                 new r::TargetObservation(spanned)),
-                             loss, a.camera.values, e.camera.values, b.camera.values, p.W_B.values, &p.d);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<r::TargetObservation, 6, 7, 7, 7, 7, 1>(new r::TargetObservation(spanned)),
+        loss, a.camera.values, e.camera.values, b.camera.values, p.W_B.values, &p.d);
   } else {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<r::TargetObservationAtEnd, 6, 7, 7, 7, 1>(
                                  new r::TargetObservationAtEnd{spanned, m.a == static_cast<long>(i)}),
@@ -283,12 +283,12 @@ void add_gyro(Problem& p, ceres::Problem& problem, int device, const std::vector
     double* camera_b = p.exposures[i].camera.values;
     if (device == 0) {
       problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<r::GyroIntervalCamera, 3, 7, 7, 3>(new r::GyroIntervalCamera{body}),
-          nullptr, camera_a, camera_b, bias);
+          new ceres::AutoDiffCostFunction<r::GyroIntervalCamera, 3, 7, 7, 3>(new r::GyroIntervalCamera{body}), nullptr,
+          camera_a, camera_b, bias);
     } else {
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<r::GyroIntervalController, 3, 7, 7, 7, 3>(new r::GyroIntervalController(body)),
-          nullptr, camera_a, camera_b, p.X[device - 1].values, bias);
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<r::GyroIntervalController, 3, 7, 7, 7, 3>(
+                                   new r::GyroIntervalController(body)),
+                               nullptr, camera_a, camera_b, p.X[device - 1].values, bias);
     }
     ++p.gyro_intervals;
     const size_t last = interval->first_sample + static_cast<size_t>(interval->samples);
@@ -359,9 +359,9 @@ Built build(Problem& p, bool robust) {
       Exposure& e = p.exposures[i];
       if (previous < 0 || tau <= 0.0) {
         const Vector6d w = w_stationary / std::sqrt(e.interpolation_scale[k]);
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<r::ControllerFirst, 6, 7, 7>(
-                                     new r::ControllerFirst{e.T_W_H[k], w}),
-                                 loss, e.camera.values, p.X[k].values);
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<r::ControllerFirst, 6, 7, 7>(new r::ControllerFirst{e.T_W_H[k], w}), loss,
+            e.camera.values, p.X[k].values);
       } else {
         Exposure& a = p.exposures[static_cast<size_t>(previous)];
         const double phi = std::exp(-(e.t_stamp - a.t_stamp) / tau);
@@ -517,8 +517,8 @@ void RecordingRefinementOptions::validate() const {
   check_positive("tracker.rotation_sigma_rad", tracker.rotation_sigma_rad);
   check_non_negative("tracker.correlation_time_s", tracker.correlation_time_s);
   if (!(tracker.variance_scale >= 1.0) || !std::isfinite(tracker.variance_scale)) {
-    throw InputError(fmt::format("refine.tracker.variance_scale = {} (expected a finite value >= 1)",
-                                 tracker.variance_scale));
+    throw InputError(
+        fmt::format("refine.tracker.variance_scale = {} (expected a finite value >= 1)", tracker.variance_scale));
   }
   check_positive("gyro.noise_density_rad_s_sqrt_hz", gyro.noise_density_rad_s_sqrt_hz);
   check_positive("gyro.bias_walk_rad_s2_sqrt_hz", gyro.bias_walk_rad_s2_sqrt_hz);
@@ -554,8 +554,9 @@ RecordingRefinement refine_from_recording(const RecordingObservations& observati
     throw std::invalid_argument("refine_from_recording: one covariance per target observation");
   }
   if (observations.target_in_camera->empty()) {
-    throw InputError("refine: the target is seen in none of the images (expected target observations: nothing to "
-                     "refine from)");
+    throw InputError(
+        "refine: the target is seen in none of the images (expected target observations: nothing to "
+        "refine from)");
   }
   whitening_of(prior.covariance_H1_C, "X_1 (the prior)");
   whitening_of(prior.covariance_H2_C, "X_2 (the prior)");

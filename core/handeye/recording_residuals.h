@@ -29,9 +29,7 @@ PoseOf<T> pose_of(const T* block) {
   return {Eigen::Map<const Eigen::Matrix<T, 3, 1>>(block), Eigen::Map<const Eigen::Quaternion<T>>(block + 3)};
 }
 
-inline PoseOf<double> pose_of(const Pose& T) {
-  return {T.translation(), Eigen::Quaterniond(T.linear()).normalized()};
-}
+inline PoseOf<double> pose_of(const Pose& T) { return {T.translation(), Eigen::Quaterniond(T.linear()).normalized()}; }
 
 template <typename T>
 PoseOf<T> cast(const PoseOf<double>& p) {
@@ -118,10 +116,10 @@ struct TargetObservation {
     return small(compose(compose(inverse(pose_of(W_B)), T_W_C), cast<T>(T_C_B)));
   }
   template <typename T>
-  bool operator()(const T* camera_a, const T* camera, const T* camera_b, const T* W_B, const T* d,
-                  T* residual) const {
+  bool operator()(const T* camera_a, const T* camera, const T* camera_b, const T* W_B, const T* d, T* residual) const {
     const PoseOf<T> T_i = pose_of(camera);
-    vector_at<6>(residual) = whitening.cast<T>() * error(moved_back(T_i, pose_of(camera_a), pose_of(camera_b), span_s, d[0]), W_B);
+    vector_at<6>(residual) =
+        whitening.cast<T>() * error(moved_back(T_i, pose_of(camera_a), pose_of(camera_b), span_s, d[0]), W_B);
     return true;
   }
 };

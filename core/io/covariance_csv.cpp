@@ -73,14 +73,14 @@ StampedCovariances parse_covariance_csv(const std::string& text, const std::stri
       const size_t comma = line.find(',', begin);
       const bool last = field == kFields - 1;
       if ((comma == std::string::npos) != last) {
-        throw InputError(
-            fmt::format("{}:{}: expected {} comma-separated numbers (t_s and 36 entries)", source_name, l.number, kFields));
+        throw InputError(fmt::format("{}:{}: expected {} comma-separated numbers (t_s and 36 entries)", source_name,
+                                     l.number, kFields));
       }
       const std::string cell = trim(line.substr(begin, last ? std::string::npos : comma - begin));
       const auto value = parse_number(cell);
       if (!value || !std::isfinite(*value)) {
-        throw InputError(fmt::format("{}:{}: field {} '{}' (expected a finite number)", source_name, l.number,
-                                     field + 1, cell));
+        throw InputError(
+            fmt::format("{}:{}: field {} '{}' (expected a finite number)", source_name, l.number, field + 1, cell));
       }
       v[field] = *value;
       begin = comma + 1;

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/errors.h"
 #include "core/version.h"
@@ -99,7 +99,8 @@ Walk walk(const fs::path& root, const std::optional<EarlierSet>& earlier, const 
   std::vector<std::string> skipped_prefixes;
   for (const auto& entry : entries_below(root)) {
     const std::string rel = relative_to(entry.path(), root);
-    if (std::any_of(skipped_prefixes.begin(), skipped_prefixes.end(), [&](const auto& p) { return has_prefix(rel, p); })) {
+    if (std::any_of(skipped_prefixes.begin(), skipped_prefixes.end(),
+                    [&](const auto& p) { return has_prefix(rel, p); })) {
       continue;
     }
     if (entry.is_directory() && !entry.is_symlink()) {
@@ -113,7 +114,8 @@ Walk walk(const fs::path& root, const std::optional<EarlierSet>& earlier, const 
       if (existing == ExistingDirectory::update) {
         skipped_prefixes.push_back(rel + "/");
         for (const auto& inner : entries_below(entry.path())) {
-          if (!inner.is_directory() || inner.is_symlink()) w.accounted.insert(rel + "/" + relative_to(inner.path(), entry.path()));
+          if (!inner.is_directory() || inner.is_symlink())
+            w.accounted.insert(rel + "/" + relative_to(inner.path(), entry.path()));
         }
       } else if (is_dataset_subset(rel)) {
         skipped_prefixes.push_back(rel + "/");
@@ -192,20 +194,25 @@ fs::path check_output_directory(const fs::path& directory, const std::string& ki
     if (!fs::exists(input, error)) continue;
     const fs::path in = resolved(input);
     if (is_within(dir, in) && is_within(in, dir)) {
-      throw InputError(fmt::format("{}: is the input {}; camstick never writes over what it reads (choose another "
-                                   "directory)", named, input.string()));
+      throw InputError(
+          fmt::format("{}: is the input {}; camstick never writes over what it reads (choose another "
+                      "directory)",
+                      named, input.string()));
     }
     if (is_within(in, dir)) {
-      throw InputError(fmt::format("{}: holds the input {}; replacing it would delete the input (choose another "
-                                   "directory)", named, input.string()));
+      throw InputError(
+          fmt::format("{}: holds the input {}; replacing it would delete the input (choose another "
+                      "directory)",
+                      named, input.string()));
     }
     if (is_within(dir, in)) {
-      const bool own_subdirectory = !rules.dataset_subdirectory.empty() && fs::is_directory(in) &&
-                                    dir == in / rules.dataset_subdirectory;
+      const bool own_subdirectory =
+          !rules.dataset_subdirectory.empty() && fs::is_directory(in) && dir == in / rules.dataset_subdirectory;
       if (!own_subdirectory) {
         throw InputError(fmt::format(
             "{}: lies inside the input {} (a dataset holds only its own fused/, vision/, images/ and evaluation/ "
-            "sets); choose a directory outside it", named, input.string()));
+            "sets); choose a directory outside it",
+            named, input.string()));
       }
     }
   }
@@ -216,8 +223,10 @@ fs::path check_output_directory(const fs::path& directory, const std::string& ki
   if (fs::is_empty(dir, error)) return dir;
   const std::optional<EarlierSet> earlier = read_earlier_set(dir);
   if (earlier && earlier->kind != kind) {
-    throw InputError(fmt::format("{}: is the output set of `{}` (its manifest.json), not of `{}`; refusing to replace "
-                                 "it (choose another directory)", named, earlier->kind, kind));
+    throw InputError(
+        fmt::format("{}: is the output set of `{}` (its manifest.json), not of `{}`; refusing to replace "
+                    "it (choose another directory)",
+                    named, earlier->kind, kind));
   }
   const Walk w = walk(dir, earlier, parent_dataset_files(dir, rules), rules.also_own, rules.existing);
   if (!w.other_device.empty()) {
@@ -226,13 +235,16 @@ fs::path check_output_directory(const fs::path& directory, const std::string& ki
   }
   if (w.first_foreign.empty()) return dir;
   if (!earlier && parent_dataset_files(dir, rules).empty()) {
-    throw InputError(fmt::format("{}: exists, is not empty and is not a camstick output set (no manifest.json; it "
-                                 "holds {}); refusing to replace it (choose another directory)", named, w.first_foreign));
+    throw InputError(
+        fmt::format("{}: exists, is not empty and is not a camstick output set (no manifest.json; it "
+                    "holds {}); refusing to replace it (choose another directory)",
+                    named, w.first_foreign));
   }
   if (earlier && rules.existing == ExistingDirectory::update && rules.carry_foreign_files) return dir;
-  throw InputError(fmt::format("{}: holds {}, which `{}` did not write (its manifest.json does not list it); refusing "
-                               "to replace the directory (move that file, or choose another directory)", named,
-                               w.first_foreign, kind));
+  throw InputError(
+      fmt::format("{}: holds {}, which `{}` did not write (its manifest.json does not list it); refusing "
+                  "to replace the directory (move that file, or choose another directory)",
+                  named, w.first_foreign, kind));
 }
 
 std::set<std::string> accounted_files(const fs::path& directory, const OutputRules& rules) {
@@ -254,7 +266,8 @@ std::vector<std::string> remove_accounted(const fs::path& directory, const std::
   // Directories deepest first, each only when empty: what is left stays where it was.
   std::vector<fs::path> directories;
   for (const auto& entry : entries_below(directory)) {
-    if (entry.is_directory() && !entry.is_symlink() && device_of(entry.path()) == device) directories.push_back(entry.path());
+    if (entry.is_directory() && !entry.is_symlink() && device_of(entry.path()) == device)
+      directories.push_back(entry.path());
   }
   for (auto it = directories.rbegin(); it != directories.rend(); ++it) ::rmdir(it->c_str());
   std::vector<std::string> left;
@@ -272,7 +285,8 @@ void check_output_file(const fs::path& file, const std::string& option, const st
   const std::string named = fmt::format("{} {}", option, file.string());
   const fs::path path = resolved(file);
   std::error_code error;
-  if (fs::is_directory(path, error)) throw InputError(named + ": is a directory (expected the path of a file to write)");
+  if (fs::is_directory(path, error))
+    throw InputError(named + ": is a directory (expected the path of a file to write)");
   const fs::path ancestor = existing_ancestor(path.parent_path());
   if (!fs::is_directory(ancestor, error)) {
     throw InputError(fmt::format("{}: {} is a file, not a directory", named, ancestor.string()));
@@ -284,14 +298,17 @@ void check_output_file(const fs::path& file, const std::string& option, const st
     if (!fs::exists(input, error)) continue;
     const fs::path in = resolved(input);
     if (is_within(path, in)) {
-      throw InputError(fmt::format("{}: {} the input {}; camstick never writes over what it reads (choose another "
-                                   "path)", named, path == in || fs::equivalent(path, in, error) ? "is" : "lies inside",
-                                   input.string()));
+      throw InputError(
+          fmt::format("{}: {} the input {}; camstick never writes over what it reads (choose another "
+                      "path)",
+                      named, path == in || fs::equivalent(path, in, error) ? "is" : "lies inside", input.string()));
     }
   }
   if (fs::exists(fs::symlink_status(path, error)) && !is_own(path)) {
-    throw InputError(fmt::format("{}: exists and was not written by `{}`; refusing to replace it (choose another "
-                                 "path, or remove it)", named, kind));
+    throw InputError(
+        fmt::format("{}: exists and was not written by `{}`; refusing to replace it (choose another "
+                    "path, or remove it)",
+                    named, kind));
   }
 }
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "core/stream/trajectory_lookup.h"
 #include "core/fusion/rts_smoother.h"
 #include "core/geometry/so3.h"
+#include "core/stream/trajectory_lookup.h"
 
 namespace camstick::sync {
 namespace {
@@ -93,8 +93,8 @@ void TimeOffsetOptions::validate() const {
     if (!ok) throw InputError(fmt::format("time offset option '{}' is {} (expected {})", field, value, rule));
   };
   require(std::isfinite(max_offset_s) && max_offset_s > 0.0, "max_offset_s", max_offset_s, "> 0");
-  require(std::isfinite(grid_step_s) && grid_step_s > 0.0 && grid_step_s <= max_offset_s, "grid_step_s",
-          grid_step_s, "in (0, max_offset_s]");
+  require(std::isfinite(grid_step_s) && grid_step_s > 0.0 && grid_step_s <= max_offset_s, "grid_step_s", grid_step_s,
+          "in (0, max_offset_s]");
   require(std::isfinite(pair_spacing_s) && pair_spacing_s > 0.0, "pair_spacing_s", pair_spacing_s, "> 0");
   smoothing.validate();
 }
@@ -170,7 +170,8 @@ TimeOffsetEstimate estimate_time_offset(const Trajectory& T_W_H, const Trajector
   out.residual_rms_rad = std::sqrt(sigma2);
   const double h = 2e-3;
   const double n = static_cast<double>(at.n);
-  const double curvature = n * (mean_cost(out.offset_s + h) - 2.0 * at.cost / n + mean_cost(out.offset_s - h)) / (h * h);
+  const double curvature =
+      n * (mean_cost(out.offset_s + h) - 2.0 * at.cost / n + mean_cost(out.offset_s - h)) / (h * h);
   out.std_s = curvature > 0.0 ? std::sqrt(2.0 * sigma2 / curvature) : std::numeric_limits<double>::infinity();
   return out;
 }

@@ -168,7 +168,8 @@ std::filesystem::path find_program(const std::string& name) {
   size_t start = 0;
   for (;;) {
     const size_t colon = directories.find(':', start);
-    const std::string directory = directories.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+    const std::string directory =
+        directories.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
     const std::filesystem::path candidate = std::filesystem::absolute(directory.empty() ? "." : directory) / name;
     if (::access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return candidate;
     if (colon == std::string::npos) break;

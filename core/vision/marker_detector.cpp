@@ -12,10 +12,12 @@ namespace camstick::vision {
 
 void DetectorOptions::validate(const std::string& context) const {
   if (subpixel_window_px < 1 || subpixel_window_px > 20) {
-    throw InputError(fmt::format("{}: detector.subpixel_window_px is {} (expected 1..20)", context, subpixel_window_px));
+    throw InputError(
+        fmt::format("{}: detector.subpixel_window_px is {} (expected 1..20)", context, subpixel_window_px));
   }
   if (!(subpixel_accuracy_px > 0.0)) {
-    throw InputError(fmt::format("{}: detector.subpixel_accuracy_px is {} (expected > 0)", context, subpixel_accuracy_px));
+    throw InputError(
+        fmt::format("{}: detector.subpixel_accuracy_px is {} (expected > 0)", context, subpixel_accuracy_px));
   }
   if (!(min_marker_perimeter_rate > 0.0 && min_marker_perimeter_rate < 4.0)) {
     throw InputError(fmt::format("{}: detector.min_marker_perimeter_rate is {} (expected in (0, 4))", context,

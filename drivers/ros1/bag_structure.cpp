@@ -60,13 +60,15 @@ class Walker {
       if (text.size() - k < 4) fail(at + k, "a header field length runs past the header");
       std::uint32_t n;
       std::memcpy(&n, text.data() + k, 4);
-      if (n > text.size() - k - 4) fail(at + k, fmt::format("a header field of {} bytes in {} left", n, text.size() - k - 4));
+      if (n > text.size() - k - 4)
+        fail(at + k, fmt::format("a header field of {} bytes in {} left", n, text.size() - k - 4));
       const std::string_view field = std::string_view(text).substr(k + 4, n);
       const std::size_t eq = field.find('=');
       if (eq == std::string_view::npos) fail(at + k, "a header field without '='");
       const std::string_view name = field.substr(0, eq), value = field.substr(eq + 1);
       const auto read_u32 = [&](std::optional<std::uint32_t>& out) {
-        if (value.size() != 4) fail(at + k, fmt::format("header field '{}' of {} bytes (expected 4)", name, value.size()));
+        if (value.size() != 4)
+          fail(at + k, fmt::format("header field '{}' of {} bytes (expected 4)", name, value.size()));
         std::uint32_t v;
         std::memcpy(&v, value.data(), 4);
         out = v;
@@ -118,7 +120,8 @@ class Walker {
         chunk_size = *h.size;
         chunk_messages.reset();
         if (h.compression == "none") {
-          if (*h.size != data_length) fail(start, fmt::format("an uncompressed chunk of size {} holding {} bytes", *h.size, data_length));
+          if (*h.size != data_length)
+            fail(start, fmt::format("an uncompressed chunk of size {} holding {} bytes", *h.size, data_length));
           chunk_messages.emplace();
           records(at, at + data_length, &*chunk_messages);
         } else if (*h.size > kMaxChunkBytes) {
@@ -142,8 +145,8 @@ class Walker {
             std::memcpy(&offset, entries.data() + 12 * i + 8, 4);
             const bool points_at_message = chunk_messages ? chunk_messages->count(offset) > 0 : offset < chunk_size;
             if (!points_at_message) {
-              fail(start, fmt::format("index entry {} points at byte {} of its chunk, where no message record begins", i,
-                                      offset));
+              fail(start, fmt::format("index entry {} points at byte {} of its chunk, where no message record begins",
+                                      i, offset));
             }
           }
         }

@@ -33,9 +33,10 @@ Baseline read_baseline(const std::string& path) {
                                  ? json["schema"].get<std::string>()
                                  : "none";
   if (schema != kBaselineSchema) {
-    throw InputError(fmt::format("{}: key 'schema' is '{}' (expected '{}'; write a new baseline with camstick regress "
-                                 "--update)",
-                                 path, schema, kBaselineSchema));
+    throw InputError(
+        fmt::format("{}: key 'schema' is '{}' (expected '{}'; write a new baseline with camstick regress "
+                    "--update)",
+                    path, schema, kBaselineSchema));
   }
   Baseline b;
   try {
@@ -98,7 +99,7 @@ Comparison compare(const Baseline& baseline, const AccuracyResult& accuracy, con
       const double change = now.mean - base.mean;
       row.baseline = fmt::format("{:.4g} +- {:.2g}", base.mean, base.std);
       row.change = fmt::format("{:+.2f} %  (tol {:.2g})", base.mean != 0 ? 100.0 * change / base.mean : 0.0, tolerance);
-      row.verdict = !std::isfinite(now.mean)  ? "REGRESSION"
+      row.verdict = !std::isfinite(now.mean) ? "REGRESSION"
                     : change > tolerance     ? "REGRESSION"
                     : change < -tolerance    ? "improved"
                                              : "ok";
@@ -134,11 +135,11 @@ std::string format_table(const Comparison& c) {
     w[3] = std::max(w[3], r.now.size());
     w[4] = std::max(w[4], r.change.size());
   }
-  std::string out = fmt::format("{:<{}}  {:<{}}  {:>{}}  {:>{}}  {:<{}}  {}\n", "quantity", w[0], "unit", w[1], "baseline",
-                                w[2], "now", w[3], "change", w[4], "verdict");
+  std::string out = fmt::format("{:<{}}  {:<{}}  {:>{}}  {:>{}}  {:<{}}  {}\n", "quantity", w[0], "unit", w[1],
+                                "baseline", w[2], "now", w[3], "change", w[4], "verdict");
   for (const Row& r : c.rows) {
-    out += fmt::format("{:<{}}  {:<{}}  {:>{}}  {:>{}}  {:<{}}  {}\n", r.name, w[0], r.unit, w[1], r.baseline, w[2], r.now,
-                       w[3], r.change, w[4], r.verdict);
+    out += fmt::format("{:<{}}  {:<{}}  {:>{}}  {:>{}}  {:<{}}  {}\n", r.name, w[0], r.unit, w[1], r.baseline, w[2],
+                       r.now, w[3], r.change, w[4], r.verdict);
   }
   return out;
 }

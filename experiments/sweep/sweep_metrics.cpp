@@ -17,14 +17,16 @@ double mean(const std::vector<double>& v) {
 std::vector<MetricInfo> build() {
   using R = const RunOutcome&;
   std::vector<MetricInfo> m;
-  const auto add = [&](const char* name, const char* unit, const char* what, Stage stage,
-                       std::function<double(R)> f) { m.push_back({name, unit, what, stage, std::move(f)}); };
+  const auto add = [&](const char* name, const char* unit, const char* what, Stage stage, std::function<double(R)> f) {
+    m.push_back({name, unit, what, stage, std::move(f)});
+  };
   add("controller_distance_std_mm", "mm", "std of the distance between the two measured controllers (E1)",
       Stage::kVision, [](R r) {
         const double m = mean(r.controller_distance_m);
         double s = 0.0;
         for (double d : r.controller_distance_m) s += (d - m) * (d - m);
-        return r.controller_distance_m.size() > 1 ? std::sqrt(s / (r.controller_distance_m.size() - 1)) * kMm : std::nan("");
+        return r.controller_distance_m.size() > 1 ? std::sqrt(s / (r.controller_distance_m.size() - 1)) * kMm
+                                                  : std::nan("");
       });
   add("camera_agreement_mm", "mm", "mean distance between the camera positions through controller 1 and 2 (E3)",
       Stage::kVision, [](R r) { return mean(r.camera_agreement_m) * kMm; });
@@ -34,8 +36,8 @@ std::vector<MetricInfo> build() {
       [](R r) { return mean(r.target_error_m) * kMm; });
   add("target_pose_deg", "deg", "mean rotation error of T_C_B against the truth", Stage::kVision,
       [](R r) { return mean(r.target_error_rad) * kDeg; });
-  add("corner_rms_px", "px", "mean RMS of the detected corners against the true corners' projection",
-      Stage::kRendered, [](R r) { return mean(r.corner_rms_px); });
+  add("corner_rms_px", "px", "mean RMS of the detected corners against the true corners' projection", Stage::kRendered,
+      [](R r) { return mean(r.corner_rms_px); });
   add("handeye_samples", "1", "usable hand-eye samples", Stage::kCalibrate,
       [](R r) { return static_cast<double>(r.handeye->samples); });
   add("handeye_images", "1", "images the N x M sets use (after shortening to the usable samples)", Stage::kCalibrate,

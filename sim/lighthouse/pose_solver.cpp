@@ -57,8 +57,7 @@ const char* to_string(SolveFailure failure) {
   return "unknown";
 }
 
-Eigen::Matrix<double, 1, 6> angle_jacobian(const Pose& T_W_H, const Pose& T_W_L, const Eigen::Vector3d& p_H,
-                                           int axis) {
+Eigen::Matrix<double, 1, 6> angle_jacobian(const Pose& T_W_H, const Pose& T_W_L, const Eigen::Vector3d& p_H, int axis) {
   const Pose T_L_H = T_W_L.inverse() * T_W_H;
   const Eigen::Vector3d p_L = T_L_H * p_H;
   // d p_L / d[rho; phi] for T_L_H exp([rho; phi]) p_H = R (p_H + rho + phi x p_H) + t.
@@ -135,7 +134,8 @@ SolveResult solve_pose(const std::vector<SweepHit>& hits, const Constellation& c
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
   for (size_t k = 0; k < hits.size(); ++k) {
     const SweepHit& h = hits[k];
-    const Eigen::Matrix<double, 1, 6> J = angle_jacobian(s.T_W_H, stations.at(h.station).T_W_L, p_H[k], h.axis) / sigma_rad;
+    const Eigen::Matrix<double, 1, 6> J =
+        angle_jacobian(s.T_W_H, stations.at(h.station).T_W_L, p_H[k], h.axis) / sigma_rad;
     information += J.transpose() * J;
   }
   const Eigen::LDLT<Matrix6d> ldlt(information);

@@ -16,8 +16,7 @@ Pose controller_body_pose(const Pose& T_W_H, double length_m) {
 
 }  // namespace
 
-Scene::Scene(const WorldConfig& config, const StickFrames& stick, const Pose& T_W_B)
-    : config_(config), stick_(stick) {
+Scene::Scene(const WorldConfig& config, const StickFrames& stick, const Pose& T_W_B) : config_(config), stick_(stick) {
   const TankConfig& tank = config.tank;
   const double lx = tank.size_m.x(), ly = tank.size_m.y(), depth = tank.size_m.z(), wall = tank.wall_thickness_m;
   const Eigen::Vector3d c(tank.center_W.x(), tank.center_W.y(), 0.0);
@@ -30,12 +29,14 @@ Scene::Scene(const WorldConfig& config, const StickFrames& stick, const Pose& T_
                    {0.5 * lx + wall, 0.5 * wall, 0.5 * depth});
     if (tank.rim_width_m > 0.0 && tank.rim_height_m > 0.0) {
       const double rim = tank.rim_width_m, h = tank.rim_height_m;
-      world_.add_box("tank_rim_x",
-                     translation(c + Eigen::Vector3d(side * (0.5 * lx + wall + 0.5 * rim - 0.5 * wall), 0, depth + 0.5 * h)),
-                     {0.5 * (rim + wall), 0.5 * ly + wall + rim, 0.5 * h});
-      world_.add_box("tank_rim_y",
-                     translation(c + Eigen::Vector3d(0, side * (0.5 * ly + wall + 0.5 * rim - 0.5 * wall), depth + 0.5 * h)),
-                     {0.5 * lx + wall + rim, 0.5 * (rim + wall), 0.5 * h});
+      world_.add_box(
+          "tank_rim_x",
+          translation(c + Eigen::Vector3d(side * (0.5 * lx + wall + 0.5 * rim - 0.5 * wall), 0, depth + 0.5 * h)),
+          {0.5 * (rim + wall), 0.5 * ly + wall + rim, 0.5 * h});
+      world_.add_box(
+          "tank_rim_y",
+          translation(c + Eigen::Vector3d(0, side * (0.5 * ly + wall + 0.5 * rim - 0.5 * wall), depth + 0.5 * h)),
+          {0.5 * lx + wall + rim, 0.5 * (rim + wall), 0.5 * h});
     }
   }
   // The target's three plates on the inside faces of its corner (B's xy, yz, zx planes).
@@ -56,10 +57,12 @@ Scene::Scene(const WorldConfig& config, const StickFrames& stick, const Pose& T_
   pole_ = world_.add_capsule("stick_pole", Eigen::Vector3d::Zero(), stick.T_S_C.translation(), body.pole_radius_m);
   crossbar_ = world_.add_capsule("stick_crossbar", stick.T_S_H1.translation(), stick.T_S_H2.translation(),
                                  body.crossbar_radius_m);
-  controller_[0] = world_.add_cylinder("controller_1", controller_body_pose(T_W_S * stick.T_S_H1, body.controller_length_m),
-                                       body.controller_radius_m, body.controller_length_m);
-  controller_[1] = world_.add_cylinder("controller_2", controller_body_pose(T_W_S * stick.T_S_H2, body.controller_length_m),
-                                       body.controller_radius_m, body.controller_length_m);
+  controller_[0] =
+      world_.add_cylinder("controller_1", controller_body_pose(T_W_S * stick.T_S_H1, body.controller_length_m),
+                          body.controller_radius_m, body.controller_length_m);
+  controller_[1] =
+      world_.add_cylinder("controller_2", controller_body_pose(T_W_S * stick.T_S_H2, body.controller_length_m),
+                          body.controller_radius_m, body.controller_length_m);
   housing_ = world_.add_cylinder("camera_housing", stick.T_S_C, body.housing_radius_m, body.housing_length_m);
   const OperatorPose op = operator_pose(T_W_S);
   torso_ = world_.add_capsule("operator_torso", op.hip_W, op.neck_W, config.operator_body.torso_radius_m);
@@ -70,8 +73,8 @@ Scene::Scene(const WorldConfig& config, const StickFrames& stick, const Pose& T_
                                        op.arms_W[k].second, config.operator_body.arm_radius_m));
   }
   for (size_t k = 0; k < config.covers.size(); ++k) {
-    covers_.push_back(world_.add_capsule("operator_hand_cover", {0, 0, -100.0}, {0, 0, -100.0 + 1e-3},
-                                         config.covers[k].radius_m));
+    covers_.push_back(
+        world_.add_capsule("operator_hand_cover", {0, 0, -100.0}, {0, 0, -100.0 + 1e-3}, config.covers[k].radius_m));
   }
   set_stick_pose(T_W_S);
 }
@@ -111,8 +114,9 @@ void Scene::set_stick_pose(const Pose& T_W_S, double t_s) {
   for (size_t k = 0; k < covers_.size(); ++k) {
     const CoverConfig& c = config_.covers[k];
     const bool on = t_s >= c.from_s && t_s < c.to_s;
-    const Eigen::Vector3d at = on ? Eigen::Vector3d(T_W_S * (c.controller == 1 ? stick_.T_S_H1 : stick_.T_S_H2).translation())
-                                  : Eigen::Vector3d(0.0, 0.0, -100.0);
+    const Eigen::Vector3d at =
+        on ? Eigen::Vector3d(T_W_S * (c.controller == 1 ? stick_.T_S_H1 : stick_.T_S_H2).translation())
+           : Eigen::Vector3d(0.0, 0.0, -100.0);
     world_.set_segment(covers_[k], at, at + Eigen::Vector3d(0, 0, 1e-3));
   }
 }

@@ -81,8 +81,9 @@ TEST_F(HeapTunables, AUsersOwnSettingOfOneWinsAndTheOthersAreAdded) {
   // A name that merely contains another (mmap_max in a longer name) is not that tunable.
   set_user_tunables("glibc.malloc.hugetlb=0:glibc.malloc.arena_max=4:x.glibc.malloc.mmap_max=7");
   ASSERT_TRUE(add_heap_tunables());
-  EXPECT_EQ(env("GLIBC_TUNABLES"), "glibc.malloc.hugetlb=0:glibc.malloc.arena_max=4:x.glibc.malloc.mmap_max=7:"
-                                   "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776");
+  EXPECT_EQ(env("GLIBC_TUNABLES"),
+            "glibc.malloc.hugetlb=0:glibc.malloc.arena_max=4:x.glibc.malloc.mmap_max=7:"
+            "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776");
 }
 
 TEST_F(HeapTunables, AnEnvironmentAliasIsTheUsersSettingToo) {
@@ -95,7 +96,8 @@ TEST_F(HeapTunables, AnEnvironmentAliasIsTheUsersSettingToo) {
 }
 
 TEST_F(HeapTunables, AUserWhoSetsAllOfThemIsLeftAlone) {
-  const char* own = "glibc.malloc.arena_max=8:glibc.malloc.trim_threshold=0:glibc.malloc.mmap_max=1:glibc.malloc.hugetlb=0";
+  const char* own =
+      "glibc.malloc.arena_max=8:glibc.malloc.trim_threshold=0:glibc.malloc.mmap_max=1:glibc.malloc.hugetlb=0";
   set_user_tunables(own);
   EXPECT_FALSE(add_heap_tunables());
   EXPECT_EQ(env("GLIBC_TUNABLES"), own);
@@ -161,8 +163,9 @@ TEST(Launcher, ExecutesTheProgramBesideItWithTheTunablesAndTheUsersSettingKept) 
   std::ifstream in(log);
   std::set<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.insert(line);
-  EXPECT_TRUE(lines.count("GLIBC_TUNABLES=glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:"
-                          "glibc.malloc.trim_threshold=1099511627776"));
+  EXPECT_TRUE(
+      lines.count("GLIBC_TUNABLES=glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:"
+                  "glibc.malloc.trim_threshold=1099511627776"));
   EXPECT_TRUE(lines.count("CAMSTICK_USER_GLIBC_TUNABLES=glibc.malloc.arena_max=2"));
   // The mark is the launcher's pid, which the exec keeps: env's own pid, i.e. the child's.
   EXPECT_TRUE(lines.count("CAMSTICK_HEAP_TUNABLES_EXEC_PID=" + std::to_string(pid)));

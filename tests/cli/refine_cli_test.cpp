@@ -18,8 +18,8 @@ namespace camstick {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using testing::replaced;
+using ::testing::StartsWith;
 
 /// vive_real_refine.yaml shortened to 20 s with the calibration motion's rotations, and
 /// `from` replaced by `to`, simulated into DIR/name.
@@ -76,23 +76,25 @@ TEST(RefineCommand, WritesARefinedCalibrationThatFuseReads) {
   EXPECT_THAT(refined.method, HasSubstr("refine: batch least squares over"));
   EXPECT_GT(refined.rejection_reasons.at("target_not_detected"), 0);
   // A second run replaces the file it wrote; fuse takes it as its calibration.
-  EXPECT_EQ(testing::run_camstick({"refine", data.string(), "--calib", start.string(), "--out", out.string()}).exit_code,
-            0);
+  EXPECT_EQ(
+      testing::run_camstick({"refine", data.string(), "--calib", start.string(), "--out", out.string()}).exit_code, 0);
   const testing::CommandRun fuse = testing::run_camstick({"fuse", data.string(), "--calib", out.string(), "--filter",
                                                           "eskf-gm", "--out", (dir.path() / "fused").string()});
   EXPECT_EQ(fuse.exit_code, 0) << fuse.output;
   EXPECT_THAT(fuse.output, HasSubstr("camera time offset: "));
   // The ground truth per image keeps the images' own stamps (fused at stamp - offset).
   const std::string images = io::read_file(data / "images/images.csv");
-  const std::string first_image_stamp = images.substr(images.find('\n') + 1, images.find(',', images.find('\n')) - images.find('\n') - 1);
+  const std::string first_image_stamp =
+      images.substr(images.find('\n') + 1, images.find(',', images.find('\n')) - images.find('\n') - 1);
   const std::string csv = io::read_file(dir.path() / "fused/groundtruth_per_image.csv");
   EXPECT_EQ(csv.substr(csv.find('\n') + 1, first_image_stamp.size()), first_image_stamp);
 }
 
 TEST(RefineCommand, ARecordingWithoutTargetViewsIsNothingToRefineFrom) {
   const testing::TempDir dir;
-  const auto data = dataset(dir, "blind", "vision:\n  profile: oracle\n  translation_sigma_m: 0.001\n  rotation_sigma_deg: 0.1",
-                            "vision:\n  profile: none");
+  const auto data =
+      dataset(dir, "blind", "vision:\n  profile: oracle\n  translation_sigma_m: 0.001\n  rotation_sigma_deg: 0.1",
+              "vision:\n  profile: none");
   const auto start = perturbed_calibration(data, dir.path() / "start.yaml", true);
   const testing::CommandRun run = testing::run_camstick(
       {"refine", data.string(), "--calib", start.string(), "--out", (dir.path() / "refined.yaml").string()});
@@ -112,9 +114,9 @@ TEST(RefineCommand, ACalibrationWithoutCovariancesNeedsPriorSigmas) {
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_THAT(refused.output, HasSubstr("start.yaml: no covariance_H1_C"));
   EXPECT_THAT(refused.output, HasSubstr("--prior-sigma-mm and --prior-sigma-deg"));
-  const testing::CommandRun given = testing::run_camstick({"refine", data.string(), "--calib", start.string(), "--out",
-                                                           out.string(), "--prior-sigma-mm", "2.3",
-                                                           "--prior-sigma-deg", "0.09"});
+  const testing::CommandRun given =
+      testing::run_camstick({"refine", data.string(), "--calib", start.string(), "--out", out.string(),
+                             "--prior-sigma-mm", "2.3", "--prior-sigma-deg", "0.09"});
   EXPECT_EQ(given.exit_code, 0) << given.output;
 }
 

@@ -94,8 +94,8 @@ TEST(ReliabilityCli, ReproduceOutPathWithShellSyntaxRunsNothingElse) {
   const testing::TempDir dir;
   const fs::path marker = dir.path() / "PWNED";
   const fs::path out = dir.path() / ("it's; touch PWNED; $(touch " + marker.string() + ") 'x y");
-  const testing::CommandRun r = testing::run_camstick({"reproduce", "--out", out.string(), "--only", "E1",
-                                                       "--max-duration", "3", "--max-datasets", "1", "--quiet"});
+  const testing::CommandRun r = testing::run_camstick(
+      {"reproduce", "--out", out.string(), "--only", "E1", "--max-duration", "3", "--max-datasets", "1", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "paper_sim.md"));
   EXPECT_TRUE(fs::exists(out / "e1_tracking_dataset1.png")) << "the figure was drawn through the spawned interpreter";
@@ -150,8 +150,8 @@ TEST(ReliabilityCli, SigintDuringReproduceLeavesTheOldOrTheNewReportAndNoTempora
     other.write("other.md", "another command's file");
     other.commit();
   }
-  const std::vector<std::string> run = {"reproduce", "--out", out.string(), "--only", "E1", "--max-duration", "60",
-                                        "--max-datasets", "1", "--quiet"};
+  const std::vector<std::string> run = {"reproduce",      "--out", out.string(),     "--only", "E1",
+                                        "--max-duration", "60",    "--max-datasets", "1",      "--quiet"};
   int interrupted = 0;
   for (int delay_ms : {300, 1000, 2500}) {
     const Interrupted r = interrupt_after(run, std::chrono::milliseconds(delay_ms), dir.path() / "log.txt");
@@ -173,8 +173,8 @@ TEST(ReliabilityCli, SigintDuringReproduceLeavesTheOldOrTheNewReportAndNoTempora
 TEST(ReliabilityCli, ReproduceOnlyUpdatesItsSectionAndKeepsTheOthers) {
   const testing::TempDir dir;
   const fs::path out = dir.path() / "results";
-  const std::vector<std::string> common = {"--out", out.string(), "--max-duration", "30", "--max-datasets", "1",
-                                           "--quiet", "--no-figures"};
+  const std::vector<std::string> common = {"--out",          out.string(), "--max-duration", "30",
+                                           "--max-datasets", "1",          "--quiet",        "--no-figures"};
   std::vector<std::string> first = {"reproduce", "--only", "E1,E3"};
   first.insert(first.end(), common.begin(), common.end());
   ASSERT_EQ(testing::run_camstick(first).exit_code, 0);
@@ -214,7 +214,8 @@ TEST(ReliabilityCli, SimulateIntoAReusedOutLeavesNothingStale) {
   EXPECT_EQ(io::read_file(fs::path(out) / "images/000000.png"), "someone's image");
   // A directory that is not camstick's is never replaced.
   io::write_file_atomically(dir.path() / "mine/notes.txt", "mine");
-  const testing::CommandRun refused = testing::run_camstick({"simulate", scenario, "--out", (dir.path() / "mine").string()});
+  const testing::CommandRun refused =
+      testing::run_camstick({"simulate", scenario, "--out", (dir.path() / "mine").string()});
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_THAT(refused.output, HasSubstr("is not a camstick output set"));
   EXPECT_EQ(io::read_file(dir.path() / "mine/notes.txt"), "mine");

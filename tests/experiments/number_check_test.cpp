@@ -24,7 +24,8 @@ std::string read_text(const std::filesystem::path& path) {
 
 std::string describe(const std::vector<ReportViolation>& violations) {
   std::string text;
-  for (const ReportViolation& v : violations) text += "line " + std::to_string(v.line) + ": " + v.token + " in: " + v.sentence + "\n";
+  for (const ReportViolation& v : violations)
+    text += "line " + std::to_string(v.line) + ": " + v.token + " in: " + v.sentence + "\n";
   return text;
 }
 

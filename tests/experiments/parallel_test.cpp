@@ -7,8 +7,8 @@
 #include <chrono>
 #include <future>
 #include <numeric>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 
 #include "core/io/atomic_file.h"
 #include "tests/support/run_camstick.h"
@@ -102,8 +102,10 @@ TEST(ParallelReproduce, SameReportForOneAndTwoJobs) {
   std::string reports[2];
   for (int jobs : {1, 2}) {
     const std::string out = (dir.path() / ("jobs" + std::to_string(jobs))).string();
-    const auto r = testing::run_camstick("reproduce --only E1,E2,E3,E4,E5,E6,E9,U1 --max-duration 6 --max-datasets 2 --no-figures "
-                                         "--quiet --jobs " + std::to_string(jobs) + " --out " + out);
+    const auto r = testing::run_camstick(
+        "reproduce --only E1,E2,E3,E4,E5,E6,E9,U1 --max-duration 6 --max-datasets 2 --no-figures "
+        "--quiet --jobs " +
+        std::to_string(jobs) + " --out " + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     reports[jobs - 1] = io::read_file(out + "/paper_sim.json") + io::read_file(out + "/paper_sim.md");
   }

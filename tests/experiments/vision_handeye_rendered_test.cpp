@@ -31,7 +31,8 @@ TEST(VisionHandEyeRenderedExperiment, RenderedModeBesideOracleMode) {
   // The optical camera pose T_W_B T_C_B^-1 carries the T_C_B error through the 0.4-0.8 m
   // range: oracle mode about 2.5 mm, rendered mode several times less.
   EXPECT_LT(row["rendered_optical_vs_truth_mm"].get<double>(), 0.5 * row["oracle_optical_vs_truth_mm"].get<double>());
-  for (const char* key : {"rendered_camera1_combined_mm", "rendered_camera2_combined_mm", "oracle_camera1_combined_mm"}) {
+  for (const char* key :
+       {"rendered_camera1_combined_mm", "rendered_camera2_combined_mm", "oracle_camera1_combined_mm"}) {
     EXPECT_TRUE(row.contains(key)) << key;
   }
   EXPECT_TRUE(r.json["paper"].contains("rendered_camera1_single_mm"));

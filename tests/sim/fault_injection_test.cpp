@@ -66,12 +66,14 @@ TEST(FaultInjection, RepeatsNansQuaternionsAndFlagsChangeTheCountedSamples) {
   EXPECT_EQ(count_if(s, [&](size_t i) { return !s[i].T_W_H.matrix().allFinite(); }), nans);
   s = clean;
   const long quaternions = inject_non_unit_quaternions(s, 2, 0.05, 1.1, 1);
-  EXPECT_EQ(count_if(s, [&](size_t i) {
-              const Eigen::Matrix3d R = s[i].T_W_H.linear();
-              return (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3;
-            }),
+  EXPECT_EQ(count_if(s,
+                     [&](size_t i) {
+                       const Eigen::Matrix3d R = s[i].T_W_H.linear();
+                       return (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3;
+                     }),
             quaternions);
-  EXPECT_EQ(count_if(s, [&](size_t i) { return s[i].device == 1 && s[i].T_W_H.matrix() != clean[i].T_W_H.matrix(); }), 0);
+  EXPECT_EQ(count_if(s, [&](size_t i) { return s[i].device == 1 && s[i].T_W_H.matrix() != clean[i].T_W_H.matrix(); }),
+            0);
   s = clean;
   const long flags = inject_invalid_flags(s, 0, 0.05, 1);
   EXPECT_EQ(count_if(s, [&](size_t i) { return !s[i].valid; }), flags);

@@ -28,8 +28,9 @@ std::vector<std::optional<PoseSample>> run(TrackerNoiseModel& model, double dura
 }
 
 TEST(NoiseProfiles, UnknownProfileAndUnknownKeyAreRejected) {
-  EXPECT_THAT([] { make("profile: lighthouse_v3"); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("'profile' is 'lighthouse_v3' (expected one of: drift, dropouts, lighthouse, none, outliers, paper, vive-real)")));
+  EXPECT_THAT([] { make("profile: lighthouse_v3"); }, ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                                                          "'profile' is 'lighthouse_v3' (expected one of: drift, "
+                                                          "dropouts, lighthouse, none, outliers, paper, vive-real)")));
   EXPECT_THAT([] { make("profile: paper\ntranslation_sigma: 0.001"); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("unknown key 'translation_sigma'")));
   EXPECT_THROW(make("profile: dropouts\nmean_time_between_s: 5"), InputError);  // missing duration
@@ -75,8 +76,9 @@ TEST(NoiseProfiles, OutliersOccurAtTheirRateWithTheirSize) {
 }
 
 TEST(NoiseProfiles, DriftIsARandomWalkOfTheStatedRate) {
-  auto model = make("profile: drift\ntranslation_sigma_m: 0\nrotation_sigma_deg: 0\n"
-                    "translation_walk_m_per_sqrt_s: 0.0002\nrotation_walk_deg_per_sqrt_s: 0.01");
+  auto model = make(
+      "profile: drift\ntranslation_sigma_m: 0\nrotation_sigma_deg: 0\n"
+      "translation_walk_m_per_sqrt_s: 0.0002\nrotation_walk_deg_per_sqrt_s: 0.01");
   const auto samples = run(*model, 2000.0);
   // Increments over 2 s windows: variance walk^2 x 2 s per axis. 1000 windows give a
   // relative standard error of sqrt(2/1000) = 4.5 % on a variance estimate (3 axes
@@ -99,8 +101,9 @@ TEST(NoiseProfiles, DriftIsARandomWalkOfTheStatedRate) {
 // on a sigma). The autocorrelation estimate at lag 0.1 s has a standard error below
 // 0.02 by the same count; allow 0.05.
 TEST(NoiseProfiles, ViveRealIsAGaussMarkovErrorWithItsSigmasAndCorrelationTime) {
-  auto model = make("profile: vive-real\ntranslation_sigma_m: 0.001\ntilt_sigma_deg: 0.2\nyaw_sigma_deg: 0.05\n"
-                    "correlation_time_s: 0.5");
+  auto model = make(
+      "profile: vive-real\ntranslation_sigma_m: 0.001\ntilt_sigma_deg: 0.2\nyaw_sigma_deg: 0.05\n"
+      "correlation_time_s: 0.5");
   EXPECT_FALSE(model->gaussian().has_value());
   const auto samples = run(*model, 4000.0);
   std::vector<Vector6d> xi;

@@ -58,7 +58,8 @@ TEST(Scenario, MissingKeyIsRejected) {
 }
 
 TEST(Scenario, NegativeRateIsRejected) {
-  const std::string text = replaced(testing::scenario_text("paper_square.yaml"), "tracking_hz: 250", "tracking_hz: -250");
+  const std::string text =
+      replaced(testing::scenario_text("paper_square.yaml"), "tracking_hz: 250", "tracking_hz: -250");
   const std::string error = load_error(text);
   EXPECT_THAT(error, HasSubstr("key 'rates.tracking_hz' is -250 (expected in [1, 10000])"));
   EXPECT_THAT(error, ::testing::MatchesRegex("bad\\.yaml:[0-9]+: .*"));
@@ -69,16 +70,15 @@ TEST(Scenario, OutOfRangeAndWrongTypesAreRejected) {
   EXPECT_THAT(load_error(replaced(base, "translation_sigma_m: 0.001", "translation_sigma_m: .nan")),
               HasSubstr("expected a finite number"));
   EXPECT_THAT(load_error(replaced(base, "profile: paper", "profile: gaussian")),
-              HasSubstr("key 'tracker_noise.profile' is 'gaussian' (expected one of: drift, dropouts, lighthouse, none, outliers, paper, vive-real)"));
+              HasSubstr("key 'tracker_noise.profile' is 'gaussian' (expected one of: drift, dropouts, lighthouse, "
+                        "none, outliers, paper, vive-real)"));
   EXPECT_THAT(load_error(replaced(base, "type: square", "type: circle")), HasSubstr("'motion.type' is 'circle'"));
   EXPECT_THAT(load_error(replaced(base, "durations_s: [112, 124, 131, 138, 119]", "durations_s: [112, 124]")),
               HasSubstr("key 'datasets.durations_s'"));
   EXPECT_THAT(load_error(replaced(base, "cx_px: 799.5", "cx_px: 2000")), HasSubstr("camera.cx_px is 2000"));
 }
 
-TEST(Scenario, MissingFileIsAnInputError) {
-  EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), InputError);
-}
+TEST(Scenario, MissingFileIsAnInputError) { EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), InputError); }
 
 TEST(Scenario, DatasetSeedsDiffer) {
   EXPECT_NE(dataset_seed(1, 1), dataset_seed(1, 2));

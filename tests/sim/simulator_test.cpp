@@ -195,7 +195,9 @@ TEST(Simulator, ImageTimesMatchSimulatesImagesAndTheCameraOffsetMovesOnlyThem) {
     EXPECT_EQ(times[k].stamp_s, b.measured.images[k].t_s) << k;
     EXPECT_EQ(times[k].stamp_s, times[k].exposure_s + 0.013) << k;
     EXPECT_EQ(fmt::format("{:06d}.png", times[k].frame), b.measured.images[k].file) << k;
-    EXPECT_TRUE((motion->T_W_S(times[k].exposure_s) * shifted.stick.T_S_C).isApprox(b.truth_camera_at_images[k].pose, 0.0)) << k;
+    EXPECT_TRUE(
+        (motion->T_W_S(times[k].exposure_s) * shifted.stick.T_S_C).isApprox(b.truth_camera_at_images[k].pose, 0.0))
+        << k;
   }
   const std::vector<PoseSample> delivered_a = a.delivered_samples(), delivered_b = b.delivered_samples();
   ASSERT_EQ(delivered_a.size(), delivered_b.size());

@@ -24,8 +24,9 @@ inline CommandRun run_camstick(const std::vector<std::string>& arguments,
                                const std::vector<std::string>& environment = {},
                                const std::optional<std::filesystem::path>& working_directory = std::nullopt) {
   static int counter = 0;
-  const std::filesystem::path log = std::filesystem::temp_directory_path() /
-                                    ("camstick_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".log");
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() /
+      ("camstick_run_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".log");
   system::SpawnOptions options;
   options.stdout_file = log;
   options.stderr_to_stdout = true;

@@ -73,7 +73,8 @@ TEST(CameraMeasurement, ModelUsesTheSampleCovarianceWhenGivenAndTheDefaultOtherw
   const Pose X2 = se3::from_rt(so3::exp(Eigen::Vector3d(0, 0, M_PI)), Eigen::Vector3d(-0.1, 0.2, 0.9));
   ControllerNoise noise;
   const CameraMeasurementModel model(X1, X2, noise);
-  PoseSample s{1.5, 2, se3::from_rt(so3::exp(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(1, 2, 3)), std::nullopt, true};
+  PoseSample s{1.5, 2, se3::from_rt(so3::exp(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(1, 2, 3)), std::nullopt,
+               true};
   CameraMeasurement z = model.convert(s);
   EXPECT_EQ(z.device, 2);
   EXPECT_DOUBLE_EQ(z.t_s, 1.5);

@@ -23,7 +23,9 @@ TEST(FusionAccuracy, FiltersBeatSingleControllersAndTheirAverageAndTheSmootherBe
   const FusionOptions o = testing::fusion_options_of(scenario);
   const std::vector<PoseSample> stream = d.measured.pose_stream();
   const std::vector<double> stamps = testing::stamps_of(d.truth_camera);
-  const auto mean_error = [&](const FusionRun& r) { return testing::mean_of(testing::translation_errors(r, d.truth_camera)); };
+  const auto mean_error = [&](const FusionRun& r) {
+    return testing::mean_of(testing::translation_errors(r, d.truth_camera));
+  };
   const double c1 = mean_error(fuse(stream, stamps, d.T_H1_C, d.T_H2_C, o, "controller1"));
   const double c2 = mean_error(fuse(stream, stamps, d.T_H1_C, d.T_H2_C, o, "controller2"));
   const double average = mean_error(fuse(stream, stamps, d.T_H1_C, d.T_H2_C, o, "average"));
@@ -60,7 +62,8 @@ TEST(FusionAccuracy, BetterFilterNeesIsWithinItsChiSquareBoundsOnThePaperScenari
   const FusionOptions o = testing::fusion_options_of(scenario);
   for (int index : {2, 3}) {
     const sim::SimulatedDataset d = sim::simulate(scenario, index);
-    const FusionRun r = fuse(d.measured.pose_stream(), testing::stamps_of(d.truth_camera), d.T_H1_C, d.T_H2_C, o, "eskf");
+    const FusionRun r =
+        fuse(d.measured.pose_stream(), testing::stamps_of(d.truth_camera), d.T_H1_C, d.T_H2_C, o, "eskf");
     const experiments::FusionErrors e = experiments::evaluate_run(r, d.truth_camera);
     const NeesSummary n = summarize_nees(e.t_s, e.nees, 5.0, 1.0);
     EXPECT_GT(n.samples, 100) << index;
@@ -82,12 +85,14 @@ namespace {
 // divergence, and it restarts. The error-state filter, with its orientation on SO(3),
 // stays consistent there. Static camera, X = I, paper noise, 4 s.
 TEST(FusionAccuracy, ErrorStateFilterHasNoSingularOrientationWhereThePaperUkfDiverges) {
-  const Pose truth = se3::from_rt(so3::exp(Eigen::Vector3d(179.9 * M_PI / 180.0, 0.0, 0.0)), Eigen::Vector3d(0.1, 0.2, 1.0));
+  const Pose truth =
+      se3::from_rt(so3::exp(Eigen::Vector3d(179.9 * M_PI / 180.0, 0.0, 0.0)), Eigen::Vector3d(0.1, 0.2, 1.0));
   const FusionOptions o = testing::fusion_options_of(testing::paper_square(1.0));
   FusionOptions tuned = o;
   for (int i = 0; i < 15; ++i) {
-    tuned.paper_ukf.process_noise_per_s[i] =
-        i < 9 ? 0.0 : i < 12 ? o.eskf.angular_acceleration_psd_rad2_s3 : o.eskf.jerk_psd_m2_s5;
+    tuned.paper_ukf.process_noise_per_s[i] = i < 9    ? 0.0
+                                             : i < 12 ? o.eskf.angular_acceleration_psd_rad2_s3
+                                                      : o.eskf.jerk_psd_m2_s5;
   }
   std::mt19937_64 rng(4);
   std::normal_distribution<double> n(0.0, 1.0);

@@ -55,7 +55,8 @@ TEST(PaperUkf, MotionModelIsConstantAccelerationAndWorldAngularVelocity) {
   x.segment<3>(12) << 0.01, 0.02, -0.03;
   const double dt = 0.5;
   const Vector15 y = PaperUkf::motion(x, dt);
-  EXPECT_LT((y.segment<3>(0) - (x.segment<3>(0) + dt * x.segment<3>(6) + 0.5 * dt * dt * x.segment<3>(12))).norm(), 1e-15);
+  EXPECT_LT((y.segment<3>(0) - (x.segment<3>(0) + dt * x.segment<3>(6) + 0.5 * dt * dt * x.segment<3>(12))).norm(),
+            1e-15);
   EXPECT_LT((y.segment<3>(6) - (x.segment<3>(6) + dt * x.segment<3>(12))).norm(), 1e-15);
   const Eigen::Matrix3d R = so3::exp(dt * x.segment<3>(9)) * q.toRotationMatrix();
   Eigen::Quaterniond expected(R);
@@ -74,7 +75,8 @@ TEST(PaperUkf, MeasurementVectorJacobianMatchesFiniteDifferences) {
   const double w = std::sqrt(1.0 - z.tail<3>().squaredNorm());
   EXPECT_GE(w, 0.0);
   Eigen::Quaterniond q(T.linear());
-  EXPECT_LT((z.tail<3>() - Eigen::Vector3d(q.w() < 0 ? Eigen::Vector3d(-q.vec()) : Eigen::Vector3d(q.vec()))).norm(), 1e-15);
+  EXPECT_LT((z.tail<3>() - Eigen::Vector3d(q.w() < 0 ? Eigen::Vector3d(-q.vec()) : Eigen::Vector3d(q.vec()))).norm(),
+            1e-15);
   constexpr double h = 1e-6;
   for (int j = 0; j < 6; ++j) {
     Vector6d d = Vector6d::Zero();

@@ -23,8 +23,8 @@ TEST(HandEyeCombination, OfEqualPosesIsThatPose) {
 }
 
 // Translation and rotation residuals decouple: the translation is the arithmetic mean
-// (to Ceres' stopping tolerance, 1e-14 relative on the cost: below 1 nm here); the rotation minimises sum |2 vec(q_k^-1 q)|^2, which differs from the
-// geodesic mean (pose_ops mean) only at third order in the spread: 1e-3 rad of spread
+// (to Ceres' stopping tolerance, 1e-14 relative on the cost: below 1 nm here); the rotation minimises sum |2 vec(q_k^-1
+// q)|^2, which differs from the geodesic mean (pose_ops mean) only at third order in the spread: 1e-3 rad of spread
 // gives about 1e-9 rad; 1e-8 is the bound.
 TEST(HandEyeCombination, IsTheMeanOnSe3) {
   std::mt19937_64 rng = sim::make_stream(7, "test.combination", 0);

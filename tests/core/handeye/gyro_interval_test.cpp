@@ -35,7 +35,9 @@ TEST(GyroInterval, IntegratesAConstantRateExactly) {
 // difference of J b from the finite difference is of second order, at most |J b|^2
 // (1.4e-8 rad for b = 1e-4 rad/s over 1.2 s); a wrong sign or frame would leave |J b| itself.
 TEST(GyroInterval, BiasJacobianMatchesFiniteDifferences) {
-  const auto omega = [](double t) { return Eigen::Vector3d(0.4 * std::sin(2.0 * t), 0.3 * std::cos(3.0 * t), 0.2 + t); };
+  const auto omega = [](double t) {
+    return Eigen::Vector3d(0.4 * std::sin(2.0 * t), 0.3 * std::cos(3.0 * t), 0.2 + t);
+  };
   const auto samples = stream(500.0, 3.0, omega);
   const auto nominal = integrate_gyro(samples, 0.5, 1.7, 0.01);
   ASSERT_TRUE(nominal);
@@ -53,8 +55,8 @@ TEST(GyroInterval, BiasJacobianMatchesFiniteDifferences) {
 
 TEST(GyroInterval, NothingWhereTheSamplesDoNotCoverTheInterval) {
   auto samples = stream(1000.0, 1.0, [](double) { return Eigen::Vector3d(0.1, 0.0, 0.0); });
-  EXPECT_FALSE(integrate_gyro(samples, -0.01, 0.5, 0.01));  // starts before the first sample
-  EXPECT_FALSE(integrate_gyro(samples, 0.5, 1.2, 0.01));    // ends after the last
+  EXPECT_FALSE(integrate_gyro(samples, -0.01, 0.5, 0.01));      // starts before the first sample
+  EXPECT_FALSE(integrate_gyro(samples, 0.5, 1.2, 0.01));        // ends after the last
   samples.erase(samples.begin() + 400, samples.begin() + 450);  // a 51 ms gap
   EXPECT_FALSE(integrate_gyro(samples, 0.3, 0.6, 0.02));
   EXPECT_TRUE(integrate_gyro(samples, 0.3, 0.6, 0.06));

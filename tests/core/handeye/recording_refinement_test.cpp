@@ -15,10 +15,10 @@
 
 #include "core/errors.h"
 #include "core/fusion/chi_square.h"
+#include "core/fusion/fusion_yaml.h"
 #include "core/geometry/pose_ops.h"
 #include "core/geometry/se3.h"
 #include "core/handeye/refine_options.h"
-#include "core/fusion/fusion_yaml.h"
 #include "core/units.h"
 #include "sim/simulator.h"
 #include "tests/support/scenario_text.h"
@@ -127,12 +127,12 @@ double nees_of_X(const RecordingRefinement& r, const sim::SimulatedDataset& d) {
 // least 0.06 m/s): 7e-5 s, so 1e-4 s.
 TEST(RecordingRefinement, RecoversTheTruthWithoutNoise) {
   const Recording run = simulate(scenario_text(20.0, {{"profile: vive-real", "profile: none"},
-                                                {"  translation_sigma_m: 0.00079\n", ""},
-                                                {"  tilt_sigma_deg: 0.172\n", ""},
-                                                {"  yaw_sigma_deg: 0.0842\n", ""},
-                                                {"  correlation_time_s: 0.954\n", ""},
-                                                {"translation_sigma_m: 0.001\n  rotation_sigma_deg: 0.1",
-                                                 "translation_sigma_m: 0.0\n  rotation_sigma_deg: 0.0"}}));
+                                                      {"  translation_sigma_m: 0.00079\n", ""},
+                                                      {"  tilt_sigma_deg: 0.172\n", ""},
+                                                      {"  yaw_sigma_deg: 0.0842\n", ""},
+                                                      {"  correlation_time_s: 0.954\n", ""},
+                                                      {"translation_sigma_m: 0.001\n  rotation_sigma_deg: 0.1",
+                                                       "translation_sigma_m: 0.0\n  rotation_sigma_deg: 0.0"}}));
   RecordingRefinementOptions o = options_of(run.scenario);
   o.use_imu = false;
   RefinementPrior prior = perturbed(run.data, delta(1), delta(2));
@@ -159,7 +159,8 @@ TEST(RecordingRefinement, CovarianceMatchesTheScatterOverSeeds) {
   constexpr int kSeeds = 12;
   double nees_X = 0.0, nees_d = 0.0, nees_W_B = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    const Recording run = simulate(scenario_text(20.0, {kIsotropicTracker, {"seed: 20230101", fmt::format("seed: {}", seed)}}));
+    const Recording run =
+        simulate(scenario_text(20.0, {kIsotropicTracker, {"seed: 20230101", fmt::format("seed: {}", seed)}}));
     // The perturbation turned per seed: about z by 0.5 rad times the seed.
     const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5 * seed, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     Vector6d d1 = delta(1), d2 = delta(2);
@@ -202,7 +203,8 @@ TEST(RecordingRefinement, ConvergesFromAKnownPerturbation) {
   EXPECT_LT(nees_of_X(r, run.data), chi2_12_9999());
   EXPECT_LT(pose_error(run.data.T_H1_C, r.T_H1_C).translation_m, 0.5 * d1.head<3>().norm());
   EXPECT_LT(pose_error(run.data.T_H2_C, r.T_H2_C).translation_m, 0.5 * d2.head<3>().norm());
-  const double z_d = (r.time_offset_s - run.scenario.rates.camera_time_offset_s) / std::sqrt(r.time_offset_variance_s2());
+  const double z_d =
+      (r.time_offset_s - run.scenario.rates.camera_time_offset_s) / std::sqrt(r.time_offset_variance_s2());
   EXPECT_LT(std::abs(z_d), 3.89);  // |N(0, 1)| below its 0.9999 quantile
   EXPECT_EQ(r.target_used, static_cast<long>(run.data.measured.target_in_camera.size()));
 }
@@ -211,24 +213,24 @@ TEST(RecordingRefinement, ConvergesFromAKnownPerturbation) {
 // below and turned), other rates (120 Hz tracking, 15 Hz images) and a negative time offset;
 // refine converges from the same perturbation to inside its 99.99 % region.
 TEST(RecordingRefinement, ConvergesOnAnotherStickAndRates) {
-  const Recording run = simulate(scenario_text(
-      30.0, {kIsotropicTracker,
-             {"T_S_H1: {t: [0.0, 0.263, 0.0], rpy_deg: [0.0, 0.0, 89.75]}",
-              "T_S_H1: {t: [0.05, 0.20, 0.02], rpy_deg: [3.0, -2.0, 80.0]}"},
-             {"T_S_H2: {t: [0.0, -0.263, 0.0], rpy_deg: [0.0, 0.0, -89.75]}",
-              "T_S_H2: {t: [-0.04, -0.18, 0.0], rpy_deg: [-2.0, 4.0, -95.0]}"},
-             {"T_S_C: {t: [0.0, 0.0, -0.9], rpy_deg: [-90.0, 0.0, -90.0]}",
-              "T_S_C: {t: [0.02, 0.01, -1.2], rpy_deg: [-85.0, 3.0, -90.0]}"},
-             {"tracking_hz: 250", "tracking_hz: 120"},
-             {"camera_hz: 7.7", "camera_hz: 15"},
-             {"camera_time_offset_s: 0.013", "camera_time_offset_s: -0.02"},
-             {"center_W: [0.0, 0.0, 1.35]", "center_W: [0.0, 0.0, 1.65]"}}));
+  const Recording run = simulate(scenario_text(30.0, {kIsotropicTracker,
+                                                      {"T_S_H1: {t: [0.0, 0.263, 0.0], rpy_deg: [0.0, 0.0, 89.75]}",
+                                                       "T_S_H1: {t: [0.05, 0.20, 0.02], rpy_deg: [3.0, -2.0, 80.0]}"},
+                                                      {"T_S_H2: {t: [0.0, -0.263, 0.0], rpy_deg: [0.0, 0.0, -89.75]}",
+                                                       "T_S_H2: {t: [-0.04, -0.18, 0.0], rpy_deg: [-2.0, 4.0, -95.0]}"},
+                                                      {"T_S_C: {t: [0.0, 0.0, -0.9], rpy_deg: [-90.0, 0.0, -90.0]}",
+                                                       "T_S_C: {t: [0.02, 0.01, -1.2], rpy_deg: [-85.0, 3.0, -90.0]}"},
+                                                      {"tracking_hz: 250", "tracking_hz: 120"},
+                                                      {"camera_hz: 7.7", "camera_hz: 15"},
+                                                      {"camera_time_offset_s: 0.013", "camera_time_offset_s: -0.02"},
+                                                      {"center_W: [0.0, 0.0, 1.35]", "center_W: [0.0, 0.0, 1.65]"}}));
   ASSERT_GT(run.data.measured.target_in_camera.size(), 100u);
-  const RecordingRefinement r =
-      refine_from_recording(observations_of(run.data), perturbed(run.data, delta(1), delta(2)), options_of(run.scenario));
+  const RecordingRefinement r = refine_from_recording(
+      observations_of(run.data), perturbed(run.data, delta(1), delta(2)), options_of(run.scenario));
   ASSERT_TRUE(r.converged);
   EXPECT_LT(nees_of_X(r, run.data), chi2_12_9999());
-  const double z_d = (r.time_offset_s - run.scenario.rates.camera_time_offset_s) / std::sqrt(r.time_offset_variance_s2());
+  const double z_d =
+      (r.time_offset_s - run.scenario.rates.camera_time_offset_s) / std::sqrt(r.time_offset_variance_s2());
   EXPECT_LT(std::abs(z_d), 3.89);
   for (const auto& [truth, start, estimate] :
        {std::tuple{run.data.T_H1_C, run.data.T_H1_C * se3::exp(delta(1)), r.T_H1_C},
@@ -244,8 +246,8 @@ TEST(RecordingRefinement, GatesOutliersAndCountsThem) {
   Trajectory& views = run.data.measured.target_in_camera;
   ASSERT_GT(views.size(), 150u);
   for (size_t i = 20; i < 20 + 5 * 25; i += 25) views[i].pose.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
-  const RecordingRefinement r =
-      refine_from_recording(observations_of(run.data), perturbed(run.data, delta(1), delta(2)), options_of(run.scenario));
+  const RecordingRefinement r = refine_from_recording(
+      observations_of(run.data), perturbed(run.data, delta(1), delta(2)), options_of(run.scenario));
   ASSERT_TRUE(r.rejected.count(refine_reason::kTargetGated));
   EXPECT_GE(r.rejected.at(refine_reason::kTargetGated), 5);
   EXPECT_LE(r.rejected.at(refine_reason::kTargetGated), 6);
@@ -261,8 +263,8 @@ TEST(RecordingRefinement, CountsWhatItLeavesOutByReason) {
   std::erase_if(c1, [](const StampedPose& s) { return s.t_s > 10.0 && s.t_s < 11.0; });
   long images_in_gap = 0;
   for (const ImageStamp& image : run.data.measured.images) images_in_gap += image.t_s > 10.0 && image.t_s < 11.0;
-  const RecordingRefinement r =
-      refine_from_recording(observations_of(run.data), perturbed(run.data, delta(1), delta(2)), options_of(run.scenario));
+  const RecordingRefinement r = refine_from_recording(
+      observations_of(run.data), perturbed(run.data, delta(1), delta(2)), options_of(run.scenario));
   const long images = static_cast<long>(run.data.measured.images.size());
   const long views = static_cast<long>(run.data.measured.target_in_camera.size());
   EXPECT_EQ(r.rejected.at(refine_reason::kTargetNotDetected), images - views);

@@ -31,7 +31,8 @@ Trajectory track(double rate_hz, double t0, double t1, const Pose& offset = Pose
 
 Trajectory observations(const std::vector<double>& stamps) {
   Trajectory out;
-  for (double t : stamps) out.push_back({t, se3::from_rt(so3::exp(Eigen::Vector3d(0.0, 0.1, 0.0)), Eigen::Vector3d(0.0, 0.0, 0.6))});
+  for (double t : stamps)
+    out.push_back({t, se3::from_rt(so3::exp(Eigen::Vector3d(0.0, 0.1, 0.0)), Eigen::Vector3d(0.0, 0.0, 0.6))});
   return out;
 }
 
@@ -40,8 +41,8 @@ Trajectory observations(const std::vector<double>& stamps) {
 const Pose kOffset2 = se3::from_rt(so3::exp(Eigen::Vector3d(0.0, 0.0, 3.1)), Eigen::Vector3d::Zero());
 
 TEST(HandEyeSamples, InterpolatesControllerPosesAtTheImageStamp) {
-  const SampleSet set = build_samples(track(250, 0, 2), track(250, 0, 2, kOffset2),
-                                      observations({0.0131, 0.5, 1.9999}), {}, SampleOptions{});
+  const SampleSet set = build_samples(track(250, 0, 2), track(250, 0, 2, kOffset2), observations({0.0131, 0.5, 1.9999}),
+                                      {}, SampleOptions{});
   ASSERT_EQ(set.samples.size(), 3u);
   for (const HandEyeSample& s : set.samples) {
     const PoseError e1 = pose_error(motion(s.t_s), s.T_W_H1);
@@ -58,8 +59,8 @@ TEST(HandEyeSamples, InterpolatesControllerPosesAtTheImageStamp) {
 TEST(HandEyeSamples, VarianceScaleOfTheInterpolation) {
   // 0.5 s is a tracking stamp (scale 1); 0.002 s is halfway between 0 and 0.004 s
   // ((1/2)^2 + (1/2)^2 = 1/2); 0.001 s a quarter of the way (9/16 + 1/16 = 5/8).
-  const SampleSet set = build_samples(track(250, 0, 1), track(250, 0, 1), observations({0.001, 0.002, 0.5}), {},
-                                      SampleOptions{});
+  const SampleSet set =
+      build_samples(track(250, 0, 1), track(250, 0, 1), observations({0.001, 0.002, 0.5}), {}, SampleOptions{});
   ASSERT_EQ(set.samples.size(), 3u);
   EXPECT_NEAR(set.samples[0].variance_scale_H1, 0.625, 1e-9);
   EXPECT_NEAR(set.samples[1].variance_scale_H1, 0.5, 1e-9);
@@ -70,8 +71,8 @@ TEST(HandEyeSamples, VarianceScaleOfTheInterpolation) {
 TEST(HandEyeSamples, ImagesWithoutTrackingAreCountedPerController) {
   // Controller 1 tracked from 0.5 s, controller 2 until 1.5 s: the image at 0.2 s has no
   // controller-1 neighbour before it, the one at 1.8 s no controller-2 neighbour after it.
-  const SampleSet set = build_samples(track(250, 0.5, 2), track(250, 0, 1.5), observations({0.2, 1.0, 1.8}), {},
-                                      SampleOptions{});
+  const SampleSet set =
+      build_samples(track(250, 0.5, 2), track(250, 0, 1.5), observations({0.2, 1.0, 1.8}), {}, SampleOptions{});
   EXPECT_EQ(set.samples.size(), 1u);
   EXPECT_EQ(set.rejected.at(reason::kNoTracking1), 1);
   EXPECT_EQ(set.rejected.at(reason::kNoTracking2), 1);

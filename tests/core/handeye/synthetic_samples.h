@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/units.h"
 #include "core/geometry/se3.h"
 #include "core/geometry/so3.h"
 #include "core/handeye/sample.h"
+#include "core/units.h"
 #include "sim/random_streams.h"
 
 namespace camstick::handeye::testing {
@@ -56,16 +56,21 @@ inline std::vector<HandEyeSample> make_samples(const SyntheticSpec& spec, const 
   for (int k = 0; k < spec.samples; ++k) {
     Eigen::Vector3d phi = Eigen::Vector3d::Zero();
     const double a = spec.rotation_amplitude_deg * kDeg;
-    if (spec.motion == Motion::kThreeAxes) phi = Eigen::Vector3d(uniform(motion, a), uniform(motion, a), uniform(motion, a));
+    if (spec.motion == Motion::kThreeAxes)
+      phi = Eigen::Vector3d(uniform(motion, a), uniform(motion, a), uniform(motion, a));
     if (spec.motion == Motion::kOneAxis) phi = Eigen::Vector3d(0.0, 0.0, uniform(motion, a));
-    const Eigen::Vector3d dt(uniform(motion, spec.translation_amplitude_m), uniform(motion, spec.translation_amplitude_m),
+    const Eigen::Vector3d dt(uniform(motion, spec.translation_amplitude_m),
+                             uniform(motion, spec.translation_amplitude_m),
                              uniform(motion, spec.translation_amplitude_m));
     const Pose T_W_C = truth.T_W_B * truth.T_B_C0 * se3::from_rt(so3::exp(phi), dt);
     HandEyeSample s;
     s.t_s = k;
-    s.T_W_H1 = perturb(T_W_C * truth.X_1.inverse(), spec.tracker_translation_sigma_m, spec.tracker_rotation_sigma_deg, noise);
-    s.T_W_H2 = perturb(T_W_C * truth.X_2.inverse(), spec.tracker_translation_sigma_m, spec.tracker_rotation_sigma_deg, noise);
-    s.T_C_B = perturb(T_W_C.inverse() * truth.T_W_B, spec.vision_translation_sigma_m, spec.vision_rotation_sigma_deg, noise);
+    s.T_W_H1 =
+        perturb(T_W_C * truth.X_1.inverse(), spec.tracker_translation_sigma_m, spec.tracker_rotation_sigma_deg, noise);
+    s.T_W_H2 =
+        perturb(T_W_C * truth.X_2.inverse(), spec.tracker_translation_sigma_m, spec.tracker_rotation_sigma_deg, noise);
+    s.T_C_B =
+        perturb(T_W_C.inverse() * truth.T_W_B, spec.vision_translation_sigma_m, spec.vision_rotation_sigma_deg, noise);
     out.push_back(s);
   }
   return out;

@@ -25,8 +25,9 @@ TEST(ImagesCsvConventions, AcceptsTheThreeHeaders) {
     EXPECT_EQ(images[1].file, "b.png");
   }
   // EuRoC: integer nanoseconds, here with a BOM and CRLF as a Windows tool writes them.
-  const auto euroc = parse_images_csv(kBom + "#timestamp [ns],filename\r\n1403636579763555584,1403636579763555584.png\r\n"
-                                             "1403636579813555456,1403636579813555456.png\r\n",
+  const auto euroc = parse_images_csv(kBom +
+                                          "#timestamp [ns],filename\r\n1403636579763555584,1403636579763555584.png\r\n"
+                                          "1403636579813555456,1403636579813555456.png\r\n",
                                       "data.csv");
   ASSERT_EQ(euroc.size(), 2u);
   EXPECT_EQ(euroc[0].file, "1403636579763555584.png");
@@ -60,7 +61,7 @@ TEST(TumConventions, QuaternionsOfFourDecimalsAreNormalised) {
   ASSERT_EQ(t.size(), 1u);
   const Eigen::Matrix3d R = t[0].pose.linear();
   EXPECT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);  // a rotation
-  EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), M_PI / 6.0, 1e-4);  // 4 decimals: angle to ~1e-4 rad
+  EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), M_PI / 6.0, 1e-4);                        // 4 decimals: angle to ~1e-4 rad
   EXPECT_THAT([] { parse_tum("0 0 0 0\n1 0 0 0 0 0 0 1.002\n", "b.tum"); },
               ::testing::ThrowsMessage<InputError>(HasSubstr("b.tum:1: 4 fields")));
   EXPECT_THAT([] { parse_tum("1 0 0 0 0 0 0 1.002\n", "b.tum"); },

@@ -187,11 +187,13 @@ TEST(CalibrationFile, TheTargetCovarianceAndTheTimeOffsetRoundTrip) {
     }
     return std::string();
   };
-  const std::string poses = "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n";
+  const std::string poses =
+      "T_H1_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\nT_H2_C: {t: [0, 0, 0], q_xyzw: [0, 0, 0, 1]}\n";
   std::string identity = "[1";
   for (int i = 1; i < 36; ++i) identity += i % 7 == 0 ? ", 1" : ", 0";
   identity += "]";
-  EXPECT_THAT(refused(poses + "covariance_W_B: " + identity + "\n"), HasSubstr("'covariance_W_B' is given without T_W_B"));
+  EXPECT_THAT(refused(poses + "covariance_W_B: " + identity + "\n"),
+              HasSubstr("'covariance_W_B' is given without T_W_B"));
   EXPECT_THAT(refused(poses + "camera_time_offset_variance_s2: 1e-6\n"),
               HasSubstr("'camera_time_offset_variance_s2' is given without camera_time_offset_s"));
   EXPECT_THAT(refused(poses + "camera_time_offset_s: 2.0\n"), HasSubstr("camera_time_offset_s"));

@@ -52,7 +52,8 @@ TEST(ImuCsv, ReadsBomCrlfPlusSignsAndComments) {
 TEST(ImuCsv, BadInputNamesFileLineAndWhatWasExpected) {
   EXPECT_THAT(error_of("t,gx\n"), HasSubstr("imu_1.csv:1: header 't,gx'"));
   EXPECT_THAT(error_of(""), HasSubstr("imu_1.csv:1: no header"));
-  EXPECT_THAT(error_of(std::string(kHeader) + "0.1,1,2,3,4,5\n"), HasSubstr("imu_1.csv:2: '0.1,1,2,3,4,5' (expected 7"));
+  EXPECT_THAT(error_of(std::string(kHeader) + "0.1,1,2,3,4,5\n"),
+              HasSubstr("imu_1.csv:2: '0.1,1,2,3,4,5' (expected 7"));
   EXPECT_THAT(error_of(std::string(kHeader) + "0.1,1,2,3,4,5,6,7\n"), HasSubstr("(expected 7"));
   EXPECT_THAT(error_of(std::string(kHeader) + "0.1,1,2,x,4,5,6\n"), HasSubstr("imu_1.csv:2: field 4 'x'"));
   EXPECT_THAT(error_of(std::string(kHeader) + "0.1,1,2,nan,4,5,6\n"), HasSubstr("expected a finite number"));

@@ -35,7 +35,8 @@ class V1Views {
         renderer_(s_.camera, scene_),
         detector_(scene_.target, s_.camera, experiments::detector_options_for(scene_)) {
     // V1's exposure: the brightest 0.5 % of the probe view's pixels at 80 % of full scale.
-    const Pose probe = look_at(s_.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()), s_.T_W_B * kAim_B, 0.0);
+    const Pose probe =
+        look_at(s_.T_W_B * (kAim_B + 0.6 * Eigen::Vector3d::Ones().normalized()), s_.T_W_B * kAim_B, 0.0);
     experiments::auto_exposure(renderer_, probe);
   }
 

@@ -132,7 +132,9 @@ TEST(RosBag, UnknownEncodingIsAnInputError) {
     rosbag::Bag bag;
     bag.open(bag_path.string(), rosbag::bagmode::Write);
     tf2_msgs::TFMessage tf;
-    for (int d = 1; d <= 2; ++d) tf.transforms.push_back(transform_stamped_msg(Pose::Identity(), 1.0, 0, "world", "controller_" + std::to_string(d)));
+    for (int d = 1; d <= 2; ++d)
+      tf.transforms.push_back(
+          transform_stamped_msg(Pose::Identity(), 1.0, 0, "world", "controller_" + std::to_string(d)));
     bag.write("/tf", stamp_at(1.0, 0), tf);
     sensor_msgs::Image image;
     image.header.stamp = stamp_at(1.0, 0);

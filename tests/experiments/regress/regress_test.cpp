@@ -113,7 +113,8 @@ TEST(RegressCommand, UnchangedTreePassesAndAnInjectedRegressionFails) {
   // Ten times less ESKF process noise than paper_square's: E4 says the error rises by up to
   // 40 %, far beyond the seeds' spread.
   const auto injected = testing::run_camstick(
-      "regress --no-speed --set fusion.eskf.jerk_psd_m2_s5=3e-6 --set fusion.eskf.angular_acceleration_psd_rad2_s3=1e-6");
+      "regress --no-speed --set fusion.eskf.jerk_psd_m2_s5=3e-6 --set "
+      "fusion.eskf.angular_acceleration_psd_rad2_s3=1e-6");
   EXPECT_EQ(injected.exit_code, 1) << injected.output;
   EXPECT_THAT(injected.output, ::testing::ContainsRegex("E1_E3_E4.fusion_mm .* REGRESSION"));
 }

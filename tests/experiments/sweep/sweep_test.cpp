@@ -31,8 +31,8 @@ camstick::testing::CommandRun run_camstick_under(const std::vector<std::string>&
   std::vector<std::string> rest(launcher.begin() + 1, launcher.end());
   rest.push_back(CAMSTICK_BINARY);
   rest.insert(rest.end(), arguments.begin(), arguments.end());
-  const std::filesystem::path log = std::filesystem::temp_directory_path() /
-                                    ("camstick_mpi_" + std::to_string(::getpid()) + ".log");
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() / ("camstick_mpi_" + std::to_string(::getpid()) + ".log");
   camstick::system::SpawnOptions options;
   options.stdout_file = log;
   options.stderr_to_stdout = true;
@@ -54,11 +54,15 @@ const std::string kScenarios = std::string(CAMSTICK_SOURCE_DIR) + "/scenarios/";
 
 /// A quick sweep over the square scenario: 3 s runs, fusion with the true hand-eye.
 std::string quick_sweep(const std::string& axes, const std::string& metrics = "[fusion_mm, target_pose_mm]",
-                        int seeds = 2, const std::string& extra = "", const std::string& scenario = "paper_square.yaml") {
+                        int seeds = 2, const std::string& extra = "",
+                        const std::string& scenario = "paper_square.yaml") {
   return "name: quick\nscenario: " + kScenarios + scenario + "\n" +
          "set: {datasets.count: 1, datasets.durations_s: [3]}\n"
-         "seed: 5\nseeds: " + std::to_string(seeds) + "\npipeline: {vision: oracle, fuse: true, filter: eskf}\n"
-         "axes:\n" + axes + "metrics: " + metrics + "\n" + extra;
+         "seed: 5\nseeds: " +
+         std::to_string(seeds) +
+         "\npipeline: {vision: oracle, fuse: true, filter: eskf}\n"
+         "axes:\n" +
+         axes + "metrics: " + metrics + "\n" + extra;
 }
 
 std::string write(const testing::TempDir& dir, const std::string& name, const std::string& text) {
@@ -79,9 +83,10 @@ std::string read_error(const std::string& text) {
 
 TEST(SweepPoints, GridIsTheProductWithTheLastAxisFastest) {
   const testing::TempDir dir;
-  const SweepDefinition s = read_sweep(write(dir, "s.yaml", quick_sweep(
-      "  - {key: rates.tracking_hz, values: [100, 250]}\n"
-      "  - {key: pipeline.filter, values: [eskf, average, paper-ukf]}\n")));
+  const SweepDefinition s =
+      read_sweep(write(dir, "s.yaml",
+                       quick_sweep("  - {key: rates.tracking_hz, values: [100, 250]}\n"
+                                   "  - {key: pipeline.filter, values: [eskf, average, paper-ukf]}\n")));
   const auto points = make_points(s);
   ASSERT_EQ(points.size(), 6u);
   EXPECT_EQ(points[1].values, (std::vector<std::string>{"100", "average"}));
@@ -92,10 +97,12 @@ TEST(SweepPoints, GridIsTheProductWithTheLastAxisFastest) {
 
 TEST(SweepPoints, RangesScaleAndFactorsReachTheScenario) {
   const testing::TempDir dir;
-  const SweepDefinition s = read_sweep(write(dir, "s.yaml", quick_sweep(
-      "  - {name: noise, scale: [tracker_noise.translation_sigma_m], log_range: {from: 0.5, to: 2, count: 3}}\n"
-      "  - {name: separation_m, keys: [stick.T_S_H1.t.1, stick.T_S_H2.t.1], factors: [0.5, -0.5], "
-      "range: {from: 0.4, to: 0.6, count: 2}}\n")));
+  const SweepDefinition s = read_sweep(write(
+      dir, "s.yaml",
+      quick_sweep(
+          "  - {name: noise, scale: [tracker_noise.translation_sigma_m], log_range: {from: 0.5, to: 2, count: 3}}\n"
+          "  - {name: separation_m, keys: [stick.T_S_H1.t.1, stick.T_S_H2.t.1], factors: [0.5, -0.5], "
+          "range: {from: 0.4, to: 0.6, count: 2}}\n")));
   const auto points = make_points(s);
   ASSERT_EQ(points.size(), 6u);
   const sim::Scenario last = point_scenario(s, points[5], 1);
@@ -110,18 +117,19 @@ TEST(SweepPoints, LatinHypercubeHitsEveryStratumOnceAndRandomIsSeeded) {
   const std::string axes =
       "  - {key: rates.tracking_hz, range: {from: 100, to: 300, count: 2}}\n"
       "  - {key: rates.camera_hz, range: {from: 5, to: 10, count: 2}}\n";
-  const SweepDefinition lhs = read_sweep(write(dir, "l.yaml", quick_sweep(axes, "[fusion_mm]", 1,
-                                                                          "sampling: {latin_hypercube: 20}\n")));
+  const SweepDefinition lhs =
+      read_sweep(write(dir, "l.yaml", quick_sweep(axes, "[fusion_mm]", 1, "sampling: {latin_hypercube: 20}\n")));
   const auto points = make_points(lhs);
   ASSERT_EQ(points.size(), 20u);
   for (int axis = 0; axis < 2; ++axis) {
     const double lo = axis == 0 ? 100 : 5, hi = axis == 0 ? 300 : 10;
     std::set<int> strata;
-    for (const SweepPoint& p : points) strata.insert(static_cast<int>((std::stod(p.values[axis]) - lo) / (hi - lo) * 20));
+    for (const SweepPoint& p : points)
+      strata.insert(static_cast<int>((std::stod(p.values[axis]) - lo) / (hi - lo) * 20));
     EXPECT_EQ(strata.size(), 20u) << "axis " << axis;
   }
-  const SweepDefinition random = read_sweep(write(dir, "r.yaml", quick_sweep(axes, "[fusion_mm]", 1,
-                                                                             "sampling: {random: 5}\n")));
+  const SweepDefinition random =
+      read_sweep(write(dir, "r.yaml", quick_sweep(axes, "[fusion_mm]", 1, "sampling: {random: 5}\n")));
   EXPECT_EQ(make_points(random)[3].values, make_points(random)[3].values);
   EXPECT_NE(make_points(random)[3].values, make_points(random)[4].values);
 }
@@ -131,8 +139,8 @@ TEST(SweepPoints, LatinHypercubeHitsEveryStratumOnceAndRandomIsSeeded) {
 // against the average of two), never a made-up zero from no valid pose.
 TEST(SweepPipeline, OneControllerFusesAndCostsAccuracy) {
   const testing::TempDir dir;
-  const SweepDefinition s = read_sweep(write(dir, "c.yaml", quick_sweep("  - {key: pipeline.controllers, values: [1, 2]}\n",
-                                                                        "[fusion_mm]", 1)));
+  const SweepDefinition s = read_sweep(
+      write(dir, "c.yaml", quick_sweep("  - {key: pipeline.controllers, values: [1, 2]}\n", "[fusion_mm]", 1)));
   const auto points = make_points(s);
   ASSERT_EQ(points.size(), 2u);
   const double one = find_metric("fusion_mm")->value(run_point(s, points[0], 1));
@@ -162,9 +170,9 @@ TEST(SweepDefinition, BadInputNamesTheKey) {
   EXPECT_THAT(read_error(quick_sweep("  - {key: rates.tracking_hz, values: [100]}\n", "[handeye_joint_mm]")),
               HasSubstr("needs pipeline.calibrate: true"));
   EXPECT_THAT(read_error(quick_sweep("  - {key: pipeline.filter, values: [kalman]}\n")), HasSubstr("pipeline.filter"));
-  EXPECT_THAT(read_error(quick_sweep("  - {key: rates.tracking_hz, values: [100]}\n", "[fusion_mm]", 2,
-                                     "extra_key: 1\n")),
-              HasSubstr("extra_key"));
+  EXPECT_THAT(
+      read_error(quick_sweep("  - {key: rates.tracking_hz, values: [100]}\n", "[fusion_mm]", 2, "extra_key: 1\n")),
+      HasSubstr("extra_key"));
 }
 
 TEST(SweepRunner, TheOracleTargetErrorIsTheScenariosNoise) {
@@ -172,11 +180,11 @@ TEST(SweepRunner, TheOracleTargetErrorIsTheScenariosNoise) {
   // standard deviation 0.673 sigma per image; over the ~23 images x 2 seeds of the run the
   // mean lies within 4 standard errors (0.673 sigma 4 / sqrt(46) = 0.40 sigma) of it.
   const testing::TempDir dir;
-  const std::string path = write(dir, "s.yaml", quick_sweep(
-      "  - {key: vision.translation_sigma_m, values: [0.001, 0.004]}\n", "[target_pose_mm, target_pose_rate]", 2, "",
-      "paper_handeye.yaml"));
-  const auto run = testing::run_camstick("sweep " + path + " --out " + (dir.path() / "out").string() +
-                                         " --no-plots --quiet");
+  const std::string path = write(dir, "s.yaml",
+                                 quick_sweep("  - {key: vision.translation_sigma_m, values: [0.001, 0.004]}\n",
+                                             "[target_pose_mm, target_pose_rate]", 2, "", "paper_handeye.yaml"));
+  const auto run =
+      testing::run_camstick("sweep " + path + " --out " + (dir.path() / "out").string() + " --no-plots --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string csv = io::read_file(dir.path() / "out" / "results.csv");
   std::istringstream lines(csv);
@@ -246,7 +254,8 @@ TEST(SweepRunner, ResumeAfterLostPointsAndAfterCtrlCGivesTheSameBytes) {
 
   // Ctrl-C after the first point: exit 130, no outputs; --resume then finishes the run.
   const std::string out2 = (dir.path() / "out2").string();
-  std::vector<std::string> args = {CAMSTICK_BINARY, "sweep", path, "--no-plots", "--quiet", "--jobs", "1", "--out", out2};
+  std::vector<std::string> args = {CAMSTICK_BINARY, "sweep", path,    "--no-plots", "--quiet",
+                                   "--jobs",        "1",     "--out", out2};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -277,7 +286,8 @@ TEST(SweepCommand, BadInputExitsTwoWithOneLine) {
            {quick_sweep("  - {key: rates.trackng_hz, values: [1]}\n"), "rates.trackng_hz"},
            {quick_sweep("  - {key: rates.tracking_hz, values: []}\n"), "empty list"},
            {quick_sweep("  - {key: rates.tracking_hz, values: [100]}\n", "[no_such_metric]"), "no_such_metric"}}) {
-    const auto r = testing::run_camstick("sweep " + write(dir, "bad.yaml", text) + " --out " + (dir.path() / "o").string());
+    const auto r =
+        testing::run_camstick("sweep " + write(dir, "bad.yaml", text) + " --out " + (dir.path() / "o").string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_THAT(r.output, HasSubstr(expected));
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;

@@ -25,7 +25,8 @@ TEST(ImuModel, WhiteNoiseStdIsDensityTimesSqrtRateAndTheMeanIsTheBiasAndGravity)
     as += s.accel_m_s2;
     as2 += s.accel_m_s2.cwiseAbs2();
   }
-  const double sg = p.noise.gyro_noise_density * std::sqrt(p.rate_hz), sa = p.noise.accel_noise_density * std::sqrt(p.rate_hz);
+  const double sg = p.noise.gyro_noise_density * std::sqrt(p.rate_hz),
+               sa = p.noise.accel_noise_density * std::sqrt(p.rate_hz);
   const Eigen::Vector3d gravity(0.0, 0.0, kGravity_m_s2);  // at rest the accelerometer reads +g up
   for (int i = 0; i < 3; ++i) {
     const double gm = gs[i] / n, am = as[i] / n;

@@ -91,8 +91,8 @@ TEST(PoseSolver, FewerThanFourDiodesGiveNoPose) {
   for (const SweepHit& h : hits) {
     if (h.diode == hits[0].diode || h.diode == hits[1].diode || h.diode == hits[2].diode) three.push_back(h);
   }
-  const SolveResult r =
-      solve_pose(three, setup.constellation, setup.scene.config().base_stations, setup.T_W_H, options.angle_sigma_rad());
+  const SolveResult r = solve_pose(three, setup.constellation, setup.scene.config().base_stations, setup.T_W_H,
+                                   options.angle_sigma_rad());
   EXPECT_FALSE(r.solution);
   EXPECT_EQ(r.failure, SolveFailure::kTooFewDiodes);
 }
