@@ -68,23 +68,7 @@ StampedCovariances parse_covariance_csv(const std::string& text, const std::stri
       continue;
     }
     double v[kFields];
-    size_t begin = 0;
-    for (int field = 0; field < kFields; ++field) {
-      const size_t comma = line.find(',', begin);
-      const bool last = field == kFields - 1;
-      if ((comma == std::string::npos) != last) {
-        throw InputError(fmt::format("{}:{}: expected {} comma-separated numbers (t_s and 36 entries)", source_name,
-                                     l.number, kFields));
-      }
-      const std::string cell = trim(line.substr(begin, last ? std::string::npos : comma - begin));
-      const auto value = parse_number(cell);
-      if (!value || !std::isfinite(*value)) {
-        throw InputError(
-            fmt::format("{}:{}: field {} '{}' (expected a finite number)", source_name, l.number, field + 1, cell));
-      }
-      v[field] = *value;
-      begin = comma + 1;
-    }
+    parse_finite_fields(line, v, kFields, source_name, l.number);
     if (!out.empty() && !(v[0] > out.back().first)) {
       throw InputError(fmt::format("{}:{}: t_s {:.9f} after {:.9f} (expected strictly increasing)", source_name,
                                    l.number, v[0], out.back().first));

@@ -43,23 +43,7 @@ std::vector<ImuSample> parse_imu_csv(const std::string& text, int device, const 
       continue;
     }
     double v[kFields];
-    size_t begin = 0;
-    for (int field = 0; field < kFields; ++field) {
-      const size_t comma = line.find(',', begin);
-      const bool last = field == kFields - 1;
-      if ((comma == std::string::npos) != last) {
-        throw InputError(
-            fmt::format("{}:{}: '{}' (expected {} comma-separated numbers)", source_name, l.number, line, kFields));
-      }
-      const std::string cell = trim(line.substr(begin, last ? std::string::npos : comma - begin));
-      const auto value = parse_number(cell);
-      if (!value || !std::isfinite(*value)) {
-        throw InputError(
-            fmt::format("{}:{}: field {} '{}' (expected a finite number)", source_name, l.number, field + 1, cell));
-      }
-      v[field] = *value;
-      begin = comma + 1;
-    }
+    parse_finite_fields(line, v, kFields, source_name, l.number);
     if (!samples.empty() && !(v[0] > samples.back().t_s)) {
       throw InputError(fmt::format("{}:{}: t_s {:.9f} after {:.9f} (expected strictly increasing)", source_name,
                                    l.number, v[0], samples.back().t_s));

@@ -63,21 +63,7 @@ std::vector<PoseSample> parse_optical_fix_csv(const std::string& text, int devic
       continue;
     }
     double v[kFields];
-    size_t begin = 0;
-    for (int field = 0; field < kFields; ++field) {
-      const size_t comma = line.find(',', begin);
-      const bool last = field == kFields - 1;
-      if ((comma == std::string::npos) != last) {
-        throw InputError(where() + fmt::format("'{}' (expected {} comma-separated numbers)", line, kFields));
-      }
-      const std::string cell = trim(line.substr(begin, last ? std::string::npos : comma - begin));
-      const auto value = parse_number(cell);
-      if (!value || !std::isfinite(*value)) {
-        throw InputError(where() + fmt::format("field {} '{}' (expected a finite number)", field + 1, cell));
-      }
-      v[field] = *value;
-      begin = comma + 1;
-    }
+    parse_finite_fields(line, v, kFields, source_name, l.number);
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > kTumQuaternionNormTolerance) {
       throw InputError(where() + fmt::format("quaternion norm {:.9g} (expected 1 within {:g})", q.norm(),

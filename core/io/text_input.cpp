@@ -1,7 +1,11 @@
 #include "core/io/text_input.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
+
+#include "core/errors.h"
 
 namespace camstick::io {
 
@@ -67,5 +71,25 @@ double seconds_from_ns(std::int64_t ns) {
 }
 
 std::int64_t ns_from_seconds(double t_s) { return std::llround(t_s * 1e9); }
+
+void parse_finite_fields(const std::string& line, double* values, int count, const std::string& source_name,
+                         int line_number) {
+  const auto where = [&] { return fmt::format("{}:{}: ", source_name, line_number); };
+  size_t begin = 0;
+  for (int field = 0; field < count; ++field) {
+    const size_t comma = line.find(',', begin);
+    const bool last = field == count - 1;
+    if ((comma == std::string::npos) != last) {
+      throw InputError(where() + fmt::format("'{}' (expected {} comma-separated numbers)", line, count));
+    }
+    const std::string cell = trim(std::string_view(line).substr(begin, last ? std::string::npos : comma - begin));
+    const auto value = parse_number(cell);
+    if (!value || !std::isfinite(*value)) {
+      throw InputError(where() + fmt::format("field {} '{}' (expected a finite number)", field + 1, cell));
+    }
+    values[field] = *value;
+    begin = comma + 1;
+  }
+}
 
 }  // namespace camstick::io

@@ -28,6 +28,12 @@ std::string trim(std::string_view text);
 std::optional<double> parse_number(std::string_view text);
 /// The whole of `text` as a signed 64-bit integer (optional sign), else nullopt.
 std::optional<std::int64_t> parse_integer(std::string_view text);
+/// The `count` comma-separated finite numbers of `line` into values[0..count), each cell
+/// trimmed; InputError "<source>:<line_number>: '<line>' (expected <count> comma-separated
+/// numbers)" for another count and "<source>:<line_number>: field K '<cell>' (expected a
+/// finite number)" for a cell that is not one.
+void parse_finite_fields(const std::string& line, double* values, int count, const std::string& source_name,
+                         int line_number);
 /// Nanoseconds to seconds, the integer seconds and the fraction converted separately so
 /// that the result is the double nearest ns / 1e9 for stamps within double's range.
 double seconds_from_ns(std::int64_t ns);

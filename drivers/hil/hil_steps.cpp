@@ -240,6 +240,20 @@ PlayedInput inject(const HilOptions& options, const SimulatedRun& run) {
   return in;
 }
 
+HilReport report_of_run(const HilOptions& options, const PlayedInput& input) {
+  HilReport report;
+  report.scenario = options.scenario;
+  report.duration_s = options.duration_s;
+  report.rate_factor = options.rate_factor;
+  report.faults = options.faults;
+  report.injected = input.injected;
+  report.filter = options.filter;
+  report.cpu = options.cpu;
+  report.player_lead_s = options.player_lead_s;
+  if (!input.imu_devices.empty()) report.merge_max_wait_s = options.merge_max_wait_s;
+  return report;
+}
+
 NodeConfig node_config(const HilOptions& options, const SimulatedRun& run, const PlayedInput& input,
                        const std::filesystem::path& calibration_file, const std::filesystem::path& node_out) {
   NodeConfig c;

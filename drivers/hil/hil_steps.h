@@ -67,6 +67,11 @@ PlayedInput inject(const HilOptions& options, const SimulatedRun& run);
 /// kind and the number of samples changed (InputError for a malformed spec).
 std::pair<std::string, long> inject_fault(std::vector<PoseSample>& stream, const std::string& spec, std::uint64_t seed);
 
+/// The report's account of the run (scenario, duration, rate, faults and what they changed,
+/// filter, CPU, the player's lead, the merge's wait when IMUs are played), the same for
+/// every middleware; the caller adds where it was played onto.
+HilReport report_of_run(const HilOptions& options, const PlayedInput& input);
+
 /// 4. The configuration of the node under test: tf input as vive_ros publishes it, image
 /// stamps as CameraInfo, the IMU topics of `input`, the calibration file, outputs in node_out.
 NodeConfig node_config(const HilOptions& options, const SimulatedRun& run, const PlayedInput& input,

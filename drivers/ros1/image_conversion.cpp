@@ -10,15 +10,7 @@
 namespace camstick::drivers {
 
 cv::Mat image_to_mat(const sensor_msgs::Image& image, const std::string& where) {
-  ImagePixels pixels;
-  pixels.encoding = image.encoding;
-  pixels.width = image.width;
-  pixels.height = image.height;
-  pixels.step = image.step;
-  pixels.is_bigendian = image.is_bigendian != 0;
-  pixels.data = image.data.data();
-  pixels.size = image.data.size();
-  return image_pixels_to_mat(pixels, where);
+  return image_pixels_to_mat(image_pixels(image), where);
 }
 
 sensor_msgs::Image mat_to_image(const cv::Mat& mat, const std::string& where) {

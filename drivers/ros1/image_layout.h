@@ -26,4 +26,18 @@ struct ImagePixels {
 /// `where`.
 cv::Mat image_pixels_to_mat(const ImagePixels& image, const std::string& where);
 
+/// The view of any message with sensor_msgs/Image's fields (ROS 1's and camstick's ROS 2 one).
+template <class ImageMessage>
+ImagePixels image_pixels(const ImageMessage& image) {
+  ImagePixels pixels;
+  pixels.encoding = image.encoding;
+  pixels.width = image.width;
+  pixels.height = image.height;
+  pixels.step = image.step;
+  pixels.is_bigendian = image.is_bigendian != 0;
+  pixels.data = image.data.data();
+  pixels.size = image.data.size();
+  return pixels;
+}
+
 }  // namespace camstick::drivers

@@ -34,15 +34,7 @@ std::string codec_of(const std::string& format) {
 }  // namespace
 
 void write_image_png(const msg::Image& image, const std::filesystem::path& png, const std::string& where) {
-  drivers::ImagePixels pixels;
-  pixels.encoding = image.encoding;
-  pixels.width = image.width;
-  pixels.height = image.height;
-  pixels.step = image.step;
-  pixels.is_bigendian = image.is_bigendian != 0;
-  pixels.data = image.data.data();
-  pixels.size = image.data.size();
-  write_png(drivers::image_pixels_to_mat(pixels, where), png);
+  write_png(drivers::image_pixels_to_mat(drivers::image_pixels(image), where), png);
 }
 
 void write_image_png(const msg::CompressedImage& image, const std::filesystem::path& png, const std::string& where) {

@@ -203,16 +203,7 @@ HilReport run_hil(const HilOptions& options) {
   hil::validate(options);
   const hil::SimulatedRun run = hil::simulate(options);
   const hil::PlayedInput input = hil::inject(options, run);
-  HilReport report;
-  report.scenario = options.scenario;
-  report.duration_s = options.duration_s;
-  report.rate_factor = options.rate_factor;
-  report.faults = options.faults;
-  report.injected = input.injected;
-  report.filter = options.filter;
-  report.cpu = options.cpu;
-  report.player_lead_s = options.player_lead_s;
-  if (!input.imu_devices.empty()) report.merge_max_wait_s = options.merge_max_wait_s;
+  HilReport report = hil::report_of_run(options, input);
 
   // The node under test and its inputs; the offline reference reads its configuration back
   // as the node does.

@@ -174,22 +174,13 @@ HilReport run_hil_ros2(const HilOptions& options) {
   }
   const hil::SimulatedRun run = hil::simulate(options);
   const hil::PlayedInput input = hil::inject(options, run);
-  HilReport report;
-  report.scenario = options.scenario;
+  HilReport report = hil::report_of_run(options, input);
   report.played_onto = fmt::format(
       "over ROS 2 in DDS domain {} on the loopback, from a Fast DDS player as libsurvive_ros2 publishes (tf {} -> "
       "{} / {} on /tf, one message per tracker and sample; a static world -> {} on /tf_static; image stamps as "
       "CameraInfo; the IMU samples as sensor_msgs/Imu when the filter uses them) into `camstick node --ros2` on "
       "Cyclone DDS, recorded on Fast DDS",
       hil_domain(options), kLibsurviveWorld, kTrackerSerials[0], kTrackerSerials[1], kLibsurviveWorld);
-  report.duration_s = options.duration_s;
-  report.rate_factor = options.rate_factor;
-  report.faults = options.faults;
-  report.injected = input.injected;
-  report.filter = options.filter;
-  report.cpu = options.cpu;
-  report.player_lead_s = options.player_lead_s;
-  if (!input.imu_devices.empty()) report.merge_max_wait_s = options.merge_max_wait_s;
 
   const std::filesystem::path out = options.out_dir, node_out = out / "node";
   NodeConfig node_config = hil::node_config(options, run, input, out / "handeye.yaml", node_out);

@@ -40,7 +40,7 @@ TEST(CovarianceCsv, RefusesMalformedLinesWithTheirNumber) {
   const std::string header = good.substr(0, good.find('\n') + 1);
   const std::string row = good.substr(good.find('\n') + 1);
   EXPECT_THAT(error_of("t,c00\n"), HasSubstr("c.csv:1: header 't,c00'"));
-  EXPECT_THAT(error_of(header + "0.5,1,2\n"), HasSubstr("c.csv:2: expected 37 comma-separated numbers"));
+  EXPECT_THAT(error_of(header + "0.5,1,2\n"), HasSubstr("c.csv:2: '0.5,1,2' (expected 37 comma-separated numbers)"));
   std::string nan_row = row;
   nan_row.replace(nan_row.find(',') + 1, 15, "nan            ");
   EXPECT_THAT(error_of(header + nan_row), HasSubstr("c.csv:2: field 2"));
