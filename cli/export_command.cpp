@@ -8,7 +8,6 @@
 // simulated truth; the output says which.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <memory>
 
 #include "cli/command.h"
@@ -16,6 +15,7 @@
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
 #include "core/io/tum.h"
+#include "core/system/progress.h"
 #include "drivers/formats/euroc.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros2/recording_export.h"
@@ -57,25 +57,19 @@ std::string topic_counts(const ros2::RecordingExportSummary& s) {
 /// --mcap and --rosbag2, with progress on stderr every 2 s.
 void export_ros2(const ExportArgs& args, const Dataset& dataset) {
   const ros2::FusedOutputs fused = ros2::read_fused_outputs(dataset, args.fused);
-  const auto start = std::chrono::steady_clock::now();
-  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
-  const auto progress = [start, last](double fraction) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - *last < std::chrono::seconds(2)) return;
-    *last = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    fmt::print(stderr, "export: {:.0f} % written, {:.0f} s elapsed, ETA {:.0f} s\n", 100 * fraction, elapsed,
-               fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0);
-  };
+  system::Progress meter("export " + dataset.directory.string());
+  const auto progress = [&meter](double fraction) { meter.update(fraction); };
   const std::string fused_text =
       fmt::format("fused: {} camera poses, {} per-image rows", fused.camera.size(), fused.per_image.size());
   if (!args.mcap.empty()) {
     const ros2::RecordingExportSummary s = ros2::export_mcap(dataset, fused, args.mcap, progress);
+    meter.finish();
     fmt::print("mcap -> {}: {}; {}\n", args.mcap, topic_counts(s), fused_text);
   }
   if (!args.rosbag2.empty()) {
     const ros2::RecordingExportSummary s =
         ros2::export_rosbag2(dataset, fused, args.rosbag2, invoked_command_line(), progress);
+    meter.finish();
     fmt::print("rosbag2 -> {} (sqlite3): {}; {}\n", args.rosbag2, topic_counts(s), fused_text);
   }
 }
@@ -96,7 +90,12 @@ void run_export(const ExportArgs& args) {
       fused_path = dataset.directory / "fused/camera.tum";
     }
     const Trajectory fused = fused_path.empty() ? Trajectory{} : io::read_tum(fused_path);
-    drivers::export_bag(dataset, fused, args.bag);
+    system::Progress meter("export " + args.bag);
+    {
+      const system::ScopedProgress reporting(meter);
+      drivers::export_bag(dataset, fused, args.bag);
+    }
+    meter.finish();
     fmt::print(
         "bag -> {}: {} + {} controller samples, {} images, fused {}\n", args.bag, dataset.controller_1.size(),
         dataset.controller_2.size(), dataset.images.size(),

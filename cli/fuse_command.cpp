@@ -18,6 +18,7 @@
 #include "core/io/output_set.h"
 #include "core/io/tum.h"
 #include "core/io/yaml_map.h"
+#include "core/system/progress.h"
 #include "core/version.h"
 
 namespace camstick::cli {
@@ -58,8 +59,12 @@ void run_fuse(const FuseArgs& args) {
   rules.inputs = {args.dataset, args.calibration};
   if (!args.fusion_file.empty()) rules.inputs.push_back(args.fusion_file);
   io::OutputSet output(out, invoked_command_line(), rules);
-  const fusion::DatasetFusion result =
-      fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
+  system::Progress progress(fmt::format("fuse{} {}", args.smooth ? " --smooth" : "", args.dataset));
+  const fusion::DatasetFusion result = [&] {
+    const system::ScopedProgress reporting(progress);
+    return fusion::fuse_dataset(dataset, calibration, options, args.filter, args.smooth, args.calibration);
+  }();
+  progress.finish();
   const Trajectory trajectory = fusion::valid_trajectory(result.at_tracking);
   // Both files appear together or not at all (core/io/output_set.h), with a manifest that
   // names this command, the commit and the hashes of dataset, calibration and options.

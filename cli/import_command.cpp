@@ -12,7 +12,6 @@
 // driver (drivers/tf/tracker_presets.h), for ROS 1 and ROS 2 recordings alike.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <memory>
 
 #include "cli/command.h"
@@ -20,6 +19,7 @@
 #include "core/io/counts_text.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
+#include "core/system/progress.h"
 #include "core/version.h"
 #include "drivers/formats/camera_intrinsics.h"
 #include "drivers/formats/euroc.h"
@@ -164,9 +164,14 @@ void import_rosbag(const ImportArgs& args) {
   if (!args.controller_topics.empty()) topics.controller_topics = two(args.controller_topics, "--controller-topics");
   topics.camera_topic = args.camera_topic;
   const auto intrinsics = intrinsics_of(args);
-  const drivers::BagImportSummary s = drivers::import_bag(
-      args.source, args.out, topics, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
-      intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line());
+  system::Progress progress("import " + args.source);
+  const drivers::BagImportSummary s = [&] {
+    const system::ScopedProgress reporting(progress);
+    return drivers::import_bag(
+        args.source, args.out, topics, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
+        intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line());
+  }();
+  progress.finish();
   const std::string others = io::counts_text(s.other_messages);
   fmt::print("import: {} -> {} (time origin {} ns)\n", args.source, args.out, s.time_origin_ns);
   fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],
@@ -201,20 +206,6 @@ ros2::ImuSource imu_source(const std::string& text, int device) {
   return s;
 }
 
-/// Progress of a long import on stderr: every 2 s, with the time left.
-std::function<void(double)> progress_printer(const std::string& what) {
-  const auto start = std::chrono::steady_clock::now();
-  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
-  return [what, start, last](double fraction) {
-    const auto now = std::chrono::steady_clock::now();
-    if (fraction < 0 || now - *last < std::chrono::seconds(2)) return;
-    *last = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-    fmt::print(stderr, "{}: {:.0f} % read, {:.0f} s elapsed, ETA {:.0f} s\n", what, 100.0 * fraction, elapsed, eta);
-  };
-}
-
 void import_ros2(const ImportArgs& args) {
   ros2::RecordingImportOptions options;
   const ResolvedNames names = resolve_names(args);
@@ -233,13 +224,17 @@ void import_ros2(const ImportArgs& args) {
   options.camera_topic = args.camera_topic;
   options.camera_info_topic = args.camera_info_topic;
   options.max_incidence_deg = args.max_incidence_deg;
-  options.progress = progress_printer("import " + args.source);
+  system::Progress progress("import " + args.source);
+  options.progress = [&progress](double fraction) {
+    if (fraction >= 0) progress.update(fraction);  // < 0: the size is not known
+  };
   const auto intrinsics = intrinsics_of(args);
   std::vector<std::filesystem::path> inputs;
   if (!args.camera.empty()) inputs.push_back(args.camera);
   const ros2::RecordingImportSummary s = ros2::import_recording(
       args.source, args.out, options, intrinsics ? std::optional<FisheyeCamera>(intrinsics->camera) : std::nullopt,
       intrinsics ? fmt::format("{} ({})", args.camera, intrinsics->format) : "", invoked_command_line(), inputs);
+  progress.finish();
   fmt::print("import: {} ({}, {} messages) -> {} (time origin {} ns{})\n", args.source, s.storage, s.messages, args.out,
              s.time_origin_ns, s.carried_dataset ? "; dataset.yaml carried by a camstick export" : "");
   fmt::print("controllers: {} / {} samples; refused (stamp not after the previous): {} / {}\n", s.samples[0],

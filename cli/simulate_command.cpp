@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/io/counts_text.h"
 #include "core/io/output_set.h"
+#include "core/system/progress.h"
 #include "core/vision/target_yaml.h"
 #include "render/render_options.h"
 #include "sim/scenario_overrides.h"
@@ -52,11 +53,17 @@ void setup_simulate(CLI::App& app) {
     output.note("seed", std::to_string(scenario.seed));
     const int first = args->dataset > 0 ? args->dataset : 1;
     const int last = args->dataset > 0 ? args->dataset : scenario.dataset_count;
+    system::Progress progress("simulate " + args->scenario);
     for (int index = first; index <= last; ++index) {
       const std::string relative = first == last ? "" : fmt::format("dataset_{}", index);
       const std::filesystem::path dir = std::filesystem::path(args->out) / relative;
-      const sim::SimulatedDataset dataset = sim::simulate(scenario, index);
+      progress.begin_part(index - first, last - first + 1);
+      const sim::SimulatedDataset dataset = [&] {
+        const system::ScopedProgress reporting(progress);
+        return sim::simulate(scenario, index);
+      }();
       sim::write_dataset(dataset, scenario, output.staging() / relative);
+      progress.clear();
       fmt::print(
           "dataset {} -> {}: {:.1f} s, {} + {} controller samples, {} images, {} target "
           "observations; not delivered: {}\n",
@@ -65,6 +72,7 @@ void setup_simulate(CLI::App& app) {
           dataset.measured.target_in_camera.size(), io::counts_text(dataset.not_delivered));
     }
     output.commit();
+    progress.finish();
   });
 }
 

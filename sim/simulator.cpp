@@ -13,6 +13,7 @@
 #include "core/io/dataset_io.h"
 #include "core/io/yaml_map.h"
 #include "core/system/interrupt.h"
+#include "core/system/progress.h"
 #include "core/version.h"
 #include "core/vision/target_yaml.h"
 #include "sim/imu/imu_config.h"
@@ -149,7 +150,10 @@ SimulatedDataset simulate(const Scenario& scenario, int index, ImuStreams imu_st
   std::vector<std::pair<size_t, Matrix6d>> covariances;
   size_t delivered_count = 0;
   for (long k = 0; k < samples; ++k) {
-    if (k % 1024 == 0) system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
+    if (k % 1024 == 0) {
+      system::throw_if_interrupted();  // Ctrl-C: stop within ~4 s of simulated data
+      system::report_progress(static_cast<double>(k) / static_cast<double>(samples));
+    }
     const double t = static_cast<double>(k) / scenario.rates.tracking_hz;
     const Pose T_W_S = motion->T_W_S(t);
     const Pose T_W_H1 = T_W_S * scenario.stick.T_S_H1;

@@ -19,6 +19,7 @@
 #include "core/stream/imu_sample.h"
 #include "core/stream/pose_sample.h"
 #include "core/system/interrupt.h"
+#include "core/system/progress.h"
 
 namespace camstick::fusion {
 
@@ -86,7 +87,10 @@ void visit_in_causal_order(const std::vector<PoseSample>& stream, const std::vec
     }
   };
   for (std::size_t k = 0; k < stream.size(); ++k) {
-    if ((k + 1) % 1024 == 0) system::throw_if_interrupted();
+    if ((k + 1) % 1024 == 0) {
+      system::throw_if_interrupted();
+      system::report_progress(static_cast<double>(k + 1) / static_cast<double>(stream.size()));
+    }
     const PreparedSample* entry = prepared ? &(*prepared)[k] : nullptr;
     if (carries_time(stream[k], entry)) imu_until(stream[k].t_s);
     queries.before_sample(stream[k], entry, on_query);

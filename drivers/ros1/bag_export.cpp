@@ -13,6 +13,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
 #include "core/system/interrupt.h"
+#include "core/system/progress.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/carried_dataset.h"
 #include "drivers/ros1/conversions.h"
@@ -50,8 +51,13 @@ void export_bag(const Dataset& dataset, const Trajectory& fused, const std::file
     std_msgs::String carried;
     carried.data = format_carried_dataset(origin, dataset.metadata);
     bag.write(kCarriedDatasetTopic, stamp_at(first, origin), carried);
-    for (const PoseSample& s : dataset.pose_stream()) {
-      if (s.device == 1) system::throw_if_interrupted();
+    const std::vector<PoseSample> stream = dataset.pose_stream();
+    for (size_t i = 0; i < stream.size(); ++i) {
+      const PoseSample& s = stream[i];
+      if (i % 1024 == 0) {
+        system::throw_if_interrupted();
+        system::report_progress(static_cast<double>(i) / static_cast<double>(stream.size()));
+      }
       const std::string frame = fmt::format("controller_{}", s.device);
       tf2_msgs::TFMessage tf;
       tf.transforms.push_back(transform_stamped_msg(s.T_W_H, s.t_s, origin, "world", frame));

@@ -20,6 +20,8 @@
 #include "core/io/atomic_file.h"
 #include "core/io/dataset_io.h"
 #include "core/io/output_set.h"
+#include "core/system/interrupt.h"
+#include "core/system/progress.h"
 #include "drivers/ros1/bag.h"
 #include "drivers/ros1/bag_structure.h"
 #include "drivers/ros1/carried_dataset.h"
@@ -119,9 +121,14 @@ class BagReader {
   /// Every message in the bag's order; those of other topics are counted by topic.
   void read_messages() {
     rosbag::View view(bag_);
+    const double total = static_cast<double>(std::max<std::uint32_t>(1, view.size()));
     long index = 0;
     for (const rosbag::MessageInstance& m : view) {
       ++index;
+      if (index % 1024 == 0) {
+        system::throw_if_interrupted();
+        system::report_progress(static_cast<double>(index) / total);
+      }
       const std::string& topic = m.getTopic();
       if (std::find(used_.begin(), used_.end(), topic) == used_.end()) {
         ++summary_.other_messages[topic];
