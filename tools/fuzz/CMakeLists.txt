@@ -54,7 +54,8 @@ target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt ${Open
 add_library(fuzz_rosbag STATIC ${SOURCE_ROOT}/drivers/ros1/bag_import.cpp ${SOURCE_ROOT}/drivers/ros1/conversions.cpp
   ${SOURCE_ROOT}/drivers/ros1/image_conversion.cpp ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp
   ${SOURCE_ROOT}/drivers/ros1/bag_structure.cpp ${SOURCE_ROOT}/drivers/ros1/message_bounds.cpp
-  ${SOURCE_ROOT}/drivers/ros1/decoded_values.cpp)
+  ${SOURCE_ROOT}/drivers/ros1/decoded_values.cpp ${SOURCE_ROOT}/drivers/ros1/carried_dataset.cpp
+  ${SOURCE_ROOT}/drivers/ros1/image_layout.cpp)
 set_target_properties(fuzz_rosbag PROPERTIES CXX_STANDARD 17)
 target_include_directories(fuzz_rosbag SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(fuzz_rosbag PUBLIC fuzz_readers ${catkin_LIBRARIES})
@@ -65,7 +66,8 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(SQLite3 REQUIRED)
 file(GLOB ROS2_SOURCES CONFIGURE_DEPENDS ${SOURCE_ROOT}/drivers/ros2/*.cpp)
-add_library(fuzz_ros2 STATIC ${ROS2_SOURCES} ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp)
+add_library(fuzz_ros2 STATIC ${ROS2_SOURCES} ${SOURCE_ROOT}/drivers/ros1/covariance_convention.cpp
+  ${SOURCE_ROOT}/drivers/ros1/carried_dataset.cpp ${SOURCE_ROOT}/drivers/ros1/image_layout.cpp)
 target_link_libraries(fuzz_ros2 PUBLIC fuzz_readers PkgConfig::ZSTD PkgConfig::LZ4 SQLite::SQLite3 ZLIB::ZLIB)
 set(ROS2_HARNESSES mcap_fuzz cdr_fuzz rosbag2_sqlite_fuzz rosbag2_metadata_fuzz)
 
