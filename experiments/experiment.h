@@ -61,8 +61,15 @@ struct ExperimentEntry {
   ExperimentFunction run;
 };
 
-/// All registered experiments, by id.
-const std::map<std::string, ExperimentEntry>& registered_experiments();
+/// Experiment ids in the paper's reading order: by letter, then by number, then by suffix
+/// (E1, E2, E2R, ..., E9, E10, U1, V1), not as text (which puts E10 after E1).
+struct ExperimentIdOrder {
+  bool operator()(const std::string& a, const std::string& b) const;
+};
+using ExperimentRegistry = std::map<std::string, ExperimentEntry, ExperimentIdOrder>;
+
+/// All registered experiments, by id in ExperimentIdOrder.
+const ExperimentRegistry& registered_experiments();
 
 struct ExperimentRegistrar {
   ExperimentRegistrar(const std::string& id, const std::string& title, ExperimentFunction run);
