@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <optional>
 #include <thread>
 
 #include "core/io/atomic_file.h"
@@ -74,6 +75,23 @@ void run_live(benchmark::State& state, const LiveSetup& setup) {
   options.node_binary = CAMSTICK_BINARY;
   options.out_dir = work;
   options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  std::string command = "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s));
+  if (cpu != 1) command += " CAMSTICK_ROS_BENCH_CPU=" + std::to_string(cpu);
+  if (lead_ms != 2.0) command += fmt::format(" CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS={}", lead_ms);
+  if (out_text) command += std::string(" CAMSTICK_ROS_BENCH_OUT=") + out_text;
+  command += " build/bench/camstick_bench --benchmark_filter=" + setup.benchmark_filter;
+  // report.md, report.json and latency.png appear together (core/io/output_set.h); the set is
+  // checked before the run, so a directory it may not replace fails now, not after it.
+  camstick::io::OutputRules rules;
+  rules.existing = camstick::io::ExistingDirectory::update;
+  rules.inputs = {options.scenario};
+  std::optional<camstick::io::OutputSet> output;
+  try {
+    output.emplace(results, command, rules);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
   const std::string load_at_start = camstick::io::read_file("/proc/loadavg");
   camstick::drivers::HilReport report;
   // Ctrl-C or SIGTERM ends the run through the HIL's guards (node and roscore stopped,
@@ -101,27 +119,17 @@ void run_live(benchmark::State& state, const LiveSetup& setup) {
   state.counters["equality_max_m"] = report.equality_max_translation_m;
   state.counters["node_latency_p99_ms"] = report.node_latency.p99_ms;
   state.counters["imu_dropped"] = static_cast<double>(report.imu_played - report.node_imu_received);
-  std::string command = "CAMSTICK_ROS_BENCH_DURATION_S=" + std::to_string(static_cast<long>(duration_s));
-  if (cpu != 1) command += " CAMSTICK_ROS_BENCH_CPU=" + std::to_string(cpu);
-  if (lead_ms != 2.0) command += fmt::format(" CAMSTICK_ROS_BENCH_PLAYER_LEAD_MS={}", lead_ms);
-  if (out_text) command += std::string(" CAMSTICK_ROS_BENCH_OUT=") + out_text;
-  command += " build/bench/camstick_bench --benchmark_filter=" + setup.benchmark_filter;
-  // report.md, report.json and latency.png appear together (core/io/output_set.h).
-  camstick::io::OutputRules rules;
-  rules.existing = camstick::io::ExistingDirectory::update;
-  rules.inputs = {options.scenario};
-  camstick::io::OutputSet output(results, command, rules);
   std::string markdown = report.markdown(command, camstick::git_commit());
   markdown += "\nMachine: " + std::to_string(std::thread::hardware_concurrency()) +
               " hardware threads; /proc/loadavg at the start: " + load_at_start +
               "/proc/loadavg at the end: " + camstick::io::read_file("/proc/loadavg");
-  output.write("report.md", markdown);
-  output.write("report.json", report.json(command, camstick::git_commit()));
+  output->write("report.md", markdown);
+  output->write("report.json", report.json(command, camstick::git_commit()));
   if (std::filesystem::exists(work / "latency.png")) {
-    std::filesystem::copy_file(work / "latency.png", output.path("latency.png"));
+    std::filesystem::copy_file(work / "latency.png", output->path("latency.png"));
   }
-  output.keep_existing([](const std::string&) { return false; });
-  output.commit();
+  output->keep_existing([](const std::string&) { return false; });
+  output->commit();
 }
 
 void RosLive2x250Hz(benchmark::State& state) { run_live(state, {false, "eskf", "results/ros_live", "RosLive"}); }
