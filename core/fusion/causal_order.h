@@ -67,6 +67,72 @@ class CausalQueries {
   std::size_t first_ = 0;    ///< the number of t_s_[0]
 };
 
+/// A place in the causal order of whole inputs (those of visit_in_causal_order): the
+/// pose sample, IMU sample and query to be visited next, by index.
+struct CausalPosition {
+  std::size_t sample = 0, imu = 0, query = 0;
+  bool operator==(const CausalPosition& o) const { return sample == o.sample && imu == o.imu && query == o.query; }
+  bool operator!=(const CausalPosition& o) const { return !(*this == o); }
+};
+
+/// The rule over whole inputs, one event at a time, from the start or from a position a
+/// walk over the same inputs reached (the smoother resumes its forward pass from its
+/// checkpoints, rts_smoother.h): the events after a position are those a walk from the
+/// start visits after it. The inputs must outlive the walk. Polls the stop flag
+/// (core/system/interrupt.h) every 1024 pose samples.
+class CausalWalk {
+ public:
+  enum class Event { kSample, kImu, kQuery, kEnd };
+  struct Step {
+    Event event;
+    std::size_t index;  ///< in the event's input
+  };
+
+  /// `prepared`: one PreparedStream entry per sample of `stream`, or null.
+  CausalWalk(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
+             const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s, CausalPosition from = {})
+      : stream_(stream), prepared_(prepared), imu_(imu), queries_(query_times_s), at_(from) {}
+
+  /// The next event; kEnd once every event was visited.
+  Step next() {
+    double before = std::numeric_limits<double>::infinity();  // the pending pose sample's stamp
+    if (at_.sample < stream_.size()) {
+      if (!sample_carries_time()) return {Event::kSample, at_.sample++};
+      before = stream_[at_.sample].t_s;
+    }
+    // IMU samples up to the pose sample's stamp (all at the end), each after the queries
+    // stamped before it; then the queries stamped before the pose sample (all at the end).
+    if (at_.imu < imu_.size() && imu_goes_before(imu_[at_.imu].t_s, before)) {
+      if (query_before(imu_[at_.imu].t_s)) return {Event::kQuery, at_.query++};
+      return {Event::kImu, at_.imu++};
+    }
+    if (query_before(before)) return {Event::kQuery, at_.query++};
+    if (at_.sample < stream_.size()) return {Event::kSample, at_.sample++};
+    return {Event::kEnd, 0};
+  }
+  /// The position of the next event.
+  const CausalPosition& position() const { return at_; }
+
+ private:
+  bool query_before(double t_s) const { return at_.query < queries_.size() && queries_[at_.query] < t_s; }
+  bool sample_carries_time() {
+    if (timed_sample_ != at_.sample) {
+      if ((at_.sample + 1) % 1024 == 0) system::throw_if_interrupted();
+      timed_sample_ = at_.sample;
+      timed_ = carries_time(stream_[at_.sample], prepared_ ? &(*prepared_)[at_.sample] : nullptr);
+    }
+    return timed_;
+  }
+
+  const std::vector<PoseSample>& stream_;
+  const std::vector<PreparedSample>* prepared_;
+  const std::vector<ImuSample>& imu_;
+  const std::vector<double>& queries_;
+  CausalPosition at_;
+  std::size_t timed_sample_ = static_cast<std::size_t>(-1);  ///< the sample timed_ is for
+  bool timed_ = false;
+};
+
 /// The rule over whole inputs: calls on_sample(k) for each pose sample of `stream` (arrival
 /// order), on_imu(i) for each sample of `imu` (time order) and on_query(q) for each of the
 /// non-decreasing `query_times_s`, in the order the rule gives. `prepared`: one
@@ -76,24 +142,16 @@ template <class OnSample, class OnImu, class OnQuery>
 void visit_in_causal_order(const std::vector<PoseSample>& stream, const std::vector<PreparedSample>* prepared,
                            const std::vector<ImuSample>& imu, const std::vector<double>& query_times_s,
                            OnSample&& on_sample, OnImu&& on_imu, OnQuery&& on_query) {
-  CausalQueries queries;
-  for (const double t_s : query_times_s) queries.add(t_s);
-  std::size_t next_imu = 0;
-  const auto imu_until = [&](double t_s) {
-    for (; next_imu < imu.size() && imu_goes_before(imu[next_imu].t_s, t_s); ++next_imu) {
-      queries.before_imu(imu[next_imu].t_s, on_query);
-      on_imu(next_imu);
+  CausalWalk walk(stream, prepared, imu, query_times_s);
+  for (;;) {
+    const CausalWalk::Step step = walk.next();
+    switch (step.event) {
+      case CausalWalk::Event::kSample: on_sample(step.index); break;
+      case CausalWalk::Event::kImu: on_imu(step.index); break;
+      case CausalWalk::Event::kQuery: on_query(step.index); break;
+      case CausalWalk::Event::kEnd: return;
     }
-  };
-  for (std::size_t k = 0; k < stream.size(); ++k) {
-    if ((k + 1) % 1024 == 0) system::throw_if_interrupted();
-    const PreparedSample* entry = prepared ? &(*prepared)[k] : nullptr;
-    if (carries_time(stream[k], entry)) imu_until(stream[k].t_s);
-    queries.before_sample(stream[k], entry, on_query);
-    on_sample(k);
   }
-  imu_until(std::numeric_limits<double>::infinity());
-  queries.finish(on_query);
 }
 
 }  // namespace camstick::fusion

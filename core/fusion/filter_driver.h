@@ -41,7 +41,10 @@ struct PushResult {
 
 class FilterDriver {
  public:
-  /// The filter and model must outlive the driver.
+  /// The filter and model must outlive the driver. A copy drives the same filter and
+  /// model and starts from this one's memory of the samples (order, continuity, streaks,
+  /// counters): with a copy of the filter, it resumes a run from where this one stands (the
+  /// smoother's checkpoints, rts_smoother.h).
   FilterDriver(PoseFilter& filter, const CameraMeasurementModel& model, const FusionOptions& options);
 
   /// `prepared`: the sample's entry in a PreparedStream of the samples being pushed, to

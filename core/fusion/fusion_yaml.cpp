@@ -56,6 +56,7 @@ FusionOptions read_fusion_options(const YAML::Node& node, const std::string& fil
   o.reinitialize_after_s = m.number_or("reinitialize_after_s", o.reinitialize_after_s, 1e-6, 1e6);
   o.average_max_skew_s = m.number_or("average_max_skew_s", o.average_max_skew_s, 0.0, 10.0);
   o.history_size = m.integer_or("history_size", o.history_size, 0, 1000000);
+  o.smoother_segment_stamps = m.integer_or("smoother_segment_stamps", o.smoother_segment_stamps, 0, 1000000000);
   // The plausibility rules (plausibility.h, filter_driver.h): the validity bound, the
   // agreement window of a (re)start, the fastest motion of the stick.
   o.max_position_sigma_m = m.number_or("max_position_sigma_m", o.max_position_sigma_m, 1e-9, 1e3);
@@ -109,6 +110,7 @@ YAML::Node fusion_options_yaml(const FusionOptions& o) {
   n["reinitialize_after_s"] = o.reinitialize_after_s;
   n["average_max_skew_s"] = o.average_max_skew_s;
   n["history_size"] = o.history_size;
+  n["smoother_segment_stamps"] = o.smoother_segment_stamps;
   n["max_position_sigma_m"] = o.max_position_sigma_m;
   n["max_rotation_sigma_deg"] = o.max_rotation_sigma_rad / kDeg;
   n["agreement_window_s"] = o.agreement_window_s;

@@ -4,7 +4,7 @@
 ///   controller_noise: {translation_sigma_m, rotation_sigma_deg, sample_covariance_scale,
 ///                      correlation_time_s, white_fraction}   (the last two for eskf-gm)
 ///   initial_sigma: {velocity_m_s, angular_velocity_deg_s, acceleration_m_s2}
-///   timeout_s, reinitialize_after_s, average_max_skew_s, history_size
+///   timeout_s, reinitialize_after_s, average_max_skew_s, history_size, smoother_segment_stamps
 ///   max_position_sigma_m, max_rotation_sigma_deg   (validity bound of an estimate)
 ///   agreement_window_s, max_speed_m_s, max_angular_speed_deg_s   (plausibility rules)
 ///   paper_ukf: {alpha, beta, kappa, process_noise_per_s: [15 numbers]}

@@ -90,7 +90,7 @@ class BasicImuEskf : public CopyablePoseFilter<BasicImuEskf<kErrorStates>> {
   const Pose& T_I_C() const { return T_I_C_; }
   /// Keeps the chain the RTS smoother runs back over in `transition` (rts_smoother.h),
   /// which must outlive the filter's use; null stops it. A copy of the filter writes to the same
-  /// record: record only on a filter that is not copied.
+  /// record: only one of them may run (the smoother's checkpoints are copies that never do).
   void record_transitions(typename Navigation::Transition* transition) { transition_ = transition; }
   /// The devices whose virtual IMU the state follows (in the order 1, 2, 0), or none.
   const std::vector<int>& combined_devices() const { return combined_; }

@@ -14,11 +14,25 @@
 namespace camstick::fusion {
 namespace {
 
+/// (The interface: smoother_pass.h.)
 template <int K>
 class ImuNodes {
  public:
   using Filter = BasicImuEskf<K>;
   using Navigation = BasicImuNavigation<K>;
+  /// The transition since the last node, which the next node takes.
+  using Memory = typename Navigation::Transition;
+  struct Node {
+    double t_s = 0.0;
+    typename Navigation::State x;        ///< filtered, then smoothed
+    typename Navigation::MatrixN P;      ///< its covariance
+    typename Navigation::MatrixN Phi;    ///< error transition from the previous node to this one
+    typename Navigation::State x_prior;  ///< the filter's prediction at this node, before its corrections
+    typename Navigation::MatrixN P_prior;
+    Pose T_I_C = Pose::Identity();  ///< the state's IMU to the camera
+    bool segment_start = false;     ///< the filter was (re-)initialised here
+    bool measured = false;          ///< a measurement was accepted at this stamp
+  };
 
   ImuNodes(Filter& filter, size_t reserve) {
     filter.record_transitions(&transition_);
@@ -79,6 +93,16 @@ class ImuNodes {
     return e;
   }
 
+  const Node& front() const { return nodes_.front(); }
+  void append(const Node& n) { nodes_.push_back(n); }
+  void keep_last() { nodes_.erase(nodes_.begin(), nodes_.end() - 1); }
+  const Memory& memory() const { return transition_; }
+  void restart(const Memory& memory) {
+    nodes_.clear();
+    transition_ = memory;  // in place: the filter writes to it
+  }
+  size_t bytes() const { return nodes_.capacity() * sizeof(Node); }
+
   void smooth_backward(const Filter&) {
     using Matrix = typename Navigation::MatrixN;
     for (size_t k = nodes_.size() - 1; k-- > 0;) {
@@ -96,17 +120,6 @@ class ImuNodes {
   }
 
  private:
-  struct Node {
-    double t_s = 0.0;
-    typename Navigation::State x;        ///< filtered, then smoothed
-    typename Navigation::MatrixN P;      ///< its covariance
-    typename Navigation::MatrixN Phi;    ///< error transition from the previous node to this one
-    typename Navigation::State x_prior;  ///< the filter's prediction at this node, before its corrections
-    typename Navigation::MatrixN P_prior;
-    Pose T_I_C = Pose::Identity();  ///< the state's IMU to the camera
-    bool segment_start = false;     ///< the filter was (re-)initialised here
-    bool measured = false;          ///< a measurement was accepted at this stamp
-  };
   std::vector<Node> nodes_;
   typename Navigation::Transition transition_;
 };

@@ -45,6 +45,8 @@ void FusionOptions::validate() const {
   require(finite_positive(max_angular_speed_rad_s), "max_angular_speed_rad_s", max_angular_speed_rad_s, "> 0");
   require(history_size >= 0 && history_size <= 1000000, "history_size", static_cast<double>(history_size),
           "0..1000000");
+  require(smoother_segment_stamps >= 0 && smoother_segment_stamps <= 1000000000, "smoother_segment_stamps",
+          static_cast<double>(smoother_segment_stamps), "0..1000000000");
   require(finite_positive(paper_ukf.alpha) && paper_ukf.alpha <= 1.0, "paper_ukf.alpha", paper_ukf.alpha,
           "in (0, 1]");
   require(std::isfinite(paper_ukf.beta) && paper_ukf.beta >= 0.0, "paper_ukf.beta", paper_ukf.beta, ">= 0");

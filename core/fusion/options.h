@@ -85,6 +85,12 @@ struct FusionOptions {
   /// the newest sample (live use: an image arriving late); one per distinct stamp (both
   /// controllers' samples of a stamp share it), so 250 keep 1 s at 250 Hz. 0 keeps none.
   long history_size = 0;
+  /// The smoother (rts_smoother.h) holds the nodes of one segment of this many distinct
+  /// stamps at a time, with a checkpoint of the forward pass at the start of each segment:
+  /// for N stamps, the memory of about K + N / K nodes (K this value) instead of N, for a
+  /// second run of the forward pass over all segments but the last. 0: the square root of
+  /// N, rounded up. N or more keeps every node: one segment, the forward pass run once.
+  long smoother_segment_stamps = 0;
   /// A pose is valid only while its covariance is finite and its largest per-axis
   /// standard deviation is at most these bounds (m, rad); beyond them the estimate says
   /// "uncertain" (10x the tracker's 1 mm / 0.1 deg: a filter that has coasted that far

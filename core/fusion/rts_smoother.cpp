@@ -25,7 +25,7 @@ template <class Filter>
 using CovarianceOf = std::decay_t<decltype(std::declval<const Filter&>().covariance())>;
 
 template <class Filter>
-struct Node {
+struct EskfNode {
   double t_s = 0.0;
   typename Filter::State x;
   CovarianceOf<Filter> P;
@@ -35,14 +35,18 @@ struct Node {
 
 /// The nodes of a pose-only filter: its state and covariance after each event, one node
 /// per distinct stamp; the backward pass recomputes each step's prediction from the model.
+/// (The interface: smoother_pass.h.)
 template <class Filter>
 class EskfNodes {
  public:
+  using Node = EskfNode<Filter>;
+  struct Memory {};  ///< nothing carries from one node to the next: a node is the filter's state
+
   EskfNodes(Filter&, size_t reserve) { nodes_.reserve(reserve); }
   void record(const Filter& filter, bool measured, bool segment_start) {
     if (!filter.initialized()) return;
     if (!nodes_.empty() && nodes_.back().t_s == filter.time_s() && !segment_start) {
-      Node<Filter>& n = nodes_.back();
+      Node& n = nodes_.back();
       n.x = filter.state();
       n.P = filter.covariance();
       n.measured = n.measured || measured;
@@ -56,8 +60,15 @@ class EskfNodes {
   CameraEstimate estimate(size_t k, double t_s) const { return Filter::to_estimate(t_s, nodes_[k].x, nodes_[k].P); }
   void smooth_backward(const Filter& model);
 
+  const Node& front() const { return nodes_.front(); }
+  void append(const Node& n) { nodes_.push_back(n); }
+  void keep_last() { nodes_.erase(nodes_.begin(), nodes_.end() - 1); }
+  Memory memory() const { return {}; }
+  void restart(const Memory&) { nodes_.clear(); }
+  size_t bytes() const { return nodes_.capacity() * sizeof(Node); }
+
  private:
-  std::vector<Node<Filter>> nodes_;
+  std::vector<Node> nodes_;
 };
 
 // Eskf's process noise does not depend on the state; EskfGm's does (its errors' sigmas).
@@ -69,11 +80,11 @@ EskfGm::MatrixN process_noise_after(const EskfGm& model, const EskfGm::State& x,
 template <class Filter>
 void EskfNodes<Filter>::smooth_backward(const Filter& model) {
   using Matrix = CovarianceOf<Filter>;
-  std::vector<Node<Filter>>& nodes = nodes_;
+  std::vector<Node>& nodes = nodes_;
   for (size_t k = nodes.size() - 1; k-- > 0;) {
-    const Node<Filter>& next = nodes[k + 1];
+    const Node& next = nodes[k + 1];
     if (next.segment_start) continue;
-    Node<Filter>& n = nodes[k];
+    Node& n = nodes[k];
     const double dt = next.t_s - n.t_s;
     Matrix FP;
     const Matrix P_pred = model.propagate_covariance(n.x, n.P, dt, &FP) + process_noise_after(model, n.x, dt);

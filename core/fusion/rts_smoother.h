@@ -36,6 +36,11 @@ struct FusionRun {
   FusionCounters counters;
   long imu_received = 0;  ///< IMU samples given to the run (offline fuse with an IMU stream)
   long imu_not_used = 0;  ///< of them, not used by the filter (filter.h's PoseFilter::update_imu)
+  /// A smoother's: the segments its backward pass ran over (options.h
+  /// smoother_segment_stamps), and the peak memory of its nodes and checkpoints (bytes,
+  /// from their types' sizes; the answers, one per query, come on top). 0 for a filter.
+  long smoother_segments = 0;
+  long smoother_peak_bytes = 0;
 };
 
 /// Smooths `stream` (in arrival order; faults are counted like the live filter counts

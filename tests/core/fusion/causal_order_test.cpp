@@ -84,6 +84,40 @@ TEST(CausalOrder, TheIncrementalQueueAnswersAsTheWholeInput) {
   EXPECT_EQ(pending.waiting(), 0u);
 }
 
+// The smoother's checkpoints resume a walk from a position it reached (rts_smoother.h):
+// from each, the rest of the order is the rest of the whole walk's.
+TEST(CausalOrder, AWalkResumedFromAPositionItReachedVisitsTheRest) {
+  const std::vector<PoseSample> stream = {sample(1.0, 1), sample(2.0, 1, false), sample(2.0, 2), sample(1.5, 1),
+                                          sample(3.0, 2)};
+  const std::vector<ImuSample> imu = {imu_at(0.5), imu_at(2.0), imu_at(2.5), imu_at(7.0)};
+  const std::vector<double> queries = {0.0, 1.0, 2.0, 2.0, 2.5, 9.0};
+  const auto name = [](const CausalWalk::Step& step) {
+    const char* kind = step.event == CausalWalk::Event::kSample ? "s"
+                       : step.event == CausalWalk::Event::kImu  ? "i"
+                                                                : "q";
+    return kind + std::to_string(step.index);
+  };
+  std::vector<std::string> whole;
+  std::vector<CausalPosition> positions;
+  CausalWalk walk(stream, nullptr, imu, queries);
+  for (;;) {
+    positions.push_back(walk.position());
+    const CausalWalk::Step step = walk.next();
+    if (step.event == CausalWalk::Event::kEnd) break;
+    whole.push_back(name(step));
+  }
+  EXPECT_EQ(whole, order_of(stream, imu, queries));
+  ASSERT_EQ(whole.size(), stream.size() + imu.size() + queries.size());
+  for (size_t start = 0; start < positions.size(); ++start) {
+    std::vector<std::string> rest;
+    CausalWalk resumed(stream, nullptr, imu, queries, positions[start]);
+    for (CausalWalk::Step step = resumed.next(); step.event != CausalWalk::Event::kEnd; step = resumed.next()) {
+      rest.push_back(name(step));
+    }
+    EXPECT_EQ(rest, std::vector<std::string>(whole.begin() + static_cast<long>(start), whole.end())) << start;
+  }
+}
+
 TEST(CausalOrder, QueriesAddedLaterKeepTheirNumbers) {
   CausalQueries pending;
   std::vector<size_t> answered;
