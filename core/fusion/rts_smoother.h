@@ -15,9 +15,19 @@
 /// steps between the two nodes and x_{k+1|k}, P_{k+1|k} the filter's own prediction,
 /// both kept by the forward pass (imu_navigation.h Transition). A re-initialisation
 /// starts an independent segment. An estimate is valid when an accepted measurement
-/// lies within timeout_s before or after it. Memory per distinct stamp: about 2 KB over
-/// eskf (70 MB for 140 s of two controllers at 250 Hz), 6.7 KB over eskf-gm, 5.6 KB over
-/// imu-eskf and 18 KB over imu-eskf-gm (the transition and the prediction are kept too).
+/// lies within timeout_s before or after it. Memory: a node per distinct stamp is about
+/// 2 KB over eskf, 6.7 KB over eskf-gm, 5.6 KB over imu-eskf and 18 KB over imu-eskf-gm
+/// (the transition and the prediction are kept too), but the smoother holds the nodes of
+/// one segment of K stamps at a time and a checkpoint of the forward pass per segment
+/// (smoother_pass.h; K is FusionOptions::smoother_segment_stamps, by default the square
+/// root of the N stamps), for a second forward pass over all segments but the last, with
+/// the same answers bit for bit. Ten minutes of both controllers at 250 Hz (154,621
+/// stamps with fuse --smooth's queries, 393 segments of 394; bench/smoother_memory_bench.cpp):
+/// a peak of 2.9 MB of nodes and checkpoints over eskf (312 MB with every node in
+/// memory), 7.4 MB over eskf-gm (1.04 GB), 6.2 MB over imu-eskf (918 MB) and 16 MB over
+/// imu-eskf-gm (2.8 GB), in 10.7 s per hour of recording over eskf (9.1 with every node
+/// in memory), 28 (25) over eskf-gm, 24 (18) over imu-eskf and 69 (61) over imu-eskf-gm
+/// (the quietest of three runs on the shared 2-core machine; the others took up to 2x).
 #include <string>
 #include <vector>
 
