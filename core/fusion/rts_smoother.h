@@ -23,11 +23,11 @@
 /// root of the N stamps), for a second forward pass over all segments but the last, with
 /// the same answers bit for bit. Ten minutes of both controllers at 250 Hz (154,621
 /// stamps with fuse --smooth's queries, 393 segments of 394; bench/smoother_memory_bench.cpp):
-/// a peak of 2.9 MB of nodes and checkpoints over eskf (312 MB with every node in
-/// memory), 7.4 MB over eskf-gm (1.04 GB), 6.2 MB over imu-eskf (918 MB) and 16 MB over
+/// a peak of 2.9 MB of nodes and checkpoints over eskf (309 MB with every node in
+/// memory), 7.4 MB over eskf-gm (1.04 GB), 6.2 MB over imu-eskf (915 MB) and 16 MB over
 /// imu-eskf-gm (2.8 GB), in 10.7 s per hour of recording over eskf (9.1 with every node
 /// in memory), 28 (25) over eskf-gm, 24 (18) over imu-eskf and 69 (61) over imu-eskf-gm
-/// (the quietest of three runs on the shared 2-core machine; the others took up to 2x).
+/// (the quietest of four runs on the shared 2-core machine; the others took up to 2x).
 #include <string>
 #include <vector>
 

@@ -101,7 +101,7 @@ class Smoother {
     backward(run.estimates);
     // Capacities only grow: at the end they are the peak (with the one tentative checkpoint).
     run.smoother_peak_bytes = static_cast<long>(nodes_.bytes() + (checkpoints_.capacity() + 1) * sizeof(Checkpoint) +
-                                                2 * scratch_.capacity() * sizeof(double));
+                                                scratch_.capacity() * sizeof(double));
     return run;
   }
 

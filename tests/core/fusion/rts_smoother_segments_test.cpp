@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/fusion/filter_registry.h"
+#include "core/fusion/fusion_yaml.h"
 #include "core/fusion/rts_smoother.h"
 #include "core/geometry/se3.h"
 #include "sim/fault_injection.h"
@@ -154,6 +155,14 @@ TEST(RtsSmootherSegments, KeepTheMemoryOfASegmentAndItsCheckpoints) {
   EXPECT_LT(segmented.smoother_peak_bytes * 3, in_memory.smoother_peak_bytes);
   EXPECT_LT(automatic.smoother_peak_bytes * 10, in_memory.smoother_peak_bytes);
   EXPECT_TRUE(compare(in_memory, automatic, "automatic").bit_identical);
+}
+
+TEST(RtsSmootherSegments, TheSegmentLengthIsAFusionOption) {
+  const FusionOptions read =
+      read_fusion_options(YAML::Load("smoother_segment_stamps: 500\ntimeout_s: 0.1"), "fusion.yaml");
+  EXPECT_EQ(read.smoother_segment_stamps, 500);
+  EXPECT_EQ(FusionOptions().smoother_segment_stamps, 0);  // the square root of the stamps
+  EXPECT_EQ(read_fusion_options(fusion_options_yaml(read), "fusion.yaml").smoother_segment_stamps, 500);
 }
 
 TEST(RtsSmootherSegments, ANegativeSegmentLengthIsRefused) {
