@@ -19,12 +19,18 @@
 #include "core/stream/imu_sample.h"
 #include "core/stream/pose_sample.h"
 #include "core/system/interrupt.h"
+#include "core/system/progress.h"
 
 namespace camstick::fusion {
 
 /// True when an IMU sample stamped imu_t_s goes in before a pose sample (that carries time)
 /// stamped sample_t_s.
 inline bool imu_goes_before(double imu_t_s, double sample_t_s) { return imu_t_s <= sample_t_s; }
+
+/// True when a query stamped query_t_s is answered before an event (a pose sample that
+/// carries time, or an IMU sample) stamped event_t_s: the query sees only what came up to
+/// its own stamp.
+inline bool query_goes_before(double query_t_s, double event_t_s) { return query_t_s < event_t_s; }
 
 /// The queries of one run, waiting in the order they were added until the rule says they
 /// are due. Each is answered once, by its number: 0, 1, ... in the order added.
@@ -54,7 +60,7 @@ class CausalQueries {
  private:
   template <class Answer>
   void answer_before(double t_s, Answer& answer) {
-    for (; next_ < t_s_.size() && t_s_[next_] < t_s; ++next_) answer(first_ + next_);
+    for (; next_ < t_s_.size() && query_goes_before(t_s_[next_], t_s); ++next_) answer(first_ + next_);
     if (next_ == t_s_.size() && next_ > 0) {  // all answered: memory stays bounded on a live run
       first_ += next_;
       t_s_.clear();
@@ -114,10 +120,15 @@ class CausalWalk {
   const CausalPosition& position() const { return at_; }
 
  private:
-  bool query_before(double t_s) const { return at_.query < queries_.size() && queries_[at_.query] < t_s; }
+  bool query_before(double t_s) const {
+    return at_.query < queries_.size() && query_goes_before(queries_[at_.query], t_s);
+  }
   bool sample_carries_time() {
     if (timed_sample_ != at_.sample) {
-      if ((at_.sample + 1) % 1024 == 0) system::throw_if_interrupted();
+      if ((at_.sample + 1) % 1024 == 0) {
+        system::throw_if_interrupted();
+        system::report_progress(static_cast<double>(at_.sample + 1) / static_cast<double>(stream_.size()));
+      }
       timed_sample_ = at_.sample;
       timed_ = carries_time(stream_[at_.sample], prepared_ ? &(*prepared_)[at_.sample] : nullptr);
     }
