@@ -54,21 +54,22 @@ std::string topic_counts(const ros2::RecordingExportSummary& s) {
   return out;
 }
 
-/// --mcap and --rosbag2, with progress on stderr every 2 s.
+/// --mcap and --rosbag2, each with its own progress (core/system/progress.h).
 void export_ros2(const ExportArgs& args, const Dataset& dataset) {
   const ros2::FusedOutputs fused = ros2::read_fused_outputs(dataset, args.fused);
-  system::Progress meter("export " + dataset.directory.string());
-  const auto progress = [&meter](double fraction) { meter.update(fraction); };
   const std::string fused_text =
       fmt::format("fused: {} camera poses, {} per-image rows", fused.camera.size(), fused.per_image.size());
   if (!args.mcap.empty()) {
-    const ros2::RecordingExportSummary s = ros2::export_mcap(dataset, fused, args.mcap, progress);
+    system::Progress meter("export " + args.mcap);
+    const ros2::RecordingExportSummary s =
+        ros2::export_mcap(dataset, fused, args.mcap, [&meter](double fraction) { meter.update(fraction); });
     meter.finish();
     fmt::print("mcap -> {}: {}; {}\n", args.mcap, topic_counts(s), fused_text);
   }
   if (!args.rosbag2.empty()) {
-    const ros2::RecordingExportSummary s =
-        ros2::export_rosbag2(dataset, fused, args.rosbag2, invoked_command_line(), progress);
+    system::Progress meter("export " + args.rosbag2);
+    const ros2::RecordingExportSummary s = ros2::export_rosbag2(dataset, fused, args.rosbag2, invoked_command_line(),
+                                                                [&meter](double fraction) { meter.update(fraction); });
     meter.finish();
     fmt::print("rosbag2 -> {} (sqlite3): {}; {}\n", args.rosbag2, topic_counts(s), fused_text);
   }
